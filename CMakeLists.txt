@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.16)
+project(varm VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VARM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VARM_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(VARM_WERROR "Treat warnings as errors" OFF)
+option(VARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(VARM_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(VARM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(VARM_SANITIZE=1)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Core: model, kinematics, solver, planner, simulation. Knows nothing of files.
+add_library(varm
+  src/error.cpp
+  src/chain.cpp
+  src/virtual_arms.cpp
+  src/kinematics.cpp
+  src/inverse_kinematics.cpp
+)
+add_library(varm::varm ALIAS varm)
+target_include_directories(varm PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(varm PUBLIC Eigen3::Eigen)
+
+# io: scenario files, results, pictures.
+add_library(varm_io
+  src/io/yaml_fields.cpp
+  src/io/model_io.cpp
+  src/io/solve_request.cpp
+  src/io/output.cpp
+)
+add_library(varm::io ALIAS varm_io)
+target_link_libraries(varm_io PUBLIC varm yaml-cpp nlohmann_json::nlohmann_json)
+
+add_executable(varm_cli src/cli/main.cpp)
+set_target_properties(varm_cli PROPERTIES OUTPUT_NAME varm)
+target_link_libraries(varm_cli PRIVATE varm_io CLI11::CLI11)
+
+if(VARM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VARM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,29 @@
+#pragma once
+// Bad user input: an exception whose message names the field, what was expected
+// and what was found. Programmer errors are asserts, not exceptions.
+
+#include <stdexcept>
+#include <string>
+
+namespace varm {
+
+class InputError : public std::invalid_argument {
+ public:
+  /// `field` is a path such as "arm.planar.links[2].length" (paper numbering in
+  /// messages); `expected` and `found` are short phrases.
+  InputError(const std::string& field, const std::string& expected, const std::string& found)
+      : std::invalid_argument(field + ": expected " + expected + ", found " + found),
+        field_(field) {}
+  /// A message that is already complete (e.g. a YAML syntax error).
+  explicit InputError(const std::string& message) : std::invalid_argument(message) {}
+
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string field_;
+};
+
+/// Formats a double for messages ("nan", "inf", or shortest round-trip form).
+std::string format_number(double value);
+
+}  // namespace varm

@@ -1,0 +1,22 @@
+#pragma once
+// The arm, its points and the task of a scenario or request file.
+
+#include <vector>
+
+#include "varm/io/yaml_fields.hpp"
+#include "varm/virtual_arms.hpp"
+
+namespace varm::io {
+
+/// `arm:` with `planar:` (links as a list or {count, ...}, optional base) and
+/// optional `limits:` (one [lower, upper] per joint).
+Chain read_arm(const Field& arm);
+/// `points:` (absent: no virtual points): {joint: k}, {link: k, at: f} or
+/// {link: k, offset: [x, y]}.
+std::vector<PointSpec> read_points(const Field& points);
+/// `task:` [x, y], [x, y, phi], or for spatial arms x, y, z, rx, ry, rz.
+Task read_task(const Field& task);
+/// arm + points + task of a document, validated together.
+VirtualArms read_virtual_arms(const Field& root);
+
+}  // namespace varm::io

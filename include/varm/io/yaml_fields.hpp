@@ -1,0 +1,58 @@
+#pragma once
+// Reading YAML nodes into validated values, with errors that name the field
+// (a path such as "arm.planar.links[2].length"), what was expected, what was
+// found and the line in the file. List positions count from 1.
+
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+#include "varm/error.hpp"
+
+namespace varm::io {
+
+/// A node and its path in the document.
+struct Field {
+  YAML::Node node;
+  std::string path;
+
+  /// The child `key`; throws "path.key: expected ..., found nothing" when absent.
+  Field required(const std::string& key, const std::string& expected) const;
+  /// The child `key`, or an undefined node when absent.
+  Field optional(const std::string& key) const;
+  bool has(const std::string& key) const;
+  /// The i-th element of a sequence (0-based here, 1-based in the path).
+  Field at(size_t i) const;
+
+  /// Throws naming the first key that is not in `allowed`.
+  void allow_only(std::initializer_list<const char*> allowed) const;
+
+  [[noreturn]] void fail(const std::string& expected, const std::string& found) const;
+  std::string where() const;  ///< " (line N)" or ""
+  std::string describe() const;  ///< what the node holds, for "found ..."
+
+  bool is_map() const { return node.IsMap(); }
+  bool is_sequence() const { return node.IsSequence(); }
+  bool is_scalar() const { return node.IsScalar(); }
+
+  double as_double() const;                  ///< a finite number
+  double as_positive() const;                ///< > 0
+  double as_non_negative() const;            ///< >= 0
+  int as_int() const;                        ///< an integer
+  bool as_bool() const;
+  std::string as_string() const;
+  /// A sequence of finite numbers; `size` < 0 means any length (at least one).
+  Eigen::VectorXd as_vector(int size = -1) const;
+  size_t sequence_size(size_t min_size = 0) const;  ///< a sequence of at least min_size
+};
+
+/// Parses a document from text; a syntax error names `source` and the line.
+Field parse_document(const std::string& text, const std::string& source);
+/// Reads a file (or "-" for stdin) and parses it; missing or unreadable files,
+/// directories and empty documents are InputErrors.
+Field load_document(const std::string& path);
+
+}  // namespace varm::io

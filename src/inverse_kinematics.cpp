@@ -1,0 +1,198 @@
+#include "varm/inverse_kinematics.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+#include <Eigen/Cholesky>
+
+namespace varm {
+
+std::string to_string(IkCase c) {
+  switch (c) {
+    case IkCase::Redundant: return "redundant";
+    case IkCase::OverConstrained: return "over-constrained";
+    case IkCase::Exact: return "exact";
+    case IkCase::Singular: return "singular";
+  }
+  return "unknown";
+}
+
+IkCase classify(Eigen::Index rank, Eigen::Index rows, Eigen::Index cols) {
+  if (rank < std::min(rows, cols)) return IkCase::Singular;
+  if (rows == cols) return IkCase::Exact;
+  return rows < cols ? IkCase::Redundant : IkCase::OverConstrained;
+}
+
+VirtualArmSolver::VirtualArmSolver(Eigen::Index rows, Eigen::Index cols,
+                                   const SolverOptions& options)
+    : rows_(rows), cols_(cols), options_(options) {
+  assert(rows > 0 && cols > 0);
+  const Eigen::Index k = std::min(rows, cols);
+  switch (options_.decomposition) {
+    case RankDecomposition::ColumnPivotingQR:
+      qr_ = Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(rows, cols);
+      qr_.setThreshold(options_.rank_tolerance);
+      break;
+    case RankDecomposition::FullPivotingLU:
+      lu_ = Eigen::FullPivLU<Eigen::MatrixXd>(rows, cols);
+      lu_.setThreshold(options_.rank_tolerance);
+      break;
+    case RankDecomposition::Svd:
+      svd_ = Eigen::JacobiSVD<Eigen::MatrixXd>(rows, cols, Eigen::ComputeThinU | Eigen::ComputeThinV);
+      svd_.setThreshold(options_.rank_tolerance);
+      break;
+  }
+  q_.resize(rows, k);
+  r_.resize(k, k);
+  ja_.resize(rows, k);
+  jb_.resize(k, cols);
+  wq_.resize(rows, k);
+  a_.resize(k, k);
+  b_.resize(k, k);
+  t_.resize(k, cols);
+  dxb_.resize(k);
+  y_.resize(k);
+}
+
+// J = Ja Jb (eq. 5) with Ja = Q R: Q (rows x p) well conditioned, R (p x p)
+// upper triangular. Eq. (11) is then evaluated as R^-1 (Q^T W Q)^-1 Q^T W dX*,
+// which is the same vector without squaring the condition number of R.
+Eigen::Index VirtualArmSolver::decompose(const Eigen::Ref<const Eigen::MatrixXd>& J) {
+  Eigen::Index p = 0;
+  switch (options_.decomposition) {
+    case RankDecomposition::ColumnPivotingQR: {
+      // J P = Q1 [R11 R12]: Ja = (J P)(:, 1:p) = Q1 R11, Jb = [I  R11^-1 R12] P^T.
+      qr_.compute(J);
+      p = qr_.rank();
+      const auto& qr = qr_.matrixQR();
+      const auto& perm = qr_.colsPermutation().indices();
+      const auto& h = qr_.hCoeffs();
+      for (Eigen::Index c = 0; c < p; ++c) {
+        // Q1 e_c = H_0 H_1 ... H_c e_c with H_j = I - h_j v_j v_j^T, v_j = [0; 1; essential_j].
+        auto x = q_.col(c);
+        x.setZero();
+        x[c] = 1.0;
+        for (Eigen::Index j = c; j >= 0; --j) {
+          const auto essential = qr.col(j).tail(rows_ - j - 1);
+          auto tail = x.tail(rows_ - j - 1);
+          const double s = h[j] * (x[j] + essential.dot(tail));
+          x[j] -= s;
+          tail -= s * essential;
+        }
+        ja_.col(c) = J.col(perm[c]);
+      }
+      r_.topLeftCorner(p, p) = qr.topLeftCorner(p, p).triangularView<Eigen::Upper>();
+      jb_.topRows(p).setZero();
+      for (Eigen::Index c = 0; c < p; ++c) jb_(c, perm[c]) = 1.0;
+      if (p < cols_) {
+        // Columns p.. of [I T]: T = R11^-1 R12, written to their unpermuted places.
+        auto t = t_.topLeftCorner(p, cols_ - p);
+        t = qr.block(0, p, p, cols_ - p);
+        qr.topLeftCorner(p, p).triangularView<Eigen::Upper>().solveInPlace(t);
+        for (Eigen::Index c = p; c < cols_; ++c) jb_.col(perm[c]).head(p) = t.col(c - p);
+      }
+      break;
+    }
+    case RankDecomposition::FullPivotingLU: {
+      // P J Q = L U: Ja = P^T L(:, 1:p), Jb = U(1:p, :) Q^T.
+      lu_.compute(J);
+      p = lu_.rank();
+      const auto& lu = lu_.matrixLU();
+      auto lp = wq_.leftCols(p);
+      lp = lu.leftCols(p).triangularView<Eigen::UnitLower>();
+      q_.leftCols(p) = lu_.permutationP().transpose() * lp;
+      r_.topLeftCorner(p, p).setIdentity();
+      auto up = t_.topRows(p);
+      up = lu.topRows(p).triangularView<Eigen::Upper>();
+      jb_.topRows(p) = up * lu_.permutationQ().transpose();
+      ja_.leftCols(p) = q_.leftCols(p);
+      break;
+    }
+    case RankDecomposition::Svd: {
+      // J = U S V^T: Ja = U_p S_p, Jb = V_p^T.
+      svd_.compute(J);
+      p = svd_.rank();
+      q_.leftCols(p) = svd_.matrixU().leftCols(p);
+      r_.topLeftCorner(p, p) = svd_.singularValues().head(p).asDiagonal();
+      jb_.topRows(p) = svd_.matrixV().leftCols(p).transpose();
+      ja_.leftCols(p) = q_.leftCols(p) * svd_.singularValues().head(p).asDiagonal();
+      break;
+    }
+  }
+  rank_ = p;
+  return p;
+}
+
+IkResult VirtualArmSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                 const Eigen::Ref<const Eigen::VectorXd>& weights,
+                                 const Eigen::Ref<const Eigen::VectorXd>& dx_desired,
+                                 const Eigen::Ref<const Eigen::VectorXd>& u,
+                                 Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx) {
+  assert(u.size() == cols_);
+  return solve_impl(J, weights, dx_desired, u.data(), dq, dx);
+}
+
+IkResult VirtualArmSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                 const Eigen::Ref<const Eigen::VectorXd>& weights,
+                                 const Eigen::Ref<const Eigen::VectorXd>& dx_desired,
+                                 Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx) {
+  return solve_impl(J, weights, dx_desired, nullptr, dq, dx);
+}
+
+IkResult VirtualArmSolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                      const Eigen::Ref<const Eigen::VectorXd>& weights,
+                                      const Eigen::Ref<const Eigen::VectorXd>& dx_desired,
+                                      const double* u, Eigen::Ref<Eigen::VectorXd> dq,
+                                      Eigen::Ref<Eigen::VectorXd> dx) {
+  assert(J.rows() == rows_ && J.cols() == cols_);
+  assert(weights.size() == rows_ && dx_desired.size() == rows_);
+  assert(dq.size() == cols_ && dx.size() == rows_);
+  const Eigen::Index p = decompose(J);
+  const IkResult result{classify(p, rows_, cols_), p};
+  if (p == 0) {
+    if (u)
+      dq = Eigen::Map<const Eigen::VectorXd>(u, cols_);
+    else
+      dq.setZero();
+    dx.setZero();
+    return result;
+  }
+  const auto Q = q_.leftCols(p);
+  const auto R = r_.topLeftCorner(p, p);
+  const auto Jb = jb_.topRows(p);
+  auto dxb = dxb_.head(p);
+  auto y = y_.head(p);
+
+  // Eq. (11): dXb = (Ja^T W Ja)^-1 Ja^T W dX*, with Ja = Q R.
+  auto wq = wq_.leftCols(p);
+  wq.noalias() = weights.asDiagonal() * Q;
+  Eigen::Ref<Eigen::MatrixXd> a = a_.topLeftCorner(p, p);
+  // Coefficient-based products: GEMM's blocking would allocate for large arms.
+  a.noalias() = Q.transpose().lazyProduct(wq);
+  dxb.noalias() = wq.transpose() * dx_desired;
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt_a(a);
+  llt_a.solveInPlace(dxb);
+  R.triangularView<Eigen::Upper>().solveInPlace(dxb);
+
+  // Eq. (12)-(13): dtheta = Jb^T (Jb Jb^T)^-1 dXb + (I - Jb^+ Jb) u.
+  Eigen::Ref<Eigen::MatrixXd> b = b_.topLeftCorner(p, p);
+  b.noalias() = Jb.lazyProduct(Jb.transpose());
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt_b(b);
+  y = dxb;
+  if (u) {
+    const Eigen::Map<const Eigen::VectorXd> uv(u, cols_);
+    y.noalias() -= Jb * uv;  // (Jb Jb^T)^-1 (dXb - Jb u), then dtheta = u + Jb^T (...)
+    llt_b.solveInPlace(y);
+    dq = uv;
+    dq.noalias() += Jb.transpose() * y;
+  } else {
+    llt_b.solveInPlace(y);
+    dq.noalias() = Jb.transpose() * y;
+  }
+
+  // Eq. (14): dX = Ja dXb.
+  dx.noalias() = ja_.leftCols(p) * dxb;
+  return result;
+}
+
+}  // namespace varm

@@ -1,0 +1,96 @@
+#include "varm/io/solve_request.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "varm/io/model_io.hpp"
+#include "varm/kinematics.hpp"
+
+namespace varm::io {
+
+SolveRequest read_solve_request(const Field& root) {
+  root.allow_only({"arm", "points", "task", "q", "dx", "weights", "u", "solver"});
+  VirtualArms arms = read_virtual_arms(root);
+  const int m = arms.dof();
+  const int rows = arms.rows();
+  const std::string rows_text = std::to_string(rows) + " numbers (l n = " +
+                                std::to_string(arms.task_dim()) + " x " +
+                                std::to_string(arms.num_points()) + ", the actual end-point last)";
+  SolveRequest r{std::move(arms), {}, {}, {}, {}, {}};
+  auto vec = [&](const Field& f, int size, const std::string& what) {
+    if (!f.is_sequence() || static_cast<int>(f.node.size()) != size)
+      f.fail(what, f.describe());
+    return f.as_vector(size);
+  };
+  r.q = vec(root.required("q", "joint angles, " + std::to_string(m) + " numbers"), m,
+            std::to_string(m) + " joint values (one per joint)");
+  r.dx = vec(root.required("dx", "the desired displacement dX_v*, " + rows_text), rows, rows_text);
+  r.weights = Eigen::VectorXd::Ones(rows);
+  if (root.has("weights")) {
+    const Field w = root.optional("weights");
+    r.weights = vec(w, rows, rows_text);
+    for (int i = 0; i < rows; ++i)
+      if (!(r.weights[i] > 0))
+        w.at(static_cast<size_t>(i)).fail("a positive weight (W is nonsingular, eq. 10)",
+                                           format_number(r.weights[i]));
+  }
+  r.u = Eigen::VectorXd::Zero(m);
+  if (root.has("u"))
+    r.u = vec(root.optional("u"), m, std::to_string(m) + " numbers (one per joint)");
+  if (root.has("solver")) {
+    const Field s = root.optional("solver");
+    s.allow_only({"decomposition", "rank_tolerance"});
+    if (s.has("decomposition")) {
+      const std::string d = s.optional("decomposition").as_string();
+      if (d == "qr") r.solver.decomposition = RankDecomposition::ColumnPivotingQR;
+      else if (d == "lu") r.solver.decomposition = RankDecomposition::FullPivotingLU;
+      else if (d == "svd") r.solver.decomposition = RankDecomposition::Svd;
+      else s.optional("decomposition").fail("qr, lu or svd", "'" + d + "'");
+    }
+    if (s.has("rank_tolerance")) {
+      const Field t = s.optional("rank_tolerance");
+      const double v = t.as_positive();
+      if (v >= 1) t.fail("a relative tolerance 0 < t < 1", format_number(v));
+      r.solver.rank_tolerance = v;
+    }
+  }
+  return r;
+}
+
+std::string run_solve(const SolveRequest& request) {
+  const VirtualArms& arms = request.arms;
+  KinematicsData data(arms);
+  compute_kinematics(arms, request.q, data);
+  VirtualArmSolver solver(arms.rows(), arms.dof(), request.solver);
+  Eigen::VectorXd dq(arms.dof()), dx(arms.rows());
+  const IkResult res = solver.solve(data.jacobian, request.weights, request.dx, request.u, dq, dx);
+  if (!dq.allFinite() || !dx.allFinite())
+    throw std::runtime_error("the step is not finite (a numerical failure in the solver)");
+
+  using nlohmann::json;
+  auto to_array = [](const Eigen::VectorXd& v) {
+    json a = json::array();
+    for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+    return a;
+  };
+  json out;
+  out["dq"] = to_array(dq);
+  out["dx"] = to_array(dx);
+  out["rank"] = res.rank;
+  out["rows"] = arms.rows();
+  out["cols"] = arms.dof();
+  out["case"] = to_string(res.ik_case);
+  json points = json::array();
+  Eigen::VectorXd c(arms.task_dim());
+  for (int i = 0; i < arms.num_points(); ++i) {
+    point_task_coordinates(arms, data, i, c);
+    points.push_back(to_array(c));
+  }
+  out["points"] = points;
+  json jac = json::array();
+  for (Eigen::Index r = 0; r < data.jacobian.rows(); ++r)
+    jac.push_back(to_array(data.jacobian.row(r).transpose()));
+  out["jacobian"] = jac;
+  return out.dump() + "\n";
+}
+
+}  // namespace varm::io

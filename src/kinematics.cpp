@@ -1,0 +1,103 @@
+#include "varm/kinematics.hpp"
+
+#include <cassert>
+#include <cmath>
+
+namespace varm {
+namespace {
+
+double yaw(const Eigen::Isometry3d& t) { return std::atan2(t.linear()(1, 0), t.linear()(0, 0)); }
+
+}  // namespace
+
+KinematicsData::KinematicsData(const VirtualArms& arms)
+    : frames(static_cast<size_t>(arms.dof())),
+      joint_positions(3, arms.dof() + 1),
+      joint_axes(3, arms.dof()),
+      link_angles(arms.dof()),
+      points(3, arms.num_points()),
+      jacobian(Eigen::MatrixXd::Zero(arms.rows(), arms.dof())) {}
+
+void compute_positions(const VirtualArms& arms, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       KinematicsData& data) {
+  const Chain& chain = arms.chain();
+  const int m = chain.dof();
+  assert(q.size() == m);
+  Eigen::Isometry3d end = chain.base();  // E_{k-1}
+  double angle = yaw(chain.base());
+  for (int k = 0; k < m; ++k) {
+    const LinkSpec& link = chain.link(k);
+    Eigen::Isometry3d& f = data.frames[static_cast<size_t>(k)];
+    f = end * link.origin;
+    if (link.joint == JointType::Revolute)
+      f.linear() = f.linear() * Eigen::AngleAxisd(q[k], link.axis).toRotationMatrix();
+    else
+      f.translation() += f.linear() * (q[k] * link.axis);
+    data.joint_positions.col(k) = f.translation();
+    data.joint_axes.col(k) = f.linear() * link.axis;
+    angle += yaw(link.origin) + (link.joint == JointType::Revolute ? link.axis.z() * q[k] : 0.0);
+    data.link_angles[k] = angle;
+    end = f;
+    end.translation() += f.linear().col(0) * link.length;
+  }
+  data.joint_positions.col(m) = end.translation();
+  for (int i = 0; i < arms.num_points(); ++i) {
+    const PointAttachment& a = arms.point(i);
+    data.points.col(i) = data.frames[static_cast<size_t>(a.link0)] * a.offset;
+  }
+}
+
+void compute_kinematics(const VirtualArms& arms, const Eigen::Ref<const Eigen::VectorXd>& q,
+                        KinematicsData& data) {
+  compute_positions(arms, q, data);
+  const Chain& chain = arms.chain();
+  const Task& task = arms.task();
+  const int l = task.size();
+  const int m = chain.dof();
+  Eigen::MatrixXd& J = data.jacobian;
+  // Eq. (1)-(3): row block i is J_i. Column j of a point on link k (0-based,
+  // j <= k) is [z_j x (x_i - p_j); z_j] for a revolute joint and [z_j; 0] for
+  // a prismatic one; columns j > k are zero.
+  for (int i = 0; i < arms.num_points(); ++i) {
+    const int k = arms.point(i).link0;
+    const Eigen::Vector3d x = data.points.col(i);
+    const int r0 = i * l;
+    for (int j = 0; j <= k; ++j) {
+      const Eigen::Vector3d z = data.joint_axes.col(j);
+      Eigen::Matrix<double, 6, 1> col;
+      if (chain.link(j).joint == JointType::Revolute) {
+        col.head<3>() = z.cross(x - data.joint_positions.col(j));
+        col.tail<3>() = z;
+      } else {
+        col.head<3>() = z;
+        col.tail<3>().setZero();
+      }
+      for (int r = 0; r < l; ++r) J(r0 + r, j) = col[static_cast<int>(task.axis(r))];
+    }
+    if (k + 1 < m) J.block(r0, k + 1, l, m - k - 1).setZero();
+  }
+}
+
+void point_task_coordinates(const VirtualArms& arms, const KinematicsData& data, int i,
+                            Eigen::Ref<Eigen::VectorXd> out) {
+  const Task& task = arms.task();
+  assert(out.size() == task.size());
+  for (int r = 0; r < task.size(); ++r) {
+    const int a = static_cast<int>(task.axis(r));
+    if (a < 3) {
+      out[r] = data.points(a, i);
+    } else if (a == 5 && arms.chain().is_planar()) {
+      out[r] = data.link_angles[arms.point(i).link0];
+    } else {
+      out[r] = 0.0;
+    }
+  }
+}
+
+void joint_forces(const KinematicsData& data, const Eigen::Ref<const Eigen::VectorXd>& forces,
+                  Eigen::Ref<Eigen::VectorXd> tau) {
+  assert(forces.size() == data.jacobian.rows() && tau.size() == data.jacobian.cols());
+  tau.noalias() = data.jacobian.transpose() * forces;  // eq. (4)
+}
+
+}  // namespace varm

@@ -1,0 +1,75 @@
+#include "sample_arms.hpp"
+
+namespace varm::test {
+
+Chain paper_arm() { return make_planar_chain(std::vector<PlanarLink>(5, {0.4, 0.5, 0.2, 0.0067})); }
+
+std::vector<PointSpec> paper_points(int links) {
+  std::vector<PointSpec> pts;
+  for (int k = 1; k <= links; ++k) {
+    pts.push_back(PointSpec::on_link(k, 0.5));
+    if (k < links) pts.push_back(PointSpec::on_joint(k + 1));
+  }
+  return pts;
+}
+
+Chain planar_arm(int links, double length) {
+  return make_planar_chain(std::vector<PlanarLink>(static_cast<size_t>(links), {length, 1.0, length / 2, 0.01}));
+}
+
+Chain random_chain(std::mt19937& rng, int links, bool planar) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_real_distribution<double> len(0.1, 0.6);
+  std::vector<LinkSpec> specs;
+  for (int k = 0; k < links; ++k) {
+    LinkSpec s;
+    s.length = len(rng);
+    s.mass = 0.5 + 0.5 * (u(rng) + 1);
+    s.com = Eigen::Vector3d(s.length * 0.5 * (u(rng) + 1), planar ? 0.0 : 0.05 * u(rng), 0.0);
+    Eigen::Matrix3d a = Eigen::Matrix3d::Random() * 0.05;
+    s.inertia = a * a.transpose() + 1e-3 * Eigen::Matrix3d::Identity();
+    if (planar) {
+      s.axis = Eigen::Vector3d::UnitZ();
+      s.origin = Eigen::Isometry3d::Identity();
+    } else {
+      s.joint = u(rng) > 0.6 ? JointType::Prismatic : JointType::Revolute;
+      s.axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+      s.origin = Eigen::Isometry3d::Identity();
+      s.origin.linear() =
+          Eigen::AngleAxisd(u(rng) * 3.0, Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized())
+              .toRotationMatrix();
+      s.origin.translation() = 0.1 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    }
+    specs.push_back(s);
+  }
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() << u(rng), u(rng), planar ? 0.0 : u(rng);
+  if (planar) base.linear() = Eigen::AngleAxisd(u(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return Chain(specs, base);
+}
+
+std::vector<PointSpec> random_points(std::mt19937& rng, int links, int count, bool planar) {
+  std::uniform_int_distribution<int> kind(0, 2), link(1, links);
+  std::uniform_real_distribution<double> frac(0.01, 1.0), u(-0.3, 0.3);
+  std::vector<PointSpec> pts;
+  for (int i = 0; i < count; ++i) {
+    const int k = kind(rng);
+    if (k == 0 && links >= 2) {
+      pts.push_back(PointSpec::on_joint(std::uniform_int_distribution<int>(2, links)(rng)));
+    } else if (k == 1) {
+      pts.push_back(PointSpec::on_link(link(rng), frac(rng)));
+    } else {
+      pts.push_back(PointSpec::at_offset(link(rng), Eigen::Vector3d(u(rng), u(rng), planar ? 0.0 : u(rng))));
+    }
+  }
+  return pts;
+}
+
+Eigen::VectorXd random_q(std::mt19937& rng, int n, double scale) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Eigen::VectorXd q(n);
+  for (int i = 0; i < n; ++i) q[i] = u(rng);
+  return q;
+}
+
+}  // namespace varm::test

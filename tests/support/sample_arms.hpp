@@ -1,0 +1,28 @@
+#pragma once
+// Arms shared by the tests: the paper's five-link arm (Table 1), the seven-link
+// arm of Fig. 3, and random planar and spatial chains.
+
+#include <random>
+#include <vector>
+
+#include "varm/chain.hpp"
+#include "varm/virtual_arms.hpp"
+
+namespace varm::test {
+
+/// Table 1: five links of 0.4 m, 0.5 kg, com 0.2 m, inertia 0.0067 kg m^2.
+Chain paper_arm();
+/// The nine virtual points of Fig. 4a / 6: the middle of every link and every
+/// joint but the first.
+std::vector<PointSpec> paper_points(int links = 5);
+/// A planar arm of `links` identical links of length `length`.
+Chain planar_arm(int links, double length = 0.4);
+
+/// A random chain of `links` links: planar (revolute about z) or spatial
+/// (random axes, origins, revolute and prismatic joints).
+Chain random_chain(std::mt19937& rng, int links, bool planar);
+/// Random points on joints, link fractions and offsets.
+std::vector<PointSpec> random_points(std::mt19937& rng, int links, int count, bool planar);
+Eigen::VectorXd random_q(std::mt19937& rng, int n, double scale = 1.5);
+
+}  // namespace varm::test

@@ -1,0 +1,166 @@
+// `varm solve`: DESIGN.md's contract, on good and bad requests.
+
+#include "varm/io/solve_request.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/run_cli.hpp"
+
+namespace varm {
+namespace {
+
+using test::run_varm;
+using test::temp_file;
+
+const char* kGood = R"(
+arm:
+  planar:
+    links: {count: 5, length: 0.4, mass: 0.5, com: 0.2, inertia: 0.0067}
+points:
+  - {link: 2, at: 0.5}
+  - {joint: 4}
+  - {link: 5, at: 0.5}
+task: [x, y]
+q: [0.3, 0.2, 0.1, 0.0, -0.1]
+dx: [0, 0, 0, 0, 0, 0, 0.01, 0.0]
+)";
+
+TEST(SolveRequest, GoodRequestPrintsOneJsonObject) {
+  for (const bool use_stdin : {false, true}) {
+    const test::CliRun r =
+        use_stdin ? run_varm({"solve", "-"}, kGood) : run_varm({"solve", temp_file(kGood)});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["rows"], 8);
+    EXPECT_EQ(j["cols"], 5);
+    EXPECT_EQ(j["rank"], 5);
+    EXPECT_EQ(j["case"], "over-constrained");
+    EXPECT_EQ(j["dq"].size(), 5u);
+    EXPECT_EQ(j["dx"].size(), 8u);
+    EXPECT_EQ(j["points"].size(), 4u);
+    EXPECT_EQ(j["jacobian"].size(), 8u);
+    EXPECT_EQ(j["jacobian"][0].size(), 5u);
+    // dx is J dq.
+    for (size_t r0 = 0; r0 < 8; ++r0) {
+      double s = 0;
+      for (size_t c = 0; c < 5; ++c) s += j["jacobian"][r0][c].get<double>() * j["dq"][c].get<double>();
+      EXPECT_NEAR(s, j["dx"][r0].get<double>(), 1e-12);
+    }
+    // The end-point is the last point: 5 links of 0.4 m from the base.
+    const double x = j["points"][3][0], y = j["points"][3][1];
+    EXPECT_LT(std::hypot(x, y), 2.0);
+    EXPECT_GT(std::hypot(x, y), 1.5);
+  }
+}
+
+TEST(SolveRequest, SingularRequestIsReportedAsSuch) {
+  const std::string req = R"(
+arm: {planar: {links: {count: 7, length: 0.3}}}
+points: [{link: 6, at: 0.5}]
+task: [x, y, phi]
+q: [0.3, -0.4, 0.5, 0.2, -0.6, 0.7, 0.25]
+dx: [0.01, 0, 0, 0, 0.01, 0]
+weights: [1, 1, 1, 2, 2, 2]
+u: [0, 0, 0, 0, 0, 0, 1]
+)";
+  const test::CliRun r = run_varm({"solve", temp_file(req)});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["rank"], 4);
+  EXPECT_EQ(j["case"], "singular");
+}
+
+struct BadRequest {
+  const char* name;
+  std::string text;
+  const char* expect_in_message;  // the field the message must name
+};
+void PrintTo(const BadRequest& b, std::ostream* os) { *os << b.name; }
+
+std::string with(const std::string& from, const std::string& to) {
+  std::string s = kGood;
+  const size_t at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+class SolveBadRequest : public ::testing::TestWithParam<BadRequest> {};
+
+TEST_P(SolveBadRequest, ExitsTwoWithOneClearMessage) {
+  const BadRequest& b = GetParam();
+  const test::CliRun r = run_varm({"solve", temp_file(b.text)});
+  EXPECT_EQ(r.exit_code, 2) << b.name << ": " << r.err;
+  EXPECT_EQ(r.out, "") << b.name;
+  EXPECT_NE(r.err.find(b.expect_in_message), std::string::npos) << b.name << ": " << r.err;
+  EXPECT_NE(r.err.find("expected"), std::string::npos) << b.name << ": " << r.err;
+  // One line.
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+const BadRequest kBad[] = {
+    {"missing arm", with("arm:\n  planar:\n    links: {count: 5, length: 0.4, mass: 0.5, com: 0.2, inertia: 0.0067}\n", ""), "arm"},
+    {"missing q", with("q: [0.3, 0.2, 0.1, 0.0, -0.1]\n", ""), "q"},
+    {"missing dx", with("dx: [0, 0, 0, 0, 0, 0, 0.01, 0.0]\n", ""), "dx"},
+    {"q too short", with("q: [0.3, 0.2, 0.1, 0.0, -0.1]", "q: [0.3, 0.2]"), "q"},
+    {"dx too long", with("dx: [0, 0, 0, 0, 0, 0, 0.01, 0.0]", "dx: [0, 0, 0, 0, 0, 0, 0.01, 0.0, 1]"), "dx"},
+    {"weights wrong length", with("task: [x, y]", "task: [x, y]\nweights: [1, 1]"), "weights"},
+    {"u wrong length", with("task: [x, y]", "task: [x, y]\nu: [1, 1]"), "u"},
+    {"NaN in q", with("q: [0.3,", "q: [.nan,"), "q[1]"},
+    {"infinite in dx", with("dx: [0,", "dx: [.inf,"), "dx[1]"},
+    {"too large for a double", with("dx: [0,", "dx: [1e999,"), "dx[1]"},
+    {"text instead of a number", with("q: [0.3,", "q: [abc,"), "q[1]"},
+    {"point on link 0", with("{link: 2, at: 0.5}", "{link: 0, at: 0.5}"), "points[1].link"},
+    {"point beyond the last link", with("{link: 5, at: 0.5}", "{link: 6, at: 0.5}"), "points[3].link"},
+    {"point on joint 1", with("{joint: 4}", "{joint: 1}"), "points[2].joint"},
+    {"point on joint beyond the last", with("{joint: 4}", "{joint: 6}"), "points[2].joint"},
+    {"fraction out of range", with("at: 0.5}\n  - {joint", "at: 1.5}\n  - {joint"), "points[1].at"},
+    {"point without a place", with("{joint: 4}", "{where: 2}"), "points[2]"},
+    {"negative weight", with("task: [x, y]", "task: [x, y]\nweights: [1, 1, 1, -1, 1, 1, 1, 1]"), "weights[4]"},
+    {"zero weight", with("task: [x, y]", "task: [x, y]\nweights: [1, 1, 1, 0, 1, 1, 1, 1]"), "weights[4]"},
+    {"non-positive link length", with("length: 0.4", "length: -0.4"), "arm.planar.links.length"},
+    {"zero link length", with("length: 0.4", "length: 0"), "arm.planar.links.length"},
+    {"negative mass", with("mass: 0.5", "mass: -1"), "arm.planar.links.mass"},
+    {"zero link count", with("count: 5", "count: 0"), "arm.planar.links.count"},
+    {"unknown top-level key", with("task: [x, y]", "task: [x, y]\nspeed: 3"), "speed"},
+    {"unknown link key", with("com: 0.2", "com: 0.2, colour: red"), "colour"},
+    {"unknown task axis", with("task: [x, y]", "task: [x, w]"), "task[2]"},
+    {"spatial axis on planar arm", with("task: [x, y]", "task: [x, y, z]"), "task[3]"},
+    {"repeated task axis", with("task: [x, y]", "task: [x, x]"), "task[2]"},
+    {"malformed YAML", with("q: [0.3, 0.2, 0.1, 0.0, -0.1]", "q: [0.3, 0.2, 0.1, 0.0, -0.1"), "line"},
+    {"not a mapping", "- 1\n- 2\n", "mapping"},
+    {"empty document", "", "empty"},
+    {"limits of the wrong count", with("arm:\n  planar:", "arm:\n  limits: [[-1, 1]]\n  planar:"), "arm.limits"},
+    {"limits reversed", with("arm:\n  planar:", "arm:\n  limits: [[1, -1], [-1, 1], [-1, 1], [-1, 1], [-1, 1]]\n  planar:"), "arm.limits[1]"},
+    {"unknown decomposition", with("task: [x, y]", "task: [x, y]\nsolver: {decomposition: magic}"), "solver.decomposition"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, SolveBadRequest, ::testing::ValuesIn(kBad),
+                         [](const ::testing::TestParamInfo<BadRequest>& info) {
+                           std::string n = info.param.name;
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+TEST(SolveRequest, MissingFileAndDirectoryAndUsage) {
+  test::CliRun r = run_varm({"solve", "/nonexistent/request.yaml"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("no such file"), std::string::npos) << r.err;
+  r = run_varm({"solve", "/tmp"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("directory"), std::string::npos) << r.err;
+  r = run_varm({"solve"});
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_varm({"frobnicate"});
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_varm({"solve", "-"}, std::string("\x01\x02\x00\xff", 4));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+}
+
+}  // namespace
+}  // namespace varm
