@@ -29,28 +29,21 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # Core: model, kinematics, solver, planner, simulation. Knows nothing of files.
-add_library(varm
-  src/error.cpp
-  src/chain.cpp
-  src/virtual_arms.cpp
-  src/kinematics.cpp
-  src/inverse_kinematics.cpp
-)
+file(GLOB VARM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(varm ${VARM_CORE_SOURCES})
 add_library(varm::varm ALIAS varm)
 target_include_directories(varm PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(varm PUBLIC Eigen3::Eigen)
 
 # io: scenario files, results, pictures.
-add_library(varm_io
-  src/io/yaml_fields.cpp
-  src/io/model_io.cpp
-  src/io/solve_request.cpp
-  src/io/output.cpp
-)
+file(GLOB VARM_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
+add_library(varm_io ${VARM_IO_SOURCES})
 add_library(varm::io ALIAS varm_io)
 target_link_libraries(varm_io PUBLIC varm yaml-cpp nlohmann_json::nlohmann_json)
 
-add_executable(varm_cli src/cli/main.cpp)
+# The command line.
+file(GLOB VARM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(varm_cli ${VARM_CLI_SOURCES})
 set_target_properties(varm_cli PROPERTIES OUTPUT_NAME varm)
 target_link_libraries(varm_cli PRIVATE varm_io CLI11::CLI11)
 

@@ -91,4 +91,4 @@ BENCHMARK(BM_Kdl_TipJacobian)->Arg(0)->Arg(1);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+
