@@ -6,6 +6,7 @@
 #include <kdl/chain.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 
+#include "support/kdl_chain.hpp"
 #include "support/sample_arms.hpp"
 
 namespace varm {
@@ -14,6 +15,7 @@ namespace {
 using test::random_chain;
 using test::random_points;
 using test::random_q;
+using test::to_kdl;
 
 // Angular displacement between two rotations, as a vector (log map of Ra Rb^T).
 Eigen::Vector3d rotation_difference(const Eigen::Matrix3d& ra, const Eigen::Matrix3d& rb) {
@@ -81,30 +83,6 @@ TEST(Kinematics, JacobianMatchesFiniteDifferencesSpatial) {
       check_against_finite_differences(arms, random_q(rng, links));
     }
   }
-}
-
-KDL::Frame to_kdl(const Eigen::Isometry3d& t) {
-  const Eigen::Matrix3d& r = t.linear();
-  return KDL::Frame(KDL::Rotation(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0),
-                                  r(2, 1), r(2, 2)),
-                    KDL::Vector(t.translation().x(), t.translation().y(), t.translation().z()));
-}
-
-// KDL chain of a varm chain: a fixed base segment, then per link a fixed
-// segment for its origin and a moving one (joint, then the link's length).
-// The first 2k segments end at joint k's origin; the first 2k + 1 at link k's end.
-KDL::Chain to_kdl(const Chain& chain) {
-  KDL::Chain out;
-  out.addSegment(KDL::Segment("base", KDL::Joint(KDL::Joint::None), to_kdl(chain.base())));
-  for (int k = 0; k < chain.dof(); ++k) {
-    const LinkSpec& l = chain.link(k);
-    out.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), to_kdl(l.origin)));
-    const KDL::Vector axis(l.axis.x(), l.axis.y(), l.axis.z());
-    const KDL::Joint j("j", KDL::Vector::Zero(), axis,
-                       l.joint == JointType::Revolute ? KDL::Joint::RotAxis : KDL::Joint::TransAxis);
-    out.addSegment(KDL::Segment(j, KDL::Frame(KDL::Vector(l.length, 0, 0))));
-  }
-  return out;
 }
 
 TEST(Kinematics, JacobianMatchesKdlOnJointsAndTip) {
