@@ -65,7 +65,9 @@ Chain::Chain(std::vector<LinkSpec> links, const Eigen::Isometry3d& base)
     const bool axis_xy = std::abs(l.axis.z()) < 1e-12;
     const bool joint_planar = l.joint == JointType::Revolute ? axis_z : axis_xy;
     planar_ = planar_ && joint_planar && is_planar_transform(l.origin);
+    origin_yaw_.push_back(std::atan2(l.origin.linear()(1, 0), l.origin.linear()(0, 0)));
   }
+  base_yaw_ = std::atan2(base_.linear()(1, 0), base_.linear()(0, 0));
 }
 
 Chain make_planar_chain(const std::vector<PlanarLink>& links, const Eigen::Vector2d& base,

@@ -49,38 +49,33 @@ VirtualArmSolver::VirtualArmSolver(Eigen::Index rows, Eigen::Index cols,
   wq_.resize(rows, k);
   a_.resize(k, k);
   b_.resize(k, k);
+  wj_.resize(rows, cols);
+  sqrt_w_.resize(rows);
+  wdx_.resize(rows);
   t_.resize(k, cols);
   dxb_.resize(k);
   y_.resize(k);
 }
 
-// J = Ja Jb (eq. 5) with Ja = Q R: Q (rows x p) well conditioned, R (p x p)
-// upper triangular. Eq. (11) is then evaluated as R^-1 (Q^T W Q)^-1 Q^T W dX*,
-// which is the same vector without squaring the condition number of R.
-Eigen::Index VirtualArmSolver::decompose(const Eigen::Ref<const Eigen::MatrixXd>& J) {
+// J = Ja Jb (eq. 5). For LU and SVD, Ja = Q R with Q (rows x p) well
+// conditioned and R (p x p) upper triangular, and eq. (11) is evaluated as
+// R^-1 (Q^T W Q)^-1 Q^T W dX*: the same vector without squaring the condition
+// number of R.
+Eigen::Index VirtualArmSolver::decompose(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                       const Eigen::Ref<const Eigen::VectorXd>& sqrt_w) {
   Eigen::Index p = 0;
   switch (options_.decomposition) {
     case RankDecomposition::ColumnPivotingQR: {
-      // J P = Q1 [R11 R12]: Ja = (J P)(:, 1:p) = Q1 R11, Jb = [I  R11^-1 R12] P^T.
-      qr_.compute(J);
+      // W^1/2 J P = Q1 [R11 R12], so J = Ja Jb with Ja = (J P)(:, 1:p) =
+      // W^-1/2 Q1 R11 and Jb = [I  R11^-1 R12] P^T. Q1 is never formed: eq. (11)
+      // becomes dXb = R11^-1 Q1^T W^1/2 dX* (see solve_impl). The rank is that
+      // of W^1/2 J, which equals rank J for a nonsingular W.
+      wj_.noalias() = sqrt_w.asDiagonal() * J;
+      qr_.compute(wj_);
       p = qr_.rank();
       const auto& qr = qr_.matrixQR();
       const auto& perm = qr_.colsPermutation().indices();
-      const auto& h = qr_.hCoeffs();
-      for (Eigen::Index c = 0; c < p; ++c) {
-        // Q1 e_c = H_0 H_1 ... H_c e_c with H_j = I - h_j v_j v_j^T, v_j = [0; 1; essential_j].
-        auto x = q_.col(c);
-        x.setZero();
-        x[c] = 1.0;
-        for (Eigen::Index j = c; j >= 0; --j) {
-          const auto essential = qr.col(j).tail(rows_ - j - 1);
-          auto tail = x.tail(rows_ - j - 1);
-          const double s = h[j] * (x[j] + essential.dot(tail));
-          x[j] -= s;
-          tail -= s * essential;
-        }
-        ja_.col(c) = J.col(perm[c]);
-      }
+      for (Eigen::Index c = 0; c < p; ++c) ja_.col(c) = J.col(perm[c]);
       r_.topLeftCorner(p, p) = qr.topLeftCorner(p, p).triangularView<Eigen::Upper>();
       jb_.topRows(p).setZero();
       for (Eigen::Index c = 0; c < p; ++c) jb_(c, perm[c]) = 1.0;
@@ -147,7 +142,8 @@ IkResult VirtualArmSolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd>& J
   assert(J.rows() == rows_ && J.cols() == cols_);
   assert(weights.size() == rows_ && dx_desired.size() == rows_);
   assert(dq.size() == cols_ && dx.size() == rows_);
-  const Eigen::Index p = decompose(J);
+  sqrt_w_ = weights.cwiseSqrt();
+  const Eigen::Index p = decompose(J, sqrt_w_);
   const IkResult result{classify(p, rows_, cols_), p};
   if (p == 0) {
     if (u)
@@ -157,22 +153,50 @@ IkResult VirtualArmSolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd>& J
     dx.setZero();
     return result;
   }
-  const auto Q = q_.leftCols(p);
   const auto R = r_.topLeftCorner(p, p);
   const auto Jb = jb_.topRows(p);
   auto dxb = dxb_.head(p);
   auto y = y_.head(p);
 
-  // Eq. (11): dXb = (Ja^T W Ja)^-1 Ja^T W dX*, with Ja = Q R.
-  auto wq = wq_.leftCols(p);
-  wq.noalias() = weights.asDiagonal() * Q;
-  Eigen::Ref<Eigen::MatrixXd> a = a_.topLeftCorner(p, p);
-  // Coefficient-based products: GEMM's blocking would allocate for large arms.
-  a.noalias() = Q.transpose().lazyProduct(wq);
-  dxb.noalias() = wq.transpose() * dx_desired;
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt_a(a);
-  llt_a.solveInPlace(dxb);
+  // Eq. (11): dXb = (Ja^T W Ja)^-1 Ja^T W dX*.
+  if (options_.decomposition == RankDecomposition::ColumnPivotingQR) {
+    // With W^1/2 Ja = Q1 R11: dXb = R11^-1 Q1^T W^1/2 dX*. Q1^T v applies the
+    // Householder reflectors H_j = I - h_j v_j v_j^T, v_j = [0; 1; essential_j].
+    Eigen::VectorXd& v = wdx_;
+    v = sqrt_w_.cwiseProduct(dx_desired);
+    const auto& qr = qr_.matrixQR();
+    const auto& h = qr_.hCoeffs();
+    for (Eigen::Index j = 0; j < p; ++j) {
+      const auto essential = qr.col(j).tail(rows_ - j - 1);
+      auto tail = v.tail(rows_ - j - 1);
+      const double s = h[j] * (v[j] + essential.dot(tail));
+      v[j] -= s;
+      tail -= s * essential;
+    }
+    dxb = v.head(p);
+  } else {
+    const auto Q = q_.leftCols(p);
+    auto wq = wq_.leftCols(p);
+    wq.noalias() = weights.asDiagonal() * Q;
+    Eigen::Ref<Eigen::MatrixXd> a = a_.topLeftCorner(p, p);
+    // Coefficient-based products: GEMM's blocking would allocate for large arms.
+    a.noalias() = Q.transpose().lazyProduct(wq);
+    dxb.noalias() = wq.transpose() * dx_desired;
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt_a(a);
+    llt_a.solveInPlace(dxb);
+  }
   R.triangularView<Eigen::Upper>().solveInPlace(dxb);
+
+  // Eq. (14): dX = Ja dXb.
+  dx.noalias() = ja_.leftCols(p) * dxb;
+
+  if (p == cols_ && options_.decomposition == RankDecomposition::ColumnPivotingQR) {
+    // Full column rank (eq. 16): Jb = P^T is a permutation, Jb^+ = P, and the
+    // null-space term vanishes.
+    const auto& perm = qr_.colsPermutation().indices();
+    for (Eigen::Index c = 0; c < p; ++c) dq[perm[c]] = dxb[c];
+    return result;
+  }
 
   // Eq. (12)-(13): dtheta = Jb^T (Jb Jb^T)^-1 dXb + (I - Jb^+ Jb) u.
   Eigen::Ref<Eigen::MatrixXd> b = b_.topLeftCorner(p, p);
@@ -189,9 +213,6 @@ IkResult VirtualArmSolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd>& J
     llt_b.solveInPlace(y);
     dq.noalias() = Jb.transpose() * y;
   }
-
-  // Eq. (14): dX = Ja dXb.
-  dx.noalias() = ja_.leftCols(p) * dxb;
   return result;
 }
 

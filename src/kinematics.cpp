@@ -18,8 +18,51 @@ KinematicsData::KinematicsData(const VirtualArms& arms)
       points(3, arms.num_points()),
       jacobian(Eigen::MatrixXd::Zero(arms.rows(), arms.dof())) {}
 
+namespace {
+
+// Planar chains: the same frames from 2D rotations (no 3D products, no atan2).
+void compute_positions_planar(const VirtualArms& arms, const Eigen::Ref<const Eigen::VectorXd>& q,
+                              KinematicsData& data) {
+  const Chain& chain = arms.chain();
+  const int m = chain.dof();
+  double angle = chain.base_yaw();
+  Eigen::Vector2d end = chain.base().translation().head<2>();  // E_{k-1}
+  Eigen::Matrix2d rot_end = chain.base().linear().topLeftCorner<2, 2>();
+  for (int k = 0; k < m; ++k) {
+    const LinkSpec& link = chain.link(k);
+    Eigen::Vector2d origin = end + rot_end * link.origin.translation().head<2>();
+    angle += chain.origin_yaw(k);
+    if (link.joint == JointType::Revolute) {
+      angle += link.axis.z() * q[k];
+    } else {
+      const double c0 = std::cos(angle), s0 = std::sin(angle);
+      origin += q[k] * (Eigen::Matrix2d() << c0, -s0, s0, c0).finished() * link.axis.head<2>();
+    }
+    const double c = std::cos(angle), s = std::sin(angle);
+    Eigen::Isometry3d& f = data.frames[static_cast<size_t>(k)];
+    f.matrix().setIdentity();
+    f.linear().topLeftCorner<2, 2>() << c, -s, s, c;
+    f.translation().head<2>() = origin;
+    data.link_angles[k] = angle;
+    data.joint_positions.col(k) << origin, 0.0;
+    data.joint_axes.col(k) = f.linear() * link.axis;
+    rot_end = f.linear().topLeftCorner<2, 2>();
+    end = origin + link.length * Eigen::Vector2d(c, s);
+  }
+  data.joint_positions.col(m) << end, 0.0;
+  for (int i = 0; i < arms.num_points(); ++i) {
+    const PointAttachment& a = arms.point(i);
+    const Eigen::Isometry3d& f = data.frames[static_cast<size_t>(a.link0)];
+    data.points.col(i) << f.translation().head<2>() + f.linear().topLeftCorner<2, 2>() * a.offset.head<2>(),
+        0.0;
+  }
+}
+
+}  // namespace
+
 void compute_positions(const VirtualArms& arms, const Eigen::Ref<const Eigen::VectorXd>& q,
                        KinematicsData& data) {
+  if (arms.chain().is_planar()) return compute_positions_planar(arms, q, data);
   const Chain& chain = arms.chain();
   const int m = chain.dof();
   assert(q.size() == m);
@@ -58,6 +101,33 @@ void compute_kinematics(const VirtualArms& arms, const Eigen::Ref<const Eigen::V
   // Eq. (1)-(3): row block i is J_i. Column j of a point on link k (0-based,
   // j <= k) is [z_j x (x_i - p_j); z_j] for a revolute joint and [z_j; 0] for
   // a prismatic one; columns j > k are zero.
+  if (chain.is_planar()) {
+    // In the plane: [vx, vy, wz] = a_j [-(y_i - y_j), x_i - x_j, 1] for a
+    // revolute joint about a_j z, and [axis_x, axis_y, 0] for a prismatic one.
+    int comp[6];
+    for (int r = 0; r < l; ++r) comp[r] = static_cast<int>(task.axis(r)) == 5 ? 2 : static_cast<int>(task.axis(r));
+    for (int i = 0; i < arms.num_points(); ++i) {
+      const int k = arms.point(i).link0;
+      const double xi = data.points(0, i), yi = data.points(1, i);
+      const int r0 = i * l;
+      for (int j = 0; j <= k; ++j) {
+        double v[3];
+        if (chain.link(j).joint == JointType::Revolute) {
+          const double az = chain.link(j).axis.z();
+          v[0] = -az * (yi - data.joint_positions(1, j));
+          v[1] = az * (xi - data.joint_positions(0, j));
+          v[2] = az;
+        } else {
+          v[0] = data.joint_axes(0, j);
+          v[1] = data.joint_axes(1, j);
+          v[2] = 0.0;
+        }
+        for (int r = 0; r < l; ++r) J(r0 + r, j) = v[comp[r]];
+      }
+      if (k + 1 < m) J.block(r0, k + 1, l, m - k - 1).setZero();
+    }
+    return;
+  }
   for (int i = 0; i < arms.num_points(); ++i) {
     const int k = arms.point(i).link0;
     const Eigen::Vector3d x = data.points.col(i);

@@ -52,11 +52,16 @@ class Chain {
   /// every origin is a rotation about z plus an xy translation and the base is
   /// such a transform too: the arm moves in the xy plane.
   bool is_planar() const { return planar_; }
+  /// Planar chains: the angle of link k's origin rotation about z, and of the base's.
+  double origin_yaw(int index0) const { return origin_yaw_[static_cast<size_t>(index0)]; }
+  double base_yaw() const { return base_yaw_; }
 
  private:
   std::vector<LinkSpec> links_;
   Eigen::Isometry3d base_;
   bool planar_ = false;
+  std::vector<double> origin_yaw_;
+  double base_yaw_ = 0.0;
 };
 
 /// One link of a planar arm as in the scenario file's `arm.planar.links`.

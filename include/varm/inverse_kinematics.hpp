@@ -24,8 +24,10 @@ IkCase classify(Eigen::Index rank, Eigen::Index rows, Eigen::Index cols);
 
 /// How J = Ja Jb (eq. 5) is computed. The step does not depend on the choice.
 enum class RankDecomposition {
-  /// Column-pivoting Householder QR, J P = Q [R11 R12]: Ja = the p pivot columns
-  /// of J, Jb = [I  R11^-1 R12] P^T. Fast; the default.
+  /// Column-pivoting Householder QR of W^1/2 J, W^1/2 J P = Q [R11 R12]:
+  /// Ja = the p pivot columns of J, Jb = [I  R11^-1 R12] P^T. Fast and
+  /// well conditioned (no normal equations); the default. The rank is decided
+  /// on W^1/2 J, which has the rank of J.
   ColumnPivotingQR,
   /// Full-pivoting LU, P J Q = L U: Ja = P^T L(:, 1:p), Jb = U(1:p, :) Q^T.
   FullPivotingLU,
@@ -82,7 +84,8 @@ class VirtualArmSolver {
   Eigen::Block<const Eigen::MatrixXd> jb() const { return jb_.topLeftCorner(rank_, cols_); }
 
  private:
-  Eigen::Index decompose(const Eigen::Ref<const Eigen::MatrixXd>& J);
+  Eigen::Index decompose(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                         const Eigen::Ref<const Eigen::VectorXd>& sqrt_w);
   IkResult solve_impl(const Eigen::Ref<const Eigen::MatrixXd>& J,
                       const Eigen::Ref<const Eigen::VectorXd>& weights,
                       const Eigen::Ref<const Eigen::VectorXd>& dx_desired, const double* u,
@@ -95,7 +98,8 @@ class VirtualArmSolver {
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
   // Ja = Q R (Q rows x p, R p x p upper triangular), Jb; W Q; Q^T W Q; Jb Jb^T.
   Eigen::MatrixXd q_, r_, ja_, jb_, wq_, a_, b_, t_;  // t_: R11^-1 R12
-  Eigen::VectorXd dxb_, y_;  // dXb, (Jb Jb^T)^-1 dXb
+  Eigen::MatrixXd wj_;                   // W^1/2 J (QR path)
+  Eigen::VectorXd dxb_, y_, sqrt_w_, wdx_;  // dXb, (Jb Jb^T)^-1 dXb, W^1/2, Q^T W^1/2 dX*
 };
 
 }  // namespace varm
