@@ -1,0 +1,106 @@
+#pragma once
+// Obstacles in the plane (DESIGN.md): circles, simple polygons (convex or not),
+// segments and polylines, and the distance queries of the planner's Step 1 and
+// of the collision checks: point-obstacle and segment-obstacle, with the
+// closest points.
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/StdVector>
+
+namespace varm {
+
+enum class ObstacleKind { Circle, Polygon, Segment, Polyline };
+const char* to_string(ObstacleKind kind);
+
+using Points2d = std::vector<Eigen::Vector2d, Eigen::aligned_allocator<Eigen::Vector2d>>;
+
+/// One obstacle. Circle: `points` = {center}, `radius` > 0. Polygon: the
+/// vertices of a simple polygon, either winding, closed implicitly. Segment:
+/// its two end-points. Polyline: two or more vertices, open.
+struct Obstacle {
+  ObstacleKind kind = ObstacleKind::Circle;
+  Points2d points;
+  double radius = 0.0;
+
+  static Obstacle circle(const Eigen::Vector2d& center, double radius);
+  static Obstacle polygon(Points2d vertices);
+  static Obstacle segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+  static Obstacle polyline(Points2d vertices);
+
+  /// Number of boundary edges (polygon: vertices, segment: 1, polyline: vertices - 1).
+  int num_edges() const;
+  /// Edge e of a polygon, segment or polyline.
+  Eigen::Vector2d edge_start(int e) const { return points[static_cast<size_t>(e)]; }
+  Eigen::Vector2d edge_end(int e) const {
+    return points[static_cast<size_t>(e + 1) % points.size()];
+  }
+  bool is_solid() const { return kind == ObstacleKind::Circle || kind == ObstacleKind::Polygon; }
+};
+
+/// Point-obstacle query.
+struct PointProximity {
+  /// Signed distance: > 0 outside, 0 on the boundary, < 0 inside a circle or
+  /// polygon (minus the depth to the boundary).
+  double distance = 0.0;
+  Eigen::Vector2d closest = Eigen::Vector2d::Zero();  ///< nearest boundary point
+  /// Unit vector pointing away from the obstacle at the query point (from
+  /// `closest` to the point outside, the reverse inside); for a point exactly on
+  /// the boundary, the outward normal (for a segment: its left normal).
+  Eigen::Vector2d away = Eigen::Vector2d::UnitX();
+};
+
+/// Segment-obstacle query.
+struct SegmentProximity {
+  /// Unsigned distance; 0 when the segment touches, crosses or lies inside the obstacle.
+  double distance = 0.0;
+  Eigen::Vector2d on_segment = Eigen::Vector2d::Zero();   ///< closest point of the segment
+  Eigen::Vector2d on_obstacle = Eigen::Vector2d::Zero();  ///< closest point of the obstacle
+};
+
+/// Closest point to `p` on segment [a, b] (a == b allowed).
+Eigen::Vector2d closest_point_on_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                                         const Eigen::Vector2d& b);
+/// Whether closed segments [a, b] and [c, d] share a point.
+bool segments_intersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                        const Eigen::Vector2d& c, const Eigen::Vector2d& d);
+/// Distance between segments [a, b] and [c, d], with the closest points.
+SegmentProximity segment_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                 const Eigen::Vector2d& c, const Eigen::Vector2d& d);
+
+/// Signed point-obstacle distance and nearest boundary point. Allocates nothing.
+PointProximity point_distance(const Obstacle& obstacle, const Eigen::Vector2d& p);
+/// Segment [a, b] against an obstacle. Allocates nothing.
+SegmentProximity segment_distance(const Obstacle& obstacle, const Eigen::Vector2d& a,
+                                  const Eigen::Vector2d& b);
+/// Whether `p` is inside or on a circle or polygon (false for segments, polylines).
+bool contains(const Obstacle& obstacle, const Eigen::Vector2d& p);
+
+/// Immutable, validated set of obstacles.
+class Obstacles {
+ public:
+  Obstacles() = default;
+  /// Throws InputError naming "obstacles[i]" (from 1) and the part: non-finite
+  /// numbers, a non-positive radius, a polygon with fewer than 3 vertices,
+  /// repeated consecutive vertices, zero area or crossing edges, a segment or a
+  /// polyline piece of zero length.
+  explicit Obstacles(std::vector<Obstacle> obstacles);
+
+  int size() const { return static_cast<int>(obstacles_.size()); }
+  bool empty() const { return obstacles_.empty(); }
+  const Obstacle& operator[](int i) const { return obstacles_[static_cast<size_t>(i)]; }
+  const std::vector<Obstacle>& all() const { return obstacles_; }
+  /// Bounding box of all obstacles (empty box when there are none).
+  const Eigen::AlignedBox2d& bounds() const { return bounds_; }
+  /// Smallest feature: shortest edge, or smallest diameter (infinity when empty).
+  double smallest_feature() const { return smallest_feature_; }
+
+ private:
+  std::vector<Obstacle> obstacles_;
+  Eigen::AlignedBox2d bounds_;
+  double smallest_feature_ = 0.0;
+};
+
+}  // namespace varm

@@ -1,0 +1,281 @@
+#include "varm/obstacles.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "varm/error.hpp"
+
+namespace varm {
+namespace {
+
+using Eigen::Vector2d;
+
+double cross(const Vector2d& u, const Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
+
+// Sign of the turn a -> b -> c: +1 left, -1 right, 0 collinear.
+int orientation(const Vector2d& a, const Vector2d& b, const Vector2d& c) {
+  const double v = cross(b - a, c - a);
+  const double scale = (b - a).squaredNorm() + (c - a).squaredNorm();
+  if (std::abs(v) <= 1e-14 * scale) return 0;
+  return v > 0 ? 1 : -1;
+}
+
+// c on segment [a, b], given that the three are collinear.
+bool within_box(const Vector2d& a, const Vector2d& b, const Vector2d& c) {
+  return c.x() <= std::max(a.x(), b.x()) && c.x() >= std::min(a.x(), b.x()) &&
+         c.y() <= std::max(a.y(), b.y()) && c.y() >= std::min(a.y(), b.y());
+}
+
+double signed_area(const Points2d& v) {
+  double s = 0;
+  for (size_t i = 0; i < v.size(); ++i) s += cross(v[i], v[(i + 1) % v.size()]);
+  return 0.5 * s;
+}
+
+Vector2d left_normal(const Vector2d& d) {
+  const double n = d.norm();
+  return n > 0 ? Vector2d(-d.y() / n, d.x() / n) : Vector2d::UnitY();
+}
+
+// Nearest boundary point over the edges of a polygon, segment or polyline.
+void nearest_edge_point(const Obstacle& o, const Vector2d& p, double& dist, Vector2d& closest,
+                        int& edge) {
+  dist = std::numeric_limits<double>::infinity();
+  edge = 0;
+  for (int e = 0; e < o.num_edges(); ++e) {
+    const Vector2d c = closest_point_on_segment(p, o.edge_start(e), o.edge_end(e));
+    const double d = (p - c).norm();
+    if (d < dist) {
+      dist = d;
+      closest = c;
+      edge = e;
+    }
+  }
+}
+
+[[noreturn]] void bad(size_t i, const std::string& part, const std::string& expected,
+                      const std::string& found) {
+  throw InputError("obstacles[" + std::to_string(i + 1) + "]" + part, expected, found);
+}
+
+}  // namespace
+
+const char* to_string(ObstacleKind kind) {
+  switch (kind) {
+    case ObstacleKind::Circle: return "circle";
+    case ObstacleKind::Polygon: return "polygon";
+    case ObstacleKind::Segment: return "segment";
+    case ObstacleKind::Polyline: return "polyline";
+  }
+  return "unknown";
+}
+
+Obstacle Obstacle::circle(const Vector2d& center, double radius) {
+  return {ObstacleKind::Circle, Points2d{center}, radius};
+}
+Obstacle Obstacle::polygon(Points2d vertices) {
+  return {ObstacleKind::Polygon, std::move(vertices), 0.0};
+}
+Obstacle Obstacle::segment(const Vector2d& a, const Vector2d& b) {
+  return {ObstacleKind::Segment, Points2d{a, b}, 0.0};
+}
+Obstacle Obstacle::polyline(Points2d vertices) {
+  return {ObstacleKind::Polyline, std::move(vertices), 0.0};
+}
+
+int Obstacle::num_edges() const {
+  const int n = static_cast<int>(points.size());
+  switch (kind) {
+    case ObstacleKind::Circle: return 0;
+    case ObstacleKind::Polygon: return n;
+    case ObstacleKind::Segment:
+    case ObstacleKind::Polyline: return n - 1;
+  }
+  return 0;
+}
+
+Vector2d closest_point_on_segment(const Vector2d& p, const Vector2d& a, const Vector2d& b) {
+  const Vector2d d = b - a;
+  const double len2 = d.squaredNorm();
+  if (len2 <= 0) return a;
+  const double t = std::clamp((p - a).dot(d) / len2, 0.0, 1.0);
+  return a + t * d;
+}
+
+bool segments_intersect(const Vector2d& a, const Vector2d& b, const Vector2d& c,
+                        const Vector2d& d) {
+  const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
+  const int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+  if (o1 != o2 && o3 != o4) return true;
+  return (o1 == 0 && within_box(a, b, c)) || (o2 == 0 && within_box(a, b, d)) ||
+         (o3 == 0 && within_box(c, d, a)) || (o4 == 0 && within_box(c, d, b));
+}
+
+SegmentProximity segment_segment(const Vector2d& a, const Vector2d& b, const Vector2d& c,
+                                 const Vector2d& d) {
+  SegmentProximity r;
+  if (segments_intersect(a, b, c, d)) {
+    r.distance = 0.0;
+    const double denom = cross(b - a, d - c);
+    if (std::abs(denom) > 1e-300) {
+      const double t = std::clamp(cross(c - a, d - c) / denom, 0.0, 1.0);
+      r.on_segment = r.on_obstacle = a + t * (b - a);
+      return r;
+    }
+    // Collinear overlap: an end-point of one lies on the other.
+    for (const Vector2d* p : {&a, &b})
+      if (within_box(c, d, *p)) return {0.0, *p, *p};
+    for (const Vector2d* p : {&c, &d})
+      if (within_box(a, b, *p)) return {0.0, *p, *p};
+  }
+  r.distance = std::numeric_limits<double>::infinity();
+  auto consider = [&r](const Vector2d& on_ab, const Vector2d& on_cd) {
+    const double dist = (on_ab - on_cd).norm();
+    if (dist < r.distance) r = {dist, on_ab, on_cd};
+  };
+  consider(a, closest_point_on_segment(a, c, d));
+  consider(b, closest_point_on_segment(b, c, d));
+  consider(closest_point_on_segment(c, a, b), c);
+  consider(closest_point_on_segment(d, a, b), d);
+  return r;
+}
+
+bool contains(const Obstacle& o, const Vector2d& p) {
+  if (o.kind == ObstacleKind::Circle) return (p - o.points[0]).norm() <= o.radius;
+  if (o.kind != ObstacleKind::Polygon) return false;
+  // Even-odd crossing rule; boundary points count as inside.
+  bool inside = false;
+  const size_t n = o.points.size();
+  for (size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vector2d& u = o.points[i];
+    const Vector2d& v = o.points[j];
+    if (orientation(u, v, p) == 0 && within_box(u, v, p)) return true;
+    if ((u.y() > p.y()) != (v.y() > p.y())) {
+      const double x = u.x() + (p.y() - u.y()) * (v.x() - u.x()) / (v.y() - u.y());
+      if (p.x() < x) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+PointProximity point_distance(const Obstacle& o, const Vector2d& p) {
+  PointProximity r;
+  if (o.kind == ObstacleKind::Circle) {
+    const Vector2d d = p - o.points[0];
+    const double n = d.norm();
+    r.away = n > 0 ? Vector2d(d / n) : Vector2d(Vector2d::UnitX());
+    r.distance = n - o.radius;
+    r.closest = o.points[0] + o.radius * r.away;
+    return r;
+  }
+  double dist;
+  int edge;
+  nearest_edge_point(o, p, dist, r.closest, edge);
+  const bool inside = o.kind == ObstacleKind::Polygon && dist > 0 && contains(o, p);
+  r.distance = inside ? -dist : dist;
+  if (dist > 0) {
+    r.away = (inside ? Vector2d(r.closest - p) : Vector2d(p - r.closest)) / dist;
+  } else {
+    r.away = left_normal(o.edge_end(edge) - o.edge_start(edge));
+    // Outward for a counter-clockwise polygon is the right normal.
+    if (o.kind == ObstacleKind::Polygon && signed_area(o.points) > 0) r.away = -r.away;
+  }
+  return r;
+}
+
+SegmentProximity segment_distance(const Obstacle& o, const Vector2d& a, const Vector2d& b) {
+  if (o.kind == ObstacleKind::Circle) {
+    const Vector2d& c = o.points[0];
+    const Vector2d s = closest_point_on_segment(c, a, b);
+    const Vector2d d = s - c;
+    const double n = d.norm();
+    if (n <= o.radius) return {0.0, s, s};
+    return {n - o.radius, s, c + o.radius * d / n};
+  }
+  if (o.kind == ObstacleKind::Polygon && contains(o, a)) return {0.0, a, a};
+  SegmentProximity best;
+  best.distance = std::numeric_limits<double>::infinity();
+  for (int e = 0; e < o.num_edges(); ++e) {
+    const SegmentProximity s = segment_segment(a, b, o.edge_start(e), o.edge_end(e));
+    if (s.distance < best.distance) best = s;
+    if (best.distance == 0.0) break;
+  }
+  return best;
+}
+
+Obstacles::Obstacles(std::vector<Obstacle> obstacles) : obstacles_(std::move(obstacles)) {
+  smallest_feature_ = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < obstacles_.size(); ++i) {
+    const Obstacle& o = obstacles_[i];
+    const std::string kind = to_string(o.kind);
+    for (size_t v = 0; v < o.points.size(); ++v)
+      if (!o.points[v].allFinite())
+        bad(i, "." + kind + (o.kind == ObstacleKind::Circle ? ".center" : "[" + std::to_string(v + 1) + "]"),
+            "finite coordinates", "a non-finite value");
+    for (const Vector2d& p : o.points) bounds_.extend(p);
+    switch (o.kind) {
+      case ObstacleKind::Circle:
+        if (o.points.size() != 1) bad(i, ".circle.center", "one center", std::to_string(o.points.size()));
+        if (!std::isfinite(o.radius) || !(o.radius > 0))
+          bad(i, ".circle.radius", "a positive radius", format_number(o.radius));
+        bounds_.extend(o.points[0] + Vector2d::Constant(o.radius));
+        bounds_.extend(o.points[0] - Vector2d::Constant(o.radius));
+        smallest_feature_ = std::min(smallest_feature_, 2 * o.radius);
+        continue;
+      case ObstacleKind::Segment:
+        if (o.points.size() != 2)
+          bad(i, ".segment", "2 end-points", std::to_string(o.points.size()));
+        break;
+      case ObstacleKind::Polyline:
+        if (o.points.size() < 2)
+          bad(i, ".polyline", "at least 2 vertices", std::to_string(o.points.size()));
+        break;
+      case ObstacleKind::Polygon:
+        if (o.points.size() < 3)
+          bad(i, ".polygon", "at least 3 vertices", std::to_string(o.points.size()));
+        break;
+    }
+    const int edges = o.num_edges();
+    for (int e = 0; e < edges; ++e) {
+      const double len = (o.edge_end(e) - o.edge_start(e)).norm();
+      if (!(len > 0))
+        bad(i, "." + kind, "pieces of non-zero length",
+            "vertices " + std::to_string(e + 1) + " and " +
+                std::to_string((e + 1) % static_cast<int>(o.points.size()) + 1) + " at the same place");
+      smallest_feature_ = std::min(smallest_feature_, len);
+    }
+    if (o.kind != ObstacleKind::Polygon) continue;
+    bool collinear = true;
+    for (size_t v = 2; v < o.points.size(); ++v)
+      collinear = collinear && orientation(o.points[0], o.points[1], o.points[v]) == 0;
+    if (collinear) bad(i, ".polygon", "a polygon of non-zero area", "all vertices on one line");
+    for (int e = 0; e < edges; ++e)
+      for (int f = e + 1; f < edges; ++f) {
+        const bool adjacent = f == e + 1 || (e == 0 && f == edges - 1);
+        const Vector2d a = o.edge_start(e), b = o.edge_end(e), c = o.edge_start(f), d = o.edge_end(f);
+        bool crossing;
+        if (adjacent) {
+          // Adjacent edges share one vertex; they must not fold back over each other.
+          const Vector2d shared = f == e + 1 ? b : a;
+          const Vector2d u = (f == e + 1 ? a : b) - shared, w = (f == e + 1 ? d : c) - shared;
+          crossing = orientation(shared, shared + u, shared + w) == 0 && u.dot(w) > 0;
+        } else {
+          crossing = segments_intersect(a, b, c, d);
+        }
+        if (crossing)
+          bad(i, ".polygon", "a simple polygon (edges that do not cross)",
+              "edges " + std::to_string(e + 1) + " and " + std::to_string(f + 1) + " crossing");
+      }
+    const Eigen::AlignedBox2d box = [&] {
+      Eigen::AlignedBox2d b;
+      for (const Vector2d& p : o.points) b.extend(p);
+      return b;
+    }();
+    if (std::abs(signed_area(o.points)) <= 1e-12 * box.sizes().squaredNorm())
+      bad(i, ".polygon", "a polygon of non-zero area", "an area of zero");
+  }
+}
+
+}  // namespace varm

@@ -1,0 +1,109 @@
+// Arm clearance and collision against brute-force sampling along the links.
+
+#include "varm/collision.hpp"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "support/alloc_counter.hpp"
+#include "support/sample_arms.hpp"
+
+namespace varm {
+namespace {
+
+using Eigen::Vector2d;
+
+VirtualArms paper_arms() { return VirtualArms(test::paper_arm(), test::paper_points(), Task::planar_xy()); }
+
+Obstacles scene() {
+  return Obstacles({Obstacle::circle({0.8, 0.6}, 0.15),
+                    Obstacle::polygon({{1.2, -0.4}, {1.6, -0.4}, {1.4, 0.0}, {1.6, 0.3}, {1.2, 0.3}}),
+                    Obstacle::segment({-0.5, 1.0}, {0.3, 1.4}),
+                    Obstacle::polyline({{-1.0, -0.6}, {-0.2, -0.9}, {0.6, -0.7}})});
+}
+
+// Clearance by sampling every link densely against the obstacles and the non-adjacent links.
+double brute_clearance(const VirtualArms& arms, const Obstacles& obs, const KinematicsData& d, int n) {
+  double best = INFINITY;
+  for (int k = 0; k < arms.dof(); ++k) {
+    const Vector2d a = link_start(d, k), b = link_end(d, k);
+    for (int s = 0; s <= n; ++s) {
+      const Vector2d p = a + (b - a) * (double(s) / n);
+      for (int o = 0; o < obs.size(); ++o) best = std::min(best, std::max(0.0, point_distance(obs[o], p).distance));
+      for (int j = 0; j < arms.dof(); ++j)
+        if (std::abs(j - k) > 1)
+          best = std::min(best, (p - closest_point_on_segment(p, link_start(d, j), link_end(d, j))).norm());
+    }
+  }
+  return best;
+}
+
+TEST(Collision, ClearanceMatchesSamplingAlongTheLinks) {
+  const VirtualArms arms = paper_arms();
+  const Obstacles obs = scene();
+  KinematicsData d(arms);
+  std::mt19937 rng(5);
+  int colliding = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    compute_positions(arms, test::random_q(rng, arms.dof(), 1.5), d);
+    const Clearance c = arm_clearance(arms, obs, d);
+    const int n = 2000;
+    const double brute = brute_clearance(arms, obs, d, n);
+    const double c0 = std::max(0.0, c.distance);
+    EXPECT_LE(c0, brute + 1e-12);
+    EXPECT_GE(c0, brute - 0.4 / n);
+    EXPECT_EQ(in_collision(arms, obs, d), c.distance <= 0.0);
+    EXPECT_NEAR((c.on_link - c.on_other).norm(), c0, 1e-12);
+    colliding += c.distance <= 0.0;
+  }
+  // The random configurations exercise both outcomes.
+  EXPECT_GT(colliding, 10);
+  EXPECT_LT(colliding, 190);
+}
+
+TEST(Collision, SelfCollisionOfNonAdjacentLinks) {
+  const VirtualArms arms = paper_arms();
+  const Obstacles none;
+  KinematicsData d(arms);
+  // Links 1 and 3 cross: a tight fold.
+  Eigen::VectorXd q(5);
+  q << 0.0, 2.6, 2.6, 0.0, 0.0;
+  compute_positions(arms, q, d);
+  EXPECT_TRUE(in_collision(arms, none, d));
+  const Clearance c = arm_clearance(arms, none, d);
+  EXPECT_EQ(c.obstacle, -1);
+  EXPECT_GE(std::abs(c.link - c.other_link), 2);
+  EXPECT_FALSE(in_collision(arms, none, d, {0.0, false}));
+  // A straight arm meets nothing; adjacent links share a joint without colliding.
+  q.setZero();
+  compute_positions(arms, q, d);
+  EXPECT_FALSE(in_collision(arms, none, d));
+  EXPECT_NEAR(clearance(arms, none, d), 0.4, 1e-12);  // links 1 and 3 are 0.4 apart along the line
+}
+
+TEST(Collision, LinkRadiusShrinksTheClearance) {
+  const VirtualArms arms = paper_arms();
+  const Obstacles obs({Obstacle::circle({1.0, 0.3}, 0.1)});
+  KinematicsData d(arms);
+  compute_positions(arms, Eigen::VectorXd::Zero(5), d);
+  EXPECT_NEAR(clearance(arms, obs, d), 0.2, 1e-12);
+  EXPECT_NEAR(clearance(arms, obs, d, {0.05, true}), 0.15, 1e-12);
+  EXPECT_TRUE(in_collision(arms, obs, d, {0.25, true}));
+}
+
+TEST(Collision, CheckAllocatesNothing) {
+  if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable";
+  const VirtualArms arms = paper_arms();
+  const Obstacles obs = scene();
+  KinematicsData d(arms);
+  compute_positions(arms, Eigen::VectorXd::Constant(5, 0.3), d);
+  test::AllocationCounter count;
+  const bool hit = in_collision(arms, obs, d);
+  const double c = clearance(arms, obs, d);
+  EXPECT_EQ(count.count(), 0u);
+  EXPECT_EQ(hit, c <= 0);
+}
+
+}  // namespace
+}  // namespace varm
