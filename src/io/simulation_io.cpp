@@ -1,0 +1,281 @@
+#include "varm/io/simulation_io.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "varm/io/svg.hpp"
+#include "varm/kinematics.hpp"
+
+namespace varm::io {
+namespace {
+
+// Defaults of the `simulation:` block (docs/SIMULATION.md).
+constexpr double kDefaultK = 20.0;      // N m / rad, every joint
+constexpr double kDefaultB = 2.0;       // N m s / rad, every joint
+constexpr double kDefaultStep = 0.05;   // m, step length of the moving rules
+
+// A scalar for every joint or a list of m numbers, all positive.
+Eigen::VectorXd read_gain(const Field& f, int m) {
+  Eigen::VectorXd g;
+  if (f.is_scalar()) {
+    g = Eigen::VectorXd::Constant(m, f.as_positive());
+  } else {
+    if (!f.is_sequence() || static_cast<int>(f.node.size()) != m)
+      f.fail("a positive number or a list of " + std::to_string(m) + " (one per joint)", f.describe());
+    g = f.as_vector(m);
+    for (int j = 0; j < m; ++j)
+      if (!(g[j] > 0))
+        f.at(static_cast<size_t>(j)).fail("a positive gain (eq. 17 needs nonsingular K_j and B_j)",
+                                           format_number(g[j]));
+  }
+  return g;
+}
+
+// {rule: goal | hold | point | joint, step, weight, point: [x, y], joint: k}
+PointRule read_rule(const Field& f, int m, const PointRule& fallback) {
+  if (!f.is_map()) f.fail("a rule {rule: goal|hold|point|joint, ...}", f.describe());
+  PointRule r = fallback;
+  const Field kind = f.required("rule", "goal, hold, point or joint");
+  const std::string k = kind.as_string();
+  if (k == "goal") {
+    f.allow_only({"rule", "step", "weight"});
+    r.rule = DisplacementRule::Goal;
+  } else if (k == "hold") {
+    f.allow_only({"rule", "weight"});
+    r.rule = DisplacementRule::Hold;
+  } else if (k == "point") {
+    f.allow_only({"rule", "point", "step", "weight"});
+    r.rule = DisplacementRule::Point;
+    r.target = f.required("point", "the fixed point [x, y] to move toward").as_vector(2);
+  } else if (k == "joint") {
+    f.allow_only({"rule", "joint", "step", "weight"});
+    r.rule = DisplacementRule::Joint;
+    const Field j = f.required("joint", "the joint k (1.." + std::to_string(m) + ") to move toward");
+    r.joint = j.as_int();
+    if (r.joint < 1 || r.joint > m)
+      j.fail("a joint from 1 to " + std::to_string(m), std::to_string(r.joint));
+  } else {
+    kind.fail("goal, hold, point or joint", "'" + k + "'");
+  }
+  if (f.has("step")) r.step = f.optional("step").as_positive();
+  if (f.has("weight")) r.weight = f.optional("weight").as_positive();
+  return r;
+}
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+nlohmann::json array(const Eigen::Ref<const Eigen::VectorXd>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(number(v[i]));
+  return a;
+}
+
+}  // namespace
+
+Simulation read_simulation(const Scenario& scenario) {
+  const VirtualArms& arms = scenario.arms;
+  const int m = arms.dof(), n = arms.num_points();
+  const Field& s = scenario.simulation;
+  const bool present = s.node.IsDefined() && !s.node.IsNull();
+  if (present)
+    s.allow_only({"duration", "step", "control_period", "tolerance", "rest_speed", "gravity", "gains",
+                  "end_point", "virtual_points", "rules"});
+  // The dynamics needs mass on every link (a massless link can make M singular).
+  for (int k = 0; k < m; ++k)
+    if (!(arms.chain().link(k).mass > 0))
+      throw InputError("arm.planar.links[" + std::to_string(k + 1) + "].mass",
+                       "a positive mass (the simulation needs the dynamics, Table 1)",
+                       format_number(arms.chain().link(k).mass));
+
+  SimulationOptions o;
+  if (present) {
+    if (s.has("duration")) o.duration = s.optional("duration").as_positive();
+    if (s.has("step")) o.step = s.optional("step").as_positive();
+    if (s.has("control_period")) o.control_period = s.optional("control_period").as_positive();
+    if (s.has("tolerance")) o.tolerance = s.optional("tolerance").as_positive();
+    if (s.has("rest_speed")) o.rest_speed = s.optional("rest_speed").as_positive();
+    if (s.has("gravity")) {
+      const Field g = s.optional("gravity");
+      if (g.is_sequence()) {
+        o.gravity = g.as_vector(3);
+      } else if (g.is_scalar()) {
+        o.gravity = g.as_bool() ? Eigen::Vector3d(0, -9.81, 0) : Eigen::Vector3d::Zero();
+      } else {
+        g.fail("true, false or a vector [gx, gy, gz]", g.describe());
+      }
+    }
+  }
+  PdGains gains{Eigen::VectorXd::Constant(m, kDefaultK), Eigen::VectorXd::Constant(m, kDefaultB)};
+  if (present && s.has("gains")) {
+    const Field g = s.optional("gains");
+    g.allow_only({"k", "b"});
+    if (g.has("k")) gains.k = read_gain(g.optional("k"), m);
+    if (g.has("b")) gains.b = read_gain(g.optional("b"), m);
+  }
+  std::vector<PointRule> rules(static_cast<size_t>(n), PointRule::hold());
+  for (PointRule& r : rules) r.step = kDefaultStep;
+  rules.back() = PointRule::toward_goal(kDefaultStep);
+  if (present) {
+    if (s.has("virtual_points") && s.has("rules"))
+      s.optional("rules").fail("either 'virtual_points' (one rule for all) or 'rules' (one per virtual point)",
+                               "both");
+    if (s.has("virtual_points")) {
+      const PointRule r = read_rule(s.optional("virtual_points"), m, rules.front());
+      for (int i = 0; i + 1 < n; ++i) rules[static_cast<size_t>(i)] = r;
+    }
+    if (s.has("rules")) {
+      const Field list = s.optional("rules");
+      if (!list.is_sequence() || static_cast<int>(list.node.size()) != n - 1)
+        list.fail(std::to_string(n - 1) + " rules (one per virtual point, in the order of 'points')",
+                  list.describe());
+      for (int i = 0; i + 1 < n; ++i)
+        rules[static_cast<size_t>(i)] = read_rule(list.at(static_cast<size_t>(i)), m, rules[static_cast<size_t>(i)]);
+    }
+    if (s.has("end_point")) rules.back() = read_rule(s.optional("end_point"), m, rules.back());
+  }
+  try {
+    return Simulation(PdController(arms, rules, scenario.goal, gains), o);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    throw InputError(what.rfind("simulation.", 0) == 0 ? what : "simulation." + what);
+  }
+}
+
+double path_length(const Trajectory& tr, int point) {
+  double len = 0;
+  for (int s = 1; s < tr.samples; ++s)
+    len += (tr.points.block<2, 1>(2 * point, s) - tr.points.block<2, 1>(2 * point, s - 1)).norm();
+  return len;
+}
+
+std::string simulation_json(const Scenario& scenario, const Simulation& simulation,
+                            const SimulationResult& r) {
+  using nlohmann::json;
+  const SimulationOptions& o = simulation.options();
+  const Trajectory& tr = r.trajectory;
+  const int n = simulation.arms().num_points();
+  json out;
+  out["scenario"] = scenario.name;
+  out["status"] = to_string(r.status);
+  out["reached"] = r.reached;
+  out["time"] = number(r.time);
+  out["time_to_goal"] = r.time_to_goal >= 0 ? number(r.time_to_goal) : json();
+  out["start_error"] = number(r.start_error);
+  out["end_error"] = number(r.end_error);
+  out["peak_joint_speed"] = number(r.peak_speed);
+  out["peak_torque"] = number(r.peak_torque);
+  out["periods"] = r.periods;
+  out["samples"] = tr.samples;
+  out["singular_periods"] = r.singular_steps;
+  out["start"] = array(scenario.start);
+  out["goal"] = array(scenario.goal);
+  out["final_q"] = array(r.final_q);
+  json points = json::array(), lengths = json::array();
+  for (int i = 0; i < n; ++i) {
+    points.push_back(array(tr.points.block<2, 1>(2 * i, tr.samples - 1)));
+    lengths.push_back(number(path_length(tr, i)));
+  }
+  out["final_points"] = points;
+  out["path_lengths"] = lengths;
+  json rules = json::array();
+  for (const PointRule& rule : simulation.controller().rules()) rules.push_back(to_string(rule.rule));
+  out["rules"] = rules;
+  out["options"] = {{"duration", o.duration},     {"step", o.step},
+                    {"control_period", o.control_period}, {"tolerance", o.tolerance},
+                    {"rest_speed", o.rest_speed}, {"gravity", array(o.gravity)}};
+  return out.dump(2) + "\n";
+}
+
+std::string simulation_csv(const Simulation& simulation, const SimulationResult& r) {
+  const int m = simulation.chain().dof(), n = simulation.arms().num_points();
+  const Trajectory& tr = r.trajectory;
+  std::string out = "t";
+  for (const char* name : {"q", "qd", "tau"})
+    for (int j = 1; j <= m; ++j) out += std::string(",") + name + std::to_string(j);
+  for (int i = 1; i <= n; ++i) {
+    const std::string p = i == n ? "end" : "p" + std::to_string(i);
+    out += "," + p + "_x," + p + "_y";
+  }
+  out += "\n";
+  for (int s = 0; s < tr.samples; ++s) {
+    out += fmt(tr.t[s]);
+    for (const Eigen::MatrixXd* mat : {&tr.q, &tr.qd, &tr.tau, &tr.points})
+      for (Eigen::Index j = 0; j < mat->rows(); ++j) out += "," + fmt((*mat)(j, s));
+    out += "\n";
+  }
+  return out;
+}
+
+std::string simulation_svg(const Scenario& scenario, const Simulation& simulation,
+                           const SimulationResult& r) {
+  const VirtualArms& arms = simulation.arms();
+  const int m = arms.dof(), n = arms.num_points();
+  const Trajectory& tr = r.trajectory;
+  KinematicsData kin(arms);
+  // Poses to draw: about a dozen at regular times, and the last one.
+  std::vector<int> poses;
+  const int count = 12;
+  const int stride = std::max(1, (tr.samples - 1) / count);
+  for (int s = 0; s < tr.samples; s += stride) poses.push_back(s);
+  if (poses.back() != tr.samples - 1) poses.push_back(tr.samples - 1);
+
+  auto joints_at = [&](int s) {
+    compute_positions(arms, tr.q.col(s), kin);
+    std::vector<Eigen::Vector2d> pts;
+    for (int k = 0; k <= m; ++k) pts.push_back(kin.joint_positions.col(k).head<2>());
+    return pts;
+  };
+  Eigen::AlignedBox2d box;
+  const Eigen::Vector2d base = arms.chain().base().translation().head<2>();
+  box.extend(base);
+  box.extend(scenario.goal);
+  for (int s : poses)
+    for (const auto& p : joints_at(s)) box.extend(p);
+  for (int s = 0; s < tr.samples; ++s)
+    for (int i = 0; i < n; ++i) box.extend(Eigen::Vector2d(tr.points.block<2, 1>(2 * i, s)));
+  box.extend(box.min() - Eigen::Vector2d(0.05, 0.05));
+  box.extend(box.max() + Eigen::Vector2d(0.05, 0.05));
+
+  SvgCanvas svg(box, 720, 40);
+  // The arm at regular intervals, light to dark.
+  for (size_t k = 0; k < poses.size(); ++k) {
+    const bool ends = k == 0 || k + 1 == poses.size();
+    const double shade = poses.size() > 1 ? static_cast<double>(k) / static_cast<double>(poses.size() - 1) : 1.0;
+    const std::vector<Eigen::Vector2d> pts = joints_at(poses[k]);
+    svg.polyline(pts, ends ? "#222" : "#777", ends ? 2.5 : 1.2, ends ? 1.0 : 0.35 + 0.4 * shade);
+    for (size_t j = 0; j + 1 < pts.size(); ++j) svg.dot(pts[j], ends ? 3.0 : 2.0, "#444", ends ? 1.0 : 0.6);
+  }
+  // Traces: virtual points thin blue, the end-point thick red.
+  for (int i = 0; i < n; ++i) {
+    std::vector<Eigen::Vector2d> trace;
+    for (int s = 0; s < tr.samples; ++s) trace.emplace_back(tr.points.block<2, 1>(2 * i, s));
+    const bool end = i == n - 1;
+    svg.polyline(trace, end ? "#c0392b" : "#2e6fd8", end ? 2.2 : 1.4, end ? 1.0 : 0.85);
+    svg.dot(trace.back(), end ? 3.5 : 2.5, end ? "#c0392b" : "#2e6fd8");
+  }
+  // Base (a hatched ground mark) and goal.
+  const double u = 0.03 * std::max(box.sizes().x(), box.sizes().y()) / 1.0;
+  svg.polygon({base, base + Eigen::Vector2d(-u, -u), base + Eigen::Vector2d(u, -u)}, "#999", "#222");
+  svg.cross(scenario.goal, 12, "#0a7d2c");
+  svg.circle(scenario.goal, simulation.options().tolerance, "none", "#0a7d2c", 1.0);
+  svg.text(scenario.goal + Eigen::Vector2d(0.02, 0.02), "goal", 12, "start", "#0a7d2c");
+  svg.text(base + Eigen::Vector2d(0.02, -0.045), "base (joint 1)", 11);
+  svg.scale_bar();
+  char caption[200];
+  std::snprintf(caption, sizeof caption, "%s: %s, t = %.2f s, end-point error %.1f mm, n = %d",
+                scenario.name.c_str(), to_string(r.status).c_str(), r.time, r.end_error * 1000, n);
+  svg.text_px(40, 22, caption, 13);
+  svg.text_px(svg.width() - 40, 22, "red: end-point, blue: virtual points", 11, "end", "#555");
+  return svg.str();
+}
+
+}  // namespace varm::io
