@@ -1,0 +1,29 @@
+#pragma once
+// Results of `varm plan`: JSON, CSV, an SVG like the paper's Fig. 6 and a
+// self-contained HTML animation.
+
+#include <string>
+
+#include "varm/io/scenario.hpp"
+#include "varm/obstacles.hpp"
+#include "varm/planner.hpp"
+
+namespace varm::io {
+
+/// DESIGN.md's result object, plus the goal, the end-point trace, the Step 5
+/// totals, the path check and the options used. Non-finite numbers are null.
+std::string plan_json(const Scenario& scenario, const Obstacles& obstacles,
+                      const PlannerOptions& options, const PlanResult& result);
+/// One row per waypoint: step, q1..qm, x, y (end-point), goal_distance, clearance.
+std::string plan_csv(const Scenario& scenario, const Obstacles& obstacles,
+                     const PlannerOptions& options, const PlanResult& result);
+/// Obstacles, the arm at intervals, the traces of all points, start and goal,
+/// and with `areas` the searched areas around the points at the start and the end.
+std::string plan_svg(const Scenario& scenario, const Obstacles& obstacles,
+                     const PlannerOptions& options, const PlanResult& result, bool areas);
+/// One HTML file (no external resources) that animates the plan on a canvas,
+/// with play/pause and a time slider.
+std::string plan_html(const Scenario& scenario, const Obstacles& obstacles,
+                      const PlannerOptions& options, const PlanResult& result);
+
+}  // namespace varm::io

@@ -1,0 +1,50 @@
+#pragma once
+// The final check of a whole path, independent of the planner that made it:
+// every waypoint and the straight joint-space motion between consecutive
+// waypoints, sampled so finely that nothing can slip through.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "varm/collision.hpp"
+#include "varm/obstacles.hpp"
+#include "varm/virtual_arms.hpp"
+
+namespace varm {
+
+struct PathCheckOptions {
+  /// Checks are spaced by the motion of the arm's points, in metres (> 0).
+  /// The motion from q to q + dq is bounded by sum_k |dq_k| R_k, R_k the reach
+  /// of the links beyond joint k. After a configuration of clearance c the next
+  /// check is max(resolution, (c - resolution) / 2) of motion further
+  /// (conservative advancement), so no point moves more than that between two
+  /// checks. A path passes only when every check has a clearance above
+  /// `resolution`: any configuration in between is then within half the
+  /// spacing of a checked one, and its link-obstacle and link-link clearances
+  /// stay positive (a link pair's distance changes by at most twice the motion).
+  double resolution = 0.002;
+  CollisionOptions collision;
+};
+
+struct PathCheckResult {
+  bool collision_free = false;
+  /// Smallest clearance over all checked configurations (metres; <= 0 when one
+  /// collides; +infinity when there is nothing to collide with).
+  double min_clearance = 0.0;
+  int first_bad_piece = -1;  ///< piece w -> w+1 (0-based w) where the check failed, or -1
+  int checks = 0;            ///< configurations checked
+  double min_clearance_last = 0.0;  ///< clearance of the last checked configuration
+};
+
+/// Checks `path` (waypoints of m joint values each; at least one). Throws
+/// nothing; non-finite waypoints fail the check.
+PathCheckResult check_path(const VirtualArms& arms, const Obstacles& obstacles,
+                           const std::vector<Eigen::VectorXd>& path,
+                           const PathCheckOptions& options = {});
+
+/// The bound of the largest point motion between configurations qa and qb (see
+/// PathCheckOptions::resolution).
+double motion_bound(const VirtualArms& arms, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb);
+
+}  // namespace varm

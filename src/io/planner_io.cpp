@@ -1,0 +1,73 @@
+#include "varm/io/planner_io.hpp"
+
+namespace varm::io {
+namespace {
+
+void positive(const Field& p, const char* key, double& out) {
+  if (p.has(key)) out = p.optional(key).as_positive();
+}
+void non_negative(const Field& p, const char* key, double& out) {
+  if (p.has(key)) out = p.optional(key).as_non_negative();
+}
+void count(const Field& p, const char* key, int lo, int hi, int& out) {
+  if (!p.has(key)) return;
+  const Field f = p.optional(key);
+  const int v = f.as_int();
+  if (v < lo || v > hi)
+    f.fail("an integer from " + std::to_string(lo) + " to " + std::to_string(hi), std::to_string(v));
+  out = v;
+}
+
+}  // namespace
+
+PlannerOptions read_planner_options(const Field& p) {
+  PlannerOptions o;
+  if (!p.node.IsDefined() || p.node.IsNull()) return o;
+  p.allow_only({"search_radius", "k_o", "k_g", "k_i", "weight_unit", "step", "max_point_step", "goal_tolerance",
+                "margin", "max_steps", "max_reweights", "max_halvings", "deadlock_steps",
+                "deadlock_progress", "self_collision", "link_radius", "check_resolution",
+                "solver"});
+  positive(p, "search_radius", o.search_radius);
+  positive(p, "k_o", o.k_o);
+  positive(p, "k_g", o.k_g);
+  if (p.has("k_i")) {
+    const Field f = p.optional("k_i");
+    o.k_i = f.as_double();
+    if (!(o.k_i > 1)) f.fail("a number > 1", format_number(o.k_i));
+  }
+  positive(p, "weight_unit", o.weight_unit);
+  positive(p, "step", o.step);
+  positive(p, "max_point_step", o.max_point_step);
+  positive(p, "goal_tolerance", o.goal_tolerance);
+  non_negative(p, "margin", o.margin);
+  count(p, "max_steps", 1, 1000000, o.max_steps);
+  count(p, "max_reweights", 0, 100, o.max_reweights);
+  count(p, "max_halvings", 0, 30, o.max_halvings);
+  count(p, "deadlock_steps", 1, 1000000, o.deadlock_steps);
+  non_negative(p, "deadlock_progress", o.deadlock_progress);
+  if (p.has("self_collision")) o.self_collision = p.optional("self_collision").as_bool();
+  non_negative(p, "link_radius", o.link_radius);
+  positive(p, "check_resolution", o.check_resolution);
+  if (p.has("solver")) {
+    const Field s = p.optional("solver");
+    s.allow_only({"decomposition", "rank_tolerance"});
+    if (s.has("decomposition")) {
+      const Field d = s.optional("decomposition");
+      const std::string v = d.as_string();
+      if (v == "qr") o.solver.decomposition = RankDecomposition::ColumnPivotingQR;
+      else if (v == "lu") o.solver.decomposition = RankDecomposition::FullPivotingLU;
+      else if (v == "svd") o.solver.decomposition = RankDecomposition::Svd;
+      else d.fail("qr, lu or svd", "'" + v + "'");
+    }
+    if (s.has("rank_tolerance")) {
+      const Field t = s.optional("rank_tolerance");
+      const double v = t.as_positive();
+      if (v >= 1) t.fail("a relative tolerance 0 < t < 1", format_number(v));
+      o.solver.rank_tolerance = v;
+    }
+  }
+  validate(o);
+  return o;
+}
+
+}  // namespace varm::io

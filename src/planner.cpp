@@ -1,0 +1,329 @@
+#include "varm/planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "varm/error.hpp"
+
+namespace varm {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kTiny = 1e-9;  // floor of distances, keeps eq. (20)-(21) finite
+
+void require(bool ok, const char* name, const std::string& expected, double found) {
+  if (!ok) throw InputError(std::string("planner.") + name, expected, format_number(found));
+}
+
+bool xy_task(const VirtualArms& arms) {
+  const Task& t = arms.task();
+  return arms.chain().is_planar() && t.size() == 2 && t.axis(0) == TaskAxis::X &&
+         t.axis(1) == TaskAxis::Y;
+}
+
+Eigen::Vector2d point_xy(const KinematicsData& d, int i) { return d.points.col(i).head<2>(); }
+
+// Step 5: per-link clearance of the configuration in `data`.
+void link_clearances(const VirtualArms& arms, const Obstacles& obstacles,
+                     const KinematicsData& data, const CollisionOptions& c, Eigen::VectorXd& out) {
+  for (int k = 0; k < arms.dof(); ++k) out[k] = link_clearance(obstacles, data, k, c).distance;
+}
+
+}  // namespace
+
+void validate(const PlannerOptions& o) {
+  require(o.search_radius > 0 && std::isfinite(o.search_radius), "search_radius", "a positive number", o.search_radius);
+  require(o.k_o > 0 && std::isfinite(o.k_o), "k_o", "a positive number", o.k_o);
+  require(o.k_g > 0 && std::isfinite(o.k_g), "k_g", "a positive number", o.k_g);
+  require(o.k_i > 1 && std::isfinite(o.k_i), "k_i", "a number > 1", o.k_i);
+  require(o.weight_unit > 0 && std::isfinite(o.weight_unit), "weight_unit", "a positive number", o.weight_unit);
+  require(o.step > 0 && std::isfinite(o.step), "step", "a positive number", o.step);
+  require(o.max_point_step > 0 && std::isfinite(o.max_point_step), "max_point_step", "a positive number", o.max_point_step);
+  require(o.goal_tolerance > 0 && std::isfinite(o.goal_tolerance), "goal_tolerance", "a positive number", o.goal_tolerance);
+  require(o.margin >= 0 && std::isfinite(o.margin), "margin", "a non-negative number", o.margin);
+  require(o.max_steps >= 1 && o.max_steps <= 1000000, "max_steps", "an integer from 1 to 1000000", o.max_steps);
+  require(o.max_reweights >= 0 && o.max_reweights <= 100, "max_reweights", "an integer from 0 to 100", o.max_reweights);
+  require(o.max_halvings >= 0 && o.max_halvings <= 30, "max_halvings", "an integer from 0 to 30", o.max_halvings);
+  require(o.deadlock_steps >= 1, "deadlock_steps", "a positive integer", o.deadlock_steps);
+  require(o.deadlock_progress >= 0 && std::isfinite(o.deadlock_progress), "deadlock_progress", "a non-negative number", o.deadlock_progress);
+  require(o.link_radius >= 0 && std::isfinite(o.link_radius), "link_radius", "a non-negative number", o.link_radius);
+  require(o.check_resolution > 0 && std::isfinite(o.check_resolution), "check_resolution", "a positive number", o.check_resolution);
+}
+
+std::string to_string(StepStatus s) {
+  switch (s) {
+    case StepStatus::Moved: return "moved";
+    case StepStatus::AtGoal: return "at_goal";
+    case StepStatus::Blocked: return "blocked";
+    case StepStatus::Numerical: return "numerical";
+  }
+  return "unknown";
+}
+
+std::string to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::Reached: return "reached";
+    case PlanStatus::Deadlock: return "deadlock";
+    case PlanStatus::Collision: return "collision";
+    case PlanStatus::StepLimit: return "step_limit";
+    case PlanStatus::StartInCollision: return "start_in_collision";
+    case PlanStatus::PathInCollision: return "path_in_collision";
+    case PlanStatus::Numerical: return "numerical";
+  }
+  return "unknown";
+}
+
+PlannerWorkspace::PlannerWorkspace(const VirtualArms& arms, const Obstacles& obstacles,
+                                   const PlannerOptions& options)
+    : now(arms),
+      trial(arms),
+      solver(arms.rows(), arms.dof(), options.solver),
+      dx_star(arms.rows()),
+      weights(arms.rows()),
+      dq(arms.dof()),
+      dx(arms.rows()),
+      q_trial(arms.dof()),
+      nearest(arms.num_points()),
+      alpha(2, arms.num_points()),
+      neighbour_count(static_cast<size_t>(arms.num_points()), 0),
+      link_clearance_now(arms.dof()),
+      link_clearance_trial(arms.dof()),
+      point_colliding(static_cast<size_t>(arms.num_points()), 0),
+      capacity_(obstacles.size() + arms.dof()) {
+  if (!xy_task(arms))
+    throw InputError("task", "[x, y] on a planar arm (the planner works on planar positions)",
+                     "[" + [&] {
+                       std::string s;
+                       for (const auto& n : arms.task().names(arms.chain().is_planar()))
+                         s += (s.empty() ? "" : ", ") + n;
+                       return s;
+                     }() + "]" + (arms.chain().is_planar() ? "" : " on a spatial arm"));
+  validate(options);
+  const int n = arms.num_points(), m = arms.dof();
+  neighbours.resize(static_cast<size_t>(n * capacity_));
+  // The links each point lies on: its own, and the next one too when it sits on a joint.
+  for (int i = 0; i < n; ++i) {
+    const PointAttachment& a = arms.point(i);
+    const double len = arms.chain().link(a.link0).length;
+    const bool on_axis = std::abs(a.offset.y()) < 1e-12 && std::abs(a.offset.z()) < 1e-12;
+    first_link.push_back(a.link0);
+    last_link.push_back(on_axis && a.offset.x() >= len - 1e-12 && a.link0 + 1 < m ? a.link0 + 1
+                                                                                    : a.link0);
+  }
+  // A link with no point on it: re-weight the point nearest to its middle along the arm.
+  double start = 0.0;
+  for (int k = 0; k < m; ++k) {
+    const double mid = start + 0.5 * arms.chain().link(k).length;
+    int best = n - 1;
+    for (int i = 0; i < n; ++i)
+      if (std::abs(arms.arc_length(i) - mid) < std::abs(arms.arc_length(best) - mid)) best = i;
+    fallback_point.push_back(best);
+    start += arms.chain().link(k).length;
+  }
+}
+
+void plan_point_motion(const VirtualArms& arms, const Obstacles& obstacles,
+                       const Eigen::Vector2d& goal, const PlannerOptions& o, PlannerWorkspace& ws,
+                       int i) {
+  const int n = arms.num_points();
+  const Eigen::Vector2d p = point_xy(ws.now, i);
+  Neighbour* list = &ws.neighbours[static_cast<size_t>(i * ws.capacity())];
+  int count = 0;
+  // Step 1: obstacles within the searched area, and the arm's own links that
+  // the point is neither on nor next to.
+  for (int k = 0; k < obstacles.size(); ++k) {
+    const PointProximity pp = point_distance(obstacles[k], p);
+    const double d = pp.distance - o.link_radius;
+    if (d < o.search_radius) list[count++] = {std::max(d, kTiny), pp.closest, pp.away, k, -1};
+  }
+  if (o.self_collision)
+    for (int j = 0; j < arms.dof(); ++j) {
+      if (j >= ws.first_link[static_cast<size_t>(i)] - 1 && j <= ws.last_link[static_cast<size_t>(i)] + 1)
+        continue;
+      const Eigen::Vector2d c = closest_point_on_segment(p, link_start(ws.now, j), link_end(ws.now, j));
+      const Eigen::Vector2d v = p - c;
+      const double dist = v.norm();
+      const double d = dist - 2 * o.link_radius;
+      if (d < o.search_radius)
+        list[count++] = {std::max(d, kTiny), c,
+                         dist > 0 ? Eigen::Vector2d(v / dist) : Eigen::Vector2d(Eigen::Vector2d::UnitX()),
+                         -1, j};
+    }
+  ws.neighbour_count[static_cast<size_t>(i)] = count;
+  // Step 2-1: the sum of unit vectors away from each neighbour, weighted by 1/d_oi(k).
+  Eigen::Vector2d avoid = Eigen::Vector2d::Zero();
+  double nearest = kInf;
+  for (int k = 0; k < count; ++k) {
+    avoid += list[k].away / list[k].distance;
+    nearest = std::min(nearest, list[k].distance);
+  }
+  const double an = avoid.norm();
+  if (an > 0) avoid /= an;
+  ws.nearest[i] = nearest;
+  Eigen::Vector2d alpha = avoid;
+  const double f = o.step * arms.arc_length(i) / arms.arc_length(n - 1);  // f(i), increasing in s_i
+  double delta = std::min(f, nearest);                                     // eq. (19)
+  const double du = nearest / o.weight_unit;
+  double w = count > 0 ? o.k_o / (du * du) : 1.0;  // eq. (20)
+  if (i == n - 1) {
+    // The actual end-point: plus the unit direction to the goal, normalised.
+    const Eigen::Vector2d g = goal - p;
+    const double dg = g.norm();
+    if (dg > 0) alpha += g / dg;
+    const double norm = alpha.norm();
+    alpha = norm > 1e-12 ? Eigen::Vector2d(alpha / norm) : Eigen::Vector2d(Eigen::Vector2d::Zero());
+    delta = std::min(delta, dg);  // do not overshoot the goal
+    const double kg = o.k_g / (std::max(dg, 0.5 * o.goal_tolerance) / o.weight_unit);
+    w = count > 0 ? w + kg : kg;  // eq. (21)
+  }
+  ws.alpha.col(i) = alpha;
+  ws.dx_star.segment<2>(2 * i) = delta * alpha;  // eq. (18)
+  ws.weights.segment<2>(2 * i).setConstant(w);
+}
+
+StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles,
+                        const Eigen::Vector2d& goal, const PlannerOptions& o, PlannerWorkspace& ws,
+                        Eigen::Ref<Eigen::VectorXd> q) {
+  const int n = arms.num_points(), m = arms.dof();
+  const CollisionOptions copt{o.link_radius, o.self_collision};
+  StepResult r;
+  compute_kinematics(arms, q, ws.now);
+  ws.goal_distance = (goal - point_xy(ws.now, n - 1)).norm();
+  link_clearances(arms, obstacles, ws.now, copt, ws.link_clearance_now);
+  r.goal_distance = ws.goal_distance;
+  r.clearance = ws.link_clearance_now.minCoeff();
+  if (ws.goal_distance <= o.goal_tolerance) {
+    r.status = StepStatus::AtGoal;
+    return r;
+  }
+  // Steps 1-3, point by point.
+  for (int i = 0; i < n; ++i) plan_point_motion(arms, obstacles, goal, o, ws, i);
+  const int tries = o.max_reweights + o.max_halvings;
+  for (int attempt = 0; attempt <= tries; ++attempt) {
+    // Step 4: eq. (11), (13), (14).
+    const IkResult ik = ws.solver.solve(ws.now.jacobian, ws.weights, ws.dx_star, ws.dq, ws.dx);
+    r.rank = ik.rank;
+    if (!ws.dq.allFinite() || !ws.dx.allFinite()) {
+      r.status = StepStatus::Numerical;
+      return r;
+    }
+    // The step is first order: keep the largest predicted point motion bounded.
+    double largest = 0.0;
+    for (int i = 0; i < n; ++i) largest = std::max(largest, ws.dx.segment<2>(2 * i).norm());
+    if (largest > o.max_point_step) ws.dq *= o.max_point_step / largest;
+    ws.q_trial = q + ws.dq;
+    for (int k = 0; k < m; ++k) {
+      const auto& lim = arms.chain().link(k).limits;
+      if (lim) ws.q_trial[k] = std::clamp(ws.q_trial[k], lim->lower, lim->upper);
+    }
+    // Step 5: the points' new positions and the links between them.
+    compute_positions(arms, ws.q_trial, ws.trial);
+    link_clearances(arms, obstacles, ws.trial, copt, ws.link_clearance_trial);
+    std::fill(ws.point_colliding.begin(), ws.point_colliding.end(), 0);
+    bool colliding = false;
+    for (int k = 0; k < m; ++k) {
+      const double c = ws.link_clearance_trial[k];
+      if (!(c > 0.0) || (c < o.margin && c < ws.link_clearance_now[k])) {
+        colliding = true;
+        bool marked = false;
+        for (int i = 0; i < n; ++i)
+          if (ws.first_link[static_cast<size_t>(i)] <= k && k <= ws.last_link[static_cast<size_t>(i)]) {
+            ws.point_colliding[static_cast<size_t>(i)] = 1;
+            marked = true;
+          }
+        if (!marked) ws.point_colliding[static_cast<size_t>(ws.fallback_point[static_cast<size_t>(k)])] = 1;
+      }
+    }
+    if (!colliding) {
+      q = ws.q_trial;
+      r.status = StepStatus::Moved;
+      r.goal_distance = (goal - point_xy(ws.trial, n - 1)).norm();
+      r.clearance = ws.link_clearance_trial.minCoeff();
+      return r;
+    }
+    if (attempt < o.max_reweights) {
+      for (int i = 0; i < n; ++i)
+        if (ws.point_colliding[static_cast<size_t>(i)]) ws.weights.segment<2>(2 * i) *= o.k_i;
+      ++r.reweights;
+    } else {
+      ws.dx_star *= 0.5;
+      ++r.halvings;
+    }
+  }
+  r.status = StepStatus::Blocked;
+  return r;
+}
+
+PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
+                const Eigen::Vector2d& goal, const PlannerOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (start.size() != arms.dof())
+    throw InputError("start", std::to_string(arms.dof()) + " joint values",
+                     std::to_string(start.size()));
+  if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
+  if (!goal.allFinite()) throw InputError("goal", "finite coordinates", "a non-finite value");
+  PlannerWorkspace ws(arms, obstacles, options);
+  PlanResult result;
+  result.path.reserve(static_cast<size_t>(std::min(options.max_steps, 100000)) + 1);
+  Eigen::VectorXd q = start;
+  result.path.push_back(q);
+  const CollisionOptions copt{options.link_radius, options.self_collision};
+  compute_positions(arms, q, ws.now);
+  result.end_error = (goal - ws.now.points.col(arms.num_points() - 1).head<2>()).norm();
+  double best = result.end_error;
+  int last_progress = 0;
+  if (in_collision(arms, obstacles, ws.now, copt)) {
+    result.status = PlanStatus::StartInCollision;
+  } else {
+    for (;;) {
+      const StepResult s = planner_step(arms, obstacles, goal, options, ws, q);
+      result.end_error = s.goal_distance;
+      result.reweights += s.reweights;
+      result.halvings += s.halvings;
+      if (s.status == StepStatus::AtGoal) {
+        result.status = PlanStatus::Reached;
+        break;
+      }
+      if (s.status == StepStatus::Blocked) {
+        result.status = PlanStatus::Collision;
+        break;
+      }
+      if (s.status == StepStatus::Numerical) {
+        result.status = PlanStatus::Numerical;
+        break;
+      }
+      ++result.steps;
+      result.path.push_back(q);
+      if (s.goal_distance <= options.goal_tolerance) {
+        result.status = PlanStatus::Reached;
+        break;
+      }
+      if (s.goal_distance < best - options.deadlock_progress) {
+        best = s.goal_distance;
+        last_progress = result.steps;
+      } else if (result.steps - last_progress >= options.deadlock_steps) {
+        result.status = PlanStatus::Deadlock;
+        break;
+      }
+      if (result.steps >= options.max_steps) {
+        result.status = PlanStatus::StepLimit;
+        break;
+      }
+    }
+  }
+  PathCheckOptions check;
+  check.resolution = options.check_resolution;
+  check.collision = copt;
+  result.check = check_path(arms, obstacles, result.path, check);
+  result.min_clearance = result.check.min_clearance;
+  if (result.status == PlanStatus::Reached && !result.check.collision_free)
+    result.status = PlanStatus::PathInCollision;
+  result.reached = result.status == PlanStatus::Reached;
+  result.time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace varm
