@@ -136,6 +136,8 @@ void register_tip_only(int links) {
     }
     count_allocations(state, run);
   });
+  // KDL 1.5's wdls solver fails an Eigen block assertion on chains of fewer than 6 joints.
+  if (links < 6) return;
   compare(name, "kdl_wdls", [=](benchmark::State& state) {
     const Problem p = make_problem(links, false, true);
     const KDL::Chain chain = test::to_kdl(p.arms.chain());
