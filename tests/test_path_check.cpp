@@ -1,0 +1,118 @@
+// The final path check: rejects a motion through an obstacle between two
+// collision-free waypoints, bounds the motion between checks.
+
+#include "varm/path_check.hpp"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "support/sample_arms.hpp"
+
+namespace varm {
+namespace {
+
+VirtualArms two_link() { return VirtualArms(test::planar_arm(2, 0.5), {}, Task::planar_xy()); }
+
+Eigen::VectorXd q2(double a, double b) {
+  Eigen::VectorXd q(2);
+  q << a, b;
+  return q;
+}
+
+TEST(PathCheck, RejectsAPathThroughAnObstacleBetweenFreeWaypoints) {
+  const VirtualArms arms = two_link();
+  // A small disc on the x axis; the arm sweeps across it from +0.5 rad to -0.5 rad.
+  const Obstacles obs({Obstacle::circle({0.7, 0.0}, 0.02)});
+  const std::vector<Eigen::VectorXd> path = {q2(0.5, 0.0), q2(-0.5, 0.0)};
+  KinematicsData d(arms);
+  for (const auto& q : path) {
+    compute_positions(arms, q, d);
+    ASSERT_FALSE(in_collision(arms, obs, d));  // both waypoints are free
+  }
+  const PathCheckResult r = check_path(arms, obs, path);
+  EXPECT_FALSE(r.collision_free);
+  EXPECT_EQ(r.first_bad_piece, 0);
+  EXPECT_LE(r.min_clearance, 0.0);
+  // A thin segment obstacle cannot slip through either.
+  const Obstacles thin({Obstacle::segment({0.9, -0.001}, {0.9, 0.001})});
+  EXPECT_FALSE(check_path(arms, thin, path).collision_free);
+  // The same motion around the other way, away from it, passes.
+  const std::vector<Eigen::VectorXd> away = {q2(0.5, 0.0), q2(1.5, 0.0)};
+  const PathCheckResult ok = check_path(arms, obs, away);
+  EXPECT_TRUE(ok.collision_free);
+  EXPECT_GT(ok.min_clearance, 0.0);
+}
+
+TEST(PathCheck, RejectsSelfCollisionAlongThePath) {
+  const VirtualArms arms(test::planar_arm(4, 0.4), {}, Task::planar_xy());
+  Eigen::VectorXd a(4), b(4);
+  a << 0.0, 2.4, 0.5, 0.0;
+  b << 0.0, 2.4, 3.6, 0.0;  // link 3 swings down across link 1 and up again
+  const Obstacles none;
+  KinematicsData d(arms);
+  for (const auto& q : {a, b}) {
+    compute_positions(arms, q, d);
+    ASSERT_FALSE(in_collision(arms, none, d));
+  }
+  EXPECT_FALSE(check_path(arms, none, {a, b}).collision_free);
+  PathCheckOptions no_self;
+  no_self.collision.self_collision = false;
+  EXPECT_TRUE(check_path(arms, none, {a, b}, no_self).collision_free);
+}
+
+TEST(PathCheck, AcceptedPathsAreFreeAtEveryDenselySampledConfiguration) {
+  const VirtualArms arms(test::paper_arm(), test::paper_points(), Task::planar_xy());
+  const Obstacles obs({Obstacle::circle({0.9, 0.9}, 0.1), Obstacle::segment({-0.6, 0.2}, {-0.6, 1.0}),
+                       Obstacle::polygon({{1.2, -0.5}, {1.5, -0.5}, {1.5, 0.0}})});
+  std::mt19937 rng(9);
+  KinematicsData d(arms);
+  int accepted = 0, rejected = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Eigen::VectorXd a = test::random_q(rng, 5, 1.0), b = a + 0.5 * test::random_q(rng, 5, 1.0);
+    const PathCheckResult r = check_path(arms, obs, {a, b});
+    double brute = INFINITY;
+    for (int s = 0; s <= 1500; ++s) {
+      compute_positions(arms, a + (b - a) * (s / 1500.0), d);
+      brute = std::min(brute, clearance(arms, obs, d));
+    }
+    if (r.collision_free) {
+      EXPECT_GT(brute, 0.0);
+      ++accepted;
+    } else {
+      ++rejected;
+    }
+    if (brute <= 0.0) {
+      EXPECT_FALSE(r.collision_free);
+    }
+  }
+  EXPECT_GT(accepted, 5);
+  EXPECT_GT(rejected, 5);
+}
+
+TEST(PathCheck, MotionBoundHoldsForEveryPointOfTheArm) {
+  const VirtualArms arms(test::paper_arm(), test::paper_points(), Task::planar_xy());
+  std::mt19937 rng(2);
+  KinematicsData da(arms), db(arms);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::VectorXd qa = test::random_q(rng, 5), qb = qa + 0.2 * test::random_q(rng, 5);
+    const double bound = motion_bound(arms, qa, qb);
+    compute_positions(arms, qa, da);
+    for (int s = 1; s <= 50; ++s) {
+      compute_positions(arms, qa + (qb - qa) * (s / 50.0), db);
+      // Chord <= arc <= bound for every joint and point (the links are their convex hulls).
+      EXPECT_LE((db.joint_positions - da.joint_positions).colwise().norm().maxCoeff(), bound + 1e-12);
+      EXPECT_LE((db.points - da.points).colwise().norm().maxCoeff(), bound + 1e-12);
+    }
+  }
+}
+
+TEST(PathCheck, NonFiniteWaypointsFail) {
+  const VirtualArms arms = two_link();
+  const PathCheckResult r = check_path(arms, Obstacles(), {q2(0, 0), q2(NAN, 0)});
+  EXPECT_FALSE(r.collision_free);
+  EXPECT_EQ(r.first_bad_piece, 0);
+}
+
+}  // namespace
+}  // namespace varm
