@@ -1,0 +1,67 @@
+// `varm plan`: exit codes, outputs written whole or not at all, one-line summary.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/run_cli.hpp"
+
+namespace varm {
+namespace {
+
+using test::file_exists;
+using test::run_varm;
+
+std::string scenario(const std::string& name) {
+  return std::string(VARM_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
+TEST(PlanCommand, ReachedExitsZeroAndWritesEveryOutput) {
+  const std::string dir = test::temp_dir();
+  const test::CliRun r = run_varm({"plan", scenario("fig6a"), "--json", dir + "/p.json", "--csv",
+                                   dir + "/p.csv", "--svg", dir + "/p.svg", "--html", dir + "/p.html",
+                                   "--areas"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("reached"), std::string::npos);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+  const nlohmann::json j = nlohmann::json::parse(test::read_text(dir + "/p.json"));
+  EXPECT_EQ(j["reached"], true);
+  EXPECT_GT(j["min_clearance"].get<double>(), 0.0);
+  for (const char* f : {"/p.csv", "/p.svg", "/p.html"}) EXPECT_TRUE(file_exists(dir + f)) << f;
+}
+
+TEST(PlanCommand, WithoutJsonFileTheResultGoesToStdout) {
+  const test::CliRun r = run_varm({"plan", scenario("fig6b")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "reached");
+}
+
+TEST(PlanCommand, DeadlockExitsOneAndSaysSo) {
+  const test::CliRun r = run_varm({"plan", scenario("deadlock")});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("deadlock"), std::string::npos) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "deadlock");
+  EXPECT_EQ(j["reached"], false);
+}
+
+TEST(PlanCommand, BadInputExitsTwoAndLeavesNoFile) {
+  const std::string dir = test::temp_dir();
+  const std::string bad = test::temp_file(test::read_text(scenario("fig6a")) +
+                                          "  k_i: 0.5\n");  // appended to `planner:`
+  const test::CliRun r = run_varm({"plan", bad, "--json", dir + "/p.json", "--svg", dir + "/p.svg"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("planner.k_i"), std::string::npos) << r.err;
+  EXPECT_FALSE(file_exists(dir + "/p.json"));
+  EXPECT_FALSE(file_exists(dir + "/p.svg"));
+  // An output that cannot be written: exit 2, and the other outputs are removed too.
+  const test::CliRun w = run_varm({"plan", scenario("fig6a"), "--svg", dir + "/p.svg", "--json",
+                                   dir + "/missing/p.json"});
+  EXPECT_EQ(w.exit_code, 2);
+  EXPECT_FALSE(file_exists(dir + "/p.svg"));
+  EXPECT_EQ(run_varm({"plan"}).exit_code, 2);
+  EXPECT_EQ(run_varm({"plan", dir + "/none.yaml"}).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace varm

@@ -1,0 +1,96 @@
+// `planner:` of a scenario: defaults, every key, and errors naming the key.
+
+#include "varm/io/planner_io.hpp"
+
+#include <gtest/gtest.h>
+
+namespace varm {
+namespace {
+
+PlannerOptions read(const std::string& text) {
+  return io::read_planner_options(io::parse_document(text, "test").required("planner", "planner"));
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    read(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(PlannerIo, DefaultsAreThePapersConstants) {
+  const PlannerOptions o = io::read_planner_options(io::Field{});
+  EXPECT_EQ(o.k_o, 500.0);
+  EXPECT_EQ(o.k_g, 300.0);
+  EXPECT_EQ(o.k_i, 100.0);
+  EXPECT_EQ(o.search_radius, 0.12);
+  const PlannerOptions empty = read("planner: {}\n");
+  EXPECT_EQ(empty.max_steps, o.max_steps);
+}
+
+TEST(PlannerIo, ReadsEveryKey) {
+  const PlannerOptions o = read(R"(
+planner:
+  search_radius: 0.1
+  k_o: 400
+  k_g: 200
+  k_i: 50
+  weight_unit: 1
+  step: 0.02
+  max_point_step: 0.05
+  goal_tolerance: 0.001
+  margin: 0
+  max_steps: 77
+  max_reweights: 2
+  max_halvings: 1
+  deadlock_steps: 9
+  deadlock_progress: 0.01
+  self_collision: false
+  link_radius: 0.02
+  check_resolution: 0.001
+  solver: {decomposition: svd, rank_tolerance: 1e-8}
+)");
+  EXPECT_EQ(o.search_radius, 0.1);
+  EXPECT_EQ(o.k_o, 400);
+  EXPECT_EQ(o.k_g, 200);
+  EXPECT_EQ(o.k_i, 50);
+  EXPECT_EQ(o.weight_unit, 1);
+  EXPECT_EQ(o.step, 0.02);
+  EXPECT_EQ(o.max_point_step, 0.05);
+  EXPECT_EQ(o.goal_tolerance, 0.001);
+  EXPECT_EQ(o.margin, 0);
+  EXPECT_EQ(o.max_steps, 77);
+  EXPECT_EQ(o.max_reweights, 2);
+  EXPECT_EQ(o.max_halvings, 1);
+  EXPECT_EQ(o.deadlock_steps, 9);
+  EXPECT_EQ(o.deadlock_progress, 0.01);
+  EXPECT_FALSE(o.self_collision);
+  EXPECT_EQ(o.link_radius, 0.02);
+  EXPECT_EQ(o.check_resolution, 0.001);
+  EXPECT_EQ(o.solver.decomposition, RankDecomposition::Svd);
+  EXPECT_EQ(o.solver.rank_tolerance, 1e-8);
+}
+
+TEST(PlannerIo, ErrorsNameTheKeyAndLine) {
+  const std::string k = error_of("planner:\n  k_o: 500\n  k_i: 1\n");
+  EXPECT_NE(k.find("planner.k_i (line 3)"), std::string::npos) << k;
+  EXPECT_NE(k.find("> 1"), std::string::npos) << k;
+  const std::string neg = error_of("planner:\n  k_o: -5\n");
+  EXPECT_NE(neg.find("planner.k_o (line 2)"), std::string::npos) << neg;
+  const std::string unknown = error_of("planner:\n  k_s: 300\n");
+  EXPECT_NE(unknown.find("planner.k_s (line 2)"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("unknown key"), std::string::npos) << unknown;
+  const std::string steps = error_of("planner:\n  max_steps: 0\n");
+  EXPECT_NE(steps.find("planner.max_steps"), std::string::npos) << steps;
+  const std::string frac = error_of("planner:\n  max_steps: 2.5\n");
+  EXPECT_NE(frac.find("an integer"), std::string::npos) << frac;
+  const std::string dec = error_of("planner:\n  solver: {decomposition: cholesky}\n");
+  EXPECT_NE(dec.find("planner.solver.decomposition"), std::string::npos) << dec;
+  const std::string b = error_of("planner:\n  self_collision: maybe\n");
+  EXPECT_NE(b.find("planner.self_collision"), std::string::npos) << b;
+}
+
+}  // namespace
+}  // namespace varm
