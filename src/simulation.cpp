@@ -132,7 +132,7 @@ SimulationResult simulate(const Simulation& simulation, const Eigen::Ref<const E
 
   for (int p = 0;; ++p) {
     const IkResult ik = update_control(simulation, data);
-    if (ik.ik_case == IkCase::Singular) ++result.singular_steps;
+    if (ik.ik_case == IkCase::Singular) ++result.singular_periods;
     const double error = end_point_error(simulation.controller(), data.control);
     const bool finite = data.tau.allFinite() && std::isfinite(error);
     const int s = tr.samples++;

@@ -109,7 +109,7 @@ struct SimulationResult {
   double peak_speed = 0;       ///< rad/s, max |thetadot_j| over the samples
   double peak_torque = 0;      ///< N m, max |tau_j|
   int periods = 0;             ///< control periods integrated
-  int singular_steps = 0;      ///< control periods whose J was rank deficient
+  int singular_periods = 0;      ///< control periods whose J was rank deficient
   Eigen::VectorXd final_q;
   Trajectory trajectory;
 };

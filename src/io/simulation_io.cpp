@@ -175,7 +175,7 @@ std::string simulation_json(const Scenario& scenario, const Simulation& simulati
   out["peak_torque"] = number(r.peak_torque);
   out["periods"] = r.periods;
   out["samples"] = tr.samples;
-  out["singular_periods"] = r.singular_steps;
+  out["singular_periods"] = r.singular_periods;
   out["start"] = array(scenario.start);
   out["goal"] = array(scenario.goal);
   out["final_q"] = array(r.final_q);
@@ -263,12 +263,12 @@ std::string simulation_svg(const Scenario& scenario, const Simulation& simulatio
     svg.dot(trace.back(), end ? 3.5 : 2.5, end ? "#c0392b" : "#2e6fd8");
   }
   // Base (a hatched ground mark) and goal.
-  const double u = 0.03 * std::max(box.sizes().x(), box.sizes().y()) / 1.0;
+  const double u = 0.03 * std::max(box.sizes().x(), box.sizes().y());
   svg.polygon({base, base + Eigen::Vector2d(-u, -u), base + Eigen::Vector2d(u, -u)}, "#999", "#222");
   svg.cross(scenario.goal, 12, "#0a7d2c");
   svg.circle(scenario.goal, simulation.options().tolerance, "none", "#0a7d2c", 1.0);
   svg.text(scenario.goal + Eigen::Vector2d(0.02, 0.02), "goal", 12, "start", "#0a7d2c");
-  svg.text(base + Eigen::Vector2d(0.02, -0.045), "base (joint 1)", 11);
+  svg.text(base + Eigen::Vector2d(1.4 * u, -u), "base (joint 1)", 11);
   svg.scale_bar();
   char caption[200];
   std::snprintf(caption, sizeof caption, "%s: %s, t = %.2f s, end-point error %.1f mm, n = %d",
