@@ -78,8 +78,13 @@ void control_period_fig4a_kdl_dynamics(benchmark::State& state) {
     qd.data = data.qd;
     for (int step = 0; step < sim.steps_per_period(); ++step) {
       for (int s = 0; s < 4; ++s) {
-        sq.data = s == 0 ? q.data : q.data + c[s] * kq[s - 1];
-        sqd.data = s == 0 ? qd.data : qd.data + c[s] * kv[s - 1];
+        if (s == 0) {
+          sq.data = q.data;
+          sqd.data = qd.data;
+        } else {
+          sq.data = q.data + c[s] * kq[s - 1];
+          sqd.data = qd.data + c[s] * kv[s - 1];
+        }
         kq[s] = sqd.data;
         fd.CartToJnt(sq, sqd, tau, f_ext, qdd);
         kv[s] = qdd.data;

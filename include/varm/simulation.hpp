@@ -60,7 +60,8 @@ struct Rk4Data {
 };
 
 /// One RK4 step of length h of M qdd + C qd + g = tau with tau constant.
-/// Returns false (state unchanged) when the forward dynamics fails. Allocates nothing.
+/// Returns false when the forward dynamics fails (state unchanged) or the new
+/// state is not finite. Allocates nothing.
 bool rk4_step(const Chain& chain, DynamicsData& dynamics, Rk4Data& rk4,
               const Eigen::Ref<const Eigen::VectorXd>& tau, const Eigen::Vector3d& gravity,
               double h, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qd);
