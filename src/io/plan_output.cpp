@@ -183,6 +183,21 @@ std::string plan_svg(const Scenario& s, const Obstacles& obstacles, const Planne
   svg.cross(s.goal, 14, "#188038");
   svg.text(s.goal + Eigen::Vector2d(0.03, 0.03), "goal", 13, "start", "#188038");
   svg.text_px(40, 24, s.name + ": " + summary(r), 14);
+  // Legend.
+  double x = 40;
+  auto key = [&](const std::string& color, const std::string& dash, const std::string& label) {
+    svg.raw("<line x1=\"" + fmt("%.1f", x) + "\" y1=\"38\" x2=\"" + fmt("%.1f", x + 22) +
+            "\" y2=\"38\" stroke=\"" + color + "\" stroke-width=\"2\"" +
+            (dash.empty() ? "" : " stroke-dasharray=\"" + dash + "\"") + "/>");
+    svg.text_px(x + 27, 42, label, 11);
+    x += 40 + 6.5 * static_cast<double>(label.size());
+  };
+  key("#1a73e8", "", "start");
+  key("#202124", "", "end");
+  key("#5b7db1", "", "arm at intervals");
+  key("#d93025", "", "end-point");
+  key("#e8a33d", "3,2", "virtual points");
+  if (areas) key("#5b7db1", "4 3", "searched areas");
   svg.scale_bar();
   return svg.str();
 }
@@ -233,7 +248,7 @@ document.getElementById('title').textContent = D.name + ': ' + D.summary;
 const N = D.joints.length; slider.max = Math.max(0, N - 1);
 const [x0, y0, x1, y1] = D.box, m = 20;
 const s = Math.min((cv.width - 2 * m) / (x1 - x0), (cv.height - 2 * m) / (y1 - y0));
-cv.height = Math.ceil((y1 - y0) * s + 2 * m);
+cv.width = Math.ceil((x1 - x0) * s + 2 * m); cv.height = Math.ceil((y1 - y0) * s + 2 * m);
 const P = p => [m + (p[0] - x0) * s, cv.height - m - (p[1] - y0) * s];
 function path(pts, close) {
   g.beginPath(); pts.forEach((p, i) => { const q = P(p); i ? g.lineTo(q[0], q[1]) : g.moveTo(q[0], q[1]); });
@@ -276,6 +291,9 @@ function draw(k) {
   info.textContent = 'step ' + k + ' / ' + (N - 1) + (c === null ? '' : ', clearance ' + (1000 * c).toFixed(1) + ' mm');
 }
 let playing = true, k = 0, last = 0;
+// "#frame=K" in the address opens the plan paused at step K.
+const start = location.hash.match(/frame=(\d+)/);
+if (start) { k = Math.min(N - 1, +start[1]); playing = false; playBtn.textContent = 'Play'; slider.value = k; }
 function tick(t) {
   if (playing && t - last > 40) {
     last = t; k = k + 1 >= N ? 0 : k + 1; slider.value = k; draw(k);
@@ -285,7 +303,7 @@ function tick(t) {
 playBtn.onclick = () => { playing = !playing; playBtn.textContent = playing ? 'Pause' : 'Play'; };
 slider.oninput = () => { k = +slider.value; playing = false; playBtn.textContent = 'Play'; draw(k); };
 areas.onchange = () => draw(k);
-draw(0); requestAnimationFrame(tick);
+draw(k); requestAnimationFrame(tick);
 </script></body></html>
 )";
   return h.str();
