@@ -27,6 +27,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(ompl REQUIRED)  # Debian: /usr/share/ompl/cmake/omplConfig.cmake (OMPL_INCLUDE_DIRS, OMPL_LIBRARIES)
 
 # Core: model, kinematics, solver, planner, simulation. Knows nothing of files.
 file(GLOB VARM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
@@ -34,6 +35,9 @@ add_library(varm ${VARM_CORE_SOURCES})
 add_library(varm::varm ALIAS varm)
 target_include_directories(varm PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(varm PUBLIC Eigen3::Eigen)
+# OMPL: only the global planner's source includes it (no OMPL type in a header).
+target_include_directories(varm SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(varm PRIVATE ${OMPL_LIBRARIES})
 
 # io: scenario files, results, pictures.
 file(GLOB VARM_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)

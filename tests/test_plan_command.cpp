@@ -65,3 +65,56 @@ TEST(PlanCommand, BadInputExitsTwoAndLeavesNoFile) {
 
 }  // namespace
 }  // namespace varm
+
+// --planner: hybrid by default, local, global, null_space.
+namespace varm {
+namespace {
+
+TEST(PlanCommandPlanners, HybridEscapesTheDeadlockThatTheLocalPlannerReports) {
+  const test::CliRun local = test::run_varm({"plan", scenario("deadlock_escape"), "--planner", "local"});
+  EXPECT_EQ(local.exit_code, 1);
+  const nlohmann::json l = nlohmann::json::parse(local.out);
+  EXPECT_EQ(l["status"], "deadlock");
+  EXPECT_EQ(l["planner"], "local");
+  const test::CliRun hybrid = test::run_varm({"plan", scenario("deadlock_escape"), "--time-limit", "5"});
+  EXPECT_EQ(hybrid.exit_code, 0) << hybrid.err;
+  const nlohmann::json h = nlohmann::json::parse(hybrid.out);
+  EXPECT_EQ(h["status"], "reached");
+  EXPECT_EQ(h["reached"], true);
+  EXPECT_EQ(h["planner"], "hybrid");
+  EXPECT_EQ(h["planner_status"], "reached_global");
+  for (const char* key : {"steps", "path", "end_error", "min_clearance", "time_ms", "phases"})
+    EXPECT_TRUE(h.contains(key)) << key;
+  EXPECT_EQ(h["phases"][0]["name"], "local");
+  EXPECT_EQ(h["phases"][0]["status"], "deadlock");
+}
+
+TEST(PlanCommandPlanners, HybridKeepsTheLocalResultWhereItReaches) {
+  const nlohmann::json local =
+      nlohmann::json::parse(test::run_varm({"plan", scenario("fig6a"), "--planner", "local"}).out);
+  const test::CliRun r = test::run_varm({"plan", scenario("fig6a")});
+  EXPECT_EQ(r.exit_code, 0);
+  const nlohmann::json h = nlohmann::json::parse(r.out);
+  EXPECT_EQ(h["planner_status"], "reached");
+  EXPECT_EQ(h["used_global"], false);
+  EXPECT_EQ(h["path"], local["path"]);
+  EXPECT_EQ(h["phases"].size(), 1u);
+}
+
+TEST(PlanCommandPlanners, GlobalAndNullSpaceAndBadNames) {
+  const test::CliRun g =
+      test::run_varm({"plan", scenario("deadlock_escape"), "--planner", "global", "--global-planner", "prm"});
+  EXPECT_EQ(g.exit_code, 0) << g.err;
+  EXPECT_EQ(nlohmann::json::parse(g.out)["global_algorithm"], "prm");
+  const test::CliRun n = test::run_varm({"plan", scenario("fig6a"), "--planner", "null_space"});
+  EXPECT_NE(n.exit_code, 2);
+  EXPECT_EQ(nlohmann::json::parse(n.out)["planner"], "null_space");
+  EXPECT_EQ(test::run_varm({"plan", scenario("fig6a"), "--planner", "astar"}).exit_code, 2);
+  const test::CliRun bad = test::run_varm({"plan", scenario("fig6a"), "--global-planner", "astar"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--global-planner"), std::string::npos) << bad.err;
+  EXPECT_EQ(test::run_varm({"plan", scenario("fig6a"), "--time-limit", "0"}).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace varm

@@ -25,5 +25,7 @@ void add_output_options(CLI::App* app, OutputPaths& paths, bool html);
 Command add_solve_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
 Command add_simulate_command(CLI::App& app);
+Command add_bench_plan_command(CLI::App& app);
+Command add_bench_scenes_command(CLI::App& app);
 
 }  // namespace varm::cli

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
       varm::cli::add_solve_command(app),
       varm::cli::add_plan_command(app),
       varm::cli::add_simulate_command(app),
+      varm::cli::add_bench_plan_command(app),
+      varm::cli::add_bench_scenes_command(app),
   };
   try {
     app.parse(argc, argv);

@@ -4,11 +4,14 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "varm/hybrid_planner.hpp"
+#include "varm/io/hybrid_output.hpp"
 #include "varm/io/obstacles_io.hpp"
 #include "varm/io/output.hpp"
 #include "varm/io/plan_output.hpp"
 #include "varm/io/planner_io.hpp"
 #include "varm/io/scenario.hpp"
+#include "varm/null_space_planner.hpp"
 
 namespace varm::cli {
 
@@ -17,6 +20,10 @@ Command add_plan_command(CLI::App& app) {
     std::string scenario;
     OutputPaths out;
     bool areas = false;
+    std::string planner = "hybrid";
+    std::string global = "rrt_connect";
+    double time_limit = 5.0;
+    unsigned seed = 1;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -24,13 +31,41 @@ Command add_plan_command(CLI::App& app) {
   cmd->add_option("SCENARIO", args->scenario, "Scenario file (YAML or JSON)")->required();
   add_output_options(cmd, args->out, true);
   cmd->add_flag("--areas", args->areas, "Draw the searched areas in the SVG");
+  cmd->add_option("--planner", args->planner,
+                  "local: the virtual-arm planner; global: OMPL alone toward IK goal configurations; "
+                  "hybrid: local, then global on a deadlock; null_space: the Maciejewski-Klein baseline")
+      ->check(CLI::IsMember({"local", "global", "hybrid", "null_space"}))
+      ->capture_default_str();
+  cmd->add_option("--global-planner", args->global, "OMPL planner: rrt_connect, prm, kpiece1, bitrrt, rrt")
+      ->capture_default_str();
+  cmd->add_option("--time-limit", args->time_limit, "Overall time limit of the global and hybrid planners, s")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the goal configurations and OMPL")->capture_default_str();
   return {cmd, [args] {
             const io::Scenario s = io::load_scenario(args->scenario);
             const Obstacles obstacles = io::read_obstacles(s.obstacles);
             const PlannerOptions options = io::read_planner_options(s.planner);
-            const PlanResult r = plan(s.arms, obstacles, s.start, s.goal, options);
+            HybridOptions hybrid;
+            hybrid.global.algorithm = parse_global_algorithm(args->global, "--global-planner");
+            hybrid.local = options;
+            hybrid.time_limit = args->time_limit;
+            hybrid.seed = args->seed;
+            hybrid.local_first = args->planner == "hybrid";
+            PlanResult r;
+            std::string json, summary;
+            if (args->planner == "local" || args->planner == "null_space") {
+              r = args->planner == "local"
+                      ? plan(s.arms, obstacles, s.start, s.goal, options)
+                      : plan_null_space(s.arms, obstacles, s.start, s.goal, null_space_options(options));
+              json = io::plan_json_for(args->planner, s, obstacles, options, r);
+            } else {
+              const HybridResult h = plan_hybrid(s.arms, obstacles, s.start, s.goal, hybrid);
+              r = h.plan;
+              json = io::hybrid_plan_json(args->planner, args->global, s, obstacles, options, h);
+              summary = io::hybrid_summary(h);
+            }
             // Everything is rendered before any file is written.
-            const std::string json = io::plan_json(s, obstacles, options, r);
             std::vector<std::pair<std::string, std::string>> files;
             if (!args->out.csv.empty()) files.emplace_back(args->out.csv, io::plan_csv(s, obstacles, options, r));
             if (!args->out.svg.empty())
@@ -49,6 +84,10 @@ Command add_plan_command(CLI::App& app) {
               throw;
             }
             if (args->out.json.empty()) std::cout << json;
+            if (!summary.empty()) {
+              std::cerr << "varm plan: " << s.name << ": " << args->planner << ": " << summary << "\n";
+              return r.reached ? 0 : 1;
+            }
             std::cerr << "varm plan: " << s.name << ": " << to_string(r.status) << ", " << r.steps
                       << " steps, end error " << r.end_error * 1000 << " mm, min clearance "
                       << (std::isfinite(r.min_clearance) ? std::to_string(r.min_clearance * 1000) + " mm" : "none")

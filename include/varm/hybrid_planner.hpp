@@ -1,0 +1,68 @@
+#pragma once
+// The hybrid planner: the virtual-arm planner (Steps 1-5) first; when it
+// stops without reaching the goal (deadlock, collision, step limit), goal
+// configurations from the virtual-arm inverse kinematics and a global OMPL
+// planner in joint space (shortened) take over from the start, and the
+// virtual-arm planner finishes from where the global path ends. The one path
+// returned has passed the final whole-path check whenever it reports success.
+// With `local_first` off it is the global planner alone, with the same goal
+// configurations (the baseline "OMPL alone").
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "varm/global_planner.hpp"
+#include "varm/goal_configurations.hpp"
+#include "varm/planner.hpp"
+
+namespace varm {
+
+struct HybridOptions {
+  PlannerOptions local;
+  GoalConfigurationOptions goals;   ///< its collision options are set from `local`
+  GlobalPlannerOptions global;      ///< its check options are set from `local`; time limit: what is left
+  double time_limit = 5.0;          ///< s, > 0: for everything
+  bool local_first = true;          ///< false: the global planner alone
+  unsigned seed = 1;                ///< of the goal configurations and OMPL
+};
+
+/// Throws InputError naming the option for a value out of range.
+void validate(const HybridOptions& options);
+
+enum class HybridStatus {
+  ReachedLocal,          ///< the virtual-arm planner alone reached the goal
+  ReachedGlobal,         ///< reached with the global planner's help
+  StartInCollision,
+  NoGoalConfiguration,   ///< the inverse kinematics found no collision-free goal configuration
+  GlobalFailed,          ///< the global planner found no path within the time limit
+  PathInCollision,       ///< a path was made but the final check rejected it
+};
+std::string to_string(HybridStatus s);
+
+/// Wall time and outcome of one phase.
+struct PhaseInfo {
+  std::string name;    ///< "local", "goal_configurations", "global", "finish"
+  std::string status;  ///< the phase's own status
+  double time_ms = 0;
+  int waypoints = 0;   ///< waypoints the phase contributed
+};
+
+struct HybridResult {
+  HybridStatus status = HybridStatus::GlobalFailed;
+  /// The whole path and its summary, as the local planner reports it
+  /// (path, reached, steps = waypoints - 1, end_error, min_clearance,
+  /// time_ms of everything, check of the whole path). plan.status is Reached
+  /// when reached, else the local planner's status.
+  PlanResult plan;
+  std::vector<PhaseInfo> phases;
+  int goal_configurations = 0;  ///< found (0 when not needed)
+  bool used_global = false;
+};
+
+/// Plans from `start` to the end-point `goal`. Throws InputError as plan() does.
+HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
+                         const Eigen::Vector2d& goal, const HybridOptions& options = {});
+
+}  // namespace varm

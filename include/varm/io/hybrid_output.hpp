@@ -1,0 +1,31 @@
+#pragma once
+// `varm plan --planner ...` results: the JSON of plan_output.hpp plus which
+// planner ran and, for the hybrid and global planners, the phases.
+
+#include <string>
+
+#include "varm/hybrid_planner.hpp"
+#include "varm/io/scenario.hpp"
+#include "varm/obstacles.hpp"
+#include "varm/planner.hpp"
+
+namespace varm::io {
+
+/// plan_json plus "planner": `planner` ("local", "null_space").
+std::string plan_json_for(const std::string& planner, const Scenario& scenario, const Obstacles& obstacles,
+                          const PlannerOptions& options, const PlanResult& result);
+
+/// plan_json of result.plan plus "planner" ("hybrid" or "global"),
+/// "planner_status" (to_string(HybridStatus)), "global_algorithm",
+/// "goal_configurations" and "phases": [{"name", "status", "time_ms",
+/// "waypoints"}, ...]. "status" stays DESIGN.md's: "reached" when reached,
+/// else the virtual-arm planner's status (or the planner status when the
+/// local planner did not run).
+std::string hybrid_plan_json(const std::string& planner, const std::string& global_algorithm,
+                             const Scenario& scenario, const Obstacles& obstacles, const PlannerOptions& options,
+                             const HybridResult& result);
+
+/// One line for stderr: "<status>, N waypoints, end error .. mm, ..., phases ...".
+std::string hybrid_summary(const HybridResult& result);
+
+}  // namespace varm::io

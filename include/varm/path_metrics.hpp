@@ -1,0 +1,23 @@
+#pragma once
+// Lengths of a joint-space path, for comparing planners: in joint space, and
+// of the end-point's trace in the task space (the straight joint-space
+// pieces sampled finely, since the end-point moves on a curve between them).
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "varm/virtual_arms.hpp"
+
+namespace varm {
+
+/// Sum of |q_{i+1} - q_i| (Euclidean, rad for revolute joints); 0 for fewer than two waypoints.
+double joint_path_length(const std::vector<Eigen::VectorXd>& path);
+
+/// Length of the end-point's trace, m: every piece is sampled so that no
+/// point of the arm moves more than `spacing` (> 0, m) between samples
+/// (motion_bound of path_check.hpp).
+double end_point_path_length(const VirtualArms& arms, const std::vector<Eigen::VectorXd>& path,
+                             double spacing = 0.002);
+
+}  // namespace varm

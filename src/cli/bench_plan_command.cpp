@@ -1,0 +1,180 @@
+// varm bench-plan DIR: every scenario of a folder with every planner; a table
+// per planner and scene family, JSON lines, and a plot of success against time.
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "varm/error.hpp"
+#include "varm/hybrid_planner.hpp"
+#include "varm/io/bench_report.hpp"
+#include "varm/io/obstacles_io.hpp"
+#include "varm/io/output.hpp"
+#include "varm/io/planner_io.hpp"
+#include "varm/io/scenario.hpp"
+#include "varm/null_space_planner.hpp"
+#include "varm/path_metrics.hpp"
+
+namespace varm::cli {
+namespace {
+
+// The scene family: the file name up to its first '-' ("wall-03.yaml" -> "wall").
+std::string family_of(const std::filesystem::path& file) {
+  const std::string stem = file.stem().string();
+  return stem.substr(0, stem.find('-'));
+}
+
+io::BenchRecord run_one(const std::string& planner, const io::Scenario& s, const Obstacles& obstacles,
+                        const PlannerOptions& options, double time_limit, unsigned seed) {
+  io::BenchRecord rec;
+  rec.planner = planner;
+  rec.links = s.arms.dof();
+  rec.obstacles = obstacles.size();
+  PlanResult r;
+  if (planner == "local") {
+    r = plan(s.arms, obstacles, s.start, s.goal, options);
+    rec.status = to_string(r.status);
+  } else if (planner == "null_space") {
+    r = plan_null_space(s.arms, obstacles, s.start, s.goal, null_space_options(options));
+    rec.status = to_string(r.status);
+  } else {
+    HybridOptions h;
+    h.local = options;
+    h.time_limit = time_limit;
+    h.seed = seed;
+    h.local_first = planner == "hybrid";
+    if (!h.local_first) h.global.algorithm = parse_global_algorithm(planner, "--planners");
+    const HybridResult hr = plan_hybrid(s.arms, obstacles, s.start, s.goal, h);
+    r = hr.plan;
+    rec.status = to_string(hr.status);
+    for (const PhaseInfo& p : hr.phases)
+      if (p.name == "goal_configurations") rec.goal_ms = p.time_ms;
+  }
+  rec.success = r.reached;
+  rec.time_ms = r.time_ms;
+  PathCheckOptions check;
+  check.resolution = options.check_resolution;
+  check.collision = {options.link_radius, options.self_collision};
+  rec.check_passed = check_path(s.arms, obstacles, r.path, check).collision_free;
+  if (rec.success) {
+    rec.joint_length = joint_path_length(r.path);
+    rec.end_length = end_point_path_length(s.arms, r.path);
+    rec.min_clearance = r.min_clearance;
+  }
+  return rec;
+}
+
+void progress(size_t done, size_t total, const std::string& what) {
+  const int width = 30;
+  const int filled = total ? static_cast<int>(width * done / total) : width;
+  std::fprintf(stderr, "\r[%s%s] %zu/%zu %-40.40s", std::string(static_cast<size_t>(filled), '#').c_str(),
+               std::string(static_cast<size_t>(width - filled), ' ').c_str(), done, total, what.c_str());
+  if (done == total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+Command add_bench_plan_command(CLI::App& app) {
+  struct Args {
+    std::string dir;
+    std::vector<std::string> planners = {"local", "null_space", "rrt_connect", "hybrid"};
+    double time_limit = 2.0;
+    int runs = 1;
+    unsigned seed = 1;
+    std::string table, jsonl, svg;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench-plan", "Runs every scenario of a folder with every planner; a table per planner and scene family");
+  cmd->add_option("DIR", args->dir, "Folder of scenario files (*.yaml, *.json); family = name up to '-'")
+      ->required();
+  cmd->add_option("--planners", args->planners,
+                  "Planners: local, null_space, hybrid, and OMPL alone: rrt_connect, prm, kpiece1, bitrrt, rrt")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--time-limit", args->time_limit, "Time limit of the global and hybrid planners per run, s")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--runs", args->runs, "Runs per planner and scene (seeds seed, seed+1, ...)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "First seed")->capture_default_str();
+  cmd->add_option("--table", args->table, "Write the Markdown table here (it is printed on stdout anyway)");
+  cmd->add_option("--jsonl", args->jsonl, "Write one JSON record per run here");
+  cmd->add_option("--svg", args->svg, "Write the plot of success against time here");
+  return {cmd, [args] {
+            for (const std::string& p : args->planners)
+              if (p != "local" && p != "null_space" && p != "hybrid") parse_global_algorithm(p, "--planners");
+            namespace fs = std::filesystem;
+            std::error_code ec;
+            if (!fs::is_directory(args->dir, ec))
+              throw InputError("DIR", "a folder of scenario files", "\"" + args->dir + "\"");
+            std::vector<fs::path> files;
+            for (const auto& e : fs::directory_iterator(args->dir)) {
+              const std::string ext = e.path().extension().string();
+              if (e.is_regular_file() && (ext == ".yaml" || ext == ".yml" || ext == ".json"))
+                files.push_back(e.path());
+            }
+            std::sort(files.begin(), files.end());
+            if (files.empty()) throw InputError("DIR", "scenario files (*.yaml, *.yml, *.json)", "none in " + args->dir);
+            // Read everything first: a bad file stops the run before any planning.
+            struct Scene {
+              io::Scenario s;
+              Obstacles obstacles;
+              PlannerOptions options;
+              std::string family;
+            };
+            std::vector<Scene> scenes;
+            for (const fs::path& f : files) {
+              io::Scenario s = io::load_scenario(f.string());
+              Obstacles o = io::read_obstacles(s.obstacles);
+              PlannerOptions p = io::read_planner_options(s.planner);
+              scenes.push_back({std::move(s), std::move(o), p, family_of(f)});
+            }
+            const bool tty = isatty(fileno(stderr)) != 0;
+            const size_t total = scenes.size() * args->planners.size() * static_cast<size_t>(args->runs);
+            std::vector<io::BenchRecord> records;
+            std::string jsonl;
+            for (const Scene& sc : scenes)
+              for (int run = 0; run < args->runs; ++run)
+                for (const std::string& planner : args->planners) {
+                  if (tty) progress(records.size(), total, sc.s.name + " " + planner);
+                  io::BenchRecord rec = run_one(planner, sc.s, sc.obstacles, sc.options, args->time_limit,
+                                                args->seed + static_cast<unsigned>(run));
+                  rec.scene = sc.s.name;
+                  rec.family = sc.family;
+                  jsonl += io::bench_record_json(rec);
+                  records.push_back(std::move(rec));
+                }
+            if (tty) progress(records.size(), total, "done");
+            const std::string table = io::bench_table(records);
+            std::vector<std::pair<std::string, std::string>> out;
+            if (!args->table.empty()) out.emplace_back(args->table, table);
+            if (!args->jsonl.empty()) out.emplace_back(args->jsonl, jsonl);
+            if (!args->svg.empty()) out.emplace_back(args->svg, io::bench_svg(records, 1000 * args->time_limit));
+            std::vector<std::string> written;
+            try {
+              for (const auto& [path, text] : out) {
+                io::write_file_atomically(path, text);
+                written.push_back(path);
+              }
+            } catch (...) {
+              for (const auto& path : written) std::remove(path.c_str());
+              throw;
+            }
+            std::cout << table;
+            int rejected = 0;
+            for (const io::BenchRecord& r : records) rejected += r.success && !r.check_passed;
+            // Exit 1 when a planner reported a success that the final check rejects.
+            return rejected == 0 ? 0 : 1;
+          }};
+}
+
+}  // namespace varm::cli

@@ -1,0 +1,121 @@
+#include "varm/goal_configurations.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "varm/error.hpp"
+#include "varm/inverse_kinematics.hpp"
+#include "varm/kinematics.hpp"
+
+namespace varm {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+void require(bool ok, const char* name, const std::string& expected, double found) {
+  if (!ok) throw InputError(std::string("goals.") + name, expected, format_number(found));
+}
+
+// Angles of revolute joints without limits are periodic: bring them to [-pi, pi].
+void normalise(const Chain& chain, Eigen::VectorXd& q) {
+  for (int k = 0; k < chain.dof(); ++k) {
+    const LinkSpec& link = chain.link(k);
+    if (link.limits) {
+      q[k] = std::clamp(q[k], link.limits->lower, link.limits->upper);
+    } else if (link.joint == JointType::Revolute) {
+      q[k] = std::remainder(q[k], 2 * kPi);
+    }
+  }
+}
+
+}  // namespace
+
+void validate(const GoalConfigurationOptions& o) {
+  require(o.count >= 1 && o.count <= 1000, "count", "an integer from 1 to 1000", o.count);
+  require(o.max_seeds >= 1 && o.max_seeds <= 100000, "max_seeds", "an integer from 1 to 100000", o.max_seeds);
+  require(o.max_iterations >= 1 && o.max_iterations <= 100000, "max_iterations", "an integer from 1 to 100000",
+          o.max_iterations);
+  require(o.tolerance > 0 && std::isfinite(o.tolerance), "tolerance", "a positive number", o.tolerance);
+  require(o.max_step > 0 && std::isfinite(o.max_step), "max_step", "a positive number", o.max_step);
+  require(o.min_clearance > 0 && std::isfinite(o.min_clearance), "min_clearance", "a positive number",
+          o.min_clearance);
+  require(o.min_separation >= 0 && std::isfinite(o.min_separation), "min_separation", "a non-negative number",
+          o.min_separation);
+}
+
+GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles& obstacles,
+                                       const Eigen::VectorXd& start, const Eigen::Vector2d& goal,
+                                       const GoalConfigurationOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  validate(o);
+  const int m = arms.dof();
+  if (start.size() != m) throw InputError("start", std::to_string(m) + " joint values", std::to_string(start.size()));
+  if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
+  if (!goal.allFinite()) throw InputError("goal", "finite coordinates", "a non-finite value");
+  const Task& task = arms.task();
+  if (!arms.chain().is_planar() || task.size() != 2 || task.axis(0) != TaskAxis::X || task.axis(1) != TaskAxis::Y)
+    throw InputError("task", "[x, y] on a planar arm", "another task");
+  for (const Eigen::VectorXd& s : o.extra_seeds)
+    if (s.size() != m || !s.allFinite())
+      throw InputError("goals.extra_seeds", std::to_string(m) + " finite joint values", "another vector");
+
+  // The end-point alone: the minimum-norm step of eq. (13) with W = I.
+  const VirtualArms tip(arms.chain(), {}, Task::planar_xy());
+  KinematicsData tip_data(tip), arm_data(arms);
+  VirtualArmSolver solver(2, m);
+  const Eigen::VectorXd weights = Eigen::VectorXd::Ones(2);
+  Eigen::VectorXd dx_star(2), dx(2), dq(m), q(m);
+  std::mt19937 rng(o.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> normal(0.0, 0.6);
+  auto random_seed = [&](bool near_start) {
+    Eigen::VectorXd s(m);
+    for (int k = 0; k < m; ++k) {
+      const auto& lim = arms.chain().link(k).limits;
+      const double lo = lim ? lim->lower : -kPi, hi = lim ? lim->upper : kPi;
+      s[k] = near_start ? start[k] + normal(rng) : lo + (hi - lo) * unit(rng);
+    }
+    return s;
+  };
+
+  GoalConfigurations out;
+  const int seeds = o.max_seeds + static_cast<int>(o.extra_seeds.size());
+  for (int i = 0; i < seeds && static_cast<int>(out.configurations.size()) < o.count; ++i) {
+    const int extra = static_cast<int>(o.extra_seeds.size());
+    if (i < extra) q = o.extra_seeds[static_cast<size_t>(i)];
+    else if (i == extra) q = start;
+    else q = random_seed((i - extra) % 2 == 1);
+    normalise(arms.chain(), q);
+    ++out.seeds_tried;
+    bool converged = false;
+    for (int it = 0; it < o.max_iterations; ++it) {
+      compute_kinematics(tip, q, tip_data);
+      dx_star = goal - tip_data.points.col(0).head<2>();
+      const double e = dx_star.norm();
+      if (e <= o.tolerance) {
+        converged = true;
+        break;
+      }
+      if (e > o.max_step) dx_star *= o.max_step / e;
+      solver.solve(tip_data.jacobian, weights, dx_star, dq, dx);  // eq. (11), (13)
+      if (!dq.allFinite()) break;
+      q += dq;
+      normalise(arms.chain(), q);
+    }
+    if (!converged) continue;
+    ++out.converged;
+    compute_positions(arms, q, arm_data);
+    if (!(clearance(arms, obstacles, arm_data, o.collision) > o.min_clearance)) continue;
+    const bool distinct = std::none_of(out.configurations.begin(), out.configurations.end(),
+                                       [&](const Eigen::VectorXd& c) {
+                                         return (c - q).cwiseAbs().maxCoeff() <= o.min_separation;
+                                       });
+    if (distinct) out.configurations.push_back(q);
+  }
+  out.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace varm

@@ -1,0 +1,189 @@
+#include "varm/null_space_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <Eigen/QR>
+
+#include "varm/collision.hpp"
+#include "varm/error.hpp"
+#include "varm/kinematics.hpp"
+#include "varm/path_check.hpp"
+
+namespace varm {
+namespace {
+
+void require(bool ok, const char* name, const std::string& expected, double found) {
+  if (!ok) throw InputError(std::string("null_space.") + name, expected, format_number(found));
+}
+
+}  // namespace
+
+NullSpaceOptions null_space_options(const PlannerOptions& p) {
+  NullSpaceOptions o;
+  o.step = p.step;
+  o.max_point_step = p.max_point_step;
+  o.activation_distance = p.search_radius;
+  o.goal_tolerance = p.goal_tolerance;
+  o.margin = p.margin;
+  o.max_steps = p.max_steps;
+  o.max_halvings = p.max_halvings;
+  o.deadlock_steps = p.deadlock_steps;
+  o.deadlock_progress = p.deadlock_progress;
+  o.self_collision = p.self_collision;
+  o.link_radius = p.link_radius;
+  o.check_resolution = p.check_resolution;
+  return o;
+}
+
+void validate(const NullSpaceOptions& o) {
+  auto positive = [](double v) { return v > 0 && std::isfinite(v); };
+  auto non_negative = [](double v) { return v >= 0 && std::isfinite(v); };
+  require(positive(o.step), "step", "a positive number", o.step);
+  require(positive(o.max_point_step), "max_point_step", "a positive number", o.max_point_step);
+  require(positive(o.activation_distance), "activation_distance", "a positive number", o.activation_distance);
+  require(positive(o.gain), "gain", "a positive number", o.gain);
+  require(positive(o.goal_tolerance), "goal_tolerance", "a positive number", o.goal_tolerance);
+  require(non_negative(o.margin), "margin", "a non-negative number", o.margin);
+  require(o.max_steps >= 1 && o.max_steps <= 1000000, "max_steps", "an integer from 1 to 1000000", o.max_steps);
+  require(o.max_halvings >= 0 && o.max_halvings <= 30, "max_halvings", "an integer from 0 to 30", o.max_halvings);
+  require(o.deadlock_steps >= 1, "deadlock_steps", "a positive integer", o.deadlock_steps);
+  require(non_negative(o.deadlock_progress), "deadlock_progress", "a non-negative number", o.deadlock_progress);
+  require(non_negative(o.link_radius), "link_radius", "a non-negative number", o.link_radius);
+  require(positive(o.check_resolution), "check_resolution", "a positive number", o.check_resolution);
+}
+
+Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& now, const Clearance& nearest,
+                                const Eigen::Vector2d& goal, const NullSpaceOptions& o) {
+  const int m = arms.dof(), n = arms.num_points();
+  // The primary task: the end-point toward the goal.
+  const Eigen::Vector2d e = goal - now.points.col(n - 1).head<2>();
+  const double dg = e.norm();
+  const Eigen::Vector2d dxe = dg > 0 ? Eigen::Vector2d(e * std::min(1.0, o.step / dg)) : Eigen::Vector2d::Zero();
+  const Eigen::MatrixXd je = now.jacobian.bottomRows(2);
+  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod_e(je);
+  const Eigen::MatrixXd je_pinv = cod_e.pseudoInverse();
+  Eigen::VectorXd dq = je_pinv * dxe;
+  // The secondary task: the point nearest an obstacle, away from it, in the null space.
+  if (!(nearest.distance < o.activation_distance) || nearest.link < 0) return dq;
+  const Eigen::Vector2d away = nearest.on_link - nearest.on_other;
+  const double len = away.norm();
+  if (!(len > 0)) return dq;
+  const Eigen::Vector2d dxo =
+      away / len * o.gain * o.step * (o.activation_distance - nearest.distance) / o.activation_distance;
+  Eigen::MatrixXd jo = Eigen::MatrixXd::Zero(2, m);  // the Jacobian of the nearest point, on its link
+  for (int j = 0; j <= nearest.link; ++j) {
+    const Eigen::Vector2d r = nearest.on_link - now.joint_positions.col(j).head<2>();
+    if (arms.chain().link(j).joint == JointType::Revolute)
+      jo.col(j) = now.joint_axes(2, j) * Eigen::Vector2d(-r.y(), r.x());
+    else
+      jo.col(j) = now.joint_axes.col(j).head<2>();
+  }
+  const Eigen::MatrixXd null = Eigen::MatrixXd::Identity(m, m) - je_pinv * je;
+  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod_o(jo * null);
+  // [Jo N]^+ (dxo - Jo Je^+ dxe); its range lies in the null space of Je.
+  dq += null * cod_o.solve(dxo - jo * dq);
+  return dq;
+}
+
+PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
+                           const Eigen::Vector2d& goal, const NullSpaceOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  validate(o);
+  const int m = arms.dof(), n = arms.num_points();
+  if (start.size() != m) throw InputError("start", std::to_string(m) + " joint values", std::to_string(start.size()));
+  if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
+  if (!goal.allFinite()) throw InputError("goal", "finite coordinates", "a non-finite value");
+  const Task& task = arms.task();
+  if (!arms.chain().is_planar() || task.size() != 2 || task.axis(0) != TaskAxis::X || task.axis(1) != TaskAxis::Y)
+    throw InputError("task", "[x, y] on a planar arm (the planner works on planar positions)", "another task");
+
+  const CollisionOptions copt{o.link_radius, o.self_collision};
+  KinematicsData now(arms), trial(arms);
+  Eigen::VectorXd q = start, dq(m), q_trial(m), dx(arms.rows());
+
+  PlanResult result;
+  result.path.push_back(q);
+  compute_kinematics(arms, q, now);
+  auto end_point = [&](const KinematicsData& d) { return Eigen::Vector2d(d.points.col(n - 1).head<2>()); };
+  result.end_error = (goal - end_point(now)).norm();
+  double best = result.end_error;
+  int last_progress = 0;
+  Clearance c_now = arm_clearance(arms, obstacles, now, copt);
+  if (!(c_now.distance > 0)) {
+    result.status = PlanStatus::StartInCollision;
+  } else {
+    for (;;) {
+      const Eigen::Vector2d e = goal - end_point(now);
+      result.end_error = e.norm();
+      if (result.end_error <= o.goal_tolerance) {
+        result.status = PlanStatus::Reached;
+        break;
+      }
+      dq = null_space_step(arms, now, c_now, goal, o);
+      if (!dq.allFinite()) {
+        result.status = PlanStatus::Numerical;
+        break;
+      }
+      dx = now.jacobian * dq;
+      double largest = 0.0;
+      for (int i = 0; i < n; ++i) largest = std::max(largest, dx.segment<2>(2 * i).norm());
+      if (largest > o.max_point_step) dq *= o.max_point_step / largest;
+      bool moved = false;
+      Clearance c_trial;
+      for (int h = 0; h <= o.max_halvings; ++h, dq *= 0.5) {
+        q_trial = q + dq;
+        for (int k = 0; k < m; ++k) {
+          const auto& lim = arms.chain().link(k).limits;
+          if (lim) q_trial[k] = std::clamp(q_trial[k], lim->lower, lim->upper);
+        }
+        compute_positions(arms, q_trial, trial);
+        c_trial = arm_clearance(arms, obstacles, trial, copt);
+        const double c = c_trial.distance;
+        if (c > 0 && !(c < o.margin && c < c_now.distance)) {
+          moved = true;
+          break;
+        }
+        ++result.halvings;
+      }
+      if (!moved) {
+        result.status = PlanStatus::Collision;
+        break;
+      }
+      q = q_trial;
+      compute_kinematics(arms, q, now);
+      c_now = c_trial;
+      ++result.steps;
+      result.path.push_back(q);
+      const double dg = (goal - end_point(now)).norm();
+      result.end_error = dg;
+      if (dg <= o.goal_tolerance) {
+        result.status = PlanStatus::Reached;
+        break;
+      }
+      if (dg < best - o.deadlock_progress) {
+        best = dg;
+        last_progress = result.steps;
+      } else if (result.steps - last_progress >= o.deadlock_steps) {
+        result.status = PlanStatus::Deadlock;
+        break;
+      }
+      if (result.steps >= o.max_steps) {
+        result.status = PlanStatus::StepLimit;
+        break;
+      }
+    }
+  }
+  PathCheckOptions check;
+  check.resolution = o.check_resolution;
+  check.collision = copt;
+  result.check = check_path(arms, obstacles, result.path, check);
+  result.min_clearance = result.check.min_clearance;
+  if (result.status == PlanStatus::Reached && !result.check.collision_free) result.status = PlanStatus::PathInCollision;
+  result.reached = result.status == PlanStatus::Reached;
+  result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace varm

@@ -1,0 +1,40 @@
+#include "varm/path_metrics.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "varm/kinematics.hpp"
+#include "varm/path_check.hpp"
+
+namespace varm {
+
+double joint_path_length(const std::vector<Eigen::VectorXd>& path) {
+  double length = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  return length;
+}
+
+double end_point_path_length(const VirtualArms& arms, const std::vector<Eigen::VectorXd>& path, double spacing) {
+  assert(spacing > 0);
+  if (path.size() < 2) return 0.0;
+  KinematicsData data(arms);
+  const int tip = arms.num_points() - 1;
+  compute_positions(arms, path[0], data);
+  Eigen::Vector2d last = data.points.col(tip).head<2>();
+  double length = 0.0;
+  for (size_t w = 0; w + 1 < path.size(); ++w) {
+    const Eigen::VectorXd& a = path[w];
+    const Eigen::VectorXd& b = path[w + 1];
+    const int samples = std::max(1, static_cast<int>(std::ceil(motion_bound(arms, a, b) / spacing)));
+    for (int s = 1; s <= samples; ++s) {
+      compute_positions(arms, a + (b - a) * (static_cast<double>(s) / samples), data);
+      const Eigen::Vector2d p = data.points.col(tip).head<2>();
+      length += (p - last).norm();
+      last = p;
+    }
+  }
+  return length;
+}
+
+}  // namespace varm
