@@ -124,6 +124,19 @@ TEST(Simulation, TorqueIsHeldOverTheControlPeriod) {
   EXPECT_EQ((data.qd - qd).cwiseAbs().maxCoeff(), 0.0);
 }
 
+TEST(Simulation, HalvingTheIntegrationStepBarelyChangesTheRun) {
+  // Same control period, held torques: only the RK4 error differs, O(h^4).
+  SimulationOptions fine, coarse;
+  fine.duration = coarse.duration = 1.0;
+  fine.step = 0.00025;
+  const SimulationResult a = simulate(paper_simulation(coarse), paper_start());
+  const SimulationResult b = simulate(paper_simulation(fine), paper_start());
+  ASSERT_EQ(a.trajectory.samples, b.trajectory.samples);
+  const double moved = (a.final_q - paper_start()).norm();
+  EXPECT_GT(moved, 0.1);
+  EXPECT_LT((a.trajectory.q - b.trajectory.q).cwiseAbs().maxCoeff(), 1e-6 * moved);
+}
+
 TEST(Simulation, ReachesTheGoalAndComesToRest) {
   const Simulation sim = paper_simulation();
   const SimulationResult r = simulate(sim, paper_start());
