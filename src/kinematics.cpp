@@ -100,51 +100,54 @@ void compute_kinematics(const VirtualArms& arms, const Eigen::Ref<const Eigen::V
   Eigen::MatrixXd& J = data.jacobian;
   // Eq. (1)-(3): row block i is J_i. Column j of a point on link k (0-based,
   // j <= k) is [z_j x (x_i - p_j); z_j] for a revolute joint and [z_j; 0] for
-  // a prismatic one; columns j > k are zero.
+  // a prismatic one; columns j > k are zero. J is filled column by column, so
+  // that the writes are contiguous (column-major storage).
   if (chain.is_planar()) {
     // In the plane: [vx, vy, wz] = a_j [-(y_i - y_j), x_i - x_j, 1] for a
     // revolute joint about a_j z, and [axis_x, axis_y, 0] for a prismatic one.
     int comp[6];
-    for (int r = 0; r < l; ++r) comp[r] = static_cast<int>(task.axis(r)) == 5 ? 2 : static_cast<int>(task.axis(r));
-    for (int i = 0; i < arms.num_points(); ++i) {
-      const int k = arms.point(i).link0;
-      const double xi = data.points(0, i), yi = data.points(1, i);
-      const int r0 = i * l;
-      for (int j = 0; j <= k; ++j) {
-        double v[3];
-        if (chain.link(j).joint == JointType::Revolute) {
-          const double az = chain.link(j).axis.z();
-          v[0] = -az * (yi - data.joint_positions(1, j));
-          v[1] = az * (xi - data.joint_positions(0, j));
-          v[2] = az;
-        } else {
-          v[0] = data.joint_axes(0, j);
-          v[1] = data.joint_axes(1, j);
-          v[2] = 0.0;
+    for (int r = 0; r < l; ++r)
+      comp[r] = task.axis(r) == TaskAxis::RZ ? 2 : static_cast<int>(task.axis(r));
+    for (int j = 0; j < m; ++j) {
+      const LinkSpec& link = chain.link(j);
+      const bool revolute = link.joint == JointType::Revolute;
+      const double az = link.axis.z();
+      const double xj = data.joint_positions(0, j), yj = data.joint_positions(1, j);
+      double* col = J.col(j).data();
+      for (int i = 0; i < arms.num_points(); ++i) {
+        double v[3] = {0.0, 0.0, 0.0};
+        if (arms.point(i).link0 >= j) {
+          if (revolute) {
+            v[0] = -az * (data.points(1, i) - yj);
+            v[1] = az * (data.points(0, i) - xj);
+            v[2] = az;
+          } else {
+            v[0] = data.joint_axes(0, j);
+            v[1] = data.joint_axes(1, j);
+          }
         }
-        for (int r = 0; r < l; ++r) J(r0 + r, j) = v[comp[r]];
+        for (int r = 0; r < l; ++r) col[i * l + r] = v[comp[r]];
       }
-      if (k + 1 < m) J.block(r0, k + 1, l, m - k - 1).setZero();
     }
     return;
   }
-  for (int i = 0; i < arms.num_points(); ++i) {
-    const int k = arms.point(i).link0;
-    const Eigen::Vector3d x = data.points.col(i);
-    const int r0 = i * l;
-    for (int j = 0; j <= k; ++j) {
-      const Eigen::Vector3d z = data.joint_axes.col(j);
-      Eigen::Matrix<double, 6, 1> col;
-      if (chain.link(j).joint == JointType::Revolute) {
-        col.head<3>() = z.cross(x - data.joint_positions.col(j));
-        col.tail<3>() = z;
-      } else {
-        col.head<3>() = z;
-        col.tail<3>().setZero();
+  for (int j = 0; j < m; ++j) {
+    const bool revolute = chain.link(j).joint == JointType::Revolute;
+    const Eigen::Vector3d z = data.joint_axes.col(j);
+    const Eigen::Vector3d p = data.joint_positions.col(j);
+    double* col = J.col(j).data();
+    for (int i = 0; i < arms.num_points(); ++i) {
+      Eigen::Matrix<double, 6, 1> twist = Eigen::Matrix<double, 6, 1>::Zero();
+      if (arms.point(i).link0 >= j) {
+        if (revolute) {
+          twist.head<3>() = z.cross(data.points.col(i) - p);
+          twist.tail<3>() = z;
+        } else {
+          twist.head<3>() = z;
+        }
       }
-      for (int r = 0; r < l; ++r) J(r0 + r, j) = col[static_cast<int>(task.axis(r))];
+      for (int r = 0; r < l; ++r) col[i * l + r] = twist[static_cast<int>(task.axis(r))];
     }
-    if (k + 1 < m) J.block(r0, k + 1, l, m - k - 1).setZero();
   }
 }
 

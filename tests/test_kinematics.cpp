@@ -121,6 +121,8 @@ TEST(Kinematics, JacobianMatchesKdlOnJointsAndTip) {
 
 TEST(Kinematics, ForceMappingAgreesWithVirtualWork) {
   // Eq. (4): tau = J^T F_v, so F_v . dX = tau . dtheta for a small step dtheta.
+  // dX is taken as a central difference, (X(q + dq) - X(q - dq)) / 2, so the
+  // two sides agree to third order in |dq|.
   std::mt19937 rng(4);
   for (bool planar : {true, false}) {
     const int links = 9;
@@ -128,22 +130,23 @@ TEST(Kinematics, ForceMappingAgreesWithVirtualWork) {
     const VirtualArms arms(chain, random_points(rng, links, 6, planar),
                            planar ? Task::planar_xy() : Task::spatial_xyz());
     const Eigen::VectorXd q = random_q(rng, links);
-    KinematicsData data(arms), moved(arms);
+    KinematicsData data(arms), plus(arms), minus(arms);
     compute_kinematics(arms, q, data);
-    const Eigen::VectorXd f = Eigen::VectorXd::Random(arms.rows());
+    const Eigen::VectorXd f = random_q(rng, arms.rows(), 1.0);
     Eigen::VectorXd tau(links);
     joint_forces(data, f, tau);
-    const Eigen::VectorXd dq = 1e-7 * Eigen::VectorXd::Random(links);
-    compute_positions(arms, q + dq, moved);
+    const Eigen::VectorXd dq = random_q(rng, links, 1e-5);
+    compute_positions(arms, q + dq, plus);
+    compute_positions(arms, q - dq, minus);
     double work_points = 0;
     const int l = arms.task_dim();
     for (int i = 0; i < arms.num_points(); ++i)
       for (int r = 0; r < l; ++r) {
         const int a = static_cast<int>(arms.task().axis(r));
-        work_points += f[i * l + r] * (moved.points(a, i) - data.points(a, i));
+        work_points += f[i * l + r] * (plus.points(a, i) - minus.points(a, i)) / 2;
       }
     const double work_joints = tau.dot(dq);
-    EXPECT_NEAR(work_points, work_joints, 1e-6 * std::abs(work_joints) + 1e-18);
+    EXPECT_NEAR(work_points, work_joints, 1e-7 * tau.norm() * dq.norm());
   }
 }
 
