@@ -78,42 +78,65 @@ class ClearanceChecker : public ob::StateValidityChecker {
   mutable Eigen::VectorXd q_;
 };
 
-// A straight motion is valid when check_path accepts it: the same sampling as
-// the final check, so that an accepted path passes it.
+// A straight motion is valid when check_path would accept it: the same
+// samples (conservative advancement from the clearance at its start, see
+// PathCheckOptions::resolution), but it stops at the first sample that fails,
+// where check_path goes on to measure the whole piece.
 class CheckPathMotionValidator : public ob::MotionValidator {
  public:
   CheckPathMotionValidator(const ob::SpaceInformationPtr& si, const VirtualArms& arms,
                            const Obstacles& obstacles, const PathCheckOptions& check)
-      : ob::MotionValidator(si), arms_(arms), obstacles_(obstacles), check_(check), piece_(2) {}
+      : ob::MotionValidator(si), arms_(arms), obstacles_(obstacles), check_(check), data_(arms),
+        a_(arms.dof()), b_(arms.dof()), q_(arms.dof()) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    piece_[0] = to_eigen(s1, arms_.dof());
-    piece_[1] = to_eigen(s2, arms_.dof());
-    const bool ok = check_path(arms_, obstacles_, piece_, check_).collision_free;
+    double last = 0.0;
+    const bool ok = advance(s1, s2, last);
     if (ok) ++valid_; else ++invalid_;
     return ok;
   }
   bool checkMotion(const ob::State* s1, const ob::State* s2,
                    std::pair<ob::State*, double>& last_valid) const override {
-    if (checkMotion(s1, s2)) return true;
-    // Bisect for the last valid fraction (only some planners ask for it).
-    double lo = 0.0, hi = 1.0;
-    const Eigen::VectorXd a = to_eigen(s1, arms_.dof()), b = to_eigen(s2, arms_.dof());
-    for (int i = 0; i < 20; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      piece_[0] = a;
-      piece_[1] = a + (b - a) * mid;
-      if (check_path(arms_, obstacles_, piece_, check_).collision_free) lo = mid; else hi = mid;
+    double last = 0.0;
+    const bool ok = advance(s1, s2, last);
+    if (ok) {
+      ++valid_;
+      return true;
     }
-    if (last_valid.first != nullptr) from_eigen(a + (b - a) * lo, last_valid.first);
-    last_valid.second = lo;
+    ++invalid_;
+    if (last_valid.first != nullptr) from_eigen(a_ + (b_ - a_) * last, last_valid.first);
+    last_valid.second = last;
     return false;
   }
 
  private:
+  // True when every sample has a clearance above the resolution; `last` is
+  // the fraction of the last sample that passed.
+  bool advance(const ob::State* s1, const ob::State* s2, double& last) const {
+    const double res = check_.resolution;
+    a_ = to_eigen(s1, arms_.dof());
+    b_ = to_eigen(s2, arms_.dof());
+    compute_positions(arms_, a_, data_);
+    double c = clearance(arms_, obstacles_, data_, check_.collision);
+    if (!(c > res)) return false;
+    const double bound = motion_bound(arms_, a_, b_);
+    double s = 0.0;
+    while (s < 1.0) {
+      const double motion = std::max(res, 0.5 * (c - res));
+      s = bound > 0 ? std::min(1.0, s + motion / bound) : 1.0;
+      q_ = a_ + (b_ - a_) * s;
+      compute_positions(arms_, q_, data_);
+      c = clearance(arms_, obstacles_, data_, check_.collision);
+      if (!(c > res)) return false;
+      last = s;
+    }
+    return true;
+  }
+
   const VirtualArms& arms_;
   const Obstacles& obstacles_;
   PathCheckOptions check_;
-  mutable std::vector<Eigen::VectorXd> piece_;
+  mutable KinematicsData data_;
+  mutable Eigen::VectorXd a_, b_, q_;
 };
 
 ob::PlannerPtr make_planner(GlobalAlgorithm a, const ob::SpaceInformationPtr& si, double range) {
@@ -256,10 +279,13 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const Obstacles& obstacles
   ob::PlannerPtr planner = make_planner(o.algorithm, si, o.range);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_limit));
+  const auto seconds = [](double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); };
+  const auto deadline = t0 + seconds(o.time_limit);
+  // Keep the shortening's share of the time when there is room for it.
+  const auto plan_deadline = o.simplify && o.time_limit > 4 * o.simplify_time ? deadline - seconds(o.simplify_time) : deadline;
   const auto t_plan = Clock::now();
   const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(
-      std::max(1e-6, std::chrono::duration<double>(deadline - Clock::now()).count())));
+      std::max(1e-6, std::chrono::duration<double>(plan_deadline - Clock::now()).count())));
   r.planning_ms = ms_since(t_plan);
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->getSolutionPath())
     return finish(GlobalStatus::Timeout);
@@ -283,7 +309,9 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const Obstacles& obstacles
     const auto t_simplify = Clock::now();
     const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
     og::PathSimplifier simplifier(si);
-    if (left > 0) simplifier.simplify(path, std::min(o.simplify_time, left));
+    // Not even one round past the time limit: a round on a long path can take long.
+    if (left > 0)
+      simplifier.simplify(path, ob::timedPlannerTerminationCondition(std::min(o.simplify_time, left)), false);
     r.simplify_ms = ms_since(t_simplify);
   }
   for (size_t i = 0; i < path.getStateCount(); ++i) r.path.push_back(to_eigen(path.getState(i), m));

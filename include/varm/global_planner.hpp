@@ -28,10 +28,14 @@ GlobalAlgorithm parse_global_algorithm(const std::string& name, const std::strin
 
 struct GlobalPlannerOptions {
   GlobalAlgorithm algorithm = GlobalAlgorithm::RRTConnect;
-  double time_limit = 1.0;  ///< s, > 0: planning (and shortening) stops then
-  double range = 0.0;       ///< rad, >= 0: the planner's step length (0: OMPL's default)
+  double time_limit = 1.0;  ///< s, > 0: planning and shortening stop then (the last simplify_time is kept for shortening)
+  /// rad, >= 0: the planner's step length (0: OMPL's default, 0.2 of the
+  /// space's extent, which is several radians for many joints). 0.5 was
+  /// the fastest of 0, 0.2, 0.5 and 1 on six benchmark scenes (one run each).
+  double range = 0.5;
   bool simplify = true;     ///< shorten the path (PathSimplifier) when one is found
-  /// s, > 0: at most this much of the time limit goes to shortening.
+  /// s, > 0: at most this much of the time limit goes to shortening (stopped
+  /// there, even within a round of PathSimplifier::simplify).
   double simplify_time = 0.05;
   /// rad, > 0: a planner that only gets near a goal configuration (KPIECE1)
   /// counts when it is this close; the goal configuration is then appended.
