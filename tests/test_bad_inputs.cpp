@@ -1,0 +1,290 @@
+// A catalogue of bad inputs across `varm solve`, `varm plan` and `varm simulate`
+// (issue 6): every one exits 2 with one message on stderr that names the
+// problem ("expected ...") and where it is (the field path, the file, the
+// line), prints nothing on stdout and leaves no output file behind, not even a
+// temporary one. The solve cases of tests/test_solve_request.cpp are not
+// repeated here; the scenario cases run on both plan and simulate.
+
+#include <dirent.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <fstream>
+#include <cctype>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "support/run_cli.hpp"
+
+namespace varm {
+namespace {
+
+using test::run_varm;
+using test::temp_dir;
+using test::temp_file;
+
+// A valid scenario for both plan and simulate: three links, two virtual
+// points, one obstacle of every kind, all far from the arm and the goal.
+const std::string kScenario = R"(name: catalogue
+arm:
+  planar:
+    links: {count: 3, length: 0.4, mass: 0.5, com: 0.2, inertia: 0.0067}
+points:
+  - {link: 1, at: 0.5}
+  - {joint: 2}
+task: [x, y]
+start: [0.3, 0.3, 0.3]
+goal: [0.3, 0.9]
+obstacles:
+  - {circle: {center: [0.9, 0.9], radius: 0.1}}
+  - {polygon: [[-0.8, -0.2], [-0.6, -0.2], [-0.6, 0.0]]}
+  - {segment: [[0.8, -0.5], [1.0, -0.4]]}
+  - {polyline: [[-1.0, 1.0], [-0.8, 1.1], [-0.6, 1.0]]}
+planner: {search_radius: 0.12}
+simulation: {duration: 2}
+)";
+
+// A valid solve request on the same arm and points.
+const std::string kRequest = R"(arm:
+  planar:
+    links: {count: 3, length: 0.4, mass: 0.5, com: 0.2, inertia: 0.0067}
+points:
+  - {link: 1, at: 0.5}
+  - {joint: 2}
+task: [x, y]
+q: [0.3, 0.3, 0.3]
+dx: [0, 0, 0, 0, 0.01, 0]
+)";
+
+// `base` with the first occurrence of `from` replaced by `to`.
+std::string with(const std::string& base, const std::string& from, const std::string& to) {
+  std::string s = base;
+  const size_t at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << "no '" << from << "' in the base text";
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+enum class Kind {
+  Text,            // the file holds `scenario` (plan, simulate) or `request` (solve)
+  MissingFile,     // a path that does not exist
+  Directory,       // a directory instead of a file
+  UnwritableOut,   // a valid input, but --json into a folder that does not exist
+  OutIsDirectory,  // a valid input, but --json names a directory
+};
+
+struct BadInput {
+  std::string name;
+  std::vector<std::string> commands;  // of "solve", "plan", "simulate"
+  std::string scenario, request;      // the file for plan/simulate and for solve
+  std::vector<std::string> message;   // every one must appear in stderr
+  Kind kind = Kind::Text;
+};
+void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
+
+const std::vector<std::string> kScene = {"plan", "simulate"};
+const std::vector<std::string> kAll = {"solve", "plan", "simulate"};
+// Obstacles are read by plan only (simulate has none to avoid).
+const std::vector<std::string> kPlan = {"plan"};
+
+// A change of the scenario, for `commands` (plan and/or simulate).
+BadInput S(std::string name, std::vector<std::string> commands, const std::string& from,
+           const std::string& to, std::vector<std::string> message) {
+  return {std::move(name), std::move(commands), with(kScenario, from, to), "", std::move(message)};
+}
+// The same change of the scenario and of the request, for all three commands.
+BadInput A(std::string name, const std::string& from, const std::string& to,
+           std::vector<std::string> message) {
+  return {std::move(name), kAll, with(kScenario, from, to), with(kRequest, from, to),
+          std::move(message)};
+}
+// The same file for all three commands.
+BadInput R(std::string name, const std::string& text, std::vector<std::string> message) {
+  return {std::move(name), kAll, text, text, std::move(message)};
+}
+// A problem with the paths rather than the content.
+BadInput P(std::string name, std::vector<std::string> commands, Kind kind,
+           std::vector<std::string> message) {
+  return {std::move(name), std::move(commands), kScenario, kRequest, std::move(message), kind};
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::vector<std::string> files_in(const std::string& dir) {
+  std::vector<std::string> names;
+  if (DIR* d = ::opendir(dir.c_str())) {
+    while (const dirent* e = ::readdir(d)) {
+      const std::string n = e->d_name;
+      if (n != "." && n != "..") names.push_back(n);
+    }
+    ::closedir(d);
+  }
+  return names;
+}
+
+class BadInputs : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputs, ExitTwoWithAMessageNamingTheProblemAndNoOutputFile) {
+  const BadInput& b = GetParam();
+  for (const std::string& command : b.commands) {
+    SCOPED_TRACE(command);
+    const std::string& text = command == "solve" ? b.request : b.scenario;
+    const std::string in_dir = temp_dir();
+    std::string input = in_dir + "/input.yaml";
+    if (b.kind == Kind::MissingFile) input = in_dir + "/missing.yaml";
+    else if (b.kind == Kind::Directory) ::mkdir(input.c_str(), 0755);
+    else write_text(input, text);
+
+    // Outputs go to a fresh folder that must still be empty afterwards.
+    const std::string out_dir = temp_dir();
+    std::vector<std::string> args = {command, input};
+    std::string json = out_dir + "/out.json";
+    if (b.kind == Kind::UnwritableOut) json = out_dir + "/no/such/folder/out.json";
+    if (b.kind == Kind::OutIsDirectory) ::mkdir(json.c_str(), 0755);
+    if (command != "solve")
+      args.insert(args.end(), {"--json", json, "--csv", out_dir + "/out.csv", "--svg",
+                               out_dir + "/out.svg"});
+    const test::CliRun r = run_varm(args);
+
+    EXPECT_EQ(r.exit_code, 2) << b.name << ": " << r.err;
+    EXPECT_EQ(r.out, "") << b.name;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << b.name << ": " << r.err;
+    EXPECT_NE(r.err.find("expected"), std::string::npos) << b.name << ": " << r.err;
+    for (const std::string& m : b.message)
+      EXPECT_NE(r.err.find(m), std::string::npos) << b.name << ": no '" << m << "' in " << r.err;
+    std::vector<std::string> left = files_in(out_dir);
+    if (b.kind == Kind::OutIsDirectory) left.erase(std::remove(left.begin(), left.end(), "out.json"), left.end());
+    EXPECT_TRUE(left.empty()) << b.name << ": left " << (left.empty() ? "" : left.front());
+  }
+}
+
+// 5000 nested lists: a parser that recurses without a limit overflows its stack.
+const std::string kNested = [] {
+  std::string s = "arm: ";
+  for (int i = 0; i < 5000; ++i) s += "[";
+  return s + "\n";
+}();
+
+const std::string kSimulation = "simulation: {duration: 2}";
+const std::string kObstacles = kScenario.substr(kScenario.find("obstacles:"), kScenario.find("planner:") - kScenario.find("obstacles:"));
+const std::string kPlanner = "planner: {search_radius: 0.12}";
+const std::string kTriangle = "[[-0.8, -0.2], [-0.6, -0.2], [-0.6, 0.0]]";
+
+const BadInput kCatalogue[] = {
+    // Files and paths.
+    P("missing file", kAll, Kind::MissingFile, {"missing.yaml", "no such file"}),
+    P("directory instead of a file", kAll, Kind::Directory, {"input.yaml", "directory"}),
+    P("unwritable output path", kScene, Kind::UnwritableOut, {"out.json", "writable"}),
+    P("output path is a directory", kScene, Kind::OutIsDirectory, {"out.json", "directory"}),
+    R("binary garbage", std::string("\x7f" "ELF\x02\x01\x00\x00\xff\xfe", 10), {"input.yaml", "binary"}),
+    R("empty file", "", {"input.yaml", "empty"}),
+    R("only a comment", "# nothing here\n", {"input.yaml", "empty"}),
+    R("top level is a list", "- arm\n- start\n", {"input.yaml", "mapping"}),
+    R("deeply nested lists", kNested, {"input.yaml"}),
+    // Syntax.
+    A("unclosed bracket", "task: [x, y]", "task: [x, y", {"input.yaml", "line"}),
+    A("unterminated quote", "task: [x, y]", "task: [\"x, y]", {"input.yaml", "line"}),
+    A("mapping inside a scalar", "task: [x, y]", "task: x: y", {"input.yaml", "line"}),
+    A("tab indentation", "task: [x, y]", "task:\n\t- x", {"input.yaml", "line"}),
+    S("unknown anchor", kScene, "start: [0.3, 0.3, 0.3]", "start: *nowhere", {"input.yaml"}),
+    // Keys.
+    S("missing start", kScene, "start: [0.3, 0.3, 0.3]\n", "", {"start", "missing"}),
+    S("missing goal", kScene, "goal: [0.3, 0.9]\n", "", {"goal", "missing"}),
+    A("missing links", "    links: {count: 3, length: 0.4, mass: 0.5, com: 0.2, inertia: 0.0067}\n", "    base: [0, 0]\n", {"arm.planar.links", "missing"}),
+    S("unknown top-level key", kScene, "goal: [0.3, 0.9]", "goal: [0.3, 0.9]\nspeed: 3", {"speed", "unknown key"}),
+    S("unknown obstacle kind", kPlan, "{segment: [[0.8", "{wall: [[0.8", {"obstacles[3]", "wall"}),
+    S("unknown circle key", kPlan, "radius: 0.1}", "radius: 0.1, colour: red}", {"obstacles[1].circle.colour"}),
+    S("unknown planner key", {"plan"}, kPlanner, "planner: {search_radius: 0.12, speed: 2}", {"planner.speed"}),
+    S("unknown simulation key", {"simulate"}, kSimulation, "simulation: {duration: 2, speed: 2}", {"simulation.speed"}),
+    A("unknown point key", "{joint: 2}", "{joint: 2, colour: red}", {"points[2].colour"}),
+    // Types.
+    S("start is a number", kScene, "start: [0.3, 0.3, 0.3]", "start: 0.3", {"start", "'0.3'"}),
+    S("goal is a mapping", kScene, "goal: [0.3, 0.9]", "goal: {x: 0.3, y: 0.9}", {"goal", "mapping"}),
+    S("radius is text", kPlan, "radius: 0.1", "radius: big", {"obstacles[1].circle.radius", "'big'"}),
+    S("obstacles is a mapping", kPlan, kObstacles, "obstacles: {circle: {center: [0.9, 0.9], radius: 0.1}}\n", {"obstacles", "list"}),
+    A("link count is fractional", "count: 3", "count: 2.5", {"arm.planar.links.count", "integer"}),
+    A("arm is a list", "arm:\n  planar:", "arm:\n  - planar:", {"arm", "mapping"}),
+    S("planner max_steps is text", {"plan"}, kPlanner, "planner: {max_steps: many}", {"planner.max_steps"}),
+    S("simulation gravity is text", {"simulate"}, kSimulation, "simulation: {gravity: maybe}", {"simulation.gravity"}),
+    // Sizes.
+    S("start too short", kScene, "start: [0.3, 0.3, 0.3]", "start: [0.3, 0.3]", {"start", "3 joint"}),
+    S("start too long", kScene, "start: [0.3, 0.3, 0.3]", "start: [0.3, 0.3, 0.3, 0.3]", {"start", "3 joint"}),
+    S("goal with three numbers", kScene, "goal: [0.3, 0.9]", "goal: [0.3, 0.9, 0.1]", {"goal", "2 numbers"}),
+    S("circle center with one number", kPlan, "center: [0.9, 0.9]", "center: [0.9]", {"obstacles[1].circle.center"}),
+    S("segment with three points", kPlan, "{segment: [[0.8, -0.5], [1.0, -0.4]]}", "{segment: [[0.8, -0.5], [1.0, -0.4], [1.1, -0.4]]}", {"obstacles[3].segment"}),
+    S("gains of the wrong count", {"simulate"}, kSimulation, "simulation: {gains: {k: [1, 2]}}", {"simulation.gains.k"}),
+    A("base with three numbers", "  planar:\n", "  planar:\n    base: [0, 0, 0]\n", {"arm.planar.base", "2 numbers"}),
+    // Numbers.
+    S("NaN in start", kScene, "start: [0.3,", "start: [.nan,", {"start[1]", "finite"}),
+    S("infinite goal", kScene, "goal: [0.3,", "goal: [-.inf,", {"goal[1]", "finite"}),
+    S("start too large for a double", kScene, "start: [0.3,", "start: [1e400,", {"start[1]", "fits a double"}),
+    A("link length too large for a double", "length: 0.4", "length: 1e999", {"arm.planar.links.length", "fits a double"}),
+    S("NaN circle radius", kPlan, "radius: 0.1", "radius: .NaN", {"obstacles[1].circle.radius", "finite"}),
+    S("negative circle radius", kPlan, "radius: 0.1", "radius: -0.1", {"obstacles[1].circle.radius", "positive"}),
+    S("zero circle radius", kPlan, "radius: 0.1", "radius: 0", {"obstacles[1].circle.radius", "positive"}),
+    A("zero-length link", "length: 0.4", "length: 0", {"arm.planar.links.length", "positive"}),
+    A("negative denormal link length", "length: 0.4", "length: -4e-320", {"arm.planar.links.length", "positive"}),
+    A("NaN link mass", "mass: 0.5", "mass: .nan", {"arm.planar.links.mass", "finite"}),
+    S("malformed number", kScene, "goal: [0.3,", "goal: [0.3.1,", {"goal[1]", "number"}),
+    S("negative planner radius", {"plan"}, kPlanner, "planner: {search_radius: -0.12}", {"planner.search_radius", "positive"}),
+    S("k_i not above one", {"plan"}, kPlanner, "planner: {k_i: 1}", {"planner.k_i"}),
+    S("negative simulation step", {"simulate"}, kSimulation, "simulation: {step: -0.001}", {"simulation.step", "positive"}),
+    S("infinite simulation duration", {"simulate"}, kSimulation, "simulation: {duration: .inf}", {"simulation.duration", "finite"}),
+    S("absurd simulation duration", {"simulate"}, kSimulation, "simulation: {duration: 1e12}", {"simulation.duration"}),
+    S("start outside joint limits", kScene, "arm:\n  planar:", "arm:\n  limits: [[-1, 1], [-1, 1], [-0.1, 0.1]]\n  planar:", {"start[3]", "limits"}),
+    // Geometry.
+    S("polygon with two vertices", kPlan, kTriangle, "[[-0.8, -0.2], [-0.6, -0.2]]", {"obstacles[2].polygon", "3 vertices"}),
+    S("polygon with collinear vertices", kPlan, kTriangle, "[[-0.8, -0.2], [-0.7, -0.2], [-0.6, -0.2]]", {"obstacles[2].polygon"}),
+    S("self-intersecting polygon", kPlan, kTriangle, "[[-0.8, -0.2], [-0.6, 0.0], [-0.6, -0.2], [-0.8, 0.0]]", {"obstacles[2].polygon"}),
+    S("polygon with a repeated vertex", kPlan, kTriangle, "[[-0.8, -0.2], [-0.6, -0.2], [-0.6, -0.2], [-0.6, 0.0]]", {"obstacles[2].polygon"}),
+    S("zero-length segment", kPlan, "[[0.8, -0.5], [1.0, -0.4]]", "[[0.8, -0.5], [0.8, -0.5]]", {"obstacles[3].segment"}),
+    A("point on a missing link", "{link: 1, at: 0.5}", "{link: 4, at: 0.5}", {"points[1].link"}),
+    A("point at fraction zero", "{link: 1, at: 0.5}", "{link: 1, at: 0}", {"points[1].at"}),
+    A("point on the base joint", "{joint: 2}", "{joint: 1}", {"points[2].joint"}),
+    S("three-coordinate task for the planner", {"plan"}, "task: [x, y]", "task: [x, y, phi]", {"task"}),
+};
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, BadInputs, ::testing::ValuesIn(kCatalogue),
+                         [](const ::testing::TestParamInfo<BadInput>& info) {
+                           std::string n = info.param.name;
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+TEST(BadInputs, CatalogueCoversEveryCommandAndFortyCases) {
+  int solve = 0, plan = 0, simulate = 0;
+  for (const BadInput& b : kCatalogue)
+    for (const std::string& c : b.commands) {
+      solve += c == "solve";
+      plan += c == "plan";
+      simulate += c == "simulate";
+    }
+  EXPECT_GE(sizeof(kCatalogue) / sizeof(kCatalogue[0]), 40u);
+  EXPECT_GE(solve, 20);
+  EXPECT_GE(plan, 40);
+  EXPECT_GE(simulate, 30);
+}
+
+// The base inputs themselves are good: no case above fails for a reason
+// other than the one it names.
+TEST(BadInputs, BaseInputsAreValid) {
+  const std::string dir = temp_dir();
+  const std::string scenario = dir + "/base.yaml", req = dir + "/request.yaml";
+  write_text(scenario, kScenario);
+  write_text(req, kRequest);
+  EXPECT_EQ(run_varm({"solve", req}).exit_code, 0);
+  for (const char* c : {"plan", "simulate"}) {
+    const test::CliRun r = run_varm({c, scenario, "--json", dir + "/" + c + ".json"});
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << c << ": " << r.err;
+    EXPECT_TRUE(test::file_exists(dir + "/" + c + ".json")) << c;
+  }
+}
+
+}  // namespace
+}  // namespace varm
