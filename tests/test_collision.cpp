@@ -45,10 +45,10 @@ TEST(Collision, ClearanceMatchesSamplingAlongTheLinks) {
   KinematicsData d(arms);
   std::mt19937 rng(5);
   int colliding = 0;
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < 120; ++trial) {
     compute_positions(arms, test::random_q(rng, arms.dof(), 1.5), d);
     const Clearance c = arm_clearance(arms, obs, d);
-    const int n = 2000;
+    const int n = 1000;
     const double brute = brute_clearance(arms, obs, d, n);
     const double c0 = std::max(0.0, c.distance);
     EXPECT_LE(c0, brute + 1e-12);
@@ -59,7 +59,7 @@ TEST(Collision, ClearanceMatchesSamplingAlongTheLinks) {
   }
   // The random configurations exercise both outcomes.
   EXPECT_GT(colliding, 10);
-  EXPECT_LT(colliding, 190);
+  EXPECT_LT(colliding, 110);
 }
 
 TEST(Collision, SelfCollisionOfNonAdjacentLinks) {

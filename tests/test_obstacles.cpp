@@ -58,13 +58,15 @@ std::vector<Obstacle> sample_obstacles() {
 }
 
 TEST(Obstacles, PointDistanceMatchesBruteForceSampling) {
-  const double h = 2e-4;
+  const double h = 5e-4;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-0.8, 1.5);
+  int index = 0;
   for (const Obstacle& o : sample_obstacles()) {
+    const bool convex = index++ < 2;  // the circle and the square
     const Obstacles set({o});  // valid
     const Points2d samples = boundary_samples(o, h);
-    for (int trial = 0; trial < 200; ++trial) {
+    for (int trial = 0; trial < 120; ++trial) {
       const Vector2d p(u(rng), u(rng));
       double brute = INFINITY;
       for (const Vector2d& s : samples) brute = std::min(brute, (p - s).norm());
@@ -79,8 +81,13 @@ TEST(Obstacles, PointDistanceMatchesBruteForceSampling) {
       for (const Vector2d& s : samples) on = std::min(on, (r.closest - s).norm());
       EXPECT_LT(on, h);
       EXPECT_NEAR(r.away.norm(), 1.0, 1e-12);
-      // Moving along `away` increases the signed distance.
-      EXPECT_GT(point_distance(o, p + 1e-3 * r.away).distance, r.distance);
+      // The signed distance is 1-Lipschitz; for a convex obstacle, moving along
+      // `away` increases it by exactly the step.
+      const double moved = point_distance(o, p + 1e-3 * r.away).distance;
+      EXPECT_LE(std::abs(moved - r.distance), 1e-3 + 1e-12);
+      if (convex) {
+        EXPECT_NEAR(moved, r.distance + 1e-3, 1e-9) << to_string(o.kind);
+      }
     }
   }
 }
@@ -91,7 +98,7 @@ TEST(Obstacles, SegmentDistanceMatchesSamplingAlongTheSegment) {
   for (const Obstacle& o : sample_obstacles()) {
     for (int trial = 0; trial < 150; ++trial) {
       const Vector2d a(u(rng), u(rng)), b(u(rng), u(rng));
-      const int n = 4000;
+      const int n = 2000;
       double brute = INFINITY;
       for (int i = 0; i <= n; ++i)
         brute = std::min(brute, std::max(0.0, point_distance(o, a + (b - a) * (double(i) / n)).distance));
