@@ -134,6 +134,8 @@ const BadRequest kBad[] = {
     {"empty document", "", "empty"},
     {"limits of the wrong count", with("arm:\n  planar:", "arm:\n  limits: [[-1, 1]]\n  planar:"), "arm.limits"},
     {"limits reversed", with("arm:\n  planar:", "arm:\n  limits: [[1, -1], [-1, 1], [-1, 1], [-1, 1], [-1, 1]]\n  planar:"), "arm.limits[1]"},
+    {"repeated key", with("task: [x, y]", "task: [x, y]\ntask: [x, y]"), "task"},
+    {"repeated nested key", with("com: 0.2", "com: 0.2, com: 0.3"), "arm.planar.links.com"},
     {"unknown decomposition", with("task: [x, y]", "task: [x, y]\nsolver: {decomposition: magic}"), "solver.decomposition"},
 };
 

@@ -60,8 +60,16 @@ Field Field::at(size_t i) const {
 
 void Field::allow_only(std::initializer_list<const char*> allowed) const {
   if (!node.IsMap()) fail("a mapping", describe());
+  std::vector<std::string> seen;
   for (const auto& kv : node) {
     const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+    // yaml-cpp keeps the first of repeated keys silently; a repeat is a mistake.
+    for (const std::string& s : seen)
+      if (s == key) {
+        Field k{kv.first, path.empty() ? key : path + "." + key};
+        throw InputError(k.path + k.where(), "each key once", "the key '" + key + "' repeated");
+      }
+    seen.push_back(key);
     bool ok = false;
     for (const char* a : allowed) ok = ok || key == a;
     if (!ok) {
