@@ -87,7 +87,7 @@ void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
 
 const std::vector<std::string> kScene = {"plan", "simulate"};
 const std::vector<std::string> kAll = {"solve", "plan", "simulate"};
-// Obstacles are read by plan only (simulate has none to avoid).
+// Obstacles: the cases below run on plan; simulate reads them too (see the start/goal checks).
 const std::vector<std::string> kPlan = {"plan"};
 
 // A change of the scenario, for `commands` (plan and/or simulate).
@@ -199,6 +199,14 @@ const BadInput kCatalogue[] = {
     S("unknown top-level key", kScene, "goal: [0.3, 0.9]", "goal: [0.3, 0.9]\nspeed: 3", {"speed", "unknown key"}),
     S("unknown obstacle kind", kPlan, "{segment: [[0.8", "{wall: [[0.8", {"obstacles[3]", "wall"}),
     S("unknown circle key", kPlan, "radius: 0.1}", "radius: 0.1, colour: red}", {"obstacles[1].circle.colour"}),
+    // Start and goal against the obstacles and the arm's reach (io::check_start_and_goal).
+    S("start in collision with an obstacle", kScene, "center: [0.9, 0.9]", "center: [0.35, 0.1]", {"start", "free of collisions", "obstacles[1]"}),
+    {"start in collision with itself", kScene,
+     with(with(kScenario, "count: 3", "count: 4"), "start: [0.3, 0.3, 0.3]", "start: [0, 3.0, 3.0, 0]"), "",
+     {"start", "free of collisions", "link"}},
+    S("goal inside an obstacle", kScene, "goal: [0.3, 0.9]", "goal: [0.9, 0.9]", {"goal", "inside obstacles[1]"}),
+    S("goal out of reach", kScene, "goal: [0.3, 0.9]", "goal: [5, 5]", {"goal", "reach"}),
+    S("negative radius in a simulated scene", {"simulate"}, "radius: 0.1", "radius: -0.1", {"obstacles[1].circle.radius", "positive"}),
     S("unknown planner key", {"plan"}, kPlanner, "planner: {search_radius: 0.12, speed: 2}", {"planner.speed"}),
     S("unknown simulation key", {"simulate"}, kSimulation, "simulation: {duration: 2, speed: 2}", {"simulation.speed"}),
     A("unknown point key", "{joint: 2}", "{joint: 2, colour: red}", {"points[2].colour"}),

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "varm/io/scenario_checks.hpp"
 #include "varm/hybrid_planner.hpp"
 #include "varm/io/hybrid_output.hpp"
 #include "varm/io/obstacles_io.hpp"
@@ -46,6 +47,7 @@ Command add_plan_command(CLI::App& app) {
             const io::Scenario s = io::load_scenario(args->scenario);
             const Obstacles obstacles = io::read_obstacles(s.obstacles);
             const PlannerOptions options = io::read_planner_options(s.planner);
+            io::check_start_and_goal(s, obstacles, {options.link_radius, options.self_collision});
             HybridOptions hybrid;
             hybrid.global.algorithm = parse_global_algorithm(args->global, "--global-planner");
             hybrid.local = options;

@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "varm/io/obstacles_io.hpp"
+#include "varm/io/scenario_checks.hpp"
 #include "varm/io/output.hpp"
 #include "varm/io/simulation_io.hpp"
 
@@ -38,6 +40,9 @@ Command add_simulate_command(CLI::App& app) {
   return {cmd, [path, out] {
             const io::Scenario scenario = io::load_scenario(*path);
             const Simulation simulation = io::read_simulation(scenario);
+            // The simulation does not avoid obstacles, but a file that has them
+            // must be valid and its start free of collisions.
+            io::check_start_and_goal(scenario, io::read_obstacles(scenario.obstacles), {});
             const SimulationResult result = simulate(simulation, scenario.start);
             std::vector<std::pair<std::string, std::string>> files;
             if (!out->json.empty()) files.emplace_back(out->json, io::simulation_json(scenario, simulation, result));

@@ -1,0 +1,112 @@
+// Whole plans next to OMPL RRTConnect (given the same goal configurations),
+// and the growth of a planner step's cost with the arm's size.
+
+#include "comparison.hpp"
+#include "support/sample_arms.hpp"
+#include "varm/global_planner.hpp"
+#include "varm/goal_configurations.hpp"
+#include "varm/io/obstacles_io.hpp"
+#include "varm/io/planner_io.hpp"
+#include "varm/io/scenario.hpp"
+#include "varm/planner.hpp"
+
+namespace varm::bench {
+namespace {
+
+struct Scene {
+  io::Scenario s;
+  Obstacles obstacles;
+  PlannerOptions options;
+};
+
+Scene load(const std::string& name) {
+  io::Scenario s =
+      io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  Obstacles obs = io::read_obstacles(s.obstacles);
+  const PlannerOptions o = io::read_planner_options(s.planner);
+  return {std::move(s), std::move(obs), o};
+}
+
+void plan_ours(benchmark::State& state, const std::string& name) {
+  const Scene sc = load(name);
+  PlanResult r;
+  for (auto _ : state) {
+    r = plan(sc.s.arms, sc.obstacles, sc.s.start, sc.s.goal, sc.options);
+    benchmark::DoNotOptimize(r.steps);
+  }
+  state.counters["steps"] = r.steps;
+  state.SetLabel(to_string(r.status));
+}
+
+// RRTConnect alone, from the same start to goal configurations computed
+// beforehand (not timed), certified by the same path check.
+void plan_rrtconnect(benchmark::State& state, const std::string& name) {
+  const Scene sc = load(name);
+  GoalConfigurationOptions g;
+  g.collision.self_collision = sc.options.self_collision;
+  g.collision.link_radius = sc.options.link_radius;
+  const GoalConfigurations goals =
+      goal_configurations(sc.s.arms, sc.obstacles, sc.s.start, sc.s.goal, g);
+  GlobalPlannerOptions o;
+  o.time_limit = 2.0;
+  GlobalPlanResult r;
+  int solved = 0, runs = 0;
+  for (auto _ : state) {
+    r = plan_global(sc.s.arms, sc.obstacles, sc.s.start, goals.configurations, o);
+    solved += r.solved;
+    ++runs;
+    benchmark::DoNotOptimize(r.path.data());
+  }
+  state.counters["success"] = runs ? static_cast<double>(solved) / runs : 0.0;
+  state.SetLabel(to_string(r.status));
+}
+
+// A planar arm of m links of 2/m m with the paper's 2m - 1 virtual points,
+// curled in a gentle arc between two circles.
+struct ScalingScene {
+  VirtualArms arms;
+  Obstacles obstacles;
+  Eigen::VectorXd q;
+  Eigen::Vector2d goal;
+};
+
+ScalingScene scaling_scene(int m) {
+  VirtualArms arms(test::planar_arm(m, 2.0 / m), test::paper_points(m), Task::planar_xy());
+  Eigen::VectorXd q = Eigen::VectorXd::Constant(m, 1.2 / m);
+  q[0] = 0.3;
+  Obstacles obs({Obstacle::circle({1.3, 0.55}, 0.1), Obstacle::circle({0.45, 1.35}, 0.1)});
+  return {std::move(arms), std::move(obs), q, Eigen::Vector2d(0.9, 1.3)};
+}
+
+void scaling_step(benchmark::State& state, int m) {
+  const ScalingScene sc = scaling_scene(m);
+  const PlannerOptions options;
+  PlannerWorkspace ws(sc.arms, sc.obstacles, options);
+  Eigen::VectorXd q = sc.q;
+  auto run = [&] {
+    q = sc.q;
+    benchmark::DoNotOptimize(planner_step(sc.arms, sc.obstacles, sc.goal, options, ws, q));
+  };
+  for (auto _ : state) {
+    run();
+    benchmark::ClobberMemory();
+  }
+  count_allocations(state, run);
+  state.counters["n"] = m;
+  state.SetLabel(std::to_string(sc.arms.rows()) + "x" + std::to_string(m) + " J");
+}
+
+const bool registered = [] {
+  compare("planner/plan/fig6a", "ompl_rrtconnect",
+          [](benchmark::State& st) { plan_rrtconnect(st, "fig6a"); });
+  compare("planner/plan/arm20", "ours", [](benchmark::State& st) { plan_ours(st, "arm20"); });
+  compare("planner/plan/arm20", "ompl_rrtconnect",
+          [](benchmark::State& st) { plan_rrtconnect(st, "arm20"); });
+  for (int m : {5, 10, 20, 50, 100, 200})
+    compare("scaling/planner_step/" + std::to_string(m), "ours",
+            [m](benchmark::State& st) { scaling_step(st, m); });
+  return true;
+}();
+
+}  // namespace
+}  // namespace varm::bench
