@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 #include <Eigen/Cholesky>
 
@@ -27,19 +28,18 @@ VirtualArmSolver::VirtualArmSolver(Eigen::Index rows, Eigen::Index cols,
                                    const SolverOptions& options)
     : rows_(rows), cols_(cols), options_(options) {
   assert(rows > 0 && cols > 0);
+  assert(options_.rank_tolerance >= 0 && options_.absolute_tolerance >= 0);
+  assert(options_.max_step_norm > 0);
   const Eigen::Index k = std::min(rows, cols);
   switch (options_.decomposition) {
     case RankDecomposition::ColumnPivotingQR:
       qr_ = Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(rows, cols);
-      qr_.setThreshold(options_.rank_tolerance);
       break;
     case RankDecomposition::FullPivotingLU:
       lu_ = Eigen::FullPivLU<Eigen::MatrixXd>(rows, cols);
-      lu_.setThreshold(options_.rank_tolerance);
       break;
     case RankDecomposition::Svd:
       svd_ = Eigen::JacobiSVD<Eigen::MatrixXd>(rows, cols, Eigen::ComputeThinU | Eigen::ComputeThinV);
-      svd_.setThreshold(options_.rank_tolerance);
       break;
   }
   q_.resize(rows, k);
@@ -57,6 +57,17 @@ VirtualArmSolver::VirtualArmSolver(Eigen::Index rows, Eigen::Index cols,
   y_.resize(k);
 }
 
+// The rank p: the leading pivots (or singular values), in decreasing order,
+// above both the relative and the absolute tolerance.
+template <class Pivots>
+static Eigen::Index leading_above(const Pivots& pivots, double largest, const SolverOptions& o,
+                                  double scale = 1.0) {
+  const double tol = std::max(o.rank_tolerance * largest, o.absolute_tolerance * scale);
+  Eigen::Index p = 0;
+  while (p < pivots.size() && std::abs(pivots[p]) > tol) ++p;
+  return p;
+}
+
 // J = Ja Jb (eq. 5). For LU and SVD, Ja = Q R with Q (rows x p) well
 // conditioned and R (p x p) upper triangular, and eq. (11) is evaluated as
 // R^-1 (Q^T W Q)^-1 Q^T W dX*: the same vector without squaring the condition
@@ -72,7 +83,8 @@ Eigen::Index VirtualArmSolver::decompose(const Eigen::Ref<const Eigen::MatrixXd>
       // of W^1/2 J, which equals rank J for a nonsingular W.
       wj_.noalias() = sqrt_w.asDiagonal() * J;
       qr_.compute(wj_);
-      p = qr_.rank();
+      // |R_kk| does not increase with k (column pivoting).
+      p = leading_above(qr_.matrixQR().diagonal(), qr_.maxPivot(), options_, sqrt_w.maxCoeff());
       const auto& qr = qr_.matrixQR();
       const auto& perm = qr_.colsPermutation().indices();
       for (Eigen::Index c = 0; c < p; ++c) ja_.col(c) = J.col(perm[c]);
@@ -91,7 +103,7 @@ Eigen::Index VirtualArmSolver::decompose(const Eigen::Ref<const Eigen::MatrixXd>
     case RankDecomposition::FullPivotingLU: {
       // P J Q = L U: Ja = P^T L(:, 1:p), Jb = U(1:p, :) Q^T.
       lu_.compute(J);
-      p = lu_.rank();
+      p = leading_above(lu_.matrixLU().diagonal(), lu_.maxPivot(), options_);
       const auto& lu = lu_.matrixLU();
       auto lp = wq_.leftCols(p);
       lp = lu.leftCols(p).triangularView<Eigen::UnitLower>();
@@ -106,7 +118,7 @@ Eigen::Index VirtualArmSolver::decompose(const Eigen::Ref<const Eigen::MatrixXd>
     case RankDecomposition::Svd: {
       // J = U S V^T: Ja = U_p S_p, Jb = V_p^T.
       svd_.compute(J);
-      p = svd_.rank();
+      p = leading_above(svd_.singularValues(), svd_.singularValues()[0], options_);
       q_.leftCols(p) = svd_.matrixU().leftCols(p);
       r_.topLeftCorner(p, p) = svd_.singularValues().head(p).asDiagonal();
       jb_.topRows(p) = svd_.matrixV().leftCols(p).transpose();
@@ -124,14 +136,26 @@ IkResult VirtualArmSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                  const Eigen::Ref<const Eigen::VectorXd>& u,
                                  Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx) {
   assert(u.size() == cols_);
-  return solve_impl(J, weights, dx_desired, u.data(), dq, dx);
+  return clamp(solve_impl(J, weights, dx_desired, u.data(), dq, dx), dq, dx);
 }
 
 IkResult VirtualArmSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                  const Eigen::Ref<const Eigen::VectorXd>& weights,
                                  const Eigen::Ref<const Eigen::VectorXd>& dx_desired,
                                  Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx) {
-  return solve_impl(J, weights, dx_desired, nullptr, dq, dx);
+  return clamp(solve_impl(J, weights, dx_desired, nullptr, dq, dx), dq, dx);
+}
+
+IkResult VirtualArmSolver::clamp(IkResult result, Eigen::Ref<Eigen::VectorXd> dq,
+                                 Eigen::Ref<Eigen::VectorXd> dx) const {
+  const double n = dq.norm();
+  if (n > options_.max_step_norm) {
+    result.clamped = true;
+    result.step_scale = options_.max_step_norm / n;
+    dq *= result.step_scale;
+    dx *= result.step_scale;
+  }
+  return result;
 }
 
 IkResult VirtualArmSolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd>& J,

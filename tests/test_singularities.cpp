@@ -63,6 +63,8 @@ struct Sample {
   Eigen::VectorXd dq, dx;
   Eigen::Index rank = 0;
   IkCase ik_case = IkCase::Singular;
+  bool clamped = false;
+  double step_scale = 1.0;
   Eigen::MatrixXd J;       // the Jacobian
   Eigen::MatrixXd B;       // W^1/2 Ja Jb, the factorisation the step uses
   double sigma_p_J = 0;    // sigma_p(W^1/2 J), p = rank
@@ -72,8 +74,14 @@ struct Sample {
 
 class Sweeper {
  public:
-  Sweeper(VirtualArms arms, RankDecomposition d)
-      : arms_(std::move(arms)), data_(arms_), solver_(arms_.rows(), arms_.dof(), {d, kTolerance}) {}
+  Sweeper(VirtualArms arms, RankDecomposition d) : Sweeper(std::move(arms), options(d)) {}
+  Sweeper(VirtualArms arms, const SolverOptions& o)
+      : arms_(std::move(arms)), data_(arms_), solver_(arms_.rows(), arms_.dof(), o) {}
+  static SolverOptions options(RankDecomposition d) {
+    SolverOptions o;
+    o.decomposition = d;
+    return o;
+  }
 
   const VirtualArms& arms() const { return arms_; }
 
@@ -87,6 +95,8 @@ class Sweeper {
     const IkResult r = solver_.solve(data_.jacobian, w, dx_star, s.dq, s.dx);
     s.rank = r.rank;
     s.ik_case = r.ik_case;
+    s.clamped = r.clamped;
+    s.step_scale = r.step_scale;
     s.J = data_.jacobian;
     const Eigen::VectorXd sw = w.cwiseSqrt();
     const Eigen::MatrixXd ja = solver_.ja(), jb = solver_.jb();
@@ -273,6 +283,105 @@ TEST(Singularities, PointApproachingTheBaseKeepsTheStepWithinTheToleranceBound) 
       expect_bounded(s, w, dx_star, "point near the base");
       if (s.rank < 3) {
         EXPECT_LT(s.dq.norm(), 1.0) << f;
+      }
+    }
+  }
+}
+
+// max_step_norm scales a step that is too long down to that norm: every step
+// of a sweep through the stretched singularity is then within it, in the
+// direction of the step of eq. (11)-(13), with dX = J dtheta still; shorter
+// steps are untouched. The clamp is a projection onto a ball (1-Lipschitz), so
+// the clamped steps keep the continuity bound of the unclamped ones.
+TEST(Singularities, MaxStepNormBoundsEveryStepAndKeepsItsDirection) {
+  constexpr double kMax = 0.2;
+  for (RankDecomposition d : kAll) {
+    SCOPED_TRACE(name(d));
+    const VirtualArms arms(test::planar_arm(3, 0.4), {}, Task::planar_xy());
+    SolverOptions clamped = Sweeper::options(d);
+    clamped.max_step_norm = kMax;
+    Sweeper free_sw(arms, d), clamp_sw(arms, clamped);
+    const Eigen::VectorXd w = Eigen::VectorXd::Ones(2);
+    const Eigen::Vector2d dx_star(0.01, 0.002);
+    std::vector<Sample> sweep;
+    int n_clamped = 0, n_free = 0;
+    for (double a : sweep_angles(0.0, 0.3, 120)) {
+      Eigen::VectorXd q = Eigen::VectorXd::Zero(3);
+      q[1] = a;
+      const Sample f = free_sw.at(q, w, dx_star, a);
+      sweep.push_back(clamp_sw.at(q, w, dx_star, a));
+      const Sample& c = sweep.back();
+      SCOPED_TRACE(::testing::Message() << "angle " << a);
+      ASSERT_TRUE(c.dq.allFinite());
+      EXPECT_EQ(c.rank, f.rank);
+      EXPECT_FALSE(f.clamped);
+      EXPECT_LE(c.dq.norm(), kMax * (1 + 1e-12));
+      EXPECT_LT((c.J * c.dq - c.dx).norm(), 1e-12 * (1 + c.dq.norm()));
+      if (f.dq.norm() > kMax) {
+        ++n_clamped;
+        EXPECT_TRUE(c.clamped);
+        EXPECT_NEAR(c.step_scale, kMax / f.dq.norm(), 1e-12 * c.step_scale);
+        EXPECT_LT((c.dq - f.dq * (kMax / f.dq.norm())).norm(), 1e-9 * kMax);
+      } else {
+        ++n_free;
+        EXPECT_FALSE(c.clamped);
+        EXPECT_EQ(c.step_scale, 1.0);
+        EXPECT_LT((c.dq - f.dq).norm(), 1e-15 + 1e-12 * f.dq.norm());
+      }
+    }
+    // The sweep has both kinds of step, so both branches above were tested.
+    EXPECT_GT(n_clamped, 0);
+    EXPECT_GT(n_free, 0);
+    expect_continuous(sweep, w, dx_star, "clamped");
+  }
+}
+
+// The relative tolerance alone cannot tell a tiny Jacobian from a singular
+// one: for an arm of 1e-11 m links every pivot is tiny but none is small
+// relative to the largest, and the step to move the end-point 1 cm is 1e9 rad.
+// The absolute tolerance (1e-9 m/rad by default) treats it as rank 0.
+TEST(Singularities, AbsoluteToleranceTreatsATinyJacobianAsRankZero) {
+  for (RankDecomposition d : kAll) {
+    SCOPED_TRACE(name(d));
+    const VirtualArms arms(test::planar_arm(3, 1e-11), {}, Task::planar_xy());
+    SolverOptions relative_only = Sweeper::options(d);
+    relative_only.absolute_tolerance = 0.0;
+    Sweeper with_abs(arms, d), without_abs(arms, relative_only);
+    const Eigen::VectorXd w = Eigen::VectorXd::Ones(2);
+    const Eigen::Vector2d dx_star(0.01, 0.0);
+    const Eigen::Vector3d q(0.3, 0.5, -0.4);
+    const Sample s = with_abs.at(q, w, dx_star);
+    expect_bounded(s, w, dx_star, "tiny arm");
+    EXPECT_EQ(s.rank, 0);
+    EXPECT_EQ(s.ik_case, IkCase::Singular);
+    EXPECT_EQ(s.dq.norm(), 0.0);
+    const Sample r = without_abs.at(q, w, dx_star);
+    EXPECT_EQ(r.rank, 2);
+    EXPECT_GT(r.dq.norm(), 1e8);
+  }
+}
+
+// Eq. (11) does not change when W is scaled, dXb = (Ja^T cW Ja)^-1 Ja^T cW dX*,
+// so neither may the rank nor the step, absolute tolerance included: through
+// the stretched singularity (where the smallest pivot of W^1/2 J goes to 0
+// like the angle), weights scaled by 1e-8 and by 1e8 give the same rank and
+// the same step.
+TEST(Singularities, ScalingTheWeightsChangesNeitherRankNorStep) {
+  for (RankDecomposition d : kAll) {
+    SCOPED_TRACE(name(d));
+    Sweeper sw(VirtualArms(test::planar_arm(3, 0.4), {}, Task::planar_xy()), d);
+    const Eigen::VectorXd w = Eigen::Vector2d(2.0, 0.5);
+    const Eigen::VectorXd dx_star = Eigen::Vector2d(0.004, -0.01);
+    for (double a : sweep_angles(0.0, 0.3, 30)) {
+      Eigen::VectorXd q = Eigen::VectorXd::Zero(3);
+      q[1] = a;
+      const Sample base = sw.at(q, w, dx_star, a);
+      for (double c : {1e-8, 1e8}) {
+        const Sample scaled = sw.at(q, c * w, dx_star, a);
+        EXPECT_EQ(scaled.rank, base.rank) << a << " c " << c;
+        const double conditioning = base.rank > 0 ? base.sigma_1 / base.sigma_p_J : 1.0;
+        EXPECT_LE((scaled.dq - base.dq).norm(), 1e-13 * conditioning * (1 + base.dq.norm()))
+            << a << " c " << c;
       }
     }
   }

@@ -2,6 +2,8 @@
 
 #include "varm/io/solve_request.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -72,6 +74,37 @@ u: [0, 0, 0, 0, 0, 0, 1]
   EXPECT_EQ(j["case"], "singular");
 }
 
+// Bent 1e-6 rad from stretched, a radial goal asks for a huge step: with
+// max_step_norm the answer is that step scaled down to the bound, flagged.
+TEST(SolveRequest, MaxStepNormClampsAndFlagsTheStep) {
+  const std::string base = R"(
+arm: {planar: {links: {count: 3, length: 0.4}}}
+task: [x, y]
+q: [0, 1e-6, 0]
+dx: [0.01, 0]
+)";
+  for (const char* d : {"qr", "lu", "svd"}) {
+    const test::CliRun free_run = run_varm({"solve", temp_file(base + "solver: {decomposition: " + d + "}\n")});
+    const test::CliRun clamped_run = run_varm(
+        {"solve", temp_file(base + "solver: {decomposition: " + d + ", max_step_norm: 0.5}\n")});
+    ASSERT_EQ(free_run.exit_code, 0) << free_run.err;
+    ASSERT_EQ(clamped_run.exit_code, 0) << clamped_run.err;
+    const nlohmann::json f = nlohmann::json::parse(free_run.out), c = nlohmann::json::parse(clamped_run.out);
+    auto norm = [](const nlohmann::json& v) {
+      double s = 0;
+      for (const auto& x : v) s += x.get<double>() * x.get<double>();
+      return std::sqrt(s);
+    };
+    EXPECT_FALSE(f["clamped"].get<bool>()) << d;
+    EXPECT_GT(norm(f["dq"]), 1000.0) << d;
+    EXPECT_TRUE(c["clamped"].get<bool>()) << d;
+    EXPECT_NEAR(norm(c["dq"]), 0.5, 1e-12) << d;
+    EXPECT_NEAR(c["step_scale"].get<double>(), 0.5 / norm(f["dq"]), 1e-9 * c["step_scale"].get<double>()) << d;
+    for (size_t i = 0; i < 3; ++i)
+      EXPECT_NEAR(c["dq"][i].get<double>(), f["dq"][i].get<double>() * c["step_scale"].get<double>(), 1e-12) << d;
+  }
+}
+
 struct BadRequest {
   const char* name;
   std::string text;
@@ -84,6 +117,12 @@ std::string with(const std::string& from, const std::string& to) {
   const size_t at = s.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+std::string many_points(int n) {
+  std::string s;
+  for (int i = 0; i < n; ++i) s += "  - {link: 1, at: 0.5}\n";
   return s;
 }
 
@@ -137,6 +176,10 @@ const BadRequest kBad[] = {
     {"repeated key", with("task: [x, y]", "task: [x, y]\ntask: [x, y]"), "task"},
     {"repeated nested key", with("com: 0.2", "com: 0.2, com: 0.3"), "arm.planar.links.com"},
     {"unknown decomposition", with("task: [x, y]", "task: [x, y]\nsolver: {decomposition: magic}"), "solver.decomposition"},
+    {"negative absolute tolerance", with("task: [x, y]", "task: [x, y]\nsolver: {absolute_tolerance: -1}"), "solver.absolute_tolerance"},
+    {"zero max step norm", with("task: [x, y]", "task: [x, y]\nsolver: {max_step_norm: 0}"), "solver.max_step_norm"},
+    {"too many links", with("count: 5", "count: 1001"), "arm.planar.links.count"},
+    {"too many points", with("points:\n", "points:\n" + many_points(4001)), "points"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, SolveBadRequest, ::testing::ValuesIn(kBad),

@@ -3,6 +3,7 @@
 // (eq. 5-16): one method for the redundant, over-constrained and singular
 // cases of Fig. 3.
 
+#include <limits>
 #include <string>
 
 #include <Eigen/Core>
@@ -43,11 +44,24 @@ struct SolverOptions {
   /// configuration within ~1e-9 rad-equivalent of a singularity is treated as
   /// singular.
   double rank_tolerance = 1e-9;
+  /// Rank tolerance, absolute, in the units of J (m/rad for positions): a pivot
+  /// or singular value counts only when it is also above this (times
+  /// sqrt(max W) for QR, which works on W^1/2 J, so that scaling W does not
+  /// change the step). It keeps a Jacobian that is small as a whole (a tiny
+  /// arm, every point near the base) from counting as full rank, which the
+  /// relative tolerance alone cannot. 0 turns it off.
+  double absolute_tolerance = 1e-9;
+  /// Upper bound on |dtheta| (Euclidean norm): a larger step of eq. (11)-(14)
+  /// is scaled down, dtheta and dX alike (dX = J dtheta still holds), and the
+  /// result says so. Infinite (the default) leaves the step of the paper as is.
+  double max_step_norm = std::numeric_limits<double>::infinity();
 };
 
 struct IkResult {
   IkCase ik_case = IkCase::Singular;
-  Eigen::Index rank = 0;  ///< p
+  Eigen::Index rank = 0;     ///< p
+  bool clamped = false;      ///< the step was scaled down to max_step_norm
+  double step_scale = 1.0;   ///< the factor it was scaled by (1 when not clamped)
 };
 
 /// Solver object holding every buffer of the step, sized once for J of
@@ -84,6 +98,7 @@ class VirtualArmSolver {
   Eigen::Block<const Eigen::MatrixXd> jb() const { return jb_.topLeftCorner(rank_, cols_); }
 
  private:
+  IkResult clamp(IkResult result, Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx) const;
   Eigen::Index decompose(const Eigen::Ref<const Eigen::MatrixXd>& J,
                          const Eigen::Ref<const Eigen::VectorXd>& sqrt_w);
   IkResult solve_impl(const Eigen::Ref<const Eigen::MatrixXd>& J,

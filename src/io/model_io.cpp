@@ -49,6 +49,8 @@ Chain read_arm(const Field& arm) {
   std::vector<PlanarLink> parsed;
   if (links.is_sequence()) {
     const size_t n = links.sequence_size(1);
+    if (n > kMaxLinks)
+      links.fail("at most " + std::to_string(kMaxLinks) + " links", "a list of " + std::to_string(n));
     for (size_t k = 0; k < n; ++k) {
       const Field lk = links.at(k);
       if (lk.has("count")) lk.fail("a link {length, mass, com, inertia}", "a 'count' inside a list");
@@ -56,8 +58,9 @@ Chain read_arm(const Field& arm) {
     }
   } else if (links.is_map()) {
     const int count = links.required("count", "the number of identical links").as_int();
-    if (count < 1 || count > 10000)
-      links.optional("count").fail("a number of links from 1 to 10000", std::to_string(count));
+    if (count < 1 || count > static_cast<int>(kMaxLinks))
+      links.optional("count").fail("a number of links from 1 to " + std::to_string(kMaxLinks),
+                                   std::to_string(count));
     parsed.assign(static_cast<size_t>(count), read_planar_link(links));
   } else {
     links.fail("a list of links or {count: N, length: ...}", links.describe());
@@ -84,6 +87,8 @@ std::vector<PointSpec> read_points(const Field& points) {
   std::vector<PointSpec> out;
   if (!points.node.IsDefined() || points.node.IsNull()) return out;
   const size_t n = points.sequence_size();
+  if (n > kMaxPoints)
+    points.fail("at most " + std::to_string(kMaxPoints) + " virtual points", "a list of " + std::to_string(n));
   for (size_t i = 0; i < n; ++i) {
     const Field p = points.at(i);
     if (!p.is_map()) p.fail("{joint: k}, {link: k, at: f} or {link: k, offset: [x, y]}", p.describe());

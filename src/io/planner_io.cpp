@@ -1,5 +1,7 @@
 #include "varm/io/planner_io.hpp"
 
+#include "varm/io/solver_io.hpp"
+
 namespace varm::io {
 namespace {
 
@@ -48,24 +50,7 @@ PlannerOptions read_planner_options(const Field& p) {
   if (p.has("self_collision")) o.self_collision = p.optional("self_collision").as_bool();
   non_negative(p, "link_radius", o.link_radius);
   positive(p, "check_resolution", o.check_resolution);
-  if (p.has("solver")) {
-    const Field s = p.optional("solver");
-    s.allow_only({"decomposition", "rank_tolerance"});
-    if (s.has("decomposition")) {
-      const Field d = s.optional("decomposition");
-      const std::string v = d.as_string();
-      if (v == "qr") o.solver.decomposition = RankDecomposition::ColumnPivotingQR;
-      else if (v == "lu") o.solver.decomposition = RankDecomposition::FullPivotingLU;
-      else if (v == "svd") o.solver.decomposition = RankDecomposition::Svd;
-      else d.fail("qr, lu or svd", "'" + v + "'");
-    }
-    if (s.has("rank_tolerance")) {
-      const Field t = s.optional("rank_tolerance");
-      const double v = t.as_positive();
-      if (v >= 1) t.fail("a relative tolerance 0 < t < 1", format_number(v));
-      o.solver.rank_tolerance = v;
-    }
-  }
+  if (p.has("solver")) o.solver = read_solver_options(p.optional("solver"));
   validate(o);
   return o;
 }

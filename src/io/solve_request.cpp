@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "varm/io/model_io.hpp"
+#include "varm/io/solver_io.hpp"
 #include "varm/kinematics.hpp"
 
 namespace varm::io {
@@ -36,23 +37,7 @@ SolveRequest read_solve_request(const Field& root) {
   r.u = Eigen::VectorXd::Zero(m);
   if (root.has("u"))
     r.u = vec(root.optional("u"), m, std::to_string(m) + " numbers (one per joint)");
-  if (root.has("solver")) {
-    const Field s = root.optional("solver");
-    s.allow_only({"decomposition", "rank_tolerance"});
-    if (s.has("decomposition")) {
-      const std::string d = s.optional("decomposition").as_string();
-      if (d == "qr") r.solver.decomposition = RankDecomposition::ColumnPivotingQR;
-      else if (d == "lu") r.solver.decomposition = RankDecomposition::FullPivotingLU;
-      else if (d == "svd") r.solver.decomposition = RankDecomposition::Svd;
-      else s.optional("decomposition").fail("qr, lu or svd", "'" + d + "'");
-    }
-    if (s.has("rank_tolerance")) {
-      const Field t = s.optional("rank_tolerance");
-      const double v = t.as_positive();
-      if (v >= 1) t.fail("a relative tolerance 0 < t < 1", format_number(v));
-      r.solver.rank_tolerance = v;
-    }
-  }
+  if (root.has("solver")) r.solver = read_solver_options(root.optional("solver"));
   return r;
 }
 
@@ -79,6 +64,8 @@ std::string run_solve(const SolveRequest& request) {
   out["rows"] = arms.rows();
   out["cols"] = arms.dof();
   out["case"] = to_string(res.ik_case);
+  out["clamped"] = res.clamped;
+  out["step_scale"] = res.step_scale;
   json points = json::array();
   Eigen::VectorXd c(arms.task_dim());
   for (int i = 0; i < arms.num_points(); ++i) {

@@ -1,12 +1,19 @@
 #pragma once
 // The arm, its points and the task of a scenario or request file.
 
+#include <cstddef>
 #include <vector>
 
 #include "varm/io/yaml_fields.hpp"
 #include "varm/virtual_arms.hpp"
 
 namespace varm::io {
+
+/// Size limits of a file's arm: the solver's work grows like rows x cols x
+/// min(rows, cols), so 1000 links with a point on every link (J 2002 x 1000)
+/// take about a second; ten times that would run for many minutes.
+inline constexpr size_t kMaxLinks = 1000;
+inline constexpr size_t kMaxPoints = 4000;
 
 /// `arm:` with `planar:` (links as a list or {count, ...}, optional base) and
 /// optional `limits:` (one [lower, upper] per joint).

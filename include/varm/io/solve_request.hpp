@@ -17,7 +17,7 @@ struct SolveRequest {
   Eigen::VectorXd dx;       ///< l n: dX_v*
   Eigen::VectorXd weights;  ///< l n: diagonal of W, all 1 if absent
   Eigen::VectorXd u;        ///< m: null-space vector, zero if absent
-  SolverOptions solver;     ///< optional `solver: {decomposition: qr|lu|svd, rank_tolerance: t}`
+  SolverOptions solver;     ///< optional `solver:` (io/solver_io.hpp)
 };
 
 /// Validates every key; throws InputError naming the field.

@@ -1,0 +1,27 @@
+#include "varm/io/solver_io.hpp"
+
+namespace varm::io {
+
+SolverOptions read_solver_options(const Field& s) {
+  SolverOptions o;
+  s.allow_only({"decomposition", "rank_tolerance", "absolute_tolerance", "max_step_norm"});
+  if (s.has("decomposition")) {
+    const Field d = s.optional("decomposition");
+    const std::string v = d.as_string();
+    if (v == "qr") o.decomposition = RankDecomposition::ColumnPivotingQR;
+    else if (v == "lu") o.decomposition = RankDecomposition::FullPivotingLU;
+    else if (v == "svd") o.decomposition = RankDecomposition::Svd;
+    else d.fail("qr, lu or svd", "'" + v + "'");
+  }
+  if (s.has("rank_tolerance")) {
+    const Field t = s.optional("rank_tolerance");
+    const double v = t.as_positive();
+    if (v >= 1) t.fail("a relative tolerance 0 < t < 1", format_number(v));
+    o.rank_tolerance = v;
+  }
+  if (s.has("absolute_tolerance")) o.absolute_tolerance = s.optional("absolute_tolerance").as_non_negative();
+  if (s.has("max_step_norm")) o.max_step_norm = s.optional("max_step_norm").as_positive();
+  return o;
+}
+
+}  // namespace varm::io
