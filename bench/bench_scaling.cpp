@@ -1,6 +1,8 @@
 // Whole plans next to OMPL RRTConnect (given the same goal configurations),
 // and the growth of a planner step's cost with the arm's size.
 
+#include <algorithm>
+
 #include "comparison.hpp"
 #include "support/sample_arms.hpp"
 #include "varm/global_planner.hpp"
@@ -80,12 +82,17 @@ ScalingScene scaling_scene(int m) {
 
 void scaling_step(benchmark::State& state, int m) {
   const ScalingScene sc = scaling_scene(m);
-  const PlannerOptions options;
+  // The default margin (1 cm) is as long as a link of the 200-link arm, whose
+  // links two apart are then always "too near": the step would be blocked.
+  PlannerOptions options;
+  options.margin = std::min(options.margin, 0.25 * 2.0 / m);
   PlannerWorkspace ws(sc.arms, sc.obstacles, options);
   Eigen::VectorXd q = sc.q;
+  StepResult last;
   auto run = [&] {
     q = sc.q;
-    benchmark::DoNotOptimize(planner_step(sc.arms, sc.obstacles, sc.goal, options, ws, q));
+    last = planner_step(sc.arms, sc.obstacles, sc.goal, options, ws, q);
+    benchmark::DoNotOptimize(last);
   };
   for (auto _ : state) {
     run();
@@ -93,7 +100,8 @@ void scaling_step(benchmark::State& state, int m) {
   }
   count_allocations(state, run);
   state.counters["n"] = m;
-  state.SetLabel(std::to_string(sc.arms.rows()) + "x" + std::to_string(m) + " J");
+  state.counters["solves"] = 1 + last.reweights + last.halvings;
+  state.SetLabel(to_string(last.status) + ", " + std::to_string(sc.arms.rows()) + "x" + std::to_string(m) + " J");
 }
 
 const bool registered = [] {

@@ -23,9 +23,16 @@ Clearance link_clearance(const Obstacles& obstacles, const KinematicsData& data,
   }
   if (options.self_collision) {
     const int links = static_cast<int>(data.joint_positions.cols()) - 1;
+    const Eigen::Vector2d mid = 0.5 * (a + b);
+    const double half = 0.5 * (b - a).norm();
     for (int j = 0; j < links; ++j) {
       if (j >= k - 1 && j <= k + 1) continue;  // itself and the adjacent links
-      const SegmentProximity s = segment_segment(a, b, link_start(data, j), link_end(data, j));
+      // Every point of a segment is within half its length of its middle, so
+      // this lower bound skips links that cannot be nearer than the best.
+      const Eigen::Vector2d c = link_start(data, j), e = link_end(data, j);
+      const double bound = (0.5 * (c + e) - mid).norm() - half - 0.5 * (e - c).norm();
+      if (bound - 2 * options.link_radius >= best.distance) continue;
+      const SegmentProximity s = segment_segment(a, b, c, e);
       const double d = s.distance - 2 * options.link_radius;
       if (d < best.distance) {
         best.distance = d;

@@ -142,7 +142,12 @@ void plan_point_motion(const VirtualArms& arms, const Obstacles& obstacles,
     for (int j = 0; j < arms.dof(); ++j) {
       if (j >= ws.first_link[static_cast<size_t>(i)] - 1 && j <= ws.last_link[static_cast<size_t>(i)] + 1)
         continue;
-      const Eigen::Vector2d c = closest_point_on_segment(p, link_start(ws.now, j), link_end(ws.now, j));
+      const Eigen::Vector2d a = link_start(ws.now, j), b = link_end(ws.now, j);
+      // A lower bound on the distance (the link lies within half its length
+      // of its middle) skips links beyond the searched area.
+      if ((p - 0.5 * (a + b)).norm() - 0.5 * (b - a).norm() - 2 * o.link_radius >= o.search_radius)
+        continue;
+      const Eigen::Vector2d c = closest_point_on_segment(p, a, b);
       const Eigen::Vector2d v = p - c;
       const double dist = v.norm();
       const double d = dist - 2 * o.link_radius;
@@ -201,19 +206,23 @@ StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles,
   // Steps 1-3, point by point.
   for (int i = 0; i < n; ++i) plan_point_motion(arms, obstacles, goal, o, ws, i);
   const int tries = o.max_reweights + o.max_halvings;
+  bool solve = true;
   for (int attempt = 0; attempt <= tries; ++attempt) {
-    // Step 4: eq. (11), (13), (14).
-    const IkResult ik = ws.solver.solve(ws.now.jacobian, ws.weights, ws.dx_star, ws.dq, ws.dx);
-    r.rank = ik.rank;
-    if (!ws.dq.allFinite() || !ws.dx.allFinite()) {
-      r.status = StepStatus::Numerical;
-      return r;
+    // Step 4: eq. (11), (13), (14). After a halving of dX* alone W and J are
+    // unchanged, and the step, linear in dX*, is halved without a new solve.
+    if (solve) {
+      const IkResult ik = ws.solver.solve(ws.now.jacobian, ws.weights, ws.dx_star, ws.dq, ws.dx);
+      r.rank = ik.rank;
+      if (!ws.dq.allFinite() || !ws.dx.allFinite()) {
+        r.status = StepStatus::Numerical;
+        return r;
+      }
     }
     // The step is first order: keep the largest predicted point motion bounded.
     double largest = 0.0;
     for (int i = 0; i < n; ++i) largest = std::max(largest, ws.dx.segment<2>(2 * i).norm());
-    if (largest > o.max_point_step) ws.dq *= o.max_point_step / largest;
-    ws.q_trial = q + ws.dq;
+    const double scale = largest > o.max_point_step ? o.max_point_step / largest : 1.0;
+    ws.q_trial = q + scale * ws.dq;
     for (int k = 0; k < m; ++k) {
       const auto& lim = arms.chain().link(k).limits;
       if (lim) ws.q_trial[k] = std::clamp(ws.q_trial[k], lim->lower, lim->upper);
@@ -247,9 +256,13 @@ StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles,
       for (int i = 0; i < n; ++i)
         if (ws.point_colliding[static_cast<size_t>(i)]) ws.weights.segment<2>(2 * i) *= o.k_i;
       ++r.reweights;
+      solve = true;
     } else {
       ws.dx_star *= 0.5;
+      ws.dq *= 0.5;
+      ws.dx *= 0.5;
       ++r.halvings;
+      solve = false;
     }
   }
   r.status = StepStatus::Blocked;

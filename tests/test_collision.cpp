@@ -82,6 +82,34 @@ TEST(Collision, SelfCollisionOfNonAdjacentLinks) {
   EXPECT_NEAR(clearance(arms, none, d), 0.4, 1e-12);  // links 1 and 3 are 0.4 apart along the line
 }
 
+// Each link's clearance is exactly the least distance to any non-adjacent
+// link (the pruning by bounding circles skips only links that cannot be
+// nearer), and the pair it names is at that distance.
+TEST(Collision, LinkClearanceIsTheExactMinimumOverNonAdjacentLinks) {
+  const VirtualArms arms(test::planar_arm(20, 0.1), {}, Task::planar_xy());
+  const Obstacles none;
+  KinematicsData d(arms);
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 60; ++trial) {
+    compute_positions(arms, test::random_q(rng, arms.dof(), 1.2), d);
+    for (const double radius : {0.0, 0.01}) {
+      const CollisionOptions opt{radius, true};
+      for (int k = 0; k < arms.dof(); ++k) {
+        double exact = INFINITY;
+        for (int j = 0; j < arms.dof(); ++j)
+          if (std::abs(j - k) > 1)
+            exact = std::min(exact, segment_segment(link_start(d, k), link_end(d, k), link_start(d, j),
+                                                    link_end(d, j)).distance - 2 * radius);
+        const Clearance c = link_clearance(none, d, k, opt);
+        EXPECT_EQ(c.distance, exact) << "trial " << trial << " link " << k;
+        ASSERT_GE(c.other_link, 0);
+        EXPECT_GE(std::abs(c.other_link - k), 2);
+        EXPECT_NEAR((c.on_link - c.on_other).norm() - 2 * radius, c.distance, 1e-12);
+      }
+    }
+  }
+}
+
 TEST(Collision, LinkRadiusShrinksTheClearance) {
   const VirtualArms arms = paper_arms();
   const Obstacles obs({Obstacle::circle({1.0, 0.3}, 0.1)});
