@@ -97,11 +97,28 @@ void register_concatenated(int links, bool planar) {
 }
 
 // The tip-only problem as KDL users solve it: Jacobian + velocity IK (6 x m).
+KDL::Twist twist_of(const Eigen::VectorXd& dx) {
+  return KDL::Twist(KDL::Vector(dx[0], dx[1], dx[2]), KDL::Vector(dx[3], dx[4], dx[5]));
+}
+
+// One KDL velocity IK step of the tip-only problem.
+template <class Solver>
+void kdl_tip_step(benchmark::State& state, int links) {
+  const Problem p = make_problem(links, false, true);
+  const KDL::Chain chain = test::to_kdl(p.arms.chain());
+  Solver solver(chain);
+  const KDL::JntArray q = test::to_kdl_joints(p.q);
+  KDL::JntArray qdot(static_cast<unsigned>(links));
+  const KDL::Twist t = twist_of(p.dx);
+  auto run = [&] {
+    solver.CartToJnt(q, t, qdot);
+    benchmark::DoNotOptimize(qdot.data.data());
+  };
+  time_and_count(state, run);
+}
+
 void register_tip_only(int links) {
   const std::string name = "ik_tip/spatial/" + std::to_string(links);
-  auto twist_of = [](const Eigen::VectorXd& dx) {
-    return KDL::Twist(KDL::Vector(dx[0], dx[1], dx[2]), KDL::Vector(dx[3], dx[4], dx[5]));
-  };
   compare(name, "ours", [=](benchmark::State& state) {
     const Problem p = make_problem(links, false, true);
     KinematicsData data(p.arms);
@@ -113,47 +130,15 @@ void register_tip_only(int links) {
       solver.solve(data.jacobian, w, p.dx, dq, res);
       benchmark::DoNotOptimize(dq.data());
     };
-    for (auto _ : state) {
-      run();
-      benchmark::ClobberMemory();
-    }
-    count_allocations(state, run);
+    time_and_count(state, run);
   });
   compare(name, "kdl_pinv", [=](benchmark::State& state) {
-    const Problem p = make_problem(links, false, true);
-    const KDL::Chain chain = test::to_kdl(p.arms.chain());
-    KDL::ChainIkSolverVel_pinv solver(chain);
-    const KDL::JntArray q = test::to_kdl_joints(p.q);
-    KDL::JntArray qdot(static_cast<unsigned>(links));
-    const KDL::Twist t = twist_of(p.dx);
-    auto run = [&] {
-      solver.CartToJnt(q, t, qdot);
-      benchmark::DoNotOptimize(qdot.data.data());
-    };
-    for (auto _ : state) {
-      run();
-      benchmark::ClobberMemory();
-    }
-    count_allocations(state, run);
+    kdl_tip_step<KDL::ChainIkSolverVel_pinv>(state, links);
   });
   // KDL 1.5's wdls solver fails an Eigen block assertion on chains of fewer than 6 joints.
   if (links < 6) return;
   compare(name, "kdl_wdls", [=](benchmark::State& state) {
-    const Problem p = make_problem(links, false, true);
-    const KDL::Chain chain = test::to_kdl(p.arms.chain());
-    KDL::ChainIkSolverVel_wdls solver(chain);
-    const KDL::JntArray q = test::to_kdl_joints(p.q);
-    KDL::JntArray qdot(static_cast<unsigned>(links));
-    const KDL::Twist t = twist_of(p.dx);
-    auto run = [&] {
-      solver.CartToJnt(q, t, qdot);
-      benchmark::DoNotOptimize(qdot.data.data());
-    };
-    for (auto _ : state) {
-      run();
-      benchmark::ClobberMemory();
-    }
-    count_allocations(state, run);
+    kdl_tip_step<KDL::ChainIkSolverVel_wdls>(state, links);
   });
 }
 

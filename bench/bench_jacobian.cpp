@@ -80,11 +80,7 @@ void register_size(int links, bool planar) {
         benchmark::DoNotOptimize(jac.data.data());
       }
     };
-    for (auto _ : state) {
-      run();
-      benchmark::ClobberMemory();
-    }
-    count_allocations(state, run);
+    time_and_count(state, run);
   });
 }
 

@@ -8,49 +8,38 @@
 
 #include "comparison.hpp"
 #include "support/kdl_chain.hpp"
-#include "varm/io/obstacles_io.hpp"
-#include "varm/io/planner_io.hpp"
-#include "varm/io/scenario.hpp"
-#include "varm/planner.hpp"
+#include "scenes.hpp"
 
 namespace varm::bench {
 namespace {
 
-struct Scene {
-  io::Scenario s;
-  Obstacles obstacles;
-  PlannerOptions options;
-  Eigen::VectorXd q_mid;  ///< a configuration in mid-plan, near the obstacles
+// A scene and a configuration in mid-plan, near the obstacles.
+struct MidScene : Scene {
+  Eigen::VectorXd q_mid;
 };
 
-Scene load(const std::string& name) {
-  io::Scenario s = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
-  Obstacles obs = io::read_obstacles(s.obstacles);
-  const PlannerOptions o = io::read_planner_options(s.planner);
-  const PlanResult r = plan(s.arms, obs, s.start, s.goal, o);
-  Eigen::VectorXd mid = r.path[r.path.size() / 2];
-  return {std::move(s), std::move(obs), o, mid};
+MidScene load(const std::string& name) {
+  MidScene sc{load_scene(name), {}};
+  const PlanResult r = plan(sc.s.arms, sc.obstacles, sc.s.start, sc.s.goal, sc.options);
+  sc.q_mid = r.path[r.path.size() / 2];
+  return sc;
 }
 
 void step_ours(benchmark::State& state, const std::string& name) {
-  const Scene sc = load(name);
+  const MidScene sc = load(name);
   PlannerWorkspace ws(sc.s.arms, sc.obstacles, sc.options);
   Eigen::VectorXd q = sc.q_mid;
   auto run = [&] {
     q = sc.q_mid;
     benchmark::DoNotOptimize(planner_step(sc.s.arms, sc.obstacles, sc.s.goal, sc.options, ws, q));
   };
-  for (auto _ : state) {
-    run();
-    benchmark::ClobberMemory();
-  }
-  count_allocations(state, run);
+  time_and_count(state, run);
   state.SetLabel(std::to_string(sc.s.arms.rows()) + "x" + std::to_string(sc.s.arms.dof()) + " J, " +
                  std::to_string(sc.obstacles.size()) + " obstacles");
 }
 
 void step_kdl_tip(benchmark::State& state, const std::string& name) {
-  const Scene sc = load(name);
+  const MidScene sc = load(name);
   const KDL::Chain chain = test::to_kdl(sc.s.arms.chain());
   KDL::ChainIkSolverVel_pinv solver(chain);
   const KDL::JntArray q = test::to_kdl_joints(sc.q_mid);
@@ -60,16 +49,12 @@ void step_kdl_tip(benchmark::State& state, const std::string& name) {
     solver.CartToJnt(q, t, qdot);
     benchmark::DoNotOptimize(qdot.data.data());
   };
-  for (auto _ : state) {
-    run();
-    benchmark::ClobberMemory();
-  }
-  count_allocations(state, run);
+  time_and_count(state, run);
 }
 
 // Steps 1-3 for every point, on this thread or split over two.
 void steps_1_3(benchmark::State& state, const std::string& name, int threads) {
-  const Scene sc = load(name);
+  const MidScene sc = load(name);
   PlannerWorkspace ws(sc.s.arms, sc.obstacles, sc.options);
   compute_kinematics(sc.s.arms, sc.q_mid, ws.now);
   const int n = sc.s.arms.num_points();
@@ -99,7 +84,7 @@ const bool registered = [] {
     compare("planner/steps1-3/" + s, "two_threads", [s](benchmark::State& st) { steps_1_3(st, s, 2); });
   }
   compare("planner/plan/fig6a", "ours", [](benchmark::State& state) {
-    const Scene sc = load("fig6a");
+    const MidScene sc = load("fig6a");
     PlanResult r;
     for (auto _ : state) {
       r = plan(sc.s.arms, sc.obstacles, sc.s.start, sc.s.goal, sc.options);

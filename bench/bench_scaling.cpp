@@ -7,30 +7,13 @@
 #include "support/sample_arms.hpp"
 #include "varm/global_planner.hpp"
 #include "varm/goal_configurations.hpp"
-#include "varm/io/obstacles_io.hpp"
-#include "varm/io/planner_io.hpp"
-#include "varm/io/scenario.hpp"
-#include "varm/planner.hpp"
+#include "scenes.hpp"
 
 namespace varm::bench {
 namespace {
 
-struct Scene {
-  io::Scenario s;
-  Obstacles obstacles;
-  PlannerOptions options;
-};
-
-Scene load(const std::string& name) {
-  io::Scenario s =
-      io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
-  Obstacles obs = io::read_obstacles(s.obstacles);
-  const PlannerOptions o = io::read_planner_options(s.planner);
-  return {std::move(s), std::move(obs), o};
-}
-
 void plan_ours(benchmark::State& state, const std::string& name) {
-  const Scene sc = load(name);
+  const Scene sc = load_scene(name);
   PlanResult r;
   for (auto _ : state) {
     r = plan(sc.s.arms, sc.obstacles, sc.s.start, sc.s.goal, sc.options);
@@ -43,7 +26,7 @@ void plan_ours(benchmark::State& state, const std::string& name) {
 // RRTConnect alone, from the same start to goal configurations computed
 // beforehand (not timed), certified by the same path check.
 void plan_rrtconnect(benchmark::State& state, const std::string& name) {
-  const Scene sc = load(name);
+  const Scene sc = load_scene(name);
   GoalConfigurationOptions g;
   g.collision.self_collision = sc.options.self_collision;
   g.collision.link_radius = sc.options.link_radius;
@@ -94,11 +77,7 @@ void scaling_step(benchmark::State& state, int m) {
     last = planner_step(sc.arms, sc.obstacles, sc.goal, options, ws, q);
     benchmark::DoNotOptimize(last);
   };
-  for (auto _ : state) {
-    run();
-    benchmark::ClobberMemory();
-  }
-  count_allocations(state, run);
+  time_and_count(state, run);
   state.counters["n"] = m;
   state.counters["solves"] = 1 + last.reweights + last.halvings;
   state.SetLabel(to_string(last.status) + ", " + std::to_string(sc.arms.rows()) + "x" + std::to_string(m) + " J");

@@ -23,4 +23,14 @@ void count_allocations(benchmark::State& state, F&& body) {
   state.counters["allocs"] = static_cast<double>(counter.count());
 }
 
+/// Times `run` (one iteration each) and then counts its heap allocations.
+template <typename F>
+void time_and_count(benchmark::State& state, F&& run) {
+  for (auto _ : state) {
+    run();
+    benchmark::ClobberMemory();
+  }
+  count_allocations(state, run);
+}
+
 }  // namespace varm::bench

@@ -4,21 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include "support/io_section.hpp"
+
 namespace varm {
 namespace {
 
-Obstacles read(const std::string& text) {
-  return io::read_obstacles(io::parse_document(text, "test").required("obstacles", "obstacles"));
-}
-
-std::string error_of(const std::string& text) {
-  try {
-    read(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+Obstacles read(const std::string& text) { return test::read_section(text, "obstacles", io::read_obstacles); }
+std::string error_of(const std::string& text) { return test::input_error_of([&] { read(text); }); }
 
 TEST(ObstaclesIo, ReadsEveryForm) {
   const Obstacles o = read(R"(

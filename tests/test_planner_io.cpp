@@ -4,21 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include "support/io_section.hpp"
+
 namespace varm {
 namespace {
 
-PlannerOptions read(const std::string& text) {
-  return io::read_planner_options(io::parse_document(text, "test").required("planner", "planner"));
-}
-
-std::string error_of(const std::string& text) {
-  try {
-    read(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+PlannerOptions read(const std::string& text) { return test::read_section(text, "planner", io::read_planner_options); }
+std::string error_of(const std::string& text) { return test::input_error_of([&] { read(text); }); }
 
 TEST(PlannerIo, DefaultsAreThePapersConstants) {
   const PlannerOptions o = io::read_planner_options(io::Field{});

@@ -7,21 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include "support/io_section.hpp"
+
 namespace varm {
 namespace {
 
-SolverOptions read(const std::string& text) {
-  return io::read_solver_options(io::parse_document(text, "test").required("solver", "solver"));
-}
-
-std::string error_of(const std::string& text) {
-  try {
-    read(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+SolverOptions read(const std::string& text) { return test::read_section(text, "solver", io::read_solver_options); }
+std::string error_of(const std::string& text) { return test::input_error_of([&] { read(text); }); }
 
 TEST(SolverIo, AbsentKeysKeepTheDefaults) {
   const SolverOptions d;
