@@ -1,6 +1,7 @@
 // All points' Jacobians: varm's one-pass concatenated Jacobian against KDL's
 // ChainJntToJacSolver called once per point (segment argument, plus a
-// reference-point change for points in the middle of a link).
+// reference-point change for points in the middle of a link), and against
+// KDL's Jacobian of the tip alone.
 
 #include <random>
 
@@ -79,6 +80,19 @@ void register_size(int links, bool planar) {
         }
         benchmark::DoNotOptimize(jac.data.data());
       }
+    };
+    time_and_count(state, run);
+  });
+  // The target: all points cost at most what KDL needs for ONE point (the tip).
+  compare(name, "kdl_one_point", [=](benchmark::State& state) {
+    const Problem p = make_problem(links, planar);
+    const KDL::Chain chain = test::to_kdl(p.arms.chain());
+    KDL::ChainJntToJacSolver jac_solver(chain);
+    const KDL::JntArray q = test::to_kdl_joints(p.q);
+    KDL::Jacobian jac(static_cast<unsigned>(links));
+    auto run = [&] {
+      jac_solver.JntToJac(q, jac);
+      benchmark::DoNotOptimize(jac.data.data());
     };
     time_and_count(state, run);
   });
