@@ -68,6 +68,34 @@ static Eigen::Index leading_above(const Pivots& pivots, double largest, const So
   return p;
 }
 
+// Ja = (J P)(:, 1:p), taken from W^1/2 J, and Jb = [I  R11^-1 R12] P^T.
+void VirtualArmSolver::form_qr_factors() const {
+  const Eigen::Index p = rank_;
+  const auto& qr = qr_.matrixQR();
+  const auto& perm = qr_.colsPermutation().indices();
+  for (Eigen::Index c = 0; c < p; ++c) ja_.col(c) = wj_.col(perm[c]).cwiseQuotient(sqrt_w_);
+  jb_.topRows(p).setZero();
+  for (Eigen::Index c = 0; c < p; ++c) jb_(c, perm[c]) = 1.0;
+  if (p < cols_) {
+    // Columns p.. of [I T]: T = R11^-1 R12, written to their unpermuted places.
+    auto t = t_.topLeftCorner(p, cols_ - p);
+    t = qr.block(0, p, p, cols_ - p);
+    qr.topLeftCorner(p, p).triangularView<Eigen::Upper>().solveInPlace(t);
+    for (Eigen::Index c = p; c < cols_; ++c) jb_.col(perm[c]).head(p) = t.col(c - p);
+  }
+  factors_formed_ = true;
+}
+
+Eigen::Block<const Eigen::MatrixXd> VirtualArmSolver::ja() const {
+  if (!factors_formed_) form_qr_factors();
+  return static_cast<const Eigen::MatrixXd&>(ja_).topLeftCorner(rows_, rank_);
+}
+
+Eigen::Block<const Eigen::MatrixXd> VirtualArmSolver::jb() const {
+  if (!factors_formed_) form_qr_factors();
+  return static_cast<const Eigen::MatrixXd&>(jb_).topLeftCorner(rank_, cols_);
+}
+
 // J = Ja Jb (eq. 5). For LU and SVD, Ja = Q R with Q (rows x p) well
 // conditioned and R (p x p) upper triangular, and eq. (11) is evaluated as
 // R^-1 (Q^T W Q)^-1 Q^T W dX*: the same vector without squaring the condition
@@ -85,19 +113,10 @@ Eigen::Index VirtualArmSolver::decompose(const Eigen::Ref<const Eigen::MatrixXd>
       qr_.compute(wj_);
       // |R_kk| does not increase with k (column pivoting).
       p = leading_above(qr_.matrixQR().diagonal(), qr_.maxPivot(), options_, sqrt_w.maxCoeff());
-      const auto& qr = qr_.matrixQR();
-      const auto& perm = qr_.colsPermutation().indices();
-      for (Eigen::Index c = 0; c < p; ++c) ja_.col(c) = J.col(perm[c]);
-      r_.topLeftCorner(p, p) = qr.topLeftCorner(p, p).triangularView<Eigen::Upper>();
-      jb_.topRows(p).setZero();
-      for (Eigen::Index c = 0; c < p; ++c) jb_(c, perm[c]) = 1.0;
-      if (p < cols_) {
-        // Columns p.. of [I T]: T = R11^-1 R12, written to their unpermuted places.
-        auto t = t_.topLeftCorner(p, cols_ - p);
-        t = qr.block(0, p, p, cols_ - p);
-        qr.topLeftCorner(p, p).triangularView<Eigen::Upper>().solveInPlace(t);
-        for (Eigen::Index c = p; c < cols_; ++c) jb_.col(perm[c]).head(p) = t.col(c - p);
-      }
+      // At full column rank the step needs neither Ja nor Jb (see solve_impl).
+      rank_ = p;
+      factors_formed_ = false;
+      if (p < cols_) form_qr_factors();
       break;
     }
     case RankDecomposition::FullPivotingLU: {
@@ -198,6 +217,7 @@ IkResult VirtualArmSolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd>& J
       tail -= s * essential;
     }
     dxb = v.head(p);
+    qr.topLeftCorner(p, p).triangularView<Eigen::Upper>().solveInPlace(dxb);
   } else {
     const auto Q = q_.leftCols(p);
     auto wq = wq_.leftCols(p);
@@ -208,19 +228,20 @@ IkResult VirtualArmSolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd>& J
     dxb.noalias() = wq.transpose() * dx_desired;
     Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt_a(a);
     llt_a.solveInPlace(dxb);
+    R.triangularView<Eigen::Upper>().solveInPlace(dxb);
   }
-  R.triangularView<Eigen::Upper>().solveInPlace(dxb);
-
-  // Eq. (14): dX = Ja dXb.
-  dx.noalias() = ja_.leftCols(p) * dxb;
 
   if (p == cols_ && options_.decomposition == RankDecomposition::ColumnPivotingQR) {
     // Full column rank (eq. 16): Jb = P^T is a permutation, Jb^+ = P, and the
-    // null-space term vanishes.
+    // null-space term vanishes; eq. (14) is then dX = Ja dXb = J dtheta.
     const auto& perm = qr_.colsPermutation().indices();
     for (Eigen::Index c = 0; c < p; ++c) dq[perm[c]] = dxb[c];
+    dx.noalias() = J * dq;
     return result;
   }
+
+  // Eq. (14): dX = Ja dXb.
+  dx.noalias() = ja_.leftCols(p) * dxb;
 
   // Eq. (12)-(13): dtheta = Jb^T (Jb Jb^T)^-1 dXb + (I - Jb^+ Jb) u.
   Eigen::Ref<Eigen::MatrixXd> b = b_.topLeftCorner(p, p);

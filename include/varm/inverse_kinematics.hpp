@@ -94,10 +94,13 @@ class VirtualArmSolver {
   const SolverOptions& options() const { return options_; }
 
   /// The factors of the last solve: Ja (rows x p) and Jb (p x cols), J = Ja Jb.
-  Eigen::Block<const Eigen::MatrixXd> ja() const { return ja_.topLeftCorner(rows_, rank_); }
-  Eigen::Block<const Eigen::MatrixXd> jb() const { return jb_.topLeftCorner(rank_, cols_); }
+  /// (At full column rank the QR path does not need them for the step; they
+  /// are then formed on the first call.)
+  Eigen::Block<const Eigen::MatrixXd> ja() const;
+  Eigen::Block<const Eigen::MatrixXd> jb() const;
 
  private:
+  void form_qr_factors() const;
   IkResult clamp(IkResult result, Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx) const;
   Eigen::Index decompose(const Eigen::Ref<const Eigen::MatrixXd>& J,
                          const Eigen::Ref<const Eigen::VectorXd>& sqrt_w);
@@ -112,7 +115,10 @@ class VirtualArmSolver {
   Eigen::FullPivLU<Eigen::MatrixXd> lu_;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
   // Ja = Q R (Q rows x p, R p x p upper triangular), Jb; W Q; Q^T W Q; Jb Jb^T.
-  Eigen::MatrixXd q_, r_, ja_, jb_, wq_, a_, b_, t_;  // t_: R11^-1 R12
+  Eigen::MatrixXd q_, r_, wq_, a_, b_;
+  mutable Eigen::MatrixXd t_;  // R11^-1 R12
+  mutable Eigen::MatrixXd ja_, jb_;
+  mutable bool factors_formed_ = true;
   Eigen::MatrixXd wj_;                   // W^1/2 J (QR path)
   Eigen::VectorXd dxb_, y_, sqrt_w_, wdx_;  // dXb, (Jb Jb^T)^-1 dXb, W^1/2, Q^T W^1/2 dX*
 };
