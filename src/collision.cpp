@@ -41,11 +41,42 @@ Clearance link_clearance(const Obstacles& obstacles, const KinematicsData& data,
 
 Clearance arm_clearance(const VirtualArms& arms, const Obstacles& obstacles,
                         const KinematicsData& data, const CollisionOptions& options) {
+  // The minimum of link_clearance over the links, with the same pair winning
+  // a tie, but each link pair measured once (from its lower link) and a
+  // pair or obstacle edge skipped when its bounding-box gap (a lower bound)
+  // cannot beat the nearest so far.
   Clearance best;
   best.distance = std::numeric_limits<double>::infinity();
+  const int links = static_cast<int>(data.joint_positions.cols()) - 1;
   for (int k = 0; k < arms.dof(); ++k) {
-    const Clearance c = link_clearance(obstacles, data, k, options);
-    if (c.distance < best.distance) best = c;
+    const Eigen::Vector2d a = link_start(data, k), b = link_end(data, k);
+    for (int o = 0; o < obstacles.size(); ++o) {
+      const SegmentProximity s = segment_distance(obstacles[o], a, b, best.distance + options.link_radius);
+      const double d = s.distance - options.link_radius;
+      if (d < best.distance) {
+        best.distance = d;
+        best.link = k;
+        best.obstacle = o;
+        best.other_link = -1;
+        best.on_link = s.on_segment;
+        best.on_other = s.on_obstacle;
+      }
+    }
+    if (!options.self_collision) continue;
+    for (int j = k + 2; j < links; ++j) {
+      const Eigen::Vector2d c = link_start(data, j), e = link_end(data, j);
+      if (segment_box_gap(a, b, c, e) - 2 * options.link_radius >= best.distance) continue;
+      const SegmentProximity s = segment_segment(a, b, c, e);
+      const double d = s.distance - 2 * options.link_radius;
+      if (d < best.distance) {
+        best.distance = d;
+        best.link = k;
+        best.obstacle = -1;
+        best.other_link = j;
+        best.on_link = s.on_segment;
+        best.on_other = s.on_obstacle;
+      }
+    }
   }
   return best;
 }

@@ -50,6 +50,12 @@ Eigen::VectorXd to_eigen(const ob::State* s, int m) {
   return q;
 }
 
+// Into a vector of the right size, without allocating.
+void copy_state(const ob::State* s, Eigen::VectorXd& q) {
+  const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+  for (Eigen::Index k = 0; k < q.size(); ++k) q[k] = v->values[k];
+}
+
 void from_eigen(const Eigen::VectorXd& q, ob::State* s) {
   auto* v = s->as<ob::RealVectorStateSpace::StateType>();
   for (Eigen::Index k = 0; k < q.size(); ++k) v->values[k] = q[k];
@@ -78,10 +84,10 @@ class ClearanceChecker : public ob::StateValidityChecker {
   mutable Eigen::VectorXd q_;
 };
 
-// A straight motion is valid when check_path would accept it: the same
-// samples (conservative advancement from the clearance at its start, see
-// PathCheckOptions::resolution), but it stops at the first sample that fails,
-// where check_path goes on to measure the whole piece.
+// A straight motion is valid when check_path would accept it: check_piece,
+// the same samples, but it stops at the first sample that fails, and it
+// looks at the motion's end first (always one of the samples, so a motion
+// into an obstacle fails after one clearance instead of many).
 class CheckPathMotionValidator : public ob::MotionValidator {
  public:
   CheckPathMotionValidator(const ob::SpaceInformationPtr& si, const VirtualArms& arms,
@@ -103,33 +109,28 @@ class CheckPathMotionValidator : public ob::MotionValidator {
       return true;
     }
     ++invalid_;
-    if (last_valid.first != nullptr) from_eigen(a_ + (b_ - a_) * last, last_valid.first);
+    if (last_valid.first != nullptr) {
+      q_ = a_ + (b_ - a_) * last;
+      from_eigen(q_, last_valid.first);
+    }
     last_valid.second = last;
     return false;
   }
 
  private:
   // True when every sample has a clearance above the resolution; `last` is
-  // the fraction of the last sample that passed.
+  // the fraction of the last sample that passed (0 when the end fails first:
+  // a valid, if pessimistic, answer for OMPL's last valid state).
   bool advance(const ob::State* s1, const ob::State* s2, double& last) const {
     const double res = check_.resolution;
-    a_ = to_eigen(s1, arms_.dof());
-    b_ = to_eigen(s2, arms_.dof());
-    compute_positions(arms_, a_, data_);
-    double c = clearance(arms_, obstacles_, data_, check_.collision);
+    copy_state(s1, a_);
+    copy_state(s2, b_);
+    if (!(configuration_clearance(arms_, obstacles_, b_, check_, data_) > res)) return false;
+    const double c = configuration_clearance(arms_, obstacles_, a_, check_, data_);
     if (!(c > res)) return false;
-    const double bound = motion_bound(arms_, a_, b_);
-    double s = 0.0;
-    while (s < 1.0) {
-      const double motion = std::max(res, 0.5 * (c - res));
-      s = bound > 0 ? std::min(1.0, s + motion / bound) : 1.0;
-      q_ = a_ + (b_ - a_) * s;
-      compute_positions(arms_, q_, data_);
-      c = clearance(arms_, obstacles_, data_, check_.collision);
-      if (!(c > res)) return false;
-      last = s;
-    }
-    return true;
+    const PieceCheckResult p = check_piece(arms_, obstacles_, a_, b_, c, check_, true, data_, q_);
+    last = p.last_free;
+    return p.collision_free;
   }
 
   const VirtualArms& arms_;

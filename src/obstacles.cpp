@@ -185,7 +185,18 @@ PointProximity point_distance(const Obstacle& o, const Vector2d& p) {
   return r;
 }
 
+double segment_box_gap(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d) {
+  const Vector2d lo1 = a.cwiseMin(b), hi1 = a.cwiseMax(b), lo2 = c.cwiseMin(d), hi2 = c.cwiseMax(d);
+  const double gx = std::max({0.0, lo2.x() - hi1.x(), lo1.x() - hi2.x()});
+  const double gy = std::max({0.0, lo2.y() - hi1.y(), lo1.y() - hi2.y()});
+  return std::sqrt(gx * gx + gy * gy);
+}
+
 SegmentProximity segment_distance(const Obstacle& o, const Vector2d& a, const Vector2d& b) {
+  return segment_distance(o, a, b, std::numeric_limits<double>::infinity());
+}
+
+SegmentProximity segment_distance(const Obstacle& o, const Vector2d& a, const Vector2d& b, double cutoff) {
   if (o.kind == ObstacleKind::Circle) {
     const Vector2d& c = o.points[0];
     const Vector2d s = closest_point_on_segment(c, a, b);
@@ -198,6 +209,8 @@ SegmentProximity segment_distance(const Obstacle& o, const Vector2d& a, const Ve
   SegmentProximity best;
   best.distance = std::numeric_limits<double>::infinity();
   for (int e = 0; e < o.num_edges(); ++e) {
+    // The box gap is a lower bound: an edge at least that far cannot be nearer.
+    if (segment_box_gap(a, b, o.edge_start(e), o.edge_end(e)) >= std::min(cutoff, best.distance)) continue;
     const SegmentProximity s = segment_segment(a, b, o.edge_start(e), o.edge_end(e));
     if (s.distance < best.distance) best = s;
     if (best.distance == 0.0) break;

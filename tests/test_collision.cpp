@@ -105,5 +105,57 @@ TEST(Collision, CheckAllocatesNothing) {
   EXPECT_EQ(hit, c <= 0);
 }
 
+TEST(Collision, ArmClearanceIsTheMinimumOverTheLinksWithTheSamePair) {
+  // arm_clearance measures each link pair once and skips what its bounding
+  // box rules out; it must equal link_clearance's minimum exactly.
+  const Obstacles obs = scene();
+  std::mt19937 rng(5);
+  for (const int links : {3, 5, 9}) {
+    const VirtualArms arms(test::planar_arm(links, 0.4), {}, Task::planar_xy());
+    KinematicsData d(arms);
+    for (int trial = 0; trial < 200; ++trial) {
+      compute_positions(arms, test::random_q(rng, links, 2.5), d);
+      for (const bool self : {true, false}) {
+        const CollisionOptions o{0.0, self};
+        Clearance best;
+        best.distance = INFINITY;
+        for (int k = 0; k < links; ++k) {
+          const Clearance c = link_clearance(obs, d, k, o);
+          if (c.distance < best.distance) best = c;
+        }
+        const Clearance c = arm_clearance(arms, obs, d, o);
+        EXPECT_EQ(c.distance, best.distance);
+        EXPECT_EQ(c.obstacle, best.obstacle);
+        if (best.obstacle >= 0) {
+          EXPECT_EQ(c.link, best.link);
+        } else {  // a pair may be reported from either of its links
+          EXPECT_EQ(std::minmax(c.link, c.other_link), std::minmax(best.link, best.other_link));
+        }
+      }
+    }
+  }
+}
+
+TEST(Collision, SegmentDistanceWithACutoffIsExactBelowIt) {
+  const Obstacles obs = scene();
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (int trial = 0; trial < 500; ++trial) {
+    const Vector2d a(u(rng), u(rng)), b = a + 0.3 * Vector2d(u(rng), u(rng));
+    const double cutoff = 0.2 * std::abs(u(rng));
+    for (int o = 0; o < obs.size(); ++o) {
+      const double exact = segment_distance(obs[o], a, b).distance;
+      const double cut = segment_distance(obs[o], a, b, cutoff).distance;
+      if (exact < cutoff) {
+        EXPECT_EQ(cut, exact);
+      } else {
+        EXPECT_GE(cut, cutoff);
+      }
+      EXPECT_LE(segment_box_gap(a, b, obs[o].points.front(), obs[o].points.back()),
+                segment_segment(a, b, obs[o].points.front(), obs[o].points.back()).distance + 1e-15);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace varm

@@ -114,5 +114,38 @@ TEST(PathCheck, NonFiniteWaypointsFail) {
   EXPECT_EQ(r.first_bad_piece, 0);
 }
 
+TEST(PathCheck, APathPassesExactlyWhenItsStartAndEveryPiecePass) {
+  // check_piece is check_path's piece check: the verdict of a piece depends
+  // on its two waypoints alone (its last sample is the next waypoint itself).
+  const VirtualArms arms(test::paper_arm(), test::paper_points(), Task::planar_xy());
+  const Obstacles obs({Obstacle::circle({0.9, 0.9}, 0.1), Obstacle::segment({-0.6, 0.2}, {-0.6, 1.0})});
+  std::mt19937 rng(4);
+  KinematicsData d(arms);
+  Eigen::VectorXd q(5);
+  const PathCheckOptions o;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<Eigen::VectorXd> path = {test::random_q(rng, 5, 1.0)};
+    for (int w = 0; w < 4; ++w) path.push_back(path.back() + 0.3 * test::random_q(rng, 5, 1.0));
+    bool pieces = configuration_clearance(arms, obs, path[0], o, d) > o.resolution;
+    int checks = 1;
+    for (size_t w = 0; w + 1 < path.size(); ++w) {
+      const double ca = configuration_clearance(arms, obs, path[w], o, d);
+      const PieceCheckResult full = check_piece(arms, obs, path[w], path[w + 1], ca, o, false, d, q);
+      const PieceCheckResult early = check_piece(arms, obs, path[w], path[w + 1], ca, o, true, d, q);
+      EXPECT_EQ(full.collision_free, early.collision_free);
+      EXPECT_LE(early.checks, full.checks);
+      if (full.collision_free) {
+        EXPECT_EQ(full.last_free, 1.0);
+        EXPECT_EQ(full.end_clearance, configuration_clearance(arms, obs, path[w + 1], o, d));
+      }
+      pieces = pieces && full.collision_free;
+      checks += full.checks;
+    }
+    const PathCheckResult r = check_path(arms, obs, path, o);
+    EXPECT_EQ(r.collision_free, pieces);
+    EXPECT_EQ(r.checks, checks);
+  }
+}
+
 }  // namespace
 }  // namespace varm

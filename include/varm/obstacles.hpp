@@ -75,6 +75,16 @@ PointProximity point_distance(const Obstacle& obstacle, const Eigen::Vector2d& p
 /// Segment [a, b] against an obstacle. Allocates nothing.
 SegmentProximity segment_distance(const Obstacle& obstacle, const Eigen::Vector2d& a,
                                   const Eigen::Vector2d& b);
+/// The same query, for callers that only need distances below `cutoff` (>= 0):
+/// edges whose bounding box is at least `cutoff` from the segment's are not
+/// measured. Exactly segment_distance(obstacle, a, b) when that is below
+/// `cutoff`; otherwise some distance >= cutoff. Allocates nothing.
+SegmentProximity segment_distance(const Obstacle& obstacle, const Eigen::Vector2d& a,
+                                  const Eigen::Vector2d& b, double cutoff);
+/// A lower bound of the distance between segments [a, b] and [c, d]: the
+/// distance between their axis-aligned bounding boxes.
+double segment_box_gap(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                       const Eigen::Vector2d& d);
 /// Whether `p` is inside or on a circle or polygon (false for segments, polylines).
 bool contains(const Obstacle& obstacle, const Eigen::Vector2d& p);
 

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "varm/collision.hpp"
+#include "varm/kinematics.hpp"
 #include "varm/obstacles.hpp"
 #include "varm/virtual_arms.hpp"
 
@@ -36,6 +37,31 @@ struct PathCheckResult {
   int checks = 0;            ///< configurations checked
   double min_clearance_last = 0.0;  ///< clearance of the last checked configuration
 };
+
+/// What check_path finds on one straight piece a -> b (a not included).
+struct PieceCheckResult {
+  bool collision_free = false;  ///< every sample has a clearance above the resolution
+  /// Smallest clearance over the samples checked (+infinity when none was).
+  double min_clearance = 0.0;
+  double end_clearance = 0.0;   ///< of the last sample checked (b when all were)
+  double last_free = 0.0;       ///< fraction s in (0, 1] of the last sample that passed, 0 when none did
+  int checks = 0;               ///< samples checked
+};
+
+/// The samples check_path takes on the straight piece from a (whose clearance
+/// is `clearance_a`) to b, by conservative advancement; the last sample is b
+/// itself, so a piece's verdict depends on a and b alone and a path passes
+/// check_path exactly when its first waypoint and every piece pass. With
+/// `stop_at_failure` it stops at the first sample that fails (what a motion
+/// validator needs); check_path measures the whole piece. a and b must be
+/// finite; `data` and `q` (m values) are workspaces, so it allocates nothing.
+PieceCheckResult check_piece(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& a,
+                             const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
+                             bool stop_at_failure, KinematicsData& data, Eigen::VectorXd& q);
+
+/// Clearance of configuration q (compute_positions + clearance).
+double configuration_clearance(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& q,
+                               const PathCheckOptions& options, KinematicsData& data);
 
 /// Checks `path` (waypoints of m joint values each; at least one). Throws
 /// nothing; non-finite waypoints fail the check.
