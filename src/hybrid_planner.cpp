@@ -6,6 +6,7 @@
 
 #include "varm/error.hpp"
 #include "varm/kinematics.hpp"
+#include "varm/path_shortening.hpp"
 
 namespace varm {
 namespace {
@@ -35,6 +36,7 @@ void validate(const HybridOptions& o) {
   validate(o.local);
   validate(o.goals);
   validate(o.global);
+  validate(o.shortening);
 }
 
 HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
@@ -56,13 +58,39 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
     return r;
   };
 
+  // The whole path shortened in the time that is left (hybrid only); the
+  // final check below decides, and the unshortened path stays if it rejects.
+  auto shorten = [&](const std::vector<Eigen::VectorXd>& path) {
+    const double left = options.time_limit - std::chrono::duration<double>(Clock::now() - t0).count();
+    if (!options.local_first || !options.shorten || left <= 0 || path.size() < 3) return path;
+    ShorteningOptions so = options.shortening;
+    so.check = check;
+    so.seed = options.seed;
+    so.time_limit = std::min(so.time_limit, left);
+    const ShorteningResult s = shorten_path(arms, obstacles, path, so);
+    r.phases.push_back({"shorten", to_string(s.status), s.time_ms, static_cast<int>(s.path.size())});
+    return s.path;
+  };
+
   // 1. The virtual-arm planner.
   std::vector<Eigen::VectorXd> extra_seeds;
   if (options.local_first) {
     const auto t = Clock::now();
     r.plan = plan(arms, obstacles, start, goal, lo);
     r.phases.push_back({"local", to_string(r.plan.status), ms_since(t), static_cast<int>(r.plan.path.size())});
-    if (r.plan.reached) return done(HybridStatus::ReachedLocal);
+    if (r.plan.reached) {
+      std::vector<Eigen::VectorXd> shorter = shorten(r.plan.path);
+      if (shorter != r.plan.path) {
+        const PathCheckResult c = check_path(arms, obstacles, shorter, check);
+        if (c.collision_free) {
+          r.plan.path = std::move(shorter);
+          r.plan.steps = static_cast<int>(r.plan.path.size()) - 1;
+          r.plan.check = c;
+          r.plan.min_clearance = c.min_clearance;
+        }
+      }
+      return done(HybridStatus::ReachedLocal);
+    }
     if (r.plan.status == PlanStatus::StartInCollision) return done(HybridStatus::StartInCollision);
     extra_seeds.push_back(r.plan.path.back());  // where it stopped: often near the goal
   } else {
@@ -109,13 +137,18 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
     if (f.reached) path.insert(path.end(), f.path.begin() + 1, f.path.end());
   }
 
-  // The whole path, checked once more as a whole.
-  r.plan.path = std::move(path);
+  // The whole path, shortened, checked once more as a whole (the
+  // unshortened path stays if the check rejects the shortened one).
+  r.plan.path = shorten(path);
+  r.plan.check = check_path(arms, obstacles, r.plan.path, check);
+  if (!r.plan.check.collision_free && r.plan.path != path) {
+    r.plan.path = std::move(path);
+    r.plan.check = check_path(arms, obstacles, r.plan.path, check);
+  }
   r.plan.steps = static_cast<int>(r.plan.path.size()) - 1;
   KinematicsData data(arms);
   compute_positions(arms, r.plan.path.back(), data);
   r.plan.end_error = (goal - data.points.col(arms.num_points() - 1).head<2>()).norm();
-  r.plan.check = check_path(arms, obstacles, r.plan.path, check);
   r.plan.min_clearance = r.plan.check.min_clearance;
   r.plan.status = local_status;
   if (!r.plan.check.collision_free) return done(HybridStatus::PathInCollision);

@@ -15,25 +15,32 @@ double joint_path_length(const std::vector<Eigen::VectorXd>& path) {
   return length;
 }
 
+double end_point_piece_length(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                              double spacing, KinematicsData& data, Eigen::VectorXd& q) {
+  assert(spacing > 0);
+  const int tip = arms.num_points() - 1;
+  compute_positions(arms, a, data);
+  Eigen::Vector2d last = data.points.col(tip).head<2>();
+  double length = 0.0;
+  const int samples = std::max(1, static_cast<int>(std::ceil(motion_bound(arms, a, b) / spacing)));
+  for (int s = 1; s <= samples; ++s) {
+    q = a + (b - a) * (static_cast<double>(s) / samples);
+    compute_positions(arms, q, data);
+    const Eigen::Vector2d p = data.points.col(tip).head<2>();
+    length += (p - last).norm();
+    last = p;
+  }
+  return length;
+}
+
 double end_point_path_length(const VirtualArms& arms, const std::vector<Eigen::VectorXd>& path, double spacing) {
   assert(spacing > 0);
   if (path.size() < 2) return 0.0;
   KinematicsData data(arms);
-  const int tip = arms.num_points() - 1;
-  compute_positions(arms, path[0], data);
-  Eigen::Vector2d last = data.points.col(tip).head<2>();
+  Eigen::VectorXd q(arms.dof());
   double length = 0.0;
-  for (size_t w = 0; w + 1 < path.size(); ++w) {
-    const Eigen::VectorXd& a = path[w];
-    const Eigen::VectorXd& b = path[w + 1];
-    const int samples = std::max(1, static_cast<int>(std::ceil(motion_bound(arms, a, b) / spacing)));
-    for (int s = 1; s <= samples; ++s) {
-      compute_positions(arms, a + (b - a) * (static_cast<double>(s) / samples), data);
-      const Eigen::Vector2d p = data.points.col(tip).head<2>();
-      length += (p - last).norm();
-      last = p;
-    }
-  }
+  for (size_t w = 0; w + 1 < path.size(); ++w)
+    length += end_point_piece_length(arms, path[w], path[w + 1], spacing, data, q);
   return length;
 }
 

@@ -3,8 +3,10 @@
 // stops without reaching the goal (deadlock, collision, step limit), goal
 // configurations from the virtual-arm inverse kinematics and a global OMPL
 // planner in joint space (shortened) take over from the start, and the
-// virtual-arm planner finishes from where the global path ends. The one path
-// returned has passed the final whole-path check whenever it reports success.
+// virtual-arm planner finishes from where the global path ends. The whole
+// path (local parts too) is then shortened (path_shortening.hpp) in the time
+// that is left. The one path returned has passed the final whole-path check
+// whenever it reports success.
 // With `local_first` off it is the global planner alone, with the same goal
 // configurations (the baseline "OMPL alone").
 
@@ -15,6 +17,7 @@
 
 #include "varm/global_planner.hpp"
 #include "varm/goal_configurations.hpp"
+#include "varm/path_shortening.hpp"
 #include "varm/planner.hpp"
 
 namespace varm {
@@ -24,7 +27,12 @@ struct HybridOptions {
   GoalConfigurationOptions goals;   ///< its collision options are set from `local`
   GlobalPlannerOptions global;      ///< its check options are set from `local`; time limit: what is left
   double time_limit = 5.0;          ///< s, > 0: for everything
-  bool local_first = true;          ///< false: the global planner alone
+  bool local_first = true;          ///< false: the global planner alone (never shortened further: OMPL's shortening only)
+  /// Shorten the whole path before the final check (hybrid only, local_first).
+  bool shorten = true;
+  /// Its check is set from `local`, its seed from `seed`; its time limit is
+  /// at most what is left of `time_limit`.
+  ShorteningOptions shortening;
   unsigned seed = 1;                ///< of the goal configurations and OMPL
 };
 
@@ -43,10 +51,10 @@ std::string to_string(HybridStatus s);
 
 /// Wall time and outcome of one phase.
 struct PhaseInfo {
-  std::string name;    ///< "local", "goal_configurations", "global", "finish"
+  std::string name;    ///< "local", "goal_configurations", "global", "finish", "shorten"
   std::string status;  ///< the phase's own status
   double time_ms = 0;
-  int waypoints = 0;   ///< waypoints the phase contributed
+  int waypoints = 0;   ///< waypoints the phase contributed (shorten: of the path after it)
 };
 
 struct HybridResult {

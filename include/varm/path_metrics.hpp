@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "varm/kinematics.hpp"
 #include "varm/virtual_arms.hpp"
 
 namespace varm {
@@ -19,5 +20,11 @@ double joint_path_length(const std::vector<Eigen::VectorXd>& path);
 /// (motion_bound of path_check.hpp).
 double end_point_path_length(const VirtualArms& arms, const std::vector<Eigen::VectorXd>& path,
                              double spacing = 0.002);
+
+/// The end-point's trace along one straight piece a -> b, sampled as
+/// end_point_path_length samples it. `data` and `q` (m values) are
+/// workspaces: allocates nothing.
+double end_point_piece_length(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                              double spacing, KinematicsData& data, Eigen::VectorXd& q);
 
 }  // namespace varm

@@ -1,0 +1,65 @@
+#pragma once
+// Path shortening by random shortcuts, certified piece by piece by the final
+// path check. A span of the path between two points on it (waypoints or
+// points inside pieces) is replaced by the straight joint-space motion
+// between them when that lowers the objective
+//   J = sum over pieces of (end-point trace length + joint_weight * |dq|)
+// and every new piece passes check_piece (the piece check of check_path), so
+// a path that passes check_path still does, J never rises, and the start and
+// the last waypoint stay as they are. The end-point trace is measured as
+// end_point_path_length measures it; the joint term settles ties and removes
+// wriggles of the joints that leave the end-point where it was.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "varm/obstacles.hpp"
+#include "varm/path_check.hpp"
+#include "varm/virtual_arms.hpp"
+
+namespace varm {
+
+struct ShorteningOptions {
+  double time_limit = 0.05;    ///< s, > 0: no attempt starts after this
+  int max_attempts = 3000;     ///< >= 0: shortcut attempts at most
+  /// m per rad, >= 0: weight of the joint-space length in the objective.
+  double joint_weight = 0.01;
+  double spacing = 0.002;      ///< m, > 0: sampling of the end-point trace (end_point_path_length's)
+  unsigned seed = 1;           ///< of the shortcuts tried
+  PathCheckOptions check;      ///< the final check the result must pass
+};
+
+/// Throws InputError naming "shortening.<name>" for a value out of range.
+void validate(const ShorteningOptions& options);
+
+enum class ShorteningStatus {
+  Shortened,      ///< at least one shortcut was taken
+  Unchanged,      ///< no shortcut lowered the objective (or fewer than 3 waypoints)
+  InputRejected,  ///< the input path does not pass check_path; returned as it was
+};
+std::string to_string(ShorteningStatus s);
+
+struct ShorteningResult {
+  ShorteningStatus status = ShorteningStatus::Unchanged;
+  std::vector<Eigen::VectorXd> path;  ///< the shortened path (the input when not Shortened)
+  double objective_before = 0.0, objective_after = 0.0;   ///< J, m
+  double end_length_before = 0.0, end_length_after = 0.0; ///< end-point trace, m
+  int attempts = 0;   ///< shortcuts tried
+  int accepted = 0;   ///< shortcuts taken
+  double time_ms = 0.0;
+};
+
+/// The objective J of `path` (0 for fewer than two waypoints).
+double shortening_objective(const VirtualArms& arms, const std::vector<Eigen::VectorXd>& path,
+                            const ShorteningOptions& options = {});
+
+/// Shortens `path` (waypoints of m joint values). With the same options and
+/// seed the result is the same when max_attempts, not the time limit, ends
+/// the attempts. Throws InputError for waypoints of the wrong size or bad
+/// options.
+ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacles,
+                              const std::vector<Eigen::VectorXd>& path, const ShorteningOptions& options = {});
+
+}  // namespace varm
