@@ -16,7 +16,7 @@ double joint_path_length(const std::vector<Eigen::VectorXd>& path) {
 }
 
 double end_point_piece_length(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                              double spacing, KinematicsData& data, Eigen::VectorXd& q) {
+                              double spacing, KinematicsData& data, Eigen::VectorXd& q, double limit) {
   assert(spacing > 0);
   const int tip = arms.num_points() - 1;
   compute_positions(arms, a, data);
@@ -29,6 +29,7 @@ double end_point_piece_length(const VirtualArms& arms, const Eigen::VectorXd& a,
     const Eigen::Vector2d p = data.points.col(tip).head<2>();
     length += (p - last).norm();
     last = p;
+    if (length > limit) break;
   }
   return length;
 }

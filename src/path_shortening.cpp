@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "varm/error.hpp"
@@ -20,22 +21,66 @@ void require(bool ok, const char* name, const std::string& expected, double foun
 
 // Buffers of the shortcut attempts, sized once.
 struct Workspace {
-  explicit Workspace(const VirtualArms& arms) : data(arms), q(arms.dof()), qa(arms.dof()), qb(arms.dof()) {}
+  explicit Workspace(const VirtualArms& arms)
+      : data(arms), q(arms.dof()), qa(arms.dof()), qb(arms.dof()), dq(arms.dof()), jt(2, arms.dof()) {}
   KinematicsData data;
-  Eigen::VectorXd q, qa, qb;
+  Eigen::VectorXd q, qa, qb, dq;
+  Eigen::Matrix<double, 2, Eigen::Dynamic> jt;  ///< the end-point's Jacobian (x, y rows)
 };
 
-// End-point trace plus the weighted joint length of the piece a -> b.
+// End-point trace plus the weighted joint length of the piece a -> b; once
+// it exceeds `limit` the sampling stops (the value returned is then > limit).
 double piece_objective(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                       const ShorteningOptions& o, Workspace& ws, double* end_length = nullptr) {
-  const double e = end_point_piece_length(arms, a, b, o.spacing, ws.data, ws.q);
+                       const ShorteningOptions& o, Workspace& ws, double* end_length = nullptr,
+                       double limit = std::numeric_limits<double>::infinity()) {
+  const double joint = o.joint_weight * (b - a).norm();
+  const double e = end_point_piece_length(arms, a, b, o.spacing, ws.data, ws.q, limit - joint);
   if (end_length) *end_length = e;
-  return e + o.joint_weight * (b - a).norm();
+  return e + joint;
 }
 
-// Whether the piece a -> b passes check_path's piece check.
+Eigen::Vector2d tip(const VirtualArms& arms, const Eigen::VectorXd& q, Workspace& ws) {
+  compute_positions(arms, q, ws.data);
+  return ws.data.points.col(arms.num_points() - 1).head<2>();
+}
+
+// The pull of an end-point: the joint step that moves the end-point of q by
+// dx, the minimum-norm step of eq. (13) for the end-point alone (W = I),
+// damped by `damping`^2, plus `toward` (joint values) projected into the end-point's
+// null space (I - J+ J), weighted by `beta`. Result in ws.dq.
+void pull(const VirtualArms& arms, const Eigen::VectorXd& q, const Eigen::Vector2d& dx,
+          const Eigen::VectorXd& toward, double beta, Workspace& ws) {
+  compute_positions(arms, q, ws.data);
+  const int m = arms.dof();
+  const Eigen::Vector2d e = ws.data.points.col(arms.num_points() - 1).head<2>();
+  for (int k = 0; k < m; ++k) {
+    const Eigen::Vector3d axis = ws.data.joint_axes.col(k);
+    if (arms.chain().link(k).joint == JointType::Revolute) {
+      const Eigen::Vector2d r = e - ws.data.joint_positions.col(k).head<2>();
+      ws.jt.col(k) << -axis.z() * r.y(), axis.z() * r.x();
+    } else {
+      ws.jt.col(k) = axis.head<2>();
+    }
+  }
+  constexpr double damping = 1e-3;
+  const Eigen::Matrix2d jj = ws.jt * ws.jt.transpose() + damping * damping * Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d inv = jj.inverse();
+  // Null-space part: (I - J+ J) v = v - J^T (J J^T)^-1 J v.
+  ws.qb = beta * (toward - q);
+  const Eigen::Vector2d jv = ws.jt * ws.qb;
+  ws.dq = ws.qb + ws.jt.transpose() * (inv * (dx - jv));
+}
+
+// Whether the piece a -> b passes check_path's piece check. First a few
+// configurations inside it (1/2, 1/4, 3/4): a piece that passes the check has
+// a positive clearance everywhere (PathCheckOptions::resolution), so one that
+// collides there cannot pass, and most failing shortcuts fail at once.
 bool piece_passes(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& a,
                   const Eigen::VectorXd& b, const ShorteningOptions& o, Workspace& ws) {
+  for (const double s : {0.5, 0.25, 0.75}) {
+    ws.qa = a + (b - a) * s;
+    if (!(configuration_clearance(arms, obstacles, ws.qa, o.check, ws.data) > 0.0)) return false;
+  }
   const double ca = configuration_clearance(arms, obstacles, a, o.check, ws.data);
   if (!(ca > o.check.resolution)) return false;
   return check_piece(arms, obstacles, a, b, ca, o.check, true, ws.data, ws.q).collision_free;
@@ -47,6 +92,7 @@ void validate(const ShorteningOptions& o) {
   require(o.time_limit > 0 && std::isfinite(o.time_limit), "time_limit", "a positive number of seconds",
           o.time_limit);
   require(o.max_attempts >= 0, "max_attempts", "a non-negative count", o.max_attempts);
+  require(o.stall_attempts >= 1, "stall_attempts", "a positive count", o.stall_attempts);
   require(o.joint_weight >= 0 && std::isfinite(o.joint_weight), "joint_weight", "a non-negative number",
           o.joint_weight);
   require(o.spacing > 0 && std::isfinite(o.spacing), "spacing", "a positive number", o.spacing);
@@ -86,7 +132,8 @@ ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacle
     r.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     return r;
   };
-  if (!check_path(arms, obstacles, path, o.check).collision_free) return finish(ShorteningStatus::InputRejected);
+  if (o.check_input && !check_path(arms, obstacles, path, o.check).collision_free)
+    return finish(ShorteningStatus::InputRejected);
 
   Workspace ws(arms);
   std::vector<double> cost, end;  // per piece: objective and end-point trace
@@ -98,7 +145,7 @@ ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacle
   for (size_t w = 0; w < cost.size(); ++w) r.objective_before += cost[w], r.end_length_before += end[w];
   r.objective_after = r.objective_before;
   r.end_length_after = r.end_length_before;
-  if (path.size() < 3) return finish(ShorteningStatus::Unchanged);
+  if (path.size() < 2) return finish(ShorteningStatus::Unchanged);
 
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -107,56 +154,40 @@ ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacle
   std::vector<Eigen::VectorXd> fresh;  // the new waypoints of a span, between its ends
   std::vector<double> fresh_cost, fresh_end;
   fresh.reserve(2);
-  while (r.attempts < o.max_attempts && Clock::now() < deadline && p.size() >= 3) {
-    const int n = static_cast<int>(p.size());
-    // The span from waypoint i to waypoint j (j >= i + 2) is replaced. The
-    // first attempt is the whole path; then a span length log-uniform in
-    // [2, n - 1] (short spans straighten zig-zags, long ones cut corners)
-    // at a uniform place; each end moves into its piece with probability 1/2.
-    int i = 0, j = n - 1;
-    bool inner_a = false, inner_b = false;
-    double fa = 0.0, fb = 0.0;
-    if (r.attempts > 0) {
-      const double span = std::exp(std::log(2.0) + unit(rng) * (std::log(n - 1.0) - std::log(2.0)));
-      const int len = std::clamp(static_cast<int>(std::lround(span)), 2, n - 1);
-      i = std::min(n - 1 - len, static_cast<int>(unit(rng) * (n - len)));
-      j = i + len;
-      inner_a = unit(rng) < 0.5;
-      inner_b = unit(rng) < 0.5;
-      fa = unit(rng);
-      fb = unit(rng);
-      inner_a = inner_a && fa > 0.0;
-      inner_b = inner_b && fb > 0.0;
-    }
-    ++r.attempts;
-    fresh.clear();
-    if (inner_a) fresh.push_back(p[static_cast<size_t>(i)] + fa * (p[static_cast<size_t>(i) + 1] - p[static_cast<size_t>(i)]));
-    if (inner_b) fresh.push_back(p[static_cast<size_t>(j) - 1] + fb * (p[static_cast<size_t>(j)] - p[static_cast<size_t>(j) - 1]));
+  const Chain& chain = arms.chain();
+  const auto at = [&p](int w) -> const Eigen::VectorXd& { return p[static_cast<size_t>(w)]; };
+  // Replaces the span from waypoint i to waypoint j (i < j) by the pieces
+  // p[i] -> fresh... -> p[j] when that lowers J and every new piece passes.
+  const auto try_span = [&](int i, int j) {
+    const auto piece_end = [&](size_t k) -> const Eigen::VectorXd& { return k < fresh.size() ? fresh[k] : at(j); };
+    const auto piece_start = [&](size_t k) -> const Eigen::VectorXd& { return k == 0 ? at(i) : fresh[k - 1]; };
     double old_cost = 0.0;
     for (int w = i; w < j; ++w) old_cost += cost[static_cast<size_t>(w)];
-    // The new pieces: p[i] -> fresh... -> p[j].
+    // Only a gain of 1 um or more counts: rounding must not let J creep up,
+    // and crumbs of gain are not worth a waypoint.
+    const double target = old_cost - 1e-6;
+    // A lower bound first: the end-point's chords and the joint lengths.
+    double bound = 0.0;
+    Eigen::Vector2d from_tip = tip(arms, at(i), ws);
+    for (size_t k = 0; k <= fresh.size(); ++k) {
+      const Eigen::Vector2d to_tip = tip(arms, piece_end(k), ws);
+      bound += (to_tip - from_tip).norm() + o.joint_weight * (piece_end(k) - piece_start(k)).norm();
+      from_tip = to_tip;
+    }
+    if (!(bound < target)) return false;
+    // The new pieces' objective, each sampled only while the sum can still gain.
     fresh_cost.clear();
     fresh_end.clear();
     double new_cost = 0.0;
-    const Eigen::VectorXd* from = &p[static_cast<size_t>(i)];
-    for (size_t k = 0; k <= fresh.size() && new_cost < old_cost; ++k) {
-      const Eigen::VectorXd& to = k < fresh.size() ? fresh[k] : p[static_cast<size_t>(j)];
+    for (size_t k = 0; k <= fresh.size() && new_cost < target; ++k) {
       double e = 0.0;
-      fresh_cost.push_back(piece_objective(arms, *from, to, o, ws, &e));
+      fresh_cost.push_back(piece_objective(arms, piece_start(k), piece_end(k), o, ws, &e, target - new_cost));
       fresh_end.push_back(e);
       new_cost += fresh_cost.back();
-      from = &to;
     }
-    // Only a clear gain counts (rounding must not let J creep up).
-    if (!(new_cost < old_cost - 1e-12 * (1.0 + old_cost))) continue;
-    bool ok = true;
-    from = &p[static_cast<size_t>(i)];
-    for (size_t k = 0; k <= fresh.size() && ok; ++k) {
-      const Eigen::VectorXd& to = k < fresh.size() ? fresh[k] : p[static_cast<size_t>(j)];
-      ok = piece_passes(arms, obstacles, *from, to, o, ws);
-      from = &to;
-    }
-    if (!ok) continue;
+    if (!(new_cost < target)) return false;
+    for (size_t k = 0; k <= fresh.size(); ++k)
+      if (!piece_passes(arms, obstacles, piece_start(k), piece_end(k), o, ws)) return false;
     // Take it: waypoints i+1 .. j-1 give way to `fresh`.
     const auto first = static_cast<std::ptrdiff_t>(i) + 1, last = static_cast<std::ptrdiff_t>(j);
     p.erase(p.begin() + first, p.begin() + last);
@@ -165,7 +196,58 @@ ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacle
     cost.insert(cost.begin() + i, fresh_cost.begin(), fresh_cost.end());
     end.erase(end.begin() + i, end.begin() + j);
     end.insert(end.begin() + i, fresh_end.begin(), fresh_end.end());
-    ++r.accepted;
+    return true;
+  };
+
+  int stalled = 0;
+  while (r.attempts < o.max_attempts && stalled < o.stall_attempts && Clock::now() < deadline) {
+    const int n = static_cast<int>(p.size());
+    ++r.attempts;
+    ++stalled;
+    fresh.clear();
+    bool taken = false;
+    if (r.attempts == 1 && n >= 3) {
+      // The whole path as one straight motion.
+      taken = try_span(0, n - 1);
+    } else if (n >= 3 && unit(rng) < 0.5) {
+      // A shortcut: the span from waypoint i to j (j >= i + 2), its length
+      // log-uniform in [2, n - 1] (short spans straighten zig-zags, long ones
+      // cut corners), at a uniform place; each end moves into its piece with
+      // probability 1/2.
+      const double span = std::exp(std::log(2.0) + unit(rng) * (std::log(n - 1.0) - std::log(2.0)));
+      const int len = std::clamp(static_cast<int>(std::lround(span)), 2, n - 1);
+      const int i = std::min(n - 1 - len, static_cast<int>(unit(rng) * (n - len)));
+      const int j = i + len;
+      const bool inner_a = unit(rng) < 0.5, inner_b = unit(rng) < 0.5;
+      const double fa = unit(rng), fb = unit(rng);
+      if (inner_a && fa > 0.0) fresh.push_back(at(i) + fa * (at(i + 1) - at(i)));
+      if (inner_b && fb > 0.0) fresh.push_back(at(j - 1) + fb * (at(j) - at(j - 1)));
+      taken = try_span(i, j);
+    } else {
+      // A pull: a waypoint (or a point inside a piece, which is then split)
+      // moves so that its end-point goes toward the chord of its neighbours'
+      // end-points (what straightens a zig-zag or a bulge of the end-point's
+      // trace), and its joints toward their midpoint in the null space.
+      const int w = std::min(n - 2, static_cast<int>(unit(rng) * (n - 1)));
+      const double f = unit(rng);
+      const bool split = n < 3 || w + 1 > n - 2 || unit(rng) < 0.5;
+      const int i = w, j = split ? w + 1 : w + 2;
+      const Eigen::VectorXd q0 = split ? Eigen::VectorXd(at(w) + f * (at(w + 1) - at(w))) : at(w + 1);
+      const Eigen::Vector2d pa = tip(arms, at(i), ws), pb = tip(arms, at(j), ws), pq = tip(arms, q0, ws);
+      const double alpha = 0.2 + 0.8 * unit(rng), beta = unit(rng) < 0.5 ? 0.0 : unit(rng);
+      pull(arms, q0, alpha * (closest_point_on_segment(pq, pa, pb) - pq), 0.5 * (at(i) + at(j)), beta, ws);
+      Eigen::VectorXd q1 = q0 + ws.dq;
+      for (int k = 0; k < arms.dof(); ++k)
+        if (const auto& lim = chain.link(k).limits) q1[k] = std::clamp(q1[k], lim->lower, lim->upper);
+      if (q1.allFinite()) {
+        fresh.push_back(std::move(q1));
+        taken = try_span(i, j);
+      }
+    }
+    if (taken) {
+      ++r.accepted;
+      stalled = 0;
+    }
   }
   if (r.accepted == 0) return finish(ShorteningStatus::Unchanged);
   r.objective_after = r.end_length_after = 0.0;

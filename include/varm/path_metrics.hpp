@@ -3,6 +3,7 @@
 // of the end-point's trace in the task space (the straight joint-space
 // pieces sampled finely, since the end-point moves on a curve between them).
 
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -22,9 +23,11 @@ double end_point_path_length(const VirtualArms& arms, const std::vector<Eigen::V
                              double spacing = 0.002);
 
 /// The end-point's trace along one straight piece a -> b, sampled as
-/// end_point_path_length samples it. `data` and `q` (m values) are
-/// workspaces: allocates nothing.
+/// end_point_path_length samples it; it stops as soon as the length exceeds
+/// `limit` (and returns that partial length, > limit). `data` and `q` (m
+/// values) are workspaces: allocates nothing.
 double end_point_piece_length(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                              double spacing, KinematicsData& data, Eigen::VectorXd& q);
+                              double spacing, KinematicsData& data, Eigen::VectorXd& q,
+                              double limit = std::numeric_limits<double>::infinity());
 
 }  // namespace varm

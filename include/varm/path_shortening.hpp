@@ -23,10 +23,21 @@ namespace varm {
 
 struct ShorteningOptions {
   double time_limit = 0.05;    ///< s, > 0: no attempt starts after this
-  int max_attempts = 3000;     ///< >= 0: shortcut attempts at most
+  int max_attempts = 20000;    ///< >= 0: attempts (shortcuts and pulls) at most
+  /// >= 1: stop after this many attempts in a row without a gain.
+  int stall_attempts = 300;
+  /// Check the input with check_path first; false when the caller knows it
+  /// passes with these check options (e.g. it joined paths that each did:
+  /// a piece's verdict depends on its two waypoints alone).
+  bool check_input = true;
   /// m per rad, >= 0: weight of the joint-space length in the objective.
   double joint_weight = 0.01;
-  double spacing = 0.002;      ///< m, > 0: sampling of the end-point trace (end_point_path_length's)
+  /// m, > 0: the end-point trace is sampled as end_point_path_length samples
+  /// it with this spacing. Coarser than the benchmark's 2 mm, for speed (a
+  /// local planner's path can have hundreds of metres of motion bound); the
+  /// chords of a trace whose points move at most 1 cm between samples are
+  /// within a fraction of a percent of its length.
+  double spacing = 0.01;
   unsigned seed = 1;           ///< of the shortcuts tried
   PathCheckOptions check;      ///< the final check the result must pass
 };
