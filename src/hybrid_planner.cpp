@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "varm/error.hpp"
 #include "varm/kinematics.hpp"
@@ -64,7 +62,7 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
   // final check below decides, and the unshortened path stays if it rejects.
   auto shorten = [&](const std::vector<Eigen::VectorXd>& path) {
     const double left = options.time_limit - std::chrono::duration<double>(Clock::now() - t0).count();
-    if (!options.local_first || !options.shorten || left <= 0 || path.size() < 3) return path;
+    if (!options.local_first || !options.shorten || left <= 0 || path.size() < 2) return path;
     ShorteningOptions so = options.shortening;
     so.check = check;
     // Every part (local, global, finish) passed check_path with `check`, and
@@ -73,7 +71,6 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
     so.seed = options.seed;
     so.time_limit = std::min(so.time_limit, left);
     const ShorteningResult s = shorten_path(arms, obstacles, path, so);
-    if (std::getenv("VARM_DEBUG")) std::fprintf(stderr, "DEBUG shorten %zu->%zu wp, attempts %d accepted %d, J %.3f->%.3f end %.3f->%.3f %.1f ms\n", path.size(), s.path.size(), s.attempts, s.accepted, s.objective_before, s.objective_after, s.end_length_before, s.end_length_after, s.time_ms);
     r.phases.push_back({"shorten", to_string(s.status), s.time_ms, static_cast<int>(s.path.size())});
     return s.path;
   };

@@ -93,6 +93,7 @@ void validate(const ShorteningOptions& o) {
           o.time_limit);
   require(o.max_attempts >= 0, "max_attempts", "a non-negative count", o.max_attempts);
   require(o.stall_attempts >= 1, "stall_attempts", "a positive count", o.stall_attempts);
+  require(o.stall_gain >= 0 && std::isfinite(o.stall_gain), "stall_gain", "a non-negative number", o.stall_gain);
   require(o.joint_weight >= 0 && std::isfinite(o.joint_weight), "joint_weight", "a non-negative number",
           o.joint_weight);
   require(o.spacing > 0 && std::isfinite(o.spacing), "spacing", "a positive number", o.spacing);
@@ -158,6 +159,7 @@ ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacle
   const auto at = [&p](int w) -> const Eigen::VectorXd& { return p[static_cast<size_t>(w)]; };
   // Replaces the span from waypoint i to waypoint j (i < j) by the pieces
   // p[i] -> fresh... -> p[j] when that lowers J and every new piece passes.
+  double gain = 0.0;  // of the last span taken
   const auto try_span = [&](int i, int j) {
     const auto piece_end = [&](size_t k) -> const Eigen::VectorXd& { return k < fresh.size() ? fresh[k] : at(j); };
     const auto piece_start = [&](size_t k) -> const Eigen::VectorXd& { return k == 0 ? at(i) : fresh[k - 1]; };
@@ -196,14 +198,18 @@ ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacle
     cost.insert(cost.begin() + i, fresh_cost.begin(), fresh_cost.end());
     end.erase(end.begin() + i, end.begin() + j);
     end.insert(end.begin() + i, fresh_end.begin(), fresh_end.end());
+    gain = old_cost - new_cost;
     return true;
   };
 
-  int stalled = 0;
-  while (r.attempts < o.max_attempts && stalled < o.stall_attempts && Clock::now() < deadline) {
+  double objective = r.objective_before, window_start = objective;
+  while (r.attempts < o.max_attempts && Clock::now() < deadline) {
+    if (r.attempts > 0 && r.attempts % o.stall_attempts == 0) {
+      if (window_start - objective < o.stall_gain * objective) break;  // converged
+      window_start = objective;
+    }
     const int n = static_cast<int>(p.size());
     ++r.attempts;
-    ++stalled;
     fresh.clear();
     bool taken = false;
     if (r.attempts == 1 && n >= 3) {
@@ -246,7 +252,7 @@ ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacle
     }
     if (taken) {
       ++r.accepted;
-      stalled = 0;
+      objective -= gain;
     }
   }
   if (r.accepted == 0) return finish(ShorteningStatus::Unchanged);

@@ -27,7 +27,22 @@ void expect_reached(const test::PlanningScene& s, const HybridResult& r, const H
   EXPECT_LE(r.plan.end_error, o.local.goal_tolerance);
 }
 
-TEST(HybridPlanner, KeepsTheLocalResultWhenItReaches) {
+TEST(HybridPlanner, KeepsTheLocalResultWhenItReachesAndShorteningIsOff) {
+  const test::PlanningScene s = test::easy_scene();
+  const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
+  ASSERT_TRUE(local.reached);
+  HybridOptions o;
+  o.shorten = false;
+  const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+  EXPECT_EQ(r.status, HybridStatus::ReachedLocal);
+  EXPECT_FALSE(r.used_global);
+  ASSERT_EQ(r.phases.size(), 1u);
+  EXPECT_EQ(r.phases[0].name, "local");
+  EXPECT_EQ(r.plan.path, local.path);
+  expect_reached(s, r, o);
+}
+
+TEST(HybridPlanner, ShortensTheLocalResultWhenItReaches) {
   const test::PlanningScene s = test::easy_scene();
   const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
   ASSERT_TRUE(local.reached);
@@ -35,9 +50,12 @@ TEST(HybridPlanner, KeepsTheLocalResultWhenItReaches) {
   const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
   EXPECT_EQ(r.status, HybridStatus::ReachedLocal);
   EXPECT_FALSE(r.used_global);
-  ASSERT_EQ(r.phases.size(), 1u);
-  EXPECT_EQ(r.phases[0].name, "local");
-  EXPECT_EQ(r.plan.path, local.path);
+  ASSERT_EQ(r.phases.size(), 2u);
+  EXPECT_EQ(r.phases[1].name, "shorten");
+  EXPECT_EQ(r.plan.path.back(), local.path.back());
+  EXPECT_LE(shortening_objective(s.arms, r.plan.path, o.shortening),
+            shortening_objective(s.arms, local.path, o.shortening));
+  EXPECT_EQ(r.plan.check.collision_free, true);
   expect_reached(s, r, o);
 }
 
@@ -53,6 +71,7 @@ TEST(HybridPlanner, SolvesTheSceneWhereTheLocalPlannerDeadlocks) {
   ASSERT_GE(r.phases.size(), 3u);
   EXPECT_EQ(r.phases[0].name, "local");
   EXPECT_EQ(r.phases[0].status, "deadlock");
+  EXPECT_EQ(r.phases.back().name, "shorten");  // the whole path, local finish included
   expect_reached(s, r, o);
 }
 

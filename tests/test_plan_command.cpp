@@ -89,7 +89,7 @@ TEST(PlanCommandPlanners, HybridEscapesTheDeadlockThatTheLocalPlannerReports) {
   EXPECT_EQ(h["phases"][0]["status"], "deadlock");
 }
 
-TEST(PlanCommandPlanners, HybridKeepsTheLocalResultWhereItReaches) {
+TEST(PlanCommandPlanners, HybridShortensTheLocalResultWhereItReaches) {
   const nlohmann::json local =
       nlohmann::json::parse(test::run_varm({"plan", scenario("fig6a"), "--planner", "local"}).out);
   const test::CliRun r = test::run_varm({"plan", scenario("fig6a")});
@@ -97,8 +97,12 @@ TEST(PlanCommandPlanners, HybridKeepsTheLocalResultWhereItReaches) {
   const nlohmann::json h = nlohmann::json::parse(r.out);
   EXPECT_EQ(h["planner_status"], "reached");
   EXPECT_EQ(h["used_global"], false);
-  EXPECT_EQ(h["path"], local["path"]);
-  EXPECT_EQ(h["phases"].size(), 1u);
+  // The local planner's path, shortened: the same start and end.
+  EXPECT_EQ(h["path"].front(), local["path"].front());
+  EXPECT_EQ(h["path"].back(), local["path"].back());
+  ASSERT_EQ(h["phases"].size(), 2u);
+  EXPECT_EQ(h["phases"][0]["name"], "local");
+  EXPECT_EQ(h["phases"][1]["name"], "shorten");
 }
 
 TEST(PlanCommandPlanners, GlobalAndNullSpaceAndBadNames) {
