@@ -1,14 +1,19 @@
 #pragma once
-// Path shortening by random shortcuts, certified piece by piece by the final
-// path check. A span of the path between two points on it (waypoints or
-// points inside pieces) is replaced by the straight joint-space motion
-// between them when that lowers the objective
+// Path shortening, certified piece by piece by the final path check. Two
+// kinds of random moves replace a span of the path:
+//  - a shortcut: the straight joint-space motion between two points of the
+//    path (waypoints or points inside pieces);
+//  - a pull: one waypoint (or a new one inside a piece) moved so that its
+//    end-point goes toward the chord of its neighbours' end-points (the
+//    minimum-norm step of eq. 13 for the end-point alone), its joints toward
+//    their midpoint in the end-point's null space; this straightens the
+//    end-point's zig-zags and bulges that a straight joint motion cannot.
+// A move is taken when it lowers the objective
 //   J = sum over pieces of (end-point trace length + joint_weight * |dq|)
 // and every new piece passes check_piece (the piece check of check_path), so
 // a path that passes check_path still does, J never rises, and the start and
-// the last waypoint stay as they are. The end-point trace is measured as
-// end_point_path_length measures it; the joint term settles ties and removes
-// wriggles of the joints that leave the end-point where it was.
+// the last waypoint stay as they are. The joint term removes wriggles of the
+// joints that leave the end-point where it was.
 
 #include <string>
 #include <vector>
