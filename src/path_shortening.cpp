@@ -22,8 +22,9 @@ void require(bool ok, const char* name, const std::string& expected, double foun
 // Buffers of the shortcut attempts, sized once.
 struct Workspace {
   explicit Workspace(const VirtualArms& arms)
-      : data(arms), q(arms.dof()), qa(arms.dof()), qb(arms.dof()), dq(arms.dof()), jt(2, arms.dof()) {}
+      : data(arms), trace(arms), q(arms.dof()), qa(arms.dof()), qb(arms.dof()), dq(arms.dof()), jt(2, arms.dof()) {}
   KinematicsData data;
+  TraceWorkspace trace;
   Eigen::VectorXd q, qa, qb, dq;
   Eigen::Matrix<double, 2, Eigen::Dynamic> jt;  ///< the end-point's Jacobian (x, y rows)
 };
@@ -34,7 +35,7 @@ double piece_objective(const VirtualArms& arms, const Eigen::VectorXd& a, const 
                        const ShorteningOptions& o, Workspace& ws, double* end_length = nullptr,
                        double limit = std::numeric_limits<double>::infinity()) {
   const double joint = o.joint_weight * (b - a).norm();
-  const double e = end_point_piece_length(arms, a, b, o.spacing, ws.data, ws.q, limit - joint);
+  const double e = end_point_piece_length(arms, a, b, o.spacing, ws.trace, limit - joint);
   if (end_length) *end_length = e;
   return e + joint;
 }

@@ -175,6 +175,7 @@ TEST(PathShortening, PieceChecksAndTracesAllocateNothing) {
   const test::PlanningScene s = test::easy_scene();
   const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
   KinematicsData d(s.arms);
+  TraceWorkspace trace(s.arms);
   Eigen::VectorXd q(5);
   const PathCheckOptions c;
   size_t allocations = 0;
@@ -183,7 +184,7 @@ TEST(PathShortening, PieceChecksAndTracesAllocateNothing) {
     test::AllocationCounter count;
     const double ca = configuration_clearance(s.arms, s.obstacles, local.path[w], c, d);
     sum += check_piece(s.arms, s.obstacles, local.path[w], local.path[w + 1], ca, c, true, d, q).checks;
-    sum += end_point_piece_length(s.arms, local.path[w], local.path[w + 1], 0.002, d, q);
+    sum += end_point_piece_length(s.arms, local.path[w], local.path[w + 1], 0.002, trace);
     allocations += count.count();
   }
   EXPECT_GT(sum, 0.0);
