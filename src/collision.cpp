@@ -3,6 +3,16 @@
 #include <limits>
 
 namespace varm {
+namespace {
+
+// Whether an obstacle's box is at least `cutoff` (> 0) from the link's box
+// [lo, hi]: then the obstacle is too, and cannot beat the nearest so far.
+bool skip(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const Eigen::AlignedBox2d& box, double cutoff) {
+  return cutoff > 0 && cutoff < std::numeric_limits<double>::infinity() &&
+         box_gap_squared(lo, hi, box.min(), box.max()) >= cutoff * cutoff;
+}
+
+}  // namespace
 
 Clearance link_clearance(const Obstacles& obstacles, const KinematicsData& data, int k,
                          const CollisionOptions& options) {
@@ -10,8 +20,12 @@ Clearance link_clearance(const Obstacles& obstacles, const KinematicsData& data,
   best.distance = std::numeric_limits<double>::infinity();
   best.link = k;
   const Eigen::Vector2d a = link_start(data, k), b = link_end(data, k);
+  const Eigen::Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
   for (int o = 0; o < obstacles.size(); ++o) {
-    const SegmentProximity s = segment_distance(obstacles[o], a, b);
+    // Nothing in an obstacle's box at least the nearest so far away can be nearer.
+    const double cutoff = best.distance + options.link_radius;
+    if (skip(lo, hi, obstacles.box(o), cutoff)) continue;
+    const SegmentProximity s = segment_distance(obstacles[o], a, b, cutoff);
     const double d = s.distance - options.link_radius;
     if (d < best.distance) {
       best.distance = d;
@@ -25,6 +39,9 @@ Clearance link_clearance(const Obstacles& obstacles, const KinematicsData& data,
     const int links = static_cast<int>(data.joint_positions.cols()) - 1;
     for (int j = 0; j < links; ++j) {
       if (j >= k - 1 && j <= k + 1) continue;  // itself and the adjacent links
+      if (best.distance < std::numeric_limits<double>::infinity() &&
+          segment_boxes_apart(a, b, link_start(data, j), link_end(data, j), best.distance + 2 * options.link_radius))
+        continue;
       const SegmentProximity s = segment_segment(a, b, link_start(data, j), link_end(data, j));
       const double d = s.distance - 2 * options.link_radius;
       if (d < best.distance) {
@@ -50,8 +67,11 @@ Clearance arm_clearance(const VirtualArms& arms, const Obstacles& obstacles,
   const int links = static_cast<int>(data.joint_positions.cols()) - 1;
   for (int k = 0; k < arms.dof(); ++k) {
     const Eigen::Vector2d a = link_start(data, k), b = link_end(data, k);
+    const Eigen::Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
     for (int o = 0; o < obstacles.size(); ++o) {
-      const SegmentProximity s = segment_distance(obstacles[o], a, b, best.distance + options.link_radius);
+      const double cutoff = best.distance + options.link_radius;
+      if (skip(lo, hi, obstacles.box(o), cutoff)) continue;
+      const SegmentProximity s = segment_distance(obstacles[o], a, b, cutoff);
       const double d = s.distance - options.link_radius;
       if (d < best.distance) {
         best.distance = d;
@@ -65,7 +85,9 @@ Clearance arm_clearance(const VirtualArms& arms, const Obstacles& obstacles,
     if (!options.self_collision) continue;
     for (int j = k + 2; j < links; ++j) {
       const Eigen::Vector2d c = link_start(data, j), e = link_end(data, j);
-      if (segment_box_gap(a, b, c, e) - 2 * options.link_radius >= best.distance) continue;
+      if (best.distance < std::numeric_limits<double>::infinity() &&
+          segment_boxes_apart(a, b, c, e, best.distance + 2 * options.link_radius))
+        continue;
       const SegmentProximity s = segment_segment(a, b, c, e);
       const double d = s.distance - 2 * options.link_radius;
       if (d < best.distance) {

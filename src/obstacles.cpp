@@ -186,10 +186,7 @@ PointProximity point_distance(const Obstacle& o, const Vector2d& p) {
 }
 
 double segment_box_gap(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d) {
-  const Vector2d lo1 = a.cwiseMin(b), hi1 = a.cwiseMax(b), lo2 = c.cwiseMin(d), hi2 = c.cwiseMax(d);
-  const double gx = std::max({0.0, lo2.x() - hi1.x(), lo1.x() - hi2.x()});
-  const double gy = std::max({0.0, lo2.y() - hi1.y(), lo1.y() - hi2.y()});
-  return std::sqrt(gx * gx + gy * gy);
+  return std::sqrt(box_gap_squared(a.cwiseMin(b), a.cwiseMax(b), c.cwiseMin(d), c.cwiseMax(d)));
 }
 
 SegmentProximity segment_distance(const Obstacle& o, const Vector2d& a, const Vector2d& b) {
@@ -208,9 +205,15 @@ SegmentProximity segment_distance(const Obstacle& o, const Vector2d& a, const Ve
   if (o.kind == ObstacleKind::Polygon && contains(o, a)) return {0.0, a, a};
   SegmentProximity best;
   best.distance = std::numeric_limits<double>::infinity();
+  const Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
   for (int e = 0; e < o.num_edges(); ++e) {
     // The box gap is a lower bound: an edge at least that far cannot be nearer.
-    if (segment_box_gap(a, b, o.edge_start(e), o.edge_end(e)) >= std::min(cutoff, best.distance)) continue;
+    const Vector2d& c = o.points[static_cast<size_t>(e)];
+    const Vector2d& d = o.points[static_cast<size_t>(e + 1) % o.points.size()];
+    const double limit = std::min(cutoff, best.distance);
+    if (limit < std::numeric_limits<double>::infinity() &&
+        box_gap_squared(lo, hi, c.cwiseMin(d), c.cwiseMax(d)) >= limit * limit)
+      continue;
     const SegmentProximity s = segment_segment(a, b, o.edge_start(e), o.edge_end(e));
     if (s.distance < best.distance) best = s;
     if (best.distance == 0.0) break;
@@ -228,6 +231,13 @@ Obstacles::Obstacles(std::vector<Obstacle> obstacles) : obstacles_(std::move(obs
         bad(i, "." + kind + (o.kind == ObstacleKind::Circle ? ".center" : "[" + std::to_string(v + 1) + "]"),
             "finite coordinates", "a non-finite value");
     for (const Vector2d& p : o.points) bounds_.extend(p);
+    Eigen::AlignedBox2d own;
+    for (const Vector2d& p : o.points) own.extend(p);
+    if (o.kind == ObstacleKind::Circle && o.points.size() == 1 && std::isfinite(o.radius)) {
+      own.extend(o.points[0] + Vector2d::Constant(std::abs(o.radius)));
+      own.extend(o.points[0] - Vector2d::Constant(std::abs(o.radius)));
+    }
+    boxes_.push_back(own);
     switch (o.kind) {
       case ObstacleKind::Circle:
         if (o.points.size() != 1) bad(i, ".circle.center", "one center", std::to_string(o.points.size()));

@@ -136,6 +136,46 @@ TEST(Collision, ArmClearanceIsTheMinimumOverTheLinksWithTheSamePair) {
   }
 }
 
+// Link k's clearance from every obstacle edge, circle and non-adjacent link,
+// without skipping anything.
+double reference_link_clearance(const Obstacles& obs, const KinematicsData& d, int k, int links) {
+  const Vector2d a = link_start(d, k), b = link_end(d, k);
+  double best = INFINITY;
+  for (int o = 0; o < obs.size(); ++o) {
+    const Obstacle& ob = obs[o];
+    if (ob.kind == ObstacleKind::Circle) {
+      const double n = (closest_point_on_segment(ob.points[0], a, b) - ob.points[0]).norm();
+      best = std::min(best, n <= ob.radius ? 0.0 : n - ob.radius);
+      continue;
+    }
+    if (ob.kind == ObstacleKind::Polygon && contains(ob, a)) best = 0.0;
+    for (int e = 0; e < ob.num_edges(); ++e)
+      best = std::min(best, segment_segment(a, b, ob.edge_start(e), ob.edge_end(e)).distance);
+  }
+  for (int j = 0; j < links; ++j)
+    if (std::abs(j - k) > 1) best = std::min(best, segment_segment(a, b, link_start(d, j), link_end(d, j)).distance);
+  return best;
+}
+
+TEST(Collision, SkippingByBoundingBoxesChangesNoClearance) {
+  const Obstacles obs = scene();
+  std::mt19937 rng(6);
+  for (const int links : {4, 8}) {
+    const VirtualArms arms(test::planar_arm(links, 0.4), {}, Task::planar_xy());
+    KinematicsData d(arms);
+    for (int trial = 0; trial < 300; ++trial) {
+      compute_positions(arms, test::random_q(rng, links, 2.5), d);
+      double arm = INFINITY;
+      for (int k = 0; k < links; ++k) {
+        const double ref = reference_link_clearance(obs, d, k, links);
+        EXPECT_EQ(link_clearance(obs, d, k).distance, ref);
+        arm = std::min(arm, ref);
+      }
+      EXPECT_EQ(clearance(arms, obs, d), arm);
+    }
+  }
+}
+
 TEST(Collision, SegmentDistanceWithACutoffIsExactBelowIt) {
   const Obstacles obs = scene();
   std::mt19937 rng(8);

@@ -81,8 +81,22 @@ SegmentProximity segment_distance(const Obstacle& obstacle, const Eigen::Vector2
 /// `cutoff`; otherwise some distance >= cutoff. Allocates nothing.
 SegmentProximity segment_distance(const Obstacle& obstacle, const Eigen::Vector2d& a,
                                   const Eigen::Vector2d& b, double cutoff);
-/// A lower bound of the distance between segments [a, b] and [c, d]: the
-/// distance between their axis-aligned bounding boxes.
+/// The squared distance between two axis-aligned boxes [lo1, hi1] and [lo2,
+/// hi2]: a lower bound of the squared distance between anything inside them.
+inline double box_gap_squared(const Eigen::Vector2d& lo1, const Eigen::Vector2d& hi1, const Eigen::Vector2d& lo2,
+                              const Eigen::Vector2d& hi2) {
+  const double gx = lo2.x() > hi1.x() ? lo2.x() - hi1.x() : (lo1.x() > hi2.x() ? lo1.x() - hi2.x() : 0.0);
+  const double gy = lo2.y() > hi1.y() ? lo2.y() - hi1.y() : (lo1.y() > hi2.y() ? lo1.y() - hi2.y() : 0.0);
+  return gx * gx + gy * gy;
+}
+/// Whether the bounding boxes of segments [a, b] and [c, d] are at least
+/// `gap` (>= 0) apart, so that the segments are too.
+inline bool segment_boxes_apart(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                                const Eigen::Vector2d& d, double gap) {
+  return box_gap_squared(a.cwiseMin(b), a.cwiseMax(b), c.cwiseMin(d), c.cwiseMax(d)) >= gap * gap;
+}
+/// The distance between the bounding boxes of segments [a, b] and [c, d]: a
+/// lower bound of the distance between the segments.
 double segment_box_gap(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                        const Eigen::Vector2d& d);
 /// Whether `p` is inside or on a circle or polygon (false for segments, polylines).
@@ -104,11 +118,14 @@ class Obstacles {
   const std::vector<Obstacle>& all() const { return obstacles_; }
   /// Bounding box of all obstacles (empty box when there are none).
   const Eigen::AlignedBox2d& bounds() const { return bounds_; }
+  /// Bounding box of obstacle i (a circle's with its radius).
+  const Eigen::AlignedBox2d& box(int i) const { return boxes_[static_cast<size_t>(i)]; }
   /// Smallest feature: shortest edge, or smallest diameter (infinity when empty).
   double smallest_feature() const { return smallest_feature_; }
 
  private:
   std::vector<Obstacle> obstacles_;
+  std::vector<Eigen::AlignedBox2d, Eigen::aligned_allocator<Eigen::AlignedBox2d>> boxes_;
   Eigen::AlignedBox2d bounds_;
   double smallest_feature_ = 0.0;
 };
