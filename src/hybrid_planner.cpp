@@ -120,6 +120,14 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
   GlobalPlannerOptions gl = options.global;
   gl.check = check;
   gl.time_limit = options.time_limit - std::chrono::duration<double>(Clock::now() - t0).count();
+  const bool shorten_after = options.local_first && options.shorten;
+  if (shorten_after) {
+    // OMPL's shortening (joint space) cuts a raw RRT path down quickly; the
+    // end-point's shortening of the whole path follows. Together no longer
+    // than OMPL's alone, and the latter's share of the time is kept.
+    gl.simplify_time = std::min(gl.simplify_time, options.shortening.time_limit);
+    if (gl.time_limit > 4 * options.shortening.time_limit) gl.time_limit -= options.shortening.time_limit;
+  }
   if (gl.time_limit <= 0) {
     r.phases.push_back({"global", to_string(GlobalStatus::Timeout), 0.0, 0});
     return done(HybridStatus::GlobalFailed);

@@ -27,12 +27,12 @@
 namespace varm {
 
 struct ShorteningOptions {
-  double time_limit = 0.05;    ///< s, > 0: no attempt starts after this
+  double time_limit = 0.025;   ///< s, > 0: no attempt starts after this
   int max_attempts = 20000;    ///< >= 0: attempts (shortcuts and pulls) at most
   /// >= 1, with stall_gain: stop when the last `stall_attempts` attempts
   /// together lowered J by less than `stall_gain` (>= 0) times J.
-  int stall_attempts = 300;
-  double stall_gain = 0.002;
+  int stall_attempts = 200;
+  double stall_gain = 0.005;
   /// Check the input with check_path first; false when the caller knows it
   /// passes with these check options (e.g. it joined paths that each did:
   /// a piece's verdict depends on its two waypoints alone).
