@@ -1,5 +1,6 @@
 #include "varm/collision.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace varm {
@@ -54,6 +55,35 @@ Clearance link_clearance(const Obstacles& obstacles, const KinematicsData& data,
     }
   }
   return best;
+}
+
+void link_clearances(const VirtualArms& arms, const Obstacles& obstacles, const KinematicsData& data,
+                     const CollisionOptions& options, Eigen::Ref<Eigen::VectorXd> out) {
+  const int m = arms.dof();
+  const int links = static_cast<int>(data.joint_positions.cols()) - 1;
+  const double inf = std::numeric_limits<double>::infinity();
+  out.setConstant(inf);
+  for (int k = 0; k < m; ++k) {
+    const Eigen::Vector2d a = link_start(data, k), b = link_end(data, k);
+    const Eigen::Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+    for (int o = 0; o < obstacles.size(); ++o) {
+      const double cutoff = out[k] + options.link_radius;
+      if (skip(lo, hi, obstacles.box(o), cutoff)) continue;
+      out[k] = std::min(out[k], segment_distance(obstacles[o], a, b, cutoff).distance - options.link_radius);
+    }
+  }
+  if (!options.self_collision) return;
+  // The distance of a pair does not depend on which link asks (segment_segment is symmetric).
+  for (int k = 0; k < m; ++k)
+    for (int j = k + 2; j < links; ++j) {
+      const Eigen::Vector2d a = link_start(data, k), b = link_end(data, k);
+      const Eigen::Vector2d c = link_start(data, j), e = link_end(data, j);
+      const double worst = j < m ? std::max(out[k], out[j]) : out[k];
+      if (worst < inf && segment_boxes_apart(a, b, c, e, worst + 2 * options.link_radius)) continue;
+      const double d = segment_segment(a, b, c, e).distance - 2 * options.link_radius;
+      out[k] = std::min(out[k], d);
+      if (j < m) out[j] = std::min(out[j], d);
+    }
 }
 
 Clearance arm_clearance(const VirtualArms& arms, const Obstacles& obstacles,

@@ -116,7 +116,12 @@ bool segments_intersect(const Vector2d& a, const Vector2d& b, const Vector2d& c,
 SegmentProximity segment_segment(const Vector2d& a, const Vector2d& b, const Vector2d& c,
                                  const Vector2d& d) {
   SegmentProximity r;
-  if (segments_intersect(a, b, c, d)) {
+  // Segments that meet share a point, which lies in both bounding boxes.
+  const bool boxes_meet = std::max(a.x(), b.x()) >= std::min(c.x(), d.x()) &&
+                          std::max(c.x(), d.x()) >= std::min(a.x(), b.x()) &&
+                          std::max(a.y(), b.y()) >= std::min(c.y(), d.y()) &&
+                          std::max(c.y(), d.y()) >= std::min(a.y(), b.y());
+  if (boxes_meet && segments_intersect(a, b, c, d)) {
     r.distance = 0.0;
     const double denom = cross(b - a, d - c);
     if (std::abs(denom) > 1e-300) {

@@ -25,12 +25,6 @@ bool xy_task(const VirtualArms& arms) {
 
 Eigen::Vector2d point_xy(const KinematicsData& d, int i) { return d.points.col(i).head<2>(); }
 
-// Step 5: per-link clearance of the configuration in `data`.
-void link_clearances(const VirtualArms& arms, const Obstacles& obstacles,
-                     const KinematicsData& data, const CollisionOptions& c, Eigen::VectorXd& out) {
-  for (int k = 0; k < arms.dof(); ++k) out[k] = link_clearance(obstacles, data, k, c).distance;
-}
-
 }  // namespace
 
 void validate(const PlannerOptions& o) {

@@ -166,9 +166,12 @@ TEST(Collision, SkippingByBoundingBoxesChangesNoClearance) {
     for (int trial = 0; trial < 300; ++trial) {
       compute_positions(arms, test::random_q(rng, links, 2.5), d);
       double arm = INFINITY;
+      Eigen::VectorXd all(links);
+      link_clearances(arms, obs, d, {}, all);
       for (int k = 0; k < links; ++k) {
         const double ref = reference_link_clearance(obs, d, k, links);
         EXPECT_EQ(link_clearance(obs, d, k).distance, ref);
+        EXPECT_EQ(all[k], ref);
         arm = std::min(arm, ref);
       }
       EXPECT_EQ(clearance(arms, obs, d), arm);

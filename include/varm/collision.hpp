@@ -42,6 +42,12 @@ inline Eigen::Vector2d link_end(const KinematicsData& data, int k) {
 Clearance link_clearance(const Obstacles& obstacles, const KinematicsData& data, int k,
                          const CollisionOptions& options = {});
 
+/// link_clearance(...).distance of every link k into out[k] (m values), in
+/// one pass: each link pair is measured once, and what the bounding boxes
+/// rule out is skipped. Allocates nothing.
+void link_clearances(const VirtualArms& arms, const Obstacles& obstacles, const KinematicsData& data,
+                     const CollisionOptions& options, Eigen::Ref<Eigen::VectorXd> out);
+
 /// Clearance of the whole arm whose positions `data` holds (compute_positions).
 /// Allocates nothing.
 Clearance arm_clearance(const VirtualArms& arms, const Obstacles& obstacles,
