@@ -173,7 +173,7 @@ def main():
             runs.setdefault(r["scene"], {})[r["planner"]] = r.get("end_length")
     print("| scene | straight m | around m | local m | rrt_connect m | hybrid m | hybrid / rrt | bound / rrt |")
     print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
-    ratios, bound_ratios = [], []
+    ratios, bound_ratios, totals = [], [], [0.0, 0.0, 0.0]
     for path in sorted(glob.glob(os.path.join(args.folder, "*.yaml"))):
         scene = yaml.safe_load(open(path))
         name = os.path.splitext(os.path.basename(path))[0]
@@ -192,11 +192,15 @@ def main():
                 ratio = f"{hyb / rrt:.2f}"
                 ratios.append(hyb / rrt)
                 bound_ratios.append(around / rrt)
+                totals[0] += hyb
+                totals[1] += rrt
+                totals[2] += around
         print(f"| {name} | {straight:.2f} | {around:.2f} | {fmt(r.get('local'))} | {fmt(rrt)} | {fmt(hyb)} | {ratio} | {bound} |")
     if ratios:
         print(f"\nscenes both solved: {len(ratios)}; median hybrid/rrt {statistics.median(ratios):.3f}; "
               f"median bound/rrt {statistics.median(bound_ratios):.3f}; "
-              f"scenes where the bound exceeds 0.7 of rrt: {sum(b > 0.7 for b in bound_ratios)}")
+              f"scenes where the bound exceeds 0.7 of rrt: {sum(b > 0.7 for b in bound_ratios)}; "
+              f"in total: hybrid/rrt {totals[0] / totals[1]:.3f}, bound/rrt {totals[2] / totals[1]:.3f}")
 
 
 if __name__ == "__main__":

@@ -31,7 +31,8 @@ struct HybridOptions {
   /// Shorten the whole path before the final check (hybrid only, local_first).
   bool shorten = true;
   /// Its check is set from `local`, its seed from `seed`; its time limit is
-  /// at most what is left of `time_limit`.
+  /// at most what is left of `time_limit`, and is reserved from the global
+  /// planner's time, whose OMPL shortening then gets at most as much.
   ShorteningOptions shortening;
   unsigned seed = 1;                ///< of the goal configurations and OMPL
 };
