@@ -1,8 +1,19 @@
 #include "varm/collision.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace varm {
+namespace {
+
+// Whether an obstacle's box is at least `cutoff` (> 0) from the link's box
+// [lo, hi]: then the obstacle is too, and cannot beat the nearest so far.
+bool skip(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const Eigen::AlignedBox2d& box, double cutoff) {
+  return cutoff > 0 && cutoff < std::numeric_limits<double>::infinity() &&
+         box_gap_squared(lo, hi, box.min(), box.max()) >= cutoff * cutoff;
+}
+
+}  // namespace
 
 Clearance link_clearance(const Obstacles& obstacles, const KinematicsData& data, int k,
                          const CollisionOptions& options) {
@@ -10,8 +21,12 @@ Clearance link_clearance(const Obstacles& obstacles, const KinematicsData& data,
   best.distance = std::numeric_limits<double>::infinity();
   best.link = k;
   const Eigen::Vector2d a = link_start(data, k), b = link_end(data, k);
+  const Eigen::Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
   for (int o = 0; o < obstacles.size(); ++o) {
-    const SegmentProximity s = segment_distance(obstacles[o], a, b);
+    // Nothing in an obstacle's box at least the nearest so far away can be nearer.
+    const double cutoff = best.distance + options.link_radius;
+    if (skip(lo, hi, obstacles.box(o), cutoff)) continue;
+    const SegmentProximity s = segment_distance(obstacles[o], a, b, cutoff);
     const double d = s.distance - options.link_radius;
     if (d < best.distance) {
       best.distance = d;
@@ -23,16 +38,12 @@ Clearance link_clearance(const Obstacles& obstacles, const KinematicsData& data,
   }
   if (options.self_collision) {
     const int links = static_cast<int>(data.joint_positions.cols()) - 1;
-    const Eigen::Vector2d mid = 0.5 * (a + b);
-    const double half = 0.5 * (b - a).norm();
     for (int j = 0; j < links; ++j) {
       if (j >= k - 1 && j <= k + 1) continue;  // itself and the adjacent links
-      // Every point of a segment is within half its length of its middle, so
-      // this lower bound skips links that cannot be nearer than the best.
-      const Eigen::Vector2d c = link_start(data, j), e = link_end(data, j);
-      const double bound = (0.5 * (c + e) - mid).norm() - half - 0.5 * (e - c).norm();
-      if (bound - 2 * options.link_radius >= best.distance) continue;
-      const SegmentProximity s = segment_segment(a, b, c, e);
+      if (best.distance < std::numeric_limits<double>::infinity() &&
+          segment_boxes_apart(a, b, link_start(data, j), link_end(data, j), best.distance + 2 * options.link_radius))
+        continue;
+      const SegmentProximity s = segment_segment(a, b, link_start(data, j), link_end(data, j));
       const double d = s.distance - 2 * options.link_radius;
       if (d < best.distance) {
         best.distance = d;
@@ -46,13 +57,78 @@ Clearance link_clearance(const Obstacles& obstacles, const KinematicsData& data,
   return best;
 }
 
+void link_clearances(const VirtualArms& arms, const Obstacles& obstacles, const KinematicsData& data,
+                     const CollisionOptions& options, Eigen::Ref<Eigen::VectorXd> out) {
+  const int m = arms.dof();
+  const int links = static_cast<int>(data.joint_positions.cols()) - 1;
+  const double inf = std::numeric_limits<double>::infinity();
+  out.setConstant(inf);
+  for (int k = 0; k < m; ++k) {
+    const Eigen::Vector2d a = link_start(data, k), b = link_end(data, k);
+    const Eigen::Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+    for (int o = 0; o < obstacles.size(); ++o) {
+      const double cutoff = out[k] + options.link_radius;
+      if (skip(lo, hi, obstacles.box(o), cutoff)) continue;
+      out[k] = std::min(out[k], segment_distance(obstacles[o], a, b, cutoff).distance - options.link_radius);
+    }
+  }
+  if (!options.self_collision) return;
+  // The distance of a pair does not depend on which link asks (segment_segment is symmetric).
+  for (int k = 0; k < m; ++k)
+    for (int j = k + 2; j < links; ++j) {
+      const Eigen::Vector2d a = link_start(data, k), b = link_end(data, k);
+      const Eigen::Vector2d c = link_start(data, j), e = link_end(data, j);
+      const double worst = j < m ? std::max(out[k], out[j]) : out[k];
+      if (worst < inf && segment_boxes_apart(a, b, c, e, worst + 2 * options.link_radius)) continue;
+      const double d = segment_segment(a, b, c, e).distance - 2 * options.link_radius;
+      out[k] = std::min(out[k], d);
+      if (j < m) out[j] = std::min(out[j], d);
+    }
+}
+
 Clearance arm_clearance(const VirtualArms& arms, const Obstacles& obstacles,
                         const KinematicsData& data, const CollisionOptions& options) {
+  // The minimum of link_clearance over the links, with the same pair winning
+  // a tie, but each link pair measured once (from its lower link) and a
+  // pair or obstacle edge skipped when its bounding-box gap (a lower bound)
+  // cannot beat the nearest so far.
   Clearance best;
   best.distance = std::numeric_limits<double>::infinity();
+  const int links = static_cast<int>(data.joint_positions.cols()) - 1;
   for (int k = 0; k < arms.dof(); ++k) {
-    const Clearance c = link_clearance(obstacles, data, k, options);
-    if (c.distance < best.distance) best = c;
+    const Eigen::Vector2d a = link_start(data, k), b = link_end(data, k);
+    const Eigen::Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+    for (int o = 0; o < obstacles.size(); ++o) {
+      const double cutoff = best.distance + options.link_radius;
+      if (skip(lo, hi, obstacles.box(o), cutoff)) continue;
+      const SegmentProximity s = segment_distance(obstacles[o], a, b, cutoff);
+      const double d = s.distance - options.link_radius;
+      if (d < best.distance) {
+        best.distance = d;
+        best.link = k;
+        best.obstacle = o;
+        best.other_link = -1;
+        best.on_link = s.on_segment;
+        best.on_other = s.on_obstacle;
+      }
+    }
+    if (!options.self_collision) continue;
+    for (int j = k + 2; j < links; ++j) {
+      const Eigen::Vector2d c = link_start(data, j), e = link_end(data, j);
+      if (best.distance < std::numeric_limits<double>::infinity() &&
+          segment_boxes_apart(a, b, c, e, best.distance + 2 * options.link_radius))
+        continue;
+      const SegmentProximity s = segment_segment(a, b, c, e);
+      const double d = s.distance - 2 * options.link_radius;
+      if (d < best.distance) {
+        best.distance = d;
+        best.link = k;
+        best.obstacle = -1;
+        best.other_link = j;
+        best.on_link = s.on_segment;
+        best.on_other = s.on_obstacle;
+      }
+    }
   }
   return best;
 }

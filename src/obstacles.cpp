@@ -116,7 +116,12 @@ bool segments_intersect(const Vector2d& a, const Vector2d& b, const Vector2d& c,
 SegmentProximity segment_segment(const Vector2d& a, const Vector2d& b, const Vector2d& c,
                                  const Vector2d& d) {
   SegmentProximity r;
-  if (segments_intersect(a, b, c, d)) {
+  // Segments that meet share a point, which lies in both bounding boxes.
+  const bool boxes_meet = std::max(a.x(), b.x()) >= std::min(c.x(), d.x()) &&
+                          std::max(c.x(), d.x()) >= std::min(a.x(), b.x()) &&
+                          std::max(a.y(), b.y()) >= std::min(c.y(), d.y()) &&
+                          std::max(c.y(), d.y()) >= std::min(a.y(), b.y());
+  if (boxes_meet && segments_intersect(a, b, c, d)) {
     r.distance = 0.0;
     const double denom = cross(b - a, d - c);
     if (std::abs(denom) > 1e-300) {
@@ -185,7 +190,15 @@ PointProximity point_distance(const Obstacle& o, const Vector2d& p) {
   return r;
 }
 
+double segment_box_gap(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d) {
+  return std::sqrt(box_gap_squared(a.cwiseMin(b), a.cwiseMax(b), c.cwiseMin(d), c.cwiseMax(d)));
+}
+
 SegmentProximity segment_distance(const Obstacle& o, const Vector2d& a, const Vector2d& b) {
+  return segment_distance(o, a, b, std::numeric_limits<double>::infinity());
+}
+
+SegmentProximity segment_distance(const Obstacle& o, const Vector2d& a, const Vector2d& b, double cutoff) {
   if (o.kind == ObstacleKind::Circle) {
     const Vector2d& c = o.points[0];
     const Vector2d s = closest_point_on_segment(c, a, b);
@@ -197,7 +210,15 @@ SegmentProximity segment_distance(const Obstacle& o, const Vector2d& a, const Ve
   if (o.kind == ObstacleKind::Polygon && contains(o, a)) return {0.0, a, a};
   SegmentProximity best;
   best.distance = std::numeric_limits<double>::infinity();
+  const Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
   for (int e = 0; e < o.num_edges(); ++e) {
+    // The box gap is a lower bound: an edge at least that far cannot be nearer.
+    const Vector2d& c = o.points[static_cast<size_t>(e)];
+    const Vector2d& d = o.points[static_cast<size_t>(e + 1) % o.points.size()];
+    const double limit = std::min(cutoff, best.distance);
+    if (limit < std::numeric_limits<double>::infinity() &&
+        box_gap_squared(lo, hi, c.cwiseMin(d), c.cwiseMax(d)) >= limit * limit)
+      continue;
     const SegmentProximity s = segment_segment(a, b, o.edge_start(e), o.edge_end(e));
     if (s.distance < best.distance) best = s;
     if (best.distance == 0.0) break;
@@ -215,6 +236,13 @@ Obstacles::Obstacles(std::vector<Obstacle> obstacles) : obstacles_(std::move(obs
         bad(i, "." + kind + (o.kind == ObstacleKind::Circle ? ".center" : "[" + std::to_string(v + 1) + "]"),
             "finite coordinates", "a non-finite value");
     for (const Vector2d& p : o.points) bounds_.extend(p);
+    Eigen::AlignedBox2d own;
+    for (const Vector2d& p : o.points) own.extend(p);
+    if (o.kind == ObstacleKind::Circle && o.points.size() == 1 && std::isfinite(o.radius)) {
+      own.extend(o.points[0] + Vector2d::Constant(std::abs(o.radius)));
+      own.extend(o.points[0] - Vector2d::Constant(std::abs(o.radius)));
+    }
+    boxes_.push_back(own);
     switch (o.kind) {
       case ObstacleKind::Circle:
         if (o.points.size() != 1) bad(i, ".circle.center", "one center", std::to_string(o.points.size()));

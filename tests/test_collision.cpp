@@ -133,5 +133,100 @@ TEST(Collision, CheckAllocatesNothing) {
   EXPECT_EQ(hit, c <= 0);
 }
 
+TEST(Collision, ArmClearanceIsTheMinimumOverTheLinksWithTheSamePair) {
+  // arm_clearance measures each link pair once and skips what its bounding
+  // box rules out; it must equal link_clearance's minimum exactly.
+  const Obstacles obs = scene();
+  std::mt19937 rng(5);
+  for (const int links : {3, 5, 9}) {
+    const VirtualArms arms(test::planar_arm(links, 0.4), {}, Task::planar_xy());
+    KinematicsData d(arms);
+    for (int trial = 0; trial < 200; ++trial) {
+      compute_positions(arms, test::random_q(rng, links, 2.5), d);
+      for (const bool self : {true, false}) {
+        const CollisionOptions o{0.0, self};
+        Clearance best;
+        best.distance = INFINITY;
+        for (int k = 0; k < links; ++k) {
+          const Clearance c = link_clearance(obs, d, k, o);
+          if (c.distance < best.distance) best = c;
+        }
+        const Clearance c = arm_clearance(arms, obs, d, o);
+        EXPECT_EQ(c.distance, best.distance);
+        EXPECT_EQ(c.obstacle, best.obstacle);
+        if (best.obstacle >= 0) {
+          EXPECT_EQ(c.link, best.link);
+        } else {  // a pair may be reported from either of its links
+          EXPECT_EQ(std::minmax(c.link, c.other_link), std::minmax(best.link, best.other_link));
+        }
+      }
+    }
+  }
+}
+
+// Link k's clearance from every obstacle edge, circle and non-adjacent link,
+// without skipping anything.
+double reference_link_clearance(const Obstacles& obs, const KinematicsData& d, int k, int links) {
+  const Vector2d a = link_start(d, k), b = link_end(d, k);
+  double best = INFINITY;
+  for (int o = 0; o < obs.size(); ++o) {
+    const Obstacle& ob = obs[o];
+    if (ob.kind == ObstacleKind::Circle) {
+      const double n = (closest_point_on_segment(ob.points[0], a, b) - ob.points[0]).norm();
+      best = std::min(best, n <= ob.radius ? 0.0 : n - ob.radius);
+      continue;
+    }
+    if (ob.kind == ObstacleKind::Polygon && contains(ob, a)) best = 0.0;
+    for (int e = 0; e < ob.num_edges(); ++e)
+      best = std::min(best, segment_segment(a, b, ob.edge_start(e), ob.edge_end(e)).distance);
+  }
+  for (int j = 0; j < links; ++j)
+    if (std::abs(j - k) > 1) best = std::min(best, segment_segment(a, b, link_start(d, j), link_end(d, j)).distance);
+  return best;
+}
+
+TEST(Collision, SkippingByBoundingBoxesChangesNoClearance) {
+  const Obstacles obs = scene();
+  std::mt19937 rng(6);
+  for (const int links : {4, 8}) {
+    const VirtualArms arms(test::planar_arm(links, 0.4), {}, Task::planar_xy());
+    KinematicsData d(arms);
+    for (int trial = 0; trial < 300; ++trial) {
+      compute_positions(arms, test::random_q(rng, links, 2.5), d);
+      double arm = INFINITY;
+      Eigen::VectorXd all(links);
+      link_clearances(arms, obs, d, {}, all);
+      for (int k = 0; k < links; ++k) {
+        const double ref = reference_link_clearance(obs, d, k, links);
+        EXPECT_EQ(link_clearance(obs, d, k).distance, ref);
+        EXPECT_EQ(all[k], ref);
+        arm = std::min(arm, ref);
+      }
+      EXPECT_EQ(clearance(arms, obs, d), arm);
+    }
+  }
+}
+
+TEST(Collision, SegmentDistanceWithACutoffIsExactBelowIt) {
+  const Obstacles obs = scene();
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (int trial = 0; trial < 500; ++trial) {
+    const Vector2d a(u(rng), u(rng)), b = a + 0.3 * Vector2d(u(rng), u(rng));
+    const double cutoff = 0.2 * std::abs(u(rng));
+    for (int o = 0; o < obs.size(); ++o) {
+      const double exact = segment_distance(obs[o], a, b).distance;
+      const double cut = segment_distance(obs[o], a, b, cutoff).distance;
+      if (exact < cutoff) {
+        EXPECT_EQ(cut, exact);
+      } else {
+        EXPECT_GE(cut, cutoff);
+      }
+      EXPECT_LE(segment_box_gap(a, b, obs[o].points.front(), obs[o].points.back()),
+                segment_segment(a, b, obs[o].points.front(), obs[o].points.back()).distance + 1e-15);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace varm
