@@ -23,8 +23,36 @@ if(VARM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(VARM_SANITIZE=1)
 endif()
+if(VARM_SANITIZE OR VARM_BUILD_FUZZERS)
+  # Under -fsanitize=address Eigen (Memory.h) stops trusting malloc's alignment
+  # and switches to its own "handmade" aligned malloc (pointer moved past a
+  # header). Debian's prebuilt libompl and liborocos-kdl are compiled with plain
+  # malloc/free; when one side allocates an Eigen buffer and the other frees it,
+  # ASan reports a false bad-free. ASan's (and glibc's) malloc returns 16-byte
+  # aligned blocks on x86_64, which is all Eigen needs without AVX
+  # (EIGEN_DEFAULT_ALIGN_BYTES 16; checked below). In Debug builds Eigen asserts
+  # the alignment of every heap block it gets.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+if(VARM_SANITIZE OR VARM_BUILD_FUZZERS)
+  # EIGEN_MALLOC_ALREADY_ALIGNED=1 (above) is only sound when Eigen wants no
+  # more than malloc's 16 bytes (no -mavx/-march=native in the flags).
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_INCLUDES ${EIGEN3_INCLUDE_DIRS})
+  set(CMAKE_REQUIRED_DEFINITIONS -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
+  check_cxx_source_compiles([[
+    #include <Eigen/Core>
+    static_assert(EIGEN_DEFAULT_ALIGN_BYTES <= 16, "Eigen wants more than malloc's alignment");
+    int main() { return 0; }]] VARM_EIGEN_ALIGN_16)
+  unset(CMAKE_REQUIRED_INCLUDES)
+  unset(CMAKE_REQUIRED_DEFINITIONS)
+  if(NOT VARM_EIGEN_ALIGN_16)
+    message(FATAL_ERROR "Eigen's alignment exceeds 16 bytes with these flags; "
+                        "EIGEN_MALLOC_ALREADY_ALIGNED=1 would be wrong (drop -mavx/-march=native)")
+  endif()
+endif()
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
