@@ -13,9 +13,10 @@ option(VARM_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(VARM_WERROR "Treat warnings as errors" OFF)
 option(VARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VARM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang++)" OFF)
-# Parsing Eigen, gtest, nlohmann/json, yaml-cpp and CLI11 is about half of each
-# compile; precompiling them saves a third of the build. The fuzz build keeps it
-# off, so core and io are still compiled with only their own #includes there.
+# Parsing gtest and Eigen is a third to a half of compiling a test file; the
+# core (Eigen) and the tests precompile them. Measured: a precompiled header did
+# not pay for varm_io (json, yaml-cpp) or the CLI (CLI11), so they have none.
+# The fuzz build keeps it off: the core is compiled with only its own #includes.
 option(VARM_PCH "Precompile the heavy third-party headers" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -81,20 +82,12 @@ file(GLOB VARM_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*
 add_library(varm_io ${VARM_IO_SOURCES})
 add_library(varm::io ALIAS varm_io)
 target_link_libraries(varm_io PUBLIC varm yaml-cpp nlohmann_json::nlohmann_json)
-if(VARM_PCH)
-  target_precompile_headers(varm_io PRIVATE <Eigen/Dense> <Eigen/StdVector> <nlohmann/json.hpp>
-                            <yaml-cpp/yaml.h> <algorithm> <cmath> <string> <vector>)
-endif()
 
 # The command line.
 file(GLOB VARM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(varm_cli ${VARM_CLI_SOURCES})
 set_target_properties(varm_cli PROPERTIES OUTPUT_NAME varm)
 target_link_libraries(varm_cli PRIVATE varm_io CLI11::CLI11)
-if(VARM_PCH)
-  target_precompile_headers(varm_cli PRIVATE <CLI/CLI.hpp> <Eigen/Dense> <Eigen/StdVector>
-                            <nlohmann/json.hpp> <string> <vector>)
-endif()
 
 if(VARM_BUILD_TESTS)
   enable_testing()
