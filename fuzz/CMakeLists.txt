@@ -6,13 +6,40 @@ endif()
 
 set(VARM_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer)
-# Everything the targets reach is instrumented for coverage and checked.
-target_compile_options(varm PRIVATE ${VARM_FUZZ_FLAGS})
-target_compile_options(varm_io PRIVATE ${VARM_FUZZ_FLAGS})
+
+# The targets reach only a few of src/'s files (the model, kinematics and IK,
+# the YAML readers); compiling the rest (the planners, dynamics, OMPL, the
+# writers) under clang + ASan + UBSan + coverage was most of the fuzz build.
+# So by default the targets link a library of just the files below. If they
+# ever need more, the link fails and fuzz/run rebuilds against the whole core
+# and io (-DVARM_FUZZ_ALL_SOURCES=ON) and says so: then add the file here.
+option(VARM_FUZZ_ALL_SOURCES "Link the fuzz targets against all of varm and varm_io" OFF)
+set(VARM_FUZZ_SOURCES
+  src/chain.cpp src/error.cpp src/inverse_kinematics.cpp src/kinematics.cpp src/virtual_arms.cpp
+  src/io/model_io.cpp src/io/scenario.cpp src/io/solve_request.cpp src/io/yaml_fields.cpp)
+
+if(VARM_FUZZ_ALL_SOURCES)
+  # Everything the targets reach is instrumented for coverage and checked.
+  target_compile_options(varm PRIVATE ${VARM_FUZZ_FLAGS})
+  target_compile_options(varm_io PRIVATE ${VARM_FUZZ_FLAGS})
+  set(VARM_FUZZ_LIBRARIES varm_io)
+else()
+  set(srcs)
+  foreach(f ${VARM_FUZZ_SOURCES})
+    if(EXISTS ${PROJECT_SOURCE_DIR}/${f})  # a file gone: the link says what is missing
+      list(APPEND srcs ${PROJECT_SOURCE_DIR}/${f})
+    endif()
+  endforeach()
+  add_library(varm_fuzz_lib STATIC ${srcs})
+  target_include_directories(varm_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(varm_fuzz_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
+  target_compile_options(varm_fuzz_lib PRIVATE ${VARM_FUZZ_FLAGS})
+  set(VARM_FUZZ_LIBRARIES varm_fuzz_lib)
+endif()
 
 foreach(t fuzz_scenario fuzz_solve_request)
   add_executable(${t} ${t}.cpp)
   target_compile_options(${t} PRIVATE ${VARM_FUZZ_FLAGS})
   target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(${t} PRIVATE varm_io)
+  target_link_libraries(${t} PRIVATE ${VARM_FUZZ_LIBRARIES})
 endforeach()
