@@ -45,7 +45,9 @@ TEST(GlobalPlanner, EveryAlgorithmGivesACheckedPath) {
     SCOPED_TRACE(to_string(a));
     GlobalPlannerOptions o;
     o.algorithm = a;
-    o.time_limit = 3.0;
+    // A bound, not a target: each stops at its first solution (about 0.6 s
+    // under ASan), but a loaded machine under ASan has needed more than 3 s.
+    o.time_limit = 20.0;
     expect_sound(s, goals, plan_global(s.arms, s.obstacles, s.start, goals, o));
     EXPECT_EQ(parse_global_algorithm(to_string(a), "x"), a);
   }
