@@ -16,7 +16,8 @@ set(VARM_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-re
 option(VARM_FUZZ_ALL_SOURCES "Link the fuzz targets against all of varm and varm_io" OFF)
 set(VARM_FUZZ_SOURCES
   src/chain.cpp src/error.cpp src/inverse_kinematics.cpp src/kinematics.cpp src/virtual_arms.cpp
-  src/io/model_io.cpp src/io/scenario.cpp src/io/solve_request.cpp src/io/yaml_fields.cpp)
+  src/io/model_io.cpp src/io/scenario.cpp src/io/solve_request.cpp src/io/solver_io.cpp
+  src/io/yaml_fields.cpp)
 
 if(VARM_FUZZ_ALL_SOURCES)
   # Everything the targets reach is instrumented for coverage and checked.
