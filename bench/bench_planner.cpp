@@ -83,16 +83,8 @@ const bool registered = [] {
     compare("planner/steps1-3/" + s, "ours", [s](benchmark::State& st) { steps_1_3(st, s, 1); });
     compare("planner/steps1-3/" + s, "two_threads", [s](benchmark::State& st) { steps_1_3(st, s, 2); });
   }
-  compare("planner/plan/fig6a", "ours", [](benchmark::State& state) {
-    const MidScene sc = load("fig6a");
-    PlanResult r;
-    for (auto _ : state) {
-      r = plan(sc.s.arms, sc.obstacles, sc.s.start, sc.s.goal, sc.options);
-      benchmark::DoNotOptimize(r.steps);
-    }
-    state.counters["steps"] = r.steps;
-    state.SetLabel(to_string(r.status));
-  });
+  compare("planner/plan/fig6a", "ours",
+          [](benchmark::State& state) { plan_scene(state, load_scene("fig6a")); });
   return true;
 }();
 

@@ -12,16 +12,7 @@
 namespace varm::bench {
 namespace {
 
-void plan_ours(benchmark::State& state, const std::string& name) {
-  const Scene sc = load_scene(name);
-  PlanResult r;
-  for (auto _ : state) {
-    r = plan(sc.s.arms, sc.obstacles, sc.s.start, sc.s.goal, sc.options);
-    benchmark::DoNotOptimize(r.steps);
-  }
-  state.counters["steps"] = r.steps;
-  state.SetLabel(to_string(r.status));
-}
+void plan_ours(benchmark::State& state, const std::string& name) { plan_scene(state, load_scene(name)); }
 
 // RRTConnect alone, from the same start to goal configurations computed
 // beforehand (not timed), certified by the same path check.

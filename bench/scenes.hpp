@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include <benchmark/benchmark.h>
+
 #include "varm/io/obstacles_io.hpp"
 #include "varm/io/planner_io.hpp"
 #include "varm/io/scenario.hpp"
@@ -22,6 +24,17 @@ inline Scene load_scene(const std::string& name) {
   Obstacles obs = io::read_obstacles(s.obstacles);
   const PlannerOptions o = io::read_planner_options(s.planner);
   return {std::move(s), std::move(obs), o};
+}
+
+/// A whole plan of the scene, the steps and the status in the report.
+inline void plan_scene(benchmark::State& state, const Scene& sc) {
+  PlanResult r;
+  for (auto _ : state) {
+    r = plan(sc.s.arms, sc.obstacles, sc.s.start, sc.s.goal, sc.options);
+    benchmark::DoNotOptimize(r.steps);
+  }
+  state.counters["steps"] = r.steps;
+  state.SetLabel(to_string(r.status));
 }
 
 }  // namespace varm::bench

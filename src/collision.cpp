@@ -13,6 +13,27 @@ bool skip(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const Eigen::Ali
          box_gap_squared(lo, hi, box.min(), box.max()) >= cutoff * cutoff;
 }
 
+// The nearest obstacle to link k (a, b) if nearer than `best`: skips an
+// obstacle whose box is no nearer than the nearest so far.
+void nearest_obstacle(const Obstacles& obstacles, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                      int k, const CollisionOptions& options, Clearance& best) {
+  const Eigen::Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+  for (int o = 0; o < obstacles.size(); ++o) {
+    const double cutoff = best.distance + options.link_radius;
+    if (skip(lo, hi, obstacles.box(o), cutoff)) continue;
+    const SegmentProximity s = segment_distance(obstacles[o], a, b, cutoff);
+    const double d = s.distance - options.link_radius;
+    if (d < best.distance) {
+      best.distance = d;
+      best.link = k;
+      best.obstacle = o;
+      best.other_link = -1;
+      best.on_link = s.on_segment;
+      best.on_other = s.on_obstacle;
+    }
+  }
+}
+
 }  // namespace
 
 Clearance link_clearance(const Obstacles& obstacles, const KinematicsData& data, int k,
@@ -21,21 +42,7 @@ Clearance link_clearance(const Obstacles& obstacles, const KinematicsData& data,
   best.distance = std::numeric_limits<double>::infinity();
   best.link = k;
   const Eigen::Vector2d a = link_start(data, k), b = link_end(data, k);
-  const Eigen::Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
-  for (int o = 0; o < obstacles.size(); ++o) {
-    // Nothing in an obstacle's box at least the nearest so far away can be nearer.
-    const double cutoff = best.distance + options.link_radius;
-    if (skip(lo, hi, obstacles.box(o), cutoff)) continue;
-    const SegmentProximity s = segment_distance(obstacles[o], a, b, cutoff);
-    const double d = s.distance - options.link_radius;
-    if (d < best.distance) {
-      best.distance = d;
-      best.obstacle = o;
-      best.other_link = -1;
-      best.on_link = s.on_segment;
-      best.on_other = s.on_obstacle;
-    }
-  }
+  nearest_obstacle(obstacles, a, b, k, options, best);
   if (options.self_collision) {
     const int links = static_cast<int>(data.joint_positions.cols()) - 1;
     for (int j = 0; j < links; ++j) {
@@ -64,13 +71,10 @@ void link_clearances(const VirtualArms& arms, const Obstacles& obstacles, const 
   const double inf = std::numeric_limits<double>::infinity();
   out.setConstant(inf);
   for (int k = 0; k < m; ++k) {
-    const Eigen::Vector2d a = link_start(data, k), b = link_end(data, k);
-    const Eigen::Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
-    for (int o = 0; o < obstacles.size(); ++o) {
-      const double cutoff = out[k] + options.link_radius;
-      if (skip(lo, hi, obstacles.box(o), cutoff)) continue;
-      out[k] = std::min(out[k], segment_distance(obstacles[o], a, b, cutoff).distance - options.link_radius);
-    }
+    Clearance c;
+    c.distance = inf;
+    nearest_obstacle(obstacles, link_start(data, k), link_end(data, k), k, options, c);
+    out[k] = c.distance;
   }
   if (!options.self_collision) return;
   // The distance of a pair does not depend on which link asks (segment_segment is symmetric).
@@ -97,21 +101,7 @@ Clearance arm_clearance(const VirtualArms& arms, const Obstacles& obstacles,
   const int links = static_cast<int>(data.joint_positions.cols()) - 1;
   for (int k = 0; k < arms.dof(); ++k) {
     const Eigen::Vector2d a = link_start(data, k), b = link_end(data, k);
-    const Eigen::Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
-    for (int o = 0; o < obstacles.size(); ++o) {
-      const double cutoff = best.distance + options.link_radius;
-      if (skip(lo, hi, obstacles.box(o), cutoff)) continue;
-      const SegmentProximity s = segment_distance(obstacles[o], a, b, cutoff);
-      const double d = s.distance - options.link_radius;
-      if (d < best.distance) {
-        best.distance = d;
-        best.link = k;
-        best.obstacle = o;
-        best.other_link = -1;
-        best.on_link = s.on_segment;
-        best.on_other = s.on_obstacle;
-      }
-    }
+    nearest_obstacle(obstacles, a, b, k, options, best);
     if (!options.self_collision) continue;
     for (int j = k + 2; j < links; ++j) {
       const Eigen::Vector2d c = link_start(data, j), e = link_end(data, j);
