@@ -18,6 +18,22 @@ option(VARM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang++)"
 # not pay for varm_io (json, yaml-cpp) or the CLI (CLI11), so they have none.
 # The fuzz build keeps it off: the core is compiled with only its own #includes.
 option(VARM_PCH "Precompile the heavy third-party headers" ON)
+# Unity build: each target's sources compiled in batches of up to 8 files, so
+# that Eigen, yaml-cpp, json, CLI11 and gtest are instantiated once per batch.
+# Measured (clang, ASan): core 140 -> 91 CPU-s, io 70 -> 33, CLI 80 -> 26.
+# Sources therefore keep file-local names distinct. The fuzz build keeps it off.
+option(VARM_UNITY "Compile each target's sources in batches (unity build)" ON)
+
+# The compile speed-ups of one target: unity batches and a precompiled header
+# of the given third-party headers.
+function(varm_compile_setup target)
+  if(VARM_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+  if(VARM_PCH AND ARGN)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(VARM_WERROR)
@@ -73,21 +89,21 @@ target_link_libraries(varm PUBLIC Eigen3::Eigen)
 target_include_directories(varm SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(varm PRIVATE ${OMPL_LIBRARIES})
 
-if(VARM_PCH)
-  target_precompile_headers(varm PRIVATE <Eigen/Dense> <Eigen/StdVector> <algorithm> <cmath> <string> <vector>)
-endif()
+varm_compile_setup(varm <Eigen/Dense> <Eigen/StdVector> <algorithm> <cmath> <string> <vector>)
 
 # io: scenario files, results, pictures.
 file(GLOB VARM_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
 add_library(varm_io ${VARM_IO_SOURCES})
 add_library(varm::io ALIAS varm_io)
 target_link_libraries(varm_io PUBLIC varm yaml-cpp nlohmann_json::nlohmann_json)
+varm_compile_setup(varm_io)
 
 # The command line.
 file(GLOB VARM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(varm_cli ${VARM_CLI_SOURCES})
 set_target_properties(varm_cli PROPERTIES OUTPUT_NAME varm)
 target_link_libraries(varm_cli PRIVATE varm_io CLI11::CLI11)
+varm_compile_setup(varm_cli)
 
 if(VARM_BUILD_TESTS)
   enable_testing()

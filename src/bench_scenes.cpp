@@ -14,7 +14,6 @@
 namespace varm {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kReach = 2.0;  // m: total length of every arm
 
 using Rng = std::mt19937;
@@ -46,17 +45,18 @@ Obstacle random_obstacle(Rng& rng, const Eigen::Vector2d& c, double size) {
     case 1: {  // a star-shaped polygon of 3 to 6 vertices: simple by construction
       const int k = uniform_int(rng, 3, 6);
       Points2d v;
-      const double phase = uniform(rng, 0, 2 * kPi);
-      for (int i = 0; i < k; ++i) v.push_back(c + polar(size * uniform(rng, 0.6, 1.2), phase + 2 * kPi * i / k));
+      const double phase = uniform(rng, 0, 2 * EIGEN_PI);
+      for (int i = 0; i < k; ++i)
+        v.push_back(c + polar(size * uniform(rng, 0.6, 1.2), phase + 2 * EIGEN_PI * i / k));
       return Obstacle::polygon(v);
     }
     case 2: {
-      const Eigen::Vector2d d = polar(size * uniform(rng, 1.0, 2.0), uniform(rng, 0, kPi));
+      const Eigen::Vector2d d = polar(size * uniform(rng, 1.0, 2.0), uniform(rng, 0, EIGEN_PI));
       return Obstacle::segment(c - d, c + d);
     }
     default: {
       Points2d v;
-      double heading = uniform(rng, 0, 2 * kPi);
+      double heading = uniform(rng, 0, 2 * EIGEN_PI);
       Eigen::Vector2d p = c;
       v.push_back(p);
       for (int i = 0; i < uniform_int(rng, 2, 3); ++i) {
@@ -90,13 +90,14 @@ BenchScene attempt(SceneFamily family, int index, Rng& rng) {
   switch (family) {
     case SceneFamily::Random: {
       BenchScene s = base_scene(family, index, uniform_int(rng, 3, 20));
-      s.start[0] = uniform(rng, -kPi, kPi);
+      s.start[0] = uniform(rng, -EIGEN_PI, EIGEN_PI);
       for (int k = 1; k < s.links; ++k) s.start[k] = uniform(rng, -0.6, 0.6) * 5.0 / std::max(5, s.links);
       const int count = uniform_int(rng, 2, 8);
       for (int i = 0; i < count; ++i)
-        s.obstacles.push_back(random_obstacle(rng, polar(uniform(rng, 0.5, 1.9), uniform(rng, -kPi, kPi)),
-                                              uniform(rng, 0.05, 0.15)));
-      s.goal = polar(uniform(rng, 0.6, 1.7), uniform(rng, -kPi, kPi));
+        s.obstacles.push_back(
+            random_obstacle(rng, polar(uniform(rng, 0.5, 1.9), uniform(rng, -EIGEN_PI, EIGEN_PI)),
+                            uniform(rng, 0.05, 0.15)));
+      s.goal = polar(uniform(rng, 0.6, 1.7), uniform(rng, -EIGEN_PI, EIGEN_PI));
       return s;
     }
     case SceneFamily::Wall: {
@@ -104,7 +105,7 @@ BenchScene attempt(SceneFamily family, int index, Rng& rng) {
       // on the near side, the goal is behind the wall.
       BenchScene s = base_scene(family, index, uniform_int(rng, 5, 10));
       const double d = uniform(rng, 0.9, 1.25), gap = uniform(rng, 0.22, 0.35), mid = uniform(rng, -0.5, 0.5);
-      const double turn = uniform(rng, -kPi, kPi);
+      const double turn = uniform(rng, -EIGEN_PI, EIGEN_PI);
       s.obstacles.push_back(rotated(Obstacle::polyline({{d, mid - gap / 2}, {d, -1.9}}), turn));
       s.obstacles.push_back(rotated(Obstacle::polyline({{d, mid + gap / 2}, {d, 1.9}}), turn));
       s.start[0] = turn + uniform(rng, 0.8, 1.6) * (uniform_int(rng, 0, 1) ? 1 : -1);
@@ -116,7 +117,7 @@ BenchScene attempt(SceneFamily family, int index, Rng& rng) {
       // A corridor along the x axis from x0 to x0 + len, half-width w; the goal beyond it.
       BenchScene s = base_scene(family, index, uniform_int(rng, 6, 12));
       const double x0 = uniform(rng, 0.5, 0.8), len = uniform(rng, 0.3, 0.5), w = uniform(rng, 0.08, 0.13);
-      const double turn = uniform(rng, -kPi, kPi);
+      const double turn = uniform(rng, -EIGEN_PI, EIGEN_PI);
       s.obstacles.push_back(rotated(box({x0, w}, {x0 + len, w + 0.6}), turn));
       s.obstacles.push_back(rotated(box({x0, -w - 0.6}, {x0 + len, -w}), turn));
       s.start[0] = turn + uniform(rng, 1.2, 2.2) * (uniform_int(rng, 0, 1) ? 1 : -1);
@@ -130,12 +131,12 @@ BenchScene attempt(SceneFamily family, int index, Rng& rng) {
       // of the arm and a little more. The goal lies outside, on the far side.
       BenchScene s = base_scene(family, index, uniform_int(rng, 8, 14));
       const double c = uniform(rng, 0.22, 0.34), len = s.link_length;
-      const double turn = uniform(rng, -kPi, kPi);
+      const double turn = uniform(rng, -EIGEN_PI, EIGEN_PI);
       s.start[0] = turn;
       for (int k = 1; k < s.links; ++k) s.start[k] = c;
       const double radius = len / (2 * std::sin(c / 2));  // the joints lie on this circle
       // Link 1 leaves the base at angle turn; the circle's centre is to its left.
-      const Eigen::Vector2d center = polar(radius, turn + kPi / 2 - c / 2);
+      const Eigen::Vector2d center = polar(radius, turn + EIGEN_PI / 2 - c / 2);
       const double sagitta = radius * (1 - std::cos(c / 2));
       const double w = uniform(rng, 0.05, 0.08);
       const int k0 = s.links / 3;

@@ -19,4 +19,9 @@ std::string format_number(double value) {
   return buf;
 }
 
+void require(bool ok, const char* section, const char* name, const std::string& expected,
+             double found) {
+  if (!ok) throw InputError(std::string(section) + "." + name, expected, format_number(found));
+}
+
 }  // namespace varm

@@ -1,7 +1,6 @@
 #include "varm/global_planner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -24,6 +23,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "elapsed.hpp"
 #include "varm/error.hpp"
 #include "varm/kinematics.hpp"
 
@@ -32,16 +32,8 @@ namespace {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-constexpr double kPi = 3.14159265358979323846;
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-void require(bool ok, const char* name, const std::string& expected, double found) {
-  if (!ok) throw InputError(std::string("global.") + name, expected, format_number(found));
-}
+using detail::Clock;
+using detail::ms_since;
 
 Eigen::VectorXd to_eigen(const ob::State* s, int m) {
   const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
@@ -199,15 +191,16 @@ std::string to_string(GlobalStatus s) {
 }
 
 void validate(const GlobalPlannerOptions& o) {
-  require(o.time_limit > 0 && std::isfinite(o.time_limit), "time_limit", "a positive number of seconds",
-          o.time_limit);
-  require(o.range >= 0 && std::isfinite(o.range), "range", "a non-negative number", o.range);
-  require(o.simplify_time > 0 && std::isfinite(o.simplify_time), "simplify_time", "a positive number of seconds",
-          o.simplify_time);
-  require(o.goal_threshold > 0 && std::isfinite(o.goal_threshold), "goal_threshold", "a positive number",
-          o.goal_threshold);
-  require(o.check.resolution > 0 && std::isfinite(o.check.resolution), "check.resolution", "a positive number",
-          o.check.resolution);
+  require(o.time_limit > 0 && std::isfinite(o.time_limit), "global", "time_limit",
+          "a positive number of seconds", o.time_limit);
+  require(o.range >= 0 && std::isfinite(o.range), "global", "range", "a non-negative number",
+          o.range);
+  require(o.simplify_time > 0 && std::isfinite(o.simplify_time), "global", "simplify_time",
+          "a positive number of seconds", o.simplify_time);
+  require(o.goal_threshold > 0 && std::isfinite(o.goal_threshold), "global", "goal_threshold",
+          "a positive number", o.goal_threshold);
+  require(o.check.resolution > 0 && std::isfinite(o.check.resolution), "global", "check.resolution",
+          "a positive number", o.check.resolution);
 }
 
 GlobalPlanResult plan_global(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
@@ -239,7 +232,7 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const Obstacles& obstacles
   ob::RealVectorBounds bounds(static_cast<unsigned>(m));
   for (int k = 0; k < m; ++k) {
     const auto& lim = arms.chain().link(k).limits;
-    double lo = lim ? lim->lower : -kPi, hi = lim ? lim->upper : kPi;
+    double lo = lim ? lim->lower : -EIGEN_PI, hi = lim ? lim->upper : EIGEN_PI;
     if (!lim) {
       lo = std::min(lo, start[k]);
       hi = std::max(hi, start[k]);
@@ -280,13 +273,14 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const Obstacles& obstacles
   ob::PlannerPtr planner = make_planner(o.algorithm, si, o.range);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const auto seconds = [](double s) { return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s)); };
-  const auto deadline = t0 + seconds(o.time_limit);
+  const auto deadline = t0 + detail::seconds(o.time_limit);
   // Keep the shortening's share of the time when there is room for it.
-  const auto plan_deadline = o.simplify && o.time_limit > 4 * o.simplify_time ? deadline - seconds(o.simplify_time) : deadline;
+  const auto plan_deadline = o.simplify && o.time_limit > 4 * o.simplify_time
+                                 ? deadline - detail::seconds(o.simplify_time)
+                                 : deadline;
   const auto t_plan = Clock::now();
-  const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(
-      std::max(1e-6, std::chrono::duration<double>(plan_deadline - Clock::now()).count())));
+  const ob::PlannerStatus status = planner->solve(
+      ob::timedPlannerTerminationCondition(std::max(1e-6, detail::seconds_until(plan_deadline))));
   r.planning_ms = ms_since(t_plan);
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->getSolutionPath())
     return finish(GlobalStatus::Timeout);
@@ -308,7 +302,7 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const Obstacles& obstacles
   }
   if (o.simplify) {
     const auto t_simplify = Clock::now();
-    const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
+    const double left = detail::seconds_until(deadline);
     og::PathSimplifier simplifier(si);
     // Not even one round past the time limit: a round on a long path can take long.
     if (left > 0)

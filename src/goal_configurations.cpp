@@ -1,22 +1,16 @@
 #include "varm/goal_configurations.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <random>
 
+#include "elapsed.hpp"
 #include "varm/error.hpp"
 #include "varm/inverse_kinematics.hpp"
 #include "varm/kinematics.hpp"
 
 namespace varm {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-void require(bool ok, const char* name, const std::string& expected, double found) {
-  if (!ok) throw InputError(std::string("goals.") + name, expected, format_number(found));
-}
 
 // Angles of revolute joints without limits are periodic: bring them to [-pi, pi].
 void normalise(const Chain& chain, Eigen::VectorXd& q) {
@@ -25,7 +19,7 @@ void normalise(const Chain& chain, Eigen::VectorXd& q) {
     if (link.limits) {
       q[k] = std::clamp(q[k], link.limits->lower, link.limits->upper);
     } else if (link.joint == JointType::Revolute) {
-      q[k] = std::remainder(q[k], 2 * kPi);
+      q[k] = std::remainder(q[k], 2 * EIGEN_PI);
     }
   }
 }
@@ -33,22 +27,25 @@ void normalise(const Chain& chain, Eigen::VectorXd& q) {
 }  // namespace
 
 void validate(const GoalConfigurationOptions& o) {
-  require(o.count >= 1 && o.count <= 1000, "count", "an integer from 1 to 1000", o.count);
-  require(o.max_seeds >= 1 && o.max_seeds <= 100000, "max_seeds", "an integer from 1 to 100000", o.max_seeds);
-  require(o.max_iterations >= 1 && o.max_iterations <= 100000, "max_iterations", "an integer from 1 to 100000",
-          o.max_iterations);
-  require(o.tolerance > 0 && std::isfinite(o.tolerance), "tolerance", "a positive number", o.tolerance);
-  require(o.max_step > 0 && std::isfinite(o.max_step), "max_step", "a positive number", o.max_step);
-  require(o.min_clearance > 0 && std::isfinite(o.min_clearance), "min_clearance", "a positive number",
-          o.min_clearance);
-  require(o.min_separation >= 0 && std::isfinite(o.min_separation), "min_separation", "a non-negative number",
-          o.min_separation);
+  require(o.count >= 1 && o.count <= 1000, "goals", "count", "an integer from 1 to 1000", o.count);
+  require(o.max_seeds >= 1 && o.max_seeds <= 100000, "goals", "max_seeds",
+          "an integer from 1 to 100000", o.max_seeds);
+  require(o.max_iterations >= 1 && o.max_iterations <= 100000, "goals", "max_iterations",
+          "an integer from 1 to 100000", o.max_iterations);
+  require(o.tolerance > 0 && std::isfinite(o.tolerance), "goals", "tolerance", "a positive number",
+          o.tolerance);
+  require(o.max_step > 0 && std::isfinite(o.max_step), "goals", "max_step", "a positive number",
+          o.max_step);
+  require(o.min_clearance > 0 && std::isfinite(o.min_clearance), "goals", "min_clearance",
+          "a positive number", o.min_clearance);
+  require(o.min_separation >= 0 && std::isfinite(o.min_separation), "goals", "min_separation",
+          "a non-negative number", o.min_separation);
 }
 
 GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles& obstacles,
                                        const Eigen::VectorXd& start, const Eigen::Vector2d& goal,
                                        const GoalConfigurationOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = detail::Clock::now();
   validate(o);
   const int m = arms.dof();
   if (start.size() != m) throw InputError("start", std::to_string(m) + " joint values", std::to_string(start.size()));
@@ -74,7 +71,7 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles&
     Eigen::VectorXd s(m);
     for (int k = 0; k < m; ++k) {
       const auto& lim = arms.chain().link(k).limits;
-      const double lo = lim ? lim->lower : -kPi, hi = lim ? lim->upper : kPi;
+      const double lo = lim ? lim->lower : -EIGEN_PI, hi = lim ? lim->upper : EIGEN_PI;
       s[k] = near_start ? start[k] + normal(rng) : lo + (hi - lo) * unit(rng);
     }
     return s;
@@ -114,7 +111,7 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles&
                                        });
     if (distinct) out.configurations.push_back(q);
   }
-  out.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  out.time_ms = detail::ms_since(t0);
   return out;
 }
 

@@ -1,9 +1,9 @@
 #include "varm/hybrid_planner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
+#include "elapsed.hpp"
 #include "varm/error.hpp"
 #include "varm/kinematics.hpp"
 #include "varm/path_shortening.hpp"
@@ -11,10 +11,9 @@
 namespace varm {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using detail::Clock;
+using detail::ms_since;
+using detail::seconds_since;
 
 }  // namespace
 
@@ -61,7 +60,7 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
   // The whole path shortened in the time that is left (hybrid only); the
   // final check below decides, and the unshortened path stays if it rejects.
   auto shorten = [&](const std::vector<Eigen::VectorXd>& path) {
-    const double left = options.time_limit - std::chrono::duration<double>(Clock::now() - t0).count();
+    const double left = options.time_limit - seconds_since(t0);
     if (!options.local_first || !options.shorten || left <= 0 || path.size() < 2) return path;
     ShorteningOptions so = options.shortening;
     so.check = check;
@@ -119,7 +118,7 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
   // 3. The global planner, from the start, in the time that is left.
   GlobalPlannerOptions gl = options.global;
   gl.check = check;
-  gl.time_limit = options.time_limit - std::chrono::duration<double>(Clock::now() - t0).count();
+  gl.time_limit = options.time_limit - seconds_since(t0);
   const bool shorten_after = options.local_first && options.shorten;
   if (shorten_after) {
     // OMPL's shortening (joint space) cuts a raw RRT path down quickly; the

@@ -1,11 +1,11 @@
 #include "varm/null_space_planner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include <Eigen/QR>
 
+#include "elapsed.hpp"
 #include "varm/collision.hpp"
 #include "varm/error.hpp"
 #include "varm/kinematics.hpp"
@@ -13,10 +13,6 @@
 
 namespace varm {
 namespace {
-
-void require(bool ok, const char* name, const std::string& expected, double found) {
-  if (!ok) throw InputError(std::string("null_space.") + name, expected, format_number(found));
-}
 
 }  // namespace
 
@@ -40,18 +36,27 @@ NullSpaceOptions null_space_options(const PlannerOptions& p) {
 void validate(const NullSpaceOptions& o) {
   auto positive = [](double v) { return v > 0 && std::isfinite(v); };
   auto non_negative = [](double v) { return v >= 0 && std::isfinite(v); };
-  require(positive(o.step), "step", "a positive number", o.step);
-  require(positive(o.max_point_step), "max_point_step", "a positive number", o.max_point_step);
-  require(positive(o.activation_distance), "activation_distance", "a positive number", o.activation_distance);
-  require(positive(o.gain), "gain", "a positive number", o.gain);
-  require(positive(o.goal_tolerance), "goal_tolerance", "a positive number", o.goal_tolerance);
-  require(non_negative(o.margin), "margin", "a non-negative number", o.margin);
-  require(o.max_steps >= 1 && o.max_steps <= 1000000, "max_steps", "an integer from 1 to 1000000", o.max_steps);
-  require(o.max_halvings >= 0 && o.max_halvings <= 30, "max_halvings", "an integer from 0 to 30", o.max_halvings);
-  require(o.deadlock_steps >= 1, "deadlock_steps", "a positive integer", o.deadlock_steps);
-  require(non_negative(o.deadlock_progress), "deadlock_progress", "a non-negative number", o.deadlock_progress);
-  require(non_negative(o.link_radius), "link_radius", "a non-negative number", o.link_radius);
-  require(positive(o.check_resolution), "check_resolution", "a positive number", o.check_resolution);
+  require(positive(o.step), "null_space", "step", "a positive number", o.step);
+  require(positive(o.max_point_step), "null_space", "max_point_step", "a positive number",
+          o.max_point_step);
+  require(positive(o.activation_distance), "null_space", "activation_distance", "a positive number",
+          o.activation_distance);
+  require(positive(o.gain), "null_space", "gain", "a positive number", o.gain);
+  require(positive(o.goal_tolerance), "null_space", "goal_tolerance", "a positive number",
+          o.goal_tolerance);
+  require(non_negative(o.margin), "null_space", "margin", "a non-negative number", o.margin);
+  require(o.max_steps >= 1 && o.max_steps <= 1000000, "null_space", "max_steps",
+          "an integer from 1 to 1000000", o.max_steps);
+  require(o.max_halvings >= 0 && o.max_halvings <= 30, "null_space", "max_halvings",
+          "an integer from 0 to 30", o.max_halvings);
+  require(o.deadlock_steps >= 1, "null_space", "deadlock_steps", "a positive integer",
+          o.deadlock_steps);
+  require(non_negative(o.deadlock_progress), "null_space", "deadlock_progress",
+          "a non-negative number", o.deadlock_progress);
+  require(non_negative(o.link_radius), "null_space", "link_radius", "a non-negative number",
+          o.link_radius);
+  require(positive(o.check_resolution), "null_space", "check_resolution", "a positive number",
+          o.check_resolution);
 }
 
 Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& now, const Clearance& nearest,
@@ -89,7 +94,7 @@ Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& n
 
 PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
                            const Eigen::Vector2d& goal, const NullSpaceOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = detail::Clock::now();
   validate(o);
   const int m = arms.dof(), n = arms.num_points();
   if (start.size() != m) throw InputError("start", std::to_string(m) + " joint values", std::to_string(start.size()));
@@ -182,7 +187,7 @@ PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, 
   result.min_clearance = result.check.min_clearance;
   if (result.status == PlanStatus::Reached && !result.check.collision_free) result.status = PlanStatus::PathInCollision;
   result.reached = result.status == PlanStatus::Reached;
-  result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  result.time_ms = detail::ms_since(t0);
   return result;
 }
 

@@ -1,11 +1,11 @@
 #include "varm/path_shortening.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
 
+#include "elapsed.hpp"
 #include "varm/error.hpp"
 #include "varm/kinematics.hpp"
 #include "varm/path_metrics.hpp"
@@ -13,11 +13,7 @@
 namespace varm {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-void require(bool ok, const char* name, const std::string& expected, double found) {
-  if (!ok) throw InputError(std::string("shortening.") + name, expected, format_number(found));
-}
+using detail::Clock;
 
 // Buffers of the shortcut attempts, sized once.
 struct Workspace {
@@ -90,16 +86,20 @@ bool piece_passes(const VirtualArms& arms, const Obstacles& obstacles, const Eig
 }  // namespace
 
 void validate(const ShorteningOptions& o) {
-  require(o.time_limit > 0 && std::isfinite(o.time_limit), "time_limit", "a positive number of seconds",
-          o.time_limit);
-  require(o.max_attempts >= 0, "max_attempts", "a non-negative count", o.max_attempts);
-  require(o.stall_attempts >= 1, "stall_attempts", "a positive count", o.stall_attempts);
-  require(o.stall_gain >= 0 && std::isfinite(o.stall_gain), "stall_gain", "a non-negative number", o.stall_gain);
-  require(o.joint_weight >= 0 && std::isfinite(o.joint_weight), "joint_weight", "a non-negative number",
-          o.joint_weight);
-  require(o.spacing > 0 && std::isfinite(o.spacing), "spacing", "a positive number", o.spacing);
-  require(o.check.resolution > 0 && std::isfinite(o.check.resolution), "check.resolution", "a positive number",
-          o.check.resolution);
+  require(o.time_limit > 0 && std::isfinite(o.time_limit), "shortening", "time_limit",
+          "a positive number of seconds", o.time_limit);
+  require(o.max_attempts >= 0, "shortening", "max_attempts", "a non-negative count",
+          o.max_attempts);
+  require(o.stall_attempts >= 1, "shortening", "stall_attempts", "a positive count",
+          o.stall_attempts);
+  require(o.stall_gain >= 0 && std::isfinite(o.stall_gain), "shortening", "stall_gain",
+          "a non-negative number", o.stall_gain);
+  require(o.joint_weight >= 0 && std::isfinite(o.joint_weight), "shortening", "joint_weight",
+          "a non-negative number", o.joint_weight);
+  require(o.spacing > 0 && std::isfinite(o.spacing), "shortening", "spacing", "a positive number",
+          o.spacing);
+  require(o.check.resolution > 0 && std::isfinite(o.check.resolution), "shortening",
+          "check.resolution", "a positive number", o.check.resolution);
 }
 
 std::string to_string(ShorteningStatus s) {
@@ -131,7 +131,7 @@ ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacle
   r.path = path;
   auto finish = [&](ShorteningStatus s) {
     r.status = s;
-    r.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    r.time_ms = detail::ms_since(t0);
     return r;
   };
   if (o.check_input && !check_path(arms, obstacles, path, o.check).collision_free)
@@ -151,7 +151,7 @@ ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacle
 
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_limit));
+  const auto deadline = t0 + detail::seconds(o.time_limit);
   std::vector<Eigen::VectorXd>& p = r.path;
   std::vector<Eigen::VectorXd> fresh;  // the new waypoints of a span, between its ends
   std::vector<double> fresh_cost, fresh_end;

@@ -1,10 +1,10 @@
 #include "varm/planner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
+#include "elapsed.hpp"
 #include "varm/error.hpp"
 
 namespace varm {
@@ -12,10 +12,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTiny = 1e-9;  // floor of distances, keeps eq. (20)-(21) finite
-
-void require(bool ok, const char* name, const std::string& expected, double found) {
-  if (!ok) throw InputError(std::string("planner.") + name, expected, format_number(found));
-}
 
 bool xy_task(const VirtualArms& arms) {
   const Task& t = arms.task();
@@ -28,22 +24,34 @@ Eigen::Vector2d point_xy(const KinematicsData& d, int i) { return d.points.col(i
 }  // namespace
 
 void validate(const PlannerOptions& o) {
-  require(o.search_radius > 0 && std::isfinite(o.search_radius), "search_radius", "a positive number", o.search_radius);
-  require(o.k_o > 0 && std::isfinite(o.k_o), "k_o", "a positive number", o.k_o);
-  require(o.k_g > 0 && std::isfinite(o.k_g), "k_g", "a positive number", o.k_g);
-  require(o.k_i > 1 && std::isfinite(o.k_i), "k_i", "a number > 1", o.k_i);
-  require(o.weight_unit > 0 && std::isfinite(o.weight_unit), "weight_unit", "a positive number", o.weight_unit);
-  require(o.step > 0 && std::isfinite(o.step), "step", "a positive number", o.step);
-  require(o.max_point_step > 0 && std::isfinite(o.max_point_step), "max_point_step", "a positive number", o.max_point_step);
-  require(o.goal_tolerance > 0 && std::isfinite(o.goal_tolerance), "goal_tolerance", "a positive number", o.goal_tolerance);
-  require(o.margin >= 0 && std::isfinite(o.margin), "margin", "a non-negative number", o.margin);
-  require(o.max_steps >= 1 && o.max_steps <= 1000000, "max_steps", "an integer from 1 to 1000000", o.max_steps);
-  require(o.max_reweights >= 0 && o.max_reweights <= 100, "max_reweights", "an integer from 0 to 100", o.max_reweights);
-  require(o.max_halvings >= 0 && o.max_halvings <= 30, "max_halvings", "an integer from 0 to 30", o.max_halvings);
-  require(o.deadlock_steps >= 1, "deadlock_steps", "a positive integer", o.deadlock_steps);
-  require(o.deadlock_progress >= 0 && std::isfinite(o.deadlock_progress), "deadlock_progress", "a non-negative number", o.deadlock_progress);
-  require(o.link_radius >= 0 && std::isfinite(o.link_radius), "link_radius", "a non-negative number", o.link_radius);
-  require(o.check_resolution > 0 && std::isfinite(o.check_resolution), "check_resolution", "a positive number", o.check_resolution);
+  require(o.search_radius > 0 && std::isfinite(o.search_radius), "planner", "search_radius",
+          "a positive number", o.search_radius);
+  require(o.k_o > 0 && std::isfinite(o.k_o), "planner", "k_o", "a positive number", o.k_o);
+  require(o.k_g > 0 && std::isfinite(o.k_g), "planner", "k_g", "a positive number", o.k_g);
+  require(o.k_i > 1 && std::isfinite(o.k_i), "planner", "k_i", "a number > 1", o.k_i);
+  require(o.weight_unit > 0 && std::isfinite(o.weight_unit), "planner", "weight_unit",
+          "a positive number", o.weight_unit);
+  require(o.step > 0 && std::isfinite(o.step), "planner", "step", "a positive number", o.step);
+  require(o.max_point_step > 0 && std::isfinite(o.max_point_step), "planner", "max_point_step",
+          "a positive number", o.max_point_step);
+  require(o.goal_tolerance > 0 && std::isfinite(o.goal_tolerance), "planner", "goal_tolerance",
+          "a positive number", o.goal_tolerance);
+  require(o.margin >= 0 && std::isfinite(o.margin), "planner", "margin", "a non-negative number",
+          o.margin);
+  require(o.max_steps >= 1 && o.max_steps <= 1000000, "planner", "max_steps",
+          "an integer from 1 to 1000000", o.max_steps);
+  require(o.max_reweights >= 0 && o.max_reweights <= 100, "planner", "max_reweights",
+          "an integer from 0 to 100", o.max_reweights);
+  require(o.max_halvings >= 0 && o.max_halvings <= 30, "planner", "max_halvings",
+          "an integer from 0 to 30", o.max_halvings);
+  require(o.deadlock_steps >= 1, "planner", "deadlock_steps", "a positive integer",
+          o.deadlock_steps);
+  require(o.deadlock_progress >= 0 && std::isfinite(o.deadlock_progress), "planner",
+          "deadlock_progress", "a non-negative number", o.deadlock_progress);
+  require(o.link_radius >= 0 && std::isfinite(o.link_radius), "planner", "link_radius",
+          "a non-negative number", o.link_radius);
+  require(o.check_resolution > 0 && std::isfinite(o.check_resolution), "planner",
+          "check_resolution", "a positive number", o.check_resolution);
 }
 
 std::string to_string(StepStatus s) {
@@ -265,7 +273,7 @@ StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles,
 
 PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
                 const Eigen::Vector2d& goal, const PlannerOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = detail::Clock::now();
   if (start.size() != arms.dof())
     throw InputError("start", std::to_string(arms.dof()) + " joint values",
                      std::to_string(start.size()));
@@ -328,8 +336,7 @@ PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen
   if (result.status == PlanStatus::Reached && !result.check.collision_free)
     result.status = PlanStatus::PathInCollision;
   result.reached = result.status == PlanStatus::Reached;
-  result.time_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  result.time_ms = detail::ms_since(t0);
   return result;
 }
 

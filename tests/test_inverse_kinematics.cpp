@@ -12,9 +12,6 @@
 namespace varm {
 namespace {
 
-constexpr RankDecomposition kAllDecompositions[] = {
-    RankDecomposition::ColumnPivotingQR, RankDecomposition::FullPivotingLU, RankDecomposition::Svd};
-
 // Reference: the minimum-norm minimiser of ||W^1/2 (dx - J dq)||, by an SVD
 // pseudo-inverse of W^1/2 J with the same relative rank tolerance.
 Eigen::VectorXd reference_step(const Eigen::MatrixXd& J, const Eigen::VectorXd& w,
@@ -81,7 +78,7 @@ TEST(InverseKinematics, Fig3aRedundantIsExact) {
   ASSERT_EQ(J.rows(), 6);
   ASSERT_EQ(J.cols(), 7);
   std::mt19937 rng(7);
-  for (RankDecomposition d : kAllDecompositions) {
+  for (RankDecomposition d : test::kAllDecompositions) {
     const Eigen::VectorXd dx = Eigen::VectorXd::Random(6) * 0.01;
     const Step s = solve(J, random_positive(rng, 6), dx, d);
     EXPECT_EQ(s.result.rank, 6);
@@ -100,7 +97,7 @@ TEST(InverseKinematics, Fig3bOverConstrainedSatisfiesNormalEquations) {
   const Eigen::MatrixXd J = f.jacobian();
   ASSERT_EQ(J.rows(), 18);
   std::mt19937 rng(8);
-  for (RankDecomposition d : kAllDecompositions) {
+  for (RankDecomposition d : test::kAllDecompositions) {
     const Eigen::VectorXd w = random_positive(rng, 18);
     const Eigen::VectorXd dx = Eigen::VectorXd::Random(18) * 0.01;
     const Step s = solve(J, w, dx, d);
@@ -120,7 +117,7 @@ TEST(InverseKinematics, Fig3cSingularIsWeightedMinimumNorm) {
   const Eigen::MatrixXd J = f.jacobian();
   ASSERT_EQ(J.rows(), 6);
   std::mt19937 rng(9);
-  for (RankDecomposition d : kAllDecompositions) {
+  for (RankDecomposition d : test::kAllDecompositions) {
     const Eigen::VectorXd w = random_positive(rng, 6);
     const Eigen::VectorXd dx = Eigen::VectorXd::Random(6) * 0.01;
     const Step s = solve(J, w, dx, d);
@@ -147,7 +144,7 @@ TEST(InverseKinematics, RandomProblemsMatchWeightedPseudoInverse) {
     const Eigen::VectorXd dx = Eigen::VectorXd::Random(rows);
     const Eigen::VectorXd ref = reference_step(J, w, dx);
     Eigen::VectorXd first;
-    for (RankDecomposition d : kAllDecompositions) {
+    for (RankDecomposition d : test::kAllDecompositions) {
       const Step s = solve(J, w, dx, d);
       EXPECT_EQ(s.result.rank, rank) << rows << "x" << cols;
       EXPECT_EQ(s.result.ik_case, classify(rank, rows, cols));

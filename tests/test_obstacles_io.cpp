@@ -9,11 +9,15 @@
 namespace varm {
 namespace {
 
-Obstacles read(const std::string& text) { return test::read_section(text, "obstacles", io::read_obstacles); }
-std::string error_of(const std::string& text) { return test::input_error_of([&] { read(text); }); }
+Obstacles read_obstacles_text(const std::string& text) {
+  return test::read_section(text, "obstacles", io::read_obstacles);
+}
+std::string obstacles_error_of(const std::string& text) {
+  return test::input_error_of([&] { read_obstacles_text(text); });
+}
 
 TEST(ObstaclesIo, ReadsEveryForm) {
-  const Obstacles o = read(R"(
+  const Obstacles o = read_obstacles_text(R"(
 obstacles:
   - {circle: {center: [0.8, 0.4], radius: 0.1}}
   - {polygon: [[1.0, 0.0], [1.2, 0.0], [1.2, 0.3]]}
@@ -32,26 +36,31 @@ obstacles:
 }
 
 TEST(ObstaclesIo, ErrorsNameTheFieldTheLineAndWhatWasFound) {
-  const std::string radius = error_of("obstacles:\n  - {circle: {center: [0, 0], radius: 1}}\n  - {circle: {center: [0, 0], radius: -0.1}}\n");
+  const std::string radius = obstacles_error_of(
+      "obstacles:\n  - {circle: {center: [0, 0], radius: 1}}\n  - {circle: {center: [0, 0], "
+      "radius: -0.1}}\n");
   EXPECT_NE(radius.find("obstacles[2].circle.radius (line 3)"), std::string::npos) << radius;
   EXPECT_NE(radius.find("positive"), std::string::npos) << radius;
   EXPECT_NE(radius.find("-0.1"), std::string::npos) << radius;
-  const std::string bowtie = error_of("obstacles:\n\n  - {polygon: [[0, 0], [1, 1], [1, 0], [0, 1]]}\n");
+  const std::string bowtie =
+      obstacles_error_of("obstacles:\n\n  - {polygon: [[0, 0], [1, 1], [1, 0], [0, 1]]}\n");
   EXPECT_NE(bowtie.find("obstacles[1].polygon (line 3)"), std::string::npos) << bowtie;
   EXPECT_NE(bowtie.find("crossing"), std::string::npos) << bowtie;
-  const std::string zero = error_of("obstacles:\n  - {segment: [[1, 1], [1, 1]]}\n");
+  const std::string zero = obstacles_error_of("obstacles:\n  - {segment: [[1, 1], [1, 1]]}\n");
   EXPECT_NE(zero.find("obstacles[1].segment (line 2)"), std::string::npos) << zero;
-  const std::string unknown = error_of("obstacles:\n  - {box: [1, 2]}\n");
+  const std::string unknown = obstacles_error_of("obstacles:\n  - {box: [1, 2]}\n");
   EXPECT_NE(unknown.find("obstacles[1].box"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("unknown key"), std::string::npos) << unknown;
-  const std::string extra = error_of("obstacles:\n  - {circle: {center: [0, 0], radius: 1, color: red}}\n");
+  const std::string extra =
+      obstacles_error_of("obstacles:\n  - {circle: {center: [0, 0], radius: 1, color: red}}\n");
   EXPECT_NE(extra.find("obstacles[1].circle.color"), std::string::npos) << extra;
-  const std::string two = error_of("obstacles:\n  - {circle: {center: [0, 0], radius: 1}, segment: [[0, 0], [1, 1]]}\n");
+  const std::string two = obstacles_error_of(
+      "obstacles:\n  - {circle: {center: [0, 0], radius: 1}, segment: [[0, 0], [1, 1]]}\n");
   EXPECT_NE(two.find("obstacles[1]"), std::string::npos) << two;
-  const std::string nan = error_of("obstacles:\n  - {segment: [[0, .nan], [1, 1]]}\n");
+  const std::string nan = obstacles_error_of("obstacles:\n  - {segment: [[0, .nan], [1, 1]]}\n");
   EXPECT_NE(nan.find("obstacles[1].segment[1][2]"), std::string::npos) << nan;
   EXPECT_NE(nan.find("finite"), std::string::npos) << nan;
-  const std::string not_list = error_of("obstacles: {circle: 1}\n");
+  const std::string not_list = obstacles_error_of("obstacles: {circle: 1}\n");
   EXPECT_NE(not_list.find("a list of obstacles"), std::string::npos) << not_list;
 }
 

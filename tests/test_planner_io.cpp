@@ -9,8 +9,12 @@
 namespace varm {
 namespace {
 
-PlannerOptions read(const std::string& text) { return test::read_section(text, "planner", io::read_planner_options); }
-std::string error_of(const std::string& text) { return test::input_error_of([&] { read(text); }); }
+PlannerOptions read_planner(const std::string& text) {
+  return test::read_section(text, "planner", io::read_planner_options);
+}
+std::string planner_error_of(const std::string& text) {
+  return test::input_error_of([&] { read_planner(text); });
+}
 
 TEST(PlannerIo, DefaultsAreThePapersConstants) {
   const PlannerOptions o = io::read_planner_options(io::Field{});
@@ -18,12 +22,12 @@ TEST(PlannerIo, DefaultsAreThePapersConstants) {
   EXPECT_EQ(o.k_g, 300.0);
   EXPECT_EQ(o.k_i, 100.0);
   EXPECT_EQ(o.search_radius, 0.12);
-  const PlannerOptions empty = read("planner: {}\n");
+  const PlannerOptions empty = read_planner("planner: {}\n");
   EXPECT_EQ(empty.max_steps, o.max_steps);
 }
 
 TEST(PlannerIo, ReadsEveryKey) {
-  const PlannerOptions o = read(R"(
+  const PlannerOptions o = read_planner(R"(
 planner:
   search_radius: 0.1
   k_o: 400
@@ -66,21 +70,21 @@ planner:
 }
 
 TEST(PlannerIo, ErrorsNameTheKeyAndLine) {
-  const std::string k = error_of("planner:\n  k_o: 500\n  k_i: 1\n");
+  const std::string k = planner_error_of("planner:\n  k_o: 500\n  k_i: 1\n");
   EXPECT_NE(k.find("planner.k_i (line 3)"), std::string::npos) << k;
   EXPECT_NE(k.find("> 1"), std::string::npos) << k;
-  const std::string neg = error_of("planner:\n  k_o: -5\n");
+  const std::string neg = planner_error_of("planner:\n  k_o: -5\n");
   EXPECT_NE(neg.find("planner.k_o (line 2)"), std::string::npos) << neg;
-  const std::string unknown = error_of("planner:\n  k_s: 300\n");
+  const std::string unknown = planner_error_of("planner:\n  k_s: 300\n");
   EXPECT_NE(unknown.find("planner.k_s (line 2)"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("unknown key"), std::string::npos) << unknown;
-  const std::string steps = error_of("planner:\n  max_steps: 0\n");
+  const std::string steps = planner_error_of("planner:\n  max_steps: 0\n");
   EXPECT_NE(steps.find("planner.max_steps"), std::string::npos) << steps;
-  const std::string frac = error_of("planner:\n  max_steps: 2.5\n");
+  const std::string frac = planner_error_of("planner:\n  max_steps: 2.5\n");
   EXPECT_NE(frac.find("an integer"), std::string::npos) << frac;
-  const std::string dec = error_of("planner:\n  solver: {decomposition: cholesky}\n");
+  const std::string dec = planner_error_of("planner:\n  solver: {decomposition: cholesky}\n");
   EXPECT_NE(dec.find("planner.solver.decomposition"), std::string::npos) << dec;
-  const std::string b = error_of("planner:\n  self_collision: maybe\n");
+  const std::string b = planner_error_of("planner:\n  self_collision: maybe\n");
   EXPECT_NE(b.find("planner.self_collision"), std::string::npos) << b;
 }
 

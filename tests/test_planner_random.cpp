@@ -20,9 +20,7 @@
 namespace varm {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-io::Scenario load(const std::string& name) {
+io::Scenario load_scene(const std::string& name) {
   return io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
 }
 
@@ -34,7 +32,8 @@ double reach(const VirtualArms& arms) {
 
 // A random obstacle of any kind near the arm, `scale` metres across at most.
 Obstacle random_obstacle(std::mt19937& rng, double r, double scale) {
-  std::uniform_real_distribution<double> pos(-r, r), size(0.2 * scale, scale), angle(0, 2 * kPi);
+  std::uniform_real_distribution<double> pos(-r, r), size(0.2 * scale, scale),
+      angle(0, 2 * EIGEN_PI);
   const Eigen::Vector2d c(pos(rng), pos(rng));
   auto polar = [&](double a, double rad) { return Eigen::Vector2d(c + rad * Eigen::Vector2d(std::cos(a), std::sin(a))); };
   switch (std::uniform_int_distribution<int>(0, 3)(rng)) {
@@ -43,12 +42,12 @@ Obstacle random_obstacle(std::mt19937& rng, double r, double scale) {
       const int n = std::uniform_int_distribution<int>(3, 6)(rng);
       const double a0 = angle(rng), rad = 0.5 * size(rng);
       Points2d v;
-      for (int k = 0; k < n; ++k) v.push_back(polar(a0 + 2 * kPi * k / n, rad));
+      for (int k = 0; k < n; ++k) v.push_back(polar(a0 + 2 * EIGEN_PI * k / n, rad));
       return Obstacle::polygon(v);
     }
     case 2: {
       const double a = angle(rng), len = size(rng);
-      return Obstacle::segment(polar(a, 0.5 * len), polar(a + kPi, 0.5 * len));
+      return Obstacle::segment(polar(a, 0.5 * len), polar(a + EIGEN_PI, 0.5 * len));
     }
     default: {  // a zig-zag polyline of 2 to 4 pieces
       const int n = std::uniform_int_distribution<int>(2, 4)(rng);
@@ -107,7 +106,7 @@ TEST(PlannerRandom, EveryRunEndsWithinItsBoundsAndReachedMeansTheWholePathIsFree
   std::map<PlanStatus, int> seen;
   int runs = 0;
   for (const char* name : kArms) {
-    const io::Scenario s = load(name);
+    const io::Scenario s = load_scene(name);
     PlannerOptions o = io::read_planner_options(s.planner);
     o.max_steps = 250;
     std::mt19937 rng(1234);

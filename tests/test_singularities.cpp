@@ -37,8 +37,6 @@
 namespace varm {
 namespace {
 
-constexpr RankDecomposition kAll[] = {RankDecomposition::ColumnPivotingQR,
-                                      RankDecomposition::FullPivotingLU, RankDecomposition::Svd};
 const char* name(RankDecomposition d) {
   switch (d) {
     case RankDecomposition::ColumnPivotingQR: return "qr";
@@ -48,7 +46,6 @@ const char* name(RankDecomposition d) {
   return "?";
 }
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTolerance = SolverOptions{}.rank_tolerance;
 constexpr double kRankRevealingFactor = 10.0;  // K above
 
@@ -172,7 +169,7 @@ std::vector<double> sweep_angles(double c, double half_width, int uniform) {
 // Three links, only the end-point, task [x, y]: stretched along x at q = 0,
 // where J (2 x 3) loses a rank. Joint 2 sweeps through the singular value 0.
 TEST(Singularities, StretchedArmStepIsBoundedAndContinuousAwayFromTheRankDrop) {
-  for (RankDecomposition d : kAll) {
+  for (RankDecomposition d : test::kAllDecompositions) {
     SCOPED_TRACE(name(d));
     Sweeper sw(VirtualArms(test::planar_arm(3, 0.4), {}, Task::planar_xy()), d);
     const Eigen::VectorXd w = Eigen::VectorXd::Ones(2);
@@ -212,16 +209,16 @@ TEST(Singularities, StretchedArmStepIsBoundedAndContinuousAwayFromTheRankDrop) {
 // sits on the point on joint 2: every column of J (4 x 3) is then along the
 // same direction and the rank drops from 3 to 1. Joint 2 sweeps through pi.
 TEST(Singularities, FoldedBackArmStepIsBoundedAndContinuousAwayFromTheRankDrop) {
-  for (RankDecomposition d : kAll) {
+  for (RankDecomposition d : test::kAllDecompositions) {
     SCOPED_TRACE(name(d));
     Sweeper sw(VirtualArms(test::planar_arm(3, 0.4), {PointSpec::on_joint(2)}, Task::planar_xy()),
                d);
     const Eigen::VectorXd w = (Eigen::VectorXd(4) << 1.0, 1.0, 5.0, 5.0).finished();
     const Eigen::VectorXd dx_star = (Eigen::VectorXd(4) << 0.0, 0.0, 0.01, -0.02).finished();
     std::vector<Sample> sweep;
-    for (double a : sweep_angles(kPi, 0.3, 120)) {
+    for (double a : sweep_angles(EIGEN_PI, 0.3, 120)) {
       Eigen::VectorXd q(3);
-      q << 0.4, a, kPi;
+      q << 0.4, a, EIGEN_PI;
       sweep.push_back(sw.at(q, w, dx_star, a));
       expect_bounded(sweep.back(), w, dx_star, "folded");
     }
@@ -234,7 +231,7 @@ TEST(Singularities, FoldedBackArmStepIsBoundedAndContinuousAwayFromTheRankDrop) 
 // (rank 4 < min(6, 5)). With conflicting desired displacements the point goes
 // to their weighted mean, in every pose of a sweep of joint 1 through a full turn.
 TEST(Singularities, CoincidingPointsMoveToTheWeightedMeanOfTheirGoals) {
-  for (RankDecomposition d : kAll) {
+  for (RankDecomposition d : test::kAllDecompositions) {
     SCOPED_TRACE(name(d));
     Sweeper sw(VirtualArms(test::planar_arm(5, 0.4),
                            {PointSpec::on_joint(3), PointSpec::on_link(2, 1.0)}, Task::planar_xy()),
@@ -245,7 +242,7 @@ TEST(Singularities, CoincidingPointsMoveToTheWeightedMeanOfTheirGoals) {
     const Eigen::Vector2d mean = (1 * dx_star.segment<2>(0) + 3 * dx_star.segment<2>(2)) / 4;
     std::vector<Sample> sweep;
     for (int i = 0; i <= 72; ++i) {
-      const double a = -kPi + 2 * kPi * i / 72;
+      const double a = -EIGEN_PI + 2 * EIGEN_PI * i / 72;
       Eigen::VectorXd q(5);
       q << a, 0.7, -0.4, 0.5, 0.3;
       sweep.push_back(sw.at(q, w, dx_star, a));
@@ -269,7 +266,7 @@ TEST(Singularities, CoincidingPointsMoveToTheWeightedMeanOfTheirGoals) {
 // tolerance drops them. The step for the point's goal grows like 1/f, stays
 // within the bound, and is finite and small once the rows are dropped.
 TEST(Singularities, PointApproachingTheBaseKeepsTheStepWithinTheToleranceBound) {
-  for (RankDecomposition d : kAll) {
+  for (RankDecomposition d : test::kAllDecompositions) {
     SCOPED_TRACE(name(d));
     for (int k = 0; k <= 15; ++k) {
       const double f = std::pow(10.0, -k);
@@ -295,7 +292,7 @@ TEST(Singularities, PointApproachingTheBaseKeepsTheStepWithinTheToleranceBound) 
 // the clamped steps keep the continuity bound of the unclamped ones.
 TEST(Singularities, MaxStepNormBoundsEveryStepAndKeepsItsDirection) {
   constexpr double kMax = 0.2;
-  for (RankDecomposition d : kAll) {
+  for (RankDecomposition d : test::kAllDecompositions) {
     SCOPED_TRACE(name(d));
     const VirtualArms arms(test::planar_arm(3, 0.4), {}, Task::planar_xy());
     SolverOptions clamped = Sweeper::options(d);
@@ -341,7 +338,7 @@ TEST(Singularities, MaxStepNormBoundsEveryStepAndKeepsItsDirection) {
 // relative to the largest, and the step to move the end-point 1 cm is 1e9 rad.
 // The absolute tolerance (1e-9 m/rad by default) treats it as rank 0.
 TEST(Singularities, AbsoluteToleranceTreatsATinyJacobianAsRankZero) {
-  for (RankDecomposition d : kAll) {
+  for (RankDecomposition d : test::kAllDecompositions) {
     SCOPED_TRACE(name(d));
     const VirtualArms arms(test::planar_arm(3, 1e-11), {}, Task::planar_xy());
     SolverOptions relative_only = Sweeper::options(d);
@@ -367,7 +364,7 @@ TEST(Singularities, AbsoluteToleranceTreatsATinyJacobianAsRankZero) {
 // like the angle), weights scaled by 1e-8 and by 1e8 give the same rank and
 // the same step.
 TEST(Singularities, ScalingTheWeightsChangesNeitherRankNorStep) {
-  for (RankDecomposition d : kAll) {
+  for (RankDecomposition d : test::kAllDecompositions) {
     SCOPED_TRACE(name(d));
     Sweeper sw(VirtualArms(test::planar_arm(3, 0.4), {}, Task::planar_xy()), d);
     const Eigen::VectorXd w = Eigen::Vector2d(2.0, 0.5);

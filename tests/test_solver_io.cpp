@@ -12,12 +12,16 @@
 namespace varm {
 namespace {
 
-SolverOptions read(const std::string& text) { return test::read_section(text, "solver", io::read_solver_options); }
-std::string error_of(const std::string& text) { return test::input_error_of([&] { read(text); }); }
+SolverOptions read_solver(const std::string& text) {
+  return test::read_section(text, "solver", io::read_solver_options);
+}
+std::string solver_error_of(const std::string& text) {
+  return test::input_error_of([&] { read_solver(text); });
+}
 
 TEST(SolverIo, AbsentKeysKeepTheDefaults) {
   const SolverOptions d;
-  const SolverOptions o = read("solver: {}\n");
+  const SolverOptions o = read_solver("solver: {}\n");
   EXPECT_EQ(o.decomposition, d.decomposition);
   EXPECT_EQ(o.rank_tolerance, d.rank_tolerance);
   EXPECT_EQ(o.absolute_tolerance, d.absolute_tolerance);
@@ -25,14 +29,17 @@ TEST(SolverIo, AbsentKeysKeepTheDefaults) {
 }
 
 TEST(SolverIo, ReadsEveryKey) {
-  const SolverOptions o = read(
-      "solver: {decomposition: svd, rank_tolerance: 1e-6, absolute_tolerance: 0, max_step_norm: 0.3}\n");
+  const SolverOptions o = read_solver(
+      "solver: {decomposition: svd, rank_tolerance: 1e-6, absolute_tolerance: 0, max_step_norm: "
+      "0.3}\n");
   EXPECT_EQ(o.decomposition, RankDecomposition::Svd);
   EXPECT_EQ(o.rank_tolerance, 1e-6);
   EXPECT_EQ(o.absolute_tolerance, 0.0);
   EXPECT_EQ(o.max_step_norm, 0.3);
-  EXPECT_EQ(read("solver: {decomposition: lu}\n").decomposition, RankDecomposition::FullPivotingLU);
-  EXPECT_EQ(read("solver: {decomposition: qr}\n").decomposition, RankDecomposition::ColumnPivotingQR);
+  EXPECT_EQ(read_solver("solver: {decomposition: lu}\n").decomposition,
+            RankDecomposition::FullPivotingLU);
+  EXPECT_EQ(read_solver("solver: {decomposition: qr}\n").decomposition,
+            RankDecomposition::ColumnPivotingQR);
 }
 
 TEST(SolverIo, ErrorsNameTheKeyAndWhatWasFound) {
@@ -52,7 +59,7 @@ TEST(SolverIo, ErrorsNameTheKeyAndWhatWasFound) {
       {"solver: {max_step: 1}\n", "max_step", ""},
   };
   for (const Case& c : cases) {
-    const std::string e = error_of(c.text);
+    const std::string e = solver_error_of(c.text);
     EXPECT_NE(e.find(c.key), std::string::npos) << c.text << " -> " << e;
     EXPECT_NE(e.find(c.found), std::string::npos) << c.text << " -> " << e;
   }

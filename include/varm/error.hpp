@@ -26,4 +26,9 @@ class InputError : public std::invalid_argument {
 /// Formats a double for messages ("nan", "inf", or shortest round-trip form).
 std::string format_number(double value);
 
+/// Unless `ok`, throws InputError("<section>.<name>", expected, format_number(found)):
+/// the options checks of the planners ("planner.step: expected ..., found -1").
+void require(bool ok, const char* section, const char* name, const std::string& expected,
+             double found);
+
 }  // namespace varm

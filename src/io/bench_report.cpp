@@ -9,14 +9,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "numbers.hpp"
 #include "varm/io/svg.hpp"
 
 namespace varm::io {
 namespace {
 
 using nlohmann::json;
-json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
 std::string fmt(const char* f, double v) {
   if (!std::isfinite(v)) return "-";
   char buf[64];
@@ -44,19 +43,20 @@ double quantile(std::vector<double> v, double q) {
 }
 
 std::string bench_record_json(const BenchRecord& r) {
-  const json j = {{"scene", r.scene},
-                  {"family", r.family},
-                  {"planner", r.planner},
-                  {"status", r.status},
-                  {"links", r.links},
-                  {"obstacles", r.obstacles},
-                  {"success", r.success},
-                  {"check_passed", r.check_passed},
-                  {"time_ms", num(r.time_ms)},
-                  {"goal_ms", num(r.goal_ms)},
-                  {"joint_length", r.success ? num(r.joint_length) : json(nullptr)},
-                  {"end_length", r.success ? num(r.end_length) : json(nullptr)},
-                  {"min_clearance", r.success ? num(r.min_clearance) : json(nullptr)}};
+  const json j = {
+      {"scene", r.scene},
+      {"family", r.family},
+      {"planner", r.planner},
+      {"status", r.status},
+      {"links", r.links},
+      {"obstacles", r.obstacles},
+      {"success", r.success},
+      {"check_passed", r.check_passed},
+      {"time_ms", detail::finite_or_null(r.time_ms)},
+      {"goal_ms", detail::finite_or_null(r.goal_ms)},
+      {"joint_length", r.success ? detail::finite_or_null(r.joint_length) : json(nullptr)},
+      {"end_length", r.success ? detail::finite_or_null(r.end_length) : json(nullptr)},
+      {"min_clearance", r.success ? detail::finite_or_null(r.min_clearance) : json(nullptr)}};
   return j.dump() + "\n";
 }
 

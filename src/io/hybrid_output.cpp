@@ -5,20 +5,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "numbers.hpp"
 #include "varm/io/plan_output.hpp"
 
 namespace varm::io {
 namespace {
 
 using nlohmann::json;
-
-json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 }  // namespace
 
@@ -42,18 +35,24 @@ std::string hybrid_plan_json(const std::string& planner, const std::string& glob
   j["used_global"] = r.used_global;
   json phases = json::array();
   for (const PhaseInfo& p : r.phases)
-    phases.push_back({{"name", p.name}, {"status", p.status}, {"time_ms", num(p.time_ms)}, {"waypoints", p.waypoints}});
+    phases.push_back({{"name", p.name},
+                      {"status", p.status},
+                      {"time_ms", detail::finite_or_null(p.time_ms)},
+                      {"waypoints", p.waypoints}});
   j["phases"] = phases;
   return j.dump(1) + "\n";
 }
 
 std::string hybrid_summary(const HybridResult& r) {
-  std::string s = to_string(r.status) + ", " + std::to_string(r.plan.path.size()) + " waypoints, end error " +
-                  fmt("%.1f mm", 1000 * r.plan.end_error);
-  if (std::isfinite(r.plan.min_clearance)) s += ", min clearance " + fmt("%.1f mm", 1000 * r.plan.min_clearance);
-  s += ", " + fmt("%.2f ms", r.plan.time_ms) + " (";
+  std::string s = to_string(r.status) + ", " + std::to_string(r.plan.path.size()) +
+                  " waypoints, end error " +
+                  detail::printf_number("%.1f mm", 1000 * r.plan.end_error);
+  if (std::isfinite(r.plan.min_clearance))
+    s += ", min clearance " + detail::printf_number("%.1f mm", 1000 * r.plan.min_clearance);
+  s += ", " + detail::printf_number("%.2f ms", r.plan.time_ms) + " (";
   for (size_t i = 0; i < r.phases.size(); ++i)
-    s += (i ? ", " : "") + r.phases[i].name + " " + r.phases[i].status + " " + fmt("%.2f ms", r.phases[i].time_ms);
+    s += (i ? ", " : "") + r.phases[i].name + " " + r.phases[i].status + " " +
+         detail::printf_number("%.2f ms", r.phases[i].time_ms);
   return s + ")";
 }
 

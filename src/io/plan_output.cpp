@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "numbers.hpp"
 #include "varm/io/svg.hpp"
 #include "varm/kinematics.hpp"
 
@@ -14,8 +15,6 @@ namespace varm::io {
 namespace {
 
 using nlohmann::json;
-
-json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json xy(const Eigen::Vector2d& p) { return json::array({p.x(), p.y()}); }
 
@@ -63,16 +62,11 @@ json options_json(const PlannerOptions& o) {
           {"check_resolution", o.check_resolution}};
 }
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 std::string summary(const PlanResult& r) {
   std::string s = to_string(r.status) + ", " + std::to_string(r.steps) + " steps, end error " +
-                  fmt("%.1f mm", 1000 * r.end_error);
-  if (std::isfinite(r.min_clearance)) s += ", min clearance " + fmt("%.1f mm", 1000 * r.min_clearance);
+                  detail::printf_number("%.1f mm", 1000 * r.end_error);
+  if (std::isfinite(r.min_clearance))
+    s += ", min clearance " + detail::printf_number("%.1f mm", 1000 * r.min_clearance);
   return s;
 }
 
@@ -95,7 +89,7 @@ std::string plan_json(const Scenario& s, const Obstacles& obstacles, const Plann
   json path = json::array(), trace = json::array();
   for (const auto& q : r.path) {
     json row = json::array();
-    for (Eigen::Index k = 0; k < q.size(); ++k) row.push_back(num(q[k]));
+    for (Eigen::Index k = 0; k < q.size(); ++k) row.push_back(detail::finite_or_null(q[k]));
     path.push_back(row);
   }
   for (const auto& p : f.points) trace.push_back(xy(p.back()));
@@ -104,9 +98,9 @@ std::string plan_json(const Scenario& s, const Obstacles& obstacles, const Plann
             {"reached", r.reached},
             {"steps", r.steps},
             {"path", path},
-            {"end_error", num(r.end_error)},
-            {"min_clearance", num(r.min_clearance)},
-            {"time_ms", num(r.time_ms)},
+            {"end_error", detail::finite_or_null(r.end_error)},
+            {"min_clearance", detail::finite_or_null(r.min_clearance)},
+            {"time_ms", detail::finite_or_null(r.time_ms)},
             {"goal", xy(s.goal)},
             {"end_point", trace},
             {"reweights", r.reweights},
@@ -186,9 +180,10 @@ std::string plan_svg(const Scenario& s, const Obstacles& obstacles, const Planne
   // Legend.
   double x = 40;
   auto key = [&](const std::string& color, const std::string& dash, const std::string& label) {
-    svg.raw("<line x1=\"" + fmt("%.1f", x) + "\" y1=\"38\" x2=\"" + fmt("%.1f", x + 22) +
-            "\" y2=\"38\" stroke=\"" + color + "\" stroke-width=\"2\"" +
-            (dash.empty() ? "" : " stroke-dasharray=\"" + dash + "\"") + "/>");
+    svg.raw("<line x1=\"" + detail::printf_number("%.1f", x) + "\" y1=\"38\" x2=\"" +
+            detail::printf_number("%.1f", x + 22) + "\" y2=\"38\" stroke=\"" + color +
+            "\" stroke-width=\"2\"" + (dash.empty() ? "" : " stroke-dasharray=\"" + dash + "\"") +
+            "/>");
     svg.text_px(x + 27, 42, label, 11);
     x += 40 + 6.5 * static_cast<double>(label.size());
   };
@@ -213,7 +208,7 @@ std::string plan_html(const Scenario& s, const Obstacles& obstacles, const Plann
     for (const auto& p : f.points[w]) b.push_back(xy(p));
     joints.push_back(a);
     points.push_back(b);
-    clear.push_back(num(f.clearance[w]));
+    clear.push_back(detail::finite_or_null(f.clearance[w]));
   }
   const json data = {{"name", s.name},        {"summary", summary(r)},
                      {"obstacles", obstacles_json(obstacles)},

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "numbers.hpp"
 #include "varm/io/svg.hpp"
 #include "varm/kinematics.hpp"
 
@@ -71,11 +72,9 @@ std::string fmt(double v) {
   return buf;
 }
 
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
 nlohmann::json array(const Eigen::Ref<const Eigen::VectorXd>& v) {
   nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(number(v[i]));
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(detail::finite_or_null(v[i]));
   return a;
 }
 
@@ -167,12 +166,12 @@ std::string simulation_json(const Scenario& scenario, const Simulation& simulati
   out["scenario"] = scenario.name;
   out["status"] = to_string(r.status);
   out["reached"] = r.reached;
-  out["time"] = number(r.time);
-  out["time_to_goal"] = r.time_to_goal >= 0 ? number(r.time_to_goal) : json();
-  out["start_error"] = number(r.start_error);
-  out["end_error"] = number(r.end_error);
-  out["peak_joint_speed"] = number(r.peak_speed);
-  out["peak_torque"] = number(r.peak_torque);
+  out["time"] = detail::finite_or_null(r.time);
+  out["time_to_goal"] = r.time_to_goal >= 0 ? detail::finite_or_null(r.time_to_goal) : json();
+  out["start_error"] = detail::finite_or_null(r.start_error);
+  out["end_error"] = detail::finite_or_null(r.end_error);
+  out["peak_joint_speed"] = detail::finite_or_null(r.peak_speed);
+  out["peak_torque"] = detail::finite_or_null(r.peak_torque);
   out["periods"] = r.periods;
   out["samples"] = tr.samples;
   out["singular_periods"] = r.singular_periods;
@@ -182,7 +181,7 @@ std::string simulation_json(const Scenario& scenario, const Simulation& simulati
   json points = json::array(), lengths = json::array();
   for (int i = 0; i < n; ++i) {
     points.push_back(array(tr.points.block<2, 1>(2 * i, tr.samples - 1)));
-    lengths.push_back(number(path_length(tr, i)));
+    lengths.push_back(detail::finite_or_null(path_length(tr, i)));
   }
   out["final_points"] = points;
   out["path_lengths"] = lengths;

@@ -6,9 +6,14 @@
 #include <vector>
 
 #include "varm/chain.hpp"
+#include "varm/inverse_kinematics.hpp"
 #include "varm/virtual_arms.hpp"
 
 namespace varm::test {
+
+/// Every rank-revealing decomposition the solver offers.
+inline constexpr RankDecomposition kAllDecompositions[] = {
+    RankDecomposition::ColumnPivotingQR, RankDecomposition::FullPivotingLU, RankDecomposition::Svd};
 
 /// Table 1: five links of 0.4 m, 0.5 kg, com 0.2 m, inertia 0.0067 kg m^2.
 Chain paper_arm();
