@@ -34,6 +34,26 @@ void nearest_obstacle(const Obstacles& obstacles, const Eigen::Vector2d& a, cons
   }
 }
 
+// Link j as the nearest to link k (a, b) if nearer than `best`: skipped when
+// the links' boxes are no nearer than the nearest so far.
+void nearer_link(const KinematicsData& data, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                 int k, int j, const CollisionOptions& options, Clearance& best) {
+  const Eigen::Vector2d c = link_start(data, j), e = link_end(data, j);
+  if (best.distance < std::numeric_limits<double>::infinity() &&
+      segment_boxes_apart(a, b, c, e, best.distance + 2 * options.link_radius))
+    return;
+  const SegmentProximity s = segment_segment(a, b, c, e);
+  const double d = s.distance - 2 * options.link_radius;
+  if (d < best.distance) {
+    best.distance = d;
+    best.link = k;
+    best.obstacle = -1;
+    best.other_link = j;
+    best.on_link = s.on_segment;
+    best.on_other = s.on_obstacle;
+  }
+}
+
 }  // namespace
 
 Clearance link_clearance(const Obstacles& obstacles, const KinematicsData& data, int k,
@@ -47,18 +67,7 @@ Clearance link_clearance(const Obstacles& obstacles, const KinematicsData& data,
     const int links = static_cast<int>(data.joint_positions.cols()) - 1;
     for (int j = 0; j < links; ++j) {
       if (j >= k - 1 && j <= k + 1) continue;  // itself and the adjacent links
-      if (best.distance < std::numeric_limits<double>::infinity() &&
-          segment_boxes_apart(a, b, link_start(data, j), link_end(data, j), best.distance + 2 * options.link_radius))
-        continue;
-      const SegmentProximity s = segment_segment(a, b, link_start(data, j), link_end(data, j));
-      const double d = s.distance - 2 * options.link_radius;
-      if (d < best.distance) {
-        best.distance = d;
-        best.obstacle = -1;
-        best.other_link = j;
-        best.on_link = s.on_segment;
-        best.on_other = s.on_obstacle;
-      }
+      nearer_link(data, a, b, k, j, options, best);
     }
   }
   return best;
@@ -103,22 +112,7 @@ Clearance arm_clearance(const VirtualArms& arms, const Obstacles& obstacles,
     const Eigen::Vector2d a = link_start(data, k), b = link_end(data, k);
     nearest_obstacle(obstacles, a, b, k, options, best);
     if (!options.self_collision) continue;
-    for (int j = k + 2; j < links; ++j) {
-      const Eigen::Vector2d c = link_start(data, j), e = link_end(data, j);
-      if (best.distance < std::numeric_limits<double>::infinity() &&
-          segment_boxes_apart(a, b, c, e, best.distance + 2 * options.link_radius))
-        continue;
-      const SegmentProximity s = segment_segment(a, b, c, e);
-      const double d = s.distance - 2 * options.link_radius;
-      if (d < best.distance) {
-        best.distance = d;
-        best.link = k;
-        best.obstacle = -1;
-        best.other_link = j;
-        best.on_link = s.on_segment;
-        best.on_other = s.on_obstacle;
-      }
-    }
+    for (int j = k + 2; j < links; ++j) nearer_link(data, a, b, k, j, options, best);
   }
   return best;
 }

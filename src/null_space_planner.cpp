@@ -6,6 +6,7 @@
 #include <Eigen/QR>
 
 #include "elapsed.hpp"
+#include "plan_ending.hpp"
 #include "varm/collision.hpp"
 #include "varm/error.hpp"
 #include "varm/kinematics.hpp"
@@ -113,8 +114,8 @@ PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, 
   compute_kinematics(arms, q, now);
   auto end_point = [&](const KinematicsData& d) { return Eigen::Vector2d(d.points.col(n - 1).head<2>()); };
   result.end_error = (goal - end_point(now)).norm();
-  double best = result.end_error;
-  int last_progress = 0;
+  detail::PlanEnding ending(result.end_error, o.goal_tolerance, o.deadlock_progress,
+                            o.deadlock_steps, o.max_steps);
   Clearance c_now = arm_clearance(arms, obstacles, now, copt);
   if (!(c_now.distance > 0)) {
     result.status = PlanStatus::StartInCollision;
@@ -163,30 +164,10 @@ PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, 
       result.path.push_back(q);
       const double dg = (goal - end_point(now)).norm();
       result.end_error = dg;
-      if (dg <= o.goal_tolerance) {
-        result.status = PlanStatus::Reached;
-        break;
-      }
-      if (dg < best - o.deadlock_progress) {
-        best = dg;
-        last_progress = result.steps;
-      } else if (result.steps - last_progress >= o.deadlock_steps) {
-        result.status = PlanStatus::Deadlock;
-        break;
-      }
-      if (result.steps >= o.max_steps) {
-        result.status = PlanStatus::StepLimit;
-        break;
-      }
+      if (ending.ends(result.steps, dg, result.status)) break;
     }
   }
-  PathCheckOptions check;
-  check.resolution = o.check_resolution;
-  check.collision = copt;
-  result.check = check_path(arms, obstacles, result.path, check);
-  result.min_clearance = result.check.min_clearance;
-  if (result.status == PlanStatus::Reached && !result.check.collision_free) result.status = PlanStatus::PathInCollision;
-  result.reached = result.status == PlanStatus::Reached;
+  detail::check_plan(arms, obstacles, copt, o.check_resolution, result);
   result.time_ms = detail::ms_since(t0);
   return result;
 }

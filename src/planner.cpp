@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "elapsed.hpp"
+#include "plan_ending.hpp"
 #include "varm/error.hpp"
 
 namespace varm {
@@ -287,8 +288,8 @@ PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen
   const CollisionOptions copt{options.link_radius, options.self_collision};
   compute_positions(arms, q, ws.now);
   result.end_error = (goal - ws.now.points.col(arms.num_points() - 1).head<2>()).norm();
-  double best = result.end_error;
-  int last_progress = 0;
+  detail::PlanEnding ending(result.end_error, options.goal_tolerance, options.deadlock_progress,
+                            options.deadlock_steps, options.max_steps);
   if (in_collision(arms, obstacles, ws.now, copt)) {
     result.status = PlanStatus::StartInCollision;
   } else {
@@ -311,31 +312,10 @@ PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen
       }
       ++result.steps;
       result.path.push_back(q);
-      if (s.goal_distance <= options.goal_tolerance) {
-        result.status = PlanStatus::Reached;
-        break;
-      }
-      if (s.goal_distance < best - options.deadlock_progress) {
-        best = s.goal_distance;
-        last_progress = result.steps;
-      } else if (result.steps - last_progress >= options.deadlock_steps) {
-        result.status = PlanStatus::Deadlock;
-        break;
-      }
-      if (result.steps >= options.max_steps) {
-        result.status = PlanStatus::StepLimit;
-        break;
-      }
+      if (ending.ends(result.steps, s.goal_distance, result.status)) break;
     }
   }
-  PathCheckOptions check;
-  check.resolution = options.check_resolution;
-  check.collision = copt;
-  result.check = check_path(arms, obstacles, result.path, check);
-  result.min_clearance = result.check.min_clearance;
-  if (result.status == PlanStatus::Reached && !result.check.collision_free)
-    result.status = PlanStatus::PathInCollision;
-  result.reached = result.status == PlanStatus::Reached;
+  detail::check_plan(arms, obstacles, copt, options.check_resolution, result);
   result.time_ms = detail::ms_since(t0);
   return result;
 }
