@@ -24,4 +24,17 @@ void require(bool ok, const char* section, const char* name, const std::string& 
   if (!ok) throw InputError(std::string(section) + "." + name, expected, format_number(found));
 }
 
+void require_positive(double value, const char* section, const char* name) {
+  require(value > 0 && std::isfinite(value), section, name, "a positive number", value);
+}
+
+void require_non_negative(double value, const char* section, const char* name) {
+  require(value >= 0 && std::isfinite(value), section, name, "a non-negative number", value);
+}
+
+void require_in_range(int value, int lo, int hi, const char* section, const char* name) {
+  require(value >= lo && value <= hi, section, name,
+          "an integer from " + std::to_string(lo) + " to " + std::to_string(hi), value);
+}
+
 }  // namespace varm

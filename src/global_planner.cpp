@@ -193,14 +193,11 @@ std::string to_string(GlobalStatus s) {
 void validate(const GlobalPlannerOptions& o) {
   require(o.time_limit > 0 && std::isfinite(o.time_limit), "global", "time_limit",
           "a positive number of seconds", o.time_limit);
-  require(o.range >= 0 && std::isfinite(o.range), "global", "range", "a non-negative number",
-          o.range);
+  require_non_negative(o.range, "global", "range");
   require(o.simplify_time > 0 && std::isfinite(o.simplify_time), "global", "simplify_time",
           "a positive number of seconds", o.simplify_time);
-  require(o.goal_threshold > 0 && std::isfinite(o.goal_threshold), "global", "goal_threshold",
-          "a positive number", o.goal_threshold);
-  require(o.check.resolution > 0 && std::isfinite(o.check.resolution), "global", "check.resolution",
-          "a positive number", o.check.resolution);
+  require_positive(o.goal_threshold, "global", "goal_threshold");
+  require_positive(o.check.resolution, "global", "check.resolution");
 }
 
 GlobalPlanResult plan_global(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,

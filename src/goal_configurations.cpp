@@ -27,19 +27,13 @@ void normalise(const Chain& chain, Eigen::VectorXd& q) {
 }  // namespace
 
 void validate(const GoalConfigurationOptions& o) {
-  require(o.count >= 1 && o.count <= 1000, "goals", "count", "an integer from 1 to 1000", o.count);
-  require(o.max_seeds >= 1 && o.max_seeds <= 100000, "goals", "max_seeds",
-          "an integer from 1 to 100000", o.max_seeds);
-  require(o.max_iterations >= 1 && o.max_iterations <= 100000, "goals", "max_iterations",
-          "an integer from 1 to 100000", o.max_iterations);
-  require(o.tolerance > 0 && std::isfinite(o.tolerance), "goals", "tolerance", "a positive number",
-          o.tolerance);
-  require(o.max_step > 0 && std::isfinite(o.max_step), "goals", "max_step", "a positive number",
-          o.max_step);
-  require(o.min_clearance > 0 && std::isfinite(o.min_clearance), "goals", "min_clearance",
-          "a positive number", o.min_clearance);
-  require(o.min_separation >= 0 && std::isfinite(o.min_separation), "goals", "min_separation",
-          "a non-negative number", o.min_separation);
+  require_in_range(o.count, 1, 1000, "goals", "count");
+  require_in_range(o.max_seeds, 1, 100000, "goals", "max_seeds");
+  require_in_range(o.max_iterations, 1, 100000, "goals", "max_iterations");
+  require_positive(o.tolerance, "goals", "tolerance");
+  require_positive(o.max_step, "goals", "max_step");
+  require_positive(o.min_clearance, "goals", "min_clearance");
+  require_non_negative(o.min_separation, "goals", "min_separation");
 }
 
 GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles& obstacles,

@@ -13,9 +13,6 @@
 #include "varm/path_check.hpp"
 
 namespace varm {
-namespace {
-
-}  // namespace
 
 NullSpaceOptions null_space_options(const PlannerOptions& p) {
   NullSpaceOptions o;
@@ -35,29 +32,19 @@ NullSpaceOptions null_space_options(const PlannerOptions& p) {
 }
 
 void validate(const NullSpaceOptions& o) {
-  auto positive = [](double v) { return v > 0 && std::isfinite(v); };
-  auto non_negative = [](double v) { return v >= 0 && std::isfinite(v); };
-  require(positive(o.step), "null_space", "step", "a positive number", o.step);
-  require(positive(o.max_point_step), "null_space", "max_point_step", "a positive number",
-          o.max_point_step);
-  require(positive(o.activation_distance), "null_space", "activation_distance", "a positive number",
-          o.activation_distance);
-  require(positive(o.gain), "null_space", "gain", "a positive number", o.gain);
-  require(positive(o.goal_tolerance), "null_space", "goal_tolerance", "a positive number",
-          o.goal_tolerance);
-  require(non_negative(o.margin), "null_space", "margin", "a non-negative number", o.margin);
-  require(o.max_steps >= 1 && o.max_steps <= 1000000, "null_space", "max_steps",
-          "an integer from 1 to 1000000", o.max_steps);
-  require(o.max_halvings >= 0 && o.max_halvings <= 30, "null_space", "max_halvings",
-          "an integer from 0 to 30", o.max_halvings);
+  require_positive(o.step, "null_space", "step");
+  require_positive(o.max_point_step, "null_space", "max_point_step");
+  require_positive(o.activation_distance, "null_space", "activation_distance");
+  require_positive(o.gain, "null_space", "gain");
+  require_positive(o.goal_tolerance, "null_space", "goal_tolerance");
+  require_non_negative(o.margin, "null_space", "margin");
+  require_in_range(o.max_steps, 1, 1000000, "null_space", "max_steps");
+  require_in_range(o.max_halvings, 0, 30, "null_space", "max_halvings");
   require(o.deadlock_steps >= 1, "null_space", "deadlock_steps", "a positive integer",
           o.deadlock_steps);
-  require(non_negative(o.deadlock_progress), "null_space", "deadlock_progress",
-          "a non-negative number", o.deadlock_progress);
-  require(non_negative(o.link_radius), "null_space", "link_radius", "a non-negative number",
-          o.link_radius);
-  require(positive(o.check_resolution), "null_space", "check_resolution", "a positive number",
-          o.check_resolution);
+  require_non_negative(o.deadlock_progress, "null_space", "deadlock_progress");
+  require_non_negative(o.link_radius, "null_space", "link_radius");
+  require_positive(o.check_resolution, "null_space", "check_resolution");
 }
 
 Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& now, const Clearance& nearest,

@@ -117,10 +117,8 @@ SegmentProximity segment_segment(const Vector2d& a, const Vector2d& b, const Vec
                                  const Vector2d& d) {
   SegmentProximity r;
   // Segments that meet share a point, which lies in both bounding boxes.
-  const bool boxes_meet = std::max(a.x(), b.x()) >= std::min(c.x(), d.x()) &&
-                          std::max(c.x(), d.x()) >= std::min(a.x(), b.x()) &&
-                          std::max(a.y(), b.y()) >= std::min(c.y(), d.y()) &&
-                          std::max(c.y(), d.y()) >= std::min(a.y(), b.y());
+  const bool boxes_meet =
+      box_gap_squared(a.cwiseMin(b), a.cwiseMax(b), c.cwiseMin(d), c.cwiseMax(d)) == 0.0;
   if (boxes_meet && segments_intersect(a, b, c, d)) {
     r.distance = 0.0;
     const double denom = cross(b - a, d - c);

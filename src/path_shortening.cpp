@@ -92,14 +92,10 @@ void validate(const ShorteningOptions& o) {
           o.max_attempts);
   require(o.stall_attempts >= 1, "shortening", "stall_attempts", "a positive count",
           o.stall_attempts);
-  require(o.stall_gain >= 0 && std::isfinite(o.stall_gain), "shortening", "stall_gain",
-          "a non-negative number", o.stall_gain);
-  require(o.joint_weight >= 0 && std::isfinite(o.joint_weight), "shortening", "joint_weight",
-          "a non-negative number", o.joint_weight);
-  require(o.spacing > 0 && std::isfinite(o.spacing), "shortening", "spacing", "a positive number",
-          o.spacing);
-  require(o.check.resolution > 0 && std::isfinite(o.check.resolution), "shortening",
-          "check.resolution", "a positive number", o.check.resolution);
+  require_non_negative(o.stall_gain, "shortening", "stall_gain");
+  require_non_negative(o.joint_weight, "shortening", "joint_weight");
+  require_positive(o.spacing, "shortening", "spacing");
+  require_positive(o.check.resolution, "shortening", "check.resolution");
 }
 
 std::string to_string(ShorteningStatus s) {

@@ -25,34 +25,23 @@ Eigen::Vector2d point_xy(const KinematicsData& d, int i) { return d.points.col(i
 }  // namespace
 
 void validate(const PlannerOptions& o) {
-  require(o.search_radius > 0 && std::isfinite(o.search_radius), "planner", "search_radius",
-          "a positive number", o.search_radius);
-  require(o.k_o > 0 && std::isfinite(o.k_o), "planner", "k_o", "a positive number", o.k_o);
-  require(o.k_g > 0 && std::isfinite(o.k_g), "planner", "k_g", "a positive number", o.k_g);
+  require_positive(o.search_radius, "planner", "search_radius");
+  require_positive(o.k_o, "planner", "k_o");
+  require_positive(o.k_g, "planner", "k_g");
   require(o.k_i > 1 && std::isfinite(o.k_i), "planner", "k_i", "a number > 1", o.k_i);
-  require(o.weight_unit > 0 && std::isfinite(o.weight_unit), "planner", "weight_unit",
-          "a positive number", o.weight_unit);
-  require(o.step > 0 && std::isfinite(o.step), "planner", "step", "a positive number", o.step);
-  require(o.max_point_step > 0 && std::isfinite(o.max_point_step), "planner", "max_point_step",
-          "a positive number", o.max_point_step);
-  require(o.goal_tolerance > 0 && std::isfinite(o.goal_tolerance), "planner", "goal_tolerance",
-          "a positive number", o.goal_tolerance);
-  require(o.margin >= 0 && std::isfinite(o.margin), "planner", "margin", "a non-negative number",
-          o.margin);
-  require(o.max_steps >= 1 && o.max_steps <= 1000000, "planner", "max_steps",
-          "an integer from 1 to 1000000", o.max_steps);
-  require(o.max_reweights >= 0 && o.max_reweights <= 100, "planner", "max_reweights",
-          "an integer from 0 to 100", o.max_reweights);
-  require(o.max_halvings >= 0 && o.max_halvings <= 30, "planner", "max_halvings",
-          "an integer from 0 to 30", o.max_halvings);
+  require_positive(o.weight_unit, "planner", "weight_unit");
+  require_positive(o.step, "planner", "step");
+  require_positive(o.max_point_step, "planner", "max_point_step");
+  require_positive(o.goal_tolerance, "planner", "goal_tolerance");
+  require_non_negative(o.margin, "planner", "margin");
+  require_in_range(o.max_steps, 1, 1000000, "planner", "max_steps");
+  require_in_range(o.max_reweights, 0, 100, "planner", "max_reweights");
+  require_in_range(o.max_halvings, 0, 30, "planner", "max_halvings");
   require(o.deadlock_steps >= 1, "planner", "deadlock_steps", "a positive integer",
           o.deadlock_steps);
-  require(o.deadlock_progress >= 0 && std::isfinite(o.deadlock_progress), "planner",
-          "deadlock_progress", "a non-negative number", o.deadlock_progress);
-  require(o.link_radius >= 0 && std::isfinite(o.link_radius), "planner", "link_radius",
-          "a non-negative number", o.link_radius);
-  require(o.check_resolution > 0 && std::isfinite(o.check_resolution), "planner",
-          "check_resolution", "a positive number", o.check_resolution);
+  require_non_negative(o.deadlock_progress, "planner", "deadlock_progress");
+  require_non_negative(o.link_radius, "planner", "link_radius");
+  require_positive(o.check_resolution, "planner", "check_resolution");
 }
 
 std::string to_string(StepStatus s) {

@@ -30,5 +30,10 @@ std::string format_number(double value);
 /// the options checks of the planners ("planner.step: expected ..., found -1").
 void require(bool ok, const char* section, const char* name, const std::string& expected,
              double found);
+/// The common cases of require: a finite number > 0 ("a positive number"), a
+/// finite number >= 0 ("a non-negative number"), an integer in [lo, hi].
+void require_positive(double value, const char* section, const char* name);
+void require_non_negative(double value, const char* section, const char* name);
+void require_in_range(int value, int lo, int hi, const char* section, const char* name);
 
 }  // namespace varm

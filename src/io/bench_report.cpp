@@ -16,11 +16,9 @@ namespace varm::io {
 namespace {
 
 using nlohmann::json;
+// A table cell: "-" for a value that is not finite.
 std::string fmt(const char* f, double v) {
-  if (!std::isfinite(v)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
+  return std::isfinite(v) ? detail::printf_number(f, v) : "-";
 }
 
 // Planners and families in order of first appearance.

@@ -67,9 +67,7 @@ PointRule read_rule(const Field& f, int m, const PointRule& fallback) {
 }
 
 std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
+  return detail::printf_number("%.9g", v);
 }
 
 nlohmann::json array(const Eigen::Ref<const Eigen::VectorXd>& v) {
