@@ -80,7 +80,15 @@ find_package(CLI11 REQUIRED)
 find_package(ompl REQUIRED)  # Debian: /usr/share/ompl/cmake/omplConfig.cmake (OMPL_INCLUDE_DIRS, OMPL_LIBRARIES)
 
 # Core: model, kinematics, solver, planner, simulation. Knows nothing of files.
-file(GLOB VARM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# Laid out by subsystem; each depends only on the ones before it:
+# model -> kinematics -> geometry, dynamics -> planning -> simulation (io and
+# cli on top).
+set(VARM_CORE_DIRS model kinematics geometry dynamics planning simulation)
+set(VARM_CORE_GLOBS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+foreach(dir ${VARM_CORE_DIRS})
+  list(APPEND VARM_CORE_GLOBS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
+endforeach()
+file(GLOB VARM_CORE_SOURCES CONFIGURE_DEPENDS ${VARM_CORE_GLOBS})
 add_library(varm ${VARM_CORE_SOURCES})
 add_library(varm::varm ALIAS varm)
 target_include_directories(varm PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

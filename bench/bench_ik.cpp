@@ -12,8 +12,8 @@
 #include "comparison.hpp"
 #include "support/kdl_chain.hpp"
 #include "support/sample_arms.hpp"
-#include "varm/inverse_kinematics.hpp"
-#include "varm/kinematics.hpp"
+#include "varm/kinematics/inverse_kinematics.hpp"
+#include "varm/kinematics/kinematics.hpp"
 
 namespace varm::bench {
 namespace {

@@ -11,7 +11,7 @@
 #include "comparison.hpp"
 #include "support/kdl_chain.hpp"
 #include "support/sample_arms.hpp"
-#include "varm/kinematics.hpp"
+#include "varm/kinematics/kinematics.hpp"
 
 namespace varm::bench {
 namespace {

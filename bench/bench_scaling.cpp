@@ -5,8 +5,8 @@
 
 #include "comparison.hpp"
 #include "support/sample_arms.hpp"
-#include "varm/global_planner.hpp"
-#include "varm/goal_configurations.hpp"
+#include "varm/planning/global_planner.hpp"
+#include "varm/planning/goal_configurations.hpp"
 #include "scenes.hpp"
 
 namespace varm::bench {

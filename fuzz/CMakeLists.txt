@@ -15,11 +15,11 @@ set(VARM_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-re
 # and io (-DVARM_FUZZ_ALL_SOURCES=ON) and says so: then add the file here.
 option(VARM_FUZZ_ALL_SOURCES "Link the fuzz targets against all of varm and varm_io" OFF)
 set(VARM_FUZZ_SOURCES
-  src/chain.cpp src/collision.cpp src/error.cpp src/inverse_kinematics.cpp src/kinematics.cpp src/obstacles.cpp
-  src/virtual_arms.cpp src/io/model_io.cpp src/io/obstacles_io.cpp src/io/scenario.cpp src/io/solve_request.cpp
+  src/model/chain.cpp src/geometry/collision.cpp src/error.cpp src/kinematics/inverse_kinematics.cpp src/kinematics/kinematics.cpp src/geometry/obstacles.cpp
+  src/model/virtual_arms.cpp src/io/model_io.cpp src/io/obstacles_io.cpp src/io/scenario.cpp src/io/solve_request.cpp
   src/io/solver_io.cpp src/io/yaml_fields.cpp
   # planner: and simulation: blocks (fuzz_scenario reads them as plan and simulate do)
-  src/planner.cpp src/path_check.cpp src/dynamics.cpp src/pd_control.cpp src/simulation.cpp
+  src/planning/planner.cpp src/planning/path_check.cpp src/dynamics/dynamics.cpp src/dynamics/pd_control.cpp src/simulation/simulation.cpp
   src/io/planner_io.cpp src/io/simulation_io.cpp src/io/scenario_checks.cpp src/io/svg.cpp)
 
 if(VARM_FUZZ_ALL_SOURCES)

@@ -15,7 +15,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "varm/collision.hpp"
+#include "varm/geometry/collision.hpp"
 #include "varm/error.hpp"
 #include "varm/input_limits.hpp"
 #include "varm/io/obstacles_io.hpp"
@@ -23,7 +23,7 @@
 #include "varm/io/simulation_io.hpp"
 #include "varm/io/scenario.hpp"
 #include "varm/io/yaml_fields.hpp"
-#include "varm/kinematics.hpp"
+#include "varm/kinematics/kinematics.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -12,11 +12,11 @@ target_include_directories(varm_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(varm_test_support PRIVATE VARM_EXECUTABLE="$<TARGET_FILE:varm_cli>")
 add_dependencies(varm_test_support varm_cli)
 
-# One test file per source file: tests/test_<source>.cpp, all in one executable
+# One test file per source file: tests/<subsystem>/test_<source>.cpp, all in one executable
 # so that VARM_UNITY can compile them in batches (gtest, Eigen and KDL parsed
 # and instantiated once per batch, not once per file). ctest still runs each
 # TEST in a process of its own.
-file(GLOB VARM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+file(GLOB_RECURSE VARM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(varm_unit_tests ${VARM_TEST_SOURCES})
 target_link_libraries(varm_unit_tests PRIVATE varm_io varm_test_support GTest::gtest_main ${orocos_kdl_LIBRARIES})
 target_include_directories(varm_unit_tests PRIVATE ${orocos_kdl_INCLUDE_DIRS})

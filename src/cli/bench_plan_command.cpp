@@ -11,14 +11,14 @@
 
 #include "commands.hpp"
 #include "varm/error.hpp"
-#include "varm/hybrid_planner.hpp"
+#include "varm/planning/hybrid_planner.hpp"
 #include "varm/io/bench_report.hpp"
 #include "varm/io/obstacles_io.hpp"
 #include "varm/io/output.hpp"
 #include "varm/io/planner_io.hpp"
 #include "varm/io/scenario.hpp"
-#include "varm/null_space_planner.hpp"
-#include "varm/path_metrics.hpp"
+#include "varm/planning/null_space_planner.hpp"
+#include "varm/planning/path_metrics.hpp"
 
 namespace varm::cli {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "commands.hpp"
 #include "varm/error.hpp"
-#include "varm/bench_scenes.hpp"
+#include "varm/planning/bench_scenes.hpp"
 #include "varm/io/bench_scenes_io.hpp"
 #include "varm/io/output.hpp"
 

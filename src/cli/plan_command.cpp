@@ -5,14 +5,14 @@
 #include "commands.hpp"
 #include "varm/error.hpp"
 #include "varm/io/scenario_checks.hpp"
-#include "varm/hybrid_planner.hpp"
+#include "varm/planning/hybrid_planner.hpp"
 #include "varm/io/hybrid_output.hpp"
 #include "varm/io/obstacles_io.hpp"
 #include "varm/io/output.hpp"
 #include "varm/io/plan_output.hpp"
 #include "varm/io/planner_io.hpp"
 #include "varm/io/scenario.hpp"
-#include "varm/null_space_planner.hpp"
+#include "varm/planning/null_space_planner.hpp"
 
 namespace varm::cli {
 

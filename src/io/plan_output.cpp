@@ -11,7 +11,7 @@
 #include "numbers.hpp"
 #include "varm/error.hpp"
 #include "varm/io/svg.hpp"
-#include "varm/kinematics.hpp"
+#include "varm/kinematics/kinematics.hpp"
 
 namespace varm::io {
 namespace {

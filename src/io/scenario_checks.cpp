@@ -4,8 +4,8 @@
 #include <string>
 
 #include "varm/error.hpp"
-#include "varm/kinematics.hpp"
-#include "varm/path_check.hpp"
+#include "varm/kinematics/kinematics.hpp"
+#include "varm/planning/path_check.hpp"
 
 namespace varm::io {
 namespace {

@@ -13,7 +13,7 @@
 #include "varm/io/scenario_checks.hpp"
 #include "varm/io/solver_io.hpp"
 #include "varm/io/svg.hpp"
-#include "varm/kinematics.hpp"
+#include "varm/kinematics/kinematics.hpp"
 
 namespace varm::io {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "varm/io/model_io.hpp"
 #include "varm/io/solver_io.hpp"
-#include "varm/kinematics.hpp"
+#include "varm/kinematics/kinematics.hpp"
 
 namespace varm::io {
 

@@ -11,7 +11,7 @@
 #include <kdl/chain.hpp>
 #include <kdl/jntarray.hpp>
 
-#include "varm/chain.hpp"
+#include "varm/model/chain.hpp"
 
 namespace varm::test {
 

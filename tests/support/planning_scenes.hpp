@@ -5,8 +5,8 @@
 #include <Eigen/Core>
 
 #include "support/sample_arms.hpp"
-#include "varm/obstacles.hpp"
-#include "varm/virtual_arms.hpp"
+#include "varm/geometry/obstacles.hpp"
+#include "varm/model/virtual_arms.hpp"
 
 namespace varm::test {
 

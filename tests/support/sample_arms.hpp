@@ -5,9 +5,9 @@
 #include <random>
 #include <vector>
 
-#include "varm/chain.hpp"
-#include "varm/inverse_kinematics.hpp"
-#include "varm/virtual_arms.hpp"
+#include "varm/model/chain.hpp"
+#include "varm/kinematics/inverse_kinematics.hpp"
+#include "varm/model/virtual_arms.hpp"
 
 namespace varm::test {
 

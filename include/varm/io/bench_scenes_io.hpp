@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "varm/bench_scenes.hpp"
+#include "varm/planning/bench_scenes.hpp"
 
 namespace varm::io {
 

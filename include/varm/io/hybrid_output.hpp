@@ -5,10 +5,10 @@
 #include <ostream>
 #include <string>
 
-#include "varm/hybrid_planner.hpp"
+#include "varm/planning/hybrid_planner.hpp"
 #include "varm/io/scenario.hpp"
-#include "varm/obstacles.hpp"
-#include "varm/planner.hpp"
+#include "varm/geometry/obstacles.hpp"
+#include "varm/planning/planner.hpp"
 
 namespace varm::io {
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "varm/io/yaml_fields.hpp"
-#include "varm/virtual_arms.hpp"
+#include "varm/model/virtual_arms.hpp"
 
 namespace varm::io {
 

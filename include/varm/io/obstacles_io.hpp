@@ -2,7 +2,7 @@
 // The scenario's `obstacles:` list (DESIGN.md).
 
 #include "varm/io/yaml_fields.hpp"
-#include "varm/obstacles.hpp"
+#include "varm/geometry/obstacles.hpp"
 
 namespace varm::io {
 

@@ -8,8 +8,8 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "varm/io/scenario.hpp"
-#include "varm/obstacles.hpp"
-#include "varm/planner.hpp"
+#include "varm/geometry/obstacles.hpp"
+#include "varm/planning/planner.hpp"
 
 namespace varm::io {
 

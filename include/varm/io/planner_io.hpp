@@ -2,7 +2,7 @@
 // The scenario's `planner:` block: PlannerOptions by their names.
 
 #include "varm/io/yaml_fields.hpp"
-#include "varm/planner.hpp"
+#include "varm/planning/planner.hpp"
 
 namespace varm::io {
 

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 
 #include "varm/io/yaml_fields.hpp"
-#include "varm/virtual_arms.hpp"
+#include "varm/model/virtual_arms.hpp"
 
 namespace varm::io {
 

@@ -3,9 +3,9 @@
 // file is read: a start in collision, a goal inside an obstacle or out of the
 // arm's reach are mistakes in the file (exit 2), not outcomes of a run.
 
-#include "varm/collision.hpp"
+#include "varm/geometry/collision.hpp"
 #include "varm/io/scenario.hpp"
-#include "varm/obstacles.hpp"
+#include "varm/geometry/obstacles.hpp"
 
 namespace varm::io {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "varm/io/scenario.hpp"
-#include "varm/simulation.hpp"
+#include "varm/simulation/simulation.hpp"
 
 namespace varm::io {
 

@@ -5,9 +5,9 @@
 
 #include <Eigen/Core>
 
-#include "varm/inverse_kinematics.hpp"
+#include "varm/kinematics/inverse_kinematics.hpp"
 #include "varm/io/yaml_fields.hpp"
-#include "varm/virtual_arms.hpp"
+#include "varm/model/virtual_arms.hpp"
 
 namespace varm::io {
 

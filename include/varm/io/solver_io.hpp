@@ -1,7 +1,7 @@
 #pragma once
 // `solver:` of a solve request or a planner section: how eq. (5)-(14) are solved.
 
-#include "varm/inverse_kinematics.hpp"
+#include "varm/kinematics/inverse_kinematics.hpp"
 #include "varm/io/yaml_fields.hpp"
 
 namespace varm::io {

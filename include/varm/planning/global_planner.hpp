@@ -1,0 +1,100 @@
+#pragma once
+// A global planner in joint space (OMPL), with varm's own collision checking:
+// a configuration is valid when the arm's clearance (arm_clearance) exceeds
+// the final path check's resolution, and a straight joint-space motion is
+// valid when the conservative advancement of check_path accepts it, so every
+// path it returns passes the final whole-path check. The goal is a set of
+// goal configurations (see goal_configurations.hpp); a path is shortened by
+// OMPL's PathSimplifier with the same checks.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "varm/geometry/collision.hpp"
+#include "varm/geometry/obstacles.hpp"
+#include "varm/planning/path_check.hpp"
+#include "varm/model/virtual_arms.hpp"
+
+namespace varm {
+
+/// OMPL's geometric planners that varm offers.
+enum class GlobalAlgorithm { RRTConnect, PRM, KPIECE1, BiTRRT, RRT };
+/// "rrt_connect", "prm", "kpiece1", "bitrrt", "rrt".
+std::string to_string(GlobalAlgorithm a);
+/// The reverse of to_string; throws InputError naming `field` for another name.
+GlobalAlgorithm parse_global_algorithm(const std::string& name, const std::string& field);
+
+struct GlobalPlannerOptions {
+  GlobalAlgorithm algorithm = GlobalAlgorithm::RRTConnect;
+  /// s, > 0 (beyond 1e9 or infinite: none): of everything, the final check
+  /// included; the search stops simplify_time before it.
+  double time_limit = 1.0;
+  /// rad, >= 0: the planner's step length (0: OMPL's default, 0.2 of the
+  /// space's extent, which is several radians for many joints). 0.5 was
+  /// the fastest of 0, 0.2, 0.5 and 1 on six benchmark scenes (one run each).
+  double range = 0.5;
+  bool simplify = true;     ///< shorten the path (PathSimplifier) when one is found
+  /// >= 1: rounds of OMPL's simplification (shortcuts, B-spline smoothing,
+  /// vertex reduction, as PathSimplifier::simplify does them), fewer when a
+  /// round removes nothing. Rounds, not time, end it, so that a seed gives
+  /// the same path whatever the load; the time limit is its outer bound.
+  int simplify_rounds = 3;
+  /// s, > 0: kept back from the search for the simplification and the final
+  /// check when the time limit is more than 4 times as long.
+  double simplify_time = 0.05;
+  /// rad, > 0: a planner that only gets near a goal configuration (KPIECE1)
+  /// counts when it is this close; the goal configuration is then appended.
+  double goal_threshold = 0.05;
+  /// Validity: clearance above check.resolution, motions as check_path. Its
+  /// deadline, if earlier than the time limit's, ends everything too.
+  PathCheckOptions check;
+};
+
+/// Throws InputError naming "global.<name>" for a value out of range.
+void validate(const GlobalPlannerOptions& options);
+
+enum class GlobalStatus {
+  Solved,            ///< a path to a goal configuration that passes the final check
+  Timeout,           ///< no path within the time limit (or its final check did not end within it)
+  NoGoal,            ///< no valid goal configuration was given
+  StartInCollision,  ///< the start is not valid
+  PathInCollision,   ///< a path was found but the final check rejected it (a bug if it happens)
+};
+std::string to_string(GlobalStatus s);
+
+struct GlobalPlanResult {
+  GlobalStatus status = GlobalStatus::Timeout;
+  bool solved = false;
+  std::vector<Eigen::VectorXd> path;  ///< from the start to a goal configuration
+  int goal_index = -1;                ///< which goal configuration the path ends at
+  double planning_ms = 0;             ///< the OMPL planner's time
+  double simplify_ms = 0;             ///< shortening's time
+  double time_ms = 0;                 ///< all, with the final check
+  int simplify_rounds = 0;            ///< rounds of simplification done
+  /// The time limit ended the search, the simplification or the final check
+  /// (the path, if any, may then differ from another run with the seed).
+  bool time_limited = false;
+  PathCheckResult check;
+};
+
+/// Plans from `start` to any of `goals` (each m joint values). Revolute
+/// joints without limits are periodic: start and goals are wrapped to
+/// [-pi, pi] (wrap_angles) for the search, and the path is shifted back into
+/// the start's period: it begins exactly at `start` and ends at a
+/// configuration equal to the goal modulo 2 pi (equal when both lie in the
+/// same period). The joint bounds are the limits, or [-pi, pi] (widened to
+/// hold start and goals for unlimited prismatic joints).
+/// Seeding: every generator that RRTConnect, RRT and BiTRRT draw from in
+/// this call (the state sampler, the planner's own, the simplifier's) is
+/// seeded from `seed`, so the same seed gives the same path in any process,
+/// after any other call, unless the time limit binds. PRM grows its roadmap
+/// in a thread for as long as it runs and KPIECE1 keeps a generator OMPL
+/// does not let a caller seed: those two are not reproducible.
+/// Throws InputError for sizes that do not match the arm or bad options.
+GlobalPlanResult plan_global(const VirtualArms& arms, const Obstacles& obstacles,
+                             const Eigen::VectorXd& start, const std::vector<Eigen::VectorXd>& goals,
+                             const GlobalPlannerOptions& options = {}, unsigned seed = 1);
+
+}  // namespace varm

@@ -1,0 +1,67 @@
+#pragma once
+// Goal configurations for a point goal: the end-point goal is a point, not a
+// configuration, so a joint-space planner needs joint values that put the
+// end-point there. They come from the virtual-arm inverse kinematics (eq. 13,
+// the minimum-norm step of the end-point alone) iterated from several seeds:
+// the start, the start perturbed, and uniform random configurations. Only
+// collision-free results are kept. Revolute joints without limits are
+// periodic: the configurations lie in [-pi, pi] (wrap_angles), whatever the
+// period of the start.
+
+#include <chrono>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "varm/geometry/collision.hpp"
+#include "varm/geometry/obstacles.hpp"
+#include "varm/model/virtual_arms.hpp"
+
+namespace varm {
+
+struct GoalConfigurationOptions {
+  int count = 6;              ///< configurations wanted (>= 1)
+  int max_seeds = 60;         ///< seeds tried at most (>= 1): the start first, then random ones
+  unsigned seed = 1;          ///< of the random seeds
+  int max_iterations = 60;    ///< IK iterations per seed (>= 1)
+  double tolerance = 0.002;   ///< m: the end-point is this close to the goal (> 0)
+  double max_step = 0.1;      ///< m: the end-point's desired displacement per iteration (> 0)
+  /// m: a kept configuration's clearance exceeds this (> 0); above the final
+  /// path check's resolution, so that the check accepts it.
+  double min_clearance = 0.004;
+  /// rad: kept configurations differ by more than this in some joint (>= 0).
+  double min_separation = 0.05;
+  /// Extra seeds tried first (e.g. where a local planner stopped), each m values.
+  std::vector<Eigen::VectorXd> extra_seeds;
+  CollisionOptions collision;
+  /// An outer bound: no iteration starts after it (GoalConfigurations::
+  /// time_limited). The seeds and iterations, not the time, end the search
+  /// otherwise, so a seed gives the same result whatever the load.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+};
+
+/// Throws InputError naming "goals.<name>" for a value out of range.
+void validate(const GoalConfigurationOptions& options);
+
+struct GoalConfigurations {
+  std::vector<Eigen::VectorXd> configurations;  ///< collision-free, end-point within tolerance
+  int seeds_tried = 0;
+  int converged = 0;   ///< seeds whose IK reached the goal (colliding or not)
+  double time_ms = 0;  ///< wall time
+  bool time_limited = false;  ///< the deadline ended the search before its seeds did
+};
+
+/// q with every revolute joint without limits brought to [-pi, pi]
+/// (std::remainder by 2 pi, exact); other joints as they are. The same
+/// arm configuration: what the joint-space planners search in.
+Eigen::VectorXd wrap_angles(const Chain& chain, const Eigen::VectorXd& q);
+
+/// Up to options.count configurations of m joint values (within the joint
+/// limits when the chain has them; otherwise angles in [-pi, pi]) whose
+/// end-point is within `tolerance` of `goal`. Throws InputError for a start of
+/// the wrong size, a non-finite goal, a non-planar [x, y] task or bad options.
+GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles& obstacles,
+                                       const Eigen::VectorXd& start, const Eigen::Vector2d& goal,
+                                       const GoalConfigurationOptions& options = {});
+
+}  // namespace varm

@@ -1,0 +1,102 @@
+#pragma once
+// The hybrid planner: the virtual-arm planner (Steps 1-5) first; when it
+// stops without reaching the goal (deadlock, collision, step limit), goal
+// configurations from the virtual-arm inverse kinematics and a global OMPL
+// planner in joint space (shortened) take over from the start, and the
+// virtual-arm planner finishes from where the global path ends. The whole
+// path (local parts too) is then shortened (path_shortening.hpp). The one
+// path returned has passed the final whole-path check whenever it reports
+// success.
+// The time limit bounds the whole run, every phase and check included. The
+// seeded phases (goal configurations, OMPL, shortening) end by their counts
+// of seeds, iterations, rounds and attempts, not by time, so a seed gives the
+// same path whatever the load whenever the time limit did not bind
+// (HybridResult::time_limited).
+// Revolute joints without limits are periodic: every phase plans from the
+// start wrapped to [-pi, pi] (wrap_angles), and the path is shifted back by
+// the same multiples of 2 pi (beginning exactly at `start`, checked again
+// when shifted), so starts of the same configuration plan alike.
+// With `local_first` off it is the global planner alone, with the same goal
+// configurations (the baseline "OMPL alone").
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "varm/planning/global_planner.hpp"
+#include "varm/planning/goal_configurations.hpp"
+#include "varm/planning/path_shortening.hpp"
+#include "varm/planning/planner.hpp"
+
+namespace varm {
+
+struct HybridOptions {
+  PlannerOptions local;
+  GoalConfigurationOptions goals;   ///< its collision options are set from `local`
+  GlobalPlannerOptions global;      ///< its check options are set from `local`; time limit: what is left
+  /// s, > 0: for everything. Beyond 1e9 s (or infinite): none.
+  double time_limit = 5.0;
+  /// s, >= 0: kept back from the global search for the finish, the
+  /// shortening and the final check when the time left is more than 4
+  /// times as long (the global planner keeps its own simplify_time too).
+  double reserve = 0.025;
+  bool local_first = true;          ///< false: the global planner alone (never shortened further: OMPL's shortening only)
+  /// Shorten the whole path before the final check (hybrid only, local_first).
+  bool shorten = true;
+  /// Its check is set from `local`, its seed from `seed`; its time limit is
+  /// at most what is left of `time_limit`.
+  ShorteningOptions shortening;
+  unsigned seed = 1;                ///< of the goal configurations and OMPL
+};
+
+/// Throws InputError naming the option for a value out of range.
+void validate(const HybridOptions& options);
+
+enum class HybridStatus {
+  ReachedLocal,          ///< the virtual-arm planner alone reached the goal
+  ReachedGlobal,         ///< reached with the global planner's help
+  StartInCollision,
+  NoGoalConfiguration,   ///< the inverse kinematics found no collision-free goal configuration
+  GlobalFailed,          ///< the global planner found no path within the time limit
+  PathInCollision,       ///< a path was made but the final check rejected it
+  /// The time limit ended a phase other than the global search (the local
+  /// planner, the goal configurations, the finish or the final check)
+  /// before a path was certified.
+  TimeLimit,
+};
+std::string to_string(HybridStatus s);
+
+/// Wall time and outcome of one phase.
+struct PhaseInfo {
+  std::string name;    ///< "local", "goal_configurations", "global", "finish", "shorten"
+  /// The phase's own status; "time_limit" (or ", time_limit" after it) when
+  /// the time limit ended it before its own counts did.
+  std::string status;
+  double time_ms = 0;
+  int waypoints = 0;   ///< waypoints the phase contributed (shorten: of the path after it)
+};
+
+struct HybridResult {
+  HybridStatus status = HybridStatus::GlobalFailed;
+  /// The whole path and its summary, as the local planner reports it
+  /// (path, reached, steps = waypoints - 1, end_error, min_clearance,
+  /// time_ms of everything, check of the whole path). plan.status is Reached
+  /// when reached, else the local planner's status. Every field describes
+  /// the path returned, success or not: end_error is its end's, and
+  /// min_clearance comes from a check of it (NaN when that check was cut by
+  /// the time limit).
+  PlanResult plan;
+  std::vector<PhaseInfo> phases;
+  int goal_configurations = 0;  ///< found (0 when not needed)
+  bool used_global = false;
+  /// The time limit ended some phase before its own counts did: another run
+  /// with the seed may give another path.
+  bool time_limited = false;
+};
+
+/// Plans from `start` to the end-point `goal`. Throws InputError as plan() does.
+HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
+                         const Eigen::Vector2d& goal, const HybridOptions& options = {});
+
+}  // namespace varm

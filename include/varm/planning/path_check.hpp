@@ -1,0 +1,118 @@
+#pragma once
+// The final check of a whole path, independent of the planner that made it:
+// every waypoint and the straight joint-space motion between consecutive
+// waypoints, sampled so finely that nothing can slip through.
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "varm/geometry/collision.hpp"
+#include "varm/kinematics/kinematics.hpp"
+#include "varm/geometry/obstacles.hpp"
+#include "varm/model/virtual_arms.hpp"
+
+namespace varm {
+
+struct PathCheckOptions {
+  /// Checks are spaced by the motion of the arm's points, in metres (> 0).
+  /// The motion from q to q + dq is bounded by sum_k |dq_k| R_k, R_k the reach
+  /// of the links beyond joint k. After a configuration of clearance c the next
+  /// check is max(resolution, (c - resolution) / 2) of motion further
+  /// (conservative advancement), so no point moves more than that between two
+  /// checks. A path passes only when every check has a clearance above
+  /// `resolution`: any configuration in between is then within half the
+  /// spacing of a checked one, and its link-obstacle and link-link clearances
+  /// stay positive (a link pair's distance changes by at most twice the motion).
+  double resolution = 0.002;
+  CollisionOptions collision;
+  /// The check gives up at this time (PathCheckResult::timed_out; never
+  /// collision-free then). The clock is read once per kClockEvery samples, so
+  /// the check overruns it by at most that many clearance computations.
+  /// Default: no deadline.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+};
+
+/// Samples between two readings of the clock against PathCheckOptions::deadline.
+constexpr int kClockEvery = 32;
+
+/// The smallest check resolution that means something for `arms`: 1e-9 of
+/// its size (link lengths, origin offsets and prismatic limits summed, at
+/// least 1 m). Below it the clearances are rounding noise and a piece would
+/// need more samples than s has values: check_piece and check_path raise a
+/// smaller PathCheckOptions::resolution to it, and the planners refuse it
+/// (InputError naming "planner.check_resolution").
+double min_check_resolution(const VirtualArms& arms);
+
+struct PathCheckResult {
+  bool collision_free = false;
+  /// Smallest clearance over all checked configurations (metres; <= 0 when one
+  /// collides; +infinity when there is nothing to collide with).
+  double min_clearance = 0.0;
+  int first_bad_piece = -1;  ///< piece w -> w+1 (0-based w) where the check failed, or -1
+  int checks = 0;            ///< configurations checked
+  double min_clearance_last = 0.0;  ///< clearance of the last checked configuration
+  bool timed_out = false;    ///< the deadline ended the check before its end
+  /// What set min_clearance: the link and the obstacle or other link nearest
+  /// there (Clearance; link -1 when nothing was measured or the configuration
+  /// was not finite).
+  Clearance nearest;
+  /// Where along the path: waypoint index (0-based, as in the path) plus the
+  /// fraction of the piece to the next waypoint (4.25: a quarter of the way
+  /// from waypoint 4 to 5); -1 when no configuration was checked.
+  double nearest_at = -1.0;
+};
+
+/// What set a check's min_clearance, for messages: "link 3 to obstacles[2]",
+/// "links 2 and 4" (1-based), or "" when nothing did.
+std::string describe_nearest(const PathCheckResult& result);
+
+/// What check_path finds on one straight piece a -> b (a not included).
+struct PieceCheckResult {
+  bool collision_free = false;  ///< every sample has a clearance above the resolution
+  /// Smallest clearance over the samples checked (+infinity when none was).
+  double min_clearance = 0.0;
+  double end_clearance = 0.0;   ///< of the last sample checked (b when all were)
+  double last_free = 0.0;       ///< fraction s in (0, 1] of the last sample that passed, 0 when none did
+  int checks = 0;               ///< samples checked
+  bool timed_out = false;       ///< the deadline ended the piece (then not collision-free)
+  Clearance nearest;            ///< what set min_clearance (link -1 when no sample was checked)
+  double nearest_s = 0.0;       ///< fraction s of the piece where it was set
+};
+
+/// The samples check_path takes on the straight piece from a (whose clearance
+/// is `clearance_a`) to b, by conservative advancement; the last sample is b
+/// itself, so a piece's verdict depends on a and b alone and a path passes
+/// check_path exactly when its first waypoint and every piece pass. With
+/// `stop_at_failure` it stops at the first sample that fails (what a motion
+/// validator needs); check_path measures the whole piece. Each sample
+/// advances s by at least one unit in its last place, and the clock is read
+/// every kClockEvery samples against options.deadline. a and b must be
+/// finite; `data` and `q` (m values) are workspaces, so it allocates nothing.
+PieceCheckResult check_piece(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& a,
+                             const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
+                             bool stop_at_failure, KinematicsData& data, Eigen::VectorXd& q);
+
+/// Clearance of configuration q (compute_positions + clearance).
+double configuration_clearance(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& q,
+                               const PathCheckOptions& options, KinematicsData& data);
+
+/// The nearest pair of configuration q (compute_positions + arm_clearance).
+Clearance configuration_nearest(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& q,
+                                const PathCheckOptions& options, KinematicsData& data);
+
+/// Checks `path` (waypoints of m joint values each; at least one). Throws
+/// nothing; non-finite waypoints fail the check. The first waypoint is always
+/// checked; past options.deadline the check stops with timed_out (and
+/// min_clearance over what it checked).
+PathCheckResult check_path(const VirtualArms& arms, const Obstacles& obstacles,
+                           const std::vector<Eigen::VectorXd>& path,
+                           const PathCheckOptions& options = {});
+
+/// The bound of the largest point motion between configurations qa and qb (see
+/// PathCheckOptions::resolution).
+double motion_bound(const VirtualArms& arms, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb);
+
+}  // namespace varm

@@ -1,0 +1,45 @@
+#pragma once
+// Lengths of a joint-space path, for comparing planners: in joint space, and
+// of the end-point's trace in the task space (the straight joint-space
+// pieces sampled finely, since the end-point moves on a curve between them).
+
+#include <limits>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "varm/kinematics/kinematics.hpp"
+#include "varm/model/virtual_arms.hpp"
+
+namespace varm {
+
+/// Sum of |q_{i+1} - q_i| (Euclidean, rad for revolute joints); 0 for fewer than two waypoints.
+double joint_path_length(const std::vector<Eigen::VectorXd>& path);
+
+/// Length of the end-point's trace, m: every piece is sampled so that no
+/// point of the arm moves more than `spacing` (> 0, m) between samples
+/// (motion_bound of path_check.hpp).
+double end_point_path_length(const VirtualArms& arms, const std::vector<Eigen::VectorXd>& path,
+                             double spacing = 0.002);
+
+/// Buffers of end_point_piece_length, sized once.
+struct TraceWorkspace {
+  explicit TraceWorkspace(const VirtualArms& arms);
+  KinematicsData data;
+  Eigen::VectorXd q;
+  Eigen::Matrix2Xd link, turn;  ///< planar revolute chains: per link, its rotating vector and its turn per sample
+  bool rotating = false;        ///< the chain is planar with revolute joints only
+};
+
+/// The end-point's trace along one straight piece a -> b, sampled as
+/// end_point_path_length samples it; it stops as soon as the length exceeds
+/// `limit` (and returns that partial length, > limit). Allocates nothing.
+/// On a planar chain of revolute joints every link angle is linear in the
+/// piece's parameter, so the end-point is a sum of vectors turning at
+/// constant rates: each sample turns them (no trigonometry) instead of
+/// running the forward kinematics.
+double end_point_piece_length(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                              double spacing, TraceWorkspace& ws,
+                              double limit = std::numeric_limits<double>::infinity());
+
+}  // namespace varm

@@ -1,0 +1,90 @@
+#pragma once
+// Path shortening, certified piece by piece by the final path check. Two
+// kinds of random moves replace a span of the path:
+//  - a shortcut: the straight joint-space motion between two points of the
+//    path (waypoints or points inside pieces);
+//  - a pull: one waypoint (or a new one inside a piece) moved so that its
+//    end-point goes toward the chord of its neighbours' end-points (the
+//    minimum-norm step of eq. 13 for the end-point alone), its joints toward
+//    their midpoint in the end-point's null space; this straightens the
+//    end-point's zig-zags and bulges that a straight joint motion cannot.
+// A move is taken when it lowers the objective
+//   J = sum over pieces of (end-point trace length + joint_weight * |dq|)
+// and every new piece passes check_piece (the piece check of check_path), so
+// a path that passes check_path still does, J never rises, and the start and
+// the last waypoint stay as they are. The joint term removes wriggles of the
+// joints that leave the end-point where it was.
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "varm/geometry/obstacles.hpp"
+#include "varm/planning/path_check.hpp"
+#include "varm/model/virtual_arms.hpp"
+
+namespace varm {
+
+struct ShorteningOptions {
+  /// s, > 0 (infinity: none): an outer bound, no attempt starts after it
+  /// (status TimeLimit). The attempts, not the time, end the shortening
+  /// otherwise, so that a seed gives the same path whatever the load.
+  double time_limit = std::numeric_limits<double>::infinity();
+  int max_attempts = 1000;     ///< >= 0: attempts (shortcuts and pulls) at most
+  /// >= 1, with stall_gain: stop when the last `stall_attempts` attempts
+  /// together lowered J by less than `stall_gain` (>= 0) times J.
+  int stall_attempts = 200;
+  double stall_gain = 0.005;
+  /// Check the input with check_path first; false when the caller knows it
+  /// passes with these check options (e.g. it joined paths that each did:
+  /// a piece's verdict depends on its two waypoints alone).
+  bool check_input = true;
+  /// m per rad, >= 0: weight of the joint-space length in the objective.
+  double joint_weight = 0.01;
+  /// m, > 0: the end-point trace is sampled as end_point_path_length samples
+  /// it with this spacing. Coarser than the benchmark's 2 mm, for speed (a
+  /// local planner's path can have hundreds of metres of motion bound); the
+  /// chords of a trace whose points move at most 1 cm between samples are
+  /// within a fraction of a percent of its length.
+  double spacing = 0.01;
+  unsigned seed = 1;           ///< of the shortcuts tried
+  PathCheckOptions check;      ///< the final check the result must pass; its deadline ends the attempts too
+};
+
+/// Throws InputError naming "shortening.<name>" for a value out of range.
+void validate(const ShorteningOptions& options);
+
+enum class ShorteningStatus {
+  Shortened,      ///< at least one shortcut was taken
+  Unchanged,      ///< no shortcut lowered the objective (or fewer than 3 waypoints)
+  InputRejected,  ///< the input path does not pass check_path; returned as it was
+  /// The time limit (or the check's deadline) ended the attempts: the path
+  /// may be partly shortened, and passes check_path as the others do.
+  TimeLimit,
+};
+std::string to_string(ShorteningStatus s);
+
+struct ShorteningResult {
+  ShorteningStatus status = ShorteningStatus::Unchanged;
+  std::vector<Eigen::VectorXd> path;  ///< the shortened path (the input when not Shortened)
+  double objective_before = 0.0, objective_after = 0.0;   ///< J, m
+  double end_length_before = 0.0, end_length_after = 0.0; ///< end-point trace, m
+  int attempts = 0;   ///< shortcuts tried
+  int accepted = 0;   ///< shortcuts taken
+  double time_ms = 0.0;
+};
+
+/// The objective J of `path` (0 for fewer than two waypoints).
+double shortening_objective(const VirtualArms& arms, const std::vector<Eigen::VectorXd>& path,
+                            const ShorteningOptions& options = {});
+
+/// Shortens `path` (waypoints of m joint values). With the same options and
+/// seed the result is the same whenever the time limit did not bind (status
+/// not TimeLimit). Throws InputError for waypoints of the wrong size or bad
+/// options.
+ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacles,
+                              const std::vector<Eigen::VectorXd>& path, const ShorteningOptions& options = {});
+
+}  // namespace varm

@@ -1,0 +1,172 @@
+#pragma once
+// The obstacle-avoidance planner with virtual arms (paper, Steps 1-5, eq. 18-21):
+// every point gets a desired displacement away from what is near it (the
+// actual end-point also toward the goal) and a priority weight; the solver of
+// eq. (11), (13), (14) turns them into one joint step; a feasibility check
+// re-weights colliding points. docs/PLANNER.md states how the paper was read.
+
+#include <chrono>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "varm/geometry/collision.hpp"
+#include "varm/kinematics/inverse_kinematics.hpp"
+#include "varm/kinematics/kinematics.hpp"
+#include "varm/geometry/obstacles.hpp"
+#include "varm/planning/path_check.hpp"
+#include "varm/model/virtual_arms.hpp"
+
+namespace varm {
+
+/// Constants of the planner; the scenario's `planner:` block sets them by these names.
+struct PlannerOptions {
+  double search_radius = 0.12;  ///< r of the searched area around each point, m (Step 1)
+  double k_o = 500.0;           ///< obstacle weight, eq. (20)-(21)
+  double k_g = 300.0;           ///< goal weight of eq. (21) (the paper's k_s)
+  double k_i = 100.0;           ///< Step 5 factor for colliding points, > 1 (the paper's k_t)
+  /// m: the unit of the distances d*_oi and d_g in eq. (20)-(21). The paper's
+  /// constants fit centimetres (its searched area is 12 cm): in metres a point
+  /// at the edge of its area would weigh 500 / 0.12^2 = 35000 against 1 for a free one.
+  double weight_unit = 0.01;
+  /// f(n), m: the desired displacement of the actual end-point per step; a point
+  /// at arc length s_i from the base gets f(i) = step * s_i / s_n (eq. 19).
+  double step = 0.015;
+  double max_point_step = 0.03;  ///< m: the joint step is scaled down so that no point moves more (first order)
+  double goal_tolerance = 0.005; ///< m: reached when the end-point is this close to the goal
+  /// m: Step 5 counts a link as colliding when its clearance would fall below
+  /// this and below its clearance before the step (or to 0).
+  double margin = 0.01;
+  int max_steps = 1000;          ///< step limit
+  int max_reweights = 5;         ///< Step 5: re-weightings by k_i before the step is halved
+  int max_halvings = 4;          ///< Step 5: halvings of dX* before giving up (Collision)
+  int deadlock_steps = 60;       ///< deadlock: no progress toward the goal over this many steps
+  double deadlock_progress = 0.002;  ///< m: what counts as progress
+  bool self_collision = true;    ///< the arm's own links are obstacles (Step 1, Step 5, check)
+  double link_radius = 0.0;      ///< m: links are capsules of this radius
+  double check_resolution = 0.002;  ///< m: PathCheckOptions::resolution of the final check
+  /// rad: the largest joint step |dq|_inf the planner takes (the joint step
+  /// itself, not its first-order point motion); a step beyond it is scaled
+  /// down. A quarter turn: near a singularity the step ran away (1e4 rad and
+  /// more), while ordinary scenes take up to about 1 rad (arm20: 0.96).
+  double max_joint_step = 1.5707963267948966;
+  /// s: wall-time limit of the whole plan(), final check included (infinity:
+  /// none). When it binds the status is TimeLimit, never Reached.
+  double time_limit = std::numeric_limits<double>::infinity();
+  SolverOptions solver;
+};
+
+/// Throws InputError naming "planner.<name>" for a value out of range.
+void validate(const PlannerOptions& options);
+
+/// Something within a point's searched area (Step 1).
+struct Neighbour {
+  double distance = 0.0;        ///< d_oi(k), m (>= a tiny positive floor)
+  Eigen::Vector2d closest = Eigen::Vector2d::Zero();  ///< o_i(k): its nearest point
+  Eigen::Vector2d away = Eigen::Vector2d::Zero();     ///< unit vector from it to the point
+  int obstacle = -1;            ///< obstacle index, or -1 for a link of the arm
+  int link = -1;                ///< 0-based link when it is the arm itself
+};
+
+/// Every buffer of a planner step, sized once.
+class PlannerWorkspace {
+ public:
+  /// Throws InputError ("task") unless the arm is planar with task [x, y], and
+  /// for invalid options.
+  PlannerWorkspace(const VirtualArms& arms, const Obstacles& obstacles,
+                   const PlannerOptions& options);
+
+  KinematicsData now;    ///< kinematics at the current q
+  KinematicsData trial;  ///< positions after the tried step (Step 5)
+  VirtualArmSolver solver;
+  Eigen::VectorXd dx_star;  ///< dX_v* (eq. 18), 2n
+  Eigen::VectorXd weights;  ///< diagonal of W (eq. 20-21), 2n
+  Eigen::VectorXd dq, dx;   ///< dtheta (eq. 13) and dX_v (eq. 14)
+  Eigen::VectorXd q_trial;
+  Eigen::VectorXd nearest;  ///< d*_oi per point (infinity when nothing is near)
+  Eigen::Matrix2Xd alpha;   ///< direction of motion per point (Step 2-1)
+  std::vector<Neighbour> neighbours;  ///< capacity() per point
+  std::vector<int> neighbour_count;
+  Eigen::VectorXd link_clearance_now, link_clearance_trial;
+  std::vector<char> point_colliding;
+  std::vector<int> first_link, last_link;  ///< the links each point lies on (0-based)
+  std::vector<int> fallback_point;          ///< per link: the point re-weighted when none lies on it
+  double goal_distance = 0.0;               ///< d_g at the current q
+  /// planner_step ends with StepStatus::TimeLimit rather than start another
+  /// solve (Step 5's re-weighting) past this time; plan() sets it from
+  /// PlannerOptions::time_limit. Default: none.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+
+  int capacity() const { return capacity_; }
+  const Neighbour& neighbour(int point, int k) const {
+    return neighbours[static_cast<size_t>(point * capacity_ + k)];
+  }
+
+ private:
+  int capacity_;
+};
+
+enum class StepStatus {
+  Moved,      ///< a collision-free step was taken
+  AtGoal,     ///< already within the goal tolerance; nothing done
+  Blocked,    ///< Step 5 could not find a collision-free step
+  Numerical,  ///< the solver gave a non-finite step
+  TimeLimit,  ///< the workspace's deadline passed before a collision-free step was found
+};
+std::string to_string(StepStatus s);
+
+struct StepResult {
+  StepStatus status = StepStatus::Moved;
+  int reweights = 0;         ///< Step 5 re-weightings used
+  int halvings = 0;          ///< Step 5 halvings used
+  double goal_distance = 0;  ///< d_g after the step
+  double clearance = 0;      ///< arm clearance after the step (infinity when nothing is near)
+  Eigen::Index rank = 0;     ///< p of the last solve
+};
+
+/// Steps 1-3 for point i at the workspace's current kinematics (`now`): its
+/// neighbours, alpha_i, dX_i* (eq. 18-19) and its weights (eq. 20-21).
+/// Independent across points. Allocates nothing.
+void plan_point_motion(const VirtualArms& arms, const Obstacles& obstacles,
+                       const Eigen::Vector2d& goal, const PlannerOptions& options,
+                       PlannerWorkspace& ws, int i);
+
+/// One iteration of Steps 1-5 from `q`; on Moved, `q` holds the new joint
+/// values. Allocates nothing.
+StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles,
+                        const Eigen::Vector2d& goal, const PlannerOptions& options,
+                        PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q);
+
+enum class PlanStatus {
+  Reached,          ///< the goal is reached and the final path check passed
+  Deadlock,         ///< no progress toward the goal over deadlock_steps steps
+  Collision,        ///< Step 5 could not resolve a collision
+  StepLimit,        ///< max_steps taken without reaching the goal
+  StartInCollision, ///< the start configuration collides
+  PathInCollision,  ///< the goal was reached but the final path check failed
+  Numerical,        ///< the solver gave a non-finite step
+  TimeLimit,        ///< the time limit ended the planning or the final check
+};
+std::string to_string(PlanStatus s);
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::StepLimit;
+  bool reached = false;          ///< goal reached and the path check passed
+  int steps = 0;                 ///< planner steps taken (path has steps + 1 waypoints)
+  std::vector<Eigen::VectorXd> path;  ///< joint values, from the start
+  double end_error = 0.0;        ///< final distance of the end-point to the goal, m
+  double min_clearance = 0.0;    ///< from the final path check, m
+  int reweights = 0, halvings = 0;  ///< Step 5 totals
+  double time_ms = 0.0;          ///< wall time of planning and checking
+  PathCheckResult check;
+};
+
+/// Steps 1-5 repeated from `start` until the goal is reached or the planner is
+/// stuck, then the final path check. Throws InputError for a start of the
+/// wrong size, a non-finite goal, a non-planar task or invalid options.
+PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
+                const Eigen::Vector2d& goal, const PlannerOptions& options = {});
+
+}  // namespace varm

@@ -1,0 +1,221 @@
+#include "varm/planning/hybrid_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "elapsed.hpp"
+#include "varm/error.hpp"
+#include "varm/kinematics/kinematics.hpp"
+#include "varm/planning/path_shortening.hpp"
+
+namespace varm {
+namespace {
+
+using detail::Clock;
+using detail::ms_since;
+
+}  // namespace
+
+std::string to_string(HybridStatus s) {
+  switch (s) {
+    case HybridStatus::ReachedLocal: return "reached";
+    case HybridStatus::ReachedGlobal: return "reached_global";
+    case HybridStatus::StartInCollision: return "start_in_collision";
+    case HybridStatus::NoGoalConfiguration: return "no_goal_configuration";
+    case HybridStatus::GlobalFailed: return "global_failed";
+    case HybridStatus::PathInCollision: return "path_in_collision";
+    case HybridStatus::TimeLimit: return "time_limit";
+  }
+  return "unknown";
+}
+
+void validate(const HybridOptions& o) {
+  if (!(o.time_limit > 0))
+    throw InputError("time_limit", "a positive number of seconds", format_number(o.time_limit));
+  if (!(o.reserve >= 0 && std::isfinite(o.reserve)))
+    throw InputError("reserve", "a non-negative number of seconds", format_number(o.reserve));
+  validate(o.local);
+  validate(o.goals);
+  validate(o.global);
+  validate(o.shortening);
+}
+
+HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
+                         const Eigen::Vector2d& goal, const HybridOptions& options) {
+  const auto t0 = Clock::now();
+  validate(options);
+  const auto deadline = detail::deadline_after(t0, options.time_limit);
+  const auto left = [deadline] { return detail::seconds_left(deadline); };
+  const PlannerOptions& lo = options.local;
+  const CollisionOptions collision{lo.link_radius, lo.self_collision};
+  PathCheckOptions check;  // the final check's; every check stops at the deadline
+  check.resolution = lo.check_resolution;
+  check.collision = collision;
+  check.deadline = deadline;
+  // A local phase gets what is left of the time limit (a positive value,
+  // which then ends it at once, when nothing is left).
+  const auto local_options = [&] {
+    PlannerOptions p = lo;
+    p.time_limit = std::max(1e-9, std::min(p.time_limit, left()));
+    return p;
+  };
+
+  // Periodic joints are wrapped to [-pi, pi] before planning, so that every
+  // start of the same configuration plans alike; the path is shifted back
+  // at the end and begins exactly at the given start.
+  const Eigen::VectorXd start_w = start.allFinite() ? wrap_angles(arms.chain(), start) : start;
+  const Eigen::VectorXd offset = start - start_w;  // multiples of 2 pi
+  const bool shifted = start.size() == arms.dof() && start.allFinite() && (offset.array() != 0.0).any();
+
+  HybridResult r;
+  auto done = [&](HybridStatus s) {
+    if (shifted && !r.plan.path.empty()) {
+      for (Eigen::VectorXd& q : r.plan.path) q += offset;
+      r.plan.path.front() = start;
+      if (s == HybridStatus::ReachedLocal || s == HybridStatus::ReachedGlobal) {
+        // The path returned is the one certified.
+        r.plan.check = check_path(arms, obstacles, r.plan.path, check);
+        r.plan.min_clearance = r.plan.check.timed_out ? std::numeric_limits<double>::quiet_NaN()
+                                                      : r.plan.check.min_clearance;
+        if (!r.plan.check.collision_free)
+          s = r.plan.check.timed_out ? HybridStatus::TimeLimit : HybridStatus::PathInCollision;
+      }
+    }
+    r.status = s;
+    r.plan.reached = s == HybridStatus::ReachedLocal || s == HybridStatus::ReachedGlobal;
+    if (r.plan.reached) r.plan.status = PlanStatus::Reached;
+    r.time_limited = r.time_limited || s == HybridStatus::TimeLimit;
+    r.plan.time_ms = ms_since(t0);
+    return r;
+  };
+  // The fields of r.plan for `path`, from a check of it (a single waypoint
+  // is checked whatever the time: one clearance).
+  auto describe = [&](std::vector<Eigen::VectorXd> path, const PathCheckResult* checked) {
+    r.plan.path = std::move(path);
+    r.plan.steps = static_cast<int>(r.plan.path.size()) - 1;
+    if (checked) {
+      r.plan.check = *checked;
+    } else {
+      PathCheckOptions c = check;
+      if (r.plan.path.size() == 1) c.deadline = Clock::time_point::max();
+      r.plan.check = check_path(arms, obstacles, r.plan.path, c);
+    }
+    r.plan.min_clearance =
+        r.plan.check.timed_out ? std::numeric_limits<double>::quiet_NaN() : r.plan.check.min_clearance;
+    KinematicsData data(arms);
+    compute_positions(arms, r.plan.path.back(), data);
+    r.plan.end_error = (goal - data.points.col(arms.num_points() - 1).head<2>()).norm();
+  };
+
+  // The whole path shortened (hybrid only); the final check decides, and the
+  // unshortened path stays if it rejects.
+  auto shorten = [&](const std::vector<Eigen::VectorXd>& path) {
+    if (!options.local_first || !options.shorten || path.size() < 2) return path;
+    if (left() <= 0) {
+      r.time_limited = true;
+      r.phases.push_back({"shorten", to_string(ShorteningStatus::TimeLimit), 0.0, static_cast<int>(path.size())});
+      return path;
+    }
+    ShorteningOptions so = options.shortening;
+    so.check = check;
+    // Every part (local, global, finish) passed check_path with `check`, and
+    // a piece's verdict depends on its two waypoints alone: so does the whole.
+    so.check_input = false;
+    so.seed = options.seed;
+    so.time_limit = std::min(so.time_limit, left());
+    const ShorteningResult s = shorten_path(arms, obstacles, path, so);
+    r.time_limited = r.time_limited || s.status == ShorteningStatus::TimeLimit;
+    r.phases.push_back({"shorten", to_string(s.status), s.time_ms, static_cast<int>(s.path.size())});
+    return s.path;
+  };
+
+  // 1. The virtual-arm planner.
+  std::vector<Eigen::VectorXd> extra_seeds;
+  if (options.local_first) {
+    const auto t = Clock::now();
+    r.plan = plan(arms, obstacles, start_w, goal, local_options());
+    r.phases.push_back({"local", to_string(r.plan.status), ms_since(t), static_cast<int>(r.plan.path.size())});
+    if (r.plan.reached) {
+      std::vector<Eigen::VectorXd> shorter = shorten(r.plan.path);
+      if (shorter != r.plan.path) {
+        const PathCheckResult c = check_path(arms, obstacles, shorter, check);
+        if (c.collision_free) describe(std::move(shorter), &c);
+        else r.time_limited = r.time_limited || c.timed_out;  // the local path, checked, stays
+      }
+      return done(HybridStatus::ReachedLocal);
+    }
+    if (r.plan.status == PlanStatus::StartInCollision) return done(HybridStatus::StartInCollision);
+    if (r.plan.status == PlanStatus::TimeLimit) return done(HybridStatus::TimeLimit);
+    extra_seeds.push_back(r.plan.path.back());  // where it stopped: often near the goal
+  } else {
+    if (start.size() != arms.dof())
+      throw InputError("start", std::to_string(arms.dof()) + " joint values", std::to_string(start.size()));
+    if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
+    describe({start_w}, nullptr);
+    r.plan.status = PlanStatus::StepLimit;
+  }
+  const PlanStatus local_status = r.plan.status;
+
+  // 2. Goal configurations from the virtual-arm inverse kinematics.
+  GoalConfigurationOptions go = options.goals;
+  go.collision = collision;
+  go.min_clearance = std::max(go.min_clearance, 2 * check.resolution);
+  go.tolerance = std::min(go.tolerance, 0.5 * lo.goal_tolerance);
+  go.seed = options.seed;
+  go.deadline = deadline;
+  go.extra_seeds.insert(go.extra_seeds.end(), extra_seeds.begin(), extra_seeds.end());
+  const GoalConfigurations goals = goal_configurations(arms, obstacles, start_w, goal, go);
+  r.goal_configurations = static_cast<int>(goals.configurations.size());
+  r.time_limited = r.time_limited || goals.time_limited;
+  r.phases.push_back({"goal_configurations",
+                      std::to_string(r.goal_configurations) + " found" + (goals.time_limited ? ", time_limit" : ""),
+                      goals.time_ms, 0});
+  if (goals.configurations.empty())
+    return done(goals.time_limited ? HybridStatus::TimeLimit : HybridStatus::NoGoalConfiguration);
+
+  // 3. The global planner, from the start, in the time that is left.
+  GlobalPlannerOptions gl = options.global;
+  gl.check = check;
+  gl.time_limit = left();
+  const bool shorten_after = options.local_first && options.shorten;
+  // The finish, the shortening and the final check keep their share.
+  if (gl.time_limit > 4 * options.reserve && std::isfinite(gl.time_limit)) gl.time_limit -= options.reserve;
+  if (!(gl.time_limit > 0)) {
+    r.phases.push_back({"global", to_string(GlobalStatus::Timeout), 0.0, 0});
+    return done(HybridStatus::TimeLimit);
+  }
+  const GlobalPlanResult g = plan_global(arms, obstacles, start_w, goals.configurations, gl, options.seed);
+  r.used_global = true;
+  r.time_limited = r.time_limited || g.time_limited;
+  r.phases.push_back({"global", to_string(g.status) + (g.solved && g.time_limited ? ", time_limit" : ""),
+                      g.time_ms, static_cast<int>(g.path.size())});
+  if (g.status == GlobalStatus::StartInCollision) return done(HybridStatus::StartInCollision);
+  if (!g.solved) return done(HybridStatus::GlobalFailed);
+  std::vector<Eigen::VectorXd> path = g.path;
+
+  // 4. The virtual-arm planner finishes (the goal configuration is within
+  //    half the goal tolerance, so this is usually a check of zero steps).
+  if (options.local_first && left() > 0) {
+    const auto t = Clock::now();
+    const PlanResult f = plan(arms, obstacles, path.back(), goal, local_options());
+    r.time_limited = r.time_limited || f.status == PlanStatus::TimeLimit;
+    r.phases.push_back({"finish", to_string(f.status), ms_since(t), static_cast<int>(f.path.size()) - 1});
+    if (f.reached) path.insert(path.end(), f.path.begin() + 1, f.path.end());
+  }
+
+  // The whole path, shortened, checked once more as a whole (the
+  // unshortened path stays if the check rejects the shortened one).
+  std::vector<Eigen::VectorXd> shorter = shorten_after ? shorten(path) : path;
+  const bool shortened = shorter != path;
+  describe(std::move(shorter), nullptr);
+  if (!r.plan.check.collision_free && !r.plan.check.timed_out && shortened) describe(std::move(path), nullptr);
+  r.plan.status = local_status;
+  if (r.plan.check.timed_out) return done(HybridStatus::TimeLimit);
+  if (!r.plan.check.collision_free) return done(HybridStatus::PathInCollision);
+  if (r.plan.end_error > lo.goal_tolerance)
+    return done(r.time_limited ? HybridStatus::TimeLimit : HybridStatus::GlobalFailed);
+  return done(HybridStatus::ReachedGlobal);
+}
+
+}  // namespace varm

@@ -1,0 +1,276 @@
+#include "varm/planning/path_shortening.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "elapsed.hpp"
+#include "varm/error.hpp"
+#include "varm/kinematics/kinematics.hpp"
+#include "varm/planning/path_metrics.hpp"
+
+namespace varm {
+namespace {
+
+using detail::Clock;
+
+// Buffers of the shortcut attempts, sized once.
+struct Workspace {
+  explicit Workspace(const VirtualArms& arms)
+      : data(arms), trace(arms), q(arms.dof()), qa(arms.dof()), qb(arms.dof()), dq(arms.dof()), jt(2, arms.dof()) {}
+  KinematicsData data;
+  TraceWorkspace trace;
+  Eigen::VectorXd q, qa, qb, dq;
+  Eigen::Matrix<double, 2, Eigen::Dynamic> jt;  ///< the end-point's Jacobian (x, y rows)
+};
+
+// End-point trace plus the weighted joint length of the piece a -> b; once
+// it exceeds `limit` the sampling stops (the value returned is then > limit).
+double piece_objective(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                       const ShorteningOptions& o, Workspace& ws, double* end_length = nullptr,
+                       double limit = std::numeric_limits<double>::infinity()) {
+  const double joint = o.joint_weight * (b - a).norm();
+  const double e = end_point_piece_length(arms, a, b, o.spacing, ws.trace, limit - joint);
+  if (end_length) *end_length = e;
+  return e + joint;
+}
+
+Eigen::Vector2d tip(const VirtualArms& arms, const Eigen::VectorXd& q, Workspace& ws) {
+  compute_positions(arms, q, ws.data);
+  return ws.data.points.col(arms.num_points() - 1).head<2>();
+}
+
+// The pull of an end-point: the joint step that moves the end-point of q by
+// dx, the minimum-norm step of eq. (13) for the end-point alone (W = I),
+// damped by `damping`^2, plus `toward` (joint values) projected into the end-point's
+// null space (I - J+ J), weighted by `beta`. Result in ws.dq.
+void pull(const VirtualArms& arms, const Eigen::VectorXd& q, const Eigen::Vector2d& dx,
+          const Eigen::VectorXd& toward, double beta, Workspace& ws) {
+  compute_positions(arms, q, ws.data);
+  const int m = arms.dof();
+  const Eigen::Vector2d e = ws.data.points.col(arms.num_points() - 1).head<2>();
+  for (int k = 0; k < m; ++k) {
+    const Eigen::Vector3d axis = ws.data.joint_axes.col(k);
+    if (arms.chain().link(k).joint == JointType::Revolute) {
+      const Eigen::Vector2d r = e - ws.data.joint_positions.col(k).head<2>();
+      ws.jt.col(k) << -axis.z() * r.y(), axis.z() * r.x();
+    } else {
+      ws.jt.col(k) = axis.head<2>();
+    }
+  }
+  constexpr double damping = 1e-3;
+  const Eigen::Matrix2d jj = ws.jt * ws.jt.transpose() + damping * damping * Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d inv = jj.inverse();
+  // Null-space part: (I - J+ J) v = v - J^T (J J^T)^-1 J v.
+  ws.qb = beta * (toward - q);
+  const Eigen::Vector2d jv = ws.jt * ws.qb;
+  ws.dq = ws.qb + ws.jt.transpose() * (inv * (dx - jv));
+}
+
+// Whether the piece a -> b passes check_path's piece check. First a few
+// configurations inside it (1/2, 1/4, 3/4): a piece that passes the check has
+// a positive clearance everywhere (PathCheckOptions::resolution), so one that
+// collides there cannot pass, and most failing shortcuts fail at once.
+bool piece_passes(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& a,
+                  const Eigen::VectorXd& b, const ShorteningOptions& o, Workspace& ws) {
+  for (const double s : {0.5, 0.25, 0.75}) {
+    ws.qa = a + (b - a) * s;
+    if (!(configuration_clearance(arms, obstacles, ws.qa, o.check, ws.data) > 0.0)) return false;
+  }
+  const double ca = configuration_clearance(arms, obstacles, a, o.check, ws.data);
+  if (!(ca > o.check.resolution)) return false;
+  return check_piece(arms, obstacles, a, b, ca, o.check, true, ws.data, ws.q).collision_free;
+}
+
+}  // namespace
+
+void validate(const ShorteningOptions& o) {
+  require(o.time_limit > 0, "shortening", "time_limit", "a positive number of seconds", o.time_limit);
+  require(o.max_attempts >= 0, "shortening", "max_attempts", "a non-negative count",
+          o.max_attempts);
+  require(o.stall_attempts >= 1, "shortening", "stall_attempts", "a positive count",
+          o.stall_attempts);
+  require_non_negative(o.stall_gain, "shortening", "stall_gain");
+  require_non_negative(o.joint_weight, "shortening", "joint_weight");
+  require_positive(o.spacing, "shortening", "spacing");
+  require_positive(o.check.resolution, "shortening", "check.resolution");
+}
+
+std::string to_string(ShorteningStatus s) {
+  switch (s) {
+    case ShorteningStatus::Shortened: return "shortened";
+    case ShorteningStatus::Unchanged: return "unchanged";
+    case ShorteningStatus::InputRejected: return "input_rejected";
+    case ShorteningStatus::TimeLimit: return "time_limit";
+  }
+  return "unknown";
+}
+
+double shortening_objective(const VirtualArms& arms, const std::vector<Eigen::VectorXd>& path,
+                            const ShorteningOptions& options) {
+  Workspace ws(arms);
+  double j = 0.0;
+  for (size_t w = 0; w + 1 < path.size(); ++w) j += piece_objective(arms, path[w], path[w + 1], options, ws);
+  return j;
+}
+
+ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacles,
+                              const std::vector<Eigen::VectorXd>& path, const ShorteningOptions& o) {
+  const auto t0 = Clock::now();
+  validate(o);
+  for (size_t w = 0; w < path.size(); ++w)
+    if (path[w].size() != arms.dof())
+      throw InputError("path[" + std::to_string(w + 1) + "]", std::to_string(arms.dof()) + " joint values",
+                       std::to_string(path[w].size()));
+  const auto deadline = std::min(detail::deadline_after(t0, o.time_limit), o.check.deadline);
+  ShorteningOptions oc = o;  // the checks stop at the deadline too
+  oc.check.deadline = deadline;
+  ShorteningResult r;
+  r.path = path;
+  auto finish = [&](ShorteningStatus s) {
+    r.status = s;
+    r.time_ms = detail::ms_since(t0);
+    return r;
+  };
+  if (o.check_input) {
+    const PathCheckResult c = check_path(arms, obstacles, path, oc.check);
+    if (c.timed_out) return finish(ShorteningStatus::TimeLimit);
+    if (!c.collision_free) return finish(ShorteningStatus::InputRejected);
+  }
+
+  Workspace ws(arms);
+  std::vector<double> cost, end;  // per piece: objective and end-point trace
+  for (size_t w = 0; w + 1 < path.size(); ++w) {
+    double e = 0.0;
+    cost.push_back(piece_objective(arms, path[w], path[w + 1], o, ws, &e));
+    end.push_back(e);
+  }
+  for (size_t w = 0; w < cost.size(); ++w) r.objective_before += cost[w], r.end_length_before += end[w];
+  r.objective_after = r.objective_before;
+  r.end_length_after = r.end_length_before;
+  if (path.size() < 2) return finish(ShorteningStatus::Unchanged);
+
+  std::mt19937 rng(o.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Eigen::VectorXd>& p = r.path;
+  std::vector<Eigen::VectorXd> fresh;  // the new waypoints of a span, between its ends
+  std::vector<double> fresh_cost, fresh_end;
+  fresh.reserve(2);
+  const Chain& chain = arms.chain();
+  const auto at = [&p](int w) -> const Eigen::VectorXd& { return p[static_cast<size_t>(w)]; };
+  // Replaces the span from waypoint i to waypoint j (i < j) by the pieces
+  // p[i] -> fresh... -> p[j] when that lowers J and every new piece passes.
+  double gain = 0.0;  // of the last span taken
+  const auto try_span = [&](int i, int j) {
+    const auto piece_end = [&](size_t k) -> const Eigen::VectorXd& { return k < fresh.size() ? fresh[k] : at(j); };
+    const auto piece_start = [&](size_t k) -> const Eigen::VectorXd& { return k == 0 ? at(i) : fresh[k - 1]; };
+    double old_cost = 0.0;
+    for (int w = i; w < j; ++w) old_cost += cost[static_cast<size_t>(w)];
+    // Only a gain of 1 um or more counts: rounding must not let J creep up,
+    // and crumbs of gain are not worth a waypoint.
+    const double target = old_cost - 1e-6;
+    // A lower bound first: the end-point's chords and the joint lengths.
+    double bound = 0.0;
+    Eigen::Vector2d from_tip = tip(arms, at(i), ws);
+    for (size_t k = 0; k <= fresh.size(); ++k) {
+      const Eigen::Vector2d to_tip = tip(arms, piece_end(k), ws);
+      bound += (to_tip - from_tip).norm() + o.joint_weight * (piece_end(k) - piece_start(k)).norm();
+      from_tip = to_tip;
+    }
+    if (!(bound < target)) return false;
+    // The new pieces' objective, each sampled only while the sum can still gain.
+    fresh_cost.clear();
+    fresh_end.clear();
+    double new_cost = 0.0;
+    for (size_t k = 0; k <= fresh.size() && new_cost < target; ++k) {
+      double e = 0.0;
+      fresh_cost.push_back(piece_objective(arms, piece_start(k), piece_end(k), o, ws, &e, target - new_cost));
+      fresh_end.push_back(e);
+      new_cost += fresh_cost.back();
+    }
+    if (!(new_cost < target)) return false;
+    for (size_t k = 0; k <= fresh.size(); ++k)
+      if (!piece_passes(arms, obstacles, piece_start(k), piece_end(k), oc, ws)) return false;
+    // Take it: waypoints i+1 .. j-1 give way to `fresh`.
+    const auto first = static_cast<std::ptrdiff_t>(i) + 1, last = static_cast<std::ptrdiff_t>(j);
+    p.erase(p.begin() + first, p.begin() + last);
+    p.insert(p.begin() + first, fresh.begin(), fresh.end());
+    cost.erase(cost.begin() + i, cost.begin() + j);
+    cost.insert(cost.begin() + i, fresh_cost.begin(), fresh_cost.end());
+    end.erase(end.begin() + i, end.begin() + j);
+    end.insert(end.begin() + i, fresh_end.begin(), fresh_end.end());
+    gain = old_cost - new_cost;
+    return true;
+  };
+
+  double objective = r.objective_before, window_start = objective;
+  bool cut = false;
+  while (r.attempts < o.max_attempts) {
+    if (detail::past(deadline)) {
+      cut = true;
+      break;
+    }
+    if (r.attempts > 0 && r.attempts % o.stall_attempts == 0) {
+      if (window_start - objective < o.stall_gain * objective) break;  // converged
+      window_start = objective;
+    }
+    const int n = static_cast<int>(p.size());
+    ++r.attempts;
+    fresh.clear();
+    bool taken = false;
+    if (r.attempts == 1 && n >= 3) {
+      // The whole path as one straight motion.
+      taken = try_span(0, n - 1);
+    } else if (n >= 3 && unit(rng) < 0.5) {
+      // A shortcut: the span from waypoint i to j (j >= i + 2), its length
+      // log-uniform in [2, n - 1] (short spans straighten zig-zags, long ones
+      // cut corners), at a uniform place; each end moves into its piece with
+      // probability 1/2.
+      const double span = std::exp(std::log(2.0) + unit(rng) * (std::log(n - 1.0) - std::log(2.0)));
+      const int len = std::clamp(static_cast<int>(std::lround(span)), 2, n - 1);
+      const int i = std::min(n - 1 - len, static_cast<int>(unit(rng) * (n - len)));
+      const int j = i + len;
+      const bool inner_a = unit(rng) < 0.5, inner_b = unit(rng) < 0.5;
+      const double fa = unit(rng), fb = unit(rng);
+      if (inner_a && fa > 0.0) fresh.push_back(at(i) + fa * (at(i + 1) - at(i)));
+      if (inner_b && fb > 0.0) fresh.push_back(at(j - 1) + fb * (at(j) - at(j - 1)));
+      taken = try_span(i, j);
+    } else {
+      // A pull: a waypoint (or a point inside a piece, which is then split)
+      // moves so that its end-point goes toward the chord of its neighbours'
+      // end-points (what straightens a zig-zag or a bulge of the end-point's
+      // trace), and its joints toward their midpoint in the null space.
+      const int w = std::min(n - 2, static_cast<int>(unit(rng) * (n - 1)));
+      const double f = unit(rng);
+      const bool split = n < 3 || w + 1 > n - 2 || unit(rng) < 0.5;
+      const int i = w, j = split ? w + 1 : w + 2;
+      const Eigen::VectorXd q0 = split ? Eigen::VectorXd(at(w) + f * (at(w + 1) - at(w))) : at(w + 1);
+      const Eigen::Vector2d pa = tip(arms, at(i), ws), pb = tip(arms, at(j), ws), pq = tip(arms, q0, ws);
+      const double alpha = 0.2 + 0.8 * unit(rng), beta = unit(rng) < 0.5 ? 0.0 : unit(rng);
+      pull(arms, q0, alpha * (closest_point_on_segment(pq, pa, pb) - pq), 0.5 * (at(i) + at(j)), beta, ws);
+      Eigen::VectorXd q1 = q0 + ws.dq;
+      for (int k = 0; k < arms.dof(); ++k)
+        if (const auto& lim = chain.link(k).limits) q1[k] = std::clamp(q1[k], lim->lower, lim->upper);
+      if (q1.allFinite()) {
+        fresh.push_back(std::move(q1));
+        taken = try_span(i, j);
+      }
+    }
+    if (taken) {
+      ++r.accepted;
+      objective -= gain;
+    }
+  }
+  // A piece check that the deadline stopped rejected its move; the moves
+  // taken passed their checks in full.
+  cut = cut || detail::past(deadline);
+  if (r.accepted > 0) {
+    r.objective_after = r.end_length_after = 0.0;
+    for (size_t w = 0; w < cost.size(); ++w) r.objective_after += cost[w], r.end_length_after += end[w];
+  }
+  if (cut) return finish(ShorteningStatus::TimeLimit);
+  return finish(r.accepted == 0 ? ShorteningStatus::Unchanged : ShorteningStatus::Shortened);
+}
+
+}  // namespace varm

@@ -1,0 +1,176 @@
+// The OMPL joint-space planner with varm's collision checking: every path it
+// reports passes the final whole-path check, starts at the start and ends on
+// a goal configuration; it solves the scene where the local planner
+// deadlocks; its failures are statuses.
+
+#include "varm/planning/global_planner.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "support/planning_scenes.hpp"
+#include "varm/error.hpp"
+#include "varm/planning/goal_configurations.hpp"
+#include "varm/planning/path_metrics.hpp"
+#include "varm/planning/planner.hpp"
+
+namespace varm {
+namespace {
+
+void expect_sound(const test::PlanningScene& s, const std::vector<Eigen::VectorXd>& goals,
+                  const GlobalPlanResult& r) {
+  ASSERT_TRUE(r.solved) << to_string(r.status);
+  ASSERT_GE(r.path.size(), 2u);
+  EXPECT_EQ(r.path.front(), s.start);
+  ASSERT_GE(r.goal_index, 0);
+  EXPECT_EQ(r.path.back(), goals[static_cast<size_t>(r.goal_index)]);
+  EXPECT_TRUE(check_path(s.arms, s.obstacles, r.path).collision_free);
+}
+
+TEST(GlobalPlanner, SolvesTheDeadlockScene) {
+  const test::PlanningScene s = test::deadlock_scene();
+  ASSERT_EQ(plan(s.arms, s.obstacles, s.start, s.goal).status, PlanStatus::Deadlock);
+  const auto goals = goal_configurations(s.arms, s.obstacles, s.start, s.goal).configurations;
+  ASSERT_FALSE(goals.empty());
+  GlobalPlannerOptions o;
+  o.time_limit = 5.0;
+  const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, goals, o);
+  expect_sound(s, goals, r);
+}
+
+TEST(GlobalPlanner, EveryAlgorithmGivesACheckedPath) {
+  const test::PlanningScene s = test::easy_scene();
+  const auto goals = goal_configurations(s.arms, s.obstacles, s.start, s.goal).configurations;
+  ASSERT_FALSE(goals.empty());
+  for (GlobalAlgorithm a : {GlobalAlgorithm::RRTConnect, GlobalAlgorithm::PRM, GlobalAlgorithm::KPIECE1,
+                            GlobalAlgorithm::BiTRRT, GlobalAlgorithm::RRT}) {
+    SCOPED_TRACE(to_string(a));
+    GlobalPlannerOptions o;
+    o.algorithm = a;
+    // A bound, not a target: each stops at its first solution (about 0.6 s
+    // under ASan), but a loaded machine under ASan has needed more than 3 s.
+    o.time_limit = 20.0;
+    expect_sound(s, goals, plan_global(s.arms, s.obstacles, s.start, goals, o));
+    EXPECT_EQ(parse_global_algorithm(to_string(a), "x"), a);
+  }
+}
+
+TEST(GlobalPlanner, UnshortenedPathsPassTheCheckToo) {
+  const test::PlanningScene s = test::deadlock_scene();
+  const auto goals = goal_configurations(s.arms, s.obstacles, s.start, s.goal).configurations;
+  GlobalPlannerOptions o;
+  o.time_limit = 5.0;
+  o.simplify = false;
+  const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, goals, o);
+  expect_sound(s, goals, r);
+  EXPECT_EQ(r.simplify_ms, 0.0);
+}
+
+TEST(GlobalPlanner, FailuresAreStatuses) {
+  const test::PlanningScene s = test::easy_scene();
+  const auto goals = goal_configurations(s.arms, s.obstacles, s.start, s.goal).configurations;
+  EXPECT_EQ(plan_global(s.arms, s.obstacles, s.start, {}).status, GlobalStatus::NoGoal);
+  const Obstacles on_start({Obstacle::circle({0.2, 0.05}, 0.1)});
+  EXPECT_EQ(plan_global(s.arms, on_start, s.start, goals).status, GlobalStatus::StartInCollision);
+}
+
+// issue 18 item 7: OMPL searches the periodic joints in [-pi, pi]: a start
+// 1e6 rad out (2 pi k) no longer makes it travel 1e6 rad; the path begins
+// exactly at the start and stays in its period.
+TEST(GlobalPlanner, APeriodicJointFarOutIsWrapped) {
+  test::PlanningScene s = test::deadlock_scene();
+  const auto goals = goal_configurations(s.arms, s.obstacles, s.start, s.goal).configurations;
+  ASSERT_FALSE(goals.empty());
+  const double shift = 2 * EIGEN_PI * 159155;
+  s.start[0] += shift;
+  GlobalPlannerOptions o;
+  o.time_limit = 20.0;
+  const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, goals, o);
+  ASSERT_TRUE(r.solved) << to_string(r.status);
+  EXPECT_EQ(r.path.front(), s.start);
+  EXPECT_TRUE(check_path(s.arms, s.obstacles, r.path).collision_free);
+  EXPECT_LE(std::abs(r.path.back()[0] - shift - goals[static_cast<size_t>(r.goal_index)][0]), 1e-6);
+  EXPECT_LE(joint_path_length(r.path), 100.0);
+}
+
+// issue 18 item 6: OMPL is seeded per call: the same seed gives the same
+// path after calls with other seeds (its generators were seeded once per
+// process before), and other seeds other paths.
+TEST(GlobalPlanner, TheSameSeedGivesTheSamePathInAnyOrder) {
+  const test::PlanningScene s = test::deadlock_scene();
+  const auto goals = goal_configurations(s.arms, s.obstacles, s.start, s.goal).configurations;
+  GlobalPlannerOptions o;
+  o.time_limit = 60.0;
+  // RRT is seeded the same way, but takes seconds on this scene.
+  for (GlobalAlgorithm a : {GlobalAlgorithm::RRTConnect, GlobalAlgorithm::BiTRRT}) {
+    SCOPED_TRACE(to_string(a));
+    o.algorithm = a;
+    const GlobalPlanResult r1 = plan_global(s.arms, s.obstacles, s.start, goals, o, 1);
+    const GlobalPlanResult r2 = plan_global(s.arms, s.obstacles, s.start, goals, o, 2);
+    const GlobalPlanResult r3 = plan_global(s.arms, s.obstacles, s.start, goals, o, 1);
+    ASSERT_TRUE(r1.solved && r2.solved && r3.solved);
+    EXPECT_FALSE(r1.time_limited || r3.time_limited);
+    EXPECT_EQ(r1.path, r3.path);
+    EXPECT_NE(r1.path, r2.path);
+  }
+}
+
+// issue 18 item 5: a limit beyond what int64 nanoseconds hold is no limit
+// (it was a millisecond); a tiny one ends the run at once and says so.
+TEST(GlobalPlanner, HugeAndTinyTimeLimits) {
+  const test::PlanningScene s = test::deadlock_scene();
+  const auto goals = goal_configurations(s.arms, s.obstacles, s.start, s.goal).configurations;
+  GlobalPlannerOptions o;
+  o.time_limit = 1e12;
+  expect_sound(s, goals, plan_global(s.arms, s.obstacles, s.start, goals, o));
+  o.time_limit = 1e-6;
+  const auto t0 = std::chrono::steady_clock::now();
+  const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, goals, o);
+  EXPECT_LE(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0);
+  EXPECT_FALSE(r.solved);
+  EXPECT_EQ(r.status, GlobalStatus::Timeout);
+  EXPECT_TRUE(r.time_limited);
+}
+
+// issue 18 item 5: one motion across 1e6 rad (a joint with wide limits and
+// OMPL's default range) took 16.7 s to check; the motion validator stops at
+// the deadline (PathCheckOptions::deadline in check_piece).
+TEST(GlobalPlanner, EndsWithinItsTimeLimitOnAMotionOfAMillionRadians) {
+  std::vector<JointLimits> limits(5, JointLimits{-EIGEN_PI, EIGEN_PI});
+  limits[0] = {-1e6, 1e6};
+  const VirtualArms arms(make_planar_chain(std::vector<PlanarLink>(5, {0.4, 1.0, 0.2, 0.01}), {0, 0}, limits),
+                         test::paper_points(), Task::planar_xy());
+  const Obstacles obstacles({Obstacle::segment({1.45, 0.2}, {1.45, 1.6})});
+  Eigen::VectorXd start(5), goal(5);
+  // The deadlock scene's start, 9e5 rad below and above (2 pi k).
+  start << 1.6 - 2 * EIGEN_PI * 143239, -0.5, -0.5, -0.5, -0.5;
+  goal << 1.6 + 2 * EIGEN_PI * 143239, -0.5, -0.5, -0.5, -0.5;
+  GlobalPlannerOptions o;
+  o.range = 0;  // OMPL's default: 0.2 of the extent, 4e5 rad
+  o.time_limit = 1.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  const GlobalPlanResult r = plan_global(arms, obstacles, start, {goal}, o);
+  EXPECT_LE(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), o.time_limit + 2.0);
+  if (r.solved) {
+    EXPECT_TRUE(check_path(arms, obstacles, r.path).collision_free);
+  }
+}
+
+TEST(GlobalPlanner, BadInputNamesTheField) {
+  const test::PlanningScene s = test::easy_scene();
+  GlobalPlannerOptions o;
+  o.time_limit = 0;
+  try {
+    plan_global(s.arms, s.obstacles, s.start, {s.start}, o);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "global.time_limit");
+  }
+  EXPECT_THROW(plan_global(s.arms, s.obstacles, s.start, {Eigen::VectorXd::Zero(2)}), InputError);
+  EXPECT_THROW(parse_global_algorithm("astar", "--global-planner"), InputError);
+}
+
+}  // namespace
+}  // namespace varm

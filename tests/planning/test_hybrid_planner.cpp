@@ -1,0 +1,314 @@
+// The hybrid planner: on a scene the local planner solves, its result is the
+// local planner's (no global phase); on the scene where it deadlocks, the
+// hybrid reaches the goal; every reported success passes the final check.
+
+#include "varm/planning/hybrid_planner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <functional>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "support/planning_scenes.hpp"
+#include "support/sample_arms.hpp"
+#include "varm/error.hpp"
+#include "varm/kinematics/kinematics.hpp"
+
+namespace varm {
+namespace {
+
+void expect_reached(const test::PlanningScene& s, const HybridResult& r, const HybridOptions& o) {
+  ASSERT_TRUE(r.plan.reached) << to_string(r.status);
+  EXPECT_EQ(r.plan.status, PlanStatus::Reached);
+  EXPECT_EQ(r.plan.path.front(), s.start);
+  EXPECT_EQ(r.plan.steps + 1, static_cast<int>(r.plan.path.size()));
+  PathCheckOptions c;
+  c.resolution = o.local.check_resolution;
+  EXPECT_TRUE(check_path(s.arms, s.obstacles, r.plan.path, c).collision_free);
+  KinematicsData d(s.arms);
+  compute_positions(s.arms, r.plan.path.back(), d);
+  EXPECT_LE((d.points.col(s.arms.num_points() - 1).head<2>() - s.goal).norm(), o.local.goal_tolerance);
+  EXPECT_LE(r.plan.end_error, o.local.goal_tolerance);
+}
+
+TEST(HybridPlanner, KeepsTheLocalResultWhenItReachesAndShorteningIsOff) {
+  const test::PlanningScene s = test::easy_scene();
+  const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
+  ASSERT_TRUE(local.reached);
+  HybridOptions o;
+  o.shorten = false;
+  const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+  EXPECT_EQ(r.status, HybridStatus::ReachedLocal);
+  EXPECT_FALSE(r.used_global);
+  ASSERT_EQ(r.phases.size(), 1u);
+  EXPECT_EQ(r.phases[0].name, "local");
+  EXPECT_EQ(r.plan.path, local.path);
+  expect_reached(s, r, o);
+}
+
+TEST(HybridPlanner, ShortensTheLocalResultWhenItReaches) {
+  const test::PlanningScene s = test::easy_scene();
+  const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
+  ASSERT_TRUE(local.reached);
+  const HybridOptions o;
+  const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+  EXPECT_EQ(r.status, HybridStatus::ReachedLocal);
+  EXPECT_FALSE(r.used_global);
+  ASSERT_EQ(r.phases.size(), 2u);
+  EXPECT_EQ(r.phases[1].name, "shorten");
+  EXPECT_EQ(r.plan.path.back(), local.path.back());
+  EXPECT_LE(shortening_objective(s.arms, r.plan.path, o.shortening),
+            shortening_objective(s.arms, local.path, o.shortening));
+  EXPECT_EQ(r.plan.check.collision_free, true);
+  expect_reached(s, r, o);
+}
+
+TEST(HybridPlanner, SolvesTheSceneWhereTheLocalPlannerDeadlocks) {
+  const test::PlanningScene s = test::deadlock_scene();
+  ASSERT_EQ(plan(s.arms, s.obstacles, s.start, s.goal).status, PlanStatus::Deadlock);
+  HybridOptions o;
+  o.time_limit = 5.0;
+  const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+  EXPECT_EQ(r.status, HybridStatus::ReachedGlobal);
+  EXPECT_TRUE(r.used_global);
+  EXPECT_GT(r.goal_configurations, 0);
+  ASSERT_GE(r.phases.size(), 3u);
+  EXPECT_EQ(r.phases[0].name, "local");
+  EXPECT_EQ(r.phases[0].status, "deadlock");
+  EXPECT_EQ(r.phases.back().name, "shorten");  // the whole path, local finish included
+  expect_reached(s, r, o);
+}
+
+TEST(HybridPlanner, GlobalAloneReachesToo) {
+  const test::PlanningScene s = test::deadlock_scene();
+  HybridOptions o;
+  o.local_first = false;
+  o.time_limit = 5.0;
+  const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+  EXPECT_EQ(r.status, HybridStatus::ReachedGlobal);
+  EXPECT_EQ(r.phases.front().name, "goal_configurations");
+  expect_reached(s, r, o);
+}
+
+TEST(HybridPlanner, UnreachableGoalIsAStatus) {
+  const test::PlanningScene s = test::easy_scene();
+  HybridOptions o;
+  o.goals.max_seeds = 5;
+  const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, {5.0, 0.0}, o);
+  EXPECT_EQ(r.status, HybridStatus::NoGoalConfiguration);
+  EXPECT_FALSE(r.plan.reached);
+}
+
+TEST(HybridPlanner, BadTimeLimitNamesTheField) {
+  const test::PlanningScene s = test::easy_scene();
+  HybridOptions o;
+  o.time_limit = -1;
+  try {
+    plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "time_limit");
+  }
+}
+
+double seconds_of(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Threads that keep every core busy while they live.
+class BusyThreads {
+ public:
+  BusyThreads() {
+    const unsigned n = std::max(2u, std::thread::hardware_concurrency());
+    for (unsigned i = 0; i < n; ++i)
+      threads_.emplace_back([this] {
+        volatile double x = 1.0;
+        while (!stop_) x = std::sqrt(x + 1.0);
+      });
+  }
+  ~BusyThreads() {
+    stop_ = true;
+    for (auto& t : threads_) t.join();
+  }
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::vector<std::thread> threads_;
+};
+
+// issue 18 item 5: 1e12 s overflowed the conversion to nanoseconds and the
+// search gave up after a millisecond; a limit beyond 1e9 s is none.
+TEST(HybridPlanner, AHugeTimeLimitIsNoLimit) {
+  const test::PlanningScene s = test::deadlock_scene();
+  for (const double limit : {1e12, 1e300, HUGE_VAL}) {
+    SCOPED_TRACE(limit);
+    HybridOptions o;
+    o.time_limit = limit;
+    const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+    EXPECT_EQ(r.status, HybridStatus::ReachedGlobal);
+    EXPECT_FALSE(r.time_limited);
+    expect_reached(s, r, o);
+  }
+}
+
+// issue 18 item 6: the same seed gives the same path whatever the load and
+// whatever ran before in the process (OMPL is seeded per call).
+TEST(HybridPlanner, TheSameSeedGivesTheSamePathUnderLoadAndAfterOtherRuns) {
+  const test::PlanningScene s = test::deadlock_scene();
+  HybridOptions o;
+  o.time_limit = 60.0;  // an outer bound only: the counts end every phase
+  o.seed = 1;
+  const HybridResult a = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+  ASSERT_EQ(a.status, HybridStatus::ReachedGlobal);
+  ASSERT_FALSE(a.time_limited);
+  HybridOptions other = o;
+  other.seed = 2;
+  const HybridResult b = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, other);
+  ASSERT_TRUE(b.plan.reached);
+  HybridResult c;
+  {
+    BusyThreads load;
+    c = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+  }
+  ASSERT_FALSE(c.time_limited);
+  EXPECT_EQ(c.plan.path, a.plan.path);
+  EXPECT_NE(b.plan.path, a.plan.path);  // the seed matters
+  // The global planner alone, the same.
+  o.local_first = false;
+  const HybridResult g1 = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+  const HybridResult g2 = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+  ASSERT_TRUE(g1.plan.reached);
+  EXPECT_EQ(g1.plan.path, g2.plan.path);
+}
+
+// issue 18 item 7: a start shifted by 2 pi k in a joint without limits plans
+// as the start itself does, its path shifted by 2 pi k, beginning exactly at
+// the start given.
+TEST(HybridPlanner, EquivalentStartsPlanAlike) {
+  const test::PlanningScene s = test::deadlock_scene();
+  for (const bool local_first : {true, false}) {
+    SCOPED_TRACE(local_first);
+    HybridOptions o;
+    o.time_limit = 60.0;
+    o.local_first = local_first;
+    Eigen::VectorXd shifted = s.start;
+    shifted[0] += 2 * EIGEN_PI * 159155;  // about 1e6 rad
+    const Eigen::VectorXd wrapped = wrap_angles(s.arms.chain(), shifted);
+    ASSERT_NEAR(wrapped[0], s.start[0], 1e-9);
+    const HybridResult r = plan_hybrid(s.arms, s.obstacles, shifted, s.goal, o);
+    const HybridResult w = plan_hybrid(s.arms, s.obstacles, wrapped, s.goal, o);
+    ASSERT_TRUE(r.plan.reached) << to_string(r.status);
+    ASSERT_TRUE(w.plan.reached) << to_string(w.status);
+    EXPECT_EQ(r.plan.path.front(), shifted);
+    test::PlanningScene t = s;
+    t.start = shifted;
+    expect_reached(t, r, o);
+    ASSERT_EQ(r.plan.path.size(), w.plan.path.size());
+    const Eigen::VectorXd offset = shifted - wrapped;
+    for (size_t i = 0; i < r.plan.path.size(); ++i)
+      EXPECT_LE((r.plan.path[i] - offset - w.plan.path[i]).cwiseAbs().maxCoeff(), 1e-6) << i;
+  }
+}
+
+// issue 18 item 8: a failed run describes the path it returns: the end
+// error of its end, the clearance from a check of it; never a 0 made up.
+TEST(HybridPlanner, AFailedRunHasHonestFields) {
+  const test::PlanningScene s = test::deadlock_scene();
+  HybridOptions o;
+  o.local_first = false;
+  o.time_limit = 1e-4;
+  const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+  ASSERT_FALSE(r.plan.reached);
+  ASSERT_FALSE(r.plan.path.empty());
+  EXPECT_EQ(r.plan.path.front(), s.start);
+  KinematicsData d(s.arms);
+  compute_positions(s.arms, r.plan.path.back(), d);
+  const double end_error = (d.points.col(s.arms.num_points() - 1).head<2>() - s.goal).norm();
+  EXPECT_GT(end_error, o.local.goal_tolerance);
+  EXPECT_DOUBLE_EQ(r.plan.end_error, end_error);
+  PathCheckOptions c;
+  c.resolution = o.local.check_resolution;
+  const PathCheckResult check = check_path(s.arms, s.obstacles, r.plan.path, c);
+  if (!std::isnan(r.plan.min_clearance)) {
+    EXPECT_DOUBLE_EQ(r.plan.min_clearance, check.min_clearance);
+  }
+  EXPECT_GT(check.min_clearance, 0.0);
+  EXPECT_EQ(r.plan.steps + 1, static_cast<int>(r.plan.path.size()));
+}
+
+// issue 12 item 1 / issue 18 item 5: every phase honours the time limit. A
+// three-link arm 1e-8 rad from stretched (the local planner's steps are huge
+// there) ran past 60 s with a 5 s limit.
+TEST(HybridPlanner, EndsWithinItsTimeLimitNearASingularity) {
+  const VirtualArms arms(test::planar_arm(3, 0.4), {}, Task::planar_xy());
+  const Obstacles obstacles({Obstacle::circle({0.6, 0.6}, 0.1)});
+  Eigen::VectorXd start(3);
+  start << 0.0, 1e-8, 0.0;
+  for (const bool local_first : {true, false}) {
+    SCOPED_TRACE(local_first);
+    HybridOptions o;
+    o.local_first = local_first;
+    o.time_limit = 2.0;
+    HybridResult r;
+    const double t = seconds_of([&] { r = plan_hybrid(arms, obstacles, start, {1.1, 0.0}, o); });
+    EXPECT_LE(t, o.time_limit + 2.0) << to_string(r.status);
+    if (r.plan.reached) {
+      EXPECT_TRUE(r.plan.check.collision_free);
+    }
+  }
+}
+
+// issue 18 item 5: 1000 links with a 1 s limit took 32.7 s (the local
+// phase). One solve (a QR of a 4000 x 1000 J, seconds under ASan) is not
+// interrupted, so the promise is the limit plus the workspace and one solve:
+// measured here on the same arm, not assumed.
+TEST(HybridPlanner, EndsWithinItsTimeLimitWithAThousandLinks) {
+  const VirtualArms arms(test::planar_arm(1000, 0.002), test::paper_points(1000), Task::planar_xy());
+  const Obstacles obstacles({Obstacle::circle({1.0, 0.6}, 0.1), Obstacle::segment({1.5, -0.2}, {1.5, 0.6})});
+  const Eigen::VectorXd start = Eigen::VectorXd::Constant(1000, 0.001);
+  const Eigen::Vector2d goal(0.2, 1.6);
+  HybridOptions o;
+  o.time_limit = 1.0;
+  const double one_step = seconds_of([&] {  // the workspace, the kinematics and one solve
+    PlannerWorkspace ws(arms, obstacles, o.local);
+    compute_kinematics(arms, start, ws.now);
+    ws.weights.setOnes();
+    ws.dx_star.setConstant(1e-3);
+    ws.solver.solve(ws.now.jacobian, ws.weights, ws.dx_star, ws.dq, ws.dx);
+  });
+  HybridResult r;
+  const double t = seconds_of([&] { r = plan_hybrid(arms, obstacles, start, goal, o); });
+  EXPECT_LE(t, o.time_limit + 1.5 * one_step + 2.0) << to_string(r.status) << ", one step " << one_step << " s";
+  if (r.plan.reached) {
+    EXPECT_TRUE(r.plan.check.collision_free);
+  }
+}
+
+// The phases that this branch bounds itself (goal configurations, OMPL, the
+// shortening, the final check) end within the limit on the deadlock scene.
+TEST(HybridPlanner, EndsWithinItsTimeLimitAndSaysWhenItBound) {
+  const test::PlanningScene s = test::deadlock_scene();
+  for (const double limit : {1e-3, 0.02, 0.2}) {
+    SCOPED_TRACE(limit);
+    HybridOptions o;
+    o.local_first = false;
+    o.time_limit = limit;
+    HybridResult r;
+    const double t = seconds_of([&] { r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o); });
+    EXPECT_LE(t, limit + 2.0);
+    if (r.plan.reached) {
+      expect_reached(s, r, o);
+    } else {
+      EXPECT_TRUE(r.time_limited) << to_string(r.status);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace varm

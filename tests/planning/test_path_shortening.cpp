@@ -1,0 +1,226 @@
+// Path shortening: properties that must hold for any input path that passes
+// the final check: the result passes it too, starts and ends where the input
+// does, is never worse in the objective, and is the same for the same seed.
+
+#include "varm/planning/path_shortening.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "support/alloc_counter.hpp"
+#include "support/planning_scenes.hpp"
+#include "varm/error.hpp"
+#include "varm/planning/path_metrics.hpp"
+#include "varm/planning/planner.hpp"
+
+namespace varm {
+namespace {
+
+// Attempts, not time, end the runs of these tests (so they are repeatable).
+ShorteningOptions by_attempts(int attempts, unsigned seed = 1) {
+  ShorteningOptions o;
+  o.time_limit = 60.0;
+  o.max_attempts = attempts;
+  o.stall_gain = 0.0;
+  o.seed = seed;
+  return o;
+}
+
+void expect_valid_shortening(const VirtualArms& arms, const Obstacles& obs, const std::vector<Eigen::VectorXd>& in,
+                             const ShorteningResult& r, const ShorteningOptions& o) {
+  ASSERT_FALSE(r.path.empty());
+  EXPECT_EQ(r.path.front(), in.front());
+  EXPECT_EQ(r.path.back(), in.back());
+  EXPECT_TRUE(check_path(arms, obs, r.path, o.check).collision_free);
+  const double before = shortening_objective(arms, in, o), after = shortening_objective(arms, r.path, o);
+  EXPECT_LE(after, before + 1e-9);
+  EXPECT_NEAR(r.objective_before, before, 1e-9 * (1 + before));
+  EXPECT_NEAR(r.objective_after, after, 1e-9 * (1 + after));
+  EXPECT_LE(r.objective_after, r.objective_before);
+  ShorteningOptions trace = o;
+  trace.joint_weight = 0.0;
+  EXPECT_NEAR(r.end_length_after, shortening_objective(arms, r.path, trace), 1e-9 * (1 + after));
+  if (r.status == ShorteningStatus::Unchanged) {
+    EXPECT_EQ(r.path, in);
+  }
+}
+
+TEST(PathShortening, TheLocalPlannersPathsGetShorterAndStillPassTheCheck) {
+  for (const test::PlanningScene& s : {test::easy_scene(), test::deadlock_scene()}) {
+    const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
+    ASSERT_GE(local.path.size(), 3u);
+    ASSERT_TRUE(local.check.collision_free);  // also true for the deadlock's partial path
+    const ShorteningOptions o = by_attempts(400);
+    const ShorteningResult r = shorten_path(s.arms, s.obstacles, local.path, o);
+    EXPECT_EQ(r.status, ShorteningStatus::Shortened);
+    EXPECT_GT(r.accepted, 0);
+    EXPECT_EQ(r.attempts, 400);
+    EXPECT_LT(r.objective_after, r.objective_before);
+    expect_valid_shortening(s.arms, s.obstacles, local.path, r, o);
+    // The metric of the benchmark (end-point trace at 2 mm) goes down too.
+    EXPECT_LT(end_point_path_length(s.arms, r.path), end_point_path_length(s.arms, local.path));
+  }
+}
+
+TEST(PathShortening, ASparsePathWithLongPiecesStaysValid) {
+  // Few waypoints and long straight pieces, as a global planner returns
+  // (OMPL itself is left out: the sanitizer pass cannot run it): every 40th
+  // waypoint of the local planner's path, or denser until the check passes.
+  const test::PlanningScene s = test::easy_scene();
+  const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
+  ASSERT_TRUE(local.reached);
+  const ShorteningOptions base;
+  std::vector<Eigen::VectorXd> sparse;
+  for (size_t every = 40; every >= 2; every /= 2) {
+    sparse.clear();
+    for (size_t w = 0; w < local.path.size(); w += every) sparse.push_back(local.path[w]);
+    if (sparse.back() != local.path.back()) sparse.push_back(local.path.back());
+    if (check_path(s.arms, s.obstacles, sparse, base.check).collision_free) break;
+  }
+  ASSERT_TRUE(check_path(s.arms, s.obstacles, sparse, base.check).collision_free);
+  ASSERT_GE(sparse.size(), 3u);
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const ShorteningOptions o = by_attempts(300, seed);
+    expect_valid_shortening(s.arms, s.obstacles, sparse, shorten_path(s.arms, s.obstacles, sparse, o), o);
+  }
+}
+
+TEST(PathShortening, ZigZagsInFreeSpaceAreRemoved) {
+  // A straight joint motion with noise added to every waypoint, with an
+  // obstacle in the scene: the result is valid and shorter in the objective.
+  test::PlanningScene s = test::easy_scene();
+  s.obstacles = Obstacles({Obstacle::circle({-0.3, 1.2}, 0.2)});
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  Eigen::VectorXd goal(5);
+  goal << 0.6, 0.5, 0.2, 0.1, 0.3;
+  int shortened = 0, valid = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    std::vector<Eigen::VectorXd> path;
+    for (int w = 0; w <= 30; ++w) {
+      Eigen::VectorXd q = s.start + (goal - s.start) * (w / 30.0);
+      if (w > 0 && w < 30)
+        for (int k = 0; k < 5; ++k) q[k] += noise(rng);
+      path.push_back(q);
+    }
+    const ShorteningOptions o = by_attempts(300, static_cast<unsigned>(trial + 1));
+    if (!check_path(s.arms, s.obstacles, path, o.check).collision_free) continue;
+    ++valid;
+    const ShorteningResult r = shorten_path(s.arms, s.obstacles, path, o);
+    expect_valid_shortening(s.arms, s.obstacles, path, r, o);
+    if (r.objective_after < 0.95 * r.objective_before) ++shortened;
+  }
+  EXPECT_GE(valid, 4);
+  EXPECT_EQ(shortened, valid);
+}
+
+TEST(PathShortening, TheSameSeedGivesTheSamePath) {
+  const test::PlanningScene s = test::easy_scene();
+  const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
+  const ShorteningOptions o = by_attempts(300, 7);
+  const ShorteningResult a = shorten_path(s.arms, s.obstacles, local.path, o);
+  const ShorteningResult b = shorten_path(s.arms, s.obstacles, local.path, o);
+  EXPECT_EQ(a.path, b.path);
+  EXPECT_EQ(a.accepted, b.accepted);
+  EXPECT_EQ(a.objective_after, b.objective_after);
+}
+
+// issue 18 item 6: attempts, not time, end the shortening by default (the
+// time limit is an outer bound, none by default), so the same seed gives the
+// same path on a loaded machine; when the limit binds the status says so.
+TEST(PathShortening, TheDefaultsEndByAttemptsAndTheTimeLimitSaysWhenItBinds) {
+  const test::PlanningScene s = test::easy_scene();
+  const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
+  ASSERT_TRUE(local.reached);
+  const ShorteningOptions o;
+  EXPECT_FALSE(std::isfinite(o.time_limit));
+  const ShorteningResult a = shorten_path(s.arms, s.obstacles, local.path, o);
+  EXPECT_NE(a.status, ShorteningStatus::TimeLimit);
+  ShorteningOptions past = o;
+  past.check.deadline = std::chrono::steady_clock::now();
+  const ShorteningResult b = shorten_path(s.arms, s.obstacles, local.path, past);
+  EXPECT_EQ(b.status, ShorteningStatus::TimeLimit);
+  EXPECT_EQ(to_string(b.status), "time_limit");
+  EXPECT_EQ(b.path, local.path);
+  ShorteningOptions huge = o;
+  huge.time_limit = 1e12;  // no overflow: the same as none
+  const ShorteningResult c = shorten_path(s.arms, s.obstacles, local.path, huge);
+  EXPECT_EQ(c.path, a.path);
+}
+
+TEST(PathShortening, APathTheCheckRejectsIsReturnedAsItWas) {
+  const test::PlanningScene s = test::deadlock_scene();
+  // Straight through the wall.
+  Eigen::VectorXd through = s.start;
+  through[0] = 0.3;
+  const std::vector<Eigen::VectorXd> bad = {s.start, through, s.start};
+  ShorteningOptions o;
+  ASSERT_FALSE(check_path(s.arms, s.obstacles, bad, o.check).collision_free);
+  const ShorteningResult r = shorten_path(s.arms, s.obstacles, bad, o);
+  EXPECT_EQ(r.status, ShorteningStatus::InputRejected);
+  EXPECT_EQ(r.path, bad);
+  EXPECT_EQ(to_string(r.status), "input_rejected");
+}
+
+TEST(PathShortening, ShortPathsAndNoAttemptsLeaveThePathAlone) {
+  const test::PlanningScene s = test::easy_scene();
+  EXPECT_EQ(shorten_path(s.arms, s.obstacles, {s.start}).status, ShorteningStatus::Unchanged);
+  const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
+  const ShorteningResult r = shorten_path(s.arms, s.obstacles, local.path, by_attempts(0));
+  EXPECT_EQ(r.status, ShorteningStatus::Unchanged);
+  EXPECT_EQ(r.path, local.path);
+  EXPECT_EQ(r.attempts, 0);
+}
+
+TEST(PathShortening, BadInputNamesTheField) {
+  const test::PlanningScene s = test::easy_scene();
+  const std::vector<Eigen::VectorXd> path = {s.start, s.start};
+  auto field = [&](ShorteningOptions o, const std::vector<Eigen::VectorXd>& p) {
+    try {
+      shorten_path(s.arms, s.obstacles, p, o);
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("no error");
+  };
+  ShorteningOptions o;
+  o.time_limit = 0.0;
+  EXPECT_EQ(field(o, path), "shortening.time_limit");
+  o = {};
+  o.joint_weight = -1.0;
+  EXPECT_EQ(field(o, path), "shortening.joint_weight");
+  o = {};
+  o.spacing = NAN;
+  EXPECT_EQ(field(o, path), "shortening.spacing");
+  o = {};
+  o.stall_attempts = 0;
+  EXPECT_EQ(field(o, path), "shortening.stall_attempts");
+  EXPECT_EQ(field({}, {s.start, Eigen::VectorXd::Zero(3)}), "path[2]");
+}
+
+TEST(PathShortening, PieceChecksAndTracesAllocateNothing) {
+  if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable";
+  const test::PlanningScene s = test::easy_scene();
+  const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
+  KinematicsData d(s.arms);
+  TraceWorkspace trace(s.arms);
+  Eigen::VectorXd q(5);
+  const PathCheckOptions c;
+  size_t allocations = 0;
+  double sum = 0.0;
+  for (size_t w = 0; w + 1 < local.path.size(); ++w) {
+    test::AllocationCounter count;
+    const double ca = configuration_clearance(s.arms, s.obstacles, local.path[w], c, d);
+    sum += check_piece(s.arms, s.obstacles, local.path[w], local.path[w + 1], ca, c, true, d, q).checks;
+    sum += end_point_piece_length(s.arms, local.path[w], local.path[w + 1], 0.002, trace);
+    allocations += count.count();
+  }
+  EXPECT_GT(sum, 0.0);
+  EXPECT_EQ(allocations, 0u);
+}
+
+}  // namespace
+}  // namespace varm

@@ -1,0 +1,382 @@
+// The planner of Steps 1-5: the paper's Fig. 6 scenes reach the goal with
+// positive clearance, the deadlock scene says so within its bound, the rules of
+// Steps 1-3 hold, and a step allocates nothing.
+
+#include "varm/planning/planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "support/alloc_counter.hpp"
+#include "support/sample_arms.hpp"
+#include "varm/error.hpp"
+#include "varm/io/obstacles_io.hpp"
+#include "varm/io/planner_io.hpp"
+#include "varm/io/scenario.hpp"
+
+namespace varm {
+namespace {
+
+struct Loaded {
+  io::Scenario scenario;
+  Obstacles obstacles;
+  PlannerOptions options;
+};
+
+Loaded load(const std::string& name) {
+  io::Scenario s = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  Obstacles obs = io::read_obstacles(s.obstacles);
+  PlannerOptions o = io::read_planner_options(s.planner);
+  return {std::move(s), std::move(obs), o};
+}
+
+PlanResult run(const Loaded& l) {
+  return plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, l.options);
+}
+
+class ReachingScenario : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ReachingScenario, ReachesTheGoalWithPositiveClearance) {
+  const Loaded l = load(GetParam());
+  const PlanResult r = run(l);
+  EXPECT_EQ(r.status, PlanStatus::Reached) << to_string(r.status);
+  EXPECT_TRUE(r.reached);
+  EXPECT_LE(r.end_error, l.options.goal_tolerance);
+  EXPECT_GT(r.min_clearance, 0.0);
+  EXPECT_TRUE(r.check.collision_free);
+  ASSERT_EQ(r.path.size(), static_cast<size_t>(r.steps) + 1);
+  EXPECT_TRUE(r.path.front().isApprox(l.scenario.start));
+  // The end of the path is at the goal.
+  KinematicsData d(l.scenario.arms);
+  compute_positions(l.scenario.arms, r.path.back(), d);
+  EXPECT_NEAR((d.points.col(d.points.cols() - 1).head<2>() - l.scenario.goal).norm(), r.end_error, 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, ReachingScenario,
+                         ::testing::Values("fig6a", "fig6b", "self_collision", "wall_gap",
+                                           "concave", "arm10", "arm20"));
+
+TEST(Planner, Fig6aTheArmBendsAroundTheLowerObstacle) {
+  // Without obstacle avoidance the straight pull of the end-point runs the arm into the circles.
+  Loaded l = load("fig6a");
+  const PlanResult with = run(l);
+  ASSERT_TRUE(with.reached);
+  l.options.search_radius = 1e-6;  // nothing is ever near: only the goal pulls
+  l.options.max_reweights = 0;
+  l.options.max_halvings = 0;
+  l.options.margin = 0.0;
+  const PlanResult without = run(l);
+  EXPECT_FALSE(without.reached) << to_string(without.status);
+}
+
+TEST(Planner, DeadlockSceneEndsWithDeadlockWithinItsBound) {
+  const Loaded l = load("deadlock");
+  const PlanResult r = run(l);
+  EXPECT_EQ(r.status, PlanStatus::Deadlock) << to_string(r.status);
+  EXPECT_FALSE(r.reached);
+  EXPECT_LT(r.steps, l.options.max_steps);
+  EXPECT_TRUE(r.check.collision_free);  // stuck, but never in collision
+  EXPECT_GT(r.end_error, l.options.goal_tolerance);
+}
+
+TEST(Planner, StepLimitAndStartInCollisionAreStatuses) {
+  Loaded l = load("fig6a");
+  l.options.max_steps = 3;
+  const PlanResult r = run(l);
+  EXPECT_EQ(r.status, PlanStatus::StepLimit);
+  EXPECT_EQ(r.steps, 3);
+  l.options.max_steps = 1000;
+  const Obstacles on_arm({Obstacle::circle({0.38, 0.12}, 0.05)});
+  const PlanResult c = plan(l.scenario.arms, on_arm, l.scenario.start, l.scenario.goal, l.options);
+  EXPECT_EQ(c.status, PlanStatus::StartInCollision);
+  EXPECT_EQ(c.steps, 0);
+  EXPECT_FALSE(c.reached);
+}
+
+TEST(Planner, GoalInsideAnObstacleIsNeverReachedAndNeverHit) {
+  Loaded l = load("fig6a");
+  const Obstacles obs({Obstacle::circle(l.scenario.goal, 0.1)});
+  const PlanResult r = plan(l.scenario.arms, obs, l.scenario.start, l.scenario.goal, l.options);
+  EXPECT_FALSE(r.reached);
+  EXPECT_TRUE(r.status == PlanStatus::Deadlock || r.status == PlanStatus::Collision) << to_string(r.status);
+  EXPECT_TRUE(r.check.collision_free);
+  EXPECT_GT(r.min_clearance, 0.0);
+}
+
+TEST(Planner, StepsOneToThreeFollowEquations18To21) {
+  const Loaded l = load("fig6a");
+  const VirtualArms& arms = l.scenario.arms;
+  const PlannerOptions& o = l.options;
+  PlannerWorkspace ws(arms, l.obstacles, o);
+  // A configuration where some points are near the lower circle.
+  const int n = arms.num_points();
+  Eigen::VectorXd q = l.scenario.start;
+  auto any_near = [&] {
+    for (int i = 0; i < n - 1; ++i)
+      if (ws.neighbour_count[static_cast<size_t>(i)] > 0) return true;
+    return false;
+  };
+  for (int s = 0; s < 200 && !any_near(); ++s) planner_step(arms, l.obstacles, l.scenario.goal, o, ws, q);
+  compute_kinematics(arms, q, ws.now);
+  int near = 0;
+  for (int i = 0; i < n; ++i) {
+    plan_point_motion(arms, l.obstacles, l.scenario.goal, o, ws, i);
+    const int count = ws.neighbour_count[static_cast<size_t>(i)];
+    const Eigen::Vector2d p = ws.now.points.col(i).head<2>();
+    const Eigen::Vector2d dx = ws.dx_star.segment<2>(2 * i);
+    const double f = o.step * arms.arc_length(i) / arms.arc_length(n - 1);
+    const double dg = (l.scenario.goal - p).norm();
+    const double w = ws.weights[2 * i];
+    EXPECT_EQ(ws.weights[2 * i + 1], w);
+    EXPECT_LE(dx.norm(), f + 1e-15);  // eq. (19): delta <= f(i)
+    double nearest = INFINITY;
+    Eigen::Vector2d avoid = Eigen::Vector2d::Zero();
+    for (int k = 0; k < count; ++k) {
+      const Neighbour& nb = ws.neighbour(i, k);
+      EXPECT_LT(nb.distance, o.search_radius);
+      EXPECT_NEAR((p - nb.closest).norm(), nb.distance, 1e-9);
+      // The arm's own links count only when the point is neither on nor next to them.
+      if (nb.obstacle < 0) {
+        EXPECT_GT(std::abs(nb.link - arms.point(i).link0), 1);
+      }
+      nearest = std::min(nearest, nb.distance);
+      avoid += nb.away / nb.distance;
+    }
+    const double u = o.weight_unit;
+    if (i < n - 1) {
+      if (count == 0) {
+        EXPECT_EQ(w, 1.0);  // nothing near: weight 1, hold still
+        EXPECT_EQ(dx.norm(), 0.0);
+      } else {
+        ++near;
+        EXPECT_NEAR(w, o.k_o / std::pow(nearest / u, 2), 1e-9 * w);  // eq. (20)
+        EXPECT_LE(dx.norm(), nearest + 1e-15);
+        EXPECT_GT(dx.dot(avoid), 0.0);  // away from what is near
+      }
+    } else {
+      const double kg = o.k_g / (dg / u);
+      EXPECT_NEAR(w, (count ? o.k_o / std::pow(nearest / u, 2) : 0.0) + kg, 1e-9 * w);  // eq. (21)
+      EXPECT_GT(dx.dot(l.scenario.goal - p), 0.0);  // toward the goal
+      EXPECT_LE(dx.norm(), dg + 1e-15);
+    }
+  }
+  EXPECT_GT(near, 0);  // the configuration does exercise eq. (20)
+}
+
+TEST(Planner, SelfCollisionRuleFindsTheArmsOwnLinks) {
+  const Loaded l = load("self_collision");
+  PlannerWorkspace ws(l.scenario.arms, l.obstacles, l.options);
+  // Along the plan, points find the arm's own links within their areas.
+  Eigen::VectorXd q = l.scenario.start;
+  int self = 0;
+  for (int s = 0; s < 100 && self == 0; ++s) {
+    planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q);
+    for (int i = 0; i < l.scenario.arms.num_points(); ++i)
+      for (int k = 0; k < ws.neighbour_count[static_cast<size_t>(i)]; ++k) self += ws.neighbour(i, k).link >= 0;
+  }
+  EXPECT_GT(self, 0);
+  PlannerOptions off = l.options;
+  off.self_collision = false;
+  PlannerWorkspace ws2(l.scenario.arms, l.obstacles, off);
+  compute_kinematics(l.scenario.arms, l.scenario.start, ws2.now);
+  for (int i = 0; i < l.scenario.arms.num_points(); ++i) {
+    plan_point_motion(l.scenario.arms, l.obstacles, l.scenario.goal, off, ws2, i);
+    EXPECT_EQ(ws2.neighbour_count[static_cast<size_t>(i)], 0);
+  }
+}
+
+TEST(Planner, StepFiveAloneKeepsEveryAcceptedStepOutOfCollision) {
+  // Searched areas too small to see anything: only Step 5 stands between the arm and the circles.
+  Loaded l = load("fig6a");
+  l.options.search_radius = 1e-6;
+  PlannerWorkspace ws(l.scenario.arms, l.obstacles, l.options);
+  Eigen::VectorXd q = l.scenario.start;
+  KinematicsData d(l.scenario.arms);
+  int retried = 0;
+  for (int s = 0; s < 200; ++s) {
+    const StepResult r = planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q);
+    if (r.status != StepStatus::Moved) break;
+    retried += r.reweights + r.halvings;
+    compute_positions(l.scenario.arms, q, d);
+    EXPECT_FALSE(in_collision(l.scenario.arms, l.obstacles, d));
+    EXPECT_NEAR(clearance(l.scenario.arms, l.obstacles, d), r.clearance, 1e-12);
+  }
+  EXPECT_GT(retried, 0);  // Step 5 did re-weight or halve
+}
+
+TEST(Planner, StepAllocatesNothing) {
+  if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable";
+  const Loaded l = load("fig6a");
+  PlannerWorkspace ws(l.scenario.arms, l.obstacles, l.options);
+  Eigen::VectorXd q = l.scenario.start;
+  planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q);
+  size_t allocations = 0;
+  int moved = 0;
+  for (int s = 0; s < 60; ++s) {
+    test::AllocationCounter count;
+    const StepResult r = planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q);
+    allocations += count.count();
+    moved += r.status == StepStatus::Moved;
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_GT(moved, 30);
+}
+
+TEST(Planner, RejectsNonPlanarTasksAndBadOptions) {
+  const VirtualArms xyphi(test::paper_arm(), test::paper_points(), Task::planar_xyphi());
+  try {
+    PlannerWorkspace ws(xyphi, Obstacles(), PlannerOptions{});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "task");
+  }
+  const VirtualArms xy(test::paper_arm(), test::paper_points(), Task::planar_xy());
+  PlannerOptions bad;
+  bad.k_i = 1.0;
+  try {
+    plan(xy, Obstacles(), Eigen::VectorXd::Zero(5), Eigen::Vector2d(1, 1), bad);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "planner.k_i");
+  }
+  EXPECT_THROW(plan(xy, Obstacles(), Eigen::VectorXd::Zero(4), Eigen::Vector2d(1, 1)), InputError);
+}
+
+TEST(Planner, StatusNames) {
+  EXPECT_EQ(to_string(PlanStatus::Reached), "reached");
+  EXPECT_EQ(to_string(PlanStatus::Deadlock), "deadlock");
+  EXPECT_EQ(to_string(PlanStatus::PathInCollision), "path_in_collision");
+  EXPECT_EQ(to_string(StepStatus::Blocked), "blocked");
+}
+
+// The arm of issue 12 item 1: three links of 0.4 m, no virtual points, goal
+// [1.1, 0], a disc at (0.6, 0.6); started nearly straight, J is nearly singular.
+struct NearSingular {
+  VirtualArms arms{test::planar_arm(3, 0.4), {}, Task::planar_xy()};
+  Obstacles obstacles{{Obstacle::circle({0.6, 0.6}, 0.1)}};
+  Eigen::Vector2d goal{1.1, 0.0};
+  Eigen::VectorXd start(double bend) const { return Eigen::Vector3d(0.0, bend, 0.0); }
+};
+
+TEST(Planner, AStepNeverExceedsMaxJointStep) {
+  const NearSingular scene;
+  PlannerOptions o;
+  for (const double bend : {1e-6, 1e-8, 1e-3}) {
+    PlannerWorkspace ws(scene.arms, scene.obstacles, o);
+    Eigen::VectorXd q = scene.start(bend);
+    for (int k = 0; k < 40; ++k) {
+      const Eigen::VectorXd before = q;
+      const StepResult r = planner_step(scene.arms, scene.obstacles, scene.goal, o, ws, q);
+      if (r.status != StepStatus::Moved) break;
+      // Issue 12: at a bend of 1e-6 the first step was |dq| = 6e4 rad.
+      EXPECT_LE((q - before).cwiseAbs().maxCoeff(), o.max_joint_step * (1 + 1e-12)) << "bend " << bend;
+    }
+  }
+  // A smaller bound holds on an ordinary scene too, and the plan still ends within its step limit.
+  const Loaded l = load("fig6a");
+  PlannerOptions small = l.options;
+  small.max_joint_step = 0.01;
+  const PlanResult r = plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, small);
+  ASSERT_GT(r.path.size(), 1u);
+  for (size_t w = 0; w + 1 < r.path.size(); ++w)
+    EXPECT_LE((r.path[w + 1] - r.path[w]).cwiseAbs().maxCoeff(), 0.01 * (1 + 1e-12));
+  EXPECT_LE(r.steps, small.max_steps);
+}
+
+TEST(Planner, NearASingularityThePlanIsQuickAndHonest) {
+  // Issue 12: from a bend of 1e-8 rad the plan took about a minute (the final
+  // check sampled a step of millions of radians).
+  const NearSingular scene;
+  PlannerOptions o;
+  o.time_limit = 5.0;
+  const PlanResult r = plan(scene.arms, scene.obstacles, scene.start(1e-8), scene.goal, o);
+  EXPECT_LT(r.time_ms, 1000 * (o.time_limit + 2.0));
+  EXPECT_LT(r.check.checks, 100000);
+  if (r.reached) {
+    PathCheckOptions c;
+    EXPECT_TRUE(check_path(scene.arms, scene.obstacles, r.path, c).collision_free);
+  }
+}
+
+TEST(Planner, TheTimeLimitEndsThePlanWhichIsThenNotReached) {
+  const Loaded l = load("arm20");
+  PlannerOptions o = l.options;
+  o.time_limit = 1e-9;  // over before the first step
+  const PlanResult r = plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o);
+  EXPECT_EQ(r.status, PlanStatus::TimeLimit);
+  EXPECT_FALSE(r.reached);
+  EXPECT_EQ(r.path.size(), static_cast<size_t>(r.steps) + 1);
+  EXPECT_LT(r.time_ms, 1000 * (o.time_limit + 2.0));
+  EXPECT_EQ(to_string(PlanStatus::TimeLimit), "time_limit");
+  // Huge and infinite limits are no limit (no overflow of the clock's ticks).
+  for (const double big : {1e12, 1e300, std::numeric_limits<double>::infinity()}) {
+    o.time_limit = big;
+    EXPECT_EQ(plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o).status,
+              run(l).status);
+  }
+  // Not a limit: zero, negative, NaN.
+  for (const double bad : {0.0, -1.0, std::nan("")}) {
+    o.time_limit = bad;
+    try {
+      plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o);
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "planner.time_limit");
+    }
+  }
+}
+
+TEST(Planner, RefusesACheckResolutionBelowWhatTheArmAllows) {
+  // Issue 18: 1e-17 m on a 1 m link looped forever in the final check.
+  const VirtualArms arms(test::planar_arm(1, 1.0), {}, Task::planar_xy());
+  const Obstacles obs({Obstacle::circle({0.5, 0.5}, 1e-6)});
+  PlannerOptions o;
+  o.check_resolution = 1e-17;
+  try {
+    plan(arms, obs, Eigen::VectorXd::Zero(1), Eigen::Vector2d(0.0, 1.0), o);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "planner.check_resolution");
+    EXPECT_NE(std::string(e.what()).find("at least"), std::string::npos) << e.what();
+  }
+  o.check_resolution = min_check_resolution(arms);  // the smallest allowed plans, and ends
+  o.time_limit = 5.0;
+  const PlanResult r = plan(arms, obs, Eigen::VectorXd::Zero(1), Eigen::Vector2d(0.0, 1.0), o);
+  EXPECT_LT(r.time_ms, 1000 * (o.time_limit + 2.0));
+  o.max_joint_step = 0.0;
+  EXPECT_THROW(plan(arms, obs, Eigen::VectorXd::Zero(1), Eigen::Vector2d(0.0, 1.0), o), InputError);
+}
+
+TEST(Planner, AStepPastTheDeadlineStartsNoFurtherSolve) {
+  // The scene of the Step 5 test above: find a step that re-weights, then
+  // take it again with the workspace's deadline passed.
+  Loaded l = load("fig6a");
+  l.options.search_radius = 1e-6;
+  PlannerWorkspace ws(l.scenario.arms, l.obstacles, l.options);
+  Eigen::VectorXd q = l.scenario.start;
+  bool found = false;
+  for (int s = 0; s < 200 && !found; ++s) {
+    const Eigen::VectorXd before = q;
+    const StepResult r = planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q);
+    if (r.status != StepStatus::Moved) break;
+    if (r.reweights > 0) {
+      found = true;
+      q = before;
+    }
+  }
+  ASSERT_TRUE(found);
+  const Eigen::VectorXd before = q;
+  ws.deadline = std::chrono::steady_clock::now();
+  const StepResult late = planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q);
+  EXPECT_EQ(late.status, StepStatus::TimeLimit);
+  EXPECT_EQ(to_string(late.status), "time_limit");
+  EXPECT_EQ(q, before);  // not moved
+  ws.deadline = std::chrono::steady_clock::time_point::max();
+  EXPECT_EQ(planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q).status, StepStatus::Moved);
+}
+
+}  // namespace
+}  // namespace varm
