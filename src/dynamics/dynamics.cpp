@@ -1,27 +1,34 @@
 #include "varm/dynamics/dynamics.hpp"
 
 #include <cassert>
+#include <cmath>
 
 #include <Eigen/Geometry>
 
 namespace varm {
 namespace {
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& p) {
+Eigen::Matrix3d dyn_skew(const Eigen::Vector3d& p) {
   Eigen::Matrix3d s;
   s << 0, -p.z(), p.y(), p.z(), 0, -p.x(), -p.y(), p.x(), 0;
   return s;
 }
 
-// Pose of F_k in its parent's frame (link k-1's F_{k-1}, or the world for k = 0).
-Eigen::Isometry3d joint_pose(const Chain& chain, int k, double q) {
-  const LinkSpec& l = chain.link(k);
+// Pose of F_k at q_k = 0 in its parent's frame (link k-1's F_{k-1}, or the world for k = 0):
+// E_{k-1} * origin_k, with E_{k-1} = F_{k-1} * Tx(length_{k-1}).
+Eigen::Isometry3d dyn_rest_pose(const Chain& chain, int k) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   if (k == 0)
     t = chain.base();
   else
     t.translation().x() = chain.link(k - 1).length;
-  t = t * l.origin;
+  return t * chain.link(k).origin;
+}
+
+// Pose of F_k in its parent's frame for the joint value q.
+Eigen::Isometry3d dyn_joint_pose(const Chain& chain, int k, double q) {
+  const LinkSpec& l = chain.link(k);
+  Eigen::Isometry3d t = dyn_rest_pose(chain, k);
   if (l.joint == JointType::Revolute)
     t.linear() = t.linear() * Eigen::AngleAxisd(q, l.axis).toRotationMatrix();
   else
@@ -29,14 +36,60 @@ Eigen::Isometry3d joint_pose(const Chain& chain, int k, double q) {
   return t;
 }
 
+// Motion transform from the parent to F_k at (R, p): [E w; E (v - p x w)], E = R^T.
+inline Vector6d dyn_motion_to_child(const Eigen::Matrix3d& r, const Eigen::Vector3d& p,
+                                    const Vector6d& m) {
+  Vector6d out;
+  const Eigen::Vector3d w = m.head<3>();
+  const Eigen::Vector3d v = m.tail<3>() - p.cross(w);
+  out.head<3>().noalias() = r.transpose() * w;
+  out.tail<3>().noalias() = r.transpose() * v;
+  return out;
+}
+
+// Force transform from F_k at (R, p) to the parent (the transpose of the motion
+// transform): [R n + p x (R f); R f].
+inline Vector6d dyn_force_to_parent(const Eigen::Matrix3d& r, const Eigen::Vector3d& p,
+                                    const Vector6d& f) {
+  Vector6d out;
+  out.tail<3>().noalias() = r * f.tail<3>();
+  out.head<3>().noalias() = r * f.head<3>();
+  out.head<3>() += p.cross(Eigen::Vector3d(out.tail<3>()));
+  return out;
+}
+
+// Spatial inertia times a motion: [I w + h x v; m v - h x w].
+inline Vector6d dyn_apply_inertia(const BodyInertia& b, const Vector6d& m) {
+  Vector6d out;
+  const Eigen::Vector3d w = m.head<3>(), v = m.tail<3>();
+  out.head<3>().noalias() = b.rotational * w;
+  out.head<3>() += b.h.cross(v);
+  out.tail<3>() = b.mass * v - b.h.cross(w);
+  return out;
+}
+
+// Adds a body's inertia given in F_k at (R, p) to one given in the parent's frame:
+// m' = m, h' = R h + m p, I' = R I R^T - [p]x [R h]x - [R h + m p]x [p]x.
+void dyn_add_inertia_to_parent(const Eigen::Matrix3d& r, const Eigen::Vector3d& p,
+                               const BodyInertia& child, BodyInertia& parent) {
+  const Eigen::Vector3d hr = r * child.h;
+  const Eigen::Vector3d hp = hr + child.mass * p;
+  const Eigen::Matrix3d ps = dyn_skew(p);
+  parent.mass += child.mass;
+  parent.h += hp;
+  parent.rotational.noalias() += r * child.rotational * r.transpose();
+  parent.rotational.noalias() -= ps * dyn_skew(hr);
+  parent.rotational.noalias() -= dyn_skew(hp) * ps;
+}
+
 // Motion cross product v x m and force cross product v x* f.
-Vector6d cross_motion(const Vector6d& v, const Vector6d& m) {
+inline Vector6d dyn_cross_motion(const Vector6d& v, const Vector6d& m) {
   Vector6d out;
   out.head<3>() = v.head<3>().cross(m.head<3>());
   out.tail<3>() = v.head<3>().cross(m.tail<3>()) + v.tail<3>().cross(m.head<3>());
   return out;
 }
-Vector6d cross_force(const Vector6d& v, const Vector6d& f) {
+inline Vector6d dyn_cross_force(const Vector6d& v, const Vector6d& f) {
   Vector6d out;
   out.head<3>() = v.head<3>().cross(f.head<3>()) + v.tail<3>().cross(f.tail<3>());
   out.tail<3>() = v.head<3>().cross(f.tail<3>());
@@ -46,8 +99,12 @@ Vector6d cross_force(const Vector6d& v, const Vector6d& f) {
 }  // namespace
 
 DynamicsData::DynamicsData(const Chain& chain)
-    : x(static_cast<size_t>(chain.dof())),
+    : origin_rotation(static_cast<size_t>(chain.dof())),
+      origin_position(static_cast<size_t>(chain.dof())),
+      about_z(static_cast<size_t>(chain.dof()), 0),
       inertia(static_cast<size_t>(chain.dof())),
+      rotation(static_cast<size_t>(chain.dof())),
+      position(static_cast<size_t>(chain.dof())),
       composite(static_cast<size_t>(chain.dof())),
       axis(static_cast<size_t>(chain.dof())),
       v(static_cast<size_t>(chain.dof())),
@@ -60,11 +117,18 @@ DynamicsData::DynamicsData(const Chain& chain)
   for (int k = 0; k < chain.dof(); ++k) {
     const LinkSpec& l = chain.link(k);
     const size_t i = static_cast<size_t>(k);
-    // Spatial inertia at F_k's origin of a body with mass m, centre of mass c
-    // and rotational inertia I_c about c: [I_c - m [c]x [c]x, m [c]x; -m [c]x, m 1].
-    const Eigen::Matrix3d c = skew(l.com);
-    inertia[i] << l.inertia - l.mass * c * c, l.mass * c, -l.mass * c,
-        l.mass * Eigen::Matrix3d::Identity();
+    const Eigen::Isometry3d rest = dyn_rest_pose(chain, k);
+    origin_rotation[i] = rest.linear();
+    origin_position[i] = rest.translation();
+    about_z[i] = l.joint == JointType::Revolute && l.axis.x() == 0.0 && l.axis.y() == 0.0;
+    rotation[i] = origin_rotation[i];
+    position[i] = origin_position[i];
+    // A body with mass m, centre of mass c and rotational inertia I_c about c
+    // has, about F_k's origin, h = m c and I = I_c - m [c]x [c]x.
+    const Eigen::Matrix3d c = dyn_skew(l.com);
+    inertia[i].mass = l.mass;
+    inertia[i].h = l.mass * l.com;
+    inertia[i].rotational = l.inertia - l.mass * c * c;
     axis[i].setZero();
     if (l.joint == JointType::Revolute)
       axis[i].head<3>() = l.axis;
@@ -77,11 +141,21 @@ void update_transforms(const Chain& chain, const Eigen::Ref<const Eigen::VectorX
                        DynamicsData& data) {
   assert(q.size() == chain.dof());
   for (int k = 0; k < chain.dof(); ++k) {
-    const Eigen::Isometry3d t = joint_pose(chain, k, q[k]);
-    const Eigen::Matrix3d rt = t.linear().transpose();
-    // Child from parent: [R^T, 0; -R^T [p]x, R^T] for F_k at (R, p) in the parent.
-    Matrix6d& x = data.x[static_cast<size_t>(k)];
-    x << rt, Eigen::Matrix3d::Zero(), -rt * skew(t.translation()), rt;
+    const LinkSpec& l = chain.link(k);
+    const size_t i = static_cast<size_t>(k);
+    const Eigen::Matrix3d& r0 = data.origin_rotation[i];
+    Eigen::Matrix3d& r = data.rotation[i];
+    if (l.joint == JointType::Prismatic) {
+      data.position[i] = data.origin_position[i] + r0 * (q[k] * l.axis);
+    } else if (data.about_z[i]) {
+      // r0 * Rz(+-q): the third column stays.
+      const double angle = l.axis.z() * q[k];
+      const double c = std::cos(angle), s = std::sin(angle);
+      r.col(0) = c * r0.col(0) + s * r0.col(1);
+      r.col(1) = c * r0.col(1) - s * r0.col(0);
+    } else {
+      r.noalias() = r0 * Eigen::AngleAxisd(q[k], l.axis).toRotationMatrix();
+    }
   }
 }
 
@@ -98,14 +172,14 @@ void inverse_dynamics(const Chain& chain, DynamicsData& data,
   a_parent << Eigen::Vector3d::Zero(), -gravity;
   for (int k = 0; k < m; ++k) {
     const size_t i = static_cast<size_t>(k);
+    const Eigen::Matrix3d& r = data.rotation[i];
+    const Eigen::Vector3d& p = data.position[i];
     const Vector6d vj = data.axis[i] * qd[k];
-    data.v[i].noalias() = data.x[i] * v_parent;
-    data.v[i] += vj;
-    data.a[i].noalias() = data.x[i] * a_parent;
-    data.a[i] += data.axis[i] * qdd[k] + cross_motion(data.v[i], vj);
-    const Vector6d h = data.inertia[i] * data.v[i];
-    data.f[i].noalias() = data.inertia[i] * data.a[i];
-    data.f[i] += cross_force(data.v[i], h);
+    data.v[i] = dyn_motion_to_child(r, p, v_parent) + vj;
+    data.a[i] = dyn_motion_to_child(r, p, a_parent) + data.axis[i] * qdd[k] +
+                dyn_cross_motion(data.v[i], vj);
+    const Vector6d h = dyn_apply_inertia(data.inertia[i], data.v[i]);
+    data.f[i] = dyn_apply_inertia(data.inertia[i], data.a[i]) + dyn_cross_force(data.v[i], h);
     v_parent = data.v[i];
     a_parent = data.a[i];
   }
@@ -113,7 +187,7 @@ void inverse_dynamics(const Chain& chain, DynamicsData& data,
   for (int k = m - 1; k >= 0; --k) {
     const size_t i = static_cast<size_t>(k);
     tau[k] = data.axis[i].dot(data.f[i]);
-    if (k > 0) data.f[i - 1].noalias() += data.x[i].transpose() * data.f[i];
+    if (k > 0) data.f[i - 1] += dyn_force_to_parent(data.rotation[i], data.position[i], data.f[i]);
   }
 }
 
@@ -124,17 +198,18 @@ void mass_matrix(const Chain& chain, DynamicsData& data, const Eigen::Ref<const 
     const size_t i = static_cast<size_t>(k);
     data.composite[i] = data.inertia[i];
     if (k + 1 < m)
-      data.composite[i].noalias() +=
-          data.x[i + 1].transpose() * data.composite[i + 1] * data.x[i + 1];
+      dyn_add_inertia_to_parent(data.rotation[i + 1], data.position[i + 1], data.composite[i + 1],
+                                data.composite[i]);
   }
   Eigen::MatrixXd& M = data.mass_matrix;
   for (int k = 0; k < m; ++k) {
     const size_t i = static_cast<size_t>(k);
-    Vector6d f = data.composite[i] * data.axis[i];
+    Vector6d f = dyn_apply_inertia(data.composite[i], data.axis[i]);
     M(k, k) = data.axis[i].dot(f);
     for (int j = k; j > 0; --j) {
-      f = data.x[static_cast<size_t>(j)].transpose() * f;
-      M(k, j - 1) = M(j - 1, k) = data.axis[static_cast<size_t>(j - 1)].dot(f);
+      const size_t ji = static_cast<size_t>(j);
+      f = dyn_force_to_parent(data.rotation[ji], data.position[ji], f);
+      M(k, j - 1) = M(j - 1, k) = data.axis[ji - 1].dot(f);
     }
   }
 }
@@ -177,7 +252,7 @@ double potential_energy(const Chain& chain, const Eigen::Ref<const Eigen::Vector
   Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
   double energy = 0;
   for (int k = 0; k < chain.dof(); ++k) {
-    frame = frame * joint_pose(chain, k, q[k]);
+    frame = frame * dyn_joint_pose(chain, k, q[k]);
     energy -= chain.link(k).mass * gravity.dot(frame * chain.link(k).com);
   }
   return energy;

@@ -7,6 +7,9 @@
 //
 // Spatial vectors (Featherstone) in link coordinates: a motion [w; v] of link k
 // is expressed in F_k at F_k's origin (chain.hpp), a force [n; f] likewise.
+// Transforms are kept as a rotation and a translation and inertias as
+// (m, h, I), never as 6x6 matrices. The tip transform carries no mass and
+// does not enter the dynamics; zero-length links are ordinary links.
 
 #include <vector>
 
@@ -21,24 +24,44 @@ namespace varm {
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
-/// Workspace of the dynamics algorithms, sized once from the chain.
+/// A rigid body's inertia about a frame's origin, in that frame: mass m, first
+/// moment h = m c (c the centre of mass) and rotational inertia
+/// I = I_c - m [c]x [c]x about the origin. As a 6x6 spatial inertia it is
+/// [I, [h]x; -[h]x, m 1] (Featherstone), applied here without forming it.
+struct BodyInertia {
+  double mass = 0.0;
+  Eigen::Vector3d h = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotational = Eigen::Matrix3d::Zero();
+};
+
+/// Workspace of the dynamics algorithms, sized once from the chain; it holds
+/// the chain's constants in the form the algorithms use, so it belongs to the
+/// chain it was made from.
 struct DynamicsData {
   explicit DynamicsData(const Chain& chain);
 
   template <typename T>
   using Aligned = std::vector<T, Eigen::aligned_allocator<T>>;
-  Aligned<Matrix6d> x;        ///< motion transform from link k-1's frame (world for k = 1) to F_k
-  Aligned<Matrix6d> inertia;  ///< spatial inertia of link k at F_k's origin, constant
-  Aligned<Matrix6d> composite;  ///< CRBA: inertia of links k..m at F_k
-  Aligned<Vector6d> axis;     ///< motion subspace S_k of joint k in F_k, constant
-  Aligned<Vector6d> v, a, f;  ///< RNEA: velocity, acceleration, force of link k
+  // Constants of link k: F_k at q_k = 0 in its parent's frame (link k-1's F_{k-1},
+  // the world for k = 1) is (origin_rotation, origin_position).
+  Aligned<Eigen::Matrix3d> origin_rotation;
+  Aligned<Eigen::Vector3d> origin_position;
+  std::vector<char> about_z;          ///< revolute about F_k's z (the rotation is cheaper)
+  Aligned<BodyInertia> inertia;       ///< link k's inertia at F_k's origin
+  // After update_transforms: F_k in its parent's frame is (rotation, position);
+  // a motion [w; v] in the parent becomes [E w; E (v - p x w)] in F_k, E = R^T.
+  Aligned<Eigen::Matrix3d> rotation;  ///< R_k
+  Aligned<Eigen::Vector3d> position;  ///< p_k
+  Aligned<BodyInertia> composite;     ///< CRBA: inertia of links k..m at F_k
+  Aligned<Vector6d> axis;             ///< motion subspace S_k of joint k in F_k, constant
+  Aligned<Vector6d> v, a, f;          ///< RNEA: velocity, acceleration, force of link k
   Eigen::MatrixXd mass_matrix;   ///< m x m, M(q), after mass_matrix()
   Eigen::VectorXd bias;          ///< m, C(q, qd) qd + g(q), after forward_dynamics()
   Eigen::VectorXd zeros;         ///< m zeros
   Eigen::LLT<Eigen::MatrixXd> llt;  ///< of the mass matrix
 };
 
-/// Fills data.x for the joint values q (m entries).
+/// Fills data.rotation and data.position for the joint values q (m entries).
 void update_transforms(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
                        DynamicsData& data);
 
