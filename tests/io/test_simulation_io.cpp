@@ -15,11 +15,7 @@
 namespace varm {
 namespace {
 
-// scenarios/ next to this file's folder (CMake compiles it by its absolute path).
-const std::string kScenarios = [] {
-  const std::string file = __FILE__;
-  return file.substr(0, file.find_last_of('/')) + "/../scenarios/";
-}();
+const std::string kScenarios = std::string(VARM_SOURCE_DIR) + "/scenarios/";
 
 struct SimulationRun {
   io::Scenario scenario;
