@@ -65,6 +65,7 @@ void check_start_and_goal(const Scenario& scenario, const Obstacles& obstacles, 
     if (chain.link(k).joint == JointType::Prismatic) return;
     reach += chain.link(k).length + chain.link(k).origin.translation().norm();
   }
+  reach += chain.tip().translation().norm();
   const double d = (scenario.goal - chain.base().translation().head<2>()).norm();
   // Reached within the goal tolerance: a goal at full stretch lies beyond the
   // reach by rounding, and one up to the tolerance beyond it can be reached.

@@ -13,6 +13,7 @@ double yaw(const Eigen::Isometry3d& t) { return std::atan2(t.linear()(1, 0), t.l
 KinematicsData::KinematicsData(const VirtualArms& arms)
     : frames(static_cast<size_t>(arms.dof())),
       joint_positions(3, arms.dof() + 1),
+      link_ends(3, arms.dof()),
       joint_axes(3, arms.dof()),
       link_angles(arms.dof()),
       points(3, arms.num_points()),
@@ -48,8 +49,14 @@ void compute_positions_planar(const VirtualArms& arms, const Eigen::Ref<const Ei
     data.joint_axes.col(k) = f.linear() * link.axis;
     rot_end = f.linear().topLeftCorner<2, 2>();
     end = origin + link.length * Eigen::Vector2d(c, s);
+    data.link_ends.col(k) << origin + rot_end * chain.segment_end(k).head<2>(), 0.0;
   }
-  data.joint_positions.col(m) << end, 0.0;
+  const Eigen::Isometry3d& tip = chain.tip();
+  Eigen::Vector2d tip_origin = end + rot_end * tip.translation().head<2>();
+  data.joint_positions.col(m) << tip_origin, 0.0;
+  data.tip.matrix().setIdentity();
+  data.tip.linear().topLeftCorner<2, 2>() = rot_end * tip.linear().topLeftCorner<2, 2>();
+  data.tip.translation().head<2>() = tip_origin;
   for (int i = 0; i < arms.num_points(); ++i) {
     const PointAttachment& a = arms.point(i);
     const Eigen::Isometry3d& f = data.frames[static_cast<size_t>(a.link0)];
@@ -78,12 +85,14 @@ void compute_positions(const VirtualArms& arms, const Eigen::Ref<const Eigen::Ve
       f.translation() += f.linear() * (q[k] * link.axis);
     data.joint_positions.col(k) = f.translation();
     data.joint_axes.col(k) = f.linear() * link.axis;
+    data.link_ends.col(k) = f * chain.segment_end(k);
     angle += yaw(link.origin) + (link.joint == JointType::Revolute ? link.axis.z() * q[k] : 0.0);
     data.link_angles[k] = angle;
     end = f;
     end.translation() += f.linear().col(0) * link.length;
   }
-  data.joint_positions.col(m) = end.translation();
+  data.tip = end * chain.tip();
+  data.joint_positions.col(m) = data.tip.translation();
   for (int i = 0; i < arms.num_points(); ++i) {
     const PointAttachment& a = arms.point(i);
     data.points.col(i) = data.frames[static_cast<size_t>(a.link0)] * a.offset;

@@ -27,15 +27,20 @@ bool is_planar_transform(const Eigen::Isometry3d& t) {
 
 }  // namespace
 
-Chain::Chain(std::vector<LinkSpec> links, const Eigen::Isometry3d& base)
-    : links_(std::move(links)), base_(base) {
+Chain::Chain(std::vector<LinkSpec> links, const Eigen::Isometry3d& base, const Eigen::Isometry3d& tip)
+    : links_(std::move(links)), base_(base), tip_(tip) {
   if (links_.empty()) throw InputError("links", "at least one link", "none");
-  if (!base_.matrix().allFinite()) throw InputError("base", "finite numbers", "a non-finite value");
-  planar_ = is_planar_transform(base_);
   const std::string range = std::string(kCoordinateRangeText);
-  if (base_.translation().cwiseAbs().maxCoeff() > kMaxCoordinate)
-    throw InputError("base", "coordinates " + range,
-                     format_number(base_.translation().cwiseAbs().maxCoeff()) + " m");
+  for (const auto& [name, t] : {std::pair<const char*, const Eigen::Isometry3d*>{"base", &base_}, {"tip", &tip_}}) {
+    if (!t->matrix().allFinite()) throw InputError(name, "finite numbers", "a non-finite value");
+    const Eigen::Matrix3d r = t->linear();
+    if (!(r.transpose() * r).isIdentity(1e-9) || r.determinant() < 0)
+      throw InputError(name, "a rigid transform", "a non-orthonormal rotation");
+    if (t->translation().cwiseAbs().maxCoeff() > kMaxCoordinate)
+      throw InputError(name, "coordinates " + range,
+                       format_number(t->translation().cwiseAbs().maxCoeff()) + " m");
+  }
+  planar_ = is_planar_transform(base_) && is_planar_transform(tip_);
   double reach = 0;
   for (size_t k = 0; k < links_.size(); ++k) {
     LinkSpec& l = links_[k];
@@ -47,8 +52,8 @@ Chain::Chain(std::vector<LinkSpec> links, const Eigen::Isometry3d& base)
     const Eigen::Matrix3d r = l.origin.linear();
     if (!(r.transpose() * r).isIdentity(1e-9) || r.determinant() < 0)
       throw InputError(link_field(k, "origin"), "a rigid transform", "a non-orthonormal rotation");
-    if (!std::isfinite(l.length) || l.length <= 0)
-      throw InputError(link_field(k, "length"), "a positive number", format_number(l.length));
+    if (!std::isfinite(l.length) || l.length < 0)
+      throw InputError(link_field(k, "length"), "a non-negative number", format_number(l.length));
     if (l.length > kMaxCoordinate)
       throw InputError(link_field(k, "length"), "a length " + range, format_number(l.length) + " m");
     if (l.origin.translation().cwiseAbs().maxCoeff() > kMaxCoordinate)
@@ -83,6 +88,15 @@ Chain::Chain(std::vector<LinkSpec> links, const Eigen::Isometry3d& base)
     origin_yaw_.push_back(std::atan2(l.origin.linear()(1, 0), l.origin.linear()(0, 0)));
   }
   base_yaw_ = std::atan2(base_.linear()(1, 0), base_.linear()(0, 0));
+  const double tip_reach = reach + tip_.translation().norm();
+  if (tip_reach > kMaxCoordinate)
+    throw InputError("tip", "a reach (sum of the link lengths) " + range, "a reach of " + format_length(tip_reach));
+  for (size_t k = 0; k < links_.size(); ++k) {
+    const Eigen::Vector3d next =
+        k + 1 < links_.size() ? links_[k + 1].origin.translation() : tip_.translation();
+    segment_ends_.push_back(Eigen::Vector3d(links_[k].length, 0, 0) + next);
+    segment_lengths_.push_back(segment_ends_.back().norm());
+  }
 }
 
 Chain make_planar_chain(const std::vector<PlanarLink>& links, const Eigen::Vector2d& base,

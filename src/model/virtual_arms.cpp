@@ -44,11 +44,8 @@ VirtualArms::VirtualArms(Chain chain, const std::vector<PointSpec>& virtual_poin
   specs_.push_back(PointSpec::on_link(m, 1.0));
   // Arc length from the base to the start of link k (0-based), along the chain.
   std::vector<double> start(static_cast<size_t>(m) + 1, 0.0);
-  for (int k = 0; k < m; ++k) {
-    const LinkSpec& l = chain_.link(k);
-    start[static_cast<size_t>(k) + 1] = start[static_cast<size_t>(k)] + l.length +
-        (k + 1 < m ? chain_.link(k + 1).origin.translation().norm() : 0.0);
-  }
+  for (int k = 0; k < m; ++k)
+    start[static_cast<size_t>(k) + 1] = start[static_cast<size_t>(k)] + chain_.segment_length(k);
   for (size_t i = 0; i < specs_.size(); ++i) {
     const PointSpec& s = specs_[i];
     const std::string field = "points[" + std::to_string(i + 1) + "]";
@@ -65,8 +62,7 @@ VirtualArms::VirtualArms(Chain chain, const std::vector<PointSpec>& virtual_poin
         // Joint k is the origin of F_k, fixed in link k-1's frame.
         const int k0 = s.index - 2;  // link k-1, 0-based
         a.link0 = k0;
-        a.offset = Eigen::Vector3d(chain_.link(k0).length, 0, 0) +
-                   chain_.link(k0 + 1).origin.translation();
+        a.offset = chain_.segment_end(k0);
         arc = start[static_cast<size_t>(k0) + 1];
         break;
       }
@@ -76,11 +72,12 @@ VirtualArms::VirtualArms(Chain chain, const std::vector<PointSpec>& virtual_poin
           throw InputError(field + ".link", "a link 1.." + std::to_string(m),
                            std::to_string(s.index));
         a.link0 = s.index - 1;
-        const double len = chain_.link(a.link0).length;
+        const Eigen::Vector3d& end = chain_.segment_end(a.link0);
+        const double len = chain_.segment_length(a.link0);
         if (s.kind == PointSpec::Kind::LinkFraction) {
           if (!std::isfinite(s.at) || !(s.at > 0.0) || s.at > 1.0)
             throw InputError(field + ".at", "a fraction 0 < at <= 1", format_number(s.at));
-          a.offset = Eigen::Vector3d(s.at * len, 0, 0);
+          a.offset = s.at * end;
         } else {
           if (!s.offset.allFinite())
             throw InputError(field + ".offset", "finite numbers", "a non-finite value");
@@ -91,7 +88,11 @@ VirtualArms::VirtualArms(Chain chain, const std::vector<PointSpec>& virtual_poin
             throw InputError(field + ".offset", "z = 0 on a planar arm", format_number(s.offset.z()));
           a.offset = s.offset;
         }
-        arc = start[static_cast<size_t>(a.link0)] + std::max(0.0, std::min(a.offset.x(), len));
+        // Along the segment: the fraction's length, or the offset's projection.
+        const double along = s.kind == PointSpec::Kind::LinkFraction ? s.at * len
+                             : len > 0                               ? a.offset.dot(end) / len
+                                                                     : 0.0;
+        arc = start[static_cast<size_t>(a.link0)] + std::max(0.0, std::min(along, len));
         break;
       }
     }

@@ -21,6 +21,7 @@ double min_check_resolution(const VirtualArms& arms) {
   for (int k = 0; k < chain.dof(); ++k) {
     const LinkSpec& link = chain.link(k);
     size += link.length + link.origin.translation().norm();
+    if (k + 1 == chain.dof()) size += chain.tip().translation().norm();
     if (link.joint == JointType::Prismatic && link.limits)
       size += std::max(std::abs(link.limits->lower), std::abs(link.limits->upper));
   }
@@ -45,7 +46,7 @@ double motion_bound(const VirtualArms& arms, const Eigen::VectorXd& qa, const Ei
   for (int k = m - 1; k >= 0; --k) {
     const LinkSpec& link = chain.link(k);
     reach += link.length;
-    if (k + 1 < m) reach += chain.link(k + 1).origin.translation().norm();
+    reach += (k + 1 < m ? chain.link(k + 1).origin : chain.tip()).translation().norm();
     const double dq = std::abs(qb[k] - qa[k]);
     if (link.joint == JointType::Revolute) {
       bound += reach * dq;

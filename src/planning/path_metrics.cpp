@@ -57,7 +57,7 @@ double end_point_piece_length(const VirtualArms& arms, const Eigen::VectorXd& a,
     phi += c.origin_yaw(k) + l.axis.z() * a[k];
     dphi += l.axis.z() * (b[k] - a[k]);
     Eigen::Vector2d local(l.length, 0.0);
-    if (k + 1 < m) local += c.link(k + 1).origin.translation().head<2>();
+    local += (k + 1 < m ? c.link(k + 1).origin : c.tip()).translation().head<2>();
     const double co = std::cos(phi), si = std::sin(phi);
     ws.link.col(k) << co * local.x() - si * local.y(), si * local.x() + co * local.y();
     const double step = dphi / samples;

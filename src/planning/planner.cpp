@@ -102,21 +102,24 @@ PlannerWorkspace::PlannerWorkspace(const VirtualArms& arms, const Obstacles& obs
   // The links each point lies on: its own, and the next one too when it sits on a joint.
   for (int i = 0; i < n; ++i) {
     const PointAttachment& a = arms.point(i);
-    const double len = arms.chain().link(a.link0).length;
-    const bool on_axis = std::abs(a.offset.y()) < 1e-12 && std::abs(a.offset.z()) < 1e-12;
+    // At (or beyond) its segment's end, on the segment's line.
+    const Eigen::Vector3d& end = arms.chain().segment_end(a.link0);
+    const double len = arms.chain().segment_length(a.link0);
+    const Eigen::Vector3d dir = len > 0 ? Eigen::Vector3d(end / len) : Eigen::Vector3d::UnitX();
+    const double along = a.offset.dot(dir);
+    const bool on_axis = (a.offset - along * dir).cwiseAbs().maxCoeff() < 1e-12;
     first_link.push_back(a.link0);
-    last_link.push_back(on_axis && a.offset.x() >= len - 1e-12 && a.link0 + 1 < m ? a.link0 + 1
-                                                                                    : a.link0);
+    last_link.push_back(on_axis && along >= len - 1e-12 && a.link0 + 1 < m ? a.link0 + 1 : a.link0);
   }
   // A link with no point on it: re-weight the point nearest to its middle along the arm.
   double start = 0.0;
   for (int k = 0; k < m; ++k) {
-    const double mid = start + 0.5 * arms.chain().link(k).length;
+    const double mid = start + 0.5 * arms.chain().segment_length(k);
     int best = n - 1;
     for (int i = 0; i < n; ++i)
       if (std::abs(arms.arc_length(i) - mid) < std::abs(arms.arc_length(best) - mid)) best = i;
     fallback_point.push_back(best);
-    start += arms.chain().link(k).length;
+    start += arms.chain().segment_length(k);
   }
 }
 

@@ -166,5 +166,84 @@ TEST(Kinematics, PointsOnJointsCoincideWithJointPositions) {
   EXPECT_LT((data.points.col(5) - data.joint_positions.col(6)).norm(), 1e-12);
 }
 
+// A URDF-style chain: every length 0, each placement (with rpy) in the joint's
+// origin, two joints at one point, a prismatic joint, a tip transform.
+Chain urdf_style_chain(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<LinkSpec> specs;
+  for (int k = 0; k < 7; ++k) {
+    LinkSpec s;
+    s.length = 0.0;
+    s.joint = k == 4 ? JointType::Prismatic : JointType::Revolute;
+    s.axis = k % 2 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    s.origin.linear() = (Eigen::AngleAxisd(u(rng) * 3, Eigen::Vector3d::UnitZ()) *
+                         Eigen::AngleAxisd(u(rng) * 3, Eigen::Vector3d::UnitY()) *
+                         Eigen::AngleAxisd(u(rng) * 3, Eigen::Vector3d::UnitX()))
+                            .toRotationMatrix();
+    // Joints 3 and 6 sit where joints 2 and 5 are (Panda-like): links 2 and 5 have no length.
+    if (k != 2 && k != 5) s.origin.translation() = 0.3 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    specs.push_back(s);
+  }
+  Eigen::Isometry3d tip = Eigen::Isometry3d::Identity();
+  tip.linear() = Eigen::AngleAxisd(-M_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  tip.translation() << 0.0, 0.0, 0.2103;
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() << 0.1, -0.2, 0.3;
+  return Chain(specs, base, tip);
+}
+
+TEST(Kinematics, UrdfStyleChainFollowsThePointConventions) {
+  std::mt19937 rng(6);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Chain chain = urdf_style_chain(rng);
+    std::vector<PointSpec> pts;
+    for (int k = 2; k <= 7; ++k) pts.push_back(PointSpec::on_joint(k));
+    for (int k = 1; k <= 7; ++k) pts.push_back(PointSpec::on_link(k, 0.25));
+    const VirtualArms arms(chain, pts, Task::spatial_xyz());
+    const Eigen::VectorXd q = random_q(rng, 7);
+    KinematicsData data(arms);
+    compute_kinematics(arms, q, data);
+    // F_k = F_{k-1} * origin_k * motion_k(q_k), by 4x4 products.
+    Eigen::Matrix4d f = chain.base().matrix();
+    std::vector<Eigen::Matrix4d, Eigen::aligned_allocator<Eigen::Matrix4d>> frames;
+    std::vector<Eigen::Vector3d, Eigen::aligned_allocator<Eigen::Vector3d>> placements;
+    for (int k = 0; k < 7; ++k) {
+      const LinkSpec& l = chain.link(k);
+      f = f * l.origin.matrix();
+      placements.push_back(f.block<3, 1>(0, 3));  // joint k's origin before its motion
+      Eigen::Matrix4d motion = Eigen::Matrix4d::Identity();
+      if (l.joint == JointType::Revolute)
+        motion.block<3, 3>(0, 0) = Eigen::AngleAxisd(q[k], l.axis).toRotationMatrix();
+      else
+        motion.block<3, 1>(0, 3) = q[k] * l.axis;
+      f = f * motion;
+      frames.push_back(f);
+    }
+    const Eigen::Matrix4d tip = f * chain.tip().matrix();
+    EXPECT_LT((data.tip.matrix() - tip).cwiseAbs().maxCoeff(), 1e-12);
+    const int n = arms.num_points();
+    // The actual end-point is the tip's origin, and so is the last link's end.
+    EXPECT_LT((data.points.col(n - 1) - tip.block<3, 1>(0, 3)).norm(), 1e-12);
+    EXPECT_LT((data.link_ends.col(6) - tip.block<3, 1>(0, 3)).norm(), 1e-12);
+    for (int k = 2; k <= 7; ++k) {
+      // {joint: k}: joint k's origin before its own motion, and link k-1's end.
+      EXPECT_LT((data.points.col(k - 2) - placements[static_cast<size_t>(k - 1)]).norm(), 1e-12);
+      EXPECT_LT((data.link_ends.col(k - 2) - placements[static_cast<size_t>(k - 1)]).norm(), 1e-12);
+    }
+    for (int k = 1; k <= 7; ++k) {
+      // {link: k, at: 0.25}: a quarter of the way from F_k's origin to the segment's end.
+      const Eigen::Vector3d start = frames[static_cast<size_t>(k - 1)].block<3, 1>(0, 3);
+      const Eigen::Vector3d end = data.link_ends.col(k - 1);
+      EXPECT_LT((data.points.col(5 + k) - (0.75 * start + 0.25 * end)).norm(), 1e-12) << "link " << k;
+      EXPECT_LT((data.joint_positions.col(k - 1) - start).norm(), 1e-12);
+    }
+    // Links 2 and 5 have no length: their points are at the next joint.
+    EXPECT_EQ(chain.segment_length(1), 0.0);
+    EXPECT_LT((data.points.col(5 + 2) - data.points.col(1)).norm(), 1e-12);
+    EXPECT_LT((data.points.col(5 + 5) - data.points.col(4)).norm(), 1e-12);
+    check_against_finite_differences(arms, q);
+  }
+}
+
 }  // namespace
 }  // namespace varm

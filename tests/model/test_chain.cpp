@@ -46,7 +46,7 @@ TEST(Chain, InvalidDescriptionsNameTheField) {
     }
   };
   LinkSpec s;
-  s.length = 0;
+  s.length = -0.1;
   expect_error(s, "links[2].length");
   s = LinkSpec();
   s.length = std::nan("");
@@ -72,6 +72,42 @@ TEST(Chain, InvalidDescriptionsNameTheField) {
   EXPECT_THROW(Chain({}), InputError);
   EXPECT_THROW(make_planar_chain({{0.4, 0, 0, 0}}, Eigen::Vector2d::Zero(), {{-1, 1}, {-1, 1}}),
                InputError);
+}
+
+// A URDF chain: zero-length links, each joint's placement in its origin, a tip.
+TEST(Chain, ZeroLengthLinksAndTheTipMakeTheSegments) {
+  LinkSpec a, b, c;
+  a.length = b.length = c.length = 0.0;
+  b.origin.translation() << 0.0, 0.0, 0.333;  // joint 2 above joint 1
+  c.origin = b.origin;
+  c.origin.translation().setZero();           // joint 3 at joint 2: link 2 has no length
+  Eigen::Isometry3d tip = Eigen::Isometry3d::Identity();
+  tip.translation() << 0.1, 0.0, 0.2;
+  tip.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Chain chain({a, b, c}, Eigen::Isometry3d::Identity(), tip);
+  EXPECT_FALSE(chain.is_planar());
+  EXPECT_EQ(chain.segment_end(0), Eigen::Vector3d(0, 0, 0.333));
+  EXPECT_EQ(chain.segment_length(1), 0.0);
+  EXPECT_EQ(chain.segment_end(2), tip.translation());
+  EXPECT_DOUBLE_EQ(chain.segment_length(2), std::hypot(0.1, 0.2));
+  // A planar arm's segments are its links along x.
+  const Chain planar = make_planar_chain({{0.4, 0, 0, 0}, {0.3, 0, 0, 0}});
+  EXPECT_EQ(planar.segment_end(1), Eigen::Vector3d(0.3, 0, 0));
+  EXPECT_EQ(planar.segment_length(0), 0.4);
+  // A tip that is not rigid, or out of range, is refused by name.
+  Eigen::Isometry3d bad = tip;
+  bad.linear() *= 1.5;
+  for (const Eigen::Isometry3d& t : {bad, Eigen::Isometry3d(Eigen::Translation3d(0, 0, 2e6))}) {
+    try {
+      Chain({a}, Eigen::Isometry3d::Identity(), t);
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "tip") << e.what();
+    }
+  }
+  // A tip rotated out of the plane makes the arm spatial.
+  EXPECT_TRUE(Chain(planar.links(), planar.base()).is_planar());
+  EXPECT_FALSE(Chain(planar.links(), planar.base(), tip).is_planar());
 }
 
 // Lengths, origins, the reach and the base within the range of coordinates (issue 18.1).

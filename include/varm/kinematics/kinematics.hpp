@@ -17,10 +17,12 @@ struct KinematicsData {
   explicit KinematicsData(const VirtualArms& arms);
 
   std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> frames;  ///< F_k, world
-  /// 3 x (m+1): origins of F_k, then the tip of link m. For a prismatic joint
+  Eigen::Isometry3d tip = Eigen::Isometry3d::Identity();  ///< the tip frame E_m * tip, world
+  /// 3 x (m+1): origins of F_k, then the tip's origin. For a prismatic joint
   /// this origin slides with q_k, while a point "on joint k" stays where the
   /// slide starts, fixed on link k-1.
   Eigen::Matrix3Xd joint_positions;
+  Eigen::Matrix3Xd link_ends;        ///< 3 x m: end of each link's segment (Chain::segment_end), world
   Eigen::Matrix3Xd joint_axes;       ///< 3 x m: joint axes in the world frame
   Eigen::VectorXd link_angles;       ///< m: planar chains: absolute angle phi_k of link k, unwrapped
   Eigen::Matrix3Xd points;           ///< 3 x n: point positions in the world frame

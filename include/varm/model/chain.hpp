@@ -4,12 +4,16 @@
 // Frames (paper numbering: link k and joint k, k = 1..m; joint k sits at the
 // start of link k, joint 1 at the base):
 //   E_0 = base,  F_k = E_{k-1} * origin_k * motion_k(q_k),  E_k = F_k * Translation(length_k, 0, 0)
-// F_k is link k's frame; the link runs along its local x axis from joint k to
-// its end E_k. A revolute joint rotates about `axis` (in F_k), a prismatic one
-// translates along it. The planar arm of the paper is origin = identity,
-// axis = z for every joint.
+// and the tip frame E_m * tip. F_k is link k's frame. Link k's segment runs
+// from F_k's origin to joint k+1's origin before its motion, E_k * origin_{k+1}
+// (the last link's: to the tip's origin); it has zero length where two joints
+// meet. A revolute joint rotates about `axis` (in F_k), a prismatic one
+// translates along it. The planar arm of the paper is origin = identity, tip =
+// identity, axis = z for every joint; a URDF chain is length = 0 everywhere,
+// with each joint's placement (fixed joints folded in) in origin_k.
 
 #include <Eigen/Geometry>
+#include <Eigen/StdVector>
 #include <optional>
 #include <vector>
 
@@ -27,7 +31,7 @@ struct LinkSpec {
   JointType joint = JointType::Revolute;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();      ///< joint axis in F_k, normalised on build
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< joint k placement in E_{k-1}
-  double length = 1.0;                                   ///< > 0, along F_k's x axis
+  double length = 1.0;                                   ///< >= 0, along F_k's x axis
   double mass = 0.0;                                     ///< >= 0
   Eigen::Vector3d com = Eigen::Vector3d::Zero();         ///< centre of mass in F_k
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();     ///< about the com, in F_k; symmetric PSD
@@ -38,19 +42,27 @@ struct LinkSpec {
 class Chain {
  public:
   /// Throws InputError naming "links[k]" (paper numbering) on invalid data:
-  /// empty chain, non-finite numbers, zero axis, non-positive length, negative
-  /// mass, non-symmetric or indefinite inertia, lower >= upper limits.
+  /// empty chain, non-finite numbers, zero axis, negative length, negative
+  /// mass, non-symmetric or indefinite inertia, lower >= upper limits; "base" or
+  /// "tip" when that transform is not rigid and finite.
   explicit Chain(std::vector<LinkSpec> links,
-                 const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity());
+                 const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity(),
+                 const Eigen::Isometry3d& tip = Eigen::Isometry3d::Identity());
 
   int dof() const { return static_cast<int>(links_.size()); }
   const LinkSpec& link(int index0) const { return links_[static_cast<size_t>(index0)]; }
   const std::vector<LinkSpec>& links() const { return links_; }
   const Eigen::Isometry3d& base() const { return base_; }
+  /// The tip frame (the actual end-point's) in E_m.
+  const Eigen::Isometry3d& tip() const { return tip_; }
+  /// End of link k's segment (0-based), in F_k: (length_k, 0, 0) plus the next
+  /// joint's origin translation, or the tip's for the last link.
+  const Eigen::Vector3d& segment_end(int index0) const { return segment_ends_[static_cast<size_t>(index0)]; }
+  double segment_length(int index0) const { return segment_lengths_[static_cast<size_t>(index0)]; }
 
   /// True when every joint is revolute about z (or prismatic in the xy plane),
-  /// every origin is a rotation about z plus an xy translation and the base is
-  /// such a transform too: the arm moves in the xy plane.
+  /// every origin is a rotation about z plus an xy translation and the base and
+  /// tip are such transforms too: the arm moves in the xy plane.
   bool is_planar() const { return planar_; }
   /// Planar chains: the angle of link k's origin rotation about z, and of the base's.
   double origin_yaw(int index0) const { return origin_yaw_[static_cast<size_t>(index0)]; }
@@ -59,6 +71,9 @@ class Chain {
  private:
   std::vector<LinkSpec> links_;
   Eigen::Isometry3d base_;
+  Eigen::Isometry3d tip_;
+  std::vector<Eigen::Vector3d, Eigen::aligned_allocator<Eigen::Vector3d>> segment_ends_;
+  std::vector<double> segment_lengths_;
   bool planar_ = false;
   std::vector<double> origin_yaw_;
   double base_yaw_ = 0.0;
