@@ -73,3 +73,46 @@ Eigen::VectorXd random_q(std::mt19937& rng, int n, double scale) {
 }
 
 }  // namespace varm::test
+
+#include "panda_params.hpp"
+
+namespace varm::test {
+
+Chain panda_chain() {
+  std::vector<LinkSpec> specs(panda::kDof);
+  for (int i = 0; i < panda::kDof; ++i) {
+    LinkSpec& s = specs[static_cast<size_t>(i)];
+    const panda::Inertial& in = panda::links[i];
+    s.length = 0.0;
+    s.axis = Eigen::Vector3d::UnitZ();
+    s.origin = Eigen::Translation3d(panda::a[i], 0, 0) *
+               Eigen::AngleAxisd(panda::alpha[i], Eigen::Vector3d::UnitX()) *
+               Eigen::Translation3d(0, 0, panda::d[i]);
+    s.mass = in.mass;
+    s.com = Eigen::Vector3d(in.com[0], in.com[1], in.com[2]);
+    s.inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    s.limits = JointLimits{panda::lower[i], panda::upper[i]};
+  }
+  const Eigen::Isometry3d tip(Eigen::Translation3d(0, 0, panda::flange_d) *
+                              Eigen::AngleAxisd(panda::tcp_yaw, Eigen::Vector3d::UnitZ()) *
+                              Eigen::Translation3d(0, 0, panda::tcp_d));
+  return Chain(specs, Eigen::Isometry3d::Identity(), tip);
+}
+
+std::vector<PointSpec> panda_points() {
+  std::vector<PointSpec> pts;
+  for (int k = 2; k <= 7; ++k) pts.push_back(PointSpec::on_joint(k));
+  for (int k = 1; k <= 7; ++k) pts.push_back(PointSpec::on_link(k, 0.5));
+  pts.push_back(PointSpec::on_link(3, 0.25));
+  pts.push_back(PointSpec::on_link(7, 1.0));
+  return pts;
+}
+
+Eigen::VectorXd panda_random_q(std::mt19937& rng) {
+  Eigen::VectorXd q(panda::kDof);
+  for (int i = 0; i < panda::kDof; ++i)
+    q[i] = std::uniform_real_distribution<double>(panda::lower[i], panda::upper[i])(rng);
+  return q;
+}
+
+}  // namespace varm::test

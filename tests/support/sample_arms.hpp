@@ -31,3 +31,18 @@ std::vector<PointSpec> random_points(std::mt19937& rng, int links, int count, bo
 Eigen::VectorXd random_q(std::mt19937& rng, int n, double scale = 1.5);
 
 }  // namespace varm::test
+
+namespace varm::test {
+
+/// The Panda-like 7-DoF arm for dynamics and benchmarks (tests/support/panda_params.hpp):
+/// zero-length links, origin_i = Tx(a_{i-1}) Rx(alpha_{i-1}) Tz(d_i), joints about z,
+/// tip = Tz(0.107) Rz(-pi/4) Tz(0.1034) (panda_hand_tcp), inertias and limits of
+/// robots/panda.urdf.
+Chain panda_chain();
+/// 15 virtual points on the Panda-like arm: joints 2..7, the middle of every
+/// link, a quarter of link 3 and the end-point (link 7 at 1).
+std::vector<PointSpec> panda_points();
+/// A configuration inside the Panda's joint limits.
+Eigen::VectorXd panda_random_q(std::mt19937& rng);
+
+}  // namespace varm::test
