@@ -159,14 +159,14 @@ void update_transforms(const Chain& chain, const Eigen::Ref<const Eigen::VectorX
   }
 }
 
-void inverse_dynamics(const Chain& chain, DynamicsData& data,
-                      const Eigen::Ref<const Eigen::VectorXd>& q,
-                      const Eigen::Ref<const Eigen::VectorXd>& qd,
-                      const Eigen::Ref<const Eigen::VectorXd>& qdd, const Eigen::Vector3d& gravity,
-                      Eigen::Ref<Eigen::VectorXd> tau) {
+namespace {
+
+// RNEA after update_transforms.
+void dyn_rnea(const Chain& chain, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& qd,
+              const Eigen::Ref<const Eigen::VectorXd>& qdd, const Eigen::Vector3d& gravity,
+              Eigen::Ref<Eigen::VectorXd> tau) {
   const int m = chain.dof();
   assert(qd.size() == m && qdd.size() == m && tau.size() == m);
-  update_transforms(chain, q, data);
   // Forward pass: velocities and accelerations; gravity as a base acceleration -g.
   Vector6d v_parent = Vector6d::Zero(), a_parent;
   a_parent << Eigen::Vector3d::Zero(), -gravity;
@@ -191,9 +191,9 @@ void inverse_dynamics(const Chain& chain, DynamicsData& data,
   }
 }
 
-void mass_matrix(const Chain& chain, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
+// CRBA after update_transforms.
+void dyn_crba(const Chain& chain, DynamicsData& data) {
   const int m = chain.dof();
-  update_transforms(chain, q, data);
   for (int k = m - 1; k >= 0; --k) {
     const size_t i = static_cast<size_t>(k);
     data.composite[i] = data.inertia[i];
@@ -214,6 +214,22 @@ void mass_matrix(const Chain& chain, DynamicsData& data, const Eigen::Ref<const 
   }
 }
 
+}  // namespace
+
+void inverse_dynamics(const Chain& chain, DynamicsData& data,
+                      const Eigen::Ref<const Eigen::VectorXd>& q,
+                      const Eigen::Ref<const Eigen::VectorXd>& qd,
+                      const Eigen::Ref<const Eigen::VectorXd>& qdd, const Eigen::Vector3d& gravity,
+                      Eigen::Ref<Eigen::VectorXd> tau) {
+  update_transforms(chain, q, data);
+  dyn_rnea(chain, data, qd, qdd, gravity, tau);
+}
+
+void mass_matrix(const Chain& chain, DynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  update_transforms(chain, q, data);
+  dyn_crba(chain, data);
+}
+
 void coriolis_torques(const Chain& chain, DynamicsData& data,
                       const Eigen::Ref<const Eigen::VectorXd>& q,
                       const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::VectorXd> out) {
@@ -231,8 +247,9 @@ bool forward_dynamics(const Chain& chain, DynamicsData& data,
                       const Eigen::Ref<const Eigen::VectorXd>& qd,
                       const Eigen::Ref<const Eigen::VectorXd>& tau, const Eigen::Vector3d& gravity,
                       Eigen::Ref<Eigen::VectorXd> qdd) {
-  inverse_dynamics(chain, data, q, qd, data.zeros, gravity, data.bias);  // C qd + g
-  mass_matrix(chain, data, q);
+  update_transforms(chain, q, data);  // once for both
+  dyn_rnea(chain, data, qd, data.zeros, gravity, data.bias);  // C qd + g
+  dyn_crba(chain, data);
   data.llt.compute(data.mass_matrix);
   if (data.llt.info() != Eigen::Success) return false;
   qdd = tau - data.bias;

@@ -104,7 +104,6 @@ std::vector<PointSpec> panda_points() {
   for (int k = 2; k <= 7; ++k) pts.push_back(PointSpec::on_joint(k));
   for (int k = 1; k <= 7; ++k) pts.push_back(PointSpec::on_link(k, 0.5));
   pts.push_back(PointSpec::on_link(3, 0.25));
-  pts.push_back(PointSpec::on_link(7, 1.0));
   return pts;
 }
 

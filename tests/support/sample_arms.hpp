@@ -39,8 +39,8 @@ namespace varm::test {
 /// tip = Tz(0.107) Rz(-pi/4) Tz(0.1034) (panda_hand_tcp), inertias and limits of
 /// robots/panda.urdf.
 Chain panda_chain();
-/// 15 virtual points on the Panda-like arm: joints 2..7, the middle of every
-/// link, a quarter of link 3 and the end-point (link 7 at 1).
+/// 14 virtual points on the Panda-like arm, 15 with the end-point that
+/// VirtualArms appends: joints 2..7, the middle of every link, a quarter of link 3.
 std::vector<PointSpec> panda_points();
 /// A configuration inside the Panda's joint limits.
 Eigen::VectorXd panda_random_q(std::mt19937& rng);
