@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 #include <kdl/chaindynparam.hpp>
+#include <kdl/chainfdsolver_recursive_newton_euler.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 
@@ -175,6 +176,27 @@ TEST(DynamicsSpatial, PandaMassCoriolisGravityMatchKdl) {
     EXPECT_TRUE(near_relative(data.mass_matrix, kM.data, 1e-10)) << "trial " << trial;
     EXPECT_TRUE(near_relative(c, kc.data, 1e-10)) << "trial " << trial;
     EXPECT_TRUE(near_relative(g, kg.data, 1e-10)) << "trial " << trial;
+  }
+}
+
+TEST(DynamicsSpatial, PandaForwardDynamicsMatchesKdl) {
+  std::mt19937 rng(139);
+  const Chain chain = test::panda_chain();
+  const KDL::Chain kchain = test::panda_kdl_chain();
+  DynamicsData data(chain);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::Vector3d gravity = random_gravity(rng);
+    KDL::ChainFdSolver_RNE fd(kchain, test::to_kdl(gravity));
+    const Eigen::VectorXd q = test::panda_random_q(rng), qd = test::random_q(rng, 7, 2.0),
+                          tau = test::random_q(rng, 7, 10.0);
+    KDL::JntArray kqdd(7);
+    const KDL::Wrenches f_ext(kchain.getNrOfSegments(), KDL::Wrench::Zero());
+    ASSERT_GE(fd.CartToJnt(test::to_kdl_joints(q), test::to_kdl_joints(qd), test::to_kdl_joints(tau), f_ext,
+                           kqdd),
+              0);
+    Eigen::VectorXd qdd(7);
+    ASSERT_TRUE(forward_dynamics(chain, data, q, qd, tau, gravity, qdd));
+    EXPECT_TRUE(near_relative(qdd, kqdd.data, 1e-9)) << "trial " << trial;
   }
 }
 
