@@ -146,13 +146,18 @@ void update_transforms(const Chain& chain, const Eigen::Ref<const Eigen::VectorX
     const Eigen::Matrix3d& r0 = data.origin_rotation[i];
     Eigen::Matrix3d& r = data.rotation[i];
     if (l.joint == JointType::Prismatic) {
+      r = r0;
       data.position[i] = data.origin_position[i] + r0 * (q[k] * l.axis);
-    } else if (data.about_z[i]) {
-      // r0 * Rz(+-q): the third column stays.
+      continue;
+    }
+    data.position[i] = data.origin_position[i];
+    if (data.about_z[i]) {
+      // r0 * Rz(+-q): the third column is r0's.
       const double angle = l.axis.z() * q[k];
       const double c = std::cos(angle), s = std::sin(angle);
       r.col(0) = c * r0.col(0) + s * r0.col(1);
       r.col(1) = c * r0.col(1) - s * r0.col(0);
+      r.col(2) = r0.col(2);
     } else {
       r.noalias() = r0 * Eigen::AngleAxisd(q[k], l.axis).toRotationMatrix();
     }
