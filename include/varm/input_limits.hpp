@@ -29,5 +29,7 @@ inline constexpr std::size_t kMaxNodes = 500000;
 inline constexpr std::size_t kMaxObstacles = 10000;
 inline constexpr std::size_t kMaxObstacleVertices = 1000;
 inline constexpr std::size_t kMaxTotalVertices = 100000;
+/// Most triangles in one mesh file, and over all meshes of a scene.
+inline constexpr std::size_t kMaxMeshTriangles = 1000000;
 
 }  // namespace varm
