@@ -78,6 +78,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(ompl REQUIRED)  # Debian: /usr/share/ompl/cmake/omplConfig.cmake (OMPL_INCLUDE_DIRS, OMPL_LIBRARIES)
+find_package(fcl 0.7 REQUIRED)  # Debian libfcl-dev: target fcl (meshes in geometry/shapes.cpp)
+find_package(assimp REQUIRED)   # Debian libassimp-dev: target assimp::assimp (io/mesh_io.cpp)
 
 # Core: model, kinematics, solver, planner, simulation. Knows nothing of files.
 # Laid out by subsystem; each depends only on the ones before it:
@@ -96,6 +98,8 @@ target_link_libraries(varm PUBLIC Eigen3::Eigen)
 # OMPL: only the global planner's source includes it (no OMPL type in a header).
 target_include_directories(varm SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(varm PRIVATE ${OMPL_LIBRARIES})
+# FCL: only geometry/shapes.cpp includes it (no FCL type in a header).
+target_link_libraries(varm PRIVATE fcl)
 
 varm_compile_setup(varm <Eigen/Dense> <Eigen/StdVector> <algorithm> <cmath> <string> <vector>)
 
@@ -104,6 +108,7 @@ file(GLOB VARM_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*
 add_library(varm_io ${VARM_IO_SOURCES})
 add_library(varm::io ALIAS varm_io)
 target_link_libraries(varm_io PUBLIC varm yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(varm_io PRIVATE assimp::assimp)
 varm_compile_setup(varm_io)
 
 # The command line.

@@ -6,6 +6,6 @@ file(GLOB VARM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench
 add_executable(varm_bench main.cpp ${VARM_BENCH_SOURCES}
   ${PROJECT_SOURCE_DIR}/tests/support/sample_arms.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/alloc_counter.cpp)
-target_link_libraries(varm_bench PRIVATE varm_io benchmark::benchmark ${orocos_kdl_LIBRARIES})
+target_link_libraries(varm_bench PRIVATE varm_io benchmark::benchmark ${orocos_kdl_LIBRARIES} fcl)
 target_include_directories(varm_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(varm_bench PRIVATE VARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
