@@ -10,11 +10,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "support/io_section.hpp"
+#include "support/run_cli.hpp"
 #include "varm/io/mesh_io.hpp"
 
 namespace varm {
@@ -178,6 +180,35 @@ TEST_F(ShapesIo, MeshFileReaderNamesTheGivenField) {
   EXPECT_EQ(m.triangles.size(), 12u);
   // Equal vertices joined: the cube has 8 corners (STL repeats them per facet).
   EXPECT_LE(m.vertices.size(), 24u);
+}
+
+// docs/FORMAT.md, "3D obstacles": its example loads, and every key the loader
+// accepts (from its own message for an unknown key) is documented there.
+TEST(ShapesIoDoc, FormatDocumentsEveryKeyAndItsExampleLoads) {
+  const std::string doc = test::read_text(std::string(VARM_SOURCE_DIR) + "/docs/FORMAT.md");
+  const size_t start = doc.find("## 3D obstacles");
+  ASSERT_NE(start, std::string::npos);
+  const size_t end = doc.find("\n## ", start + 1);
+  const std::string section = doc.substr(start, end == std::string::npos ? std::string::npos : end - start);
+  const std::string marker = "<!-- 3d-fragment: obstacles -->\n```yaml\n";
+  const size_t a = section.find(marker);
+  ASSERT_NE(a, std::string::npos);
+  const size_t b = section.find("```", a + marker.size());
+  const Shapes example = shapes_io_test_read(section.substr(a + marker.size(), b - a - marker.size()));
+  EXPECT_EQ(example.size(), 6);
+  std::vector<std::string> keys;
+  auto collect = [&](const std::string& text) {
+    const std::string m = shapes_io_test_error(text);
+    const size_t k = m.find("one of the keys "), f = m.find(", found", k);
+    ASSERT_TRUE(k != std::string::npos && f != std::string::npos) << m;
+    std::stringstream in(m.substr(k + 16, f - k - 16));
+    for (std::string key; std::getline(in, key, ',');) keys.push_back(key.substr(key.find_first_not_of(' ')));
+  };
+  collect("obstacles:\n  - {zzz: 1}\n");
+  for (const char* kind : {"sphere", "box", "capsule", "cylinder", "plane", "ground", "mesh"})
+    collect(std::string("obstacles:\n  - {") + kind + ": {zzz: 1}}\n");
+  EXPECT_GT(keys.size(), 20u);
+  for (const std::string& k : keys) EXPECT_NE(section.find("`" + k + "`"), std::string::npos) << k;
 }
 
 }  // namespace
