@@ -7,11 +7,7 @@
 #include <utility>
 
 #include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
-#include <fcl/narrowphase/detail/gjk_solver_libccd.h>
-#include <fcl/narrowphase/distance.h>
 
 #include "varm/error.hpp"
 #include "varm/input_limits.hpp"
@@ -24,7 +20,6 @@ struct MeshModel {
   Points3d normals;
   Eigen::AlignedBox3d bounds;
   std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> bvh;
-  fcl::detail::GJKSolver_libccd<double> solver;
 };
 
 namespace {
@@ -224,8 +219,7 @@ void shp_segment_triangle(const Vector3d& p, const Vector3d& q, const Vector3d& 
     const Vector3d x = p + (hp / (hp - hq)) * (q - p);
     const Vector3d y = shp_closest_on_triangle(x, a, b, c);
     if ((x - y).squaredNorm() <= 1e-30 * std::max(1.0, x.squaredNorm())) {
-      on_seg = x;
-      on_tri = y;
+      on_seg = on_tri = x;  // crossing (to rounding): distance exactly 0
       return;
     }
   }
@@ -245,56 +239,98 @@ void shp_segment_triangle(const Vector3d& p, const Vector3d& q, const Vector3d& 
   }
 }
 
-// A segment (or a = b: a point) against a mesh: FCL's BVH finds the nearest
-// triangle (a capsule of radius 0, or a sphere of radius 0, against the mesh;
-// its GJK is accurate to about 1e-6), then the exact closest points to that
-// triangle are computed here (FCL's reported points are in inconsistent frames).
+// A segment (or a = b: a point) against a mesh, by best-first descent of
+// FCL's bounding-volume hierarchy: each node's RSS (rectangle swept sphere)
+// distance to the segment (itself an RSS: a rectangle of width 0, radius 0)
+// is a lower bound, nodes no nearer than the best triangle so far (or than
+// `cutoff`) are skipped, and leaves are measured exactly
+// (shp_segment_triangle). Allocates nothing (FCL's own fcl::distance
+// allocates in every call and is accurate only to its GJK tolerance).
+constexpr int kShapeBvhStack = 128;
+
 ShapeProximity shp_mesh_query(const Shape& shape, const Vector3d& a, const Vector3d& b, double cutoff) {
   const MeshModel& m = *shape.mesh_model();
   ShapeProximity out;
+  out.on_segment = out.on_shape = a;
   // Bounding-box gap: a lower bound of the distance.
   const Vector3d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
   const Vector3d gap = (m.bounds.min() - hi).cwiseMax(lo - m.bounds.max()).cwiseMax(0.0);
   const double g = gap.norm();
   if (g >= cutoff) {
     out.distance = g;
-    out.on_segment = a;
-    out.on_shape = a;
     return out;
   }
   const Vector3d d = b - a;
   const double len = d.norm();
-  const fcl::DistanceRequestd request(false, false);
-  fcl::DistanceResultd result;
-  fcl::Transform3d tf = fcl::Transform3d::Identity();
-  tf.translation() = 0.5 * (a + b);
-  const fcl::Transform3d identity = fcl::Transform3d::Identity();
-  // The mesh first (FCL's table has BVH-shape pairs only), FCL's solver passed
-  // in (otherwise fcl::distance allocates one per call).
-  if (len > 0) {
-    tf.linear() = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), d / len).toRotationMatrix();
-    const fcl::Capsuled segment(0.0, len);
-    fcl::distance(m.bvh.get(), identity, &segment, tf, &m.solver, request, result);
-  } else {
-    const fcl::Sphered point(0.0);
-    fcl::distance(m.bvh.get(), identity, &point, tf, &m.solver, request, result);
+  fcl::RSSd seg;
+  const Vector3d x = len > 0 ? Vector3d(d / len) : Vector3d::UnitX();
+  const Vector3d y = shp_perpendicular(x);
+  seg.axis.col(0) = x;
+  seg.axis.col(1) = y;
+  seg.axis.col(2) = x.cross(y);
+  seg.To = a;
+  seg.l[0] = len;
+  seg.l[1] = 0.0;
+  seg.r = 0.0;
+  const fcl::BVHModel<fcl::OBBRSSd>& bvh = *m.bvh;
+  double best = cutoff;
+  int best_tri = -1;
+  Vector3d xs, xt;
+  auto leaf = [&](int tri) {
+    const Eigen::Vector3i& t = m.mesh.triangles[static_cast<size_t>(tri)];
+    shp_segment_triangle(a, b, m.mesh.vertices[static_cast<size_t>(t[0])], m.mesh.vertices[static_cast<size_t>(t[1])],
+                         m.mesh.vertices[static_cast<size_t>(t[2])], xs, xt);
+    const double dist = (xs - xt).norm();
+    if (dist < best) {
+      best = dist;
+      best_tri = tri;
+      out.on_segment = xs;
+      out.on_shape = xt;
+    }
+  };
+  int stack[kShapeBvhStack];
+  double bound[kShapeBvhStack];
+  int top = 0;
+  stack[top] = 0;
+  bound[top++] = 0.0;
+  bool overflow = false;
+  while (top > 0 && best > 0) {
+    --top;
+    if (bound[top] >= best) continue;
+    const fcl::BVNode<fcl::OBBRSSd>& node = bvh.getBV(stack[top]);
+    if (node.isLeaf()) {
+      leaf(node.primitiveId());
+      continue;
+    }
+    if (top + 2 > kShapeBvhStack) {
+      overflow = true;
+      break;
+    }
+    const int l = node.leftChild(), r = node.rightChild();
+    const double dl = seg.distance(bvh.getBV(l).bv.rss), dr = seg.distance(bvh.getBV(r).bv.rss);
+    // The nearer child on top: visited first.
+    const bool left_first = dl <= dr;
+    const int far = left_first ? r : l, near = left_first ? l : r;
+    const double dfar = left_first ? dr : dl, dnear = left_first ? dl : dr;
+    if (dfar < best) stack[top] = far, bound[top++] = dfar;
+    if (dnear < best) stack[top] = near, bound[top++] = dnear;
   }
-  const int tri = std::clamp(static_cast<int>(result.b1), 0, static_cast<int>(m.normals.size()) - 1);
-  const Eigen::Vector3i& t = m.mesh.triangles[static_cast<size_t>(tri)];
-  shp_segment_triangle(a, b, m.mesh.vertices[static_cast<size_t>(t[0])], m.mesh.vertices[static_cast<size_t>(t[1])],
-                       m.mesh.vertices[static_cast<size_t>(t[2])], out.on_segment, out.on_shape);
+  if (overflow)  // a degenerate hierarchy deeper than the stack: every triangle
+    for (int tri = 0; tri < static_cast<int>(m.mesh.triangles.size()) && best > 0; ++tri) leaf(tri);
+  if (best_tri < 0) {  // nothing nearer than cutoff
+    out.distance = std::max(cutoff, g);
+    return out;
+  }
   const Vector3d v = out.on_segment - out.on_shape;
   const double n = v.norm();
-  const Vector3d& normal = m.normals[static_cast<size_t>(tri)];
-  if (n > 0 && result.min_distance > 0) {
+  if (n > 0) {
     out.distance = n;
     out.away = v / n;
     return out;
   }
   out.distance = 0.0;
   out.depth_known = false;
-  out.on_shape = out.on_segment;
-  out.away = normal;
+  out.away = m.normals[static_cast<size_t>(best_tri)];
   return out;
 }
 

@@ -365,7 +365,63 @@ TEST(Shapes, CubeMeshAgreesWithTheBox) {
   EXPECT_GT(apart, 100);
 }
 
-TEST(Shapes, PrimitiveQueriesAllocateNothing) {
+// A bumpy height field of 2 n^2 triangles over [-1, 1]^2.
+TriangleMesh shapes_test_terrain(int n) {
+  TriangleMesh m;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) {
+      const double x = -1.0 + 2.0 * i / n, y = -1.0 + 2.0 * j / n;
+      m.vertices.emplace_back(x, y, 0.1 * std::sin(3 * x) * std::cos(4 * y));
+    }
+  auto id = [n](int i, int j) { return i * (n + 1) + j; };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      m.triangles.emplace_back(id(i, j), id(i + 1, j), id(i + 1, j + 1));
+      m.triangles.emplace_back(id(i, j), id(i + 1, j + 1), id(i, j + 1));
+    }
+  return m;
+}
+
+TEST(Shapes, MeshDistanceAgreesWithFclsBvhQuery) {
+  const TriangleMesh terrain = shapes_test_terrain(30);
+  const Shape mesh = Shape::mesh(terrain);
+  fcl::BVHModel<fcl::OBBRSSd> bvh;
+  std::vector<fcl::Vector3d> v(terrain.vertices.begin(), terrain.vertices.end());
+  std::vector<fcl::Triangle> t;
+  for (const Eigen::Vector3i& tri : terrain.triangles)
+    t.emplace_back(static_cast<size_t>(tri[0]), static_cast<size_t>(tri[1]), static_cast<size_t>(tri[2]));
+  bvh.beginModel();
+  bvh.addSubModel(v, t);
+  bvh.endModel();
+  ShapesTestSegments gen;
+  int apart = 0, crossing = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Vector3d a = Vector3d(0, 0, 0.1) + 0.8 * gen.random_vec();
+    const Vector3d b = a + 0.4 * gen.random_vec();
+    const ShapeProximity r = segment_proximity(mesh, a, b);
+    shapes_test_expect_consistent(mesh, a, b, r);
+    fcl::Transform3d stf = fcl::Transform3d::Identity();
+    stf.translation() = 0.5 * (a + b);
+    stf.linear() = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), b - a).toRotationMatrix();
+    const fcl::Capsuled seg(0.0, (b - a).norm());
+    fcl::DistanceResultd result;
+    fcl::distance(&bvh, fcl::Transform3d::Identity(), &seg, stf, fcl::DistanceRequestd(), result);
+    if (result.min_distance > 1e-6) {
+      ++apart;
+      EXPECT_NEAR(r.distance, result.min_distance, 2e-6) << i;
+      const ShapeProximity cut = segment_proximity(mesh, a, b, 0.5 * r.distance);
+      EXPECT_GE(cut.distance, 0.5 * r.distance);
+    } else if (result.min_distance <= 0) {
+      ++crossing;
+      EXPECT_EQ(r.distance, 0.0) << i;
+      EXPECT_FALSE(r.depth_known);
+    }
+  }
+  EXPECT_GT(apart, 100);
+  EXPECT_GT(crossing, 20);
+}
+
+TEST(Shapes, QueriesAllocateNothing) {
   if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable in this build";
   const std::vector<Shape> shapes = shapes_test_primitives();
   const Shape mesh = Shape::mesh(shapes_test_cube({0, 0, 0}, 0.5));
@@ -384,9 +440,14 @@ TEST(Shapes, PrimitiveQueriesAllocateNothing) {
     count = counter.count();
   }
   EXPECT_EQ(count, 0u);
-  // Meshes go through FCL, which allocates in every distance call
-  // (Capsule::getBoundVertices, GJKInitializer::createGJKObject): not counted.
-  for (const auto& [a, b] : segs) sum += segment_proximity(mesh, a, b).distance + point_proximity(mesh, a).distance;
+  {
+    test::AllocationCounter counter;
+    for (const auto& [a, b] : segs)
+      sum += segment_proximity(mesh, a, b).distance + segment_proximity(mesh, a, b, 0.05).distance +
+             point_proximity(mesh, a).distance;
+    count = counter.count();
+  }
+  EXPECT_EQ(count, 0u);
   EXPECT_TRUE(std::isfinite(sum));
 }
 

@@ -6,8 +6,10 @@
 // radius r against a shape is segment_proximity(...).distance - r.
 //
 // Primitive pairs are written by hand (closed forms, or a bisection on the
-// derivative of a convex function for the cylinder); meshes go through FCL,
-// whose types stay in src/geometry/shapes.cpp.
+// derivative of a convex function for the cylinder); meshes are held in FCL's
+// bounding-volume hierarchy (OBBRSS), descended here with exact
+// segment-triangle distances at the leaves. FCL's types stay in
+// src/geometry/shapes.cpp.
 
 #include <limits>
 #include <memory>
@@ -117,13 +119,12 @@ struct ShapeProximity {
   bool depth_known = true;
 };
 
-/// Signed point-shape distance (the gradient of distance is `away`). Allocates
-/// nothing for primitives.
+/// Signed point-shape distance (the gradient of distance is `away`). Allocates nothing.
 ShapeProximity point_proximity(const Shape& shape, const Eigen::Vector3d& p);
 /// Segment [a, b] (a == b allowed) against a shape. `cutoff`: the caller only
 /// needs distances below it; the result is exact when its distance is below
 /// `cutoff`, and otherwise may be any value >= cutoff (the points then only
-/// consistent with it). Allocates nothing for primitives.
+/// consistent with it). Allocates nothing.
 ShapeProximity segment_proximity(const Shape& shape, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                  double cutoff = std::numeric_limits<double>::infinity());
 
