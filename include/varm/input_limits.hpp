@@ -31,5 +31,8 @@ inline constexpr std::size_t kMaxObstacleVertices = 1000;
 inline constexpr std::size_t kMaxTotalVertices = 100000;
 /// Most triangles in one mesh file, and over all meshes of a scene.
 inline constexpr std::size_t kMaxMeshTriangles = 1000000;
+/// Largest mesh file, checked before it is parsed (a binary STL of
+/// kMaxMeshTriangles triangles takes 50 MB).
+inline constexpr std::size_t kMaxMeshFileBytes = 256u << 20;  // 256 MiB
 
 }  // namespace varm

@@ -1,5 +1,6 @@
 #include "varm/io/mesh_io.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <system_error>
@@ -45,6 +46,10 @@ TriangleMesh read_mesh_file(const std::string& path, const std::string& field, c
   const fs::file_status st = fs::status(path, ec);
   if (ec || !fs::exists(st)) throw InputError(field, "a mesh file (STL or OBJ)", "no file '" + path + "'");
   if (!fs::is_regular_file(st)) throw InputError(field, "a mesh file (STL or OBJ)", "'" + path + "', which is not a regular file");
+  const std::uintmax_t bytes = fs::file_size(path, ec);
+  if (!ec && bytes > kMaxMeshFileBytes)
+    throw InputError(field, "a mesh file of at most " + std::to_string(kMaxMeshFileBytes >> 20) + " MiB",
+                     "'" + path + "' of " + std::to_string(bytes >> 20) + " MiB");
   Assimp::Importer importer;
   // Remove everything but the geometry, triangulate polygons, join equal vertices.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);

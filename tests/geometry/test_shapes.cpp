@@ -23,6 +23,7 @@
 
 #include "support/alloc_counter.hpp"
 #include "varm/error.hpp"
+#include "varm/input_limits.hpp"
 
 namespace varm {
 namespace {
@@ -505,6 +506,10 @@ TEST(Shapes, FactoriesRefuseBadInputNamingTheField) {
   TriangleMesh bad = shapes_test_cube({0, 0, 0}, 1.0);
   bad.triangles[3] = Eigen::Vector3i(0, 1, 8);
   shapes_test_expect_error([&] { Shape::mesh(bad); }, "mesh.triangles[4]");
+  TriangleMesh many;
+  many.vertices = {Vector3d::Zero(), Vector3d::UnitX(), Vector3d::UnitY()};
+  many.triangles.assign(kMaxMeshTriangles + 1, Eigen::Vector3i(0, 1, 2));
+  shapes_test_expect_error([&] { Shape::mesh(many); }, "mesh.triangles");
   TriangleMesh flat;
   flat.vertices = {Vector3d::Zero(), Vector3d::UnitX(), Vector3d(2, 0, 0)};
   flat.triangles = {Eigen::Vector3i(0, 1, 2)};
