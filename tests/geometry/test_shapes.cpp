@@ -322,6 +322,26 @@ TEST(Shapes, SegmentsAlongFacesEdgesAndAxes) {
   EXPECT_EQ(r.away, Vector3d::UnitZ());
 }
 
+TEST(Shapes, NearlyParallelSegmentsAgainstCapsulesAndCylinders) {
+  // Links running alongside a pole: angles from 1e-12 to 1e-3 rad.
+  const Shape cap = Shape::capsule({0, 0, 0}, {0, 0, 1}, 0.05);
+  const Shape cyl = Shape::cylinder({0, 0, 0.5}, {0, 0, 1}, 0.05, 1.0);
+  int checked = 0;
+  for (double angle : {1e-12, 1e-9, 1e-6, 1e-3})
+    for (double offset : {-0.6, 0.2, 0.9})
+      for (double gap : {0.1, 0.3}) {
+        const Vector3d a(gap, 0.01, offset);
+        const Vector3d b = a + Vector3d(std::sin(angle), 0.0, std::cos(angle)) * 0.8;
+        for (const Shape* s : {&cap, &cyl}) {
+          const ShapeProximity r = segment_proximity(*s, a, b);
+          shapes_test_expect_consistent(*s, a, b, r);
+          EXPECT_NEAR(r.distance, shapes_test_min_along(*s, a, b), 1e-12) << to_string(s->kind()) << " " << angle;
+          ++checked;
+        }
+      }
+  EXPECT_EQ(checked, 48);
+}
+
 // A closed cube mesh of edge `size` about `center` (12 triangles, outward).
 TriangleMesh shapes_test_cube(const Vector3d& center, double size) {
   TriangleMesh m;
