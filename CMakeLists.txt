@@ -77,7 +77,8 @@ endif()
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(ompl REQUIRED)  # Debian: /usr/share/ompl/cmake/omplConfig.cmake (OMPL_INCLUDE_DIRS, OMPL_LIBRARIES)
+find_package(ompl REQUIRED)
+find_package(urdfdom REQUIRED)  # Debian liburdfdom-dev: /usr/lib/<arch>/urdfdom/cmake (urdfdom::urdfdom_model)  # Debian: /usr/share/ompl/cmake/omplConfig.cmake (OMPL_INCLUDE_DIRS, OMPL_LIBRARIES)
 
 # Core: model, kinematics, solver, planner, simulation. Knows nothing of files.
 # Laid out by subsystem; each depends only on the ones before it:
@@ -104,6 +105,8 @@ file(GLOB VARM_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*
 add_library(varm_io ${VARM_IO_SOURCES})
 add_library(varm::io ALIAS varm_io)
 target_link_libraries(varm_io PUBLIC varm yaml-cpp nlohmann_json::nlohmann_json)
+# URDF arms (io/urdf.cpp); no urdfdom type in a header.
+target_link_libraries(varm_io PRIVATE urdfdom::urdfdom_model)
 varm_compile_setup(varm_io)
 
 # The command line.
