@@ -14,7 +14,7 @@ Command add_solve_command(CLI::App& app) {
   cmd->add_option("REQUEST", *path, "Request file (YAML or JSON), or - for standard input")
       ->required();
   return {cmd, [path] {
-            const io::SolveRequest request = io::read_solve_request(io::load_document(*path));
+            const io::SolveRequest request = io::read_solve_request(io::load_document(*path), *path);
             std::cout << io::run_solve(request);
             return 0;
           }};

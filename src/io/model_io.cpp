@@ -1,5 +1,7 @@
 #include "varm/io/model_io.hpp"
 
+#include <utility>
+
 namespace {
 constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180;
 }
@@ -49,7 +51,83 @@ double read_angle_unit(const Field& root) {
   return u == "deg" ? kRadiansPerDegree : 1.0;
 }
 
-Chain read_arm(const Field& arm, double angle_scale) {
+std::string source_directory(const std::string& source) {
+  if (source.empty() || source == "-" || source == "stdin") return "";
+  const size_t slash = source.find_last_of('/');
+  return slash == std::string::npos ? "" : source.substr(0, slash + 1);
+}
+
+std::string resolve_path(const std::string& directory, const std::string& path) {
+  if (path.empty() || path.front() == '/' || directory.empty()) return path;
+  return directory + (directory.back() == '/' ? "" : "/") + path;
+}
+
+namespace {
+
+// `arm: {urdf, base_link, tip_link, link_radius, ignore_self_pairs}` (DESIGN.md, "Spatial arms").
+Chain read_urdf_arm(const Field& arm, const std::string& source, ArmInfo* info) {
+  arm.allow_only({"urdf", "base_link", "tip_link", "link_radius", "ignore_self_pairs"});
+  const Field file = arm.optional("urdf");
+  const std::string written = file.as_string();
+  if (written.empty()) file.fail("the path of a URDF file", "an empty string");
+  const std::string path = resolve_path(source_directory(source), written);
+  const std::string base = arm.has("base_link") ? arm.optional("base_link").as_string() : "";
+  const std::string tip = arm.has("tip_link") ? arm.optional("tip_link").as_string() : "";
+  if (arm.has("base_link") && base.empty()) arm.optional("base_link").fail("a link name", "an empty string");
+  if (arm.has("tip_link") && tip.empty()) arm.optional("tip_link").fail("a link name", "an empty string");
+  auto urdf = std::make_shared<UrdfArm>(
+      load_urdf(path, base, tip, file.path + file.where(), arm.path.empty() ? "" : arm.path + "."));
+  if (urdf->links.size() > kMaxLinks)
+    file.fail("at most " + std::to_string(kMaxLinks) + " moving joints", std::to_string(urdf->links.size()));
+  const size_t m = urdf->links.size();
+  ArmInfo local;
+  ArmInfo& out = info ? *info : local;
+  out = ArmInfo{};
+  if (arm.has("link_radius")) {
+    const Field r = arm.optional("link_radius");
+    if (r.is_scalar()) {
+      out.link_radius.assign(m, r.as_positive());
+    } else {
+      if (!r.is_sequence() || r.node.size() != m)
+        r.fail("a positive radius (m) or a list of " + std::to_string(m) + " (one per link)", r.describe());
+      for (size_t k = 0; k < m; ++k) out.link_radius.push_back(r.at(k).as_positive());
+    }
+  }
+  if (arm.has("ignore_self_pairs")) {
+    const Field pairs = arm.optional("ignore_self_pairs");
+    const size_t n = pairs.sequence_size();
+    for (size_t i = 0; i < n; ++i) {
+      const Field pr = pairs.at(i);
+      if (!pr.is_sequence() || pr.node.size() != 2)
+        pr.fail("a pair [i, j] of links (0 = base_link, 1.." + std::to_string(m) + ")", pr.describe());
+      std::array<int, 2> ij{};
+      for (size_t e = 0; e < 2; ++e) {
+        ij[e] = pr.at(e).as_int();
+        if (ij[e] < 0 || ij[e] > static_cast<int>(m))
+          pr.at(e).fail("a link from 0 (base_link) to " + std::to_string(m), std::to_string(ij[e]));
+      }
+      if (ij[0] == ij[1]) pr.fail("two different links", "[" + std::to_string(ij[0]) + ", " + std::to_string(ij[1]) + "]");
+      if (ij[0] > ij[1]) std::swap(ij[0], ij[1]);
+      out.ignore_self_pairs.push_back(ij);
+    }
+  }
+  out.urdf = urdf;
+  return urdf->chain();
+}
+
+}  // namespace
+
+Chain read_arm(const Field& arm, double angle_scale, const std::string& source, ArmInfo* info) {
+  if (!arm.is_map()) arm.fail("a mapping {planar: ...} or {urdf: ...}", arm.describe());
+  if (arm.has("urdf")) {
+    if (arm.has("planar")) arm.fail("either 'planar' or 'urdf'", "both");
+    return read_urdf_arm(arm, source, info);
+  }
+  if (info) *info = ArmInfo{};
+  if (!arm.has("planar")) {
+    arm.allow_only({"planar", "urdf", "limits"});
+    arm.required("planar", "a planar arm description (links, base) or 'urdf: file'");
+  }
   arm.allow_only({"planar", "limits"});
   const Field planar = arm.required("planar", "a planar arm description (links, base)");
   planar.allow_only({"links", "base"});
@@ -147,10 +225,13 @@ Task read_task(const Field& task) {
   return with_prefix(std::string(), [&] { return Task(axes); });
 }
 
-VirtualArms read_virtual_arms(const Field& root, double angle_scale) {
-  Chain chain = read_arm(root.required("arm", "an arm description"), angle_scale);
+VirtualArms read_virtual_arms(const Field& root, double angle_scale, const std::string& source, ArmInfo* info) {
+  Chain chain = read_arm(root.required("arm", "an arm description"), angle_scale, source, info);
   std::vector<PointSpec> points = read_points(root.optional("points"));
-  Task task = root.has("task") ? read_task(root.optional("task")) : Task::planar_xy();
+  // The default task: [x, y] on a planar arm, [x, y, z] on a spatial one.
+  Task task = root.has("task")        ? read_task(root.optional("task"))
+              : chain.is_planar()     ? Task::planar_xy()
+                                      : Task::spatial_xyz();
   try {
     return VirtualArms(std::move(chain), points, std::move(task));
   } catch (const InputError& e) {

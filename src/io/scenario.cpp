@@ -20,6 +20,8 @@ std::string as_written(const Field& f, double angle_scale) {
 
 // arm.limits[k][i] of the document (undefined when absent).
 Field limit_field(const Field& root, int k, size_t i) {
+  // (A URDF arm has no arm.limits: const access to a missing key gives an invalid node.)
+  if (!root.optional("arm").has("limits")) return Field{YAML::Node(YAML::NodeType::Undefined), ""};
   const Field limits = root.optional("arm").optional("limits");
   if (!limits.is_sequence() || static_cast<size_t>(k) >= limits.node.size()) return limits.optional("");
   return limits.at(static_cast<size_t>(k)).at(i);
@@ -40,10 +42,12 @@ Scenario read_scenario(const Field& root, const std::string& source) {
   root.allow_only({"name", "description", "angles", "arm", "points", "task", "start", "goal", "obstacles",
                    "planner", "simulation"});
   const double angle_scale = read_angle_unit(root);
-  VirtualArms arms = read_virtual_arms(root, angle_scale);
+  ArmInfo info;
+  VirtualArms arms = read_virtual_arms(root, angle_scale, source, &info);
   const int m = arms.dof();
-  Scenario s{source, "", std::move(arms), {}, Eigen::Vector2d::Zero(), root.optional("obstacles"),
-             root.optional("planner"), root.optional("simulation"), root, angle_scale, {}};
+  Scenario s{source, "", std::move(arms), {}, Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero(),
+             root.optional("obstacles"), root.optional("planner"), root.optional("simulation"), root,
+             angle_scale, {}, std::move(info)};
   if (root.has("name")) s.name = root.optional("name").as_string();
   if (root.has("description")) root.optional("description").as_string();
   if (s.name.empty()) {
@@ -71,7 +75,12 @@ Scenario read_scenario(const Field& root, const std::string& source) {
     const LinkSpec& l = s.arms.chain().link(k);
     if (l.joint != JointType::Revolute) continue;
     const std::string joint = "joint " + std::to_string(k + 1);
-    if (l.limits && (beyond_one_turn(l.limits->lower) || beyond_one_turn(l.limits->upper)))
+    if (l.limits && s.arm_info.urdf && (beyond_one_turn(l.limits->lower) || beyond_one_turn(l.limits->upper)))
+      s.warnings.push_back(root.optional("arm").optional("urdf").path + ": " + joint + " (" +
+                           s.arm_info.urdf->joint_names[static_cast<size_t>(k)] + ")'s limits [" +
+                           format_number(l.limits->lower) + ", " + format_number(l.limits->upper) +
+                           "] rad reach beyond one turn (\u00b12\u03c0)");
+    else if (l.limits && (beyond_one_turn(l.limits->lower) || beyond_one_turn(l.limits->upper)))
       s.warnings.push_back("arm.limits[" + std::to_string(k + 1) + "]" +
                            root.optional("arm").optional("limits").at(static_cast<size_t>(k)).where() + ": " + joint +
                            "'s limits [" + as_written(limit_field(root, k, 0), angle_scale) + ", " +
@@ -82,12 +91,18 @@ Scenario read_scenario(const Field& root, const std::string& source) {
                            joint + " starts at " + as_written(start.at(static_cast<size_t>(k)), angle_scale) +
                            ", more than one turn (\u00b12\u03c0)" + degrees_hint(angle_scale));
   }
-  const Field goal = root.required("goal", "the goal [x, y] of the actual end-point");
-  s.goal = goal.as_vector(2);
-  for (int i = 0; i < 2; ++i)
-    if (std::abs(s.goal[i]) > kMaxCoordinate)
+  const int dim = s.spatial() ? 3 : 2;
+  const Field goal =
+      root.required("goal", dim == 3 ? "the goal [x, y, z] of the actual end-point" : "the goal [x, y] of the actual end-point");
+  if (dim == 3 && !(goal.is_sequence() && goal.node.size() == 3))
+    goal.fail("the goal [x, y, z] of the actual end-point (a spatial arm)", goal.describe());
+  const Eigen::VectorXd g = goal.as_vector(dim);
+  for (int i = 0; i < dim; ++i)
+    if (std::abs(g[i]) > kMaxCoordinate)
       goal.at(static_cast<size_t>(i)).fail(std::string("a coordinate ") + kCoordinateRangeText,
-                                           number_text(goal.at(static_cast<size_t>(i)), s.goal[i]));
+                                           number_text(goal.at(static_cast<size_t>(i)), g[i]));
+  s.goal = g.head<2>();
+  s.goal_point.head(dim) = g;
   return s;
 }
 

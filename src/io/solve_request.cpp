@@ -8,16 +8,16 @@
 
 namespace varm::io {
 
-SolveRequest read_solve_request(const Field& root) {
-  root.allow_only({"angles", "arm", "points", "task", "q", "dx", "weights", "u", "solver"});
+SolveRequest read_solve_request(const Field& root, const std::string& source) {
+  root.allow_only({"angles", "arm", "points", "task", "q", "dx", "weights", "u", "solver", "force"});
   const double angle_scale = read_angle_unit(root);
-  VirtualArms arms = read_virtual_arms(root, angle_scale);
+  VirtualArms arms = read_virtual_arms(root, angle_scale, source);
   const int m = arms.dof();
   const int rows = arms.rows();
   const std::string rows_text = std::to_string(rows) + " numbers (l n = " +
                                 std::to_string(arms.task_dim()) + " x " +
                                 std::to_string(arms.num_points()) + ", the actual end-point last)";
-  SolveRequest r{std::move(arms), {}, {}, {}, {}, {}};
+  SolveRequest r{std::move(arms), {}, {}, {}, {}, {}, {}};
   auto vec = [&](const Field& f, int size, const std::string& what) {
     if (!f.is_sequence() || static_cast<int>(f.node.size()) != size)
       f.fail(what, f.describe());
@@ -44,6 +44,8 @@ SolveRequest read_solve_request(const Field& root) {
   if (root.has("u"))
     r.u = vec(root.optional("u"), m, std::to_string(m) + " numbers (one per joint)") * angle_scale;
   if (root.has("solver")) r.solver = read_solver_options(root.optional("solver"));
+  // Forces (N) on the position rows and moments (N m) on the rotation rows: not angles.
+  if (root.has("force")) r.force = vec(root.optional("force"), rows, rows_text);
   return r;
 }
 
@@ -83,6 +85,12 @@ std::string run_solve(const SolveRequest& request) {
   for (Eigen::Index r = 0; r < data.jacobian.rows(); ++r)
     jac.push_back(to_array(data.jacobian.row(r).transpose()));
   out["jacobian"] = jac;
+  // Eq. (4): the joint torques that balance forces F on the points, tau = J^T F.
+  if (request.force.size() > 0) {
+    Eigen::VectorXd tau(arms.dof());
+    joint_forces(data, request.force, tau);
+    out["tau"] = to_array(tau);
+  }
   return out.dump() + "\n";
 }
 

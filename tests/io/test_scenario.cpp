@@ -4,12 +4,16 @@
 
 #include "varm/io/scenario.hpp"
 
+#include <sys/stat.h>
+
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
+#include "support/io_section.hpp"
 #include "support/run_cli.hpp"
 #include "varm/error.hpp"
 #include "varm/io/obstacles_io.hpp"
@@ -197,6 +201,44 @@ TEST(Scenario, MisspeltSolverValueGetsDidYouMean) {
     EXPECT_NE(m.find("solver.decomposition"), std::string::npos) << m;
     EXPECT_NE(m.find("did you mean \"svd\""), std::string::npos) << m;
   }
+}
+
+}  // namespace
+}  // namespace varm::io
+
+// URDF arms (issue 13): `arm.urdf` relative to the scenario's folder, the 3D
+// goal, `link_radius` and `ignore_self_pairs` kept for the geometry code.
+namespace varm::io {
+namespace {
+
+TEST(Scenario, UrdfArmRelativeToTheFileWith3dGoal) {
+  const std::string dir = test::temp_dir();
+  ::mkdir((dir + "/robots").c_str(), 0700);
+  std::ofstream(dir + "/robots/ur5.urdf") << test::read_text(std::string(VARM_SOURCE_DIR) + "/robots/ur5.urdf");
+  const std::string text =
+      "arm:\n  urdf: robots/ur5.urdf\n  link_radius: [0.06, 0.05, 0.05, 0.04, 0.04, 0.03]\n"
+      "  ignore_self_pairs: [[3, 1], [0, 2]]\n"
+      "start: [0, -1, 1, 0, 0.5, 0]\ngoal: [0.3, 0.2, 0.4]\n";
+  std::ofstream(dir + "/scene.yaml") << text;
+  const Scenario s = load_scenario(dir + "/scene.yaml");
+  EXPECT_TRUE(s.spatial());
+  EXPECT_EQ(s.arms.dof(), 6);
+  EXPECT_EQ(s.arms.task_dim(), 3);  // the default task of a spatial arm: [x, y, z]
+  EXPECT_EQ(s.goal_point, Eigen::Vector3d(0.3, 0.2, 0.4));
+  EXPECT_EQ(s.goal, Eigen::Vector2d(0.3, 0.2));
+  ASSERT_TRUE(s.arm_info.urdf);
+  EXPECT_EQ(s.arm_info.urdf->tip_link, "tool0");
+  EXPECT_EQ(s.arm_info.link_radius, (std::vector<double>{0.06, 0.05, 0.05, 0.04, 0.04, 0.03}));
+  EXPECT_EQ(s.arm_info.ignore_self_pairs, (std::vector<std::array<int, 2>>{{1, 3}, {0, 2}}));
+  // The same text from another folder does not find the file, and says which field.
+  const std::string elsewhere = test::temp_file(text);
+  const std::string msg = test::input_error_of([&] { load_scenario(elsewhere); });
+  EXPECT_EQ(msg.rfind("arm.urdf (line 2): expected a readable URDF file", 0), 0u) << msg;
+  // A planar arm keeps its 2D goal and no URDF data.
+  const Scenario planar = load_scenario(kFig6a);
+  EXPECT_FALSE(planar.spatial());
+  EXPECT_FALSE(planar.arm_info.urdf);
+  EXPECT_EQ(planar.goal_point.z(), 0.0);
 }
 
 }  // namespace

@@ -1,9 +1,13 @@
 #pragma once
 // The arm, its points and the task of a scenario or request file.
 
+#include <array>
 #include <cstddef>
+#include <memory>
+#include <string>
 #include <vector>
 
+#include "varm/io/urdf.hpp"
 #include "varm/io/yaml_fields.hpp"
 #include "varm/model/virtual_arms.hpp"
 
@@ -15,18 +19,36 @@ namespace varm::io {
 inline constexpr size_t kMaxLinks = 1000;
 inline constexpr size_t kMaxPoints = 4000;
 
+/// What a file says about its arm beyond the chain (URDF arms; empty for planar ones).
+struct ArmInfo {
+  std::shared_ptr<const UrdfArm> urdf;            ///< the URDF's data; null for a planar arm
+  std::vector<double> link_radius;                ///< `arm.link_radius`: one per link (m), empty when absent
+  std::vector<std::array<int, 2>> ignore_self_pairs;  ///< `arm.ignore_self_pairs`: links i < j (0 = base_link)
+};
+
+/// The directory against which a file's relative paths resolve: that of
+/// `source` (a path), or "" (the working directory) for "-", "stdin" or "".
+std::string source_directory(const std::string& source);
+/// `path` resolved against `directory` (absolute paths as they are).
+std::string resolve_path(const std::string& directory, const std::string& path);
+
 /// `angles: rad|deg` of a scenario or request (default rad): the factor that
 /// turns the file's joint angles into radians (1 or pi/180).
 double read_angle_unit(const Field& root);
 /// `arm:` with `planar:` (links as a list or {count, ...}, optional base) and
-/// optional `limits:` (one [lower, upper] per joint, times `angle_scale`).
-Chain read_arm(const Field& arm, double angle_scale = 1.0);
+/// optional `limits:` (one [lower, upper] per joint, times `angle_scale`); or
+/// `urdf:` (a path relative to `source`'s directory, io/urdf.hpp) with
+/// optional `base_link`, `tip_link`, `link_radius`, `ignore_self_pairs`.
+/// The URDF's data and the extra keys go to `info` when given.
+Chain read_arm(const Field& arm, double angle_scale = 1.0, const std::string& source = "",
+               ArmInfo* info = nullptr);
 /// `points:` (absent: no virtual points): {joint: k}, {link: k, at: f} or
 /// {link: k, offset: [x, y]}.
 std::vector<PointSpec> read_points(const Field& points);
 /// `task:` [x, y], [x, y, phi], or for spatial arms x, y, z, rx, ry, rz.
 Task read_task(const Field& task);
 /// arm + points + task of a document, validated together.
-VirtualArms read_virtual_arms(const Field& root, double angle_scale = 1.0);
+VirtualArms read_virtual_arms(const Field& root, double angle_scale = 1.0, const std::string& source = "",
+                              ArmInfo* info = nullptr);
 
 }  // namespace varm::io

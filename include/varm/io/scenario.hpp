@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "varm/io/model_io.hpp"
 #include "varm/io/yaml_fields.hpp"
 #include "varm/model/virtual_arms.hpp"
 
@@ -18,7 +19,8 @@ struct Scenario {
   std::string name;         ///< optional `name:`, else the file's stem
   VirtualArms arms;
   Eigen::VectorXd start;    ///< m joint values
-  Eigen::Vector2d goal;     ///< goal of the actual end-point (planar)
+  Eigen::Vector2d goal;     ///< goal of the actual end-point (planar); x, y of goal_point on spatial arms
+  Eigen::Vector3d goal_point = Eigen::Vector3d::Zero();  ///< the goal in 3D (planar arms: z = 0)
   Field obstacles;          ///< `obstacles:` (undefined when absent), read by the planner's io
   Field planner;            ///< `planner:` (undefined when absent)
   Field simulation;         ///< `simulation:` (undefined when absent)
@@ -31,6 +33,11 @@ struct Scenario {
   /// more than one turn ..."): the commands print each on stderr as
   /// "varm: warning: ...".
   std::vector<std::string> warnings;
+  /// URDF arms: the file's data, `link_radius`, `ignore_self_pairs` (io/model_io.hpp).
+  ArmInfo arm_info;
+  /// True for an arm whose points move in 3D (the goal is [x, y, z]): every
+  /// chain that is not planar, URDF or not.
+  bool spatial() const { return !arms.chain().is_planar(); }
 };
 
 /// Reads and validates the common part of a scenario; unknown top-level keys,

@@ -18,10 +18,13 @@ struct SolveRequest {
   Eigen::VectorXd weights;  ///< l n: diagonal of W, all 1 if absent
   Eigen::VectorXd u;        ///< m: null-space vector, zero if absent
   SolverOptions solver;     ///< optional `solver:` (io/solver_io.hpp)
+  Eigen::VectorXd force;    ///< l n: optional `force:` F of eq. (4) (empty when absent); the output adds tau = J^T F
 };
 
-/// Validates every key; throws InputError naming the field.
-SolveRequest read_solve_request(const Field& root);
+/// Validates every key; throws InputError naming the field. `source` is the
+/// request's file (relative paths such as `arm.urdf` resolve against its
+/// directory; "-" or "": the working directory).
+SolveRequest read_solve_request(const Field& root, const std::string& source = "");
 
 /// Runs the request and returns the JSON text of DESIGN.md's `varm solve`.
 std::string run_solve(const SolveRequest& request);
