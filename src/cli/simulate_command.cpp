@@ -31,7 +31,9 @@ Command add_simulate_command(CLI::App& app) {
             const Simulation simulation = io::read_simulation(scenario);
             // The goal must be reachable and outside the obstacles (the start is
             // checked by read_simulation with the planner's collision options).
-            io::check_start_and_goal(scenario, io::read_obstacles(scenario.obstacles), {});
+            // (Spatial arms: read_simulation checked the goal's reach in 3D.)
+            if (!scenario.spatial())
+              io::check_start_and_goal(scenario, io::read_obstacles(scenario.obstacles), {});
             const SimulationResult result = simulate(simulation, scenario.start);
             for (const std::string& w : result.warnings) std::cerr << "varm: warning: " << w << "\n";
             outputs.write(json, [&](std::ostream& o) { o << io::simulation_json(scenario, simulation, result); });

@@ -36,17 +36,22 @@ std::string to_string(DisplacementRule rule) {
 }
 
 PdController::PdController(VirtualArms arms, std::vector<PointRule> rules,
-                           const Eigen::Vector2d& goal, PdGains gains, const SolverOptions& solver)
+                           const Eigen::Vector3d& goal, PdGains gains, const SolverOptions& solver)
     : arms_(std::move(arms)),
       rules_(std::move(rules)),
       goal_(goal),
       gains_(std::move(gains)),
       solver_(solver) {
   const Task& task = arms_.task();
-  if (!arms_.chain().is_planar() || task.size() != 2 || task.axis(0) != TaskAxis::X ||
-      task.axis(1) != TaskAxis::Y)
-    throw InputError("task", "[x, y] on a planar arm (the rules move points in the plane)",
-                     "another task or arm");
+  const bool planar = arms_.chain().is_planar();
+  const bool xy = task.size() == 2 && task.axis(0) == TaskAxis::X && task.axis(1) == TaskAxis::Y;
+  const bool xyz = task.size() == 3 && task.axis(0) == TaskAxis::X && task.axis(1) == TaskAxis::Y &&
+                   task.axis(2) == TaskAxis::Z;
+  if (planar ? !xy : !xyz)
+    throw InputError("task",
+                     planar ? "[x, y] on a planar arm (the rules move points in the plane)"
+                            : "[x, y, z] on a spatial arm (the rules move points in space)",
+                     "another task");
   if (!goal_.allFinite()) throw InputError("goal", "finite numbers", "a non-finite value");
   const int m = arms_.dof(), n = arms_.num_points();
   if (static_cast<int>(rules_.size()) != n)
@@ -70,7 +75,8 @@ PdController::PdController(VirtualArms arms, std::vector<PointRule> rules,
   check_gains(gains_.k, m, "gains.k");
   check_gains(gains_.b, m, "gains.b");
   weights_.resize(arms_.rows());
-  for (int i = 0; i < n; ++i) weights_.segment(2 * i, 2).setConstant(rules_[static_cast<size_t>(i)].weight);
+  const int l = task.size();
+  for (int i = 0; i < n; ++i) weights_.segment(l * i, l).setConstant(rules_[static_cast<size_t>(i)].weight);
 }
 
 PdControlData::PdControlData(const PdController& controller)
@@ -80,31 +86,45 @@ PdControlData::PdControlData(const PdController& controller)
       dtheta(Eigen::VectorXd::Zero(controller.arms().dof())),
       dx(Eigen::VectorXd::Zero(controller.arms().rows())) {}
 
-void desired_displacements(const PdController& controller, PdControlData& data,
-                           const Eigen::Ref<const Eigen::VectorXd>& q) {
+namespace {
+
+// dX_i* of every point in D = 2 (planar: x, y) or 3 (spatial) coordinates.
+template <int D>
+void displacements_in(const PdController& controller, PdControlData& data) {
+  using Vec = Eigen::Matrix<double, D, 1>;
   const VirtualArms& arms = controller.arms();
-  compute_kinematics(arms, q, data.kinematics);
   for (int i = 0; i < arms.num_points(); ++i) {
     const PointRule& r = controller.rule(i);
-    auto out = data.dx_desired.segment<2>(2 * i);
-    const Eigen::Vector2d x = data.kinematics.points.col(i).head<2>();
-    Eigen::Vector2d target = x;
+    auto out = data.dx_desired.template segment<D>(D * i);
+    const Vec x = data.kinematics.points.col(i).template head<D>();
+    Vec target = x;
     switch (r.rule) {
       case DisplacementRule::Hold: out.setZero(); continue;
-      case DisplacementRule::Goal: target = controller.goal(); break;
-      case DisplacementRule::Point: target = r.target; break;
+      case DisplacementRule::Goal: target = controller.goal_point().template head<D>(); break;
+      case DisplacementRule::Point: target = r.target.template head<D>(); break;
       case DisplacementRule::Joint:
-        target = data.kinematics.joint_positions.col(r.joint - 1).head<2>();
+        target = data.kinematics.joint_positions.col(r.joint - 1).template head<D>();
         break;
     }
     // dX_i* = min(step, d) u: a step toward the target that never overshoots it.
-    const Eigen::Vector2d to = target - x;
+    const Vec to = target - x;
     const double d = to.norm();
     if (d <= r.step)
       out = to;
     else
       out = (r.step / d) * to;
   }
+}
+
+}  // namespace
+
+void desired_displacements(const PdController& controller, PdControlData& data,
+                           const Eigen::Ref<const Eigen::VectorXd>& q) {
+  compute_kinematics(controller.arms(), q, data.kinematics);
+  if (controller.point_dim() == 3)
+    displacements_in<3>(controller, data);
+  else
+    displacements_in<2>(controller, data);
 }
 
 IkResult pd_torque(const PdController& controller, PdControlData& data,
@@ -128,6 +148,7 @@ IkResult pd_torque_weighted(const PdController& controller, PdControlData& data,
 
 double end_point_error(const PdController& controller, const PdControlData& data) {
   const int n = controller.arms().num_points();
+  if (controller.point_dim() == 3) return (data.kinematics.points.col(n - 1) - controller.goal_point()).norm();
   return (data.kinematics.points.col(n - 1).head<2>() - controller.goal()).norm();
 }
 

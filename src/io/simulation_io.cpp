@@ -40,8 +40,8 @@ Eigen::VectorXd read_gain(const Field& f, int m) {
   return g;
 }
 
-// {rule: goal | hold | point | joint, step, weight, point: [x, y], joint: k}
-PointRule read_rule(const Field& f, int m, const PointRule& fallback) {
+// {rule: goal | hold | point | joint, step, weight, point: [x, y] (spatial: [x, y, z]), joint: k}
+PointRule read_rule(const Field& f, int m, const PointRule& fallback, int dim) {
   if (!f.is_map()) f.fail("a rule {rule: goal|hold|point|joint, ...}", f.describe());
   PointRule r = fallback;
   const Field kind = f.required("rule", "goal, hold, point or joint");
@@ -55,7 +55,12 @@ PointRule read_rule(const Field& f, int m, const PointRule& fallback) {
   } else if (k == "point") {
     f.allow_only({"rule", "point", "step", "weight"});
     r.rule = DisplacementRule::Point;
-    r.target = f.required("point", "the fixed point [x, y] to move toward").as_vector(2);
+    const Field p = f.required("point", dim == 3 ? "the fixed point [x, y, z] to move toward"
+                                                 : "the fixed point [x, y] to move toward");
+    if (dim == 3 && !(p.is_sequence() && p.node.size() == 3))
+      p.fail("the fixed point [x, y, z] to move toward (a spatial arm)", p.describe());
+    r.target.setZero();
+    r.target.head(dim) = p.as_vector(dim);
   } else if (k == "joint") {
     f.allow_only({"rule", "joint", "step", "weight"});
     r.rule = DisplacementRule::Joint;
@@ -91,6 +96,25 @@ nlohmann::json array(const Eigen::Ref<const Eigen::VectorXd>& v) {
   return a;
 }
 
+// A spatial arm: no (planar) obstacles, and a goal within the reach, the sum of
+// the lengths of the fixed translations between the joints and the tip (by
+// the triangle inequality no configuration reaches farther).
+void check_spatial_goal(const Scenario& scenario, const Obstacles& obstacles) {
+  if (!obstacles.empty())
+    scenario.obstacles.fail("no obstacles on a spatial arm (simulate avoids planar obstacles only)",
+                            "a list of " + std::to_string(obstacles.size()));
+  const Chain& chain = scenario.arms.chain();
+  double reach = chain.tip().translation().norm();
+  for (const LinkSpec& l : chain.links()) {
+    if (l.joint == JointType::Prismatic) return;
+    reach += l.length + l.origin.translation().norm();
+  }
+  const double d = (scenario.goal_point - chain.base().translation()).norm();
+  if (d > reach * (1 + 1e-12))
+    scenario.root.optional("goal").fail("a goal within the arm's reach (" + format_length(reach) + " from the base)",
+                                        "one " + format_length(d) + " away");
+}
+
 }  // namespace
 
 Simulation read_simulation(const Scenario& scenario) {
@@ -103,11 +127,16 @@ Simulation read_simulation(const Scenario& scenario) {
                   "end_point", "virtual_points", "rules", "solver", "energy_tolerance", "max_joint_motion",
                   "avoid_obstacles"});
   // The dynamics needs mass on every link (a massless link can make M singular).
+  const std::shared_ptr<const UrdfArm>& urdf = scenario.arm_info.urdf;
   for (int k = 0; k < m; ++k)
     if (!(arms.chain().link(k).mass > 0))
-      throw InputError("arm.planar.links[" + std::to_string(k + 1) + "].mass",
-                       "a positive mass (the simulation needs the dynamics, Table 1)",
+      throw InputError(urdf ? "arm.urdf" : "arm.planar.links[" + std::to_string(k + 1) + "].mass",
+                       urdf ? "a positive mass on link " + std::to_string(k + 1) + " ('" +
+                                  urdf->link_names[static_cast<size_t>(k)].front() +
+                                  "' and its fixed children: the simulation needs the dynamics)"
+                            : "a positive mass (the simulation needs the dynamics, Table 1)",
                        format_number(arms.chain().link(k).mass));
+  const int dim = scenario.spatial() ? 3 : 2;
 
   SimulationOptions o;
   if (present) {
@@ -123,7 +152,10 @@ Simulation read_simulation(const Scenario& scenario) {
       if (g.is_sequence()) {
         o.gravity = g.as_vector(3);
       } else if (g.is_scalar()) {
-        o.gravity = g.as_bool() ? Eigen::Vector3d(0, -9.81, 0) : Eigen::Vector3d::Zero();
+        // Planar arms: -y of the plane; spatial arms: -z of the base frame.
+        o.gravity = !g.as_bool() ? Eigen::Vector3d::Zero()
+                    : dim == 3   ? Eigen::Vector3d(0, 0, -9.81)
+                                 : Eigen::Vector3d(0, -9.81, 0);
       } else {
         g.fail("true, false or a vector [gx, gy, gz]", g.describe());
       }
@@ -144,7 +176,7 @@ Simulation read_simulation(const Scenario& scenario) {
       s.optional("rules").fail("either 'virtual_points' (one rule for all) or 'rules' (one per virtual point)",
                                "both");
     if (s.has("virtual_points")) {
-      const PointRule r = read_rule(s.optional("virtual_points"), m, rules.front());
+      const PointRule r = read_rule(s.optional("virtual_points"), m, rules.front(), dim);
       for (int i = 0; i + 1 < n; ++i) rules[static_cast<size_t>(i)] = r;
     }
     if (s.has("rules")) {
@@ -153,15 +185,17 @@ Simulation read_simulation(const Scenario& scenario) {
         list.fail(std::to_string(n - 1) + " rules (one per virtual point, in the order of 'points')",
                   list.describe());
       for (int i = 0; i + 1 < n; ++i)
-        rules[static_cast<size_t>(i)] = read_rule(list.at(static_cast<size_t>(i)), m, rules[static_cast<size_t>(i)]);
+        rules[static_cast<size_t>(i)] =
+            read_rule(list.at(static_cast<size_t>(i)), m, rules[static_cast<size_t>(i)], dim);
     }
-    if (s.has("end_point")) rules.back() = read_rule(s.optional("end_point"), m, rules.back());
+    if (s.has("end_point")) rules.back() = read_rule(s.optional("end_point"), m, rules.back(), dim);
   }
   const SolverOptions solver = present && s.has("solver") ? read_solver_options(s.optional("solver")) : SolverOptions{};
   // Obstacles: avoided by Steps 1-3 (eq. 18-21) with the planner's constants,
   // or (avoid_obstacles: false) only checked; the start must be clear of them.
   std::optional<SimulationObstacles> scene;
   Obstacles obstacles = read_obstacles(scenario.obstacles);
+  if (dim == 3) check_spatial_goal(scenario, obstacles);
   if (!obstacles.empty()) {
     scene.emplace();
     scene->planner = read_planner_options(scenario.planner);
@@ -176,7 +210,7 @@ Simulation read_simulation(const Scenario& scenario) {
     scene->obstacles = std::move(obstacles);
   }
   try {
-    return Simulation(PdController(arms, rules, scenario.goal, gains, solver), o, std::move(scene));
+    return Simulation(PdController(arms, rules, scenario.goal_point, gains, solver), o, std::move(scene));
   } catch (const InputError& e) {
     const std::string what = e.what();
     throw InputError(what.rfind("simulation.", 0) == 0 || what.rfind("planner.", 0) == 0 ? what
@@ -184,10 +218,13 @@ Simulation read_simulation(const Scenario& scenario) {
   }
 }
 
-double path_length(const Trajectory& tr, int point) {
+// Coordinates per point in a trajectory: 2 (planar) or 3.
+int trajectory_dim(const Simulation& simulation) { return simulation.controller().point_dim(); }
+
+double path_length(const Trajectory& tr, int point, int d) {
   double len = 0;
   for (int s = 1; s < tr.samples; ++s)
-    len += (tr.points.block<2, 1>(2 * point, s) - tr.points.block<2, 1>(2 * point, s - 1)).norm();
+    len += (tr.points.block(d * point, s, d, 1) - tr.points.block(d * point, s - 1, d, 1)).norm();
   return len;
 }
 
@@ -219,12 +256,13 @@ std::string simulation_json(const Scenario& scenario, const Simulation& simulati
   for (const std::string& w : r.warnings) warnings.push_back(w);
   out["warnings"] = warnings;
   out["start"] = array(scenario.start);
-  out["goal"] = array(scenario.goal);
+  const int d = trajectory_dim(simulation);
+  out["goal"] = d == 3 ? array(scenario.goal_point) : array(scenario.goal);
   out["final_q"] = array(r.final_q);
   json points = json::array(), lengths = json::array();
   for (int i = 0; i < n; ++i) {
-    points.push_back(array(tr.points.block<2, 1>(2 * i, tr.samples - 1)));
-    lengths.push_back(detail::finite_or_null(path_length(tr, i)));
+    points.push_back(array(Eigen::VectorXd(tr.points.block(d * i, tr.samples - 1, d, 1))));
+    lengths.push_back(detail::finite_or_null(path_length(tr, i, d)));
   }
   out["final_points"] = points;
   out["path_lengths"] = lengths;
@@ -246,7 +284,7 @@ std::string simulation_csv(const Simulation& simulation, const SimulationResult&
     for (int j = 1; j <= m; ++j) out += std::string(",") + name + std::to_string(j);
   for (int i = 1; i <= n; ++i) {
     const std::string p = i == n ? "end" : "p" + std::to_string(i);
-    out += "," + p + "_x," + p + "_y";
+    out += "," + p + "_x," + p + "_y" + (trajectory_dim(simulation) == 3 ? "," + p + "_z" : "");
   }
   out += "\n";
   for (int s = 0; s < tr.samples; ++s) {
@@ -263,6 +301,7 @@ std::string simulation_svg(const Scenario& scenario, const Simulation& simulatio
   const VirtualArms& arms = simulation.arms();
   const int m = arms.dof(), n = arms.num_points();
   const Trajectory& tr = r.trajectory;
+  const int d = trajectory_dim(simulation);  // spatial arms: drawn from above (x, y)
   KinematicsData kin(arms);
   // Poses to draw: about a dozen at regular times, and the last one.
   std::vector<int> poses;
@@ -286,7 +325,7 @@ std::string simulation_svg(const Scenario& scenario, const Simulation& simulatio
   for (int s : poses)
     for (const auto& p : joints_at(s)) box.extend(p);
   for (int s = 0; s < tr.samples; ++s)
-    for (int i = 0; i < n; ++i) box.extend(Eigen::Vector2d(tr.points.block<2, 1>(2 * i, s)));
+    for (int i = 0; i < n; ++i) box.extend(Eigen::Vector2d(tr.points.block<2, 1>(d * i, s)));
   box.extend(box.min() - Eigen::Vector2d(0.05, 0.05));
   box.extend(box.max() + Eigen::Vector2d(0.05, 0.05));
 
@@ -310,7 +349,7 @@ std::string simulation_svg(const Scenario& scenario, const Simulation& simulatio
   // Traces: virtual points thin blue, the end-point thick red.
   for (int i = 0; i < n; ++i) {
     std::vector<Eigen::Vector2d> trace;
-    for (int s = 0; s < tr.samples; ++s) trace.emplace_back(tr.points.block<2, 1>(2 * i, s));
+    for (int s = 0; s < tr.samples; ++s) trace.emplace_back(tr.points.block<2, 1>(d * i, s));
     const bool end = i == n - 1;
     svg.polyline(trace, end ? "#c0392b" : "#2e6fd8", end ? 2.2 : 1.4, end ? 1.0 : 0.85);
     svg.dot(trace.back(), end ? 3.5 : 2.5, end ? "#c0392b" : "#2e6fd8");
@@ -323,8 +362,8 @@ std::string simulation_svg(const Scenario& scenario, const Simulation& simulatio
   svg.text(scenario.goal + Eigen::Vector2d(0.02, 0.02), "goal", 12, "start", "#0a7d2c");
   svg.text(base + Eigen::Vector2d(1.4 * u, -u), "base (joint 1)", 11);
   // The start and end arms, labelled at their tips.
-  const Eigen::Vector2d tip0 = tr.points.block<2, 1>(2 * (n - 1), 0);
-  const Eigen::Vector2d tip1 = tr.points.block<2, 1>(2 * (n - 1), tr.samples - 1);
+  const Eigen::Vector2d tip0 = tr.points.block<2, 1>(d * (n - 1), 0);
+  const Eigen::Vector2d tip1 = tr.points.block<2, 1>(d * (n - 1), tr.samples - 1);
   // A label toward the middle of the picture, so that it stays inside.
   auto label = [&](const Eigen::Vector2d& at, const std::string& text) {
     const bool right = svg.to_px(at).x() > 0.5 * svg.width();
@@ -341,7 +380,7 @@ std::string simulation_svg(const Scenario& scenario, const Simulation& simulatio
   // Title (the name shortened so that it fits its line) and, on the next line, the legend.
   std::string name = scenario.name;
   if (name.size() > 40) name = name.substr(0, 39) + "...";
-  std::string caption = name + ": " + to_string(r.status) + ", t = " + format_quantity(r.time, "s") +
+  std::string caption = name + (d == 3 ? " (top view)" : "") + ": " + to_string(r.status) + ", t = " + format_quantity(r.time, "s") +
                         ", end-point error " + format_length(r.end_error);
   if (std::isfinite(r.min_clearance)) caption += ", min clearance " + format_length(r.min_clearance);
   svg.text_px(56, 20, caption, 13);

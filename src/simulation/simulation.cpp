@@ -296,14 +296,15 @@ SimulationResult simulate(const Simulation& simulation, const Eigen::Ref<const E
   tr.q.resize(m, capacity);
   tr.qd.resize(m, capacity);
   tr.tau.resize(m, capacity);
-  tr.points.resize(2 * n, capacity);
+  const int d = simulation.controller().point_dim();  // 2 (planar) or 3 coordinates per point
+  tr.points.resize(d * n, capacity);
   auto sample = [&](bool finite) {
     const int s = tr.samples++;
     tr.t[s] = data.t;
     tr.q.col(s) = data.q;
     tr.qd.col(s) = data.qd;
     tr.tau.col(s) = finite ? data.tau : Eigen::VectorXd::Zero(m);
-    for (int i = 0; i < n; ++i) tr.points.block<2, 1>(2 * i, s) = data.control.kinematics.points.col(i).head<2>();
+    for (int i = 0; i < n; ++i) tr.points.block(d * i, s, d, 1) = data.control.kinematics.points.col(i).head(d);
     result.time = data.t;
   };
 
@@ -357,7 +358,7 @@ SimulationResult simulate(const Simulation& simulation, const Eigen::Ref<const E
   tr.q.conservativeResize(m, tr.samples);
   tr.qd.conservativeResize(m, tr.samples);
   tr.tau.conservativeResize(m, tr.samples);
-  tr.points.conservativeResize(2 * n, tr.samples);
+  tr.points.conservativeResize(d * n, tr.samples);
   return result;
 }
 

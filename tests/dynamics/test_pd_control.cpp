@@ -48,7 +48,7 @@ TEST(PdControl, RulesStepTowardTheirTargetWithoutOvershoot) {
       }
       const Eigen::Vector2d x = data.kinematics.points.col(i).head<2>();
       const Eigen::Vector2d target = r.rule == DisplacementRule::Goal    ? goal
-                                     : r.rule == DisplacementRule::Point ? r.target
+                                     : r.rule == DisplacementRule::Point ? Eigen::Vector2d(r.target.head<2>())
                                                                          : data.kinematics.joint_positions.col(0).head<2>();
       const Eigen::Vector2d to = target - x;
       // Length min(step, distance), direction toward the target.
@@ -154,6 +154,69 @@ TEST(PdControl, InvalidDescriptionsNameTheField) {
               PdController(VirtualArms(test::paper_arm(), {}, Task::planar_xy()),
                            {PointRule::toward_goal(0.05)}, Eigen::Vector2d(NAN, 0), gains(5));
             }).find("goal"),
+            std::string::npos);
+}
+
+// A spatial arm (issue 13): joint axes z, y, x, y with offsets out of the
+// plane; the rules then move the points in space, task [x, y, z].
+Chain spatial_chain() {
+  std::vector<LinkSpec> links(4);
+  const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX(),
+                                  Eigen::Vector3d::UnitY()};
+  for (size_t k = 0; k < links.size(); ++k) {
+    links[k].axis = axes[k];
+    links[k].length = 0.3;
+    links[k].mass = 1.0;
+    links[k].com = Eigen::Vector3d(0.15, 0, 0);
+    links[k].inertia = Eigen::Vector3d(0.001, 0.01, 0.01).asDiagonal();
+    if (k > 0) links[k].origin.translation() = Eigen::Vector3d(0, 0.02, 0.05);
+  }
+  return Chain(links);
+}
+
+TEST(PdControl, SpatialRulesStepTowardTheirTargetInSpace) {
+  const VirtualArms arms(spatial_chain(), {PointSpec::on_joint(3), PointSpec::on_link(2, 0.5), PointSpec::on_joint(4)},
+                         Task::spatial_xyz());
+  ASSERT_FALSE(arms.chain().is_planar());
+  PointRule to_point = PointRule::toward_point(Eigen::Vector2d(0, 0), 0.04, 0.5);
+  to_point.target = Eigen::Vector3d(0.1, -0.2, 0.5);
+  const std::vector<PointRule> rules = {PointRule::hold(), PointRule::toward_joint(2, 0.03), to_point,
+                                        PointRule::toward_goal(0.05, 10)};
+  const Eigen::Vector3d goal(0.4, 0.3, 0.6);
+  const PdController c(arms, rules, goal, gains(4));
+  EXPECT_EQ(c.point_dim(), 3);
+  EXPECT_EQ(c.weights().size(), 12);
+  EXPECT_EQ(c.weights()[9], 10.0);
+  EXPECT_EQ(c.weights()[11], 10.0);
+  PdControlData data(c);
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 10; ++trial) {
+    desired_displacements(c, data, test::random_q(rng, 4, 2.5));
+    for (int i = 0; i < 4; ++i) {
+      const Eigen::Vector3d dx = data.dx_desired.segment<3>(3 * i);
+      if (rules[static_cast<size_t>(i)].rule == DisplacementRule::Hold) {
+        EXPECT_EQ(dx.norm(), 0.0);
+        continue;
+      }
+      const Eigen::Vector3d x = data.kinematics.points.col(i);
+      const Eigen::Vector3d target = i == 1 ? Eigen::Vector3d(data.kinematics.joint_positions.col(1))
+                                     : i == 2 ? to_point.target
+                                              : goal;
+      const Eigen::Vector3d to = target - x;
+      EXPECT_NEAR(dx.norm(), std::min(rules[static_cast<size_t>(i)].step, to.norm()), 1e-12);
+      EXPECT_LT(dx.cross(to).norm(), 1e-12);
+      EXPECT_GT(dx.dot(to), 0.0);
+    }
+  }
+  // The end-point error is the distance in space.
+  Eigen::VectorXd tau(4);
+  pd_torque(c, data, Eigen::VectorXd::Zero(4), Eigen::VectorXd::Zero(4), tau);
+  EXPECT_NEAR(end_point_error(c, data), (Eigen::Vector3d(data.kinematics.points.col(3)) - goal).norm(), 1e-15);
+  // A planar task on a spatial arm is refused.
+  EXPECT_NE(error_of([&] {
+              PdController(VirtualArms(spatial_chain(), {}, Task::planar_xy()), {PointRule::toward_goal(0.05)}, goal,
+                           gains(4));
+            }).find("task: expected [x, y, z] on a spatial arm"),
             std::string::npos);
 }
 

@@ -33,19 +33,21 @@ std::string to_string(DisplacementRule rule);
 struct PointRule {
   DisplacementRule rule = DisplacementRule::Hold;
   double step = 0.05;                                ///< metres, > 0
-  Eigen::Vector2d target = Eigen::Vector2d::Zero();  ///< Point: world coordinates
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  ///< Point: world coordinates (planar arms: z = 0)
   int joint = 1;                                     ///< Joint: k in 1..m (paper numbering)
   double weight = 1.0;                               ///< w_i1 = w_i2 (eq. 10), > 0
 
-  static PointRule hold(double weight = 1.0) { return {DisplacementRule::Hold, 0.05, {0, 0}, 1, weight}; }
+  static PointRule hold(double weight = 1.0) {
+    return {DisplacementRule::Hold, 0.05, Eigen::Vector3d::Zero(), 1, weight};
+  }
   static PointRule toward_goal(double step, double weight = 1.0) {
-    return {DisplacementRule::Goal, step, {0, 0}, 1, weight};
+    return {DisplacementRule::Goal, step, Eigen::Vector3d::Zero(), 1, weight};
   }
   static PointRule toward_point(const Eigen::Vector2d& p, double step, double weight = 1.0) {
-    return {DisplacementRule::Point, step, p, 1, weight};
+    return {DisplacementRule::Point, step, {p.x(), p.y(), 0}, 1, weight};
   }
   static PointRule toward_joint(int k, double step, double weight = 1.0) {
-    return {DisplacementRule::Joint, step, {0, 0}, k, weight};
+    return {DisplacementRule::Joint, step, Eigen::Vector3d::Zero(), k, weight};
   }
 };
 
@@ -56,30 +58,40 @@ struct PdGains {
 };
 
 /// Immutable, validated description of the controller of a planar arm with
-/// task [x, y].
+/// task [x, y], or of a spatial arm with task [x, y, z]: the rules move the
+/// points in the plane or in space (l = 2 or 3 rows per point).
 class PdController {
  public:
   /// `rules` has one entry per point (virtual points in order, the end-point
   /// last). Throws InputError naming the field ("rules[i].step", "gains.k[j]",
-  /// "task", "goal") on invalid data: a non-planar arm or a task other than
-  /// [x, y], a wrong number of rules or gains, non-positive steps, weights or
-  /// gains, a joint that does not exist, non-finite numbers.
-  PdController(VirtualArms arms, std::vector<PointRule> rules, const Eigen::Vector2d& goal,
+  /// "task", "goal") on invalid data: a task other than [x, y] (planar arm)
+  /// or [x, y, z] (spatial arm), a wrong number of rules or gains,
+  /// non-positive steps, weights or gains, a joint that does not exist,
+  /// non-finite numbers. A planar arm's goal and targets have z = 0.
+  PdController(VirtualArms arms, std::vector<PointRule> rules, const Eigen::Vector3d& goal,
                PdGains gains, const SolverOptions& solver = {});
+  PdController(VirtualArms arms, std::vector<PointRule> rules, const Eigen::Vector2d& goal,
+               PdGains gains, const SolverOptions& solver = {})
+      : PdController(std::move(arms), std::move(rules), Eigen::Vector3d(goal.x(), goal.y(), 0), std::move(gains),
+                     solver) {}
 
   const VirtualArms& arms() const { return arms_; }
   const std::vector<PointRule>& rules() const { return rules_; }
   const PointRule& rule(int i) const { return rules_[static_cast<size_t>(i)]; }
-  const Eigen::Vector2d& goal() const { return goal_; }
+  /// x, y of the goal (the planar planner's Steps 1-3 take it).
+  Eigen::Vector2d goal() const { return goal_.head<2>(); }
+  const Eigen::Vector3d& goal_point() const { return goal_; }
+  /// Coordinates per point the rules move: 2 (planar, [x, y]) or 3 (spatial, [x, y, z]).
+  int point_dim() const { return arms_.task_dim(); }
   const PdGains& gains() const { return gains_; }
   const SolverOptions& solver_options() const { return solver_; }
-  /// Diagonal of W (eq. 10): each point's weight on its x and y rows.
+  /// Diagonal of W (eq. 10): each point's weight on its x, y (and z) rows.
   const Eigen::VectorXd& weights() const { return weights_; }
 
  private:
   VirtualArms arms_;
   std::vector<PointRule> rules_;
-  Eigen::Vector2d goal_;
+  Eigen::Vector3d goal_;
   PdGains gains_;
   SolverOptions solver_;
   Eigen::VectorXd weights_;
@@ -108,7 +120,7 @@ IkResult pd_torque(const PdController& controller, PdControlData& data,
                    const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::VectorXd> tau);
 
 /// Eq. (17) for the dX_v* in data.dx_desired, the kinematics in
-/// data.kinematics and the diagonal of W in `weights` (2 n): dtheta from
+/// data.kinematics and the diagonal of W in `weights` (l n): dtheta from
 /// eq. (11) and (13), then tau = K dtheta - B qd. Allocates nothing.
 IkResult pd_torque_weighted(const PdController& controller, PdControlData& data,
                             const Eigen::Ref<const Eigen::VectorXd>& weights,

@@ -24,6 +24,7 @@ std::string simulation_svg(const Scenario& scenario, const Simulation& simulatio
                            const SimulationResult& result);
 
 /// Path length of point i over the trajectory (metres).
-double path_length(const Trajectory& trajectory, int point);
+/// `dim`: coordinates per point in the trajectory, 2 (planar) or 3 (spatial).
+double path_length(const Trajectory& trajectory, int point, int dim = 2);
 
 }  // namespace varm::io

@@ -172,7 +172,7 @@ struct Trajectory {
   Eigen::MatrixXd q;       ///< m x samples
   Eigen::MatrixXd qd;      ///< m x samples
   Eigen::MatrixXd tau;     ///< m x samples, the torque applied from that sample on
-  Eigen::MatrixXd points;  ///< 2 n x samples: x, y of every point, the end-point last
+  Eigen::MatrixXd points;  ///< d n x samples: x, y (and z, d = 3 on spatial arms) of every point, the end-point last
   int samples = 0;
 };
 
