@@ -59,8 +59,9 @@ TEST(FormatDoc, HasOneExamplePerCommand) {
   std::map<std::string, int> seen;
   for (const DocBlock& b : doc_blocks())
     if (b.kind == "example") ++seen[b.name];
-  for (const char* c : {"solve", "plan", "simulate", "bench-scenes", "bench-plan"}) EXPECT_EQ(seen[c], 1) << c;
-  EXPECT_EQ(seen.size(), 5u);
+  for (const char* c : {"solve", "solve-urdf", "plan", "simulate", "bench-scenes", "bench-plan"})
+    EXPECT_EQ(seen[c], 1) << c;
+  EXPECT_EQ(seen.size(), 6u);
   // The repository never points users at files they do not have.
   EXPECT_EQ(format_doc().find("shared/"), std::string::npos);
 }
@@ -73,6 +74,20 @@ TEST(FormatDoc, SolveExampleRuns) {
   EXPECT_EQ(j["case"], "singular");
   // And from standard input.
   EXPECT_EQ(run_varm({"solve", "-"}, doc_example("solve")).exit_code, 0);
+}
+
+// The spatial example, in a folder where robots/ is the repository's.
+TEST(FormatDoc, SolveUrdfExampleRuns) {
+  const std::string dir = test::temp_dir();
+  std::filesystem::create_directory_symlink(std::string(VARM_SOURCE_DIR) + "/robots", dir + "/robots");
+  std::ofstream(dir + "/request.yaml") << doc_example("solve-urdf");
+  const test::CliRun r = run_varm({"solve", dir + "/request.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["rows"], 6);
+  EXPECT_EQ(j["cols"], 7);
+  EXPECT_EQ(j["tau"].size(), 7u);
+  EXPECT_NEAR(j["tau"][0].get<double>(), 0.0, 1e-12);  // a vertical load: no torque about the vertical joint 1
 }
 
 TEST(FormatDoc, PlanExampleReachesItsGoal) {
@@ -165,6 +180,10 @@ TEST(FormatDoc, EveryKeyTheLoadersAcceptIsDocumented) {
       {"scenario", [&] { scenario(scene + "zzzzzz: 1\n"); }},
       {"request", [&] { request(arm + "q: [0, 0]\ndx: [0, 0]\nzzzzzz: 1\n"); }},
       {"arm", [&] { scenario("arm: {planar: {links: {count: 2, length: 0.4}}, zzzzzz: 1}\nstart: [0, 0]\ngoal: [0.5, 0]\n"); }},
+      {"arm urdf", [&] {
+         scenario("arm: {urdf: " + std::string(VARM_SOURCE_DIR) +
+                  "/robots/ur5.urdf, zzzzzz: 1}\nstart: [0, 0, 0, 0, 0, 0]\ngoal: [0.5, 0, 0.2]\n");
+       }},
       {"arm.planar", [&] { scenario("arm: {planar: {links: {count: 2, length: 0.4}, zzzzzz: 1}}\nstart: [0, 0]\ngoal: [0.5, 0]\n"); }},
       {"link", [&] { scenario("arm: {planar: {links: [{length: 0.4, zzzzzz: 1}]}}\nstart: [0]\ngoal: [0.3, 0]\n"); }},
       {"point on a link", [&] { scenario(scene + "points: [{link: 1, zzzzzz: 1}]\n"); }},
