@@ -219,7 +219,7 @@ Simulation read_simulation(const Scenario& scenario) {
 }
 
 // Coordinates per point in a trajectory: 2 (planar) or 3.
-int trajectory_dim(const Simulation& simulation) { return simulation.controller().point_dim(); }
+static int trajectory_dim(const Simulation& simulation) { return simulation.controller().point_dim(); }
 
 double path_length(const Trajectory& tr, int point, int d) {
   double len = 0;
