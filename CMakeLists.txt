@@ -80,6 +80,7 @@ find_package(CLI11 REQUIRED)
 find_package(ompl REQUIRED)  # Debian: /usr/share/ompl/cmake/omplConfig.cmake (OMPL_INCLUDE_DIRS, OMPL_LIBRARIES)
 find_package(fcl 0.7 REQUIRED)  # Debian libfcl-dev: target fcl (meshes in geometry/shapes.cpp)
 find_package(assimp REQUIRED)   # Debian libassimp-dev: target assimp::assimp (io/mesh_io.cpp)
+find_package(urdfdom REQUIRED)  # Debian liburdfdom-dev: urdfdom::urdfdom_model (io/urdf.cpp)
 
 # Core: model, kinematics, solver, planner, simulation. Knows nothing of files.
 # Laid out by subsystem; each depends only on the ones before it:
@@ -108,7 +109,8 @@ file(GLOB VARM_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*
 add_library(varm_io ${VARM_IO_SOURCES})
 add_library(varm::io ALIAS varm_io)
 target_link_libraries(varm_io PUBLIC varm yaml-cpp nlohmann_json::nlohmann_json)
-target_link_libraries(varm_io PRIVATE assimp::assimp)
+# Mesh files (io/mesh_io.cpp) and URDF arms (io/urdf.cpp); no assimp or urdfdom type in a header.
+target_link_libraries(varm_io PRIVATE assimp::assimp urdfdom::urdfdom_model)
 varm_compile_setup(varm_io)
 
 # The command line.
