@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 find_package(orocos_kdl REQUIRED)
+find_package(fcl REQUIRED)  # the reference of the 3D clearance tests (tests/support/fcl_arm.hpp)
 include(GoogleTest)
 
 add_library(varm_test_support STATIC
@@ -18,7 +19,7 @@ add_dependencies(varm_test_support varm_cli)
 # TEST in a process of its own.
 file(GLOB_RECURSE VARM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(varm_unit_tests ${VARM_TEST_SOURCES})
-target_link_libraries(varm_unit_tests PRIVATE varm_io varm_test_support GTest::gtest_main ${orocos_kdl_LIBRARIES})
+target_link_libraries(varm_unit_tests PRIVATE varm_io varm_test_support GTest::gtest_main ${orocos_kdl_LIBRARIES} fcl)
 target_include_directories(varm_unit_tests PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_compile_definitions(varm_unit_tests PRIVATE VARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 varm_compile_setup(varm_unit_tests <gtest/gtest.h> <Eigen/Dense> <Eigen/StdVector> <cmath> <random>

@@ -27,8 +27,10 @@ double min_check_resolution(const VirtualArms& arms) {
   return 1e-9 * std::max(size, 1.0);
 }
 
-std::string describe_nearest(const PathCheckResult& r) {
-  const Clearance& n = r.nearest;
+namespace {
+
+template <typename Nearest>
+std::string describe_nearest_of(const Nearest& n) {
   if (n.link < 0) return "";
   if (n.obstacle >= 0) return "link " + std::to_string(n.link + 1) + " to obstacles[" + std::to_string(n.obstacle + 1) + "]";
   if (n.other_link >= 0)
@@ -36,6 +38,11 @@ std::string describe_nearest(const PathCheckResult& r) {
            std::to_string(std::max(n.link, n.other_link) + 1);
   return "";
 }
+
+}  // namespace
+
+std::string describe_nearest(const PathCheckResult& r) { return describe_nearest_of(r.nearest); }
+std::string describe_nearest(const PathCheckResult3d& r) { return describe_nearest_of(r.nearest); }
 
 double motion_bound(const VirtualArms& arms, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb) {
   const Chain& chain = arms.chain();
@@ -57,6 +64,38 @@ double motion_bound(const VirtualArms& arms, const Eigen::VectorXd& qa, const Ei
   return bound;
 }
 
+double motion_bound(const VirtualArms& arms, const ArmCollisionModel& model, const Eigen::VectorXd& qa,
+                    const Eigen::VectorXd& qb) {
+  // Along q(s) = qa + s (qb - qa), a point p fixed to link j moves with
+  //   dp/ds = sum_{k <= j} dq_k (z_k x (p - o_k))   (revolute joint k, unit axis z_k through o_k)
+  //         + sum_{k <= j} dq_k z_k                 (prismatic joint k),
+  // so |p(1) - p(0)| <= sum_k |dq_k| max_s |p - o_k| (revolute) + |dq_k| (prismatic):
+  // |z x v| <= |v| (the distance from the axis is at most that from o_k).
+  // By the triangle inequality along the chain,
+  //   |p - o_k| <= sum_{i=k}^{j-1} |o_{i+1} - o_i| + |p - o_j|,
+  // where |o_{i+1} - o_i| <= |segment_end(i)| + |q_{i+1}| (the slide of a
+  // prismatic joint i+1; |q| <= max(|qa|, |qb|) on the piece, 0 for a
+  // revolute one) and |p - o_j| <= link_reach(j) (p is a point of link j's
+  // primitives, surface included: within its radius of an end-point's
+  // convex hull). Hence R_k = max(link_reach(k), |segment_end(k)| + slide_{k+1} + R_{k+1}).
+  const Chain& chain = arms.chain();
+  const int m = chain.dof();
+  double reach = 0.0, bound = 0.0;
+  for (int k = m - 1; k >= 0; --k) {
+    if (k + 1 < m) {
+      double beyond = model.segment_length(k) + reach;
+      if (chain.link(k + 1).joint == JointType::Prismatic)
+        beyond += std::max(std::abs(qa[k + 1]), std::abs(qb[k + 1]));
+      reach = std::max(model.link_reach(k), beyond);
+    } else {
+      reach = model.link_reach(k);
+    }
+    const double dq = std::abs(qb[k] - qa[k]);
+    bound += chain.link(k).joint == JointType::Revolute ? reach * dq : dq;
+  }
+  return bound;
+}
+
 double configuration_clearance(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& q,
                                const PathCheckOptions& options, KinematicsData& data) {
   compute_positions(arms, q, data);
@@ -69,18 +108,47 @@ Clearance configuration_nearest(const VirtualArms& arms, const Obstacles& obstac
   return arm_clearance(arms, obstacles, data, options.collision);
 }
 
-PieceCheckResult check_piece(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& a,
-                             const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
-                             bool stop_at_failure, KinematicsData& data, Eigen::VectorXd& q) {
-  PieceCheckResult r;
+namespace {
+
+// What a check measures, planar or spatial: the nearest pair of a
+// configuration and the motion bound of a piece.
+struct PlanarCheckScene {
+  using Nearest = Clearance;
+  const VirtualArms& arms;
+  const Obstacles& obstacles;
+  const PathCheckOptions& options;
+  KinematicsData& data;
+  Clearance nearest(const Eigen::VectorXd& q) const { return configuration_nearest(arms, obstacles, q, options, data); }
+  double bound(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const { return motion_bound(arms, a, b); }
+};
+
+struct SpatialCheckScene {
+  using Nearest = ArmClearance;
+  const VirtualArms& arms;
+  const ArmCollisionModel& model;
+  const Shapes& shapes;
+  KinematicsData& data;
+  ArmCollisionData& work;
+  ArmClearance nearest(const Eigen::VectorXd& q) const {
+    return configuration_nearest(arms, model, shapes, q, data, work);
+  }
+  double bound(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const { return motion_bound(arms, model, a, b); }
+};
+
+template <typename Scene>
+BasicPieceCheckResult<typename Scene::Nearest> check_piece_in(const Scene& scene, const Eigen::VectorXd& a,
+                                                              const Eigen::VectorXd& b, double clearance_a,
+                                                              const PathCheckOptions& options, bool stop_at_failure,
+                                                              Eigen::VectorXd& q) {
+  BasicPieceCheckResult<typename Scene::Nearest> r;
   r.min_clearance = std::numeric_limits<double>::infinity();
   r.collision_free = true;
   // Conservative advancement: from a configuration of clearance c, the next
   // check is max(resolution, (c - resolution) / 2) of point motion further;
   // both links of a pair may move, hence the half.
   // A resolution below what the arm's size allows is raised to it (stricter, never looser).
-  const double res = std::max(options.resolution, min_check_resolution(arms));
-  const double bound = motion_bound(arms, a, b);
+  const double res = std::max(options.resolution, min_check_resolution(scene.arms));
+  const double bound = scene.bound(a, b);
   const bool timed = has_deadline(options);
   double s = 0.0, c = clearance_a;
   while (s < 1.0) {
@@ -89,7 +157,7 @@ PieceCheckResult check_piece(const VirtualArms& arms, const Obstacles& obstacles
     if (!(next > s)) next = std::nextafter(s, 2.0);  // the step fell below the rounding of s
     s = next;
     if (s < 1.0) q = a + (b - a) * s;
-    const Clearance near = configuration_nearest(arms, obstacles, s < 1.0 ? q : b, options, data);
+    const typename Scene::Nearest near = scene.nearest(s < 1.0 ? q : b);
     c = near.distance;
     ++r.checks;
     if (c < r.min_clearance) {
@@ -113,24 +181,25 @@ PieceCheckResult check_piece(const VirtualArms& arms, const Obstacles& obstacles
   return r;
 }
 
-PathCheckResult check_path(const VirtualArms& arms, const Obstacles& obstacles,
-                           const std::vector<Eigen::VectorXd>& path,
-                           const PathCheckOptions& options) {
-  PathCheckResult r;
+template <typename Scene>
+BasicPathCheckResult<typename Scene::Nearest> check_path_in(const Scene& scene,
+                                                            const std::vector<Eigen::VectorXd>& path,
+                                                            const PathCheckOptions& options) {
+  using Nearest = typename Scene::Nearest;
+  BasicPathCheckResult<Nearest> r;
   r.min_clearance = std::numeric_limits<double>::infinity();
   if (path.empty()) return r;
-  KinematicsData data(arms);
-  Eigen::VectorXd q(arms.dof());
-  const double res = std::max(options.resolution, min_check_resolution(arms));  // as check_piece's
+  Eigen::VectorXd q(scene.arms.dof());
+  const double res = std::max(options.resolution, min_check_resolution(scene.arms));  // as check_piece's
   auto check = [&](const Eigen::VectorXd& config, double at) {
     ++r.checks;
     if (!config.allFinite()) {
       r.min_clearance = r.min_clearance_last = -std::numeric_limits<double>::infinity();
-      r.nearest = Clearance();
+      r.nearest = Nearest();
       r.nearest_at = at;
       return false;
     }
-    const Clearance near = configuration_nearest(arms, obstacles, config, options, data);
+    const Nearest near = scene.nearest(config);
     r.min_clearance_last = near.distance;
     if (near.distance < r.min_clearance || r.nearest_at < 0) {
       r.min_clearance = std::min(r.min_clearance, near.distance);
@@ -161,7 +230,7 @@ PathCheckResult check_path(const VirtualArms& arms, const Obstacles& obstacles,
       r.collision_free = false;
       continue;
     }
-    const PieceCheckResult p = check_piece(arms, obstacles, a, b, r.min_clearance_last, options, false, data, q);
+    const BasicPieceCheckResult<Nearest> p = check_piece_in(scene, a, b, r.min_clearance_last, options, false, q);
     r.checks += p.checks;
     unclocked += p.checks;
     if (p.min_clearance < r.min_clearance) {
@@ -179,6 +248,43 @@ PathCheckResult check_path(const VirtualArms& arms, const Obstacles& obstacles,
     }
   }
   return r;
+}
+
+}  // namespace
+
+PieceCheckResult check_piece(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& a,
+                             const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
+                             bool stop_at_failure, KinematicsData& data, Eigen::VectorXd& q) {
+  return check_piece_in(PlanarCheckScene{arms, obstacles, options, data}, a, b, clearance_a, options,
+                        stop_at_failure, q);
+}
+
+PathCheckResult check_path(const VirtualArms& arms, const Obstacles& obstacles,
+                           const std::vector<Eigen::VectorXd>& path,
+                           const PathCheckOptions& options) {
+  KinematicsData data(arms);
+  return check_path_in(PlanarCheckScene{arms, obstacles, options, data}, path, options);
+}
+
+ArmClearance configuration_nearest(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
+                                   const Eigen::VectorXd& q, KinematicsData& data, ArmCollisionData& work) {
+  compute_positions(arms, q, data);
+  return arm_clearance_3d(model, shapes, data, work);
+}
+
+PieceCheckResult3d check_piece(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
+                               const Eigen::VectorXd& a, const Eigen::VectorXd& b, double clearance_a,
+                               const PathCheckOptions& options, bool stop_at_failure, KinematicsData& data,
+                               ArmCollisionData& work, Eigen::VectorXd& q) {
+  return check_piece_in(SpatialCheckScene{arms, model, shapes, data, work}, a, b, clearance_a, options,
+                        stop_at_failure, q);
+}
+
+PathCheckResult3d check_path(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
+                             const std::vector<Eigen::VectorXd>& path, const PathCheckOptions& options) {
+  KinematicsData data(arms);
+  ArmCollisionData work(model);
+  return check_path_in(SpatialCheckScene{arms, model, shapes, data, work}, path, options);
 }
 
 }  // namespace varm

@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include "support/alloc_counter.hpp"
 #include "support/sample_arms.hpp"
+#include "support/spatial_scenes.hpp"
 
 namespace varm {
 namespace {
@@ -262,6 +264,204 @@ TEST(PathCheck, TheDeadlineEndsTheCheck) {
   const PathCheckResult whole = check_path(arms, obs, {q2(0, 0), q2(0.5, 0.0)});
   EXPECT_FALSE(whole.timed_out);
   EXPECT_TRUE(whole.collision_free);
+}
+
+}  // namespace
+}  // namespace varm
+
+// Spatial arms among 3D shapes (issue 13, item 6).
+namespace varm {
+namespace {
+
+// A random point of primitive p (surface or inside) in its link's frame.
+Eigen::Vector3d point_of_primitive(std::mt19937& rng, const LinkPrimitive& prim) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), f(0.0, 1.0);
+  const Eigen::Vector3d dir = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+  const double depth = f(rng) < 0.5 ? 1.0 : f(rng);  // half on the surface
+  return prim.a + f(rng) * (prim.b - prim.a) + depth * prim.radius * dir;
+}
+
+TEST(PathCheck3d, MotionBoundHoldsForEveryPointOfThePrimitives) {
+  std::mt19937 rng(21);
+  const Chain panda = test::panda_like_chain();
+  std::vector<std::pair<Chain, ArmCollisionModel>> arms_and_models;
+  arms_and_models.emplace_back(panda, ArmCollisionModel(panda, {0.05}));
+  arms_and_models.emplace_back(panda, test::panda_with_hand(panda));
+  for (int c = 0; c < 6; ++c) {
+    // Random spatial chains (prismatic joints too), with primitives off the links' axes.
+    const Chain chain = test::random_chain(rng, 5, false);
+    std::vector<std::vector<LinkPrimitive>> prims(5);
+    std::uniform_real_distribution<double> u(-0.3, 0.3);
+    for (auto& link : prims) {
+      link.push_back(LinkPrimitive::capsule({u(rng), u(rng), u(rng)}, {u(rng), u(rng), u(rng)}, 0.1 + u(rng) / 3));
+      link.push_back(LinkPrimitive::sphere({u(rng), u(rng), u(rng)}, 0.05));
+    }
+    arms_and_models.emplace_back(chain, ArmCollisionModel::with_primitives(chain, prims));
+    arms_and_models.emplace_back(chain, ArmCollisionModel(chain, {0.02}));
+  }
+  for (const auto& [chain, model] : arms_and_models) {
+    const VirtualArms arms(chain, {}, Task::spatial_xyz());
+    KinematicsData d0(arms), d1(arms);
+    double tightest = 0.0;  // the largest ratio of a displacement to its bound
+    for (int trial = 0; trial < 60; ++trial) {
+      const Eigen::VectorXd qa = test::random_q(rng, chain.dof(), 1.5);
+      const Eigen::VectorXd qb = qa + test::random_q(rng, chain.dof(), trial % 2 ? 0.05 : 1.0);
+      const double bound = motion_bound(arms, model, qa, qb);
+      for (int sample = 0; sample < 20; ++sample) {
+        const double s0 = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+        const double s1 = std::uniform_real_distribution<double>(s0, 1.0)(rng);
+        compute_positions(arms, qa + (qb - qa) * s0, d0);
+        compute_positions(arms, qa + (qb - qa) * s1, d1);
+        for (int p = 0; p < model.num_primitives(); ++p) {
+          const Eigen::Vector3d local = point_of_primitive(rng, model.primitive(p));
+          const size_t k = static_cast<size_t>(model.primitive_link(p));
+          const double moved = (d1.frames[k] * local - d0.frames[k] * local).norm();
+          // Chord <= arc <= (s1 - s0) * bound: no point moves further on any part of the piece.
+          ASSERT_LE(moved, (s1 - s0) * bound * (1 + 1e-12) + 1e-15);
+          if (s1 - s0 > 1e-3) tightest = std::max(tightest, moved / ((s1 - s0) * bound));
+        }
+      }
+    }
+    EXPECT_GT(tightest, 0.05);  // and the bound is not vacuous
+  }
+}
+
+// Joint 1 of the Panda-like arm turned to `angle` from a bent pose.
+Eigen::VectorXd panda_pose(double angle) {
+  Eigen::VectorXd q(7);
+  q << angle, 0.3, 0.0, -1.8, 0.0, 2.0, 0.8;
+  return q;
+}
+
+TEST(PathCheck3d, RejectsAPathThatGrazesAnObstacleBetweenFreeWaypoints) {
+  const Chain chain = test::panda_like_chain();
+  const VirtualArms arms(chain, {}, Task::spatial_xyz());
+  const ArmCollisionModel model = test::panda_with_hand(chain);
+  KinematicsData kin(arms);
+  ArmCollisionData work(model);
+  // A 2 mm sphere and a 1 mm plate where the tip passes at angle 0, swept from -0.4 to 0.4 rad.
+  compute_positions(arms, panda_pose(0.0), kin);
+  const Eigen::Vector3d tip = kin.frames[6] * model.primitive(6).b;  // the far end of link 7's axis
+  const std::vector<Eigen::VectorXd> path = {panda_pose(-0.4), panda_pose(0.4)};
+  for (const Shapes& shapes : {Shapes({Shape::sphere(tip, 0.002)}),
+                               Shapes({Shape::box(tip, Eigen::Vector3d(0.3, 0.001, 0.3))})}) {
+    for (const Eigen::VectorXd& q : path) {
+      compute_positions(arms, q, kin);
+      ASSERT_GT(arm_clearance_3d(model, shapes, kin, work).distance, 0.05);  // the waypoints are free
+    }
+    const PathCheckResult3d r = check_path(arms, model, shapes, path);
+    EXPECT_FALSE(r.collision_free);
+    EXPECT_EQ(r.first_bad_piece, 0);
+    EXPECT_LE(r.min_clearance, 0.0);
+    EXPECT_EQ(describe_nearest(r), "link 7 to obstacles[1]");
+    // The same turn away from it is certified.
+    const PathCheckResult3d away = check_path(arms, model, shapes, {panda_pose(0.4), panda_pose(1.4)});
+    EXPECT_TRUE(away.collision_free);
+    EXPECT_GT(away.min_clearance, 0.0);
+  }
+}
+
+TEST(PathCheck3d, AcceptedPathsAreFreeAtEveryDenselySampledConfiguration) {
+  std::mt19937 rng(22);
+  const Chain chain = test::panda_like_chain();
+  const VirtualArms arms(chain, {}, Task::spatial_xyz());
+  const ArmCollisionModel model = test::panda_with_hand(chain);
+  KinematicsData kin(arms);
+  ArmCollisionData work(model);
+  int accepted = 0, rejected = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Shapes shapes = test::random_shapes(rng, 8);
+    const Eigen::VectorXd a = test::random_within_limits(rng, chain);
+    const Eigen::VectorXd b = a + 0.3 * test::random_q(rng, 7, 1.0);
+    const PathCheckResult3d r = check_path(arms, model, shapes, {a, b});
+    double brute = INFINITY;
+    for (int s = 0; s <= 1000; ++s) {
+      compute_positions(arms, a + (b - a) * (s / 1000.0), kin);
+      brute = std::min(brute, arm_clearance_3d(model, shapes, kin, work).distance);
+    }
+    EXPECT_LE(brute, r.min_clearance + 1e-12);  // the check's minimum is a clearance on the path
+    if (r.collision_free) {
+      EXPECT_GT(brute, 0.0);
+      ++accepted;
+    } else {
+      ++rejected;
+    }
+    if (brute <= 0.0) {
+      EXPECT_FALSE(r.collision_free);
+    }
+  }
+  EXPECT_GT(accepted, 5);
+  EXPECT_GT(rejected, 5);
+}
+
+TEST(PathCheck3d, APathPassesExactlyWhenItsStartAndEveryPiecePass) {
+  std::mt19937 rng(23);
+  const Chain chain = test::panda_like_chain();
+  const VirtualArms arms(chain, {}, Task::spatial_xyz());
+  const ArmCollisionModel model = test::panda_with_hand(chain);
+  KinematicsData kin(arms);
+  ArmCollisionData work(model);
+  Eigen::VectorXd q(7);
+  const PathCheckOptions o;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Shapes shapes = test::random_shapes(rng, 6);
+    std::vector<Eigen::VectorXd> path = {test::random_within_limits(rng, chain)};
+    for (int w = 0; w < 3; ++w) path.push_back(path.back() + 0.2 * test::random_q(rng, 7, 1.0));
+    bool pieces = configuration_nearest(arms, model, shapes, path[0], kin, work).distance > o.resolution;
+    int checks = 1;
+    for (size_t w = 0; w + 1 < path.size(); ++w) {
+      const double ca = configuration_nearest(arms, model, shapes, path[w], kin, work).distance;
+      const PieceCheckResult3d full = check_piece(arms, model, shapes, path[w], path[w + 1], ca, o, false, kin, work, q);
+      const PieceCheckResult3d early = check_piece(arms, model, shapes, path[w], path[w + 1], ca, o, true, kin, work, q);
+      EXPECT_EQ(full.collision_free, early.collision_free);
+      EXPECT_LE(early.checks, full.checks);
+      pieces = pieces && full.collision_free;
+      checks += full.checks;
+    }
+    const PathCheckResult3d r = check_path(arms, model, shapes, path, o);
+    EXPECT_EQ(r.collision_free, pieces);
+    EXPECT_EQ(r.checks, checks);
+  }
+}
+
+TEST(PathCheck3d, TheDeadlineEndsTheCheck) {
+  const Chain chain = test::panda_like_chain();
+  const VirtualArms arms(chain, {}, Task::spatial_xyz());
+  const ArmCollisionModel model(chain, {0.05});
+  const Shapes far({Shape::sphere({3.0, 0.0, 0.0}, 0.1)});
+  Eigen::VectorXd huge = panda_pose(0.0);
+  huge[0] = 1e8;  // about 1e9 samples
+  for (const double wait : {0.0, 0.05}) {
+    PathCheckOptions o;
+    const auto t0 = std::chrono::steady_clock::now();
+    o.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(wait));
+    const PathCheckResult3d r = check_path(arms, model, far, {panda_pose(0.0), panda_pose(0.3), huge}, o);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_TRUE(r.timed_out);
+    EXPECT_FALSE(r.collision_free);
+    EXPECT_EQ(r.first_bad_piece, -1);
+    EXPECT_LT(seconds, wait + 2.0);
+    EXPECT_GE(r.checks, 1);
+  }
+}
+
+TEST(PathCheck3d, ACheckedPieceAllocatesNothing) {
+  if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable here";
+  std::mt19937 rng(24);
+  const Chain chain = test::panda_like_chain();
+  const VirtualArms arms(chain, {}, Task::spatial_xyz());
+  const ArmCollisionModel model = test::panda_with_hand(chain);
+  const Shapes shapes = test::random_shapes(rng, 20);
+  KinematicsData kin(arms);
+  ArmCollisionData work(model);
+  Eigen::VectorXd q(7);
+  const Eigen::VectorXd a = panda_pose(-0.2), b = panda_pose(0.2);
+  const PathCheckOptions o;
+  test::AllocationCounter counter;
+  const double ca = configuration_nearest(arms, model, shapes, a, kin, work).distance;
+  const PieceCheckResult3d p = check_piece(arms, model, shapes, a, b, ca, o, false, kin, work, q);
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_GT(p.checks, 1);
 }
 
 }  // namespace

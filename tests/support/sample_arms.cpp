@@ -72,4 +72,27 @@ Eigen::VectorXd random_q(std::mt19937& rng, int n, double scale) {
   return q;
 }
 
+Chain panda_like_chain() {
+  const double pi = 3.14159265358979323846;
+  const double a[7] = {0.0, 0.0, 0.0, 0.0825, -0.0825, 0.0, 0.088};
+  const double d[7] = {0.333, 0.0, 0.316, 0.0, 0.384, 0.0, 0.0};
+  const double alpha[7] = {0.0, -pi / 2, pi / 2, pi / 2, -pi / 2, pi / 2, pi / 2};
+  const double lower[7] = {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
+  const double upper[7] = {2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
+  std::vector<LinkSpec> links(7);
+  for (size_t i = 0; i < 7; ++i) {
+    LinkSpec& s = links[i];
+    s.length = 0.0;
+    s.axis = Eigen::Vector3d::UnitZ();
+    s.origin = Eigen::Translation3d(a[i], 0.0, 0.0) * Eigen::AngleAxisd(alpha[i], Eigen::Vector3d::UnitX()) *
+               Eigen::Translation3d(0.0, 0.0, d[i]);
+    s.limits = JointLimits{lower[i], upper[i]};
+  }
+  const Eigen::Isometry3d tip = Eigen::Translation3d(0.0, 0.0, 0.107) *
+                                Eigen::AngleAxisd(-pi / 4, Eigen::Vector3d::UnitZ()) *
+                                Eigen::Translation3d(0.0, 0.0, 0.1034);
+  return Chain(links, Eigen::Isometry3d::Identity(), tip);
+}
+
 }  // namespace varm::test
+

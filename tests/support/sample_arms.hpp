@@ -30,4 +30,10 @@ Chain random_chain(std::mt19937& rng, int links, bool planar);
 std::vector<PointSpec> random_points(std::mt19937& rng, int links, int count, bool planar);
 Eigen::VectorXd random_q(std::mt19937& rng, int n, double scale = 1.5);
 
+/// A Panda-like 7-DoF chain (kinematics and limits only, no masses) from the
+/// modified DH table of robots/README.md: origin_i = Tx(a_{i-1}) Rx(alpha_{i-1})
+/// Tz(d_i), every link of zero length (links 1 and 5 have zero-length
+/// segments), tip = flange * Rz(-pi/4) * Tz(0.1034), the flange at Tz(0.107).
+Chain panda_like_chain();
+
 }  // namespace varm::test

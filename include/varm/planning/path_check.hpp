@@ -1,7 +1,9 @@
 #pragma once
 // The final check of a whole path, independent of the planner that made it:
 // every waypoint and the straight joint-space motion between consecutive
-// waypoints, sampled so finely that nothing can slip through.
+// waypoints, sampled so finely that nothing can slip through. For planar arms
+// among planar obstacles, and for spatial arms (ArmCollisionModel) among 3D
+// shapes: the same conservative advancement with the motion bound of each.
 
 #include <chrono>
 #include <string>
@@ -9,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "varm/geometry/arm_collision.hpp"
 #include "varm/geometry/collision.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/geometry/obstacles.hpp"
@@ -27,6 +30,8 @@ struct PathCheckOptions {
   /// spacing of a checked one, and its link-obstacle and link-link clearances
   /// stay positive (a link pair's distance changes by at most twice the motion).
   double resolution = 0.002;
+  /// Planar checks only: a spatial check takes the link radii and the link
+  /// pairs from its ArmCollisionModel.
   CollisionOptions collision;
   /// The check gives up at this time (PathCheckResult::timed_out; never
   /// collision-free then). The clock is read once per kClockEvery samples, so
@@ -46,7 +51,9 @@ constexpr int kClockEvery = 32;
 /// (InputError naming "planner.check_resolution").
 double min_check_resolution(const VirtualArms& arms);
 
-struct PathCheckResult {
+/// PathCheckResult (planar: Clearance) and PathCheckResult3d (ArmClearance).
+template <typename Nearest>
+struct BasicPathCheckResult {
   bool collision_free = false;
   /// Smallest clearance over all checked configurations (metres; <= 0 when one
   /// collides; +infinity when there is nothing to collide with).
@@ -56,21 +63,25 @@ struct PathCheckResult {
   double min_clearance_last = 0.0;  ///< clearance of the last checked configuration
   bool timed_out = false;    ///< the deadline ended the check before its end
   /// What set min_clearance: the link and the obstacle or other link nearest
-  /// there (Clearance; link -1 when nothing was measured or the configuration
-  /// was not finite).
-  Clearance nearest;
+  /// there (link -1 when nothing was measured or the configuration was not
+  /// finite).
+  Nearest nearest;
   /// Where along the path: waypoint index (0-based, as in the path) plus the
   /// fraction of the piece to the next waypoint (4.25: a quarter of the way
   /// from waypoint 4 to 5); -1 when no configuration was checked.
   double nearest_at = -1.0;
 };
+using PathCheckResult = BasicPathCheckResult<Clearance>;
+using PathCheckResult3d = BasicPathCheckResult<ArmClearance>;
 
 /// What set a check's min_clearance, for messages: "link 3 to obstacles[2]",
 /// "links 2 and 4" (1-based), or "" when nothing did.
 std::string describe_nearest(const PathCheckResult& result);
+std::string describe_nearest(const PathCheckResult3d& result);
 
 /// What check_path finds on one straight piece a -> b (a not included).
-struct PieceCheckResult {
+template <typename Nearest>
+struct BasicPieceCheckResult {
   bool collision_free = false;  ///< every sample has a clearance above the resolution
   /// Smallest clearance over the samples checked (+infinity when none was).
   double min_clearance = 0.0;
@@ -78,9 +89,11 @@ struct PieceCheckResult {
   double last_free = 0.0;       ///< fraction s in (0, 1] of the last sample that passed, 0 when none did
   int checks = 0;               ///< samples checked
   bool timed_out = false;       ///< the deadline ended the piece (then not collision-free)
-  Clearance nearest;            ///< what set min_clearance (link -1 when no sample was checked)
+  Nearest nearest;              ///< what set min_clearance (link -1 when no sample was checked)
   double nearest_s = 0.0;       ///< fraction s of the piece where it was set
 };
+using PieceCheckResult = BasicPieceCheckResult<Clearance>;
+using PieceCheckResult3d = BasicPieceCheckResult<ArmClearance>;
 
 /// The samples check_path takes on the straight piece from a (whose clearance
 /// is `clearance_a`) to b, by conservative advancement; the last sample is b
@@ -114,5 +127,29 @@ PathCheckResult check_path(const VirtualArms& arms, const Obstacles& obstacles,
 /// The bound of the largest point motion between configurations qa and qb (see
 /// PathCheckOptions::resolution).
 double motion_bound(const VirtualArms& arms, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb);
+
+// Spatial arms among 3D shapes: the same check, with the clearance of
+// arm_clearance_3d and the motion bound below. options.collision is not used.
+
+/// The bound of the largest motion of any point of the model's primitives
+/// (surfaces included) between configurations qa and qb of `arms`' chain,
+/// along the straight joint-space motion: sum_k |dq_k| R_k, R_k the reach of
+/// the primitives beyond joint k from its origin (1 for a prismatic joint).
+double motion_bound(const VirtualArms& arms, const ArmCollisionModel& model, const Eigen::VectorXd& qa,
+                    const Eigen::VectorXd& qb);
+
+/// The nearest pair of configuration q (compute_positions + arm_clearance_3d).
+ArmClearance configuration_nearest(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
+                                   const Eigen::VectorXd& q, KinematicsData& data, ArmCollisionData& work);
+
+/// check_piece for a spatial arm: `data`, `work` and `q` are workspaces; allocates nothing.
+PieceCheckResult3d check_piece(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
+                               const Eigen::VectorXd& a, const Eigen::VectorXd& b, double clearance_a,
+                               const PathCheckOptions& options, bool stop_at_failure, KinematicsData& data,
+                               ArmCollisionData& work, Eigen::VectorXd& q);
+
+/// check_path for a spatial arm (`model` built on arms.chain()).
+PathCheckResult3d check_path(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
+                             const std::vector<Eigen::VectorXd>& path, const PathCheckOptions& options = {});
 
 }  // namespace varm

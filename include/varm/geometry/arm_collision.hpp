@@ -1,0 +1,167 @@
+#pragma once
+// Collision of a spatial arm (DESIGN.md, "Spatial arms and 3D scenes"): each
+// link carries collision primitives fixed in its frame F_k (today capsules and
+// spheres: by default one capsule from F_k's origin to the link's segment end,
+// of radius `link_radius`; a zero-length link is a sphere). The arm collides
+// when a primitive meets a 3D shape, or two primitives of links that do not
+// touch at a joint meet. Distances are signed (< 0: penetration), with the
+// nearest points, so that a planner gets directions.
+
+#include <array>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "varm/geometry/shapes.hpp"
+#include "varm/kinematics/kinematics.hpp"
+#include "varm/model/chain.hpp"
+
+namespace varm {
+
+/// One collision primitive of a link, in the link's frame F_k: every point
+/// within `radius` of the segment [a, b]. A sphere has a == b. (Other kinds,
+/// such as URDF boxes, would add their own kind and fields here.)
+struct LinkPrimitive {
+  enum class Kind { Capsule, Sphere };
+  Kind kind = Kind::Capsule;
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  double radius = 0.0;  ///< >= 0 (m)
+
+  static LinkPrimitive capsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius) {
+    return {Kind::Capsule, a, b, radius};
+  }
+  static LinkPrimitive sphere(const Eigen::Vector3d& center, double radius) {
+    return {Kind::Sphere, center, center, radius};
+  }
+};
+
+/// A link pair (0-based, first < second).
+using LinkPair = std::array<int, 2>;
+
+/// Immutable, validated collision description of a chain: the primitives of
+/// every link and the link pairs checked for self-collision, computed once.
+class ArmCollisionModel {
+ public:
+  /// Every link one capsule from F_k's origin to Chain::segment_end(k) (a
+  /// sphere when the link has zero length) of radius `link_radius`: one value
+  /// for every link, or one per link (m values), each finite and >= 0 (m).
+  /// `ignore_self_pairs`: link pairs in the paper's numbering (1..m) never
+  /// checked against each other, as an SRDF's disable_collisions.
+  /// `self_collision` false checks no pair at all.
+  /// Throws InputError naming "arm.link_radius" or "arm.ignore_self_pairs[i]" (from 1).
+  ArmCollisionModel(const Chain& chain, const std::vector<double>& link_radius,
+                    const std::vector<LinkPair>& ignore_self_pairs = {}, bool self_collision = true);
+  /// Explicit primitives: `primitives[k]` are link k's (0-based; m lists, a
+  /// list may be empty). Throws InputError naming "arm.collision[k]" (from 1)
+  /// for non-finite or negative numbers, and as above for the pairs.
+  static ArmCollisionModel with_primitives(const Chain& chain,
+                                           const std::vector<std::vector<LinkPrimitive>>& primitives,
+                                           const std::vector<LinkPair>& ignore_self_pairs = {},
+                                           bool self_collision = true);
+
+  int num_links() const { return static_cast<int>(link_begin_.size()) - 1; }  ///< m
+  int num_primitives() const { return static_cast<int>(primitives_.size()); }
+  const LinkPrimitive& primitive(int p) const { return primitives_[static_cast<size_t>(p)]; }
+  int primitive_link(int p) const { return primitive_link_[static_cast<size_t>(p)]; }
+  /// Link k's primitives are [link_begin(k), link_end(k)).
+  int link_begin(int k) const { return link_begin_[static_cast<size_t>(k)]; }
+  int link_end(int k) const { return link_begin_[static_cast<size_t>(k) + 1]; }
+  /// The largest radius among link k's primitives (0 when it has none).
+  double link_radius(int k) const { return link_radius_[static_cast<size_t>(k)]; }
+  /// The link pairs checked against each other (first < second, sorted): all
+  /// pairs with primitives on both links, except the pairs that touch at a
+  /// joint (see touch()) and the ignored ones. Empty without self-collision.
+  const std::vector<LinkPair>& self_pairs() const { return self_pairs_; }
+  /// Whether links i and j (0-based) touch at a joint: they are neighbours, or
+  /// every link between them has a zero-length segment (Chain::segment_length
+  /// below 1e-9 m), as the Panda's 4 and 6 through 5.
+  bool touch(int i, int j) const;
+  /// The farthest point of link k's primitives from F_k's origin, radius
+  /// included (0 when it has none): the motion bound of path checks uses it.
+  double link_reach(int k) const { return link_reach_[static_cast<size_t>(k)]; }
+  /// |Chain::segment_end(k)|: the distance from joint k's origin to joint k+1's
+  /// (before joint k+1's own motion) or to the tip.
+  double segment_length(int k) const { return segment_length_[static_cast<size_t>(k)]; }
+
+ private:
+  ArmCollisionModel() = default;
+  void build(const Chain& chain, const std::vector<LinkPair>& ignore, bool self_collision);
+
+  std::vector<LinkPrimitive> primitives_;
+  std::vector<int> primitive_link_;
+  std::vector<int> link_begin_;
+  std::vector<double> link_radius_;
+  std::vector<double> link_reach_;
+  std::vector<double> segment_length_;
+  std::vector<LinkPair> self_pairs_;
+};
+
+/// Workspace of the queries, sized once from the model: the primitives placed
+/// in the world and their bounding boxes. Allocation-free after construction.
+struct ArmCollisionData {
+  explicit ArmCollisionData(const ArmCollisionModel& model);
+  Eigen::Matrix3Xd a, b;              ///< 3 x P: primitive segment end-points, world
+  Eigen::Matrix3Xd lo, hi;            ///< 3 x P: primitive boxes (radius included)
+  Eigen::Matrix3Xd link_lo, link_hi;  ///< 3 x m: link boxes (empty box when no primitive)
+};
+
+/// Places the primitives at the frames of `kin` (compute_positions) into
+/// `data`. The queries below call it themselves.
+void place_primitives(const ArmCollisionModel& model, const KinematicsData& kin, ArmCollisionData& data);
+
+/// The nearest pair found by arm_clearance_3d.
+struct ArmClearance {
+  /// Smallest signed distance between a primitive and a shape, or two
+  /// primitives of a checked link pair, radii subtracted; < 0 penetration;
+  /// +infinity when there is nothing (nearer than the cutoff) to collide with.
+  double distance = std::numeric_limits<double>::infinity();
+  int link = -1;        ///< 0-based link of the nearest pair
+  int primitive = -1;   ///< its primitive (model index)
+  int obstacle = -1;    ///< shape index, or -1 when the pair is two links
+  int other_link = -1;  ///< the other link of a link pair (> link), else -1
+  int other_primitive = -1;
+  /// Nearest points: on the link's primitive axis (segment [a, b]), and on the
+  /// shape's surface or the other primitive's axis; when apart, distance =
+  /// |on_other - on_link| less the radii, and on_other - on_link points from
+  /// the link toward what is nearest.
+  Eigen::Vector3d on_link = Eigen::Vector3d::Zero();
+  Eigen::Vector3d on_other = Eigen::Vector3d::Zero();
+};
+
+/// Nearest points of segments [a, b] and [c, d] in 3D.
+struct SegmentPair3d {
+  double distance = 0.0;
+  double s = 0.0, t = 0.0;  ///< on_first = a + s (b - a), on_second = c + t (d - c)
+  Eigen::Vector3d on_first = Eigen::Vector3d::Zero();
+  Eigen::Vector3d on_second = Eigen::Vector3d::Zero();
+};
+/// Distance between two segments (either may be a point), robust for
+/// parallel and near-parallel segments. Allocates nothing.
+SegmentPair3d segment_segment_3d(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                                 const Eigen::Vector3d& d);
+
+/// Clearance of the whole arm at the frames of `kin` (compute_positions):
+/// exact when below `cutoff` (> 0); otherwise some value >= cutoff, possibly
+/// +infinity, with the pair fields then unspecified. Pairs whose bounding
+/// boxes cannot beat the nearest so far are skipped. Allocates nothing.
+ArmClearance arm_clearance_3d(const ArmCollisionModel& model, const Shapes& shapes, const KinematicsData& kin,
+                              ArmCollisionData& data,
+                              double cutoff = std::numeric_limits<double>::infinity());
+
+/// The clearance of every link k into out[k] (m values): to every shape and
+/// to every link it is checked against, each pair measured once; exact when
+/// below `cutoff`, otherwise some value >= cutoff. Allocates nothing.
+void link_clearances_3d(const ArmCollisionModel& model, const Shapes& shapes, const KinematicsData& kin,
+                        ArmCollisionData& data, Eigen::Ref<Eigen::VectorXd> out,
+                        double cutoff = std::numeric_limits<double>::infinity());
+
+/// True when a primitive touches or penetrates a shape or a primitive of a
+/// checked link pair (clearance <= 0); stops at the first such pair.
+/// Allocates nothing.
+bool in_collision_3d(const ArmCollisionModel& model, const Shapes& shapes, const KinematicsData& kin,
+                     ArmCollisionData& data);
+
+}  // namespace varm

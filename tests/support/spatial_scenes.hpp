@@ -1,0 +1,63 @@
+#pragma once
+// Spatial scenes shared by the 3D clearance tests and benchmarks: random
+// mixed primitives around a Panda-like arm, random configurations within the
+// limits, and the Panda-like arm's 8 capsules.
+
+#include <random>
+#include <vector>
+
+#include "varm/geometry/arm_collision.hpp"
+#include "varm/geometry/shapes.hpp"
+#include "varm/model/chain.hpp"
+
+namespace varm::test {
+
+// Twenty mixed primitives (spheres, boxes, capsules, cylinders) around the Panda's workspace.
+inline Shapes random_shapes(std::mt19937& rng, int count) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), size(0.02, 0.12);
+  std::vector<Shape> shapes;
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Vector3d c(0.7 * u(rng), 0.7 * u(rng), 0.5 + 0.5 * u(rng));
+    const Eigen::Vector3d dir = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    switch (i % 4) {
+      case 0: shapes.push_back(Shape::sphere(c, size(rng))); break;
+      case 1:
+        shapes.push_back(Shape::box(c, Eigen::Vector3d(2 * size(rng), 2 * size(rng), 2 * size(rng)),
+                                    Eigen::AngleAxisd(3 * u(rng), dir).toRotationMatrix()));
+        break;
+      case 2: shapes.push_back(Shape::capsule(c - 2 * size(rng) * dir, c + 2 * size(rng) * dir, size(rng))); break;
+      default: shapes.push_back(Shape::cylinder(c, dir, size(rng), 4 * size(rng))); break;
+    }
+  }
+  return Shapes(shapes);
+}
+
+inline Eigen::VectorXd random_within_limits(std::mt19937& rng, const Chain& chain) {
+  Eigen::VectorXd q(chain.dof());
+  for (int k = 0; k < chain.dof(); ++k) {
+    const JointLimits l = *chain.link(k).limits;
+    q[k] = std::uniform_real_distribution<double>(l.lower, l.upper)(rng);
+  }
+  return q;
+}
+
+// The 8 capsules of the benchmark: one per link (spheres for the zero-length
+// links 1 and 5), and the hand across the flange on link 7.
+inline ArmCollisionModel panda_with_hand(const Chain& chain) {
+  // Radii so that only links 2 and 4 (0.0825 m apart at the elbow) always overlap: they are ignored.
+  const double radius[7] = {0.06, 0.06, 0.05, 0.045, 0.045, 0.045, 0.04};
+  std::vector<std::vector<LinkPrimitive>> prims(7);
+  for (int k = 0; k < 7; ++k) {
+    const Eigen::Vector3d end = chain.segment_end(k);
+    prims[static_cast<size_t>(k)].push_back(end.norm() > 0 ? LinkPrimitive::capsule({0, 0, 0}, end, radius[k])
+                                                           : LinkPrimitive::sphere({0, 0, 0}, radius[k]));
+  }
+  // The hand: 0.2 m across, 0.1034 m beyond the flange before the TCP, in link 7's frame.
+  const Eigen::Vector3d mid(0, 0, 0.107 + 0.06);
+  const Eigen::Vector3d across = Eigen::AngleAxisd(-3.14159265358979 / 4, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::Vector3d(0, 0.1, 0);
+  prims[6].push_back(LinkPrimitive::capsule(mid - across, mid + across, 0.03));
+  return ArmCollisionModel::with_primitives(chain, prims, {{2, 4}});
+}
+
+}  // namespace varm::test
