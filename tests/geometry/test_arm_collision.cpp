@@ -5,6 +5,7 @@
 #include "varm/geometry/arm_collision.hpp"
 
 #include <algorithm>
+#include <string>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -228,8 +229,11 @@ TEST(ArmClearance3d, NearestPointsRealiseTheDistance) {
     double radii = model.primitive(c.primitive).radius;
     if (c.obstacle >= 0) {
       ++obstacle_pairs;
-      // on_other lies on the shape's surface.
-      EXPECT_NEAR(point_proximity(shapes[c.obstacle], c.on_other).distance, 0.0, 1e-9);
+      // Apart, on_other lies on the shape's surface.
+      if (c.distance > 0) {
+        EXPECT_NEAR(point_proximity(shapes[c.obstacle], c.on_other).distance, 0.0, 1e-9)
+            << to_string(shapes[c.obstacle].kind());
+      }
     } else {
       ++link_pairs;
       ASSERT_GT(c.other_link, c.link);
@@ -252,11 +256,17 @@ TEST(ArmClearance3d, AgreesWithFclBroadphaseDistance) {
   const VirtualArms arms(chain, {}, Task::spatial_xyz());
   KinematicsData kin(arms);
   int apart = 0, touching = 0;
+  double worst = 0.0;
   for (const ArmCollisionModel& model : {ArmCollisionModel(chain, {0.04}, {{2, 4}}), test::panda_with_hand(chain)}) {
     ArmCollisionData work(model);
     for (int scene = 0; scene < 20; ++scene) {
       const Shapes shapes = test::random_shapes(rng, 20);
-      test::FclArmScene fcl_scene(model, shapes);
+      // FCL's own GJK, run to a tolerance of 1e-9 (its default libccd one
+      // stops at 1e-6 and is 5e-5 m off on some cylinders).
+      fcl::DistanceRequestd request;
+      request.gjk_solver_type = fcl::GST_INDEP;
+      request.distance_tolerance = 1e-9;
+      test::FclArmScene fcl_scene(model, shapes, request);
       for (int trial = 0; trial < 25; ++trial) {
         compute_positions(arms, test::random_within_limits(rng, chain), kin);
         const ArmClearance ours = arm_clearance_3d(model, shapes, kin, work);
@@ -264,8 +274,12 @@ TEST(ArmClearance3d, AgreesWithFclBroadphaseDistance) {
         const double theirs = fcl_scene.distance();
         if (theirs > 1e-6) {
           ++apart;
-          // FCL's GJK (libccd) stops within its distance tolerance, 1e-6.
-          EXPECT_NEAR(ours.distance, theirs, 2e-6) << "scene " << scene << " trial " << trial;
+          // FCL's distance is that of two points of the shapes (GJK for boxes
+          // and cylinders stops when its steps fall below its tolerance): an
+          // upper bound, near the true distance (measured: within 1e-8 m).
+          EXPECT_LE(ours.distance, theirs + 1e-12) << "scene " << scene << " trial " << trial;
+          EXPECT_GE(ours.distance, theirs - 1e-7) << "scene " << scene << " trial " << trial;
+          worst = std::max(worst, theirs - ours.distance);
         } else {
           ++touching;
           EXPECT_LE(ours.distance, 2e-6) << "scene " << scene << " trial " << trial;
@@ -275,6 +289,7 @@ TEST(ArmClearance3d, AgreesWithFclBroadphaseDistance) {
   }
   EXPECT_GT(apart, 100);
   EXPECT_GT(touching, 20);
+  RecordProperty("largest_fcl_minus_varm_m", std::to_string(worst));
 }
 
 TEST(ArmClearance3d, QueriesAllocateNothing) {

@@ -33,7 +33,10 @@ class FclArmScene {
  public:
   /// Mirrors the model's primitives (one FCL object each) and the shapes
   /// (spheres, boxes, capsules, cylinders) as FCL objects.
-  FclArmScene(const ArmCollisionModel& model, const Shapes& shapes) : model_(&model) {
+  /// `request`: FCL's query options (default: FCL's defaults).
+  FclArmScene(const ArmCollisionModel& model, const Shapes& shapes,
+              const fcl::DistanceRequestd& request = fcl::DistanceRequestd())
+      : model_(&model), request_(request) {
     const int m = model.num_links();
     checked_.assign(static_cast<size_t>(m * m), 0);
     for (const LinkPair& p : model.self_pairs()) checked_[static_cast<size_t>(p[0] * m + p[1])] = 1;
@@ -125,9 +128,8 @@ class FclArmScene {
           return false;
         }
       }
-      fcl::DistanceRequestd request;
       fcl::DistanceResultd result;
-      fcl::distance(o1, o2, request, result);
+      fcl::distance(o1, o2, q.scene->request_, result);
       if (result.min_distance < q.min) q.min = result.min_distance;
       dist = q.min;
       return q.min <= 0;
@@ -135,6 +137,7 @@ class FclArmScene {
   };
 
   const ArmCollisionModel* model_;
+  fcl::DistanceRequestd request_;
   std::vector<char> checked_;
   std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> local_;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> arm_, obstacles_;

@@ -44,8 +44,10 @@ inline Eigen::VectorXd random_within_limits(std::mt19937& rng, const Chain& chai
 // The 8 capsules of the benchmark: one per link (spheres for the zero-length
 // links 1 and 5), and the hand across the flange on link 7.
 inline ArmCollisionModel panda_with_hand(const Chain& chain) {
-  // Radii so that only links 2 and 4 (0.0825 m apart at the elbow) always overlap: they are ignored.
-  const double radius[7] = {0.06, 0.06, 0.05, 0.045, 0.045, 0.045, 0.04};
+  // Radii so that only links 2 and 4 (0.0825 m apart at the elbow) always
+  // overlap (they are ignored); links 4 and 5 come within 0.088 m of link 7
+  // in every configuration (across link 6), and keep 13 mm and 18 mm from it.
+  const double radius[7] = {0.06, 0.06, 0.05, 0.04, 0.035, 0.045, 0.035};
   std::vector<std::vector<LinkPrimitive>> prims(7);
   for (int k = 0; k < 7; ++k) {
     const Eigen::Vector3d end = chain.segment_end(k);
