@@ -92,6 +92,16 @@ std::vector<LinkPair> paper_pairs(const ArmCollisionModel& model) {
   return out;
 }
 
+TEST(ArmCollisionModel, ThePandaLikeChainHasTheReadmesFrames) {
+  // robots/README.md: at q = 0 the TCP is at (0.088, 0, 0.8226) with z pointing down.
+  const VirtualArms arms(test::panda_like_chain(), {}, Task::spatial_xyz());
+  KinematicsData kin(arms);
+  compute_positions(arms, Eigen::VectorXd::Zero(7), kin);
+  EXPECT_NEAR((kin.tip.translation() - Eigen::Vector3d(0.088, 0, 0.8226)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((kin.tip.linear().col(2) + Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((kin.points.col(0) - kin.tip.translation()).norm(), 0.0, 1e-12);  // the actual end-point
+}
+
 TEST(ArmCollisionModel, PandaSelfPairsExcludeExactlyThoseTouchingAtAJoint) {
   const Chain chain = test::panda_like_chain();
   const ArmCollisionModel model(chain, {0.05});
