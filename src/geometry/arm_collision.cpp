@@ -250,7 +250,12 @@ bool arm3d_link_shapes(const ArmCollisionModel& model, const Shapes& shapes, con
       if (!single && arm3d_boxes_beyond(data.lo.col(p), data.hi.col(p), box.min(), box.max(), best.distance))
         continue;
       const double r = model.primitive(p).radius;
-      const ShapeProximity s = segment_proximity(shapes[o], data.a.col(p), data.b.col(p), best.distance + r);
+      // The query is exact below `limit` only (above, any value >= limit): a
+      // value at or above it is not a distance, however it rounds less r.
+      // One ulp up, so that no distance nearer than best by rounding is missed.
+      const double limit = std::nextafter(best.distance + r, kInf);
+      const ShapeProximity s = segment_proximity(shapes[o], data.a.col(p), data.b.col(p), limit);
+      if (!(s.distance < limit)) continue;
       const double d = s.distance - r;
       if (d < best.distance) {
         best.distance = d;

@@ -5,8 +5,9 @@
 #include "varm/geometry/arm_collision.hpp"
 
 #include <algorithm>
-#include <string>
+#include <cmath>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -189,7 +190,16 @@ TEST(ArmClearance3d, PrunedQueriesEqualBruteForceAndAgreeWithEachOther) {
     ArmCollisionData work(model);
     Eigen::VectorXd links(model.num_links());
     for (int trial = 0; trial < 300; ++trial) {
-      const Shapes shapes = test::random_shapes(rng, 20);
+      // Twenty primitives, the ground 5 cm below the base (an unbounded box) and a triangle surface.
+      std::vector<Shape> all = test::random_shapes(rng, 20).all();
+      all.push_back(Shape::plane(Eigen::Vector3d::UnitZ(), -0.05));
+      TriangleMesh tetra;
+      const Eigen::Vector3d corner(0.5 * std::cos(trial), 0.5 * std::sin(trial), 0.4);
+      tetra.vertices = {corner, corner + Eigen::Vector3d(0.2, 0, 0), corner + Eigen::Vector3d(0, 0.2, 0),
+                        corner + Eigen::Vector3d(0, 0, 0.2)};
+      tetra.triangles = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}};
+      all.push_back(Shape::mesh(tetra));
+      const Shapes shapes(all);
       compute_positions(arms, test::random_within_limits(rng, chain), kin);
       place_primitives(model, kin, work);
       const BruteForce ref = brute_force(model, shapes, work);
