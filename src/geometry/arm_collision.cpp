@@ -9,11 +9,11 @@
 namespace varm {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kArmInf = std::numeric_limits<double>::infinity();
 // A link segment shorter than this is zero-length (two joints at one point).
-constexpr double kZeroLength = 1e-9;
+constexpr double kArmZeroLength = 1e-9;
 
-std::string pair_text(const LinkPair& p) {
+std::string arm3d_pair_text(const LinkPair& p) {
   return "[" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + "]";
 }
 
@@ -95,7 +95,7 @@ SegmentPair3d segment_segment_3d(const Eigen::Vector3d& a, const Eigen::Vector3d
     }
   }
   SegmentPair3d best;
-  best.distance = kInf;
+  best.distance = kArmInf;
   consider_pair(a, b, c, d, s, t, best);
   if (near_parallel) {
     // The 2 x 2 system is ill-conditioned: the minimum over [0, 1]^2 is also
@@ -129,7 +129,7 @@ ArmCollisionModel::ArmCollisionModel(const Chain& chain, const std::vector<doubl
                                   : "arm.link_radius[" + std::to_string(k + 1) + "]",
                        "a finite number >= 0 (m)", format_number(r));
     const Eigen::Vector3d end = chain.segment_end(k);
-    prims[static_cast<size_t>(k)].push_back(chain.segment_length(k) < kZeroLength
+    prims[static_cast<size_t>(k)].push_back(chain.segment_length(k) < kArmZeroLength
                                                 ? LinkPrimitive::sphere(Eigen::Vector3d::Zero(), r)
                                                 : LinkPrimitive::capsule(Eigen::Vector3d::Zero(), end, r));
   }
@@ -188,7 +188,7 @@ void ArmCollisionModel::build(const Chain& chain, const std::vector<LinkPair>& i
     const LinkPair& p = ignore[i];
     if (p[0] < 1 || p[0] > m || p[1] < 1 || p[1] > m || p[0] == p[1])
       throw InputError("arm.ignore_self_pairs[" + std::to_string(i + 1) + "]",
-                       "two different links in 1.." + std::to_string(m), pair_text(p));
+                       "two different links in 1.." + std::to_string(m), arm3d_pair_text(p));
     const int lo = std::min(p[0], p[1]) - 1, hi = std::max(p[0], p[1]) - 1;
     ignored[static_cast<size_t>(lo) * static_cast<size_t>(m) + static_cast<size_t>(hi)] = 1;
   }
@@ -204,7 +204,7 @@ void ArmCollisionModel::build(const Chain& chain, const std::vector<LinkPair>& i
 bool ArmCollisionModel::touch(int i, int j) const {
   if (i > j) std::swap(i, j);
   for (int k = i + 1; k < j; ++k)
-    if (segment_length_[static_cast<size_t>(k)] >= kZeroLength) return false;
+    if (segment_length_[static_cast<size_t>(k)] >= kArmZeroLength) return false;
   return i != j;
 }
 
@@ -219,7 +219,7 @@ ArmCollisionData::ArmCollisionData(const ArmCollisionModel& model)
 void place_primitives(const ArmCollisionModel& model, const KinematicsData& kin, ArmCollisionData& data) {
   for (int k = 0; k < model.num_links(); ++k) {
     const Eigen::Isometry3d& f = kin.frames[static_cast<size_t>(k)];
-    Eigen::Vector3d llo = Eigen::Vector3d::Constant(kInf), lhi = Eigen::Vector3d::Constant(-kInf);
+    Eigen::Vector3d llo = Eigen::Vector3d::Constant(kArmInf), lhi = Eigen::Vector3d::Constant(-kArmInf);
     for (int p = model.link_begin(k); p < model.link_end(k); ++p) {
       const LinkPrimitive& prim = model.primitive(p);
       data.a.col(p) = f * prim.a;
@@ -253,7 +253,7 @@ bool arm3d_link_shapes(const ArmCollisionModel& model, const Shapes& shapes, con
       // The query is exact below `limit` only (above, any value >= limit): a
       // value at or above it is not a distance, however it rounds less r.
       // One ulp up, so that no distance nearer than best by rounding is missed.
-      const double limit = std::nextafter(best.distance + r, kInf);
+      const double limit = std::nextafter(best.distance + r, kArmInf);
       const ShapeProximity s = segment_proximity(shapes[o], data.a.col(p), data.b.col(p), limit);
       if (!(s.distance < limit)) continue;
       const double d = s.distance - r;

@@ -20,7 +20,7 @@
 namespace varm {
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kArm3dInfinity = std::numeric_limits<double>::infinity();
 
 // The distance of segments [a, b] and [c, d] by sampling both on a grid and
 // refining each sample's partner exactly (point-segment): an upper bound
@@ -32,7 +32,7 @@ double sampled_segment_distance(const Eigen::Vector3d& a, const Eigen::Vector3d&
     const double t = e.squaredNorm() > 0 ? std::clamp((p - u).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
     return (u + t * e - p).norm();
   };
-  double best = kInfinity;
+  double best = kArm3dInfinity;
   for (int i = 0; i <= samples; ++i) {
     const double s = static_cast<double>(i) / samples;
     best = std::min(best, point_segment(a + s * (b - a), c, d));
@@ -155,12 +155,12 @@ TEST(ArmCollisionModel, BadRadiiAndPairsNameTheirField) {
 
 // Every pair measured, no pruning: the reference of the pruned queries.
 struct BruteForce {
-  double arm = kInfinity;
+  double arm = kArm3dInfinity;
   Eigen::VectorXd links;
 };
 BruteForce brute_force(const ArmCollisionModel& model, const Shapes& shapes, ArmCollisionData& placed) {
   BruteForce r;
-  r.links = Eigen::VectorXd::Constant(model.num_links(), kInfinity);
+  r.links = Eigen::VectorXd::Constant(model.num_links(), kArm3dInfinity);
   for (int p = 0; p < model.num_primitives(); ++p) {
     const int k = model.primitive_link(p);
     for (int o = 0; o < shapes.size(); ++o) {
