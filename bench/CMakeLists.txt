@@ -1,5 +1,6 @@
 find_package(benchmark REQUIRED)
 find_package(orocos_kdl REQUIRED)
+find_package(fcl REQUIRED)  # the peer of bench_arm_collision.cpp
 
 # One executable: bench/main.cpp and every bench/bench_*.cpp, side by side with the peers.
 file(GLOB VARM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)

@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 find_package(orocos_kdl REQUIRED)
+find_package(fcl REQUIRED)  # the reference of the 3D clearance tests (tests/support/fcl_arm.hpp)
 include(GoogleTest)
 
 add_library(varm_test_support STATIC
