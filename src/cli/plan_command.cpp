@@ -56,6 +56,10 @@ Command add_plan_command(CLI::App& app) {
                 "--json", args->out.json.empty() && !outputs.any_stdout() ? std::string("-") : args->out.json);
             const io::Scenario s = io::load_scenario(args->scenario);
             io::print_warnings(s, std::cerr);
+            if (s.spatial())
+              s.root.optional("arm").fail("a planar arm (varm plan's Steps 1-5 are planar; on a spatial arm use "
+                                          "varm solve or varm simulate)",
+                                          "a spatial arm (" + std::to_string(s.arms.dof()) + " joints in 3D)");
             const Obstacles obstacles = io::read_obstacles(s.obstacles);
             PlannerOptions options = io::read_planner_options(s.planner);
             options.time_limit = std::min(options.time_limit, args->time_limit);

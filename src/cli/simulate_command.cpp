@@ -1,6 +1,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "varm/error.hpp"
@@ -8,6 +9,7 @@
 #include "varm/io/scenario_checks.hpp"
 #include "varm/io/output.hpp"
 #include "varm/io/simulation_io.hpp"
+#include "varm/io/spatial_scene.hpp"
 
 namespace varm::cli {
 
@@ -29,12 +31,33 @@ Command add_simulate_command(CLI::App& app) {
             const io::Scenario scenario = io::load_scenario(*path);
             io::print_warnings(scenario, std::cerr);
             const Simulation simulation = io::read_simulation(scenario);
+            // Spatial arms: the 3D obstacles and the arm itself, checked at the
+            // start and along the whole motion (not avoided).
+            std::optional<io::SpatialScene> scene;
+            if (scenario.spatial()) {
+              scene = io::read_spatial_scene(scenario);
+              io::check_spatial_start(scenario, *scene);
+              if (!scene->shapes.empty())
+                std::cerr << "varm: warning: obstacles: a spatial arm's obstacles are checked along the motion, "
+                             "not avoided\n";
+            }
             // The goal must be reachable and outside the obstacles (the start is
             // checked by read_simulation with the planner's collision options).
             // (Spatial arms: read_simulation checked the goal's reach in 3D.)
             if (!scenario.spatial())
               io::check_start_and_goal(scenario, io::read_obstacles(scenario.obstacles), {});
-            const SimulationResult result = simulate(simulation, scenario.start);
+            SimulationResult result = simulate(simulation, scenario.start);
+            std::string nearest;
+            if (scene) {
+              const PathCheckResult3d check =
+                  io::check_spatial_motion(scenario, *scene, result.trajectory.q, result.trajectory.samples);
+              result.min_clearance = check.min_clearance;
+              nearest = describe_nearest(check);
+              if (!check.collision_free) {
+                result.status = SimulationStatus::Collision;
+                result.reached = false;
+              }
+            }
             for (const std::string& w : result.warnings) std::cerr << "varm: warning: " << w << "\n";
             outputs.write(json, [&](std::ostream& o) { o << io::simulation_json(scenario, simulation, result); });
             outputs.write(csv, [&](std::ostream& o) { o << io::simulation_csv(simulation, result); });
@@ -43,6 +66,7 @@ Command add_simulate_command(CLI::App& app) {
             std::cerr << "varm simulate: " << scenario.name << ": " << to_string(result.status) << " at t = "
                       << format_quantity(result.time, "s") << ", end-point error " << format_length(result.end_error)
                       << (std::isfinite(result.min_clearance) ? ", min clearance " + format_length(result.min_clearance) : "")
+                      << (nearest.empty() ? "" : " (" + nearest + ")")
                       << "\n";
             return result.reached ? 0 : 1;
           }};

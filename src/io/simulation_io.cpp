@@ -96,13 +96,11 @@ nlohmann::json array(const Eigen::Ref<const Eigen::VectorXd>& v) {
   return a;
 }
 
-// A spatial arm: no (planar) obstacles, and a goal within the reach, the sum of
-// the lengths of the fixed translations between the joints and the tip (by
-// the triangle inequality no configuration reaches farther).
-void check_spatial_goal(const Scenario& scenario, const Obstacles& obstacles) {
-  if (!obstacles.empty())
-    scenario.obstacles.fail("no obstacles on a spatial arm (simulate avoids planar obstacles only)",
-                            "a list of " + std::to_string(obstacles.size()));
+// A spatial arm: a goal within the reach, the sum of the lengths of the fixed
+// translations between the joints and the tip (by the triangle inequality no
+// configuration reaches farther). Its 3D obstacles are checked along the
+// motion by the command (io/spatial_scene.hpp), not avoided.
+void check_spatial_goal(const Scenario& scenario) {
   const Chain& chain = scenario.arms.chain();
   double reach = chain.tip().translation().norm();
   for (const LinkSpec& l : chain.links()) {
@@ -194,8 +192,13 @@ Simulation read_simulation(const Scenario& scenario) {
   // Obstacles: avoided by Steps 1-3 (eq. 18-21) with the planner's constants,
   // or (avoid_obstacles: false) only checked; the start must be clear of them.
   std::optional<SimulationObstacles> scene;
-  Obstacles obstacles = read_obstacles(scenario.obstacles);
-  if (dim == 3) check_spatial_goal(scenario, obstacles);
+  Obstacles obstacles = dim == 3 ? Obstacles() : read_obstacles(scenario.obstacles);
+  if (dim == 3) {
+    check_spatial_goal(scenario);
+    if (present && s.has("avoid_obstacles") && s.optional("avoid_obstacles").as_bool())
+      s.optional("avoid_obstacles")
+          .fail("false on a spatial arm (its 3D obstacles are checked along the motion, not avoided)", "true");
+  }
   if (!obstacles.empty()) {
     scene.emplace();
     scene->planner = read_planner_options(scenario.planner);

@@ -312,9 +312,18 @@ UrdfArm load_urdf(const std::string& path, const std::string& base_link, const s
                      urdf_quoted(path) + " of " + std::to_string(st.st_size) + " bytes");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(field, "a readable URDF file", urdf_quoted(path) + ", which cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_urdf(text.str(), path, base_link, tip_link, field, field_prefix);
+  // At most kMaxInputBytes + 1 bytes: a device or pipe without end (/dev/zero)
+  // is refused, not read forever.
+  std::string text;
+  char buffer[1 << 16];
+  while (in && text.size() <= kMaxInputBytes) {
+    in.read(buffer, sizeof buffer);
+    text.append(buffer, static_cast<size_t>(in.gcount()));
+  }
+  if (text.size() > kMaxInputBytes)
+    throw InputError(field, "a URDF file of at most " + std::to_string(kMaxInputBytes) + " bytes",
+                     urdf_quoted(path) + ", which has more");
+  return parse_urdf(text, path, base_link, tip_link, field, field_prefix);
 }
 
 }  // namespace varm::io

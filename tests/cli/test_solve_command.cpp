@@ -143,6 +143,8 @@ const BadUrdfRequest kBadUrdf[] = {
     {"two roots", with_text(kGoodUrdf, "robots/arm.urdf", "robots/two_roots.urdf"), "arm.urdf"},
     {"a directory", with_text(kGoodUrdf, "robots/arm.urdf", "robots"), "arm.urdf"},
     {"empty path", with_text(kGoodUrdf, "robots/arm.urdf", "''"), "arm.urdf"},
+    // A device without end is refused after kMaxInputBytes, not read forever.
+    {"endless device", with_text(kGoodUrdf, "robots/arm.urdf", "/dev/zero"), "arm.urdf"},
     {"unknown base", with_text(kGoodUrdf, "  tip_link:", "  base_link: panda_link00\n  tip_link:"), "arm.base_link"},
     {"unknown tip", with_text(kGoodUrdf, "panda_link8", "panda_lnk8"), "arm.tip_link"},
     {"tip above base", with_text(kGoodUrdf, "  tip_link:", "  base_link: panda_hand\n  tip_link:"), "arm.tip_link"},

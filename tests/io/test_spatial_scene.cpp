@@ -1,0 +1,125 @@
+// The 3D scene of a spatial scenario (src/io/spatial_scene.cpp): where the
+// links' geometry comes from, the start check, and `varm simulate` checking a
+// spatial arm's motion against its 3D obstacles (a collision ends as status
+// "collision", never "goal reached").
+
+#include "varm/io/spatial_scene.hpp"
+
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/run_cli.hpp"
+#include "varm/error.hpp"
+#include "varm/io/scenario.hpp"
+
+namespace varm {
+namespace {
+
+void write_scene_file(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+const std::string kRobots = std::string(VARM_SOURCE_DIR) + "/robots/";
+
+// The Panda's ready pose to a point ahead and below, as scenarios/panda_reach.yaml.
+std::string panda_scenario(const std::string& arm_extra, const std::string& obstacles) {
+  return "arm: {urdf: " + kRobots + "panda.urdf, tip_link: panda_hand_tcp" + arm_extra + "}\n" +
+         "start: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]\n"
+         "goal: [0.5, 0.2, 0.4]\n"
+         "simulation: {duration: 10, gains: {k: 40, b: 4}, end_point: {rule: goal, step: 0.05}}\n" +
+         (obstacles.empty() ? std::string() : "obstacles: " + obstacles + "\n");
+}
+
+io::Scenario load(const std::string& text) {
+  const std::string path = test::temp_dir() + "/scene.yaml";
+  write_scene_file(path, text);
+  return io::load_scenario(path);
+}
+
+TEST(SpatialScene, GeometryComesFromLinkRadiusElseTheUrdfElseTheSegments) {
+  const io::SpatialScene radius = io::read_spatial_scene(load(panda_scenario(", link_radius: 0.04", "")));
+  EXPECT_EQ(radius.geometry, "link_radius");
+  for (int k = 0; k < 7; ++k) EXPECT_EQ(radius.model.link_radius(k), 0.04);
+  const io::SpatialScene urdf = io::read_spatial_scene(load(panda_scenario("", "")));
+  EXPECT_EQ(urdf.geometry, "urdf");
+  // robots/panda.urdf gives every link primitives (capsules as a cylinder and two spheres).
+  for (int k = 0; k < 7; ++k) EXPECT_GT(urdf.model.link_end(k), urdf.model.link_begin(k)) << "link " << k + 1;
+  EXPECT_EQ(urdf.skipped_meshes, 0);
+  // A URDF without <collision>: the bare segments.
+  const std::string bare = test::temp_dir() + "/bare.urdf";
+  write_scene_file(bare, R"(<robot name="bare">
+  <link name="a"/><link name="b"/><link name="c"/>
+  <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="b"/><child link="c"/><origin xyz="0.5 0 0"/>
+    <axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+</robot>)");
+  const io::SpatialScene segments =
+      io::read_spatial_scene(load("arm: {urdf: " + bare + "}\nstart: [0, 0]\ngoal: [0.5, 0, 0]\n"));
+  EXPECT_EQ(segments.geometry, "segments");
+}
+
+TEST(SpatialScene, AStartInCollisionNamesTheStartAndThePair) {
+  // A box around the ready pose's hand.
+  const io::Scenario s =
+      load(panda_scenario(", link_radius: 0.04, ignore_self_pairs: [[2, 4]]",
+                          "[{box: {center: [0.3, 0, 0.5], size: [0.3, 0.3, 0.3]}}]"));
+  const io::SpatialScene scene = io::read_spatial_scene(s);
+  try {
+    io::check_spatial_start(s, scene);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field().rfind("start", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("obstacles[1]"), std::string::npos) << e.what();
+  }
+  // Without the box the same start is clear, and links 2 and 4 (ignored) do not count.
+  const io::Scenario free = load(panda_scenario(", link_radius: 0.04, ignore_self_pairs: [[2, 4]]", ""));
+  EXPECT_NO_THROW(io::check_spatial_start(free, io::read_spatial_scene(free)));
+}
+
+TEST(SpatialScene, SimulateEndsInCollisionWhenTheMotionMeetsABox) {
+  const std::string clear = test::temp_dir() + "/clear.yaml", blocked = test::temp_dir() + "/blocked.yaml";
+  write_scene_file(clear, panda_scenario(", link_radius: 0.04, ignore_self_pairs: [[2, 4]]",
+                                         "[{ground: {z: 0}}]"));
+  // A box on the straight way of the TCP to the goal (0.5, 0.2, 0.4), clear of the start.
+  write_scene_file(blocked, panda_scenario(", link_radius: 0.04, ignore_self_pairs: [[2, 4]]",
+                                           "[{ground: {z: 0}}, {sphere: {center: [0.45, 0.14, 0.5], radius: 0.05}}]"));
+  const test::CliRun ok = test::run_varm({"simulate", clear, "--json", "-"});
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const nlohmann::json j = nlohmann::json::parse(ok.out);
+  EXPECT_EQ(j["status"], "goal reached");
+  EXPECT_GT(j["min_clearance"].get<double>(), 0.0);
+  const test::CliRun hit = test::run_varm({"simulate", blocked, "--json", "-"});
+  EXPECT_EQ(hit.exit_code, 1) << hit.err;
+  const nlohmann::json h = nlohmann::json::parse(hit.out);
+  EXPECT_EQ(h["status"], "collision");
+  EXPECT_FALSE(h["reached"].get<bool>());
+  EXPECT_LE(h["min_clearance"].get<double>(), 0.0);
+  EXPECT_NE(hit.err.find("obstacles[2]"), std::string::npos) << hit.err;
+}
+
+TEST(SpatialScene, AvoidingObstaclesOnASpatialArmIsRefusedByName) {
+  const std::string path = test::temp_dir() + "/avoid.yaml";
+  std::string text = panda_scenario(", link_radius: 0.04, ignore_self_pairs: [[2, 4]]", "[{ground: {z: 0}}]");
+  text.replace(text.find("simulation: {"), 13, "simulation: {avoid_obstacles: true, ");
+  write_scene_file(path, text);
+  const test::CliRun r = test::run_varm({"simulate", path, "--json", "-"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("simulation.avoid_obstacles"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(SpatialScene, PlanRefusesASpatialArmByName) {
+  const std::string path = test::temp_dir() + "/plan.yaml";
+  write_scene_file(path, panda_scenario(", link_radius: 0.04", ""));
+  const test::CliRun r = test::run_varm({"plan", path, "--json", "-"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("arm"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("planar"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace varm
