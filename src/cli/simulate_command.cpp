@@ -3,6 +3,8 @@
 #include <memory>
 #include <optional>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
 #include "varm/error.hpp"
 #include "varm/io/obstacles_io.hpp"
@@ -48,18 +50,35 @@ Command add_simulate_command(CLI::App& app) {
               io::check_start_and_goal(scenario, io::read_obstacles(scenario.obstacles), {});
             SimulationResult result = simulate(simulation, scenario.start);
             std::string nearest;
+            nlohmann::json between = nullptr;  // spatial arms: the pair that set min_clearance
             if (scene) {
               const PathCheckResult3d check =
                   io::check_spatial_motion(scenario, *scene, result.trajectory.q, result.trajectory.samples);
               result.min_clearance = check.min_clearance;
               nearest = describe_nearest(check);
+              const ArmClearance& c = check.nearest;
+              if (c.link >= 0 && std::isfinite(check.min_clearance)) {
+                between = {{"link", c.link + 1}};
+                if (c.obstacle >= 0) between["obstacle"] = c.obstacle + 1;
+                if (c.other_link >= 0) between["other_link"] = c.other_link + 1;
+              }
               if (!check.collision_free) {
                 result.status = SimulationStatus::Collision;
                 result.reached = false;
               }
             }
             for (const std::string& w : result.warnings) std::cerr << "varm: warning: " << w << "\n";
-            outputs.write(json, [&](std::ostream& o) { o << io::simulation_json(scenario, simulation, result); });
+            outputs.write(json, [&](std::ostream& o) {
+              if (!scene) {
+                o << io::simulation_json(scenario, simulation, result);
+                return;
+              }
+              // Spatial arms: which geometry was checked, and the pair of the certified clearance.
+              nlohmann::json j = nlohmann::json::parse(io::simulation_json(scenario, simulation, result));
+              j["collision_geometry"] = scene->geometry;
+              j["min_clearance_between"] = between;
+              o << j.dump(2) << "\n";
+            });
             outputs.write(csv, [&](std::ostream& o) { o << io::simulation_csv(simulation, result); });
             outputs.write(svg, [&](std::ostream& o) { o << io::simulation_svg(scenario, simulation, result); });
             outputs.commit();

@@ -92,12 +92,14 @@ TEST(SpatialScene, SimulateEndsInCollisionWhenTheMotionMeetsABox) {
   const nlohmann::json j = nlohmann::json::parse(ok.out);
   EXPECT_EQ(j["status"], "goal reached");
   EXPECT_GT(j["min_clearance"].get<double>(), 0.0);
+  EXPECT_EQ(j["collision_geometry"], "link_radius");
   const test::CliRun hit = test::run_varm({"simulate", blocked, "--json", "-"});
   EXPECT_EQ(hit.exit_code, 1) << hit.err;
   const nlohmann::json h = nlohmann::json::parse(hit.out);
   EXPECT_EQ(h["status"], "collision");
   EXPECT_FALSE(h["reached"].get<bool>());
   EXPECT_LE(h["min_clearance"].get<double>(), 0.0);
+  EXPECT_EQ(h["min_clearance_between"]["obstacle"], 2);
   EXPECT_NE(hit.err.find("obstacles[2]"), std::string::npos) << hit.err;
 }
 
