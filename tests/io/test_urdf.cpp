@@ -411,6 +411,7 @@ TEST(Urdf, FixedChildrenAreFoldedIntoTheirMovingLink) {
   }
   const LinkSpec& l1 = arm.links[0];
   EXPECT_NEAR(l1.mass, 2.75, 1e-15);
+  EXPECT_NEAR(l1.mass, mass, 1e-15);
   EXPECT_LT((l1.mass * l1.com - first).norm(), 1e-15);
   const Eigen::Matrix3d folded =
       l1.inertia + l1.mass * (l1.com.squaredNorm() * Eigen::Matrix3d::Identity() - l1.com * l1.com.transpose());
