@@ -15,7 +15,7 @@ set(VARM_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-re
 # and io (-DVARM_FUZZ_ALL_SOURCES=ON) and says so: then add the file here.
 option(VARM_FUZZ_ALL_SOURCES "Link the fuzz targets against all of varm and varm_io" OFF)
 set(VARM_FUZZ_SOURCES
-  src/model/chain.cpp src/geometry/collision.cpp src/error.cpp src/kinematics/inverse_kinematics.cpp src/kinematics/kinematics.cpp src/geometry/obstacles.cpp
+  src/model/chain.cpp src/geometry/collision.cpp src/geometry/arm_collision.cpp src/geometry/shapes.cpp src/error.cpp src/kinematics/inverse_kinematics.cpp src/kinematics/kinematics.cpp src/geometry/obstacles.cpp
   src/model/virtual_arms.cpp src/io/model_io.cpp src/io/obstacles_io.cpp src/io/scenario.cpp src/io/solve_request.cpp
   src/io/solver_io.cpp src/io/yaml_fields.cpp src/io/urdf.cpp
   # planner: and simulation: blocks (fuzz_scenario reads them as plan and simulate do)
@@ -36,7 +36,7 @@ else()
   endforeach()
   add_library(varm_fuzz_lib STATIC ${srcs})
   target_include_directories(varm_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
-  target_link_libraries(varm_fuzz_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json urdfdom::urdfdom_model)
+  target_link_libraries(varm_fuzz_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json urdfdom::urdfdom_model fcl)
   target_compile_options(varm_fuzz_lib PRIVATE ${VARM_FUZZ_FLAGS})
   set(VARM_FUZZ_LIBRARIES varm_fuzz_lib)
 endif()
