@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "varm/error.hpp"
+#include "varm/io/shapes_io.hpp"
 #include "varm/io/urdf.hpp"
 
 namespace varm::io {
