@@ -19,7 +19,7 @@ set(VARM_FUZZ_SOURCES
   src/model/virtual_arms.cpp src/io/model_io.cpp src/io/obstacles_io.cpp src/io/scenario.cpp src/io/solve_request.cpp
   src/io/solver_io.cpp src/io/yaml_fields.cpp src/io/urdf.cpp
   # planner: and simulation: blocks (fuzz_scenario reads them as plan and simulate do)
-  src/planning/planner.cpp src/planning/path_check.cpp src/dynamics/dynamics.cpp src/dynamics/pd_control.cpp src/simulation/simulation.cpp
+  src/planning/planner.cpp src/planning/world.cpp src/planning/path_check.cpp src/dynamics/dynamics.cpp src/dynamics/pd_control.cpp src/simulation/simulation.cpp
   src/io/planner_io.cpp src/io/simulation_io.cpp src/io/scenario_checks.cpp src/io/svg.cpp)
 
 if(VARM_FUZZ_ALL_SOURCES)

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "varm/error.hpp"
@@ -17,32 +18,36 @@
 #include "varm/io/output.hpp"
 #include "varm/io/planner_io.hpp"
 #include "varm/io/scenario.hpp"
+#include "varm/io/spatial_scene.hpp"
 #include "varm/planning/null_space_planner.hpp"
 #include "varm/planning/path_metrics.hpp"
 
 namespace varm::cli {
 namespace {
 
-// The scene family: the file name up to its first '-' ("wall-03.yaml" -> "wall").
+// The scene family: the file name without its trailing "-NN" ("wall-03.yaml"
+// -> "wall", "panda-bookshelf-02.yaml" -> "panda-bookshelf").
 std::string family_of(const std::filesystem::path& file) {
   const std::string stem = file.stem().string();
-  return stem.substr(0, stem.find('-'));
+  const size_t dash = stem.rfind('-');
+  return dash == std::string::npos || dash == 0 ? stem : stem.substr(0, dash);
 }
 
-io::BenchRecord run_one(const std::string& planner, const io::Scenario& s, const Obstacles& obstacles,
+io::BenchRecord run_one(const std::string& planner, const io::Scenario& s, const World& world,
                         const PlannerOptions& options, double time_limit, unsigned seed) {
   io::BenchRecord rec;
   rec.planner = planner;
   rec.links = s.arms.dof();
-  rec.obstacles = obstacles.size();
+  rec.obstacles = world.num_obstacles();
+  const Eigen::Vector3d goal = s.spatial() ? s.goal_point : planar_goal(s.goal);
   PlanResult r;
   PlannerOptions bounded = options;  // every planner's run ends within --time-limit
   bounded.time_limit = std::min(bounded.time_limit, time_limit);
   if (planner == "local") {
-    r = plan(s.arms, obstacles, s.start, s.goal, bounded);
+    r = plan(s.arms, world, s.start, goal, bounded);
     rec.status = to_string(r.status);
   } else if (planner == "null_space") {
-    r = plan_null_space(s.arms, obstacles, s.start, s.goal, null_space_options(bounded));
+    r = plan_null_space(s.arms, world, s.start, goal, null_space_options(bounded));
     rec.status = to_string(r.status);
   } else {
     HybridOptions h;
@@ -51,7 +56,7 @@ io::BenchRecord run_one(const std::string& planner, const io::Scenario& s, const
     h.seed = seed;
     h.local_first = planner == "hybrid";
     if (!h.local_first) h.global.algorithm = parse_global_algorithm(planner, "--planners");
-    const HybridResult hr = plan_hybrid(s.arms, obstacles, s.start, s.goal, h);
+    const HybridResult hr = plan_hybrid(s.arms, world, s.start, goal, h);
     r = hr.plan;
     rec.status = to_string(hr.status);
     for (const PhaseInfo& p : hr.phases)
@@ -59,10 +64,17 @@ io::BenchRecord run_one(const std::string& planner, const io::Scenario& s, const
   }
   rec.success = r.reached;
   rec.time_ms = r.time_ms;
+  // The judge: path_check.hpp's own check, not the planners' World.
   PathCheckOptions check;
   check.resolution = options.check_resolution;
   check.collision = {options.link_radius, options.self_collision};
-  rec.check_passed = check_path(s.arms, obstacles, r.path, check).collision_free;
+  rec.check_passed = world.spatial() ? check_path(s.arms, world.model(), world.shapes(), r.path, check).collision_free
+                                     : check_path(s.arms, world.obstacles(), r.path, check).collision_free;
+  // Limits hold on every waypoint (and so between them: the pieces are straight).
+  for (const Eigen::VectorXd& q : r.path)
+    for (int k = 0; k < s.arms.dof(); ++k)
+      if (const auto& lim = s.arms.chain().link(k).limits)
+        rec.check_passed = rec.check_passed && q[k] >= lim->lower && q[k] <= lim->upper;
   if (rec.success) {
     rec.joint_length = joint_path_length(r.path);
     rec.end_length = end_point_path_length(s.arms, r.path);
@@ -148,15 +160,26 @@ Command add_bench_plan_command(CLI::App& app) {
             struct Scene {
               io::Scenario s;
               Obstacles obstacles;
+              std::optional<io::SpatialScene> spatial;
               PlannerOptions options;
               std::string family;
+              World world() const {
+                return spatial ? World(spatial->model, spatial->shapes) : planar_world(obstacles, options);
+              }
             };
             std::vector<Scene> scenes;
             for (const fs::path& f : files) {
               io::Scenario s = io::load_scenario(f.string());
-              Obstacles o = io::read_obstacles(s.obstacles);
               PlannerOptions p = io::read_planner_options(s.planner);
-              scenes.push_back({std::move(s), std::move(o), p, family_of(f)});
+              Obstacles o;
+              std::optional<io::SpatialScene> spatial;
+              if (s.spatial()) {
+                spatial = io::read_spatial_scene(s);
+                io::check_spatial_plan(s, *spatial, p.check_resolution);
+              } else {
+                o = io::read_obstacles(s.obstacles);
+              }
+              scenes.push_back({std::move(s), std::move(o), std::move(spatial), p, family_of(f)});
             }
             const bool tty = isatty(fileno(stderr)) != 0;
             const size_t total = scenes.size() * args->planners.size() * static_cast<size_t>(args->runs);
@@ -166,7 +189,7 @@ Command add_bench_plan_command(CLI::App& app) {
               for (int run = 0; run < args->runs; ++run)
                 for (const std::string& planner : args->planners) {
                   if (tty) progress(records.size(), total, sc.s.name + " " + planner);
-                  io::BenchRecord rec = run_one(planner, sc.s, sc.obstacles, sc.options, args->time_limit,
+                  io::BenchRecord rec = run_one(planner, sc.s, sc.world(), sc.options, args->time_limit,
                                                 args->seed + static_cast<unsigned>(run));
                   rec.scene = sc.s.name;
                   rec.family = sc.family;

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "varm/error.hpp"
@@ -12,6 +13,7 @@
 #include "varm/io/plan_output.hpp"
 #include "varm/io/planner_io.hpp"
 #include "varm/io/scenario.hpp"
+#include "varm/io/spatial_scene.hpp"
 #include "varm/planning/null_space_planner.hpp"
 
 namespace varm::cli {
@@ -56,15 +58,28 @@ Command add_plan_command(CLI::App& app) {
                 "--json", args->out.json.empty() && !outputs.any_stdout() ? std::string("-") : args->out.json);
             const io::Scenario s = io::load_scenario(args->scenario);
             io::print_warnings(s, std::cerr);
-            if (s.spatial())
-              s.root.optional("arm").fail("a planar arm (varm plan's Steps 1-5 are planar; on a spatial arm use "
-                                          "varm solve or varm simulate)",
-                                          "a spatial arm (" + std::to_string(s.arms.dof()) + " joints in 3D)");
-            const Obstacles obstacles = io::read_obstacles(s.obstacles);
             PlannerOptions options = io::read_planner_options(s.planner);
             options.time_limit = std::min(options.time_limit, args->time_limit);
-            io::check_start_and_goal(s, obstacles, {options.link_radius, options.self_collision},
-                                     options.check_resolution, options.goal_tolerance);
+            // A planar arm among planar obstacles, or a spatial one (URDF) among 3D shapes.
+            Obstacles obstacles;
+            std::optional<io::SpatialScene> scene;
+            if (s.spatial()) {
+              for (const char* key : {"link_radius", "self_collision"})
+                if (s.planner.node.IsDefined() && s.planner.node.IsMap() && s.planner.has(key))
+                  s.planner.optional(key).fail(
+                      "no such key on a spatial arm (arm.link_radius and arm.ignore_self_pairs set its geometry)",
+                      "'" + std::string(key) + "'");
+              if (!args->out.svg.empty())
+                throw InputError("--svg", "a planar arm (a spatial plan is drawn with --html)", "a spatial arm");
+              scene = io::read_spatial_scene(s);
+              io::check_spatial_plan(s, *scene, options.check_resolution);
+            } else {
+              obstacles = io::read_obstacles(s.obstacles);
+              io::check_start_and_goal(s, obstacles, {options.link_radius, options.self_collision},
+                                       options.check_resolution, options.goal_tolerance);
+            }
+            const World world = scene ? World(scene->model, scene->shapes) : planar_world(obstacles, options);
+            const Eigen::Vector3d goal = s.spatial() ? s.goal_point : planar_goal(s.goal);
             HybridOptions hybrid;
             hybrid.global.algorithm = parse_global_algorithm(args->global, "--global-planner");
             hybrid.local = options;
@@ -76,11 +91,11 @@ Command add_plan_command(CLI::App& app) {
             std::string summary;
             if (args->planner == "local" || args->planner == "null_space") {
               r = args->planner == "local"
-                      ? plan(s.arms, obstacles, s.start, s.goal, options)
-                      : plan_null_space(s.arms, obstacles, s.start, s.goal, null_space_options(options));
+                      ? plan(s.arms, world, s.start, goal, options)
+                      : plan_null_space(s.arms, world, s.start, goal, null_space_options(options));
               summary = io::plan_summary(r) + ", " + format_quantity(r.time_ms, "ms");
             } else {
-              h = plan_hybrid(s.arms, obstacles, s.start, s.goal, hybrid);
+              h = plan_hybrid(s.arms, world, s.start, goal, hybrid);
               r = h.plan;
               summary = args->planner + ": " + io::hybrid_summary(h);
             }
@@ -91,9 +106,12 @@ Command add_plan_command(CLI::App& app) {
               else
                 io::write_hybrid_plan_json(o, args->planner, args->global, s, obstacles, options, h);
             });
-            outputs.write(csv, [&](std::ostream& o) { io::write_plan_csv(o, s, obstacles, options, r); });
+            outputs.write(csv, [&](std::ostream& o) { io::write_plan_csv(o, s, world, r); });
             outputs.write(svg, [&](std::ostream& o) { o << io::plan_svg(s, obstacles, options, r, args->areas); });
-            outputs.write(html, [&](std::ostream& o) { o << io::plan_html(s, obstacles, options, r); });
+            outputs.write(html, [&](std::ostream& o) {
+              if (scene) o << io::plan_html_3d(s, *scene, r);
+              else o << io::plan_html(s, obstacles, options, r);
+            });
             outputs.commit();
             std::cerr << "varm plan: " << s.name << ": " << summary << "\n";
             return r.reached ? 0 : 1;

@@ -149,7 +149,7 @@ nlohmann::json plan_json_fields(const Scenario& s, const PlannerOptions& o, cons
             {"end_error", detail::finite_or_null(r.end_error)},
             {"min_clearance", detail::finite_or_null(r.min_clearance)},
             {"time_ms", detail::finite_or_null(r.time_ms)},
-            {"goal", xy(s.goal)},
+            {"goal", s.spatial() ? json::array({s.goal_point.x(), s.goal_point.y(), s.goal_point.z()}) : xy(s.goal)},
             {"end_point", trace},
             {"reweights", r.reweights},
             {"halvings", r.halvings},
@@ -161,7 +161,7 @@ nlohmann::json plan_json_fields(const Scenario& s, const PlannerOptions& o, cons
               {"timed_out", r.check.timed_out}}},
             {"planner", options_json(o)}};
   // What set min_clearance (1-based obstacle and links) and where along the path.
-  const Clearance& at = r.check.nearest;
+  const ArmClearance& at = r.check.nearest;
   if (at.link >= 0 && at.obstacle >= 0)
     j["min_clearance_at"] = {{"obstacle", at.obstacle + 1}, {"link", at.link + 1}, {"waypoint", r.check.nearest_at}};
   else if (at.link >= 0 && at.other_link >= 0)
@@ -200,6 +200,10 @@ void write_plan_json(std::ostream& out, const nlohmann::json& fields, const Scen
         write_round_trip(out, data.points(0, last));
         out << ", ";
         write_round_trip(out, data.points(1, last));
+        if (s.spatial()) {
+          out << ", ";
+          write_round_trip(out, data.points(2, last));
+        }
         out << "]";
       }
       out << (r.path.empty() ? "]" : "\n ]");
@@ -222,20 +226,30 @@ std::string plan_json(const Scenario& s, const Obstacles& obstacles, const Plann
 
 void write_plan_csv(std::ostream& out, const Scenario& s, const Obstacles& obstacles, const PlannerOptions& o,
                     const PlanResult& r) {
+  write_plan_csv(out, s, planar_world(obstacles, o), r);
+}
+
+void write_plan_csv(std::ostream& out, const Scenario& s, const World& world, const PlanResult& r) {
   // One row at a time: nothing of the path is held besides the result itself.
   KinematicsData data(s.arms);
-  const CollisionOptions c{o.link_radius, o.self_collision};
+  WorldData wd(world);
+  const bool spatial = world.spatial();
   out.precision(10);
   out << "step";
   for (int k = 1; k <= s.arms.dof(); ++k) out << ",q" << k;
-  out << ",x,y,goal_distance,clearance\n";
+  out << (spatial ? ",x,y,z" : ",x,y") << ",goal_distance,clearance\n";
   for (size_t w = 0; w < r.path.size(); ++w) {
     compute_positions(s.arms, r.path[w], data);
-    const double gap = clearance(s.arms, obstacles, data, c);
+    const double gap = clearance(s.arms, world, data, wd);
     out << w;
     for (Eigen::Index k = 0; k < r.path[w].size(); ++k) out << "," << r.path[w][k];
-    const Eigen::Vector2d e = data.points.col(data.points.cols() - 1).head<2>();
-    out << "," << e.x() << "," << e.y() << "," << (s.goal - e).norm() << ",";
+    const Eigen::Vector3d e = data.points.col(data.points.cols() - 1);
+    if (spatial) {
+      out << "," << e.x() << "," << e.y() << "," << e.z() << "," << (s.goal_point - e).norm() << ",";
+    } else {
+      const Eigen::Vector2d e2 = e.head<2>();
+      out << "," << e2.x() << "," << e2.y() << "," << (s.goal - e2).norm() << ",";
+    }
     if (std::isfinite(gap)) out << gap;
     out << "\n";
   }
@@ -462,6 +476,12 @@ draw(k); requestAnimationFrame(tick);
 </script></body></html>
 )";
   return h.str();
+}
+
+std::string plan_html_3d(const Scenario& scenario, const SpatialScene& scene, const PlanResult& result) {
+  (void)scene;
+  (void)result;
+  throw InputError("--html", "a planar arm (the 3D viewer is not built yet)", "spatial arm " + scenario.name);
 }
 
 }  // namespace varm::io

@@ -76,4 +76,17 @@ void check_start_and_goal(const Scenario& scenario, const Obstacles& obstacles, 
               "one " + format_length(d) + " away");
 }
 
+void check_spatial_goal(const Scenario& scenario) {
+  const Chain& chain = scenario.arms.chain();
+  double reach = chain.tip().translation().norm();
+  for (const LinkSpec& l : chain.links()) {
+    if (l.joint == JointType::Prismatic) return;
+    reach += l.length + l.origin.translation().norm();
+  }
+  const double d = (scenario.goal_point - chain.base().translation()).norm();
+  if (d > reach * (1 + 1e-12))
+    scenario.root.optional("goal").fail("a goal within the arm's reach (" + format_length(reach) + " from the base)",
+                                        "one " + format_length(d) + " away");
+}
+
 }  // namespace varm::io

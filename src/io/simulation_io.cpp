@@ -96,23 +96,6 @@ nlohmann::json array(const Eigen::Ref<const Eigen::VectorXd>& v) {
   return a;
 }
 
-// A spatial arm: a goal within the reach, the sum of the lengths of the fixed
-// translations between the joints and the tip (by the triangle inequality no
-// configuration reaches farther). Its 3D obstacles are checked along the
-// motion by the command (io/spatial_scene.hpp), not avoided.
-void check_spatial_goal(const Scenario& scenario) {
-  const Chain& chain = scenario.arms.chain();
-  double reach = chain.tip().translation().norm();
-  for (const LinkSpec& l : chain.links()) {
-    if (l.joint == JointType::Prismatic) return;
-    reach += l.length + l.origin.translation().norm();
-  }
-  const double d = (scenario.goal_point - chain.base().translation()).norm();
-  if (d > reach * (1 + 1e-12))
-    scenario.root.optional("goal").fail("a goal within the arm's reach (" + format_length(reach) + " from the base)",
-                                        "one " + format_length(d) + " away");
-}
-
 }  // namespace
 
 Simulation read_simulation(const Scenario& scenario) {
@@ -194,7 +177,7 @@ Simulation read_simulation(const Scenario& scenario) {
   std::optional<SimulationObstacles> scene;
   Obstacles obstacles = dim == 3 ? Obstacles() : read_obstacles(scenario.obstacles);
   if (dim == 3) {
-    check_spatial_goal(scenario);
+    check_spatial_goal(scenario);  // 3D obstacles are checked along the motion by the command, not avoided
     if (present && s.has("avoid_obstacles") && s.optional("avoid_obstacles").as_bool())
       s.optional("avoid_obstacles")
           .fail("false on a spatial arm (its 3D obstacles are checked along the motion, not avoided)", "true");

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "varm/error.hpp"
+#include "varm/io/scenario_checks.hpp"
 #include "varm/io/shapes_io.hpp"
 #include "varm/io/urdf.hpp"
 
@@ -88,6 +89,29 @@ void check_spatial_start(const Scenario& scenario, const SpatialScene& scene) {
     scenario.root.optional("start").fail(
         "a start clear of the obstacles and of the arm itself (geometry: " + scene.geometry + ")",
         describe(c) + (c.distance < 0 ? " (" + format_length(-c.distance) + " deep)" : " (touching)"));
+}
+
+void check_spatial_plan(const Scenario& scenario, const SpatialScene& scene, double resolution) {
+  check_spatial_start(scenario, scene);
+  KinematicsData kin(scenario.arms);
+  ArmCollisionData work(scene.model);
+  compute_positions(scenario.arms, scenario.start, kin);
+  const ArmClearance c = arm_clearance_3d(scene.model, scene.shapes, kin, work);
+  // The final path check passes only above its resolution: such a start can never pass it.
+  if (c.distance <= resolution)
+    scenario.root.optional("start").fail(
+        "a start whose clearance is above the check resolution (planner.check_resolution, " +
+            format_length(resolution) + ")",
+        "clearance " + format_length(c.distance) + " (" + describe(c) + ")");
+  check_spatial_goal(scenario);
+  // The end-point is on the last link: its geometry must fit at the goal.
+  const double r = scene.model.link_radius(scene.model.num_links() - 1);
+  for (int k = 0; k < scene.shapes.size(); ++k)
+    if (point_proximity(scene.shapes[k], scenario.goal_point).distance <= r)
+      scenario.root.optional("goal").fail(
+          "a goal farther than the last link's radius (" + format_length(r) + ") from every obstacle",
+          "one " + format_length(point_proximity(scene.shapes[k], scenario.goal_point).distance) + " from obstacles[" +
+              std::to_string(k + 1) + "]");
 }
 
 PathCheckResult3d check_spatial_motion(const Scenario& scenario, const SpatialScene& scene,

@@ -58,23 +58,24 @@ void from_eigen(const Eigen::VectorXd& q, ob::State* s) {
 // A configuration is valid when the final check would accept it.
 class ClearanceChecker : public ob::StateValidityChecker {
  public:
-  ClearanceChecker(const ob::SpaceInformationPtr& si, const VirtualArms& arms, const Obstacles& obstacles,
+  ClearanceChecker(const ob::SpaceInformationPtr& si, const VirtualArms& arms, const World& world,
                    const PathCheckOptions& check)
-      : ob::StateValidityChecker(si), arms_(arms), obstacles_(obstacles), check_(check), data_(arms),
+      : ob::StateValidityChecker(si), arms_(arms), world_(world), check_(check), data_(arms), world_data_(world),
         q_(arms.dof()) {}
   double clearance(const ob::State* s) const override {
     const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
     for (int k = 0; k < arms_.dof(); ++k) q_[k] = v->values[k];
     compute_positions(arms_, q_, data_);
-    return varm::clearance(arms_, obstacles_, data_, check_.collision);
+    return varm::clearance(arms_, world_, data_, world_data_);
   }
   bool isValid(const ob::State* s) const override { return clearance(s) > check_.resolution; }
 
  private:
   const VirtualArms& arms_;
-  const Obstacles& obstacles_;
+  const World& world_;
   PathCheckOptions check_;
   mutable KinematicsData data_;  // OMPL's single-threaded planners call one check at a time
+  mutable WorldData world_data_;
   mutable Eigen::VectorXd q_;
 };
 
@@ -84,9 +85,9 @@ class ClearanceChecker : public ob::StateValidityChecker {
 // into an obstacle fails after one clearance instead of many).
 class CheckPathMotionValidator : public ob::MotionValidator {
  public:
-  CheckPathMotionValidator(const ob::SpaceInformationPtr& si, const VirtualArms& arms,
-                           const Obstacles& obstacles, const PathCheckOptions& check)
-      : ob::MotionValidator(si), arms_(arms), obstacles_(obstacles), check_(check), data_(arms),
+  CheckPathMotionValidator(const ob::SpaceInformationPtr& si, const VirtualArms& arms, const World& world,
+                           const PathCheckOptions& check)
+      : ob::MotionValidator(si), arms_(arms), world_(world), check_(check), data_(arms), world_data_(world),
         a_(arms.dof()), b_(arms.dof()), q_(arms.dof()) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     double last = 0.0;
@@ -122,18 +123,19 @@ class CheckPathMotionValidator : public ob::MotionValidator {
     const double res = check_.resolution;
     copy_state(s1, a_);
     copy_state(s2, b_);
-    if (!(configuration_clearance(arms_, obstacles_, b_, check_, data_) > res)) return false;
-    const double c = configuration_clearance(arms_, obstacles_, a_, check_, data_);
+    if (!(configuration_clearance(arms_, world_, b_, data_, world_data_) > res)) return false;
+    const double c = configuration_clearance(arms_, world_, a_, data_, world_data_);
     if (!(c > res)) return false;
-    const PieceCheckResult p = check_piece(arms_, obstacles_, a_, b_, c, check_, true, data_, q_);
+    const PieceCheckResult3d p = check_piece(arms_, world_, a_, b_, c, check_, true, data_, world_data_, q_);
     last = p.last_free;
     return p.collision_free;
   }
 
   const VirtualArms& arms_;
-  const Obstacles& obstacles_;
+  const World& world_;
   PathCheckOptions check_;
   mutable KinematicsData data_;
+  mutable WorldData world_data_;
   mutable Eigen::VectorXd a_, b_, q_;
 };
 
@@ -263,8 +265,15 @@ void validate(const GlobalPlannerOptions& o) {
 GlobalPlanResult plan_global(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
                              const std::vector<Eigen::VectorXd>& goals, const GlobalPlannerOptions& o,
                              unsigned seed) {
+  return plan_global(arms, World(obstacles, o.check.collision), start, goals, o, seed);
+}
+
+GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                             const std::vector<Eigen::VectorXd>& goals, const GlobalPlannerOptions& o,
+                             unsigned seed) {
   const auto t0 = Clock::now();
   validate(o);
+  world.require_arm(arms);
   const int m = arms.dof();
   if (start.size() != m || !start.allFinite())
     throw InputError("start", std::to_string(m) + " finite joint values", std::to_string(start.size()) + " values");
@@ -320,9 +329,9 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const Obstacles& obstacles
     return std::make_shared<SeededSampler>(sp, (*seeds)());
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  auto checker = std::make_shared<ClearanceChecker>(si, arms, obstacles, check);
+  auto checker = std::make_shared<ClearanceChecker>(si, arms, world, check);
   si->setStateValidityChecker(checker);
-  si->setMotionValidator(std::make_shared<CheckPathMotionValidator>(si, arms, obstacles, check));
+  si->setMotionValidator(std::make_shared<CheckPathMotionValidator>(si, arms, world, check));
   si->setup();
 
   ob::ScopedState<> s(space);
@@ -398,7 +407,7 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const Obstacles& obstacles
   // The goal as given where it lies in the start's period.
   const Eigen::VectorXd& given = goals[static_cast<size_t>(r.goal_index)];
   for (int k = 0; k < m; ++k) r.path.back()[k] = given[k] - target[k] == offset[k] ? given[k] : target[k] + offset[k];
-  r.check = check_path(arms, obstacles, r.path, check);
+  r.check = check_path(arms, world, r.path, check);
   if (r.check.timed_out) {
     r.time_limited = true;
     return finish(GlobalStatus::Timeout);

@@ -8,6 +8,7 @@
 #include "varm/error.hpp"
 #include "varm/kinematics/inverse_kinematics.hpp"
 #include "varm/kinematics/kinematics.hpp"
+#include "varm/planning/world.hpp"
 
 namespace varm {
 namespace {
@@ -48,15 +49,19 @@ void validate(const GoalConfigurationOptions& o) {
 GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles& obstacles,
                                        const Eigen::VectorXd& start, const Eigen::Vector2d& goal,
                                        const GoalConfigurationOptions& o) {
+  return goal_configurations(arms, World(obstacles, o.collision), start, Eigen::Vector3d(goal.x(), goal.y(), 0.0), o);
+}
+
+GoalConfigurations goal_configurations(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                                       const Eigen::Vector3d& goal3, const GoalConfigurationOptions& o) {
   const auto t0 = detail::Clock::now();
   validate(o);
-  const int m = arms.dof();
+  const int m = arms.dof(), dim = world.dim();
   if (start.size() != m) throw InputError("start", std::to_string(m) + " joint values", std::to_string(start.size()));
   if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
+  const Eigen::VectorXd goal = goal3.head(dim);
   if (!goal.allFinite()) throw InputError("goal", "finite coordinates", "a non-finite value");
-  const Task& task = arms.task();
-  if (!arms.chain().is_planar() || task.size() != 2 || task.axis(0) != TaskAxis::X || task.axis(1) != TaskAxis::Y)
-    throw InputError("task", "[x, y] on a planar arm", "another task");
+  world.require_arm(arms);
   for (const Eigen::VectorXd& s : o.extra_seeds)
     if (s.size() != m || !s.allFinite())
       throw InputError("goals.extra_seeds", std::to_string(m) + " finite joint values", "another vector");
@@ -64,11 +69,12 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles&
   // Seeds near the start in the start's own period: [-pi, pi].
   const Eigen::VectorXd start_w = wrap_angles(arms.chain(), start);
   // The end-point alone: the minimum-norm step of eq. (13) with W = I.
-  const VirtualArms tip(arms.chain(), {}, Task::planar_xy());
+  const VirtualArms tip(arms.chain(), {}, dim == 2 ? Task::planar_xy() : Task::spatial_xyz());
   KinematicsData tip_data(tip), arm_data(arms);
-  VirtualArmSolver solver(2, m);
-  const Eigen::VectorXd weights = Eigen::VectorXd::Ones(2);
-  Eigen::VectorXd dx_star(2), dx(2), dq(m), q(m);
+  WorldData world_data(world);
+  VirtualArmSolver solver(dim, m);
+  const Eigen::VectorXd weights = Eigen::VectorXd::Ones(dim);
+  Eigen::VectorXd dx_star(dim), dx(dim), dq(m), q(m);
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> normal(0.0, 0.6);
@@ -98,7 +104,7 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles&
         break;
       }
       compute_kinematics(tip, q, tip_data);
-      dx_star = goal - tip_data.points.col(0).head<2>();
+      dx_star = goal - tip_data.points.col(0).head(dim);
       const double e = dx_star.norm();
       if (e <= o.tolerance) {
         converged = true;
@@ -113,7 +119,7 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles&
     if (!converged) continue;
     ++out.converged;
     compute_positions(arms, q, arm_data);
-    if (!(clearance(arms, obstacles, arm_data, o.collision) > o.min_clearance)) continue;
+    if (!(clearance(arms, world, arm_data, world_data) > o.min_clearance)) continue;
     const bool distinct = std::none_of(out.configurations.begin(), out.configurations.end(),
                                        [&](const Eigen::VectorXd& c) {
                                          return (c - q).cwiseAbs().maxCoeff() <= o.min_separation;

@@ -37,21 +37,29 @@ void validate(const HybridOptions& o) {
     throw InputError("reserve", "a non-negative number of seconds", format_number(o.reserve));
   validate(o.local);
   validate(o.goals);
+  require_in_range(o.spatial_goal_seeds, 1, 100000, "goals", "spatial_goal_seeds");
   validate(o.global);
   validate(o.shortening);
 }
 
 HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
                          const Eigen::Vector2d& goal, const HybridOptions& options) {
+  return plan_hybrid(arms, planar_world(obstacles, options.local), start, planar_goal(goal), options);
+}
+
+HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                         const Eigen::Vector3d& goal_in, const HybridOptions& options) {
   const auto t0 = Clock::now();
   validate(options);
+  world.require_arm(arms);
+  const int dim = world.dim();
+  Eigen::Vector3d goal = goal_in;
+  if (dim == 2) goal.z() = 0.0;
   const auto deadline = detail::deadline_after(t0, options.time_limit);
   const auto left = [deadline] { return detail::seconds_left(deadline); };
   const PlannerOptions& lo = options.local;
-  const CollisionOptions collision{lo.link_radius, lo.self_collision};
   PathCheckOptions check;  // the final check's; every check stops at the deadline
   check.resolution = lo.check_resolution;
-  check.collision = collision;
   check.deadline = deadline;
   // A local phase gets what is left of the time limit (a positive value,
   // which then ends it at once, when nothing is left).
@@ -75,7 +83,7 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
       r.plan.path.front() = start;
       if (s == HybridStatus::ReachedLocal || s == HybridStatus::ReachedGlobal) {
         // The path returned is the one certified.
-        r.plan.check = check_path(arms, obstacles, r.plan.path, check);
+        r.plan.check = check_path(arms, world, r.plan.path, check);
         r.plan.min_clearance = r.plan.check.timed_out ? std::numeric_limits<double>::quiet_NaN()
                                                       : r.plan.check.min_clearance;
         if (!r.plan.check.collision_free)
@@ -91,7 +99,7 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
   };
   // The fields of r.plan for `path`, from a check of it (a single waypoint
   // is checked whatever the time: one clearance).
-  auto describe = [&](std::vector<Eigen::VectorXd> path, const PathCheckResult* checked) {
+  auto describe = [&](std::vector<Eigen::VectorXd> path, const PathCheckResult3d* checked) {
     r.plan.path = std::move(path);
     r.plan.steps = static_cast<int>(r.plan.path.size()) - 1;
     if (checked) {
@@ -99,13 +107,13 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
     } else {
       PathCheckOptions c = check;
       if (r.plan.path.size() == 1) c.deadline = Clock::time_point::max();
-      r.plan.check = check_path(arms, obstacles, r.plan.path, c);
+      r.plan.check = check_path(arms, world, r.plan.path, c);
     }
     r.plan.min_clearance =
         r.plan.check.timed_out ? std::numeric_limits<double>::quiet_NaN() : r.plan.check.min_clearance;
     KinematicsData data(arms);
     compute_positions(arms, r.plan.path.back(), data);
-    r.plan.end_error = (goal - data.points.col(arms.num_points() - 1).head<2>()).norm();
+    r.plan.end_error = (goal.head(dim) - data.points.col(arms.num_points() - 1).head(dim)).norm();
   };
 
   // The whole path shortened (hybrid only); the final check decides, and the
@@ -124,7 +132,7 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
     so.check_input = false;
     so.seed = options.seed;
     so.time_limit = std::min(so.time_limit, left());
-    const ShorteningResult s = shorten_path(arms, obstacles, path, so);
+    const ShorteningResult s = shorten_path(arms, world, path, so);
     r.time_limited = r.time_limited || s.status == ShorteningStatus::TimeLimit;
     r.phases.push_back({"shorten", to_string(s.status), s.time_ms, static_cast<int>(s.path.size())});
     return s.path;
@@ -134,12 +142,12 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
   std::vector<Eigen::VectorXd> extra_seeds;
   if (options.local_first) {
     const auto t = Clock::now();
-    r.plan = plan(arms, obstacles, start_w, goal, local_options());
+    r.plan = plan(arms, world, start_w, goal, local_options());
     r.phases.push_back({"local", to_string(r.plan.status), ms_since(t), static_cast<int>(r.plan.path.size())});
     if (r.plan.reached) {
       std::vector<Eigen::VectorXd> shorter = shorten(r.plan.path);
       if (shorter != r.plan.path) {
-        const PathCheckResult c = check_path(arms, obstacles, shorter, check);
+        const PathCheckResult3d c = check_path(arms, world, shorter, check);
         if (c.collision_free) describe(std::move(shorter), &c);
         else r.time_limited = r.time_limited || c.timed_out;  // the local path, checked, stays
       }
@@ -159,13 +167,15 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
 
   // 2. Goal configurations from the virtual-arm inverse kinematics.
   GoalConfigurationOptions go = options.goals;
-  go.collision = collision;
   go.min_clearance = std::max(go.min_clearance, 2 * check.resolution);
   go.tolerance = std::min(go.tolerance, 0.5 * lo.goal_tolerance);
   go.seed = options.seed;
   go.deadline = deadline;
+  // In space most IK solutions of a point goal meet the fixture around it
+  // (the end-point's 3 coordinates leave 4 of 7 joints free): more seeds.
+  if (world.spatial()) go.max_seeds = std::max(go.max_seeds, options.spatial_goal_seeds);
   go.extra_seeds.insert(go.extra_seeds.end(), extra_seeds.begin(), extra_seeds.end());
-  const GoalConfigurations goals = goal_configurations(arms, obstacles, start_w, goal, go);
+  const GoalConfigurations goals = goal_configurations(arms, world, start_w, goal, go);
   r.goal_configurations = static_cast<int>(goals.configurations.size());
   r.time_limited = r.time_limited || goals.time_limited;
   r.phases.push_back({"goal_configurations",
@@ -185,7 +195,7 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
     r.phases.push_back({"global", to_string(GlobalStatus::Timeout), 0.0, 0});
     return done(HybridStatus::TimeLimit);
   }
-  const GlobalPlanResult g = plan_global(arms, obstacles, start_w, goals.configurations, gl, options.seed);
+  const GlobalPlanResult g = plan_global(arms, world, start_w, goals.configurations, gl, options.seed);
   r.used_global = true;
   r.time_limited = r.time_limited || g.time_limited;
   r.phases.push_back({"global", to_string(g.status) + (g.solved && g.time_limited ? ", time_limit" : ""),
@@ -198,7 +208,7 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
   //    half the goal tolerance, so this is usually a check of zero steps).
   if (options.local_first && left() > 0) {
     const auto t = Clock::now();
-    const PlanResult f = plan(arms, obstacles, path.back(), goal, local_options());
+    const PlanResult f = plan(arms, world, path.back(), goal, local_options());
     r.time_limited = r.time_limited || f.status == PlanStatus::TimeLimit;
     r.phases.push_back({"finish", to_string(f.status), ms_since(t), static_cast<int>(f.path.size()) - 1});
     if (f.reached) path.insert(path.end(), f.path.begin() + 1, f.path.end());

@@ -53,29 +53,36 @@ void validate(const NullSpaceOptions& o) {
 
 Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& now, const Clearance& nearest,
                                 const Eigen::Vector2d& goal, const NullSpaceOptions& o) {
+  return null_space_step(arms, now, to_3d(nearest), planar_goal(goal), 2, o);
+}
+
+Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& now, const ArmClearance& nearest,
+                                const Eigen::Vector3d& goal, int dim, const NullSpaceOptions& o) {
   const int m = arms.dof(), n = arms.num_points();
   // The primary task: the end-point toward the goal.
-  const Eigen::Vector2d e = goal - now.points.col(n - 1).head<2>();
+  const Eigen::VectorXd e = goal.head(dim) - now.points.col(n - 1).head(dim);
   const double dg = e.norm();
-  const Eigen::Vector2d dxe = dg > 0 ? Eigen::Vector2d(e * std::min(1.0, o.step / dg)) : Eigen::Vector2d::Zero();
-  const Eigen::MatrixXd je = now.jacobian.bottomRows(2);
+  const Eigen::VectorXd dxe = dg > 0 ? Eigen::VectorXd(e * std::min(1.0, o.step / dg)) : Eigen::VectorXd::Zero(dim);
+  const Eigen::MatrixXd je = now.jacobian.bottomRows(dim);
   const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod_e(je);
   const Eigen::MatrixXd je_pinv = cod_e.pseudoInverse();
   Eigen::VectorXd dq = je_pinv * dxe;
   // The secondary task: the point nearest an obstacle, away from it, in the null space.
   if (!(nearest.distance < o.activation_distance) || nearest.link < 0) return dq;
-  const Eigen::Vector2d away = nearest.on_link - nearest.on_other;
+  const Eigen::Vector3d away = nearest.on_link - nearest.on_other;
   const double len = away.norm();
   if (!(len > 0)) return dq;
-  const Eigen::Vector2d dxo =
-      away / len * o.gain * o.step * (o.activation_distance - nearest.distance) / o.activation_distance;
-  Eigen::MatrixXd jo = Eigen::MatrixXd::Zero(2, m);  // the Jacobian of the nearest point, on its link
+  const Eigen::VectorXd dxo =
+      (away / len * o.gain * o.step * (o.activation_distance - nearest.distance) / o.activation_distance).head(dim);
+  Eigen::MatrixXd jo = Eigen::MatrixXd::Zero(dim, m);  // the Jacobian of the nearest point, on its link
   for (int j = 0; j <= nearest.link; ++j) {
-    const Eigen::Vector2d r = nearest.on_link - now.joint_positions.col(j).head<2>();
-    if (arms.chain().link(j).joint == JointType::Revolute)
-      jo.col(j) = now.joint_axes(2, j) * Eigen::Vector2d(-r.y(), r.x());
+    const Eigen::Vector3d r = nearest.on_link - now.joint_positions.col(j);
+    const bool revolute = arms.chain().link(j).joint == JointType::Revolute;
+    if (dim == 2)
+      jo.col(j) = revolute ? Eigen::Vector2d(now.joint_axes(2, j) * Eigen::Vector2d(-r.y(), r.x()))
+                           : Eigen::Vector2d(now.joint_axes.col(j).head<2>());
     else
-      jo.col(j) = now.joint_axes.col(j).head<2>();
+      jo.col(j) = revolute ? Eigen::Vector3d(now.joint_axes.col(j).cross(r)) : Eigen::Vector3d(now.joint_axes.col(j));
   }
   const Eigen::MatrixXd null = Eigen::MatrixXd::Identity(m, m) - je_pinv * je;
   const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod_o(jo * null);
@@ -86,30 +93,39 @@ Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& n
 
 PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
                            const Eigen::Vector2d& goal, const NullSpaceOptions& o) {
+  return plan_null_space(arms, World(obstacles, {o.link_radius, o.self_collision}), start, planar_goal(goal), o);
+}
+
+PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                           const Eigen::Vector3d& goal_in, const NullSpaceOptions& o) {
   const auto t0 = detail::Clock::now();
   validate(o);
-  const int m = arms.dof(), n = arms.num_points();
+  const int m = arms.dof(), n = arms.num_points(), dim = world.dim();
   if (start.size() != m) throw InputError("start", std::to_string(m) + " joint values", std::to_string(start.size()));
   if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
-  if (!goal.allFinite()) throw InputError("goal", "finite coordinates", "a non-finite value");
-  const Task& task = arms.task();
-  if (!arms.chain().is_planar() || task.size() != 2 || task.axis(0) != TaskAxis::X || task.axis(1) != TaskAxis::Y)
-    throw InputError("task", "[x, y] on a planar arm (the planner works on planar positions)", "another task");
+  if (!goal_in.head(dim).allFinite()) throw InputError("goal", "finite coordinates", "a non-finite value");
+  world.require_arm(arms);
   detail::require_check_resolution(arms, o.check_resolution);
   const auto deadline = detail::deadline_after(t0, o.time_limit);
+  Eigen::Vector3d goal = goal_in;
+  if (dim == 2) goal.z() = 0.0;
 
-  const CollisionOptions copt{o.link_radius, o.self_collision};
+  WorldData wd(world);
   KinematicsData now(arms), trial(arms);
   Eigen::VectorXd q = start, dq(m), q_trial(m), dx(arms.rows());
 
   PlanResult result;
   result.path.push_back(q);
   compute_kinematics(arms, q, now);
-  auto end_point = [&](const KinematicsData& d) { return Eigen::Vector2d(d.points.col(n - 1).head<2>()); };
+  auto end_point = [&](const KinematicsData& d) {
+    Eigen::Vector3d p = d.points.col(n - 1);
+    if (dim == 2) p.z() = 0.0;
+    return p;
+  };
   result.end_error = (goal - end_point(now)).norm();
   detail::PlanEnding ending(result.end_error, o.goal_tolerance, o.deadlock_progress,
                             o.deadlock_steps, o.max_steps);
-  Clearance c_now = arm_clearance(arms, obstacles, now, copt);
+  ArmClearance c_now = arm_nearest(arms, world, now, wd);
   if (!(c_now.distance > 0)) {
     result.status = PlanStatus::StartInCollision;
   } else {
@@ -118,25 +134,24 @@ PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, 
         result.status = PlanStatus::TimeLimit;
         break;
       }
-      const Eigen::Vector2d e = goal - end_point(now);
-      result.end_error = e.norm();
+      result.end_error = (goal - end_point(now)).norm();
       if (result.end_error <= o.goal_tolerance) {
         result.status = PlanStatus::Reached;
         break;
       }
-      dq = null_space_step(arms, now, c_now, goal, o);
+      dq = null_space_step(arms, now, c_now, goal, dim, o);
       if (!dq.allFinite()) {
         result.status = PlanStatus::Numerical;
         break;
       }
       dx = now.jacobian * dq;
       double largest = 0.0;
-      for (int i = 0; i < n; ++i) largest = std::max(largest, dx.segment<2>(2 * i).norm());
+      for (int i = 0; i < n; ++i) largest = std::max(largest, dx.segment(dim * i, dim).norm());
       if (largest > o.max_point_step) dq *= o.max_point_step / largest;
       const double joint = dq.cwiseAbs().maxCoeff();  // near a singularity: bound the joint step itself
       if (joint > o.max_joint_step) dq *= o.max_joint_step / joint;
       bool moved = false;
-      Clearance c_trial;
+      ArmClearance c_trial;
       for (int h = 0; h <= o.max_halvings; ++h, dq *= 0.5) {
         q_trial = q + dq;
         for (int k = 0; k < m; ++k) {
@@ -144,7 +159,7 @@ PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, 
           if (lim) q_trial[k] = std::clamp(q_trial[k], lim->lower, lim->upper);
         }
         compute_positions(arms, q_trial, trial);
-        c_trial = arm_clearance(arms, obstacles, trial, copt);
+        c_trial = arm_nearest(arms, world, trial, wd);
         const double c = c_trial.distance;
         if (c > 0 && !(c < o.margin && c < c_now.distance)) {
           moved = true;
@@ -166,7 +181,7 @@ PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, 
       if (ending.ends(result.steps, dg, result.status)) break;
     }
   }
-  detail::check_plan(arms, obstacles, copt, o.check_resolution, deadline, result);
+  detail::check_plan(arms, world, o.check_resolution, deadline, result);
   result.time_ms = detail::ms_since(t0);
   return result;
 }

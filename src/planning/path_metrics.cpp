@@ -30,11 +30,11 @@ double end_point_piece_length(const VirtualArms& arms, const Eigen::VectorXd& a,
   if (!ws.rotating) {
     const int tip = arms.num_points() - 1;
     compute_positions(arms, a, ws.data);
-    Eigen::Vector2d last = ws.data.points.col(tip).head<2>();
+    Eigen::Vector3d last = ws.data.points.col(tip);
     for (int s = 1; s <= samples; ++s) {
       ws.q = a + (b - a) * (static_cast<double>(s) / samples);
       compute_positions(arms, ws.q, ws.data);
-      const Eigen::Vector2d p = ws.data.points.col(tip).head<2>();
+      const Eigen::Vector3d p = ws.data.points.col(tip);
       length += (p - last).norm();
       last = p;
       if (length > limit) break;

@@ -8,6 +8,7 @@
 #include "elapsed.hpp"
 #include "varm/error.hpp"
 #include "varm/kinematics/kinematics.hpp"
+#include "varm/geometry/collision.hpp"
 #include "varm/planning/path_metrics.hpp"
 
 namespace varm {
@@ -17,12 +18,15 @@ using detail::Clock;
 
 // Buffers of the shortcut attempts, sized once.
 struct Workspace {
-  explicit Workspace(const VirtualArms& arms)
-      : data(arms), trace(arms), q(arms.dof()), qa(arms.dof()), qb(arms.dof()), dq(arms.dof()), jt(2, arms.dof()) {}
+  Workspace(const VirtualArms& arms, const World& world)
+      : data(arms), trace(arms), world(world), q(arms.dof()), qa(arms.dof()), qb(arms.dof()), dq(arms.dof()),
+        jt(2, arms.dof()), jt3(3, arms.dof()) {}
   KinematicsData data;
   TraceWorkspace trace;
+  WorldData world;
   Eigen::VectorXd q, qa, qb, dq;
-  Eigen::Matrix<double, 2, Eigen::Dynamic> jt;  ///< the end-point's Jacobian (x, y rows)
+  Eigen::Matrix<double, 2, Eigen::Dynamic> jt;   ///< the end-point's Jacobian (x, y rows), planar
+  Eigen::Matrix<double, 3, Eigen::Dynamic> jt3;  ///< the same in space
 };
 
 // End-point trace plus the weighted joint length of the piece a -> b; once
@@ -36,19 +40,47 @@ double piece_objective(const VirtualArms& arms, const Eigen::VectorXd& a, const 
   return e + joint;
 }
 
-Eigen::Vector2d tip(const VirtualArms& arms, const Eigen::VectorXd& q, Workspace& ws) {
+// The end-point (planar: its z is the same for every q, so differences are planar).
+Eigen::Vector3d tip(const VirtualArms& arms, const Eigen::VectorXd& q, Workspace& ws) {
   compute_positions(arms, q, ws.data);
-  return ws.data.points.col(arms.num_points() - 1).head<2>();
+  return ws.data.points.col(arms.num_points() - 1);
+}
+
+Eigen::Vector3d closest_on_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                   bool planar) {
+  if (planar) {
+    const Eigen::Vector2d c = closest_point_on_segment(p.head<2>(), a.head<2>(), b.head<2>());
+    return {c.x(), c.y(), p.z()};
+  }
+  const Eigen::Vector3d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  return len2 > 0 ? Eigen::Vector3d(a + std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) * ab) : a;
 }
 
 // The pull of an end-point: the joint step that moves the end-point of q by
 // dx, the minimum-norm step of eq. (13) for the end-point alone (W = I),
 // damped by `damping`^2, plus `toward` (joint values) projected into the end-point's
 // null space (I - J+ J), weighted by `beta`. Result in ws.dq.
-void pull(const VirtualArms& arms, const Eigen::VectorXd& q, const Eigen::Vector2d& dx,
+void pull(const VirtualArms& arms, const Eigen::VectorXd& q, const Eigen::Vector3d& dx3,
           const Eigen::VectorXd& toward, double beta, Workspace& ws) {
+  constexpr double damping = 1e-3;
   compute_positions(arms, q, ws.data);
   const int m = arms.dof();
+  if (!arms.chain().is_planar()) {
+    const Eigen::Vector3d e = ws.data.points.col(arms.num_points() - 1);
+    for (int k = 0; k < m; ++k) {
+      const Eigen::Vector3d axis = ws.data.joint_axes.col(k);
+      ws.jt3.col(k) = arms.chain().link(k).joint == JointType::Revolute
+                          ? Eigen::Vector3d(axis.cross(e - ws.data.joint_positions.col(k)))
+                          : axis;
+    }
+    const Eigen::Matrix3d jj = ws.jt3 * ws.jt3.transpose() + damping * damping * Eigen::Matrix3d::Identity();
+    ws.qb = beta * (toward - q);
+    const Eigen::Vector3d jv = ws.jt3 * ws.qb;
+    ws.dq = ws.qb + ws.jt3.transpose() * jj.ldlt().solve(dx3 - jv);
+    return;
+  }
+  const Eigen::Vector2d dx = dx3.head<2>();
   const Eigen::Vector2d e = ws.data.points.col(arms.num_points() - 1).head<2>();
   for (int k = 0; k < m; ++k) {
     const Eigen::Vector3d axis = ws.data.joint_axes.col(k);
@@ -59,7 +91,6 @@ void pull(const VirtualArms& arms, const Eigen::VectorXd& q, const Eigen::Vector
       ws.jt.col(k) = axis.head<2>();
     }
   }
-  constexpr double damping = 1e-3;
   const Eigen::Matrix2d jj = ws.jt * ws.jt.transpose() + damping * damping * Eigen::Matrix2d::Identity();
   const Eigen::Matrix2d inv = jj.inverse();
   // Null-space part: (I - J+ J) v = v - J^T (J J^T)^-1 J v.
@@ -72,15 +103,15 @@ void pull(const VirtualArms& arms, const Eigen::VectorXd& q, const Eigen::Vector
 // configurations inside it (1/2, 1/4, 3/4): a piece that passes the check has
 // a positive clearance everywhere (PathCheckOptions::resolution), so one that
 // collides there cannot pass, and most failing shortcuts fail at once.
-bool piece_passes(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& a,
+bool piece_passes(const VirtualArms& arms, const World& world, const Eigen::VectorXd& a,
                   const Eigen::VectorXd& b, const ShorteningOptions& o, Workspace& ws) {
   for (const double s : {0.5, 0.25, 0.75}) {
     ws.qa = a + (b - a) * s;
-    if (!(configuration_clearance(arms, obstacles, ws.qa, o.check, ws.data) > 0.0)) return false;
+    if (!(configuration_clearance(arms, world, ws.qa, ws.data, ws.world) > 0.0)) return false;
   }
-  const double ca = configuration_clearance(arms, obstacles, a, o.check, ws.data);
+  const double ca = configuration_clearance(arms, world, a, ws.data, ws.world);
   if (!(ca > o.check.resolution)) return false;
-  return check_piece(arms, obstacles, a, b, ca, o.check, true, ws.data, ws.q).collision_free;
+  return check_piece(arms, world, a, b, ca, o.check, true, ws.data, ws.world, ws.q).collision_free;
 }
 
 }  // namespace
@@ -109,7 +140,8 @@ std::string to_string(ShorteningStatus s) {
 
 double shortening_objective(const VirtualArms& arms, const std::vector<Eigen::VectorXd>& path,
                             const ShorteningOptions& options) {
-  Workspace ws(arms);
+  const Obstacles none;
+  Workspace ws(arms, World(none, {}));
   double j = 0.0;
   for (size_t w = 0; w + 1 < path.size(); ++w) j += piece_objective(arms, path[w], path[w + 1], options, ws);
   return j;
@@ -117,8 +149,15 @@ double shortening_objective(const VirtualArms& arms, const std::vector<Eigen::Ve
 
 ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacles,
                               const std::vector<Eigen::VectorXd>& path, const ShorteningOptions& o) {
+  return shorten_path(arms, World(obstacles, o.check.collision), path, o);
+}
+
+ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const std::vector<Eigen::VectorXd>& path,
+                              const ShorteningOptions& o) {
   const auto t0 = Clock::now();
   validate(o);
+  world.require_arm(arms);
+  const bool planar = !world.spatial();
   for (size_t w = 0; w < path.size(); ++w)
     if (path[w].size() != arms.dof())
       throw InputError("path[" + std::to_string(w + 1) + "]", std::to_string(arms.dof()) + " joint values",
@@ -134,12 +173,12 @@ ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacle
     return r;
   };
   if (o.check_input) {
-    const PathCheckResult c = check_path(arms, obstacles, path, oc.check);
+    const PathCheckResult3d c = check_path(arms, world, path, oc.check);
     if (c.timed_out) return finish(ShorteningStatus::TimeLimit);
     if (!c.collision_free) return finish(ShorteningStatus::InputRejected);
   }
 
-  Workspace ws(arms);
+  Workspace ws(arms, world);
   std::vector<double> cost, end;  // per piece: objective and end-point trace
   for (size_t w = 0; w + 1 < path.size(); ++w) {
     double e = 0.0;
@@ -172,9 +211,9 @@ ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacle
     const double target = old_cost - 1e-6;
     // A lower bound first: the end-point's chords and the joint lengths.
     double bound = 0.0;
-    Eigen::Vector2d from_tip = tip(arms, at(i), ws);
+    Eigen::Vector3d from_tip = tip(arms, at(i), ws);
     for (size_t k = 0; k <= fresh.size(); ++k) {
-      const Eigen::Vector2d to_tip = tip(arms, piece_end(k), ws);
+      const Eigen::Vector3d to_tip = tip(arms, piece_end(k), ws);
       bound += (to_tip - from_tip).norm() + o.joint_weight * (piece_end(k) - piece_start(k)).norm();
       from_tip = to_tip;
     }
@@ -191,7 +230,7 @@ ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacle
     }
     if (!(new_cost < target)) return false;
     for (size_t k = 0; k <= fresh.size(); ++k)
-      if (!piece_passes(arms, obstacles, piece_start(k), piece_end(k), oc, ws)) return false;
+      if (!piece_passes(arms, world, piece_start(k), piece_end(k), oc, ws)) return false;
     // Take it: waypoints i+1 .. j-1 give way to `fresh`.
     const auto first = static_cast<std::ptrdiff_t>(i) + 1, last = static_cast<std::ptrdiff_t>(j);
     p.erase(p.begin() + first, p.begin() + last);
@@ -246,9 +285,9 @@ ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacle
       const bool split = n < 3 || w + 1 > n - 2 || unit(rng) < 0.5;
       const int i = w, j = split ? w + 1 : w + 2;
       const Eigen::VectorXd q0 = split ? Eigen::VectorXd(at(w) + f * (at(w + 1) - at(w))) : at(w + 1);
-      const Eigen::Vector2d pa = tip(arms, at(i), ws), pb = tip(arms, at(j), ws), pq = tip(arms, q0, ws);
+      const Eigen::Vector3d pa = tip(arms, at(i), ws), pb = tip(arms, at(j), ws), pq = tip(arms, q0, ws);
       const double alpha = 0.2 + 0.8 * unit(rng), beta = unit(rng) < 0.5 ? 0.0 : unit(rng);
-      pull(arms, q0, alpha * (closest_point_on_segment(pq, pa, pb) - pq), 0.5 * (at(i) + at(j)), beta, ws);
+      pull(arms, q0, alpha * (closest_on_segment(pq, pa, pb, planar) - pq), 0.5 * (at(i) + at(j)), beta, ws);
       Eigen::VectorXd q1 = q0 + ws.dq;
       for (int k = 0; k < arms.dof(); ++k)
         if (const auto& lim = chain.link(k).limits) q1[k] = std::clamp(q1[k], lim->lower, lim->upper);

@@ -11,6 +11,7 @@
 #include "varm/planning/path_check.hpp"
 #include "varm/error.hpp"
 #include "varm/planning/planner.hpp"
+#include "varm/planning/world.hpp"
 
 namespace varm::detail {
 
@@ -66,14 +67,12 @@ inline void require_check_resolution(const VirtualArms& arms, double resolution)
 /// The final whole-path check at `resolution`, ending at `deadline`; a
 /// "reached" whose path it rejects becomes PathInCollision, or TimeLimit when
 /// the deadline ended the check before it found a collision.
-inline void check_plan(const VirtualArms& arms, const Obstacles& obstacles,
-                       const CollisionOptions& collision, double resolution,
+inline void check_plan(const VirtualArms& arms, const World& world, double resolution,
                        std::chrono::steady_clock::time_point deadline, PlanResult& result) {
   PathCheckOptions check;
   check.resolution = resolution;
-  check.collision = collision;
   check.deadline = deadline;
-  result.check = check_path(arms, obstacles, result.path, check);
+  result.check = check_path(arms, world, result.path, check);
   result.min_clearance = result.check.min_clearance;
   if (result.status == PlanStatus::Reached && !result.check.collision_free)
     result.status = result.check.timed_out && result.check.first_bad_piece < 0 ? PlanStatus::TimeLimit

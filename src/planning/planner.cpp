@@ -14,13 +14,13 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTiny = 1e-9;  // floor of distances, keeps eq. (20)-(21) finite
 
-bool xy_task(const VirtualArms& arms) {
-  const Task& t = arms.task();
-  return arms.chain().is_planar() && t.size() == 2 && t.axis(0) == TaskAxis::X &&
-         t.axis(1) == TaskAxis::Y;
+// Point i of `d`: in a planar world its (x, y, 0), so that 2D and 3D share the code.
+Eigen::Vector3d point_at(const KinematicsData& d, int i, bool spatial) {
+  if (spatial) return d.points.col(i);
+  return {d.points(0, i), d.points(1, i), 0.0};
 }
 
-Eigen::Vector2d point_xy(const KinematicsData& d, int i) { return d.points.col(i).head<2>(); }
+Eigen::Vector3d lift(const Eigen::Vector2d& v) { return {v.x(), v.y(), 0.0}; }
 
 }  // namespace
 
@@ -73,29 +73,26 @@ std::string to_string(PlanStatus s) {
 
 PlannerWorkspace::PlannerWorkspace(const VirtualArms& arms, const Obstacles& obstacles,
                                    const PlannerOptions& options)
+    : PlannerWorkspace(arms, planar_world(obstacles, options), options) {}
+
+PlannerWorkspace::PlannerWorkspace(const VirtualArms& arms, const World& world, const PlannerOptions& options)
     : now(arms),
       trial(arms),
       solver(arms.rows(), arms.dof(), options.solver),
+      world(world),
       dx_star(arms.rows()),
       weights(arms.rows()),
       dq(arms.dof()),
       dx(arms.rows()),
       q_trial(arms.dof()),
       nearest(arms.num_points()),
-      alpha(2, arms.num_points()),
+      alpha(3, arms.num_points()),
       neighbour_count(static_cast<size_t>(arms.num_points()), 0),
       link_clearance_now(arms.dof()),
       link_clearance_trial(arms.dof()),
       point_colliding(static_cast<size_t>(arms.num_points()), 0),
-      capacity_(obstacles.size() + arms.dof()) {
-  if (!xy_task(arms))
-    throw InputError("task", "[x, y] on a planar arm (the planner works on planar positions)",
-                     "[" + [&] {
-                       std::string s;
-                       for (const auto& n : arms.task().names(arms.chain().is_planar()))
-                         s += (s.empty() ? "" : ", ") + n;
-                       return s;
-                     }() + "]" + (arms.chain().is_planar() ? "" : " on a spatial arm"));
+      capacity_(world.num_obstacles() + arms.dof()) {
+  world.require_arm(arms);
   validate(options);
   const int n = arms.num_points(), m = arms.dof();
   neighbours.resize(static_cast<size_t>(n * capacity_));
@@ -110,7 +107,35 @@ PlannerWorkspace::PlannerWorkspace(const VirtualArms& arms, const Obstacles& obs
     const bool on_axis = (a.offset - along * dir).cwiseAbs().maxCoeff() < 1e-12;
     first_link.push_back(a.link0);
     last_link.push_back(on_axis && along >= len - 1e-12 && a.link0 + 1 < m ? a.link0 + 1 : a.link0);
+    point_radius.push_back(world.spatial() ? std::max(world.model().link_radius(first_link.back()),
+                                                      world.model().link_radius(last_link.back()))
+                                           : 0.0);
   }
+  // Spatial: the links checked against a point's own (self_pairs).
+  self_begin.push_back(0);
+  for (int i = 0; i < n && world.spatial(); ++i) {
+    const auto& pairs = world.model().self_pairs();
+    const int first = first_link[static_cast<size_t>(i)], last = last_link[static_cast<size_t>(i)];
+    auto checked = [&](int a, int b) {
+      return std::find(pairs.begin(), pairs.end(), LinkPair{std::min(a, b), std::max(a, b)}) != pairs.end();
+    };
+    // Links of non-zero length strictly between link j and the point's links.
+    auto between = [&](int j) {
+      int count = 0;
+      for (int k = std::min(j, first) + 1; k < std::max(j, last); ++k)
+        count += (k < first || k > last) && world.model().segment_length(k) > 1e-9;
+      return count;
+    };
+    // Step 1 leaves out the next-but-one links (one link between, zero-length
+    // ones not counted): a wrist offset (the Panda's 8.8 cm link 6) keeps them
+    // within the searched area in every configuration, and their permanent
+    // push would outweigh the goal. Step 5 and the final check still check them.
+    for (int j = 0; j < m; ++j)
+      if ((j < first || j > last) && (checked(first, j) || checked(last, j)) && between(j) >= 2)
+        self_links.push_back(j);
+    self_begin.push_back(static_cast<int>(self_links.size()));
+  }
+  if (!world.spatial()) self_begin.assign(static_cast<size_t>(n) + 1, 0);
   // A link with no point on it: re-weight the point nearest to its middle along the arm.
   double start = 0.0;
   for (int k = 0; k < m; ++k) {
@@ -123,19 +148,18 @@ PlannerWorkspace::PlannerWorkspace(const VirtualArms& arms, const Obstacles& obs
   }
 }
 
-void plan_point_motion(const VirtualArms& arms, const Obstacles& obstacles,
-                       const Eigen::Vector2d& goal, const PlannerOptions& o, PlannerWorkspace& ws,
-                       int i) {
-  const int n = arms.num_points();
-  const Eigen::Vector2d p = point_xy(ws.now, i);
-  Neighbour* list = &ws.neighbours[static_cast<size_t>(i * ws.capacity())];
+namespace {
+
+// Step 1 in a planar world: obstacles within the searched area, and the
+// arm's own links that the point is neither on nor next to.
+int planar_neighbours(const VirtualArms& arms, const World& world, const PlannerOptions& o, const PlannerWorkspace& ws,
+                      int i, const Eigen::Vector2d& p, Neighbour* list) {
+  const Obstacles& obstacles = world.obstacles();
   int count = 0;
-  // Step 1: obstacles within the searched area, and the arm's own links that
-  // the point is neither on nor next to.
   for (int k = 0; k < obstacles.size(); ++k) {
     const PointProximity pp = point_distance(obstacles[k], p);
     const double d = pp.distance - o.link_radius;
-    if (d < o.search_radius) list[count++] = {std::max(d, kTiny), pp.closest, pp.away, k, -1};
+    if (d < o.search_radius) list[count++] = {std::max(d, kTiny), lift(pp.closest), lift(pp.away), k, -1};
   }
   if (o.self_collision)
     for (int j = 0; j < arms.dof(); ++j) {
@@ -151,13 +175,68 @@ void plan_point_motion(const VirtualArms& arms, const Obstacles& obstacles,
       const double dist = v.norm();
       const double d = dist - 2 * o.link_radius;
       if (d < o.search_radius)
-        list[count++] = {std::max(d, kTiny), c,
-                         dist > 0 ? Eigen::Vector2d(v / dist) : Eigen::Vector2d(Eigen::Vector2d::UnitX()),
-                         -1, j};
+        list[count++] = {std::max(d, kTiny), lift(c),
+                         dist > 0 ? lift(v / dist) : Eigen::Vector3d(Eigen::Vector3d::UnitX()), -1, j};
     }
+  return count;
+}
+
+// Step 1 in a spatial world: the shapes within the searched ball, and the
+// links checked against the point's own (ArmCollisionModel::self_pairs), each
+// by its nearest primitive. Distances are from the point's surface (the
+// largest primitive radius of its links) to the surfaces.
+int spatial_neighbours(const World& world, const PlannerOptions& o, const PlannerWorkspace& ws, int i,
+                       const Eigen::Vector3d& p, Neighbour* list) {
+  const ArmCollisionModel& model = world.model();
+  const Shapes& shapes = world.shapes();
+  const double r = ws.point_radius[static_cast<size_t>(i)];
+  int count = 0;
+  for (int k = 0; k < shapes.size(); ++k) {
+    const ShapeProximity sp = point_proximity(shapes[k], p);
+    const double d = sp.distance - r;
+    if (d < o.search_radius) list[count++] = {std::max(d, kTiny), sp.on_shape, sp.away, k, -1};
+  }
+  const ArmCollisionData& placed = *ws.world.arm;
+  for (int s = ws.self_begin[static_cast<size_t>(i)]; s < ws.self_begin[static_cast<size_t>(i) + 1]; ++s) {
+    const int j = ws.self_links[static_cast<size_t>(s)];
+    Neighbour best{std::numeric_limits<double>::infinity(), Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), -1, j};
+    for (int q = model.link_begin(j); q < model.link_end(j); ++q) {
+      const Eigen::Vector3d a = placed.a.col(q), b = placed.b.col(q);
+      const Eigen::Vector3d ab = b - a;
+      const double len2 = ab.squaredNorm();
+      const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      const Eigen::Vector3d c = a + t * ab;
+      const Eigen::Vector3d v = p - c;
+      const double dist = v.norm();
+      const double d = dist - model.primitive(q).radius - r;
+      if (d < best.distance)
+        best = {d, c, dist > 0 ? Eigen::Vector3d(v / dist) : Eigen::Vector3d(Eigen::Vector3d::UnitZ()), -1, j};
+    }
+    if (best.distance < o.search_radius) {
+      best.distance = std::max(best.distance, kTiny);
+      list[count++] = best;
+    }
+  }
+  return count;
+}
+
+}  // namespace
+
+void plan_point_motion(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::Vector2d& goal,
+                       const PlannerOptions& o, PlannerWorkspace& ws, int i) {
+  plan_point_motion(arms, planar_world(obstacles, o), planar_goal(goal), o, ws, i);
+}
+
+void plan_point_motion(const VirtualArms& arms, const World& world, const Eigen::Vector3d& goal,
+                       const PlannerOptions& o, PlannerWorkspace& ws, int i) {
+  const int n = arms.num_points(), dim = world.dim();
+  const Eigen::Vector3d p = point_at(ws.now, i, world.spatial());
+  Neighbour* list = &ws.neighbours[static_cast<size_t>(i * ws.capacity())];
+  const int count = world.spatial() ? spatial_neighbours(world, o, ws, i, p, list)
+                                    : planar_neighbours(arms, world, o, ws, i, p.head<2>(), list);
   ws.neighbour_count[static_cast<size_t>(i)] = count;
   // Step 2-1: the sum of unit vectors away from each neighbour, weighted by 1/d_oi(k).
-  Eigen::Vector2d avoid = Eigen::Vector2d::Zero();
+  Eigen::Vector3d avoid = Eigen::Vector3d::Zero();
   double nearest = kInf;
   for (int k = 0; k < count; ++k) {
     avoid += list[k].away / list[k].distance;
@@ -166,36 +245,41 @@ void plan_point_motion(const VirtualArms& arms, const Obstacles& obstacles,
   const double an = avoid.norm();
   if (an > 0) avoid /= an;
   ws.nearest[i] = nearest;
-  Eigen::Vector2d alpha = avoid;
+  Eigen::Vector3d alpha = avoid;
   const double f = o.step * arms.arc_length(i) / arms.arc_length(n - 1);  // f(i), increasing in s_i
   double delta = std::min(f, nearest);                                     // eq. (19)
   const double du = nearest / o.weight_unit;
   double w = count > 0 ? o.k_o / (du * du) : 1.0;  // eq. (20)
   if (i == n - 1) {
     // The actual end-point: plus the unit direction to the goal, normalised.
-    const Eigen::Vector2d g = goal - p;
+    const Eigen::Vector3d g = (world.spatial() ? goal : planar_goal(goal.head<2>())) - p;
     const double dg = g.norm();
     if (dg > 0) alpha += g / dg;
     const double norm = alpha.norm();
-    alpha = norm > 1e-12 ? Eigen::Vector2d(alpha / norm) : Eigen::Vector2d(Eigen::Vector2d::Zero());
+    alpha = norm > 1e-12 ? Eigen::Vector3d(alpha / norm) : Eigen::Vector3d(Eigen::Vector3d::Zero());
     delta = std::min(delta, dg);  // do not overshoot the goal
     const double kg = o.k_g / (std::max(dg, 0.5 * o.goal_tolerance) / o.weight_unit);
     w = count > 0 ? w + kg : kg;  // eq. (21)
   }
   ws.alpha.col(i) = alpha;
-  ws.dx_star.segment<2>(2 * i) = delta * alpha;  // eq. (18)
-  ws.weights.segment<2>(2 * i).setConstant(w);
+  ws.dx_star.segment(dim * i, dim) = delta * alpha.head(dim);  // eq. (18)
+  ws.weights.segment(dim * i, dim).setConstant(w);
 }
 
-StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles,
-                        const Eigen::Vector2d& goal, const PlannerOptions& o, PlannerWorkspace& ws,
-                        Eigen::Ref<Eigen::VectorXd> q) {
-  const int n = arms.num_points(), m = arms.dof();
-  const CollisionOptions copt{o.link_radius, o.self_collision};
+StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::Vector2d& goal,
+                        const PlannerOptions& o, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q) {
+  return planner_step(arms, planar_world(obstacles, o), planar_goal(goal), o, ws, q);
+}
+
+StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen::Vector3d& goal_in,
+                        const PlannerOptions& o, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q) {
+  const int n = arms.num_points(), m = arms.dof(), dim = world.dim();
+  const bool spatial = world.spatial();
+  const Eigen::Vector3d goal = spatial ? goal_in : planar_goal(goal_in.head<2>());
   StepResult r;
   compute_kinematics(arms, q, ws.now);
-  ws.goal_distance = (goal - point_xy(ws.now, n - 1)).norm();
-  link_clearances(arms, obstacles, ws.now, copt, ws.link_clearance_now);
+  ws.goal_distance = (goal - point_at(ws.now, n - 1, spatial)).norm();
+  link_clearances(arms, world, ws.now, ws.world, ws.link_clearance_now);  // places the primitives at `now`
   r.goal_distance = ws.goal_distance;
   r.clearance = ws.link_clearance_now.minCoeff();
   if (ws.goal_distance <= o.goal_tolerance) {
@@ -203,7 +287,7 @@ StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles,
     return r;
   }
   // Steps 1-3, point by point.
-  for (int i = 0; i < n; ++i) plan_point_motion(arms, obstacles, goal, o, ws, i);
+  for (int i = 0; i < n; ++i) plan_point_motion(arms, world, goal, o, ws, i);
   const int tries = o.max_reweights + o.max_halvings;
   bool solve = true;
   for (int attempt = 0; attempt <= tries; ++attempt) {
@@ -225,7 +309,7 @@ StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles,
     // The step is first order: keep the largest predicted point motion bounded,
     // and the joint step itself (near a singularity a small J dq can need a huge dq).
     double largest = 0.0;
-    for (int i = 0; i < n; ++i) largest = std::max(largest, ws.dx.segment<2>(2 * i).norm());
+    for (int i = 0; i < n; ++i) largest = std::max(largest, ws.dx.segment(dim * i, dim).norm());
     const double joint = ws.dq.cwiseAbs().maxCoeff();
     const double scale = std::min(largest > o.max_point_step ? o.max_point_step / largest : 1.0,
                                   joint > o.max_joint_step ? o.max_joint_step / joint : 1.0);
@@ -236,7 +320,7 @@ StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles,
     }
     // Step 5: the points' new positions and the links between them.
     compute_positions(arms, ws.q_trial, ws.trial);
-    link_clearances(arms, obstacles, ws.trial, copt, ws.link_clearance_trial);
+    link_clearances(arms, world, ws.trial, ws.world, ws.link_clearance_trial);
     std::fill(ws.point_colliding.begin(), ws.point_colliding.end(), 0);
     bool colliding = false;
     for (int k = 0; k < m; ++k) {
@@ -255,13 +339,13 @@ StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles,
     if (!colliding) {
       q = ws.q_trial;
       r.status = StepStatus::Moved;
-      r.goal_distance = (goal - point_xy(ws.trial, n - 1)).norm();
+      r.goal_distance = (goal - point_at(ws.trial, n - 1, spatial)).norm();
       r.clearance = ws.link_clearance_trial.minCoeff();
       return r;
     }
     if (attempt < o.max_reweights) {
       for (int i = 0; i < n; ++i)
-        if (ws.point_colliding[static_cast<size_t>(i)]) ws.weights.segment<2>(2 * i) *= o.k_i;
+        if (ws.point_colliding[static_cast<size_t>(i)]) ws.weights.segment(dim * i, dim) *= o.k_i;
       ++r.reweights;
       solve = true;
     } else {
@@ -278,13 +362,20 @@ StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles,
 
 PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
                 const Eigen::Vector2d& goal, const PlannerOptions& options) {
+  return plan(arms, planar_world(obstacles, options), start, planar_goal(goal), options);
+}
+
+PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                const Eigen::Vector3d& goal_in, const PlannerOptions& options) {
   const auto t0 = detail::Clock::now();
   if (start.size() != arms.dof())
     throw InputError("start", std::to_string(arms.dof()) + " joint values",
                      std::to_string(start.size()));
   if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
-  if (!goal.allFinite()) throw InputError("goal", "finite coordinates", "a non-finite value");
-  PlannerWorkspace ws(arms, obstacles, options);
+  if (!goal_in.head(world.dim()).allFinite()) throw InputError("goal", "finite coordinates", "a non-finite value");
+  const bool spatial = world.spatial();
+  const Eigen::Vector3d goal = spatial ? goal_in : planar_goal(goal_in.head<2>());
+  PlannerWorkspace ws(arms, world, options);
   detail::require_check_resolution(arms, options.check_resolution);
   const auto deadline = detail::deadline_after(t0, options.time_limit);
   ws.deadline = deadline;
@@ -292,12 +383,11 @@ PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen
   result.path.reserve(static_cast<size_t>(std::min(options.max_steps, 100000)) + 1);
   Eigen::VectorXd q = start;
   result.path.push_back(q);
-  const CollisionOptions copt{options.link_radius, options.self_collision};
   compute_positions(arms, q, ws.now);
-  result.end_error = (goal - ws.now.points.col(arms.num_points() - 1).head<2>()).norm();
+  result.end_error = (goal - point_at(ws.now, arms.num_points() - 1, spatial)).norm();
   detail::PlanEnding ending(result.end_error, options.goal_tolerance, options.deadlock_progress,
                             options.deadlock_steps, options.max_steps);
-  if (in_collision(arms, obstacles, ws.now, copt)) {
+  if (in_collision(arms, world, ws.now, ws.world)) {
     result.status = PlanStatus::StartInCollision;
   } else {
     for (;;) {
@@ -305,7 +395,7 @@ PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen
         result.status = PlanStatus::TimeLimit;
         break;
       }
-      const StepResult s = planner_step(arms, obstacles, goal, options, ws, q);
+      const StepResult s = planner_step(arms, world, goal, options, ws, q);
       result.end_error = s.goal_distance;
       result.reweights += s.reweights;
       result.halvings += s.halvings;
@@ -330,7 +420,7 @@ PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen
       if (ending.ends(result.steps, s.goal_distance, result.status)) break;
     }
   }
-  detail::check_plan(arms, obstacles, copt, options.check_resolution, deadline, result);
+  detail::check_plan(arms, world, options.check_resolution, deadline, result);
   result.time_ms = detail::ms_since(t0);
   return result;
 }

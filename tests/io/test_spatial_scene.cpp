@@ -14,6 +14,8 @@
 #include "support/run_cli.hpp"
 #include "varm/error.hpp"
 #include "varm/io/scenario.hpp"
+#include "varm/kinematics/kinematics.hpp"
+#include "varm/planning/path_check.hpp"
 
 namespace varm {
 namespace {
@@ -114,13 +116,57 @@ TEST(SpatialScene, AvoidingObstaclesOnASpatialArmIsRefusedByName) {
   EXPECT_TRUE(r.out.empty());
 }
 
-TEST(SpatialScene, PlanRefusesASpatialArmByName) {
+// `varm plan` on a spatial arm: Steps 1-5 in 3D, judged here by the
+// library's own 3D path check of the JSON's path and by forward kinematics.
+TEST(SpatialScene, PlanOnASpatialArmGivesAPathTheCheckAccepts) {
   const std::string path = test::temp_dir() + "/plan.yaml";
-  write_scene_file(path, panda_scenario(", link_radius: 0.04", ""));
-  const test::CliRun r = test::run_varm({"plan", path, "--json", "-"});
+  const std::string arm = ", link_radius: [0.04, 0.04, 0.04, 0.04, 0.04, 0.04, 0.03], ignore_self_pairs: [[2, 4]]";
+  write_scene_file(path, panda_scenario(arm, "[{ground: {z: 0}}, {box: {center: [0.5, -0.3, 0.1], size: [0.2, 0.2, 0.2]}}]"));
+  for (const char* planner : {"local", "hybrid"}) {
+    const test::CliRun r = test::run_varm({"plan", path, "--planner", planner, "--json", "-"});
+    ASSERT_EQ(r.exit_code, 0) << planner << ": " << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["reached"], true);
+    ASSERT_EQ(j["goal"].size(), 3u);
+    const io::Scenario s = io::load_scenario(path);
+    const io::SpatialScene scene = io::read_spatial_scene(s);
+    std::vector<Eigen::VectorXd> waypoints;
+    for (const auto& w : j["path"]) {
+      ASSERT_EQ(w.size(), 7u);
+      Eigen::VectorXd q(7);
+      for (int k = 0; k < 7; ++k) {
+        q[k] = w[static_cast<size_t>(k)].get<double>();
+        const JointLimits& l = *s.arms.chain().link(k).limits;
+        EXPECT_TRUE(q[k] >= l.lower && q[k] <= l.upper) << planner << ": joint " << k + 1;
+      }
+      waypoints.push_back(q);
+    }
+    ASSERT_EQ(j["end_point"].size(), waypoints.size());
+    EXPECT_TRUE(check_path(s.arms, scene.model, scene.shapes, waypoints).collision_free) << planner;
+    KinematicsData d(s.arms);
+    compute_positions(s.arms, waypoints.back(), d);
+    const Eigen::Vector3d end = d.points.col(s.arms.num_points() - 1);
+    EXPECT_LE((end - s.goal_point).norm(), 0.005 + 1e-12) << planner;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(j["end_point"].back()[static_cast<size_t>(c)].get<double>(), end[c], 1e-12);
+  }
+}
+
+TEST(SpatialScene, PlanRefusesWhatASpatialArmCannotHaveByName) {
+  const std::string path = test::temp_dir() + "/plan.yaml";
+  const std::string arm = ", link_radius: 0.04, ignore_self_pairs: [[2, 4]]";
+  write_scene_file(path, panda_scenario(arm, ""));
+  test::CliRun r = test::run_varm({"plan", path, "--svg", test::temp_dir() + "/plan.svg"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("arm"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("planar"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--svg"), std::string::npos) << r.err;
+  write_scene_file(path, panda_scenario(arm, "") + "planner: {link_radius: 0.1}\n");
+  r = test::run_varm({"plan", path});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("planner.link_radius"), std::string::npos) << r.err;
+  // The goal inside a box.
+  write_scene_file(path, panda_scenario(arm, "[{box: {center: [0.5, 0.2, 0.4], size: [0.1, 0.1, 0.1]}}]"));
+  r = test::run_varm({"plan", path});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("goal"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -137,13 +137,14 @@ TEST(Planner, StepsOneToThreeFollowEquations18To21) {
     for (int k = 0; k < count; ++k) {
       const Neighbour& nb = ws.neighbour(i, k);
       EXPECT_LT(nb.distance, o.search_radius);
-      EXPECT_NEAR((p - nb.closest).norm(), nb.distance, 1e-9);
+      EXPECT_NEAR((p - nb.closest.head<2>()).norm(), nb.distance, 1e-9);
+      EXPECT_EQ(nb.closest.z(), 0.0);  // a planar world
       // The arm's own links count only when the point is neither on nor next to them.
       if (nb.obstacle < 0) {
         EXPECT_GT(std::abs(nb.link - arms.point(i).link0), 1);
       }
       nearest = std::min(nearest, nb.distance);
-      avoid += nb.away / nb.distance;
+      avoid += nb.away.head<2>() / nb.distance;
     }
     const double u = o.weight_unit;
     if (i < n - 1) {

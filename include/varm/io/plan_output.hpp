@@ -8,6 +8,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "varm/io/scenario.hpp"
+#include "varm/io/spatial_scene.hpp"
 #include "varm/geometry/obstacles.hpp"
 #include "varm/planning/planner.hpp"
 
@@ -33,6 +34,8 @@ std::string plan_csv(const Scenario& scenario, const Obstacles& obstacles,
 /// plan_csv streamed, a row at a time.
 void write_plan_csv(std::ostream& out, const Scenario& scenario, const Obstacles& obstacles,
                     const PlannerOptions& options, const PlanResult& result);
+/// The same in any world; a spatial one adds the end-point's z (columns x, y, z).
+void write_plan_csv(std::ostream& out, const Scenario& scenario, const World& world, const PlanResult& result);
 /// Obstacles, the arm at intervals, the traces of all points, start and goal,
 /// and with `areas` the searched areas around the points at the start and the end.
 std::string plan_svg(const Scenario& scenario, const Obstacles& obstacles,
@@ -41,5 +44,8 @@ std::string plan_svg(const Scenario& scenario, const Obstacles& obstacles,
 /// with play/pause and a time slider.
 std::string plan_html(const Scenario& scenario, const Obstacles& obstacles,
                       const PlannerOptions& options, const PlanResult& result);
+/// A spatial plan in one HTML file (io/viewer3d.hpp): the arm's collision
+/// geometry along the path, the obstacles, the points' traces, start and goal.
+std::string plan_html_3d(const Scenario& scenario, const SpatialScene& scene, const PlanResult& result);
 
 }  // namespace varm::io

@@ -20,4 +20,10 @@ namespace varm::io {
 void check_start_and_goal(const Scenario& scenario, const Obstacles& obstacles, const CollisionOptions& options,
                           double check_resolution = 0.0, double goal_tolerance = 0.0);
 
+/// Throws InputError naming `goal` when the goal lies beyond the arm's
+/// reach: the sum of the link lengths and of the translations between the
+/// joints and the tip (no configuration reaches farther). Arms with a
+/// prismatic joint are not checked.
+void check_spatial_goal(const Scenario& scenario);
+
 }  // namespace varm::io

@@ -36,6 +36,12 @@ SpatialScene read_spatial_scene(const Scenario& scenario);
 /// an obstacle or with itself (which pair, and by how much).
 void check_spatial_start(const Scenario& scenario, const SpatialScene& scene);
 
+/// What `varm plan` requires of a spatial scenario: check_spatial_start, a
+/// start clearance above `check_resolution` (else no path could pass the
+/// final check), check_spatial_goal, and a goal farther than the last link's
+/// radius from every obstacle. InputError naming `start` or `goal`.
+void check_spatial_plan(const Scenario& scenario, const SpatialScene& scene, double check_resolution);
+
 /// The whole-path check (conservative advancement) of the straight
 /// joint-space pieces between the columns of `q` (m x samples, the first
 /// `samples` columns).

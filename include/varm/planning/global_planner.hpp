@@ -16,6 +16,7 @@
 #include "varm/geometry/obstacles.hpp"
 #include "varm/planning/path_check.hpp"
 #include "varm/model/virtual_arms.hpp"
+#include "varm/planning/world.hpp"
 
 namespace varm {
 
@@ -76,7 +77,7 @@ struct GlobalPlanResult {
   /// The time limit ended the search, the simplification or the final check
   /// (the path, if any, may then differ from another run with the seed).
   bool time_limited = false;
-  PathCheckResult check;
+  PathCheckResult3d check;  ///< the final check (planar: z = 0 in its points)
 };
 
 /// Plans from `start` to any of `goals` (each m joint values). Revolute
@@ -96,5 +97,9 @@ struct GlobalPlanResult {
 GlobalPlanResult plan_global(const VirtualArms& arms, const Obstacles& obstacles,
                              const Eigen::VectorXd& start, const std::vector<Eigen::VectorXd>& goals,
                              const GlobalPlannerOptions& options = {}, unsigned seed = 1);
+/// In any world (options.check.collision is not used: the world has its own).
+GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                             const std::vector<Eigen::VectorXd>& goals, const GlobalPlannerOptions& options = {},
+                             unsigned seed = 1);
 
 }  // namespace varm

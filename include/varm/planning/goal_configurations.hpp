@@ -16,6 +16,7 @@
 #include "varm/geometry/collision.hpp"
 #include "varm/geometry/obstacles.hpp"
 #include "varm/model/virtual_arms.hpp"
+#include "varm/planning/world.hpp"
 
 namespace varm {
 
@@ -63,5 +64,9 @@ Eigen::VectorXd wrap_angles(const Chain& chain, const Eigen::VectorXd& q);
 GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles& obstacles,
                                        const Eigen::VectorXd& start, const Eigen::Vector2d& goal,
                                        const GoalConfigurationOptions& options = {});
+/// In any world (options.collision is not used: the world has its own); the
+/// goal's z is not used in a planar one. For a spatial arm the tip's [x, y, z].
+GoalConfigurations goal_configurations(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                                       const Eigen::Vector3d& goal, const GoalConfigurationOptions& options = {});
 
 }  // namespace varm

@@ -34,6 +34,8 @@ namespace varm {
 struct HybridOptions {
   PlannerOptions local;
   GoalConfigurationOptions goals;   ///< its collision options are set from `local`
+  /// >= 1: goals.max_seeds at least this in a spatial world.
+  int spatial_goal_seeds = 300;
   GlobalPlannerOptions global;      ///< its check options are set from `local`; time limit: what is left
   /// s, > 0: for everything. Beyond 1e9 s (or infinite): none.
   double time_limit = 5.0;
@@ -98,5 +100,9 @@ struct HybridResult {
 /// Plans from `start` to the end-point `goal`. Throws InputError as plan() does.
 HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
                          const Eigen::Vector2d& goal, const HybridOptions& options = {});
+/// In any world (a planar one with its own link radius and self-collision;
+/// a spatial one with its collision model); the goal's z is not used in a planar one.
+HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                         const Eigen::Vector3d& goal, const HybridOptions& options = {});
 
 }  // namespace varm

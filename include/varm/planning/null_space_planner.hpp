@@ -55,11 +55,19 @@ void validate(const NullSpaceOptions& options);
 /// scaling to max_point_step. Allocates.
 Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& now, const Clearance& nearest,
                                 const Eigen::Vector2d& goal, const NullSpaceOptions& options);
+/// The same in `dim` (2: planar, 3: spatial) task rows per point, with the
+/// nearest pair in 3D (World's arm_nearest; planar: z = 0).
+Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& now, const ArmClearance& nearest,
+                                const Eigen::Vector3d& goal, int dim, const NullSpaceOptions& options);
 
 /// Plans from `start` toward the end-point `goal`; the result and its
 /// statuses are those of the virtual-arm planner's plan() (Reached only when
 /// the final path check passes). Throws InputError as plan() does.
 PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
                            const Eigen::Vector2d& goal, const NullSpaceOptions& options = {});
+/// In any world (a planar one with its own link radius and self-collision:
+/// the options' are not used; a spatial one with its collision model).
+PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                           const Eigen::Vector3d& goal, const NullSpaceOptions& options = {});
 
 }  // namespace varm

@@ -24,6 +24,7 @@
 #include "varm/geometry/obstacles.hpp"
 #include "varm/planning/path_check.hpp"
 #include "varm/model/virtual_arms.hpp"
+#include "varm/planning/world.hpp"
 
 namespace varm {
 
@@ -86,5 +87,8 @@ double shortening_objective(const VirtualArms& arms, const std::vector<Eigen::Ve
 /// options.
 ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacles,
                               const std::vector<Eigen::VectorXd>& path, const ShorteningOptions& options = {});
+/// In any world (options.check.collision is not used: the world has its own).
+ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const std::vector<Eigen::VectorXd>& path,
+                              const ShorteningOptions& options = {});
 
 }  // namespace varm

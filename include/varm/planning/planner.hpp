@@ -17,6 +17,7 @@
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/geometry/obstacles.hpp"
 #include "varm/planning/path_check.hpp"
+#include "varm/planning/world.hpp"
 #include "varm/model/virtual_arms.hpp"
 
 namespace varm {
@@ -44,8 +45,11 @@ struct PlannerOptions {
   int max_halvings = 4;          ///< Step 5: halvings of dX* before giving up (Collision)
   int deadlock_steps = 60;       ///< deadlock: no progress toward the goal over this many steps
   double deadlock_progress = 0.002;  ///< m: what counts as progress
-  bool self_collision = true;    ///< the arm's own links are obstacles (Step 1, Step 5, check)
-  double link_radius = 0.0;      ///< m: links are capsules of this radius
+  /// Planar worlds: the arm's own links are obstacles (Step 1, Step 5, check),
+  /// and links are capsules of `link_radius` (m). A spatial world takes both
+  /// from its ArmCollisionModel.
+  bool self_collision = true;
+  double link_radius = 0.0;
   double check_resolution = 0.002;  ///< m: PathCheckOptions::resolution of the final check
   /// rad: the largest joint step |dq|_inf the planner takes (the joint step
   /// itself, not its first-order point motion); a step beyond it is scaled
@@ -64,8 +68,8 @@ void validate(const PlannerOptions& options);
 /// Something within a point's searched area (Step 1).
 struct Neighbour {
   double distance = 0.0;        ///< d_oi(k), m (>= a tiny positive floor)
-  Eigen::Vector2d closest = Eigen::Vector2d::Zero();  ///< o_i(k): its nearest point
-  Eigen::Vector2d away = Eigen::Vector2d::Zero();     ///< unit vector from it to the point
+  Eigen::Vector3d closest = Eigen::Vector3d::Zero();  ///< o_i(k): its nearest point (planar: z = 0)
+  Eigen::Vector3d away = Eigen::Vector3d::Zero();     ///< unit vector from it to the point
   int obstacle = -1;            ///< obstacle index, or -1 for a link of the arm
   int link = -1;                ///< 0-based link when it is the arm itself
 };
@@ -73,25 +77,30 @@ struct Neighbour {
 /// Every buffer of a planner step, sized once.
 class PlannerWorkspace {
  public:
-  /// Throws InputError ("task") unless the arm is planar with task [x, y], and
-  /// for invalid options.
-  PlannerWorkspace(const VirtualArms& arms, const Obstacles& obstacles,
-                   const PlannerOptions& options);
+  /// Throws InputError ("task") unless the arm fits the world
+  /// (World::require_arm), and for invalid options.
+  PlannerWorkspace(const VirtualArms& arms, const World& world, const PlannerOptions& options);
+  /// The planar world of `obstacles` with the options' link radius and self-collision.
+  PlannerWorkspace(const VirtualArms& arms, const Obstacles& obstacles, const PlannerOptions& options);
 
   KinematicsData now;    ///< kinematics at the current q
   KinematicsData trial;  ///< positions after the tried step (Step 5)
   VirtualArmSolver solver;
-  Eigen::VectorXd dx_star;  ///< dX_v* (eq. 18), 2n
-  Eigen::VectorXd weights;  ///< diagonal of W (eq. 20-21), 2n
+  WorldData world;          ///< the world's query buffers
+  Eigen::VectorXd dx_star;  ///< dX_v* (eq. 18), dim n (dim = 2 planar, 3 spatial)
+  Eigen::VectorXd weights;  ///< diagonal of W (eq. 20-21), dim n
   Eigen::VectorXd dq, dx;   ///< dtheta (eq. 13) and dX_v (eq. 14)
   Eigen::VectorXd q_trial;
   Eigen::VectorXd nearest;  ///< d*_oi per point (infinity when nothing is near)
-  Eigen::Matrix2Xd alpha;   ///< direction of motion per point (Step 2-1)
+  Eigen::Matrix3Xd alpha;   ///< direction of motion per point (Step 2-1; planar: z = 0)
   std::vector<Neighbour> neighbours;  ///< capacity() per point
   std::vector<int> neighbour_count;
   Eigen::VectorXd link_clearance_now, link_clearance_trial;
   std::vector<char> point_colliding;
   std::vector<int> first_link, last_link;  ///< the links each point lies on (0-based)
+  std::vector<double> point_radius;        ///< spatial: the largest primitive radius of those links
+  /// Spatial: point i's Step 1 looks at links self_links[self_begin[i] .. self_begin[i + 1]).
+  std::vector<int> self_begin, self_links;
   std::vector<int> fallback_point;          ///< per link: the point re-weighted when none lies on it
   double goal_distance = 0.0;               ///< d_g at the current q
   /// planner_step ends with StepStatus::TimeLimit rather than start another
@@ -128,13 +137,19 @@ struct StepResult {
 
 /// Steps 1-3 for point i at the workspace's current kinematics (`now`): its
 /// neighbours, alpha_i, dX_i* (eq. 18-19) and its weights (eq. 20-21).
-/// Independent across points. Allocates nothing.
+/// Independent across points. Allocates nothing. In 3D the searched area is
+/// a ball and the directions are 3D unit vectors; the equations are the same.
+/// The goal's z is not used in a planar world.
+void plan_point_motion(const VirtualArms& arms, const World& world, const Eigen::Vector3d& goal,
+                       const PlannerOptions& options, PlannerWorkspace& ws, int i);
 void plan_point_motion(const VirtualArms& arms, const Obstacles& obstacles,
                        const Eigen::Vector2d& goal, const PlannerOptions& options,
                        PlannerWorkspace& ws, int i);
 
 /// One iteration of Steps 1-5 from `q`; on Moved, `q` holds the new joint
-/// values. Allocates nothing.
+/// values (within the chain's joint limits). Allocates nothing.
+StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen::Vector3d& goal,
+                        const PlannerOptions& options, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q);
 StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles,
                         const Eigen::Vector2d& goal, const PlannerOptions& options,
                         PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q);
@@ -160,13 +175,24 @@ struct PlanResult {
   double min_clearance = 0.0;    ///< from the final path check, m
   int reweights = 0, halvings = 0;  ///< Step 5 totals
   double time_ms = 0.0;          ///< wall time of planning and checking
-  PathCheckResult check;
+  PathCheckResult3d check;       ///< the final check (planar: z = 0 in its points)
 };
 
 /// Steps 1-5 repeated from `start` until the goal is reached or the planner is
 /// stuck, then the final path check. Throws InputError for a start of the
-/// wrong size, a non-finite goal, a non-planar task or invalid options.
+/// wrong size, a non-finite goal, a task that does not fit the world or
+/// invalid options.
+PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                const Eigen::Vector3d& goal, const PlannerOptions& options = {});
+/// The planar world of `obstacles` with the options' link radius and self-collision.
 PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
                 const Eigen::Vector2d& goal, const PlannerOptions& options = {});
+
+/// The planar world the options describe for `obstacles`.
+inline World planar_world(const Obstacles& obstacles, const PlannerOptions& options) {
+  return World(obstacles, {options.link_radius, options.self_collision});
+}
+/// (x, y, 0).
+inline Eigen::Vector3d planar_goal(const Eigen::Vector2d& goal) { return {goal.x(), goal.y(), 0.0}; }
 
 }  // namespace varm

@@ -1,0 +1,92 @@
+#pragma once
+// What the planners plan among: a planar arm's obstacles with its link
+// radius and self-collision switch (geometry/collision.hpp), or a spatial
+// arm's collision model among 3D shapes (geometry/arm_collision.hpp). The
+// planners (Steps 1-5, the null-space baseline, the goal configurations,
+// OMPL's validity checks, the shortening) ask the world the same questions
+// in both cases: the clearance of the arm and of each link, collision, and
+// the final path check. Results are in 3D (z = 0 for a planar arm).
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "varm/geometry/arm_collision.hpp"
+#include "varm/geometry/collision.hpp"
+#include "varm/geometry/obstacles.hpp"
+#include "varm/geometry/shapes.hpp"
+#include "varm/kinematics/kinematics.hpp"
+#include "varm/model/virtual_arms.hpp"
+#include "varm/planning/path_check.hpp"
+
+namespace varm {
+
+/// Holds references: the obstacles, shapes and model must outlive it.
+class World {
+ public:
+  /// A planar arm among planar obstacles.
+  World(const Obstacles& obstacles, const CollisionOptions& collision);
+  /// A spatial arm (the model built on its chain) among 3D shapes.
+  World(const ArmCollisionModel& model, const Shapes& shapes);
+
+  bool spatial() const { return model_ != nullptr; }
+  int dim() const { return spatial() ? 3 : 2; }  ///< task rows per point
+  int num_obstacles() const;
+  const Obstacles& obstacles() const { return *obstacles_; }  ///< planar only
+  const CollisionOptions& collision() const { return collision_; }  ///< planar only
+  const ArmCollisionModel& model() const { return *model_; }  ///< spatial only
+  const Shapes& shapes() const { return *shapes_; }           ///< spatial only
+
+  /// InputError naming "task" unless the arm fits the world: planar [x, y]
+  /// for a planar world; a spatial [x, y, z] arm whose chain has as many
+  /// links as the model for a spatial one.
+  void require_arm(const VirtualArms& arms) const;
+
+ private:
+  const Obstacles* obstacles_ = nullptr;
+  CollisionOptions collision_;
+  const ArmCollisionModel* model_ = nullptr;
+  const Shapes* shapes_ = nullptr;
+};
+
+/// The buffers of a world's queries, sized once (empty for a planar world).
+struct WorldData {
+  explicit WorldData(const World& world);
+  std::optional<ArmCollisionData> arm;
+};
+
+/// A planar Clearance in the 3D form (z = 0, no primitives).
+ArmClearance to_3d(const Clearance& c);
+PathCheckResult3d to_3d(const PathCheckResult& r);
+
+/// The nearest pair at the positions of `kin` (compute_positions). Allocates nothing.
+ArmClearance arm_nearest(const VirtualArms& arms, const World& world, const KinematicsData& kin, WorldData& data);
+/// Its distance: exact below `cutoff`, otherwise some value >= cutoff.
+double clearance(const VirtualArms& arms, const World& world, const KinematicsData& kin, WorldData& data,
+                 double cutoff = std::numeric_limits<double>::infinity());
+/// The clearance of every link into out (m values). Allocates nothing.
+void link_clearances(const VirtualArms& arms, const World& world, const KinematicsData& kin, WorldData& data,
+                     Eigen::Ref<Eigen::VectorXd> out);
+/// Whether the arm touches or penetrates something. Allocates nothing.
+bool in_collision(const VirtualArms& arms, const World& world, const KinematicsData& kin, WorldData& data);
+
+/// compute_positions at q, then clearance.
+double configuration_clearance(const VirtualArms& arms, const World& world, const Eigen::VectorXd& q,
+                               KinematicsData& kin, WorldData& data);
+
+/// The bound of the largest point motion from qa to qb used by the checks.
+double motion_bound(const VirtualArms& arms, const World& world, const Eigen::VectorXd& qa,
+                    const Eigen::VectorXd& qb);
+
+/// check_piece of path_check.hpp in this world (options.collision is taken
+/// from the world). Allocates nothing.
+PieceCheckResult3d check_piece(const VirtualArms& arms, const World& world, const Eigen::VectorXd& a,
+                               const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
+                               bool stop_at_failure, KinematicsData& kin, WorldData& data, Eigen::VectorXd& q);
+
+/// check_path of path_check.hpp in this world (options.collision is taken from the world).
+PathCheckResult3d check_path(const VirtualArms& arms, const World& world, const std::vector<Eigen::VectorXd>& path,
+                             const PathCheckOptions& options = {});
+
+}  // namespace varm

@@ -1,0 +1,138 @@
+#include "varm/planning/world.hpp"
+
+#include <string>
+
+#include "varm/error.hpp"
+
+namespace varm {
+namespace {
+
+PieceCheckResult3d to_3d(const PieceCheckResult& p) {
+  PieceCheckResult3d r;
+  r.collision_free = p.collision_free;
+  r.min_clearance = p.min_clearance;
+  r.end_clearance = p.end_clearance;
+  r.last_free = p.last_free;
+  r.checks = p.checks;
+  r.timed_out = p.timed_out;
+  r.nearest = to_3d(p.nearest);
+  r.nearest_s = p.nearest_s;
+  return r;
+}
+
+PathCheckOptions planar_options(const World& world, const PathCheckOptions& options) {
+  PathCheckOptions o = options;
+  o.collision = world.collision();
+  return o;
+}
+
+std::string task_names(const VirtualArms& arms) {
+  std::string s;
+  for (const auto& n : arms.task().names(arms.chain().is_planar())) s += (s.empty() ? "" : ", ") + n;
+  return "[" + s + "]";
+}
+
+}  // namespace
+
+World::World(const Obstacles& obstacles, const CollisionOptions& collision)
+    : obstacles_(&obstacles), collision_(collision) {}
+
+World::World(const ArmCollisionModel& model, const Shapes& shapes) : model_(&model), shapes_(&shapes) {}
+
+int World::num_obstacles() const { return spatial() ? static_cast<int>(shapes_->size()) : obstacles_->size(); }
+
+void World::require_arm(const VirtualArms& arms) const {
+  const Task& t = arms.task();
+  const bool xy = t.size() >= 2 && t.axis(0) == TaskAxis::X && t.axis(1) == TaskAxis::Y;
+  if (!spatial()) {
+    if (!(arms.chain().is_planar() && xy && t.size() == 2))
+      throw InputError("task", "[x, y] on a planar arm (the planner works on planar positions)",
+                       task_names(arms) + (arms.chain().is_planar() ? "" : " on a spatial arm"));
+    return;
+  }
+  if (!(xy && t.size() == 3 && t.axis(2) == TaskAxis::Z))
+    throw InputError("task", "[x, y, z] on a spatial arm (the planner works on positions in space)",
+                     task_names(arms));
+  if (model_->num_links() != arms.dof())
+    throw InputError("arm", "a collision model of " + std::to_string(arms.dof()) + " links",
+                     std::to_string(model_->num_links()) + " links");
+}
+
+WorldData::WorldData(const World& world) {
+  if (world.spatial()) arm.emplace(world.model());
+}
+
+ArmClearance to_3d(const Clearance& c) {
+  ArmClearance r;
+  r.distance = c.distance;
+  r.link = c.link;
+  r.obstacle = c.obstacle;
+  r.other_link = c.other_link;
+  r.on_link << c.on_link, 0.0;
+  r.on_other << c.on_other, 0.0;
+  return r;
+}
+
+PathCheckResult3d to_3d(const PathCheckResult& p) {
+  PathCheckResult3d r;
+  r.collision_free = p.collision_free;
+  r.min_clearance = p.min_clearance;
+  r.first_bad_piece = p.first_bad_piece;
+  r.checks = p.checks;
+  r.min_clearance_last = p.min_clearance_last;
+  r.timed_out = p.timed_out;
+  r.nearest = to_3d(p.nearest);
+  r.nearest_at = p.nearest_at;
+  return r;
+}
+
+ArmClearance arm_nearest(const VirtualArms& arms, const World& world, const KinematicsData& kin, WorldData& data) {
+  if (world.spatial()) return arm_clearance_3d(world.model(), world.shapes(), kin, *data.arm);
+  return to_3d(arm_clearance(arms, world.obstacles(), kin, world.collision()));
+}
+
+double clearance(const VirtualArms& arms, const World& world, const KinematicsData& kin, WorldData& data,
+                 double cutoff) {
+  if (world.spatial()) return arm_clearance_3d(world.model(), world.shapes(), kin, *data.arm, cutoff).distance;
+  return clearance(arms, world.obstacles(), kin, world.collision());
+}
+
+void link_clearances(const VirtualArms& arms, const World& world, const KinematicsData& kin, WorldData& data,
+                     Eigen::Ref<Eigen::VectorXd> out) {
+  if (world.spatial()) return link_clearances_3d(world.model(), world.shapes(), kin, *data.arm, out);
+  link_clearances(arms, world.obstacles(), kin, world.collision(), out);
+}
+
+bool in_collision(const VirtualArms& arms, const World& world, const KinematicsData& kin, WorldData& data) {
+  if (world.spatial()) return in_collision_3d(world.model(), world.shapes(), kin, *data.arm);
+  return in_collision(arms, world.obstacles(), kin, world.collision());
+}
+
+double configuration_clearance(const VirtualArms& arms, const World& world, const Eigen::VectorXd& q,
+                               KinematicsData& kin, WorldData& data) {
+  compute_positions(arms, q, kin);
+  return clearance(arms, world, kin, data);
+}
+
+double motion_bound(const VirtualArms& arms, const World& world, const Eigen::VectorXd& qa,
+                    const Eigen::VectorXd& qb) {
+  return world.spatial() ? motion_bound(arms, world.model(), qa, qb) : motion_bound(arms, qa, qb);
+}
+
+PieceCheckResult3d check_piece(const VirtualArms& arms, const World& world, const Eigen::VectorXd& a,
+                               const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
+                               bool stop_at_failure, KinematicsData& kin, WorldData& data, Eigen::VectorXd& q) {
+  if (world.spatial())
+    return check_piece(arms, world.model(), world.shapes(), a, b, clearance_a, options, stop_at_failure, kin,
+                       *data.arm, q);
+  return to_3d(check_piece(arms, world.obstacles(), a, b, clearance_a, planar_options(world, options),
+                           stop_at_failure, kin, q));
+}
+
+PathCheckResult3d check_path(const VirtualArms& arms, const World& world, const std::vector<Eigen::VectorXd>& path,
+                             const PathCheckOptions& options) {
+  if (world.spatial()) return check_path(arms, world.model(), world.shapes(), path, options);
+  return to_3d(check_path(arms, world.obstacles(), path, planar_options(world, options)));
+}
+
+}  // namespace varm

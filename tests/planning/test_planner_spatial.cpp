@@ -1,0 +1,280 @@
+// Steps 1-5 in 3D (issue 14): the searched area is a ball, directions are 3D
+// unit vectors, eq. (18)-(21) as in the plane. Tested on the Panda-like arm
+// (capsules of 4 cm, 3 cm on link 7, links 2 and 4 ignored as in scenarios/panda_reach.yaml):
+// Step 1's neighbours are what the shapes and the checked link pairs say,
+// a step allocates nothing and keeps the joint limits and the joint-step
+// bound, and every planner's success passes an independent 3D path check.
+
+#include "varm/planning/planner.hpp"
+
+#include <chrono>
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "support/alloc_counter.hpp"
+#include "support/sample_arms.hpp"
+#include "varm/error.hpp"
+#include "varm/planning/global_planner.hpp"
+#include "varm/planning/goal_configurations.hpp"
+#include "varm/planning/hybrid_planner.hpp"
+#include "varm/planning/null_space_planner.hpp"
+
+namespace varm {
+namespace {
+
+const Eigen::VectorXd& ready() {
+  static const Eigen::VectorXd q = (Eigen::VectorXd(7) << 0, -0.785, 0, -2.356, 0, 1.571, 0.785).finished();
+  return q;
+}
+
+struct PandaScene {
+  VirtualArms arms{test::panda_chain(), test::panda_points(), Task::spatial_xyz()};
+  // Link 7 thinner than the rest: across the 8.8 cm wrist offset, links 4 and 7
+  // keep 18 mm (with 4 cm on both, 8 mm: below the planner's 1 cm margin).
+  ArmCollisionModel model{arms.chain(), {0.04, 0.04, 0.04, 0.04, 0.04, 0.04, 0.03}, {{2, 4}}};
+  Shapes shapes;
+  World world{model, shapes};
+  explicit PandaScene(std::vector<Shape> s) : shapes(std::move(s)) {}
+};
+
+// The ground and a box on it beside the way (as panda_reach.yaml).
+std::vector<Shape> table() {
+  return {Shape::plane({0, 0, 1}, 0.0), Shape::box({0.5, -0.3, 0.1}, {0.2, 0.2, 0.2})};
+}
+
+// The independent judge: every waypoint within the limits, and check_path
+// of path_check.hpp (not the World's) on the model and shapes.
+void expect_valid_path(const PandaScene& s, const std::vector<Eigen::VectorXd>& path, double resolution) {
+  ASSERT_FALSE(path.empty());
+  for (const Eigen::VectorXd& q : path)
+    for (int k = 0; k < 7; ++k) {
+      const JointLimits l = *s.arms.chain().link(k).limits;
+      ASSERT_GE(q[k], l.lower) << "joint " << k + 1;
+      ASSERT_LE(q[k], l.upper) << "joint " << k + 1;
+    }
+  PathCheckOptions o;
+  o.resolution = resolution;
+  EXPECT_TRUE(check_path(s.arms, s.model, s.shapes, path, o).collision_free);
+}
+
+double end_error(const PandaScene& s, const Eigen::VectorXd& q, const Eigen::Vector3d& goal) {
+  KinematicsData d(s.arms);
+  compute_positions(s.arms, q, d);
+  return (d.points.col(s.arms.num_points() - 1) - goal).norm();
+}
+
+TEST(SpatialPlanner, StepOneFindsTheShapesAndLinksWithinTheBall) {
+  std::mt19937 rng(3);
+  PandaScene s({Shape::plane({0, 0, 1}, 0.0), Shape::sphere({0.4, 0.1, 0.5}, 0.08), Shape::box({0.3, -0.3, 0.3}, {0.1, 0.2, 0.3}),
+           Shape::capsule({0.1, 0.4, 0.2}, {0.3, 0.4, 0.6}, 0.03)});
+  PlannerOptions o;
+  o.search_radius = 0.25;
+  PlannerWorkspace ws(s.arms, s.world, o);
+  const Eigen::Vector3d goal(0.5, 0.2, 0.4);
+  int neighbours = 0, self = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Eigen::VectorXd q = test::panda_random_q(rng);
+    compute_kinematics(s.arms, q, ws.now);
+    place_primitives(s.model, ws.now, *ws.world.arm);
+    for (int i = 0; i < s.arms.num_points(); ++i) {
+      plan_point_motion(s.arms, s.world, goal, o, ws, i);
+      const Eigen::Vector3d p = ws.now.points.col(i);
+      const double r = ws.point_radius[static_cast<size_t>(i)];
+      // Every shape within the ball is listed, with its distance from the point's surface.
+      for (int k = 0; k < s.shapes.size(); ++k) {
+        const double d = point_proximity(s.shapes[k], p).distance - r;
+        int listed = 0;
+        for (int j = 0; j < ws.neighbour_count[static_cast<size_t>(i)]; ++j) {
+          const Neighbour& nb = ws.neighbour(i, j);
+          if (nb.obstacle != k) continue;
+          ++listed;
+          EXPECT_NEAR(nb.distance, std::max(d, 1e-9), 1e-12);
+          EXPECT_NEAR(nb.away.norm(), 1.0, 1e-12);
+        }
+        EXPECT_EQ(listed, d < o.search_radius ? 1 : 0);
+      }
+      Eigen::Vector3d avoid = Eigen::Vector3d::Zero();
+      for (int j = 0; j < ws.neighbour_count[static_cast<size_t>(i)]; ++j) {
+        const Neighbour& nb = ws.neighbour(i, j);
+        avoid += nb.away / nb.distance;
+        if (nb.link >= 0) {
+          ++self;
+          // Only links checked against one of the point's own.
+          const int a = ws.first_link[static_cast<size_t>(i)], b = ws.last_link[static_cast<size_t>(i)];
+          auto checked = [&](int x, int y) {
+            const LinkPair pair{std::min(x, y), std::max(x, y)};
+            return std::find(s.model.self_pairs().begin(), s.model.self_pairs().end(), pair) !=
+                   s.model.self_pairs().end();
+          };
+          EXPECT_TRUE(checked(a, nb.link) || checked(b, nb.link));
+          // The distance is from the point's surface to the link's nearest primitive's surface.
+          EXPECT_NEAR(std::max((p - nb.closest).norm() - s.model.link_radius(nb.link) - r, 1e-9), nb.distance, 1e-9);
+        }
+      }
+      neighbours += ws.neighbour_count[static_cast<size_t>(i)];
+      // Step 2-1 and eq. (18): dX_i* = delta_i alpha_i, alpha_i a unit vector (or 0).
+      const Eigen::Vector3d alpha = ws.alpha.col(i);
+      if (i < s.arms.num_points() - 1 && avoid.norm() > 0) {
+        EXPECT_LT((alpha - avoid.normalized()).norm(), 1e-12);
+      }
+      EXPECT_TRUE(alpha.norm() < 1e-12 || std::abs(alpha.norm() - 1.0) < 1e-12);
+      EXPECT_LE(ws.dx_star.segment<3>(3 * i).norm(), o.step + 1e-15);
+    }
+  }
+  EXPECT_GT(neighbours, 50);
+  EXPECT_GT(self, 0);
+}
+
+TEST(SpatialPlanner, AStepAllocatesNothingAndKeepsTheBounds) {
+  PandaScene s(table());
+  PlannerOptions o;
+  o.max_joint_step = 0.02;  // binds on some steps
+  PlannerWorkspace ws(s.arms, s.world, o);
+  Eigen::VectorXd q = ready();
+  const Eigen::Vector3d goal(0.5, 0.2, 0.3);
+  std::size_t allocations = 0;
+  int moved = 0;
+  for (int step = 0; step < 150; ++step) {
+    const Eigen::VectorXd before = q;
+    StepResult r;
+    {
+      test::AllocationCounter count;
+      r = planner_step(s.arms, s.world, goal, o, ws, q);
+      allocations += count.count();
+    }
+    if (r.status != StepStatus::Moved) break;
+    ++moved;
+    EXPECT_LE((q - before).cwiseAbs().maxCoeff(), o.max_joint_step * (1 + 1e-12));
+    for (int k = 0; k < 7; ++k) {
+      const JointLimits l = *s.arms.chain().link(k).limits;
+      EXPECT_TRUE(q[k] >= l.lower && q[k] <= l.upper);
+    }
+    EXPECT_GT(r.clearance, 0.0);
+  }
+  EXPECT_GT(moved, 20);
+  if (test::allocation_counting_available()) {
+    EXPECT_EQ(allocations, 0u);
+  }
+}
+
+TEST(SpatialPlanner, ReachesGoalsAroundATableAndTheCheckAgrees) {
+  PandaScene s(table());
+  PlannerOptions o;
+  for (const Eigen::Vector3d& goal : {Eigen::Vector3d(0.5, 0.2, 0.4), Eigen::Vector3d(0.3, 0.4, 0.3),
+                                     Eigen::Vector3d(0.4, -0.1, 0.5)}) {
+    const PlanResult r = plan(s.arms, s.world, ready(), goal, o);
+    EXPECT_EQ(r.status, PlanStatus::Reached) << goal.transpose() << ": " << to_string(r.status);
+    ASSERT_EQ(r.path.size(), static_cast<size_t>(r.steps) + 1);
+    EXPECT_EQ(r.path.front(), ready());
+    if (r.reached) {
+      EXPECT_LE(end_error(s, r.path.back(), goal), o.goal_tolerance);
+      expect_valid_path(s, r.path, o.check_resolution);
+    }
+  }
+}
+
+TEST(SpatialPlanner, EverySuccessPassesTheIndependentCheck) {
+  // Random clutter: whatever each planner reports, "reached" must hold up.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int reached = 0, runs = 0;
+  for (int scene = 0; scene < 6; ++scene) {
+    std::vector<Shape> shapes{Shape::plane({0, 0, 1}, 0.0)};
+    for (int k = 0; k < 5; ++k)
+      shapes.push_back(Shape::sphere({0.45 + 0.2 * u(rng), 0.3 * u(rng), 0.4 + 0.2 * u(rng)}, 0.04 + 0.03 * u(rng)));
+    PandaScene s(shapes);
+    KinematicsData d(s.arms);
+    ArmCollisionData work(s.model);
+    compute_positions(s.arms, ready(), d);
+    if (!(arm_clearance_3d(s.model, s.shapes, d, work).distance > 0.01)) continue;
+    const Eigen::Vector3d goal(0.45 + 0.15 * u(rng), 0.3 * u(rng), 0.25 + 0.1 * u(rng));
+    bool goal_free = true;
+    for (int k = 0; k < s.shapes.size(); ++k) goal_free = goal_free && point_proximity(s.shapes[k], goal).distance > 0.06;
+    if (!goal_free) continue;
+    HybridOptions h;
+    h.time_limit = 3.0;
+    h.seed = static_cast<unsigned>(scene + 1);
+    const PlanResult local = plan(s.arms, s.world, ready(), goal, h.local);
+    const PlanResult ns = plan_null_space(s.arms, s.world, ready(), goal, null_space_options(h.local));
+    const HybridResult hy = plan_hybrid(s.arms, s.world, ready(), goal, h);
+    for (const PlanResult* r : {&local, &ns, &hy.plan}) {
+      ++runs;
+      if (!r->reached) continue;
+      ++reached;
+      EXPECT_LE(end_error(s, r->path.back(), goal), h.local.goal_tolerance * (1 + 1e-9));
+      expect_valid_path(s, r->path, h.local.check_resolution);
+    }
+  }
+  EXPECT_GE(runs, 9);
+  EXPECT_GT(reached, 0);
+}
+
+TEST(SpatialPlanner, HybridGoesAroundAWallTheLocalPlannerCannot) {
+  // A wall between the ready pose and a goal low behind it: the local planner
+  // alone is stuck in front of it; the hybrid reaches through OMPL.
+  PandaScene s({Shape::plane({0, 0, 1}, 0.0), Shape::box({0.4, 0.0, 0.15}, {0.04, 0.6, 0.3})});
+  const Eigen::Vector3d goal(0.6, 0.0, 0.1);
+  EXPECT_FALSE(plan(s.arms, s.world, ready(), goal).reached);
+  HybridOptions h;
+  h.time_limit = 10.0;
+  const HybridResult r = plan_hybrid(s.arms, s.world, ready(), goal, h);
+  ASSERT_TRUE(r.plan.reached) << to_string(r.status);
+  EXPECT_EQ(r.status, HybridStatus::ReachedGlobal);
+  EXPECT_TRUE(r.used_global);
+  EXPECT_LE(end_error(s, r.plan.path.back(), goal), h.local.goal_tolerance);
+  expect_valid_path(s, r.plan.path, h.local.check_resolution);
+}
+
+TEST(SpatialPlanner, GlobalPlannerAndGoalConfigurationsWorkInSpace) {
+  PandaScene s(table());
+  const Eigen::Vector3d goal(0.3, 0.4, 0.3);
+  GoalConfigurationOptions go;
+  const GoalConfigurations g = goal_configurations(s.arms, s.world, ready(), goal, go);
+  ASSERT_FALSE(g.configurations.empty());
+  KinematicsData d(s.arms);
+  ArmCollisionData work(s.model);
+  for (const Eigen::VectorXd& q : g.configurations) {
+    EXPECT_LE(end_error(s, q, goal), go.tolerance);
+    compute_positions(s.arms, q, d);
+    EXPECT_GT(arm_clearance_3d(s.model, s.shapes, d, work).distance, go.min_clearance);
+  }
+  GlobalPlannerOptions o;
+  o.time_limit = 5.0;
+  const GlobalPlanResult r = plan_global(s.arms, s.world, ready(), g.configurations, o);
+  ASSERT_TRUE(r.solved) << to_string(r.status);
+  EXPECT_EQ(r.path.front(), ready());
+  expect_valid_path(s, r.path, o.check.resolution);
+}
+
+TEST(SpatialPlanner, TheTimeLimitEndsEveryPlanner) {
+  PandaScene s({Shape::plane({0, 0, 1}, 0.0), Shape::box({0.45, 0.0, 0.3}, {0.04, 0.6, 0.6})});
+  const Eigen::Vector3d goal(0.62, 0.0, 0.25);
+  HybridOptions h;
+  h.time_limit = 0.05;
+  h.local.time_limit = 0.05;
+  const auto t0 = std::chrono::steady_clock::now();
+  const HybridResult r = plan_hybrid(s.arms, s.world, ready(), goal, h);
+  const PlanResult l = plan(s.arms, s.world, ready(), goal, h.local);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Two runs of 50 ms each, with room for a loaded machine (the bound is the
+  // limits plus the last clearance computations, not a speed claim).
+  EXPECT_LT(seconds, 1.0);
+  if (!r.plan.reached) {
+    EXPECT_NE(r.status, HybridStatus::ReachedGlobal);
+  }
+  EXPECT_NE(l.status, PlanStatus::Reached);
+}
+
+TEST(SpatialPlanner, ArmsThatDoNotFitTheWorldAreRefused) {
+  PandaScene s(table());
+  const VirtualArms planar(test::paper_arm(), test::paper_points(), Task::planar_xy());
+  EXPECT_THROW(PlannerWorkspace(planar, s.world, PlannerOptions{}), InputError);
+  const Obstacles none;
+  EXPECT_THROW(PlannerWorkspace(s.arms, none, PlannerOptions{}), InputError);
+}
+
+}  // namespace
+}  // namespace varm
