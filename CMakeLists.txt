@@ -112,6 +112,7 @@ target_link_libraries(varm_io PUBLIC varm yaml-cpp nlohmann_json::nlohmann_json)
 # Mesh files (io/mesh_io.cpp) and URDF arms (io/urdf.cpp); no assimp or urdfdom type in a header.
 target_link_libraries(varm_io PRIVATE assimp::assimp urdfdom::urdfdom_model)
 varm_compile_setup(varm_io)
+include(cmake/three_js.cmake)  # the 3D viewer's three.js, embedded
 
 # The command line.
 file(GLOB VARM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
