@@ -12,6 +12,7 @@
 #include "varm/io/output.hpp"
 #include "varm/io/simulation_io.hpp"
 #include "varm/io/spatial_scene.hpp"
+#include "varm/io/viewer3d.hpp"
 
 namespace varm::cli {
 
@@ -22,16 +23,20 @@ Command add_simulate_command(CLI::App& app) {
       "simulate",
       "PD-controlled dynamic simulation through the virtual arms (eq. 17, Fig. 4); exit 0 when the goal is reached");
   cmd->add_option("SCENARIO", *path, "Scenario file (YAML or JSON), or - for standard input")->required();
-  add_output_options(cmd, *out, false);
+  add_output_options(cmd, *out, true);
   return {cmd, [path, out] {
             // As plan: paths checked first, the JSON on standard output without --json.
             io::OutputSet outputs({*path});
             const size_t csv = outputs.add("--csv", out->csv);
             const size_t svg = outputs.add("--svg", out->svg);
+            const size_t html = outputs.add("--html", out->html);
             const size_t json =
                 outputs.add("--json", out->json.empty() && !outputs.any_stdout() ? std::string("-") : out->json);
             const io::Scenario scenario = io::load_scenario(*path);
             io::print_warnings(scenario, std::cerr);
+            if (html != io::OutputSet::none && !scenario.spatial())
+              throw InputError("--html", "a spatial arm (the 3D viewer; a planar simulation has --svg)",
+                               "a planar arm");
             const Simulation simulation = io::read_simulation(scenario);
             // Spatial arms: the 3D obstacles and the arm itself, checked at the
             // start and along the whole motion (not avoided).
@@ -81,6 +86,25 @@ Command add_simulate_command(CLI::App& app) {
             });
             outputs.write(csv, [&](std::ostream& o) { o << io::simulation_csv(simulation, result); });
             outputs.write(svg, [&](std::ostream& o) { o << io::simulation_svg(scenario, simulation, result); });
+            if (scene) {
+              // The 3D viewer: the motion in real time, the arm's collision primitives and the obstacles.
+              io::Viewer3dInput view;
+              view.title = "varm simulate: " + scenario.name;
+              view.arms = &scenario.arms;
+              view.model = &scene->model;
+              view.shapes = &scene->shapes;
+              const Trajectory& tr = result.trajectory;
+              for (int k = 0; k < tr.samples; ++k) {
+                view.path.push_back(tr.q.col(k));
+                view.times.push_back(tr.t[k]);
+              }
+              view.goal = scenario.goal_point;
+              view.status = std::string(to_string(result.status)) + ", end-point error " +
+                            format_length(result.end_error) +
+                            (std::isfinite(result.min_clearance) ? ", min clearance " + format_length(result.min_clearance)
+                                                                 : std::string());
+              outputs.write(html, [&](std::ostream& o) { o << io::viewer3d_html(view); });
+            }
             outputs.commit();
             std::cerr << "varm simulate: " << scenario.name << ": " << to_string(result.status) << " at t = "
                       << format_quantity(result.time, "s") << ", end-point error " << format_length(result.end_error)

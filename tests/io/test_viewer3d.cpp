@@ -1,0 +1,250 @@
+// The 3D viewer's page (src/io/viewer3d.cpp): three.js and its licence are in
+// it, and the numbers it embeds are the arm's forward kinematics at the path's
+// configurations (checked against compute_positions / place_primitives).
+// That a browser draws it: tests/browser/viewer_in_chromium.sh.
+
+#include "varm/io/viewer3d.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/sample_arms.hpp"
+#include "support/spatial_scenes.hpp"
+#include "varm/error.hpp"
+#include "varm/kinematics/kinematics.hpp"
+
+namespace varm {
+namespace {
+
+std::string read_source_file(const std::string& relative) {
+  std::ifstream in(std::string(VARM_SOURCE_DIR) + "/" + relative, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The page's JSON element.
+nlohmann::json viewer_data(const std::string& html) {
+  const std::string open = "<script type=\"application/json\" id=\"varm-data\">";
+  const size_t begin = html.find(open);
+  EXPECT_NE(begin, std::string::npos);
+  const size_t from = begin + open.size();
+  const size_t end = html.find("</script>", from);
+  EXPECT_NE(end, std::string::npos);
+  return nlohmann::json::parse(html.substr(from, end - from));
+}
+
+size_t count_of(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+struct PandaScene {
+  VirtualArms arms{test::panda_chain(), test::panda_points(), Task::spatial_xyz()};
+  ArmCollisionModel model = test::panda_with_hand(arms.chain());
+  Shapes shapes;
+  PandaScene() {
+    std::mt19937 rng(7);
+    std::vector<Shape> all = test::random_shapes(rng, 8).all();  // spheres, boxes, capsules, cylinders
+    all.push_back(Shape::plane({0, 0, 1}, -0.05));
+    TriangleMesh tet;
+    tet.vertices = {{0.6, 0.6, 0.1}, {0.8, 0.6, 0.1}, {0.6, 0.8, 0.1}, {0.6, 0.6, 0.3}};
+    tet.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+    all.push_back(Shape::mesh(tet));
+    shapes = Shapes(all);
+  }
+  io::Viewer3dInput input(std::vector<Eigen::VectorXd> path, std::vector<double> times) const {
+    io::Viewer3dInput in;
+    in.title = "panda </script> & <b>";
+    in.arms = &arms;
+    in.model = &model;
+    in.shapes = &shapes;
+    in.path = std::move(path);
+    in.times = std::move(times);
+    in.goal = Eigen::Vector3d(0.5, 0.2, 0.4);
+    in.status = "reached";
+    return in;
+  }
+};
+
+Eigen::Vector3d at(const nlohmann::json& flat, size_t i) {
+  return {flat.at(3 * i).get<double>(), flat.at(3 * i + 1).get<double>(), flat.at(3 * i + 2).get<double>()};
+}
+
+// Rounded to 1e-4 m: within half of it (and the double's own error).
+constexpr double kRounding = 0.5e-4 + 1e-12;
+
+TEST(Viewer3d, HoldsThreeJsAndItsLicenceVerbatim) {
+  const PandaScene scene;
+  const std::string html = io::viewer3d_html(scene.input({Eigen::VectorXd::Zero(7)}, {}));
+  const std::string licence = read_source_file("third_party/three/LICENSE");
+  const std::string three = read_source_file("third_party/three/three.min.js");
+  ASSERT_GT(licence.size(), 500u);
+  ASSERT_GT(three.size(), 100000u);
+  EXPECT_NE(licence.find("three.js authors"), std::string::npos);
+  EXPECT_NE(licence.find("MIT License"), std::string::npos);
+  EXPECT_NE(html.find(licence), std::string::npos);
+  EXPECT_NE(html.find(three), std::string::npos);
+  // The licence sits in a comment that it cannot end early.
+  EXPECT_EQ(licence.find("*/"), std::string::npos);
+  EXPECT_LT(html.find("/*!"), html.find(licence));
+  // The title is text, never markup: the page's three scripts end where they should.
+  EXPECT_EQ(count_of(html, "</script>"), 3u);
+  EXPECT_EQ(count_of(html, "<b>"), 0u);
+  EXPECT_EQ(viewer_data(html).at("title"), "panda </script> & <b>");
+}
+
+TEST(Viewer3d, FramesAreTheForwardKinematicsOfThePath) {
+  const PandaScene scene;
+  std::mt19937 rng(11);
+  std::vector<Eigen::VectorXd> path;
+  std::vector<double> times;
+  for (int f = 0; f < 40; ++f) {
+    path.push_back(test::random_within_limits(rng, scene.arms.chain()));
+    times.push_back(0.05 * f * f);
+  }
+  const nlohmann::json d = viewer_data(io::viewer3d_html(scene.input(path, times)));
+  EXPECT_EQ(d.at("unit"), "s");
+  EXPECT_EQ(d.at("status"), "reached");
+  ASSERT_EQ(d.at("arm").size(), path.size());  // under kViewerMaxFrames: every frame
+  ASSERT_EQ(d.at("primitives").size(), static_cast<size_t>(scene.model.num_primitives()));
+  for (int p = 0; p < scene.model.num_primitives(); ++p) {
+    EXPECT_EQ(d["primitives"][p].at("link"), scene.model.primitive_link(p) + 1);
+    EXPECT_NEAR(d["primitives"][p].at("radius").get<double>(), scene.model.primitive(p).radius, kRounding);
+  }
+  KinematicsData kin(scene.arms);
+  ArmCollisionData placed(scene.model);
+  const int n = scene.arms.num_points();
+  ASSERT_EQ(d.at("traces").size(), static_cast<size_t>(n));
+  const std::vector<double> b = d.at("bounds").get<std::vector<double>>();
+  const Eigen::AlignedBox3d bounds(Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5]));
+  for (size_t f = 0; f < path.size(); ++f) {
+    EXPECT_EQ(d["frame_index"][f], f);
+    EXPECT_DOUBLE_EQ(d["time"][f].get<double>(), times[f]);
+    compute_positions(scene.arms, path[f], kin);
+    place_primitives(scene.model, kin, placed);
+    const nlohmann::json& ends = d["arm"][f];
+    ASSERT_EQ(ends.size(), static_cast<size_t>(6 * scene.model.num_primitives()));
+    for (int p = 0; p < scene.model.num_primitives(); ++p) {
+      EXPECT_LE((at(ends, 2 * static_cast<size_t>(p)) - placed.a.col(p)).lpNorm<Eigen::Infinity>(), kRounding);
+      EXPECT_LE((at(ends, 2 * static_cast<size_t>(p) + 1) - placed.b.col(p)).lpNorm<Eigen::Infinity>(), kRounding);
+      EXPECT_TRUE(bounds.exteriorDistance(placed.a.col(p)) <= 1e-4) << "frame " << f << " primitive " << p;
+    }
+    // Random configurations: every point moves between frames, so each trace holds every frame.
+    for (int i = 0; i < n; ++i)
+      EXPECT_LE((at(d["traces"][i], f) - kin.points.col(i)).lpNorm<Eigen::Infinity>(), kRounding);
+    if (f == 0) {
+      for (int i = 0; i < n; ++i)
+        EXPECT_LE((at(d["start"][i], 0) - kin.points.col(i)).lpNorm<Eigen::Infinity>(), kRounding);
+    }
+  }
+  for (int i = 0; i < n; ++i) EXPECT_EQ(d["traces"][i].size(), 3 * path.size());
+  EXPECT_LE((at(d["goal"], 0) - Eigen::Vector3d(0.5, 0.2, 0.4)).norm(), kRounding);
+  // Obstacles: every shape, in order, of its kind.
+  ASSERT_EQ(d.at("obstacles").size(), static_cast<size_t>(scene.shapes.size()));
+  for (int s = 0; s < scene.shapes.size(); ++s) {
+    const nlohmann::json& o = d["obstacles"][s];
+    EXPECT_EQ(o.at("kind"), to_string(scene.shapes[s].kind()));
+    EXPECT_EQ(o.at("name"), Shapes::name(s));
+    if (scene.shapes[s].kind() == ShapeKind::Mesh) {
+      EXPECT_EQ(o.at("vertices").size(), 3 * scene.shapes[s].triangles().vertices.size());
+      EXPECT_EQ(o.at("triangles").size(), 3 * scene.shapes[s].triangles().triangles.size());
+    } else if (scene.shapes[s].kind() == ShapeKind::Plane) {
+      // The square lies on the plane's boundary.
+      const Eigen::Vector3d c = at(o.at("center"), 0);
+      EXPECT_NEAR(scene.shapes[s].axis().dot(c), scene.shapes[s].offset(), 1e-4);
+      EXPECT_GE(o.at("size").get<double>(), bounds.sizes().maxCoeff());
+    } else {
+      EXPECT_LE((at(o.at("center"), 0) - scene.shapes[s].center()).norm(), 2 * kRounding);
+    }
+  }
+}
+
+TEST(Viewer3d, LongPathsAnimateAtMostMaxFramesAndTraceThemAll) {
+  const PandaScene scene;
+  const int frames = 2500;
+  std::vector<Eigen::VectorXd> path;
+  Eigen::VectorXd q0(7), q1(7);
+  q0 << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;
+  q1 << 0.8, -0.2, 0.3, -1.8, 0.2, 1.9, 0.2;
+  for (int f = 0; f < frames; ++f) path.push_back(q0 + (q1 - q0) * (f / (frames - 1.0)));
+  for (int f = 0; f < 300; ++f) path.push_back(q1);  // a hold: nothing new to trace
+  const nlohmann::json d = viewer_data(io::viewer3d_html(scene.input(path, {})));
+  EXPECT_EQ(d.at("unit"), "step");
+  EXPECT_EQ(d.at("path_frames"), path.size());
+  const nlohmann::json& index = d.at("frame_index");
+  ASSERT_EQ(index.size(), static_cast<size_t>(io::kViewerMaxFrames));
+  ASSERT_EQ(d.at("arm").size(), index.size());
+  EXPECT_EQ(index.front(), 0u);
+  EXPECT_EQ(index.back(), path.size() - 1);
+  KinematicsData kin(scene.arms);
+  ArmCollisionData placed(scene.model);
+  for (size_t k = 0; k < index.size(); ++k) {
+    const size_t f = index[k];
+    if (k > 0) {
+      EXPECT_GT(f, index[k - 1].get<size_t>());
+    }
+    EXPECT_EQ(d["time"][k].get<double>(), static_cast<double>(f));  // steps
+    compute_positions(scene.arms, path[f], kin);
+    place_primitives(scene.model, kin, placed);
+    const int p = scene.model.num_primitives() - 1;  // the hand
+    EXPECT_LE((at(d["arm"][k], 2 * static_cast<size_t>(p) + 1) - placed.b.col(p)).lpNorm<Eigen::Infinity>(),
+              kRounding);
+  }
+  // The end-point's trace: more than the animation's frames, no repeats (the
+  // hold adds nothing), and it ends where the path ends.
+  const nlohmann::json& trace = d["traces"].back();
+  EXPECT_GT(trace.size(), 3u * io::kViewerMaxFrames);
+  EXPECT_LE(trace.size(), 3u * frames);
+  for (size_t i = 1; i < trace.size() / 3; ++i) EXPECT_NE(at(trace, i), at(trace, i - 1)) << i;
+  compute_positions(scene.arms, path.back(), kin);
+  EXPECT_LE((at(trace, trace.size() / 3 - 1) - kin.points.col(scene.arms.num_points() - 1)).norm(), 2 * kRounding);
+}
+
+TEST(Viewer3d, BadInputIsAnInputErrorNamingTheField) {
+  const PandaScene scene;
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
+  const auto field_of = [](const io::Viewer3dInput& in) {
+    try {
+      io::viewer3d_html(in);
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(field_of(scene.input({}, {})), "path");
+  EXPECT_EQ(field_of(scene.input({q, Eigen::VectorXd::Zero(6)}, {})), "path[2]");
+  Eigen::VectorXd bad = q;
+  bad[3] = std::nan("");
+  EXPECT_EQ(field_of(scene.input({q, bad}, {})), "path[2]");
+  EXPECT_EQ(field_of(scene.input({q, q}, {0.0})), "times");
+  EXPECT_EQ(field_of(scene.input({q, q, q}, {0.0, 0.2, 0.1})), "times[3]");
+  EXPECT_EQ(field_of(scene.input({q, q}, {0.0, std::nan("")})), "times[2]");
+  io::Viewer3dInput in = scene.input({q}, {});
+  in.goal = Eigen::Vector3d(0, std::nan(""), 0);
+  EXPECT_EQ(field_of(in), "goal");
+  in = scene.input({q}, {});
+  in.arms = nullptr;
+  EXPECT_EQ(field_of(in), "viewer.arms");
+  in = scene.input({q}, {});
+  in.model = nullptr;
+  EXPECT_EQ(field_of(in), "viewer.model");
+  const VirtualArms three_links(test::planar_arm(3), {}, Task::planar_xy());
+  in = scene.input({Eigen::VectorXd::Zero(3)}, {});
+  in.arms = &three_links;
+  EXPECT_EQ(field_of(in), "viewer.model");
+  // The same input, well formed, is accepted; no obstacles is fine.
+  in = scene.input({q, q}, {0.0, 0.0});
+  in.shapes = nullptr;
+  EXPECT_EQ(field_of(in), "(no error)");
+}
+
+}  // namespace
+}  // namespace varm
