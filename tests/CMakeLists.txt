@@ -30,3 +30,9 @@ gtest_discover_tests(varm_unit_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TES
 # Everything ctest runs: `cmake --build build --target varm_tests` (scripts/go test).
 add_custom_target(varm_tests)
 add_dependencies(varm_tests varm_unit_tests varm_cli)
+
+# The 3D viewer in headless Chromium (exit 77: no chromium, skipped unless VARM_REQUIRE_BROWSER).
+add_test(NAME browser.viewer_in_chromium
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer_in_chromium.sh $<TARGET_FILE:varm_cli>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser)
+set_tests_properties(browser.viewer_in_chromium PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 240)

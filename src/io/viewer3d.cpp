@@ -448,6 +448,17 @@ end-point trace<i style="background:#9334e6"></i><br>point traces<i style="backg
 start<i style="background:#3c4043"></i><br>goal<i style="background:#188038"></i></div>
 <div id="bar"><button id="play">Pause</button><input id="t" type="range" min="0" value="0" step="1">
 <span id="three"></span></div>
+<script>
+// Errors of the scripts below (three.js included) are counted in <body data-errors>.
+(function () {
+  const note = m => { const b = document.body; b.dataset.errors = +(b.dataset.errors || 0) + 1;
+                      b.dataset.lastError = String(m).slice(0, 300); };
+  window.addEventListener('error', e => note(e.message));
+  window.addEventListener('unhandledrejection', e => note(e.reason));
+  const error = console.error.bind(console);
+  console.error = (...a) => { note(a.join(' ')); error(...a); };
+})();
+</script>
 <script type="application/json" id="varm-data">)"
     << v3_script_safe(data.dump()) << R"(</script>
 <script>/*! three.js (npm three) with OrbitControls, bundled by esbuild (third_party/three/README.md). Its licence:

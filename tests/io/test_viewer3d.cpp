@@ -95,8 +95,8 @@ TEST(Viewer3d, HoldsThreeJsAndItsLicenceVerbatim) {
   // The licence sits in a comment that it cannot end early.
   EXPECT_EQ(licence.find("*/"), std::string::npos);
   EXPECT_LT(html.find("/*!"), html.find(licence));
-  // The title is text, never markup: the page's three scripts end where they should.
-  EXPECT_EQ(count_of(html, "</script>"), 3u);
+  // The title is text, never markup: the page's four scripts end where they should.
+  EXPECT_EQ(count_of(html, "</script>"), 4u);
   EXPECT_EQ(count_of(html, "<b>"), 0u);
   EXPECT_EQ(viewer_data(html).at("title"), "panda </script> & <b>");
 }

@@ -1,0 +1,56 @@
+#!/bin/sh
+# The 3D viewer in a real browser: `varm simulate scenarios/panda_reach.yaml
+# --html` loaded in headless Chromium (WebGL on SwiftShader). Fails on a console
+# message or an uncaught error, unless the page says after its first frame
+# (<body data-*>, written by src/io/viewer3d.cpp's script) that it put one mesh
+# per collision primitive in the scene and that the arm's colour covers part of
+# the canvas (read back with readPixels).
+#   sh viewer_in_chromium.sh VARM SOURCE_DIR WORK_DIR
+# Without chromium: exit 77 (ctest's SKIP_RETURN_CODE), or fail when
+# VARM_REQUIRE_BROWSER is set (CI).
+set -u
+varm=$1 src=$2 work=$3
+fail() { echo "FAIL: $*"; exit 1; }
+
+browser=$(command -v chromium || command -v chromium-browser || true)
+if [ -z "$browser" ]; then
+  [ -n "${VARM_REQUIRE_BROWSER:-}" ] && fail "chromium not found and VARM_REQUIRE_BROWSER is set (apt-get install chromium)"
+  echo "SKIP: chromium not found (apt-get install chromium)"
+  exit 77
+fi
+
+rm -rf "$work" && mkdir -p "$work" || fail "cannot make $work"
+"$varm" simulate "$src/scenarios/panda_reach.yaml" --json "$work/panda.json" --html "$work/panda.html" 2>"$work/varm.log"
+rc=$?
+[ $rc -le 1 ] || { cat "$work/varm.log"; fail "varm simulate exited $rc"; }
+[ -s "$work/panda.html" ] || fail "no HTML written"
+
+# Paused at t = 1 s. --virtual-time-budget: the DOM is dumped once the page
+# has run that long in virtual time (its first frames included).
+timeout 180 "$browser" --headless=new --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader \
+  --user-data-dir="$work/profile" --no-first-run --disable-gpu-sandbox --window-size=800,500 \
+  --enable-logging=stderr --v=0 --virtual-time-budget=8000 \
+  --dump-dom "file://$work/panda.html#t=1" >"$work/dom.html" 2>"$work/chromium.log"
+rc=$?
+[ $rc -eq 0 ] || { tail -20 "$work/chromium.log"; fail "chromium exited $rc"; }
+
+# Console messages (console.log/warn/error) are logged as ...:CONSOLE(...)...
+if grep -E ':CONSOLE[(:]|Uncaught' "$work/chromium.log"; then fail "the page logged to the console (above)"; fi
+
+body=$(grep -o '<body[^>]*>' "$work/dom.html" | head -n 1)
+echo "$body"
+attr() { echo "$body" | sed -n "s/.* data-$1=\"\([^\"]*\)\".*/\1/p"; }
+[ -z "$(attr errors)" ] || fail "errors in the page: $(attr errors), the last: $(attr last-error)"
+[ "$(attr ready)" = 1 ] || fail "the page did not report its first frame (no data-ready)"
+meshes=$(attr arm-meshes) primitives=$(attr primitives) pixels=$(attr pixels) arm=$(attr arm-pixels)
+drawn=$(attr drawn-pixels) obstacles=$(attr obstacles)
+[ -n "$meshes" ] && [ -n "$primitives" ] && [ -n "$pixels" ] && [ -n "$arm" ] && [ -n "$drawn" ] \
+  || fail "missing data-* attributes"
+[ "$primitives" -gt 0 ] || fail "no collision primitives"
+[ "$meshes" -eq "$primitives" ] || fail "$meshes arm meshes for $primitives primitives"
+[ "$obstacles" -eq 2 ] || fail "$obstacles obstacles drawn, panda_reach has 2"
+# The arm's orange on at least 1% of the canvas, and something drawn on 10%
+# (the ground's square, the obstacles, the arm).
+[ $((arm * 100)) -ge "$pixels" ] || fail "arm colour on $arm of $pixels pixels (< 1%)"
+[ $((drawn * 10)) -ge "$pixels" ] || fail "only $drawn of $pixels pixels differ from the background"
+echo "OK: $meshes arm meshes = primitives; arm colour on $arm of $pixels pixels, $drawn drawn"
