@@ -228,8 +228,14 @@ for (const p of D.start) {
 if (D.goal) {
   const m = new THREE.Mesh(dot, new THREE.MeshLambertMaterial({color: C.goal}));
   m.position.copy(V(D.goal));
-  m.scale.setScalar(1.6 * D.marker);
+  m.scale.setScalar(2.5 * D.marker);
   scene.add(m);
+}
+if (!D.base) document.getElementById('base-key').style.display = 'none';
+if (D.traces.length < 2) document.getElementById('traces-key').style.display = 'none';
+if (D.base) {
+  const b = D.base;
+  scene.add(capsuleMesh(V(b.slice(0, 3)), V(b.slice(3)), D.base_radius, new THREE.MeshLambertMaterial({color: C.base})));
 }
 // The arm: one mesh per collision primitive, placed per frame.
 const armMat = new THREE.MeshLambertMaterial({color: C.arm});
@@ -257,7 +263,7 @@ const lo = V(D.bounds.slice(0, 3)), hi = V(D.bounds.slice(3)), mid = lo.clone().
 const size = Math.max(hi.clone().sub(lo).length(), 0.2);
 const camera = new THREE.PerspectiveCamera(40, 1, size / 100, size * 50);
 camera.up.set(0, 0, 1);
-camera.position.copy(mid).add(new THREE.Vector3(1.3, -1.0, 0.75).normalize().multiplyScalar(1.35 * size));
+camera.position.copy(mid).add(new THREE.Vector3(1.25, -1.0, 0.9).normalize().multiplyScalar(1.55 * size));
 const controls = new THREE.OrbitControls(camera, canvas);
 controls.target.copy(mid);
 controls.update();
@@ -388,6 +394,18 @@ std::string viewer3d_html(const Viewer3dInput& in) {
     time.push_back(in.times.empty() ? static_cast<double>(f) : in.times[f]);
     ++next;
   }
+  // The base: from the base frame's origin to joint 1's (fixed; drawn, not a collision primitive).
+  compute_positions(arms, in.path.front(), kin);
+  const Eigen::Vector3d base_top = kin.joint_positions.col(0);
+  double widest = 0;
+  for (int p = 0; p < np; ++p) widest = std::max(widest, model.primitive(p).radius);
+  json base;
+  if (base_top.norm() > 1e-6) {
+    base = json::array();
+    v3_push(base, Eigen::Vector3d::Zero());
+    v3_push(base, base_top);
+    box.extend(Eigen::Vector3d::Zero());
+  }
   if (in.goal) box.extend(*in.goal);
   const Shapes none;
   const Shapes& shapes = in.shapes ? *in.shapes : none;
@@ -407,7 +425,8 @@ std::string viewer3d_html(const Viewer3dInput& in) {
   const double extent = box.sizes().maxCoeff();
   const json colours = {{"background", "#f4f6f8"}, {"arm", "#e8710a"},   {"obstacle", "#7f9cc4"},
                         {"plane", "#c9ced6"},      {"grid", "#aab2bd"},  {"trace", "#1a73e8"},
-                        {"end_trace", "#9334e6"},  {"start", "#3c4043"}, {"goal", "#188038"}};
+                        {"end_trace", "#7b1fa2"},  {"start", "#3c4043"}, {"goal", "#188038"},
+                        {"base", "#5f6368"}};
   const json data = {{"title", in.title},
                      {"status", in.status},
                      {"unit", in.times.empty() ? "step" : "s"},
@@ -419,6 +438,8 @@ std::string viewer3d_html(const Viewer3dInput& in) {
                      {"traces", traces},
                      {"start", start},
                      {"goal", in.goal ? v3_xyz(*in.goal) : json()},
+                     {"base", base},
+                     {"base_radius", v3_r4(widest > 0 ? widest : 0.01)},
                      {"obstacles", obstacles},
                      {"bounds", {v3_r4(box.min().x()), v3_r4(box.min().y()), v3_r4(box.min().z()), v3_r4(box.max().x()),
                                  v3_r4(box.max().y()), v3_r4(box.max().z())}},
@@ -444,8 +465,9 @@ canvas{display:block}
 <canvas id="c"></canvas>
 <div id="overlay"><div id="title"></div><div id="status"></div><div id="info"></div></div>
 <div id="legend">arm (collision primitives)<i style="background:#e8710a"></i><br>obstacles<i style="background:#7f9cc4"></i><br>
-end-point trace<i style="background:#9334e6"></i><br>point traces<i style="background:#1a73e8"></i><br>
-start<i style="background:#3c4043"></i><br>goal<i style="background:#188038"></i></div>
+end-point trace<i style="background:#7b1fa2"></i><br><span id="traces-key">point traces<i style="background:#1a73e8"></i><br></span>
+start<i style="background:#3c4043"></i><br>goal<i style="background:#188038"></i><br>
+<span id="base-key">base (not checked)<i style="background:#5f6368"></i></span></div>
 <div id="bar"><button id="play">Pause</button><input id="t" type="range" min="0" value="0" step="1">
 <span id="three"></span></div>
 <script>

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/run_cli.hpp"
 #include "support/sample_arms.hpp"
 #include "support/spatial_scenes.hpp"
 #include "varm/error.hpp"
@@ -147,6 +148,9 @@ TEST(Viewer3d, FramesAreTheForwardKinematicsOfThePath) {
   }
   for (int i = 0; i < n; ++i) EXPECT_EQ(d["traces"][i].size(), 3 * path.size());
   EXPECT_LE((at(d["goal"], 0) - Eigen::Vector3d(0.5, 0.2, 0.4)).norm(), kRounding);
+  // The base column: from the base frame's origin to joint 1's.
+  EXPECT_LE(at(d.at("base"), 0).norm(), kRounding);
+  EXPECT_LE((at(d["base"], 1) - kin.joint_positions.col(0)).lpNorm<Eigen::Infinity>(), kRounding);
   // Obstacles: every shape, in order, of its kind.
   ASSERT_EQ(d.at("obstacles").size(), static_cast<size_t>(scene.shapes.size()));
   for (int s = 0; s < scene.shapes.size(); ++s) {
@@ -244,6 +248,34 @@ TEST(Viewer3d, BadInputIsAnInputErrorNamingTheField) {
   in = scene.input({q, q}, {0.0, 0.0});
   in.shapes = nullptr;
   EXPECT_EQ(field_of(in), "(no error)");
+}
+
+TEST(Viewer3d, SimulateHtmlShowsTheSpatialRunAndRefusesAPlanarArm) {
+  const std::string dir = test::temp_dir();
+  const test::CliRun run = test::run_varm({"simulate", std::string(VARM_SOURCE_DIR) + "/scenarios/panda_reach.yaml",
+                                           "--json", dir + "/s.json", "--html", dir + "/s.html"});
+  ASSERT_LE(run.exit_code, 1) << run.err;
+  const nlohmann::json result = nlohmann::json::parse(test::read_text(dir + "/s.json"));
+  EXPECT_EQ(run.exit_code, result.at("reached").get<bool>() ? 0 : 1);
+  const nlohmann::json d = viewer_data(test::read_text(dir + "/s.html"));
+  EXPECT_EQ(d.at("path_frames"), result.at("samples"));
+  EXPECT_EQ(d.at("unit"), "s");
+  EXPECT_NEAR(d.at("time").back().get<double>(), result.at("time").get<double>(), 1e-12);
+  EXPECT_EQ(d.at("status").get<std::string>().rfind(result.at("status").get<std::string>(), 0), 0u);
+  EXPECT_EQ(d.at("obstacles").size(), 2u);  // the ground and the box
+  EXPECT_EQ(d.at("primitives").size(), 7u);  // link_radius: one capsule per link
+  // The end-point's trace ends where the run ended.
+  const nlohmann::json& trace = d.at("traces").back();
+  const std::vector<double> end = result.at("final_points").back().get<std::vector<double>>();
+  EXPECT_LE((at(trace, trace.size() / 3 - 1) - Eigen::Vector3d(end[0], end[1], end[2])).norm(), 2 * kRounding);
+  EXPECT_LE((at(d.at("goal"), 0) - Eigen::Vector3d(0.5, 0.2, 0.4)).norm(), kRounding);
+  // A planar arm: refused before the run, nothing written.
+  const test::CliRun planar = test::run_varm({"simulate", std::string(VARM_SOURCE_DIR) + "/scenarios/fig4a.yaml",
+                                              "--json", dir + "/p.json", "--html", dir + "/p.html"});
+  EXPECT_EQ(planar.exit_code, 2);
+  EXPECT_NE(planar.err.find("--html"), std::string::npos) << planar.err;
+  EXPECT_FALSE(test::file_exists(dir + "/p.html"));
+  EXPECT_FALSE(test::file_exists(dir + "/p.json"));
 }
 
 }  // namespace
