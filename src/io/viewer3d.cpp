@@ -233,6 +233,7 @@ if (D.goal) {
 }
 if (!D.base) document.getElementById('base-key').style.display = 'none';
 if (D.traces.length < 2) document.getElementById('traces-key').style.display = 'none';
+if (!D.goal) document.getElementById('goal-key').style.display = 'none';
 if (D.base) {
   const b = D.base;
   scene.add(capsuleMesh(V(b.slice(0, 3)), V(b.slice(3)), D.base_radius, new THREE.MeshLambertMaterial({color: C.base})));
@@ -282,6 +283,7 @@ let frame = 0, now = T0, playing = K > 1, dirty = true, last = null, hold = 0;
 slider.max = K - 1;
 function show(k) {
   frame = k;
+  body.dataset.frame = k;
   slider.value = k;
   pose(k);
   const t = D.time[k];
@@ -466,7 +468,7 @@ canvas{display:block}
 <div id="overlay"><div id="title"></div><div id="status"></div><div id="info"></div></div>
 <div id="legend">arm (collision primitives)<i style="background:#e8710a"></i><br>obstacles<i style="background:#7f9cc4"></i><br>
 end-point trace<i style="background:#7b1fa2"></i><br><span id="traces-key">point traces<i style="background:#1a73e8"></i><br></span>
-start<i style="background:#3c4043"></i><br>goal<i style="background:#188038"></i><br>
+start<i style="background:#3c4043"></i><br><span id="goal-key">goal<i style="background:#188038"></i><br></span>
 <span id="base-key">base (not checked)<i style="background:#5f6368"></i></span></div>
 <div id="bar"><button id="play">Pause</button><input id="t" type="range" min="0" value="0" step="1">
 <span id="three"></span></div>

@@ -1,10 +1,11 @@
 #!/bin/sh
 # The 3D viewer in a real browser: `varm simulate scenarios/panda_reach.yaml
-# --html` loaded in headless Chromium (WebGL on SwiftShader). Fails on a console
-# message or an uncaught error, unless the page says after its first frame
-# (<body data-*>, written by src/io/viewer3d.cpp's script) that it put one mesh
-# per collision primitive in the scene and that the arm's colour covers part of
-# the canvas (read back with readPixels).
+# --html` loaded in headless Chromium (WebGL on SwiftShader). Passes when
+# nothing is logged to the console, nothing is thrown, and the page says after
+# its first frame (<body data-*>, written by src/io/viewer3d.cpp's script) that
+# it put one mesh per collision primitive in the scene and that the arm's
+# colour covers part of the canvas (read back with readPixels); and, not
+# paused, that it plays.
 #   sh viewer_in_chromium.sh VARM SOURCE_DIR WORK_DIR
 # Without chromium: exit 77 (ctest's SKIP_RETURN_CODE), or fail when
 # VARM_REQUIRE_BROWSER is set (CI).
@@ -53,4 +54,19 @@ drawn=$(attr drawn-pixels) obstacles=$(attr obstacles)
 # (the ground's square, the obstacles, the arm).
 [ $((arm * 100)) -ge "$pixels" ] || fail "arm colour on $arm of $pixels pixels (< 1%)"
 [ $((drawn * 10)) -ge "$pixels" ] || fail "only $drawn of $pixels pixels differ from the background"
-echo "OK: $meshes arm meshes = primitives; arm colour on $arm of $pixels pixels, $drawn drawn"
+[ "$(attr frame)" -gt 0 ] || fail "paused at t = 1 s but showing frame $(attr frame)"
+
+# Without #t= it plays from the start: after 3 s of virtual time, past frame 0.
+timeout 180 "$browser" --headless=new --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader \
+  --user-data-dir="$work/profile" --no-first-run --disable-gpu-sandbox --window-size=800,500 \
+  --enable-logging=stderr --v=0 --virtual-time-budget=3000 \
+  --dump-dom "file://$work/panda.html" >"$work/dom-playing.html" 2>"$work/chromium-playing.log"
+rc=$?
+[ $rc -eq 0 ] || { tail -20 "$work/chromium-playing.log"; fail "chromium exited $rc (playing)"; }
+if grep -E ':CONSOLE[(:]|Uncaught' "$work/chromium-playing.log"; then fail "the page logged to the console (playing)"; fi
+body=$(grep -o '<body[^>]*>' "$work/dom-playing.html" | head -n 1)
+echo "$body"
+[ -z "$(attr errors)" ] || fail "errors in the playing page: $(attr last-error)"
+playing=$(attr frame)
+[ -n "$playing" ] && [ "$playing" -gt 0 ] || fail "playing, but still at frame ${playing:-?}"
+echo "OK: $meshes arm meshes = primitives; arm colour on $arm of $pixels pixels, $drawn drawn; playing reached frame $playing"
