@@ -98,7 +98,7 @@ TEST(Viewer3d, HoldsThreeJsAndItsLicenceVerbatim) {
   EXPECT_LT(html.find("/*!"), html.find(licence));
   // The title is text, never markup: the page's four scripts end where they should.
   EXPECT_EQ(count_of(html, "</script>"), 4u);
-  EXPECT_EQ(count_of(html, "<b>"), 0u);
+  EXPECT_NE(html.find("<title>panda &lt;/script&gt; &amp; &lt;b&gt;</title>"), std::string::npos);
   EXPECT_EQ(viewer_data(html).at("title"), "panda </script> & <b>");
 }
 
@@ -126,6 +126,7 @@ TEST(Viewer3d, FramesAreTheForwardKinematicsOfThePath) {
   ASSERT_EQ(d.at("traces").size(), static_cast<size_t>(n));
   const std::vector<double> b = d.at("bounds").get<std::vector<double>>();
   const Eigen::AlignedBox3d bounds(Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5]));
+  std::vector<size_t> matched(static_cast<size_t>(n), 0);  // trace points matched so far
   for (size_t f = 0; f < path.size(); ++f) {
     EXPECT_EQ(d["frame_index"][f], f);
     EXPECT_DOUBLE_EQ(d["time"][f].get<double>(), times[f]);
@@ -138,15 +139,41 @@ TEST(Viewer3d, FramesAreTheForwardKinematicsOfThePath) {
       EXPECT_LE((at(ends, 2 * static_cast<size_t>(p) + 1) - placed.b.col(p)).lpNorm<Eigen::Infinity>(), kRounding);
       EXPECT_TRUE(bounds.exteriorDistance(placed.a.col(p)) <= 1e-4) << "frame " << f << " primitive " << p;
     }
-    // Random configurations: every point moves between frames, so each trace holds every frame.
-    for (int i = 0; i < n; ++i)
-      EXPECT_LE((at(d["traces"][i], f) - kin.points.col(i)).lpNorm<Eigen::Infinity>(), kRounding);
+    // Each trace is the point's positions, in order, a position left out only
+    // when it rounds to the one before (points on joint 2 never move).
+    for (int i = 0; i < n; ++i) {
+      const nlohmann::json& trace = d["traces"][i];
+      size_t& j = matched[static_cast<size_t>(i)];
+      if (j < trace.size() / 3 && (at(trace, j) - kin.points.col(i)).lpNorm<Eigen::Infinity>() <= kRounding) {
+        ++j;
+      } else {
+        ASSERT_GT(j, 0u) << "point " << i << " frame " << f;
+        EXPECT_LE((at(trace, j - 1) - kin.points.col(i)).lpNorm<Eigen::Infinity>(), kRounding)
+            << "point " << i << " frame " << f;
+      }
+    }
     if (f == 0) {
       for (int i = 0; i < n; ++i)
         EXPECT_LE((at(d["start"][i], 0) - kin.points.col(i)).lpNorm<Eigen::Infinity>(), kRounding);
     }
   }
-  for (int i = 0; i < n; ++i) EXPECT_EQ(d["traces"][i].size(), 3 * path.size());
+  // A point that moves more than 1 mm between any two frames has all of them.
+  Eigen::Matrix3Xd before(3, n);
+  Eigen::VectorXd least_move = Eigen::VectorXd::Constant(n, 1.0);
+  for (size_t f = 0; f < path.size(); ++f) {
+    compute_positions(scene.arms, path[f], kin);
+    if (f > 0) least_move = least_move.cwiseMin((kin.points - before).colwise().norm().transpose());
+    before = kin.points;
+  }
+  int moving = 0;
+  for (int i = 0; i < n; ++i) {
+    EXPECT_EQ(3 * matched[static_cast<size_t>(i)], d["traces"][i].size()) << "point " << i;
+    if (least_move[i] > 1e-3) {
+      EXPECT_EQ(d["traces"][i].size(), 3 * path.size()) << "point " << i;
+      ++moving;
+    }
+  }
+  EXPECT_GT(moving, n / 2);
   EXPECT_LE((at(d["goal"], 0) - Eigen::Vector3d(0.5, 0.2, 0.4)).norm(), kRounding);
   // The base column: from the base frame's origin to joint 1's.
   EXPECT_LE(at(d.at("base"), 0).norm(), kRounding);
@@ -165,8 +192,21 @@ TEST(Viewer3d, FramesAreTheForwardKinematicsOfThePath) {
       const Eigen::Vector3d c = at(o.at("center"), 0);
       EXPECT_NEAR(scene.shapes[s].axis().dot(c), scene.shapes[s].offset(), 1e-4);
       EXPECT_GE(o.at("size").get<double>(), bounds.sizes().maxCoeff());
+    } else if (scene.shapes[s].kind() == ShapeKind::Capsule) {
+      EXPECT_LE((at(o.at("a"), 0) - scene.shapes[s].a()).norm(), 2 * kRounding);
+      EXPECT_LE((at(o.at("b"), 0) - scene.shapes[s].b()).norm(), 2 * kRounding);
+      EXPECT_NEAR(o.at("radius").get<double>(), scene.shapes[s].radius(), kRounding);
     } else {
       EXPECT_LE((at(o.at("center"), 0) - scene.shapes[s].center()).norm(), 2 * kRounding);
+      if (scene.shapes[s].kind() == ShapeKind::Box) {
+        EXPECT_LE((at(o.at("size"), 0) - 2 * scene.shapes[s].half_size()).norm(), 2 * kRounding);
+        const std::vector<double> r = o.at("rotation").get<std::vector<double>>();  // row-major
+        EXPECT_LE((Eigen::Matrix3d(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r.data())) -
+                   scene.shapes[s].rotation()).norm(), 1e-5);
+      } else if (scene.shapes[s].kind() == ShapeKind::Cylinder) {
+        EXPECT_LE((at(o.at("axis"), 0) - scene.shapes[s].axis()).norm(), 1e-5);
+        EXPECT_NEAR(o.at("length").get<double>(), 2 * scene.shapes[s].half_size().z(), kRounding);
+      }
     }
   }
 }
