@@ -86,7 +86,7 @@ Command add_simulate_command(CLI::App& app) {
             });
             outputs.write(csv, [&](std::ostream& o) { o << io::simulation_csv(simulation, result); });
             outputs.write(svg, [&](std::ostream& o) { o << io::simulation_svg(scenario, simulation, result); });
-            if (scene) {
+            if (scene && html != io::OutputSet::none) {
               // The 3D viewer: the motion in real time, the arm's collision primitives and the obstacles.
               io::Viewer3dInput view;
               view.title = "varm simulate: " + scenario.name;
