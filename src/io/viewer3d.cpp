@@ -236,7 +236,8 @@ if (D.traces.length < 2) document.getElementById('traces-key').style.display = '
 if (!D.goal) document.getElementById('goal-key').style.display = 'none';
 if (D.base) {
   const b = D.base;
-  scene.add(capsuleMesh(V(b.slice(0, 3)), V(b.slice(3)), D.base_radius, new THREE.MeshLambertMaterial({color: C.base})));
+  scene.add(capsuleMesh(V(b.slice(0, 3)), V(b.slice(3)), 0.97 * D.base_radius,
+                        new THREE.MeshLambertMaterial({color: C.base})));
 }
 // The arm: one mesh per collision primitive, placed per frame.
 const armMat = new THREE.MeshLambertMaterial({color: C.arm});
@@ -244,7 +245,8 @@ const arm = D.primitives.map((p, j) => {
   const f = D.arm[0];
   const a = new THREE.Vector3(f[6 * j], f[6 * j + 1], f[6 * j + 2]);
   const b = new THREE.Vector3(f[6 * j + 3], f[6 * j + 4], f[6 * j + 5]);
-  const m = capsuleMesh(a, b, Math.max(p.radius, D.min_radius), armMat);
+  // Neighbours' caps share a centre: radii 0.3% apart keep them from z-fighting.
+  const m = capsuleMesh(a, b, Math.max(p.radius, D.min_radius) * (1 + 0.003 * (j % 4)), armMat);
   m.userData.arm = true;
   scene.add(m);
   return m;
