@@ -10,6 +10,8 @@
 
 #include "numbers.hpp"
 #include "varm/error.hpp"
+#include "varm/io/viewer3d.hpp"
+#include "varm/planning/path_check.hpp"
 #include "varm/io/svg.hpp"
 #include "varm/kinematics/kinematics.hpp"
 
@@ -479,9 +481,29 @@ draw(k); requestAnimationFrame(tick);
 }
 
 std::string plan_html_3d(const Scenario& scenario, const SpatialScene& scene, const PlanResult& result) {
-  (void)scene;
-  (void)result;
-  throw InputError("--html", "a planar arm (the 3D viewer is not built yet)", "spatial arm " + scenario.name);
+  Viewer3dInput in;
+  in.title = "varm plan: " + scenario.name;
+  in.arms = &scenario.arms;
+  in.model = &scene.model;
+  in.shapes = &scene.shapes;
+  // The straight joint-space pieces between waypoints (a shortened path has
+  // few, long ones), subdivided so that no point moves more than 1 cm.
+  constexpr double kSpacing = 0.01;
+  constexpr size_t kMaxFrames = 20000;
+  for (size_t w = 0; w < result.path.size(); ++w) {
+    if (w > 0) {
+      const Eigen::VectorXd& a = result.path[w - 1];
+      const Eigen::VectorXd& b = result.path[w];
+      const double bound = motion_bound(scenario.arms, scene.model, a, b);
+      const int pieces = std::isfinite(bound) ? static_cast<int>(std::min(1000.0, std::ceil(bound / kSpacing))) : 1;
+      for (int k = 1; k < pieces && in.path.size() < kMaxFrames; ++k)
+        in.path.push_back(a + (b - a) * (static_cast<double>(k) / pieces));
+    }
+    in.path.push_back(result.path[w]);
+  }
+  in.goal = scenario.goal_point;
+  in.status = to_string(result.status);
+  return viewer3d_html(in);
 }
 
 }  // namespace varm::io

@@ -6,6 +6,7 @@
 #include "varm/io/spatial_scene.hpp"
 
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -149,6 +150,14 @@ TEST(SpatialScene, PlanOnASpatialArmGivesAPathTheCheckAccepts) {
     EXPECT_LE((end - s.goal_point).norm(), 0.005 + 1e-12) << planner;
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(j["end_point"].back()[static_cast<size_t>(c)].get<double>(), end[c], 1e-12);
   }
+  // --html: the 3D viewer page (io/viewer3d.hpp; tests/io/test_viewer3d.cpp checks its content).
+  const std::string html = test::temp_dir() + "/plan.html";
+  const test::CliRun r = test::run_varm({"plan", path, "--html", html});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(html);
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(page.find("id=\"varm-data\""), std::string::npos);
+  EXPECT_NE(page.find("three.js authors"), std::string::npos);
 }
 
 TEST(SpatialScene, PlanRefusesWhatASpatialArmCannotHaveByName) {
