@@ -38,6 +38,7 @@ void validate(const HybridOptions& o) {
   validate(o.local);
   validate(o.goals);
   require_in_range(o.spatial_goal_seeds, 1, 100000, "goals", "spatial_goal_seeds");
+  require_in_range(o.spatial_shortening_attempts, 0, 1000000, "shortening", "spatial_attempts");
   validate(o.global);
   validate(o.shortening);
 }
@@ -126,6 +127,10 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
       return path;
     }
     ShorteningOptions so = options.shortening;
+    if (world.spatial()) {
+      so.max_attempts = std::min(so.max_attempts, options.spatial_shortening_attempts);
+      so.stall_attempts = std::min(so.stall_attempts, std::max(1, so.max_attempts / 3));
+    }
     so.check = check;
     // Every part (local, global, finish) passed check_path with `check`, and
     // a piece's verdict depends on its two waypoints alone: so does the whole.
@@ -189,6 +194,9 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
   gl.check = check;
   gl.time_limit = left();
   const bool shorten_after = options.local_first && options.shorten;
+  // In space the shortening that follows does the simplifier's work, at a
+  // clearance computation that costs several times the planar one.
+  if (world.spatial() && shorten_after) gl.simplify = false;
   // The finish, the shortening and the final check keep their share.
   if (gl.time_limit > 4 * options.reserve && std::isfinite(gl.time_limit)) gl.time_limit -= options.reserve;
   if (!(gl.time_limit > 0)) {

@@ -36,6 +36,12 @@ struct HybridOptions {
   GoalConfigurationOptions goals;   ///< its collision options are set from `local`
   /// >= 1: goals.max_seeds at least this in a spatial world.
   int spatial_goal_seeds = 300;
+  /// >= 0: in a spatial world the shortening makes at most this many
+  /// attempts (its stall window a third of them), and OMPL's simplifier is
+  /// left out when the shortening follows (it does the same job). On the 50
+  /// scenes of scenarios/bench3d, 1000 attempts took a median of 84 ms for
+  /// 0.90 m of end-point path, 150 took 28 ms for 0.94 m (one run each).
+  int spatial_shortening_attempts = 150;
   GlobalPlannerOptions global;      ///< its check options are set from `local`; time limit: what is left
   /// s, > 0: for everything. Beyond 1e9 s (or infinite): none.
   double time_limit = 5.0;
