@@ -192,6 +192,8 @@ int spatial_neighbours(const World& world, const PlannerOptions& o, const Planne
   const double r = ws.point_radius[static_cast<size_t>(i)];
   int count = 0;
   for (int k = 0; k < shapes.size(); ++k) {
+    // The distance to the shape's bounding box is a lower bound of the distance to it.
+    if (shapes.box(k).exteriorDistance(p) - r >= o.search_radius) continue;
     const ShapeProximity sp = point_proximity(shapes[k], p);
     const double d = sp.distance - r;
     if (d < o.search_radius) list[count++] = {std::max(d, kTiny), sp.on_shape, sp.away, k, -1};
@@ -279,7 +281,11 @@ StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen
   StepResult r;
   compute_kinematics(arms, q, ws.now);
   ws.goal_distance = (goal - point_at(ws.now, n - 1, spatial)).norm();
-  link_clearances(arms, world, ws.now, ws.world, ws.link_clearance_now);  // places the primitives at `now`
+  // Step 5 compares clearances below `margin` only (c <= 0, or c < margin and
+  // c < the clearance before): in 3D, where exact clearances cost most of a
+  // step, what lies farther is not measured exactly.
+  const double cutoff = spatial ? std::max(o.margin, kTiny) : kInf;
+  link_clearances(arms, world, ws.now, ws.world, ws.link_clearance_now, cutoff);  // places the primitives at `now`
   r.goal_distance = ws.goal_distance;
   r.clearance = ws.link_clearance_now.minCoeff();
   if (ws.goal_distance <= o.goal_tolerance) {
@@ -320,7 +326,7 @@ StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen
     }
     // Step 5: the points' new positions and the links between them.
     compute_positions(arms, ws.q_trial, ws.trial);
-    link_clearances(arms, world, ws.trial, ws.world, ws.link_clearance_trial);
+    link_clearances(arms, world, ws.trial, ws.world, ws.link_clearance_trial, cutoff);
     std::fill(ws.point_colliding.begin(), ws.point_colliding.end(), 0);
     bool colliding = false;
     for (int k = 0; k < m; ++k) {

@@ -98,8 +98,8 @@ double clearance(const VirtualArms& arms, const World& world, const KinematicsDa
 }
 
 void link_clearances(const VirtualArms& arms, const World& world, const KinematicsData& kin, WorldData& data,
-                     Eigen::Ref<Eigen::VectorXd> out) {
-  if (world.spatial()) return link_clearances_3d(world.model(), world.shapes(), kin, *data.arm, out);
+                     Eigen::Ref<Eigen::VectorXd> out, double cutoff) {
+  if (world.spatial()) return link_clearances_3d(world.model(), world.shapes(), kin, *data.arm, out, cutoff);
   link_clearances(arms, world.obstacles(), kin, world.collision(), out);
 }
 

@@ -131,7 +131,9 @@ struct StepResult {
   int reweights = 0;         ///< Step 5 re-weightings used
   int halvings = 0;          ///< Step 5 halvings used
   double goal_distance = 0;  ///< d_g after the step
-  double clearance = 0;      ///< arm clearance after the step (infinity when nothing is near)
+  /// Arm clearance after the step (infinity when nothing is near); in a
+  /// spatial world exact only below `margin`, otherwise some value >= margin.
+  double clearance = 0;
   Eigen::Index rank = 0;     ///< p of the last solve
 };
 

@@ -65,9 +65,11 @@ ArmClearance arm_nearest(const VirtualArms& arms, const World& world, const Kine
 /// Its distance: exact below `cutoff`, otherwise some value >= cutoff.
 double clearance(const VirtualArms& arms, const World& world, const KinematicsData& kin, WorldData& data,
                  double cutoff = std::numeric_limits<double>::infinity());
-/// The clearance of every link into out (m values). Allocates nothing.
+/// The clearance of every link into out (m values); in a spatial world exact
+/// below `cutoff`, otherwise some value >= cutoff (a planar world's are
+/// always exact). Allocates nothing.
 void link_clearances(const VirtualArms& arms, const World& world, const KinematicsData& kin, WorldData& data,
-                     Eigen::Ref<Eigen::VectorXd> out);
+                     Eigen::Ref<Eigen::VectorXd> out, double cutoff = std::numeric_limits<double>::infinity());
 /// Whether the arm touches or penetrates something. Allocates nothing.
 bool in_collision(const VirtualArms& arms, const World& world, const KinematicsData& kin, WorldData& data);
 
