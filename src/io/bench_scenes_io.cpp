@@ -1,6 +1,14 @@
 #include "varm/io/bench_scenes_io.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
 #include <yaml-cpp/yaml.h>
+
+#include "varm/error.hpp"
+#include "varm/io/urdf.hpp"
 
 namespace varm::io {
 namespace {
@@ -13,6 +21,80 @@ void points(YAML::Emitter& e, const Points2d& pts) {
   e << YAML::Flow << YAML::BeginSeq;
   for (const auto& p : pts) xy(e, p);
   e << YAML::EndSeq;
+}
+
+void xyz(YAML::Emitter& e, const Eigen::Vector3d& p) {
+  e << YAML::Flow << YAML::BeginSeq << p.x() << p.y() << p.z() << YAML::EndSeq;
+}
+
+void values(YAML::Emitter& e, const Eigen::VectorXd& v) {
+  e << YAML::Flow << YAML::BeginSeq;
+  for (Eigen::Index k = 0; k < v.size(); ++k) e << v[k];
+  e << YAML::EndSeq;
+}
+
+// Roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll) (+ 0.0: no "-0" in the file).
+Eigen::Vector3d rpy(const Eigen::Matrix3d& r) {
+  return {std::atan2(r(2, 1), r(2, 2)) + 0.0, std::asin(std::clamp(-r(2, 0), -1.0, 1.0)) + 0.0,
+          std::atan2(r(1, 0), r(0, 0)) + 0.0};
+}
+
+void shape(YAML::Emitter& e, const Shape& s) {
+  e << YAML::Flow << YAML::BeginMap;
+  switch (s.kind()) {
+    case ShapeKind::Sphere:
+      e << YAML::Key << "sphere" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "center"
+        << YAML::Value;
+      xyz(e, s.center());
+      e << YAML::Key << "radius" << YAML::Value << s.radius() << YAML::EndMap;
+      break;
+    case ShapeKind::Box:
+      e << YAML::Key << "box" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "center" << YAML::Value;
+      xyz(e, s.center());
+      e << YAML::Key << "size" << YAML::Value;
+      xyz(e, 2 * s.half_size());
+      e << YAML::Key << "rpy" << YAML::Value;
+      xyz(e, rpy(s.rotation()));
+      e << YAML::EndMap;
+      break;
+    case ShapeKind::Capsule:
+      e << YAML::Key << "capsule" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "a" << YAML::Value;
+      xyz(e, s.a());
+      e << YAML::Key << "b" << YAML::Value;
+      xyz(e, s.b());
+      e << YAML::Key << "radius" << YAML::Value << s.radius() << YAML::EndMap;
+      break;
+    case ShapeKind::Cylinder:
+      e << YAML::Key << "cylinder" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "center"
+        << YAML::Value;
+      xyz(e, s.center());
+      e << YAML::Key << "axis" << YAML::Value;
+      xyz(e, s.axis());
+      e << YAML::Key << "radius" << YAML::Value << s.radius() << YAML::Key << "length" << YAML::Value
+        << 2 * s.half_size().z() << YAML::EndMap;
+      break;
+    case ShapeKind::Plane:
+      if (s.axis() == Eigen::Vector3d::UnitZ()) {
+        e << YAML::Key << "ground" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "z"
+          << YAML::Value << s.offset() << YAML::EndMap;
+      } else {
+        e << YAML::Key << "plane" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "normal"
+          << YAML::Value;
+        xyz(e, s.axis());
+        e << YAML::Key << "offset" << YAML::Value << s.offset() << YAML::EndMap;
+      }
+      break;
+    case ShapeKind::Mesh:
+      throw std::logic_error("bench_scene_3d_yaml: meshes are not written");
+  }
+  e << YAML::EndMap;
+}
+
+std::string numbers(const Eigen::VectorXd& v) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  values(e, v);
+  return e.c_str();
 }
 
 }  // namespace
@@ -57,6 +139,107 @@ std::string bench_scene_yaml(const BenchScene& s, unsigned seed) {
   e << YAML::EndSeq;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
+}
+
+const std::vector<BenchArmSpec>& bench_arm_specs() {
+  // Panda: one 4 cm capsule per link as scenarios/panda_reach.yaml; links 2
+  // and 4 overlap at the elbow, and links 4 and 5 are within 0.088 m of link 7
+  // (across link 6) in every configuration, so these pairs can never keep 2 cm.
+  // UR5: links 3 and 5, 4 and 6 are within one wrist link of each other
+  // always (robots/README.md); the wrist's capsules are thinner than the arm's.
+  static const std::vector<BenchArmSpec> specs = {
+      {"panda", "panda_link0", "panda_hand_tcp", {0.04}, {{2, 4}, {4, 7}, {5, 7}},
+       {0, -0.785, 0, -2.356, 0, 1.571, 0.785}},
+      {"ur5", "base_link", "tool0", {0.06, 0.06, 0.05, 0.045, 0.045, 0.045}, {{3, 5}, {4, 6}},
+       {0, -1.571, 1.571, -1.571, -1.571, 0}},
+  };
+  return specs;
+}
+
+const BenchArmSpec& bench_arm_spec(const std::string& name, const std::string& field) {
+  for (const BenchArmSpec& s : bench_arm_specs())
+    if (s.name == name) return s;
+  throw InputError(field, "one of panda, ur5", "\"" + name + "\"");
+}
+
+BenchArm load_bench_arm(const BenchArmSpec& spec, const std::string& urdf_path, const std::string& field) {
+  const UrdfArm urdf = load_urdf(urdf_path, spec.base_link, spec.tip_link, field, field + ": ");
+  const Chain chain = urdf.chain();
+  const int m = chain.dof();
+  auto zero = [&](int k) { return chain.segment_length(k - 1) < 1e-9; };  // link k (1-based)
+  auto zero_to_tip = [&](int k) {  // links k..m all of zero length: joint k is the end-point
+    for (int j = k; j <= m; ++j)
+      if (!zero(j)) return false;
+    return true;
+  };
+  std::vector<PointSpec> points;
+  for (int k = 1; k <= m; ++k) {
+    if (!zero(k)) points.push_back(PointSpec::on_link(k, 0.5));
+    // Joint k+1 sits where joint k does when link k has zero length (joint 2 of
+    // a zero-length link 1 is on the base), or on the end-point.
+    if (k < m && !zero(k) && !zero_to_tip(k + 1)) points.push_back(PointSpec::on_joint(k + 1));
+  }
+  std::vector<LinkPair> ignore;
+  for (const auto& p : spec.ignore_self_pairs) ignore.push_back({p[0], p[1]});
+  BenchArm3d arm;
+  arm.name = spec.name;
+  arm.ready = Eigen::Map<const Eigen::VectorXd>(spec.ready.data(), static_cast<Eigen::Index>(spec.ready.size()));
+  if (arm.ready.size() != m)
+    throw InputError(field, "the URDF of " + spec.name + " (" + std::to_string(spec.ready.size()) + " joints)",
+                     std::to_string(m) + " joints");
+  return {VirtualArms(chain, points, Task::spatial_xyz()), ArmCollisionModel(chain, spec.link_radius, ignore), arm};
+}
+
+std::string bench_scene_3d_yaml(const BenchScene3d& s, const BenchArmSpec& spec, const VirtualArms& arms,
+                                const std::string& urdf, unsigned seed, const std::string& command) {
+  std::ostringstream head;
+  head << "# A 3D benchmark scene (" << to_string(s.family) << ") for robots/" << spec.name
+       << ".urdf, written by\n#   " << command
+       << "\n# The start and the goal configuration keep more than 2 cm from the obstacles and from\n"
+          "# the arm itself; the straight joint-space line between them collides.\n"
+          "# goal configuration (rad; its end-point is the goal): "
+       << numbers(s.goal_configuration) << "\n";
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap;
+  e << YAML::Key << "name" << YAML::Value << s.name;
+  e << YAML::Key << "description" << YAML::Value
+    << "varm bench-scenes: family " + to_string(s.family) + ", arm " + spec.name + ", seed " + std::to_string(seed);
+  e << YAML::Key << "arm" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "urdf" << YAML::Value << urdf;
+  e << YAML::Key << "base_link" << YAML::Value << spec.base_link;
+  e << YAML::Key << "tip_link" << YAML::Value << spec.tip_link;
+  e << YAML::Key << "link_radius" << YAML::Value;
+  if (spec.link_radius.size() == 1) {
+    e << spec.link_radius[0];
+  } else {
+    e << YAML::Flow << YAML::BeginSeq;
+    for (double r : spec.link_radius) e << r;
+    e << YAML::EndSeq;
+  }
+  e << YAML::Key << "ignore_self_pairs" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const auto& p : spec.ignore_self_pairs) e << YAML::Flow << YAML::BeginSeq << p[0] << p[1] << YAML::EndSeq;
+  e << YAML::EndSeq << YAML::EndMap;
+  e << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
+  const std::vector<PointSpec>& specs = arms.specs();
+  for (size_t i = 0; i + 1 < specs.size(); ++i) {  // the last is the end-point
+    const PointSpec& p = specs[i];
+    e << YAML::Flow << YAML::BeginMap;
+    if (p.kind == PointSpec::Kind::Joint) e << YAML::Key << "joint" << YAML::Value << p.index;
+    else e << YAML::Key << "link" << YAML::Value << p.index << YAML::Key << "at" << YAML::Value << p.at;
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "task" << YAML::Value << YAML::Flow << YAML::BeginSeq << "x" << "y" << "z" << YAML::EndSeq;
+  e << YAML::Key << "start" << YAML::Value;
+  values(e, s.start);
+  e << YAML::Key << "goal" << YAML::Value;
+  xyz(e, s.goal);
+  e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+  for (const Shape& o : s.obstacles) shape(e, o);
+  e << YAML::EndSeq;
+  e << YAML::EndMap;
+  return head.str() + e.c_str() + "\n";
 }
 
 }  // namespace varm::io

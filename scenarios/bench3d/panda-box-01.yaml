@@ -1,0 +1,33 @@
+# A 3D benchmark scene (box) for robots/panda.urdf, written by
+#   varm bench-scenes scenarios/bench3d --arm panda --families tabletop,bookshelf,cage,box,window --per-family 5 --seed 1
+# The start and the goal configuration keep more than 2 cm from the obstacles and from
+# the arm itself; the straight joint-space line between them collides.
+# goal configuration (rad; its end-point is the goal): [1.5616993574363218, 1.0407622266060175, 0.52029501452593063, -0.55970673278672223, -0.69817899392381744, 1.2822269431471016, 0.99134138758482848]
+name: panda-box-01
+description: "varm bench-scenes: family box, arm panda, seed 1"
+arm:
+  urdf: ../../robots/panda.urdf
+  base_link: panda_link0
+  tip_link: panda_hand_tcp
+  link_radius: 0.040000000000000001
+  ignore_self_pairs: [[2, 4], [4, 7], [5, 7]]
+points:
+  - {link: 2, at: 0.5}
+  - {joint: 3}
+  - {link: 3, at: 0.5}
+  - {joint: 4}
+  - {link: 4, at: 0.5}
+  - {joint: 5}
+  - {link: 6, at: 0.5}
+  - {joint: 7}
+  - {link: 7, at: 0.5}
+task: [x, y, z]
+start: [0.14525017320842434, -0.91088721546857232, -0.1211837134326538, -2.4429019725849517, -0.10940610612818982, 1.6941904011006923, 0.93260844269520027]
+goal: [-0.054124230204466592, 0.73190872072712632, 0.29879468941131493]
+obstacles:
+  - {ground: {z: 0}}
+  - {box: {center: [-0.032268266070423754, 0.71703403082656658, 0.18222556267089229], size: [0.42748644310789702, 0.32741196530910638, 0.018033614982285118], rpy: [0, 0, 2.0403001185086351]}}
+  - {box: {center: [0.060358936005624531, 0.53446046743203135, 0.29573853320750532], size: [0.018033614982285118, 0.32741196530910638, 0.20899232609094096], rpy: [0, 0, 2.0403001185086351]}}
+  - {box: {center: [-0.12489546814647204, 0.89960759422110192, 0.29573853320750532], size: [0.018033614982285118, 0.32741196530910638, 0.20899232609094096], rpy: [0, 0, 2.0403001185086351]}}
+  - {box: {center: [0.10568244272029047, 0.78702219308902288, 0.29573853320750532], size: [0.39141921314332678, 0.018033614982285118, 0.20899232609094096], rpy: [0, 0, 2.0403001185086351]}}
+  - {box: {center: [-0.17021897486113796, 0.64704586856411039, 0.29573853320750532], size: [0.39141921314332678, 0.018033614982285118, 0.20899232609094096], rpy: [0, 0, 2.0403001185086351]}}

@@ -1,0 +1,33 @@
+# A 3D benchmark scene (box) for robots/panda.urdf, written by
+#   varm bench-scenes scenarios/bench3d --arm panda --families tabletop,bookshelf,cage,box,window --per-family 5 --seed 1
+# The start and the goal configuration keep more than 2 cm from the obstacles and from
+# the arm itself; the straight joint-space line between them collides.
+# goal configuration (rad; its end-point is the goal): [-1.7216295046404178, 0.48882452924005992, 2.5497185838619116, -2.1160570680454809, 0.1712444004680842, 1.8461708473341645, -1.2090664774299047]
+name: panda-box-04
+description: "varm bench-scenes: family box, arm panda, seed 1"
+arm:
+  urdf: ../../robots/panda.urdf
+  base_link: panda_link0
+  tip_link: panda_hand_tcp
+  link_radius: 0.040000000000000001
+  ignore_self_pairs: [[2, 4], [4, 7], [5, 7]]
+points:
+  - {link: 2, at: 0.5}
+  - {joint: 3}
+  - {link: 3, at: 0.5}
+  - {joint: 4}
+  - {link: 4, at: 0.5}
+  - {joint: 5}
+  - {link: 6, at: 0.5}
+  - {joint: 7}
+  - {link: 7, at: 0.5}
+task: [x, y, z]
+start: [-0.0040344981393898305, -0.6733804225304667, -0.0020526311119386242, -2.3940908244807897, 0.010860200805137776, 1.4232424833643358, 0.71569101025518611]
+goal: [0.29991278114228459, 0.34543845936219464, 0.49712023998233412]
+obstacles:
+  - {ground: {z: 0}}
+  - {box: {center: [0.33515236519600811, 0.36050085762835088, 0.40257204384864498], size: [0.31004132395556439, 0.29388732932268402, 0.010755099442837049], rpy: [0, 0, 1.3042080782633096]}}
+  - {box: {center: [0.29573012273830857, 0.21614384240090515, 0.50314612415052906], size: [0.010755099442837049, 0.29388732932268402, 0.19039306116093094], rpy: [0, 0, 1.3042080782633096]}}
+  - {box: {center: [0.37457460765370765, 0.50485787285579664, 0.50314612415052906], size: [0.010755099442837063, 0.29388732932268402, 0.19039306116093094], rpy: [0, 0, 1.3042080782633096]}}
+  - {box: {center: [0.47171770055913853, 0.32320643342929195, 0.50314612415052906], size: [0.28853112506989026, 0.010755099442837063, 0.19039306116093094], rpy: [0, 0, 1.3042080782633096]}}
+  - {box: {center: [0.19858702983287774, 0.39779528182740986, 0.50314612415052906], size: [0.28853112506989026, 0.010755099442837049, 0.19039306116093094], rpy: [0, 0, 1.3042080782633096]}}

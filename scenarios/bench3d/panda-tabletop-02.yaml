@@ -1,0 +1,35 @@
+# A 3D benchmark scene (tabletop) for robots/panda.urdf, written by
+#   varm bench-scenes scenarios/bench3d --arm panda --families tabletop,bookshelf,cage,box,window --per-family 5 --seed 1
+# The start and the goal configuration keep more than 2 cm from the obstacles and from
+# the arm itself; the straight joint-space line between them collides.
+# goal configuration (rad; its end-point is the goal): [1.8314920981782614, 0.54260954732403643, 1.8707980730896749, -2.7907301228910026, 2.8824757457373855, 2.8311113322818198, 1.2192888726895967]
+name: panda-tabletop-02
+description: "varm bench-scenes: family tabletop, arm panda, seed 1"
+arm:
+  urdf: ../../robots/panda.urdf
+  base_link: panda_link0
+  tip_link: panda_hand_tcp
+  link_radius: 0.040000000000000001
+  ignore_self_pairs: [[2, 4], [4, 7], [5, 7]]
+points:
+  - {link: 2, at: 0.5}
+  - {joint: 3}
+  - {link: 3, at: 0.5}
+  - {joint: 4}
+  - {link: 4, at: 0.5}
+  - {joint: 5}
+  - {link: 6, at: 0.5}
+  - {joint: 7}
+  - {link: 7, at: 0.5}
+task: [x, y, z]
+start: [0.088964133490542857, -0.91185515853992949, -0.014970260020827325, -2.2655218643839294, 0.087186262373396273, 1.7187136213021086, 0.74080582380579929]
+goal: [-0.27330680604171215, -0.28715056459236532, 0.18210178006943767]
+obstacles:
+  - {ground: {z: 0}}
+  - {box: {center: [-0.25826179699602569, -0.33849975802013776, 0.051300257230011935], size: [0.37406556830243676, 0.73856334250933231, 0.10260051446002388], rpy: [0, 0, -2.2237253665758465]}}
+  - {sphere: {center: [-0.12495113017456411, -0.2531698853800603, 0.14990323517985088], radius: 0.047302720719827024}}
+  - {box: {center: [-0.1420999881733645, -0.24712866074357356, 0.15484804758098805], size: [0.044319523157926977, 0.057646236584435961, 0.10449506624192836], rpy: [0, 0, -1.8105426543798955]}}
+  - {sphere: {center: [-0.28565749693804637, -0.47313250130254825, 0.13292647901978033], radius: 0.030325964559756485}}
+  - {box: {center: [-0.41794097808942154, -0.074149594199168611, 0.17631953036380871], size: [0.054643935035140867, 0.08285511089798131, 0.1474380318075697], rpy: [0, 0, -1.1854808357780073]}}
+  - {cylinder: {center: [-0.5178763096852218, -0.18642379714319926, 0.16879106110708456], axis: [0, 0, 1], radius: 0.048306273120388508, length: 0.1323810932941214}}
+  - {box: {center: [-0.41974289148529148, -0.35902898949890205, 0.20563944863138711], size: [0.09440590554253131, 0.089335534435951741, 0.20607786834272651], rpy: [0, 0, -2.6408003071773374]}}

@@ -1,0 +1,32 @@
+# A 3D benchmark scene (tabletop) for robots/ur5.urdf, written by
+#   varm bench-scenes scenarios/bench3d --arm ur5 --families tabletop,bookshelf,cage,box,window --per-family 5 --seed 1
+# The start and the goal configuration keep more than 2 cm from the obstacles and from
+# the arm itself; the straight joint-space line between them collides.
+# goal configuration (rad; its end-point is the goal): [-2.0965729408707485, -1.8662967804359436, 4.5921380714849649, -1.7717904818969106, -4.1999535026274621, 1.9192316628570607]
+name: ur5-tabletop-04
+description: "varm bench-scenes: family tabletop, arm ur5, seed 1"
+arm:
+  urdf: ../../robots/ur5.urdf
+  base_link: base_link
+  tip_link: tool0
+  link_radius: [0.059999999999999998, 0.059999999999999998, 0.050000000000000003, 0.044999999999999998, 0.044999999999999998, 0.044999999999999998]
+  ignore_self_pairs: [[3, 5], [4, 6]]
+points:
+  - {link: 2, at: 0.5}
+  - {joint: 3}
+  - {link: 3, at: 0.5}
+  - {joint: 4}
+  - {link: 4, at: 0.5}
+  - {joint: 5}
+  - {link: 5, at: 0.5}
+task: [x, y, z]
+start: [-0.12438755173338961, -1.633115788161313, 1.5677236468858951, -1.5233181052579485, -1.5810373860373448, 0.11966389759553417]
+goal: [-0.31964731278144698, -0.41379164324221951, 0.22405926760436121]
+obstacles:
+  - {ground: {z: 0}}
+  - {box: {center: [-0.39748573643005158, -0.34895347589505799, 0.057119314825580102], size: [0.55835564209283728, 0.80627505153117518, 0.1142386296511602], rpy: [0, 0, -2.1382761568845212]}}
+  - {box: {center: [-0.24331822695289429, -0.28873450005486245, 0.1885694971725152], size: [0.064630160172224116, 0.086582929845111095, 0.14866173504270996], rpy: [0, 0, -1.2388323977033529]}}
+  - {cylinder: {center: [-0.24549398201641215, -0.15394945599663062, 0.16065778329462546], axis: [0, 0, 1], radius: 0.028546240374208623, length: 0.092838307286930502}}
+  - {cylinder: {center: [-0.18855642361527253, -0.23577996521378511, 0.21234037907243769], axis: [0, 0, 1], radius: 0.058366657130110161, length: 0.19620349884255495}}
+  - {box: {center: [-0.39202024681722891, -0.27325099105381484, 0.18641392405243196], size: [0.044891735117804366, 0.11015705988738647, 0.14435058880254348], rpy: [0, 0, -1.2544460842246994]}}
+  - {cylinder: {center: [-0.12449212819644941, -0.42525311051011516, 0.17821997160299136], axis: [0, 0, 1], radius: 0.041914465912313383, length: 0.12796268390366233}}

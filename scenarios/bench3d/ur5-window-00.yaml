@@ -1,0 +1,30 @@
+# A 3D benchmark scene (window) for robots/ur5.urdf, written by
+#   varm bench-scenes scenarios/bench3d --arm ur5 --families tabletop,bookshelf,cage,box,window --per-family 5 --seed 1
+# The start and the goal configuration keep more than 2 cm from the obstacles and from
+# the arm itself; the straight joint-space line between them collides.
+# goal configuration (rad; its end-point is the goal): [1.1661555693799768, -0.76009303297097164, 1.0099416641224133, -1.9661015806073716, -1.9257534504620373, -3.1129471586002486]
+name: ur5-window-00
+description: "varm bench-scenes: family window, arm ur5, seed 1"
+arm:
+  urdf: ../../robots/ur5.urdf
+  base_link: base_link
+  tip_link: tool0
+  link_radius: [0.059999999999999998, 0.059999999999999998, 0.050000000000000003, 0.044999999999999998, 0.044999999999999998, 0.044999999999999998]
+  ignore_self_pairs: [[3, 5], [4, 6]]
+points:
+  - {link: 2, at: 0.5}
+  - {joint: 3}
+  - {link: 3, at: 0.5}
+  - {joint: 4}
+  - {link: 4, at: 0.5}
+  - {joint: 5}
+  - {link: 5, at: 0.5}
+task: [x, y, z]
+start: [-0.074178135852602231, -1.5189626423069111, 1.4860397396822687, -1.6926313847355841, -1.5483333868255902, 0.043042643616911264]
+goal: [-0.23812721019204136, -0.76061038743250364, 0.22235696307560182]
+obstacles:
+  - {ground: {z: 0}}
+  - {box: {center: [-0.50432272371752651, -0.4710769402835534, 0.45578127296767917], size: [0.059836198314376476, 0.50845282809409642, 0.91156254593535835], rpy: [0, 0, -2.0834181380514325]}}
+  - {box: {center: [0.18609540003424557, -0.85964833947608921, 0.45578127296767917], size: [0.059836198314376476, 0.54241705933540696, 0.91156254593535835], rpy: [0, 0, -2.0834181380514325]}}
+  - {box: {center: [-0.16651329267466866, -0.66119808392831536, 0.054494874559044518], size: [0.059836198314376476, 0.266818120574281, 0.10898974911808904], rpy: [0, 0, -2.0834181380514325]}}
+  - {box: {center: [-0.16651329267466866, -0.66119808392831536, 0.6749437403710753], size: [0.059836198314376476, 0.266818120574281, 0.4732376111285661], rpy: [0, 0, -2.0834181380514325]}}

@@ -1,0 +1,30 @@
+# A 3D benchmark scene (window) for robots/ur5.urdf, written by
+#   varm bench-scenes scenarios/bench3d --arm ur5 --families tabletop,bookshelf,cage,box,window --per-family 5 --seed 1
+# The start and the goal configuration keep more than 2 cm from the obstacles and from
+# the arm itself; the straight joint-space line between them collides.
+# goal configuration (rad; its end-point is the goal): [1.3389955251691186, -1.6818748182046148, -1.2278614615920325, -0.093849111859173995, 1.2548063016452105, -0.74570584428582531]
+name: ur5-window-01
+description: "varm bench-scenes: family window, arm ur5, seed 1"
+arm:
+  urdf: ../../robots/ur5.urdf
+  base_link: base_link
+  tip_link: tool0
+  link_radius: [0.059999999999999998, 0.059999999999999998, 0.050000000000000003, 0.044999999999999998, 0.044999999999999998, 0.044999999999999998]
+  ignore_self_pairs: [[3, 5], [4, 6]]
+points:
+  - {link: 2, at: 0.5}
+  - {joint: 3}
+  - {link: 3, at: 0.5}
+  - {joint: 4}
+  - {link: 4, at: 0.5}
+  - {joint: 5}
+  - {link: 5, at: 0.5}
+task: [x, y, z]
+start: [0.10138225946623633, -1.5788065511482303, 1.5767177434815149, -1.6557779825818386, -1.4769367467203895, -0.032954042047464466]
+goal: [0.24445403843959596, 0.44918097453248979, 0.70618428979959702]
+obstacles:
+  - {ground: {z: 0}}
+  - {box: {center: [0.6204572026851598, 0.18097799839738624, 0.59095087549448222], size: [0.053024467884083992, 0.68769647318792826, 1.1819017509889644], rpy: [0, 0, 1.2976746535195587]}}
+  - {box: {center: [-0.26129945701267554, 0.42797728832519133, 0.59095087549448222], size: [0.053024467884083992, 0.52693327130432088, 1.1819017509889644], rpy: [0, 0, 1.2976746535195587]}}
+  - {box: {center: [0.14087780252376525, 0.31531865803522796, 0.20166504039729627], size: [0.053024467884083992, 0.30838347117616421, 0.40333008079459254], rpy: [0, 0, 1.2976746535195587]}}
+  - {box: {center: [0.14087780252376525, 0.31531865803522796, 0.96116969907661032], size: [0.053024467884083992, 0.30838347117616421, 0.44146410382470824], rpy: [0, 0, 1.2976746535195587]}}

@@ -1,0 +1,30 @@
+# A 3D benchmark scene (window) for robots/ur5.urdf, written by
+#   varm bench-scenes scenarios/bench3d --arm ur5 --families tabletop,bookshelf,cage,box,window --per-family 5 --seed 1
+# The start and the goal configuration keep more than 2 cm from the obstacles and from
+# the arm itself; the straight joint-space line between them collides.
+# goal configuration (rad; its end-point is the goal): [1.6881287704311756, -2.4241877412766319, -0.07082710621312871, 0.9690649995497127, 0.43868553931429677, -2.2185323877936396]
+name: ur5-window-02
+description: "varm bench-scenes: family window, arm ur5, seed 1"
+arm:
+  urdf: ../../robots/ur5.urdf
+  base_link: base_link
+  tip_link: tool0
+  link_radius: [0.059999999999999998, 0.059999999999999998, 0.050000000000000003, 0.044999999999999998, 0.044999999999999998, 0.044999999999999998]
+  ignore_self_pairs: [[3, 5], [4, 6]]
+points:
+  - {link: 2, at: 0.5}
+  - {joint: 3}
+  - {link: 3, at: 0.5}
+  - {joint: 4}
+  - {link: 4, at: 0.5}
+  - {joint: 5}
+  - {link: 5, at: 0.5}
+task: [x, y, z]
+start: [0.14674514921050127, -1.6298955485079158, 1.5055910124615588, -1.6910286712281484, -1.4852466131860129, 0.044863728238459522]
+goal: [0.11950833303679935, 0.55500201387246517, 0.63556018745405385]
+obstacles:
+  - {ground: {z: 0}}
+  - {box: {center: [0.41528498211455878, 0.24631815825860826, 0.519268012176196], size: [0.031397720004582796, 0.64835627541836249, 1.038536024352392], rpy: [0, 0, 1.1252332522851289]}}
+  - {box: {center: [-0.33045056720738997, 0.60247734455574675, 0.519268012176196], size: [0.031397720004582796, 0.42142703432893747, 1.038536024352392], rpy: [0, 0, 1.1252332522851289]}}
+  - {box: {center: [-0.0087762219844227385, 0.4488474510211744, 0.17722559405395935], size: [0.031397720004582796, 0.29152886490205621, 0.3544511881079187], rpy: [0, 0, 1.1252332522851289]}}
+  - {box: {center: [-0.0087762219844227385, 0.4488474510211744, 0.82812717230117461], size: [0.031397720004582796, 0.29152886490205621, 0.4208177041024348], rpy: [0, 0, 1.1252332522851289]}}

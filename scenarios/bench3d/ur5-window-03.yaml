@@ -1,0 +1,30 @@
+# A 3D benchmark scene (window) for robots/ur5.urdf, written by
+#   varm bench-scenes scenarios/bench3d --arm ur5 --families tabletop,bookshelf,cage,box,window --per-family 5 --seed 1
+# The start and the goal configuration keep more than 2 cm from the obstacles and from
+# the arm itself; the straight joint-space line between them collides.
+# goal configuration (rad; its end-point is the goal): [-1.6694066418737261, -0.62799113875530743, 0.71369377997342931, -4.0594238587080751, -1.2053827657117258, 0.41046223433281215]
+name: ur5-window-03
+description: "varm bench-scenes: family window, arm ur5, seed 1"
+arm:
+  urdf: ../../robots/ur5.urdf
+  base_link: base_link
+  tip_link: tool0
+  link_radius: [0.059999999999999998, 0.059999999999999998, 0.050000000000000003, 0.044999999999999998, 0.044999999999999998, 0.044999999999999998]
+  ignore_self_pairs: [[3, 5], [4, 6]]
+points:
+  - {link: 2, at: 0.5}
+  - {joint: 3}
+  - {link: 3, at: 0.5}
+  - {joint: 4}
+  - {link: 4, at: 0.5}
+  - {joint: 5}
+  - {link: 5, at: 0.5}
+task: [x, y, z]
+start: [-0.0024461919107059693, -1.5230925451413864, 1.548672972475539, -1.4641040056877852, -1.4843762333670305, 0.047730356941497964]
+goal: [-0.067345985528008856, 0.7266580318992033, 0.42583989660206134]
+obstacles:
+  - {ground: {z: 0}}
+  - {box: {center: [0.45706023098463822, 0.60524922190211328, 0.46543094599005741], size: [0.038643728884681372, 0.62256430852352851, 0.93086189198011482], rpy: [0, 0, 1.6857294184884322]}}
+  - {box: {center: [-0.37404747186367221, 0.50930460775294562, 0.46543094599005741], size: [0.038643728884681372, 0.47422917831140915, 0.93086189198011482], rpy: [0, 0, 1.6857294184884322]}}
+  - {box: {center: [0.0046672587611344407, 0.55302413842012177, 0.054482080853962167], size: [0.038643728884681372, 0.28823064241091062, 0.10896416170792433], rpy: [0, 0, 1.6857294184884322]}}
+  - {box: {center: [0.0046672587611344407, 0.55302413842012177, 0.70274039142546774], size: [0.038643728884681372, 0.28823064241091062, 0.45624300110929428], rpy: [0, 0, 1.6857294184884322]}}

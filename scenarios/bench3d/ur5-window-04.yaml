@@ -1,0 +1,30 @@
+# A 3D benchmark scene (window) for robots/ur5.urdf, written by
+#   varm bench-scenes scenarios/bench3d --arm ur5 --families tabletop,bookshelf,cage,box,window --per-family 5 --seed 1
+# The start and the goal configuration keep more than 2 cm from the obstacles and from
+# the arm itself; the straight joint-space line between them collides.
+# goal configuration (rad; its end-point is the goal): [2.2173022404938578, -2.5798526640282349, 0.15924720425947436, -1.5876219773584581, -3.2003714934213381, -1.149898575844863]
+name: ur5-window-04
+description: "varm bench-scenes: family window, arm ur5, seed 1"
+arm:
+  urdf: ../../robots/ur5.urdf
+  base_link: base_link
+  tip_link: tool0
+  link_radius: [0.059999999999999998, 0.059999999999999998, 0.050000000000000003, 0.044999999999999998, 0.044999999999999998, 0.044999999999999998]
+  ignore_self_pairs: [[3, 5], [4, 6]]
+points:
+  - {link: 2, at: 0.5}
+  - {joint: 3}
+  - {link: 3, at: 0.5}
+  - {joint: 4}
+  - {link: 4, at: 0.5}
+  - {joint: 5}
+  - {link: 5, at: 0.5}
+task: [x, y, z]
+start: [-0.13383928761985028, -1.6388034204478485, 1.5783428578740586, -1.4301215237378546, -1.5628225907455102, -0.14056300571357275]
+goal: [-0.41796589536130679, 0.59862071257527494, 0.63206510398984217]
+obstacles:
+  - {ground: {z: 0}}
+  - {box: {center: [0.10654371809407337, 0.75846210758026866, 0.50278167802593354], size: [0.046221987155669719, 0.5631018388133231, 1.0055633560518671], rpy: [0, 0, 2.0945433264225786]}}
+  - {box: {center: [-0.72032615786124843, 0.28090513214587864, 0.50278167802593354], size: [0.046221987155669719, 0.65725478567428142, 1.0055633560518671], rpy: [0, 0, 2.0945433264225786]}}
+  - {box: {center: [-0.28650825361796711, 0.53145575959539215, 0.20101246754852184], size: [0.046221987155669719, 0.34469050416419611, 0.40202493509704368], rpy: [0, 0, 2.0945433264225786]}}
+  - {box: {center: [-0.28650825361796711, 0.53145575959539215, 0.84230586275296204], size: [0.046221987155669719, 0.34469050416419611, 0.32651498659781009], rpy: [0, 0, 2.0945433264225786]}}
