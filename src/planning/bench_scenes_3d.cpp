@@ -18,8 +18,8 @@ constexpr double kMargin = 0.02;      // m: clearance of start and goal configur
 constexpr double kBaseRadius = 0.15;  // m: no obstacle within this of the base's axis ...
 constexpr double kBaseAbove = 0.10;   // m: ... up to this above joint 2
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kAttempts = 4000;       // fixtures tried per scene
-constexpr int kGoalDraws = 400;       // goal configurations drawn per fixture attempt
+constexpr int kAttempts = 2000;       // starts tried per scene
+constexpr int kGoalDraws = 200;       // goal configurations (and fixtures) per start
 
 using Rng = std::mt19937;
 double uni(Rng& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }

@@ -1,8 +1,15 @@
-// varm bench-scenes: scene files for every family, readable by varm plan; bad families exit 2.
+// varm bench-scenes: scene files for every family, readable by varm plan; bad
+// families exit 2. With --arm: 3D scenes; the committed scenarios/bench3d are
+// what the command writes today, and every one loads as a spatial scenario.
+
+#include <algorithm>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
 #include "support/run_cli.hpp"
+#include "varm/io/scenario.hpp"
+#include "varm/io/spatial_scene.hpp"
 
 namespace varm {
 namespace {
@@ -24,6 +31,86 @@ TEST(BenchScenesCommand, UnknownFamilyExitsTwo) {
   const test::CliRun r = test::run_varm({"bench-scenes", test::temp_dir(), "--families", "maze"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--families"), std::string::npos) << r.err;
+}
+
+std::vector<std::string> yaml_names(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".yaml") names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+const std::string kBench3d = std::string(VARM_SOURCE_DIR) + "/scenarios/bench3d";
+
+TEST(BenchScenesCommand, CommittedThreeDimensionalScenesAreWhatTheCommandWrites) {
+  // The commands of the files' headers, run in a folder laid out as the
+  // repository (robots/ beside scenarios/), so that every byte can match.
+  namespace fs = std::filesystem;
+  const std::string root = test::temp_dir();
+  fs::create_directory_symlink(std::string(VARM_SOURCE_DIR) + "/robots", root + "/robots");
+  const fs::path here = fs::current_path();
+  fs::current_path(root);
+  const test::CliRun panda = test::run_varm({"bench-scenes", "scenarios/bench3d", "--arm", "panda", "--families",
+                                             "tabletop,bookshelf,cage,box,window", "--per-family", "5", "--seed", "1"});
+  const test::CliRun ur5 = test::run_varm({"bench-scenes", "scenarios/bench3d", "--arm", "ur5", "--per-family", "5"});
+  fs::current_path(here);
+  ASSERT_EQ(panda.exit_code, 0) << panda.err;
+  ASSERT_EQ(ur5.exit_code, 0) << ur5.err;
+  const std::string made = root + "/scenarios/bench3d";
+  const std::vector<std::string> names = yaml_names(made);
+  EXPECT_EQ(names.size(), 50u);
+  EXPECT_EQ(names, yaml_names(kBench3d));
+  for (const std::string& n : names) {
+    const std::string text = test::read_text(made + "/" + n);
+    EXPECT_EQ(text, test::read_text(kBench3d + "/" + n)) << n << " differs: regenerate scenarios/bench3d";
+    const std::string arm = n.substr(0, n.find('-'));
+    EXPECT_NE(text.find("#   varm bench-scenes scenarios/bench3d --arm " + arm +
+                        " --families tabletop,bookshelf,cage,box,window --per-family 5 --seed 1\n"),
+              std::string::npos)
+        << n;
+  }
+}
+
+TEST(BenchScenesCommand, EveryCommittedThreeDimensionalSceneLoads) {
+  const std::vector<std::string> names = yaml_names(kBench3d);
+  ASSERT_EQ(names.size(), 50u);
+  for (const std::string& n : names) {
+    SCOPED_TRACE(n);
+    const io::Scenario s = io::load_scenario(kBench3d + "/" + n);
+    EXPECT_TRUE(s.spatial());
+    EXPECT_EQ(s.arms.task().size(), 3);
+    const io::SpatialScene scene = io::read_spatial_scene(s);
+    EXPECT_EQ(scene.geometry, "link_radius");
+    EXPECT_GE(scene.shapes.size(), 5);
+    EXPECT_NO_THROW(io::check_spatial_start(s, scene));
+  }
+}
+
+TEST(BenchScenesCommand, ThreeDimensionalOptionsAreChecked) {
+  const std::string dir = test::temp_dir();
+  const test::CliRun no_arm = test::run_varm({"bench-scenes", dir, "--families", "box"});
+  EXPECT_EQ(no_arm.exit_code, 2);
+  EXPECT_NE(no_arm.err.find("--arm"), std::string::npos) << no_arm.err;
+  const test::CliRun bad_arm = test::run_varm({"bench-scenes", dir, "--arm", "kuka"});
+  EXPECT_EQ(bad_arm.exit_code, 2);
+  EXPECT_NE(bad_arm.err.find("--arm"), std::string::npos) << bad_arm.err;
+  const test::CliRun planar = test::run_varm(
+      {"bench-scenes", dir, "--arm", "panda", "--urdf", std::string(VARM_SOURCE_DIR) + "/robots/panda.urdf",
+       "--families", "wall"});
+  EXPECT_EQ(planar.exit_code, 2);
+  EXPECT_NE(planar.err.find("--families"), std::string::npos) << planar.err;
+  const test::CliRun missing = test::run_varm({"bench-scenes", dir + "/new", "--arm", "ur5", "--urdf", dir + "/no.urdf"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("--urdf"), std::string::npos) << missing.err;
+  EXPECT_FALSE(test::file_exists(dir + "/new"));
+  // --urdf elsewhere: arm.urdf is written relative to DIR.
+  const test::CliRun one = test::run_varm({"bench-scenes", dir + "/a/b", "--arm", "ur5", "--urdf",
+                                           std::string(VARM_SOURCE_DIR) + "/robots/ur5.urdf", "--families", "box",
+                                           "--per-family", "1"});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const io::Scenario s = io::load_scenario(dir + "/a/b/ur5-box-00.yaml");
+  EXPECT_NO_THROW(io::check_spatial_start(s, io::read_spatial_scene(s)));
 }
 
 }  // namespace
