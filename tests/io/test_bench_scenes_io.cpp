@@ -116,8 +116,12 @@ TEST(BenchScenesIo, ThreeDimensionalArmsHaveAPointOnEveryJointAndLinkButNoTwoAtO
     const Eigen::Vector3d base = d.joint_positions.col(0);
     for (int k = 1; k <= m; ++k) {  // joint k+1 (the tip for k = m), the middle of link k
       const Eigen::Vector3d from = d.joint_positions.col(k - 1), to = d.joint_positions.col(k);
-      if ((to - base).norm() > 1e-9) EXPECT_TRUE(has_point(to)) << "joint " << k + 1;
-      if ((to - from).norm() > 1e-9) EXPECT_TRUE(has_point(0.5 * (from + to))) << "link " << k;
+      if ((to - base).norm() > 1e-9) {
+        EXPECT_TRUE(has_point(to)) << "joint " << k + 1;
+      }
+      if ((to - from).norm() > 1e-9) {
+        EXPECT_TRUE(has_point(0.5 * (from + to))) << "link " << k;
+      }
     }
     EXPECT_EQ(v.task().size(), 3);
   }
