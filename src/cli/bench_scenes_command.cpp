@@ -26,7 +26,10 @@ Command add_bench_scenes_command(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("bench-scenes", "Writes seeded benchmark scenes (scenario files) into a folder");
-  cmd->add_option("DIR", args->dir, "Folder to write <family>-<NN>.yaml (with --arm: <arm>-<family>-<NN>.yaml) into (created if missing)")->required();
+  cmd->add_option("DIR", args->dir,
+                  "Folder to write <family>-<NN>.yaml (with --arm: <arm>-<family>-<NN>.yaml) into (created if "
+                  "missing)")
+      ->required();
   cmd->add_option("--per-family", args->per_family, "Scenes per family")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();

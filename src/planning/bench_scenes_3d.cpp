@@ -99,6 +99,7 @@ struct Goal {
   Eigen::Vector3d approach;  // the tip frame's z axis (the tool's direction)
   Eigen::Matrix3Xd chain;    // joint origins and the tip, 3 x (m + 1)
   double wrist = 0.04;       // the largest radius of the last two links
+  double wrist_width = 0.1;  // what a gap must let through: 2 wrist + the longest short link before the last
   double radial() const { return point.head<2>().norm(); }
   double bearing() const { return std::atan2(point.y(), point.x()); }
 };
@@ -203,13 +204,13 @@ bool cage(Rng& rng, const Goal& g, Checker& c, Draft& d) {
   if (g.radial() < 0.35 || g.radial() > 0.8 || g.point.z() < 0.15 || g.point.z() > 0.8) return false;
   d.frame.yaw = g.bearing() + uni(rng, -kPi / 4, kPi / 4);
   d.frame.origin = g.point;
-  const double side = uni(rng, 0.36, 0.52), height = uni(rng, 0.3, 0.45), bar = uni(rng, 0.008, 0.015);
+  const double side = uni(rng, 0.4, 0.6), height = uni(rng, 0.3, 0.45), bar = uni(rng, 0.008, 0.015);
   const Eigen::Vector2d centre(uni(rng, -0.04, 0.04), uni(rng, -0.04, 0.04));
   double bottom = -uni(rng, 0.35, 0.6) * height;
   bottom = std::max(bottom, -g.point.z());  // on the ground at the lowest
   if (-bottom < g.wrist + 0.05 || bottom + height < g.wrist + 0.05) return false;
-  // Bars per side: every gap at least the wrist's diameter plus 5 cm.
-  const double min_gap = 2 * g.wrist + 0.05;
+  // Bars per side: every gap at least the wrist's width plus 5 cm.
+  const double min_gap = g.wrist_width + 0.05;
   const int most = std::max(1, static_cast<int>(std::floor(side / (min_gap + 2 * bar))));
   const int spans = uni_int(rng, 1, std::min(3, most));
   const double top = bottom + height, s2 = side / 2;
@@ -368,6 +369,10 @@ BenchScene3d generate_bench_scene_3d(const VirtualArms& arms, const ArmCollision
   Checker check(arms, model);
   Goal g;
   g.wrist = std::max(model.link_radius(m - 1), m > 1 ? model.link_radius(m - 2) : 0.0);
+  double offset = 0.0;  // the wrist's links before the last, up to the first long one (the Panda's 6, the UR5's 4, 5)
+  for (int k = m - 2; k >= 0 && chain.segment_length(k) < 0.15; --k)
+    offset = std::max(offset, chain.segment_length(k));
+  g.wrist_width = 2 * g.wrist + offset;
   Eigen::VectorXd start(m), qg(m);
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     // The start: the ready pose jittered, clear of itself and of the ground.

@@ -100,7 +100,8 @@ TEST(BenchScenesCommand, ThreeDimensionalOptionsAreChecked) {
        "--families", "wall"});
   EXPECT_EQ(planar.exit_code, 2);
   EXPECT_NE(planar.err.find("--families"), std::string::npos) << planar.err;
-  const test::CliRun missing = test::run_varm({"bench-scenes", dir + "/new", "--arm", "ur5", "--urdf", dir + "/no.urdf"});
+  const test::CliRun missing =
+      test::run_varm({"bench-scenes", dir + "/new", "--arm", "ur5", "--urdf", dir + "/no.urdf"});
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("--urdf"), std::string::npos) << missing.err;
   EXPECT_FALSE(test::file_exists(dir + "/new"));

@@ -94,7 +94,8 @@ TEST(BenchScenesIo, ThreeDimensionalSceneReadsBackAsTheSameScene) {
       const size_t at = text.find('[', text.find("# goal configuration"));
       const YAML::Node q = YAML::Load(text.substr(at, text.find('\n', at) - at));
       ASSERT_EQ(q.size(), static_cast<size_t>(s.goal_configuration.size()));
-      for (size_t k = 0; k < q.size(); ++k) EXPECT_EQ(q[k].as<double>(), s.goal_configuration[static_cast<Eigen::Index>(k)]);
+      for (size_t k = 0; k < q.size(); ++k)
+        EXPECT_EQ(q[k].as<double>(), s.goal_configuration[static_cast<Eigen::Index>(k)]);
     }
 }
 

@@ -108,6 +108,9 @@ TEST(BenchScenes3d, EachFamilysFixtureSurroundsTheGoal) {
   for (const char* arm : {"panda", "ur5"}) {
     const io::BenchArm& a = loaded_bench_arm(arm);
     const double wrist = a.model.link_radius(a.arms.dof() - 1);
+    // The wrist's width: its capsules' diameter and its longest link before the last (the Panda's 6: 0.088 m,
+    // the UR5's 4: 0.0946 m).
+    const double wrist_width = 2 * wrist + (std::string(arm) == "panda" ? 0.088 : 0.09465);
     for (int i = 0; i < 2; ++i) {
       SCOPED_TRACE(std::string(arm) + " " + std::to_string(i));
       const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
@@ -149,9 +152,10 @@ TEST(BenchScenes3d, EachFamilysFixtureSurroundsTheGoal) {
         EXPECT_GT(near, 0.2);
         KinematicsData kin(a.arms);
         compute_positions(a.arms, s.start, kin);
-        for (Eigen::Index k = 0; k < kin.joint_positions.cols(); ++k) EXPECT_LT(n.dot(kin.joint_positions.col(k)), near);
+        for (Eigen::Index k = 0; k < kin.joint_positions.cols(); ++k)
+          EXPECT_LT(n.dot(kin.joint_positions.col(k)), near);
       }
-      {  // cage: bars around the goal, every two vertical bars a wrist and more apart
+      {  // cage: bars around the goal, every two vertical bars a wrist's width and more apart
         const BenchScene3d s = scene3d(arm, SceneFamily3d::Cage, i, 2);
         EXPECT_GE(s.obstacles.size(), 1u + 12u);
         Eigen::AlignedBox3d bars;
@@ -170,7 +174,7 @@ TEST(BenchScenes3d, EachFamilysFixtureSurroundsTheGoal) {
           for (size_t q = p + 1; q < posts.size(); ++q)
             EXPECT_GT((posts[p]->center() - posts[q]->center()).head<2>().norm() - posts[p]->radius() -
                           posts[q]->radius(),
-                      2 * wrist + 0.04);
+                      wrist_width + 0.04);
       }
       {  // tabletop: the goal just above the table, among 4-8 items standing on it
         const BenchScene3d s = scene3d(arm, SceneFamily3d::Tabletop, i, 2);
