@@ -5,8 +5,10 @@
 //              spheres on it; the goal among them, just above the table
 //   bookshelf  side walls, 3-4 boards (2-3 compartments) and a back; the goal
 //              inside a compartment, reached through its open front
-//   cage       vertical bars (cylinders) and top and bottom frames (capsules)
-//              around the goal; every gap wider than the wrist
+//   cage       vertical bars (cylinders), top and bottom frames and bars across
+//              the top (capsules) around the goal; every gap 5 cm wider than
+//              the wrist (its capsules' diameter plus its longest link before
+//              the last, the Panda's 6 or the UR5's 4)
 //   box        an open-top box of 5 thin walls; the goal inside near the bottom
 //   window     a wall of 4 boxes around one rectangular window; the goal behind it
 // Each scene is built around a goal configuration q_g drawn within the joint
@@ -55,7 +57,8 @@ struct BenchScene3d {
   double start_clearance = 0.0;                    ///< arm_clearance_3d at start (> 0.02 m)
   double goal_clearance = 0.0;                     ///< ... at goal_configuration (> 0.02 m)
   /// The fixture's frame: x horizontal (into the shelf, through the window,
-  /// away from the base), z up; its origin depends on the family.
+  /// away from the base), z up; its origin at the goal (bookshelf, cage, box)
+  /// or at the base (tabletop, window: x is then the distance from the base).
   Eigen::Isometry3d fixture = Eigen::Isometry3d::Identity();
   /// In the fixture's frame, the free region the goal was placed in: the space
   /// over the table, the compartment, the cage's or box's inside, the space
