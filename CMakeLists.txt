@@ -35,6 +35,17 @@ function(varm_compile_setup target)
   endif()
 endfunction()
 
+# lld when installed (scripts/go installs it with clang): measured on the ASan
+# CLI, 0.27 CPU-s against 1.29 with ld.bfd; g++ and clang both take -fuse-ld=lld.
+option(VARM_LLD "Link with lld when it is installed" ON)
+if(VARM_LLD AND CMAKE_VERSION VERSION_GREATER_EQUAL 3.18)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX -fuse-ld=lld VARM_HAS_LLD)
+  if(VARM_HAS_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(VARM_WERROR)
   add_compile_options(-Werror)
