@@ -104,7 +104,13 @@ TEST(PlannerRandom, EveryRunEndsWithinItsBoundsAndReachedMeansTheWholePathIsFree
   // The arm types of scenarios/ and their planner options, with fewer steps
   // allowed so that hundreds of scenes stay quick.
   const char* kArms[] = {"fig6a", "self_collision", "wall_gap", "concave", "arm10"};
+#ifdef VARM_SANITIZE
+  // Under ASan + UBSan the first 20 scenes of each arm (same seeds): the
+  // planner's memory paths are the same per scene; Release runs all 60.
+  const int kScenesPerArm = 20;
+#else
   const int kScenesPerArm = 60;
+#endif
   std::map<PlanStatus, int> seen;
   int runs = 0;
   for (const char* name : kArms) {

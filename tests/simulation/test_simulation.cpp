@@ -44,7 +44,12 @@ TEST(Simulation, FreeMotionConservesEnergy) {
     const double scale = std::abs(e0) + kinetic_energy(chain, energy_data, q, qd);
     double worst = 0;
     const double h = 0.0005;
-    for (int s = 0; s < 20000; ++s) {
+#ifdef VARM_SANITIZE
+    const int steps = 5000;  // 2.5 s under ASan + UBSan: the same RK4 step; Release integrates 10 s
+#else
+    const int steps = 20000;
+#endif
+    for (int s = 0; s < steps; ++s) {
       ASSERT_TRUE(rk4_step(chain, dyn, rk4, tau, gravity, h, q, qd));
       if (s % 100 == 99)
         worst = std::max(worst, std::abs(total_energy(chain, energy_data, q, qd, gravity) - e0));
