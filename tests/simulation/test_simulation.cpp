@@ -252,7 +252,15 @@ TEST(SimulationAccuracy, ReachedRunsAreConfirmedByAFinerIntegration) {
   std::mt19937 rng(1212);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int reached = 0, refused = 0;
-  for (int trial = 0; trial < 30; ++trial) {
+#ifdef VARM_SANITIZE
+  // Under ASan + UBSan (the slowest test there: minutes, against seconds in
+  // Release) the seeded trials stop once the counts checked below are met: a
+  // prefix of the same runs, each checked as in Release.
+  const auto enough = [&] { return reached >= 5 && refused >= 1; };
+#else
+  const auto enough = [] { return false; };
+#endif
+  for (int trial = 0; trial < 30 && !enough(); ++trial) {
     const int m = 3 + trial % 4;
     std::vector<PlanarLink> links;
     double reach = 0;
