@@ -44,7 +44,12 @@ TEST(Simulation, FreeMotionConservesEnergy) {
     const double scale = std::abs(e0) + kinetic_energy(chain, energy_data, q, qd);
     double worst = 0;
     const double h = 0.0005;
-    for (int s = 0; s < 20000; ++s) {
+#ifdef VARM_SANITIZE
+    const int steps = 5000;  // 2.5 s under ASan + UBSan: the same RK4 step; Release integrates 10 s
+#else
+    const int steps = 20000;
+#endif
+    for (int s = 0; s < steps; ++s) {
       ASSERT_TRUE(rk4_step(chain, dyn, rk4, tau, gravity, h, q, qd));
       if (s % 100 == 99)
         worst = std::max(worst, std::abs(total_energy(chain, energy_data, q, qd, gravity) - e0));
@@ -247,7 +252,15 @@ TEST(SimulationAccuracy, ReachedRunsAreConfirmedByAFinerIntegration) {
   std::mt19937 rng(1212);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int reached = 0, refused = 0;
-  for (int trial = 0; trial < 30; ++trial) {
+#ifdef VARM_SANITIZE
+  // Under ASan + UBSan (the slowest test there: minutes, against seconds in
+  // Release) the seeded trials stop once the counts checked below are met: a
+  // prefix of the same runs, each checked as in Release.
+  const auto enough = [&] { return reached >= 5 && refused >= 1; };
+#else
+  const auto enough = [] { return false; };
+#endif
+  for (int trial = 0; trial < 30 && !enough(); ++trial) {
     const int m = 3 + trial % 4;
     std::vector<PlanarLink> links;
     double reach = 0;
