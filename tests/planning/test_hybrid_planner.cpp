@@ -71,7 +71,9 @@ TEST(HybridPlanner, SolvesTheSceneWhereTheLocalPlannerDeadlocks) {
   const test::PlanningScene s = test::deadlock_scene();
   ASSERT_EQ(plan(s.arms, s.obstacles, s.start, s.goal).status, PlanStatus::Deadlock);
   HybridOptions o;
-  o.time_limit = 5.0;
+  // Seeded counts, not time, end the phases; the limit only bounds a loaded
+  // machine (under ASan on 2 busy cores this run once took more than 5 s).
+  o.time_limit = 60.0;
   const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
   EXPECT_EQ(r.status, HybridStatus::ReachedGlobal);
   EXPECT_TRUE(r.used_global);
@@ -87,7 +89,7 @@ TEST(HybridPlanner, GlobalAloneReachesToo) {
   const test::PlanningScene s = test::deadlock_scene();
   HybridOptions o;
   o.local_first = false;
-  o.time_limit = 5.0;
+  o.time_limit = 60.0;  // as above: a bound for a loaded machine
   const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
   EXPECT_EQ(r.status, HybridStatus::ReachedGlobal);
   EXPECT_EQ(r.phases.front().name, "goal_configurations");

@@ -219,7 +219,7 @@ TEST(SpatialPlanner, HybridGoesAroundAWallTheLocalPlannerCannot) {
   const Eigen::Vector3d goal(0.6, 0.0, 0.1);
   EXPECT_FALSE(plan(s.arms, s.world, ready(), goal).reached);
   HybridOptions h;
-  h.time_limit = 10.0;
+  h.time_limit = 60.0;  // seeded counts end the phases; this only bounds a loaded machine
   const HybridResult r = plan_hybrid(s.arms, s.world, ready(), goal, h);
   ASSERT_TRUE(r.plan.reached) << to_string(r.status);
   EXPECT_EQ(r.status, HybridStatus::ReachedGlobal);
