@@ -46,6 +46,15 @@ const std::string kBench3d = std::string(VARM_SOURCE_DIR) + "/scenarios/bench3d"
 TEST(BenchScenesCommand, CommittedThreeDimensionalScenesAreWhatTheCommandWrites) {
   // The commands of the files' headers, run in a folder laid out as the
   // repository (robots/ beside scenarios/), so that every byte can match.
+#ifdef VARM_SANITIZE
+  // The files are the Release (g++ -O2) build's. The generator keeps or
+  // rejects draws by clearances whose last bits depend on the compiler and
+  // optimisation (Eigen's reductions), and one flip changes every later draw:
+  // the clang -O1 sanitizer build writes another cage scene. The files'
+  // properties are checked in every build (test_bench_scenes_3d.cpp and
+  // EveryCommittedThreeDimensionalSceneLoads); their bytes in Release only.
+  GTEST_SKIP() << "byte-equality of the generated scenes holds for the Release build only";
+#endif
   namespace fs = std::filesystem;
   const std::string root = test::temp_dir();
   fs::create_directory_symlink(std::string(VARM_SOURCE_DIR) + "/robots", root + "/robots");
