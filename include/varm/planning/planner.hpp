@@ -141,7 +141,8 @@ struct StepResult {
 /// neighbours, alpha_i, dX_i* (eq. 18-19) and its weights (eq. 20-21).
 /// Independent across points. Allocates nothing. In 3D the searched area is
 /// a ball and the directions are 3D unit vectors; the equations are the same.
-/// The goal's z is not used in a planar world.
+/// The goal's z is not used in a planar world. Spatial: the primitives in
+/// ws.world must be placed at `now` (place_primitives; planner_step does it).
 void plan_point_motion(const VirtualArms& arms, const World& world, const Eigen::Vector3d& goal,
                        const PlannerOptions& options, PlannerWorkspace& ws, int i);
 void plan_point_motion(const VirtualArms& arms, const Obstacles& obstacles,
