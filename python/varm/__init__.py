@@ -1,0 +1,66 @@
+"""varm: trajectories for redundant manipulators with virtual arms.
+
+The functions solve, plan and simulate mirror the command line: they take the
+content of a request or scenario file (a dict, or the file's path) and return
+the content of the command's JSON output as a dict, with lists of numbers as
+numpy arrays. Bad input raises varm.InputError with the command line's
+message. The classes (Chain, VirtualArms, Kinematics, Solver, Planner, ...)
+are there for stepping the algorithms yourself.
+"""
+import json as _json
+import os as _os
+
+import numpy as _np
+
+from ._varm import *  # noqa: F401,F403
+from ._varm import InputError, __version__  # noqa: F401
+from . import _varm
+
+__all__ = [n for n in dir(_varm) if not n.startswith("_")] + ["solve", "plan", "simulate"]
+
+
+def _document(source):
+    """(text, source name) of a dict, or (None, path) of a path."""
+    if isinstance(source, dict):
+        # JSON is YAML: the C++ reader parses it with the file's checks.
+        return _json.dumps(source, allow_nan=True), ""
+    if isinstance(source, (str, _os.PathLike)):
+        return None, _os.fspath(source)
+    raise TypeError("expected a dict or a path, found " + type(source).__name__)
+
+
+def _is_number(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _arrays(value):
+    """JSON content with its lists of numbers (and of equal-length number lists) as float64 arrays.
+    A null among numbers (JSON's non-finite number) becomes nan."""
+    if isinstance(value, dict):
+        return {k: _arrays(v) for k, v in value.items()}
+    if isinstance(value, list) and value:
+        if all(_is_number(v) or v is None for v in value) and any(_is_number(v) for v in value):
+            return _np.array([_np.nan if v is None else v for v in value], dtype=_np.float64)
+        items = [_arrays(v) for v in value]
+        if all(isinstance(v, _np.ndarray) and v.ndim == 1 for v in items) and len({v.shape for v in items}) == 1:
+            return _np.stack(items)
+        return items
+    return value
+
+
+def solve(request):
+    """One step of the virtual-arm inverse kinematics, as `varm solve REQUEST`."""
+    text, name = _document(request)
+    return _arrays(_json.loads(_varm._solve_json(text, name)))
+
+
+def plan(scenario, planner="hybrid", global_planner="rrt_connect", time_limit=5.0, seed=1):
+    """The obstacle-avoidance planner, as `varm plan SCENARIO --planner ... --json -`."""
+    text, name = _document(scenario)
+    return _arrays(_json.loads(_varm._plan_json(text, name, planner, global_planner, float(time_limit), int(seed))))
+
+
+def simulate(scenario):
+    """The PD-controlled dynamic simulation, as `varm simulate SCENARIO --json -`."""
+    text, name = _document(scenario)
+    return _arrays(_json.loads(_varm._simulate_json(text, name)))
