@@ -13,6 +13,11 @@ option(VARM_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(VARM_WERROR "Treat warnings as errors" OFF)
 option(VARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VARM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang++)" OFF)
+option(VARM_PYTHON "Build the Python module (python/, pybind11)" OFF)
+if(VARM_PYTHON)
+  # The static libraries end up in a shared module.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 # Parsing gtest and Eigen is a third to a half of compiling a test file; the
 # core (Eigen) and the tests precompile them. Measured: a precompiled header did
 # not pay for varm_io (json, yaml-cpp) or the CLI (CLI11), so they have none.
@@ -138,6 +143,9 @@ if(VARM_BUILD_TESTS)
 endif()
 if(VARM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(VARM_PYTHON)
+  add_subdirectory(python)
 endif()
 if(VARM_BUILD_FUZZERS)
   add_subdirectory(fuzz)

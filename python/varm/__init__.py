@@ -16,7 +16,7 @@ from ._varm import *  # noqa: F401,F403
 from ._varm import InputError, __version__  # noqa: F401
 from . import _varm
 
-__all__ = [n for n in dir(_varm) if not n.startswith("_")] + ["solve", "plan", "simulate"]
+__all__ = [n for n in dir(_varm) if not n.startswith("_")] + ["load_scenario", "load_solve_request", "solve", "plan", "simulate"]
 
 
 def _document(source):
@@ -46,6 +46,18 @@ def _arrays(value):
             return _np.stack(items)
         return items
     return value
+
+
+def load_scenario(source):
+    """A scenario (a dict, or a file's path), read and validated as the command line reads it."""
+    text, name = _document(source)
+    return _varm._load_scenario(text, name)
+
+
+def load_solve_request(source):
+    """A `varm solve` request (a dict, or a file's path), read and validated."""
+    text, name = _document(source)
+    return _varm._load_solve_request(text, name)
 
 
 def solve(request):

@@ -1,0 +1,82 @@
+// Scenario and request files, and the command line's JSON results.
+
+#include "bindings.hpp"
+#include "varm/io/obstacles_io.hpp"
+#include "varm/io/planner_io.hpp"
+#include "varm/io/simulation_io.hpp"
+#include "varm/io/solve_request.hpp"
+
+namespace varm::python {
+
+namespace {
+
+/// The document of a path (text None) or of the text of a dict (source "").
+io::Field document(const std::optional<std::string>& text, const std::string& source) {
+  return text ? io::parse_document(*text, "the dict") : io::load_document(source);
+}
+
+std::shared_ptr<io::Scenario> scenario_in(const std::optional<std::string>& text, const std::string& source) {
+  return std::make_shared<io::Scenario>(io::read_scenario(document(text, source), source));
+}
+
+}  // namespace
+
+void bind_io(py::module_& m) {
+  py::class_<io::Scenario, std::shared_ptr<io::Scenario>>(m, "Scenario", "A scenario file, read and validated")
+      .def_readonly("name", &io::Scenario::name)
+      .def_property_readonly("arms",
+                             [](const std::shared_ptr<io::Scenario>& s) {
+                               return std::shared_ptr<VirtualArms>(s, &s->arms);
+                             })
+      .def_readonly("start", &io::Scenario::start)
+      .def_readonly("goal", &io::Scenario::goal_point)
+      .def_property_readonly("spatial", &io::Scenario::spatial)
+      .def_readonly("warnings", &io::Scenario::warnings)
+      .def_property_readonly("obstacles",
+                             [](const io::Scenario& s) {
+                               return std::make_shared<Obstacles>(s.spatial() ? Obstacles()
+                                                                              : io::read_obstacles(s.obstacles));
+                             })
+      .def("planner_options", [](const io::Scenario& s) { return io::read_planner_options(s.planner); })
+      .def(
+          "world",
+          [](const io::Scenario& s) {
+            if (s.spatial())
+              return PyWorld::spatial(std::make_shared<const io::SpatialScene>(io::read_spatial_scene(s)));
+            const PlannerOptions o = io::read_planner_options(s.planner);
+            return PyWorld::planar(std::make_shared<const Obstacles>(io::read_obstacles(s.obstacles)), o.link_radius,
+                                   o.self_collision);
+          },
+          "The planar world of planner: and obstacles:, or the spatial arm's collision model and 3D obstacles")
+      .def("simulation", [](const io::Scenario& s) { return std::make_shared<Simulation>(io::read_simulation(s)); });
+
+  py::class_<io::SolveRequest, std::shared_ptr<io::SolveRequest>>(m, "SolveRequest")
+      .def_property_readonly("arms",
+                             [](const std::shared_ptr<io::SolveRequest>& r) {
+                               return std::shared_ptr<VirtualArms>(r, &r->arms);
+                             })
+      .def_readonly("q", &io::SolveRequest::q)
+      .def_readonly("dx", &io::SolveRequest::dx)
+      .def_readonly("weights", &io::SolveRequest::weights)
+      .def_readonly("u", &io::SolveRequest::u)
+      .def_readonly("solver", &io::SolveRequest::solver)
+      .def_readonly("force", &io::SolveRequest::force);
+
+  m.def("_load_scenario", &scenario_in, py::arg("text"), py::arg("source"));
+  m.def(
+      "_load_solve_request",
+      [](const std::optional<std::string>& text, const std::string& source) {
+        return std::make_shared<io::SolveRequest>(io::read_solve_request(document(text, source), source));
+      },
+      py::arg("text"), py::arg("source"));
+  m.def(
+      "_solve_json",
+      [](const std::optional<std::string>& text, const std::string& source) {
+        const io::SolveRequest r = io::read_solve_request(document(text, source), source);
+        py::gil_scoped_release release;
+        return io::run_solve(r);
+      },
+      py::arg("text"), py::arg("source"));
+}
+
+}  // namespace varm::python

@@ -1,0 +1,319 @@
+// Obstacles, worlds and the planners: Steps 1-5 (eq. 18-21), the null-space
+// baseline, the hybrid and OMPL alone.
+
+#include <array>
+
+#include "bindings.hpp"
+#include "varm/error.hpp"
+#include "varm/planning/global_planner.hpp"
+#include "varm/planning/hybrid_planner.hpp"
+#include "varm/planning/null_space_planner.hpp"
+#include "varm/planning/planner.hpp"
+
+namespace varm::python {
+
+std::shared_ptr<PyWorld> PyWorld::planar(std::shared_ptr<const Obstacles> obstacles, double link_radius,
+                                         bool self_collision) {
+  auto w = std::make_shared<PyWorld>();
+  w->obstacles = std::move(obstacles);
+  w->world.emplace(*w->obstacles, CollisionOptions{link_radius, self_collision});
+  return w;
+}
+
+std::shared_ptr<PyWorld> PyWorld::spatial(std::shared_ptr<const io::SpatialScene> scene) {
+  auto w = std::make_shared<PyWorld>();
+  w->scene = std::move(scene);
+  w->world.emplace(w->scene->model, w->scene->shapes);
+  return w;
+}
+
+namespace {
+
+Points2d points_in(const InArray& a, const char* name) {
+  if (a.ndim() != 2 || a.shape(1) != 2) throw InputError(name, "a (k x 2) array of vertices", "another shape");
+  Points2d p(static_cast<size_t>(a.shape(0)));
+  auto r = a.unchecked<2>();
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) p[static_cast<size_t>(i)] = {r(i, 0), r(i, 1)};
+  return p;
+}
+
+struct PyPlanner {
+  PyPlanner(std::shared_ptr<VirtualArms> a, std::shared_ptr<PyWorld> w, const Eigen::Vector3d& g,
+            const PlannerOptions& o)
+      : arms(std::move(a)), world(std::move(w)), goal(g), options(o), ws(*arms, *world->world, options) {}
+  std::shared_ptr<VirtualArms> arms;
+  std::shared_ptr<PyWorld> world;
+  Eigen::Vector3d goal;
+  PlannerOptions options;
+  PlannerWorkspace ws;
+};
+
+constexpr std::array<const char*, 20> kPlannerKeys = {
+    "search_radius", "k_o",   "k_g",           "k_i",          "weight_unit",    "step",           "max_point_step",
+    "goal_tolerance", "margin", "max_steps",    "max_reweights", "max_halvings",  "deadlock_steps", "deadlock_progress",
+    "self_collision", "link_radius", "check_resolution", "max_joint_step", "time_limit", "solver"};
+
+GlobalAlgorithm algorithm_in(const py::object& a) {
+  if (py::isinstance<GlobalAlgorithm>(a)) return a.cast<GlobalAlgorithm>();
+  return parse_global_algorithm(py::str(a), "algorithm");
+}
+
+HybridResult run_hybrid(const VirtualArms& arms, const PyWorld& world, const InArray& start, const InArray& goal,
+                        const PlannerOptions& options, const py::object& algorithm, double time_limit, unsigned seed,
+                        bool local_first) {
+  HybridOptions h;
+  h.local = options;
+  h.global.algorithm = algorithm_in(algorithm);
+  h.time_limit = time_limit;
+  h.seed = seed;
+  h.local_first = local_first;
+  const Eigen::VectorXd q0 = vector_in(start, arms.dof(), "start");
+  const Eigen::Vector3d g = goal_in(goal);
+  py::gil_scoped_release release;
+  return plan_hybrid(arms, *world.world, q0, g, h);
+}
+
+}  // namespace
+
+void bind_planning(py::module_& m) {
+  py::enum_<ObstacleKind>(m, "ObstacleKind")
+      .value("Circle", ObstacleKind::Circle)
+      .value("Polygon", ObstacleKind::Polygon)
+      .value("Segment", ObstacleKind::Segment)
+      .value("Polyline", ObstacleKind::Polyline);
+  py::class_<Obstacle>(m, "Obstacle", "A planar obstacle: circle, polygon, segment or polyline")
+      .def_static("circle", &Obstacle::circle, py::arg("center"), py::arg("radius"))
+      .def_static(
+          "polygon", [](const InArray& v) { return Obstacle::polygon(points_in(v, "vertices")); }, py::arg("vertices"))
+      .def_static("segment", &Obstacle::segment, py::arg("a"), py::arg("b"))
+      .def_static(
+          "polyline", [](const InArray& v) { return Obstacle::polyline(points_in(v, "vertices")); },
+          py::arg("vertices"))
+      .def_property_readonly("kind", [](const Obstacle& o) { return o.kind; })
+      .def_property_readonly("points",
+                             [](const Obstacle& o) {
+                               Eigen::MatrixX2d p(static_cast<Eigen::Index>(o.points.size()), 2);
+                               for (size_t i = 0; i < o.points.size(); ++i)
+                                 p.row(static_cast<Eigen::Index>(i)) = o.points[i].transpose();
+                               return p;
+                             })
+      .def_property_readonly("radius", [](const Obstacle& o) { return o.radius; });
+  py::class_<Obstacles, std::shared_ptr<Obstacles>>(m, "Obstacles",
+                                                    "Immutable, validated planar obstacles (InputError naming obstacles[i])")
+      .def(py::init([](std::vector<Obstacle> o) { return std::make_shared<Obstacles>(std::move(o)); }),
+           py::arg("obstacles") = std::vector<Obstacle>{})
+      .def("__len__", &Obstacles::size)
+      .def("__getitem__", [](const Obstacles& o, int i) {
+        if (i < 0) i += o.size();
+        if (i < 0 || i >= o.size()) throw py::index_error("obstacle index out of range");
+        return o[i];
+      });
+
+  using Check = PathCheckResult3d;
+  py::class_<Check>(m, "PathCheck", "The whole-path check: conservative advancement along straight joint-space pieces")
+      .def_readonly("collision_free", &Check::collision_free)
+      .def_readonly("min_clearance", &Check::min_clearance)
+      .def_readonly("first_bad_piece", &Check::first_bad_piece)
+      .def_readonly("checks", &Check::checks)
+      .def_readonly("timed_out", &Check::timed_out)
+      .def_property_readonly("nearest", [](const Check& c) { return describe_nearest(c); })
+      .def_readonly("nearest_at", &Check::nearest_at);
+
+  py::class_<PyWorld, std::shared_ptr<PyWorld>>(
+      m, "World", "What the planners plan among: planar obstacles, or a spatial arm's collision model among 3D shapes")
+      .def_static(
+          "planar",
+          [](std::shared_ptr<Obstacles> o, double link_radius, bool self_collision) {
+            require_non_negative(link_radius, "planner", "link_radius");
+            return PyWorld::planar(std::move(o), link_radius, self_collision);
+          },
+          py::arg("obstacles"), py::arg("link_radius") = 0.0, py::arg("self_collision") = true)
+      .def_property_readonly("spatial", [](const PyWorld& w) { return w.world->spatial(); })
+      .def_property_readonly("dim", [](const PyWorld& w) { return w.world->dim(); })
+      .def(
+          "clearance",
+          [](const PyWorld& w, const VirtualArms& arms, const InArray& q) {
+            w.world->require_arm(arms);
+            KinematicsData kin(arms);
+            WorldData data(*w.world);
+            return configuration_clearance(arms, *w.world, vector_in(q, arms.dof(), "q"), kin, data);
+          },
+          py::arg("arms"), py::arg("q"))
+      .def(
+          "check_path",
+          [](const PyWorld& w, const VirtualArms& arms, const InArray& path, double resolution) {
+            w.world->require_arm(arms);
+            require_positive(resolution, "planner", "check_resolution");
+            const std::vector<Eigen::VectorXd> p = path_in(path, arms.dof(), "path");
+            PathCheckOptions o;
+            o.resolution = resolution;
+            py::gil_scoped_release release;
+            return check_path(arms, *w.world, p, o);
+          },
+          py::arg("arms"), py::arg("path"), py::arg("resolution") = 0.002);
+
+  py::class_<PlannerOptions>(m, "PlannerOptions", "The scenario's planner: keys, same names and defaults")
+      .def(py::init([](const py::kwargs& kw) {
+        py::object o = py::cast(PlannerOptions{});
+        for (const auto& item : kw) {
+          const std::string key = py::str(item.first);
+          bool known = false;
+          for (const char* k : kPlannerKeys) known = known || key == k;
+          if (!known) {
+            std::vector<std::string> keys(kPlannerKeys.begin(), kPlannerKeys.end());
+            throw InputError("planner." + key, "a planner option", "'" + key + "'" + did_you_mean(key, keys));
+          }
+          o.attr(item.first) = item.second;
+        }
+        return o.cast<PlannerOptions>();
+      }))
+      .def_readwrite("search_radius", &PlannerOptions::search_radius)
+      .def_readwrite("k_o", &PlannerOptions::k_o)
+      .def_readwrite("k_g", &PlannerOptions::k_g)
+      .def_readwrite("k_i", &PlannerOptions::k_i)
+      .def_readwrite("weight_unit", &PlannerOptions::weight_unit)
+      .def_readwrite("step", &PlannerOptions::step)
+      .def_readwrite("max_point_step", &PlannerOptions::max_point_step)
+      .def_readwrite("goal_tolerance", &PlannerOptions::goal_tolerance)
+      .def_readwrite("margin", &PlannerOptions::margin)
+      .def_readwrite("max_steps", &PlannerOptions::max_steps)
+      .def_readwrite("max_reweights", &PlannerOptions::max_reweights)
+      .def_readwrite("max_halvings", &PlannerOptions::max_halvings)
+      .def_readwrite("deadlock_steps", &PlannerOptions::deadlock_steps)
+      .def_readwrite("deadlock_progress", &PlannerOptions::deadlock_progress)
+      .def_readwrite("self_collision", &PlannerOptions::self_collision)
+      .def_readwrite("link_radius", &PlannerOptions::link_radius)
+      .def_readwrite("check_resolution", &PlannerOptions::check_resolution)
+      .def_readwrite("max_joint_step", &PlannerOptions::max_joint_step)
+      .def_readwrite("time_limit", &PlannerOptions::time_limit)
+      .def_readwrite("solver", &PlannerOptions::solver)
+      .def("validate", [](const PlannerOptions& o) { validate(o); });
+
+  py::enum_<StepStatus>(m, "StepStatus")
+      .value("Moved", StepStatus::Moved)
+      .value("AtGoal", StepStatus::AtGoal)
+      .value("Blocked", StepStatus::Blocked)
+      .value("Numerical", StepStatus::Numerical)
+      .value("TimeLimit", StepStatus::TimeLimit);
+  py::class_<StepResult>(m, "StepResult")
+      .def_readonly("status", &StepResult::status)
+      .def_readonly("reweights", &StepResult::reweights)
+      .def_readonly("halvings", &StepResult::halvings)
+      .def_readonly("goal_distance", &StepResult::goal_distance)
+      .def_readonly("clearance", &StepResult::clearance)
+      .def_readonly("rank", &StepResult::rank);
+
+  py::class_<PyPlanner>(m, "Planner", "Steps 1-5 one at a time, with a PlannerWorkspace sized once")
+      .def(py::init([](std::shared_ptr<VirtualArms> arms, std::shared_ptr<PyWorld> world, const InArray& goal,
+                       const PlannerOptions& options) {
+             return std::make_unique<PyPlanner>(std::move(arms), std::move(world), goal_in(goal), options);
+           }),
+           py::arg("arms"), py::arg("world"), py::arg("goal"), py::arg("options") = PlannerOptions{})
+      .def(
+          "step",
+          [](PyPlanner& p, py::handle q) {
+            auto qm = vector_out(q, p.arms->dof(), "q");
+            return planner_step(*p.arms, *p.world->world, p.goal, p.options, p.ws, qm);
+          },
+          py::arg("q"), "One iteration of Steps 1-5 from q, in place (on Moved q holds the new joint values)")
+      .def_property_readonly("dx_star", [](const PyPlanner& p) -> const Eigen::VectorXd& { return p.ws.dx_star; })
+      .def_property_readonly("weights", [](const PyPlanner& p) -> const Eigen::VectorXd& { return p.ws.weights; });
+
+  py::enum_<PlanStatus>(m, "PlanStatus")
+      .value("Reached", PlanStatus::Reached)
+      .value("Deadlock", PlanStatus::Deadlock)
+      .value("Collision", PlanStatus::Collision)
+      .value("StepLimit", PlanStatus::StepLimit)
+      .value("StartInCollision", PlanStatus::StartInCollision)
+      .value("PathInCollision", PlanStatus::PathInCollision)
+      .value("Numerical", PlanStatus::Numerical)
+      .value("TimeLimit", PlanStatus::TimeLimit);
+  py::class_<PlanResult>(m, "PlanResult")
+      .def_readonly("status", &PlanResult::status)
+      .def_readonly("reached", &PlanResult::reached)
+      .def_readonly("steps", &PlanResult::steps)
+      .def_property_readonly("path",
+                             [](const PlanResult& r) {
+                               return path_out(r.path, r.path.empty() ? 0 : r.path.front().size());
+                             })
+      .def_readonly("end_error", &PlanResult::end_error)
+      .def_readonly("min_clearance", &PlanResult::min_clearance)
+      .def_readonly("reweights", &PlanResult::reweights)
+      .def_readonly("halvings", &PlanResult::halvings)
+      .def_readonly("time_ms", &PlanResult::time_ms)
+      .def_readonly("check", &PlanResult::check)
+      .def("__repr__", [](const PlanResult& r) {
+        return "<varm.PlanResult " + to_string(r.status) + ", " + std::to_string(r.steps) + " steps>";
+      });
+
+  py::enum_<HybridStatus>(m, "HybridStatus")
+      .value("ReachedLocal", HybridStatus::ReachedLocal)
+      .value("ReachedGlobal", HybridStatus::ReachedGlobal)
+      .value("StartInCollision", HybridStatus::StartInCollision)
+      .value("NoGoalConfiguration", HybridStatus::NoGoalConfiguration)
+      .value("GlobalFailed", HybridStatus::GlobalFailed)
+      .value("PathInCollision", HybridStatus::PathInCollision)
+      .value("TimeLimit", HybridStatus::TimeLimit);
+  py::class_<PhaseInfo>(m, "Phase")
+      .def_readonly("name", &PhaseInfo::name)
+      .def_readonly("status", &PhaseInfo::status)
+      .def_readonly("time_ms", &PhaseInfo::time_ms)
+      .def_readonly("waypoints", &PhaseInfo::waypoints);
+  py::class_<HybridResult>(m, "HybridResult")
+      .def_readonly("status", &HybridResult::status)
+      .def_readonly("plan", &HybridResult::plan)
+      .def_readonly("phases", &HybridResult::phases)
+      .def_readonly("goal_configurations", &HybridResult::goal_configurations)
+      .def_readonly("used_global", &HybridResult::used_global)
+      .def_readonly("time_limited", &HybridResult::time_limited);
+  py::enum_<GlobalAlgorithm>(m, "GlobalAlgorithm")
+      .value("RRTConnect", GlobalAlgorithm::RRTConnect)
+      .value("PRM", GlobalAlgorithm::PRM)
+      .value("KPIECE1", GlobalAlgorithm::KPIECE1)
+      .value("BiTRRT", GlobalAlgorithm::BiTRRT)
+      .value("RRT", GlobalAlgorithm::RRT);
+
+  m.def(
+      "plan_local",
+      [](const VirtualArms& arms, const PyWorld& world, const InArray& start, const InArray& goal,
+         const PlannerOptions& options) {
+        const Eigen::VectorXd q0 = vector_in(start, arms.dof(), "start");
+        const Eigen::Vector3d g = goal_in(goal);
+        py::gil_scoped_release release;
+        return plan(arms, *world.world, q0, g, options);
+      },
+      py::arg("arms"), py::arg("world"), py::arg("start"), py::arg("goal"), py::arg("options") = PlannerOptions{},
+      "Steps 1-5 until the goal or a stop, then the final path check");
+  m.def(
+      "plan_null_space",
+      [](const VirtualArms& arms, const PyWorld& world, const InArray& start, const InArray& goal,
+         const PlannerOptions& options) {
+        const Eigen::VectorXd q0 = vector_in(start, arms.dof(), "start");
+        const Eigen::Vector3d g = goal_in(goal);
+        const NullSpaceOptions o = null_space_options(options);
+        py::gil_scoped_release release;
+        return plan_null_space(arms, *world.world, q0, g, o);
+      },
+      py::arg("arms"), py::arg("world"), py::arg("start"), py::arg("goal"), py::arg("options") = PlannerOptions{},
+      "The Maciejewski-Klein baseline with the same limits and tolerances as options");
+  m.def(
+      "plan_hybrid",
+      [](const VirtualArms& arms, const PyWorld& world, const InArray& start, const InArray& goal,
+         const PlannerOptions& options, const py::object& algorithm, double time_limit, unsigned seed) {
+        return run_hybrid(arms, world, start, goal, options, algorithm, time_limit, seed, true);
+      },
+      py::arg("arms"), py::arg("world"), py::arg("start"), py::arg("goal"), py::arg("options") = PlannerOptions{},
+      py::arg("algorithm") = "rrt_connect", py::arg("time_limit") = 5.0, py::arg("seed") = 1u,
+      "Local first, then goal configurations and OMPL on a deadlock, the finish and the shortening");
+  m.def(
+      "plan_global",
+      [](const VirtualArms& arms, const PyWorld& world, const InArray& start, const InArray& goal,
+         const PlannerOptions& options, const py::object& algorithm, double time_limit, unsigned seed) {
+        return run_hybrid(arms, world, start, goal, options, algorithm, time_limit, seed, false);
+      },
+      py::arg("arms"), py::arg("world"), py::arg("start"), py::arg("goal"), py::arg("options") = PlannerOptions{},
+      py::arg("algorithm") = "rrt_connect", py::arg("time_limit") = 5.0, py::arg("seed") = 1u,
+      "OMPL alone toward the same goal configurations");
+}
+
+}  // namespace varm::python

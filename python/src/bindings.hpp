@@ -1,0 +1,66 @@
+#pragma once
+// Shared pieces of the Python module's translation units.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "varm/geometry/obstacles.hpp"
+#include "varm/io/scenario.hpp"
+#include "varm/io/spatial_scene.hpp"
+#include "varm/model/virtual_arms.hpp"
+#include "varm/planning/world.hpp"
+
+namespace varm::python {
+
+namespace py = pybind11;
+
+/// Read-only input arrays: the array itself when it is float64 and contiguous
+/// in that order (no copy), otherwise a converted copy (lists, other dtypes).
+using InArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using InArrayF = py::array_t<double, py::array::f_style | py::array::forcecast>;
+
+/// A 1-D input of n values (n < 0: any), mapped without copy; ValueError naming `name` otherwise.
+Eigen::Map<const Eigen::VectorXd> vector_in(const InArray& a, Eigen::Index n, const char* name);
+/// A writable float64 contiguous 1-D array of n values, mapped; ValueError/TypeError otherwise.
+Eigen::Map<Eigen::VectorXd> vector_out(py::handle h, Eigen::Index n, const char* name);
+/// A 2-D input of rows x cols (either < 0: any), Fortran order (column-major, as Eigen).
+Eigen::Map<const Eigen::MatrixXd> matrix_in(const InArrayF& a, Eigen::Index rows, Eigen::Index cols,
+                                            const char* name);
+
+/// 4 x 4 homogeneous matrix <-> rigid transform (InputError naming `name` when not 4 x 4).
+Eigen::Isometry3d isometry_in(const InArray& a, const char* name);
+Eigen::Matrix4d isometry_out(const Eigen::Isometry3d& t);
+
+/// A path of waypoints as a (waypoints x m) array (a copy), and back.
+py::array_t<double> path_out(const std::vector<Eigen::VectorXd>& path, Eigen::Index m);
+std::vector<Eigen::VectorXd> path_in(const InArray& a, Eigen::Index m, const char* name);
+
+/// What the planners plan among, owning what the World refers to.
+struct PyWorld {
+  std::shared_ptr<const Obstacles> obstacles;
+  std::shared_ptr<const io::SpatialScene> scene;
+  std::optional<World> world;
+  static std::shared_ptr<PyWorld> planar(std::shared_ptr<const Obstacles> obstacles, double link_radius,
+                                         bool self_collision);
+  static std::shared_ptr<PyWorld> spatial(std::shared_ptr<const io::SpatialScene> scene);
+};
+
+/// A goal of 2 (planar) or 3 values as 3D (z = 0).
+Eigen::Vector3d goal_in(const InArray& a);
+
+void bind_model(py::module_& m);
+void bind_kinematics(py::module_& m);
+void bind_planning(py::module_& m);
+void bind_simulation(py::module_& m);
+void bind_io(py::module_& m);
+
+}  // namespace varm::python
