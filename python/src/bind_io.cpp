@@ -2,8 +2,10 @@
 
 #include "bindings.hpp"
 #include "varm/io/obstacles_io.hpp"
+#include "varm/io/plan_run.hpp"
 #include "varm/io/planner_io.hpp"
 #include "varm/io/simulation_io.hpp"
+#include "varm/io/simulate_run.hpp"
 #include "varm/io/solve_request.hpp"
 
 namespace varm::python {
@@ -69,12 +71,46 @@ void bind_io(py::module_& m) {
         return std::make_shared<io::SolveRequest>(io::read_solve_request(document(text, source), source));
       },
       py::arg("text"), py::arg("source"));
+  // The commands' JSON text, and the warnings the command line prints on stderr.
   m.def(
       "_solve_json",
       [](const std::optional<std::string>& text, const std::string& source) {
         const io::SolveRequest r = io::read_solve_request(document(text, source), source);
         py::gil_scoped_release release;
         return io::run_solve(r);
+      },
+      py::arg("text"), py::arg("source"));
+  m.def(
+      "_plan_json",
+      [](const std::optional<std::string>& text, const std::string& source, const std::string& planner,
+         const std::string& global_planner, double time_limit, unsigned seed) {
+        const io::Scenario s = io::read_scenario(document(text, source), source);
+        const io::PlanRunOptions options{planner, global_planner, time_limit, seed};
+        std::string json;
+        std::vector<std::string> warnings = s.warnings;
+        {
+          py::gil_scoped_release release;
+          const io::PlanRun run = io::run_plan(s, options);
+          json = io::plan_run_json(s, run);
+          warnings.insert(warnings.end(), run.warnings.begin(), run.warnings.end());
+        }
+        return py::make_tuple(json, warnings);
+      },
+      py::arg("text"), py::arg("source"), py::arg("planner"), py::arg("global_planner"), py::arg("time_limit"),
+      py::arg("seed"));
+  m.def(
+      "_simulate_json",
+      [](const std::optional<std::string>& text, const std::string& source) {
+        const io::Scenario s = io::read_scenario(document(text, source), source);
+        std::string json;
+        std::vector<std::string> warnings = s.warnings;
+        {
+          py::gil_scoped_release release;
+          const io::SimulateRun run = io::run_simulate(s);
+          json = io::simulate_run_json(s, run);
+          warnings.insert(warnings.end(), run.warnings.begin(), run.warnings.end());
+        }
+        return py::make_tuple(json, warnings);
       },
       py::arg("text"), py::arg("source"));
 }

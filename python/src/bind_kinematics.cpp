@@ -1,5 +1,6 @@
 // Kinematics and the concatenated Jacobian (eq. 1-4), and the solver (eq. 5-16).
 
+#include <ctime>
 #include <cmath>
 
 #include "bindings.hpp"
@@ -36,8 +37,9 @@ void bind_kinematics(py::module_& m) {
       .def(py::init<std::shared_ptr<VirtualArms>>(), py::arg("arms"))
       .def(
           "compute",
-          [](PyKinematics& k, const InArray& q) {
-            compute_kinematics(*k.arms, vector_in(q, k.arms->dof(), "q"), k.data);
+          [](PyKinematics& k, py::handle q) {
+            const InArray a = array_in<py::array::c_style | py::array::forcecast>(q, "q");
+            compute_kinematics(*k.arms, vector_in(a, k.arms->dof(), "q"), k.data);
             k.computed = true;
           },
           py::arg("q"), "All points and the concatenated Jacobian J (eq. 1-3) in one pass")
@@ -126,18 +128,19 @@ void bind_kinematics(py::module_& m) {
       .def_property_readonly("options", &VirtualArmSolver::options)
       .def(
           "solve",
-          [](VirtualArmSolver& s, const InArrayF& J, const InArray& weights, const InArray& dx_desired,
-             const py::object& u, const py::object& dq, const py::object& dx) -> py::object {
-            const auto j = matrix_in(J, s.rows(), s.cols(), "J");
-            const auto w = vector_in(weights, s.rows(), "weights");
+          [](VirtualArmSolver& s, py::handle J, py::handle weights, py::handle dx_desired, py::handle u,
+             py::handle dq, py::handle dx) -> py::object {
+            // py::handle and array_in: arrays that fit are used as they are, with no conversion call.
+            const InArrayF j_array = array_in<py::array::f_style | py::array::forcecast>(J, "J");
+            const InArray w_array = array_in<py::array::c_style | py::array::forcecast>(weights, "weights");
+            const InArray d_array = array_in<py::array::c_style | py::array::forcecast>(dx_desired, "dx_desired");
+            const auto j = matrix_in(j_array, s.rows(), s.cols(), "J");
+            const auto w = vector_in(w_array, s.rows(), "weights");
             check_weights(w);
-            const auto d = vector_in(dx_desired, s.rows(), "dx_desired");
+            const auto d = vector_in(d_array, s.rows(), "dx_desired");
             if (dq.is_none() != dx.is_none()) throw py::value_error("solve: give both dq and dx, or neither");
             InArray u_array;
-            if (!u.is_none()) {
-              u_array = InArray::ensure(u);
-              if (!u_array) throw py::type_error("u: expected numbers");
-            }
+            if (!u.is_none()) u_array = array_in<py::array::c_style | py::array::forcecast>(u, "u");
             if (!dq.is_none()) {  // in place: no allocation
               auto q_out = vector_out(dq, s.cols(), "dq");
               auto x_out = vector_out(dx, s.rows(), "dx");
@@ -157,6 +160,24 @@ void bind_kinematics(py::module_& m) {
           "One step of eq. (11), (12)/(13), (14). With dq and dx (writable float64 arrays) the step is written "
           "into them and an IkResult returned; otherwise a SolveResult holds new arrays")
       .def_property_readonly("ja", [](const VirtualArmSolver& s) { return Eigen::MatrixXd(s.ja()); })
+      // bench/python_overhead.py: the same in-place solve, `iterations` times in a C++ loop; CPU seconds.
+      .def(
+          "_time_solve_loop",
+          [](VirtualArmSolver& s, const InArrayF& J, const InArray& weights, const InArray& dx_desired,
+             py::handle dq, py::handle dx, int iterations) {
+            const auto j = matrix_in(J, s.rows(), s.cols(), "J");
+            const auto w = vector_in(weights, s.rows(), "weights");
+            const auto d = vector_in(dx_desired, s.rows(), "dx_desired");
+            auto q_out = vector_out(dq, s.cols(), "dq");
+            auto x_out = vector_out(dx, s.rows(), "dx");
+            // CPU time of this thread, as Python's time.process_time (the machine may be shared).
+            timespec t0{}, t1{};
+            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+            for (int i = 0; i < iterations; ++i) s.solve(j, w, d, q_out, x_out);
+            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
+            return static_cast<double>(t1.tv_sec - t0.tv_sec) + 1e-9 * static_cast<double>(t1.tv_nsec - t0.tv_nsec);
+          },
+          py::arg("J"), py::arg("weights"), py::arg("dx_desired"), py::arg("dq"), py::arg("dx"), py::arg("iterations"))
       .def_property_readonly("jb", [](const VirtualArmSolver& s) { return Eigen::MatrixXd(s.jb()); });
 }
 

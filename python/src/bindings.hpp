@@ -28,6 +28,18 @@ namespace py = pybind11;
 using InArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using InArrayF = py::array_t<double, py::array::f_style | py::array::forcecast>;
 
+/// `h` as a float64 array in the order of Flags: itself when it already is
+/// one (a quick check, no conversion call), else a converted copy; TypeError
+/// naming `name` when it holds no numbers.
+template <int Flags>
+py::array_t<double, Flags> array_in(py::handle h, const char* name) {
+  using A = py::array_t<double, Flags>;
+  if (A::check_(h)) return py::reinterpret_borrow<A>(h);
+  A a = A::ensure(h);
+  if (!a) throw py::type_error(std::string(name) + ": expected an array of numbers");
+  return a;
+}
+
 /// A 1-D input of n values (n < 0: any), mapped without copy; ValueError naming `name` otherwise.
 Eigen::Map<const Eigen::VectorXd> vector_in(const InArray& a, Eigen::Index n, const char* name);
 /// A writable float64 contiguous 1-D array of n values, mapped; ValueError/TypeError otherwise.

@@ -9,6 +9,7 @@ are there for stepping the algorithms yourself.
 """
 import json as _json
 import os as _os
+import warnings as _warnings
 
 import numpy as _np
 
@@ -16,14 +17,21 @@ from ._varm import *  # noqa: F401,F403
 from ._varm import InputError, __version__  # noqa: F401
 from . import _varm
 
-__all__ = [n for n in dir(_varm) if not n.startswith("_")] + ["load_scenario", "load_solve_request", "solve", "plan", "simulate"]
+__all__ = [n for n in dir(_varm) if not n.startswith("_")] + ["load_scenario", "load_solve_request", "solve", "plan", "simulate", "VarmWarning"]
+
+
+def _plain(value):
+    """numpy values in a dict as JSON: arrays as lists, numpy scalars as numbers."""
+    if isinstance(value, (_np.ndarray, _np.generic)):
+        return value.tolist()
+    raise TypeError("Object of type " + type(value).__name__ + " is not JSON serializable")
 
 
 def _document(source):
     """(text, source name) of a dict, or (None, path) of a path."""
     if isinstance(source, dict):
         # JSON is YAML: the C++ reader parses it with the file's checks.
-        return _json.dumps(source, allow_nan=True), ""
+        return _json.dumps(source, allow_nan=True, default=_plain), ""
     if isinstance(source, (str, _os.PathLike)):
         return None, _os.fspath(source)
     raise TypeError("expected a dict or a path, found " + type(source).__name__)
@@ -66,13 +74,26 @@ def solve(request):
     return _arrays(_json.loads(_varm._solve_json(text, name)))
 
 
+def _result(json_and_warnings):
+    """The JSON as a dict; the warnings the command line prints on stderr as Python warnings."""
+    text, warnings = json_and_warnings
+    for w in warnings:
+        _warnings.warn(w, VarmWarning, stacklevel=3)
+    return _arrays(_json.loads(text))
+
+
+class VarmWarning(UserWarning):
+    """Legal but suspicious input (the command line's "varm: warning: ..." lines)."""
+
+
 def plan(scenario, planner="hybrid", global_planner="rrt_connect", time_limit=5.0, seed=1):
-    """The obstacle-avoidance planner, as `varm plan SCENARIO --planner ... --json -`."""
+    """The obstacle-avoidance planner, as `varm plan SCENARIO --planner P --global-planner G
+    --time-limit T --seed S --json -`: planner is local, global, hybrid or null_space."""
     text, name = _document(scenario)
-    return _arrays(_json.loads(_varm._plan_json(text, name, planner, global_planner, float(time_limit), int(seed))))
+    return _result(_varm._plan_json(text, name, planner, global_planner, float(time_limit), int(seed)))
 
 
 def simulate(scenario):
     """The PD-controlled dynamic simulation, as `varm simulate SCENARIO --json -`."""
     text, name = _document(scenario)
-    return _arrays(_json.loads(_varm._simulate_json(text, name)))
+    return _result(_varm._simulate_json(text, name))
