@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <Eigen/Core>
 
 #include "varm/kinematics/inverse_kinematics.hpp"
@@ -26,7 +28,10 @@ struct SolveRequest {
 /// directory; "-" or "": the working directory).
 SolveRequest read_solve_request(const Field& root, const std::string& source = "");
 
-/// Runs the request and returns the JSON text of DESIGN.md's `varm solve`.
+/// Runs the request and returns the JSON text of DESIGN.md's `varm solve`
+/// (solve_json(request).dump() and a newline).
 std::string run_solve(const SolveRequest& request);
+/// The same result as a JSON object.
+nlohmann::json solve_json(const SolveRequest& request);
 
 }  // namespace varm::io

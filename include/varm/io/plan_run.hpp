@@ -1,0 +1,76 @@
+#pragma once
+// `varm plan` as a library call: the validation and the run of the command in
+// one function, then the writers of its outputs. The CLI and the Python module
+// call the same code, so that their outputs agree byte for byte.
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "varm/geometry/obstacles.hpp"
+#include "varm/io/scenario.hpp"
+#include "varm/io/spatial_scene.hpp"
+#include "varm/planning/hybrid_planner.hpp"
+#include "varm/planning/planner.hpp"
+#include "varm/planning/world.hpp"
+
+namespace varm::io {
+
+/// The choices of PlanRunOptions::planner and ::global_planner.
+inline const std::vector<std::string> kPlanRunPlanners = {"local", "global", "hybrid", "null_space"};
+inline const std::vector<std::string> kPlanRunGlobalPlanners = {"rrt_connect", "prm", "kpiece1", "bitrrt", "rrt"};
+
+/// Throws InputError(option, "one of <valid>", "\"found\"; did you mean ...")
+/// unless `found` is one of `valid`.
+void check_choice(const std::string& option, const std::string& found, const std::vector<std::string>& valid);
+
+/// The command-line options of `varm plan` (same names and defaults).
+struct PlanRunOptions {
+  std::string planner = "hybrid";            ///< --planner: one of kPlanRunPlanners
+  std::string global_planner = "rrt_connect";  ///< --global-planner: one of kPlanRunGlobalPlanners
+  double time_limit = 5.0;                   ///< --time-limit, s, > 0 (beyond 1e9: none)
+  unsigned seed = 1;                         ///< --seed
+};
+
+/// Throws InputError naming "--planner", "--global-planner" or "--time-limit"
+/// for an option out of its range (run_plan calls it first).
+void check_plan_run_options(const PlanRunOptions& options);
+
+/// Everything the outputs of one `varm plan` need.
+struct PlanRun {
+  PlanRunOptions options;
+  PlannerOptions planner;                  ///< `planner:`, time_limit capped by options.time_limit
+  Obstacles obstacles;                     ///< planar arms (empty on spatial ones)
+  std::optional<SpatialScene> scene;       ///< spatial arms
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();  ///< the end-point goal (planar: z = 0)
+  PlanResult result;                       ///< the path (hybrid/global: hybrid->plan)
+  std::optional<HybridResult> hybrid;      ///< when the planner was "hybrid" or "global"
+  std::string summary;                     ///< the stderr line after "varm plan: <name>: "
+  std::vector<std::string> warnings;       ///< the run's own (the scenario's are Scenario::warnings); none today
+  bool reached() const { return result.reached; }
+  /// The world planned in: views of `obstacles` or `scene`, valid while this run lives unmoved.
+  World world() const;
+};
+
+/// Validates and runs, as `varm plan` does: check_plan_run_options; the
+/// `planner:` section; on spatial arms the refusal of planner.link_radius and
+/// planner.self_collision, read_spatial_scene and check_spatial_plan; on
+/// planar arms read_obstacles and check_start_and_goal. Throws InputError
+/// naming the field. The `--svg` refusal on spatial arms is the caller's.
+PlanRun run_plan(const Scenario& scenario, const PlanRunOptions& options = {});
+
+/// The JSON of `varm plan` (plan_output.hpp, hybrid_output.hpp), streamed.
+void write_plan_run_json(std::ostream& out, const Scenario& scenario, const PlanRun& run);
+std::string plan_run_json(const Scenario& scenario, const PlanRun& run);
+/// The CSV of `varm plan --csv`.
+void write_plan_run_csv(std::ostream& out, const Scenario& scenario, const PlanRun& run);
+/// The SVG of `varm plan --svg` (`areas`: --areas). Planar arms only:
+/// InputError naming "--svg" on a spatial one.
+std::string plan_run_svg(const Scenario& scenario, const PlanRun& run, bool areas = false);
+/// The HTML of `varm plan --html`: the canvas animation (planar) or the 3D viewer (spatial).
+std::string plan_run_html(const Scenario& scenario, const PlanRun& run);
+
+}  // namespace varm::io
