@@ -1,18 +1,11 @@
-#include <cmath>
 #include <iostream>
 #include <memory>
-#include <optional>
-
-#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "varm/error.hpp"
-#include "varm/io/obstacles_io.hpp"
-#include "varm/io/scenario_checks.hpp"
 #include "varm/io/output.hpp"
-#include "varm/io/simulation_io.hpp"
-#include "varm/io/spatial_scene.hpp"
-#include "varm/io/viewer3d.hpp"
+#include "varm/io/scenario.hpp"
+#include "varm/io/simulate_run.hpp"
 
 namespace varm::cli {
 
@@ -37,81 +30,16 @@ Command add_simulate_command(CLI::App& app) {
             if (html != io::OutputSet::none && !scenario.spatial())
               throw InputError("--html", "a spatial arm (the 3D viewer; a planar simulation has --svg)",
                                "a planar arm");
-            const Simulation simulation = io::read_simulation(scenario);
-            // Spatial arms: the 3D obstacles and the arm itself, checked at the
-            // start and along the whole motion (not avoided).
-            std::optional<io::SpatialScene> scene;
-            if (scenario.spatial()) {
-              scene = io::read_spatial_scene(scenario);
-              io::check_spatial_start(scenario, *scene);
-              if (!scene->shapes.empty())
-                std::cerr << "varm: warning: obstacles: a spatial arm's obstacles are checked along the motion, "
-                             "not avoided\n";
-            }
-            // The goal must be reachable and outside the obstacles (the start is
-            // checked by read_simulation with the planner's collision options).
-            // (Spatial arms: read_simulation checked the goal's reach in 3D.)
-            if (!scenario.spatial())
-              io::check_start_and_goal(scenario, io::read_obstacles(scenario.obstacles), {});
-            SimulationResult result = simulate(simulation, scenario.start);
-            std::string nearest;
-            nlohmann::json between = nullptr;  // spatial arms: the pair that set min_clearance
-            if (scene) {
-              const PathCheckResult3d check =
-                  io::check_spatial_motion(scenario, *scene, result.trajectory.q, result.trajectory.samples);
-              result.min_clearance = check.min_clearance;
-              nearest = describe_nearest(check);
-              const ArmClearance& c = check.nearest;
-              if (c.link >= 0 && std::isfinite(check.min_clearance)) {
-                between = {{"link", c.link + 1}};
-                if (c.obstacle >= 0) between["obstacle"] = c.obstacle + 1;
-                if (c.other_link >= 0) between["other_link"] = c.other_link + 1;
-              }
-              if (!check.collision_free) {
-                result.status = SimulationStatus::Collision;
-                result.reached = false;
-              }
-            }
-            for (const std::string& w : result.warnings) std::cerr << "varm: warning: " << w << "\n";
-            outputs.write(json, [&](std::ostream& o) {
-              if (!scene) {
-                o << io::simulation_json(scenario, simulation, result);
-                return;
-              }
-              // Spatial arms: which geometry was checked, and the pair of the certified clearance.
-              nlohmann::json j = nlohmann::json::parse(io::simulation_json(scenario, simulation, result));
-              j["collision_geometry"] = scene->geometry;
-              j["min_clearance_between"] = between;
-              o << j.dump(2) << "\n";
-            });
-            outputs.write(csv, [&](std::ostream& o) { o << io::simulation_csv(simulation, result); });
-            outputs.write(svg, [&](std::ostream& o) { o << io::simulation_svg(scenario, simulation, result); });
-            if (scene && html != io::OutputSet::none) {
-              // The 3D viewer: the motion in real time, the arm's collision primitives and the obstacles.
-              io::Viewer3dInput view;
-              view.title = "varm simulate: " + scenario.name;
-              view.arms = &scenario.arms;
-              view.model = &scene->model;
-              view.shapes = &scene->shapes;
-              const Trajectory& tr = result.trajectory;
-              for (int k = 0; k < tr.samples; ++k) {
-                view.path.push_back(tr.q.col(k));
-                view.times.push_back(tr.t[k]);
-              }
-              view.goal = scenario.goal_point;
-              view.status = std::string(to_string(result.status)) + ", end-point error " +
-                            format_length(result.end_error) +
-                            (std::isfinite(result.min_clearance) ? ", min clearance " + format_length(result.min_clearance)
-                                                                 : std::string());
-              outputs.write(html, [&](std::ostream& o) { o << io::viewer3d_html(view); });
-            }
+            const io::SimulateRun run = io::run_simulate(scenario);
+            for (const std::string& w : run.warnings) std::cerr << "varm: warning: " << w << "\n";
+            outputs.write(json, [&](std::ostream& o) { io::write_simulate_run_json(o, scenario, run); });
+            outputs.write(csv, [&](std::ostream& o) { o << io::simulate_run_csv(run); });
+            outputs.write(svg, [&](std::ostream& o) { o << io::simulate_run_svg(scenario, run); });
+            if (html != io::OutputSet::none)
+              outputs.write(html, [&](std::ostream& o) { o << io::simulate_run_html(scenario, run); });
             outputs.commit();
-            std::cerr << "varm simulate: " << scenario.name << ": " << to_string(result.status) << " at t = "
-                      << format_quantity(result.time, "s") << ", end-point error " << format_length(result.end_error)
-                      << (std::isfinite(result.min_clearance) ? ", min clearance " + format_length(result.min_clearance) : "")
-                      << (nearest.empty() ? "" : " (" + nearest + ")")
-                      << "\n";
-            return result.reached ? 0 : 1;
+            std::cerr << "varm simulate: " << scenario.name << ": " << run.summary << "\n";
+            return run.reached() ? 0 : 1;
           }};
 }
 

@@ -2,7 +2,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "varm/error.hpp"
+#include "varm/io/plan_run.hpp"
 #include "varm/io/solve_request.hpp"
 
 namespace varm::cli {
@@ -33,11 +33,7 @@ void add_output_options(CLI::App* app, OutputPaths& paths, bool html) {
 }
 
 void check_choice(const std::string& option, const std::string& found, const std::vector<std::string>& valid) {
-  for (const std::string& v : valid)
-    if (v == found) return;
-  std::string list;
-  for (size_t i = 0; i < valid.size(); ++i) list += (i ? ", " : "") + valid[i];
-  throw InputError(option, "one of " + list, "\"" + found + "\"" + did_you_mean(found, valid));
+  io::check_choice(option, found, valid);
 }
 
 }  // namespace varm::cli

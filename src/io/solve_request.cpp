@@ -49,7 +49,9 @@ SolveRequest read_solve_request(const Field& root, const std::string& source) {
   return r;
 }
 
-std::string run_solve(const SolveRequest& request) {
+std::string run_solve(const SolveRequest& request) { return solve_json(request).dump() + "\n"; }
+
+nlohmann::json solve_json(const SolveRequest& request) {
   const VirtualArms& arms = request.arms;
   KinematicsData data(arms);
   compute_kinematics(arms, request.q, data);
@@ -91,7 +93,7 @@ std::string run_solve(const SolveRequest& request) {
     joint_forces(data, request.force, tau);
     out["tau"] = to_array(tau);
   }
-  return out.dump() + "\n";
+  return out;
 }
 
 }  // namespace varm::io

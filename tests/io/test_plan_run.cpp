@@ -38,13 +38,13 @@ std::string plan_run_without_ms(const std::string& text) {
   return std::regex_replace(text, ms, "T ms");
 }
 
-/// The field of the InputError that `f` throws ("" when it throws none).
+/// The field of the InputError that `f` throws, without its " (line N)" ("" when it throws none).
 template <class F>
 std::string plan_run_error_field(F f) {
   try {
     f();
   } catch (const InputError& e) {
-    return e.field();
+    return e.field().substr(0, e.field().find(" (line "));
   }
   return "";
 }

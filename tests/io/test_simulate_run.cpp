@@ -114,7 +114,7 @@ TEST(SimulateRun, BadSimulationNamesItsField) {
     run_simulate(s);
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "simulation.step");
+    EXPECT_EQ(e.field().rfind("simulation.step (line ", 0), 0u) << e.field();
   }
 }
 
