@@ -46,8 +46,10 @@ Command add_plan_command(CLI::App& app) {
                 "--json", args->out.json.empty() && !outputs.any_stdout() ? std::string("-") : args->out.json);
             const io::Scenario s = io::load_scenario(args->scenario);
             io::print_warnings(s, std::cerr);
-            if (s.spatial() && !args->out.svg.empty())
+            if (s.spatial() && !args->out.svg.empty()) {
+              io::read_plan_run_planner(s, args->run);  // its errors come first, as in run_plan
               throw InputError("--svg", "a planar arm (a spatial plan is drawn with --html)", "a spatial arm");
+            }
             const io::PlanRun run = io::run_plan(s, args->run);
             for (const std::string& w : run.warnings) std::cerr << "varm: warning: " << w << "\n";
             // Streamed into temporaries, then all renamed at once (or none).

@@ -40,19 +40,25 @@ bool plan_run_is_local(const PlanRun& run) {
 
 }  // namespace
 
-PlanRun run_plan(const Scenario& s, const PlanRunOptions& options) {
-  check_plan_run_options(options);
-  PlanRun run;
-  run.options = options;
-  run.planner = read_planner_options(s.planner);
-  run.planner.time_limit = std::min(run.planner.time_limit, options.time_limit);
-  // A planar arm among planar obstacles, or a spatial one (URDF) among 3D shapes.
-  if (s.spatial()) {
+PlannerOptions read_plan_run_planner(const Scenario& s, const PlanRunOptions& options) {
+  PlannerOptions planner = read_planner_options(s.planner);
+  planner.time_limit = std::min(planner.time_limit, options.time_limit);
+  if (s.spatial())
     for (const char* key : {"link_radius", "self_collision"})
       if (s.planner.node.IsDefined() && s.planner.node.IsMap() && s.planner.has(key))
         s.planner.optional(key).fail(
             "no such key on a spatial arm (arm.link_radius and arm.ignore_self_pairs set its geometry)",
             "'" + std::string(key) + "'");
+  return planner;
+}
+
+PlanRun run_plan(const Scenario& s, const PlanRunOptions& options) {
+  check_plan_run_options(options);
+  PlanRun run;
+  run.options = options;
+  run.planner = read_plan_run_planner(s, options);
+  // A planar arm among planar obstacles, or a spatial one (URDF) among 3D shapes.
+  if (s.spatial()) {
     run.scene = read_spatial_scene(s);
     check_spatial_plan(s, *run.scene, run.planner.check_resolution);
     run.goal = s.goal_point;

@@ -4,6 +4,7 @@
 
 #include "varm/io/plan_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -16,6 +17,7 @@
 
 #include "support/run_cli.hpp"
 #include "varm/error.hpp"
+#include "varm/io/planner_io.hpp"
 
 namespace varm::io {
 namespace {
@@ -170,6 +172,22 @@ goal: [2, 0]
                   [&] { run_plan(plan_run_panda("planner: {" + std::string(key) + ": 0.01}\n")); }),
               "planner." + std::string(key))
         << key;
+}
+
+TEST(PlanRun, PlannerSectionIsCappedByTheTimeLimit) {
+  PlanRunOptions o;
+  const Scenario s = plan_run_planar("planner: {step: 0.01}\n");
+  const double own = read_planner_options(s.planner).time_limit;
+  for (double limit : {0.25, 1e12}) {
+    o.time_limit = limit;
+    EXPECT_EQ(read_plan_run_planner(s, o).time_limit, std::min(own, limit));
+    EXPECT_EQ(read_plan_run_planner(s, o).step, 0.01);
+    EXPECT_EQ(run_plan(s, o).planner.time_limit, std::min(own, limit));
+  }
+  // The planar keys are read on planar arms and refused on spatial ones by the same function.
+  EXPECT_EQ(read_plan_run_planner(plan_run_planar("planner: {link_radius: 0.01}\n"), o).link_radius, 0.01);
+  EXPECT_EQ(plan_run_error_field([&] { read_plan_run_planner(plan_run_panda("planner: {link_radius: 0.01}\n"), o); }),
+            "planner.link_radius");
 }
 
 TEST(PlanRun, WritersFollowTheArm) {

@@ -55,10 +55,14 @@ struct PlanRun {
   World world() const;
 };
 
-/// Validates and runs, as `varm plan` does: check_plan_run_options; the
-/// `planner:` section; on spatial arms the refusal of planner.link_radius and
-/// planner.self_collision, read_spatial_scene and check_spatial_plan; on
-/// planar arms read_obstacles and check_start_and_goal. Throws InputError
+/// The `planner:` section as run_plan reads it: read_planner_options, its
+/// time_limit capped by options.time_limit, and on spatial arms the refusal
+/// of planner.link_radius and planner.self_collision (InputError naming them).
+PlannerOptions read_plan_run_planner(const Scenario& scenario, const PlanRunOptions& options);
+
+/// Validates and runs, as `varm plan` does: check_plan_run_options,
+/// read_plan_run_planner; on spatial arms read_spatial_scene and
+/// check_spatial_plan; on planar arms read_obstacles and check_start_and_goal. Throws InputError
 /// naming the field. The `--svg` refusal on spatial arms is the caller's.
 PlanRun run_plan(const Scenario& scenario, const PlanRunOptions& options = {});
 
