@@ -17,9 +17,7 @@ struct Command {
   std::function<int()> run;
 };
 
-/// The choices of --planner, --global-planner and bench-plan's --planners.
-inline const std::vector<std::string> kPlanners = {"local", "global", "hybrid", "null_space"};
-inline const std::vector<std::string> kGlobalAlgorithms = {"rrt_connect", "prm", "kpiece1", "bitrrt", "rrt"};
+/// The choices of bench-plan's --planners (--planner and --global-planner: io/plan_run.hpp).
 inline const std::vector<std::string> kBenchPlanners = {"local", "null_space", "hybrid", "rrt_connect",
                                                         "prm",   "kpiece1",    "bitrrt", "rrt"};
 /// Throws InputError(option, "one of <valid>", "\"found\"; did you mean ...")
