@@ -1,9 +1,9 @@
 """What a solver step costs from Python above the same step in C++.
 
 The paper's five-link arm with nine virtual points (scenarios/fig6a.yaml, J of
-20 x 5): one Solver.solve in place from a Python loop against the same call in
+20 x 5): one Solver.solve_into (in place) from a Python loop against the same call in
 a C++ loop (Solver._time_solve_loop), in the same process on the same arrays,
-and the allocating form (new dq, dx each call). Medians of 7 rounds.
+and Solver.solve (new dq, dx each call). CPU time (time.process_time). Medians of 7 rounds.
 For reference, numpy's SVD pseudo-inverse of W^1/2 J on the same problem.
 
   PYTHONPATH=build/python /usr/bin/python3 bench/python_overhead.py [--json]
@@ -23,13 +23,10 @@ N = 20000
 ROUNDS = 7
 
 
-def per_call(fn):
-    times = []
-    for _ in range(ROUNDS):
-        t0 = time.process_time()
-        fn()
-        times.append((time.process_time() - t0) / N)
-    return statistics.median(times)
+def cpu_per_call(fn):
+    t0 = time.process_time()
+    fn()
+    return (time.process_time() - t0) / N
 
 
 def main():
@@ -45,10 +42,11 @@ def main():
     dq = np.zeros(arms.dof)
     dx = np.zeros(arms.rows)
     solve = solver.solve
+    solve_into = solver.solve_into
 
     def python_in_place():
         for _ in range(N):
-            solve(J, w, d, None, dq, dx)
+            solve_into(J, w, d, dq, dx)
 
     def python_allocating():
         for _ in range(N):
@@ -61,11 +59,15 @@ def main():
         for _ in range(N):
             np.linalg.pinv(a) @ (sw * d)
 
-    solve(J, w, d, None, dq, dx)  # warm-up
-    cpp = statistics.median(solver._time_solve_loop(J, w, d, dq, dx, N) / N for _ in range(ROUNDS))
-    py_in_place = per_call(python_in_place)
-    py_alloc = per_call(python_allocating)
-    pinv = per_call(numpy_pinv)
+    solve_into(J, w, d, dq, dx)  # warm-up
+    # Rounds interleave the three, so that a change of the machine's load hits them alike.
+    rounds = {"cpp": [], "in_place": [], "alloc": []}
+    for _ in range(ROUNDS):
+        rounds["cpp"].append(solver._time_solve_loop(J, w, d, dq, dx, N) / N)
+        rounds["in_place"].append(cpu_per_call(python_in_place))
+        rounds["alloc"].append(cpu_per_call(python_allocating))
+    cpp, py_in_place, py_alloc = (statistics.median(rounds[k]) for k in ("cpp", "in_place", "alloc"))
+    pinv = cpu_per_call(numpy_pinv)
     result = {
         "problem": f"fig6a: {arms.dof} joints, {arms.num_points} points, J {arms.rows} x {arms.dof}",
         "cpp_ns": cpp * 1e9,

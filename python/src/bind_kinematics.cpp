@@ -29,6 +29,40 @@ void check_weights(const Eigen::Map<const Eigen::VectorXd>& w) {
       throw py::value_error("weights[" + std::to_string(i) + "]: expected a finite number > 0");
 }
 
+struct PySolver {
+  PySolver(Eigen::Index rows, Eigen::Index cols, const SolverOptions& o) : s(rows, cols, o) {}
+  VirtualArmSolver s;
+  IkResult last;
+};
+
+/// The inputs of a solve, checked: J (rows x cols), weights (> 0), dX*, and u or none.
+/// py::handle and array_in: arrays that fit are used as they are, with no conversion call.
+struct SolveInputs {
+  SolveInputs(const VirtualArmSolver& s, py::handle J, py::handle weights, py::handle dx_desired, py::handle u)
+      : j_array(array_in<py::array::f_style | py::array::forcecast>(J, "J")),
+        w_array(array_in<py::array::c_style | py::array::forcecast>(weights, "weights")),
+        d_array(array_in<py::array::c_style | py::array::forcecast>(dx_desired, "dx_desired")),
+        j(matrix_in(j_array, s.rows(), s.cols(), "J")),
+        w(vector_in(w_array, s.rows(), "weights")),
+        d(vector_in(d_array, s.rows(), "dx_desired")),
+        has_u(!u.is_none()) {
+    check_weights(w);
+    if (has_u) {
+      u_array = array_in<py::array::c_style | py::array::forcecast>(u, "u");
+      new (&u_map) Eigen::Map<const Eigen::VectorXd>(vector_in(u_array, s.cols(), "u"));
+    }
+  }
+  IkResult solve(VirtualArmSolver& s, Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx) const {
+    return has_u ? s.solve(j, w, d, u_map, dq, dx) : s.solve(j, w, d, dq, dx);
+  }
+  InArrayF j_array;
+  InArray w_array, d_array, u_array;
+  Eigen::Map<const Eigen::MatrixXd> j;
+  Eigen::Map<const Eigen::VectorXd> w, d;
+  bool has_u;
+  Eigen::Map<const Eigen::VectorXd> u_map{nullptr, 0};
+};
+
 }  // namespace
 
 void bind_kinematics(py::module_& m) {
@@ -112,73 +146,65 @@ void bind_kinematics(py::module_& m) {
       .def_readonly("dq", &SolveResult::dq)
       .def_readonly("dx", &SolveResult::dx);
 
-  py::class_<VirtualArmSolver>(m, "Solver",
-                               "The virtual-arm solver (eq. 11-14) with all its buffers, for J of rows x cols")
+  py::class_<PySolver>(m, "Solver", "The virtual-arm solver (eq. 11-14) with all its buffers, for J of rows x cols")
       .def(py::init([](Eigen::Index rows, Eigen::Index cols, const SolverOptions& o) {
              if (rows < 1 || cols < 1) throw py::value_error("Solver: rows and cols must be >= 1");
-             return VirtualArmSolver(rows, cols, o);
+             return std::make_unique<PySolver>(rows, cols, o);
            }),
            py::arg("rows"), py::arg("cols"), py::arg("options") = SolverOptions{})
       .def(py::init([](const VirtualArms& arms, const SolverOptions& o) {
-             return VirtualArmSolver(arms.rows(), arms.dof(), o);
+             return std::make_unique<PySolver>(arms.rows(), arms.dof(), o);
            }),
            py::arg("arms"), py::arg("options") = SolverOptions{})
-      .def_property_readonly("rows", &VirtualArmSolver::rows)
-      .def_property_readonly("cols", &VirtualArmSolver::cols)
-      .def_property_readonly("options", &VirtualArmSolver::options)
+      .def_property_readonly("rows", [](const PySolver& p) { return p.s.rows(); })
+      .def_property_readonly("cols", [](const PySolver& p) { return p.s.cols(); })
+      .def_property_readonly("options", [](const PySolver& p) { return p.s.options(); })
       .def(
           "solve",
-          [](VirtualArmSolver& s, py::handle J, py::handle weights, py::handle dx_desired, py::handle u,
-             py::handle dq, py::handle dx) -> py::object {
-            // py::handle and array_in: arrays that fit are used as they are, with no conversion call.
-            const InArrayF j_array = array_in<py::array::f_style | py::array::forcecast>(J, "J");
-            const InArray w_array = array_in<py::array::c_style | py::array::forcecast>(weights, "weights");
-            const InArray d_array = array_in<py::array::c_style | py::array::forcecast>(dx_desired, "dx_desired");
-            const auto j = matrix_in(j_array, s.rows(), s.cols(), "J");
-            const auto w = vector_in(w_array, s.rows(), "weights");
-            check_weights(w);
-            const auto d = vector_in(d_array, s.rows(), "dx_desired");
-            if (dq.is_none() != dx.is_none()) throw py::value_error("solve: give both dq and dx, or neither");
-            InArray u_array;
-            if (!u.is_none()) u_array = array_in<py::array::c_style | py::array::forcecast>(u, "u");
-            if (!dq.is_none()) {  // in place: no allocation
-              auto q_out = vector_out(dq, s.cols(), "dq");
-              auto x_out = vector_out(dx, s.rows(), "dx");
-              const IkResult r = u.is_none() ? s.solve(j, w, d, q_out, x_out)
-                                             : s.solve(j, w, d, vector_in(u_array, s.cols(), "u"), q_out, x_out);
-              return py::cast(r);
-            }
+          [](PySolver& p, py::handle J, py::handle weights, py::handle dx_desired, py::handle u) {
+            const SolveInputs in(p.s, J, weights, dx_desired, u);
             SolveResult r;
-            r.dq.resize(s.cols());
-            r.dx.resize(s.rows());
-            r.ik = u.is_none() ? s.solve(j, w, d, r.dq, r.dx)
-                               : s.solve(j, w, d, vector_in(u_array, s.cols(), "u"), r.dq, r.dx);
-            return py::cast(std::move(r));
+            r.dq.resize(p.s.cols());
+            r.dx.resize(p.s.rows());
+            r.ik = p.last = in.solve(p.s, r.dq, r.dx);
+            return r;
           },
           py::arg("J"), py::arg("weights"), py::arg("dx_desired"), py::arg("u") = py::none(),
-          py::arg("dq") = py::none(), py::arg("dx") = py::none(),
-          "One step of eq. (11), (12)/(13), (14). With dq and dx (writable float64 arrays) the step is written "
-          "into them and an IkResult returned; otherwise a SolveResult holds new arrays")
-      .def_property_readonly("ja", [](const VirtualArmSolver& s) { return Eigen::MatrixXd(s.ja()); })
-      // bench/python_overhead.py: the same in-place solve, `iterations` times in a C++ loop; CPU seconds.
+          "One step of eq. (11), (12)/(13), (14): dtheta and dX = J dtheta in new arrays, with the case and rank")
+      .def(
+          "solve_into",
+          [](PySolver& p, py::handle J, py::handle weights, py::handle dx_desired, py::handle dq, py::handle dx,
+             py::handle u) {
+            const SolveInputs in(p.s, J, weights, dx_desired, u);
+            auto q_out = vector_out(dq, p.s.cols(), "dq");
+            auto x_out = vector_out(dx, p.s.rows(), "dx");
+            p.last = in.solve(p.s, q_out, x_out);
+            return p.last.rank;
+          },
+          py::arg("J"), py::arg("weights"), py::arg("dx_desired"), py::arg("dq"), py::arg("dx"),
+          py::arg("u") = py::none(),
+          "The same step written into dq (m) and dx (l n), writable float64 arrays; returns the rank p "
+          "(Solver.last has the whole IkResult). Allocates nothing")
+      .def_property_readonly("last", [](const PySolver& p) { return p.last; }, "The IkResult of the last solve")
+      .def_property_readonly("ja", [](const PySolver& p) { return Eigen::MatrixXd(p.s.ja()); })
+      .def_property_readonly("jb", [](const PySolver& p) { return Eigen::MatrixXd(p.s.jb()); })
+      // bench/python_overhead.py: solve_into's step, `iterations` times in a C++ loop; CPU seconds.
       .def(
           "_time_solve_loop",
-          [](VirtualArmSolver& s, const InArrayF& J, const InArray& weights, const InArray& dx_desired,
-             py::handle dq, py::handle dx, int iterations) {
-            const auto j = matrix_in(J, s.rows(), s.cols(), "J");
-            const auto w = vector_in(weights, s.rows(), "weights");
-            const auto d = vector_in(dx_desired, s.rows(), "dx_desired");
-            auto q_out = vector_out(dq, s.cols(), "dq");
-            auto x_out = vector_out(dx, s.rows(), "dx");
+          [](PySolver& p, py::handle J, py::handle weights, py::handle dx_desired, py::handle dq, py::handle dx,
+             int iterations) {
+            const SolveInputs in(p.s, J, weights, dx_desired, py::none());
+            auto q_out = vector_out(dq, p.s.cols(), "dq");
+            auto x_out = vector_out(dx, p.s.rows(), "dx");
             // CPU time of this thread, as Python's time.process_time (the machine may be shared).
             timespec t0{}, t1{};
             clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
-            for (int i = 0; i < iterations; ++i) s.solve(j, w, d, q_out, x_out);
+            for (int i = 0; i < iterations; ++i) p.s.solve(in.j, in.w, in.d, q_out, x_out);
             clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
             return static_cast<double>(t1.tv_sec - t0.tv_sec) + 1e-9 * static_cast<double>(t1.tv_nsec - t0.tv_nsec);
           },
-          py::arg("J"), py::arg("weights"), py::arg("dx_desired"), py::arg("dq"), py::arg("dx"), py::arg("iterations"))
-      .def_property_readonly("jb", [](const VirtualArmSolver& s) { return Eigen::MatrixXd(s.jb()); });
+          py::arg("J"), py::arg("weights"), py::arg("dx_desired"), py::arg("dq"), py::arg("dx"),
+          py::arg("iterations"));
 }
 
 }  // namespace varm::python

@@ -158,7 +158,11 @@ class IkResult:
     clamped: bool
     step_scale: float
 
-class SolveResult(IkResult):
+class SolveResult:
+    ik_case: IkCase
+    rank: int
+    clamped: bool
+    step_scale: float
     dq: Vector  # dtheta (m)
     dx: Vector  # dX = J dtheta (l n)
 
@@ -174,14 +178,16 @@ class Solver:
     def cols(self) -> int: ...
     @property
     def options(self) -> SolverOptions: ...
-    @overload
     def solve(self, J: ArrayLike, weights: ArrayLike, dx_desired: ArrayLike,
               u: Optional[ArrayLike] = None) -> SolveResult:
-        """One step: new arrays dq, dx in the result. Sizes are checked (ValueError)."""
-    @overload
-    def solve(self, J: ArrayLike, weights: ArrayLike, dx_desired: ArrayLike, u: Optional[ArrayLike],
-              dq: Vector, dx: Vector) -> IkResult:
-        """In place: dq (m) and dx (l n) are writable float64 arrays that receive the step."""
+        """One step of eq. (11), (12)/(13), (14): new arrays dq, dx, with the case and rank.
+        Wrong sizes or weights <= 0 raise ValueError."""
+    def solve_into(self, J: ArrayLike, weights: ArrayLike, dx_desired: ArrayLike, dq: Vector, dx: Vector,
+                   u: Optional[ArrayLike] = None) -> int:
+        """The same step written into dq (m) and dx (l n), writable float64 arrays; returns the rank p.
+        Allocates nothing (J from Kinematics.jacobian is used without a copy)."""
+    @property
+    def last(self) -> IkResult: ...  # the last solve's case, rank, clamping
     @property
     def ja(self) -> Matrix: ...  # Ja of the last solve (rows x p), copy
     @property
