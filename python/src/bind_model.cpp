@@ -2,6 +2,7 @@
 
 #include "bindings.hpp"
 #include "varm/error.hpp"
+#include "varm/io/urdf.hpp"
 #include "varm/model/chain.hpp"
 #include "varm/model/virtual_arms.hpp"
 
@@ -106,6 +107,14 @@ void bind_model(py::module_& m) {
           py::arg("inertias") = py::none(), py::arg("base") = Eigen::Vector2d::Zero(),
           py::arg("limits") = std::vector<std::pair<double, double>>{},
           "The paper's planar arm: links along x, revolute joints about z, relative angles")
+      .def_static(
+          "from_urdf",
+          [](const std::string& path, const std::string& base_link, const std::string& tip_link) {
+            return std::make_shared<Chain>(io::load_urdf(path, base_link, tip_link, "urdf", "").chain());
+          },
+          py::arg("path"), py::arg("base_link") = "", py::arg("tip_link") = "",
+          "The moving joints of a URDF file between base_link (default: the root) and tip_link (default: the one "
+          "leaf), fixed joints folded in; limits, masses and inertias as the file gives them")
       .def_property_readonly("dof", &Chain::dof)
       .def_property_readonly("is_planar", &Chain::is_planar)
       .def_property_readonly("links", &Chain::links)

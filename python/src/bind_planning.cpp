@@ -5,6 +5,8 @@
 
 #include "bindings.hpp"
 #include "varm/error.hpp"
+#include "varm/geometry/arm_collision.hpp"
+#include "varm/geometry/shapes.hpp"
 #include "varm/planning/global_planner.hpp"
 #include "varm/planning/hybrid_planner.hpp"
 #include "varm/planning/null_space_planner.hpp"
@@ -109,6 +111,25 @@ void bind_planning(py::module_& m) {
         return o[i];
       });
 
+  py::enum_<ShapeKind>(m, "ShapeKind")
+      .value("Sphere", ShapeKind::Sphere)
+      .value("Box", ShapeKind::Box)
+      .value("Capsule", ShapeKind::Capsule)
+      .value("Cylinder", ShapeKind::Cylinder)
+      .value("Plane", ShapeKind::Plane)
+      .value("Mesh", ShapeKind::Mesh);
+  py::class_<Shape>(m, "Shape", "A 3D obstacle (InputError naming e.g. sphere.radius); meshes come from scenario files")
+      .def_static("sphere", &Shape::sphere, py::arg("center"), py::arg("radius"))
+      .def_static("box", &Shape::box, py::arg("center"), py::arg("size"),
+                  py::arg("rotation") = Eigen::Matrix3d::Identity().eval(),
+                  "size: full edge lengths along the box's own axes (the columns of rotation)")
+      .def_static("capsule", &Shape::capsule, py::arg("a"), py::arg("b"), py::arg("radius"))
+      .def_static("cylinder", &Shape::cylinder, py::arg("center"), py::arg("axis"), py::arg("radius"),
+                  py::arg("length"))
+      .def_static("plane", &Shape::plane, py::arg("normal"), py::arg("offset"),
+                  "The half-space normal . x <= offset is solid (the ground: plane((0, 0, 1), 0))")
+      .def_property_readonly("kind", &Shape::kind);
+
   using Check = PathCheckResult3d;
   py::class_<Check>(m, "PathCheck", "The whole-path check: conservative advancement along straight joint-space pieces")
       .def_readonly("collision_free", &Check::collision_free)
@@ -128,7 +149,25 @@ void bind_planning(py::module_& m) {
             return PyWorld::planar(std::move(o), link_radius, self_collision);
           },
           py::arg("obstacles"), py::arg("link_radius") = 0.0, py::arg("self_collision") = true)
-      .def_property_readonly("spatial", [](const PyWorld& w) { return w.world->spatial(); })
+      .def_static(
+          "spatial",
+          [](const VirtualArms& arms, std::vector<Shape> shapes, const py::object& link_radius,
+             const std::vector<LinkPair>& ignore_self_pairs, bool self_collision) {
+            std::vector<double> radii;
+            if (py::isinstance<py::float_>(link_radius) || py::isinstance<py::int_>(link_radius))
+              radii.push_back(link_radius.cast<double>());
+            else
+              radii = link_radius.cast<std::vector<double>>();
+            auto scene = std::make_shared<io::SpatialScene>(io::SpatialScene{
+                ArmCollisionModel(arms.chain(), radii, ignore_self_pairs, self_collision), "link_radius", 0,
+                Shapes(std::move(shapes))});
+            return PyWorld::spatial(std::move(scene));
+          },
+          py::arg("arms"), py::arg("shapes"), py::arg("link_radius"),
+          py::arg("ignore_self_pairs") = std::vector<LinkPair>{}, py::arg("self_collision") = true,
+          "A spatial arm among 3D shapes: every link a capsule of link_radius (one value, or one per link), "
+          "ignore_self_pairs [[i, j], ...] (links from 1) never checked")
+      .def_property_readonly("is_spatial", [](const PyWorld& w) { return w.world->spatial(); })
       .def_property_readonly("dim", [](const PyWorld& w) { return w.world->dim(); })
       .def(
           "clearance",
