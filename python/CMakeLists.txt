@@ -15,7 +15,9 @@ file(GLOB VARM_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 pybind11_add_module(varm_python MODULE NO_EXTRAS ${VARM_PYTHON_SOURCES})
 # Two batches of three files: pybind11, Eigen and numpy parsed twice, not six
 # times (measured: 74 CPU-s against 115), and both cores still busy.
-set_target_properties(varm_python PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 3)
+if(VARM_UNITY)
+  set_target_properties(varm_python PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 3)
+endif()
 set(VARM_PYTHON_PACKAGE ${CMAKE_BINARY_DIR}/python/varm)
 set_target_properties(varm_python PROPERTIES OUTPUT_NAME _varm LIBRARY_OUTPUT_DIRECTORY ${VARM_PYTHON_PACKAGE})
 target_link_libraries(varm_python PRIVATE varm_io)
