@@ -18,6 +18,14 @@ class InputError : public std::invalid_argument {
   /// A message that is already complete (e.g. a YAML syntax error).
   explicit InputError(const std::string& message) : std::invalid_argument(message) {}
 
+  /// A complete message about `field`: a reader's error rebuilt with the
+  /// document's path or line in it keeps the field it names.
+  static InputError about(const std::string& field, const std::string& message) {
+    InputError e(message);
+    e.field_ = field;
+    return e;
+  }
+
   const std::string& field() const { return field_; }
 
  private:

@@ -90,7 +90,8 @@ PYBIND11_MODULE(_varm, m) {
       if (p) std::rethrow_exception(p);
     } catch (const varm::InputError& e) {
       py::object error = py::reinterpret_borrow<py::object>(input_error.ptr())(e.what());
-      error.attr("field") = e.field();
+      // The field alone: the readers of files append " (line N)" to it.
+      error.attr("field") = e.field().substr(0, e.field().find(" (line "));
       PyErr_SetObject(input_error.ptr(), error.ptr());
     }
   });

@@ -25,7 +25,7 @@ auto with_prefix(const std::string& prefix, F&& build) {
   try {
     return build();
   } catch (const InputError& e) {
-    throw InputError(prefix + e.what());
+    throw InputError::about(e.field().empty() ? std::string() : prefix + e.field(), prefix + e.what());
   }
 }
 
@@ -37,7 +37,7 @@ auto with_prefix(const std::string& prefix, F&& build) {
     const size_t i = std::stoul(f.substr(name.size() + 1));
     if (i >= 1 && i <= list.node.size()) {
       const std::string where = list.at(i - 1).where();
-      throw InputError(msg.substr(0, f.size()) + where + msg.substr(f.size()));
+      throw InputError::about(f, msg.substr(0, f.size()) + where + msg.substr(f.size()));
     }
   }
   throw e;

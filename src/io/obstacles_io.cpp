@@ -64,7 +64,7 @@ Obstacles read_obstacles(const Field& obstacles) {
       const std::string part = field.substr(prefix.size());
       const size_t dot = part.find('.', 1);
       const Field kind = item.optional(part.substr(1, dot == std::string::npos ? std::string::npos : dot - 1));
-      throw InputError(item.path + part + kind.where() + msg.substr(field.size()));
+      throw InputError::about(item.path + part, item.path + part + kind.where() + msg.substr(field.size()));
     }
     all.push_back(std::move(o));
   }

@@ -48,7 +48,7 @@ Shape shapes_io_build(const Field& item, Make&& make) {
       const Field sub = kind.optional(key);
       if (sub.node.IsDefined()) where = sub.where();
     }
-    throw InputError(item.path + "." + field + where + msg.substr(field.size()));
+    throw InputError::about(item.path + "." + field, item.path + "." + field + where + msg.substr(field.size()));
   }
 }
 

@@ -297,7 +297,7 @@ UrdfArm parse_urdf(const std::string& xml, const std::string& source, const std:
       if (k >= 1 && k <= arm.joint_names.size())
         joint = " (joint " + urdf_quoted(arm.joint_names[k - 1]) + ", link " + urdf_quoted(arm.link_names[k - 1].front()) + ")";
     }
-    throw InputError(field + ": " + source + joint + ": " + e.what());
+    throw InputError::about(field, field + ": " + source + joint + ": " + e.what());
   }
   return arm;
 }
