@@ -1,0 +1,115 @@
+"""The planner, world and simulation classes give what the dict API gives, and stepping gives the plan."""
+import numpy as np
+import pytest
+
+import varm
+from support import ROOT
+
+FIG6A = ROOT / "scenarios" / "fig6a.yaml"
+
+
+def setup(path):
+    scenario = varm.load_scenario(path)
+    world = scenario.world()
+    return scenario, world, scenario.goal[:world.dim]
+
+
+PLAN_STATUS = {varm.PlanStatus.Reached: "reached", varm.PlanStatus.Deadlock: "deadlock",
+               varm.PlanStatus.Collision: "collision"}
+
+
+@pytest.mark.parametrize("name", ["fig6a", "deadlock", "self_collision"])
+@pytest.mark.parametrize("planner", ["local", "null_space"])
+def test_plan_functions_give_the_path_of_varm_plan(name, planner):
+    path = ROOT / "scenarios" / f"{name}.yaml"
+    scenario, world, goal = setup(path)
+    run = {"local": varm.plan_local, "null_space": varm.plan_null_space}[planner]
+    result = run(scenario.arms, world, scenario.start, goal, scenario.planner_options())
+    expected = varm.plan(path, planner=planner)
+    assert np.array_equal(result.path, expected["path"]) and result.steps == expected["steps"]
+    assert result.path.shape == (result.steps + 1, scenario.arms.dof)
+    assert result.end_error == expected["end_error"] and result.min_clearance == expected["min_clearance"]
+    assert PLAN_STATUS[result.status] == expected["status"] and result.reached == expected["reached"]
+    assert result.check.collision_free == expected["path_check"]["collision_free"]
+
+
+def test_plan_hybrid_gives_the_path_of_varm_plan():
+    path = ROOT / "scenarios" / "deadlock_escape.yaml"
+    scenario, world, goal = setup(path)
+    result = varm.plan_hybrid(scenario.arms, world, scenario.start, goal, scenario.planner_options())
+    expected = varm.plan(path, planner="hybrid")
+    assert result.used_global == expected["used_global"] and result.used_global  # the local part deadlocks here
+    assert np.array_equal(result.plan.path, expected["path"])
+    assert [p.name for p in result.phases] == [p["name"] for p in expected["phases"]]
+
+
+def test_stepping_the_planner_gives_the_local_plans_path():
+    scenario, world, goal = setup(FIG6A)
+    options = scenario.planner_options()
+    planner = varm.Planner(scenario.arms, world, goal, options)
+    q = np.array(scenario.start)
+    path = [q.copy()]
+    for _ in range(options.max_steps):
+        step = planner.step(q)
+        if step.status != varm.StepStatus.Moved:
+            break
+        path.append(q.copy())
+        assert planner.weights.shape == (scenario.arms.rows,) and np.all(planner.weights > 0)
+        assert planner.dx_star.shape == (scenario.arms.rows,)
+    assert step.status == varm.StepStatus.AtGoal and step.goal_distance <= options.goal_tolerance
+    planned = varm.plan_local(scenario.arms, world, scenario.start, goal, options)
+    assert np.array_equal(np.array(path), planned.path)
+
+
+def test_step_at_the_goal_leaves_the_configuration_alone():
+    scenario, world, goal = setup(FIG6A)
+    q = np.array(varm.plan(FIG6A, planner="local")["path"][-1])
+    at_goal = q.copy()
+    step = varm.Planner(scenario.arms, world, goal, scenario.planner_options()).step(q)
+    assert step.status == varm.StepStatus.AtGoal and np.array_equal(q, at_goal)
+
+
+def test_world_check_path_and_clearance_agree_with_the_plan():
+    scenario, world, goal = setup(FIG6A)
+    result = varm.plan_local(scenario.arms, world, scenario.start, goal, scenario.planner_options())
+    check = world.check_path(scenario.arms, result.path, scenario.planner_options().check_resolution)
+    assert check.collision_free and check.min_clearance == result.check.min_clearance
+    clearances = [world.clearance(scenario.arms, q) for q in result.path]
+    assert check.min_clearance <= min(clearances) + 1e-12  # the check samples between the waypoints too
+    assert world.dim == 2 and not world.spatial
+
+
+def test_a_straight_line_through_an_obstacle_fails_the_path_check():
+    # The five-link arm stretched along y sweeps through the circle at (0.6, 1.05) on the way to x.
+    scenario, world, _ = setup(FIG6A)
+    up = np.array([np.pi / 2, 0, 0, 0, 0])
+    path = np.array([up, np.zeros(5)])
+    assert world.clearance(scenario.arms, up) > 0 and world.clearance(scenario.arms, path[1]) > 0
+    check = world.check_path(scenario.arms, path)
+    assert not check.collision_free and check.first_bad_piece == 0 and check.min_clearance <= 0
+
+
+def test_planner_options_keep_their_keys_and_reject_bad_values():
+    options = varm.PlannerOptions(search_radius=0.2, max_steps=50)
+    assert options.search_radius == 0.2 and options.max_steps == 50
+    options.validate()
+    options.margin = -1.0
+    with pytest.raises(varm.InputError) as raised:
+        options.validate()
+    assert raised.value.field == "planner.margin"
+
+
+@pytest.mark.parametrize("name", ["fig4a", "panda_reach"])
+def test_simulation_class_gives_what_varm_simulate_gives(name):
+    path = ROOT / "scenarios" / f"{name}.yaml"
+    scenario = varm.load_scenario(path)
+    result = varm.Simulation.from_scenario(scenario).run(scenario.start)
+    expected = varm.simulate(path)
+    assert np.array_equal(result.final_q, expected["final_q"]) and result.reached == expected["reached"]
+    assert result.periods == expected["periods"] and result.end_error == expected["end_error"]
+    samples, m = result.trajectory.q.shape
+    assert m == scenario.arms.dof and samples == expected["samples"] == result.trajectory.t.size
+    assert result.trajectory.points.shape == (samples, (2 if scenario.arms.chain.is_planar else 3)
+                                              * scenario.arms.num_points)
+    assert np.array_equal(result.trajectory.q[0], scenario.start) and np.array_equal(result.trajectory.q[-1],
+                                                                                      result.final_q)
