@@ -30,7 +30,7 @@ def python_iterations_during(call):
 
 def fig4b():
     scenario = varm.load_scenario(ROOT / "scenarios" / "fig4b.yaml")
-    return scenario, varm.Simulation.from_scenario(scenario)
+    return scenario, scenario.simulation()
 
 
 def test_simulation_run_releases_the_gil():
@@ -56,7 +56,7 @@ def test_results_of_threads_equal_results_in_turn():
     results = [None, None]
 
     def run(i):
-        results[i] = varm.Simulation.from_scenario(scenario).run(scenario.start).final_q
+        results[i] = scenario.simulation().run(scenario.start).final_q
 
     threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
     for t in threads:

@@ -103,7 +103,7 @@ def test_planner_options_keep_their_keys_and_reject_bad_values():
 def test_simulation_class_gives_what_varm_simulate_gives(name):
     path = ROOT / "scenarios" / f"{name}.yaml"
     scenario = varm.load_scenario(path)
-    result = varm.Simulation.from_scenario(scenario).run(scenario.start)
+    result = scenario.simulation().run(scenario.start)
     expected = varm.simulate(path)
     assert np.array_equal(result.final_q, expected["final_q"]) and result.reached == expected["reached"]
     assert result.periods == expected["periods"] and result.end_error == expected["end_error"]
