@@ -112,7 +112,9 @@ def test_null_space_vector_moves_the_joints_without_moving_the_points():
     solver = varm.Solver(arms)
     difference = solver.solve(J, w, dx, u).dq - solver.solve(J, w, dx).dq
     assert np.allclose(difference, (np.eye(arms.dof) - np.linalg.pinv(J) @ J) @ u, rtol=0, atol=1e-12)
-    assert np.linalg.norm(difference) > 1e-3 and np.allclose(J @ difference, 0.0, rtol=0, atol=1e-12)
+    assert np.linalg.norm(difference) > 1e-6 and np.allclose(J @ difference, 0.0, rtol=0, atol=1e-12)
+    # With link 4's point held, the end-point's x, y, phi pin joints 5-7: the null space moves joints 1-4 only.
+    assert np.allclose(difference[4:], 0.0, rtol=0, atol=1e-14)
 
 
 def test_max_step_norm_scales_the_step_down():

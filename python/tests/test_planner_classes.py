@@ -8,7 +8,7 @@ from support import ROOT
 FIG6A = ROOT / "scenarios" / "fig6a.yaml"
 
 
-def setup(path):
+def load(path):
     scenario = varm.load_scenario(path)
     world = scenario.world()
     return scenario, world, scenario.goal[:world.dim]
@@ -22,7 +22,7 @@ PLAN_STATUS = {varm.PlanStatus.Reached: "reached", varm.PlanStatus.Deadlock: "de
 @pytest.mark.parametrize("planner", ["local", "null_space"])
 def test_plan_functions_give_the_path_of_varm_plan(name, planner):
     path = ROOT / "scenarios" / f"{name}.yaml"
-    scenario, world, goal = setup(path)
+    scenario, world, goal = load(path)
     run = {"local": varm.plan_local, "null_space": varm.plan_null_space}[planner]
     result = run(scenario.arms, world, scenario.start, goal, scenario.planner_options())
     expected = varm.plan(path, planner=planner)
@@ -35,7 +35,7 @@ def test_plan_functions_give_the_path_of_varm_plan(name, planner):
 
 def test_plan_hybrid_gives_the_path_of_varm_plan():
     path = ROOT / "scenarios" / "deadlock_escape.yaml"
-    scenario, world, goal = setup(path)
+    scenario, world, goal = load(path)
     result = varm.plan_hybrid(scenario.arms, world, scenario.start, goal, scenario.planner_options())
     expected = varm.plan(path, planner="hybrid")
     assert result.used_global == expected["used_global"] and result.used_global  # the local part deadlocks here
@@ -44,7 +44,7 @@ def test_plan_hybrid_gives_the_path_of_varm_plan():
 
 
 def test_stepping_the_planner_gives_the_local_plans_path():
-    scenario, world, goal = setup(FIG6A)
+    scenario, world, goal = load(FIG6A)
     options = scenario.planner_options()
     planner = varm.Planner(scenario.arms, world, goal, options)
     q = np.array(scenario.start)
@@ -62,7 +62,7 @@ def test_stepping_the_planner_gives_the_local_plans_path():
 
 
 def test_step_at_the_goal_leaves_the_configuration_alone():
-    scenario, world, goal = setup(FIG6A)
+    scenario, world, goal = load(FIG6A)
     q = np.array(varm.plan(FIG6A, planner="local")["path"][-1])
     at_goal = q.copy()
     step = varm.Planner(scenario.arms, world, goal, scenario.planner_options()).step(q)
@@ -70,7 +70,7 @@ def test_step_at_the_goal_leaves_the_configuration_alone():
 
 
 def test_world_check_path_and_clearance_agree_with_the_plan():
-    scenario, world, goal = setup(FIG6A)
+    scenario, world, goal = load(FIG6A)
     result = varm.plan_local(scenario.arms, world, scenario.start, goal, scenario.planner_options())
     check = world.check_path(scenario.arms, result.path, scenario.planner_options().check_resolution)
     assert check.collision_free and check.min_clearance == result.check.min_clearance
@@ -81,7 +81,7 @@ def test_world_check_path_and_clearance_agree_with_the_plan():
 
 def test_a_straight_line_through_an_obstacle_fails_the_path_check():
     # The five-link arm stretched along y sweeps through the circle at (0.6, 1.05) on the way to x.
-    scenario, world, _ = setup(FIG6A)
+    scenario, world, _ = load(FIG6A)
     up = np.array([np.pi / 2, 0, 0, 0, 0])
     path = np.array([up, np.zeros(5)])
     assert world.clearance(scenario.arms, up) > 0 and world.clearance(scenario.arms, path[1]) > 0
