@@ -48,6 +48,10 @@ class Chain:
                limits: Optional[Sequence[tuple[float, float]]] = None) -> "Chain":
         """The paper's planar arm: links along x, revolute joints about z, relative angles.
         coms: distance of each centre of mass from its joint (default: none, as massless links)."""
+    @staticmethod
+    def from_urdf(path: Union[str, PathLike], base_link: str = "", tip_link: str = "") -> "Chain":
+        """The moving joints of a URDF file between base_link (default: the root) and tip_link
+        (default: the one leaf), fixed joints folded in. InputError naming urdf, base_link or tip_link."""
     @property
     def dof(self) -> int: ...
     @property
@@ -158,7 +162,11 @@ class IkResult:
     clamped: bool
     step_scale: float
 
-class SolveResult(IkResult):
+class SolveResult:
+    ik_case: IkCase
+    rank: int
+    clamped: bool
+    step_scale: float
     dq: Vector  # dtheta (m)
     dx: Vector  # dX = J dtheta (l n)
 
@@ -174,14 +182,16 @@ class Solver:
     def cols(self) -> int: ...
     @property
     def options(self) -> SolverOptions: ...
-    @overload
     def solve(self, J: ArrayLike, weights: ArrayLike, dx_desired: ArrayLike,
               u: Optional[ArrayLike] = None) -> SolveResult:
-        """One step: new arrays dq, dx in the result. Sizes are checked (ValueError)."""
-    @overload
-    def solve(self, J: ArrayLike, weights: ArrayLike, dx_desired: ArrayLike, u: Optional[ArrayLike],
-              dq: Vector, dx: Vector) -> IkResult:
-        """In place: dq (m) and dx (l n) are writable float64 arrays that receive the step."""
+        """One step of eq. (11), (12)/(13), (14): new arrays dq, dx, with the case and rank.
+        Wrong sizes or weights <= 0 raise ValueError."""
+    def solve_into(self, J: ArrayLike, weights: ArrayLike, dx_desired: ArrayLike, dq: Vector, dx: Vector,
+                   u: Optional[ArrayLike] = None) -> int:
+        """The same step written into dq (m) and dx (l n), writable float64 arrays; returns the rank p.
+        Allocates nothing (J from Kinematics.jacobian is used without a copy)."""
+    @property
+    def last(self) -> IkResult: ...  # the last solve's case, rank, clamping
     @property
     def ja(self) -> Matrix: ...  # Ja of the last solve (rows x p), copy
     @property
@@ -217,12 +227,40 @@ class Obstacles:
     def __len__(self) -> int: ...
     def __getitem__(self, i: int) -> Obstacle: ...
 
+class ShapeKind(Enum):
+    Sphere = ...
+    Box = ...
+    Capsule = ...
+    Cylinder = ...
+    Plane = ...
+    Mesh = ...
+
+class Shape:
+    """A 3D obstacle (InputError naming e.g. sphere.radius); meshes come from scenario files."""
+    @staticmethod
+    def sphere(center: ArrayLike, radius: float) -> "Shape": ...
+    @staticmethod
+    def box(center: ArrayLike, size: ArrayLike, rotation: ArrayLike = ...) -> "Shape": ...
+    @staticmethod
+    def capsule(a: ArrayLike, b: ArrayLike, radius: float) -> "Shape": ...
+    @staticmethod
+    def cylinder(center: ArrayLike, axis: ArrayLike, radius: float, length: float) -> "Shape": ...
+    @staticmethod
+    def plane(normal: ArrayLike, offset: float) -> "Shape": ...
+    @property
+    def kind(self) -> ShapeKind: ...
+
 class World:
     """What the planners plan among: planar obstacles, or a spatial arm's collision model among 3D shapes."""
     @staticmethod
     def planar(obstacles: Obstacles, link_radius: float = 0.0, self_collision: bool = True) -> "World": ...
+    @staticmethod
+    def spatial(arms: VirtualArms, shapes: Sequence[Shape], link_radius: Union[float, Sequence[float]],
+                ignore_self_pairs: Sequence[tuple[int, int]] = (), self_collision: bool = True) -> "World":
+        """Every link a capsule of link_radius (one value, or one per link) among the shapes;
+        ignore_self_pairs (links from 1) are never checked against each other."""
     @property
-    def spatial(self) -> bool: ...
+    def is_spatial(self) -> bool: ...
     @property
     def dim(self) -> int: ...  # 2 or 3
     def clearance(self, arms: VirtualArms, q: ArrayLike) -> float: ...
@@ -431,5 +469,5 @@ def _load_scenario(text: Optional[str], source: str) -> Scenario: ...
 def _load_solve_request(text: Optional[str], source: str) -> SolveRequest: ...
 def _solve_json(text: Optional[str], source: str) -> str: ...
 def _plan_json(text: Optional[str], source: str, planner: str, global_planner: str, time_limit: float,
-               seed: int) -> str: ...
-def _simulate_json(text: Optional[str], source: str) -> str: ...
+               seed: int) -> tuple[str, list[str]]: ...
+def _simulate_json(text: Optional[str], source: str) -> tuple[str, list[str]]: ...
