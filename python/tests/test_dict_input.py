@@ -73,3 +73,13 @@ def test_a_path_may_be_a_pathlib_path_or_a_string():
 def test_neither_a_dict_nor_a_path_is_a_type_error():
     with pytest.raises(TypeError):
         varm.plan(42)
+
+
+def test_numpy_values_in_a_dict_are_taken_as_numbers():
+    path = ROOT / "scenarios" / "fig6a.yaml"
+    content = as_dict(path)
+    content["start"] = np.array(content["start"])                   # an array
+    content["goal"] = [np.float64(v) for v in content["goal"]]      # numpy scalars
+    content["arm"]["planar"]["links"]["count"] = np.int64(5)        # a numpy integer
+    content["planner"]["max_steps"] = np.int32(1000)
+    assert_identical(without_time(varm.plan(content, planner="local")), without_time(varm.plan(path, planner="local")))

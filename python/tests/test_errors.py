@@ -152,8 +152,9 @@ def test_solve_with_an_array_of_the_wrong_size_raises_value_error(wrong):
     solver.solve(J, w, dx, u)  # the right sizes work
     with pytest.raises(ValueError):
         solver.solve(*WRONG_SIZES[wrong](J, w, dx, u))
+    J, w, dx, u = WRONG_SIZES[wrong](J, w, dx, u)
     with pytest.raises(ValueError):
-        solver.solve(*WRONG_SIZES[wrong](J, w, dx, u), np.zeros(arms.dof), np.zeros(arms.rows))
+        solver.solve_into(J, w, dx, np.zeros(arms.dof), np.zeros(arms.rows), u)
 
 
 @pytest.mark.parametrize("out", ["dq_short", "dx_short", "dq_read_only", "dq_float32", "dq_a_list"])
@@ -171,7 +172,7 @@ def test_solve_in_place_refuses_an_output_it_cannot_write(out):
     else:
         dq = [0.0] * arms.dof
     with pytest.raises((ValueError, TypeError)):
-        solver.solve(kin.jacobian, np.ones(arms.rows), np.full(arms.rows, 0.01), None, dq, dx)
+        solver.solve_into(kin.jacobian, np.ones(arms.rows), np.full(arms.rows, 0.01), dq, dx)
 
 
 def test_kinematics_and_planner_refuse_a_configuration_of_the_wrong_size():
@@ -184,3 +185,14 @@ def test_kinematics_and_planner_refuse_a_configuration_of_the_wrong_size():
     planner = varm.Planner(scenario.arms, scenario.world(), scenario.goal[:2], scenario.planner_options())
     with pytest.raises(ValueError):
         planner.step(np.zeros(scenario.arms.dof - 1))
+
+
+def test_warnings_of_the_command_line_are_python_warnings():
+    # A spatial arm's obstacles are checked, not avoided: the command line warns on standard error.
+    path = ROOT / "scenarios" / "panda_reach.yaml"
+    code, _, err = run_cli("simulate", path, "--json", "/dev/null")
+    expected = [l[len("varm: warning: "):] for l in err.splitlines() if l.startswith("varm: warning: ")]
+    assert code == 0 and expected
+    with pytest.warns(varm.VarmWarning) as caught:
+        varm.simulate(path)
+    assert [str(w.message) for w in caught if issubclass(w.category, varm.VarmWarning)] == expected

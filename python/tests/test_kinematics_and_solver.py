@@ -136,9 +136,9 @@ def test_in_place_solve_writes_the_same_step_into_the_given_arrays():
     solver = varm.Solver(arms)
     fresh = solver.solve(kin.jacobian, w, dx)
     dq_out, dx_out = np.full(arms.dof, np.nan), np.full(arms.rows, np.nan)
-    result = solver.solve(kin.jacobian, w, dx, None, dq_out, dx_out)
+    rank = solver.solve_into(kin.jacobian, w, dx, dq_out, dx_out)
     assert np.array_equal(dq_out, fresh.dq) and np.array_equal(dx_out, fresh.dx)
-    assert result.rank == fresh.rank and result.ik_case == fresh.ik_case
+    assert rank == fresh.rank == solver.last.rank and solver.last.ik_case == fresh.ik_case
 
 
 # --- kinematics ---------------------------------------------------------------
@@ -240,7 +240,7 @@ def test_kinematics_and_solver_give_exactly_what_solve_gives(request_file):
     if "tau" in expected:
         assert np.array_equal(kin.joint_forces(request.force), expected["tau"])
     dq, dx = np.empty(arms.dof), np.empty(arms.rows)
-    solver.solve(kin.jacobian, request.weights, request.dx, request.u, dq, dx)
+    assert solver.solve_into(kin.jacobian, request.weights, request.dx, dq, dx, request.u) == expected["rank"]
     assert np.array_equal(dq, expected["dq"]) and np.array_equal(dx, expected["dx"])
 
 

@@ -78,7 +78,8 @@ def solver_case():
 def test_solve_in_place_does_not_grow_memory():
     request, kin, solver = solver_case()
     dq, dx = np.empty(request.arms.dof), np.empty(request.arms.rows)
-    rss_growth, python_growth = growth(lambda: solver.solve(kin.jacobian, request.weights, request.dx, request.u, dq, dx))
+    rss_growth, python_growth = growth(
+        lambda: solver.solve_into(kin.jacobian, request.weights, request.dx, dq, dx, request.u))
     assert np.all(np.isfinite(dq)) and np.any(dq != 0)
     assert rss_growth < SLACK, f"RSS grew by {rss_growth} bytes over {CALLS} solves"
     assert python_growth < 16 * 1024, f"{python_growth} bytes of Python objects held after {CALLS} solves"

@@ -76,7 +76,7 @@ def test_world_check_path_and_clearance_agree_with_the_plan():
     assert check.collision_free and check.min_clearance == result.check.min_clearance
     clearances = [world.clearance(scenario.arms, q) for q in result.path]
     assert check.min_clearance <= min(clearances) + 1e-12  # the check samples between the waypoints too
-    assert world.dim == 2 and not world.spatial
+    assert world.dim == 2 and not world.is_spatial
 
 
 def test_a_straight_line_through_an_obstacle_fails_the_path_check():
@@ -113,3 +113,25 @@ def test_simulation_class_gives_what_varm_simulate_gives(name):
                                               * scenario.arms.num_points)
     assert np.array_equal(result.trajectory.q[0], scenario.start) and np.array_equal(result.trajectory.q[-1],
                                                                                       result.final_q)
+
+
+def test_a_spatial_world_built_from_classes_equals_the_scenarios_world():
+    # The Panda with 4 cm capsules over the ground and a box, once as a scenario dict, once from the classes.
+    urdf = str(ROOT / "robots" / "panda.urdf")
+    pairs = [[2, 4], [4, 7], [5, 7]]
+    scenario = varm.load_scenario({
+        "arm": {"urdf": urdf, "base_link": "panda_link0", "tip_link": "panda_hand_tcp", "link_radius": 0.04,
+                "ignore_self_pairs": pairs},
+        "points": [{"joint": 4}], "task": ["x", "y", "z"],
+        "start": [0, -0.785, 0, -2.356, 0, 1.571, 0.785], "goal": [0.5, 0.2, 0.4],
+        "obstacles": [{"ground": {"z": 0}}, {"box": {"center": [0.45, 0.0, 0.15], "size": [0.08, 0.5, 0.3]}}]})
+    chain = varm.Chain.from_urdf(urdf, "panda_link0", "panda_hand_tcp")
+    arms = varm.VirtualArms(chain, [varm.PointSpec.on_joint(4)], varm.Task.spatial_xyz())
+    world = varm.World.spatial(arms, [varm.Shape.plane([0, 0, 1], 0.0),
+                                      varm.Shape.box([0.45, 0.0, 0.15], [0.08, 0.5, 0.3])],
+                               0.04, [tuple(p) for p in pairs])
+    assert world.is_spatial and world.dim == 3 and scenario.world().is_spatial
+    lower, upper = np.array([l.limits for l in chain.links]).T
+    rng = np.random.default_rng(13)
+    for q in [scenario.start] + [rng.uniform(lower, upper) for _ in range(20)]:
+        assert world.clearance(arms, q) == scenario.world().clearance(scenario.arms, q)
