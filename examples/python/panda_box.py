@@ -1,8 +1,8 @@
 """The Panda-like arm of robots/panda.urdf reaches around a box: a scenario built as a dict in Python.
 
 A box 30 cm high stands between the arm's ready pose and a goal 15 cm above the ground behind it.
-The virtual-arm planner alone (local) stops short of the goal behind the box (a deadlock); the
-hybrid planner then goes on from there with goal configurations and OMPL (docs/PLANNER.md).
+The virtual-arm planner alone (local) gets around the box but ends in a deadlock before the goal
+tolerance; the hybrid planner then goes on with goal configurations and OMPL (docs/PLANNER.md).
 Run: PYTHONPATH=build/python python3 examples/python/panda_box.py
 """
 import pathlib

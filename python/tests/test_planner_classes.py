@@ -99,6 +99,7 @@ def test_planner_options_keep_their_keys_and_reject_bad_values():
     assert raised.value.field == "planner.margin"
 
 
+@pytest.mark.filterwarnings("ignore::varm.VarmWarning")
 @pytest.mark.parametrize("name", ["fig4a", "panda_reach"])
 def test_simulation_class_gives_what_varm_simulate_gives(name):
     path = ROOT / "scenarios" / f"{name}.yaml"

@@ -36,6 +36,7 @@ def test_plan_equals_the_command_line(scenario, planner):
     assert_identical(got, expected)
 
 
+@pytest.mark.filterwarnings("ignore::varm.VarmWarning")  # panda_reach's (test_errors.py checks it)
 @pytest.mark.parametrize("scenario", SIMULATED, ids=names(SIMULATED))
 def test_simulate_equals_the_command_line(scenario):
     expected = without_time(cli_json("simulate", scenario, "--json", "-"))
