@@ -49,6 +49,13 @@ def test_planning_functions_release_the_gil(name):
     assert iterations > 10_000
 
 
+def test_the_dict_functions_release_the_gil():
+    path = ROOT / "scenarios" / "arm20.yaml"
+    assert python_iterations_during(lambda: [varm.plan(path, planner="local") for _ in range(3)]) > 10_000
+    path = ROOT / "scenarios" / "fig4b.yaml"
+    assert python_iterations_during(lambda: varm.simulate(path)) > 10_000
+
+
 def test_results_of_threads_equal_results_in_turn():
     # Two simulations at once, each on its own Simulation object, give what one gives alone.
     scenario, simulation = fig4b()

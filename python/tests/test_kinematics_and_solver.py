@@ -1,4 +1,6 @@
 """The classes against independent computations: finite differences, numpy's pseudo inverse, eq. (4), (12)-(16)."""
+import gc
+
 import numpy as np
 import pytest
 
@@ -204,6 +206,13 @@ def test_kinematics_views_follow_compute_and_are_read_only():
     kin.compute(np.zeros(arms.dof))
     assert np.allclose(joints[1:], 0.0) and np.isclose(joints[0, -1], sum(l.length for l in arms.chain.links))
     assert np.array_equal(points[:, -1], joints[:, -1])
+    # Integers and lists are converted; a view outlives the name of its Kinematics.
+    kin.compute(list(range(arms.dof)))
+    assert np.array_equal(points, varm.kinematics(arms, np.arange(arms.dof, dtype=np.float64))[0])
+    view = kin.jacobian
+    del kin, J, points, joints
+    gc.collect()
+    assert np.array_equal(view, varm.kinematics(arms, np.arange(arms.dof, dtype=np.float64))[1])
 
 
 def test_joint_forces_are_eq_4():
