@@ -57,17 +57,27 @@ def test_the_dict_functions_release_the_gil():
 
 
 def test_results_of_threads_equal_results_in_turn():
-    # Two simulations at once, each on its own Simulation object, give what one gives alone.
+    # Two simulations and two plans at once, on one shared Simulation and one shared World, give
+    # what each gives alone.
     scenario, simulation = fig4b()
-    alone = simulation.run(scenario.start).final_q
-    results = [None, None]
+    planned = varm.load_scenario(ROOT / "scenarios" / "arm20.yaml")
+    world = planned.world()
+
+    def simulate():
+        return simulation.run(scenario.start).final_q
+
+    def plan():
+        return varm.plan_local(planned.arms, world, planned.start, planned.goal, planned.planner_options()).path
+
+    alone = [simulate(), plan()]
+    results = [None] * 4
 
     def run(i):
-        results[i] = scenario.simulation().run(scenario.start).final_q
+        results[i] = (simulate if i % 2 == 0 else plan)()
 
-    threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(4)]
     for t in threads:
         t.start()
     for t in threads:
         t.join()
-    assert all(np.array_equal(r, alone) for r in results)
+    assert all(np.array_equal(r, alone[i % 2]) for i, r in enumerate(results))
