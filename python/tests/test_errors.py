@@ -1,6 +1,7 @@
 """Bad input: varm.InputError with the command line's message and the field it names; wrong sizes: ValueError."""
 import numpy as np
 import pytest
+import yaml
 
 import varm
 from support import ROOT, run_cli
@@ -69,7 +70,6 @@ def test_a_bad_scenario_file_raises_the_command_lines_message(tmp_path, name, te
 @pytest.mark.parametrize("name,text,field", [b for b in BAD_SCENARIOS if b[2] is not None],
                          ids=[b[0] for b in BAD_SCENARIOS if b[2] is not None])
 def test_a_bad_scenario_dict_names_the_same_field(name, text, field):
-    import yaml
     with pytest.raises(varm.InputError) as raised:
         varm.plan(yaml.safe_load(text))
     assert raised.value.field == field
