@@ -58,7 +58,12 @@ def test_a_bad_scenario_file_raises_the_command_lines_message(tmp_path, name, te
     path = tmp_path / f"{name}.yaml"
     path.write_text(text)
     message = cli_error("plan", path, "--json", "-")
-    for call in (lambda: varm.plan(path), lambda: varm.load_scenario(path), lambda: varm.simulate(path)):
+    # load_scenario reads the common part; the sections (obstacles:, planner:) are read by what uses them,
+    # Scenario.world() here; a goal inside an obstacle is a check of the run (plan, simulate).
+    calls = [lambda: varm.plan(path), lambda: varm.simulate(path)]
+    if name != "goal_inside_an_obstacle":
+        calls.append(lambda: varm.load_scenario(path).world())
+    for call in calls:
         with pytest.raises(varm.InputError) as raised:
             call()
         assert str(raised.value) == message
