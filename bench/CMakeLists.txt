@@ -4,9 +4,17 @@ find_package(fcl REQUIRED)  # the peer of bench_arm_collision.cpp
 
 # One executable: bench/main.cpp and every bench/bench_*.cpp, side by side with the peers.
 file(GLOB VARM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
-add_executable(varm_bench main.cpp ${VARM_BENCH_SOURCES}
-  ${PROJECT_SOURCE_DIR}/tests/support/sample_arms.cpp
-  ${PROJECT_SOURCE_DIR}/tests/support/alloc_counter.cpp)
+add_executable(varm_bench main.cpp ${VARM_BENCH_SOURCES})
+# The sample arms and the allocation counter: the tests' objects when the tests are built.
+if(TARGET varm_test_support)
+  target_link_libraries(varm_bench PRIVATE varm_test_support)
+else()
+  target_sources(varm_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/sample_arms.cpp
+                                    ${PROJECT_SOURCE_DIR}/tests/support/alloc_counter.cpp)
+endif()
 target_link_libraries(varm_bench PRIVATE varm_io benchmark::benchmark ${orocos_kdl_LIBRARIES} fcl)
 target_include_directories(varm_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(varm_bench PRIVATE VARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Unity batches as the tests (file-local names are distinct across bench/*.cpp); no precompiled
+# header: the benchmark, KDL and FCL headers differ from file to file.
+varm_compile_setup(varm_bench)

@@ -67,7 +67,7 @@ void clearance_fcl(benchmark::State& state) {
   state.SetLabel(s.label());
 }
 
-const bool registered = [] {
+const bool arm_collision_registered = [] {
   compare("arm_clearance_3d/panda_8_capsules_20_primitives", "ours", clearance_ours);
   compare("arm_clearance_3d/panda_8_capsules_20_primitives", "fcl_broadphase", clearance_fcl);
   return true;

@@ -18,13 +18,13 @@
 namespace varm::bench {
 namespace {
 
-struct Problem {
+struct IkProblem {
   VirtualArms arms;
   Eigen::VectorXd q, w, dx;
   Eigen::MatrixXd J;
 };
 
-Problem make_problem(int links, bool planar, bool tip_only) {
+IkProblem make_ik_problem(int links, bool planar, bool tip_only) {
   std::mt19937 rng(static_cast<unsigned>(links) * 7 + planar + 2 * tip_only);
   Chain chain = planar ? test::planar_arm(links, 2.0 / links) : [&] {
     std::vector<LinkSpec> specs = test::random_chain(rng, links, false).links();
@@ -53,7 +53,7 @@ void register_concatenated(int links, bool planar) {
   const std::string name =
       std::string("ik_step/") + (planar ? "planar" : "spatial") + "/" + size_name(links);
   compare(name, "ours", [=](benchmark::State& state) {
-    const Problem p = make_problem(links, planar, false);
+    const IkProblem p = make_ik_problem(links, planar, false);
     VirtualArmSolver solver(p.J.rows(), p.J.cols());
     Eigen::VectorXd dq(p.J.cols()), res(p.J.rows());
     for (auto _ : state) {
@@ -66,7 +66,7 @@ void register_concatenated(int links, bool planar) {
   });
   auto pinv_peer = [=](const char* who, auto make_decomposition) {
     compare(name, who, [=](benchmark::State& state) {
-      const Problem p = make_problem(links, planar, false);
+      const IkProblem p = make_ik_problem(links, planar, false);
       const Eigen::VectorXd s = p.w.cwiseSqrt();
       Eigen::MatrixXd a(p.J.rows(), p.J.cols());
       Eigen::VectorXd b(p.J.rows()), dq(p.J.cols());
@@ -104,7 +104,7 @@ KDL::Twist twist_of(const Eigen::VectorXd& dx) {
 // One KDL velocity IK step of the tip-only problem.
 template <class Solver>
 void kdl_tip_step(benchmark::State& state, int links) {
-  const Problem p = make_problem(links, false, true);
+  const IkProblem p = make_ik_problem(links, false, true);
   const KDL::Chain chain = test::to_kdl(p.arms.chain());
   Solver solver(chain);
   const KDL::JntArray q = test::to_kdl_joints(p.q);
@@ -120,7 +120,7 @@ void kdl_tip_step(benchmark::State& state, int links) {
 void register_tip_only(int links) {
   const std::string name = "ik_tip/spatial/" + std::to_string(links);
   compare(name, "ours", [=](benchmark::State& state) {
-    const Problem p = make_problem(links, false, true);
+    const IkProblem p = make_ik_problem(links, false, true);
     KinematicsData data(p.arms);
     VirtualArmSolver solver(p.arms.rows(), p.arms.dof());
     const Eigen::VectorXd w = Eigen::VectorXd::Ones(p.arms.rows());
@@ -142,7 +142,7 @@ void register_tip_only(int links) {
   });
 }
 
-const bool registered = [] {
+const bool ik_registered = [] {
   for (bool planar : {true, false})
     for (int links : {5, 7, 20, 100}) register_concatenated(links, planar);
   for (int links : {5, 7, 20, 100}) register_tip_only(links);

@@ -16,14 +16,14 @@
 namespace varm::bench {
 namespace {
 
-struct Problem {
+struct JacobianProblem {
   VirtualArms arms;
   Eigen::VectorXd q;
 };
 
 // m links with the paper's placement: the middle of every link and every joint
 // but the first (2m - 1 virtual points).
-Problem make_problem(int links, bool planar) {
+JacobianProblem make_jacobian_problem(int links, bool planar) {
   std::mt19937 rng(static_cast<unsigned>(links) * 2 + planar);
   Chain chain = planar ? test::planar_arm(links, 2.0 / links) : [&] {
     std::vector<LinkSpec> specs = test::random_chain(rng, links, false).links();
@@ -39,7 +39,7 @@ void register_size(int links, bool planar) {
   const std::string name = std::string("jacobian/") + (planar ? "planar" : "spatial") + "/" +
                            std::to_string(links) + "x" + std::to_string(2 * links - 1);
   compare(name, "ours", [=](benchmark::State& state) {
-    const Problem p = make_problem(links, planar);
+    const JacobianProblem p = make_jacobian_problem(links, planar);
     KinematicsData data(p.arms);
     for (auto _ : state) {
       compute_kinematics(p.arms, p.q, data);
@@ -50,7 +50,7 @@ void register_size(int links, bool planar) {
     state.SetLabel(std::to_string(p.arms.rows()) + "x" + std::to_string(p.arms.dof()));
   });
   compare(name, "kdl_jnttojac", [=](benchmark::State& state) {
-    const Problem p = make_problem(links, planar);
+    const JacobianProblem p = make_jacobian_problem(links, planar);
     const KDL::Chain chain = test::to_kdl(p.arms.chain());
     KDL::ChainJntToJacSolver jac_solver(chain);
     KDL::ChainFkSolverPos_recursive fk(chain);
@@ -85,7 +85,7 @@ void register_size(int links, bool planar) {
   });
   // The target: all points cost at most what KDL needs for ONE point (the tip).
   compare(name, "kdl_one_point", [=](benchmark::State& state) {
-    const Problem p = make_problem(links, planar);
+    const JacobianProblem p = make_jacobian_problem(links, planar);
     const KDL::Chain chain = test::to_kdl(p.arms.chain());
     KDL::ChainJntToJacSolver jac_solver(chain);
     const KDL::JntArray q = test::to_kdl_joints(p.q);
@@ -98,7 +98,7 @@ void register_size(int links, bool planar) {
   });
 }
 
-const bool registered = [] {
+const bool jacobian_registered = [] {
   for (bool planar : {true, false})
     for (int links : {5, 7, 20, 100}) register_size(links, planar);
   return true;

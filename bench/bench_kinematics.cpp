@@ -28,7 +28,7 @@ void kinematics_jacobian_solve(benchmark::State& state, int links, const Task& t
   state.SetLabel(std::to_string(arms.rows()) + "x" + std::to_string(arms.dof()) + " J");
 }
 
-const bool registered = [] {
+const bool kinematics_registered = [] {
   benchmark::RegisterBenchmark("control_step/paper_arm_5x9_xy", [](benchmark::State& s) {
     kinematics_jacobian_solve(s, 5, Task::planar_xy());
   });

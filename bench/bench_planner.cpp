@@ -75,7 +75,7 @@ void steps_1_3(benchmark::State& state, const std::string& name, int threads) {
   state.SetLabel(std::to_string(n) + " points");
 }
 
-const bool registered = [] {
+const bool planner_registered = [] {
   for (const char* name : {"fig6a", "arm20"}) {
     const std::string s = name;
     compare("planner/step/" + s, "ours", [s](benchmark::State& st) { step_ours(st, s); });

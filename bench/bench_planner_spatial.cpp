@@ -46,7 +46,7 @@ const StepScene& step_scene() {
   return scene;
 }
 
-void step_ours(benchmark::State& state) {
+void step_ours_3d(benchmark::State& state) {
   const StepScene& s = step_scene();
   const PlannerOptions o;
   PlannerWorkspace ws(s.arms, s.world, o);
@@ -64,7 +64,7 @@ void step_ours(benchmark::State& state) {
   state.SetLabel(s.label());
 }
 
-void step_null_space(benchmark::State& state) {
+void step_null_space_3d(benchmark::State& state) {
   const StepScene& s = step_scene();
   const NullSpaceOptions o;
   KinematicsData now(s.arms), trial(s.arms);
@@ -83,9 +83,9 @@ void step_null_space(benchmark::State& state) {
   state.SetLabel(s.label());
 }
 
-const bool registered = [] {
-  compare("planner_step_3d/panda_15_points_20_primitives", "ours", step_ours);
-  compare("planner_step_3d/panda_15_points_20_primitives", "null_space", step_null_space);
+const bool planner_spatial_registered = [] {
+  compare("planner_step_3d/panda_15_points_20_primitives", "ours", step_ours_3d);
+  compare("planner_step_3d/panda_15_points_20_primitives", "null_space", step_null_space_3d);
   return true;
 }();
 

@@ -74,7 +74,7 @@ void scaling_step(benchmark::State& state, int m) {
   state.SetLabel(to_string(last.status) + ", " + std::to_string(sc.arms.rows()) + "x" + std::to_string(m) + " J");
 }
 
-const bool registered = [] {
+const bool scaling_registered = [] {
   compare("planner/plan/fig6a", "ompl_rrtconnect",
           [](benchmark::State& st) { plan_rrtconnect(st, "fig6a"); });
   compare("planner/plan/arm20", "ours", [](benchmark::State& st) { plan_ours(st, "arm20"); });

@@ -107,13 +107,13 @@ void register_shape(const char* name, const Shape& shape) {
 // A bumpy 50 x 50 height field over [-1, 1]^2: 5,000 triangles.
 TriangleMesh shape_bench_terrain() {
   TriangleMesh m;
-  const int n = 50;
+  constexpr int n = 50;
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j) {
       const double x = -1.0 + 2.0 * i / n, y = -1.0 + 2.0 * j / n;
       m.vertices.emplace_back(x, y, 0.1 * std::sin(3 * x) * std::cos(4 * y));
     }
-  auto id = [n](int i, int j) { return i * (n + 1) + j; };
+  auto id = [](int i, int j) { return i * (n + 1) + j; };
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       m.triangles.emplace_back(id(i, j), id(i + 1, j), id(i + 1, j + 1));

@@ -57,7 +57,7 @@ void register_jacobian(const std::string& name, const Task& task) {
   });
 }
 
-const bool registered = [] {
+const bool spatial_registered = [] {
   register_jacobian("jacobian/panda/15_points_xyz", Task::spatial_xyz());
   register_jacobian("jacobian/panda/15_points_6d", Task::spatial_full());
 
