@@ -12,16 +12,17 @@ option(VARM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VARM_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(VARM_WERROR "Treat warnings as errors" OFF)
 option(VARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(VARM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang++)" OFF)
+option(VARM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang++ and VARM_SANITIZE)" OFF)
 # Parsing gtest and Eigen is a third to a half of compiling a test file; the
 # core (Eigen) and the tests precompile them. Measured: a precompiled header did
 # not pay for varm_io (json, yaml-cpp) or the CLI (CLI11), so they have none.
-# The fuzz build keeps it off: the core is compiled with only its own #includes.
+# -DVARM_UNITY=OFF -DVARM_PCH=OFF compiles every file with only its own
+# #includes; VARM_HEADER_CHECK checks each header alone.
 option(VARM_PCH "Precompile the heavy third-party headers" ON)
 # Unity build: each target's sources compiled in batches of up to 8 files, so
 # that Eigen, yaml-cpp, json, CLI11 and gtest are instantiated once per batch.
 # Measured (clang, ASan): core 140 -> 91 CPU-s, io 70 -> 33, CLI 80 -> 26.
-# Sources therefore keep file-local names distinct. The fuzz build keeps it off.
+# Sources therefore keep file-local names distinct.
 option(VARM_UNITY "Compile each target's sources in batches (unity build)" ON)
 
 # The compile speed-ups of one target: unity batches and a precompiled header
@@ -55,7 +56,15 @@ if(VARM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(VARM_SANITIZE=1)
 endif()
-if(VARM_SANITIZE OR VARM_BUILD_FUZZERS)
+if(VARM_BUILD_FUZZERS)
+  if(NOT VARM_SANITIZE OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VARM_BUILD_FUZZERS needs clang++ (libFuzzer) and VARM_SANITIZE=ON (the fuzz targets are built in the ASan build)")
+  endif()
+  # libFuzzer's coverage on everything, the tests included: the fuzz targets
+  # then link the ASan build's varm_io (no second clang build of the core).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(VARM_SANITIZE)
   # Under -fsanitize=address Eigen (Memory.h) stops trusting malloc's alignment
   # and switches to its own "handmade" aligned malloc (pointer moved past a
   # header). Debian's prebuilt libompl and liborocos-kdl are compiled with plain
@@ -68,7 +77,7 @@ if(VARM_SANITIZE OR VARM_BUILD_FUZZERS)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-if(VARM_SANITIZE OR VARM_BUILD_FUZZERS)
+if(VARM_SANITIZE)
   # EIGEN_MALLOC_ALREADY_ALIGNED=1 (above) is only sound when Eigen wants no
   # more than malloc's 16 bytes (no -mavx/-march=native in the flags).
   include(CheckCXXSourceCompiles)
@@ -131,6 +140,27 @@ add_executable(varm_cli ${VARM_CLI_SOURCES})
 set_target_properties(varm_cli PROPERTIES OUTPUT_NAME varm)
 target_link_libraries(varm_cli PRIVATE varm_io CLI11::CLI11)
 varm_compile_setup(varm_cli)
+
+# Each header of include/varm compiled alone (a .cpp per header that includes
+# only it): the unity batches and the precompiled headers would hide an
+# #include a header lacks.
+option(VARM_HEADER_CHECK "Compile each public header on its own (target varm_header_check)" OFF)
+if(VARM_HEADER_CHECK)
+  file(GLOB_RECURSE VARM_HEADERS CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/include
+       ${CMAKE_CURRENT_SOURCE_DIR}/include/varm/*.hpp)
+  set(VARM_HEADER_CHECK_SOURCES)
+  foreach(h ${VARM_HEADERS})
+    string(REPLACE "/" "__" name ${h})
+    set(f ${CMAKE_CURRENT_BINARY_DIR}/header_check/${name}.cpp)
+    if(NOT EXISTS ${f})
+      file(WRITE ${f} "#include \"${h}\"\n")
+    endif()
+    list(APPEND VARM_HEADER_CHECK_SOURCES ${f})
+  endforeach()
+  add_library(varm_header_check OBJECT ${VARM_HEADER_CHECK_SOURCES})
+  target_link_libraries(varm_header_check PRIVATE varm_io)  # the include directories of all headers
+  target_compile_options(varm_header_check PRIVATE -O0 -g0)  # parsing is the check: no code worth optimising
+endif()
 
 if(VARM_BUILD_TESTS)
   enable_testing()

@@ -11,7 +11,6 @@ add_library(varm_test_support STATIC
 target_link_libraries(varm_test_support PUBLIC varm)
 target_include_directories(varm_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(varm_test_support PRIVATE VARM_EXECUTABLE="$<TARGET_FILE:varm_cli>")
-add_dependencies(varm_test_support varm_cli)
 
 # One test file per source file: tests/<subsystem>/test_<source>.cpp, all in one executable
 # so that VARM_UNITY can compile them in batches (gtest, Eigen and KDL parsed
@@ -22,6 +21,14 @@ add_executable(varm_unit_tests ${VARM_TEST_SOURCES})
 target_link_libraries(varm_unit_tests PRIVATE varm_io varm_test_support GTest::gtest_main ${orocos_kdl_LIBRARIES} fcl)
 target_include_directories(varm_unit_tests PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_compile_definitions(varm_unit_tests PRIVATE VARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The CLI that run_cli.cpp runs is built before the tests link. With Ninja as a
+# file the link depends on: add_dependencies would hold every test object back
+# until the core, io and CLI are linked (one core idle meanwhile).
+if(CMAKE_GENERATOR MATCHES "Ninja")
+  set_property(TARGET varm_unit_tests APPEND PROPERTY LINK_DEPENDS $<TARGET_FILE:varm_cli>)
+else()
+  add_dependencies(varm_unit_tests varm_cli)
+endif()
 varm_compile_setup(varm_unit_tests <gtest/gtest.h> <Eigen/Dense> <Eigen/StdVector> <cmath> <random>
                    <sstream> <string> <vector>)
 # PRE_TEST: the list of tests is read when ctest starts, not at every link.
