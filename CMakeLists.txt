@@ -143,23 +143,36 @@ varm_compile_setup(varm_cli)
 
 # Each header of include/varm compiled alone (a .cpp per header that includes
 # only it): the unity batches and the precompiled headers would hide an
-# #include a header lacks.
-option(VARM_HEADER_CHECK "Compile each public header on its own (target varm_header_check)" OFF)
+# #include a header lacks. Headers that include an Eigen module themselves get
+# <Eigen/Core> precompiled (it is most of their parse and hides nothing they do
+# not include anyway); the others are compiled with nothing before them.
+option(VARM_HEADER_CHECK "Compile each public header on its own (targets varm_header_check*)" OFF)
 if(VARM_HEADER_CHECK)
   file(GLOB_RECURSE VARM_HEADERS CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/include
        ${CMAKE_CURRENT_SOURCE_DIR}/include/varm/*.hpp)
-  set(VARM_HEADER_CHECK_SOURCES)
+  set(VARM_HEADER_CHECK_EIGEN)
+  set(VARM_HEADER_CHECK_PLAIN)
   foreach(h ${VARM_HEADERS})
     string(REPLACE "/" "__" name ${h})
     set(f ${CMAKE_CURRENT_BINARY_DIR}/header_check/${name}.cpp)
     if(NOT EXISTS ${f})
       file(WRITE ${f} "#include \"${h}\"\n")
     endif()
-    list(APPEND VARM_HEADER_CHECK_SOURCES ${f})
+    file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/${h} eigen REGEX "^#include <Eigen/")
+    if(eigen)
+      list(APPEND VARM_HEADER_CHECK_EIGEN ${f})
+    else()
+      list(APPEND VARM_HEADER_CHECK_PLAIN ${f})
+    endif()
   endforeach()
-  add_library(varm_header_check OBJECT ${VARM_HEADER_CHECK_SOURCES})
-  target_link_libraries(varm_header_check PRIVATE varm_io)  # the include directories of all headers
-  target_compile_options(varm_header_check PRIVATE -O0 -g0)  # parsing is the check: no code worth optimising
+  foreach(group EIGEN PLAIN)
+    string(TOLOWER ${group} suffix)
+    set(t varm_header_check_${suffix})
+    add_library(${t} OBJECT ${VARM_HEADER_CHECK_${group}})
+    target_link_libraries(${t} PRIVATE varm_io)  # the include directories of all headers
+    target_compile_options(${t} PRIVATE -O0 -g0)  # parsing is the check: no code worth optimising
+  endforeach()
+  target_precompile_headers(varm_header_check_eigen PRIVATE <Eigen/Core>)
 endif()
 
 if(VARM_BUILD_TESTS)

@@ -10,5 +10,8 @@ add_custom_command(OUTPUT ${VARM_THREE_CPP}
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   DEPENDS ${VARM_THREE_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding three.js for the 3D viewer")
-set_source_files_properties(${VARM_THREE_CPP} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-target_sources(varm_io PRIVATE ${VARM_THREE_CPP})
+# A target of its own without dependencies: a custom command in varm_io would
+# wait for varm_io's dependencies (the whole core), and every object that
+# includes varm_io's headers would wait for it.
+add_library(varm_three_js OBJECT ${VARM_THREE_CPP})
+target_sources(varm_io PRIVATE $<TARGET_OBJECTS:varm_three_js>)
