@@ -60,9 +60,6 @@ if(VARM_BUILD_FUZZERS)
   if(NOT VARM_SANITIZE OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "VARM_BUILD_FUZZERS needs clang++ (libFuzzer) and VARM_SANITIZE=ON (the fuzz targets are built in the ASan build)")
   endif()
-  # libFuzzer's coverage on everything, the tests included: the fuzz targets
-  # then link the ASan build's varm_io (no second clang build of the core).
-  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(VARM_SANITIZE)
   # Under -fsanitize=address Eigen (Memory.h) stops trusting malloc's alignment

@@ -18,3 +18,6 @@ target_compile_definitions(varm_bench PRIVATE VARM_SOURCE_DIR="${PROJECT_SOURCE_
 # Unity batches as the tests (file-local names are distinct across bench/*.cpp); no precompiled
 # header: the benchmark, KDL and FCL headers differ from file to file.
 varm_compile_setup(varm_bench)
+# Batches of four: the benchmarks build last, and one batch of eight (90 s of g++ -O3) alone
+# at the end of the Release build kept the other core idle.
+set_target_properties(varm_bench PROPERTIES UNITY_BUILD_BATCH_SIZE 4)

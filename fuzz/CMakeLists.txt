@@ -1,9 +1,45 @@
 # libFuzzer targets: the scenario loader and the solve request. Built in the
 # ASan build (clang++, -DVARM_SANITIZE=ON -DVARM_BUILD_FUZZERS=ON, see
-# scripts/go), which then compiles everything with -fsanitize=fuzzer-no-link
-# (CMakeLists.txt): the targets link its varm_io. Run them with fuzz/run.
+# scripts/go); run them with fuzz/run.
+#
+# libFuzzer's coverage (-fsanitize=fuzzer-no-link) stays off the core and io
+# that the tests run: with it on the whole ASan build, the slowest ASan tests
+# took 1.2 to 2.8 times as long (trace-cmp on every comparison). The targets link a copy of just the files
+# they reach (the model, kinematics and IK, the YAML readers, the planner: and
+# simulation: blocks), compiled with coverage, in unity batches with a precompiled
+# Eigen as the core's. If they ever need more, the link fails and fuzz/run
+# rebuilds with all of the core and io (-DVARM_FUZZ_ALL_SOURCES=ON) and says
+# so: then add the file here.
+option(VARM_FUZZ_ALL_SOURCES "Link the fuzz targets against a copy of all of the core and io" OFF)
+set(VARM_FUZZ_SOURCES
+  src/model/chain.cpp src/geometry/collision.cpp src/geometry/arm_collision.cpp src/geometry/shapes.cpp src/error.cpp src/kinematics/inverse_kinematics.cpp src/kinematics/kinematics.cpp src/geometry/obstacles.cpp
+  src/model/virtual_arms.cpp src/io/model_io.cpp src/io/obstacles_io.cpp src/io/scenario.cpp src/io/solve_request.cpp
+  src/io/solver_io.cpp src/io/yaml_fields.cpp src/io/urdf.cpp
+  # planner: and simulation: blocks (fuzz_scenario reads them as plan and simulate do)
+  src/planning/planner.cpp src/planning/world.cpp src/planning/path_check.cpp src/dynamics/dynamics.cpp src/dynamics/pd_control.cpp src/simulation/simulation.cpp
+  src/io/planner_io.cpp src/io/simulation_io.cpp src/io/scenario_checks.cpp src/io/svg.cpp)
+
+set(srcs)
+if(VARM_FUZZ_ALL_SOURCES)
+  set(srcs ${VARM_CORE_SOURCES} ${VARM_IO_SOURCES} $<TARGET_OBJECTS:varm_three_js>)
+else()
+  foreach(f ${VARM_FUZZ_SOURCES})
+    if(EXISTS ${PROJECT_SOURCE_DIR}/${f})  # a file gone: the link says what is missing
+      list(APPEND srcs ${PROJECT_SOURCE_DIR}/${f})
+    endif()
+  endforeach()
+endif()
+add_library(varm_fuzz_lib STATIC ${srcs})
+target_include_directories(varm_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(varm_fuzz_lib SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(varm_fuzz_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
+                      PRIVATE urdfdom::urdfdom_model fcl assimp::assimp ${OMPL_LIBRARIES})
+target_compile_options(varm_fuzz_lib PRIVATE -fsanitize=fuzzer-no-link)
+varm_compile_setup(varm_fuzz_lib <Eigen/Dense> <Eigen/StdVector> <algorithm> <cmath> <string> <vector>)
+
 foreach(t fuzz_scenario fuzz_solve_request)
   add_executable(${t} ${t}.cpp)
+  target_compile_options(${t} PRIVATE -fsanitize=fuzzer-no-link)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(${t} PRIVATE varm_io)
+  target_link_libraries(${t} PRIVATE varm_fuzz_lib)
 endforeach()
