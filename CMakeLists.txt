@@ -172,12 +172,15 @@ if(VARM_HEADER_CHECK)
   target_precompile_headers(varm_header_check_eigen PRIVATE <Eigen/Core>)
 endif()
 
+# bench before tests: Ninja starts ready objects in the order they are
+# written, and the benchmarks' heaviest batch (80 s of g++ -O3), started last,
+# ran alone at the end of the Release build.
+if(VARM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 if(VARM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(VARM_BUILD_BENCHMARKS)
-  add_subdirectory(bench)
 endif()
 if(VARM_BUILD_FUZZERS)
   add_subdirectory(fuzz)

@@ -6,7 +6,7 @@ find_package(fcl REQUIRED)  # the peer of bench_arm_collision.cpp
 file(GLOB VARM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 add_executable(varm_bench main.cpp ${VARM_BENCH_SOURCES})
 # The sample arms and the allocation counter: the tests' objects when the tests are built.
-if(TARGET varm_test_support)
+if(VARM_BUILD_TESTS)
   target_link_libraries(varm_bench PRIVATE varm_test_support)
 else()
   target_sources(varm_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/sample_arms.cpp
@@ -18,6 +18,3 @@ target_compile_definitions(varm_bench PRIVATE VARM_SOURCE_DIR="${PROJECT_SOURCE_
 # Unity batches as the tests (file-local names are distinct across bench/*.cpp); no precompiled
 # header: the benchmark, KDL and FCL headers differ from file to file.
 varm_compile_setup(varm_bench)
-# Batches of four: the benchmarks build last, and one batch of eight (90 s of g++ -O3) alone
-# at the end of the Release build kept the other core idle.
-set_target_properties(varm_bench PROPERTIES UNITY_BUILD_BATCH_SIZE 4)

@@ -3,8 +3,8 @@
 # scripts/go); run them with fuzz/run.
 #
 # libFuzzer's coverage (-fsanitize=fuzzer-no-link) stays off the core and io
-# that the tests run: with it on the whole ASan build, the slowest ASan tests
-# took 1.2 to 2.8 times as long (trace-cmp on every comparison). The targets link a copy of just the files
+# that the tests run: with it on the whole ASan build, 126 ASan tests took 1.9
+# times as long in all as without (up to 2.8 times; trace-cmp on every comparison). The targets link a copy of just the files
 # they reach (the model, kinematics and IK, the YAML readers, the planner: and
 # simulation: blocks), compiled with coverage, in unity batches with a precompiled
 # Eigen as the core's. If they ever need more, the link fails and fuzz/run
