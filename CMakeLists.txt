@@ -12,7 +12,7 @@ option(VARM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VARM_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(VARM_WERROR "Treat warnings as errors" OFF)
 option(VARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(VARM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang++)" OFF)
+option(VARM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang++ and VARM_SANITIZE)" OFF)
 option(VARM_PYTHON "Build the Python module (python/, pybind11)" OFF)
 if(VARM_PYTHON)
   # The static libraries end up in a shared module.
@@ -21,12 +21,13 @@ endif()
 # Parsing gtest and Eigen is a third to a half of compiling a test file; the
 # core (Eigen) and the tests precompile them. Measured: a precompiled header did
 # not pay for varm_io (json, yaml-cpp) or the CLI (CLI11), so they have none.
-# The fuzz build keeps it off: the core is compiled with only its own #includes.
+# -DVARM_UNITY=OFF -DVARM_PCH=OFF compiles every file with only its own
+# #includes; VARM_HEADER_CHECK checks each header alone.
 option(VARM_PCH "Precompile the heavy third-party headers" ON)
 # Unity build: each target's sources compiled in batches of up to 8 files, so
 # that Eigen, yaml-cpp, json, CLI11 and gtest are instantiated once per batch.
 # Measured (clang, ASan): core 140 -> 91 CPU-s, io 70 -> 33, CLI 80 -> 26.
-# Sources therefore keep file-local names distinct. The fuzz build keeps it off.
+# Sources therefore keep file-local names distinct.
 option(VARM_UNITY "Compile each target's sources in batches (unity build)" ON)
 
 # The compile speed-ups of one target: unity batches and a precompiled header
@@ -60,7 +61,12 @@ if(VARM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(VARM_SANITIZE=1)
 endif()
-if(VARM_SANITIZE OR VARM_BUILD_FUZZERS)
+if(VARM_BUILD_FUZZERS)
+  if(NOT VARM_SANITIZE OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VARM_BUILD_FUZZERS needs clang++ (libFuzzer) and VARM_SANITIZE=ON (the fuzz targets are built in the ASan build)")
+  endif()
+endif()
+if(VARM_SANITIZE)
   # Under -fsanitize=address Eigen (Memory.h) stops trusting malloc's alignment
   # and switches to its own "handmade" aligned malloc (pointer moved past a
   # header). Debian's prebuilt libompl and liborocos-kdl are compiled with plain
@@ -73,7 +79,7 @@ if(VARM_SANITIZE OR VARM_BUILD_FUZZERS)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-if(VARM_SANITIZE OR VARM_BUILD_FUZZERS)
+if(VARM_SANITIZE)
   # EIGEN_MALLOC_ALREADY_ALIGNED=1 (above) is only sound when Eigen wants no
   # more than malloc's 16 bytes (no -mavx/-march=native in the flags).
   include(CheckCXXSourceCompiles)
@@ -137,12 +143,49 @@ set_target_properties(varm_cli PROPERTIES OUTPUT_NAME varm)
 target_link_libraries(varm_cli PRIVATE varm_io CLI11::CLI11)
 varm_compile_setup(varm_cli)
 
+# Each header of include/varm compiled alone (a .cpp per header that includes
+# only it): the unity batches and the precompiled headers would hide an
+# #include a header lacks. Headers that include an Eigen module themselves get
+# <Eigen/Core> precompiled (it is most of their parse and hides nothing they do
+# not include anyway); the others are compiled with nothing before them.
+option(VARM_HEADER_CHECK "Compile each public header on its own (targets varm_header_check*)" OFF)
+if(VARM_HEADER_CHECK)
+  file(GLOB_RECURSE VARM_HEADERS CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/include
+       ${CMAKE_CURRENT_SOURCE_DIR}/include/varm/*.hpp)
+  set(VARM_HEADER_CHECK_EIGEN)
+  set(VARM_HEADER_CHECK_PLAIN)
+  foreach(h ${VARM_HEADERS})
+    string(REPLACE "/" "__" name ${h})
+    set(f ${CMAKE_CURRENT_BINARY_DIR}/header_check/${name}.cpp)
+    if(NOT EXISTS ${f})
+      file(WRITE ${f} "#include \"${h}\"\n")
+    endif()
+    file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/${h} eigen REGEX "^#include <Eigen/")
+    if(eigen)
+      list(APPEND VARM_HEADER_CHECK_EIGEN ${f})
+    else()
+      list(APPEND VARM_HEADER_CHECK_PLAIN ${f})
+    endif()
+  endforeach()
+  foreach(group EIGEN PLAIN)
+    string(TOLOWER ${group} suffix)
+    set(t varm_header_check_${suffix})
+    add_library(${t} OBJECT ${VARM_HEADER_CHECK_${group}})
+    target_link_libraries(${t} PRIVATE varm_io)  # the include directories of all headers
+    target_compile_options(${t} PRIVATE -O0 -g0)  # parsing is the check: no code worth optimising
+  endforeach()
+  target_precompile_headers(varm_header_check_eigen PRIVATE <Eigen/Core>)
+endif()
+
+# bench before tests: Ninja starts ready objects in the order they are
+# written, and the benchmarks' heaviest batch (80 s of g++ -O3), started last,
+# ran alone at the end of the Release build.
+if(VARM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 if(VARM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(VARM_BUILD_BENCHMARKS)
-  add_subdirectory(bench)
 endif()
 if(VARM_PYTHON)
   add_subdirectory(python)

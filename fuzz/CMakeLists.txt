@@ -1,19 +1,16 @@
-# libFuzzer targets (clang only): the scenario loader and the solve request.
-# Configure with CMAKE_CXX_COMPILER=clang++ -DVARM_BUILD_FUZZERS=ON; run with fuzz/run.
-if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  message(FATAL_ERROR "VARM_BUILD_FUZZERS needs clang++ (libFuzzer), found ${CMAKE_CXX_COMPILER_ID}")
-endif()
-
-set(VARM_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer)
-
-# The targets reach only a few of src/'s files (the model, kinematics and IK,
-# the YAML readers); compiling the rest (the planners, dynamics, OMPL, the
-# writers) under clang + ASan + UBSan + coverage was most of the fuzz build.
-# So by default the targets link a library of just the files below. If they
-# ever need more, the link fails and fuzz/run rebuilds against the whole core
-# and io (-DVARM_FUZZ_ALL_SOURCES=ON) and says so: then add the file here.
-option(VARM_FUZZ_ALL_SOURCES "Link the fuzz targets against all of varm and varm_io" OFF)
+# libFuzzer targets: the scenario loader and the solve request. Built in the
+# ASan build (clang++, -DVARM_SANITIZE=ON -DVARM_BUILD_FUZZERS=ON, see
+# scripts/go); run them with fuzz/run.
+#
+# libFuzzer's coverage (-fsanitize=fuzzer-no-link) stays off the core and io
+# that the tests run: with it on the whole ASan build, 126 ASan tests took 1.9
+# times as long in all as without (up to 2.8 times; trace-cmp on every comparison). The targets link a copy of just the files
+# they reach (the model, kinematics and IK, the YAML readers, the planner: and
+# simulation: blocks), compiled with coverage, in unity batches with a precompiled
+# Eigen as the core's. If they ever need more, the link fails and fuzz/run
+# rebuilds with all of the core and io (-DVARM_FUZZ_ALL_SOURCES=ON) and says
+# so: then add the file here.
+option(VARM_FUZZ_ALL_SOURCES "Link the fuzz targets against a copy of all of the core and io" OFF)
 set(VARM_FUZZ_SOURCES
   src/model/chain.cpp src/geometry/collision.cpp src/geometry/arm_collision.cpp src/geometry/shapes.cpp src/error.cpp src/kinematics/inverse_kinematics.cpp src/kinematics/kinematics.cpp src/geometry/obstacles.cpp
   src/model/virtual_arms.cpp src/io/model_io.cpp src/io/obstacles_io.cpp src/io/scenario.cpp src/io/solve_request.cpp
@@ -22,28 +19,27 @@ set(VARM_FUZZ_SOURCES
   src/planning/planner.cpp src/planning/world.cpp src/planning/path_check.cpp src/dynamics/dynamics.cpp src/dynamics/pd_control.cpp src/simulation/simulation.cpp
   src/io/planner_io.cpp src/io/simulation_io.cpp src/io/scenario_checks.cpp src/io/svg.cpp)
 
+set(srcs)
 if(VARM_FUZZ_ALL_SOURCES)
-  # Everything the targets reach is instrumented for coverage and checked.
-  target_compile_options(varm PRIVATE ${VARM_FUZZ_FLAGS})
-  target_compile_options(varm_io PRIVATE ${VARM_FUZZ_FLAGS})
-  set(VARM_FUZZ_LIBRARIES varm_io)
+  set(srcs ${VARM_CORE_SOURCES} ${VARM_IO_SOURCES} $<TARGET_OBJECTS:varm_three_js>)
 else()
-  set(srcs)
   foreach(f ${VARM_FUZZ_SOURCES})
     if(EXISTS ${PROJECT_SOURCE_DIR}/${f})  # a file gone: the link says what is missing
       list(APPEND srcs ${PROJECT_SOURCE_DIR}/${f})
     endif()
   endforeach()
-  add_library(varm_fuzz_lib STATIC ${srcs})
-  target_include_directories(varm_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
-  target_link_libraries(varm_fuzz_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json urdfdom::urdfdom_model fcl)
-  target_compile_options(varm_fuzz_lib PRIVATE ${VARM_FUZZ_FLAGS})
-  set(VARM_FUZZ_LIBRARIES varm_fuzz_lib)
 endif()
+add_library(varm_fuzz_lib STATIC ${srcs})
+target_include_directories(varm_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(varm_fuzz_lib SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(varm_fuzz_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
+                      PRIVATE urdfdom::urdfdom_model fcl assimp::assimp ${OMPL_LIBRARIES})
+target_compile_options(varm_fuzz_lib PRIVATE -fsanitize=fuzzer-no-link)
+varm_compile_setup(varm_fuzz_lib <Eigen/Dense> <Eigen/StdVector> <algorithm> <cmath> <string> <vector>)
 
 foreach(t fuzz_scenario fuzz_solve_request)
   add_executable(${t} ${t}.cpp)
-  target_compile_options(${t} PRIVATE ${VARM_FUZZ_FLAGS})
-  target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(${t} PRIVATE ${VARM_FUZZ_LIBRARIES})
+  target_compile_options(${t} PRIVATE -fsanitize=fuzzer-no-link)
+  target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(${t} PRIVATE varm_fuzz_lib)
 endforeach()
