@@ -88,7 +88,9 @@ TEST(PlanCommandPlanners, HybridEscapesTheDeadlockThatTheLocalPlannerReports) {
   const nlohmann::json l = nlohmann::json::parse(local.out);
   EXPECT_EQ(l["status"], "deadlock");
   EXPECT_EQ(l["planner"], "local");
-  const test::CliRun hybrid = test::run_varm({"plan", scenario("deadlock_escape"), "--time-limit", "5"});
+  // A 60 s bound: the seeded counts end the phases; under ASan on a busy
+  // machine the shortening once ran past 5 s.
+  const test::CliRun hybrid = test::run_varm({"plan", scenario("deadlock_escape"), "--time-limit", "60"});
   EXPECT_EQ(hybrid.exit_code, 0) << hybrid.err;
   const nlohmann::json h = nlohmann::json::parse(hybrid.out);
   EXPECT_EQ(h["status"], "reached");
