@@ -200,9 +200,12 @@ std::vector<PointSpec> read_points(const Field& points) {
         out.push_back(PointSpec::on_link(k, at));
       }
     } else {
-      const std::string key = p.node.begin()->first.IsScalar() ? p.node.begin()->first.Scalar() : "";
+      // An empty mapping ({}) has no first key: begin() is end() then (fuzz_scenario found it).
+      const auto first = p.node.begin();
+      const bool any = first != p.node.end();
+      const std::string key = any && first->first.IsScalar() ? first->first.Scalar() : "";
       p.fail("a key 'joint' or 'link'",
-             p.node.size() == 0 ? p.describe() : "a mapping with '" + key + "'" + did_you_mean(key, {"joint", "link"}));
+             any ? "a mapping with '" + key + "'" + did_you_mean(key, {"joint", "link"}) : p.describe());
     }
   }
   return out;

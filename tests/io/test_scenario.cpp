@@ -190,6 +190,14 @@ TEST(Scenario, MisspeltKeysAndValuesGetDidYouMean) {
   }
 }
 
+// A point given as an empty mapping names the point and what it lacks (a
+// fuzz_scenario input: the first key of {} was read past the end).
+TEST(Scenario, AnEmptyPointIsAnInputErrorNamingIt) {
+  const std::string e = scenario_error(kArm3 + "points: [{joint: 2}, {}]\nstart: [0.3, 0.3, 0.3]\ngoal: [0.3, 0.9]\n");
+  EXPECT_EQ(e.rfind("points[2]", 0), 0u) << e;
+  EXPECT_NE(e.find("expected a key 'joint' or 'link'"), std::string::npos) << e;
+}
+
 TEST(Scenario, MisspeltSolverValueGetsDidYouMean) {
   const std::string req = "arm: {planar: {links: {count: 2, length: 0.5}}}\nq: [0, 0]\ndx: [0, 0]\n"
                           "solver: {decomposition: svdd}\n";
