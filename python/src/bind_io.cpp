@@ -21,6 +21,21 @@ std::shared_ptr<io::Scenario> scenario_in(const std::optional<std::string>& text
   return std::make_shared<io::Scenario>(io::read_scenario(document(text, source), source));
 }
 
+/// A command's run with the GIL released, then (its JSON text, the scenario's
+/// warnings and the run's): `run` gives the run, `json` its text.
+template <typename Run, typename Json>
+py::tuple json_and_warnings(const io::Scenario& s, Run&& run, Json&& json) {
+  std::string text;
+  std::vector<std::string> warnings = s.warnings;
+  {
+    py::gil_scoped_release release;
+    const auto r = run();
+    text = json(r);
+    warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+  }
+  return py::make_tuple(text, warnings);
+}
+
 }  // namespace
 
 void bind_io(py::module_& m) {
@@ -86,15 +101,8 @@ void bind_io(py::module_& m) {
          const std::string& global_planner, double time_limit, unsigned seed) {
         const io::Scenario s = io::read_scenario(document(text, source), source);
         const io::PlanRunOptions options{planner, global_planner, time_limit, seed};
-        std::string json;
-        std::vector<std::string> warnings = s.warnings;
-        {
-          py::gil_scoped_release release;
-          const io::PlanRun run = io::run_plan(s, options);
-          json = io::plan_run_json(s, run);
-          warnings.insert(warnings.end(), run.warnings.begin(), run.warnings.end());
-        }
-        return py::make_tuple(json, warnings);
+        return json_and_warnings(
+            s, [&] { return io::run_plan(s, options); }, [&](const io::PlanRun& r) { return io::plan_run_json(s, r); });
       },
       py::arg("text"), py::arg("source"), py::arg("planner"), py::arg("global_planner"), py::arg("time_limit"),
       py::arg("seed"));
@@ -102,15 +110,9 @@ void bind_io(py::module_& m) {
       "_simulate_json",
       [](const std::optional<std::string>& text, const std::string& source) {
         const io::Scenario s = io::read_scenario(document(text, source), source);
-        std::string json;
-        std::vector<std::string> warnings = s.warnings;
-        {
-          py::gil_scoped_release release;
-          const io::SimulateRun run = io::run_simulate(s);
-          json = io::simulate_run_json(s, run);
-          warnings.insert(warnings.end(), run.warnings.begin(), run.warnings.end());
-        }
-        return py::make_tuple(json, warnings);
+        return json_and_warnings(
+            s, [&] { return io::run_simulate(s); },
+            [&](const io::SimulateRun& r) { return io::simulate_run_json(s, r); });
       },
       py::arg("text"), py::arg("source"));
 }

@@ -15,8 +15,9 @@ namespace {
 
 Eigen::Map<const Eigen::VectorXd> vector_in(const InArray& a, Eigen::Index n, const char* name) {
   if (a.ndim() != 1 || (n >= 0 && a.shape(0) != n))
-    value_error(std::string(name) + ": expected a vector of " + (n >= 0 ? std::to_string(n) : "any") +
-                " values, found an array of shape " + std::string(py::str(py::make_tuple(a.ndim() ? a.shape(0) : 0))));
+    value_error(std::string(name) + ": expected a vector of " + (n >= 0 ? std::to_string(n) : "any number of") +
+                " values, found an array of shape " + std::string(py::str(py::cast(std::vector<py::ssize_t>(
+                                                             a.shape(), a.shape() + a.ndim())))));
   return {a.data(), a.shape(0)};
 }
 
