@@ -45,6 +45,12 @@ enum class RankDecomposition {
 /// planner's (eq. 20-21 with Step 5's k_i^5 = 1e10, about 1e15), stay below it.
 inline constexpr double kMaxWeightRatio = 1e20;
 
+/// How joint limits are held in a step (PrioritySolver, the planners, goal
+/// configurations): Hard, by saturation in the null space; Clamp, by clipping
+/// each joint of the finished step to its bounds; Off, not at all.
+enum class LimitMode { Hard, Clamp, Off };
+std::string to_string(LimitMode mode);
+
 struct SolverOptions {
   RankDecomposition decomposition = RankDecomposition::ColumnPivotingQR;
   /// Rank tolerance, relative: a pivot (QR, LU) or singular value (SVD) of J
@@ -63,6 +69,8 @@ struct SolverOptions {
   /// is scaled down, dtheta and dX alike (dX = J dtheta still holds), and the
   /// result says so. Infinite (the default) leaves the step of the paper as is.
   double max_step_norm = std::numeric_limits<double>::infinity();
+  /// Joint limits in PrioritySolver (VirtualArmSolver, one unbounded level, ignores it).
+  LimitMode limits = LimitMode::Hard;
 };
 
 struct IkResult {
