@@ -14,6 +14,7 @@
 #include "support/sample_arms.hpp"
 #include "varm/kinematics/inverse_kinematics.hpp"
 #include "varm/kinematics/kinematics.hpp"
+#include "varm/kinematics/priority_solver.hpp"
 
 namespace varm::bench {
 namespace {
@@ -142,7 +143,98 @@ void register_tip_only(int links) {
   });
 }
 
+// The paper's five-link arm with its nine virtual points (J of 20 x 5), joint
+// limits of +-1 rad and 64 random configurations and dX* that reach them in
+// about half of the steps: the end-point at level 1, the virtual points at
+// level 2, hard limits; against the one-level step of the same rows and against
+// the recursive prioritised step by SVD pseudo-inverses (what one writes with
+// Eigen alone), with the limits clamped.
+struct LevelsProblem {
+  std::vector<Eigen::MatrixXd> J;
+  std::vector<Eigen::VectorXd> q, dx;
+  std::vector<StepBounds> bounds;
+  Eigen::VectorXd w;
+  std::vector<int> levels;
+  Chain chain;
+};
+
+LevelsProblem make_levels_problem() {
+  std::vector<LinkSpec> links = test::paper_arm().links();
+  for (LinkSpec& l : links) l.limits = JointLimits{-1.0, 1.0};
+  LevelsProblem p{{}, {}, {}, {}, {}, {}, Chain(links)};
+  VirtualArms arms(p.chain, test::paper_points(5), Task::planar_xy());
+  KinematicsData data(arms);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.9, 0.9);
+  for (int i = 0; i < 64; ++i) {
+    Eigen::VectorXd q(5);
+    for (int k = 0; k < 5; ++k) q[k] = u(rng);
+    compute_kinematics(arms, q, data);
+    p.J.push_back(data.jacobian);
+    p.q.push_back(q);
+    p.dx.push_back(0.05 * Eigen::VectorXd::Random(arms.rows()));
+    StepBounds b;
+    step_bounds(p.chain, q, std::numeric_limits<double>::infinity(), b);
+    p.bounds.push_back(b);
+  }
+  p.w = Eigen::VectorXd::Ones(arms.rows());
+  p.levels.assign(static_cast<size_t>(arms.rows()), 2);
+  p.levels[static_cast<size_t>(arms.rows() - 2)] = p.levels[static_cast<size_t>(arms.rows() - 1)] = 1;
+  return p;
+}
+
+void register_levels() {
+  const std::string name = "ik_levels/planar/5x9";
+  compare(name, "ours", [](benchmark::State& state) {
+    const LevelsProblem p = make_levels_problem();
+    PrioritySolver solver(5, p.levels);
+    Eigen::VectorXd dq(5), dx(p.w.size());
+    size_t i = 0;
+    int saturated = 0;
+    auto run = [&] {
+      const PriorityResult r = solver.solve(p.J[i], p.w, p.dx[i], Eigen::VectorXd(), &p.bounds[i], dq, dx);
+      saturated += r.saturated > 0 || r.scale < 1;
+      i = (i + 1) % p.J.size();
+      benchmark::DoNotOptimize(dq.data());
+    };
+    time_and_count(state, run);
+    state.counters["limited"] = benchmark::Counter(saturated, benchmark::Counter::kAvgIterations);
+  });
+  compare(name, "one_level", [](benchmark::State& state) {
+    const LevelsProblem p = make_levels_problem();
+    VirtualArmSolver solver(p.w.size(), 5);
+    Eigen::VectorXd dq(5), dx(p.w.size());
+    size_t i = 0;
+    auto run = [&] {
+      solver.solve(p.J[i], p.w, p.dx[i], dq, dx);
+      i = (i + 1) % p.J.size();
+      benchmark::DoNotOptimize(dq.data());
+    };
+    time_and_count(state, run);
+  });
+  compare(name, "svd_recursive_clamped", [](benchmark::State& state) {
+    const LevelsProblem p = make_levels_problem();
+    const Eigen::Index r = p.w.size();
+    size_t i = 0;
+    Eigen::VectorXd dq(5);
+    auto run = [&] {
+      // dq1 = J1^+ dx1, dq = dq1 + (J2 N1)^+ (dx2 - J2 dq1), then clamped.
+      const auto J1 = p.J[i].bottomRows(2), J2 = p.J[i].topRows(r - 2);
+      Eigen::JacobiSVD<Eigen::MatrixXd> s1(J1, Eigen::ComputeThinU | Eigen::ComputeThinV);
+      dq = s1.solve(p.dx[i].tail(2));
+      Eigen::MatrixXd n1 = Eigen::MatrixXd::Identity(5, 5) - s1.solve(J1);
+      Eigen::JacobiSVD<Eigen::MatrixXd> s2(J2 * n1, Eigen::ComputeThinU | Eigen::ComputeThinV);
+      dq += s2.solve(p.dx[i].head(r - 2) - J2 * dq);
+      dq = dq.cwiseMax(p.bounds[i].lower).cwiseMin(p.bounds[i].upper);
+      i = (i + 1) % p.J.size();
+      benchmark::DoNotOptimize(dq.data());
+    };
+    time_and_count(state, run);
+  });
+}
+
 const bool ik_registered = [] {
+  register_levels();
   for (bool planar : {true, false})
     for (int links : {5, 7, 20, 100}) register_concatenated(links, planar);
   for (int links : {5, 7, 20, 100}) register_tip_only(links);

@@ -1,11 +1,13 @@
 // Kinematics and the concatenated Jacobian (eq. 1-4), and the solver (eq. 5-16).
 
 #include <ctime>
+#include <optional>
 #include <cmath>
 
 #include "bindings.hpp"
 #include "varm/kinematics/inverse_kinematics.hpp"
 #include "varm/kinematics/kinematics.hpp"
+#include "varm/kinematics/priority_solver.hpp"
 
 namespace varm::python {
 
@@ -63,6 +65,20 @@ struct SolveInputs {
   Eigen::Map<const Eigen::VectorXd> u_map{nullptr, 0};
 };
 
+struct PyPrioritySolver {
+  PyPrioritySolver(Eigen::Index cols, std::vector<int> levels, const SolverOptions& o, int u_level)
+      : s(cols, std::move(levels), o, u_level) {}
+  PrioritySolver s;
+  PriorityResult last;
+};
+
+struct PrioritySolveResult {
+  PriorityResult result;
+  std::vector<LevelResult> levels;
+  Eigen::VectorXi saturated;
+  Eigen::VectorXd dq, dx;
+};
+
 }  // namespace
 
 void bind_kinematics(py::module_& m) {
@@ -118,13 +134,20 @@ void bind_kinematics(py::module_& m) {
       .value("FullPivotingLU", RankDecomposition::FullPivotingLU)
       .value("Svd", RankDecomposition::Svd);
 
+  py::enum_<LimitMode>(m, "LimitMode")
+      .value("Hard", LimitMode::Hard)
+      .value("Clamp", LimitMode::Clamp)
+      .value("Off", LimitMode::Off);
+
   py::class_<SolverOptions>(m, "SolverOptions")
-      .def(py::init([](RankDecomposition d, double rank_tolerance, double absolute_tolerance, double max_step_norm) {
-             return SolverOptions{d, rank_tolerance, absolute_tolerance, max_step_norm};
+      .def(py::init([](RankDecomposition d, double rank_tolerance, double absolute_tolerance, double max_step_norm,
+                       LimitMode limits) {
+             return SolverOptions{d, rank_tolerance, absolute_tolerance, max_step_norm, limits};
            }),
            py::arg("decomposition") = RankDecomposition::ColumnPivotingQR, py::arg("rank_tolerance") = 1e-9,
            py::arg("absolute_tolerance") = 1e-9,
-           py::arg("max_step_norm") = std::numeric_limits<double>::infinity())
+           py::arg("max_step_norm") = std::numeric_limits<double>::infinity(), py::arg("limits") = LimitMode::Hard)
+      .def_readwrite("limits", &SolverOptions::limits)
       .def_readwrite("decomposition", &SolverOptions::decomposition)
       .def_readwrite("rank_tolerance", &SolverOptions::rank_tolerance)
       .def_readwrite("absolute_tolerance", &SolverOptions::absolute_tolerance)
@@ -205,6 +228,82 @@ void bind_kinematics(py::module_& m) {
           },
           py::arg("J"), py::arg("weights"), py::arg("dx_desired"), py::arg("dq"), py::arg("dx"),
           py::arg("iterations"));
+
+  m.def(
+      "step_bounds",
+      [](const Chain& chain, const InArray& q, double dt) {
+        StepBounds b;
+        step_bounds(chain, vector_in(q, chain.dof(), "q"), dt, b);
+        return py::make_tuple(b.lower, b.upper);
+      },
+      py::arg("chain"), py::arg("q"), py::arg("dt") = std::numeric_limits<double>::infinity(),
+      "(lower, upper): the joint limits at q as bounds on one step dq (and the velocity limits times dt)");
+
+  py::class_<LevelResult>(m, "LevelResult")
+      .def_readonly("level", &LevelResult::level)
+      .def_readonly("rows", &LevelResult::rows)
+      .def_readonly("ik_case", &LevelResult::ik_case)
+      .def_readonly("rank", &LevelResult::rank)
+      .def_readonly("scale", &LevelResult::scale)
+      .def_readonly("null_space_vector", &LevelResult::null_space_vector)
+      .def("__repr__", [](const LevelResult& l) {
+        return "<varm.LevelResult level " + std::to_string(l.level) + ", " + to_string(l.ik_case) + ", rank " +
+               std::to_string(l.rank) + ", scale " + std::to_string(l.scale) + ">";
+      });
+  py::class_<PrioritySolveResult>(m, "PrioritySolveResult")
+      .def_property_readonly("ik_case", [](const PrioritySolveResult& r) { return r.result.ik_case; })
+      .def_property_readonly("rank", [](const PrioritySolveResult& r) { return r.result.rank; })
+      .def_property_readonly("scale", [](const PrioritySolveResult& r) { return r.result.scale; })
+      .def_property_readonly("clamped", [](const PrioritySolveResult& r) { return r.result.clamped; })
+      .def_readonly("levels", &PrioritySolveResult::levels)
+      .def_readonly("saturated", &PrioritySolveResult::saturated)
+      .def_readonly("dq", &PrioritySolveResult::dq)
+      .def_readonly("dx", &PrioritySolveResult::dx);
+
+  py::class_<PyPrioritySolver>(m, "PrioritySolver",
+                               "Strict priority levels and hard joint limits on the virtual-arm step")
+      .def(py::init([](Eigen::Index cols, std::vector<int> levels, const SolverOptions& o, int u_level) {
+             if (cols < 1) throw py::value_error("PrioritySolver: cols must be >= 1");
+             if (levels.empty()) throw py::value_error("PrioritySolver: levels must have one entry per row");
+             for (size_t i = 0; i < levels.size(); ++i)
+               if (levels[i] < 1) throw py::value_error("levels[" + std::to_string(i) + "]: expected a level >= 1");
+             if (u_level < 0) throw py::value_error("u_level: expected 0 (below every level) or a level >= 1");
+             return std::make_unique<PyPrioritySolver>(cols, std::move(levels), o, u_level);
+           }),
+           py::arg("cols"), py::arg("levels"), py::arg("options") = SolverOptions{}, py::arg("u_level") = 0)
+      .def_property_readonly("rows", [](const PyPrioritySolver& p) { return p.s.rows(); })
+      .def_property_readonly("cols", [](const PyPrioritySolver& p) { return p.s.cols(); })
+      .def(
+          "solve",
+          [](PyPrioritySolver& p, const InArray& J, const InArray& weights, const InArray& dx_desired,
+             const std::optional<InArray>& u, const std::optional<InArray>& lower,
+             const std::optional<InArray>& upper) {
+            const Eigen::Index r = p.s.rows(), c = p.s.cols();
+            const auto jf = array_in<py::array::f_style | py::array::forcecast>(J, "J");
+            const auto jm = matrix_in(jf, r, c, "J");
+            const auto w = vector_in(weights, r, "weights");
+            check_weights(w);
+            const auto d = vector_in(dx_desired, r, "dx_desired");
+            Eigen::VectorXd uv;
+            if (u) uv = vector_in(*u, c, "u");
+            StepBounds b{Eigen::VectorXd::Constant(c, -std::numeric_limits<double>::infinity()),
+                         Eigen::VectorXd::Constant(c, std::numeric_limits<double>::infinity())};
+            if (lower) b.lower = vector_in(*lower, c, "lower");
+            if (upper) b.upper = vector_in(*upper, c, "upper");
+            for (Eigen::Index k = 0; k < c; ++k)
+              if (!(b.lower[k] <= 0.0) || !(b.upper[k] >= 0.0))
+                throw py::value_error("bounds[" + std::to_string(k) + "]: expected lower <= 0 <= upper");
+            PrioritySolveResult res;
+            res.dq.resize(c);
+            res.dx.resize(r);
+            res.result = p.last = p.s.solve(jm, w, d, uv, &b, res.dq, res.dx);
+            res.levels = p.s.levels();
+            res.saturated = p.s.saturated();
+            return res;
+          },
+          py::arg("J"), py::arg("weights"), py::arg("dx_desired"), py::arg("u") = py::none(),
+          py::arg("lower") = py::none(), py::arg("upper") = py::none(),
+          "One step over the levels within lower <= dq <= upper (each default unbounded)");
 }
 
 }  // namespace varm::python

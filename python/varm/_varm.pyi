@@ -4,7 +4,7 @@
 # lives); every other returned array is a copy.
 from enum import Enum
 from os import PathLike
-from typing import Optional, Sequence, Union, overload
+from typing import Any, List, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -148,13 +148,20 @@ class RankDecomposition(Enum):
     FullPivotingLU = ...
     Svd = ...
 
+class LimitMode(Enum):
+    Hard = ...   # bounds inside the step: saturation in the null space
+    Clamp = ...  # each joint of the finished step clipped
+    Off = ...
+
 class SolverOptions:
     decomposition: RankDecomposition
     rank_tolerance: float
     absolute_tolerance: float
     max_step_norm: float
+    limits: LimitMode
     def __init__(self, decomposition: RankDecomposition = ..., rank_tolerance: float = 1e-9,
-                 absolute_tolerance: float = 1e-9, max_step_norm: float = ...) -> None: ...
+                 absolute_tolerance: float = 1e-9, max_step_norm: float = ...,
+                 limits: LimitMode = ...) -> None: ...
 
 class IkResult:
     ik_case: IkCase
@@ -196,6 +203,39 @@ class Solver:
     def ja(self) -> Matrix: ...  # Ja of the last solve (rows x p), copy
     @property
     def jb(self) -> Matrix: ...  # Jb (p x cols), copy
+
+def step_bounds(chain: Chain, q: ArrayLike, dt: float = ...) -> Tuple[Vector, Vector]:
+    """(lower, upper): the joint limits at q as bounds on one step dq (velocity limits times dt too)."""
+
+class LevelResult:
+    level: int
+    rows: int
+    ik_case: IkCase  # of the level's projected Jacobian J_k P_{k-1}
+    rank: int
+    scale: float     # task scaling factor: 1 met as asked, 0 left out to keep the bounds
+    null_space_vector: bool
+
+class PrioritySolveResult:
+    ik_case: IkCase  # level 1's
+    rank: int
+    scale: float
+    clamped: bool
+    levels: List[LevelResult]
+    saturated: Any   # per joint: -1 at its lower bound, +1 at its upper, 0 free
+    dq: Vector
+    dx: Vector
+
+class PrioritySolver:
+    """Strict priority levels and hard joint limits on the virtual-arm step."""
+    def __init__(self, cols: int, levels: Sequence[int], options: SolverOptions = ...,
+                 u_level: int = 0) -> None: ...
+    @property
+    def rows(self) -> int: ...
+    @property
+    def cols(self) -> int: ...
+    def solve(self, J: ArrayLike, weights: ArrayLike, dx_desired: ArrayLike, u: Optional[ArrayLike] = None,
+              lower: Optional[ArrayLike] = None, upper: Optional[ArrayLike] = None) -> PrioritySolveResult:
+        """One step over the levels within lower <= dq <= upper (each default unbounded)."""
 
 # --- obstacles, worlds and the planners (Steps 1-5, eq. 18-21) --------------------
 

@@ -5,11 +5,13 @@
 #include "varm/io/model_io.hpp"
 #include "varm/io/solver_io.hpp"
 #include "varm/kinematics/kinematics.hpp"
+#include "varm/kinematics/priority_solver.hpp"
 
 namespace varm::io {
 
 SolveRequest read_solve_request(const Field& root, const std::string& source) {
-  root.allow_only({"angles", "arm", "points", "task", "q", "dx", "weights", "u", "solver", "force"});
+  root.allow_only({"angles", "arm", "points", "task", "q", "dx", "weights", "u", "solver", "force", "levels",
+                   "u_level", "dt"});
   const double angle_scale = read_angle_unit(root);
   VirtualArms arms = read_virtual_arms(root, angle_scale, source);
   const int m = arms.dof();
@@ -17,7 +19,7 @@ SolveRequest read_solve_request(const Field& root, const std::string& source) {
   const std::string rows_text = std::to_string(rows) + " numbers (l n = " +
                                 std::to_string(arms.task_dim()) + " x " +
                                 std::to_string(arms.num_points()) + ", the actual end-point last)";
-  SolveRequest r{std::move(arms), {}, {}, {}, {}, {}, {}};
+  SolveRequest r{std::move(arms), {}, {}, {}, {}, {}, {}, {}, 0, std::numeric_limits<double>::infinity()};
   auto vec = [&](const Field& f, int size, const std::string& what) {
     if (!f.is_sequence() || static_cast<int>(f.node.size()) != size)
       f.fail(what, f.describe());
@@ -46,6 +48,26 @@ SolveRequest read_solve_request(const Field& root, const std::string& source) {
   if (root.has("solver")) r.solver = read_solver_options(root.optional("solver"));
   // Forces (N) on the position rows and moments (N m) on the rotation rows: not angles.
   if (root.has("force")) r.force = vec(root.optional("force"), rows, rows_text);
+  const int n = r.arms.num_points();
+  r.levels.assign(static_cast<size_t>(n), 1);
+  if (root.has("levels")) {
+    const Field f = root.optional("levels");
+    const std::string what = std::to_string(n) + " priority levels >= 1 (one per point, the actual end-point last)";
+    if (!f.is_sequence() || static_cast<int>(f.node.size()) != n) f.fail(what, f.describe());
+    for (int i = 0; i < n; ++i) {
+      const Field e = f.at(static_cast<size_t>(i));
+      const int v = e.as_int();
+      if (v < 1) e.fail("an integer level >= 1 (1 is the highest priority)", std::to_string(v));
+      r.levels[static_cast<size_t>(i)] = v;
+    }
+  }
+  if (root.has("u_level")) {
+    const Field f = root.optional("u_level");
+    const int v = f.as_int();
+    if (v < 1) f.fail("an integer level >= 1", std::to_string(v));
+    r.u_level = v;
+  }
+  if (root.has("dt")) r.dt = root.optional("dt").as_positive();
   return r;
 }
 
@@ -55,9 +77,15 @@ nlohmann::json solve_json(const SolveRequest& request) {
   const VirtualArms& arms = request.arms;
   KinematicsData data(arms);
   compute_kinematics(arms, request.q, data);
-  VirtualArmSolver solver(arms.rows(), arms.dof(), request.solver);
+  const int l = arms.task_dim();
+  std::vector<int> row_levels(static_cast<size_t>(arms.rows()), 1);
+  for (int r = 0; r < arms.rows(); ++r)
+    if (!request.levels.empty()) row_levels[static_cast<size_t>(r)] = request.levels[static_cast<size_t>(r / l)];
+  PrioritySolver solver(arms.dof(), row_levels, request.solver, request.u_level);
+  StepBounds bounds;
+  step_bounds(arms.chain(), request.q, request.dt, bounds);
   Eigen::VectorXd dq(arms.dof()), dx(arms.rows());
-  const IkResult res = solver.solve(data.jacobian, request.weights, request.dx, request.u, dq, dx);
+  const PriorityResult res = solver.solve(data.jacobian, request.weights, request.dx, request.u, &bounds, dq, dx);
   if (!dq.allFinite() || !dx.allFinite())
     throw std::runtime_error("the step is not finite (a numerical failure in the solver)");
 
@@ -76,6 +104,24 @@ nlohmann::json solve_json(const SolveRequest& request) {
   out["case"] = to_string(res.ik_case);
   out["clamped"] = res.clamped;
   out["step_scale"] = res.step_scale;
+  out["limits"] = to_string(request.solver.limits);
+  json levels = json::array();
+  for (const LevelResult& lv : solver.levels()) {
+    json e;
+    e["level"] = lv.level;
+    e["task"] = lv.null_space_vector ? "u" : "points";
+    e["rows"] = lv.rows;
+    e["rank"] = lv.rank;
+    e["case"] = to_string(lv.ik_case);
+    e["scale"] = lv.scale;
+    levels.push_back(e);
+  }
+  out["levels"] = levels;
+  json sat = json::array();
+  for (Eigen::Index k = 0; k < solver.saturated().size(); ++k)
+    sat.push_back(solver.saturated()[k] > 0 ? "upper" : solver.saturated()[k] < 0 ? "lower" : "free");
+  out["joints"] = sat;
+  out["task_scale"] = res.scale;
   json points = json::array();
   Eigen::VectorXd c(arms.task_dim());
   for (int i = 0; i < arms.num_points(); ++i) {

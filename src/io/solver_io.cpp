@@ -4,7 +4,7 @@ namespace varm::io {
 
 SolverOptions read_solver_options(const Field& s) {
   SolverOptions o;
-  s.allow_only({"decomposition", "rank_tolerance", "absolute_tolerance", "max_step_norm"});
+  s.allow_only({"decomposition", "rank_tolerance", "absolute_tolerance", "max_step_norm", "limits"});
   if (s.has("decomposition")) {
     const std::string v = s.optional("decomposition").as_choice({"qr", "lu", "svd"}, "qr, lu or svd");
     if (v == "qr") o.decomposition = RankDecomposition::ColumnPivotingQR;
@@ -19,6 +19,10 @@ SolverOptions read_solver_options(const Field& s) {
   }
   if (s.has("absolute_tolerance")) o.absolute_tolerance = s.optional("absolute_tolerance").as_non_negative();
   if (s.has("max_step_norm")) o.max_step_norm = s.optional("max_step_norm").as_positive();
+  if (s.has("limits")) {
+    const std::string v = s.optional("limits").as_choice({"hard", "clamp", "off"}, "hard, clamp or off");
+    o.limits = v == "hard" ? LimitMode::Hard : v == "clamp" ? LimitMode::Clamp : LimitMode::Off;
+  }
   return o;
 }
 

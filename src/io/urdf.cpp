@@ -255,7 +255,9 @@ UrdfArm parse_urdf(const std::string& xml, const std::string& source, const std:
     spec.origin = folded * origin;
     spec.length = 0.0;
     const bool continuous = j->type == urdf::Joint::CONTINUOUS;
-    if (!continuous && j->limits) spec.limits = JointLimits{j->limits->lower, j->limits->upper};
+    if (!continuous && j->limits)
+      spec.limits = JointLimits{j->limits->lower, j->limits->upper,
+                                j->limits->velocity > 0 ? j->limits->velocity : std::numeric_limits<double>::infinity()};
     if (spec.limits && !(spec.limits->lower < spec.limits->upper))
       throw InputError(field, "joint " + urdf_quoted(j->name) + " with limits lower < upper",
                        "lower " + format_number(spec.limits->lower) + ", upper " + format_number(spec.limits->upper));

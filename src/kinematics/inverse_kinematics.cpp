@@ -18,6 +18,15 @@ std::string to_string(IkCase c) {
   return "unknown";
 }
 
+std::string to_string(LimitMode mode) {
+  switch (mode) {
+    case LimitMode::Hard: return "hard";
+    case LimitMode::Clamp: return "clamp";
+    case LimitMode::Off: return "off";
+  }
+  return "unknown";
+}
+
 IkCase classify(Eigen::Index rank, Eigen::Index rows, Eigen::Index cols) {
   if (rank < std::min(rows, cols)) return IkCase::Singular;
   if (rows == cols) return IkCase::Exact;
@@ -238,6 +247,13 @@ IkResult VirtualArmSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
   return clamp(solve_impl(J, weights, dx_desired, nullptr, dq, dx), dq, dx);
 }
 
+IkResult VirtualArmSolver::resolve(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                   const Eigen::Ref<const Eigen::VectorXd>& weights,
+                                   const Eigen::Ref<const Eigen::VectorXd>& dx_desired,
+                                   Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx) {
+  return clamp(apply(J, weights, dx_desired, nullptr, dq, dx), dq, dx);
+}
+
 IkResult VirtualArmSolver::clamp(IkResult result, Eigen::Ref<Eigen::VectorXd> dq,
                                  Eigen::Ref<Eigen::VectorXd> dx) const {
   const double n = dq.norm();
@@ -261,7 +277,16 @@ IkResult VirtualArmSolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd>& J
   sqrt_w_ = weights.cwiseSqrt();
   // Weights below max W / kMaxWeightRatio count as that (no change below the cap).
   sqrt_w_ = sqrt_w_.cwiseMax(sqrt_w_.maxCoeff() / std::sqrt(kMaxWeightRatio));
-  const Eigen::Index p = decompose(J, sqrt_w_);
+  decompose(J, sqrt_w_);
+  return apply(J, weights, dx_desired, u, dq, dx);
+}
+
+IkResult VirtualArmSolver::apply(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                 const Eigen::Ref<const Eigen::VectorXd>& weights,
+                                 const Eigen::Ref<const Eigen::VectorXd>& dx_desired, const double* u,
+                                 Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx) {
+  assert(dx_desired.size() == rows_ && dq.size() == cols_ && dx.size() == rows_);
+  const Eigen::Index p = rank_;
   const IkResult result{classify(p, rows_, cols_), p};
   if (p == 0) {
     if (u)

@@ -80,6 +80,8 @@ Chain::Chain(std::vector<LinkSpec> links, const Eigen::Isometry3d& base, const E
       if (!std::isfinite(lim.lower) || !std::isfinite(lim.upper) || !(lim.lower < lim.upper))
         throw InputError(link_field(k, "limits"), "finite lower < upper",
                          "[" + format_number(lim.lower) + ", " + format_number(lim.upper) + "]");
+      if (!(lim.velocity > 0))
+        throw InputError(link_field(k, "limits"), "a velocity limit > 0", format_number(lim.velocity));
     }
     const bool axis_z = std::abs(std::abs(l.axis.z()) - 1.0) < 1e-12;
     const bool axis_xy = std::abs(l.axis.z()) < 1e-12;

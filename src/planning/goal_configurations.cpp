@@ -1,12 +1,14 @@
 #include "varm/planning/goal_configurations.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <random>
 
 #include "elapsed.hpp"
 #include "varm/error.hpp"
 #include "varm/kinematics/inverse_kinematics.hpp"
+#include "varm/kinematics/priority_solver.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/world.hpp"
 
@@ -72,7 +74,8 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
   const VirtualArms tip(arms.chain(), {}, dim == 2 ? Task::planar_xy() : Task::spatial_xyz());
   KinematicsData tip_data(tip), arm_data(arms);
   WorldData world_data(world);
-  VirtualArmSolver solver(dim, m);
+  PrioritySolver solver(m, std::vector<int>(static_cast<size_t>(dim), 1), o.solver);
+  StepBounds bounds{Eigen::VectorXd::Zero(m), Eigen::VectorXd::Zero(m)};
   const Eigen::VectorXd weights = Eigen::VectorXd::Ones(dim);
   Eigen::VectorXd dx_star(dim), dx(dim), dq(m), q(m);
   std::mt19937 rng(o.seed);
@@ -111,7 +114,8 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
         break;
       }
       if (e > o.max_step) dx_star *= o.max_step / e;
-      solver.solve(tip_data.jacobian, weights, dx_star, dq, dx);  // eq. (11), (13)
+      step_bounds(arms.chain(), q, std::numeric_limits<double>::infinity(), bounds);
+      solver.solve(tip_data.jacobian, weights, dx_star, Eigen::VectorXd(), &bounds, dq, dx);  // eq. (11), (13)
       if (!dq.allFinite()) break;
       q += dq;
       normalise(arms.chain(), q);

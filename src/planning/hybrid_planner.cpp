@@ -176,6 +176,7 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
   go.tolerance = std::min(go.tolerance, 0.5 * lo.goal_tolerance);
   go.seed = options.seed;
   go.deadline = deadline;
+  go.solver.limits = lo.solver.limits;  // the planner's solver section decides for both
   // In space most IK solutions of a point goal meet the fixture around it
   // (the end-point's 3 coordinates leave 4 of 7 joints free): more seeds.
   if (world.spatial()) go.max_seeds = std::max(go.max_seeds, options.spatial_goal_seeds);

@@ -78,7 +78,8 @@ PlannerWorkspace::PlannerWorkspace(const VirtualArms& arms, const Obstacles& obs
 PlannerWorkspace::PlannerWorkspace(const VirtualArms& arms, const World& world, const PlannerOptions& options)
     : now(arms),
       trial(arms),
-      solver(arms.rows(), arms.dof(), options.solver),
+      solver(arms.dof(), std::vector<int>(static_cast<size_t>(arms.rows()), 1), options.solver),
+      bounds{Eigen::VectorXd::Constant(arms.dof(), -kInf), Eigen::VectorXd::Constant(arms.dof(), kInf)},
       world(world),
       dx_star(arms.rows()),
       weights(arms.rows()),
@@ -305,7 +306,10 @@ StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen
         r.status = StepStatus::TimeLimit;
         return r;
       }
-      const IkResult ik = ws.solver.solve(ws.now.jacobian, ws.weights, ws.dx_star, ws.dq, ws.dx);
+      // The joint limits hold in the step itself (options.solver.limits).
+      step_bounds(arms.chain(), q, kInf, ws.bounds);
+      const PriorityResult ik =
+          ws.solver.solve(ws.now.jacobian, ws.weights, ws.dx_star, Eigen::VectorXd(), &ws.bounds, ws.dq, ws.dx);
       r.rank = ik.rank;
       if (!ws.dq.allFinite() || !ws.dx.allFinite()) {
         r.status = StepStatus::Numerical;

@@ -126,6 +126,68 @@ std::string many_points(int n) {
   return s;
 }
 
+double dot(const nlohmann::json& row, const nlohmann::json& v) {
+  double s = 0;
+  for (size_t c = 0; c < v.size(); ++c) s += row[c].get<double>() * v[c].get<double>();
+  return s;
+}
+
+TEST(SolveRequest, LevelsPutTheEndPointFirstAndReportEachLevel) {
+  // The end-point at level 1 (2 rows of 5 joints: met exactly), the virtual
+  // points below it: the end-point's rows of dx are dX* whatever the others ask.
+  const std::string text = with("task: [x, y]", "task: [x, y]\nlevels: [2, 2, 2, 1]");
+  const test::CliRun r = run_varm({"solve", temp_file(text)});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["levels"].size(), 3u);  // 1, 2, and u below them
+  EXPECT_EQ(j["levels"][0]["level"], 1);
+  EXPECT_EQ(j["levels"][0]["rows"], 2);
+  EXPECT_EQ(j["levels"][0]["rank"], 2);
+  EXPECT_EQ(j["levels"][0]["case"], "redundant");
+  EXPECT_EQ(j["levels"][1]["rows"], 6);
+  EXPECT_EQ(j["levels"][1]["rank"], 3);  // 5 joints less the 2 of level 1
+  EXPECT_EQ(j["levels"][2]["task"], "u");
+  EXPECT_EQ(j["rank"], 2);
+  for (size_t r0 : {6u, 7u}) EXPECT_NEAR(dot(j["jacobian"][r0], j["dq"]), j["dx"][r0].get<double>(), 1e-12);
+  EXPECT_NEAR(j["dx"][6].get<double>(), 0.01, 1e-12);
+  EXPECT_NEAR(j["dx"][7].get<double>(), 0.0, 1e-12);
+  // With one level (the default) the end-point is only least-squares.
+  const nlohmann::json one = nlohmann::json::parse(run_varm({"solve", temp_file(kGood)}).out);
+  EXPECT_GT(std::abs(one["dx"][6].get<double>() - 0.01), 1e-6);
+}
+
+TEST(SolveRequest, HardLimitsHoldTheStepWithinThemAndSayWhichJointIsHeld) {
+  // Joint 2 at 0.2 with an upper limit of 0.2005: the step may not raise it.
+  std::string text = with("task: [x, y]", "task: [x, y]\nlevels: [2, 2, 2, 1]");
+  auto swap = [&](const std::string& from, const std::string& to) {
+    ASSERT_NE(text.find(from), std::string::npos) << from;
+    text.replace(text.find(from), from.size(), to);
+  };
+  swap("arm:\n  planar:", "arm:\n  limits: [[-3, 3], [-3, 0.2005], [-3, 3], [-3, 3], [-3, 3]]\n  planar:");
+  swap("dx: [0, 0, 0, 0, 0, 0, 0.01, 0.0]", "dx: [0, 0, 0, 0, 0, 0, -0.05, 0.05]");
+  for (const char* mode : {"hard", "clamp", "off"}) {
+    const std::string t = text + "solver: {limits: " + mode + "}\n";
+    const test::CliRun r = run_varm({"solve", temp_file(t)});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["limits"], mode);
+    const double q2 = 0.2 + j["dq"][1].get<double>();
+    for (size_t r0 = 0; r0 < 8; ++r0) EXPECT_NEAR(dot(j["jacobian"][r0], j["dq"]), j["dx"][r0].get<double>(), 1e-12);
+    if (std::string(mode) == "off") {
+      EXPECT_GT(q2, 0.2005);  // the free step passes the limit (else the test proves nothing)
+      continue;
+    }
+    EXPECT_LE(q2, 0.2005 + 1e-15) << mode;
+    EXPECT_EQ(j["joints"][1], "upper") << mode;
+    if (std::string(mode) == "hard") {
+      // The other joints make up for joint 2: the end-point still moves as asked.
+      EXPECT_EQ(j["levels"][0]["scale"], 1.0);
+      EXPECT_NEAR(j["dx"][6].get<double>(), -0.05, 1e-12);
+      EXPECT_NEAR(j["dx"][7].get<double>(), 0.05, 1e-12);
+    }
+  }
+}
+
 class SolveBadRequest : public ::testing::TestWithParam<BadRequest> {};
 
 TEST_P(SolveBadRequest, ExitsTwoWithOneClearMessage) {
@@ -180,6 +242,12 @@ const BadRequest kBad[] = {
     {"zero max step norm", with("task: [x, y]", "task: [x, y]\nsolver: {max_step_norm: 0}"), "solver.max_step_norm"},
     {"too many links", with("count: 5", "count: 1001"), "arm.planar.links.count"},
     {"too many points", with("points:\n", "points:\n" + many_points(4001)), "points"},
+    {"levels of the wrong count", with("task: [x, y]", "task: [x, y]\nlevels: [1, 2]"), "levels"},
+    {"level zero", with("task: [x, y]", "task: [x, y]\nlevels: [2, 2, 0, 1]"), "levels[3]"},
+    {"fractional level", with("task: [x, y]", "task: [x, y]\nlevels: [2, 1.5, 2, 1]"), "levels[2]"},
+    {"u level zero", with("task: [x, y]", "task: [x, y]\nu_level: 0"), "u_level"},
+    {"unknown limit mode", with("task: [x, y]", "task: [x, y]\nsolver: {limits: soft}"), "solver.limits"},
+    {"zero dt", with("task: [x, y]", "task: [x, y]\ndt: 0"), "dt"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, SolveBadRequest, ::testing::ValuesIn(kBad),

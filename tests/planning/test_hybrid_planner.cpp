@@ -282,7 +282,7 @@ TEST(HybridPlanner, EndsWithinItsTimeLimitWithAThousandLinks) {
     compute_kinematics(arms, start, ws.now);
     ws.weights.setOnes();
     ws.dx_star.setConstant(1e-3);
-    ws.solver.solve(ws.now.jacobian, ws.weights, ws.dx_star, ws.dq, ws.dx);
+    ws.solver.solve(ws.now.jacobian, ws.weights, ws.dx_star, Eigen::VectorXd(), nullptr, ws.dq, ws.dx);
   });
   HybridResult r;
   const double t = seconds_of([&] { r = plan_hybrid(arms, obstacles, start, goal, o); });

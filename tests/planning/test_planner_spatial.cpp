@@ -278,3 +278,51 @@ TEST(SpatialPlanner, ArmsThatDoNotFitTheWorldAreRefused) {
 
 }  // namespace
 }  // namespace varm
+
+namespace varm {
+namespace {
+
+// With `solver.limits: hard` the step of eq. (11), (13) holds the joint limits
+// itself: starting at random configurations on or near the limits, every
+// solver step lies within the bounds (before any clamping) and every q within
+// the limits; with `off` the same steps leave them (else this proves nothing).
+TEST(SpatialPlanner, HardLimitsHoldInsideEveryStep) {
+  PandaScene s({Shape::plane({0, 0, 1}, -0.5)});
+  std::mt19937 rng(17);
+  int outside_off = 0, saturated = 0;
+  for (LimitMode mode : {LimitMode::Hard, LimitMode::Off}) {
+    PlannerOptions o;
+    o.solver.limits = mode;
+    PlannerWorkspace ws(s.arms, s.world, o);
+    std::mt19937 r2(5);
+    for (int trial = 0; trial < 20; ++trial) {
+      Eigen::VectorXd q = test::panda_random_q(r2);
+      for (int k = 0; k < 7; k += 2) q[k] = r2() % 2 ? s.arms.chain().link(k).limits->upper : s.arms.chain().link(k).limits->lower;
+      std::uniform_real_distribution<double> u(-0.6, 0.6);
+      const Eigen::Vector3d goal(u(r2), u(r2), 0.3 + 0.5 * std::abs(u(r2)));
+      for (int step = 0; step < 40; ++step) {
+        const Eigen::VectorXd before = q;
+        const StepResult r = planner_step(s.arms, s.world, goal, o, ws, q);
+        if (r.status != StepStatus::Moved) break;
+        StepBounds b;
+        step_bounds(s.arms.chain(), before, std::numeric_limits<double>::infinity(), b);
+        const bool inside = (ws.dq.array() >= b.lower.array()).all() && (ws.dq.array() <= b.upper.array()).all();
+        if (mode == LimitMode::Hard) {
+          EXPECT_TRUE(inside) << "trial " << trial << " step " << step;
+          saturated += ws.solver.saturated().cwiseAbs().sum() > 0;
+        } else {
+          outside_off += !inside;
+        }
+        for (int k = 0; k < 7; ++k) {
+          EXPECT_GE(q[k], s.arms.chain().link(k).limits->lower);
+          EXPECT_LE(q[k], s.arms.chain().link(k).limits->upper);
+        }
+      }
+    }
+  }
+  EXPECT_GT(outside_off, 0);
+  EXPECT_GT(saturated, 0);
+}
+
+}  // namespace
+}  // namespace varm

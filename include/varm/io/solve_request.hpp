@@ -1,7 +1,9 @@
 #pragma once
 // `varm solve`: one step of the virtual-arm inverse kinematics from a request.
 
+#include <limits>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -21,6 +23,9 @@ struct SolveRequest {
   Eigen::VectorXd u;        ///< m: null-space vector, zero if absent
   SolverOptions solver;     ///< optional `solver:` (io/solver_io.hpp)
   Eigen::VectorXd force;    ///< l n: optional `force:` F of eq. (4) (empty when absent); the output adds tau = J^T F
+  std::vector<int> levels;  ///< n: priority level of each point (the actual end-point last), all 1 if absent
+  int u_level = 0;          ///< u's level; 0: below every level
+  double dt = std::numeric_limits<double>::infinity();  ///< step duration for velocity limits; none if absent
 };
 
 /// Validates every key; throws InputError naming the field. `source` is the

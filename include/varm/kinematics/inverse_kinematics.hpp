@@ -110,6 +110,13 @@ class VirtualArmSolver {
                  const Eigen::Ref<const Eigen::VectorXd>& dx_desired,
                  Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx);
 
+  /// The step for another dX* with the J and weights of the last solve, whose
+  /// decomposition it reuses (u = 0). The step is linear in dX*.
+  IkResult resolve(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                   const Eigen::Ref<const Eigen::VectorXd>& weights,
+                   const Eigen::Ref<const Eigen::VectorXd>& dx_desired, Eigen::Ref<Eigen::VectorXd> dq,
+                   Eigen::Ref<Eigen::VectorXd> dx);
+
   Eigen::Index rows() const { return rows_; }
   Eigen::Index cols() const { return cols_; }
   const SolverOptions& options() const { return options_; }
@@ -127,6 +134,9 @@ class VirtualArmSolver {
   IkResult clamp(IkResult result, Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx) const;
   Eigen::Index decompose(const Eigen::Ref<const Eigen::MatrixXd>& J,
                          const Eigen::Ref<const Eigen::VectorXd>& sqrt_w);
+  IkResult apply(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& weights,
+                 const Eigen::Ref<const Eigen::VectorXd>& dx_desired, const double* u,
+                 Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx);
   IkResult solve_impl(const Eigen::Ref<const Eigen::MatrixXd>& J,
                       const Eigen::Ref<const Eigen::VectorXd>& weights,
                       const Eigen::Ref<const Eigen::VectorXd>& dx_desired, const double* u,

@@ -49,6 +49,7 @@ struct PriorityResult {
   int saturated = 0;                  ///< joints held at a bound (see PrioritySolver::saturated())
   double scale = 1.0;                 ///< the smallest level scale
   bool clamped = false;               ///< the step was scaled down to max_step_norm
+  double step_scale = 1.0;            ///< the factor it was scaled by (1 when not clamped)
 };
 
 /// One step over levels. rows with the same level form one weighted step;

@@ -14,6 +14,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/StdVector>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -24,6 +25,8 @@ enum class JointType { Revolute, Prismatic };
 struct JointLimits {
   double lower;
   double upper;
+  /// Largest |dq/dt| (rad/s or m/s), > 0; infinite when none is given.
+  double velocity = std::numeric_limits<double>::infinity();
 };
 
 /// One link with the joint at its start. All quantities in SI units.

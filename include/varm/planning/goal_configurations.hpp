@@ -15,6 +15,7 @@
 
 #include "varm/geometry/collision.hpp"
 #include "varm/geometry/obstacles.hpp"
+#include "varm/kinematics/inverse_kinematics.hpp"
 #include "varm/model/virtual_arms.hpp"
 #include "varm/planning/world.hpp"
 
@@ -35,6 +36,8 @@ struct GoalConfigurationOptions {
   /// Extra seeds tried first (e.g. where a local planner stopped), each m values.
   std::vector<Eigen::VectorXd> extra_seeds;
   CollisionOptions collision;
+  /// The IK step's solver; its `limits` say how the joint limits hold in it.
+  SolverOptions solver;
   /// An outer bound: no iteration starts after it (GoalConfigurations::
   /// time_limited). The seeds and iterations, not the time, end the search
   /// otherwise, so a seed gives the same result whatever the load.

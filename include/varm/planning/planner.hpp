@@ -14,6 +14,7 @@
 
 #include "varm/geometry/collision.hpp"
 #include "varm/kinematics/inverse_kinematics.hpp"
+#include "varm/kinematics/priority_solver.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/geometry/obstacles.hpp"
 #include "varm/planning/path_check.hpp"
@@ -85,7 +86,8 @@ class PlannerWorkspace {
 
   KinematicsData now;    ///< kinematics at the current q
   KinematicsData trial;  ///< positions after the tried step (Step 5)
-  VirtualArmSolver solver;
+  PrioritySolver solver;    ///< one level; the joint limits as options.solver.limits says
+  StepBounds bounds;        ///< the joint limits as bounds on the step at the current q
   WorldData world;          ///< the world's query buffers
   Eigen::VectorXd dx_star;  ///< dX_v* (eq. 18), dim n (dim = 2 planar, 3 spatial)
   Eigen::VectorXd weights;  ///< diagonal of W (eq. 20-21), dim n
