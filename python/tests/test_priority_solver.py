@@ -6,15 +6,23 @@ import varm
 from support import ROOT
 
 
+def pinv(A):
+    """numpy's SVD pseudo-inverse with the solver's thresholds: 1e-9 relative and 1e-9 absolute (a level
+    whose rows the levels above already span has A = J_k N of rounding noise only, rank 0)."""
+    U, s, Vt = np.linalg.svd(A, full_matrices=False)
+    keep = s > max(1e-9 * (s[0] if s.size else 0.0), 1e-9)
+    return (Vt[keep].T / s[keep]) @ U[:, keep].T
+
+
 def reference(J, dx, levels):
-    """The recursive prioritised step (unit weights) with numpy's pinv."""
+    """The recursive prioritised step (unit weights) by SVD."""
     m = J.shape[1]
     dq, N = np.zeros(m), np.eye(m)
     for level in sorted(set(levels)):
         rows = [i for i, l in enumerate(levels) if l == level]
         A = J[rows] @ N
-        dq = dq + np.linalg.pinv(A, rcond=1e-9) @ (dx[rows] - J[rows] @ dq)
-        N = N - np.linalg.pinv(A, rcond=1e-9) @ A
+        dq = dq + pinv(A) @ (dx[rows] - J[rows] @ dq)
+        N = N - pinv(A) @ A
     return dq
 
 

@@ -133,6 +133,14 @@ PrioritySolver::PrioritySolver(Eigen::Index cols, std::vector<int> row_levels, c
 
 namespace {
 
+// dst = a b: coefficient-based for small sizes (GEMM's setup costs more than
+// the product there), GEMM beyond.
+template <class A, class B>
+void multiply(Eigen::MatrixXd& dst, const A& a, const B& b) {
+  if (a.rows() * a.cols() * b.cols() <= 8192) dst.noalias() = a.lazyProduct(b);
+  else dst.noalias() = a * b;
+}
+
 // The orthogonal projector onto the row space of Jb (p x m, full row rank):
 // Jb^T (Jb Jb^T)^-1 Jb, into proj.
 void row_space_projector(const Eigen::Ref<const Eigen::MatrixXd>& jb, Eigen::MatrixXd& b, Eigen::MatrixXd& y,
@@ -148,7 +156,7 @@ void row_space_projector(const Eigen::Ref<const Eigen::MatrixXd>& jb, Eigen::Mat
   auto yy = y.topLeftCorner(p, m);
   yy = jb;
   llt.solveInPlace(yy);
-  proj.noalias() = jb.transpose() * yy;
+  multiply(proj, jb.transpose(), yy);
 }
 
 bool within(const Eigen::VectorXd& v, const StepBounds& bd) {
@@ -307,10 +315,10 @@ PriorityResult PrioritySolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
           for (Eigen::Index j = 0; j < m; ++j)
             if (s.sat_now[j]) e.a.col(j).setZero();
         } else {
-          e.a.noalias() = e.jk * (any_sat ? s.pbar : s.p);
+          multiply(e.a, e.jk, any_sat ? s.pbar : s.p);
         }
         e.rhs = e.dxk;
-        e.rhs.noalias() -= e.jk * s.base;
+        if (k > 0 || any_sat) e.rhs.noalias() -= e.jk * s.base;  // base = 0 otherwise
         ik = e.solver.solve(e.a, e.w, e.rhs, s.d1, e.tdx);
         unsaturated_decomposition = !any_sat;
       }
@@ -401,7 +409,7 @@ PriorityResult PrioritySolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
     } else {
       if (!unsaturated_decomposition) {
         if (s.p_identity) e.a = e.jk;
-        else e.a.noalias() = e.jk * s.p;
+        else multiply(e.a, e.jk, s.p);
         e.rhs.setZero();
         e.solver.solve(e.a, e.w, e.rhs, s.d1, e.tdx);
       }

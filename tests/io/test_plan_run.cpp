@@ -122,6 +122,34 @@ TEST(PlanRun, JsonAndCsvEqualWhatTheCliPrints) {
     }
 }
 
+// The joint limits hold on every waypoint of benchmark plans: the first scene
+// of each 3D family, both arms, the local and the hybrid planner (the judge:
+// the chain's limits, not the planner's own check).
+TEST(PlanRun, EveryWaypointOfTheBenchmarkPlansLiesWithinTheJointLimits) {
+  int waypoints = 0;
+  for (const char* arm : {"panda", "ur5"})
+    for (const char* family : {"bookshelf", "box", "cage", "tabletop", "window"}) {
+      const std::string path = std::string(VARM_SOURCE_DIR) + "/scenarios/bench3d/" + arm + "-" + family + "-00.yaml";
+      const Scenario s = load_scenario(path);
+      for (const char* planner : {"local", "hybrid"}) {
+        PlanRunOptions o;
+        o.planner = planner;
+        o.time_limit = 10.0;
+        const PlanRun run = run_plan(s, o);
+        const Chain& chain = s.arms.chain();
+        for (const Eigen::VectorXd& q : run.result.path) {
+          ++waypoints;
+          for (int k = 0; k < chain.dof(); ++k)
+            if (const auto& lim = chain.link(k).limits) {
+              ASSERT_GE(q[k], lim->lower) << path << " " << planner << " joint " << k + 1;
+              ASSERT_LE(q[k], lim->upper) << path << " " << planner << " joint " << k + 1;
+            }
+        }
+      }
+    }
+  EXPECT_GT(waypoints, 100);
+}
+
 TEST(PlanRun, BadOptionsNameTheCliOption) {
   const Scenario s = plan_run_planar();
   PlanRunOptions bad_planner;
