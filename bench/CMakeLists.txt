@@ -18,3 +18,16 @@ target_compile_definitions(varm_bench PRIVATE VARM_SOURCE_DIR="${PROJECT_SOURCE_
 # Unity batches as the tests (file-local names are distinct across bench/*.cpp); no precompiled
 # header: the benchmark, KDL and FCL headers differ from file to file.
 varm_compile_setup(varm_bench)
+
+# IK to reachable pose targets against KDL's NR_JL (TRAC-IK's protocol): success rates and time
+# distributions, not a Google Benchmark microbenchmark, so an executable of its own (bench/ik_run).
+add_executable(varm_ik_bench ik_bench.cpp ik_targets.cpp)
+target_link_libraries(varm_ik_bench PRIVATE varm_io CLI11::CLI11 ${orocos_kdl_LIBRARIES})
+target_include_directories(varm_ik_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(varm_ik_bench PRIVATE VARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(VARM_BUILD_TESTS)
+  # 100 targets per arm: no speed assertion; exit 1 when a solved answer fails its independent check.
+  enable_testing()
+  add_test(NAME bench.ik_targets_smoke COMMAND varm_ik_bench --targets 100)
+  set_tests_properties(bench.ik_targets_smoke PROPERTIES LABELS bench TIMEOUT 120)
+endif()
