@@ -33,6 +33,7 @@ struct OutputPaths {
 void add_output_options(CLI::App* app, OutputPaths& paths, bool html);
 
 Command add_solve_command(CLI::App& app);
+Command add_ik_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
 Command add_simulate_command(CLI::App& app);
 Command add_bench_plan_command(CLI::App& app);

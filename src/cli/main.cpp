@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "varm 0.1.0");
   std::vector<varm::cli::Command> commands = {
       varm::cli::add_solve_command(app),
+      varm::cli::add_ik_command(app),
       varm::cli::add_plan_command(app),
       varm::cli::add_simulate_command(app),
       varm::cli::add_bench_plan_command(app),

@@ -1,0 +1,24 @@
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "varm/io/ik_request.hpp"
+
+namespace varm::cli {
+
+Command add_ik_command(CLI::App& app) {
+  auto path = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand(
+      "ik", "Inverse kinematics to a target position (and orientation) within the joint limits; prints JSON lines");
+  cmd->add_option("REQUEST", *path, "Request file (YAML or JSON), or - for standard input")->required();
+  cmd->footer("One JSON line per target, in order. Exit codes: 0 every target solved, 1 some target not solved, "
+              "2 invalid input or usage.");
+  return {cmd, [path] {
+            const io::IkRequest request = io::read_ik_request(io::load_document(*path), *path);
+            bool all_solved = false;
+            std::cout << io::run_ik(request, &all_solved) << std::flush;
+            return all_solved ? 0 : 1;
+          }};
+}
+
+}  // namespace varm::cli

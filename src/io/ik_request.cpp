@@ -1,0 +1,241 @@
+#include "varm/io/ik_request.hpp"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "varm/io/model_io.hpp"
+#include "varm/io/solver_io.hpp"
+
+namespace varm::io {
+
+namespace {
+
+constexpr int kIkMaxCount = 1000000;  // iterations, restarts: beyond this a request is a mistake
+constexpr double kIkMaxTimeLimit = 3600.0;
+
+Eigen::Vector3d ik_position(const Field& p, bool planar) {
+  const int dim = planar ? 2 : 3;
+  if (!p.is_sequence() || static_cast<int>(p.node.size()) != dim)
+    p.fail(planar ? "a position [x, y] (m)" : "a position [x, y, z] (m)", p.describe());
+  Eigen::Vector3d out = Eigen::Vector3d::Zero();
+  out.head(dim) = p.as_vector(dim);
+  return out;
+}
+
+IkTarget ik_read_target(const Field& f, bool planar, double angle_scale) {
+  IkTarget t;
+  if (f.is_sequence()) {
+    t.position = ik_position(f, planar);
+    return t;
+  }
+  if (!f.is_map())
+    f.fail(planar ? "[x, y] or {position: [x, y], phi: angle}"
+                  : "[x, y, z], {position: [x, y, z], rpy: [r, p, y]} or {position: [x, y, z], quaternion: [w, x, y, z]}",
+           f.describe());
+  if (planar)
+    f.allow_only({"position", "phi"});
+  else
+    f.allow_only({"position", "rpy", "quaternion"});
+  t.position = ik_position(f.required("position", planar ? "a position [x, y] (m)" : "a position [x, y, z] (m)"),
+                           planar);
+  if (planar) {
+    if (f.has("phi"))
+      t.orientation = Eigen::AngleAxisd(f.optional("phi").as_double() * angle_scale, Eigen::Vector3d::UnitZ())
+                          .toRotationMatrix();
+    return t;
+  }
+  if (f.has("rpy") && f.has("quaternion"))
+    f.optional("quaternion").fail("either rpy or quaternion, not both", "both");
+  if (f.has("rpy")) {
+    const Field r = f.optional("rpy");
+    if (!r.is_sequence() || r.node.size() != 3) r.fail("[roll, pitch, yaw]", r.describe());
+    const Eigen::Vector3d rpy = r.as_vector(3) * angle_scale;
+    // URDF's convention: R = Rz(yaw) Ry(pitch) Rx(roll).
+    t.orientation = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                        .toRotationMatrix();
+  } else if (f.has("quaternion")) {
+    const Field qf = f.optional("quaternion");
+    if (!qf.is_sequence() || qf.node.size() != 4) qf.fail("[w, x, y, z]", qf.describe());
+    const Eigen::VectorXd v = qf.as_vector(4);
+    const double norm = v.norm();
+    if (!(std::abs(norm - 1.0) <= 1e-3))
+      qf.fail("a unit quaternion [w, x, y, z] (norm 1 within 1e-3)", "norm " + format_number(norm));
+    t.orientation = Eigen::Quaterniond(v[0], v[1], v[2], v[3]).normalized().toRotationMatrix();
+  }
+  return t;
+}
+
+Eigen::VectorXd ik_read_seed(const Field& f, int m, double angle_scale) {
+  if (!f.is_sequence() || static_cast<int>(f.node.size()) != m)
+    f.fail(std::to_string(m) + " joint values (one per joint)", f.describe());
+  return f.as_vector(m) * angle_scale;
+}
+
+int ik_read_count(const Field& f, int lo) {
+  const int v = f.as_int();
+  if (v < lo || v > kIkMaxCount)
+    f.fail("an integer from " + std::to_string(lo) + " to " + std::to_string(kIkMaxCount), std::to_string(v));
+  return v;
+}
+
+// `solver:` as read_solver_options reads it, and `limits: hard|clamp|off`.
+SolverOptions ik_read_solver(const Field& s) {
+  if (!s.is_map()) s.fail("a mapping of solver options", s.describe());
+  YAML::Node rest(YAML::NodeType::Map);
+  for (const auto& kv : s.node)
+    if (kv.first.as<std::string>() != "limits") rest[kv.first] = kv.second;
+  SolverOptions o = read_solver_options(Field{rest, s.path});
+  if (s.has("limits")) {
+    const std::string v = s.optional("limits").as_choice({"hard", "clamp", "off"}, "hard, clamp or off");
+    o.limits = v == "hard" ? LimitMode::Hard : v == "clamp" ? LimitMode::Clamp : LimitMode::Off;
+  }
+  return o;
+}
+
+}  // namespace
+
+IkRequest read_ik_request(const Field& root, const std::string& source) {
+  root.allow_only({"angles", "arm", "points", "levels", "posture", "target", "targets", "seed", "seeds",
+                   "tolerance", "time_limit", "max_iterations", "max_restarts", "random_seed", "solver"});
+  const double angle_scale = read_angle_unit(root);
+  Chain chain = read_arm(root.required("arm", "an arm description"), angle_scale, source);
+  const bool planar = chain.is_planar();
+  const int m = chain.dof();
+  std::vector<PointSpec> points = read_points(root.optional("points"));
+
+  if (root.has("target") && root.has("targets"))
+    root.optional("targets").fail("either target or targets, not both", "both");
+  std::vector<IkTarget> targets;
+  const bool batch = root.has("targets");
+  if (batch) {
+    const Field list = root.optional("targets");
+    const size_t count = list.sequence_size(1);
+    for (size_t i = 0; i < count; ++i) targets.push_back(ik_read_target(list.at(i), planar, angle_scale));
+  } else {
+    targets.push_back(ik_read_target(
+        root.required("target", planar ? "a target [x, y] or {position, phi}"
+                                       : "a target [x, y, z] or {position, rpy or quaternion}"),
+        planar, angle_scale));
+  }
+  bool oriented = false;
+  for (const IkTarget& t : targets) oriented = oriented || t.orientation.has_value();
+  Task task = planar ? (oriented ? Task::planar_xyphi() : Task::planar_xy())
+                     : (oriented ? Task::spatial_full() : Task::spatial_xyz());
+  VirtualArms arms = [&] {
+    try {
+      return VirtualArms(std::move(chain), points, std::move(task));
+    } catch (const InputError& e) {
+      const Field list = root.optional("points");
+      const std::string& f = e.field();
+      if (f.rfind("points[", 0) == 0 && list.is_sequence()) {
+        const size_t i = std::stoul(f.substr(7));
+        if (i >= 1 && i <= list.node.size()) {
+          const std::string msg = e.what();
+          throw InputError::about(f, msg.substr(0, f.size()) + list.at(i - 1).where() + msg.substr(f.size()));
+        }
+      }
+      throw;
+    }
+  }();
+  const int virtual_points = arms.num_points() - 1;
+
+  Eigen::Matrix3Xd posture;
+  if (root.has("posture")) {
+    const Field p = root.optional("posture");
+    if (!p.is_sequence() || static_cast<int>(p.node.size()) != virtual_points)
+      p.fail(std::to_string(virtual_points) + " positions, one per virtual point in `points`", p.describe());
+    posture.resize(3, virtual_points);
+    for (int i = 0; i < virtual_points; ++i) posture.col(i) = ik_position(p.at(static_cast<size_t>(i)), planar);
+    for (IkTarget& t : targets) t.posture = posture;
+  }
+
+  PositionIkOptions options;
+  if (root.has("levels")) {
+    const Field l = root.optional("levels");
+    if (!l.is_sequence() || static_cast<int>(l.node.size()) != virtual_points)
+      l.fail(std::to_string(virtual_points) + " levels, one per virtual point in `points`", l.describe());
+    for (int i = 0; i < virtual_points; ++i) {
+      const Field li = l.at(static_cast<size_t>(i));
+      const int v = li.as_int();
+      if (v < 2 || v > 1000) li.fail("a level from 2 to 1000 (level 1 is the end-point's)", std::to_string(v));
+      options.point_levels.push_back(v);
+    }
+  }
+  if (root.has("tolerance")) {
+    const Field t = root.optional("tolerance");
+    options.tolerance = t.as_positive();
+    if (options.tolerance > 1.0) t.fail("a tolerance 0 < t <= 1 (m; rad for orientation)", t.describe());
+  }
+  if (root.has("time_limit")) {
+    const Field t = root.optional("time_limit");
+    options.time_limit = t.as_positive();
+    if (options.time_limit > kIkMaxTimeLimit) t.fail("a time limit 0 < t <= 3600 (s)", t.describe());
+  }
+  if (root.has("max_iterations")) options.max_iterations = ik_read_count(root.optional("max_iterations"), 1);
+  if (root.has("max_restarts")) options.max_restarts = ik_read_count(root.optional("max_restarts"), 0);
+  if (root.has("random_seed"))
+    options.random_seed = static_cast<unsigned>(ik_read_count(root.optional("random_seed"), 0));
+  if (root.has("solver")) options.solver = ik_read_solver(root.optional("solver"));
+
+  std::vector<Eigen::VectorXd> seeds(targets.size());
+  if (root.has("seed") && root.has("seeds")) root.optional("seeds").fail("either seed or seeds, not both", "both");
+  if (root.has("seed")) {
+    const Eigen::VectorXd seed = ik_read_seed(root.optional("seed"), m, angle_scale);
+    for (auto& s : seeds) s = seed;
+  }
+  if (root.has("seeds")) {
+    const Field list = root.optional("seeds");
+    if (!batch) list.fail("seeds only with targets (a batch); one seed: seed", "seeds");
+    if (!list.is_sequence() || list.node.size() != targets.size())
+      list.fail(std::to_string(targets.size()) + " seeds, one per target", list.describe());
+    for (size_t i = 0; i < targets.size(); ++i) seeds[i] = ik_read_seed(list.at(i), m, angle_scale);
+  }
+  // Options that PositionIk checks again (and the levels against the points).
+  PositionIk check(arms, options);
+  return IkRequest{std::move(arms), std::move(targets), std::move(seeds), std::move(options), batch};
+}
+
+std::vector<PositionIkResult> solve_ik(const IkRequest& request) {
+  PositionIk ik(request.arms, request.options);
+  std::vector<PositionIkResult> results;
+  results.reserve(request.targets.size());
+  for (size_t i = 0; i < request.targets.size(); ++i)
+    results.push_back(ik.solve(request.targets[i], request.seeds[i]));
+  return results;
+}
+
+nlohmann::json ik_result_json(const PositionIkResult& r) {
+  using nlohmann::json;
+  json out;
+  out["status"] = to_string(r.status);
+  json q = json::array();
+  for (Eigen::Index i = 0; i < r.q.size(); ++i) q.push_back(r.q[i]);
+  out["q"] = q;
+  out["position_error"] = r.position_error;
+  out["orientation_error"] = std::isnan(r.orientation_error) ? json(nullptr) : json(r.orientation_error);
+  out["iterations"] = r.iterations;
+  out["restarts"] = r.restarts;
+  out["time_ms"] = 1e3 * r.time_s;
+  return out;
+}
+
+std::string ik_json_lines(const std::vector<PositionIkResult>& results) {
+  std::string text;
+  for (const PositionIkResult& r : results) text += ik_result_json(r).dump() + "\n";
+  return text;
+}
+
+std::string run_ik(const IkRequest& request, bool* all_solved) {
+  const std::vector<PositionIkResult> results = solve_ik(request);
+  if (all_solved) {
+    *all_solved = true;
+    for (const PositionIkResult& r : results) *all_solved = *all_solved && r.status == PositionIkStatus::Solved;
+  }
+  return ik_json_lines(results);
+}
+
+}  // namespace varm::io
