@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -38,6 +39,14 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+/// CPU time of this thread (s): the wall time minus what other processes took
+/// of the core (the machine is shared; the time limits act on wall time).
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 struct ArmSpec {
   std::string name, file, base, tip;
 };
@@ -51,15 +60,19 @@ struct Settings {
   int targets = 10000;
   double time_limit = 0.005;
   double tolerance = 1e-5;
-  unsigned seed = 1;
-  int kdl_restart_iterations = 100;
+  unsigned seed = 1;  ///< of the targets
+  /// Of the solvers' random restarts: not the targets' seed, or the restarts
+  /// would draw the very configurations the targets were made from.
+  unsigned restart_seed = 2;
+  int kdl_restart_iterations = 20;  // the best of 10..40 in a sweep (docs/PERFORMANCE.md)
 };
 
 /// One solve: what the solver says, and what the checks find.
 struct Run {
   bool solved = false;    ///< the solver's own verdict
   bool verified = false;  ///< solved, within the limits and within the tolerance by the checking FK
-  double time_ms = 0.0;
+  double time_ms = 0.0;      ///< wall (steady_clock)
+  double cpu_time_ms = 0.0;  ///< this thread's CPU time
   int iterations = 0;
   PoseDistance own;    ///< by the checking FK (KDL's for KDL, varm's for varm)
   PoseDistance cross;  ///< by the other library's FK
@@ -118,10 +131,12 @@ class VarmSolver : public Solver {
     IkTarget t;
     t.position = target.pose.translation();
     if (orientation_) t.orientation = target.pose.linear();
+    const double c0 = thread_cpu_seconds();
     const Clock::time_point t0 = Clock::now();
     ik_.solve(t, seed_, result_);
     Run run;
     run.time_ms = 1e3 * seconds_since(t0);
+    run.cpu_time_ms = 1e3 * (thread_cpu_seconds() - c0);
     run.solved = result_.status == PositionIkStatus::Solved;
     run.iterations = result_.iterations;
     run.own = pose_distance(varm_tip_pose(arm_.arms, result_.q), target.pose);
@@ -136,7 +151,7 @@ class VarmSolver : public Solver {
     PositionIkOptions o;
     o.tolerance = s.tolerance;
     o.time_limit = s.time_limit;
-    o.random_seed = s.seed;
+    o.random_seed = s.restart_seed;
     return o;
   }
   const Arm& arm_;
@@ -151,7 +166,7 @@ class VarmSolver : public Solver {
 /// CartToJnt call (maxiter 1), each call from the last result, until a call
 /// returns success or the time limit is reached. With restart_iterations > 0
 /// ("KDL-RR"), the iterate is replaced by a uniform random q within the limits
-/// after that many iterations without success.
+/// after that many iterations without success (std::mt19937(restart seed) from each target's start).
 class KdlSolver : public Solver {
  public:
   KdlSolver(const Arm& arm, const Settings& s, int restart_iterations, unsigned rng_seed)
@@ -159,13 +174,15 @@ class KdlSolver : public Solver {
         upper_(test::to_kdl_joints(arm.box.upper)), fk_(chain_), vel_(chain_),
         nr_(chain_, lower_, upper_, fk_, vel_, 1, s.tolerance), seed_(test::to_kdl_joints(arm.box.middle())),
         q_(chain_.getNrOfJoints()), result_(chain_.getNrOfJoints()), tolerance_(s.tolerance),
-        time_limit_(s.time_limit), restart_iterations_(restart_iterations), rng_(rng_seed) {}
+        time_limit_(s.time_limit), restart_iterations_(restart_iterations), rng_seed_(rng_seed) {}
 
   Run solve(const PoseTarget& target) override {
     const KDL::Frame goal = to_kdl_frame(target.pose);
     Run run;
+    rng_.seed(rng_seed_);  // as PositionIk: the same restarts for every target, whatever the order
     result_ = seed_;
     int rc = -1, since_restart = 0;
+    const double c0 = thread_cpu_seconds();
     const Clock::time_point t0 = Clock::now();
     do {
       if (restart_iterations_ > 0 && since_restart == restart_iterations_) {
@@ -178,6 +195,7 @@ class KdlSolver : public Solver {
       ++since_restart;
     } while (rc < 0 && seconds_since(t0) < time_limit_);
     run.time_ms = 1e3 * seconds_since(t0);
+    run.cpu_time_ms = 1e3 * (thread_cpu_seconds() - c0);
     run.solved = rc >= 0;
     const Eigen::VectorXd q = from_kdl(result_);
     run.own = pose_distance(kdl_tip_pose(arm_.kdl, q), target.pose);
@@ -197,6 +215,7 @@ class KdlSolver : public Solver {
   KDL::JntArray seed_, q_, result_;
   double tolerance_, time_limit_;
   int restart_iterations_;
+  unsigned rng_seed_;
   std::mt19937 rng_;
 };
 
@@ -223,6 +242,7 @@ struct Row {
   int targets = 0, solved = 0, verified = 0;
   int strict = 0;  ///< solved answers with both error norms <= tolerance by the checking FK
   Stats all, successes;
+  Stats cpu_all;  ///< thread CPU time of all runs
   double mean_iterations = 0.0, mean_iterations_failed = NAN;
   double max_position = 0.0, max_orientation = 0.0;              ///< over solved answers, checking FK
   double max_cross_position = 0.0, max_cross_orientation = 0.0;  ///< over solved answers, the other FK
@@ -236,11 +256,12 @@ Row run_solver(const std::string& arm, const std::string& name, Solver& solver, 
   row.solver = name;
   row.orientation = orientation;
   row.targets = static_cast<int>(targets.size());
-  std::vector<double> all, ok;
+  std::vector<double> all, ok, cpu;
   double iterations = 0.0, failed_iterations = 0.0;
   for (const PoseTarget& t : targets) {
     const Run r = solver.solve(t);
     all.push_back(r.time_ms);
+    cpu.push_back(r.cpu_time_ms);
     iterations += r.iterations;
     if (!r.solved) {
       failed_iterations += r.iterations;
@@ -262,6 +283,7 @@ Row run_solver(const std::string& arm, const std::string& name, Solver& solver, 
   if (failed) row.mean_iterations_failed = failed_iterations / failed;
   row.all = stats_of(all);
   row.successes = stats_of(ok);
+  row.cpu_all = stats_of(cpu);
   return row;
 }
 
@@ -290,6 +312,7 @@ nlohmann::json to_json(const Row& r, const Settings& s) {
           {"success_percent", r.targets ? 100.0 * r.solved / r.targets : 0.0},
           {"time_all", to_json(r.all)},
           {"time_solved", to_json(r.successes)},
+          {"cpu_time_all", to_json(r.cpu_all)},
           {"mean_iterations", r.mean_iterations},
           {"mean_iterations_failed", num(r.mean_iterations_failed)},
           {"max_position_error", r.max_position},
@@ -298,20 +321,25 @@ nlohmann::json to_json(const Row& r, const Settings& s) {
           {"max_cross_orientation_error", r.orientation ? num(r.max_cross_orientation) : nlohmann::json(nullptr)},
           {"tolerance", s.tolerance},
           {"time_limit_s", s.time_limit},
-          {"seed", s.seed}};
+          {"seed", s.seed},
+          {"restart_seed", s.restart_seed},
+          {"kdl_restart_iterations", r.solver == "kdl-rr" ? nlohmann::json(s.kdl_restart_iterations) : nlohmann::json(nullptr)}};
 }
 
 void print_table(const std::vector<Row>& rows) {
-  std::printf("%-6s %-22s %8s %9s %7s | %7s %7s %7s | %7s %7s %7s | %7s %9s %9s %9s\n", "arm", "solver",
-              "success", "verified", "strict", "med", "mean", "p90", "med", "mean", "p90", "iters", "max pos",
-              "max ori", "x-check");
-  std::printf("%-6s %-22s %8s %9s %7s | %23s | %23s |\n", "", "", "%", "", "", "all runs (ms)", "solved (ms)");
+  std::printf("%-6s %-13s %7s %8s %6s | %6s %6s %6s | %6s %6s %6s | %6s %6s | %6s %8s %8s %8s\n", "arm", "solver",
+              "success", "verified", "strict", "med", "mean", "p90", "med", "mean", "p90", "med", "mean", "iters",
+              "max pos", "max ori", "x-check");
+  std::printf("%-6s %-13s %7s %8s %6s | %20s | %20s | %13s |\n", "", "", "%", "", "", "all runs, wall (ms)",
+              "solved, wall (ms)", "all, CPU (ms)");
   for (const Row& r : rows) {
     const double cross = std::max(r.max_cross_position, r.orientation ? r.max_cross_orientation : 0.0);
-    std::printf("%-6s %-22s %8.2f %9d %7d | %7.4f %7.4f %7.4f | %7.4f %7.4f %7.4f | %7.1f %9.2e %9.2e %9.2e\n",
+    std::printf("%-6s %-13s %7.2f %8d %6d | %6.3f %6.3f %6.3f | %6.3f %6.3f %6.3f | %6.3f %6.3f | %6.1f %8.2e %8.2e "
+                "%8.2e\n",
                 r.arm.c_str(), r.solver.c_str(), r.targets ? 100.0 * r.solved / r.targets : 0.0, r.verified,
                 r.strict, r.all.median, r.all.mean, r.all.p90, r.successes.median, r.successes.mean, r.successes.p90,
-                r.mean_iterations, r.max_position, r.orientation ? r.max_orientation : NAN, cross);
+                r.cpu_all.median, r.cpu_all.mean, r.mean_iterations, r.max_position,
+                r.orientation ? r.max_orientation : NAN, cross);
   }
 }
 
@@ -326,7 +354,8 @@ int run(int argc, char** argv) {
   app.add_option("--time-limit", s.time_limit, "time limit per target (s)")->check(CLI::PositiveNumber);
   app.add_option("--tolerance", s.tolerance, "position (m) and orientation (rad) tolerance")
       ->check(CLI::PositiveNumber);
-  app.add_option("--seed", s.seed, "seed of the targets (std::mt19937) and of the restarts");
+  app.add_option("--seed", s.seed, "seed of the targets (std::mt19937)");
+  app.add_option("--restart-seed", s.restart_seed, "seed of the solvers' random restarts (default: --seed + 1)");
   app.add_option("--solvers", solver_names, "solvers: varm, varm-position, kdl, kdl-rr")
       ->check(CLI::IsMember({"varm", "varm-position", "kdl", "kdl-rr"}));
   app.add_option("--kdl-restart-iterations", s.kdl_restart_iterations,
@@ -338,6 +367,11 @@ int run(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (app.count("--restart-seed") == 0) s.restart_seed = s.seed + 1;
+  if (s.restart_seed == s.seed) {
+    std::fprintf(stderr, "varm_ik_bench: --restart-seed must differ from --seed (restarts would hit the targets' q)\n");
+    return 2;
   }
 
   std::vector<Row> rows;
@@ -354,14 +388,16 @@ int run(int argc, char** argv) {
         solver = std::make_unique<VarmSolver>(arm, s, false);
         orientation = false;
       } else {
-        solver = std::make_unique<KdlSolver>(arm, s, name == "kdl-rr" ? s.kdl_restart_iterations : 0, s.seed);
+        solver = std::make_unique<KdlSolver>(arm, s, name == "kdl-rr" ? s.kdl_restart_iterations : 0,
+                                             s.restart_seed);
       }
       rows.push_back(run_solver(spec.name, name, *solver, targets, s, orientation));
       std::fprintf(stderr, "%s %s done\n", spec.name.c_str(), name.c_str());
     }
   }
-  std::printf("%d targets per arm, tolerance %g, time limit %g ms, seed %u, seed q = middle of the limits\n",
-              s.targets, s.tolerance, 1e3 * s.time_limit, s.seed);
+  std::printf("%d targets per arm (seed %u), tolerance %g, time limit %g ms, start q = middle of the limits, "
+              "restart seed %u, kdl-rr restarts every %d iterations\n",
+              s.targets, s.seed, s.tolerance, 1e3 * s.time_limit, s.restart_seed, s.kdl_restart_iterations);
   print_table(rows);
 
   nlohmann::json out = nlohmann::json::array();

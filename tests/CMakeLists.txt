@@ -37,6 +37,9 @@ gtest_discover_tests(varm_unit_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TES
 # Everything ctest runs: `cmake --build build --target varm_tests` (scripts/go test).
 add_custom_target(varm_tests)
 add_dependencies(varm_tests varm_unit_tests varm_cli)
+if(TARGET varm_ik_bench)
+  add_dependencies(varm_tests varm_ik_bench)  # bench.ik_targets_smoke (bench/CMakeLists.txt)
+endif()
 
 # The 3D viewer in headless Chromium (exit 77: no chromium, skipped unless VARM_REQUIRE_BROWSER).
 add_test(NAME browser.viewer_in_chromium
