@@ -59,6 +59,9 @@ const std::vector<ArmSpec> kArms = {
 struct Settings {
   int targets = 10000;
   double time_limit = 0.005;
+  /// The time limit on this thread's CPU time instead of wall time (a shared
+  /// machine: another process's share of the core is not the solver's time).
+  bool cpu_clock = false;
   double tolerance = 1e-5;
   unsigned seed = 1;  ///< of the targets
   /// Of the solvers' random restarts: not the targets' seed, or the restarts
@@ -73,6 +76,7 @@ struct Run {
   bool verified = false;  ///< solved, within the limits and within the tolerance by the checking FK
   double time_ms = 0.0;      ///< wall (steady_clock)
   double cpu_time_ms = 0.0;  ///< this thread's CPU time
+  bool cut_by_wall = false;  ///< CPU clock: stopped by the wall-clock guard before the CPU limit
   int iterations = 0;
   PoseDistance own;    ///< by the checking FK (KDL's for KDL, varm's for varm)
   PoseDistance cross;  ///< by the other library's FK
@@ -112,6 +116,9 @@ Eigen::Isometry3d kdl_tip_pose(const KDL::Chain& chain, const Eigen::VectorXd& q
 /// are then at most sqrt(3) eps.
 constexpr double kKdlNormFactor = 1.7320508075688772;
 
+/// CPU clock: PositionIk's wall-clock limit is this many times the CPU limit.
+constexpr double kWallGuard = 20.0;
+
 class Solver {
  public:
   virtual ~Solver() = default;
@@ -122,8 +129,8 @@ class Solver {
 class VarmSolver : public Solver {
  public:
   VarmSolver(const Arm& arm, const Settings& s, bool orientation)
-      : arm_(arm), orientation_(orientation), tolerance_(s.tolerance),
-        ik_(arm.arms, options(s)), seed_(arm.box.middle()) {
+      : arm_(arm), orientation_(orientation), tolerance_(s.tolerance), time_limit_(s.time_limit),
+        cpu_clock_(s.cpu_clock), ik_(arm.arms, options(s)), seed_(arm.box.middle()) {
     result_.q.resize(arm.arms.dof());
   }
 
@@ -138,6 +145,12 @@ class VarmSolver : public Solver {
     run.time_ms = 1e3 * seconds_since(t0);
     run.cpu_time_ms = 1e3 * (thread_cpu_seconds() - c0);
     run.solved = result_.status == PositionIkStatus::Solved;
+    if (cpu_clock_) {
+      // PositionIk reads only the wall clock, and only to stop: its iterates do not depend on the
+      // limit, so "solved within the CPU limit" is "solved, having used at most that much CPU".
+      // run_solver counts a solve past the CPU limit as not solved.
+      run.cut_by_wall = !run.solved && run.cpu_time_ms < 1e3 * time_limit_;
+    }
     run.iterations = result_.iterations;
     run.own = pose_distance(varm_tip_pose(arm_.arms, result_.q), target.pose);
     run.cross = pose_distance(kdl_tip_pose(arm_.kdl, result_.q), target.pose);
@@ -150,13 +163,15 @@ class VarmSolver : public Solver {
   static PositionIkOptions options(const Settings& s) {
     PositionIkOptions o;
     o.tolerance = s.tolerance;
-    o.time_limit = s.time_limit;
+    // CPU clock: a wall-clock guard far beyond the CPU limit (runs it cuts are counted).
+    o.time_limit = s.cpu_clock ? kWallGuard * s.time_limit : s.time_limit;
     o.random_seed = s.restart_seed;
     return o;
   }
   const Arm& arm_;
   bool orientation_;
-  double tolerance_;
+  double tolerance_, time_limit_;
+  bool cpu_clock_;
   PositionIk ik_;
   Eigen::VectorXd seed_;
   PositionIkResult result_;
@@ -174,7 +189,8 @@ class KdlSolver : public Solver {
         upper_(test::to_kdl_joints(arm.box.upper)), fk_(chain_), vel_(chain_),
         nr_(chain_, lower_, upper_, fk_, vel_, 1, s.tolerance), seed_(test::to_kdl_joints(arm.box.middle())),
         q_(chain_.getNrOfJoints()), result_(chain_.getNrOfJoints()), tolerance_(s.tolerance),
-        time_limit_(s.time_limit), restart_iterations_(restart_iterations), rng_seed_(rng_seed) {}
+        time_limit_(s.time_limit), cpu_clock_(s.cpu_clock), restart_iterations_(restart_iterations),
+        rng_seed_(rng_seed) {}
 
   Run solve(const PoseTarget& target) override {
     const KDL::Frame goal = to_kdl_frame(target.pose);
@@ -193,7 +209,7 @@ class KdlSolver : public Solver {
       rc = nr_.CartToJnt(q_, goal, result_);
       ++run.iterations;
       ++since_restart;
-    } while (rc < 0 && seconds_since(t0) < time_limit_);
+    } while (rc < 0 && (cpu_clock_ ? thread_cpu_seconds() - c0 : seconds_since(t0)) < time_limit_);
     run.time_ms = 1e3 * seconds_since(t0);
     run.cpu_time_ms = 1e3 * (thread_cpu_seconds() - c0);
     run.solved = rc >= 0;
@@ -214,6 +230,7 @@ class KdlSolver : public Solver {
   KDL::ChainIkSolverPos_NR_JL nr_;
   KDL::JntArray seed_, q_, result_;
   double tolerance_, time_limit_;
+  bool cpu_clock_;
   int restart_iterations_;
   unsigned rng_seed_;
   std::mt19937 rng_;
@@ -242,7 +259,8 @@ struct Row {
   int targets = 0, solved = 0, verified = 0;
   int strict = 0;  ///< solved answers with both error norms <= tolerance by the checking FK
   Stats all, successes;
-  Stats cpu_all;  ///< thread CPU time of all runs
+  Stats other_all;     ///< all runs on the other clock (CPU time for a wall limit, wall for a CPU limit)
+  int cut_by_wall = 0;  ///< CPU clock: runs stopped by the wall-clock guard first
   double mean_iterations = 0.0, mean_iterations_failed = NAN;
   double max_position = 0.0, max_orientation = 0.0;              ///< over solved answers, checking FK
   double max_cross_position = 0.0, max_cross_orientation = 0.0;  ///< over solved answers, the other FK
@@ -256,18 +274,23 @@ Row run_solver(const std::string& arm, const std::string& name, Solver& solver, 
   row.solver = name;
   row.orientation = orientation;
   row.targets = static_cast<int>(targets.size());
-  std::vector<double> all, ok, cpu;
+  std::vector<double> all, ok, other;
   double iterations = 0.0, failed_iterations = 0.0;
-  for (const PoseTarget& t : targets) {
-    const Run r = solver.solve(t);
-    all.push_back(r.time_ms);
-    cpu.push_back(r.cpu_time_ms);
+  for (const PoseTarget& target : targets) {
+    Run r = solver.solve(target);
+    // The times on the limit's clock (a run past the CPU limit stopped there); the other clock beside.
+    const double limit_ms = 1e3 * s.time_limit;
+    if (s.cpu_clock && r.cpu_time_ms > limit_ms) r.solved = r.verified = false;
+    const double t = s.cpu_clock ? std::min(r.cpu_time_ms, limit_ms) : r.time_ms;
+    all.push_back(t);
+    other.push_back(s.cpu_clock ? r.time_ms : r.cpu_time_ms);
+    row.cut_by_wall += r.cut_by_wall;
     iterations += r.iterations;
     if (!r.solved) {
       failed_iterations += r.iterations;
       continue;
     }
-    ok.push_back(r.time_ms);
+    ok.push_back(t);
     ++row.solved;
     row.verified += r.verified;
     row.strict += r.own.position <= s.tolerance && (!orientation || r.own.orientation <= s.tolerance);
@@ -283,7 +306,7 @@ Row run_solver(const std::string& arm, const std::string& name, Solver& solver, 
   if (failed) row.mean_iterations_failed = failed_iterations / failed;
   row.all = stats_of(all);
   row.successes = stats_of(ok);
-  row.cpu_all = stats_of(cpu);
+  row.other_all = stats_of(other);
   return row;
 }
 
@@ -312,7 +335,9 @@ nlohmann::json to_json(const Row& r, const Settings& s) {
           {"success_percent", r.targets ? 100.0 * r.solved / r.targets : 0.0},
           {"time_all", to_json(r.all)},
           {"time_solved", to_json(r.successes)},
-          {"cpu_time_all", to_json(r.cpu_all)},
+          {s.cpu_clock ? "wall_time_all" : "cpu_time_all", to_json(r.other_all)},
+          {"clock", s.cpu_clock ? "cpu" : "wall"},
+          {"cut_by_wall_guard", r.cut_by_wall},
           {"mean_iterations", r.mean_iterations},
           {"mean_iterations_failed", num(r.mean_iterations_failed)},
           {"max_position_error", r.max_position},
@@ -326,19 +351,20 @@ nlohmann::json to_json(const Row& r, const Settings& s) {
           {"kdl_restart_iterations", r.solver == "kdl-rr" ? nlohmann::json(s.kdl_restart_iterations) : nlohmann::json(nullptr)}};
 }
 
-void print_table(const std::vector<Row>& rows) {
+void print_table(const std::vector<Row>& rows, bool cpu_clock) {
   std::printf("%-6s %-13s %7s %8s %6s | %6s %6s %6s | %6s %6s %6s | %6s %6s | %6s %8s %8s %8s\n", "arm", "solver",
               "success", "verified", "strict", "med", "mean", "p90", "med", "mean", "p90", "med", "mean", "iters",
               "max pos", "max ori", "x-check");
-  std::printf("%-6s %-13s %7s %8s %6s | %20s | %20s | %13s |\n", "", "", "%", "", "", "all runs, wall (ms)",
-              "solved, wall (ms)", "all, CPU (ms)");
+  std::printf("%-6s %-13s %7s %8s %6s | %20s | %20s | %13s |\n", "", "", "%", "", "",
+              cpu_clock ? "all runs, CPU (ms)" : "all runs, wall (ms)", cpu_clock ? "solved, CPU (ms)" : "solved, wall (ms)",
+              cpu_clock ? "all, wall (ms)" : "all, CPU (ms)");
   for (const Row& r : rows) {
     const double cross = std::max(r.max_cross_position, r.orientation ? r.max_cross_orientation : 0.0);
     std::printf("%-6s %-13s %7.2f %8d %6d | %6.3f %6.3f %6.3f | %6.3f %6.3f %6.3f | %6.3f %6.3f | %6.1f %8.2e %8.2e "
                 "%8.2e\n",
                 r.arm.c_str(), r.solver.c_str(), r.targets ? 100.0 * r.solved / r.targets : 0.0, r.verified,
                 r.strict, r.all.median, r.all.mean, r.all.p90, r.successes.median, r.successes.mean, r.successes.p90,
-                r.cpu_all.median, r.cpu_all.mean, r.mean_iterations, r.max_position,
+                r.other_all.median, r.other_all.mean, r.mean_iterations, r.max_position,
                 r.orientation ? r.max_orientation : NAN, cross);
   }
 }
@@ -348,10 +374,13 @@ int run(int argc, char** argv) {
   Settings s;
   std::vector<std::string> arm_names{"ur5", "panda"};
   std::vector<std::string> solver_names{"varm", "varm-position", "kdl", "kdl-rr"};
+  std::string clock = "wall";
   std::string json_path, urdf_dir = std::string(VARM_SOURCE_DIR) + "/robots";
   app.add_option("--arm", arm_names, "arms: ur5, panda")->check(CLI::IsMember({"ur5", "panda"}));
   app.add_option("--targets", s.targets, "targets per arm")->check(CLI::PositiveNumber);
   app.add_option("--time-limit", s.time_limit, "time limit per target (s)")->check(CLI::PositiveNumber);
+  app.add_option("--clock", clock, "the clock of the time limit: wall (steady_clock) or cpu (this thread's)")
+      ->check(CLI::IsMember({"wall", "cpu"}));
   app.add_option("--tolerance", s.tolerance, "position (m) and orientation (rad) tolerance")
       ->check(CLI::PositiveNumber);
   app.add_option("--seed", s.seed, "seed of the targets (std::mt19937)");
@@ -369,6 +398,7 @@ int run(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (app.count("--restart-seed") == 0) s.restart_seed = s.seed + 1;
+  s.cpu_clock = clock == "cpu";
   if (s.restart_seed == s.seed) {
     std::fprintf(stderr, "varm_ik_bench: --restart-seed must differ from --seed (restarts would hit the targets' q)\n");
     return 2;
@@ -395,10 +425,15 @@ int run(int argc, char** argv) {
       std::fprintf(stderr, "%s %s done\n", spec.name.c_str(), name.c_str());
     }
   }
-  std::printf("%d targets per arm (seed %u), tolerance %g, time limit %g ms, start q = middle of the limits, "
-              "restart seed %u, kdl-rr restarts every %d iterations\n",
-              s.targets, s.seed, s.tolerance, 1e3 * s.time_limit, s.restart_seed, s.kdl_restart_iterations);
-  print_table(rows);
+  std::printf("%d targets per arm (seed %u), tolerance %g, time limit %g ms (%s clock), start q = middle of the "
+              "limits, restart seed %u, kdl-rr restarts every %d iterations\n",
+              s.targets, s.seed, s.tolerance, 1e3 * s.time_limit, clock.c_str(), s.restart_seed,
+              s.kdl_restart_iterations);
+  print_table(rows, s.cpu_clock);
+  for (const Row& r : rows)
+    if (r.cut_by_wall)
+      std::printf("%s %s: %d runs stopped by the wall-clock guard (%g x the limit) before the CPU limit\n",
+                  r.arm.c_str(), r.solver.c_str(), r.cut_by_wall, kWallGuard);
 
   nlohmann::json out = nlohmann::json::array();
   for (const Row& r : rows) out.push_back(to_json(r, s));
