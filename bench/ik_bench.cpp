@@ -67,7 +67,7 @@ struct Settings {
   /// Of the solvers' random restarts: not the targets' seed, or the restarts
   /// would draw the very configurations the targets were made from.
   unsigned restart_seed = 2;
-  int kdl_restart_iterations = 20;  // the best of 10..40 in a sweep (docs/PERFORMANCE.md)
+  int kdl_restart_iterations = 15;  // the best of 5..100 on other targets (docs/PERFORMANCE.md)
 };
 
 /// One solve: what the solver says, and what the checks find.
