@@ -1,6 +1,7 @@
 // Scenario and request files, and the command line's JSON results.
 
 #include "bindings.hpp"
+#include "varm/io/ik_request.hpp"
 #include "varm/io/obstacles_io.hpp"
 #include "varm/io/plan_run.hpp"
 #include "varm/io/planner_io.hpp"
@@ -93,6 +94,19 @@ void bind_io(py::module_& m) {
         const io::SolveRequest r = io::read_solve_request(document(text, source), source);
         py::gil_scoped_release release;
         return io::run_solve(r);
+      },
+      py::arg("text"), py::arg("source"));
+  // `varm ik`'s JSON lines, and whether the request was a batch (`targets:`).
+  m.def(
+      "_ik_json",
+      [](const std::optional<std::string>& text, const std::string& source) {
+        const io::IkRequest r = io::read_ik_request(document(text, source), source);
+        std::string lines;
+        {
+          py::gil_scoped_release release;
+          lines = io::run_ik(r);
+        }
+        return py::make_tuple(lines, r.batch);
       },
       py::arg("text"), py::arg("source"));
   m.def(

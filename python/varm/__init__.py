@@ -1,6 +1,6 @@
 """varm: trajectories for redundant manipulators with virtual arms.
 
-The functions solve, plan and simulate mirror the command line: they take the
+The functions solve, ik, plan and simulate mirror the command line: they take the
 content of a request or scenario file (a dict, or the file's path) and return
 the content of the command's JSON output as a dict, with lists of numbers as
 numpy arrays. Bad input raises varm.InputError with the command line's
@@ -17,7 +17,7 @@ from ._varm import *  # noqa: F401,F403
 from ._varm import InputError, __version__  # noqa: F401
 from . import _varm
 
-__all__ = [n for n in dir(_varm) if not n.startswith("_")] + ["load_scenario", "load_solve_request", "solve", "plan", "simulate", "VarmWarning"]
+__all__ = [n for n in dir(_varm) if not n.startswith("_")] + ["load_scenario", "load_solve_request", "solve", "ik", "plan", "simulate", "VarmWarning"]
 
 
 def _plain(value):
@@ -72,6 +72,15 @@ def solve(request):
     """One step of the virtual-arm inverse kinematics, as `varm solve REQUEST`."""
     text, name = _document(request)
     return _arrays(_json.loads(_varm._solve_json(text, name)))
+
+
+def ik(request):
+    """Inverse kinematics to a target, as `varm ik REQUEST`: a dict for `target:`,
+    a list of dicts (one per target, in order) for `targets:`."""
+    text, name = _document(request)
+    lines, batch = _varm._ik_json(text, name)
+    answers = [_arrays(_json.loads(line)) for line in lines.splitlines()]
+    return answers if batch else answers[0]
 
 
 def _result(json_and_warnings):

@@ -18,6 +18,7 @@
 
 #include "support/run_cli.hpp"
 #include "varm/error.hpp"
+#include "varm/io/ik_request.hpp"
 #include "varm/io/model_io.hpp"
 #include "varm/io/obstacles_io.hpp"
 #include "varm/io/planner_io.hpp"
@@ -59,9 +60,9 @@ TEST(FormatDoc, HasOneExamplePerCommand) {
   std::map<std::string, int> seen;
   for (const DocBlock& b : doc_blocks())
     if (b.kind == "example") ++seen[b.name];
-  for (const char* c : {"solve", "solve-urdf", "plan", "simulate", "bench-scenes", "bench-plan"})
+  for (const char* c : {"solve", "solve-urdf", "ik", "plan", "simulate", "bench-scenes", "bench-plan"})
     EXPECT_EQ(seen[c], 1) << c;
-  EXPECT_EQ(seen.size(), 6u);
+  EXPECT_EQ(seen.size(), 7u);
   // The repository never points users at files they do not have.
   EXPECT_EQ(format_doc().find("shared/"), std::string::npos);
 }
@@ -88,6 +89,15 @@ TEST(FormatDoc, SolveUrdfExampleRuns) {
   EXPECT_EQ(j["cols"], 7);
   EXPECT_EQ(j["tau"].size(), 7u);
   EXPECT_NEAR(j["tau"][0].get<double>(), 0.0, 1e-12);  // a vertical load: no torque about the vertical joint 1
+}
+
+TEST(FormatDoc, IkExampleIsSolved) {
+  const std::string dir = test::temp_dir();
+  std::filesystem::create_directory_symlink(std::string(VARM_SOURCE_DIR) + "/robots", dir + "/robots");
+  std::ofstream(dir + "/request.yaml") << doc_example("ik");
+  const test::CliRun r = run_varm({"ik", dir + "/request.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "solved");
 }
 
 TEST(FormatDoc, PlanExampleReachesItsGoal) {
@@ -179,6 +189,15 @@ TEST(FormatDoc, EveryKeyTheLoadersAcceptIsDocumented) {
   const std::vector<std::pair<const char*, std::function<void()>>> loaders = {
       {"scenario", [&] { scenario(scene + "zzzzzz: 1\n"); }},
       {"request", [&] { request(arm + "q: [0, 0]\ndx: [0, 0]\nzzzzzz: 1\n"); }},
+      {"ik request", [&] { io::read_ik_request(io::parse_document(arm + "target: [0.5, 0]\nzzzzzz: 1\n", "t")); }},
+      {"ik target", [&] {
+         io::read_ik_request(io::parse_document(arm + "target: {position: [0.5, 0], zzzzzz: 1}\n", "t"));
+       }},
+      {"ik spatial target", [&] {
+         io::read_ik_request(io::parse_document("arm: {urdf: " + std::string(VARM_SOURCE_DIR) +
+                                                    "/robots/ur5.urdf}\ntarget: {position: [0.5, 0, 0.2], zzzzzz: 1}\n",
+                                                "t"));
+       }},
       {"arm", [&] { scenario("arm: {planar: {links: {count: 2, length: 0.4}}, zzzzzz: 1}\nstart: [0, 0]\ngoal: [0.5, 0]\n"); }},
       {"arm urdf", [&] {
          scenario("arm: {urdf: " + std::string(VARM_SOURCE_DIR) +
