@@ -8,4 +8,4 @@ target:
   position: [0.45, 0.1, 0.35]
   rpy: [3.14159265, 0, 0.3]   # gripper pointing down, turned 0.3 rad about the vertical
 tolerance: 1.0e-5
-time_limit: 0.05
+time_limit: 0.5

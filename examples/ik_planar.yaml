@@ -14,3 +14,4 @@ targets:
   - [1.2, 0.8]
   - {position: [1.0, 0.6], phi: 0.0}
   - {position: [-0.5, 1.1], phi: 2.0}
+time_limit: 0.5
