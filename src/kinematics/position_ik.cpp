@@ -359,14 +359,15 @@ void PositionIk::solve(const IkTarget& target, const Eigen::Ref<const Eigen::Vec
         window_cost = cost;
       }
     }
+    // The last iterate of an attempt that ran out of iterations.
+    if (!solved && d.within_tolerance(d.error, oriented, tol) && check(d.q, err)) solved = true;
     if (result.time_limit_reached) break;
   }
 
   if (solved) d.q_best = d.q;
   d.clamp(d.q_best);  // a guard: every iterate is within the limits already
   result.q = d.q_best;
-  const bool ok = check(d.q_best, err);
-  result.status = solved && ok ? PositionIkStatus::Solved : PositionIkStatus::NotSolved;
+  result.status = check(d.q_best, err) ? PositionIkStatus::Solved : PositionIkStatus::NotSolved;
   result.position_error = err.position;
   result.orientation_error = err.orientation;
   if (!solved && timed && Clock::now() >= deadline) result.time_limit_reached = true;
