@@ -48,7 +48,9 @@ def test_dict_input_and_an_unreachable_target(tmp_path):
     for g, e in zip(got, expected):
         assert g["q"].dtype == np.float64 and g["q"].shape == (3,)
         assert np.all(np.abs(g["q"]) <= 2.0)  # within the limits
-        assert_identical(without_time(g), without_time(e))
+        assert g["status"] == e["status"]
+    # The solved one bit for bit (the other ran until the time limit: its iterations vary).
+    assert_identical(without_time(got[0]), without_time(expected[0]))
     assert got[1]["position_error"] > 0.7
 
 
