@@ -264,6 +264,7 @@ struct Row {
   double mean_iterations = 0.0, mean_iterations_failed = NAN;
   double max_position = 0.0, max_orientation = 0.0;              ///< over solved answers, checking FK
   double max_cross_position = 0.0, max_cross_orientation = 0.0;  ///< over solved answers, the other FK
+  double max_disagreement = 0.0;  ///< over solved answers: |checking FK's error - the other FK's|
   bool orientation = true;
 };
 
@@ -296,9 +297,11 @@ Row run_solver(const std::string& arm, const std::string& name, Solver& solver, 
     row.strict += r.own.position <= s.tolerance && (!orientation || r.own.orientation <= s.tolerance);
     row.max_position = std::max(row.max_position, r.own.position);
     row.max_cross_position = std::max(row.max_cross_position, r.cross.position);
+    row.max_disagreement = std::max(row.max_disagreement, std::abs(r.own.position - r.cross.position));
     if (orientation) {
       row.max_orientation = std::max(row.max_orientation, r.own.orientation);
       row.max_cross_orientation = std::max(row.max_cross_orientation, r.cross.orientation);
+      row.max_disagreement = std::max(row.max_disagreement, std::abs(r.own.orientation - r.cross.orientation));
     }
   }
   const int failed = row.targets - row.solved;
@@ -344,6 +347,7 @@ nlohmann::json to_json(const Row& r, const Settings& s) {
           {"max_orientation_error", r.orientation ? num(r.max_orientation) : nlohmann::json(nullptr)},
           {"max_cross_position_error", r.max_cross_position},
           {"max_cross_orientation_error", r.orientation ? num(r.max_cross_orientation) : nlohmann::json(nullptr)},
+          {"max_fk_disagreement", r.max_disagreement},
           {"tolerance", s.tolerance},
           {"time_limit_s", s.time_limit},
           {"seed", s.seed},
