@@ -1,7 +1,7 @@
 // varm_ik_bench: IK to reachable pose targets, varm's PositionIk against KDL's
 // ChainIkSolverPos_NR_JL, on TRAC-IK's protocol (trac_ik_examples/ik_tests):
 // targets from q uniform within the limits, seed the middle of the limits,
-// tolerance 1e-5, a time limit per target. Prints success rates and times per
+// tolerance 1e-5, a time limit per target (wall or CPU clock). Prints success rates and times per
 // arm and solver; every answer a solver calls solved is checked by a forward
 // kinematics the solver did not use (and by the other library's) and against
 // the limits. Exit 0 when every such answer passes, 1 otherwise, 2 for usage.
@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
-#include <functional>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -40,7 +39,7 @@ double seconds_since(Clock::time_point t0) {
 }
 
 /// CPU time of this thread (s): the wall time minus what other processes took
-/// of the core (the machine is shared; the time limits act on wall time).
+/// of the core (the machine is shared). The clock of --clock cpu.
 double thread_cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
