@@ -82,20 +82,6 @@ int ik_read_count(const Field& f, int lo) {
   return v;
 }
 
-// `solver:` as read_solver_options reads it, and `limits: hard|clamp|off`.
-SolverOptions ik_read_solver(const Field& s) {
-  if (!s.is_map()) s.fail("a mapping of solver options", s.describe());
-  YAML::Node rest(YAML::NodeType::Map);
-  for (const auto& kv : s.node)
-    if (kv.first.as<std::string>() != "limits") rest[kv.first] = kv.second;
-  SolverOptions o = read_solver_options(Field{rest, s.path});
-  if (s.has("limits")) {
-    const std::string v = s.optional("limits").as_choice({"hard", "clamp", "off"}, "hard, clamp or off");
-    o.limits = v == "hard" ? LimitMode::Hard : v == "clamp" ? LimitMode::Clamp : LimitMode::Off;
-  }
-  return o;
-}
-
 }  // namespace
 
 IkRequest read_ik_request(const Field& root, const std::string& source) {
@@ -179,7 +165,7 @@ IkRequest read_ik_request(const Field& root, const std::string& source) {
   if (root.has("max_restarts")) options.max_restarts = ik_read_count(root.optional("max_restarts"), 0);
   if (root.has("random_seed"))
     options.random_seed = static_cast<unsigned>(ik_read_count(root.optional("random_seed"), 0));
-  if (root.has("solver")) options.solver = ik_read_solver(root.optional("solver"));
+  if (root.has("solver")) options.solver = read_solver_options(root.optional("solver"));
 
   std::vector<Eigen::VectorXd> seeds(targets.size());
   if (root.has("seed") && root.has("seeds")) root.optional("seeds").fail("either seed or seeds, not both", "both");
