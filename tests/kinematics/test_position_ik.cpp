@@ -269,27 +269,30 @@ TEST(PositionIk, SolveAllocatesNothing) {
   if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable";
   const Chain chain = test::panda_chain();
   const VirtualArms arms(chain, {PointSpec::on_joint(4)}, Task::spatial_full());
-  PositionIkOptions o;
-  o.time_limit = 0.01;
-  PositionIk ik(arms, o);
   std::mt19937 rng(41);
-  PositionIkResult r;
-  r.q.resize(7);
   std::vector<IkTarget> targets;
   for (int t = 0; t < 10; ++t) targets.push_back(pose_of(arms, random_within_limits(rng, chain), t % 2 == 0));
   targets[3].position.z() += 3.0;  // unreachable: restarts until the time limit
   targets[5].posture = Eigen::Matrix3Xd::Zero(3, 1);
-  const Eigen::VectorXd seed = ik.middle_of_limits();
-  size_t allocations = 0;
-  int iterations = 0;
-  for (const IkTarget& target : targets) {
-    test::AllocationCounter count;
-    ik.solve(target, seed, r);
-    allocations += count.count();
-    iterations += r.iterations;
+  for (LimitMode mode : {LimitMode::Hard, LimitMode::Clamp, LimitMode::Off}) {
+    PositionIkOptions o;
+    o.time_limit = 0.01;
+    o.solver.limits = mode;
+    PositionIk ik(arms, o);
+    PositionIkResult r;
+    r.q.resize(7);
+    const Eigen::VectorXd seed = ik.middle_of_limits();
+    size_t allocations = 0;
+    int iterations = 0;
+    for (const IkTarget& target : targets) {
+      test::AllocationCounter count;
+      ik.solve(target, seed, r);
+      allocations += count.count();
+      iterations += r.iterations;
+    }
+    EXPECT_GT(iterations, 10);
+    EXPECT_EQ(allocations, 0u) << "limit mode " << static_cast<int>(mode);
   }
-  EXPECT_GT(iterations, 10);
-  EXPECT_EQ(allocations, 0u);
 }
 
 TEST(PositionIk, BadOptionsAndTargetsNameTheField) {
