@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_cli.hpp"
+#include "support/sanitize.hpp"
 
 namespace varm {
 namespace {
@@ -47,15 +48,18 @@ TEST(BenchPlanCommand, RunKEqualsAStandaloneRunWithItsSeed) {
   const std::string scene = std::string(VARM_SOURCE_DIR) + "/scenarios/deadlock_escape.yaml";
   std::filesystem::create_directory(dir + "/scenes");
   std::filesystem::copy_file(scene, dir + "/scenes/deadlock_escape.yaml");
+  // Two runs under ASan + UBSan (each is a bench run and a standalone one), three in Release.
+  const int n = test::sized(3, 2);
   const test::CliRun bench = test::run_varm({"bench-plan", dir + "/scenes", "--planners", "rrt_connect,hybrid", "--runs",
-                                             "3", "--seed", "1", "--time-limit", "60", "--jsonl", dir + "/runs.jsonl"});
+                                             std::to_string(n), "--seed", "1", "--time-limit", "60", "--jsonl",
+                                             dir + "/runs.jsonl"});
   ASSERT_EQ(bench.exit_code, 0) << bench.err;
   std::istringstream lines(test::read_text(dir + "/runs.jsonl"));
   std::vector<nlohmann::json> runs;  // for each run: rrt_connect, hybrid
   for (std::string line; std::getline(lines, line);) runs.push_back(nlohmann::json::parse(line));
-  ASSERT_EQ(runs.size(), 6u);
+  ASSERT_EQ(runs.size(), static_cast<size_t>(2 * n));
   const std::pair<const char*, const char*> planners[] = {{"rrt_connect", "global"}, {"hybrid", "hybrid"}};
-  for (int run = 0; run < 3; ++run)
+  for (int run = 0; run < n; ++run)
     for (int p = 0; p < 2; ++p) {
       const nlohmann::json& rec = runs[static_cast<size_t>(2 * run + p)];
       ASSERT_EQ(rec["planner"], planners[p].first);

@@ -129,8 +129,12 @@ TEST(YamlFields, PolygonVerticesAreLimitedPerObstacleAndInAll) {
   EXPECT_NE(e.find("at most " + std::to_string(kMaxObstacleVertices) + " vertices"), std::string::npos) << e;
   EXPECT_EQ(parse_error("obstacles:\n  - {polyline: " + yaml_polygon(kMaxObstacleVertices) + "}\n"), "");
   // Aliases repeat a polygon without repeating its text: counted again when read.
-  std::string aliased = "obstacles:\n  - {polygon: &p " + yaml_polygon(kMaxObstacleVertices) + "}\n";
-  for (size_t i = 1; i <= kMaxTotalVertices / kMaxObstacleVertices; ++i) aliased += "  - {polygon: *p}\n";
+  // 50 vertices, not kMaxObstacleVertices: the core's simple-polygon check is
+  // quadratic per polygon (101 of 1000 vertices took 26 s under ASan).
+  const size_t kAliased = 50;
+  static_assert(kMaxTotalVertices / kAliased < kMaxObstacles, "the aliases stay within kMaxObstacles");
+  std::string aliased = "obstacles:\n  - {polygon: &p " + yaml_polygon(kAliased) + "}\n";
+  for (size_t i = 1; i <= kMaxTotalVertices / kAliased; ++i) aliased += "  - {polygon: *p}\n";
   const Field root = parse_document(aliased, "doc.yaml");
   try {
     read_obstacles(root.optional("obstacles"));

@@ -15,6 +15,7 @@
 
 #include "support/planning_scenes.hpp"
 #include "support/sample_arms.hpp"
+#include "support/sanitize.hpp"
 #include "varm/error.hpp"
 #include "varm/kinematics/kinematics.hpp"
 
@@ -269,11 +270,13 @@ TEST(HybridPlanner, EndsWithinItsTimeLimitNearASingularity) {
 // issue 18 item 5: 1000 links with a 1 s limit took 32.7 s (the local
 // phase). One solve (a QR of a 4000 x 1000 J, seconds under ASan) is not
 // interrupted, so the promise is the limit plus the workspace and one solve:
-// measured here on the same arm, not assumed.
+// measured here on the same arm, not assumed. Under ASan + UBSan 300 links
+// (one solve still takes a large part of the limit there; 1000 took 48 s).
 TEST(HybridPlanner, EndsWithinItsTimeLimitWithAThousandLinks) {
-  const VirtualArms arms(test::planar_arm(1000, 0.002), test::paper_points(1000), Task::planar_xy());
+  const int n = test::sized(1000, 300);
+  const VirtualArms arms(test::planar_arm(n, 2.0 / n), test::paper_points(n), Task::planar_xy());
   const Obstacles obstacles({Obstacle::circle({1.0, 0.6}, 0.1), Obstacle::segment({1.5, -0.2}, {1.5, 0.6})});
-  const Eigen::VectorXd start = Eigen::VectorXd::Constant(1000, 0.001);
+  const Eigen::VectorXd start = Eigen::VectorXd::Constant(n, 1.0 / n);  // the same 2 m arm, curled by 1 rad
   const Eigen::Vector2d goal(0.2, 1.6);
   HybridOptions o;
   o.time_limit = 1.0;

@@ -10,6 +10,7 @@
 
 #include "support/alloc_counter.hpp"
 #include "support/sample_arms.hpp"
+#include "support/sanitize.hpp"
 #include "support/spatial_scenes.hpp"
 
 namespace varm {
@@ -71,7 +72,8 @@ TEST(PathCheck, AcceptedPathsAreFreeAtEveryDenselySampledConfiguration) {
   std::mt19937 rng(9);
   KinematicsData d(arms);
   int accepted = 0, rejected = 0;
-  for (int trial = 0; trial < 60; ++trial) {
+  // Under ASan + UBSan the first 20 of the 60 seeded trials.
+  for (int trial = 0; trial < test::sized(60, 20); ++trial) {
     const Eigen::VectorXd a = test::random_q(rng, 5, 1.0), b = a + 0.5 * test::random_q(rng, 5, 1.0);
     const PathCheckResult r = check_path(arms, obs, {a, b});
     double brute = INFINITY;
@@ -369,7 +371,8 @@ TEST(PathCheck3d, AcceptedPathsAreFreeAtEveryDenselySampledConfiguration) {
   KinematicsData kin(arms);
   ArmCollisionData work(model);
   int accepted = 0, rejected = 0;
-  for (int trial = 0; trial < 60; ++trial) {
+  // Under ASan + UBSan the first 20 of the 60 seeded trials.
+  for (int trial = 0; trial < test::sized(60, 20); ++trial) {
     const Shapes shapes = test::random_shapes(rng, 8);
     const Eigen::VectorXd a = test::random_within_limits(rng, chain);
     const Eigen::VectorXd b = a + 0.3 * test::random_q(rng, 7, 1.0);
