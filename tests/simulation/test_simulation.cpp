@@ -9,6 +9,7 @@
 
 #include "support/alloc_counter.hpp"
 #include "support/sample_arms.hpp"
+#include "support/sanitize.hpp"
 #include "varm/error.hpp"
 
 namespace varm {
@@ -252,11 +253,13 @@ TEST(SimulationAccuracy, ReachedRunsAreConfirmedByAFinerIntegration) {
   std::mt19937 rng(1212);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int reached = 0, refused = 0;
+  // Runs that reached and were compared with the finer integration.
+  const int kReached = test::sized(5, 2);
 #ifdef VARM_SANITIZE
   // Under ASan + UBSan (the slowest test there: minutes, against seconds in
   // Release) the seeded trials stop once the counts checked below are met: a
-  // prefix of the same runs, each checked as in Release.
-  const auto enough = [&] { return reached >= 5 && refused >= 1; };
+  // prefix of the same runs, each checked as in Release, two of them compared.
+  const auto enough = [&] { return reached >= kReached && refused >= 1; };
 #else
   const auto enough = [] { return false; };
 #endif
@@ -305,7 +308,7 @@ TEST(SimulationAccuracy, ReachedRunsAreConfirmedByAFinerIntegration) {
     EXPECT_LT(gap, 1e-3) << "trial " << trial << ": reached, but a finer integration differs by " << gap
                          << " rad (peak speed " << a.peak_speed << " rad/s)";
   }
-  EXPECT_GE(reached, 5);
+  EXPECT_GE(reached, kReached);
   EXPECT_GE(refused, 1);
 }
 
