@@ -31,12 +31,10 @@ else()
 endif()
 varm_compile_setup(varm_unit_tests <gtest/gtest.h> <Eigen/Dense> <Eigen/StdVector> <cmath> <random>
                    <sstream> <string> <vector>)
-# Under ASan + UBSan the test files at -O0 (the core, io and CLI they test stay
-# at -O1): measured, clang compiled a batch of eight test files in 14 CPU-s
-# against 39 at -O1; the test code itself is a small part of the run time.
-if(VARM_SANITIZE)
-  target_compile_options(varm_unit_tests PRIVATE -O0)
-endif()
+# Not -O0 for the test files under ASan (a batch compiles in 14 CPU-s against
+# 39): the linker keeps the tests' -O0 copies of the Eigen templates that the
+# core instantiates too, so the core ran them; spatial planner tests took 8
+# times as long and a time-limited one failed.
 # PRE_TEST: the list of tests is read when ctest starts, not at every link.
 gtest_discover_tests(varm_unit_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
