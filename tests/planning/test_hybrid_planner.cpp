@@ -271,7 +271,7 @@ TEST(HybridPlanner, EndsWithinItsTimeLimitNearASingularity) {
 // phase). One solve (a QR of a 4000 x 1000 J, seconds under ASan) is not
 // interrupted, so the promise is the limit plus the workspace and one solve:
 // measured here on the same arm, not assumed. Under ASan + UBSan 300 links
-// (one solve still takes a large part of the limit there; 1000 took 48 s).
+// (the same 2 m arm): the test took 48-55 s there with 1000, 5 s with 300.
 TEST(HybridPlanner, EndsWithinItsTimeLimitWithAThousandLinks) {
   const int n = test::sized(1000, 300);
   const VirtualArms arms(test::planar_arm(n, 2.0 / n), test::paper_points(n), Task::planar_xy());
