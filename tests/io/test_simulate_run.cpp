@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_cli.hpp"
+#include "support/sanitize.hpp"
 #include "varm/error.hpp"
 
 namespace varm::io {
@@ -37,7 +38,10 @@ simulation:
 )";
 
 TEST(SimulateRun, JsonAgreesWithTheResultAndTheCli) {
+  // Under ASan + UBSan one planar and the spatial scene (each simulated three
+  // times; the slowest ASan test with fig4b too).
   for (const char* name : {"fig4a", "fig4b", "panda_reach"}) {
+    if (test::kSanitized && std::string(name) == "fig4b") continue;
     SCOPED_TRACE(name);
     const std::string path = simulate_run_scenario_path(name);
     const Scenario s = load_scenario(path);
