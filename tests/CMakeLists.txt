@@ -31,6 +31,10 @@ else()
 endif()
 varm_compile_setup(varm_unit_tests <gtest/gtest.h> <Eigen/Dense> <Eigen/StdVector> <cmath> <random>
                    <sstream> <string> <vector>)
+# Not -O0 for the test files under ASan (a batch compiles in 14 CPU-s against
+# 39): the linker keeps the tests' -O0 copies of the Eigen templates that the
+# core instantiates too, so the core ran them; spatial planner tests took 8
+# times as long and a time-limited one failed.
 # PRE_TEST: the list of tests is read when ctest starts, not at every link.
 gtest_discover_tests(varm_unit_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
