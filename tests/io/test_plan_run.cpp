@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_cli.hpp"
+#include "support/sanitize.hpp"
 #include "varm/error.hpp"
 #include "varm/io/planner_io.hpp"
 
@@ -127,8 +128,10 @@ TEST(PlanRun, JsonAndCsvEqualWhatTheCliPrints) {
 // the chain's limits, not the planner's own check).
 TEST(PlanRun, EveryWaypointOfTheBenchmarkPlansLiesWithinTheJointLimits) {
   int waypoints = 0;
+  const std::vector<std::string> families = {"bookshelf", "box", "cage", "tabletop", "window"};
   for (const char* arm : {"panda", "ur5"})
-    for (const char* family : {"bookshelf", "box", "cage", "tabletop", "window"}) {
+    for (size_t f = 0; f < static_cast<size_t>(test::sized(5, 1)); ++f) {  // ASan: one family
+      const std::string& family = families[f];
       const std::string path = std::string(VARM_SOURCE_DIR) + "/scenarios/bench3d/" + arm + "-" + family + "-00.yaml";
       const Scenario s = load_scenario(path);
       for (const char* planner : {"local", "hybrid"}) {
@@ -147,7 +150,7 @@ TEST(PlanRun, EveryWaypointOfTheBenchmarkPlansLiesWithinTheJointLimits) {
         }
       }
     }
-  EXPECT_GT(waypoints, 100);
+  EXPECT_GT(waypoints, test::sized(100, 10));
 }
 
 TEST(PlanRun, BadOptionsNameTheCliOption) {
