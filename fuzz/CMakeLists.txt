@@ -12,7 +12,7 @@
 # so: then add the file here.
 option(VARM_FUZZ_ALL_SOURCES "Link the fuzz targets against a copy of all of the core and io" OFF)
 set(VARM_FUZZ_SOURCES
-  src/model/chain.cpp src/geometry/collision.cpp src/geometry/arm_collision.cpp src/geometry/shapes.cpp src/error.cpp src/kinematics/inverse_kinematics.cpp src/kinematics/kinematics.cpp src/geometry/obstacles.cpp
+  src/model/chain.cpp src/geometry/collision.cpp src/geometry/arm_collision.cpp src/geometry/shapes.cpp src/error.cpp src/kinematics/inverse_kinematics.cpp src/kinematics/priority_solver.cpp src/kinematics/kinematics.cpp src/geometry/obstacles.cpp
   src/model/virtual_arms.cpp src/io/model_io.cpp src/io/obstacles_io.cpp src/io/scenario.cpp src/io/solve_request.cpp
   src/io/solver_io.cpp src/io/yaml_fields.cpp src/io/urdf.cpp
   # planner: and simulation: blocks (fuzz_scenario reads them as plan and simulate do)
