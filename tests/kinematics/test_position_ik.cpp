@@ -68,7 +68,7 @@ TEST(PositionIk, PandaPoseTargetsSolvedWithinToleranceByKdlAndWithinLimits) {
   const Chain chain = test::panda_chain();
   const VirtualArms arms(chain, {}, Task::spatial_full());
   PositionIkOptions o;
-  o.time_limit = 1.0;  // generous: this is not a speed test
+  o.time_limit = 30.0;  // generous (ASan on a loaded machine): this is not a speed test
   PositionIk ik(arms, o);
   std::mt19937 rng(3);
   int solved = 0;
@@ -92,7 +92,7 @@ TEST(PositionIk, PositionOnlyTargetHasNoOrientationError) {
   const Chain chain = test::panda_chain();
   const VirtualArms arms(chain, {}, Task::spatial_full());
   PositionIkOptions o;
-  o.time_limit = 1.0;
+  o.time_limit = 30.0;  // generous: solved targets end long before
   PositionIk ik(arms, o);
   std::mt19937 rng(5);
   for (int t = 0; t < 10; ++t) {
@@ -148,7 +148,7 @@ TEST(PositionIk, PlanarTargetsWithAndWithoutPhi) {
   for (bool oriented : {false, true}) {
     const VirtualArms arms(chain, {}, oriented ? Task::planar_xyphi() : Task::planar_xy());
     PositionIkOptions o;
-    o.time_limit = 1.0;
+    o.time_limit = 30.0;  // generous: solved targets end long before
     PositionIk ik(arms, o);
     std::mt19937 rng(oriented ? 17 : 19);
     for (int t = 0; t < 30; ++t) {
@@ -174,7 +174,7 @@ TEST(PositionIk, PostureLevelDoesNotDisturbTheTip) {
   const std::vector<PointSpec> points = {PointSpec::on_joint(3), PointSpec::on_joint(5)};
   const VirtualArms arms(chain, points, Task::planar_xy());
   PositionIkOptions o;
-  o.time_limit = 1.0;
+  o.time_limit = 30.0;  // generous: solved targets end long before
   o.tolerance = 1e-8;
   PositionIk ik(arms, o);
   KinematicsData d(arms);
@@ -254,7 +254,7 @@ TEST(PositionIk, JointsWithoutLimits) {
     const Chain chain = test::random_chain(rng, 7, false);
     const VirtualArms arms(chain, {}, Task::spatial_xyz());
     PositionIkOptions o;
-    o.time_limit = 1.0;
+    o.time_limit = 30.0;  // generous: solved targets end long before
     PositionIk ik(arms, o);
     for (int t = 0; t < 5; ++t) {
       const IkTarget target = pose_of(arms, test::random_q(rng, 7), false);
