@@ -7,6 +7,8 @@
 #include <optional>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Householder>
+#include <Eigen/QR>
 
 namespace varm {
 
@@ -75,6 +77,34 @@ struct PrioritySolver::Impl {
   bool p_identity = true;
   void ensure_projectors(Eigen::Index m);
 
+  // Two levels on a short chain: the second is solved on J_2 Z, with Z an
+  // orthonormal basis of the first's null space (P_1 = Z Z^T), where J_2 Z
+  // has full column rank: the same step as on J_2 P_1 (both are the
+  // least-squares solution within range P_1, unique there), from a smaller
+  // decomposition without Jb. P_1 is formed only when that path does not do.
+  static constexpr Eigen::Index kBasisMaxCols = 32;
+  bool use_basis = false;           // entries[basis_entry] may take this path
+  size_t basis_entry = 0;
+  bool p_lazy = false;              // P_1 = Z Z^T, not formed yet
+  Eigen::Index basis_cols = 0;      // r = m - rank of level 1
+  Eigen::HouseholderQR<Eigen::MatrixXd> null_qr;  // of J_1^T, m x rows_1
+  Eigen::MatrixXd z, az;            // m x m (Q; Z = its last r columns), rows_2 x m
+  Eigen::VectorXd zwork, zy;  // zy: level 2's step in Z's coordinates
+  std::vector<std::unique_ptr<VirtualArmSolver>> basis_solvers;  // per r (rows_k x r), made when first needed
+  VirtualArmSolver& basis_solver(Eigen::Index r, Eigen::Index rows_k) {
+    auto& slot = basis_solvers[static_cast<size_t>(r)];
+    if (!slot) slot = std::make_unique<VirtualArmSolver>(rows_k, r, inner);
+    return *slot;
+  }
+  // P_1 = Z Z^T, when the basis path needs the projector after all.
+  void materialize_p() {
+    if (!p_lazy) return;
+    const auto zr = z.rightCols(basis_cols);
+    if (basis_cols == 0) p.setZero();
+    else p.noalias() = zr.lazyProduct(zr.transpose());
+    p_lazy = false;
+  }
+
   Impl(Eigen::Index m, const SolverOptions& o) : inner(o) {
     for (Eigen::VectorXd* v : {&dq_prev, &x, &base, &d1, &av, &cand, &c, &cfull, &tm}) v->resize(m);
     ones = Eigen::VectorXd::Ones(m);
@@ -127,6 +157,24 @@ PrioritySolver::PrioritySolver(Eigen::Index cols, std::vector<int> row_levels, c
   if (!u_placed) place_u();
   impl_->single = distinct.size() == 1 && impl_->entries.back().is_u;
   if (!impl_->single) impl_->ensure_projectors(cols);
+  // Two levels of points (u, if any, below both) on a short chain: level 2 may be solved on J_2 Z.
+  Impl& s = *impl_;
+  const size_t count = s.entries.size();
+  if (cols <= Impl::kBasisMaxCols && count >= 2 && !s.entries[0].is_u && !s.entries[1].is_u &&
+      (count == 2 || (count == 3 && s.entries[2].is_u))) {
+    s.use_basis = true;
+    s.basis_entry = 1;
+    const auto nk = static_cast<Eigen::Index>(s.entries[1].rows.size());
+    s.null_qr = Eigen::HouseholderQR<Eigen::MatrixXd>(cols, static_cast<Eigen::Index>(s.entries[0].rows.size()));
+    s.z.resize(cols, cols);
+    s.az.resize(nk, cols);
+    s.zwork.resize(cols);
+    s.zy.resize(cols);
+    s.basis_solvers.resize(static_cast<size_t>(cols) + 1);
+    // Level 1 at full row rank: the only r.
+    const Eigen::Index r = cols - static_cast<Eigen::Index>(s.entries[0].rows.size());
+    if (r > 0) s.basis_solver(r, nk);
+  }
   levels_.resize(impl_->entries.size());
   saturated_ = Eigen::VectorXi::Zero(cols);
 }
@@ -242,8 +290,30 @@ PriorityResult PrioritySolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
     return finish(out);
   }
 
+  // The last level on J_k Z (Impl::use_basis): true when J_k Z has full
+  // column rank and the step keeps the bounds; then d1 = Z y is the step.
+  auto basis_step = [&](Impl::Entry& e, Eigen::Index nk, IkResult& ik) {
+    const Eigen::Index r = s.basis_cols;
+    const auto zr = s.z.rightCols(r);
+    auto az = s.az.leftCols(r);
+    az.noalias() = e.jk.lazyProduct(zr);
+    e.rhs = e.dxk;
+    e.rhs.noalias() -= e.jk * s.base;
+    const IkResult b = s.basis_solver(r, nk).solve(az, e.w, e.rhs, s.zy.head(r), e.tdx);
+    if (b.rank < r) return false;
+    s.d1.noalias() = zr * s.zy.head(r);
+    if (bounded) {
+      s.tm = s.base + s.d1;
+      if (!within(s.tm, *bounds)) return false;
+    }
+    ik = b;
+    ik.ik_case = classify(b.rank, nk, m);
+    return true;
+  };
+
   // The hierarchy (with bounds: saturation in the null space, Flacco et al. 2012).
   s.p_identity = true;
+  s.p_lazy = false;
   s.dq_prev.setZero();
   s.sat_any.setZero();
   const size_t count = s.entries.size();
@@ -273,6 +343,8 @@ PriorityResult PrioritySolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
     bool done = false, restore = false;
     for (Eigen::Index iter = 0; iter <= m + 2 && !done; ++iter) {
       const bool any_sat = (s.sat_now.array() != 0).any();
+      const bool try_basis = iter == 0 && last && s.p_lazy && !e.is_u && s.basis_cols > 0;
+      if (!try_basis) s.materialize_p();
       // Pbar: P_{k-1} without the saturated joints' directions; x: the
       // saturated joints' move to their bounds within P_{k-1}.
       s.cfull.setZero();
@@ -309,7 +381,10 @@ PriorityResult PrioritySolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
           ik.rank = static_cast<Eigen::Index>(std::lround(pb.trace()));
         }
         ik.ik_case = classify(ik.rank, m, m);
+      } else if (try_basis && basis_step(e, nk, ik)) {
+        // Full column rank on J_k Z, and within the bounds (or none): the step.
       } else {
+        s.materialize_p();
         if (s.p_identity) {
           e.a = e.jk;
           for (Eigen::Index j = 0; j < m; ++j)
@@ -407,15 +482,25 @@ PriorityResult PrioritySolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
     if (e.is_u) {
       s.p.setZero();
     } else {
-      if (!unsaturated_decomposition) {
-        if (s.p_identity) e.a = e.jk;
-        else multiply(e.a, e.jk, s.p);
-        e.rhs.setZero();
-        e.solver.solve(e.a, e.w, e.rhs, s.d1, e.tdx);
+      const bool next_last = k + 2 == count || (k + 3 == count && s.entries[k + 2].is_u && !has_u);
+      if (s.use_basis && k + 1 == s.basis_entry && s.p_identity && next_last && rank0 == nk && nk < m) {
+        // Level 1 at full row rank (null Jb_1 = null J_1): Z = the last m - rows_1
+        // columns of Q in J_1^T = Q R. P_1 = Z Z^T is formed only if needed.
+        s.null_qr.compute(e.jk.transpose());
+        s.null_qr.householderQ().evalTo(s.z, s.zwork);
+        s.basis_cols = m - nk;
+        s.p_lazy = true;
+      } else {
+        if (!unsaturated_decomposition) {
+          if (s.p_identity) e.a = e.jk;
+          else multiply(e.a, e.jk, s.p);
+          e.rhs.setZero();
+          e.solver.solve(e.a, e.w, e.rhs, s.d1, e.tdx);
+        }
+        row_space_projector(e.solver.jb(), s.b, s.y, s.proj);
+        if (s.p_identity) s.p = Eigen::MatrixXd::Identity(m, m) - s.proj;
+        else s.p -= s.proj;
       }
-      row_space_projector(e.solver.jb(), s.b, s.y, s.proj);
-      if (s.p_identity) s.p = Eigen::MatrixXd::Identity(m, m) - s.proj;
-      else s.p -= s.proj;
     }
     s.p_identity = false;
   }

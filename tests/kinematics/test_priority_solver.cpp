@@ -129,6 +129,37 @@ TEST(PrioritySolver, LevelsWithoutBoundsAreTheRecursivePrioritisedStep) {
   }
 }
 
+TEST(PrioritySolver, TwoLevelsAreTheRecursivePrioritisedStepAtEveryRankOfTheSecond) {
+  // Two levels take the second on J_2 Z where that has full column rank:
+  // the step, its rank and its case must not tell the paths apart.
+  std::mt19937 rng(12);
+  for (int trial = 0; trial < 400; ++trial) {
+    const Eigen::Index m = 3 + trial % 6, r1 = 1 + trial % 3, r2 = 1 + (trial / 3) % 8;
+    Eigen::MatrixXd J = random_matrix(rng, r1 + r2, m);
+    if (trial % 4 == 1) J.row(1) = 2.0 * J.row(0);                      // a level with a repeated row
+    if (trial % 4 == 2) J.bottomRows(r2).col(0).setZero();              // J_2 Z may lose rank
+    if (trial % 4 == 3) J.bottomRows(1) = J.row(0);                     // level 2 repeats level 1
+    std::vector<int> levels(static_cast<size_t>(r1 + r2), 2);
+    for (Eigen::Index i = 0; i < r1; ++i) levels[static_cast<size_t>(i)] = 1;
+    const Eigen::VectorXd w = random_vector(rng, r1 + r2, 0.2, 5.0), dx = random_vector(rng, r1 + r2);
+    const Eigen::VectorXd u = trial % 3 == 0 ? random_vector(rng, m) : Eigen::VectorXd();
+    PrioritySolver s(m, levels);
+    Eigen::VectorXd dq(m), out(r1 + r2);
+    s.solve(J, w, dx, u, nullptr, dq, out);
+    const Eigen::VectorXd ref = reference_step(J, w, dx, levels, u);
+    EXPECT_LT((dq - ref).norm(), 1e-9 * (1 + ref.norm())) << "trial " << trial;
+    const Eigen::MatrixXd j1 = J.topRows(r1), n1 = Eigen::MatrixXd::Identity(m, m) - pinv(j1) * j1;
+    const Eigen::MatrixXd a2 = J.bottomRows(r2) * n1;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(a2);
+    const auto& sv = svd.singularValues();
+    Eigen::Index rank = 0;
+    for (Eigen::Index i = 0; i < sv.size(); ++i) rank += sv[i] > std::max(1e-9 * sv[0], 1e-9);
+    ASSERT_GE(s.levels().size(), 2u);
+    EXPECT_EQ(s.levels()[1].rank, rank) << "trial " << trial;
+    EXPECT_EQ(s.levels()[1].ik_case, classify(rank, r2, m)) << "trial " << trial;
+  }
+}
+
 TEST(PrioritySolver, ALowerLevelNeverDisturbsAHigherOne) {
   // Level 1 alone and level 1 with levels below it, with the same bounds: J_1 dq is the same.
   std::mt19937 rng(3);
@@ -312,20 +343,24 @@ TEST(PrioritySolver, ASaturatingStepOverLevelsAllocatesNothing) {
   compute_kinematics(arms, test::random_q(rng, m, 0.8), data);
   std::vector<int> levels(static_cast<size_t>(r), 2);
   levels[static_cast<size_t>(r - 2)] = levels[static_cast<size_t>(r - 1)] = 1;  // the end-point first
-  for (LimitMode mode : {LimitMode::Hard, LimitMode::Clamp}) {
-    SolverOptions o;
-    o.limits = mode;
-    PrioritySolver s(m, levels, o);
-    const Eigen::VectorXd w = Eigen::VectorXd::Ones(r), dx = random_vector(rng, r, -0.5, 0.5);
-    const Eigen::VectorXd u = random_vector(rng, m);
-    StepBounds b = random_bounds(rng, m, 0.05);
-    Eigen::VectorXd dq(m), out(r);
-    s.solve(data.jacobian, w, dx, u, &b, dq, out);
-    test::AllocationCounter counter;
-    for (int i = 0; i < 20; ++i) s.solve(data.jacobian, w, dx, u, &b, dq, out);
-    EXPECT_EQ(counter.count(), 0u);
-    EXPECT_GT(s.saturated().cwiseAbs().sum(), 0);  // the bounds were reached
-  }
+  for (LimitMode mode : {LimitMode::Hard, LimitMode::Clamp})
+    for (bool with_u : {true, false}) {
+      SolverOptions o;
+      o.limits = mode;
+      PrioritySolver s(m, levels, o);
+      const Eigen::VectorXd w = Eigen::VectorXd::Ones(r), dx = random_vector(rng, r, -0.5, 0.5);
+      const Eigen::VectorXd u = with_u ? random_vector(rng, m) : Eigen::VectorXd();
+      StepBounds b = random_bounds(rng, m, 0.05);
+      const StepBounds wide{Eigen::VectorXd::Constant(m, -1e3), Eigen::VectorXd::Constant(m, 1e3)};
+      Eigen::VectorXd dq(m), out(r);
+      s.solve(data.jacobian, w, dx, u, &b, dq, out);
+      s.solve(data.jacobian, w, dx, u, &wide, dq, out);
+      test::AllocationCounter counter;
+      for (int i = 0; i < 20; ++i) s.solve(data.jacobian, w, dx, u, i % 2 ? &b : &wide, dq, out);
+      EXPECT_EQ(counter.count(), 0u);
+      s.solve(data.jacobian, w, dx, u, &b, dq, out);
+      EXPECT_GT(s.saturated().cwiseAbs().sum(), 0);  // the bounds were reached
+    }
 }
 
 }  // namespace
