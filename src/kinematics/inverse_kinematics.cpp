@@ -254,15 +254,19 @@ IkResult VirtualArmSolver::resolve(const Eigen::Ref<const Eigen::MatrixXd>& J,
   return clamp(apply(J, weights, dx_desired, nullptr, dq, dx), dq, dx);
 }
 
+double limit_step_norm(double max_norm, Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx) {
+  const double n = dq.norm();
+  if (!(n > max_norm)) return 1.0;
+  const double scale = max_norm / n;
+  dq *= scale;
+  dx *= scale;
+  return scale;
+}
+
 IkResult VirtualArmSolver::clamp(IkResult result, Eigen::Ref<Eigen::VectorXd> dq,
                                  Eigen::Ref<Eigen::VectorXd> dx) const {
-  const double n = dq.norm();
-  if (n > options_.max_step_norm) {
-    result.clamped = true;
-    result.step_scale = options_.max_step_norm / n;
-    dq *= result.step_scale;
-    dx *= result.step_scale;
-  }
+  result.step_scale = limit_step_norm(options_.max_step_norm, dq, dx);
+  result.clamped = result.step_scale != 1.0;
   return result;
 }
 

@@ -233,15 +233,8 @@ PriorityResult PrioritySolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
     if (s.entries[k].is_u) levels_[k] = {s.entries[k].level, m, classify(0, m, m), 0, 1.0, true};
   PriorityResult out;
 
-  auto finish = [&](PriorityResult r) {
-    // The norm bound, as VirtualArmSolver's: the whole step and dX alike.
-    const double n = dq.norm();
-    if (n > options_.max_step_norm) {
-      r.clamped = true;
-      r.step_scale = options_.max_step_norm / n;
-      dq *= r.step_scale;
-      dx *= r.step_scale;
-    }
+  // The result's summary of the levels and the joints.
+  auto summarize = [&](PriorityResult r) {
     for (const LevelResult& l : levels_)
       if (!l.null_space_vector) {
         r.ik_case = l.ik_case;
@@ -253,6 +246,13 @@ PriorityResult PrioritySolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
     for (const LevelResult& l : levels_) r.scale = std::min(r.scale, l.scale);
     return r;
   };
+  // The norm bound, as VirtualArmSolver's: the whole step and dX alike.
+  auto bound_norm = [&](PriorityResult r) {
+    r.step_scale = limit_step_norm(options_.max_step_norm, dq, dx);
+    r.clamped = r.step_scale != 1.0;
+    return r;
+  };
+  auto finish = [&](PriorityResult r) { return summarize(bound_norm(r)); };
 
   // One level of points and u below it: the paper's step as VirtualArmSolver takes it.
   if (s.single) {
@@ -277,17 +277,15 @@ PriorityResult PrioritySolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
   }
 
   if (bounded && options_.limits == LimitMode::Clamp) {
-    if (!s.single) {
-      // The unbounded hierarchy, then each joint clipped.
-      solve(J, weights, dx_desired, u, nullptr, dq, dx);
-      saturated_.setZero();
-    }
+    // The finished unbounded step (norm bound included), then each joint clipped.
+    out = s.single ? bound_norm(out) : solve(J, weights, dx_desired, u, nullptr, dq, dx);
+    saturated_.setZero();
     for (Eigen::Index j = 0; j < m; ++j) {
       if (dq[j] > bounds->upper[j]) dq[j] = bounds->upper[j], saturated_[j] = 1;
       else if (dq[j] < bounds->lower[j]) dq[j] = bounds->lower[j], saturated_[j] = -1;
     }
     dx.noalias() = J * dq;
-    return finish(out);
+    return summarize(out);
   }
 
   // The last level on J_k Z (Impl::use_basis): true when J_k Z has full

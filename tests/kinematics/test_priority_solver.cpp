@@ -272,23 +272,31 @@ TEST(PrioritySolver, AnUnreachableStepIsScaledNotBent) {
   EXPECT_GT(scaled, 100);
 }
 
-TEST(PrioritySolver, ClampClipsTheUnboundedStep) {
+TEST(PrioritySolver, ClampClipsTheFinishedUnboundedStep) {
+  // Off and then each joint clipped, at one and two levels, with and without
+  // a norm bound; the result says when the norm bound scaled the step.
   std::mt19937 rng(7);
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < 400; ++trial) {
     const Eigen::Index m = 6, r = 4;
     const Eigen::MatrixXd J = random_matrix(rng, r, m);
     const Eigen::VectorXd w = Eigen::VectorXd::Ones(r), dx = random_vector(rng, r);
     const StepBounds b = random_bounds(rng, m, 0.3);
-    std::vector<int> levels = {1, 1, 2, 2};
+    const std::vector<int> levels = trial % 2 ? std::vector<int>{1, 1, 2, 2} : std::vector<int>{1, 1, 1, 1};
     SolverOptions off, clamp;
     off.limits = LimitMode::Off;
     clamp.limits = LimitMode::Clamp;
+    off.max_step_norm = clamp.max_step_norm = trial % 4 < 2 ? kInf : 0.2;
     PrioritySolver a(m, levels, off), c(m, levels, clamp);
     Eigen::VectorXd dqa(m), dqc(m), out(r);
-    a.solve(J, w, dx, Eigen::VectorXd(), &b, dqa, out);
-    c.solve(J, w, dx, Eigen::VectorXd(), &b, dqc, out);
+    const PriorityResult ra = a.solve(J, w, dx, Eigen::VectorXd(), &b, dqa, out);
+    const PriorityResult rc = c.solve(J, w, dx, Eigen::VectorXd(), &b, dqc, out);
     for (Eigen::Index k = 0; k < m; ++k) EXPECT_EQ(dqc[k], std::clamp(dqa[k], b.lower[k], b.upper[k]));
     EXPECT_LT((out - J * dqc).norm(), 1e-12);
+    EXPECT_EQ(rc.clamped, ra.clamped) << "trial " << trial;
+    EXPECT_EQ(rc.step_scale, ra.step_scale) << "trial " << trial;
+    if (trial % 4 >= 2) {
+      EXPECT_LE(dqc.norm(), 0.2 * (1 + 1e-12));
+    }
   }
 }
 

@@ -80,6 +80,10 @@ struct IkResult {
   double step_scale = 1.0;   ///< the factor it was scaled by (1 when not clamped)
 };
 
+/// SolverOptions::max_step_norm on a finished step: dq, and dx with it, scaled
+/// down so that |dq| = max_norm when it is longer. Returns the factor (1 when not).
+double limit_step_norm(double max_norm, Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx);
+
 /// Solver object holding every buffer of the step, sized once for J of
 /// rows x cols. solve() allocates nothing on the heap (ColumnPivotingQR and
 /// FullPivotingLU; the SVD path may allocate inside Eigen).

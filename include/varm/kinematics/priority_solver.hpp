@@ -62,7 +62,8 @@ class PrioritySolver {
   /// `row_levels` has one entry >= 1 per row of J. `u_level` 0 puts u below
   /// every level; a level k >= 1 puts it right after level k's rows. Levels
   /// need not be contiguous. options.limits says how bounds are held: Hard
-  /// (saturation), Clamp (the step is clipped per joint afterwards), Off.
+  /// (saturation), Clamp (the finished step, norm bound included, is clipped
+  /// per joint), Off.
   PrioritySolver(Eigen::Index cols, std::vector<int> row_levels, const SolverOptions& options = {},
                  int u_level = 0);
   ~PrioritySolver();
