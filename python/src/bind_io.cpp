@@ -55,7 +55,12 @@ void bind_io(py::module_& m) {
                                return std::make_shared<Obstacles>(s.spatial() ? Obstacles()
                                                                               : io::read_obstacles(s.obstacles));
                              })
-      .def("planner_options", [](const io::Scenario& s) { return io::read_planner_options(s.planner); })
+      .def(
+          "planner_options",
+          [](const io::Scenario& s, bool hybrid) {
+            return io::read_planner_options(s.planner, hybrid ? hybrid_local_defaults() : PlannerOptions{});
+          },
+          py::arg("hybrid") = false, "planner: over the paper's defaults, or (hybrid) over the hybrid's local phase's")
       .def(
           "world",
           [](const io::Scenario& s) {

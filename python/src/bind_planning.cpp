@@ -50,9 +50,10 @@ struct PyPlanner {
   PlannerWorkspace ws;
 };
 
-constexpr std::array<const char*, 20> kPlannerKeys = {
+constexpr std::array<const char*, 24> kPlannerKeys = {
     "search_radius", "k_o",   "k_g",           "k_i",          "weight_unit",    "step",           "max_point_step",
     "goal_tolerance", "margin", "max_steps",    "max_reweights", "max_halvings",  "deadlock_steps", "deadlock_progress",
+    "stall_steps", "stall_approach", "stall_motion", "step_growth",
     "self_collision", "link_radius", "check_resolution", "max_joint_step", "time_limit", "solver"};
 
 GlobalAlgorithm algorithm_in(const py::object& a) {
@@ -220,6 +221,10 @@ void bind_planning(py::module_& m) {
       .def_readwrite("max_halvings", &PlannerOptions::max_halvings)
       .def_readwrite("deadlock_steps", &PlannerOptions::deadlock_steps)
       .def_readwrite("deadlock_progress", &PlannerOptions::deadlock_progress)
+      .def_readwrite("stall_steps", &PlannerOptions::stall_steps)
+      .def_readwrite("stall_approach", &PlannerOptions::stall_approach)
+      .def_readwrite("stall_motion", &PlannerOptions::stall_motion)
+      .def_readwrite("step_growth", &PlannerOptions::step_growth)
       .def_readwrite("self_collision", &PlannerOptions::self_collision)
       .def_readwrite("link_radius", &PlannerOptions::link_radius)
       .def_readwrite("check_resolution", &PlannerOptions::check_resolution)
@@ -240,6 +245,7 @@ void bind_planning(py::module_& m) {
       .def_readonly("halvings", &StepResult::halvings)
       .def_readonly("goal_distance", &StepResult::goal_distance)
       .def_readonly("clearance", &StepResult::clearance)
+      .def_readonly("commanded", &StepResult::commanded)
       .def_readonly("rank", &StepResult::rank);
 
   py::class_<PyPlanner>(m, "Planner", "Steps 1-5 one at a time, with a PlannerWorkspace sized once")
@@ -261,6 +267,7 @@ void bind_planning(py::module_& m) {
   py::enum_<PlanStatus>(m, "PlanStatus")
       .value("Reached", PlanStatus::Reached)
       .value("Deadlock", PlanStatus::Deadlock)
+      .value("Stalled", PlanStatus::Stalled)
       .value("Collision", PlanStatus::Collision)
       .value("StepLimit", PlanStatus::StepLimit)
       .value("StartInCollision", PlanStatus::StartInCollision)
@@ -341,7 +348,7 @@ void bind_planning(py::module_& m) {
          const PlannerOptions& options, const py::object& algorithm, double time_limit, unsigned seed) {
         return run_hybrid(arms, world, start, goal, options, algorithm, time_limit, seed, true);
       },
-      py::arg("arms"), py::arg("world"), py::arg("start"), py::arg("goal"), py::arg("options") = PlannerOptions{},
+      py::arg("arms"), py::arg("world"), py::arg("start"), py::arg("goal"), py::arg("options") = hybrid_local_defaults(),
       py::arg("algorithm") = "rrt_connect", py::arg("time_limit") = 5.0, py::arg("seed") = 1u,
       "Local first, then goal configurations and OMPL on a deadlock, the finish and the shortening");
   m.def(

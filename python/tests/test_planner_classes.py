@@ -15,7 +15,7 @@ def load(path):
 
 
 PLAN_STATUS = {varm.PlanStatus.Reached: "reached", varm.PlanStatus.Deadlock: "deadlock",
-               varm.PlanStatus.Collision: "collision"}
+               varm.PlanStatus.Stalled: "stalled", varm.PlanStatus.Collision: "collision"}
 
 
 @pytest.mark.parametrize("name", ["fig6a", "deadlock", "self_collision"])
@@ -36,9 +36,9 @@ def test_plan_functions_give_the_path_of_varm_plan(name, planner):
 def test_plan_hybrid_gives_the_path_of_varm_plan():
     path = ROOT / "scenarios" / "deadlock_escape.yaml"
     scenario, world, goal = load(path)
-    result = varm.plan_hybrid(scenario.arms, world, scenario.start, goal, scenario.planner_options())
+    result = varm.plan_hybrid(scenario.arms, world, scenario.start, goal, scenario.planner_options(hybrid=True))
     expected = varm.plan(path, planner="hybrid")
-    assert result.used_global == expected["used_global"] and result.used_global  # the local part deadlocks here
+    assert result.used_global == expected["used_global"] and result.used_global  # the local part stalls here
     assert np.array_equal(result.plan.path, expected["path"])
     assert [p.name for p in result.phases] == [p["name"] for p in expected["phases"]]
 

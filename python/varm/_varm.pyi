@@ -331,6 +331,10 @@ class PlannerOptions:
     max_halvings: int
     deadlock_steps: int
     deadlock_progress: float
+    stall_steps: int        # 0: off (the paper's planner); the hybrid's local phase: 30
+    stall_approach: float
+    stall_motion: float
+    step_growth: float      # 1: off (the paper's planner); the hybrid's local phase: 2
     self_collision: bool
     link_radius: float
     check_resolution: float
@@ -353,6 +357,7 @@ class StepResult:
     halvings: int
     goal_distance: float
     clearance: float
+    commanded: float
     rank: int
 
 class Planner:
@@ -369,6 +374,7 @@ class Planner:
 class PlanStatus(Enum):
     Reached = ...
     Deadlock = ...
+    Stalled = ...
     Collision = ...
     StepLimit = ...
     StartInCollision = ...
@@ -489,7 +495,7 @@ class Scenario:
     @property
     def obstacles(self) -> Obstacles: ...  # planar obstacles (empty for a spatial arm)
     def world(self) -> World: ...          # the planar world of `planner:`, or the spatial scene
-    def planner_options(self) -> PlannerOptions: ...
+    def planner_options(self, hybrid: bool = False) -> PlannerOptions: ...
     def simulation(self) -> Simulation: ...    # the `simulation:` block (InputError naming simulation.<key>)
 
 class SolveRequest:

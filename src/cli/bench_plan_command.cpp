@@ -51,7 +51,8 @@ io::BenchRecord run_one(const std::string& planner, const io::Scenario& s, const
     rec.status = to_string(r.status);
   } else {
     HybridOptions h;
-    h.local = options;
+    // The scene's `planner:` over the hybrid's own defaults (stall rule, grown step).
+    h.local = io::read_planner_options(s.planner, hybrid_local_defaults());
     h.time_limit = time_limit;
     h.seed = seed;
     h.local_first = planner == "hybrid";

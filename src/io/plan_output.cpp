@@ -82,6 +82,8 @@ json options_json(const PlannerOptions& o) {
           {"goal_tolerance", o.goal_tolerance}, {"margin", o.margin}, {"max_steps", o.max_steps},
           {"max_reweights", o.max_reweights}, {"max_halvings", o.max_halvings},
           {"deadlock_steps", o.deadlock_steps}, {"deadlock_progress", o.deadlock_progress},
+          {"stall_steps", o.stall_steps}, {"stall_approach", o.stall_approach},
+          {"stall_motion", o.stall_motion}, {"step_growth", o.step_growth},
           {"self_collision", o.self_collision}, {"link_radius", o.link_radius},
           {"check_resolution", o.check_resolution}, {"max_joint_step", o.max_joint_step}};
 }

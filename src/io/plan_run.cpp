@@ -41,7 +41,9 @@ bool plan_run_is_local(const PlanRun& run) {
 }  // namespace
 
 PlannerOptions read_plan_run_planner(const Scenario& s, const PlanRunOptions& options) {
-  PlannerOptions planner = read_planner_options(s.planner);
+  // The hybrid's local phases have their own defaults (stall rule, grown step on).
+  PlannerOptions planner =
+      read_planner_options(s.planner, options.planner == "hybrid" ? hybrid_local_defaults() : PlannerOptions{});
   planner.time_limit = std::min(planner.time_limit, options.time_limit);
   if (s.spatial())
     for (const char* key : {"link_radius", "self_collision"})

@@ -1,5 +1,7 @@
 #include "varm/io/planner_io.hpp"
 
+#include <cmath>
+
 #include "varm/io/solver_io.hpp"
 
 namespace varm::io {
@@ -20,14 +22,22 @@ void count(const Field& p, const char* key, int lo, int hi, int& out) {
   out = v;
 }
 
+void fraction(const Field& p, const char* key, double& out) {
+  if (!p.has(key)) return;
+  const Field f = p.optional(key);
+  const double v = f.as_double();
+  if (!(v > 0 && v <= 1)) f.fail("a number in (0, 1]", format_number(v));
+  out = v;
+}
+
 }  // namespace
 
-PlannerOptions read_planner_options(const Field& p) {
-  PlannerOptions o;
+PlannerOptions read_planner_options(const Field& p, const PlannerOptions& defaults) {
+  PlannerOptions o = defaults;
   if (!p.node.IsDefined() || p.node.IsNull()) return o;
   p.allow_only({"search_radius", "k_o", "k_g", "k_i", "weight_unit", "step", "max_point_step", "goal_tolerance",
                 "margin", "max_steps", "max_reweights", "max_halvings", "deadlock_steps",
-                "deadlock_progress", "self_collision", "link_radius", "check_resolution",
+                "deadlock_progress", "stall_steps", "stall_approach", "stall_motion", "step_growth", "self_collision", "link_radius", "check_resolution",
                 "max_joint_step", "solver"});
   positive(p, "search_radius", o.search_radius);
   positive(p, "k_o", o.k_o);
@@ -47,6 +57,14 @@ PlannerOptions read_planner_options(const Field& p) {
   count(p, "max_halvings", 0, 30, o.max_halvings);
   count(p, "deadlock_steps", 1, 1000000, o.deadlock_steps);
   non_negative(p, "deadlock_progress", o.deadlock_progress);
+  count(p, "stall_steps", 0, 1000000, o.stall_steps);
+  fraction(p, "stall_approach", o.stall_approach);
+  fraction(p, "stall_motion", o.stall_motion);
+  if (p.has("step_growth")) {
+    const Field f = p.optional("step_growth");
+    o.step_growth = f.as_double();
+    if (!(o.step_growth >= 1 && std::isfinite(o.step_growth))) f.fail("a finite number >= 1", format_number(o.step_growth));
+  }
   if (p.has("self_collision")) o.self_collision = p.optional("self_collision").as_bool();
   non_negative(p, "link_radius", o.link_radius);
   positive(p, "check_resolution", o.check_resolution);

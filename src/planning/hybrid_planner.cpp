@@ -30,6 +30,15 @@ std::string to_string(HybridStatus s) {
   return "unknown";
 }
 
+PlannerOptions hybrid_local_defaults() {
+  PlannerOptions o;
+  o.stall_steps = 30;
+  o.stall_approach = 0.01;
+  o.stall_motion = 0.05;
+  o.step_growth = 2.0;
+  return o;
+}
+
 void validate(const HybridOptions& o) {
   if (!(o.time_limit > 0))
     throw InputError("time_limit", "a positive number of seconds", format_number(o.time_limit));

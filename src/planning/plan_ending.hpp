@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "elapsed.hpp"
 #include "varm/geometry/collision.hpp"
@@ -15,31 +18,62 @@
 
 namespace varm::detail {
 
+/// The stall rule of PlannerOptions (window 0: off) and the end-point's start.
+struct StallRule {
+  int window = 0;
+  double approach = 0.0, motion = 0.0;
+  Eigen::Vector3d start_point = Eigen::Vector3d::Zero();
+};
+
 /// The ending rules after each accepted step: the goal reached within
 /// `tolerance`; a deadlock when the goal distance has not dropped by `progress`
-/// within `window` steps; the step limit.
+/// within `window` steps; a stall (StallRule, PlannerOptions::stall_steps);
+/// the step limit.
 class PlanEnding {
  public:
-  PlanEnding(double start_distance, double tolerance, double progress, int window, int max_steps)
+  PlanEnding(double start_distance, double tolerance, double progress, int window, int max_steps,
+             const StallRule& stall = {})
       : best_(start_distance),
         tolerance_(tolerance),
         progress_(progress),
+        lowest_(start_distance),
         window_(window),
-        max_steps_(max_steps) {}
+        max_steps_(max_steps),
+        stall_(stall),
+        ring_(static_cast<size_t>(stall.window > 0 && stall.window <= max_steps ? stall.window + 1 : 0)) {
+    if (!ring_.empty()) ring_[0] = {start_distance, 0.0, stall.start_point};
+  }
 
-  /// After step `steps`, which left the end-point `distance` from the goal:
-  /// true, with `status` set, when the plan ends there.
-  bool ends(int steps, double distance, PlanStatus& status) {
+  /// After step `steps`, which left the end-point at `point`, `distance` from
+  /// the goal, after Step 2 asked it to move `commanded`: true, with `status`
+  /// set, when the plan ends there. Allocates nothing.
+  bool ends(int steps, double distance, PlanStatus& status, double commanded = 0.0,
+            const Eigen::Vector3d& point = Eigen::Vector3d::Zero()) {
     if (distance <= tolerance_) {
       status = PlanStatus::Reached;
       return true;
     }
+    lowest_ = std::min(lowest_, distance);
     if (distance < best_ - progress_) {
       best_ = distance;
       last_progress_ = steps;
     } else if (steps - last_progress_ >= window_) {
       status = PlanStatus::Deadlock;
       return true;
+    }
+    if (!ring_.empty()) {
+      // The last window + 1 marks: best distance, commanded motion so far, end-point.
+      const size_t size = ring_.size();
+      commanded_ += commanded;
+      ring_[static_cast<size_t>(steps) % size] = {lowest_, commanded_, point};
+      if (steps >= stall_.window) {
+        const Mark& then = ring_[static_cast<size_t>(steps - stall_.window) % size];
+        const double asked = commanded_ - then.commanded;
+        if (then.lowest - lowest_ < stall_.approach * asked && (point - then.point).norm() < stall_.motion * asked) {
+          status = PlanStatus::Stalled;
+          return true;
+        }
+      }
     }
     if (steps >= max_steps_) {
       status = PlanStatus::StepLimit;
@@ -49,8 +83,14 @@ class PlanEnding {
   }
 
  private:
-  double best_, tolerance_, progress_;
+  struct Mark {
+    double lowest = 0.0, commanded = 0.0;
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  };
+  double best_, tolerance_, progress_, lowest_, commanded_ = 0.0;
   int window_, max_steps_, last_progress_ = 0;
+  StallRule stall_;
+  std::vector<Mark> ring_;
 };
 
 /// The planners' start check: the options' check resolution is one the arm's

@@ -40,6 +40,12 @@ void validate(const PlannerOptions& o) {
   require(o.deadlock_steps >= 1, "planner", "deadlock_steps", "a positive integer",
           o.deadlock_steps);
   require_non_negative(o.deadlock_progress, "planner", "deadlock_progress");
+  require_in_range(o.stall_steps, 0, 1000000, "planner", "stall_steps");
+  require(o.stall_approach > 0 && o.stall_approach <= 1, "planner", "stall_approach", "a number in (0, 1]",
+          o.stall_approach);
+  require(o.stall_motion > 0 && o.stall_motion <= 1, "planner", "stall_motion", "a number in (0, 1]", o.stall_motion);
+  require(o.step_growth >= 1 && std::isfinite(o.step_growth), "planner", "step_growth", "a finite number >= 1",
+          o.step_growth);
   require_non_negative(o.link_radius, "planner", "link_radius");
   require_positive(o.check_resolution, "planner", "check_resolution");
   require_positive(o.max_joint_step, "planner", "max_joint_step");
@@ -61,6 +67,7 @@ std::string to_string(PlanStatus s) {
   switch (s) {
     case PlanStatus::Reached: return "reached";
     case PlanStatus::Deadlock: return "deadlock";
+    case PlanStatus::Stalled: return "stalled";
     case PlanStatus::Collision: return "collision";
     case PlanStatus::StepLimit: return "step_limit";
     case PlanStatus::StartInCollision: return "start_in_collision";
@@ -249,7 +256,7 @@ void plan_point_motion(const VirtualArms& arms, const World& world, const Eigen:
   if (an > 0) avoid /= an;
   ws.nearest[i] = nearest;
   Eigen::Vector3d alpha = avoid;
-  const double f = o.step * arms.arc_length(i) / arms.arc_length(n - 1);  // f(i), increasing in s_i
+  const double f = o.step * ws.step_scale * arms.arc_length(i) / arms.arc_length(n - 1);  // f(i), increasing in s_i
   double delta = std::min(f, nearest);                                     // eq. (19)
   const double du = nearest / o.weight_unit;
   double w = count > 0 ? o.k_o / (du * du) : 1.0;  // eq. (20)
@@ -284,17 +291,25 @@ StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen
   ws.goal_distance = (goal - point_at(ws.now, n - 1, spatial)).norm();
   // Step 5 compares clearances below `margin` only (c <= 0, or c < margin and
   // c < the clearance before): in 3D, where exact clearances cost most of a
-  // step, what lies farther is not measured exactly.
+  // step, what lies farther is not measured exactly. The grown step needs
+  // the clearance before the step up to step_growth * search_radius.
   const double cutoff = spatial ? std::max(o.margin, kTiny) : kInf;
-  link_clearances(arms, world, ws.now, ws.world, ws.link_clearance_now, cutoff);  // places the primitives at `now`
+  const bool grows = o.step_growth > 1;
+  const double cutoff_now = spatial && grows ? std::max(cutoff, o.step_growth * o.search_radius) : cutoff;
+  link_clearances(arms, world, ws.now, ws.world, ws.link_clearance_now, cutoff_now);  // places the primitives at `now`
   r.goal_distance = ws.goal_distance;
   r.clearance = ws.link_clearance_now.minCoeff();
+  // f(n) = step * clamp(c / r, 1, step_growth), at most max(step, max_point_step).
+  const double ratio = r.clearance / o.search_radius;
+  ws.step_scale = grows && ratio > 1 ? std::min(ratio, std::max(1.0, std::min(o.step_growth, o.max_point_step / o.step)))
+                                     : 1.0;
   if (ws.goal_distance <= o.goal_tolerance) {
     r.status = StepStatus::AtGoal;
     return r;
   }
   // Steps 1-3, point by point.
   for (int i = 0; i < n; ++i) plan_point_motion(arms, world, goal, o, ws, i);
+  r.commanded = ws.dx_star.segment(dim * (n - 1), dim).norm();
   const int tries = o.max_reweights + o.max_halvings;
   bool solve = true;
   for (int attempt = 0; attempt <= tries; ++attempt) {
@@ -396,7 +411,9 @@ PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::Vector
   compute_positions(arms, q, ws.now);
   result.end_error = (goal - point_at(ws.now, arms.num_points() - 1, spatial)).norm();
   detail::PlanEnding ending(result.end_error, options.goal_tolerance, options.deadlock_progress,
-                            options.deadlock_steps, options.max_steps);
+                            options.deadlock_steps, options.max_steps,
+                            {options.stall_steps, options.stall_approach, options.stall_motion,
+                             point_at(ws.now, arms.num_points() - 1, spatial)});
   if (in_collision(arms, world, ws.now, ws.world)) {
     result.status = PlanStatus::StartInCollision;
   } else {
@@ -427,7 +444,9 @@ PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::Vector
       }
       ++result.steps;
       result.path.push_back(q);
-      if (ending.ends(result.steps, s.goal_distance, result.status)) break;
+      if (ending.ends(result.steps, s.goal_distance, result.status, s.commanded,
+                      point_at(ws.trial, arms.num_points() - 1, spatial)))  // the positions at the new q
+        break;
     }
   }
   detail::check_plan(arms, world, options.check_resolution, deadline, result);

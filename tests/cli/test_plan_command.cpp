@@ -16,6 +16,7 @@
 
 #include "support/run_cli.hpp"
 #include "varm/error.hpp"
+#include "varm/planning/hybrid_planner.hpp"
 
 namespace varm {
 namespace {
@@ -49,12 +50,18 @@ TEST(PlanCommand, WithoutJsonFileTheResultGoesToStdout) {
 }
 
 TEST(PlanCommand, DeadlockExitsOneAndSaysSo) {
+  // The hybrid (the default planner): its local phase stalls, and no goal configuration is found.
   const test::CliRun r = run_varm({"plan", scenario("deadlock")});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("deadlock"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("stalled"), std::string::npos) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["status"], "deadlock");
+  EXPECT_EQ(j["status"], "stalled");
   EXPECT_EQ(j["reached"], false);
+  // The paper's planner: its deadlock rule.
+  const test::CliRun l = run_varm({"plan", scenario("deadlock"), "--planner", "local"});
+  EXPECT_EQ(l.exit_code, 1);
+  EXPECT_NE(l.err.find("deadlock"), std::string::npos) << l.err;
+  EXPECT_EQ(nlohmann::json::parse(l.out)["status"], "deadlock");
 }
 
 TEST(PlanCommand, BadInputExitsTwoAndLeavesNoFile) {
@@ -100,12 +107,17 @@ TEST(PlanCommandPlanners, HybridEscapesTheDeadlockThatTheLocalPlannerReports) {
   for (const char* key : {"steps", "path", "end_error", "min_clearance", "time_ms", "phases"})
     EXPECT_TRUE(h.contains(key)) << key;
   EXPECT_EQ(h["phases"][0]["name"], "local");
-  EXPECT_EQ(h["phases"][0]["status"], "deadlock");
+  EXPECT_EQ(h["phases"][0]["status"], "stalled");  // the hybrid's local phase has the stall rule
 }
 
 TEST(PlanCommandPlanners, HybridShortensTheLocalResultWhereItReaches) {
+  // The local planner with the hybrid's local options (hybrid_local_defaults), appended to `planner:`.
+  const PlannerOptions h_local = hybrid_local_defaults();
+  const std::string with_hybrid_options =
+      test::temp_file(test::read_text(scenario("fig6a")) + "  stall_steps: " + std::to_string(h_local.stall_steps) +
+                      "\n  step_growth: " + format_number(h_local.step_growth) + "\n");
   const nlohmann::json local =
-      nlohmann::json::parse(test::run_varm({"plan", scenario("fig6a"), "--planner", "local"}).out);
+      nlohmann::json::parse(test::run_varm({"plan", with_hybrid_options, "--planner", "local"}).out);
   const test::CliRun r = test::run_varm({"plan", scenario("fig6a")});
   EXPECT_EQ(r.exit_code, 0);
   const nlohmann::json h = nlohmann::json::parse(r.out);

@@ -237,6 +237,24 @@ TEST(PlanRun, WritersFollowTheArm) {
   EXPECT_EQ(plan_run_error_field([&] { plan_run_svg(s, spatial); }), "--svg");
 }
 
+TEST(PlanRun, TheHybridReadsThePlannerBlockOverItsOwnDefaults) {
+  PlanRunOptions o;
+  o.planner = "local";  // the paper's planner: no stall rule, the fixed step
+  const PlannerOptions local = read_plan_run_planner(plan_run_planar(), o);
+  EXPECT_EQ(local.stall_steps, 0);
+  EXPECT_EQ(local.step_growth, 1.0);
+  o.planner = "hybrid";
+  const PlannerOptions hybrid = read_plan_run_planner(plan_run_planar(), o);
+  EXPECT_EQ(hybrid.stall_steps, hybrid_local_defaults().stall_steps);
+  EXPECT_EQ(hybrid.step_growth, hybrid_local_defaults().step_growth);
+  EXPECT_GT(hybrid.stall_steps, 0);
+  // `planner:` turns them off for the hybrid too.
+  const PlannerOptions off =
+      read_plan_run_planner(plan_run_planar("planner: {stall_steps: 0, step_growth: 1}\n"), o);
+  EXPECT_EQ(off.stall_steps, 0);
+  EXPECT_EQ(off.step_growth, 1.0);
+}
+
 TEST(PlanRun, PrintsNothingItself) {
   const Scenario s = load_scenario(plan_run_scenario_path("deadlock"));
   std::ostringstream err, out;

@@ -5,12 +5,13 @@
 #include <gtest/gtest.h>
 
 #include "support/io_section.hpp"
+#include "varm/planning/hybrid_planner.hpp"
 
 namespace varm {
 namespace {
 
 PlannerOptions read_planner(const std::string& text) {
-  return test::read_section(text, "planner", io::read_planner_options);
+  return test::read_section(text, "planner", [](const io::Field& f) { return io::read_planner_options(f); });
 }
 std::string planner_error_of(const std::string& text) {
   return test::input_error_of([&] { read_planner(text); });
@@ -24,6 +25,22 @@ TEST(PlannerIo, DefaultsAreThePapersConstants) {
   EXPECT_EQ(o.search_radius, 0.12);
   const PlannerOptions empty = read_planner("planner: {}\n");
   EXPECT_EQ(empty.max_steps, o.max_steps);
+  EXPECT_EQ(o.stall_steps, 0);  // the paper's planner: no stall rule, the fixed step
+  EXPECT_EQ(o.step_growth, 1.0);
+}
+
+TEST(PlannerIo, ReadsOverGivenDefaultsWhichTheBlockCanTurnOff) {
+  const PlannerOptions hybrid = hybrid_local_defaults();
+  ASSERT_GT(hybrid.stall_steps, 0);
+  ASSERT_GT(hybrid.step_growth, 1.0);
+  const PlannerOptions none = io::read_planner_options(io::Field{}, hybrid);
+  EXPECT_EQ(none.stall_steps, hybrid.stall_steps);
+  EXPECT_EQ(none.step_growth, hybrid.step_growth);
+  const PlannerOptions off = test::read_section("planner: {stall_steps: 0, k_o: 400}\n", "planner",
+                                                [&](const io::Field& f) { return io::read_planner_options(f, hybrid); });
+  EXPECT_EQ(off.stall_steps, 0);
+  EXPECT_EQ(off.step_growth, hybrid.step_growth);
+  EXPECT_EQ(off.k_o, 400);
 }
 
 TEST(PlannerIo, ReadsEveryKey) {
@@ -46,8 +63,16 @@ planner:
   self_collision: false
   link_radius: 0.02
   check_resolution: 0.001
+  stall_steps: 12
+  stall_approach: 0.02
+  stall_motion: 0.1
+  step_growth: 3
   solver: {decomposition: svd, rank_tolerance: 1e-8}
 )");
+  EXPECT_EQ(o.stall_steps, 12);
+  EXPECT_EQ(o.stall_approach, 0.02);
+  EXPECT_EQ(o.stall_motion, 0.1);
+  EXPECT_EQ(o.step_growth, 3);
   EXPECT_EQ(o.search_radius, 0.1);
   EXPECT_EQ(o.k_o, 400);
   EXPECT_EQ(o.k_g, 200);
@@ -86,6 +111,12 @@ TEST(PlannerIo, ErrorsNameTheKeyAndLine) {
   EXPECT_NE(dec.find("planner.solver.decomposition"), std::string::npos) << dec;
   const std::string b = planner_error_of("planner:\n  self_collision: maybe\n");
   EXPECT_NE(b.find("planner.self_collision"), std::string::npos) << b;
+  for (const char* bad : {"stall_steps: -1", "stall_approach: 0", "stall_motion: 1.5", "step_growth: 0.5",
+                          "step_growth: .inf"}) {
+    const std::string e = planner_error_of(std::string("planner:\n  ") + bad + "\n");
+    const std::string key = std::string("planner.") + std::string(bad).substr(0, std::string(bad).find(':'));
+    EXPECT_NE(e.find(key + " (line 2)"), std::string::npos) << e;
+  }
 }
 
 }  // namespace

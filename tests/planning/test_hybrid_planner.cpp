@@ -38,7 +38,7 @@ void expect_reached(const test::PlanningScene& s, const HybridResult& r, const H
 
 TEST(HybridPlanner, KeepsTheLocalResultWhenItReachesAndShorteningIsOff) {
   const test::PlanningScene s = test::easy_scene();
-  const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
+  const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal, hybrid_local_defaults());
   ASSERT_TRUE(local.reached);
   HybridOptions o;
   o.shorten = false;
@@ -53,7 +53,7 @@ TEST(HybridPlanner, KeepsTheLocalResultWhenItReachesAndShorteningIsOff) {
 
 TEST(HybridPlanner, ShortensTheLocalResultWhenItReaches) {
   const test::PlanningScene s = test::easy_scene();
-  const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
+  const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal, hybrid_local_defaults());
   ASSERT_TRUE(local.reached);
   const HybridOptions o;
   const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
@@ -70,7 +70,8 @@ TEST(HybridPlanner, ShortensTheLocalResultWhenItReaches) {
 
 TEST(HybridPlanner, SolvesTheSceneWhereTheLocalPlannerDeadlocks) {
   const test::PlanningScene s = test::deadlock_scene();
-  ASSERT_EQ(plan(s.arms, s.obstacles, s.start, s.goal).status, PlanStatus::Deadlock);
+  const PlanResult paper = plan(s.arms, s.obstacles, s.start, s.goal);
+  ASSERT_EQ(paper.status, PlanStatus::Deadlock);
   HybridOptions o;
   // Seeded counts, not time, end the phases; the limit only bounds a loaded
   // machine (under ASan on 2 busy cores this run once took more than 5 s).
@@ -81,9 +82,29 @@ TEST(HybridPlanner, SolvesTheSceneWhereTheLocalPlannerDeadlocks) {
   EXPECT_GT(r.goal_configurations, 0);
   ASSERT_GE(r.phases.size(), 3u);
   EXPECT_EQ(r.phases[0].name, "local");
-  EXPECT_EQ(r.phases[0].status, "deadlock");
+  // The hybrid's local phase stalls (hybrid_local_defaults), before the paper's deadlock rule ends it.
+  EXPECT_EQ(r.phases[0].status, "stalled");
+  EXPECT_LT(r.phases[0].waypoints, static_cast<int>(paper.path.size()));
   EXPECT_EQ(r.phases.back().name, "shorten");  // the whole path, local finish included
   expect_reached(s, r, o);
+}
+
+TEST(HybridPlanner, ItsLocalPhaseHasTheStallRuleAndTheGrownStepUnlessTurnedOff) {
+  const HybridOptions o;
+  EXPECT_EQ(o.local.stall_steps, hybrid_local_defaults().stall_steps);
+  EXPECT_GT(o.local.stall_steps, 0);
+  EXPECT_GT(o.local.step_growth, 1.0);
+  // Off: the paper's planner in the local phase, which then ends in its deadlock.
+  const test::PlanningScene s = test::deadlock_scene();
+  HybridOptions off;
+  off.local.stall_steps = 0;
+  off.local.step_growth = 1.0;
+  off.time_limit = 60.0;  // a bound for a loaded machine
+  const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, off);
+  ASSERT_FALSE(r.phases.empty());
+  EXPECT_EQ(r.phases[0].status, "deadlock");
+  EXPECT_EQ(r.phases[0].waypoints, static_cast<int>(plan(s.arms, s.obstacles, s.start, s.goal).path.size()));
+  expect_reached(s, r, off);
 }
 
 TEST(HybridPlanner, GlobalAloneReachesToo) {

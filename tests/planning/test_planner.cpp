@@ -4,9 +4,12 @@
 
 #include "varm/planning/planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -210,20 +213,23 @@ TEST(Planner, StepFiveAloneKeepsEveryAcceptedStepOutOfCollision) {
 
 TEST(Planner, StepAllocatesNothing) {
   if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable";
-  const Loaded l = load("fig6a");
-  PlannerWorkspace ws(l.scenario.arms, l.obstacles, l.options);
-  Eigen::VectorXd q = l.scenario.start;
-  planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q);
-  size_t allocations = 0;
-  int moved = 0;
-  for (int s = 0; s < 60; ++s) {
-    test::AllocationCounter count;
-    const StepResult r = planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q);
-    allocations += count.count();
-    moved += r.status == StepStatus::Moved;
+  for (const double growth : {1.0, 2.0}) {  // the paper's step and the clearance-grown one
+    Loaded l = load("fig6a");
+    l.options.step_growth = growth;
+    PlannerWorkspace ws(l.scenario.arms, l.obstacles, l.options);
+    Eigen::VectorXd q = l.scenario.start;
+    planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q);
+    size_t allocations = 0;
+    int moved = 0;
+    for (int s = 0; s < 60; ++s) {
+      test::AllocationCounter count;
+      const StepResult r = planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q);
+      allocations += count.count();
+      moved += r.status == StepStatus::Moved;
+    }
+    EXPECT_EQ(allocations, 0u) << "step_growth " << growth;
+    EXPECT_GT(moved, 30);
   }
-  EXPECT_EQ(allocations, 0u);
-  EXPECT_GT(moved, 30);
 }
 
 TEST(Planner, RejectsNonPlanarTasksAndBadOptions) {
@@ -249,6 +255,7 @@ TEST(Planner, RejectsNonPlanarTasksAndBadOptions) {
 TEST(Planner, StatusNames) {
   EXPECT_EQ(to_string(PlanStatus::Reached), "reached");
   EXPECT_EQ(to_string(PlanStatus::Deadlock), "deadlock");
+  EXPECT_EQ(to_string(PlanStatus::Stalled), "stalled");
   EXPECT_EQ(to_string(PlanStatus::PathInCollision), "path_in_collision");
   EXPECT_EQ(to_string(StepStatus::Blocked), "blocked");
 }
@@ -377,6 +384,130 @@ TEST(Planner, AStepPastTheDeadlineStartsNoFurtherSolve) {
   EXPECT_EQ(q, before);  // not moved
   ws.deadline = std::chrono::steady_clock::time_point::max();
   EXPECT_EQ(planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q).status, StepStatus::Moved);
+}
+
+// The stall rule and the clearance-grown step (PlannerOptions::stall_steps,
+// ::step_growth): off in the paper's planner, on in the hybrid's local phase.
+
+PlannerOptions with_stall(PlannerOptions o, double growth) {
+  o.stall_steps = 30;
+  o.stall_approach = 0.01;
+  o.stall_motion = 0.05;
+  o.step_growth = growth;
+  return o;
+}
+
+TEST(Planner, ThePapersPlannerHasNeitherTheStallRuleNorTheGrownStep) {
+  const PlannerOptions o;
+  EXPECT_EQ(o.stall_steps, 0);
+  EXPECT_EQ(o.step_growth, 1.0);
+}
+
+TEST(Planner, TheStallRuleEndsTheDeadlockSceneSoonerOnTheSamePath) {
+  const Loaded l = load("deadlock");
+  const PlanResult paper = run(l);
+  ASSERT_EQ(paper.status, PlanStatus::Deadlock);
+  const PlannerOptions o = with_stall(l.options, 1.0);
+  const PlanResult r = plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o);
+  EXPECT_EQ(r.status, PlanStatus::Stalled) << to_string(r.status);
+  EXPECT_FALSE(r.reached);
+  // Sooner than the deadlock rule ends it (deadlock_steps after the last progress).
+  EXPECT_LT(r.steps, paper.steps);
+  EXPECT_GE(r.steps, o.stall_steps);
+  // The rule only ends the plan: its path is the start of the paper's.
+  ASSERT_LE(r.path.size(), paper.path.size());
+  for (size_t w = 0; w < r.path.size(); ++w) EXPECT_EQ(r.path[w], paper.path[w]) << w;
+  EXPECT_TRUE(r.check.collision_free);
+}
+
+TEST(Planner, TheStallRuleAndTheGrownStepReachWhereThePapersPlannerReaches) {
+  // The paper's reaching scenes and the planar benchmark (scenarios/bench):
+  // every scene the paper's planner reaches is still reached, and certified.
+  std::vector<std::string> names = {"fig6a", "fig6b", "self_collision", "wall_gap", "concave", "arm10", "arm20"};
+  for (const char* family : {"channel", "passage", "random", "wall"})
+    for (int i = 0; i < 5; ++i) names.push_back(std::string("bench/") + family + "-0" + std::to_string(i));
+  int reached = 0;
+  for (const std::string& name : names) {
+    const Loaded l = load(name);
+    if (!run(l).reached) continue;
+    ++reached;
+    for (const double growth : {1.0, 2.0}) {
+      const PlanResult r =
+          plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, with_stall(l.options, growth));
+      EXPECT_EQ(r.status, PlanStatus::Reached) << name << ", step_growth " << growth << ": " << to_string(r.status);
+      PathCheckOptions c;
+      c.resolution = l.options.check_resolution;
+      EXPECT_TRUE(check_path(l.scenario.arms, l.obstacles, r.path, c).collision_free) << name;
+    }
+  }
+  EXPECT_GE(reached, 15);  // the paper's 7 and most of the benchmark's 20
+}
+
+TEST(Planner, AGrownStepFollowsTheClearanceWithinItsBounds) {
+  // wall-01 keeps clearances above the searched radius for most of its steps.
+  for (const double max_point_step : {0.03, 0.06}) {
+    for (const double growth : {1.0, 2.0, 10.0}) {
+      Loaded l = load("bench/wall-01");
+      PlannerOptions& o = l.options;
+      o.step_growth = growth;
+      o.max_point_step = max_point_step;
+      const VirtualArms& arms = l.scenario.arms;
+      PlannerWorkspace ws(arms, l.obstacles, o);
+      Eigen::VectorXd q = l.scenario.start;
+      double before = std::nan("");  // the arm's clearance before the step, as the last step left it
+      const double cap = std::max(1.0, std::min(growth, max_point_step / o.step));
+      int grown = 0;
+      for (int k = 0; k < 400; ++k) {
+        const Eigen::VectorXd q0 = q;
+        const StepResult r = planner_step(arms, l.obstacles, l.scenario.goal, o, ws, q);
+        if (r.status != StepStatus::Moved) break;
+        // f(n) = step * clamp(c / r, 1, min(step_growth, max_point_step / step)).
+        if (k > 0) {
+          EXPECT_NEAR(ws.step_scale, std::clamp(before / o.search_radius, 1.0, cap), 1e-12);
+        }
+        EXPECT_GE(ws.step_scale, 1.0);
+        EXPECT_LE(ws.step_scale, cap);
+        EXPECT_LE(r.commanded, o.step * ws.step_scale * (1 + 1e-12));
+        EXPECT_LE(r.commanded, std::max(o.step, o.max_point_step) * (1 + 1e-12));
+        EXPECT_LE((q - q0).cwiseAbs().maxCoeff(), o.max_joint_step * (1 + 1e-12));
+        grown += r.commanded > o.step * (1 + 1e-9);
+        before = r.clearance;
+      }
+      if (growth > 1) {
+        EXPECT_GT(grown, 0) << growth;
+      } else {
+        EXPECT_EQ(grown, 0);
+      }
+    }
+  }
+}
+
+TEST(Planner, RejectsBadStallAndGrowthOptions) {
+  const Loaded l = load("fig6a");
+  auto field_of = [&](PlannerOptions o) {
+    try {
+      plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o);
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("no error");
+  };
+  PlannerOptions o = l.options;
+  o.stall_steps = -1;
+  EXPECT_EQ(field_of(o), "planner.stall_steps");
+  for (const double bad : {0.0, 1.5, std::nan("")}) {
+    o = l.options;
+    o.stall_approach = bad;
+    EXPECT_EQ(field_of(o), "planner.stall_approach");
+    o = l.options;
+    o.stall_motion = bad;
+    EXPECT_EQ(field_of(o), "planner.stall_motion");
+  }
+  for (const double bad : {0.5, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    o = l.options;
+    o.step_growth = bad;
+    EXPECT_EQ(field_of(o), "planner.step_growth");
+  }
 }
 
 }  // namespace

@@ -129,9 +129,12 @@ TEST(SpatialPlanner, StepOneFindsTheShapesAndLinksWithinTheBall) {
 }
 
 TEST(SpatialPlanner, AStepAllocatesNothingAndKeepsTheBounds) {
+  // The paper's step, and the clearance-grown one (its clearances measured farther).
+  for (const double growth : {1.0, 2.0}) {
   PandaScene s(table());
   PlannerOptions o;
   o.max_joint_step = 0.02;  // binds on some steps
+  o.step_growth = growth;
   PlannerWorkspace ws(s.arms, s.world, o);
   Eigen::VectorXd q = ready();
   const Eigen::Vector3d goal(0.5, 0.2, 0.3);
@@ -156,7 +159,8 @@ TEST(SpatialPlanner, AStepAllocatesNothingAndKeepsTheBounds) {
   }
   EXPECT_GT(moved, 20);
   if (test::allocation_counting_available()) {
-    EXPECT_EQ(allocations, 0u);
+    EXPECT_EQ(allocations, 0u) << "step_growth " << growth;
+  }
   }
 }
 

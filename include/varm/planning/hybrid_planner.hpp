@@ -1,6 +1,6 @@
 #pragma once
 // The hybrid planner: the virtual-arm planner (Steps 1-5) first; when it
-// stops without reaching the goal (deadlock, collision, step limit), goal
+// stops without reaching the goal (deadlock, stall, collision, step limit), goal
 // configurations from the virtual-arm inverse kinematics and a global OMPL
 // planner in joint space (shortened) take over from the start, and the
 // virtual-arm planner finishes from where the global path ends. The whole
@@ -31,8 +31,16 @@
 
 namespace varm {
 
+/// The options of the hybrid's local phases (the first one and the finish):
+/// PlannerOptions{} with the stall rule (stall_steps 30, stall_approach 0.01,
+/// stall_motion 0.05) and the clearance-grown step (step_growth 2) on. The paper's planner
+/// (`plan()` with PlannerOptions{}) has both off.
+PlannerOptions hybrid_local_defaults();
+
 struct HybridOptions {
-  PlannerOptions local;
+  /// Copying a PlannerOptions{} here turns the stall rule and the grown step
+  /// off (stall_steps 0, step_growth 1 do so explicitly).
+  PlannerOptions local = hybrid_local_defaults();
   GoalConfigurationOptions goals;   ///< its collision options are set from `local`
   /// >= 1: goals.max_seeds at least this in a spatial world.
   int spatial_goal_seeds = 300;

@@ -46,6 +46,18 @@ struct PlannerOptions {
   int max_halvings = 4;          ///< Step 5: halvings of dX* before giving up (Collision)
   int deadlock_steps = 60;       ///< deadlock: no progress toward the goal over this many steps
   double deadlock_progress = 0.002;  ///< m: what counts as progress
+  /// Stall (0: off, the paper's planner): the plan ends with Stalled when over
+  /// the last `stall_steps` steps, against the end-point motion Step 2 asked
+  /// for in them (C, the sum of |dX_n*|, eq. 18-19), the end-point's best
+  /// distance to the goal dropped by less than stall_approach * C and the
+  /// end-point ended less than stall_motion * C from where it was.
+  int stall_steps = 0;
+  double stall_approach = 0.01;  ///< in (0, 1]
+  double stall_motion = 0.05;    ///< in (0, 1]
+  /// >= 1 (1: off, the paper's f(n)): f(n) = step * clamp(c / search_radius,
+  /// 1, step_growth), c the arm's clearance before the step, and never more
+  /// than max(step, max_point_step). f(i) of eq. (19) grows alike.
+  double step_growth = 1.0;
   /// Planar worlds: the arm's own links are obstacles (Step 1, Step 5, check),
   /// and links are capsules of `link_radius` (m). A spatial world takes both
   /// from its ArmCollisionModel.
@@ -105,6 +117,9 @@ class PlannerWorkspace {
   std::vector<int> self_begin, self_links;
   std::vector<int> fallback_point;          ///< per link: the point re-weighted when none lies on it
   double goal_distance = 0.0;               ///< d_g at the current q
+  /// f(n) / step at the current q (PlannerOptions::step_growth); planner_step
+  /// sets it before Steps 1-3, plan_point_motion uses it.
+  double step_scale = 1.0;
   /// planner_step ends with StepStatus::TimeLimit rather than start another
   /// solve (Step 5's re-weighting) past this time; plan() sets it from
   /// PlannerOptions::time_limit. Default: none.
@@ -136,11 +151,13 @@ struct StepResult {
   /// Arm clearance after the step (infinity when nothing is near); in a
   /// spatial world exact only below `margin`, otherwise some value >= margin.
   double clearance = 0;
+  double commanded = 0;      ///< |dX_n*| of Step 2: the end-point's desired displacement, m
   Eigen::Index rank = 0;     ///< p of the last solve
 };
 
 /// Steps 1-3 for point i at the workspace's current kinematics (`now`): its
-/// neighbours, alpha_i, dX_i* (eq. 18-19) and its weights (eq. 20-21).
+/// neighbours, alpha_i, dX_i* (eq. 18-19; f(i) times ws.step_scale) and its
+/// weights (eq. 20-21).
 /// Independent across points. Allocates nothing. In 3D the searched area is
 /// a ball and the directions are 3D unit vectors; the equations are the same.
 /// The goal's z is not used in a planar world. Spatial: the primitives in
@@ -162,6 +179,7 @@ StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles,
 enum class PlanStatus {
   Reached,          ///< the goal is reached and the final path check passed
   Deadlock,         ///< no progress toward the goal over deadlock_steps steps
+  Stalled,          ///< approach and motion below their fractions of the commanded motion over stall_steps steps
   Collision,        ///< Step 5 could not resolve a collision
   StepLimit,        ///< max_steps taken without reaching the goal
   StartInCollision, ///< the start configuration collides
