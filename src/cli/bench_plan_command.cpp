@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "varm/error.hpp"
+#include "varm/planning/end_point_bound.hpp"
 #include "varm/planning/hybrid_planner.hpp"
 #include "varm/io/bench_report.hpp"
 #include "varm/io/obstacles_io.hpp"
@@ -55,7 +56,13 @@ io::BenchRecord run_one(const std::string& planner, const io::Scenario& s, const
     h.time_limit = time_limit;
     h.seed = seed;
     h.local_first = planner == "hybrid";
-    if (!h.local_first) h.global.algorithm = parse_global_algorithm(planner, "--planners");
+    if (planner == "rrt_connect_raw") {
+      // RRTConnect without OMPL's simplifier (the same goal configurations).
+      h.global.algorithm = GlobalAlgorithm::RRTConnect;
+      h.global.simplify = false;
+    } else if (!h.local_first) {
+      h.global.algorithm = parse_global_algorithm(planner, "--planners");
+    }
     const HybridResult hr = plan_hybrid(s.arms, world, s.start, goal, h);
     r = hr.plan;
     rec.status = to_string(hr.status);
@@ -110,7 +117,8 @@ Command add_bench_plan_command(CLI::App& app) {
                   "Scenario files, or folders of them (*.yaml, *.yml, *.json); family = file name up to '-'")
       ->required();
   cmd->add_option("--planners", args->planners,
-                  "Planners: local, null_space, hybrid, and OMPL alone: rrt_connect, prm, kpiece1, bitrrt, rrt")
+                  "Planners: local, null_space, hybrid, and OMPL alone: rrt_connect, rrt_connect_raw (without "
+                  "OMPL's simplifier), prm, kpiece1, bitrrt, rrt")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--time-limit", args->time_limit, "Time limit of every planner's run, s")
@@ -163,6 +171,7 @@ Command add_bench_plan_command(CLI::App& app) {
               std::optional<io::SpatialScene> spatial;
               PlannerOptions options;
               std::string family;
+              double bound = 0.0;  // end_point_bound.hpp, once per scene
               World world() const {
                 return spatial ? World(spatial->model, spatial->shapes) : planar_world(obstacles, options);
               }
@@ -180,6 +189,9 @@ Command add_bench_plan_command(CLI::App& app) {
                 o = io::read_obstacles(s.obstacles);
               }
               scenes.push_back({std::move(s), std::move(o), std::move(spatial), p, family_of(f)});
+              Scene& sc = scenes.back();
+              sc.bound = end_point_bound(sc.s.arms, sc.world(), sc.s.start,
+                                         sc.s.spatial() ? sc.s.goal_point : planar_goal(sc.s.goal));
             }
             const bool tty = isatty(fileno(stderr)) != 0;
             const size_t total = scenes.size() * args->planners.size() * static_cast<size_t>(args->runs);
@@ -193,6 +205,7 @@ Command add_bench_plan_command(CLI::App& app) {
                                                 args->seed + static_cast<unsigned>(run));
                   rec.scene = sc.s.name;
                   rec.family = sc.family;
+                  rec.bound = sc.bound;
                   jsonl += io::bench_record_json(rec);
                   records.push_back(std::move(rec));
                 }

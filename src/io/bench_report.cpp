@@ -32,6 +32,10 @@ std::vector<std::string> ordered(const std::vector<BenchRecord>& records, std::s
 
 }  // namespace
 
+double BenchRecord::bound_ratio() const {
+  return bound > 0 ? end_length / bound : std::numeric_limits<double>::quiet_NaN();
+}
+
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::sort(v.begin(), v.end());
@@ -53,38 +57,45 @@ std::string bench_record_json(const BenchRecord& r) {
       {"check_passed", r.check_passed},
       {"time_ms", detail::finite_or_null(r.time_ms)},
       {"goal_ms", detail::finite_or_null(r.goal_ms)},
+      {"time_without_goals_ms", detail::finite_or_null(r.time_without_goals_ms())},
       {"joint_length", r.success ? detail::finite_or_null(r.joint_length) : json(nullptr)},
       {"end_length", r.success ? detail::finite_or_null(r.end_length) : json(nullptr)},
-      {"min_clearance", r.success ? detail::finite_or_null(r.min_clearance) : json(nullptr)}};
+      {"min_clearance", r.success ? detail::finite_or_null(r.min_clearance) : json(nullptr)},
+      {"bound_m", detail::finite_or_null(r.bound)},
+      {"bound_ratio", r.success ? detail::finite_or_null(r.bound_ratio()) : json(nullptr)}};
   return j.dump() + "\n";
 }
 
 std::string bench_table(const std::vector<BenchRecord>& records) {
   std::ostringstream out;
-  out << "| planner | family | runs | success % | median time ms | p90 time ms | median joint length rad"
-         " | median end-point length m | median min clearance mm | rejected by check |\n"
-      << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  out << "| planner | family | runs | success % | median time ms | p90 time ms | median time without goal"
+         " configurations ms | median joint length rad | median end-point length m | median end-point / bound"
+         " | median min clearance mm | rejected by check |\n"
+      << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   std::vector<std::string> families = ordered(records, &BenchRecord::family);
   families.push_back("all");
   for (const std::string& planner : ordered(records, &BenchRecord::planner))
     for (const std::string& family : families) {
-      std::vector<double> time, joint, end, clear;
+      std::vector<double> time, bare, joint, end, ratio, clear;
       int runs = 0, solved = 0, rejected = 0;
       for (const BenchRecord& r : records) {
         if (r.planner != planner || (family != "all" && r.family != family)) continue;
         ++runs;
         time.push_back(r.time_ms);
+        bare.push_back(r.time_without_goals_ms());
         if (r.success && !r.check_passed) ++rejected;
         if (!r.success) continue;
         ++solved;
         joint.push_back(r.joint_length);
         end.push_back(r.end_length);
+        if (std::isfinite(r.bound_ratio())) ratio.push_back(r.bound_ratio());
         clear.push_back(1000 * r.min_clearance);
       }
       if (runs == 0) continue;
       out << "| " << planner << " | " << family << " | " << runs << " | " << fmt("%.0f", 100.0 * solved / runs)
           << " | " << fmt("%.2f", quantile(time, 0.5)) << " | " << fmt("%.2f", quantile(time, 0.9)) << " | "
-          << fmt("%.2f", quantile(joint, 0.5)) << " | " << fmt("%.2f", quantile(end, 0.5)) << " | "
+          << fmt("%.2f", quantile(bare, 0.5)) << " | " << fmt("%.2f", quantile(joint, 0.5)) << " | "
+          << fmt("%.2f", quantile(end, 0.5)) << " | " << fmt("%.3f", quantile(ratio, 0.5)) << " | "
           << fmt("%.1f", quantile(clear, 0.5)) << " | " << rejected << " |\n";
     }
   return out.str();

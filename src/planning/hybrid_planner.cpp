@@ -7,6 +7,7 @@
 #include "elapsed.hpp"
 #include "varm/error.hpp"
 #include "varm/kinematics/kinematics.hpp"
+#include "varm/planning/end_point_bound.hpp"
 #include "varm/planning/path_shortening.hpp"
 
 namespace varm {
@@ -136,7 +137,16 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
     // a piece's verdict depends on its two waypoints alone: so does the whole.
     so.check_input = false;
     so.seed = options.seed;
-    so.time_limit = std::min(so.time_limit, left());
+    // The final check of the whole path keeps its share (the reserve, at most a
+    // quarter of what is left): a shortening cut by the time limit then still
+    // ends in a certified path, within the limit.
+    so.time_limit = std::min(so.time_limit, std::max(1e-9, left() - std::min(options.reserve, 0.25 * left())));
+    if (!world.spatial() && options.shorten_to_bound && so.end_length_bound == 0) {
+      EndPointBoundOptions bo;
+      bo.deadline = check.deadline;
+      const double b = end_point_bound(arms, world, path.front(), goal, bo);
+      if (std::isfinite(b)) so.end_length_bound = b;
+    }
     const ShorteningResult s = shorten_path(arms, world, path, so);
     r.time_limited = r.time_limited || s.status == ShorteningStatus::TimeLimit;
     r.phases.push_back({"shorten", to_string(s.status), s.time_ms, static_cast<int>(s.path.size())});

@@ -16,6 +16,13 @@ namespace {
 
 using detail::Clock;
 
+// The kinds of random move, and the adaptive shares' constants.
+constexpr int kShortCut = 0, kLongCut = 1, kPull = 2;
+constexpr int kShortSpan = 4;     // a short cut spans at most this many pieces
+constexpr double kFloor = 0.2;    // the least share of a kind
+constexpr double kPrior = 1e-3;   // the prior gain per attempt, a share of J
+constexpr double kDecay = 0.98;   // per attempt: a memory of some 50 attempts
+
 // Buffers of the shortcut attempts, sized once.
 struct Workspace {
   Workspace(const VirtualArms& arms, const World& world)
@@ -126,6 +133,9 @@ void validate(const ShorteningOptions& o) {
   require_non_negative(o.joint_weight, "shortening", "joint_weight");
   require_positive(o.spacing, "shortening", "spacing");
   require_positive(o.check.resolution, "shortening", "check.resolution");
+  require_non_negative(o.end_length_bound, "shortening", "end_length_bound");
+  require(o.bound_factor >= 1 && std::isfinite(o.bound_factor), "shortening", "bound_factor", "a number >= 1",
+          o.bound_factor);
 }
 
 std::string to_string(ShorteningStatus s) {
@@ -134,6 +144,7 @@ std::string to_string(ShorteningStatus s) {
     case ShorteningStatus::Unchanged: return "unchanged";
     case ShorteningStatus::InputRejected: return "input_rejected";
     case ShorteningStatus::TimeLimit: return "time_limit";
+    case ShorteningStatus::NearBound: return "near_bound";
   }
   return "unknown";
 }
@@ -189,6 +200,9 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
   r.objective_after = r.objective_before;
   r.end_length_after = r.end_length_before;
   if (path.size() < 2) return finish(ShorteningStatus::Unchanged);
+  double end_now = r.end_length_before;
+  const auto near_bound = [&] { return o.end_length_bound > 0 && end_now <= o.bound_factor * o.end_length_bound; };
+  if (near_bound()) return finish(ShorteningStatus::NearBound);
 
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -204,8 +218,8 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
   const auto try_span = [&](int i, int j) {
     const auto piece_end = [&](size_t k) -> const Eigen::VectorXd& { return k < fresh.size() ? fresh[k] : at(j); };
     const auto piece_start = [&](size_t k) -> const Eigen::VectorXd& { return k == 0 ? at(i) : fresh[k - 1]; };
-    double old_cost = 0.0;
-    for (int w = i; w < j; ++w) old_cost += cost[static_cast<size_t>(w)];
+    double old_cost = 0.0, old_end = 0.0;
+    for (int w = i; w < j; ++w) old_cost += cost[static_cast<size_t>(w)], old_end += end[static_cast<size_t>(w)];
     // Only a gain of 1 um or more counts: rounding must not let J creep up,
     // and crumbs of gain are not worth a waypoint.
     const double target = old_cost - 1e-6;
@@ -240,14 +254,24 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
     end.erase(end.begin() + i, end.begin() + j);
     end.insert(end.begin() + i, fresh_end.begin(), fresh_end.end());
     gain = old_cost - new_cost;
+    for (const double e : fresh_end) end_now += e;
+    end_now -= old_end;
     return true;
   };
 
   double objective = r.objective_before, window_start = objective;
-  bool cut = false;
+  // The adaptive shares: per kind, the gain and the attempts, both decayed by
+  // kDecay per attempt; the prior is a gain of 0.1% of J per attempt.
+  double score_gain[3], score_attempts[3];
+  for (int k = 0; k < 3; ++k) score_attempts[k] = 2.0, score_gain[k] = 2.0 * kPrior * r.objective_before;
+  bool cut = false, near = false;
   while (r.attempts < o.max_attempts) {
     if (detail::past(deadline)) {
       cut = true;
+      break;
+    }
+    if (near_bound()) {
+      near = true;
       break;
     }
     if (r.attempts > 0 && r.attempts % o.stall_attempts == 0) {
@@ -258,47 +282,99 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
     ++r.attempts;
     fresh.clear();
     bool taken = false;
+    const auto t_move = Clock::now();
+    ShorteningResult::MoveStats* kind = &r.pulls;
+    int chosen = -1;  // the kind of move, for the adaptive shares
     if (r.attempts == 1 && n >= 3) {
       // The whole path as one straight motion.
+      kind = &r.whole;
       taken = try_span(0, n - 1);
-    } else if (n >= 3 && unit(rng) < 0.5) {
-      // A shortcut: the span from waypoint i to j (j >= i + 2), its length
-      // log-uniform in [2, n - 1] (short spans straighten zig-zags, long ones
-      // cut corners), at a uniform place; each end moves into its piece with
-      // probability 1/2.
-      const double span = std::exp(std::log(2.0) + unit(rng) * (std::log(n - 1.0) - std::log(2.0)));
-      const int len = std::clamp(static_cast<int>(std::lround(span)), 2, n - 1);
-      const int i = std::min(n - 1 - len, static_cast<int>(unit(rng) * (n - len)));
-      const int j = i + len;
-      const bool inner_a = unit(rng) < 0.5, inner_b = unit(rng) < 0.5;
-      const double fa = unit(rng), fb = unit(rng);
-      if (inner_a && fa > 0.0) fresh.push_back(at(i) + fa * (at(i + 1) - at(i)));
-      if (inner_b && fb > 0.0) fresh.push_back(at(j - 1) + fb * (at(j) - at(j - 1)));
-      taken = try_span(i, j);
     } else {
-      // A pull: a waypoint (or a point inside a piece, which is then split)
-      // moves so that its end-point goes toward the chord of its neighbours'
-      // end-points (what straightens a zig-zag or a bulge of the end-point's
-      // trace), and its joints toward their midpoint in the null space.
-      const int w = std::min(n - 2, static_cast<int>(unit(rng) * (n - 1)));
-      const double f = unit(rng);
-      const bool split = n < 3 || w + 1 > n - 2 || unit(rng) < 0.5;
-      const int i = w, j = split ? w + 1 : w + 2;
-      const Eigen::VectorXd q0 = split ? Eigen::VectorXd(at(w) + f * (at(w + 1) - at(w))) : at(w + 1);
-      const Eigen::Vector3d pa = tip(arms, at(i), ws), pb = tip(arms, at(j), ws), pq = tip(arms, q0, ws);
-      const double alpha = 0.2 + 0.8 * unit(rng), beta = unit(rng) < 0.5 ? 0.0 : unit(rng);
-      pull(arms, q0, alpha * (closest_on_segment(pq, pa, pb, planar) - pq), 0.5 * (at(i) + at(j)), beta, ws);
-      Eigen::VectorXd q1 = q0 + ws.dq;
-      for (int k = 0; k < arms.dof(); ++k)
-        if (const auto& lim = chain.link(k).limits) q1[k] = std::clamp(q1[k], lim->lower, lim->upper);
-      if (q1.allFinite()) {
-        fresh.push_back(std::move(q1));
-        taken = try_span(i, j);
+      int move = kPull, len = 0;
+      if (!o.adaptive_moves) {
+        // Shortcuts and pulls half each; a shortcut's span log-uniform in
+        // [2, n - 1] (short spans straighten zig-zags, long ones cut corners).
+        if (n >= 3 && unit(rng) < 0.5) {
+          const double span = std::exp(std::log(2.0) + unit(rng) * (std::log(n - 1.0) - std::log(2.0)));
+          len = std::clamp(static_cast<int>(std::lround(span)), 2, n - 1);
+          move = len <= kShortSpan ? kShortCut : kLongCut;
+        }
+      } else {
+        // Each kind in proportion to its recent gain per attempt, none below
+        // kFloor: what pays on this path gets the attempts.
+        double w[3] = {0.0, 0.0, 0.0}, sum = 0.0;
+        bool possible[3];
+        int kinds = 0;
+        for (int k = 0; k < 3; ++k) {
+          possible[k] = k == kPull || (k == kShortCut ? n >= 3 : n - 1 > kShortSpan);
+          if (possible[k]) w[k] = score_gain[k] / score_attempts[k], sum += w[k], ++kinds;
+        }
+        const double u = unit(rng);
+        double acc = 0.0;
+        move = kPull;
+        for (int k = 0; k < 3; ++k) {
+          if (!possible[k]) continue;
+          acc += kFloor + (1.0 - kinds * kFloor) * (sum > 0 ? w[k] / sum : 1.0 / kinds);
+          if (u < acc) {
+            move = k;
+            break;
+          }
+        }
+        if (move == kShortCut) {
+          const int most = std::min(kShortSpan, n - 1);
+          len = std::min(2 + static_cast<int>(unit(rng) * (most - 1)), most);
+        } else if (move == kLongCut) {
+          const double lo = std::log(kShortSpan + 1.0);
+          len = std::clamp(static_cast<int>(std::lround(std::exp(lo + unit(rng) * (std::log(n - 1.0) - lo)))),
+                           kShortSpan + 1, n - 1);
+        }
       }
+      chosen = move;
+      if (move != kPull) {
+        // A shortcut: the span from waypoint i to j (j >= i + 2) at a uniform
+        // place; each end moves into its piece with probability 1/2.
+        const int i = std::min(n - 1 - len, static_cast<int>(unit(rng) * (n - len)));
+        const int j = i + len;
+        kind = move == kShortCut ? &r.short_cuts : &r.long_cuts;
+        const bool inner_a = unit(rng) < 0.5, inner_b = unit(rng) < 0.5;
+        const double fa = unit(rng), fb = unit(rng);
+        if (inner_a && fa > 0.0) fresh.push_back(at(i) + fa * (at(i + 1) - at(i)));
+        if (inner_b && fb > 0.0) fresh.push_back(at(j - 1) + fb * (at(j) - at(j - 1)));
+        taken = try_span(i, j);
+      } else {
+        // A pull: a waypoint (or a point inside a piece, which is then split)
+        // moves so that its end-point goes toward the chord of its neighbours'
+        // end-points (what straightens a zig-zag or a bulge of the end-point's
+        // trace), and its joints toward their midpoint in the null space.
+        const int w = std::min(n - 2, static_cast<int>(unit(rng) * (n - 1)));
+        const double f = unit(rng);
+        const bool split = n < 3 || w + 1 > n - 2 || unit(rng) < 0.5;
+        const int i = w, j = split ? w + 1 : w + 2;
+        const Eigen::VectorXd q0 = split ? Eigen::VectorXd(at(w) + f * (at(w + 1) - at(w))) : at(w + 1);
+        const Eigen::Vector3d pa = tip(arms, at(i), ws), pb = tip(arms, at(j), ws), pq = tip(arms, q0, ws);
+        const double alpha = 0.2 + 0.8 * unit(rng), beta = unit(rng) < 0.5 ? 0.0 : unit(rng);
+        pull(arms, q0, alpha * (closest_on_segment(pq, pa, pb, planar) - pq), 0.5 * (at(i) + at(j)), beta, ws);
+        Eigen::VectorXd q1 = q0 + ws.dq;
+        for (int k = 0; k < arms.dof(); ++k)
+          if (const auto& lim = chain.link(k).limits) q1[k] = std::clamp(q1[k], lim->lower, lim->upper);
+        if (q1.allFinite()) {
+          fresh.push_back(std::move(q1));
+          taken = try_span(i, j);
+        }
+      }
+    }
+    ++kind->attempts;
+    kind->time_ms += detail::ms_since(t_move);
+    if (chosen >= 0) {
+      for (int k = 0; k < 3; ++k) score_gain[k] *= kDecay, score_attempts[k] *= kDecay;
+      score_gain[chosen] += taken ? gain : 0.0;
+      score_attempts[chosen] += 1.0;
     }
     if (taken) {
       ++r.accepted;
       objective -= gain;
+      ++kind->accepted;
+      kind->gain += gain;
     }
   }
   // A piece check that the deadline stopped rejected its move; the moves
@@ -309,6 +385,7 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
     for (size_t w = 0; w < cost.size(); ++w) r.objective_after += cost[w], r.end_length_after += end[w];
   }
   if (cut) return finish(ShorteningStatus::TimeLimit);
+  if (near || near_bound()) return finish(ShorteningStatus::NearBound);
   return finish(r.accepted == 0 ? ShorteningStatus::Unchanged : ShorteningStatus::Shortened);
 }
 

@@ -19,9 +19,10 @@ TEST(BenchPlanCommand, RunsEveryScenarioWithEveryPlanner) {
   const std::string dir = test::temp_dir();
   const std::string scenes = dir + "/scenes";
   ASSERT_EQ(test::run_varm({"bench-scenes", scenes, "--per-family", "1", "--seed", "2"}).exit_code, 0);
-  const test::CliRun r = test::run_varm({"bench-plan", scenes, "--planners", "local,null_space,hybrid,rrt_connect",
-                                         "--time-limit", "0.2", "--jsonl", dir + "/runs.jsonl", "--svg",
-                                         dir + "/plot.svg", "--table", dir + "/table.md"});
+  const test::CliRun r =
+      test::run_varm({"bench-plan", scenes, "--planners", "local,null_space,hybrid,rrt_connect,rrt_connect_raw",
+                      "--time-limit", "0.2", "--jsonl", dir + "/runs.jsonl", "--svg", dir + "/plot.svg", "--table",
+                      dir + "/table.md"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream lines(test::read_text(dir + "/runs.jsonl"));
   std::string line;
@@ -33,10 +34,25 @@ TEST(BenchPlanCommand, RunsEveryScenarioWithEveryPlanner) {
       EXPECT_EQ(j["check_passed"], true) << line;
     }
     for (const char* key : {"scene", "family", "planner", "status", "time_ms"}) EXPECT_TRUE(j.contains(key));
+    // Issue 17 item 4: the end-point lower bound of the scene and, for a
+    // success, the path's end-point length over it; the time without the
+    // goal configurations.
+    ASSERT_TRUE(j["bound_m"].is_number()) << line;
+    EXPECT_GT(j["bound_m"].get<double>(), 0.0) << line;
+    EXPECT_NEAR(j["time_without_goals_ms"].get<double>(), j["time_ms"].get<double>() - j["goal_ms"].get<double>(),
+                1e-9 * j["time_ms"].get<double>());
+    EXPECT_GE(j["time_without_goals_ms"].get<double>(), 0.0);
+    if (j["success"] == true) {
+      const double end = j["end_length"].get<double>(), bound = j["bound_m"].get<double>();
+      EXPECT_NEAR(j["bound_ratio"].get<double>(), end / bound, 1e-9 * end / bound) << line;
+    } else {
+      EXPECT_TRUE(j["bound_ratio"].is_null()) << line;
+    }
   }
-  EXPECT_EQ(count, 4 * 4);
+  EXPECT_EQ(count, 4 * 5);
   EXPECT_EQ(test::read_text(dir + "/table.md"), r.out);
-  for (const char* p : {"| local | all |", "| hybrid | channel |", "| rrt_connect | wall |"})
+  for (const char* p : {"| local | all |", "| hybrid | channel |", "| rrt_connect | wall |", "| rrt_connect_raw | all |",
+                        "| median end-point / bound |", "| median time without goal configurations ms |"})
     EXPECT_NE(r.out.find(p), std::string::npos) << p;
   EXPECT_NE(test::read_text(dir + "/plot.svg").find("</svg>"), std::string::npos);
 }

@@ -54,6 +54,31 @@ TEST(BenchReport, RecordIsOneJsonLineWithNullsForFailures) {
   EXPECT_EQ(bad["success"], false);
 }
 
+// Issue 17 item 4: end-point length over the scene's lower bound, and the
+// time without the goal configurations.
+TEST(BenchReport, BoundRatioAndTimeWithoutGoalConfigurations) {
+  std::vector<BenchRecord> rs = {record("hybrid", "wall", true, 10), record("hybrid", "wall", true, 30),
+                                 record("hybrid", "wall", false, 50)};
+  for (BenchRecord& r : rs) r.goal_ms = 4;
+  rs[0].bound = 0.25;  // ratio 2
+  rs[1].bound = 0.4;   // ratio 1.25
+  rs[2].bound = 0.1;   // a failure: no ratio
+  const std::string t = bench_table(rs);
+  EXPECT_NE(t.find("| median end-point / bound |"), std::string::npos) << t;
+  // Median time 30, p90 46, without the goal configurations 26; lengths; ratio median of {2, 1.25}.
+  EXPECT_NE(t.find("| hybrid | wall | 3 | 67 | 30.00 | 46.00 | 26.00 | 1.00 | 0.50 | 1.625 |"), std::string::npos)
+      << t;
+  const nlohmann::json ok = nlohmann::json::parse(bench_record_json(rs[0]));
+  EXPECT_DOUBLE_EQ(ok["bound_m"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(ok["bound_ratio"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(ok["time_without_goals_ms"].get<double>(), 6.0);
+  const nlohmann::json bad = nlohmann::json::parse(bench_record_json(rs[2]));
+  EXPECT_TRUE(bad["bound_ratio"].is_null());
+  EXPECT_DOUBLE_EQ(bad["bound_m"].get<double>(), 0.1);
+  BenchRecord none = record("local", "wall", true, 1);  // no bound: no ratio
+  EXPECT_TRUE(nlohmann::json::parse(bench_record_json(none))["bound_ratio"].is_null());
+}
+
 TEST(BenchReport, PlotNamesEveryPlanner) {
   const std::string svg = bench_svg({record("local", "wall", true, 1), record("hybrid", "wall", true, 40)}, 2000);
   EXPECT_EQ(svg.rfind("<svg", 0) == 0 || svg.find("<svg") != std::string::npos, true);

@@ -117,6 +117,18 @@ TEST(PathShortening, ZigZagsInFreeSpaceAreRemoved) {
   EXPECT_EQ(shortened, valid);
 }
 
+TEST(PathShortening, TheAdaptiveSharesKeepEveryProperty) {
+  for (const test::PlanningScene& s : {test::easy_scene(), test::deadlock_scene()}) {
+    const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
+    ShorteningOptions o = by_attempts(300, 4);
+    o.adaptive_moves = true;
+    const ShorteningResult r = shorten_path(s.arms, s.obstacles, local.path, o);
+    expect_valid_shortening(s.arms, s.obstacles, local.path, r, o);
+    EXPECT_LT(r.objective_after, r.objective_before);
+    EXPECT_EQ(shorten_path(s.arms, s.obstacles, local.path, o).path, r.path);  // the same seed, the same path
+  }
+}
+
 TEST(PathShortening, TheSameSeedGivesTheSamePath) {
   const test::PlanningScene s = test::easy_scene();
   const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
@@ -149,6 +161,49 @@ TEST(PathShortening, TheDefaultsEndByAttemptsAndTheTimeLimitSaysWhenItBinds) {
   huge.time_limit = 1e12;  // no overflow: the same as none
   const ShorteningResult c = shorten_path(s.arms, s.obstacles, local.path, huge);
   EXPECT_EQ(c.path, a.path);
+}
+
+// Issue 17 item 3: with a lower bound of the end-point length the shortening
+// stops once the length is within bound_factor of it.
+TEST(PathShortening, APathAlreadyNearTheBoundEndsAtOnce) {
+  const test::PlanningScene s = test::easy_scene();
+  const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
+  ASSERT_TRUE(local.reached);
+  ShorteningOptions o = by_attempts(300);
+  ShorteningOptions trace = o;
+  trace.joint_weight = 0.0;
+  const double length = shortening_objective(s.arms, local.path, trace);
+  o.end_length_bound = length / o.bound_factor;  // the path is exactly at the factor
+  const ShorteningResult r = shorten_path(s.arms, s.obstacles, local.path, o);
+  EXPECT_EQ(r.status, ShorteningStatus::NearBound);
+  EXPECT_EQ(to_string(r.status), "near_bound");
+  EXPECT_EQ(r.attempts, 0);
+  EXPECT_EQ(r.path, local.path);
+}
+
+TEST(PathShortening, ItStopsOnceWithinTheFactorOfTheBound) {
+  const test::PlanningScene s = test::easy_scene();
+  const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
+  ASSERT_TRUE(local.reached);
+  const ShorteningOptions free_run = by_attempts(400);
+  const ShorteningResult full = shorten_path(s.arms, s.obstacles, local.path, free_run);
+  ASSERT_LT(full.end_length_after, full.end_length_before);
+  // A bound the full run passes on its way: the bounded run stops there.
+  ShorteningOptions o = free_run;
+  o.end_length_bound = (full.end_length_before + full.end_length_after) / 2 / o.bound_factor;
+  const ShorteningResult r = shorten_path(s.arms, s.obstacles, local.path, o);
+  EXPECT_EQ(r.status, ShorteningStatus::NearBound);
+  EXPECT_LE(r.end_length_after, o.bound_factor * o.end_length_bound);
+  EXPECT_LE(r.attempts, full.attempts);  // the same moves up to the stop: the same seed
+  EXPECT_GT(r.accepted, 0);
+  expect_valid_shortening(s.arms, s.obstacles, local.path, r, o);
+  // The counts per kind of move add up.
+  for (const ShorteningResult* x : {&r, &full}) {
+    EXPECT_EQ(x->whole.attempts + x->short_cuts.attempts + x->long_cuts.attempts + x->pulls.attempts, x->attempts);
+    EXPECT_EQ(x->whole.accepted + x->short_cuts.accepted + x->long_cuts.accepted + x->pulls.accepted, x->accepted);
+    const double gain = x->whole.gain + x->short_cuts.gain + x->long_cuts.gain + x->pulls.gain;
+    EXPECT_NEAR(gain, x->objective_before - x->objective_after, 1e-9 * (1 + gain));
+  }
 }
 
 TEST(PathShortening, APathTheCheckRejectsIsReturnedAsItWas) {
@@ -198,6 +253,12 @@ TEST(PathShortening, BadInputNamesTheField) {
   o = {};
   o.stall_attempts = 0;
   EXPECT_EQ(field(o, path), "shortening.stall_attempts");
+  o = {};
+  o.bound_factor = 0.99;
+  EXPECT_EQ(field(o, path), "shortening.bound_factor");
+  o = {};
+  o.end_length_bound = -1.0;
+  EXPECT_EQ(field(o, path), "shortening.end_length_bound");
   EXPECT_EQ(field({}, {s.start, Eigen::VectorXd::Zero(3)}), "path[2]");
 }
 

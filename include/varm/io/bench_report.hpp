@@ -19,15 +19,24 @@ struct BenchRecord {
   double joint_length = 0;     ///< rad, joint-space path length (successful runs)
   double end_length = 0;       ///< m, end-point path length (successful runs)
   double min_clearance = 0;    ///< m, along the path (successful runs)
+  /// m: a lower bound of any collision-free end-point path from the start's
+  /// end-point to the goal (end_point_bound.hpp; in space the straight line).
+  double bound = 0;
+  /// end_length / bound (successful runs; NaN when the bound is 0).
+  double bound_ratio() const;
+  /// time_ms - goal_ms: the planning time without the goal configurations.
+  double time_without_goals_ms() const { return time_ms - goal_ms; }
 };
 
 /// One JSON object on one line (non-finite numbers are null), with a newline.
 std::string bench_record_json(const BenchRecord& record);
 
 /// A Markdown table: per planner and family (and "all" families): runs,
-/// success %, median and 90th-percentile time (all runs), median joint and
-/// end-point path length, median of the minimum clearance (successful
-/// runs), and the number of reported successes that the check rejected.
+/// success %, median and 90th-percentile time and median time without the
+/// goal configurations (all runs), median joint and end-point path length,
+/// median end-point length / bound, median of the minimum clearance
+/// (successful runs), and the number of reported successes that the check
+/// rejected.
 std::string bench_table(const std::vector<BenchRecord>& records);
 
 /// The share of runs solved within time t, against t (log scale), one line per planner.

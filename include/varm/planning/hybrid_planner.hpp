@@ -47,7 +47,9 @@ struct HybridOptions {
   double time_limit = 5.0;
   /// s, >= 0: kept back from the global search for the finish, the
   /// shortening and the final check when the time left is more than 4
-  /// times as long (the global planner keeps its own simplify_time too).
+  /// times as long (the global planner keeps its own simplify_time too);
+  /// and from the shortening for the final check (at most a quarter of
+  /// what is left then).
   double reserve = 0.025;
   bool local_first = true;          ///< false: the global planner alone (never shortened further: OMPL's shortening only)
   /// Shorten the whole path before the final check (hybrid only, local_first).
@@ -55,6 +57,11 @@ struct HybridOptions {
   /// Its check is set from `local`, its seed from `seed`; its time limit is
   /// at most what is left of `time_limit`.
   ShorteningOptions shortening;
+  /// Planar worlds: the shortening stops once the end-point length is within
+  /// shortening.bound_factor of the point-robot lower bound from the start's
+  /// end-point to the goal (end_point_bound.hpp; computed once per run), unless
+  /// shortening.end_length_bound is set already.
+  bool shorten_to_bound = true;
   unsigned seed = 1;                ///< of the goal configurations and OMPL
 };
 

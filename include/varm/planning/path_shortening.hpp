@@ -50,6 +50,20 @@ struct ShorteningOptions {
   /// chords of a trace whose points move at most 1 cm between samples are
   /// within a fraction of a percent of its length.
   double spacing = 0.01;
+  /// m, >= 0 (0: none): a lower bound of the end-point length of any
+  /// collision-free path between the path's ends (end_point_bound.hpp). With
+  /// it, the shortening stops (status NearBound) once the end-point length is
+  /// at most bound_factor times it: what is left to gain is that small.
+  double end_length_bound = 0.0;
+  double bound_factor = 1.03;  ///< >= 1
+  /// false: shortcuts and pulls half each, shortcut spans log-uniform in
+  /// [2, waypoints - 1] (so most shortcuts span more than 4 pieces). true:
+  /// each kind (shortcuts over at most 4 pieces, longer ones, pulls) gets
+  /// attempts in proportion to its recent gain per attempt, at least 20%
+  /// each (gains, not times, steer it: a seed gives the same path). On the
+  /// 20 planar bench scenes the adaptive shares did not end sooner for the
+  /// same lengths (docs/PLANNING.md), so they are off by default.
+  bool adaptive_moves = false;
   unsigned seed = 1;           ///< of the shortcuts tried
   PathCheckOptions check;      ///< the final check the result must pass; its deadline ends the attempts too
 };
@@ -64,6 +78,9 @@ enum class ShorteningStatus {
   /// The time limit (or the check's deadline) ended the attempts: the path
   /// may be partly shortened, and passes check_path as the others do.
   TimeLimit,
+  /// The end-point length came within bound_factor of end_length_bound
+  /// (possibly before any move: the path is returned as it was).
+  NearBound,
 };
 std::string to_string(ShorteningStatus s);
 
@@ -74,6 +91,16 @@ struct ShorteningResult {
   double end_length_before = 0.0, end_length_after = 0.0; ///< end-point trace, m
   int attempts = 0;   ///< shortcuts tried
   int accepted = 0;   ///< shortcuts taken
+  /// Per kind of move: the attempts, those taken, their gain in J (m) and
+  /// their wall time (ms; the counts and gains are deterministic for a seed).
+  struct MoveStats {
+    int attempts = 0, accepted = 0;
+    double gain = 0.0, time_ms = 0.0;
+  };
+  MoveStats whole;          ///< the first attempt: the whole path as one straight motion
+  MoveStats short_cuts;     ///< shortcuts over at most 4 pieces
+  MoveStats long_cuts;      ///< shortcuts over more
+  MoveStats pulls;
   double time_ms = 0.0;
 };
 
