@@ -205,9 +205,10 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
   gl.check = check;
   gl.time_limit = left();
   const bool shorten_after = options.local_first && options.shorten;
-  // In space the shortening that follows does the simplifier's work, at a
-  // clearance computation that costs several times the planar one.
-  if (world.spatial() && shorten_after) gl.simplify = false;
+  // The shortening that follows does the simplifier's work, and more per ms
+  // (on the planar bench scenes the hybrid's median time fell from about 1.4
+  // to about 1.0 times RRTConnect's without it, for the same end-point lengths).
+  if (shorten_after) gl.simplify = false;
   // The finish, the shortening and the final check keep their share.
   if (gl.time_limit > 4 * options.reserve && std::isfinite(gl.time_limit)) gl.time_limit -= options.reserve;
   if (!(gl.time_limit > 0)) {

@@ -2,7 +2,7 @@
 // The hybrid planner: the virtual-arm planner (Steps 1-5) first; when it
 // stops without reaching the goal (deadlock, collision, step limit), goal
 // configurations from the virtual-arm inverse kinematics and a global OMPL
-// planner in joint space (shortened) take over from the start, and the
+// planner in joint space take over from the start, and the
 // virtual-arm planner finishes from where the global path ends. The whole
 // path (local parts too) is then shortened (path_shortening.hpp). The one
 // path returned has passed the final whole-path check whenever it reports
@@ -37,8 +37,9 @@ struct HybridOptions {
   /// >= 1: goals.max_seeds at least this in a spatial world.
   int spatial_goal_seeds = 300;
   /// >= 0: in a spatial world the shortening makes at most this many
-  /// attempts (its stall window a third of them), and OMPL's simplifier is
-  /// left out when the shortening follows (it does the same job). On the 50
+  /// attempts (its stall window a third of them). In any world OMPL's
+  /// simplifier is left out when the shortening follows (it does the same
+  /// job). On the 50
   /// scenes of scenarios/bench3d, 1000 attempts took a median of 84 ms for
   /// 0.90 m of end-point path, 150 took 28 ms for 0.94 m (one run each).
   int spatial_shortening_attempts = 150;

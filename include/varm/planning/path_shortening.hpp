@@ -55,7 +55,11 @@ struct ShorteningOptions {
   /// it, the shortening stops (status NearBound) once the end-point length is
   /// at most bound_factor times it: what is left to gain is that small.
   double end_length_bound = 0.0;
-  double bound_factor = 1.03;  ///< >= 1
+  /// >= 1. On the 20 planar bench scenes (hybrid, one run each) 1.03 and
+  /// 1.05 left the median end-point length at 1.058 of the bound and saved
+  /// little time; 1.10 gave 1.098 and the hybrid's median time fell by about
+  /// a fifth (docs/PLANNING.md).
+  double bound_factor = 1.10;
   /// false: shortcuts and pulls half each, shortcut spans log-uniform in
   /// [2, waypoints - 1] (so most shortcuts span more than 4 pieces). true:
   /// each kind (shortcuts over at most 4 pieces, longer ones, pulls) gets
