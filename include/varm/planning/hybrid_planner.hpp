@@ -2,7 +2,7 @@
 // The hybrid planner: the virtual-arm planner (Steps 1-5) first; when it
 // stops without reaching the goal (deadlock, stall, collision, step limit), goal
 // configurations from the virtual-arm inverse kinematics and a global OMPL
-// planner in joint space (shortened) take over from the start, and the
+// planner in joint space take over from the start, and the
 // virtual-arm planner finishes from where the global path ends. The whole
 // path (local parts too) is then shortened (path_shortening.hpp). The one
 // path returned has passed the final whole-path check whenever it reports
@@ -45,8 +45,9 @@ struct HybridOptions {
   /// >= 1: goals.max_seeds at least this in a spatial world.
   int spatial_goal_seeds = 300;
   /// >= 0: in a spatial world the shortening makes at most this many
-  /// attempts (its stall window a third of them), and OMPL's simplifier is
-  /// left out when the shortening follows (it does the same job). On the 50
+  /// attempts (its stall window a third of them). In any world OMPL's
+  /// simplifier is left out when the shortening follows (it does the same
+  /// job). On the 50
   /// scenes of scenarios/bench3d, 1000 attempts took a median of 84 ms for
   /// 0.90 m of end-point path, 150 took 28 ms for 0.94 m (one run each).
   int spatial_shortening_attempts = 150;
@@ -55,7 +56,9 @@ struct HybridOptions {
   double time_limit = 5.0;
   /// s, >= 0: kept back from the global search for the finish, the
   /// shortening and the final check when the time left is more than 4
-  /// times as long (the global planner keeps its own simplify_time too).
+  /// times as long (the global planner keeps its own simplify_time too);
+  /// and from the shortening for the final check (at most a quarter of
+  /// what is left then).
   double reserve = 0.025;
   bool local_first = true;          ///< false: the global planner alone (never shortened further: OMPL's shortening only)
   /// Shorten the whole path before the final check (hybrid only, local_first).
@@ -63,6 +66,11 @@ struct HybridOptions {
   /// Its check is set from `local`, its seed from `seed`; its time limit is
   /// at most what is left of `time_limit`.
   ShorteningOptions shortening;
+  /// Planar worlds: the shortening stops once the end-point length is within
+  /// shortening.bound_factor of the point-robot lower bound from the start's
+  /// end-point to the goal (end_point_bound.hpp; computed once per run), unless
+  /// shortening.end_length_bound is set already.
+  bool shorten_to_bound = true;
   unsigned seed = 1;                ///< of the goal configurations and OMPL
 };
 
