@@ -207,6 +207,7 @@ Command add_bench_plan_command(CLI::App& app) {
                   rec.scene = sc.s.name;
                   rec.family = sc.family;
                   rec.bound = sc.bound;
+                  rec.time_limit_ms = 1000 * args->time_limit;
                   jsonl += io::bench_record_json(rec);
                   records.push_back(std::move(rec));
                 }
@@ -228,8 +229,14 @@ Command add_bench_plan_command(CLI::App& app) {
             std::cerr << "varm bench-plan: " << records.size() << " runs over " << scenes.size() << " scenes, "
                       << successes << " successes, median time "
                       << format_quantity(times.empty() ? 0.0 : times[times.size() / 2], "ms") << "\n";
-            int rejected = 0;
-            for (const io::BenchRecord& r : records) rejected += r.success && !r.check_passed;
+            int rejected = 0, late = 0;
+            for (const io::BenchRecord& r : records) {
+              rejected += r.success && !r.check_passed;
+              late += r.late();
+            }
+            if (late > 0)
+              std::cerr << "varm bench-plan: " << late << " run" << (late == 1 ? "" : "s")
+                        << " ended after the time limit\n";
             // Exit 1 when a planner reported a success that the final check rejects.
             return rejected == 0 ? 0 : 1;
           }};

@@ -58,6 +58,8 @@ std::string bench_record_json(const BenchRecord& r) {
       {"time_ms", detail::finite_or_null(r.time_ms)},
       {"goal_ms", detail::finite_or_null(r.goal_ms)},
       {"time_without_goals_ms", detail::finite_or_null(r.time_without_goals_ms())},
+      {"time_limit_ms", detail::finite_or_null(r.time_limit_ms)},
+      {"late", r.late()},
       {"joint_length", r.success ? detail::finite_or_null(r.joint_length) : json(nullptr)},
       {"end_length", r.success ? detail::finite_or_null(r.end_length) : json(nullptr)},
       {"min_clearance", r.success ? detail::finite_or_null(r.min_clearance) : json(nullptr)},
@@ -70,20 +72,21 @@ std::string bench_table(const std::vector<BenchRecord>& records) {
   std::ostringstream out;
   out << "| planner | family | runs | success % | median time ms | p90 time ms | median time without goal"
          " configurations ms | median joint length rad | median end-point length m | median end-point / bound"
-         " | median min clearance mm | rejected by check |\n"
-      << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+         " | median min clearance mm | rejected by check | ended after the time limit |\n"
+      << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   std::vector<std::string> families = ordered(records, &BenchRecord::family);
   families.push_back("all");
   for (const std::string& planner : ordered(records, &BenchRecord::planner))
     for (const std::string& family : families) {
       std::vector<double> time, bare, joint, end, ratio, clear;
-      int runs = 0, solved = 0, rejected = 0;
+      int runs = 0, solved = 0, rejected = 0, late = 0;
       for (const BenchRecord& r : records) {
         if (r.planner != planner || (family != "all" && r.family != family)) continue;
         ++runs;
         time.push_back(r.time_ms);
         bare.push_back(r.time_without_goals_ms());
         if (r.success && !r.check_passed) ++rejected;
+        late += r.late();
         if (!r.success) continue;
         ++solved;
         joint.push_back(r.joint_length);
@@ -96,7 +99,7 @@ std::string bench_table(const std::vector<BenchRecord>& records) {
           << " | " << fmt("%.2f", quantile(time, 0.5)) << " | " << fmt("%.2f", quantile(time, 0.9)) << " | "
           << fmt("%.2f", quantile(bare, 0.5)) << " | " << fmt("%.2f", quantile(joint, 0.5)) << " | "
           << fmt("%.2f", quantile(end, 0.5)) << " | " << fmt("%.3f", quantile(ratio, 0.5)) << " | "
-          << fmt("%.1f", quantile(clear, 0.5)) << " | " << rejected << " |\n";
+          << fmt("%.1f", quantile(clear, 0.5)) << " | " << rejected << " | " << late << " |\n";
     }
   return out.str();
 }

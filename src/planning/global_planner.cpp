@@ -362,9 +362,12 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const 
   // Keep the shortening's and the final check's share of the time when there
   // is room for it. The termination condition reads the clock itself (OMPL's
   // timed one converts the seconds to its own clock, which overflows).
+  // Without the simplification only the check of the path keeps a share
+  // (a fifth of simplify_time).
   const double limit = std::min(o.time_limit, detail::seconds_left(deadline));
-  const auto plan_deadline = limit > 4 * o.simplify_time && deadline != Clock::time_point::max()
-                                 ? deadline - detail::seconds(o.simplify_time)
+  const double kept = o.simplify ? o.simplify_time : 0.2 * o.simplify_time;
+  const auto plan_deadline = limit > 4 * kept && deadline != Clock::time_point::max()
+                                 ? deadline - detail::seconds(kept)
                                  : deadline;
   const auto t_plan = Clock::now();
   const ob::PlannerStatus status =

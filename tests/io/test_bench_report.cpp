@@ -79,6 +79,22 @@ TEST(BenchReport, BoundRatioAndTimeWithoutGoalConfigurations) {
   EXPECT_TRUE(nlohmann::json::parse(bench_record_json(none))["bound_ratio"].is_null());
 }
 
+TEST(BenchReport, RunsThatEndAfterTheirTimeLimitAreCounted) {
+  std::vector<BenchRecord> rs = {record("hybrid", "wall", true, 999.9), record("hybrid", "wall", false, 1000.2),
+                                 record("hybrid", "wall", true, 1000.0), record("local", "wall", true, 5000)};
+  for (size_t i = 0; i < 3; ++i) rs[i].time_limit_ms = 1000;  // the last has none
+  EXPECT_FALSE(rs[0].late());
+  EXPECT_TRUE(rs[1].late());
+  EXPECT_FALSE(rs[2].late());  // at the limit is within it
+  EXPECT_FALSE(rs[3].late());
+  const std::string t = bench_table(rs);
+  EXPECT_NE(t.find("| ended after the time limit |"), std::string::npos) << t;
+  EXPECT_NE(t.find("| hybrid | wall | 3 | 67 |"), std::string::npos) << t;
+  EXPECT_NE(t.find(" | 0 | 1 |\n| hybrid | all"), std::string::npos) << t;  // rejected 0, late 1
+  EXPECT_EQ(nlohmann::json::parse(bench_record_json(rs[1]))["late"], true);
+  EXPECT_EQ(nlohmann::json::parse(bench_record_json(rs[0]))["late"], false);
+}
+
 TEST(BenchReport, PlotNamesEveryPlanner) {
   const std::string svg = bench_svg({record("local", "wall", true, 1), record("hybrid", "wall", true, 40)}, 2000);
   EXPECT_EQ(svg.rfind("<svg", 0) == 0 || svg.find("<svg") != std::string::npos, true);

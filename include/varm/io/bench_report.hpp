@@ -16,6 +16,7 @@ struct BenchRecord {
   bool check_passed = false;   ///< the independent final check accepted the path
   double time_ms = 0;          ///< the whole planning time, goal configurations included
   double goal_ms = 0;          ///< of which the goal configurations (0 when not used)
+  double time_limit_ms = 0;    ///< the run's time limit (0: none given)
   double joint_length = 0;     ///< rad, joint-space path length (successful runs)
   double end_length = 0;       ///< m, end-point path length (successful runs)
   double min_clearance = 0;    ///< m, along the path (successful runs)
@@ -26,6 +27,8 @@ struct BenchRecord {
   double bound_ratio() const;
   /// time_ms - goal_ms: the planning time without the goal configurations.
   double time_without_goals_ms() const { return time_ms - goal_ms; }
+  /// The run ended after its time limit.
+  bool late() const { return time_limit_ms > 0 && time_ms > time_limit_ms; }
 };
 
 /// One JSON object on one line (non-finite numbers are null), with a newline.
@@ -35,8 +38,8 @@ std::string bench_record_json(const BenchRecord& record);
 /// success %, median and 90th-percentile time and median time without the
 /// goal configurations (all runs), median joint and end-point path length,
 /// median end-point length / bound, median of the minimum clearance
-/// (successful runs), and the number of reported successes that the check
-/// rejected.
+/// (successful runs), the number of reported successes that the check
+/// rejected, and the number of runs that ended after their time limit.
 std::string bench_table(const std::vector<BenchRecord>& records);
 
 /// The share of runs solved within time t, against t (log scale), one line per planner.

@@ -30,7 +30,8 @@ GlobalAlgorithm parse_global_algorithm(const std::string& name, const std::strin
 struct GlobalPlannerOptions {
   GlobalAlgorithm algorithm = GlobalAlgorithm::RRTConnect;
   /// s, > 0 (beyond 1e9 or infinite: none): of everything, the final check
-  /// included; the search stops simplify_time before it.
+  /// included; the search stops simplify_time before it (a fifth of it
+  /// without the simplification).
   double time_limit = 1.0;
   /// rad, >= 0: the planner's step length (0: OMPL's default, 0.2 of the
   /// space's extent, which is several radians for many joints). 0.5 was
@@ -43,7 +44,8 @@ struct GlobalPlannerOptions {
   /// the same path whatever the load; the time limit is its outer bound.
   int simplify_rounds = 3;
   /// s, > 0: kept back from the search for the simplification and the final
-  /// check when the time limit is more than 4 times as long.
+  /// check when the time limit is more than 4 times as long (without the
+  /// simplification, a fifth of it for the check).
   double simplify_time = 0.05;
   /// rad, > 0: a planner that only gets near a goal configuration (KPIECE1)
   /// counts when it is this close; the goal configuration is then appended.
