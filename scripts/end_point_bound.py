@@ -98,8 +98,18 @@ def cross(o, a, b):
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 
 
-def inside(poly, p):
-    """Strictly inside a simple polygon (even-odd rule)."""
+def segment_distance(p, a, b):
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    n = dx * dx + dy * dy
+    t = 0.0 if n == 0 else max(0.0, min(1.0, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / n))
+    return math.hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy)
+
+
+def inside(poly, p, tol=1e-8):
+    """Inside a simple polygon (even-odd rule) by more than tol: a point on the
+    boundary, where a path along a thin polygon's edge runs, is not inside
+    (without the tolerance, rounding blocked such paths and the bound came out
+    too high on the channels)."""
     c = False
     for i in range(len(poly)):
         u, v = poly[i], poly[i - 1]
@@ -107,7 +117,7 @@ def inside(poly, p):
             x = u[0] + (p[1] - u[1]) * (v[0] - u[0]) / (v[1] - u[1])
             if p[0] < x:
                 c = not c
-    return c
+    return c and min(segment_distance(p, poly[i], poly[i - 1]) for i in range(len(poly))) > tol
 
 
 def visible(p, q, edges, solids, eps=1e-9):

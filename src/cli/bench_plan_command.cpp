@@ -105,7 +105,7 @@ void progress(size_t done, size_t total, const std::string& what) {
 Command add_bench_plan_command(CLI::App& app) {
   struct Args {
     std::vector<std::string> scenes;
-    std::vector<std::string> planners = {"local", "null_space", "rrt_connect", "hybrid"};
+    std::vector<std::string> planners = {"local", "null_space", "rrt_connect", "rrt_connect_raw", "hybrid"};
     double time_limit = 2.0;
     int runs = 1;
     unsigned seed = 1;
