@@ -16,12 +16,7 @@ namespace {
 
 using detail::Clock;
 
-// The kinds of random move, and the adaptive shares' constants.
-constexpr int kShortCut = 0, kLongCut = 1, kPull = 2;
-constexpr int kShortSpan = 4;     // a short cut spans at most this many pieces
-constexpr double kFloor = 0.2;    // the least share of a kind
-constexpr double kPrior = 1e-3;   // the prior gain per attempt, a share of J
-constexpr double kDecay = 0.98;   // per attempt: a memory of some 50 attempts
+constexpr int kShortSpan = 4;  // a short cut (ShorteningResult::short_cuts) spans at most this many pieces
 
 // Buffers of the shortcut attempts, sized once.
 struct Workspace {
@@ -260,10 +255,6 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
   };
 
   double objective = r.objective_before, window_start = objective;
-  // The adaptive shares: per kind, the gain and the attempts, both decayed by
-  // kDecay per attempt; the prior is a gain of 0.1% of J per attempt.
-  double score_gain[3], score_attempts[3];
-  for (int k = 0; k < 3; ++k) score_attempts[k] = 2.0, score_gain[k] = 2.0 * kPrior * r.objective_before;
   bool cut = false, near = false;
   while (r.attempts < o.max_attempts) {
     if (detail::past(deadline)) {
@@ -284,58 +275,24 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
     bool taken = false;
     const auto t_move = Clock::now();
     ShorteningResult::MoveStats* kind = &r.pulls;
-    int chosen = -1;  // the kind of move, for the adaptive shares
     if (r.attempts == 1 && n >= 3) {
       // The whole path as one straight motion.
       kind = &r.whole;
       taken = try_span(0, n - 1);
     } else {
-      int move = kPull, len = 0;
-      if (!o.adaptive_moves) {
-        // Shortcuts and pulls half each; a shortcut's span log-uniform in
-        // [2, n - 1] (short spans straighten zig-zags, long ones cut corners).
-        if (n >= 3 && unit(rng) < 0.5) {
-          const double span = std::exp(std::log(2.0) + unit(rng) * (std::log(n - 1.0) - std::log(2.0)));
-          len = std::clamp(static_cast<int>(std::lround(span)), 2, n - 1);
-          move = len <= kShortSpan ? kShortCut : kLongCut;
-        }
-      } else {
-        // Each kind in proportion to its recent gain per attempt, none below
-        // kFloor: what pays on this path gets the attempts.
-        double w[3] = {0.0, 0.0, 0.0}, sum = 0.0;
-        bool possible[3];
-        int kinds = 0;
-        for (int k = 0; k < 3; ++k) {
-          possible[k] = k == kPull || (k == kShortCut ? n >= 3 : n - 1 > kShortSpan);
-          if (possible[k]) w[k] = score_gain[k] / score_attempts[k], sum += w[k], ++kinds;
-        }
-        const double u = unit(rng);
-        double acc = 0.0;
-        move = kPull;
-        for (int k = 0; k < 3; ++k) {
-          if (!possible[k]) continue;
-          acc += kFloor + (1.0 - kinds * kFloor) * (sum > 0 ? w[k] / sum : 1.0 / kinds);
-          if (u < acc) {
-            move = k;
-            break;
-          }
-        }
-        if (move == kShortCut) {
-          const int most = std::min(kShortSpan, n - 1);
-          len = std::min(2 + static_cast<int>(unit(rng) * (most - 1)), most);
-        } else if (move == kLongCut) {
-          const double lo = std::log(kShortSpan + 1.0);
-          len = std::clamp(static_cast<int>(std::lround(std::exp(lo + unit(rng) * (std::log(n - 1.0) - lo)))),
-                           kShortSpan + 1, n - 1);
-        }
+      // Shortcuts and pulls half each; a shortcut's span log-uniform in
+      // [2, n - 1] (short spans straighten zig-zags, long ones cut corners).
+      int len = 0;
+      if (n >= 3 && unit(rng) < 0.5) {
+        const double span = std::exp(std::log(2.0) + unit(rng) * (std::log(n - 1.0) - std::log(2.0)));
+        len = std::clamp(static_cast<int>(std::lround(span)), 2, n - 1);
       }
-      chosen = move;
-      if (move != kPull) {
+      if (len > 0) {
         // A shortcut: the span from waypoint i to j (j >= i + 2) at a uniform
         // place; each end moves into its piece with probability 1/2.
         const int i = std::min(n - 1 - len, static_cast<int>(unit(rng) * (n - len)));
         const int j = i + len;
-        kind = move == kShortCut ? &r.short_cuts : &r.long_cuts;
+        kind = len <= kShortSpan ? &r.short_cuts : &r.long_cuts;
         const bool inner_a = unit(rng) < 0.5, inner_b = unit(rng) < 0.5;
         const double fa = unit(rng), fb = unit(rng);
         if (inner_a && fa > 0.0) fresh.push_back(at(i) + fa * (at(i + 1) - at(i)));
@@ -365,11 +322,6 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
     }
     ++kind->attempts;
     kind->time_ms += detail::ms_since(t_move);
-    if (chosen >= 0) {
-      for (int k = 0; k < 3; ++k) score_gain[k] *= kDecay, score_attempts[k] *= kDecay;
-      score_gain[chosen] += taken ? gain : 0.0;
-      score_attempts[chosen] += 1.0;
-    }
     if (taken) {
       ++r.accepted;
       objective -= gain;

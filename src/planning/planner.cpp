@@ -312,6 +312,9 @@ StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen
   r.commanded = ws.dx_star.segment(dim * (n - 1), dim).norm();
   const int tries = o.max_reweights + o.max_halvings;
   bool solve = true;
+  // The joint limits hold in the step itself (options.solver.limits): the
+  // bounds at q, the same for every attempt.
+  step_bounds(arms.chain(), q, kInf, ws.bounds);
   for (int attempt = 0; attempt <= tries; ++attempt) {
     // Step 4: eq. (11), (13), (14). After a halving of dX* alone W and J are
     // unchanged, and the step, linear in dX*, is halved without a new solve.
@@ -321,8 +324,6 @@ StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen
         r.status = StepStatus::TimeLimit;
         return r;
       }
-      // The joint limits hold in the step itself (options.solver.limits).
-      step_bounds(arms.chain(), q, kInf, ws.bounds);
       const PriorityResult ik =
           ws.solver.solve(ws.now.jacobian, ws.weights, ws.dx_star, Eigen::VectorXd(), &ws.bounds, ws.dq, ws.dx);
       r.rank = ik.rank;

@@ -117,18 +117,6 @@ TEST(PathShortening, ZigZagsInFreeSpaceAreRemoved) {
   EXPECT_EQ(shortened, valid);
 }
 
-TEST(PathShortening, TheAdaptiveSharesKeepEveryProperty) {
-  for (const test::PlanningScene& s : {test::easy_scene(), test::deadlock_scene()}) {
-    const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
-    ShorteningOptions o = by_attempts(300, 4);
-    o.adaptive_moves = true;
-    const ShorteningResult r = shorten_path(s.arms, s.obstacles, local.path, o);
-    expect_valid_shortening(s.arms, s.obstacles, local.path, r, o);
-    EXPECT_LT(r.objective_after, r.objective_before);
-    EXPECT_EQ(shorten_path(s.arms, s.obstacles, local.path, o).path, r.path);  // the same seed, the same path
-  }
-}
-
 TEST(PathShortening, TheSameSeedGivesTheSamePath) {
   const test::PlanningScene s = test::easy_scene();
   const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);

@@ -60,14 +60,6 @@ struct ShorteningOptions {
   /// little time; 1.10 gave 1.098 and the hybrid's median time fell by about
   /// a fifth (docs/PLANNING.md).
   double bound_factor = 1.10;
-  /// false: shortcuts and pulls half each, shortcut spans log-uniform in
-  /// [2, waypoints - 1] (so most shortcuts span more than 4 pieces). true:
-  /// each kind (shortcuts over at most 4 pieces, longer ones, pulls) gets
-  /// attempts in proportion to its recent gain per attempt, at least 20%
-  /// each (gains, not times, steer it: a seed gives the same path). On the
-  /// 20 planar bench scenes the adaptive shares did not end sooner for the
-  /// same lengths (docs/PLANNING.md), so they are off by default.
-  bool adaptive_moves = false;
   unsigned seed = 1;           ///< of the shortcuts tried
   PathCheckOptions check;      ///< the final check the result must pass; its deadline ends the attempts too
 };
