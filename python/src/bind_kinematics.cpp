@@ -136,6 +136,7 @@ void bind_kinematics(py::module_& m) {
 
   py::enum_<LimitMode>(m, "LimitMode")
       .value("Hard", LimitMode::Hard)
+      .value("Hold", LimitMode::Hold)
       .value("Clamp", LimitMode::Clamp)
       .value("Off", LimitMode::Off);
 

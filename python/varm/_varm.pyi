@@ -149,7 +149,8 @@ class RankDecomposition(Enum):
     Svd = ...
 
 class LimitMode(Enum):
-    Hard = ...   # bounds inside the step: saturation in the null space
+    Hard = ...   # bounds inside the step: saturation in the null space, task scaling
+    Hold = ...   # bounds inside the step: an active set over all levels, no scaling
     Clamp = ...  # each joint of the finished step clipped
     Off = ...
 

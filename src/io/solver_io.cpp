@@ -20,8 +20,10 @@ SolverOptions read_solver_options(const Field& s) {
   if (s.has("absolute_tolerance")) o.absolute_tolerance = s.optional("absolute_tolerance").as_non_negative();
   if (s.has("max_step_norm")) o.max_step_norm = s.optional("max_step_norm").as_positive();
   if (s.has("limits")) {
-    const std::string v = s.optional("limits").as_choice({"hard", "clamp", "off"}, "hard, clamp or off");
-    o.limits = v == "hard" ? LimitMode::Hard : v == "clamp" ? LimitMode::Clamp : LimitMode::Off;
+    const std::string v =
+        s.optional("limits").as_choice({"hard", "hold", "clamp", "off"}, "hard, hold, clamp or off");
+    o.limits = v == "hard" ? LimitMode::Hard : v == "hold" ? LimitMode::Hold : v == "clamp" ? LimitMode::Clamp
+                                                                                            : LimitMode::Off;
   }
   return o;
 }

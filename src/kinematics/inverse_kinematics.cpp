@@ -21,6 +21,7 @@ std::string to_string(IkCase c) {
 std::string to_string(LimitMode mode) {
   switch (mode) {
     case LimitMode::Hard: return "hard";
+    case LimitMode::Hold: return "hold";
     case LimitMode::Clamp: return "clamp";
     case LimitMode::Off: return "off";
   }

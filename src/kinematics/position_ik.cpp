@@ -68,14 +68,13 @@ struct PositionIk::Impl {
   struct Step {
     std::vector<Eigen::Index> source;  // row of kin.jacobian for each row
     std::unique_ptr<PrioritySolver> solver;
-    Eigen::MatrixXd jacobian, held;  // held: jacobian without the columns of joints held at a bound
-    Eigen::VectorXd weights, dx_desired, dx, dx_held;
+    Eigen::MatrixXd jacobian;
+    Eigen::VectorXd weights, dx_desired, dx;
   };
   Step steps[2];
   Eigen::VectorXd lower, upper;  // joint limits (+-inf where none)
-  Eigen::VectorXd q, q_try, q_best, dq, dq_held, error, error_try, empty_u;
+  Eigen::VectorXd q, q_try, q_best, dq, error, error_try, empty_u;
   Eigen::Matrix3Xd posture;
-  Eigen::VectorXi held_set;
   StepBounds bounds;
   std::mt19937 rng;
 
@@ -102,39 +101,6 @@ struct PositionIk::Impl {
 
   void clamp(Eigen::VectorXd& v) const { v = v.cwiseMax(lower).cwiseMin(upper); }
 
-  // The step within the bounds by an active set: the levels' step (eq. 11-14
-  // per level) is taken; the joint that passes its bound farthest is held at
-  // it (its column of J zeroed, its move subtracted from dX*), and the step
-  // is taken again, until no free joint passes a bound (at most m + 1
-  // solves). Unlike the task scaling of PrioritySolver's hard limits, which
-  // keeps the level's direction and returns a zero step once a joint at its
-  // limit stands in the way, the other joints then still reduce the error:
-  // on 2000 Panda pose targets 0.56 restarts and 14.9 iterations per target
-  // against 3.0 and 23.7 (UR5: 0.63 and 17.8 against 1.26 and 19.6).
-  void active_set_step(Step& s) {
-    dq_held.setZero();
-    held_set.setZero();
-    s.held = s.jacobian;
-    for (int pass = 0; pass <= m; ++pass) {
-      s.dx_held = s.dx_desired;
-      s.dx_held.noalias() -= s.jacobian * dq_held;
-      s.solver->solve(s.held, s.weights, s.dx_held, empty_u, nullptr, dq, s.dx);
-      dq += dq_held;
-      int worst = -1;
-      double excess = 0.0;
-      for (int j = 0; j < m; ++j) {
-        if (held_set[j]) continue;
-        const double v = std::max(dq[j] - bounds.upper[j], bounds.lower[j] - dq[j]);
-        if (v > excess) excess = v, worst = j;
-      }
-      if (worst < 0) return;
-      held_set[worst] = 1;
-      dq_held[worst] = dq[worst] > bounds.upper[worst] ? bounds.upper[worst] : bounds.lower[worst];
-      s.held.col(worst).setZero();
-    }
-    clamp_step();  // not reached in exact arithmetic: every joint held
-  }
-  void clamp_step() { dq = dq.cwiseMax(bounds.lower).cwiseMin(bounds.upper); }
 
   void random_configuration(Eigen::VectorXd& v) {
     for (int k = 0; k < m; ++k) {
@@ -215,10 +181,16 @@ PositionIk::PositionIk(const VirtualArms& arms, const PositionIkOptions& options
       for (int r : d.pos_rows) s.source.push_back(i * d.l + r), levels.push_back(level);
     }
     const auto rows = static_cast<Eigen::Index>(s.source.size());
-    s.solver = std::make_unique<PrioritySolver>(d.m, levels, options.solver);
+    // Hard limits by holding joints (LimitMode::Hold), not by task scaling:
+    // the scaling keeps a level's direction and gives a zero step once a joint
+    // at its limit stands in the way, where the other joints could still
+    // reduce the error. On 2000 Panda pose targets: 0.56 restarts and 14.9
+    // iterations per target against 3.0 and 23.7 (UR5: 0.63 and 17.8 against
+    // 1.26 and 19.6).
+    SolverOptions so = options.solver;
+    if (so.limits == LimitMode::Hard) so.limits = LimitMode::Hold;
+    s.solver = std::make_unique<PrioritySolver>(d.m, levels, so);
     s.jacobian.resize(rows, d.m);
-    s.held.resize(rows, d.m);
-    s.dx_held.resize(rows);
     s.weights = Eigen::VectorXd::Ones(rows);
     s.dx_desired.resize(rows);
     s.dx.resize(rows);
@@ -239,8 +211,6 @@ PositionIk::PositionIk(const VirtualArms& arms, const PositionIkOptions& options
   d.q_try.resize(d.m);
   d.q_best.resize(d.m);
   d.dq.resize(d.m);
-  d.dq_held.resize(d.m);
-  d.held_set.resize(d.m);
   d.error.resize(d.pos_dim + 3);
   d.error_try.resize(d.pos_dim + 3);
   d.posture.resize(3, virtual_points);
@@ -384,12 +354,9 @@ void PositionIk::solve(const IkTarget& target, const Eigen::Ref<const Eigen::Vec
         for (Eigen::Index a = 0; a < d.pos_dim; ++a)
           step.dx_desired[tip_rows + i * d.pos_dim + a] = d.posture(a, i) - d.kin.points(a, i);
       step_bounds(d.arms.chain(), d.q, std::numeric_limits<double>::infinity(), d.bounds);
-      if (o.solver.limits == LimitMode::Hard) {
-        d.active_set_step(step);
-      } else {  // Clamp: each joint of the step clipped; Off: the line search's clamp only
-        step.solver->solve(step.jacobian, step.weights, step.dx_desired, d.empty_u,
-                           o.solver.limits == LimitMode::Clamp ? &d.bounds : nullptr, d.dq, step.dx);
-      }
+      // Hard (held joints) and Clamp keep the bounds; Off: the line search's clamp only.
+      step.solver->solve(step.jacobian, step.weights, step.dx_desired, d.empty_u,
+                         o.solver.limits == LimitMode::Off ? nullptr : &d.bounds, d.dq, step.dx);
       // Line search on the tip's error; every trial stays within the limits.
       const double largest = d.dq.cwiseAbs().maxCoeff();
       double alpha = largest > kIkStepCap ? kIkStepCap / largest : 1.0;

@@ -74,6 +74,18 @@ struct PrioritySolver::Impl {
   Eigen::MatrixXd b;  // p x p
   Eigen::VectorXd dq_prev, x, base, d1, av, cand, c, cfull, tm, ones;
   Eigen::VectorXi sat_now, sat_best, sat_any;
+  // Hold: J with the held joints' columns zeroed, dX* less their moves, u without them.
+  Eigen::MatrixXd held;
+  Eigen::VectorXd dx_held, dq_held, u_held;
+  Eigen::VectorXi held_set;
+  void ensure_hold(Eigen::Index rows, Eigen::Index m) {
+    if (held.rows() == rows && held.cols() == m) return;
+    held.resize(rows, m);
+    dx_held.resize(rows);
+    dq_held.resize(m);
+    u_held.resize(m);
+    held_set.resize(m);
+  }
   bool p_identity = true;
   void ensure_projectors(Eigen::Index m);
 
@@ -220,6 +232,63 @@ PriorityResult PrioritySolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                      const Eigen::Ref<const Eigen::VectorXd>& dx_desired,
                                      const Eigen::Ref<const Eigen::VectorXd>& u, const StepBounds* bounds,
                                      Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx) {
+  return solve_impl(J, weights, dx_desired, u, bounds, dq, dx, true);
+}
+
+PriorityResult PrioritySolver::hold(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                    const Eigen::Ref<const Eigen::VectorXd>& weights,
+                                    const Eigen::Ref<const Eigen::VectorXd>& dx_desired,
+                                    const Eigen::Ref<const Eigen::VectorXd>& u, const StepBounds& bounds,
+                                    Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx) {
+  const Eigen::Index m = cols_;
+  Impl& s = *impl_;
+  s.ensure_hold(rows(), m);
+  const bool has_u = u.size() == m;
+  s.dq_held.setZero();
+  s.held_set.setZero();
+  s.held = J;
+  if (has_u) s.u_held = u;
+  PriorityResult r;
+  bool free_within = false;
+  for (Eigen::Index pass = 0; pass <= m && !free_within; ++pass) {
+    s.dx_held = dx_desired;
+    s.dx_held.noalias() -= J * s.dq_held;
+    r = solve_impl(s.held, weights, s.dx_held, has_u ? Eigen::Ref<const Eigen::VectorXd>(s.u_held) : u, nullptr,
+                   dq, dx, false);
+    dq += s.dq_held;
+    Eigen::Index worst = -1;
+    double excess = 0.0;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      if (s.held_set[j]) continue;
+      const double v = std::max(dq[j] - bounds.upper[j], bounds.lower[j] - dq[j]);
+      if (v > excess) excess = v, worst = j;
+    }
+    free_within = worst < 0;
+    if (free_within) break;
+    s.held_set[worst] = dq[worst] > bounds.upper[worst] ? 1 : -1;
+    s.dq_held[worst] = s.held_set[worst] > 0 ? bounds.upper[worst] : bounds.lower[worst];
+    s.held.col(worst).setZero();
+    if (has_u) s.u_held[worst] = 0.0;  // the null-space term leaves a held joint alone too
+  }
+  if (!free_within) dq = dq.cwiseMax(bounds.lower).cwiseMin(bounds.upper);  // not reached in exact arithmetic
+  // A held joint's column is zero, so the hierarchy leaves it where it is
+  // held, up to rounding: exactly there.
+  for (Eigen::Index j = 0; j < m; ++j)
+    if (s.held_set[j]) dq[j] = s.dq_held[j];
+  saturated_ = s.held_set;
+  dx.noalias() = J * dq;
+  r.step_scale = limit_step_norm(options_.max_step_norm, dq, dx);
+  r.clamped = r.step_scale != 1.0;
+  r.saturated = static_cast<int>(saturated_.cwiseAbs().sum());
+  return r;
+}
+
+PriorityResult PrioritySolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                          const Eigen::Ref<const Eigen::VectorXd>& weights,
+                                          const Eigen::Ref<const Eigen::VectorXd>& dx_desired,
+                                          const Eigen::Ref<const Eigen::VectorXd>& u, const StepBounds* bounds,
+                                          Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx,
+                                          bool norm_bound) {
   const Eigen::Index m = cols_, rows_j = rows();
   assert(J.rows() == rows_j && J.cols() == m && weights.size() == rows_j && dx_desired.size() == rows_j);
   assert(u.size() == 0 || u.size() == m);
@@ -228,6 +297,7 @@ PriorityResult PrioritySolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
   const bool has_u = u.size() == m;
   const bool bounded = bounds && options_.limits != LimitMode::Off && bounds->any();
   if (bounded) assert(bounds->lower.size() == m && bounds->upper.size() == m);
+  if (bounded && options_.limits == LimitMode::Hold) return hold(J, weights, dx_desired, u, *bounds, dq, dx);
   saturated_.setZero();
   for (size_t k = 0; k < s.entries.size(); ++k)
     if (s.entries[k].is_u) levels_[k] = {s.entries[k].level, m, classify(0, m, m), 0, 1.0, true};
@@ -248,6 +318,7 @@ PriorityResult PrioritySolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
   };
   // The norm bound, as VirtualArmSolver's: the whole step and dX alike.
   auto bound_norm = [&](PriorityResult r) {
+    if (!norm_bound) return r;
     r.step_scale = limit_step_norm(options_.max_step_norm, dq, dx);
     r.clamped = r.step_scale != 1.0;
     return r;
@@ -278,7 +349,7 @@ PriorityResult PrioritySolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
 
   if (bounded && options_.limits == LimitMode::Clamp) {
     // The finished unbounded step (norm bound included), then each joint clipped.
-    out = s.single ? bound_norm(out) : solve(J, weights, dx_desired, u, nullptr, dq, dx);
+    out = s.single ? bound_norm(out) : solve_impl(J, weights, dx_desired, u, nullptr, dq, dx, norm_bound);
     saturated_.setZero();
     for (Eigen::Index j = 0; j < m; ++j) {
       if (dq[j] > bounds->upper[j]) dq[j] = bounds->upper[j], saturated_[j] = 1;

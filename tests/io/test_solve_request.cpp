@@ -165,7 +165,7 @@ TEST(SolveRequest, HardLimitsHoldTheStepWithinThemAndSayWhichJointIsHeld) {
   };
   swap("arm:\n  planar:", "arm:\n  limits: [[-3, 3], [-3, 0.2005], [-3, 3], [-3, 3], [-3, 3]]\n  planar:");
   swap("dx: [0, 0, 0, 0, 0, 0, 0.01, 0.0]", "dx: [0, 0, 0, 0, 0, 0, -0.05, 0.05]");
-  for (const char* mode : {"hard", "clamp", "off"}) {
+  for (const char* mode : {"hard", "hold", "clamp", "off"}) {
     const std::string t = text + "solver: {limits: " + mode + "}\n";
     const test::CliRun r = run_varm({"solve", temp_file(t)});
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -179,7 +179,7 @@ TEST(SolveRequest, HardLimitsHoldTheStepWithinThemAndSayWhichJointIsHeld) {
     }
     EXPECT_LE(q2, 0.2005 + 1e-15) << mode;
     EXPECT_EQ(j["joints"][1], "upper") << mode;
-    if (std::string(mode) == "hard") {
+    if (std::string(mode) == "hard" || std::string(mode) == "hold") {
       // The other joints make up for joint 2: the end-point still moves as asked.
       EXPECT_EQ(j["levels"][0]["scale"], 1.0);
       EXPECT_NEAR(j["dx"][6].get<double>(), -0.05, 1e-12);

@@ -220,6 +220,74 @@ TEST(PrioritySolver, HardBoundsHoldOverRandomRequests) {
   EXPECT_GT(saturated, 300);
 }
 
+TEST(PrioritySolver, HoldKeepsTheBoundsAndBendsInsteadOfScaling) {
+  // Hold: every step within the bounds; held joints exactly at a bound; where
+  // the unbounded step keeps the bounds it is the step; a redundant level with
+  // joints to spare is met exactly, never scaled.
+  std::mt19937 rng(13);
+  int held = 0, met = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Eigen::Index m = 3 + trial % 8, r = 1 + trial % 9;
+    const Eigen::MatrixXd J = random_matrix(rng, r, m);
+    const Eigen::VectorXd w = random_vector(rng, r, 0.1, 10.0), dx = random_vector(rng, r, -1, 1);
+    std::vector<int> levels(static_cast<size_t>(r));
+    for (auto& l : levels) l = 1 + static_cast<int>(rng() % (1 + trial % 3));
+    const StepBounds b = random_bounds(rng, m, 0.4);
+    const Eigen::VectorXd u = trial % 2 ? random_vector(rng, m) : Eigen::VectorXd();
+    SolverOptions off, hold;
+    off.limits = LimitMode::Off;
+    hold.limits = LimitMode::Hold;
+    PrioritySolver free(m, levels, off), s(m, levels, hold);
+    Eigen::VectorXd dq(m), out(r), dq_free(m), out_free(r);
+    free.solve(J, w, dx, u, &b, dq_free, out_free);
+    const PriorityResult res = s.solve(J, w, dx, u, &b, dq, out);
+    ASSERT_TRUE(dq.allFinite());
+    EXPECT_TRUE(inside(dq, b)) << "trial " << trial;
+    EXPECT_LT((out - J * dq).norm(), 1e-12 * (1 + out.norm()));
+    EXPECT_EQ(res.saturated, s.saturated().cwiseAbs().sum());
+    for (Eigen::Index j = 0; j < m; ++j) {
+      if (s.saturated()[j] > 0) {
+        EXPECT_NEAR(dq[j], b.upper[j], 1e-12);
+      }
+      if (s.saturated()[j] < 0) {
+        EXPECT_NEAR(dq[j], b.lower[j], 1e-12);
+      }
+    }
+    // The step is the hierarchy's on the free joints: J without the held
+    // columns, dX* less the held moves; it leaves the held joints alone.
+    Eigen::MatrixXd jf = J;
+    Eigen::VectorXd held_move = Eigen::VectorXd::Zero(m), uf = u;
+    for (Eigen::Index j = 0; j < m; ++j)
+      if (s.saturated()[j]) {
+        jf.col(j).setZero();
+        held_move[j] = dq[j];
+        if (uf.size()) uf[j] = 0.0;
+      }
+    PrioritySolver rest(m, levels, off);
+    Eigen::VectorXd dq_rest(m), out_rest(r);
+    rest.solve(jf, w, Eigen::VectorXd(dx - J * held_move), uf, nullptr, dq_rest, out_rest);
+    for (Eigen::Index j = 0; j < m; ++j) {
+      if (s.saturated()[j]) {
+        EXPECT_LT(std::abs(dq_rest[j]), 1e-12) << "trial " << trial;
+      }
+    }
+    EXPECT_LT((dq - held_move - dq_rest).cwiseAbs().maxCoeff(), 1e-9 * (1 + dq.norm())) << "trial " << trial;
+    if (inside(dq_free, b)) {
+      EXPECT_EQ(res.saturated, 0);
+      EXPECT_TRUE(dq == dq_free) << "trial " << trial;
+    }
+    // One level of full row rank, the free joints still more than its rows: met exactly.
+    const bool one_level = std::all_of(levels.begin(), levels.end(), [&](int l) { return l == levels[0]; });
+    if (one_level && u.size() == 0 && r + res.saturated < m) {
+      EXPECT_LT((out - dx).norm(), 1e-9 * (1 + dx.norm())) << "trial " << trial;
+      ++met;
+    }
+    held += res.saturated > 0;
+  }
+  EXPECT_GT(held, 300);  // the bounds were reached
+  EXPECT_GT(met, 100);
+}
+
 TEST(PrioritySolver, ARedundantTaskIsMetExactlyByTheOtherJointsWhenOneSaturates) {
   std::mt19937 rng(5);
   int checked = 0;
@@ -351,7 +419,7 @@ TEST(PrioritySolver, ASaturatingStepOverLevelsAllocatesNothing) {
   compute_kinematics(arms, test::random_q(rng, m, 0.8), data);
   std::vector<int> levels(static_cast<size_t>(r), 2);
   levels[static_cast<size_t>(r - 2)] = levels[static_cast<size_t>(r - 1)] = 1;  // the end-point first
-  for (LimitMode mode : {LimitMode::Hard, LimitMode::Clamp})
+  for (LimitMode mode : {LimitMode::Hard, LimitMode::Hold, LimitMode::Clamp})
     for (bool with_u : {true, false}) {
       SolverOptions o;
       o.limits = mode;

@@ -46,9 +46,12 @@ enum class RankDecomposition {
 inline constexpr double kMaxWeightRatio = 1e20;
 
 /// How joint limits are held in a step (PrioritySolver, the planners, goal
-/// configurations): Hard, by saturation in the null space; Clamp, by clipping
-/// each joint of the finished step to its bounds; Off, not at all.
-enum class LimitMode { Hard, Clamp, Off };
+/// configurations): Hard, by saturation in the null space with task scaling;
+/// Hold, by an active set without scaling (the joint farthest past its bound
+/// is held at it and the whole hierarchy is solved again with the others:
+/// a task bends instead of shrinking, what an iterative IK wants); Clamp, by
+/// clipping each joint of the finished step to its bounds; Off, not at all.
+enum class LimitMode { Hard, Hold, Clamp, Off };
 std::string to_string(LimitMode mode);
 
 struct SolverOptions {

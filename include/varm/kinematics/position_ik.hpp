@@ -42,10 +42,11 @@ struct PositionIkOptions {
   /// Level of each virtual point (arms' points before the end-point, in order),
   /// each >= 2; empty: all at level 2. The tip is level 1.
   std::vector<int> point_levels;
-  /// Rank decision and how the limits are held in a step: Hard, by an active
-  /// set (a joint the step carries past a bound is held at it, the step taken
-  /// again with the others); Clamp, each joint clipped; Off, not at all. In
-  /// every mode each iterate is clamped into the limits.
+  /// Rank decision and how the limits are held in a step: Hard (and Hold), by
+  /// PrioritySolver's active set, LimitMode::Hold (a joint the step carries
+  /// past a bound is held at it, the step taken again with the others; no
+  /// task scaling, which made Newton stall); Clamp, each joint clipped; Off,
+  /// not at all. In every mode each iterate is clamped into the limits.
   SolverOptions solver;
 };
 

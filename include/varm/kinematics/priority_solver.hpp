@@ -62,8 +62,11 @@ class PrioritySolver {
   /// `row_levels` has one entry >= 1 per row of J. `u_level` 0 puts u below
   /// every level; a level k >= 1 puts it right after level k's rows. Levels
   /// need not be contiguous. options.limits says how bounds are held: Hard
-  /// (saturation), Clamp (the finished step, norm bound included, is clipped
-  /// per joint), Off.
+  /// (saturation per level, task scaling), Hold (an active set over the whole
+  /// hierarchy: the free joint farthest past its bound is held at it, its
+  /// column of J zeroed and its move taken from dX*, and the hierarchy solved
+  /// again, at most m + 1 times; no scaling), Clamp (the finished step, norm
+  /// bound included, is clipped per joint), Off.
   PrioritySolver(Eigen::Index cols, std::vector<int> row_levels, const SolverOptions& options = {},
                  int u_level = 0);
   ~PrioritySolver();
@@ -90,6 +93,15 @@ class PrioritySolver {
 
  private:
   struct Impl;
+  // The hierarchy; the norm bound only when `bound_norm` (Hold bounds the whole step once).
+  PriorityResult solve_impl(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                            const Eigen::Ref<const Eigen::VectorXd>& weights,
+                            const Eigen::Ref<const Eigen::VectorXd>& dx_desired,
+                            const Eigen::Ref<const Eigen::VectorXd>& u, const StepBounds* bounds,
+                            Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx, bool bound_norm);
+  PriorityResult hold(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& weights,
+                      const Eigen::Ref<const Eigen::VectorXd>& dx_desired, const Eigen::Ref<const Eigen::VectorXd>& u,
+                      const StepBounds& bounds, Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx);
   Eigen::Index cols_;
   std::vector<int> row_levels_;
   SolverOptions options_;
