@@ -50,7 +50,7 @@ def test_one_level_is_the_solver_bit_for_bit():
     assert a.rank == b.rank and a.ik_case == b.ik_case
 
 
-@pytest.mark.parametrize("mode", [varm.LimitMode.Hard, varm.LimitMode.Clamp])
+@pytest.mark.parametrize("mode", [varm.LimitMode.Hard, varm.LimitMode.Hold, varm.LimitMode.Clamp])
 def test_bounds_hold(mode):
     rng = np.random.default_rng(2)
     reached = 0
