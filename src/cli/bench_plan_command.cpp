@@ -34,8 +34,11 @@ std::string family_of(const std::filesystem::path& file) {
   return dash == std::string::npos || dash == 0 ? stem : stem.substr(0, dash);
 }
 
+// `options`: the scene's `planner:` over PlannerOptions{} (the paper's planner);
+// `hybrid_local`: the same over hybrid_local_defaults() (stall rule, grown step).
 io::BenchRecord run_one(const std::string& planner, const io::Scenario& s, const World& world,
-                        const PlannerOptions& options, double time_limit, unsigned seed) {
+                        const PlannerOptions& options, const PlannerOptions& hybrid_local, double time_limit,
+                        unsigned seed) {
   io::BenchRecord rec;
   rec.planner = planner;
   rec.links = s.arms.dof();
@@ -52,8 +55,7 @@ io::BenchRecord run_one(const std::string& planner, const io::Scenario& s, const
     rec.status = to_string(r.status);
   } else {
     HybridOptions h;
-    // The scene's `planner:` over the hybrid's own defaults (stall rule, grown step).
-    h.local = io::read_planner_options(s.planner, hybrid_local_defaults());
+    h.local = hybrid_local;
     h.time_limit = time_limit;
     h.seed = seed;
     h.local_first = planner == "hybrid";
@@ -170,7 +172,7 @@ Command add_bench_plan_command(CLI::App& app) {
               io::Scenario s;
               Obstacles obstacles;
               std::optional<io::SpatialScene> spatial;
-              PlannerOptions options;
+              PlannerOptions options, hybrid_local;
               std::string family;
               double bound = 0.0;  // end_point_bound.hpp, once per scene
               World world() const {
@@ -189,7 +191,8 @@ Command add_bench_plan_command(CLI::App& app) {
               } else {
                 o = io::read_obstacles(s.obstacles);
               }
-              scenes.push_back({std::move(s), std::move(o), std::move(spatial), p, family_of(f)});
+              const PlannerOptions h = io::read_planner_options(s.planner, hybrid_local_defaults());
+              scenes.push_back({std::move(s), std::move(o), std::move(spatial), p, h, family_of(f)});
               Scene& sc = scenes.back();
               sc.bound = end_point_bound(sc.s.arms, sc.world(), sc.s.start,
                                          sc.s.spatial() ? sc.s.goal_point : planar_goal(sc.s.goal));
@@ -202,8 +205,8 @@ Command add_bench_plan_command(CLI::App& app) {
               for (int run = 0; run < args->runs; ++run)
                 for (const std::string& planner : args->planners) {
                   if (tty) progress(records.size(), total, sc.s.name + " " + planner);
-                  io::BenchRecord rec = run_one(planner, sc.s, sc.world(), sc.options, args->time_limit,
-                                                args->seed + static_cast<unsigned>(run));
+                  io::BenchRecord rec = run_one(planner, sc.s, sc.world(), sc.options, sc.hybrid_local,
+                                                args->time_limit, args->seed + static_cast<unsigned>(run));
                   rec.scene = sc.s.name;
                   rec.family = sc.family;
                   rec.bound = sc.bound;

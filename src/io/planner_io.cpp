@@ -36,9 +36,9 @@ PlannerOptions read_planner_options(const Field& p, const PlannerOptions& defaul
   PlannerOptions o = defaults;
   if (!p.node.IsDefined() || p.node.IsNull()) return o;
   p.allow_only({"search_radius", "k_o", "k_g", "k_i", "weight_unit", "step", "max_point_step", "goal_tolerance",
-                "margin", "max_steps", "max_reweights", "max_halvings", "deadlock_steps",
-                "deadlock_progress", "stall_steps", "stall_approach", "stall_motion", "step_growth", "self_collision", "link_radius", "check_resolution",
-                "max_joint_step", "solver"});
+                "margin", "max_steps", "max_reweights", "max_halvings", "deadlock_steps", "deadlock_progress",
+                "stall_steps", "stall_approach", "stall_motion", "step_growth", "self_collision", "link_radius",
+                "check_resolution", "max_joint_step", "solver"});
   positive(p, "search_radius", o.search_radius);
   positive(p, "k_o", o.k_o);
   positive(p, "k_g", o.k_g);
@@ -63,7 +63,8 @@ PlannerOptions read_planner_options(const Field& p, const PlannerOptions& defaul
   if (p.has("step_growth")) {
     const Field f = p.optional("step_growth");
     o.step_growth = f.as_double();
-    if (!(o.step_growth >= 1 && std::isfinite(o.step_growth))) f.fail("a finite number >= 1", format_number(o.step_growth));
+    if (!(o.step_growth >= 1 && std::isfinite(o.step_growth)))
+      f.fail("a finite number >= 1", format_number(o.step_growth));
   }
   if (p.has("self_collision")) o.self_collision = p.optional("self_collision").as_bool();
   non_negative(p, "link_radius", o.link_radius);

@@ -101,7 +101,6 @@ struct PositionIk::Impl {
 
   void clamp(Eigen::VectorXd& v) const { v = v.cwiseMax(lower).cwiseMin(upper); }
 
-
   void random_configuration(Eigen::VectorXd& v) {
     for (int k = 0; k < m; ++k) {
       double lo = lower[k], hi = upper[k];
@@ -354,9 +353,8 @@ void PositionIk::solve(const IkTarget& target, const Eigen::Ref<const Eigen::Vec
         for (Eigen::Index a = 0; a < d.pos_dim; ++a)
           step.dx_desired[tip_rows + i * d.pos_dim + a] = d.posture(a, i) - d.kin.points(a, i);
       step_bounds(d.arms.chain(), d.q, std::numeric_limits<double>::infinity(), d.bounds);
-      // Hard (held joints) and Clamp keep the bounds; Off: the line search's clamp only.
-      step.solver->solve(step.jacobian, step.weights, step.dx_desired, d.empty_u,
-                         o.solver.limits == LimitMode::Off ? nullptr : &d.bounds, d.dq, step.dx);
+      // Hard (held joints) and Clamp keep the bounds; Off ignores them (the line search's clamp only).
+      step.solver->solve(step.jacobian, step.weights, step.dx_desired, d.empty_u, &d.bounds, d.dq, step.dx);
       // Line search on the tip's error; every trial stays within the limits.
       const double largest = d.dq.cwiseAbs().maxCoeff();
       double alpha = largest > kIkStepCap ? kIkStepCap / largest : 1.0;

@@ -94,26 +94,20 @@ struct PrioritySolver::Impl {
   // has full column rank: the same step as on J_2 P_1 (both are the
   // least-squares solution within range P_1, unique there), from a smaller
   // decomposition without Jb. P_1 is formed only when that path does not do.
+  // The path is taken only when level 1 has full row rank, so Z always has
+  // r = m - rows_1 columns.
   static constexpr Eigen::Index kBasisMaxCols = 32;
-  bool use_basis = false;           // entries[basis_entry] may take this path
-  size_t basis_entry = 0;
-  bool p_lazy = false;              // P_1 = Z Z^T, not formed yet
-  Eigen::Index basis_cols = 0;      // r = m - rank of level 1
+  std::optional<VirtualArmSolver> basis;  // on J_2 Z (rows_2 x r); present when the path applies
+  Eigen::Index basis_cols = 0;            // r
+  bool p_lazy = false;                    // P_1 = Z Z^T, not formed yet
   Eigen::HouseholderQR<Eigen::MatrixXd> null_qr;  // of J_1^T, m x rows_1
-  Eigen::MatrixXd z, az;            // m x m (Q; Z = its last r columns), rows_2 x m
-  Eigen::VectorXd zwork, zy;  // zy: level 2's step in Z's coordinates
-  std::vector<std::unique_ptr<VirtualArmSolver>> basis_solvers;  // per r (rows_k x r), made when first needed
-  VirtualArmSolver& basis_solver(Eigen::Index r, Eigen::Index rows_k) {
-    auto& slot = basis_solvers[static_cast<size_t>(r)];
-    if (!slot) slot = std::make_unique<VirtualArmSolver>(rows_k, r, inner);
-    return *slot;
-  }
+  Eigen::MatrixXd z, az;                  // m x m (Q; Z = its last r columns), rows_2 x r
+  Eigen::VectorXd zwork, zy;              // zy: level 2's step in Z's coordinates (r)
   // P_1 = Z Z^T, when the basis path needs the projector after all.
   void materialize_p() {
     if (!p_lazy) return;
     const auto zr = z.rightCols(basis_cols);
-    if (basis_cols == 0) p.setZero();
-    else p.noalias() = zr.lazyProduct(zr.transpose());
+    p.noalias() = zr.lazyProduct(zr.transpose());
     p_lazy = false;
   }
 
@@ -172,20 +166,17 @@ PrioritySolver::PrioritySolver(Eigen::Index cols, std::vector<int> row_levels, c
   // Two levels of points (u, if any, below both) on a short chain: level 2 may be solved on J_2 Z.
   Impl& s = *impl_;
   const size_t count = s.entries.size();
-  if (cols <= Impl::kBasisMaxCols && count >= 2 && !s.entries[0].is_u && !s.entries[1].is_u &&
+  const auto rows_1 = static_cast<Eigen::Index>(s.entries[0].rows.size());
+  if (cols <= Impl::kBasisMaxCols && rows_1 < cols && count >= 2 && !s.entries[0].is_u && !s.entries[1].is_u &&
       (count == 2 || (count == 3 && s.entries[2].is_u))) {
-    s.use_basis = true;
-    s.basis_entry = 1;
     const auto nk = static_cast<Eigen::Index>(s.entries[1].rows.size());
-    s.null_qr = Eigen::HouseholderQR<Eigen::MatrixXd>(cols, static_cast<Eigen::Index>(s.entries[0].rows.size()));
+    s.basis_cols = cols - rows_1;
+    s.basis.emplace(nk, s.basis_cols, inner);
+    s.null_qr = Eigen::HouseholderQR<Eigen::MatrixXd>(cols, rows_1);
     s.z.resize(cols, cols);
-    s.az.resize(nk, cols);
+    s.az.resize(nk, s.basis_cols);
     s.zwork.resize(cols);
-    s.zy.resize(cols);
-    s.basis_solvers.resize(static_cast<size_t>(cols) + 1);
-    // Level 1 at full row rank: the only r.
-    const Eigen::Index r = cols - static_cast<Eigen::Index>(s.entries[0].rows.size());
-    if (r > 0) s.basis_solver(r, nk);
+    s.zy.resize(s.basis_cols);
   }
   levels_.resize(impl_->entries.size());
   saturated_ = Eigen::VectorXi::Zero(cols);
@@ -288,7 +279,7 @@ PriorityResult PrioritySolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd
                                           const Eigen::Ref<const Eigen::VectorXd>& dx_desired,
                                           const Eigen::Ref<const Eigen::VectorXd>& u, const StepBounds* bounds,
                                           Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx,
-                                          bool norm_bound) {
+                                          bool bound_norm_here) {
   const Eigen::Index m = cols_, rows_j = rows();
   assert(J.rows() == rows_j && J.cols() == m && weights.size() == rows_j && dx_desired.size() == rows_j);
   assert(u.size() == 0 || u.size() == m);
@@ -318,7 +309,7 @@ PriorityResult PrioritySolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd
   };
   // The norm bound, as VirtualArmSolver's: the whole step and dX alike.
   auto bound_norm = [&](PriorityResult r) {
-    if (!norm_bound) return r;
+    if (!bound_norm_here) return r;
     r.step_scale = limit_step_norm(options_.max_step_norm, dq, dx);
     r.clamped = r.step_scale != 1.0;
     return r;
@@ -349,7 +340,7 @@ PriorityResult PrioritySolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd
 
   if (bounded && options_.limits == LimitMode::Clamp) {
     // The finished unbounded step (norm bound included), then each joint clipped.
-    out = s.single ? bound_norm(out) : solve_impl(J, weights, dx_desired, u, nullptr, dq, dx, norm_bound);
+    out = s.single ? bound_norm(out) : solve_impl(J, weights, dx_desired, u, nullptr, dq, dx, bound_norm_here);
     saturated_.setZero();
     for (Eigen::Index j = 0; j < m; ++j) {
       if (dq[j] > bounds->upper[j]) dq[j] = bounds->upper[j], saturated_[j] = 1;
@@ -359,18 +350,16 @@ PriorityResult PrioritySolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd
     return summarize(out);
   }
 
-  // The last level on J_k Z (Impl::use_basis): true when J_k Z has full
+  // The last level on J_k Z (Impl::basis): true when J_k Z has full
   // column rank and the step keeps the bounds; then d1 = Z y is the step.
   auto basis_step = [&](Impl::Entry& e, Eigen::Index nk, IkResult& ik) {
-    const Eigen::Index r = s.basis_cols;
-    const auto zr = s.z.rightCols(r);
-    auto az = s.az.leftCols(r);
-    az.noalias() = e.jk.lazyProduct(zr);
+    const auto zr = s.z.rightCols(s.basis_cols);
+    s.az.noalias() = e.jk.lazyProduct(zr);
     e.rhs = e.dxk;
     e.rhs.noalias() -= e.jk * s.base;
-    const IkResult b = s.basis_solver(r, nk).solve(az, e.w, e.rhs, s.zy.head(r), e.tdx);
-    if (b.rank < r) return false;
-    s.d1.noalias() = zr * s.zy.head(r);
+    const IkResult b = s.basis->solve(s.az, e.w, e.rhs, s.zy, e.tdx);
+    if (b.rank < s.basis_cols) return false;
+    s.d1.noalias() = zr * s.zy;
     if (bounded) {
       s.tm = s.base + s.d1;
       if (!within(s.tm, *bounds)) return false;
@@ -412,7 +401,7 @@ PriorityResult PrioritySolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd
     bool done = false, restore = false;
     for (Eigen::Index iter = 0; iter <= m + 2 && !done; ++iter) {
       const bool any_sat = (s.sat_now.array() != 0).any();
-      const bool try_basis = iter == 0 && last && s.p_lazy && !e.is_u && s.basis_cols > 0;
+      const bool try_basis = iter == 0 && last && s.p_lazy && !e.is_u;
       if (!try_basis) s.materialize_p();
       // Pbar: P_{k-1} without the saturated joints' directions; x: the
       // saturated joints' move to their bounds within P_{k-1}.
@@ -552,12 +541,11 @@ PriorityResult PrioritySolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd
       s.p.setZero();
     } else {
       const bool next_last = k + 2 == count || (k + 3 == count && s.entries[k + 2].is_u && !has_u);
-      if (s.use_basis && k + 1 == s.basis_entry && s.p_identity && next_last && rank0 == nk && nk < m) {
+      if (s.basis && k == 0 && next_last && rank0 == nk) {
         // Level 1 at full row rank (null Jb_1 = null J_1): Z = the last m - rows_1
         // columns of Q in J_1^T = Q R. P_1 = Z Z^T is formed only if needed.
         s.null_qr.compute(e.jk.transpose());
         s.null_qr.householderQ().evalTo(s.z, s.zwork);
-        s.basis_cols = m - nk;
         s.p_lazy = true;
       } else {
         if (!unsaturated_decomposition) {

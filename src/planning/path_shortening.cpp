@@ -255,16 +255,13 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
   };
 
   double objective = r.objective_before, window_start = objective;
-  bool cut = false, near = false;
+  bool cut = false;
   while (r.attempts < o.max_attempts) {
     if (detail::past(deadline)) {
       cut = true;
       break;
     }
-    if (near_bound()) {
-      near = true;
-      break;
-    }
+    if (near_bound()) break;
     if (r.attempts > 0 && r.attempts % o.stall_attempts == 0) {
       if (window_start - objective < o.stall_gain * objective) break;  // converged
       window_start = objective;
@@ -337,7 +334,7 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
     for (size_t w = 0; w < cost.size(); ++w) r.objective_after += cost[w], r.end_length_after += end[w];
   }
   if (cut) return finish(ShorteningStatus::TimeLimit);
-  if (near || near_bound()) return finish(ShorteningStatus::NearBound);
+  if (near_bound()) return finish(ShorteningStatus::NearBound);
   return finish(r.accepted == 0 ? ShorteningStatus::Unchanged : ShorteningStatus::Shortened);
 }
 

@@ -301,8 +301,8 @@ StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen
   r.clearance = ws.link_clearance_now.minCoeff();
   // f(n) = step * clamp(c / r, 1, step_growth), at most max(step, max_point_step).
   const double ratio = r.clearance / o.search_radius;
-  ws.step_scale = grows && ratio > 1 ? std::min(ratio, std::max(1.0, std::min(o.step_growth, o.max_point_step / o.step)))
-                                     : 1.0;
+  const double most = std::max(1.0, std::min(o.step_growth, o.max_point_step / o.step));
+  ws.step_scale = grows && ratio > 1 ? std::min(ratio, most) : 1.0;
   if (ws.goal_distance <= o.goal_tolerance) {
     r.status = StepStatus::AtGoal;
     return r;

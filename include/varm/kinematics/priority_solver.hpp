@@ -93,12 +93,12 @@ class PrioritySolver {
 
  private:
   struct Impl;
-  // The hierarchy; the norm bound only when `bound_norm` (Hold bounds the whole step once).
+  // The hierarchy; the norm bound only when `bound_norm_here` (Hold bounds the whole step once).
   PriorityResult solve_impl(const Eigen::Ref<const Eigen::MatrixXd>& J,
                             const Eigen::Ref<const Eigen::VectorXd>& weights,
                             const Eigen::Ref<const Eigen::VectorXd>& dx_desired,
                             const Eigen::Ref<const Eigen::VectorXd>& u, const StepBounds* bounds,
-                            Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx, bool bound_norm);
+                            Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx, bool bound_norm_here);
   PriorityResult hold(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& weights,
                       const Eigen::Ref<const Eigen::VectorXd>& dx_desired, const Eigen::Ref<const Eigen::VectorXd>& u,
                       const StepBounds& bounds, Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx);
