@@ -41,7 +41,9 @@ IkProblem make_ik_problem(int links, bool planar, bool tip_only) {
   std::uniform_real_distribution<double> u(0.5, 2.0);
   Eigen::VectorXd w(arms.rows());
   for (Eigen::Index i = 0; i < w.size(); ++i) w[i] = u(rng);
-  const Eigen::VectorXd dx = 0.01 * Eigen::VectorXd::Random(arms.rows());
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);  // not Eigen's Random: std::rand's state is the process's
+  Eigen::VectorXd dx(arms.rows());
+  for (Eigen::Index i = 0; i < dx.size(); ++i) dx[i] = 0.01 * unit(rng);
   return {std::move(arms), q, w, dx, data.jacobian};
 }
 
@@ -172,7 +174,10 @@ LevelsProblem make_levels_problem() {
     compute_kinematics(arms, q, data);
     p.J.push_back(data.jacobian);
     p.q.push_back(q);
-    p.dx.push_back(0.05 * Eigen::VectorXd::Random(arms.rows()));
+    // From this problem's own generator, as above.
+    Eigen::VectorXd dx(arms.rows());
+    for (Eigen::Index r = 0; r < dx.size(); ++r) dx[r] = 0.05 * u(rng) / 0.9;
+    p.dx.push_back(dx);
     StepBounds b;
     step_bounds(p.chain, q, std::numeric_limits<double>::infinity(), b);
     p.bounds.push_back(b);
@@ -190,15 +195,19 @@ void register_levels() {
     PrioritySolver solver(5, p.levels);
     Eigen::VectorXd dq(5), dx(p.w.size());
     size_t i = 0;
-    int saturated = 0;
     auto run = [&] {
-      const PriorityResult r = solver.solve(p.J[i], p.w, p.dx[i], Eigen::VectorXd(), &p.bounds[i], dq, dx);
-      saturated += r.saturated > 0 || r.scale < 1;
+      solver.solve(p.J[i], p.w, p.dx[i], Eigen::VectorXd(), &p.bounds[i], dq, dx);
       i = (i + 1) % p.J.size();
       benchmark::DoNotOptimize(dq.data());
     };
     time_and_count(state, run);
-    state.counters["limited"] = benchmark::Counter(saturated, benchmark::Counter::kAvgIterations);
+    // The share of the problems whose step reaches a bound: one pass over them.
+    int limited = 0;
+    for (size_t k = 0; k < p.J.size(); ++k) {
+      const PriorityResult r = solver.solve(p.J[k], p.w, p.dx[k], Eigen::VectorXd(), &p.bounds[k], dq, dx);
+      limited += r.saturated > 0 || r.scale < 1;
+    }
+    state.counters["limited"] = static_cast<double>(limited) / static_cast<double>(p.J.size());
   });
   compare(name, "one_level", [](benchmark::State& state) {
     const LevelsProblem p = make_levels_problem();
