@@ -63,6 +63,16 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
 }
 
 HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                         const Goal& goal, const HybridOptions& options) {
+  validate(goal, arms);
+  if (goal.size() != 1 || goal[0].kind != GoalKind::Point)
+    throw InputError("goal", "a point goal (the hybrid planner)", to_string(goal[0].kind) + " goal");
+  HybridOptions o = options;
+  if (goal[0].position_tolerance) o.local.goal_tolerance = *goal[0].position_tolerance;
+  return plan_hybrid(arms, world, start, goal[0].position, o);
+}
+
+HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                          const Eigen::Vector3d& goal_in, const HybridOptions& options) {
   const auto t0 = Clock::now();
   validate(options);

@@ -98,6 +98,16 @@ PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, 
 }
 
 PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                           const Goal& goal, const NullSpaceOptions& options) {
+  validate(goal, arms);
+  if (goal.size() != 1 || goal[0].kind != GoalKind::Point)
+    throw InputError("goal", "a point goal (the null-space planner)", to_string(goal[0].kind) + " goal");
+  NullSpaceOptions o = options;
+  if (goal[0].position_tolerance) o.goal_tolerance = *goal[0].position_tolerance;
+  return plan_null_space(arms, world, start, goal[0].position, o);
+}
+
+PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                            const Eigen::Vector3d& goal_in, const NullSpaceOptions& o) {
   const auto t0 = detail::Clock::now();
   validate(o);

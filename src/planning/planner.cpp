@@ -493,6 +493,16 @@ PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen
   return plan(arms, planar_world(obstacles, options), start, planar_goal(goal), options);
 }
 
+PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start, const Goal& goal,
+                const PlannerOptions& options) {
+  validate(goal, arms);
+  if (goal.size() != 1 || goal[0].kind != GoalKind::Point)
+    throw InputError("goal", "a point goal (the local planner)", to_string(goal[0].kind) + " goal");
+  PlannerOptions o = options;
+  if (goal[0].position_tolerance) o.goal_tolerance = *goal[0].position_tolerance;
+  return plan(arms, world, start, goal[0].position, o);
+}
+
 PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                 const Eigen::Vector3d& goal_in, const PlannerOptions& options) {
   const auto t0 = detail::Clock::now();

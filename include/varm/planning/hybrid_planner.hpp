@@ -136,5 +136,10 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
 /// a spatial one with its collision model); the goal's z is not used in a planar one.
 HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                          const Eigen::Vector3d& goal, const HybridOptions& options = {});
+/// To any goal kind (goal.hpp): joint targets are goal configurations as
+/// they are; point and pose targets get theirs from the inverse kinematics
+/// (with orientation for a pose), collision-free.
+HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                         const Goal& goal, const HybridOptions& options = {});
 
 }  // namespace varm

@@ -69,5 +69,8 @@ PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, 
 /// the options' are not used; a spatial one with its collision model).
 PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                            const Eigen::Vector3d& goal, const NullSpaceOptions& options = {});
+/// To any goal kind (goal.hpp); see plan() of planner.hpp for the result.
+PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                           const Goal& goal, const NullSpaceOptions& options = {});
 
 }  // namespace varm

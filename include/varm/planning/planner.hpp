@@ -17,6 +17,7 @@
 #include "varm/kinematics/priority_solver.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/geometry/obstacles.hpp"
+#include "varm/planning/goal.hpp"
 #include "varm/planning/path_check.hpp"
 #include "varm/planning/world.hpp"
 #include "varm/model/virtual_arms.hpp"
@@ -228,6 +229,11 @@ struct PlanResult {
   int steps = 0;                 ///< planner steps taken (path has steps + 1 waypoints)
   std::vector<Eigen::VectorXd> path;  ///< joint values, from the start
   double end_error = 0.0;        ///< final distance of the end-point to the goal, m
+  /// The goal's target reached (goal.hpp), or the nearest when none is; its
+  /// errors at the last waypoint by goal_error (NaN where the kind has none).
+  int goal_index = 0;
+  double orientation_error = std::numeric_limits<double>::quiet_NaN();
+  double joint_error = std::numeric_limits<double>::quiet_NaN();
   double min_clearance = 0.0;    ///< from the final path check, m
   int reweights = 0, halvings = 0;  ///< Step 5 totals
   double time_ms = 0.0;          ///< wall time of planning and checking
@@ -255,6 +261,14 @@ PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::Vector
 /// The planar world of `obstacles` with the options' link radius and self-collision.
 PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
                 const Eigen::Vector2d& goal, const PlannerOptions& options = {});
+/// To any goal kind (goal.hpp): a point as above; a joint goal by virtual
+/// arms, each point's goal its own position at the goal configuration, the
+/// posture at a lower level; a pose goal with the tip's orientation rows
+/// added to the task. Reached when the last waypoint meets a target
+/// (match_goal) and the final path check passes. Throws InputError naming
+/// "goal" for a goal that does not suit the arm (validate).
+PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start, const Goal& goal,
+                const PlannerOptions& options = {});
 
 /// The planar world the options describe for `obstacles`.
 inline World planar_world(const Obstacles& obstacles, const PlannerOptions& options) {
