@@ -1,6 +1,7 @@
 #include "varm/planning/goal.hpp"
 
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -21,7 +22,8 @@ namespace {
 
 TEST(Goal, JointTargetIsMetAtItsOwnConfigurationAndErrorsAreZero) {
   const VirtualArms arms = test::spatial_arms(7);
-  Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(arms.dof(), -0.5, 0.7);
+  std::mt19937 rng(3);
+  Eigen::VectorXd q = test::panda_random_q(rng);
   const Goal goal = Goal::joints(q, 1e-3);
   validate(goal, arms);
   const GoalError e = goal_error(arms, goal[0], q, 0.005);
@@ -54,7 +56,8 @@ TEST(Goal, PoseTargetAtTheTipFrameIsMetAndATurnIsMeasured) {
 
 TEST(Goal, AnyOfSeveralIsEnoughAndTheIndexNamesIt) {
   const VirtualArms arms = test::spatial_arms(7);
-  const Eigen::VectorXd q = Eigen::VectorXd::Constant(arms.dof(), -0.2);
+  std::mt19937 rng(5);
+  const Eigen::VectorXd q = test::panda_random_q(rng);
   KinematicsData kin(arms);
   compute_positions(arms, q, kin);
   GoalTarget far;
@@ -92,7 +95,8 @@ TEST(Goal, BadTargetsNameTheirField) {
   EXPECT_NE(message(Goal()).find("goal"), std::string::npos);
   GoalTarget a, b;
   b.kind = GoalKind::Joints;
-  b.joints = Eigen::VectorXd::Zero(arms.dof());
+  std::mt19937 rng(7);
+  b.joints = test::panda_random_q(rng);
   b.joint_tolerance = 0;
   EXPECT_NE(message(Goal({a, b})).find("goal[1].tolerance"), std::string::npos);
 }
