@@ -23,7 +23,7 @@
 #include "varm/io/planner_io.hpp"
 #include "varm/io/scenario.hpp"
 #include "varm/io/spatial_scene.hpp"
-#include "varm/planning/null_space_planner.hpp"
+#include "varm/planning/planner_registry.hpp"
 #include "varm/planning/path_metrics.hpp"
 
 namespace varm::cli {
@@ -46,36 +46,18 @@ io::BenchRecord run_one(const std::string& planner, const io::Scenario& s, const
   rec.planner = planner;
   rec.links = s.arms.dof();
   rec.obstacles = world.num_obstacles();
-  const Eigen::Vector3d goal = s.spatial() ? s.goal_point : planar_goal(s.goal);
-  PlanResult r;
-  PlannerOptions bounded = options;  // every planner's run ends within --time-limit
-  bounded.time_limit = std::min(bounded.time_limit, time_limit);
-  if (planner == "local") {
-    r = plan(s.arms, world, s.start, goal, bounded);
-    rec.status = to_string(r.status);
-  } else if (planner == "null_space") {
-    r = plan_null_space(s.arms, world, s.start, goal, null_space_options(bounded));
-    rec.status = to_string(r.status);
-  } else {
-    HybridOptions h;
-    h.local = hybrid_local;
-    h.time_limit = time_limit;
-    h.seed = seed;
-    h.local_first = planner == "hybrid";
-    if (planner == "rrt_connect_raw") {
-      // RRTConnect without OMPL's simplifier (the same goal configurations).
-      h.global.algorithm = GlobalAlgorithm::RRTConnect;
-      h.global.simplify = false;
-    } else if (!h.local_first) {
-      h.global.algorithm = parse_global_algorithm(planner, "--planners");
-    }
-    const HybridResult hr = plan_hybrid(s.arms, world, s.start, goal, h);
-    r = hr.plan;
-    rec.status = to_string(hr.status);
-    for (const PhaseInfo& p : hr.phases)
+  const PlannerEntry& entry = find_planner(planner, "--planners");
+  PlanSettings settings;
+  settings.local = entry.hybrid_defaults ? hybrid_local : options;  // every run ends within --time-limit
+  settings.time_limit = time_limit;
+  settings.seed = seed;
+  const PlannerOutcome outcome = entry.run({s.arms, world, s.start, s.plan_goal}, settings);
+  const PlanResult& r = outcome.plan;
+  rec.status = outcome.status;
+  if (outcome.hybrid)
+    for (const PhaseInfo& p : outcome.hybrid->phases)
       if (p.name == "goal_configurations") rec.goal_ms = p.time_ms;
-  }
-  rec.success = r.reached;
+  rec.success = static_cast<bool>(outcome);
   rec.time_ms = r.time_ms;
   // The judge: path_check.hpp's own check, not the planners' World.
   PathCheckOptions check;
@@ -123,8 +105,8 @@ Command add_bench_plan_command(CLI::App& app) {
                   "Scenario files, or folders of them (*.yaml, *.yml, *.json); family = file name up to '-'")
       ->required();
   cmd->add_option("--planners", args->planners,
-                  "Planners: local, null_space, hybrid, and OMPL alone: rrt_connect, rrt_connect_raw (without "
-                  "OMPL's simplifier), prm, kpiece1, bitrrt, rrt")
+                  "Planners: local, null_space, hybrid, and OMPL alone: global (RRTConnect), rrt_connect, "
+                  "rrt_connect_raw (without OMPL's simplifier), prm, kpiece1, bitrrt, rrt")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--time-limit", args->time_limit, "Time limit of every planner's run, s")
@@ -142,7 +124,7 @@ Command add_bench_plan_command(CLI::App& app) {
               "reported a success that the final check rejects, 2 invalid input or usage, 3 an output could not "
               "be written.");
   return {cmd, [args] {
-            for (const std::string& p : args->planners) check_choice("--planners", p, kBenchPlanners);
+            for (const std::string& p : args->planners) find_planner(p, "--planners");
             namespace fs = std::filesystem;
             std::vector<fs::path> files;
             for (const std::string& arg : args->scenes) {

@@ -17,9 +17,6 @@ struct Command {
   std::function<int()> run;
 };
 
-/// The choices of bench-plan's --planners (--planner and --global-planner: io/plan_run.hpp).
-inline const std::vector<std::string> kBenchPlanners = {"local",   "null_space", "hybrid", "rrt_connect",
-                                                        "rrt_connect_raw", "prm", "kpiece1", "bitrrt", "rrt"};
 /// Throws InputError(option, "one of <valid>", "\"found\"; did you mean ...")
 /// unless `found` is one of `valid`.
 void check_choice(const std::string& option, const std::string& found, const std::vector<std::string>& valid);

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "varm/input_limits.hpp"
+#include "varm/io/goal_io.hpp"
 #include "varm/io/model_io.hpp"
 #include "varm/io/solver_io.hpp"
 
@@ -16,23 +17,10 @@ namespace {
 constexpr int kIkMaxCount = 1000000;  // iterations, restarts: beyond this a request is a mistake
 constexpr double kIkMaxTimeLimit = 3600.0;
 
-Eigen::Vector3d ik_position(const Field& p, bool planar) {
-  const int dim = planar ? 2 : 3;
-  if (!p.is_sequence() || static_cast<int>(p.node.size()) != dim)
-    p.fail(planar ? "a position [x, y] (m)" : "a position [x, y, z] (m)", p.describe());
-  Eigen::Vector3d out = Eigen::Vector3d::Zero();
-  out.head(dim) = p.as_vector(dim);
-  for (int i = 0; i < dim; ++i)
-    if (std::abs(out[i]) > kMaxCoordinate)
-      p.at(static_cast<size_t>(i)).fail(std::string("a coordinate ") + kCoordinateRangeText,
-                                        p.at(static_cast<size_t>(i)).describe());
-  return out;
-}
-
 IkTarget ik_read_target(const Field& f, bool planar, double angle_scale) {
   IkTarget t;
   if (f.is_sequence()) {
-    t.position = ik_position(f, planar);
+    t.position = read_point(f, planar);
     return t;
   }
   if (!f.is_map())
@@ -43,39 +31,9 @@ IkTarget ik_read_target(const Field& f, bool planar, double angle_scale) {
     f.allow_only({"position", "phi"});
   else
     f.allow_only({"position", "rpy", "quaternion"});
-  t.position = ik_position(f.required("position", planar ? "a position [x, y] (m)" : "a position [x, y, z] (m)"),
+  t.position = read_point(f.required("position", planar ? "a position [x, y] (m)" : "a position [x, y, z] (m)"),
                            planar);
-  if (planar) {
-    if (f.has("phi"))
-      t.orientation = Eigen::AngleAxisd(f.optional("phi").as_double() * angle_scale, Eigen::Vector3d::UnitZ())
-                          .toRotationMatrix();
-    return t;
-  }
-  if (f.has("rpy") && f.has("quaternion"))
-    f.optional("quaternion").fail("either rpy or quaternion, not both", "both");
-  if (f.has("rpy")) {
-    const Field r = f.optional("rpy");
-    if (!r.is_sequence() || r.node.size() != 3) r.fail("[roll, pitch, yaw]", r.describe());
-    const Eigen::Vector3d rpy = r.as_vector(3) * angle_scale;
-    for (int i = 0; i < 3; ++i)  // beyond, the rotation is rounding noise
-      if (std::abs(rpy[i]) > 1e3)
-        r.at(static_cast<size_t>(i))
-            .fail(angle_scale == 1.0 ? "an angle within \u00b11000 rad" : "an angle within \u00b157295 deg",
-                  r.at(static_cast<size_t>(i)).describe());
-    // URDF's convention: R = Rz(yaw) Ry(pitch) Rx(roll).
-    t.orientation = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                     Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                     Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                        .toRotationMatrix();
-  } else if (f.has("quaternion")) {
-    const Field qf = f.optional("quaternion");
-    if (!qf.is_sequence() || qf.node.size() != 4) qf.fail("[w, x, y, z]", qf.describe());
-    const Eigen::VectorXd v = qf.as_vector(4);
-    const double norm = v.norm();
-    if (!(std::abs(norm - 1.0) <= 1e-3))
-      qf.fail("a unit quaternion [w, x, y, z] (norm 1 within 1e-3)", "norm " + format_number(norm));
-    t.orientation = Eigen::Quaterniond(v[0], v[1], v[2], v[3]).normalized().toRotationMatrix();
-  }
+  t.orientation = read_orientation(f, planar, angle_scale);
   return t;
 }
 
@@ -145,7 +103,7 @@ IkRequest read_ik_request(const Field& root, const std::string& source) {
     if (!p.is_sequence() || static_cast<int>(p.node.size()) != virtual_points)
       p.fail(std::to_string(virtual_points) + " positions, one per virtual point in `points`", p.describe());
     posture.resize(3, virtual_points);
-    for (int i = 0; i < virtual_points; ++i) posture.col(i) = ik_position(p.at(static_cast<size_t>(i)), planar);
+    for (int i = 0; i < virtual_points; ++i) posture.col(i) = read_point(p.at(static_cast<size_t>(i)), planar);
     for (IkTarget& t : targets) t.posture = posture;
   }
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "numbers.hpp"
@@ -143,6 +144,52 @@ Eigen::AlignedBox2d world_box(const Scenario& s, const Obstacles& obstacles, con
   return box;
 }
 
+json vector_json(const Eigen::VectorXd& v) {
+  json a = json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+json target_json(const GoalTarget& t, bool spatial) {
+  json j = {{"kind", to_string(t.kind)}};
+  if (t.kind == GoalKind::Joints) {
+    j["joints"] = vector_json(t.joints);
+    j["tolerance"] = t.joint_tolerance;
+    return j;
+  }
+  j["position"] = spatial ? json::array({t.position.x(), t.position.y(), t.position.z()})
+                          : json::array({t.position.x(), t.position.y()});
+  if (t.position_tolerance) j["position_tolerance"] = *t.position_tolerance;
+  if (t.kind == GoalKind::Pose) {
+    const Eigen::Quaterniond q(t.orientation);
+    j["quaternion"] = json::array({q.w(), q.x(), q.y(), q.z()});
+    j["orientation_tolerance"] = t.orientation_tolerance;
+  }
+  return j;
+}
+
+// A goal other than `goal: [x, y(, z)]`: its targets, and the target met at
+// the last waypoint (or the nearest) with its errors, by goal.hpp's own
+// forward kinematics, not the planner's.
+void add_goal_fields(json& j, const Scenario& s, const PlannerOptions& o, const PlanResult& r) {
+  json targets = json::array();
+  for (const GoalTarget& t : s.plan_goal.targets()) targets.push_back(target_json(t, s.spatial()));
+  j["goal"] = s.plan_goal.size() == 1 ? targets[0] : targets;
+  if (r.path.empty()) {
+    j["goal_index"] = nullptr;
+    j["orientation_error"] = nullptr;
+    j["joint_error"] = nullptr;
+    j["goal_met"] = false;
+    return;
+  }
+  const GoalMatch m = match_goal(s.arms, s.plan_goal, r.path.back(), o.goal_tolerance);
+  j["goal_index"] = m.index;
+  j["end_error"] = detail::finite_or_null(m.error.end_error);
+  j["orientation_error"] = detail::finite_or_null(m.error.orientation_error);
+  j["joint_error"] = detail::finite_or_null(m.error.joint_error);
+  j["goal_met"] = m.met();
+}
+
 }  // namespace
 
 std::string plan_summary(const PlanResult& r) {
@@ -176,6 +223,7 @@ nlohmann::json plan_json_fields(const Scenario& s, const PlannerOptions& o, cons
               {"resolution", o.check_resolution},
               {"timed_out", r.check.timed_out}}},
             {"planner", options_json(o)}};
+  if (!s.plan_goal.is_single_point()) add_goal_fields(j, s, o, r);
   // What stopped the planner (1-based), its clearance there and what frees it.
   const ArmClearance& b = r.blocking;
   if ((r.status == PlanStatus::Collision || r.status == PlanStatus::MarginBlocked) && b.link >= 0) {

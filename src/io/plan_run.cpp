@@ -10,7 +10,7 @@
 #include "varm/io/plan_output.hpp"
 #include "varm/io/planner_io.hpp"
 #include "varm/io/scenario_checks.hpp"
-#include "varm/planning/null_space_planner.hpp"
+#include "varm/planning/planner_registry.hpp"
 
 namespace varm::io {
 
@@ -23,7 +23,7 @@ void check_choice(const std::string& option, const std::string& found, const std
 }
 
 void check_plan_run_options(const PlanRunOptions& options) {
-  check_choice("--planner", options.planner, kPlanRunPlanners);
+  check_choice("--planner", options.planner, planner_names());
   check_choice("--global-planner", options.global_planner, kPlanRunGlobalPlanners);
   // As the command line's check (positive_seconds): finite, so that Python's
   // time_limit=inf is refused as --time-limit inf is (beyond 1e9 s: no limit).
@@ -37,16 +37,14 @@ World PlanRun::world() const {
 
 namespace {
 
-bool plan_run_is_local(const PlanRun& run) {
-  return run.options.planner == "local" || run.options.planner == "null_space";
-}
+bool plan_run_is_local(const PlanRun& run) { return !run.hybrid; }
 
 }  // namespace
 
 PlannerOptions read_plan_run_planner(const Scenario& s, const PlanRunOptions& options) {
   // The hybrid's local phases have their own defaults (stall rule, grown step on).
-  PlannerOptions planner =
-      read_planner_options(s.planner, options.planner == "hybrid" ? hybrid_local_defaults() : PlannerOptions{});
+  const bool hybrid = find_planner(options.planner, "--planner").hybrid_defaults;
+  PlannerOptions planner = read_planner_options(s.planner, hybrid ? hybrid_local_defaults() : PlannerOptions{});
   planner.time_limit = std::min(planner.time_limit, options.time_limit);
   if (s.spatial())
     for (const char* key : {"link_radius", "self_collision"})
@@ -71,30 +69,24 @@ PlanRun run_plan(const Scenario& s, const PlanRunOptions& options) {
     run.scene = read_spatial_scene(s);
     run.warnings = run.scene->warnings;
     check_spatial_plan(s, *run.scene, run.planner.check_resolution);
-    run.goal = s.goal_point;
   } else {
     run.obstacles = read_obstacles(s.obstacles);
     check_start_and_goal(s, run.obstacles, {run.planner.link_radius, run.planner.self_collision},
                          run.planner.check_resolution, run.planner.goal_tolerance);
-    run.goal = planar_goal(s.goal);
   }
   const World world = run.world();
-  HybridOptions hybrid;
-  hybrid.global.algorithm = parse_global_algorithm(options.global_planner, "--global-planner");
-  hybrid.local = run.planner;
-  hybrid.time_limit = options.time_limit;
-  hybrid.seed = options.seed;
-  hybrid.local_first = options.planner == "hybrid";
-  if (plan_run_is_local(run)) {
-    run.result = options.planner == "local"
-                     ? plan(s.arms, world, s.start, run.goal, run.planner)
-                     : plan_null_space(s.arms, world, s.start, run.goal, null_space_options(run.planner));
-    run.summary = plan_summary(run.result) + ", " + format_quantity(run.result.time_ms, "ms");
-  } else {
-    run.hybrid = plan_hybrid(s.arms, world, s.start, run.goal, hybrid);
-    run.result = run.hybrid->plan;
-    run.summary = options.planner + ": " + hybrid_summary(*run.hybrid);
-  }
+  // "global" is OMPL alone with --global-planner's algorithm.
+  const PlannerEntry& entry = find_planner(options.planner, "--planner");
+  PlanSettings settings;
+  settings.local = run.planner;
+  settings.time_limit = options.time_limit;
+  settings.seed = options.seed;
+  settings.global = parse_global_algorithm(options.global_planner, "--global-planner");
+  PlannerOutcome outcome = entry.run({s.arms, world, s.start, s.plan_goal}, settings);
+  run.result = std::move(outcome.plan);
+  run.hybrid = std::move(outcome.hybrid);
+  run.summary = run.hybrid ? options.planner + ": " + hybrid_summary(*run.hybrid)
+                           : plan_summary(run.result) + ", " + format_quantity(run.result.time_ms, "ms");
   // Stopped by Step 5 (the local planner's status stays the plan's): what frees it.
   const PlanStatus st = run.result.status;
   if (plan_run_is_local(run) && (st == PlanStatus::Collision || st == PlanStatus::MarginBlocked) &&

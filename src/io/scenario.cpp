@@ -4,7 +4,9 @@
 #include <cstdio>
 
 #include "varm/input_limits.hpp"
+#include "varm/io/goal_io.hpp"
 #include "varm/io/model_io.hpp"
+#include "varm/kinematics/kinematics.hpp"
 
 namespace varm::io {
 namespace {
@@ -43,8 +45,22 @@ std::string degrees_hint(double angle_scale) {
 
 }  // namespace
 
+namespace {
+
+// Where the first target puts the tip: its position, or the tip at its configuration.
+Eigen::Vector3d goal_marker(const VirtualArms& arms, const GoalTarget& t) {
+  if (t.kind != GoalKind::Joints) return t.position;
+  KinematicsData kin(arms);
+  compute_positions(arms, t.joints, kin);
+  Eigen::Vector3d p = kin.tip.translation();
+  if (arms.chain().is_planar()) p.z() = 0.0;
+  return p;
+}
+
+}  // namespace
+
 Scenario read_scenario(const Field& root, const std::string& source) {
-  root.allow_only({"name", "description", "angles", "arm", "points", "task", "start", "goal", "obstacles",
+  root.allow_only({"name", "description", "angles", "arm", "points", "task", "start", "goal", "goals", "obstacles",
                    "planner", "simulation"});
   const double angle_scale = read_angle_unit(root);
   ArmInfo info;
@@ -52,7 +68,7 @@ Scenario read_scenario(const Field& root, const std::string& source) {
   const int m = arms.dof();
   Scenario s{source, "", std::move(arms), {}, Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero(),
              root.optional("obstacles"), root.optional("planner"), root.optional("simulation"), root,
-             angle_scale, info.warnings, std::move(info)};
+             angle_scale, info.warnings, std::move(info), {}};
   if (root.has("name")) s.name = root.optional("name").as_string();
   if (root.has("description")) root.optional("description").as_string();
   if (s.name.empty()) {
@@ -97,18 +113,9 @@ Scenario read_scenario(const Field& root, const std::string& source) {
                            joint + " starts at " + as_written(start.at(static_cast<size_t>(k)), angle_scale) +
                            ", more than one turn (\u00b12\u03c0)" + degrees_hint(angle_scale));
   }
-  const int dim = s.spatial() ? 3 : 2;
-  const Field goal =
-      root.required("goal", dim == 3 ? "the goal [x, y, z] of the actual end-point" : "the goal [x, y] of the actual end-point");
-  if (dim == 3 && !(goal.is_sequence() && goal.node.size() == 3))
-    goal.fail("the goal [x, y, z] of the actual end-point (a spatial arm)", goal.describe());
-  const Eigen::VectorXd g = goal.as_vector(dim);
-  for (int i = 0; i < dim; ++i)
-    if (std::abs(g[i]) > kMaxCoordinate)
-      goal.at(static_cast<size_t>(i)).fail(std::string("a coordinate ") + kCoordinateRangeText,
-                                           number_text(goal.at(static_cast<size_t>(i)), g[i]));
-  s.goal = g.head<2>();
-  s.goal_point.head(dim) = g;
+  s.plan_goal = read_goal(root, s.arms, angle_scale);
+  s.goal_point = goal_marker(s.arms, s.plan_goal[0]);
+  s.goal = s.goal_point.head<2>();
   return s;
 }
 

@@ -46,6 +46,8 @@ void check_start_and_goal(const Scenario& scenario, const Obstacles& obstacles, 
                    format_length(resolution) + ")",
                "clearance " + format_length(c.distance) + " (link " + std::to_string(c.link + 1) + " to " +
                    partner_of(c) + ")");
+  // Pose, joint and several targets are the planners' to check (goal.hpp).
+  if (!scenario.plan_goal.is_single_point()) return;
   // The end-point is the end of the last link, inside its capsule: a goal
   // inside an obstacle is refused; near or on one (within the rounding of
   // the arm's size) it is the planner's question.
@@ -75,6 +77,7 @@ void check_start_and_goal(const Scenario& scenario, const Obstacles& obstacles, 
 }
 
 void check_spatial_goal(const Scenario& scenario) {
+  if (!scenario.plan_goal.is_single_point()) return;  // the planners check other goals
   const Chain& chain = scenario.arms.chain();
   double reach = chain.tip().translation().norm();
   for (const LinkSpec& l : chain.links()) {

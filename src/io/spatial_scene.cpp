@@ -246,6 +246,7 @@ void check_spatial_plan(const Scenario& scenario, const SpatialScene& scene, dou
 }
 
 void check_spatial_goal_point(const Scenario& scenario, const SpatialScene& scene) {
+  if (!scenario.plan_goal.is_single_point()) return;  // the planners check other goals
   // A goal inside an obstacle is refused only where the tip link's own
   // geometry would have to be too: when the tool point lies within one of
   // that link's primitives (whatever the orientation, that primitive then

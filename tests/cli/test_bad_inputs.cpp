@@ -226,7 +226,7 @@ const BadInput kCatalogue[] = {
     A("unknown point key", "{joint: 2}", "{joint: 2, colour: red}", {"points[2].colour"}),
     // Types.
     S("start is a number", kScene, "start: [0.3, 0.3, 0.3]", "start: 0.3", {"start", "'0.3'"}),
-    S("goal is a mapping", kScene, "goal: [0.3, 0.9]", "goal: {x: 0.3, y: 0.9}", {"goal", "mapping"}),
+    S("goal is a mapping", kScene, "goal: [0.3, 0.9]", "goal: {x: 0.3, y: 0.9}", {"goal.x", "unknown key 'x'", "position"}),
     S("radius is text", kPlan, "radius: 0.1", "radius: big", {"obstacles[1].circle.radius", "'big'"}),
     S("obstacles is a mapping", kPlan, kObstacles, "obstacles: {circle: {center: [0.9, 0.9], radius: 0.1}}\n", {"obstacles", "list"}),
     A("link count is fractional", "count: 3", "count: 2.5", {"arm.planar.links.count", "integer"}),

@@ -14,6 +14,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "varm/planning/planner_registry.hpp"
+
 #include "support/run_cli.hpp"
 #include "varm/error.hpp"
 #include "varm/io/scenario.hpp"
@@ -316,7 +318,8 @@ TEST(PlanCommandOutputs, SummariesUseTheOneNumberFormat) {
 TEST(PlanCommandOutputs, PlannerChoicesListEveryNameAndSuggestOne) {
   const test::CliRun p = run_varm({"plan", scenario("fig6a"), "--planner", "loca"});
   EXPECT_EQ(p.exit_code, 2);
-  EXPECT_NE(p.err.find("one of local, global, hybrid, null_space"), std::string::npos) << p.err;
+  // The registry's names, every one (planning/planner_registry.hpp).
+  for (const std::string& name : planner_names()) EXPECT_NE(p.err.find(name), std::string::npos) << name << p.err;
   EXPECT_NE(p.err.find("did you mean \"local\""), std::string::npos) << p.err;
   const test::CliRun g = run_varm({"plan", scenario("fig6a"), "--global-planner", "rrt_conect"});
   EXPECT_NE(g.err.find("did you mean \"rrt_connect\""), std::string::npos) << g.err;

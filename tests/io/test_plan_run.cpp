@@ -3,6 +3,7 @@
 // naming the CLI's option, and the library prints nothing itself.
 
 #include "varm/io/plan_run.hpp"
+#include "varm/planning/planner_registry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -174,7 +175,7 @@ TEST(PlanRun, BadOptionsNameTheCliOption) {
     EXPECT_EQ(plan_run_error_field([&] { run_plan(s, bad_time); }), "--time-limit") << t;
   }
   // Every listed choice is accepted by the check.
-  for (const std::string& p : kPlanRunPlanners) {
+  for (const std::string& p : planner_names()) {
     PlanRunOptions ok;
     ok.planner = p;
     EXPECT_NO_THROW(check_plan_run_options(ok)) << p;

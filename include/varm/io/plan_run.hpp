@@ -19,8 +19,8 @@
 
 namespace varm::io {
 
-/// The choices of PlanRunOptions::planner and ::global_planner.
-inline const std::vector<std::string> kPlanRunPlanners = {"local", "global", "hybrid", "null_space"};
+/// The choices of PlanRunOptions::global_planner (::planner: planner_names()
+/// of planning/planner_registry.hpp).
 inline const std::vector<std::string> kPlanRunGlobalPlanners = {"rrt_connect", "prm", "kpiece1", "bitrrt", "rrt"};
 
 /// Throws InputError(option, "one of <valid>", "\"found\"; did you mean ...")
@@ -29,7 +29,7 @@ void check_choice(const std::string& option, const std::string& found, const std
 
 /// The command-line options of `varm plan` (same names and defaults).
 struct PlanRunOptions {
-  std::string planner = "hybrid";            ///< --planner: one of kPlanRunPlanners
+  std::string planner = "hybrid";            ///< --planner: a name of planner_registry()
   std::string global_planner = "rrt_connect";  ///< --global-planner: one of kPlanRunGlobalPlanners
   double time_limit = 5.0;                   ///< --time-limit, s, > 0 (beyond 1e9: none)
   unsigned seed = 1;                         ///< --seed
@@ -45,7 +45,6 @@ struct PlanRun {
   PlannerOptions planner;                  ///< `planner:`, time_limit capped by options.time_limit
   Obstacles obstacles;                     ///< planar arms (empty on spatial ones)
   std::optional<SpatialScene> scene;       ///< spatial arms
-  Eigen::Vector3d goal = Eigen::Vector3d::Zero();  ///< the end-point goal (planar: z = 0)
   PlanResult result;                       ///< the path (hybrid/global: hybrid->plan)
   std::optional<HybridResult> hybrid;      ///< when the planner was "hybrid" or "global"
   std::string summary;                     ///< the stderr line after "varm plan: <name>: "

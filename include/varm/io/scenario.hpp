@@ -11,6 +11,7 @@
 #include "varm/io/model_io.hpp"
 #include "varm/io/yaml_fields.hpp"
 #include "varm/model/virtual_arms.hpp"
+#include "varm/planning/goal.hpp"
 
 namespace varm::io {
 
@@ -20,7 +21,9 @@ struct Scenario {
   VirtualArms arms;
   Eigen::VectorXd start;    ///< m joint values
   Eigen::Vector2d goal;     ///< goal of the actual end-point (planar); x, y of goal_point on spatial arms
-  Eigen::Vector3d goal_point = Eigen::Vector3d::Zero();  ///< the goal in 3D (planar arms: z = 0)
+  /// The first target's tip position in 3D (planar arms: z = 0): the point of
+  /// `goal: [x, y(, z)]`, a pose's position, the tip at a configuration.
+  Eigen::Vector3d goal_point = Eigen::Vector3d::Zero();
   Field obstacles;          ///< `obstacles:` (undefined when absent), read by the planner's io
   Field planner;            ///< `planner:` (undefined when absent)
   Field simulation;         ///< `simulation:` (undefined when absent)
@@ -35,6 +38,8 @@ struct Scenario {
   std::vector<std::string> warnings;
   /// URDF arms: the file's data, `link_radius`, `ignore_self_pairs` (io/model_io.hpp).
   ArmInfo arm_info;
+  /// `goal:` or `goals:` as the planners take it (goal.hpp, io/goal_io.hpp).
+  Goal plan_goal;
   /// True for an arm whose points move in 3D (the goal is [x, y, z]): every
   /// chain that is not planar, URDF or not.
   bool spatial() const { return !arms.chain().is_planar(); }

@@ -1,0 +1,95 @@
+#include "varm/planning/planner_registry.hpp"
+
+#include <algorithm>
+
+#include "varm/error.hpp"
+#include "varm/planning/null_space_planner.hpp"
+
+namespace varm {
+
+namespace {
+
+PlannerOptions bounded(const PlanSettings& s) {
+  PlannerOptions o = s.local;
+  o.time_limit = std::min(o.time_limit, s.time_limit);
+  return o;
+}
+
+PlannerOutcome local_outcome(PlanResult r) {
+  PlannerOutcome out;
+  out.status = to_string(r.status);
+  out.plan = std::move(r);
+  return out;
+}
+
+PlannerOutcome run_local(const PlanProblem& p, const PlanSettings& s) {
+  return local_outcome(plan(p.arms, p.world, p.start, p.goal, bounded(s)));
+}
+
+PlannerOutcome run_null_space(const PlanProblem& p, const PlanSettings& s) {
+  return local_outcome(plan_null_space(p.arms, p.world, p.start, p.goal, null_space_options(bounded(s))));
+}
+
+PlannerOutcome hybrid_outcome(const PlanProblem& p, const PlanSettings& s, bool local_first, GlobalAlgorithm a,
+                              bool simplify = true) {
+  HybridOptions h;
+  h.local = bounded(s);
+  h.time_limit = s.time_limit;
+  h.seed = s.seed;
+  h.local_first = local_first;
+  h.global.algorithm = a;
+  h.global.simplify = simplify;
+  PlannerOutcome out;
+  out.hybrid = plan_hybrid(p.arms, p.world, p.start, p.goal, h);
+  out.plan = out.hybrid->plan;
+  out.status = to_string(out.hybrid->status);
+  return out;
+}
+
+PlannerOutcome run_hybrid(const PlanProblem& p, const PlanSettings& s) { return hybrid_outcome(p, s, true, s.global); }
+PlannerOutcome run_global(const PlanProblem& p, const PlanSettings& s) { return hybrid_outcome(p, s, false, s.global); }
+
+template <GlobalAlgorithm A>
+PlannerOutcome run_ompl(const PlanProblem& p, const PlanSettings& s) {
+  return hybrid_outcome(p, s, false, A);
+}
+
+PlannerOutcome run_rrt_connect_raw(const PlanProblem& p, const PlanSettings& s) {
+  return hybrid_outcome(p, s, false, GlobalAlgorithm::RRTConnect, false);
+}
+
+}  // namespace
+
+const std::vector<PlannerEntry>& planner_registry() {
+  static const std::vector<PlannerEntry> entries = {
+      {"local", "the virtual-arm planner, Steps 1-5 (the paper's)", false, &run_local},
+      {"null_space", "the null-space method (Maciejewski and Klein), a baseline", false, &run_null_space},
+      {"hybrid", "Steps 1-5 first, then goal configurations and a global OMPL search; shortened", true, &run_hybrid},
+      {"global", "OMPL alone (the algorithm of --global-planner) with the hybrid's goal configurations", false,
+       &run_global},
+      {"rrt_connect", "OMPL's RRTConnect with its simplifier", false, &run_ompl<GlobalAlgorithm::RRTConnect>},
+      {"rrt_connect_raw", "OMPL's RRTConnect without its simplifier", false, &run_rrt_connect_raw},
+      {"prm", "OMPL's PRM", false, &run_ompl<GlobalAlgorithm::PRM>},
+      {"kpiece1", "OMPL's KPIECE1", false, &run_ompl<GlobalAlgorithm::KPIECE1>},
+      {"bitrrt", "OMPL's BiTRRT", false, &run_ompl<GlobalAlgorithm::BiTRRT>},
+      {"rrt", "OMPL's RRT", false, &run_ompl<GlobalAlgorithm::RRT>},
+  };
+  return entries;
+}
+
+std::vector<std::string> planner_names() {
+  std::vector<std::string> names;
+  for (const PlannerEntry& e : planner_registry()) names.push_back(e.name);
+  return names;
+}
+
+const PlannerEntry& find_planner(const std::string& name, const std::string& field) {
+  for (const PlannerEntry& e : planner_registry())
+    if (e.name == name) return e;
+  const std::vector<std::string> names = planner_names();
+  std::string list;
+  for (size_t i = 0; i < names.size(); ++i) list += (i ? ", " : "") + names[i];
+  throw InputError(field, "one of " + list, "\"" + name + "\"" + did_you_mean(name, names));
+}
+
+}  // namespace varm
