@@ -29,7 +29,7 @@ void plan_rrtconnect(benchmark::State& state, const std::string& name) {
   int solved = 0, runs = 0;
   for (auto _ : state) {
     r = plan_global(sc.s.arms, sc.obstacles, sc.s.start, goals.configurations, o);
-    solved += r.solved;
+    solved += r.solved();
     ++runs;
     benchmark::DoNotOptimize(r.path.data());
   }

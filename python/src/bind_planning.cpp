@@ -293,7 +293,7 @@ void bind_planning(py::module_& m) {
       .value("TimeLimit", PlanStatus::TimeLimit);
   py::class_<PlanResult>(m, "PlanResult")
       .def_readonly("status", &PlanResult::status)
-      .def_readonly("reached", &PlanResult::reached)
+      .def_property_readonly("reached", &PlanResult::reached)
       .def_readonly("steps", &PlanResult::steps)
       .def_property_readonly("path",
                              [](const PlanResult& r) {

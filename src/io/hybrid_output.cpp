@@ -43,7 +43,7 @@ void write_hybrid_plan_json(std::ostream& out, const std::string& planner, const
   if (scene) j["collision_model"] = collision_model_json(*scene, scenario.arm_info);
   j["planner_status"] = to_string(r.status);
   const bool local_ran = !r.phases.empty() && r.phases.front().name == "local";
-  if (!r.plan.reached && !local_ran) j["status"] = to_string(r.status);
+  if (!r.plan.reached() && !local_ran) j["status"] = to_string(r.status);
   if (r.used_global) j.erase("hint");  // the local phase's hint: the global search has been tried
   j["global_algorithm"] = global_algorithm;
   j["goal_configurations"] = r.goal_configurations;

@@ -204,7 +204,7 @@ nlohmann::json plan_json_fields(const Scenario& s, const PlannerOptions& o, cons
   const json path, trace;  // null: write_plan_json streams these two arrays
   json j = {{"scenario", s.name},
             {"status", to_string(r.status)},
-            {"reached", r.reached},
+            {"reached", r.reached()},
             {"steps", r.steps},
             {"path", path},
             {"end_error", detail::finite_or_null(r.end_error)},

@@ -299,7 +299,6 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const 
   GlobalPlanResult r;
   auto finish = [&](GlobalStatus s) {
     r.status = s;
-    r.solved = s == GlobalStatus::Solved;
     r.time_ms = ms_since(t0);
     return r;
   };

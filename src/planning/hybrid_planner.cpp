@@ -129,8 +129,7 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
       }
     }
     r.status = s;
-    r.plan.reached = s == HybridStatus::ReachedLocal || s == HybridStatus::ReachedGlobal;
-    if (r.plan.reached) r.plan.status = PlanStatus::Reached;
+    if (r) r.plan.status = PlanStatus::Reached;
     r.time_limited = r.time_limited || s == HybridStatus::TimeLimit;
     r.plan.time_ms = ms_since(t0);
     return r;
@@ -196,7 +195,7 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
     const auto t = Clock::now();
     r.plan = plan(arms, world, start_w, goal, local_options());
     r.phases.push_back({"local", to_string(r.plan.status), ms_since(t), static_cast<int>(r.plan.path.size())});
-    if (r.plan.reached) {
+    if (r.plan.reached()) {
       std::vector<Eigen::VectorXd> shorter = shorten(r.plan.path);
       if (shorter != r.plan.path) {
         const PathCheckResult3d c = check_path(arms, world, shorter, check);
@@ -255,10 +254,10 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
   const GlobalPlanResult g = plan_global(arms, world, start_w, goals.configurations, gl, options.seed);
   r.used_global = true;
   r.time_limited = r.time_limited || g.time_limited;
-  r.phases.push_back({"global", to_string(g.status) + (g.solved && g.time_limited ? ", time_limit" : ""),
+  r.phases.push_back({"global", to_string(g.status) + (g.solved() && g.time_limited ? ", time_limit" : ""),
                       g.time_ms, static_cast<int>(g.path.size())});
   if (g.status == GlobalStatus::StartInCollision) return done(HybridStatus::StartInCollision);
-  if (!g.solved) return done(HybridStatus::GlobalFailed);
+  if (!g.solved()) return done(HybridStatus::GlobalFailed);
   std::vector<Eigen::VectorXd> path = g.path;
 
   // 4. The virtual-arm planner finishes (the goal configuration is within
@@ -268,7 +267,7 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
     const PlanResult f = plan(arms, world, path.back(), goal, local_options());
     r.time_limited = r.time_limited || f.status == PlanStatus::TimeLimit;
     r.phases.push_back({"finish", to_string(f.status), ms_since(t), static_cast<int>(f.path.size()) - 1});
-    if (f.reached) path.insert(path.end(), f.path.begin() + 1, f.path.end());
+    if (f.reached()) path.insert(path.end(), f.path.begin() + 1, f.path.end());
   }
 
   // The whole path, shortened, checked once more as a whole (the

@@ -139,7 +139,6 @@ inline void check_plan(const VirtualArms& arms, const World& world, double resol
   if (result.status == PlanStatus::Reached && !result.check.collision_free)
     result.status = result.check.timed_out && result.check.first_bad_piece < 0 ? PlanStatus::TimeLimit
                                                                               : PlanStatus::PathInCollision;
-  result.reached = result.status == PlanStatus::Reached;
 }
 
 }  // namespace varm::detail

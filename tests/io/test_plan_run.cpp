@@ -84,9 +84,9 @@ TEST(PlanRun, JsonAgreesWithTheResultForEveryPlanner) {
       const PlanRun run = run_plan(s, o);
       const nlohmann::json j = nlohmann::json::parse(plan_run_json(s, run));
       EXPECT_EQ(j["planner"], planner);
-      EXPECT_EQ(j["reached"].get<bool>(), run.result.reached);
-      EXPECT_EQ(run.reached(), run.result.reached);
-      EXPECT_EQ(j["status"] == "reached", run.result.reached);
+      EXPECT_EQ(j["reached"].get<bool>(), run.result.reached());
+      EXPECT_EQ(run.reached(), run.result.reached());
+      EXPECT_EQ(j["status"] == "reached", run.result.reached());
       EXPECT_EQ(j["path"].size(), run.result.path.size());
       // The hybrid result is there exactly when a hybrid or global planner ran, and it is the plan.
       const bool hybrid = std::string(planner) == "hybrid" || std::string(planner) == "global";

@@ -162,7 +162,7 @@ TEST(EndPointBound, NoPlannedPathOnTheBenchScenesIsShorter) {
         h.local_first = local_first;
         h.global.simplify = simplify;
         const HybridResult r = plan_hybrid(s.arms, world, s.start, planar_goal(s.goal), h);
-        if (!r.plan.reached) continue;
+        if (!r.plan.reached()) continue;
         ASSERT_TRUE(r.plan.check.collision_free) << name;
         ++paths;
         const double length = end_point_path_length(s.arms, r.plan.path);

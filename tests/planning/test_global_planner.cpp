@@ -22,7 +22,7 @@ namespace {
 
 void expect_sound(const test::PlanningScene& s, const std::vector<Eigen::VectorXd>& goals,
                   const GlobalPlanResult& r) {
-  ASSERT_TRUE(r.solved) << to_string(r.status);
+  ASSERT_TRUE(r.solved()) << to_string(r.status);
   ASSERT_GE(r.path.size(), 2u);
   EXPECT_EQ(r.path.front(), s.start);
   ASSERT_GE(r.goal_index, 0);
@@ -97,7 +97,7 @@ TEST(GlobalPlanner, APeriodicJointFarOutIsWrapped) {
   const double shift = 2 * EIGEN_PI * 159155;
   s.start[0] += shift;
   const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, goals, counted());
-  ASSERT_TRUE(r.solved) << to_string(r.status);
+  ASSERT_TRUE(r.solved()) << to_string(r.status);
   EXPECT_EQ(r.path.front(), s.start);
   EXPECT_TRUE(check_path(s.arms, s.obstacles, r.path).collision_free);
   EXPECT_LE(std::abs(r.path.back()[0] - shift - goals[static_cast<size_t>(r.goal_index)][0]), 1e-6);
@@ -136,7 +136,7 @@ TEST(GlobalPlanner, TheSameSeedGivesTheSamePathInAnyOrder) {
     const GlobalPlanResult r1 = plan_global(s.arms, s.obstacles, s.start, goals, o, 1);
     const GlobalPlanResult r2 = plan_global(s.arms, s.obstacles, s.start, goals, o, 2);
     const GlobalPlanResult r3 = plan_global(s.arms, s.obstacles, s.start, goals, o, 1);
-    ASSERT_TRUE(r1.solved && r2.solved && r3.solved);
+    ASSERT_TRUE(r1.solved() && r2.solved() && r3.solved());
     EXPECT_FALSE(r1.time_limited || r3.time_limited);
     EXPECT_EQ(r1.path, r3.path);
     EXPECT_NE(r1.path, r2.path);
@@ -155,7 +155,7 @@ TEST(GlobalPlanner, HugeAndTinyTimeLimits) {
   const auto t0 = std::chrono::steady_clock::now();
   const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, goals, o);
   EXPECT_LE(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0);
-  EXPECT_FALSE(r.solved);
+  EXPECT_FALSE(r.solved());
   EXPECT_EQ(r.status, GlobalStatus::Timeout);
   EXPECT_TRUE(r.time_limited);
 }
@@ -179,7 +179,7 @@ TEST(GlobalPlanner, EndsWithinItsTimeLimitOnAMotionOfAMillionRadians) {
   const auto t0 = std::chrono::steady_clock::now();
   const GlobalPlanResult r = plan_global(arms, obstacles, start, {goal}, o);
   EXPECT_LE(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), o.time_limit + 2.0);
-  if (r.solved) {
+  if (r.solved()) {
     EXPECT_TRUE(check_path(arms, obstacles, r.path).collision_free);
   }
 }
@@ -196,7 +196,7 @@ TEST(GlobalPlanner, ACountEndsASearchThatFindsNothing) {
   GlobalPlannerOptions o = counted();
   o.max_iterations = 2000;
   const GlobalPlanResult r = plan_global(arms, blocked, start, {goal}, o);
-  EXPECT_FALSE(r.solved);
+  EXPECT_FALSE(r.solved());
   EXPECT_EQ(r.status, GlobalStatus::Timeout);
   o.max_iterations = -1;
   EXPECT_THROW(plan_global(arms, blocked, start, {goal}, o), InputError);

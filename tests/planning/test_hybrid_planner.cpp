@@ -27,7 +27,7 @@ namespace {
 constexpr long long kSearchIterations = 200000;
 
 void expect_reached(const test::PlanningScene& s, const HybridResult& r, const HybridOptions& o) {
-  ASSERT_TRUE(r.plan.reached) << to_string(r.status);
+  ASSERT_TRUE(r.plan.reached()) << to_string(r.status);
   EXPECT_EQ(r.plan.status, PlanStatus::Reached);
   EXPECT_EQ(r.plan.path.front(), s.start);
   EXPECT_EQ(r.plan.steps + 1, static_cast<int>(r.plan.path.size()));
@@ -43,7 +43,7 @@ void expect_reached(const test::PlanningScene& s, const HybridResult& r, const H
 TEST(HybridPlanner, KeepsTheLocalResultWhenItReachesAndShorteningIsOff) {
   const test::PlanningScene s = test::easy_scene();
   const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal, hybrid_local_defaults());
-  ASSERT_TRUE(local.reached);
+  ASSERT_TRUE(local.reached());
   HybridOptions o;
   o.shorten = false;
   const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
@@ -58,7 +58,7 @@ TEST(HybridPlanner, KeepsTheLocalResultWhenItReachesAndShorteningIsOff) {
 TEST(HybridPlanner, ShortensTheLocalResultWhenItReaches) {
   const test::PlanningScene s = test::easy_scene();
   const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal, hybrid_local_defaults());
-  ASSERT_TRUE(local.reached);
+  ASSERT_TRUE(local.reached());
   const HybridOptions o;
   const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
   EXPECT_EQ(r.status, HybridStatus::ReachedLocal);
@@ -133,7 +133,7 @@ TEST(HybridPlanner, UnreachableGoalIsAStatus) {
   o.goals.max_seeds = 5;
   const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, {5.0, 0.0}, o);
   EXPECT_EQ(r.status, HybridStatus::NoGoalConfiguration);
-  EXPECT_FALSE(r.plan.reached);
+  EXPECT_FALSE(r.plan.reached());
 }
 
 TEST(HybridPlanner, BadTimeLimitNamesTheField) {
@@ -204,7 +204,7 @@ TEST(HybridPlanner, TheSameSeedGivesTheSamePathUnderLoadAndAfterOtherRuns) {
   HybridOptions other = o;
   other.seed = 2;
   const HybridResult b = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, other);
-  ASSERT_TRUE(b.plan.reached);
+  ASSERT_TRUE(b.plan.reached());
   HybridResult c;
   {
     BusyThreads load;
@@ -217,7 +217,7 @@ TEST(HybridPlanner, TheSameSeedGivesTheSamePathUnderLoadAndAfterOtherRuns) {
   o.local_first = false;
   const HybridResult g1 = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
   const HybridResult g2 = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
-  ASSERT_TRUE(g1.plan.reached);
+  ASSERT_TRUE(g1.plan.reached());
   EXPECT_EQ(g1.plan.path, g2.plan.path);
 }
 
@@ -238,8 +238,8 @@ TEST(HybridPlanner, EquivalentStartsPlanAlike) {
     ASSERT_NEAR(wrapped[0], s.start[0], 1e-9);
     const HybridResult r = plan_hybrid(s.arms, s.obstacles, shifted, s.goal, o);
     const HybridResult w = plan_hybrid(s.arms, s.obstacles, wrapped, s.goal, o);
-    ASSERT_TRUE(r.plan.reached) << to_string(r.status);
-    ASSERT_TRUE(w.plan.reached) << to_string(w.status);
+    ASSERT_TRUE(r.plan.reached()) << to_string(r.status);
+    ASSERT_TRUE(w.plan.reached()) << to_string(w.status);
     EXPECT_EQ(r.plan.path.front(), shifted);
     test::PlanningScene t = s;
     t.start = shifted;
@@ -259,7 +259,7 @@ TEST(HybridPlanner, AFailedRunHasHonestFields) {
   o.local_first = false;
   o.time_limit = 1e-4;
   const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
-  ASSERT_FALSE(r.plan.reached);
+  ASSERT_FALSE(r.plan.reached());
   ASSERT_FALSE(r.plan.path.empty());
   EXPECT_EQ(r.plan.path.front(), s.start);
   KinematicsData d(s.arms);
@@ -293,7 +293,7 @@ TEST(HybridPlanner, EndsWithinItsTimeLimitNearASingularity) {
     HybridResult r;
     const double t = seconds_of([&] { r = plan_hybrid(arms, obstacles, start, {1.1, 0.0}, o); });
     EXPECT_LE(t, o.time_limit + 2.0) << to_string(r.status);
-    if (r.plan.reached) {
+    if (r.plan.reached()) {
       EXPECT_TRUE(r.plan.check.collision_free);
     }
   }
@@ -322,7 +322,7 @@ TEST(HybridPlanner, EndsWithinItsTimeLimitWithAThousandLinks) {
   HybridResult r;
   const double t = seconds_of([&] { r = plan_hybrid(arms, obstacles, start, goal, o); });
   EXPECT_LE(t, o.time_limit + 1.5 * one_step + 2.0) << to_string(r.status) << ", one step " << one_step << " s";
-  if (r.plan.reached) {
+  if (r.plan.reached()) {
     EXPECT_TRUE(r.plan.check.collision_free);
   }
 }
@@ -339,7 +339,7 @@ TEST(HybridPlanner, EndsWithinItsTimeLimitAndSaysWhenItBound) {
     HybridResult r;
     const double t = seconds_of([&] { r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o); });
     EXPECT_LE(t, limit + 2.0);
-    if (r.plan.reached) {
+    if (r.plan.reached()) {
       expect_reached(s, r, o);
     } else {
       EXPECT_TRUE(r.time_limited) << to_string(r.status);

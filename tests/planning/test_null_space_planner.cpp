@@ -61,7 +61,7 @@ TEST(NullSpacePlanner, ReachesAGoalInOpenSpace) {
   test::PlanningScene s = test::easy_scene();
   s.obstacles = Obstacles({Obstacle::circle({-1.0, -1.0}, 0.1)});
   const PlanResult r = plan_null_space(s.arms, s.obstacles, s.start, s.goal);
-  ASSERT_TRUE(r.reached) << to_string(r.status);
+  ASSERT_TRUE(r.reached()) << to_string(r.status);
   EXPECT_LE(r.end_error, NullSpaceOptions{}.goal_tolerance);
   EXPECT_EQ(r.path.front(), s.start);
   EXPECT_EQ(static_cast<int>(r.path.size()), r.steps + 1);
@@ -71,15 +71,15 @@ TEST(NullSpacePlanner, ReachesAGoalInOpenSpace) {
 TEST(NullSpacePlanner, EveryReportedSuccessPassesTheCheck) {
   for (const test::PlanningScene& s : {test::easy_scene(), test::deadlock_scene()}) {
     const PlanResult r = plan_null_space(s.arms, s.obstacles, s.start, s.goal);
-    EXPECT_EQ(r.reached, r.status == PlanStatus::Reached);
-    if (r.reached) {
+    EXPECT_EQ(r.reached(), r.status == PlanStatus::Reached);
+    if (r.reached()) {
       EXPECT_TRUE(check_path(s.arms, s.obstacles, r.path).collision_free);
     }
     EXPECT_NE(r.status, PlanStatus::PathInCollision);
   }
   // Where the goal is straight behind a wall, it cannot reach it.
   const test::PlanningScene s = test::deadlock_scene();
-  EXPECT_FALSE(plan_null_space(s.arms, s.obstacles, s.start, s.goal).reached);
+  EXPECT_FALSE(plan_null_space(s.arms, s.obstacles, s.start, s.goal).reached());
 }
 
 TEST(NullSpacePlanner, StartInCollisionAndBadOptions) {
@@ -109,7 +109,7 @@ TEST(NullSpacePlanner, NearASingularityEveryStepIsBoundedAndTheTimeLimitHolds) {
     for (size_t w = 0; w + 1 < r.path.size(); ++w)
       ASSERT_LE((r.path[w + 1] - r.path[w]).cwiseAbs().maxCoeff(), o.max_joint_step * (1 + 1e-12));
     EXPECT_LT(r.time_ms, 1000 * (o.time_limit + 2.0));
-    if (r.reached) {
+    if (r.reached()) {
       EXPECT_TRUE(check_path(arms, obs, r.path).collision_free);
     }
   }
@@ -118,7 +118,7 @@ TEST(NullSpacePlanner, NearASingularityEveryStepIsBoundedAndTheTimeLimitHolds) {
   o.time_limit = 1e-9;
   const PlanResult r = plan_null_space(s.arms, s.obstacles, s.start, s.goal, o);
   EXPECT_EQ(r.status, PlanStatus::TimeLimit);
-  EXPECT_FALSE(r.reached);
+  EXPECT_FALSE(r.reached());
   EXPECT_EQ(r.steps, 0);
   // The planner's options carry both over.
   PlannerOptions p;

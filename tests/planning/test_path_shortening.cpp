@@ -76,7 +76,7 @@ TEST(PathShortening, ASparsePathWithLongPiecesStaysValid) {
   // waypoint of the local planner's path, or denser until the check passes.
   const test::PlanningScene s = test::easy_scene();
   const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
-  ASSERT_TRUE(local.reached);
+  ASSERT_TRUE(local.reached());
   const ShorteningOptions base;
   std::vector<Eigen::VectorXd> sparse;
   for (size_t every = 40; every >= 2; every /= 2) {
@@ -183,7 +183,7 @@ TEST(PathShortening, TheSameSeedGivesTheSamePath) {
 TEST(PathShortening, TheDefaultsEndByAttemptsAndTheTimeLimitSaysWhenItBinds) {
   const test::PlanningScene s = test::easy_scene();
   const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
-  ASSERT_TRUE(local.reached);
+  ASSERT_TRUE(local.reached());
   const ShorteningOptions o;
   EXPECT_FALSE(std::isfinite(o.time_limit));
   const ShorteningResult a = shorten_path(s.arms, s.obstacles, local.path, o);
@@ -205,7 +205,7 @@ TEST(PathShortening, TheDefaultsEndByAttemptsAndTheTimeLimitSaysWhenItBinds) {
 TEST(PathShortening, APathAlreadyNearTheBoundEndsAtOnce) {
   const test::PlanningScene s = test::easy_scene();
   const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
-  ASSERT_TRUE(local.reached);
+  ASSERT_TRUE(local.reached());
   ShorteningOptions o = by_attempts(300);
   ShorteningOptions trace = o;
   trace.joint_weight = 0.0;
@@ -221,7 +221,7 @@ TEST(PathShortening, APathAlreadyNearTheBoundEndsAtOnce) {
 TEST(PathShortening, ItStopsOnceWithinTheFactorOfTheBound) {
   const test::PlanningScene s = test::easy_scene();
   const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
-  ASSERT_TRUE(local.reached);
+  ASSERT_TRUE(local.reached());
   const ShorteningOptions free_run = by_attempts(400);
   const ShorteningResult full = shorten_path(s.arms, s.obstacles, local.path, free_run);
   ASSERT_LT(full.end_length_after, full.end_length_before);

@@ -46,7 +46,7 @@ TEST_P(ReachingScenario, ReachesTheGoalWithPositiveClearance) {
   const Loaded l = load(GetParam());
   const PlanResult r = run(l);
   EXPECT_EQ(r.status, PlanStatus::Reached) << to_string(r.status);
-  EXPECT_TRUE(r.reached);
+  EXPECT_TRUE(r.reached());
   EXPECT_LE(r.end_error, l.options.goal_tolerance);
   EXPECT_GT(r.min_clearance, 0.0);
   EXPECT_TRUE(r.check.collision_free);
@@ -66,20 +66,20 @@ TEST(Planner, Fig6aTheArmBendsAroundTheLowerObstacle) {
   // Without obstacle avoidance the straight pull of the end-point runs the arm into the circles.
   Loaded l = load("fig6a");
   const PlanResult with = run(l);
-  ASSERT_TRUE(with.reached);
+  ASSERT_TRUE(with.reached());
   l.options.search_radius = 1e-6;  // nothing is ever near: only the goal pulls
   l.options.max_reweights = 0;
   l.options.max_halvings = 0;
   l.options.margin = 0.0;
   const PlanResult without = run(l);
-  EXPECT_FALSE(without.reached) << to_string(without.status);
+  EXPECT_FALSE(without.reached()) << to_string(without.status);
 }
 
 TEST(Planner, DeadlockSceneEndsWithDeadlockWithinItsBound) {
   const Loaded l = load("deadlock");
   const PlanResult r = run(l);
   EXPECT_EQ(r.status, PlanStatus::Deadlock) << to_string(r.status);
-  EXPECT_FALSE(r.reached);
+  EXPECT_FALSE(r.reached());
   EXPECT_LT(r.steps, l.options.max_steps);
   EXPECT_TRUE(r.check.collision_free);  // stuck, but never in collision
   EXPECT_GT(r.end_error, l.options.goal_tolerance);
@@ -96,14 +96,14 @@ TEST(Planner, StepLimitAndStartInCollisionAreStatuses) {
   const PlanResult c = plan(l.scenario.arms, on_arm, l.scenario.start, l.scenario.goal, l.options);
   EXPECT_EQ(c.status, PlanStatus::StartInCollision);
   EXPECT_EQ(c.steps, 0);
-  EXPECT_FALSE(c.reached);
+  EXPECT_FALSE(c.reached());
 }
 
 TEST(Planner, GoalInsideAnObstacleIsNeverReachedAndNeverHit) {
   Loaded l = load("fig6a");
   const Obstacles obs({Obstacle::circle(l.scenario.goal, 0.1)});
   const PlanResult r = plan(l.scenario.arms, obs, l.scenario.start, l.scenario.goal, l.options);
-  EXPECT_FALSE(r.reached);
+  EXPECT_FALSE(r.reached());
   EXPECT_TRUE(r.status == PlanStatus::Deadlock || r.status == PlanStatus::Collision ||
               r.status == PlanStatus::MarginBlocked)
       << to_string(r.status);
@@ -330,7 +330,7 @@ TEST(Planner, StoppedByTheMarginAtPositiveClearanceIsMarginBlocked) {
   o.search_radius = 0.001;
   const PlanResult r = plan(arms, disc, Eigen::VectorXd::Zero(1), Eigen::Vector2d(0.0, 1.0), o);
   EXPECT_EQ(r.status, PlanStatus::MarginBlocked) << to_string(r.status);
-  EXPECT_FALSE(r.reached);
+  EXPECT_FALSE(r.reached());
   EXPECT_EQ(r.steps, 0);
   EXPECT_GT(r.min_clearance, 0.0);
   EXPECT_EQ(r.blocking.link, 0);
@@ -388,7 +388,7 @@ TEST(Planner, NearASingularityThePlanIsQuickAndHonest) {
   const PlanResult r = plan(scene.arms, scene.obstacles, scene.start(1e-8), scene.goal, o);
   EXPECT_LT(r.time_ms, 1000 * (o.time_limit + 2.0));
   EXPECT_LT(r.check.checks, 100000);
-  if (r.reached) {
+  if (r.reached()) {
     PathCheckOptions c;
     EXPECT_TRUE(check_path(scene.arms, scene.obstacles, r.path, c).collision_free);
   }
@@ -400,7 +400,7 @@ TEST(Planner, TheTimeLimitEndsThePlanWhichIsThenNotReached) {
   o.time_limit = 1e-9;  // over before the first step
   const PlanResult r = plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o);
   EXPECT_EQ(r.status, PlanStatus::TimeLimit);
-  EXPECT_FALSE(r.reached);
+  EXPECT_FALSE(r.reached());
   EXPECT_EQ(r.path.size(), static_cast<size_t>(r.steps) + 1);
   EXPECT_LT(r.time_ms, 1000 * (o.time_limit + 2.0));
   EXPECT_EQ(to_string(PlanStatus::TimeLimit), "time_limit");
@@ -495,7 +495,7 @@ TEST(Planner, TheStallRuleEndsTheDeadlockSceneSoonerOnTheSamePath) {
   const PlannerOptions o = with_stall(l.options, 1.0);
   const PlanResult r = plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o);
   EXPECT_EQ(r.status, PlanStatus::Stalled) << to_string(r.status);
-  EXPECT_FALSE(r.reached);
+  EXPECT_FALSE(r.reached());
   // Sooner than the deadlock rule ends it (deadlock_steps after the last progress).
   EXPECT_LT(r.steps, paper.steps);
   EXPECT_GE(r.steps, o.stall_steps);
@@ -514,7 +514,7 @@ TEST(Planner, TheStallRuleAndTheGrownStepReachWhereThePapersPlannerReaches) {
   int reached = 0;
   for (const std::string& name : names) {
     const Loaded l = load(name);
-    if (!run(l).reached) continue;
+    if (!run(l).reached()) continue;
     ++reached;
     for (const double growth : {1.0, 2.0}) {
       const PlanResult r =

@@ -132,7 +132,7 @@ TEST(PlannerRandom, EveryRunEndsWithinItsBoundsAndReachedMeansTheWholePathIsFree
       for (const Eigen::VectorXd& q : r.path) ASSERT_TRUE(q.allFinite()) << to_string(r.status);
       EXPECT_TRUE(std::isfinite(r.end_error));
       EXPECT_GE(r.end_error, 0.0);
-      EXPECT_EQ(r.reached, r.status == PlanStatus::Reached);
+      EXPECT_EQ(r.reached(), r.status == PlanStatus::Reached);
       if (r.status == PlanStatus::StepLimit) {
         EXPECT_EQ(r.steps, o.max_steps);
       }
@@ -140,7 +140,7 @@ TEST(PlannerRandom, EveryRunEndsWithinItsBoundsAndReachedMeansTheWholePathIsFree
         EXPECT_EQ(r.steps, 0);
       }
       // Reached means: at the goal, and the independent whole-path check agrees.
-      if (r.reached) {
+      if (r.reached()) {
         EXPECT_LE(r.end_error, o.goal_tolerance);
         PathCheckOptions c;
         c.resolution = o.check_resolution;
@@ -192,10 +192,10 @@ TEST(PlannerRandom, NearSingularStartsEndWithinTheTimeLimitAndReachedMeansTheChe
                                       : plan(arms, obstacles, start, goal, o);
       ++seen[r.status];
       EXPECT_LT(r.time_ms, 1000 * (kLimit + 2.0)) << to_string(r.status);
-      EXPECT_EQ(r.reached, r.status == PlanStatus::Reached);
+      EXPECT_EQ(r.reached(), r.status == PlanStatus::Reached);
       for (size_t w = 0; w + 1 < r.path.size(); ++w, ++steps_checked)
         ASSERT_LE((r.path[w + 1] - r.path[w]).cwiseAbs().maxCoeff(), o.max_joint_step * (1 + 1e-12));
-      if (r.reached) {
+      if (r.reached()) {
         PathCheckOptions c;
         c.resolution = o.check_resolution;
         EXPECT_TRUE(check_path(arms, obstacles, r.path, c).collision_free);

@@ -181,7 +181,7 @@ TEST(SpatialPlanner, ReachesGoalsAroundATableAndTheCheckAgrees) {
     EXPECT_EQ(r.status, PlanStatus::Reached) << goal.transpose() << ": " << to_string(r.status);
     ASSERT_EQ(r.path.size(), static_cast<size_t>(r.steps) + 1);
     EXPECT_EQ(r.path.front(), ready());
-    if (r.reached) {
+    if (r.reached()) {
       EXPECT_LE(end_error(s, r.path.back(), goal), o.goal_tolerance);
       expect_valid_path(s, r.path, o.check_resolution);
     }
@@ -215,7 +215,7 @@ TEST(SpatialPlanner, EverySuccessPassesTheIndependentCheck) {
     const HybridResult hy = plan_hybrid(s.arms, s.world, ready(), goal, h);
     for (const PlanResult* r : {&local, &ns, &hy.plan}) {
       ++runs;
-      if (!r->reached) continue;
+      if (!r->reached()) continue;
       ++reached;
       EXPECT_LE(end_error(s, r->path.back(), goal), h.local.goal_tolerance * (1 + 1e-9));
       expect_valid_path(s, r->path, h.local.check_resolution);
@@ -230,12 +230,12 @@ TEST(SpatialPlanner, HybridGoesAroundAWallTheLocalPlannerCannot) {
   // alone is stuck in front of it; the hybrid reaches through OMPL.
   PandaScene s({Shape::plane({0, 0, 1}, 0.0), Shape::box({0.4, 0.0, 0.15}, {0.04, 0.6, 0.3})});
   const Eigen::Vector3d goal(0.6, 0.0, 0.1);
-  EXPECT_FALSE(plan(s.arms, s.world, ready(), goal).reached);
+  EXPECT_FALSE(plan(s.arms, s.world, ready(), goal).reached());
   HybridOptions h;
   h.time_limit = std::numeric_limits<double>::infinity();  // seeded counts end the phases
   h.global.max_iterations = 200000;
   const HybridResult r = plan_hybrid(s.arms, s.world, ready(), goal, h);
-  ASSERT_TRUE(r.plan.reached) << to_string(r.status);
+  ASSERT_TRUE(r.plan.reached()) << to_string(r.status);
   EXPECT_EQ(r.status, HybridStatus::ReachedGlobal);
   EXPECT_TRUE(r.used_global);
   EXPECT_LE(end_error(s, r.plan.path.back(), goal), h.local.goal_tolerance);
@@ -273,8 +273,8 @@ TEST(SpatialPlanner, ThePostureLevelPullsTowardTheStartInTheNullSpaceOnly) {
   EXPECT_LT(std::abs(q1[6] - ready()[6]), std::abs(q0[6] - ready()[6]));  // the flange roll moves no point
   // A whole plan from a start whose null-space joints are off the nearest.
   const PlanResult a = plan(arms, world, ready(), goal, off), b = plan(arms, world, ready(), goal, on);
-  ASSERT_TRUE(a.reached);
-  ASSERT_TRUE(b.reached);
+  ASSERT_TRUE(a.reached());
+  ASSERT_TRUE(b.reached());
   EXPECT_LE(b.end_error, on.goal_tolerance);
   // The null-space part of q_end - start: N = I - J+ J at the end.
   auto null_offset = [&](const Eigen::VectorXd& qe) {
@@ -305,7 +305,7 @@ TEST(SpatialPlanner, GlobalPlannerAndGoalConfigurationsWorkInSpace) {
   o.time_limit = std::numeric_limits<double>::infinity();  // a count bounds the search
   o.max_iterations = 200000;
   const GlobalPlanResult r = plan_global(s.arms, s.world, ready(), g.configurations, o);
-  ASSERT_TRUE(r.solved) << to_string(r.status);
+  ASSERT_TRUE(r.solved()) << to_string(r.status);
   EXPECT_EQ(r.path.front(), ready());
   expect_valid_path(s, r.path, o.check.resolution);
 }
@@ -323,7 +323,7 @@ TEST(SpatialPlanner, TheTimeLimitEndsEveryPlanner) {
   // Two runs of 50 ms each, with room for a loaded machine (the bound is the
   // limits plus the last clearance computations, not a speed claim).
   EXPECT_LT(seconds, 1.0);
-  if (!r.plan.reached) {
+  if (!r.plan.reached()) {
     EXPECT_NE(r.status, HybridStatus::ReachedGlobal);
   }
   EXPECT_NE(l.status, PlanStatus::Reached);
@@ -429,7 +429,7 @@ TEST(SpatialPlanner, APairBelowTheMarginAtTheStartDoesNotStopTheRestOfTheArm) {
   // The pair never came closer than it started (but for rounding).
   for (const Eigen::VectorXd& q : r.path) EXPECT_GE(pair_distance(s.arms, thick, q, 3, 6), start_gap - 1e-9);
   EXPECT_GT(r.min_clearance, 0.0);
-  if (r.reached) {
+  if (r.reached()) {
     EXPECT_LE(r.end_error, o.goal_tolerance);
   }
 }

@@ -49,7 +49,7 @@ struct PlanRun {
   std::optional<HybridResult> hybrid;      ///< when the planner was "hybrid" or "global"
   std::string summary;                     ///< the stderr line after "varm plan: <name>: "
   std::vector<std::string> warnings;       ///< the spatial scene's (Scenario::warnings are the scenario's)
-  bool reached() const { return result.reached; }
+  bool reached() const { return result.reached(); }
   /// The world planned in: views of `obstacles` or `scene`, valid while this run lives unmoved.
   World world() const;
 };

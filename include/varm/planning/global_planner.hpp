@@ -74,7 +74,8 @@ std::string to_string(GlobalStatus s);
 
 struct GlobalPlanResult {
   GlobalStatus status = GlobalStatus::Timeout;
-  bool solved = false;
+  bool solved() const { return status == GlobalStatus::Solved; }  ///< status == Solved
+  explicit operator bool() const { return solved(); }
   std::vector<Eigen::VectorXd> path;  ///< from the start to a goal configuration
   int goal_index = -1;                ///< which goal configuration the path ends at
   double planning_ms = 0;             ///< the OMPL planner's time

@@ -113,6 +113,10 @@ struct PhaseInfo {
 
 struct HybridResult {
   HybridStatus status = HybridStatus::GlobalFailed;
+  /// ReachedLocal or ReachedGlobal (then plan.status is Reached).
+  explicit operator bool() const {
+    return status == HybridStatus::ReachedLocal || status == HybridStatus::ReachedGlobal;
+  }
   /// The whole path and its summary, as the local planner reports it
   /// (path, reached, steps = waypoints - 1, end_error, min_clearance,
   /// time_ms of everything, check of the whole path). plan.status is Reached

@@ -225,7 +225,9 @@ std::string to_string(PlanStatus s);
 
 struct PlanResult {
   PlanStatus status = PlanStatus::StepLimit;
-  bool reached = false;          ///< goal reached and the path check passed
+  /// The goal reached and the path check passed (status == Reached).
+  bool reached() const { return status == PlanStatus::Reached; }
+  explicit operator bool() const { return reached(); }
   int steps = 0;                 ///< planner steps taken (path has steps + 1 waypoints)
   std::vector<Eigen::VectorXd> path;  ///< joint values, from the start
   double end_error = 0.0;        ///< final distance of the end-point to the goal, m
