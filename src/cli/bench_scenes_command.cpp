@@ -1,5 +1,7 @@
 // varm bench-scenes DIR: writes seeded benchmark scenes as scenario files:
-// planar ones, or with --arm panda|ur5 3D ones for that URDF arm.
+// planar ones, or with --arm panda|ur5 3D ones for that URDF arm; with
+// --moveit DIR Panda problems as MoveIt's message files, one folder per
+// MotionBenchMaker family.
 
 #include <filesystem>
 #include <iostream>
@@ -11,6 +13,7 @@
 #include "varm/error.hpp"
 #include "varm/planning/bench_scenes.hpp"
 #include "varm/planning/bench_scenes_3d.hpp"
+#include "varm/planning/bench_scenes_moveit.hpp"
 #include "varm/io/bench_scenes_io.hpp"
 #include "varm/io/output.hpp"
 
@@ -41,6 +44,72 @@ std::string default_robot_urdf(const std::string& arm) {
   return file.string();
 }
 
+// Folders that do not exist yet, deepest first (removed again on failure).
+std::vector<std::filesystem::path> missing_folders(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> made;
+  std::error_code ec;
+  for (fs::path p = fs::absolute(dir, ec).lexically_normal(); !p.empty() && !fs::exists(p, ec); p = p.parent_path())
+    made.push_back(p);
+  return made;
+}
+
+void make_folder(const std::string& dir, const std::string& field) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!ec) return;
+  if (ec == std::errc::no_space_on_device || ec == std::errc::read_only_file_system ||
+      ec == std::errc::permission_denied)
+    throw io::OutputError(dir + ": could not be made: " + ec.message());
+  throw InputError(field, "a folder to write into", "\"" + dir + "\": " + ec.message());
+}
+
+// --moveit DIR: the MotionBenchMaker-layout suite of the Panda.
+int write_moveit_suite(const std::string& dir, const std::vector<std::string>& family_names, int count, unsigned seed,
+                       const std::string& urdf_option) {
+  namespace fs = std::filesystem;
+  std::vector<MoveitFamily> families;
+  std::string family_list;
+  for (const std::string& f : family_names) {
+    families.push_back(parse_moveit_family(f, "--families"));
+    family_list += (family_list.empty() ? "" : ",") + f;
+  }
+  if (families.empty()) families = all_moveit_families();
+  const std::string urdf = urdf_option.empty() ? default_robot_urdf("panda") : urdf_option;
+  std::error_code ec;
+  const fs::path srdf = fs::path(urdf).parent_path() / "panda.srdf";
+  const MoveitBenchRobot robot =
+      io::load_moveit_bench_robot(urdf, fs::is_regular_file(srdf, ec) ? srdf.string() : std::string(), "--urdf");
+  const std::string command = "varm bench-scenes --moveit DIR" +
+                              (family_list.empty() ? std::string() : " --families " + family_list) + " --count " +
+                              std::to_string(count) + " --seed " + std::to_string(seed);
+  io::MoveitSuiteStats stats;
+  const std::vector<io::MoveitSuiteFile> files = io::moveit_suite(robot, families, count, seed, command, &stats);
+  std::vector<fs::path> made = missing_folders(dir);
+  try {
+    make_folder(dir, "--moveit");
+    for (MoveitFamily f : families) {
+      const std::string sub = (fs::path(dir) / to_string(f)).string();
+      for (const fs::path& p : missing_folders(sub)) made.insert(made.begin(), p);
+      make_folder(sub, "--moveit");
+    }
+    io::OutputSet outputs;
+    for (const io::MoveitSuiteFile& file : files)
+      outputs.write(outputs.add("--moveit", (fs::path(dir) / file.path).string()), file.text);
+    outputs.commit();
+  } catch (...) {
+    for (const fs::path& p : made) fs::remove(p, ec);  // only when empty: made by us, deepest first
+    throw;
+  }
+  const MoveitRejections& r = stats.rejected;
+  std::cerr << "varm bench-scenes: " << stats.problems << " MoveIt problems in " << dir << " ("
+            << families.size() << " families x " << count << "); straight line collides in " << stats.nontrivial
+            << ", start at a grasp in " << stats.start_grasps << "; rejected " << r.total() << " candidates (scene "
+            << r.scene << ", goal IK " << r.goal_ik << ", goal clearance " << r.goal_clear << ", start IK "
+            << r.start_ik << ", start clearance " << r.start_clear << ", trivial " << r.trivial << ")\n";
+  return 0;
+}
+
 }  // namespace
 
 Command add_bench_scenes_command(CLI::App& app) {
@@ -50,13 +119,14 @@ Command add_bench_scenes_command(CLI::App& app) {
     unsigned seed = 1;
     std::vector<std::string> families = {"random", "wall", "passage", "channel"};
     std::string arm, urdf;
+    std::string moveit;
+    int count = 10;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("bench-scenes", "Writes seeded benchmark scenes (scenario files) into a folder");
   cmd->add_option("DIR", args->dir,
                   "Folder to write <family>-<NN>.yaml (with --arm: <arm>-<family>-<NN>.yaml) into (created if "
-                  "missing)")
-      ->required();
+                  "missing)");
   cmd->add_option("--per-family", args->per_family, "Scenes per family")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
@@ -70,7 +140,27 @@ Command add_bench_scenes_command(CLI::App& app) {
   cmd->add_option("--arm", args->arm, "3D scenes for this arm of robots/: panda or ur5");
   cmd->add_option("--urdf", args->urdf, "The arm's URDF file (default robots/<arm>.urdf of the current folder, else of varm's own "
                   "repository or installation)");
-  return {cmd, [args, families_option] {
+  cmd->add_option("--moveit", args->moveit,
+                  "Panda problems as MoveIt files instead: DIR/<family>/sceneNNNN.yaml (moveit_msgs/PlanningScene) "
+                  "and requestNNNN.yaml (moveit_msgs/MotionPlanRequest), families table_pick, table_under_pick, box, "
+                  "bookshelf_small, bookshelf_tall, bookshelf_thin, cage");
+  CLI::Option* count_option =
+      cmd->add_option("--count", args->count, "With --moveit: problems per family")
+          ->check(CLI::Range(1, 1000))
+          ->capture_default_str();
+  CLI::Option* per_family_option = cmd->get_option("--per-family");
+  return {cmd, [args, families_option, count_option, per_family_option] {
+            if (!args->moveit.empty()) {
+              if (!args->dir.empty()) throw InputError("DIR", "no DIR with --moveit DIR", "\"" + args->dir + "\"");
+              if (!args->arm.empty()) throw InputError("--arm", "no --arm with --moveit (the Panda)", args->arm);
+              if (per_family_option->count() > 0)
+                throw InputError("--per-family", "--count with --moveit", "--per-family");
+              std::vector<std::string> families;
+              if (families_option->count() > 0) families = args->families;
+              return write_moveit_suite(args->moveit, families, args->count, args->seed, args->urdf);
+            }
+            if (count_option->count() > 0) throw InputError("--count", "--moveit with it", "no --moveit");
+            if (args->dir.empty()) throw InputError("DIR", "a folder to write into (or --moveit DIR)", "nothing");
             const bool spatial = !args->arm.empty();
             if (!spatial && !args->urdf.empty()) throw InputError("--urdf", "--arm with it", "no --arm");
             std::vector<SceneFamily> families;

@@ -12,6 +12,7 @@ Command add_srdf_command(CLI::App& app) {
   struct Args {
     std::string arm;
     std::string out;
+    std::string group;
     SelfPairSampling sampling;
   };
   auto args = std::make_shared<Args>();
@@ -24,6 +25,9 @@ Command add_srdf_command(CLI::App& app) {
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
   cmd->add_option("--seed", args->sampling.seed, "Seed of the random configurations")->capture_default_str();
+  cmd->add_option("--group", args->group,
+                  "Name of the group (the chain base_link -> tip_link); default <robot>_arm after the URDF's <robot "
+                  "name>, e.g. panda_arm");
   cmd->add_option("-o,--output", args->out, "Write the SRDF here (- or absent: standard output)");
   cmd->footer("Deterministic for a seed. Exit codes: 0 written, 2 invalid input or usage, 3 the output could not be "
               "written.");
@@ -32,8 +36,9 @@ Command add_srdf_command(CLI::App& app) {
             const size_t out = outputs.add("--output", args->out.empty() ? std::string("-") : args->out);
             const std::string command = "varm srdf " + args->arm + " --samples " +
                                         std::to_string(args->sampling.samples) + " --seed " +
-                                        std::to_string(args->sampling.seed);
-            const io::SrdfRun run = io::generate_srdf(io::load_document(args->arm), args->arm, args->sampling, command);
+                                        std::to_string(args->sampling.seed) +
+                                        (args->group.empty() ? std::string() : " --group " + args->group);
+            const io::SrdfRun run = io::generate_srdf(io::load_document(args->arm), args->arm, args->sampling, command, args->group);
             outputs.write(out, run.text);
             outputs.commit();
             int count[4] = {0, 0, 0, 0};

@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
 #include <yaml-cpp/yaml.h>
 
 #include "varm/error.hpp"
+#include "varm/io/moveit_writer.hpp"
+#include "varm/io/scenario.hpp"
+#include "varm/io/spatial_scene.hpp"
 #include "varm/io/urdf.hpp"
 
 namespace varm::io {
@@ -240,6 +244,82 @@ std::string bench_scene_3d_yaml(const BenchScene3d& s, const BenchArmSpec& spec,
   e << YAML::EndSeq;
   e << YAML::EndMap;
   return head.str() + e.c_str() + "\n";
+}
+
+MoveitBenchRobot load_moveit_bench_robot(const std::string& urdf_path, const std::string& srdf_path,
+                                         const std::string& field) {
+  const double finger = 0.035;
+  const std::vector<double> ready = {0, -0.785, 0, -2.356, 0, 1.571, 0.785};
+  YAML::Emitter e;
+  e << YAML::BeginMap << YAML::Key << "arm" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "urdf" << YAML::Value << urdf_path;
+  if (!srdf_path.empty()) e << YAML::Key << "srdf" << YAML::Value << srdf_path;
+  e << YAML::Key << "base_link" << YAML::Value << "panda_link0";
+  e << YAML::Key << "tip_link" << YAML::Value << "panda_hand_tcp";
+  e << YAML::Key << "joint_values" << YAML::Value << YAML::BeginMap << YAML::Key << "panda_finger_joint1"
+    << YAML::Value << finger << YAML::EndMap;
+  e << YAML::EndMap;
+  e << YAML::Key << "start" << YAML::Value << YAML::Flow << ready;
+  e << YAML::Key << "goal" << YAML::Value << YAML::Flow << std::vector<double>{0.3, 0.0, 0.5};
+  e << YAML::EndMap;
+  const Scenario s = [&] {
+    try {
+      return read_scenario(parse_document(e.c_str(), "bench-scenes --moveit"), "");
+    } catch (const InputError& error) {
+      throw InputError(field, "the Panda's URDF (and SRDF)", error.what());
+    }
+  }();
+  const SpatialScene scene = read_spatial_scene(s);
+  const Chain& chain = s.arms.chain();
+  MoveitBenchRobot robot{s.arms, VirtualArms(chain, {}, Task::spatial_full()), scene.model,
+                         s.arm_info.urdf->joint_names, {"panda_finger_joint1", "panda_finger_joint2"}, finger,
+                         Eigen::Map<const Eigen::VectorXd>(ready.data(), static_cast<Eigen::Index>(ready.size()))};
+  return robot;
+}
+
+std::vector<MoveitSuiteFile> moveit_suite(const MoveitBenchRobot& robot, const std::vector<MoveitFamily>& families,
+                                          int count, unsigned seed, const std::string& command,
+                                          MoveitSuiteStats* stats) {
+  std::vector<MoveitSuiteFile> files;
+  MoveitSuiteStats st;
+  for (MoveitFamily f : families)
+    for (int i = 1; i <= count; ++i) {
+      const MoveitBenchProblem p = generate_moveit_problem(robot, f, i, seed);
+      char num[16];
+      std::snprintf(num, sizeof num, "%04d", i);
+      const std::string family = to_string(f);
+      const Eigen::Quaterniond q(p.goal_pose.linear());
+      const Eigen::Vector3d t = p.goal_pose.translation();
+      std::ostringstream c;
+      c << "A MotionBenchMaker-layout problem for robots/panda.urdf: " << family << " " << num
+        << ", written by\n  " << command << "\n"
+        << "Start and goal keep " << 100 * MoveitBenchOptions{}.margin
+        << " cm from the scene and from the robot itself (its URDF collision geometry,\nthe fingers at "
+        << robot.finger_value << " m); the start is "
+        << (p.start_is_grasp ? "a grasp pose in another cell" : "the ready pose perturbed")
+        << "; the straight joint-space line between them "
+        << (p.straight_line_collides ? "collides" : "is free") << ".\n";
+      std::ostringstream goal;
+      goal.precision(6);
+      goal << std::fixed << "The goal's tool frame (panda_hand_tcp in panda_link0): position [" << t.x() << ", "
+           << t.y() << ", " << t.z() << "], orientation {x, y, z, w} [" << q.x() << ", " << q.y() << ", " << q.z()
+           << ", " << q.w() << "]";
+      files.push_back({family + "/scene" + num + ".yaml",
+                       planning_scene_yaml(planning_scene_of(p, robot, family + "_" + num), c.str())});
+      files.push_back({family + "/request" + num + ".yaml",
+                       motion_plan_request_yaml(motion_plan_request_of(p, robot, "panda_arm"), c.str() + goal.str())});
+      ++st.problems;
+      st.nontrivial += p.straight_line_collides ? 1 : 0;
+      st.start_grasps += p.start_is_grasp ? 1 : 0;
+      st.rejected.scene += p.rejected.scene;
+      st.rejected.goal_ik += p.rejected.goal_ik;
+      st.rejected.goal_clear += p.rejected.goal_clear;
+      st.rejected.start_ik += p.rejected.start_ik;
+      st.rejected.start_clear += p.rejected.start_clear;
+      st.rejected.trivial += p.rejected.trivial;
+    }
+  if (stats) *stats = st;
+  return files;
 }
 
 }  // namespace varm::io

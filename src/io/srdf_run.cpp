@@ -9,7 +9,7 @@
 namespace varm::io {
 
 SrdfRun generate_srdf(const Field& root, const std::string& source, const SelfPairSampling& options,
-                      const std::string& command) {
+                      const std::string& command, const std::string& group) {
   if (!root.is_map()) root.fail("a mapping with an 'arm:' block", root.describe());
   root.allow_only({"name", "description", "angles", "arm", "points", "task", "start", "goal", "obstacles",
                    "planner", "simulation"});
@@ -38,7 +38,7 @@ SrdfRun generate_srdf(const Field& root, const std::string& source, const SelfPa
       std::to_string(options.always_round) +
       " random configurations; Never, in collision in none of them.\n"
       "     Regenerate it after any change of the URDF's collision geometry.";
-  run.text = write_srdf(*info.urdf, run.pairs, "arm", comment);
+  run.text = write_srdf(*info.urdf, run.pairs, group.empty() ? info.urdf->robot + "_arm" : group, comment);
   return run;
 }
 

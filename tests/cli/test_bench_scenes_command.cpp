@@ -1,6 +1,8 @@
 // varm bench-scenes: scene files for every family, readable by varm plan; bad
 // families exit 2. With --arm: 3D scenes; the committed scenarios/bench3d are
 // what the command writes today, and every one loads as a spatial scenario.
+// With --moveit: MoveIt's message files in one folder per family, problem i
+// the same whatever else is asked for; bad options exit 2 and write nothing.
 
 #include <algorithm>
 #include <filesystem>
@@ -121,6 +123,69 @@ TEST(BenchScenesCommand, ThreeDimensionalOptionsAreChecked) {
   ASSERT_EQ(one.exit_code, 0) << one.err;
   const io::Scenario s = io::load_scenario(dir + "/a/b/ur5-box-00.yaml");
   EXPECT_NO_THROW(io::check_spatial_start(s, io::read_spatial_scene(s)));
+}
+
+// The text without its '#' comment lines (the command line that wrote it).
+std::string without_comments(const std::string& text) {
+  std::string out;
+  size_t at = 0;
+  while (at < text.size()) {
+    size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    if (text[at] != '#') out += text.substr(at, end - at) + "\n";
+    at = end + 1;
+  }
+  return out;
+}
+
+TEST(BenchScenesCommand, MoveitWritesTheFamiliesFolders) {
+#ifdef VARM_SANITIZE
+  GTEST_SKIP() << "byte-equality of the generated problems holds for the Release build only";
+#endif
+  const std::string dir = test::temp_dir() + "/mbm";
+  const test::CliRun r =
+      test::run_varm({"bench-scenes", "--moveit", dir, "--families", "box,cage", "--count", "1", "--seed", "1"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("2 MoveIt problems"), std::string::npos) << r.err;
+  const std::string committed = std::string(VARM_SOURCE_DIR) + "/scenarios/moveit/";
+  for (const char* family : {"box", "cage"})
+    for (const char* file : {"/scene0001.yaml", "/request0001.yaml"}) {
+      const std::string path = dir + "/" + family + file;
+      ASSERT_TRUE(test::file_exists(path)) << path;
+      const std::string text = test::read_text(path);
+      EXPECT_NE(text.find("varm bench-scenes --moveit DIR --families box,cage --count 1 --seed 1"), std::string::npos);
+      // Problem 1 of a family is the same problem in the committed suite.
+      EXPECT_EQ(without_comments(text), without_comments(test::read_text(committed + family + file))) << path;
+    }
+  EXPECT_FALSE(test::file_exists(dir + "/box/scene0002.yaml"));
+  EXPECT_FALSE(test::file_exists(dir + "/table_pick"));
+}
+
+TEST(BenchScenesCommand, MoveitOptionsAreChecked) {
+  const std::string dir = test::temp_dir();
+  const test::CliRun family = test::run_varm({"bench-scenes", "--moveit", dir + "/a", "--families", "tabletop"});
+  EXPECT_EQ(family.exit_code, 2);
+  EXPECT_NE(family.err.find("--families"), std::string::npos) << family.err;
+  EXPECT_NE(family.err.find("table_pick"), std::string::npos) << family.err;
+  EXPECT_FALSE(test::file_exists(dir + "/a"));
+  const test::CliRun count = test::run_varm({"bench-scenes", dir + "/b", "--count", "3"});
+  EXPECT_EQ(count.exit_code, 2);
+  EXPECT_NE(count.err.find("--count"), std::string::npos) << count.err;
+  const test::CliRun arm = test::run_varm({"bench-scenes", "--moveit", dir + "/c", "--arm", "ur5"});
+  EXPECT_EQ(arm.exit_code, 2);
+  EXPECT_NE(arm.err.find("--arm"), std::string::npos) << arm.err;
+  const test::CliRun both = test::run_varm({"bench-scenes", dir + "/d", "--moveit", dir + "/e"});
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("DIR"), std::string::npos) << both.err;
+  const test::CliRun per = test::run_varm({"bench-scenes", "--moveit", dir + "/f", "--per-family", "2"});
+  EXPECT_EQ(per.exit_code, 2);
+  EXPECT_NE(per.err.find("--per-family"), std::string::npos) << per.err;
+  const test::CliRun urdf = test::run_varm({"bench-scenes", "--moveit", dir + "/g", "--urdf", dir + "/no.urdf"});
+  EXPECT_EQ(urdf.exit_code, 2);
+  EXPECT_NE(urdf.err.find("--urdf"), std::string::npos) << urdf.err;
+  const test::CliRun none = test::run_varm({"bench-scenes"});
+  EXPECT_EQ(none.exit_code, 2);
+  for (const char* d : {"/b", "/c", "/d", "/e", "/f", "/g"}) EXPECT_FALSE(test::file_exists(dir + d)) << d;
 }
 
 }  // namespace

@@ -28,7 +28,8 @@ TEST(SrdfCommand, WritesAnSrdfThatAScenarioReads) {
   const std::string text = test::read_text(dir + "/panda.srdf");
   EXPECT_EQ(text.rfind("<?xml", 0), 0u);
   EXPECT_NE(text.find("<robot name=\"panda\">"), std::string::npos);
-  EXPECT_NE(text.find("<group name=\"arm\">"), std::string::npos);
+  // The group as MoveIt's Panda configuration names it: <robot>_arm.
+  EXPECT_NE(text.find("<group name=\"panda_arm\">"), std::string::npos) << text;
   EXPECT_NE(text.find("<chain base_link=\"panda_link0\" tip_link=\"panda_hand_tcp\" />"), std::string::npos) << text;
   EXPECT_NE(text.find("link1=\"panda_link0\" link2=\"panda_link1\" reason=\"Adjacent\""), std::string::npos);
   EXPECT_NE(text.find("reason=\"Never\""), std::string::npos);
@@ -43,6 +44,19 @@ TEST(SrdfCommand, WritesAnSrdfThatAScenarioReads) {
   const test::CliRun plan = run_varm({"plan", dir + "/s.yaml", "--planner", "local", "--json", dir + "/p.json"});
   EXPECT_NE(plan.exit_code, 2) << plan.err;
   EXPECT_EQ(plan.err.find("meeting link"), std::string::npos) << plan.err;
+}
+
+// --group names the group; the command line in the comment says so.
+TEST(SrdfCommand, GroupNamesTheChain) {
+  const test::CliRun r =
+      run_varm({"srdf", kRobotsDir + "ur5.yaml", "--samples", "200", "--seed", "2", "--group", "manipulator"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("<group name=\"manipulator\">"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("<chain base_link=\"base_link\" tip_link=\"tool0\" />"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--group manipulator"), std::string::npos) << r.out;
+  const test::CliRun d = run_varm({"srdf", kRobotsDir + "ur5.yaml", "--samples", "200", "--seed", "2"});
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  EXPECT_NE(d.out.find("<group name=\"ur5_arm\">"), std::string::npos) << d.out;
 }
 
 TEST(SrdfCommand, BadInputExitsTwoAndWritesNothing) {

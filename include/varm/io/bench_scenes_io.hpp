@@ -13,6 +13,7 @@
 #include "varm/model/virtual_arms.hpp"
 #include "varm/planning/bench_scenes.hpp"
 #include "varm/planning/bench_scenes_3d.hpp"
+#include "varm/planning/bench_scenes_moveit.hpp"
 
 namespace varm::io {
 
@@ -55,5 +56,36 @@ BenchArm load_bench_arm(const BenchArmSpec& spec, const std::string& urdf_path, 
 /// header comment.
 std::string bench_scene_3d_yaml(const BenchScene3d& scene, const BenchArmSpec& spec, const VirtualArms& arms,
                                 const std::string& urdf, unsigned seed, const std::string& command);
+
+/// The Panda of `varm bench-scenes --moveit`: a scenario document made in
+/// memory, `arm: {urdf, srdf, base_link: panda_link0, tip_link: panda_hand_tcp,
+/// joint_values: {panda_finger_joint1: 0.035}}`, read by read_scenario and
+/// read_spatial_scene (the URDF's collision geometry with the fingers, the
+/// SRDF's pairs ignored); `srdf_path` may be empty. Throws InputError naming
+/// `field` for a missing or unreadable file.
+MoveitBenchRobot load_moveit_bench_robot(const std::string& urdf_path, const std::string& srdf_path,
+                                         const std::string& field = "--urdf");
+
+/// One file of a MotionBenchMaker-layout suite: `path` relative to the
+/// suite's folder ("table_pick/scene0001.yaml"), its text.
+struct MoveitSuiteFile {
+  std::string path;
+  std::string text;
+};
+/// What a suite's problems took (io/moveit_writer.hpp writes them).
+struct MoveitSuiteStats {
+  int problems = 0;
+  int nontrivial = 0;      ///< problems whose straight joint-space line collides
+  int start_grasps = 0;    ///< starts at a grasp pose in another cell
+  MoveitRejections rejected;  ///< summed over the problems
+};
+/// `count` problems (numbered from 1) of each family, seeded: for each, its
+/// family's folder gets sceneNNNN.yaml (moveit_msgs/PlanningScene) and
+/// requestNNNN.yaml (moveit_msgs/MotionPlanRequest, group panda_arm, joint goal).
+/// `command` goes into each file's header comment. Throws std::logic_error
+/// when a problem cannot be made (generate_moveit_problem).
+std::vector<MoveitSuiteFile> moveit_suite(const MoveitBenchRobot& robot, const std::vector<MoveitFamily>& families,
+                                          int count, unsigned seed, const std::string& command,
+                                          MoveitSuiteStats* stats = nullptr);
 
 }  // namespace varm::io

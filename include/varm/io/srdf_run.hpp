@@ -19,8 +19,11 @@ struct SrdfRun {
 /// Reads `arm:` (a URDF arm; other keys of a scenario are allowed and not
 /// read; `arm.srdf` and `arm.ignore_self_pairs` play no part) from `root`
 /// and samples with `options`. `command` is recorded in the SRDF's comment.
-/// InputError for a planar arm or bad options.
+/// The group (a chain from base_link to tip_link) is named `group`, or, when
+/// empty, "<robot>_arm" after the URDF's <robot name> ("panda_arm", as
+/// MoveIt's Panda configuration names it). InputError for a planar arm or bad
+/// options.
 SrdfRun generate_srdf(const Field& root, const std::string& source, const SelfPairSampling& options,
-                      const std::string& command);
+                      const std::string& command, const std::string& group = "");
 
 }  // namespace varm::io
