@@ -83,8 +83,8 @@ int write_moveit_suite(const std::string& dir, const std::vector<std::string>& f
   const std::string command = "varm bench-scenes --moveit DIR" +
                               (family_list.empty() ? std::string() : " --families " + family_list) + " --count " +
                               std::to_string(count) + " --seed " + std::to_string(seed);
-  io::MoveitSuiteStats stats;
-  const std::vector<io::MoveitSuiteFile> files = io::moveit_suite(robot, families, count, seed, command, &stats);
+  std::vector<io::MoveitSuiteStats> per_family;
+  const std::vector<io::MoveitSuiteFile> files = io::moveit_suite(robot, families, count, seed, command, &per_family);
   std::vector<fs::path> made = missing_folders(dir);
   try {
     make_folder(dir, "--moveit");
@@ -101,12 +101,30 @@ int write_moveit_suite(const std::string& dir, const std::vector<std::string>& f
     for (const fs::path& p : made) fs::remove(p, ec);  // only when empty: made by us, deepest first
     throw;
   }
-  const MoveitRejections& r = stats.rejected;
-  std::cerr << "varm bench-scenes: " << stats.problems << " MoveIt problems in " << dir << " ("
-            << families.size() << " families x " << count << "); straight line collides in " << stats.nontrivial
-            << ", start at a grasp in " << stats.start_grasps << "; rejected " << r.total() << " candidates (scene "
-            << r.scene << ", goal IK " << r.goal_ik << ", goal clearance " << r.goal_clear << ", start IK "
-            << r.start_ik << ", start clearance " << r.start_clear << ", trivial " << r.trivial << ")\n";
+  // Per family and in all: problems, straight lines in collision, starts at a grasp, rejected candidates.
+  auto line = [](const std::string& what, const io::MoveitSuiteStats& s) {
+    const MoveitRejections& r = s.rejected;
+    std::cerr << "  " << what << ": " << s.problems << " problems, straight line collides in " << s.nontrivial
+              << ", start at a grasp in " << s.start_grasps << "; rejected " << r.total() << " candidates (scene "
+              << r.scene << ", goal IK " << r.goal_ik << ", goal clearance " << r.goal_clear << ", start IK "
+              << r.start_ik << ", start clearance " << r.start_clear << ", trivial " << r.trivial << ")\n";
+  };
+  io::MoveitSuiteStats total;
+  for (const io::MoveitSuiteStats& s : per_family) {
+    total.problems += s.problems;
+    total.nontrivial += s.nontrivial;
+    total.start_grasps += s.start_grasps;
+    total.rejected.scene += s.rejected.scene;
+    total.rejected.goal_ik += s.rejected.goal_ik;
+    total.rejected.goal_clear += s.rejected.goal_clear;
+    total.rejected.start_ik += s.rejected.start_ik;
+    total.rejected.start_clear += s.rejected.start_clear;
+    total.rejected.trivial += s.rejected.trivial;
+  }
+  std::cerr << "varm bench-scenes: " << total.problems << " MoveIt problems in " << dir << " (" << families.size()
+            << " families x " << count << ")\n";
+  for (const io::MoveitSuiteStats& s : per_family) line(to_string(s.family), s);
+  line("all", total);
   return 0;
 }
 

@@ -279,10 +279,12 @@ MoveitBenchRobot load_moveit_bench_robot(const std::string& urdf_path, const std
 
 std::vector<MoveitSuiteFile> moveit_suite(const MoveitBenchRobot& robot, const std::vector<MoveitFamily>& families,
                                           int count, unsigned seed, const std::string& command,
-                                          MoveitSuiteStats* stats) {
+                                          std::vector<MoveitSuiteStats>* stats) {
   std::vector<MoveitSuiteFile> files;
-  MoveitSuiteStats st;
-  for (MoveitFamily f : families)
+  std::vector<MoveitSuiteStats> all;
+  for (MoveitFamily f : families) {
+    MoveitSuiteStats st;
+    st.family = f;
     for (int i = 1; i <= count; ++i) {
       const MoveitBenchProblem p = generate_moveit_problem(robot, f, i, seed);
       char num[16];
@@ -318,7 +320,9 @@ std::vector<MoveitSuiteFile> moveit_suite(const MoveitBenchRobot& robot, const s
       st.rejected.start_clear += p.rejected.start_clear;
       st.rejected.trivial += p.rejected.trivial;
     }
-  if (stats) *stats = st;
+    all.push_back(st);
+  }
+  if (stats) *stats = all;
   return files;
 }
 

@@ -291,8 +291,8 @@ TEST(BenchScenesIo, CommittedMoveitProblemsAreClearForTheWholeRobot) {
     const double dg = check.distance(qg, &link);
     EXPECT_GT(dg, 0.0) << "goal: " << link;
     worst = std::min({worst, ds, dg});
-    // Not trivial, mostly: the straight line meets the scene (by this check, 2 mrad steps; obstacles only).
-    if (check.path_distance({qs, qg}, 2e-3) <= 0) ++nontrivial;
+    // Not trivial, mostly: the straight line meets the scene (by this check, obstacles only, in 0.02 rad steps).
+    if (check.path_distance({qs, qg}, 0.02) <= 0) ++nontrivial;
     ++problems;
   }
   EXPECT_EQ(problems, 70);

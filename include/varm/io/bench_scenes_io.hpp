@@ -74,6 +74,7 @@ struct MoveitSuiteFile {
 };
 /// What a suite's problems took (io/moveit_writer.hpp writes them).
 struct MoveitSuiteStats {
+  MoveitFamily family = MoveitFamily::TablePick;
   int problems = 0;
   int nontrivial = 0;      ///< problems whose straight joint-space line collides
   int start_grasps = 0;    ///< starts at a grasp pose in another cell
@@ -82,10 +83,11 @@ struct MoveitSuiteStats {
 /// `count` problems (numbered from 1) of each family, seeded: for each, its
 /// family's folder gets sceneNNNN.yaml (moveit_msgs/PlanningScene) and
 /// requestNNNN.yaml (moveit_msgs/MotionPlanRequest, group panda_arm, joint goal).
-/// `command` goes into each file's header comment. Throws std::logic_error
-/// when a problem cannot be made (generate_moveit_problem).
+/// `command` goes into each file's header comment; `stats` (when given) gets
+/// one entry per family. Throws std::logic_error when a problem cannot be
+/// made (generate_moveit_problem).
 std::vector<MoveitSuiteFile> moveit_suite(const MoveitBenchRobot& robot, const std::vector<MoveitFamily>& families,
                                           int count, unsigned seed, const std::string& command,
-                                          MoveitSuiteStats* stats = nullptr);
+                                          std::vector<MoveitSuiteStats>* stats = nullptr);
 
 }  // namespace varm::io

@@ -1,0 +1,75 @@
+# A MotionBenchMaker-layout problem for robots/panda.urdf: bookshelf_small 0009, written by
+#   varm bench-scenes --moveit DIR --count 10 --seed 1
+# Start and goal keep 1 cm from the scene and from the robot itself (its URDF collision geometry,
+# the fingers at 0.035 m); the start is a grasp pose in another cell; the straight joint-space line between them collides.
+name: bookshelf_small_0009
+robot_model_name: panda
+fixed_frame_transforms:
+  - header: {frame_id: panda_link0}
+    child_frame_id: panda_link0
+    transform:
+      translation: {x: 0, y: 0, z: 0}
+      rotation: {x: 0, y: 0, z: 0, w: 1}
+robot_state:
+  joint_state:
+    header: {frame_id: panda_link0}
+    name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1, panda_finger_joint2]
+    position: [-0.341424, -0.075917, 0.018073, -1.378838, -1.00244, 2.701214, -1.405859, 0.035, 0.035]
+  attached_collision_objects: []
+  is_diff: false
+world:
+  collision_objects:
+    - header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0, y: 0, z: -0.011}
+        orientation: {x: 0, y: 0, z: 0, w: 1}
+      id: floor
+      primitives:
+        - {type: 1, dimensions: [2.4, 2.4, 0.02]}
+      primitive_poses:
+        - position: {x: 0, y: 0, z: 0}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+      meshes: []
+      mesh_poses: []
+      operation: 0
+    - header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.353363, y: -0.249679, z: 0}
+        orientation: {x: 0, y: 0, z: -0.347707, w: 0.937603}
+      id: bookshelf
+      primitives:
+        - {type: 1, dimensions: [0.299956, 0.02, 1.015475]}
+        - {type: 1, dimensions: [0.299956, 0.02, 1.015475]}
+        - {type: 1, dimensions: [0.02, 0.819042, 1.015475]}
+        - {type: 1, dimensions: [0.299956, 0.779042, 0.02]}
+        - {type: 1, dimensions: [0.299956, 0.779042, 0.02]}
+        - {type: 1, dimensions: [0.299956, 0.779042, 0.02]}
+        - {type: 1, dimensions: [0.299956, 0.779042, 0.02]}
+        - {type: 1, dimensions: [0.299956, 0.779042, 0.137644]}
+      primitive_poses:
+        - position: {x: 0.149978, y: -0.399521, z: 0.507737}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.149978, y: 0.399521, z: 0.507737}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.309956, y: 0, z: 0.507737}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.149978, y: 0, z: 0.147644}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.149978, y: 0, z: 0.453187}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.149978, y: 0, z: 0.734438}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.149978, y: 0, z: 1.005475}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.149978, y: 0, z: 0.068822}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+      meshes: []
+      mesh_poses: []
+      operation: 0
+allowed_collision_matrix:
+  entry_names: [panda_hand, panda_leftfinger, panda_rightfinger]
+  entry_values:
+    - {enabled: [false, true, true]}
+    - {enabled: [true, false, true]}
+    - {enabled: [true, true, false]}
+is_diff: false

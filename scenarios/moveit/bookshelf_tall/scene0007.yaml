@@ -1,0 +1,75 @@
+# A MotionBenchMaker-layout problem for robots/panda.urdf: bookshelf_tall 0007, written by
+#   varm bench-scenes --moveit DIR --count 10 --seed 1
+# Start and goal keep 1 cm from the scene and from the robot itself (its URDF collision geometry,
+# the fingers at 0.035 m); the start is a grasp pose in another cell; the straight joint-space line between them collides.
+name: bookshelf_tall_0007
+robot_model_name: panda
+fixed_frame_transforms:
+  - header: {frame_id: panda_link0}
+    child_frame_id: panda_link0
+    transform:
+      translation: {x: 0, y: 0, z: 0}
+      rotation: {x: 0, y: 0, z: 0, w: 1}
+robot_state:
+  joint_state:
+    header: {frame_id: panda_link0}
+    name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1, panda_finger_joint2]
+    position: [-0.497183, -0.189967, -0.135577, -2.349191, 2.747295, 2.487779, 1.085544, 0.035, 0.035]
+  attached_collision_objects: []
+  is_diff: false
+world:
+  collision_objects:
+    - header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0, y: 0, z: -0.011}
+        orientation: {x: 0, y: 0, z: 0, w: 1}
+      id: floor
+      primitives:
+        - {type: 1, dimensions: [2.4, 2.4, 0.02]}
+      primitive_poses:
+        - position: {x: 0, y: 0, z: 0}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+      meshes: []
+      mesh_poses: []
+      operation: 0
+    - header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.511892, y: -0.196503, z: 0}
+        orientation: {x: 0, y: 0, z: -0.295708, w: 0.955278}
+      id: bookshelf
+      primitives:
+        - {type: 1, dimensions: [0.356066, 0.025, 1.161253]}
+        - {type: 1, dimensions: [0.356066, 0.025, 1.161253]}
+        - {type: 1, dimensions: [0.025, 0.670963, 1.161253]}
+        - {type: 1, dimensions: [0.356066, 0.620963, 0.025]}
+        - {type: 1, dimensions: [0.356066, 0.620963, 0.025]}
+        - {type: 1, dimensions: [0.356066, 0.620963, 0.025]}
+        - {type: 1, dimensions: [0.356066, 0.620963, 0.025]}
+        - {type: 1, dimensions: [0.356066, 0.620963, 0.025]}
+      primitive_poses:
+        - position: {x: 0.178033, y: -0.322981, z: 0.580626}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.178033, y: 0.322981, z: 0.580626}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.368566, y: 0, z: 0.580626}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.178033, y: 0, z: 0.021308}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.178033, y: 0, z: 0.299958}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.178033, y: 0, z: 0.579524}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.178033, y: 0, z: 0.857592}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.178033, y: 0, z: 1.148753}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+      meshes: []
+      mesh_poses: []
+      operation: 0
+allowed_collision_matrix:
+  entry_names: [panda_hand, panda_leftfinger, panda_rightfinger]
+  entry_values:
+    - {enabled: [false, true, true]}
+    - {enabled: [true, false, true]}
+    - {enabled: [true, true, false]}
+is_diff: false

@@ -1,0 +1,78 @@
+# A MotionBenchMaker-layout problem for robots/panda.urdf: bookshelf_tall 0008, written by
+#   varm bench-scenes --moveit DIR --count 10 --seed 1
+# Start and goal keep 1 cm from the scene and from the robot itself (its URDF collision geometry,
+# the fingers at 0.035 m); the start is the ready pose perturbed; the straight joint-space line between them collides.
+name: bookshelf_tall_0008
+robot_model_name: panda
+fixed_frame_transforms:
+  - header: {frame_id: panda_link0}
+    child_frame_id: panda_link0
+    transform:
+      translation: {x: 0, y: 0, z: 0}
+      rotation: {x: 0, y: 0, z: 0, w: 1}
+robot_state:
+  joint_state:
+    header: {frame_id: panda_link0}
+    name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1, panda_finger_joint2]
+    position: [0.079422, -0.726836, -0.161549, -2.54588, 0.026575, 1.769046, 0.979167, 0.035, 0.035]
+  attached_collision_objects: []
+  is_diff: false
+world:
+  collision_objects:
+    - header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0, y: 0, z: -0.011}
+        orientation: {x: 0, y: 0, z: 0, w: 1}
+      id: floor
+      primitives:
+        - {type: 1, dimensions: [2.4, 2.4, 0.02]}
+      primitive_poses:
+        - position: {x: 0, y: 0, z: 0}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+      meshes: []
+      mesh_poses: []
+      operation: 0
+    - header: {frame_id: panda_link0}
+      pose:
+        position: {x: 0.490939, y: -0.153541, z: 0}
+        orientation: {x: 0, y: 0, z: -0.241107, w: 0.970498}
+      id: bookshelf
+      primitives:
+        - {type: 1, dimensions: [0.345554, 0.025, 1.195078]}
+        - {type: 1, dimensions: [0.345554, 0.025, 1.195078]}
+        - {type: 1, dimensions: [0.025, 0.844783, 1.195078]}
+        - {type: 1, dimensions: [0.345554, 0.794783, 0.025]}
+        - {type: 1, dimensions: [0.345554, 0.794783, 0.025]}
+        - {type: 1, dimensions: [0.345554, 0.794783, 0.025]}
+        - {type: 1, dimensions: [0.345554, 0.794783, 0.025]}
+        - {type: 1, dimensions: [0.345554, 0.794783, 0.025]}
+        - {type: 1, dimensions: [0.345554, 0.794783, 0.03293]}
+      primitive_poses:
+        - position: {x: 0.172777, y: -0.409891, z: 0.597539}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.172777, y: 0.409891, z: 0.597539}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.358054, y: 0, z: 0.597539}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.172777, y: 0, z: 0.04543}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.172777, y: 0, z: 0.323467}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.172777, y: 0, z: 0.607706}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.172777, y: 0, z: 0.887014}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.172777, y: 0, z: 1.182578}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0.172777, y: 0, z: 0.016465}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+      meshes: []
+      mesh_poses: []
+      operation: 0
+allowed_collision_matrix:
+  entry_names: [panda_hand, panda_leftfinger, panda_rightfinger]
+  entry_values:
+    - {enabled: [false, true, true]}
+    - {enabled: [true, false, true]}
+    - {enabled: [true, true, false]}
+is_diff: false

@@ -1,0 +1,35 @@
+# A MotionBenchMaker-layout problem for robots/panda.urdf: table_pick 0004, written by
+#   varm bench-scenes --moveit DIR --count 10 --seed 1
+# Start and goal keep 1 cm from the scene and from the robot itself (its URDF collision geometry,
+# the fingers at 0.035 m); the start is a grasp pose in another cell; the straight joint-space line between them collides.
+# The goal's tool frame (panda_hand_tcp in panda_link0): position [0.580762, -0.350583, 0.514638], orientation {x, y, z, w} [-0.609046, 0.791590, -0.043059, -0.024373]
+workspace_parameters:
+  header: {frame_id: panda_link0}
+  min_corner: {x: -1.5, y: -1.5, z: -1.5}
+  max_corner: {x: 1.5, y: 1.5, z: 1.5}
+start_state:
+  joint_state:
+    header: {frame_id: panda_link0}
+    name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1, panda_finger_joint2]
+    position: [-0.490223, 0.022988, 0.54859, -2.138122, -2.693966, 2.613569, 0.403, 0.035, 0.035]
+  is_diff: false
+goal_constraints:
+  - name: goal
+    joint_constraints:
+      - {joint_name: panda_joint1, position: -0.677243, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint2, position: 0.446142, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint3, position: 0.245752, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint4, position: -0.993999, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint5, position: -0.187598, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint6, position: 1.48633, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint7, position: 2.136437, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+    position_constraints: []
+    orientation_constraints: []
+    visibility_constraints: []
+pipeline_id: ompl
+planner_id: RRTConnectkConfigDefault
+group_name: panda_arm
+num_planning_attempts: 1
+allowed_planning_time: 10
+max_velocity_scaling_factor: 1
+max_acceleration_scaling_factor: 1
