@@ -166,5 +166,20 @@ TEST(BenchScenesMoveit, MostStraightLinesCollide) {
   EXPECT_GT(2 * collides, total);
 }
 
+// The draws are bounded: a margin no configuration can keep ends them with an error.
+TEST(BenchScenesMoveit, DrawsThatRunOutThrow) {
+  MoveitBenchOptions options;
+  options.margin = 1.0;  // m: every configuration comes nearer than that to the floor
+  options.scene_draws = 2;
+  options.goal_draws = 2;
+  try {
+    generate_moveit_problem(robot(), MoveitFamily::Box, 1, 1, options);
+    FAIL() << "no error";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("box"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("2 scenes"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace varm
