@@ -90,7 +90,7 @@ int write_moveit_suite(const std::string& dir, const std::vector<std::string>& f
     make_folder(dir, "--moveit");
     for (MoveitFamily f : families) {
       const std::string sub = (fs::path(dir) / to_string(f)).string();
-      for (const fs::path& p : missing_folders(sub)) made.insert(made.begin(), p);
+      if (!fs::exists(sub, ec)) made.insert(made.begin(), fs::absolute(sub, ec).lexically_normal());
       make_folder(sub, "--moveit");
     }
     io::OutputSet outputs;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -183,6 +184,12 @@ TEST(BenchScenesCommand, MoveitOptionsAreChecked) {
   const test::CliRun urdf = test::run_varm({"bench-scenes", "--moveit", dir + "/g", "--urdf", dir + "/no.urdf"});
   EXPECT_EQ(urdf.exit_code, 2);
   EXPECT_NE(urdf.err.find("--urdf"), std::string::npos) << urdf.err;
+  // A folder that cannot be made: exit 2, nothing left behind.
+  std::ofstream(dir + "/file") << "x";
+  const test::CliRun blocked = test::run_varm({"bench-scenes", "--moveit", dir + "/file/suite", "--count", "1",
+                                               "--families", "box"});
+  EXPECT_EQ(blocked.exit_code, 2) << blocked.err;
+  EXPECT_NE(blocked.err.find("--moveit"), std::string::npos) << blocked.err;
   const test::CliRun none = test::run_varm({"bench-scenes"});
   EXPECT_EQ(none.exit_code, 2);
   for (const char* d : {"/b", "/c", "/d", "/e", "/f", "/g"}) EXPECT_FALSE(test::file_exists(dir + d)) << d;

@@ -27,7 +27,6 @@
 // collides. Everything is rounded to 1e-6 before it is checked, so that what
 // is written is what was checked.
 
-#include <array>
 #include <string>
 #include <vector>
 
