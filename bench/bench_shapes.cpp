@@ -61,7 +61,8 @@ std::shared_ptr<fcl::CollisionGeometryd> shape_fcl_geometry(const Shape& s, fcl:
       tf.linear() = s.rotation();
       return std::make_shared<fcl::Cylinderd>(s.radius(), 2.0 * s.half_size().z());
     case ShapeKind::Plane:
-    case ShapeKind::Mesh: break;
+    case ShapeKind::Mesh:
+    case ShapeKind::Cone: break;
   }
   return nullptr;
 }

@@ -131,7 +131,8 @@ void bind_planning(py::module_& m) {
       .value("Capsule", ShapeKind::Capsule)
       .value("Cylinder", ShapeKind::Cylinder)
       .value("Plane", ShapeKind::Plane)
-      .value("Mesh", ShapeKind::Mesh);
+      .value("Mesh", ShapeKind::Mesh)
+      .value("Cone", ShapeKind::Cone);
   py::class_<Shape>(m, "Shape", "A 3D obstacle (InputError naming e.g. sphere.radius); meshes come from scenario files")
       .def_static("sphere", &Shape::sphere, py::arg("center"), py::arg("radius"))
       .def_static("box", &Shape::box, py::arg("center"), py::arg("size"),
@@ -140,6 +141,8 @@ void bind_planning(py::module_& m) {
       .def_static("capsule", &Shape::capsule, py::arg("a"), py::arg("b"), py::arg("radius"))
       .def_static("cylinder", &Shape::cylinder, py::arg("center"), py::arg("axis"), py::arg("radius"),
                   py::arg("length"))
+      .def_static("cone", &Shape::cone, py::arg("center"), py::arg("axis"), py::arg("radius"), py::arg("length"),
+                  "A solid cone: base disc of radius at center - length/2 axis, apex at center + length/2 axis")
       .def_static("plane", &Shape::plane, py::arg("normal"), py::arg("offset"),
                   "The half-space normal . x <= offset is solid (the ground: plane((0, 0, 1), 0))")
       .def_property_readonly("kind", &Shape::kind);

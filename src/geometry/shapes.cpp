@@ -178,6 +178,58 @@ ShapeProximity shp_point_cylinder(const Shape& cyl, const Vector3d& p) {
   return out;
 }
 
+// Nearest point of segment [p0, p1] to q in a plane (2D).
+Eigen::Vector2d shp_closest_2d(const Eigen::Vector2d& q, const Eigen::Vector2d& p0, const Eigen::Vector2d& p1) {
+  const Eigen::Vector2d d = p1 - p0;
+  const double l2 = d.squaredNorm();
+  const double t = l2 > 0 ? std::clamp((q - p0).dot(d) / l2, 0.0, 1.0) : 0.0;
+  return p0 + t * d;
+}
+
+// A cone in the half-plane of p and the axis: (rho, s), rho >= 0 the distance
+// from the axis, s along it. Its section is the triangle (0, -h), (r, -h),
+// (0, h) mirrored: outside, the distance is to the nearest of the base edge
+// and the lateral edge; inside (a convex section), the depth is the least
+// distance to the lines of the base and of the lateral edge.
+ShapeProximity shp_point_cone(const Shape& cone, const Vector3d& p) {
+  const Vector3d& ax = cone.axis();
+  const double r = cone.radius(), h = cone.half_size().z();
+  const Vector3d w = p - cone.center();
+  const double s = ax.dot(w);
+  const Vector3d rho = w - s * ax;
+  const double rn = rho.norm();
+  const Vector3d u = rn > 0 ? Vector3d(rho / rn) : shp_perpendicular(ax);
+  const Eigen::Vector2d q(rn, s), base0(0.0, -h), base1(r, -h), apex(0.0, h);
+  // Outward unit normal of the lateral edge (from (r, -h) to (0, h)).
+  const Eigen::Vector2d n = Eigen::Vector2d(2.0 * h, r).normalized();
+  const double lateral = (q - base1).dot(n);  // > 0 beyond the lateral line
+  const double below = -h - s;                // > 0 below the base
+  ShapeProximity out;
+  out.on_segment = p;
+  auto to3 = [&](const Eigen::Vector2d& v) { return Vector3d(cone.center() + v.y() * ax + v.x() * u); };
+  if (lateral > 0 || below > 0) {
+    const Eigen::Vector2d cb = shp_closest_2d(q, base0, base1), cl = shp_closest_2d(q, base1, apex);
+    const Eigen::Vector2d c = (q - cb).squaredNorm() <= (q - cl).squaredNorm() ? cb : cl;
+    const Eigen::Vector2d v = q - c;
+    const double vn = v.norm();
+    out.distance = vn;
+    out.on_shape = to3(c);
+    const Eigen::Vector2d dir = vn > 0 ? Eigen::Vector2d(v / vn) : (below > 0 ? Eigen::Vector2d(0.0, -1.0) : n);
+    out.away = dir.x() * u + dir.y() * ax;
+    return out;
+  }
+  if (-below <= -lateral) {  // nearer the base
+    out.distance = below;
+    out.on_shape = to3({rn, -h});
+    out.away = -ax;
+  } else {  // nearer the lateral surface
+    out.distance = lateral;
+    out.on_shape = to3(q - lateral * n);
+    out.away = n.x() * u + n.y() * ax;
+  }
+  return out;
+}
+
 ShapeProximity shp_point_plane(const Shape& plane, const Vector3d& p) {
   ShapeProximity out;
   out.distance = plane.axis().dot(p) - plane.offset();
@@ -421,24 +473,27 @@ ShapeProximity shp_segment_box(const Shape& box, const Vector3d& a, const Vector
   return out;
 }
 
-// Segment [a, a + d] against a cylinder: the signed distance of a + t d is
-// convex in t; bisection on the sign of its derivative d . away. Stops at a
-// point inside (overlap: depth not computed).
-ShapeProximity shp_segment_cylinder(const Shape& cyl, const Vector3d& a, const Vector3d& b, double cutoff) {
+// Segment [a, a + d] against a cylinder or a cone (`point`: its point
+// query): the signed distance of a + t d is convex in t; bisection on the sign
+// of its derivative d . away. Stops at a point inside (overlap: depth not
+// computed).
+template <class PointQuery>
+ShapeProximity shp_segment_convex(const Shape& cyl, const Vector3d& a, const Vector3d& b, double cutoff,
+                                  PointQuery point) {
   const Vector3d d = b - a;
-  // The cylinder lies within the capsule of its axis and radius: a lower bound.
+  // The cylinder (and the cone) lies within the capsule of its axis and radius: a lower bound.
   const Vector3d e = cyl.half_size().z() * cyl.axis();
   if (cutoff < kShapeInf) {
     double s = 0.0, t = 0.0;
     shp_closest_segment_segment(a, d, cyl.center() - e, 2.0 * e, s, t);
     const double lower = (a + s * d - (cyl.center() - e + t * 2.0 * e)).norm() - cyl.radius();
     if (lower >= cutoff) {
-      ShapeProximity out = shp_point_cylinder(cyl, a + s * d);
+      ShapeProximity out = point(cyl, a + s * d);
       out.distance = std::max(out.distance, lower);
       return out;
     }
   }
-  auto at = [&](double t) { return shp_point_cylinder(cyl, a + t * d); };
+  auto at = [&](double t) { return point(cyl, a + t * d); };
   ShapeProximity lo_r = at(0.0);
   if (lo_r.distance <= 0 || !(d.squaredNorm() > 0)) return lo_r.distance <= 0 ? (lo_r.distance = 0, lo_r.depth_known = false, lo_r) : lo_r;
   if (lo_r.away.dot(d) >= 0) return lo_r;  // increasing from t = 0
@@ -470,6 +525,7 @@ const char* to_string(ShapeKind kind) {
     case ShapeKind::Box: return "box";
     case ShapeKind::Capsule: return "capsule";
     case ShapeKind::Cylinder: return "cylinder";
+    case ShapeKind::Cone: return "cone";
     case ShapeKind::Plane: return "plane";
     case ShapeKind::Mesh: return "mesh";
   }
@@ -529,6 +585,16 @@ Shape Shape::cylinder(const Vector3d& center, const Vector3d& axis, double radiu
   s.rotation_.col(0) = x;
   s.rotation_.col(1) = u.cross(x);
   s.rotation_.col(2) = u;
+  return s;
+}
+
+Shape Shape::cone(const Vector3d& center, const Vector3d& axis, double radius, double length) {
+  shp_check_point3(center, "cone.center");
+  shp_unit_axis(axis, "cone.axis");
+  shp_check_length(radius, "cone.radius", "a positive radius");
+  shp_check_length(length, "cone.length", "a positive length");
+  Shape s = cylinder(center, axis, radius, length);
+  s.kind_ = ShapeKind::Cone;
   return s;
 }
 
@@ -603,7 +669,8 @@ Eigen::AlignedBox3d Shape::bounds() const {
       const Vector3d e = rotation_.cwiseAbs() * half_size_;
       return {center_ - e, center_ + e};
     }
-    case ShapeKind::Cylinder: {
+    case ShapeKind::Cylinder:
+    case ShapeKind::Cone: {  // the cone: its cylinder's box
       const Vector3d e = (half_size_.z() * axis_.cwiseAbs() +
                           radius_ * (Vector3d::Ones() - axis_.cwiseAbs2()).cwiseMax(0.0).cwiseSqrt());
       return {center_ - e, center_ + e};
@@ -634,6 +701,7 @@ ShapeProximity point_proximity(const Shape& shape, const Vector3d& p) {
     }
     case ShapeKind::Box: return shp_point_box(shape, p);
     case ShapeKind::Cylinder: return shp_point_cylinder(shape, p);
+    case ShapeKind::Cone: return shp_point_cone(shape, p);
     case ShapeKind::Plane: return shp_point_plane(shape, p);
     case ShapeKind::Mesh: {
       ShapeProximity out = shp_mesh_query(shape, p, p, kShapeInf);
@@ -668,7 +736,8 @@ ShapeProximity segment_proximity(const Shape& shape, const Vector3d& a, const Ve
       return shp_ball_result(a + s * d, shape.a() + t * e, shape.radius(), fallback);
     }
     case ShapeKind::Box: return shp_segment_box(shape, a, b);
-    case ShapeKind::Cylinder: return shp_segment_cylinder(shape, a, b, cutoff);
+    case ShapeKind::Cylinder: return shp_segment_convex(shape, a, b, cutoff, shp_point_cylinder);
+    case ShapeKind::Cone: return shp_segment_convex(shape, a, b, cutoff, shp_point_cone);
     case ShapeKind::Plane: {
       // The lower end-point (depth along the normal is exact for a half-space).
       const double ha = shape.axis().dot(a), hb = shape.axis().dot(b);

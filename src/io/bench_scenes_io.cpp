@@ -65,7 +65,8 @@ void shape(YAML::Emitter& e, const Shape& s) {
       e << YAML::Key << "radius" << YAML::Value << s.radius() << YAML::EndMap;
       break;
     case ShapeKind::Cylinder:
-      e << YAML::Key << "cylinder" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "center"
+    case ShapeKind::Cone:
+      e << YAML::Key << (s.kind() == ShapeKind::Cone ? "cone" : "cylinder") << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "center"
         << YAML::Value;
       xyz(e, s.center());
       e << YAML::Key << "axis" << YAML::Value;

@@ -1,9 +1,12 @@
 #include "varm/io/model_io.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <set>
 #include <utility>
 
+#include "varm/io/shapes_io.hpp"
 #include "varm/io/srdf.hpp"
 
 namespace {
@@ -84,17 +87,180 @@ std::map<std::string, double> read_joint_values(const Field& values) {
   return out;
 }
 
+// The URDF link `name`'s body (1..m; 0: the base's) and its frame there;
+// -1 when it is not on the arm.
+int urdf_body_of(const UrdfArm& urdf, const std::string& name, UrdfLinkFrame* frame = nullptr) {
+  for (size_t i = 0; i < urdf.base_link_names.size(); ++i)
+    if (urdf.base_link_names[i] == name) {
+      if (frame) *frame = urdf.base_link_frames[i];
+      return 0;
+    }
+  for (size_t k = 0; k < urdf.link_names.size(); ++k)
+    for (size_t i = 0; i < urdf.link_names[k].size(); ++i)
+      if (urdf.link_names[k][i] == name) {
+        if (frame) *frame = urdf.link_frames[k][i];
+        return static_cast<int>(k) + 1;
+      }
+  return -1;
+}
+
+std::vector<std::string> urdf_arm_link_names(const UrdfArm& urdf) {
+  std::vector<std::string> all = urdf.base_link_names;
+  for (const auto& names : urdf.link_names) all.insert(all.end(), names.begin(), names.end());
+  return all;
+}
+
+// A shape as collision primitives of a link (`pose`: the shape's frame -> F_k),
+// enclosing where a capsule or sphere cannot be exact, as URDF boxes and
+// cylinders are: a box the capsule along its longest edge (radius: the
+// half-diagonal of its cross-section), a cylinder or cone the capsule of its
+// axis and radius, a mesh the capsule enclosing its vertices' bounding box.
+void attached_primitives(const Shape& shape, const Eigen::Isometry3d& pose, const Field& f,
+                         std::vector<LinkPrimitive>& out) {
+  auto box_capsule = [&](const Eigen::Vector3d& centre, const Eigen::Matrix3d& R, const Eigen::Vector3d& h) {
+    Eigen::Index axis = 0;
+    h.maxCoeff(&axis);
+    const Eigen::Vector3d half = R.col(axis) * h[axis];
+    const double radius = std::sqrt(h.squaredNorm() - h[axis] * h[axis]);
+    out.push_back(LinkPrimitive::capsule(pose * Eigen::Vector3d(centre - half), pose * Eigen::Vector3d(centre + half), radius));
+  };
+  switch (shape.kind()) {
+    case ShapeKind::Sphere:
+      out.push_back(LinkPrimitive::sphere(pose * shape.center(), shape.radius()));
+      return;
+    case ShapeKind::Capsule:
+      out.push_back(LinkPrimitive::capsule(pose * shape.a(), pose * shape.b(), shape.radius()));
+      return;
+    case ShapeKind::Box:
+      box_capsule(shape.center(), shape.rotation(), shape.half_size());
+      return;
+    case ShapeKind::Cylinder:
+    case ShapeKind::Cone: {
+      const Eigen::Vector3d half = shape.axis() * shape.half_size().z();
+      out.push_back(LinkPrimitive::capsule(pose * Eigen::Vector3d(shape.center() - half),
+                                           pose * Eigen::Vector3d(shape.center() + half), shape.radius()));
+      return;
+    }
+    case ShapeKind::Mesh: {
+      const Eigen::AlignedBox3d b = shape.bounds();
+      box_capsule(b.center(), Eigen::Matrix3d::Identity(), 0.5 * b.sizes());
+      return;
+    }
+    case ShapeKind::Plane:
+      break;
+  }
+  f.fail("a bounded shape (sphere, box, capsule, cylinder, cone, mesh) to ride on a link", "a half-space");
+}
+
+// `arm.attached: [{link, name, shapes, touch_links}]`: shapes in the URDF
+// link's frame ride on its chain link.
+void read_attached(const Field& arm, const UrdfArm& urdf, const std::string& source, ArmInfo& out) {
+  if (!arm.has("attached")) return;
+  const Field list = arm.optional("attached");
+  const size_t n = list.sequence_size();
+  const std::vector<std::string> names = urdf_arm_link_names(urdf);
+  for (size_t i = 0; i < n; ++i) {
+    const Field a = list.at(i);
+    if (!a.is_map()) a.fail("a mapping {link, shapes, name, touch_links}", a.describe());
+    a.allow_only({"link", "name", "shapes", "touch_links"});
+    const Field lf = a.required("link", "the URDF link the object rides on");
+    AttachedObject obj;
+    obj.urdf_link = lf.as_string();
+    obj.name = a.has("name") ? a.optional("name").as_string() : "attached[" + std::to_string(i + 1) + "]";
+    if (obj.name.empty()) a.optional("name").fail("a name", "an empty string");
+    UrdfLinkFrame frame;
+    obj.link = urdf_body_of(urdf, obj.urdf_link, &frame);
+    if (obj.link < 0) lf.fail("a link of the arm", "'" + obj.urdf_link + "'" + did_you_mean(obj.urdf_link, names));
+    if (obj.link == 0)
+      lf.fail("a link that moves with the arm (not base_link's body)", "'" + obj.urdf_link + "', fixed to the base");
+    const Field shapes = a.required("shapes", "a list of 3D shapes in the link's frame");
+    if (shapes.sequence_size(1) == 0) shapes.fail("at least one shape", "none");
+    const Shapes read = read_shapes(shapes, source_directory(source));
+    for (int k = 0; k < read.size(); ++k)
+      attached_primitives(read[k], frame.pose, shapes.at(static_cast<size_t>(k)), obj.primitives);
+    out.attached.push_back(std::move(obj));
+  }
+}
+
+// `arm.ignore_link_pairs: [[a, b], ...]` (URDF links or attached objects by
+// name) and the attached objects' `touch_links`, added to `disabled`.
+void read_ignore_link_pairs(const Field& arm, const UrdfArm& urdf, const std::string& urdf_path, const ArmInfo& info,
+                            std::set<std::pair<std::string, std::string>>& disabled) {
+  std::vector<std::string> known = urdf_arm_link_names(urdf);
+  for (const AttachedObject& a : info.attached) known.push_back(a.name);
+  std::vector<std::string> in_file;
+  bool read_file = false;
+  auto check = [&](const Field& f) {
+    const std::string name = f.as_string();
+    if (std::find(known.begin(), known.end(), name) != known.end()) return name;
+    if (!read_file) {
+      in_file = urdf_link_names(read_description_file(urdf_path, f.path, "URDF file"));
+      read_file = true;
+    }
+    if (std::find(in_file.begin(), in_file.end(), name) == in_file.end())
+      f.fail("a link of the URDF or an attached object's name", "'" + name + "'" + did_you_mean(name, known));
+    return name;  // in the URDF, off the arm: plays no part
+  };
+  if (arm.has("ignore_link_pairs")) {
+    const Field pairs = arm.optional("ignore_link_pairs");
+    const size_t n = pairs.sequence_size();
+    for (size_t i = 0; i < n; ++i) {
+      const Field pr = pairs.at(i);
+      if (!pr.is_sequence() || pr.node.size() != 2) pr.fail("a pair [link, link] of URDF link names", pr.describe());
+      const std::string a = check(pr.at(0)), b = check(pr.at(1));
+      if (a == b) pr.fail("two different links", "'" + a + "' twice");
+      disabled.insert(std::minmax(a, b));
+    }
+  }
+  if (arm.has("attached")) {
+    const Field list = arm.optional("attached");
+    for (size_t i = 0; i < info.attached.size(); ++i) {
+      const Field touch = list.at(i).optional("touch_links");
+      if (!touch.node.IsDefined() || touch.node.IsNull()) continue;
+      const size_t n = touch.sequence_size();
+      for (size_t t = 0; t < n; ++t) {
+        const std::string name = check(touch.at(t));
+        if (name != info.attached[i].name) disabled.insert(std::minmax(name, info.attached[i].name));
+      }
+    }
+  }
+}
+
 // `arm: {urdf, base_link, tip_link, link_radius, ignore_self_pairs, joint_values}` (DESIGN.md, "Spatial arms").
 Chain read_urdf_arm(const Field& arm, const std::string& source, ArmInfo* info) {
-  arm.allow_only({"urdf", "base_link", "tip_link", "link_radius", "ignore_self_pairs", "joint_values", "srdf"});
+  arm.allow_only({"urdf", "base_link", "tip_link", "link_radius", "ignore_self_pairs", "joint_values", "srdf", "group",
+                  "ignore_link_pairs", "attached"});
   const Field file = arm.optional("urdf");
   const std::string written = file.as_string();
   if (written.empty()) file.fail("the path of a URDF file", "an empty string");
   const std::string path = resolve_path(source_directory(source), written);
-  const std::string base = arm.has("base_link") ? arm.optional("base_link").as_string() : "";
-  const std::string tip = arm.has("tip_link") ? arm.optional("tip_link").as_string() : "";
+  std::string base = arm.has("base_link") ? arm.optional("base_link").as_string() : "";
+  std::string tip = arm.has("tip_link") ? arm.optional("tip_link").as_string() : "";
   if (arm.has("base_link") && base.empty()) arm.optional("base_link").fail("a link name", "an empty string");
   if (arm.has("tip_link") && tip.empty()) arm.optional("tip_link").fail("a link name", "an empty string");
+  // `group`: the SRDF's group names the chain (base_link, tip_link).
+  std::string srdf_path;
+  if (arm.has("srdf")) {
+    const Field srdf = arm.optional("srdf");
+    const std::string srdf_written = srdf.as_string();
+    if (srdf_written.empty()) srdf.fail("the path of an SRDF file", "an empty string");
+    srdf_path = resolve_path(source_directory(source), srdf_written);
+  }
+  std::string group, group_tip;
+  if (arm.has("group")) {
+    const Field g = arm.optional("group");
+    group = g.as_string();
+    if (group.empty()) g.fail("the name of a group of arm.srdf", "an empty string");
+    if (srdf_path.empty()) g.fail("a group of the SRDF file arm.srdf (give arm.srdf too)", "no arm.srdf");
+    const SrdfGroup sg = srdf_group(read_description_file(srdf_path, arm.optional("srdf").path, "SRDF file"),
+                                    read_description_file(path, file.path, "URDF file"), group, g.path + g.where(), srdf_path);
+    if (!base.empty() && base != sg.base_link)
+      arm.optional("base_link").fail("group " + g.node.Scalar() + "'s base link '" + sg.base_link + "' (or no base_link)",
+                                     "'" + base + "'");
+    base = sg.base_link;
+    group_tip = sg.tip_link;
+    if (tip.empty()) tip = sg.tip_link;
+  }
   const Field values = arm.optional("joint_values");
   const std::map<std::string, double> joint_values = read_joint_values(values);
   const std::string prefix = arm.path.empty() ? "" : arm.path + ".";
@@ -112,6 +278,14 @@ Chain read_urdf_arm(const Field& arm, const std::string& source, ArmInfo* info) 
   }
   if (urdf->links.size() > kMaxLinks)
     file.fail("at most " + std::to_string(kMaxLinks) + " moving joints", std::to_string(urdf->links.size()));
+  if (!group_tip.empty() && tip != group_tip) {
+    // A tip_link beyond the group's tip: only fixed joints between them (the same moving joints).
+    const UrdfArm of_group = load_urdf(path, base, group_tip, file.path + file.where(), prefix, joint_values);
+    if (of_group.joint_names != urdf->joint_names)
+      arm.optional("tip_link").fail("group " + group + "'s tip link '" + group_tip +
+                                        "' or a link fixed to it (the group's moving joints)",
+                                    "'" + tip + "'");
+  }
   const size_t m = urdf->links.size();
   ArmInfo local;
   ArmInfo& out = info ? *info : local;
@@ -144,16 +318,37 @@ Chain read_urdf_arm(const Field& arm, const std::string& source, ArmInfo* info) 
       out.ignore_self_pairs.push_back(ij);
     }
   }
+  out.group = group;
+  read_attached(arm, *urdf, source, out);
+  const bool by_name = arm.has("ignore_link_pairs") || !out.attached.empty();
+  std::set<std::pair<std::string, std::string>> disabled;
   if (arm.has("srdf")) {
-    const Field srdf = arm.optional("srdf");
-    const std::string srdf_written = srdf.as_string();
-    if (srdf_written.empty()) srdf.fail("the path of an SRDF file", "an empty string");
-    out.srdf = resolve_path(source_directory(source), srdf_written);
-    SrdfPairs read = load_srdf(out.srdf, *urdf, path, srdf.path);
-    for (const auto& p : read.ignore)
+    out.srdf = srdf_path;
+    SrdfPairs read = load_srdf(out.srdf, *urdf, path, arm.optional("srdf").path);
+    if (!by_name) {
+      for (const auto& p : read.ignore)
+        if (std::find(out.ignore_self_pairs.begin(), out.ignore_self_pairs.end(), p) == out.ignore_self_pairs.end())
+          out.ignore_self_pairs.push_back(p);
+      out.warnings = std::move(read.warnings);
+    } else {
+      out.warnings = std::move(read.skipped);
+      disabled = std::move(read.disabled);
+    }
+  }
+  if (by_name) {
+    // arm.ignore_link_pairs, the attached objects' touch links and the SRDF's
+    // pairs together, by the SRDF's conservative rule (io/srdf.hpp).
+    read_ignore_link_pairs(arm, *urdf, path, out, disabled);
+    std::vector<std::vector<std::string>> extra(m + 1);
+    for (const AttachedObject& a : out.attached) extra[static_cast<size_t>(a.link)].push_back(a.name);
+    SrdfPairs pairs = chain_pairs_from_links(*urdf, disabled, arm.has("srdf") ? arm.optional("srdf").path
+                                                                              : arm.path + (arm.path.empty() ? "" : ".") +
+                                                                                    "ignore_link_pairs",
+                                             extra);
+    for (const auto& p : pairs.ignore)
       if (std::find(out.ignore_self_pairs.begin(), out.ignore_self_pairs.end(), p) == out.ignore_self_pairs.end())
         out.ignore_self_pairs.push_back(p);
-    out.warnings = std::move(read.warnings);
+    out.warnings.insert(out.warnings.end(), pairs.warnings.begin(), pairs.warnings.end());
   }
   out.urdf = urdf;
   return urdf->chain();

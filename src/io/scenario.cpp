@@ -5,6 +5,7 @@
 
 #include "varm/input_limits.hpp"
 #include "varm/io/model_io.hpp"
+#include "varm/io/moveit.hpp"
 
 namespace varm::io {
 namespace {
@@ -44,6 +45,8 @@ std::string degrees_hint(double angle_scale) {
 }  // namespace
 
 Scenario read_scenario(const Field& root, const std::string& source) {
+  // A MoveIt problem: translated into the scenario document it stands for (io/moveit.hpp).
+  if (root.is_map() && root.has("moveit")) return read_scenario(Field{moveit_scenario(root, source), ""}, source);
   root.allow_only({"name", "description", "angles", "arm", "points", "task", "start", "goal", "obstacles",
                    "planner", "simulation"});
   const double angle_scale = read_angle_unit(root);

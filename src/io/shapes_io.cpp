@@ -54,11 +54,42 @@ Shape shapes_io_build(const Field& item, Make&& make) {
   }
 }
 
+// An inline mesh, `vertices: [[x, y, z], ...]` and `triangles: [[a, b, c], ...]`
+// (0-based vertex indices), scaled, then turned and moved by `pose`. At least
+// one triangle; each index a vertex.
+TriangleMesh shapes_io_inline_mesh(const Field& s, const Vector3d& scale, const Eigen::Isometry3d& pose) {
+  const Field vs = s.required("vertices", "a list of vertices [x, y, z]");
+  const Field ts = s.required("triangles", "a list of triangles [a, b, c] (0-based vertex indices)");
+  TriangleMesh mesh;
+  const size_t nv = vs.sequence_size(1);
+  if (nv > kMaxMeshTriangles * 3) vs.fail("at most " + std::to_string(kMaxMeshTriangles * 3) + " vertices", std::to_string(nv));
+  for (size_t i = 0; i < nv; ++i) {
+    const Vector3d v = shapes_io_vec3(vs.at(i));
+    if (v.cwiseAbs().maxCoeff() > kMaxCoordinate) vs.at(i).fail(std::string("coordinates ") + kCoordinateRangeText, vs.at(i).describe());
+    mesh.vertices.push_back(pose * Vector3d(scale.cwiseProduct(v)));
+  }
+  const size_t nt = ts.sequence_size(1);
+  for (size_t i = 0; i < nt; ++i) {
+    const Field t = ts.at(i);
+    if (!t.is_sequence() || t.node.size() != 3) t.fail("three vertex indices [a, b, c]", t.describe());
+    Eigen::Vector3i tri;
+    for (size_t e = 0; e < 3; ++e) {
+      const int k = t.at(e).as_int();
+      if (k < 0 || static_cast<size_t>(k) >= nv)
+        t.at(e).fail("a vertex index from 0 to " + std::to_string(nv - 1), std::to_string(k));
+      tri[static_cast<Eigen::Index>(e)] = k;
+    }
+    mesh.triangles.push_back(tri);
+  }
+  return mesh;
+}
+
 Shape shapes_io_one(const Field& item, const std::string& base_dir, std::size_t& triangles) {
   static const char* const kExpected =
-      "one of {sphere: ...}, {box: ...}, {capsule: ...}, {cylinder: ...}, {plane: ...}, {ground: ...}, {mesh: ...}";
+      "one of {sphere: ...}, {box: ...}, {capsule: ...}, {cylinder: ...}, {cone: ...}, {plane: ...}, {ground: ...}, "
+      "{mesh: ...}";
   if (!item.is_map() || item.node.size() != 1) item.fail(kExpected, item.describe());
-  item.allow_only({"sphere", "box", "capsule", "cylinder", "plane", "ground", "mesh"});
+  item.allow_only({"sphere", "box", "capsule", "cylinder", "cone", "plane", "ground", "mesh"});
   if (item.has("sphere")) {
     const Field s = item.optional("sphere");
     if (!s.is_map()) s.fail("a mapping {center, radius}", s.describe());
@@ -85,15 +116,18 @@ Shape shapes_io_one(const Field& item, const std::string& base_dir, std::size_t&
     const double r = s.required("radius", "a positive radius in metres").as_positive();
     return shapes_io_build(item, [&] { return Shape::capsule(a, b, r); });
   }
-  if (item.has("cylinder")) {
-    const Field s = item.optional("cylinder");
+  if (item.has("cylinder") || item.has("cone")) {
+    const bool cone = item.has("cone");
+    const Field s = item.optional(cone ? "cone" : "cylinder");
     if (!s.is_map()) s.fail("a mapping {center, axis, radius, length}", s.describe());
     s.allow_only({"center", "axis", "radius", "length"});
     const Vector3d c = shapes_io_vec3(s.required("center", "the center [x, y, z]"));
-    const Vector3d axis = shapes_io_vec3(s.required("axis", "the axis direction [x, y, z]"));
-    const double r = s.required("radius", "a positive radius in metres").as_positive();
+    const Vector3d axis = shapes_io_vec3(s.required("axis", cone ? "the axis direction [x, y, z] (base to apex)"
+                                                                 : "the axis direction [x, y, z]"));
+    const double r = s.required("radius", cone ? "a positive base radius in metres" : "a positive radius in metres")
+                         .as_positive();
     const double l = s.required("length", "a positive length in metres").as_positive();
-    return shapes_io_build(item, [&] { return Shape::cylinder(c, axis, r, l); });
+    return shapes_io_build(item, [&] { return cone ? Shape::cone(c, axis, r, l) : Shape::cylinder(c, axis, r, l); });
   }
   if (item.has("plane")) {
     const Field s = item.optional("plane");
@@ -119,12 +153,14 @@ Shape shapes_io_one(const Field& item, const std::string& base_dir, std::size_t&
     return Shape::plane(Vector3d::UnitZ(), z);
   }
   const Field s = item.optional("mesh");
-  if (!s.is_map()) s.fail("a mapping {file, xyz, rpy, scale}", s.describe());
-  s.allow_only({"file", "xyz", "rpy", "scale"});
-  const Field file = s.required("file", "a mesh file name (STL or OBJ)");
-  std::string path = file.as_string();
-  if (path.empty()) file.fail("a mesh file name (STL or OBJ)", "an empty string");
-  if (!base_dir.empty() && std::filesystem::path(path).is_relative())
+  if (!s.is_map()) s.fail("a mapping {file, xyz, rpy, scale} or {vertices, triangles, xyz, rpy, scale}", s.describe());
+  s.allow_only({"file", "vertices", "triangles", "xyz", "rpy", "scale"});
+  const bool inline_mesh = s.has("vertices") || s.has("triangles");
+  if (inline_mesh && s.has("file")) s.fail("either 'file' or 'vertices' and 'triangles'", "both");
+  const Field file = inline_mesh ? s.optional("file") : s.required("file", "a mesh file name (STL or OBJ), or 'vertices' and 'triangles'");
+  std::string path = inline_mesh ? std::string() : file.as_string();
+  if (!inline_mesh && path.empty()) file.fail("a mesh file name (STL or OBJ)", "an empty string");
+  if (!base_dir.empty() && !inline_mesh && std::filesystem::path(path).is_relative())
     path = (std::filesystem::path(base_dir) / path).string();
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   const Field xyz = s.optional("xyz");
@@ -145,10 +181,10 @@ Shape shapes_io_one(const Field& item, const std::string& base_dir, std::size_t&
     }
     if (scale.maxCoeff() > kMaxCoordinate) sc.fail("scale factors up to 1e6", sc.describe());
   }
-  TriangleMesh mesh = read_mesh_file(path, file.path + file.where(), scale, pose);
+  TriangleMesh mesh = inline_mesh ? shapes_io_inline_mesh(s, scale, pose) : read_mesh_file(path, file.path + file.where(), scale, pose);
   triangles += mesh.triangles.size();
   if (triangles > kMaxMeshTriangles)
-    file.fail("at most " + std::to_string(kMaxMeshTriangles) + " triangles in all meshes",
+    (inline_mesh ? s.optional("triangles") : file).fail("at most " + std::to_string(kMaxMeshTriangles) + " triangles in all meshes",
               std::to_string(triangles) + " up to this one");
   return shapes_io_build(item, [&] { return Shape::mesh(std::move(mesh)); });
 }

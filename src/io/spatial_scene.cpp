@@ -107,8 +107,22 @@ SpatialScene read_spatial_scene(const Scenario& scenario) {
     for (const std::string& l : with_geometry)
       left_out.push_back({l, "the fixed base before joint 1: not checked against the arm"});
   };
+  // Attached objects (arm.attached) ride on their link: primitives of that link.
+  auto add_attached = [&](std::vector<std::vector<LinkPrimitive>>& primitives) {
+    for (const AttachedObject& a : info.attached)
+      primitives[static_cast<size_t>(a.link - 1)].insert(primitives[static_cast<size_t>(a.link - 1)].end(),
+                                                          a.primitives.begin(), a.primitives.end());
+  };
   if (!info.link_radius.empty()) {
     ArmCollisionModel model(chain, info.link_radius, ignore);
+    if (!info.attached.empty()) {
+      // The capsules of link_radius (as ArmCollisionModel places them), and the attached objects.
+      std::vector<std::vector<LinkPrimitive>> primitives(static_cast<size_t>(chain.dof()));
+      for (int k = 0; k < chain.dof(); ++k)
+        for (int p = model.link_begin(k); p < model.link_end(k); ++p) primitives[static_cast<size_t>(k)].push_back(model.primitive(p));
+      add_attached(primitives);
+      model = ArmCollisionModel::with_primitives(chain, primitives, ignore);
+    }
     // Each link the capsule of its segment: a URDF link of link k's body whose
     // own geometry pokes out of that capsule is not (wholly) in the model.
     if (urdf)
@@ -162,8 +176,15 @@ SpatialScene read_spatial_scene(const Scenario& scenario) {
     }
   }
   leave_out_base();
-  if (!any)
+  if (!any && info.attached.empty())
     return finish({ArmCollisionModel(chain, {0.0}, ignore), "segments", skipped, std::move(shapes), {}, {}, {}});
+  if (!any) {  // bare segments, and the attached objects
+    ArmCollisionModel bare_model(chain, {0.0}, ignore);
+    for (int k = 0; k < chain.dof(); ++k)
+      for (int p = bare_model.link_begin(k); p < bare_model.link_end(k); ++p) primitives[static_cast<size_t>(k)].push_back(bare_model.primitive(p));
+    add_attached(primitives);
+    return finish({ArmCollisionModel::with_primitives(chain, primitives, ignore), "segments", skipped, std::move(shapes), {}, {}, {}});
+  }
   // A link without a primitive, when others have them, is its bare segment
   // (radius 0), never nothing.
   std::vector<int> bare;
@@ -181,6 +202,7 @@ SpatialScene read_spatial_scene(const Scenario& scenario) {
   if (!bare.empty())
     warnings.push_back(field + ": link" + (bare.size() > 1 ? "s " : " ") + bare_list +
                        " without a <collision> element that is read: checked as the bare segment (radius 0)");
+  add_attached(primitives);
   SpatialScene scene{ArmCollisionModel::with_primitives(chain, primitives, ignore), "urdf", skipped, std::move(shapes),
                      {}, {}, bare};
   return finish(std::move(scene));

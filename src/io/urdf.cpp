@@ -520,21 +520,25 @@ UrdfArm parse_urdf(const std::string& xml, const std::string& source, const std:
   // fixed joints, then what it carries on moving joints off the chain.
   std::vector<std::pair<urdf::LinkConstSharedPtr, std::string>> blocked;
   std::map<std::string, bool> carried;
-  auto body_of = [&](const urdf::LinkConstSharedPtr& root, std::vector<std::string>& names) {
+  auto body_of = [&](const urdf::LinkConstSharedPtr& root, std::vector<std::string>& names,
+                     std::vector<UrdfLinkFrame>& frames) {
     std::vector<RigidPart> body;
     urdf_collect_body(root, Eigen::Isometry3d::Identity(), on_chain, placement, body, blocked);
     std::stable_partition(body.begin() + 1, body.end(), [](const RigidPart& p) { return p.fixed; });
     for (const RigidPart& p : body) {
       names.push_back(p.link->name);
+      frames.push_back({p.pose, p.fixed});
       carried[p.link->name] = true;
     }
     return body;
   };
-  arm.base_collisions = collisions_of(body_of(base, arm.base_link_names), field);
+  arm.base_collisions = collisions_of(body_of(base, arm.base_link_names, arm.base_link_frames), field);
   for (size_t k = 0; k < moving_links.size(); ++k) {
     std::vector<std::string> names;
-    const std::vector<RigidPart> body = body_of(moving_links[k], names);
+    std::vector<UrdfLinkFrame> frames;
+    const std::vector<RigidPart> body = body_of(moving_links[k], names, frames);
     arm.link_names.push_back(names);
+    arm.link_frames.push_back(std::move(frames));
     arm.collisions.push_back(collisions_of(body, field));
     fold_inertia(body, arm.links[k]);
   }

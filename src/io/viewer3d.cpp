@@ -94,6 +94,7 @@ json v3_shape_json(const Shape& s, const Eigen::AlignedBox3d& scene) {
       o["radius"] = v3_r4(s.radius());
       break;
     case ShapeKind::Cylinder:
+    case ShapeKind::Cone:  // the apex at center + length/2 axis
       o["center"] = v3_xyz(s.center());
       o["axis"] = v3_unit(s.axis());
       o["radius"] = v3_r4(s.radius());
@@ -183,6 +184,10 @@ for (const o of D.obstacles) {
     m = capsuleMesh(V(o.a), V(o.b), o.radius, obstacleMat);
   } else if (o.kind === 'cylinder') {
     m = new THREE.Mesh(new THREE.CylinderGeometry(o.radius, o.radius, o.length, 32), obstacleMat);
+    m.position.copy(V(o.center));
+    along(m, V(o.axis));
+  } else if (o.kind === 'cone') {
+    m = new THREE.Mesh(new THREE.ConeGeometry(o.radius, o.length, 32), obstacleMat);
     m.position.copy(V(o.center));
     along(m, V(o.axis));
   } else if (o.kind === 'plane') {

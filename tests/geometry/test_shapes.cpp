@@ -15,6 +15,7 @@
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cone.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
@@ -41,6 +42,7 @@ std::vector<Shape> shapes_test_primitives() {
           Shape::box({0.2, 0.1, -0.1}, {0.4, 0.2, 0.6}, shapes_test_rotation(0.7, {1, 2, 3})),
           Shape::capsule({-0.2, 0.1, 0.0}, {0.3, 0.2, 0.4}, 0.15),
           Shape::cylinder({0.0, 0.2, 0.1}, {1, -1, 2}, 0.2, 0.5),
+          Shape::cone({0.1, -0.1, 0.2}, {-1, 2, 1}, 0.25, 0.4),
           Shape::plane({0.2, -0.3, 1.0}, 0.1)};
 }
 
@@ -83,6 +85,10 @@ std::shared_ptr<fcl::CollisionGeometryd> shapes_test_fcl(const Shape& s, fcl::Tr
       tf.translation() = s.center();
       tf.linear() = s.rotation();
       return std::make_shared<fcl::Cylinderd>(s.radius(), 2.0 * s.half_size().z());
+    case ShapeKind::Cone:
+      tf.translation() = s.center();
+      tf.linear() = s.rotation();
+      return std::make_shared<fcl::Coned>(s.radius(), 2.0 * s.half_size().z());
     default:
       return nullptr;
   }
@@ -202,7 +208,7 @@ TEST(Shapes, PenetrationDepthIsTheLeastSeparatingTranslation) {
       const auto [a, b] = gen.next(s, i);
       const ShapeProximity r = segment_proximity(s, a, b);
       if (r.distance >= -1e-6) continue;
-      if (s.kind() == ShapeKind::Cylinder) {
+      if (s.kind() == ShapeKind::Cylinder || s.kind() == ShapeKind::Cone) {
         EXPECT_FALSE(r.depth_known);
         continue;
       }

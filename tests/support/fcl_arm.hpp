@@ -12,6 +12,7 @@
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cone.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
@@ -74,6 +75,10 @@ class FclArmScene {
           break;
         case ShapeKind::Cylinder:
           g = std::make_shared<fcl::Cylinderd>(s.radius(), 2.0 * s.half_size().z());
+          r = fcl_z_to(s.axis());
+          break;
+        case ShapeKind::Cone:
+          g = std::make_shared<fcl::Coned>(s.radius(), 2.0 * s.half_size().z());
           r = fcl_z_to(s.axis());
           break;
         default: continue;  // planes and meshes: not mirrored

@@ -19,6 +19,7 @@
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cone.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
@@ -36,7 +37,7 @@ class RobotCheck {
   /// `urdf_xml`: the robot; `tip_link`: the chain's end (its moving joints,
   /// base to tip, take the path's values); `joint_values`: other joints by
   /// name; `obstacles`: the scenario's `obstacles:` list (sphere, box,
-  /// capsule, cylinder, plane, ground; meshes are refused).
+  /// capsule, cylinder, cone, plane, ground; meshes are refused).
   RobotCheck(const std::string& urdf_xml, const std::string& tip_link, const YAML::Node& obstacles,
              const std::map<std::string, double>& joint_values = {}) {
     model_ = urdf::parseURDF(urdf_xml);
@@ -228,6 +229,10 @@ class RobotCheck {
     } else if (item["cylinder"]) {
       const YAML::Node s = item["cylinder"];
       add(std::make_shared<fcl::Cylinderd>(s["radius"].as<double>(), s["length"].as<double>()), z_to(vec(s["axis"])),
+          vec(s["center"]));
+    } else if (item["cone"]) {
+      const YAML::Node s = item["cone"];
+      add(std::make_shared<fcl::Coned>(s["radius"].as<double>(), s["length"].as<double>()), z_to(vec(s["axis"])),
           vec(s["center"]));
     } else if (item["plane"]) {
       const YAML::Node s = item["plane"];

@@ -22,7 +22,7 @@
 
 namespace varm {
 
-enum class ShapeKind { Sphere, Box, Capsule, Cylinder, Plane, Mesh };
+enum class ShapeKind { Sphere, Box, Capsule, Cylinder, Plane, Mesh, Cone };
 const char* to_string(ShapeKind kind);
 
 using Points3d = std::vector<Eigen::Vector3d, Eigen::aligned_allocator<Eigen::Vector3d>>;
@@ -52,6 +52,10 @@ class Shape {
   /// Solid cylinder: `length` along `axis` (any non-zero length; normalised), centred at `center`.
   static Shape cylinder(const Eigen::Vector3d& center, const Eigen::Vector3d& axis, double radius,
                         double length);
+  /// Solid cone (FCL's fcl::Cone, shape_msgs' CONE): `length` along `axis`
+  /// (normalised), centred at `center`; its base disc of `radius` at
+  /// center - length/2 axis, its apex at center + length/2 axis.
+  static Shape cone(const Eigen::Vector3d& center, const Eigen::Vector3d& axis, double radius, double length);
   /// Half-space n.x <= offset is solid (n normalised, offset scaled with it);
   /// the ground is plane((0, 0, 1), 0): z <= 0.
   static Shape plane(const Eigen::Vector3d& normal, double offset);
@@ -61,18 +65,18 @@ class Shape {
   static Shape mesh(TriangleMesh mesh);
 
   ShapeKind kind() const { return kind_; }
-  /// Sphere, box, cylinder: centre. Capsule: the midpoint of [a, b]. Plane, mesh: 0.
+  /// Sphere, box, cylinder, cone: centre. Capsule: the midpoint of [a, b]. Plane, mesh: 0.
   const Eigen::Vector3d& center() const { return center_; }
-  /// Box: axes as columns. Cylinder: column 2 is the axis. Identity otherwise.
+  /// Box: axes as columns. Cylinder, cone: column 2 is the axis. Identity otherwise.
   const Eigen::Matrix3d& rotation() const { return rotation_; }
-  /// Box: half edge lengths. Cylinder: (radius, radius, half length). Zero otherwise.
+  /// Box: half edge lengths. Cylinder, cone: (radius, radius, half length). Zero otherwise.
   const Eigen::Vector3d& half_size() const { return half_size_; }
-  /// Sphere, capsule, cylinder radius; 0 otherwise.
+  /// Sphere, capsule, cylinder radius, cone base radius; 0 otherwise.
   double radius() const { return radius_; }
   /// Capsule end-points (a, b).
   const Eigen::Vector3d& a() const { return a_; }
   const Eigen::Vector3d& b() const { return b_; }
-  /// Cylinder axis (unit); plane normal (unit).
+  /// Cylinder, cone axis (unit, base to apex); plane normal (unit).
   const Eigen::Vector3d& axis() const { return axis_; }
   /// Plane: the solid is axis().dot(x) <= offset().
   double offset() const { return offset_; }
@@ -102,7 +106,7 @@ struct ShapeProximity {
   /// Signed distance: > 0 apart, 0 touching, < 0 overlapping, where it is minus
   /// the penetration depth (the shortest translation of the point or segment
   /// that separates it from the shape). Depth is exact for spheres, capsules,
-  /// boxes and planes; for a segment that overlaps a cylinder or touches a
+  /// boxes and planes; for a segment that overlaps a cylinder or cone or touches a
   /// mesh, and a point on a mesh, the distance is 0 and `depth_known` false.
   double distance = 0.0;
   /// Point query: the point itself. Segment query: the nearest point of the

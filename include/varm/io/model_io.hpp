@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "varm/geometry/arm_collision.hpp"
 #include "varm/io/urdf.hpp"
 #include "varm/io/yaml_fields.hpp"
 #include "varm/model/virtual_arms.hpp"
@@ -19,6 +20,16 @@ namespace varm::io {
 inline constexpr size_t kMaxLinks = 1000;
 inline constexpr size_t kMaxPoints = 4000;
 
+/// An object attached to a link of the arm (`arm.attached`, a MoveIt
+/// AttachedCollisionObject): its shapes ride on chain link `link` as collision
+/// primitives of that link, in F_k (enclosing where a capsule cannot be exact).
+struct AttachedObject {
+  std::string name;                      ///< `name`, or "attached[i]"
+  std::string urdf_link;                 ///< the URDF link it rides on
+  int link = 0;                          ///< the chain link of that URDF link, 1..m
+  std::vector<LinkPrimitive> primitives; ///< in F_k
+};
+
 /// What a file says about its arm beyond the chain (URDF arms; empty for planar ones).
 struct ArmInfo {
   std::shared_ptr<const UrdfArm> urdf;            ///< the URDF's data; null for a planar arm
@@ -26,6 +37,8 @@ struct ArmInfo {
   /// `arm.ignore_self_pairs`, then the pairs `arm.srdf` disables: links i < j (0 = base_link), each once
   std::vector<std::array<int, 2>> ignore_self_pairs;
   std::string srdf;                  ///< `arm.srdf` resolved against the file's directory; empty when absent
+  std::string group;                 ///< `arm.group` (the SRDF group naming the chain); empty when absent
+  std::vector<AttachedObject> attached;  ///< `arm.attached`
   std::vector<std::string> warnings; ///< legal but suspicious (an SRDF pair disabled in part)
 };
 

@@ -13,7 +13,9 @@
 // part stays checked, with a warning.
 
 #include <array>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "varm/io/urdf.hpp"
@@ -24,7 +26,29 @@ namespace varm::io {
 struct SrdfPairs {
   std::vector<std::array<int, 2>> ignore;  ///< chain-link pairs i < j (0 = base), sorted
   std::vector<std::string> warnings;       ///< pairs disabled in part; links not on the arm
+  /// parse_srdf: the disabled pairs of URDF links of the arm, each (a, b) with a < b.
+  std::set<std::pair<std::string, std::string>> disabled;
+  std::vector<std::string> skipped;        ///< parse_srdf: the warnings of links not on the arm alone
 };
+
+/// The chain-link pairs that disabled URDF-link pairs (each (a, b) with a < b)
+/// ignore, by the conservative rule above; names not on the arm play no part.
+/// `extra[b]`: names of further geometry of body b (attached objects, by
+/// their name), counted as links of that body with geometry. Warnings name `field`.
+SrdfPairs chain_pairs_from_links(const UrdfArm& arm, const std::set<std::pair<std::string, std::string>>& disabled,
+                                 const std::string& field, const std::vector<std::vector<std::string>>& extra = {});
+
+/// An SRDF <group>: its chain's base and tip links.
+struct SrdfGroup {
+  std::string name, base_link, tip_link;
+};
+/// The group `group` of an SRDF text: a <chain base_link= tip_link=/>, or a
+/// list of <joint>s (the SRDF's virtual joints skipped) forming one chain in
+/// the URDF text `urdf_xml`: from the parent link of the first to the child
+/// link of the last. InputError naming `field` for a group not in the file
+/// (did you mean), joints not in the URDF, or joints that do not form one chain.
+SrdfGroup srdf_group(const std::string& srdf_xml, const std::string& urdf_xml, const std::string& group,
+                     const std::string& field = "arm.group", const std::string& source = "");
 
 /// The URDF links of chain link `body` (0 = base) that carry <collision>
 /// elements, or all of its links when none does.

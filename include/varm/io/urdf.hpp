@@ -57,6 +57,14 @@ struct UrdfJointValue {
   std::string mimics;  ///< the master joint of a mimic joint, else ""
 };
 
+/// Where a URDF link of a rigid body lies: its frame in the body's frame
+/// (F_k, or base_link's), and whether only fixed joints lead to it (else it
+/// rides on moving joints off the chain, at their joint_values).
+struct UrdfLinkFrame {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  bool fixed = true;
+};
+
 /// What a URDF file says about the chain between two links.
 struct UrdfArm {
   std::string source;                 ///< the file (for messages)
@@ -72,6 +80,8 @@ struct UrdfArm {
   /// panda_leftfinger, panda_rightfinger).
   std::vector<std::vector<std::string>> link_names;
   std::vector<std::string> base_link_names;          ///< base_link first, then what it carries (as link_names)
+  std::vector<std::vector<UrdfLinkFrame>> link_frames;  ///< m, parallel to link_names: each link's frame in F_k
+  std::vector<UrdfLinkFrame> base_link_frames;          ///< parallel to base_link_names, in base_link's frame
   std::vector<bool> continuous;                      ///< m: a continuous joint (no position limits)
   std::vector<double> velocity_limits;               ///< m: rad/s or m/s (URDF <limit velocity>; inf if absent)
   std::vector<double> effort_limits;                 ///< m: N m or N (URDF <limit effort>; inf if absent)
