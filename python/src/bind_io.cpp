@@ -1,7 +1,10 @@
 // Scenario and request files, and the command line's JSON results.
 
 #include "bindings.hpp"
+#include <nlohmann/json.hpp>
+
 #include "varm/io/ik_request.hpp"
+#include "varm/io/moveit.hpp"
 #include "varm/io/obstacles_io.hpp"
 #include "varm/io/plan_run.hpp"
 #include "varm/io/planner_io.hpp"
@@ -16,6 +19,42 @@ namespace {
 /// The document of a path (text None) or of the text of a dict (source "").
 io::Field document(const std::optional<std::string>& text, const std::string& source) {
   return text ? io::parse_document(*text, "the dict") : io::load_document(source);
+}
+
+/// A YAML document as JSON: numbers, booleans and null by YAML's plain
+/// scalars (a quoted scalar stays a string), maps with string keys.
+nlohmann::json yaml_json(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: {
+      nlohmann::json o = nlohmann::json::object();
+      for (const auto& kv : n) o[kv.first.Scalar()] = yaml_json(kv.second);
+      return o;
+    }
+    case YAML::NodeType::Sequence: {
+      nlohmann::json a = nlohmann::json::array();
+      for (const auto& e : n) a.push_back(yaml_json(e));
+      return a;
+    }
+    case YAML::NodeType::Scalar: {
+      const std::string& s = n.Scalar();
+      if (n.Tag() == "!") return s;  // quoted
+      if (s == "true" || s == "True" || s == "yes") return true;
+      if (s == "false" || s == "False" || s == "no") return false;
+      if (s == "~" || s == "null") return nullptr;
+      if (!s.empty() && s.find_first_not_of("+-0123456789") == std::string::npos) {
+        try {
+          return std::stoll(s);
+        } catch (const std::exception&) {
+        }
+      }
+      double d = 0;
+      if (!s.empty() && s.find_first_not_of("+-0123456789.eE") == std::string::npos && YAML::convert<double>::decode(n, d))
+        return d;
+      return s;
+    }
+    default:
+      return nullptr;
+  }
 }
 
 std::shared_ptr<io::Scenario> scenario_in(const std::optional<std::string>& text, const std::string& source) {
@@ -118,6 +157,22 @@ void bind_io(py::module_& m) {
       },
       py::arg("text"), py::arg("source"), py::arg("planner"), py::arg("global_planner"), py::arg("time_limit"),
       py::arg("seed"));
+  // varm.load_moveit: the scenario document of a MoveIt problem, as JSON text.
+  m.def(
+      "_load_moveit_json",
+      [](const std::optional<std::string>& arm_text, const std::string& arm_source, const std::string& scene,
+         const std::string& request) {
+        const io::Field root = document(arm_text, arm_source);
+        const bool section = root.has("urdf") && !root.has("arm");  // the arm: section itself
+        const io::Field arm = section ? root : root.required("arm", "the arm {urdf: ..., srdf: ..., group: ...}");
+        if (!section) root.allow_only({"arm", "points", "task", "planner", "simulation", "description", "name"});
+        YAML::Node doc = io::moveit_document(arm, arm_source, scene, request, "");
+        if (!section)
+          for (const auto& kv : root.node)
+            if (kv.first.Scalar() != "arm") doc[kv.first.Scalar()] = kv.second;
+        return yaml_json(doc).dump();
+      },
+      py::arg("arm_text"), py::arg("arm_source"), py::arg("scene"), py::arg("request"));
   m.def(
       "_simulate_json",
       [](const std::optional<std::string>& text, const std::string& source) {

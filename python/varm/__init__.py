@@ -17,7 +17,7 @@ from ._varm import *  # noqa: F401,F403
 from ._varm import InputError, __version__  # noqa: F401
 from . import _varm
 
-__all__ = [n for n in dir(_varm) if not n.startswith("_")] + ["load_scenario", "load_solve_request", "solve", "ik", "plan", "simulate", "VarmWarning"]
+__all__ = [n for n in dir(_varm) if not n.startswith("_")] + ["load_scenario", "load_solve_request", "solve", "ik", "plan", "simulate", "load_moveit", "VarmWarning"]
 
 
 def _plain(value):
@@ -54,6 +54,16 @@ def _arrays(value):
             return _np.stack(items)
         return items
     return value
+
+
+def load_moveit(scene, request, arm):
+    """The scenario document (a dict) of a MoveIt problem: a moveit_msgs/PlanningScene and a
+    moveit_msgs/MotionPlanRequest as YAML files, for `arm` (a dict: the `arm:` section, or a
+    document with `arm:` and optionally points, task, planner, simulation; or the path of such a
+    file, ARM.yaml of `varm bench-plan --arm`). The dict has arm, start, goal (or goals) and
+    obstacles, as docs/FORMAT.md ("MoveIt problems") describes: varm.plan takes it as it is."""
+    text, name = _document(arm)
+    return _json.loads(_varm._load_moveit_json(text, name, _os.fspath(scene), _os.fspath(request)))
 
 
 def load_scenario(source):

@@ -142,7 +142,7 @@ YAML::Node moveit_document(const Field& arm_field, const std::string& arm_source
         if (info.moving && info.limited && (v < info.lower || v > info.upper))
           pos.fail("a value within joint '" + joint + "''s limits [" + format_number(info.lower) + ", " +
                        format_number(info.upper) + "]",
-                   pos.describe());
+                   pos.node.Scalar());
         const auto k = std::find(urdf.joint_names.begin(), urdf.joint_names.end(), joint);
         if (k != urdf.joint_names.end())
           start[k - urdf.joint_names.begin()] = v;

@@ -46,7 +46,7 @@ YAML::Node mr_joint_goal(const Field& list, const MoveitArm& arm) {
     if (l && (v < l->lower || v > l->upper))
       pos.fail("a value within joint '" + joint + "''s limits [" + format_number(l->lower) + ", " +
                    format_number(l->upper) + "]",
-               pos.describe());
+               pos.node.Scalar());
     q[k] = v;
     for (const char* key : {"tolerance_above", "tolerance_below"}) {
       const Field t = c.optional(key);
@@ -103,7 +103,7 @@ YAML::Node mr_pose_goal(const Field& c, const MoveitArm& arm) {
     if (!dims.is_sequence() || dims.node.size() != 3) dims.fail("[x, y, z]", dims.describe());
     tolerance = 0.5 * std::min({dims.at(0).as_positive(), dims.at(1).as_positive(), dims.at(2).as_positive()});
   } else {
-    type.fail("1 (box) or 2 (sphere)", type.describe());
+    type.fail("1 (box) or 2 (sphere)", type.node.Scalar());
   }
   const Eigen::Vector3d centre = read_ros_pose(poses.at(0)).translation();
   YAML::Node goal(YAML::NodeType::Map);

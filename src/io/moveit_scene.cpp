@@ -46,7 +46,8 @@ YAML::Node ms_primitive(const Field& p, const Eigen::Isometry3d& pose) {
       type.fail("1 (box), 2 (sphere), 3 (cylinder) or 4 (cone)", type.describe());
     }
   }
-  if (t < 1 || t > 4) type.fail("1 (box), 2 (sphere), 3 (cylinder) or 4 (cone)", type.describe());
+  if (t < 1 || t > 4)
+    type.fail("1 (box), 2 (sphere), 3 (cylinder) or 4 (cone)", type.is_scalar() ? type.node.Scalar() : type.describe());
   const Field dims = p.required("dimensions", "the primitive's dimensions");
   const size_t need = t == 1 ? 3 : t == 2 ? 1 : 2;
   if (!dims.is_sequence() || dims.node.size() != need)

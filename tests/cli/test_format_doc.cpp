@@ -23,6 +23,7 @@
 #include "varm/io/obstacles_io.hpp"
 #include "varm/io/planner_io.hpp"
 #include "varm/io/scenario.hpp"
+#include "varm/io/shapes_io.hpp"
 #include "varm/io/simulation_io.hpp"
 #include "varm/io/solve_request.hpp"
 
@@ -219,6 +220,14 @@ TEST(FormatDoc, EveryKeyTheLoadersAcceptIsDocumented) {
       {"circle", [&] {
          io::read_obstacles(io::parse_document("obstacles: [{circle: {zzzzzz: 1}}]", "t").optional("obstacles"));
        }},
+      {"moveit", [&] { scenario("arm: {urdf: " + std::string(VARM_SOURCE_DIR) + "/robots/ur5.urdf}\nmoveit: {zzzzzz: 1}\n"); }},
+      {"arm.attached", [&] {
+         scenario("arm: {urdf: " + std::string(VARM_SOURCE_DIR) +
+                  "/robots/ur5.urdf, attached: [{zzzzzz: 1}]}\nstart: [0, 0, 0, 0, 0, 0]\ngoal: [0.5, 0, 0.2]\n");
+       }},
+      {"3d obstacle", [&] { io::read_shapes(io::parse_document("obstacles: [{zzzzzz: 1}]", "t").optional("obstacles")); }},
+      {"cone", [&] { io::read_shapes(io::parse_document("obstacles: [{cone: {zzzzzz: 1}}]", "t").optional("obstacles")); }},
+      {"mesh", [&] { io::read_shapes(io::parse_document("obstacles: [{mesh: {zzzzzz: 1}}]", "t").optional("obstacles")); }},
       {"planner", [&] { io::read_planner_options(scenario(scene + "planner: {zzzzzz: 1}\n").planner); }},
       {"solver", [&] { request(arm + "q: [0, 0]\ndx: [0, 0]\nsolver: {zzzzzz: 1}\n"); }},
       {"simulation", [&] { io::read_simulation(scenario(scene + "simulation: {zzzzzz: 1}\n")); }},
