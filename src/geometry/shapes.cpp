@@ -669,8 +669,12 @@ Eigen::AlignedBox3d Shape::bounds() const {
       const Vector3d e = rotation_.cwiseAbs() * half_size_;
       return {center_ - e, center_ + e};
     }
-    case ShapeKind::Cylinder:
-    case ShapeKind::Cone: {  // the cone: its cylinder's box
+    case ShapeKind::Cone: {  // the base disc's box and the apex
+      const Vector3d base = center_ - half_size_.z() * axis_, apex = center_ + half_size_.z() * axis_;
+      const Vector3d e = radius_ * (Vector3d::Ones() - axis_.cwiseAbs2()).cwiseMax(0.0).cwiseSqrt();
+      return {(base - e).cwiseMin(apex), (base + e).cwiseMax(apex)};
+    }
+    case ShapeKind::Cylinder: {
       const Vector3d e = (half_size_.z() * axis_.cwiseAbs() +
                           radius_ * (Vector3d::Ones() - axis_.cwiseAbs2()).cwiseMax(0.0).cwiseSqrt());
       return {center_ - e, center_ + e};

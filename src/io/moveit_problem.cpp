@@ -124,18 +124,15 @@ YAML::Node moveit_document(const Field& arm_field, const std::string& arm_source
   Eigen::VectorXd start = Eigen::VectorXd::Constant(m, std::nan(""));
   std::map<std::string, double> values;  // joints off the chain: arm.joint_values
   const Field explicit_values = arm_field.optional("joint_values");
-  auto take = [&](const std::string& role, const std::vector<std::pair<std::string, Field>>& state) {
+  auto take = [&](const std::string& role, const std::vector<std::pair<Field, Field>>& state) {
     mp_in(role, [&] {
-      for (const auto& [joint, pos] : state) {
+      for (const auto& [name, pos] : state) {
+        const std::string joint = name.as_string();
         const auto j = arm.joints.find(joint);
         if (j == arm.joints.end()) {
           std::vector<std::string> known;
           for (const auto& kv : arm.joints) known.push_back(kv.first);
-          std::string field = pos.path;
-          const size_t at = field.rfind("position");
-          if (at != std::string::npos) field.replace(at, 8, "name");
-          throw InputError(field + pos.where(), "joints of the URDF",
-                           "'" + joint + "'" + did_you_mean(joint, known));
+          name.fail("joints of the URDF", "'" + joint + "'" + did_you_mean(joint, known));
         }
         const double v = pos.as_double();
         const MoveitArm::Joint& info = j->second;

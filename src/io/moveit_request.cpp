@@ -158,7 +158,7 @@ MoveitRequest read_moveit_request(const Field& request, const MoveitArm& arm) {
       const size_t n = names.sequence_size();
       if (!positions.is_sequence() || positions.node.size() != n)
         positions.fail(std::to_string(n) + " positions (one per name)", positions.describe());
-      for (size_t i = 0; i < n; ++i) out.start.emplace_back(names.at(i).as_string(), positions.at(i));
+      for (size_t i = 0; i < n; ++i) out.start.emplace_back(names.at(i), positions.at(i));
     }
   }
   const Field path = request.optional("path_constraints");

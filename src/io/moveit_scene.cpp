@@ -194,7 +194,7 @@ MoveitScene read_moveit_scene(const Field& scene, const MoveitArm& arm) {
       const size_t n = names.sequence_size();
       if (!positions.is_sequence() || positions.node.size() != n)
         positions.fail(std::to_string(n) + " positions (one per name)", positions.describe());
-      for (size_t i = 0; i < n; ++i) out.joint_state.emplace_back(names.at(i).as_string(), positions.at(i));
+      for (size_t i = 0; i < n; ++i) out.joint_state.emplace_back(names.at(i), positions.at(i));
     }
   }
   std::set<std::string> attached_ids;

@@ -51,7 +51,11 @@ Field Field::optional(const std::string& key) const {
   const std::string child = path.empty() ? key : path + "." + key;
   if (!node.IsMap()) return Field{YAML::Node(YAML::NodeType::Undefined), child};
   const YAML::Node& n = node;  // const access does not insert
-  return Field{n[key], child};
+  const YAML::Node c = n[key];
+  // A missing key: an undefined node that can still be asked (a const
+  // lookup's own result throws InvalidNode on IsMap() and the like).
+  if (!c.IsDefined()) return Field{YAML::Node(YAML::NodeType::Undefined), child};
+  return Field{c, child};
 }
 
 Field Field::required(const std::string& key, const std::string& expected) const {
@@ -63,7 +67,11 @@ Field Field::required(const std::string& key, const std::string& expected) const
 
 Field Field::at(size_t i) const {
   const YAML::Node& n = node;
-  return Field{n[i], path + "[" + std::to_string(i + 1) + "]"};
+  const std::string child = path + "[" + std::to_string(i + 1) + "]";
+  if (!n.IsDefined() || !n.IsSequence()) return Field{YAML::Node(YAML::NodeType::Undefined), child};
+  const YAML::Node c = n[i];
+  if (!c.IsDefined()) return Field{YAML::Node(YAML::NodeType::Undefined), child};
+  return Field{c, child};
 }
 
 void Field::allow_only(std::initializer_list<const char*> allowed) const {

@@ -522,3 +522,57 @@ TEST(RedTeam, BenchScenesFindsTheShippedRobotsFromAnyFolder) {
 
 }  // namespace
 }  // namespace varm
+
+namespace varm {
+namespace {
+
+// A MoveIt problem (docs/FORMAT.md, "MoveIt problems") whose scene or request
+// is bad: exit 2, one line naming the file's role and the message's field.
+TEST(BadInputs, MoveitScenesAndRequestsNameTheFileAndTheField) {
+  const std::string data = std::string(VARM_SOURCE_DIR) + "/tests/data/moveit/";
+  const std::string scene = test::read_text(data + "scene_all.yaml");
+  const std::string request = test::read_text(data + "request_joints.yaml");
+  struct Case {
+    const char* name;
+    std::string scene, request, message;
+  };
+  const std::vector<Case> cases = {
+      {"scene not YAML", "world: [unclosed\n", request, "moveit.scene: "},
+      {"request not YAML", scene, "goal_constraints: {\n", "moveit.request: "},
+      {"unknown joint", scene, with(request, "panda_finger_joint1]", "panda_joint9]"),
+       "moveit.request: start_state.joint_state.name[8] (line 10): expected joints of the URDF, found 'panda_joint9'"},
+      {"no start", with(scene, "  joint_state:\n", "  joint_statx:\n"), with(request, "  joint_state:\n", "  joint_statx:\n"),
+       "moveit.request: start_state.joint_state: expected a start"},
+      {"primitive type 7", with(scene, "        - type: 2                 # SPHERE", "        - type: 7"), request,
+       "moveit.scene: world.collision_objects[2].primitives[1].type (line 53): expected 1 (box), 2 (sphere), 3 "
+       "(cylinder) or 4 (cone), found 7"},
+      {"empty mesh", with(scene, "            - vertex_indices: [0, 2, 1]\n            - vertex_indices: [0, 1, 3]\n"
+                                 "            - vertex_indices: [0, 3, 2]\n            - vertex_indices: [1, 2, 3]\n",
+                          "            []\n"),
+       request, "moveit.scene: world.collision_objects[4].meshes[1].triangles"},
+      {"zero quaternion", with(scene, "orientation: {x: 0, y: 0, z: 0.7071067811865476, w: 0.7071067811865476}",
+                               "orientation: {x: 0, y: 0, z: 0, w: 0}"),
+       request, "moveit.scene: world.collision_objects[1].pose.orientation (line 42): expected a unit quaternion"},
+      {"goal beyond a limit", scene, with(request, "panda_joint4, position: -2.0", "panda_joint4, position: 0.5"),
+       "moveit.request: goal_constraints[1].joint_constraints[4].position (line 19): expected a value within joint "
+       "'panda_joint4''s limits [-3.0718, -0.0698], found 0.5"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string dir = temp_dir();
+    write_text(dir + "/scene.yaml", c.scene);
+    write_text(dir + "/request.yaml", c.request);
+    write_text(dir + "/problem.yaml", "arm: {urdf: " + std::string(VARM_SOURCE_DIR) + "/robots/panda.urdf, srdf: " + data +
+                                          "panda_moveit.srdf, group: panda_arm, tip_link: panda_hand_tcp}\n"
+                                          "moveit: {scene: scene.yaml, request: request.yaml}\n");
+    const test::CliRun r = run_varm({"plan", dir + "/problem.yaml", "--json", dir + "/out.json"});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    EXPECT_FALSE(test::file_exists(dir + "/out.json"));
+  }
+}
+
+}  // namespace
+}  // namespace varm

@@ -242,7 +242,12 @@ TEST(Shapes, PointDistanceAgreesWithFclAndIsSignedInside) {
       EXPECT_LT(std::abs(point_proximity(s, r.on_shape).distance), 1e-9);
       EXPECT_NEAR((p - r.on_shape).norm(), std::abs(r.distance), 1e-12);
       EXPECT_LT((r.on_shape + r.distance * r.away - p).norm(), 1e-9);
-      if (r.distance > 0 && s.kind() != ShapeKind::Plane) {
+      if (r.distance > 0 && s.kind() == ShapeKind::Cone) {
+        // FCL's GJK on a cone converges from above, to about 1e-5 only.
+        const double fcl = shapes_test_fcl_point(s, p);
+        EXPECT_LE(r.distance, fcl + 1e-9);
+        EXPECT_GE(r.distance, fcl - 1e-4);
+      } else if (r.distance > 0 && s.kind() != ShapeKind::Plane) {
         EXPECT_NEAR(r.distance, shapes_test_fcl_point(s, p), 1e-9) << to_string(s.kind());
       }
       if (r.distance < 0) {
@@ -478,13 +483,46 @@ TEST(Shapes, QueriesAllocateNothing) {
   EXPECT_TRUE(std::isfinite(sum));
 }
 
+// The cone's point distance against its surface sampled densely (base disc
+// and lateral surface): FCL's GJK is not exact on cones. Outside, no sample
+// is nearer than the distance, and the nearest sample is within the grid's
+// spacing of it; inside, every sample is at least the depth away.
+TEST(Shapes, ConeDistanceAgreesWithItsSampledSurface) {
+  const Shape cone = Shape::cone({0.1, -0.1, 0.2}, {-1, 2, 1}, 0.25, 0.4);
+  const Vector3d ax = cone.axis(), x = cone.rotation().col(0), y = cone.rotation().col(1);
+  const double h = cone.half_size().z(), r = cone.radius();
+  Points3d surface;
+  const int n = 300;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double f = static_cast<double>(i) / n, phi = 2 * M_PI * j / n;
+      const Vector3d around = std::cos(phi) * x + std::sin(phi) * y;
+      surface.push_back(cone.center() - h * ax + f * r * around);                           // base disc
+      surface.push_back(cone.center() + (-h + 2 * h * f) * ax + (1 - f) * r * around);      // lateral
+    }
+  const double spacing = 2 * M_PI * r / n + 2 * std::hypot(2 * h, r) / n;
+  ShapesTestSegments gen;
+  int outside = 0, inside = 0;
+  for (int k = 0; k < 200; ++k) {
+    const Vector3d p = cone.center() + 0.3 * gen.random_vec();
+    const double d = point_proximity(cone, p).distance;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Vector3d& q : surface) nearest = std::min(nearest, (q - p).norm());
+    EXPECT_LE(std::abs(d), nearest + 1e-12) << k;
+    EXPECT_GE(std::abs(d), nearest - spacing) << k;
+    ++(d > 0 ? outside : inside);
+  }
+  EXPECT_GT(outside, 50);
+  EXPECT_GT(inside, 5);
+}
+
 TEST(Shapes, BoundsContainTheShape) {
   ShapesTestSegments gen;
   std::vector<Shape> shapes = shapes_test_primitives();
   shapes.pop_back();  // the plane: unbounded
   shapes.push_back(Shape::mesh(shapes_test_cube({1, 2, 3}, 0.3)));
   const Shapes scene(shapes);
-  ASSERT_EQ(scene.size(), 5);
+  ASSERT_EQ(scene.size(), 6);
   for (int i = 0; i < scene.size(); ++i) {
     const Eigen::AlignedBox3d box = scene.box(i);
     EXPECT_TRUE(scene.bounds().contains(box));

@@ -90,7 +90,7 @@ TEST(MoveitRequest, BadRequestsNameTheMessageField) {
     joints += "      - {joint_name: panda_joint" + std::to_string(k) + ", position: " + (k == 4 ? "-4.0" : "0.0") +
               ", tolerance_above: 0.01, tolerance_below: 0.01}\n";
   EXPECT_EQ(request_test_error([&] { request_test_read(start + joints); }),
-            "goal_constraints[1].joint_constraints[4].position (line 9): expected a value within joint 'panda_joint4''s "
+            "goal_constraints[1].joint_constraints[4].position (line 10): expected a value within joint 'panda_joint4''s "
             "limits [-3.0718, -0.0698], found -4.0");
   EXPECT_NE(request_test_error([&] {
               request_test_read("goal_constraints:\n  - joint_constraints:\n      - {joint_name: panda_joint9, position: 0}\n");

@@ -102,7 +102,7 @@ TEST(MoveitScene, AllowedPairsAttachedObjectsAndTheRobotState) {
   ASSERT_EQ(held.size(), 1);
   EXPECT_LT((held[0].center() - Eigen::Vector3d(0, 0, 0.1)).norm(), 1e-12);
   ASSERT_EQ(s.joint_state.size(), 9u);
-  EXPECT_EQ(s.joint_state[7].first, "panda_finger_joint1");
+  EXPECT_EQ(s.joint_state[7].first.as_string(), "panda_finger_joint1");
 }
 
 TEST(MoveitScene, BadScenesNameTheMessageField) {
@@ -124,7 +124,7 @@ TEST(MoveitScene, BadScenesNameTheMessageField) {
             }).find("world.collision_objects[1].meshes[1].vertices (line 6): expected a mesh with at least one vertex"),
             std::string::npos);
   EXPECT_NE(scene_test_error([&] { scene_test_read(scene_test_object(box + pose0 + "      operation: \"\\x01\"\n")); })
-                .find("world.collision_objects[1].operation (line 9): expected ADD"),
+                .find("world.collision_objects[1].operation (line 10): expected ADD"),
             std::string::npos);
   EXPECT_NE(scene_test_error([&] {
               scene_test_read("world:\n  collision_objects:\n    - header: {frame_id: table_frame}\n" + box + pose0);
@@ -138,7 +138,7 @@ TEST(MoveitScene, BadScenesNameTheMessageField) {
               scene_test_read(scene_test_object(box + pose0) +
                               "allowed_collision_matrix:\n  entry_names: [panda_link5, o]\n  entry_values:\n"
                               "    - enabled: [false, true]\n    - enabled: [true, false]\n");
-            }).find("allowed_collision_matrix.entry_values[1].enabled[2] (line 12): expected false for a world object and a robot link"),
+            }).find("allowed_collision_matrix.entry_values[1].enabled[2] (line 13): expected false for a world object and a robot link"),
             std::string::npos);
   EXPECT_NE(scene_test_error([&] {
               scene_test_read("robot_state:\n  attached_collision_objects:\n    - link_name: panda_hnd\n      object: {}\n");

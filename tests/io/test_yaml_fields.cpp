@@ -162,5 +162,20 @@ TEST(YamlFields, UnknownKeysSuggestTheNearestAllowedOne) {
   EXPECT_EQ(parse_document("k: svd\n", "d").optional("k").as_choice({"qr", "svd"}, "qr or svd"), "svd");
 }
 
+// A missing key or index gives a field that can still be asked (a YAML
+// lookup's own result throws InvalidNode on IsMap(), IsSequence(), size()):
+// readers of optional nested sections (MoveIt messages) chain optional().
+TEST(YamlFields, MissingKeysAndIndicesGiveUndefinedFieldsThatCanBeAsked) {
+  const Field root = parse_document("a: {b: [1]}\n", "d");
+  const Field missing = root.optional("x").optional("y").at(2).optional("z");
+  EXPECT_FALSE(missing.node.IsDefined());
+  EXPECT_FALSE(missing.is_map());
+  EXPECT_FALSE(missing.is_sequence());
+  EXPECT_FALSE(missing.has("k"));
+  EXPECT_EQ(missing.path, "x.y[3].z");
+  EXPECT_FALSE(root.optional("a").optional("b").at(5).is_scalar());
+  EXPECT_EQ(root.optional("a").optional("b").at(0).as_int(), 1);
+}
+
 }  // namespace
 }  // namespace varm::io

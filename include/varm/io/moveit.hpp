@@ -66,8 +66,8 @@ struct MoveitScene {
   YAML::Node obstacles = YAML::Node(YAML::NodeType::Sequence);          ///< varm 3D shapes
   YAML::Node attached = YAML::Node(YAML::NodeType::Sequence);           ///< arm.attached entries
   YAML::Node ignore_link_pairs = YAML::Node(YAML::NodeType::Sequence);  ///< [[a, b], ...]
-  /// robot_state.joint_state: name -> (position, the field of the position)
-  std::vector<std::pair<std::string, Field>> joint_state;
+  /// robot_state.joint_state: (name, position) fields, in order
+  std::vector<std::pair<Field, Field>> joint_state;
 };
 /// moveit_msgs/PlanningScene. Error paths are relative to the document
 /// ("world.collision_objects[3].primitives[1].type (line 40)").
@@ -81,7 +81,7 @@ void moveit_object_shapes(const Field& object, YAML::Node& out);
 struct MoveitRequest {
   std::string group_name;                                   ///< "" when absent
   Field group_field;
-  std::vector<std::pair<std::string, Field>> start;         ///< start_state.joint_state: name -> position field
+  std::vector<std::pair<Field, Field>> start;               ///< start_state.joint_state: (name, position) fields
   Field start_field;                                        ///< start_state (undefined when absent)
   std::vector<YAML::Node> goals;                            ///< one varm goal per goal_constraints entry
 };
