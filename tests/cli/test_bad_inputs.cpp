@@ -543,7 +543,7 @@ TEST(BadInputs, MoveitScenesAndRequestsNameTheFileAndTheField) {
        "moveit.request: start_state.joint_state.name[8] (line 10): expected joints of the URDF, found 'panda_joint9'"},
       {"no start", with(scene, "  joint_state:\n", "  joint_statx:\n"), with(request, "  joint_state:\n", "  joint_statx:\n"),
        "moveit.request: start_state.joint_state: expected a start"},
-      {"primitive type 7", with(scene, "        - type: 2                 # SPHERE", "        - type: 7"), request,
+      {"primitive type 7", with(scene, "        - type: 2                 # SPHERE [radius]", "        - type: 7"), request,
        "moveit.scene: world.collision_objects[2].primitives[1].type (line 53): expected 1 (box), 2 (sphere), 3 "
        "(cylinder) or 4 (cone), found 7"},
       {"empty mesh", with(scene, "            - vertex_indices: [0, 2, 1]\n            - vertex_indices: [0, 1, 3]\n"

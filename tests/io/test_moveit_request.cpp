@@ -20,12 +20,12 @@
 namespace varm {
 namespace {
 
-const std::string kMoveitDir = std::string(VARM_SOURCE_DIR) + "/tests/data/moveit/";
+const std::string kRequestTestDir = std::string(VARM_SOURCE_DIR) + "/tests/data/moveit/";
 
 const io::MoveitArm& request_test_arm() {
   static const io::MoveitArm arm = [] {
-    const io::Field root = io::load_document(kMoveitDir + "arm.yaml");
-    return io::moveit_arm(root.optional("arm"), kMoveitDir + "arm.yaml");
+    const io::Field root = io::load_document(kRequestTestDir + "arm.yaml");
+    return io::moveit_arm(root.optional("arm"), kRequestTestDir + "arm.yaml");
   }();
   return arm;
 }
@@ -51,7 +51,7 @@ Eigen::VectorXd request_test_vec(const YAML::Node& n) {
 }
 
 TEST(MoveitRequest, JointGoalWithTheSmallerTolerance) {
-  const io::MoveitRequest r = io::read_moveit_request(io::load_document(kMoveitDir + "request_joints.yaml"), request_test_arm());
+  const io::MoveitRequest r = io::read_moveit_request(io::load_document(kRequestTestDir + "request_joints.yaml"), request_test_arm());
   EXPECT_EQ(r.group_name, "panda_arm");
   ASSERT_EQ(r.start.size(), 8u);
   ASSERT_EQ(r.goals.size(), 1u);
@@ -62,7 +62,7 @@ TEST(MoveitRequest, JointGoalWithTheSmallerTolerance) {
 }
 
 TEST(MoveitRequest, PoseGoalOfALinkFixedToTheTipAndAPositionAlone) {
-  const io::MoveitRequest r = io::read_moveit_request(io::load_document(kMoveitDir + "request_pose.yaml"), request_test_arm());
+  const io::MoveitRequest r = io::read_moveit_request(io::load_document(kRequestTestDir + "request_pose.yaml"), request_test_arm());
   ASSERT_EQ(r.goals.size(), 2u);
   const YAML::Node& g = r.goals[0];
   // panda_link8 points down (180 deg about x) with the point 5 cm along its z
@@ -118,7 +118,7 @@ TEST(MoveitRequest, BadRequestsNameTheMessageField) {
 
 TEST(MoveitRequest, GroupsOfTheSrdfAsAChainOrAsJoints) {
   const std::string urdf = test::read_text(std::string(VARM_SOURCE_DIR) + "/robots/panda.urdf");
-  const std::string srdf = test::read_text(kMoveitDir + "panda_moveit.srdf");
+  const std::string srdf = test::read_text(kRequestTestDir + "panda_moveit.srdf");
   const io::SrdfGroup joints = io::srdf_group(srdf, urdf, "panda_arm");
   EXPECT_EQ(joints.base_link, "panda_link0");
   EXPECT_EQ(joints.tip_link, "panda_link8");
@@ -131,8 +131,8 @@ TEST(MoveitRequest, GroupsOfTheSrdfAsAChainOrAsJoints) {
 }
 
 TEST(MoveitProblem, ScenarioFileTranslatesIntoTheDocument) {
-  const io::Field root = io::load_document(kMoveitDir + "problem.yaml");
-  const YAML::Node doc = io::moveit_scenario(root, kMoveitDir + "problem.yaml");
+  const io::Field root = io::load_document(kRequestTestDir + "problem.yaml");
+  const YAML::Node doc = io::moveit_scenario(root, kRequestTestDir + "problem.yaml");
   EXPECT_FALSE(doc["moveit"].IsDefined());
   EXPECT_EQ(doc["arm"]["group"].as<std::string>(), "panda_arm");
   EXPECT_EQ(doc["arm"]["urdf"].as<std::string>(), "../../../robots/panda.urdf");  // read from the same file
@@ -143,30 +143,31 @@ TEST(MoveitProblem, ScenarioFileTranslatesIntoTheDocument) {
   EXPECT_EQ(doc["arm"]["ignore_link_pairs"].size(), 1u);
   // With both moveit: and a start, or a missing start anywhere.
   EXPECT_NE(request_test_error([&] {
-              io::moveit_scenario(io::parse_document(test::read_text(kMoveitDir + "problem.yaml") + "start: [0, 0, 0, 0, 0, 0, 0]\n", "p"),
-                                  kMoveitDir + "problem.yaml");
+              io::moveit_scenario(io::parse_document(test::read_text(kRequestTestDir + "problem.yaml") + "start: [0, 0, 0, 0, 0, 0, 0]\n", "p"),
+                                  kRequestTestDir + "problem.yaml");
             }).find("start (line 10): expected no 'start' with 'moveit:'"),
             std::string::npos);
-  const std::string request = test::temp_file(
-      "goal_constraints:\n  - joint_constraints:\n      - {joint_name: panda_joint1, position: 0}\n");
+  std::string goal = "goal_constraints:\n  - joint_constraints:\n";
+  for (int k = 1; k <= 7; ++k) goal += "      - {joint_name: panda_joint" + std::to_string(k) + ", position: " + (k == 4 ? "-1.5" : k == 6 ? "1.5" : "0") + "}\n";
+  const std::string request = test::temp_file(goal);
   const std::string scene = test::temp_file("world: {collision_objects: []}\n");
   EXPECT_EQ(request_test_error([&] {
-              io::moveit_document(root.optional("arm"), kMoveitDir + "problem.yaml", scene, request, kMoveitDir + "problem.yaml");
+              io::moveit_document(root.optional("arm"), kRequestTestDir + "problem.yaml", scene, request, kRequestTestDir + "problem.yaml");
             }),
             "moveit.request: start_state.joint_state: expected a start (the request's start_state.joint_state or the "
             "scene's robot_state.joint_state), found none");
   const std::string bad_yaml = test::temp_file("world: [unclosed\n");
   EXPECT_EQ(request_test_error([&] {
-              io::moveit_document(root.optional("arm"), kMoveitDir + "problem.yaml", bad_yaml, request, kMoveitDir + "problem.yaml");
+              io::moveit_document(root.optional("arm"), kRequestTestDir + "problem.yaml", bad_yaml, request, kRequestTestDir + "problem.yaml");
             }).rfind("moveit.scene: ", 0),
             0u);
 }
 
 TEST(MoveitProblem, ArmFileWithASceneAndARequestForBenchPlan) {
   // The arm's paths resolve against ARM.yaml, the document is read as the request file.
-  const YAML::Node doc = io::moveit_document(io::load_document(kMoveitDir + "arm.yaml").optional("arm"),
-                                             kMoveitDir + "arm.yaml", kMoveitDir + "scene_all.yaml",
-                                             kMoveitDir + "request_joints.yaml", "/tmp/elsewhere/request.yaml", "r1");
+  const YAML::Node doc = io::moveit_document(io::load_document(kRequestTestDir + "arm.yaml").optional("arm"),
+                                             kRequestTestDir + "arm.yaml", kRequestTestDir + "scene_all.yaml",
+                                             kRequestTestDir + "request_joints.yaml", "/tmp/elsewhere/request.yaml", "r1");
   EXPECT_EQ(doc["name"].as<std::string>(), "r1");
   const std::string urdf = doc["arm"]["urdf"].as<std::string>();
   EXPECT_EQ(urdf.front(), '/');

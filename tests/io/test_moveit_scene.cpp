@@ -20,12 +20,12 @@
 namespace varm {
 namespace {
 
-const std::string kMoveitDir = std::string(VARM_SOURCE_DIR) + "/tests/data/moveit/";
+const std::string kSceneTestDir = std::string(VARM_SOURCE_DIR) + "/tests/data/moveit/";
 
 const io::MoveitArm& scene_test_arm() {
   static const io::MoveitArm arm = [] {
-    const io::Field root = io::load_document(kMoveitDir + "arm.yaml");
-    return io::moveit_arm(root.optional("arm"), kMoveitDir + "arm.yaml");
+    const io::Field root = io::load_document(kSceneTestDir + "arm.yaml");
+    return io::moveit_arm(root.optional("arm"), kSceneTestDir + "arm.yaml");
   }();
   return arm;
 }
@@ -50,7 +50,7 @@ std::string scene_test_object(const std::string& object) {
 }
 
 TEST(MoveitScene, EachPrimitiveAndAMeshBecomeShapes) {
-  const io::MoveitScene s = io::read_moveit_scene(io::load_document(kMoveitDir + "scene_all.yaml"), scene_test_arm());
+  const io::MoveitScene s = io::read_moveit_scene(io::load_document(kSceneTestDir + "scene_all.yaml"), scene_test_arm());
   const Shapes shapes = io::read_shapes(io::Field{s.obstacles, "obstacles"});
   ASSERT_EQ(shapes.size(), 5);
   EXPECT_EQ(shapes[0].kind(), ShapeKind::Box);
@@ -62,7 +62,7 @@ TEST(MoveitScene, EachPrimitiveAndAMeshBecomeShapes) {
 }
 
 TEST(MoveitScene, ObjectPoseIsComposedBeforeThePrimitivePose) {
-  const io::MoveitScene s = io::read_moveit_scene(io::load_document(kMoveitDir + "scene_all.yaml"), scene_test_arm());
+  const io::MoveitScene s = io::read_moveit_scene(io::load_document(kSceneTestDir + "scene_all.yaml"), scene_test_arm());
   const Shapes shapes = io::read_shapes(io::Field{s.obstacles, "obstacles"});
   // The bar: object at (0.6, 0.4, 0.3) turned 90 deg about z, the box 0.1 m
   // along the object's x (the world's y), 0.2 m long along it: in the world
@@ -89,7 +89,7 @@ TEST(MoveitScene, ObjectPoseIsComposedBeforeThePrimitivePose) {
 }
 
 TEST(MoveitScene, AllowedPairsAttachedObjectsAndTheRobotState) {
-  const io::MoveitScene s = io::read_moveit_scene(io::load_document(kMoveitDir + "scene_all.yaml"), scene_test_arm());
+  const io::MoveitScene s = io::read_moveit_scene(io::load_document(kSceneTestDir + "scene_all.yaml"), scene_test_arm());
   ASSERT_EQ(s.ignore_link_pairs.size(), 1u);
   EXPECT_EQ(s.ignore_link_pairs[0][0].as<std::string>(), "panda_link5");
   EXPECT_EQ(s.ignore_link_pairs[0][1].as<std::string>(), "panda_link7");
@@ -148,12 +148,12 @@ TEST(MoveitScene, BadScenesNameTheMessageField) {
 
 TEST(MoveitScene, TheSceneEndToEndThroughTheSpatialScene) {
   // The translated document with a point goal (the goal forms are read by io/scenario.cpp).
-  YAML::Node doc = io::moveit_document(io::load_document(kMoveitDir + "arm.yaml").optional("arm"), kMoveitDir + "arm.yaml",
-                                       kMoveitDir + "scene_all.yaml", kMoveitDir + "request_joints.yaml",
-                                       kMoveitDir + "problem.yaml");
+  YAML::Node doc = io::moveit_document(io::load_document(kSceneTestDir + "arm.yaml").optional("arm"), kSceneTestDir + "arm.yaml",
+                                       kSceneTestDir + "scene_all.yaml", kSceneTestDir + "request_joints.yaml",
+                                       kSceneTestDir + "problem.yaml");
   ASSERT_TRUE(doc["goal"].IsMap());
   doc["goal"] = YAML::Load("[0.3, 0.0, 0.5]");
-  const io::Scenario sc = io::read_scenario(io::Field{doc, ""}, kMoveitDir + "problem.yaml");
+  const io::Scenario sc = io::read_scenario(io::Field{doc, ""}, kSceneTestDir + "problem.yaml");
   // The request's start wins over the scene's robot state (joint 1: 0, not 0.1); the finger at the request's 0.03.
   EXPECT_EQ(sc.start[0], 0.0);
   ASSERT_TRUE(sc.arm_info.urdf);
@@ -169,7 +169,7 @@ TEST(MoveitScene, TheSceneEndToEndThroughTheSpatialScene) {
   // The attached box rides on link 7: one more primitive there than without it.
   YAML::Node bare = YAML::Clone(doc);
   bare["arm"].remove("attached");
-  const io::Scenario without = io::read_scenario(io::Field{bare, ""}, kMoveitDir + "problem.yaml");
+  const io::Scenario without = io::read_scenario(io::Field{bare, ""}, kSceneTestDir + "problem.yaml");
   const io::SpatialScene plain = io::read_spatial_scene(without);
   EXPECT_EQ(scene.model.link_end(6) - scene.model.link_begin(6), plain.model.link_end(6) - plain.model.link_begin(6) + 1);
 }
