@@ -61,6 +61,8 @@ TriangleMesh shapes_io_inline_mesh(const Field& s, const Vector3d& scale, const 
   const Field vs = s.required("vertices", "a list of vertices [x, y, z]");
   const Field ts = s.required("triangles", "a list of triangles [a, b, c] (0-based vertex indices)");
   TriangleMesh mesh;
+  if (vs.is_sequence() && vs.node.size() == 0) vs.fail("a mesh with at least one vertex", "none (an empty mesh)");
+  if (ts.is_sequence() && ts.node.size() == 0) ts.fail("a mesh with at least one triangle", "none (an empty mesh)");
   const size_t nv = vs.sequence_size(1);
   if (nv > kMaxMeshTriangles * 3) vs.fail("at most " + std::to_string(kMaxMeshTriangles * 3) + " vertices", std::to_string(nv));
   for (size_t i = 0; i < nv; ++i) {

@@ -182,6 +182,44 @@ TEST_F(ShapesIo, MeshFileReaderNamesTheGivenField) {
   EXPECT_LE(m.vertices.size(), 24u);
 }
 
+// A cone (shape_msgs' CONE, FCL's Cone): the base disc at center - length/2
+// axis, the apex at center + length/2 axis.
+TEST(ShapesIoCone, ReadsACone) {
+  const Shapes s = shapes_io_test_read("obstacles:\n  - {cone: {center: [0, 0, 1], axis: [0, 0, 2], radius: 0.2, length: 0.4}}\n");
+  ASSERT_EQ(s.size(), 1);
+  EXPECT_EQ(s[0].kind(), ShapeKind::Cone);
+  EXPECT_LT(point_proximity(s[0], {0, 0, 1.19}).distance, 0.0);   // below the apex
+  EXPECT_GT(point_proximity(s[0], {0, 0, 1.21}).distance, 0.0);
+  EXPECT_LT(point_proximity(s[0], {0.19, 0, 0.81}).distance, 0.0);  // at the base's rim
+  EXPECT_NEAR(point_proximity(s[0], {0, 0, 0.7}).distance, 0.1, 1e-12);  // below the base
+  EXPECT_NE(shapes_io_test_error("obstacles:\n  - {cone: {center: [0, 0, 1], axis: [0, 0, 1], radius: -1, length: 0.4}}\n")
+                .find("obstacles[1].cone.radius (line 2): expected a positive number, found -1"),
+            std::string::npos);
+}
+
+// An inline mesh (MoveIt's shape_msgs/Mesh): vertices and triangles in the file.
+TEST(ShapesIoInlineMesh, ReadsVerticesAndTrianglesPlacedByXyzRpyAndScale) {
+  const Shapes s = shapes_io_test_read(
+      "obstacles:\n  - mesh:\n      vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n      triangles: [[0, 1, 2]]\n"
+      "      xyz: [1, 2, 3]\n      rpy: [0, 0, 1.5707963267948966]\n      scale: 2\n");
+  ASSERT_EQ(s.size(), 1);
+  ASSERT_EQ(s[0].kind(), ShapeKind::Mesh);
+  const TriangleMesh& m = s[0].triangles();
+  ASSERT_EQ(m.vertices.size(), 3u);
+  EXPECT_LT((m.vertices[1] - Vector3d(1, 4, 3)).norm(), 1e-12);  // (2, 0, 0) turned to (0, 2, 0), moved
+  EXPECT_LT((m.vertices[2] - Vector3d(-1, 2, 3)).norm(), 1e-12);
+  const std::string mesh = "obstacles:\n  - mesh:\n      vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n";
+  EXPECT_NE(shapes_io_test_error(mesh + "      triangles: []\n").find("obstacles[1].mesh.triangles (line 4): expected a mesh with at least one triangle, found none (an empty mesh)"),
+            std::string::npos);
+  EXPECT_NE(shapes_io_test_error("obstacles:\n  - mesh: {vertices: [], triangles: [[0, 1, 2]]}\n").find("obstacles[1].mesh.vertices"),
+            std::string::npos);
+  EXPECT_NE(shapes_io_test_error(mesh + "      triangles: [[0, 1, 3]]\n")
+                .find("obstacles[1].mesh.triangles[1][3] (line 4): expected a vertex index from 0 to 2, found 3"),
+            std::string::npos);
+  EXPECT_NE(shapes_io_test_error(mesh + "      triangles: [[0, 1, 2]]\n      file: a.stl\n").find("expected either 'file' or 'vertices' and 'triangles'"),
+            std::string::npos);
+}
+
 // docs/FORMAT.md, "3D obstacles": its example loads, and every key the loader
 // accepts (from its own message for an unknown key) is documented there.
 TEST(ShapesIoDoc, FormatDocumentsEveryKeyAndItsExampleLoads) {
@@ -205,7 +243,7 @@ TEST(ShapesIoDoc, FormatDocumentsEveryKeyAndItsExampleLoads) {
     for (std::string key; std::getline(in, key, ',');) keys.push_back(key.substr(key.find_first_not_of(' ')));
   };
   collect("obstacles:\n  - {zzz: 1}\n");
-  for (const char* kind : {"sphere", "box", "capsule", "cylinder", "plane", "ground", "mesh"})
+  for (const char* kind : {"sphere", "box", "capsule", "cylinder", "cone", "plane", "ground", "mesh"})
     collect(std::string("obstacles:\n  - {") + kind + ": {zzz: 1}}\n");
   EXPECT_GT(keys.size(), 20u);
   for (const std::string& k : keys) EXPECT_NE(section.find("`" + k + "`"), std::string::npos) << k;

@@ -233,3 +233,88 @@ TEST(Srdf, ShippedSrdfsAreWhatTheCommandWrites) {
 
 }  // namespace
 }  // namespace varm
+
+namespace varm {
+namespace {
+
+// A Panda scenario with `arm_extra` in its arm block (paths absolute).
+io::Scenario srdf_arm_scenario(const std::string& arm_extra) {
+  const std::string tip = arm_extra.find("group:") == std::string::npos ? "  tip_link: panda_hand_tcp\n" : "";
+  const std::string text = "arm:\n  urdf: " + kRobotDir + "panda.urdf\n" + arm_extra + tip +
+                           "start: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]\ngoal: [0.3, 0, 0.5]\n";
+  return io::read_scenario(io::parse_document(text, "t"), "t");
+}
+bool srdf_has_pair(const io::Scenario& s, int i, int j) {
+  const auto& p = s.arm_info.ignore_self_pairs;
+  return std::find(p.begin(), p.end(), std::array<int, 2>{i, j}) != p.end();
+}
+const std::string kMoveitSrdf = std::string(VARM_SOURCE_DIR) + "/tests/data/moveit/panda_moveit.srdf";
+
+// arm.group: the SRDF's group (a list of joints here) names base and tip.
+TEST(SrdfGroup, ArmGroupNamesTheChain) {
+  const io::Scenario s = srdf_arm_scenario("  srdf: " + kMoveitSrdf + "\n  group: panda_arm\n");
+  EXPECT_EQ(s.arm_info.urdf->base_link, "panda_link0");
+  EXPECT_EQ(s.arm_info.urdf->tip_link, "panda_link8");
+  EXPECT_EQ(s.arm_info.group, "panda_arm");
+  // A tip fixed beyond the group's tip keeps its moving joints.
+  EXPECT_EQ(srdf_arm_scenario("  srdf: " + kMoveitSrdf + "\n  group: panda_arm\n  tip_link: panda_hand_tcp\n")
+                .arm_info.urdf->tip_link,
+            "panda_hand_tcp");
+  EXPECT_NE(srdf_error_of([&] { srdf_arm_scenario("  srdf: " + kMoveitSrdf + "\n  group: panda_arm\n  tip_link: panda_link6\n"); })
+                .find("arm.tip_link (line 5): expected group panda_arm's tip link 'panda_link8' or a link fixed to it"),
+            std::string::npos);
+  EXPECT_NE(srdf_error_of([&] { srdf_arm_scenario("  group: panda_arm\n"); })
+                .find("arm.group (line 3): expected a group of the SRDF file arm.srdf (give arm.srdf too)"),
+            std::string::npos);
+  EXPECT_NE(srdf_error_of([&] { srdf_arm_scenario("  srdf: " + kMoveitSrdf + "\n  group: panda_arn\n"); })
+                .find("did you mean \"panda_arm\"?"),
+            std::string::npos);
+}
+
+// arm.ignore_link_pairs: by URDF link name, by the SRDF's conservative rule.
+TEST(SrdfGroup, IgnoreLinkPairsByNameAreConservative) {
+  const io::Scenario s = srdf_arm_scenario("  ignore_link_pairs: [[panda_link3, panda_link5], [panda_link5, panda_hand]]\n");
+  EXPECT_TRUE(srdf_has_pair(s, 3, 5));
+  EXPECT_FALSE(srdf_has_pair(s, 5, 7));  // link 7's body has more links with geometry than the hand
+  EXPECT_FALSE(s.warnings.empty());
+  EXPECT_NE(srdf_error_of([&] { srdf_arm_scenario("  ignore_link_pairs: [[panda_link3, panda_lnk5]]\n"); })
+                .find("arm.ignore_link_pairs[1][2] (line 3): expected a link of the URDF or an attached object's name, "
+                      "found 'panda_lnk5'; did you mean \"panda_link5\"?"),
+            std::string::npos);
+}
+
+// arm.attached: shapes riding on a link, in that link's frame; the object is
+// a link of its body in the pair rule (the SRDF's 5-7 pair no longer covers it).
+TEST(SrdfGroup, AttachedObjectsRideOnTheirLinkAndCountInThePairRule) {
+  const std::string srdf = "  srdf: " + kRobotDir + "panda.srdf\n";
+  EXPECT_TRUE(srdf_has_pair(srdf_arm_scenario(srdf), 5, 7));
+  const std::string attached = "  attached:\n    - link: panda_hand\n      name: cup\n"
+                               "      shapes: [{sphere: {center: [0, 0, 0.1], radius: 0.03}}]\n";
+  const io::Scenario s = srdf_arm_scenario(srdf + attached);
+  ASSERT_EQ(s.arm_info.attached.size(), 1u);
+  const io::AttachedObject& cup = s.arm_info.attached[0];
+  EXPECT_EQ(cup.link, 7);
+  ASSERT_EQ(cup.primitives.size(), 1u);
+  // panda_hand sits on panda_link8, 0.107 m along link 7's z; the cup 0.1 m beyond.
+  EXPECT_LT((cup.primitives[0].a - Eigen::Vector3d(0, 0, 0.207)).norm(), 1e-9);
+  EXPECT_EQ(cup.primitives[0].radius, 0.03);
+  EXPECT_FALSE(srdf_has_pair(s, 5, 7));
+  // Its pair with link 5 disabled too: ignored again.
+  EXPECT_TRUE(srdf_has_pair(srdf_arm_scenario(srdf + attached + "  ignore_link_pairs: [[cup, panda_link5]]\n"), 5, 7));
+  EXPECT_TRUE(srdf_has_pair(srdf_arm_scenario(srdf + attached + "      touch_links: [panda_link5]\n"), 5, 7));
+  // The scene's model: one more primitive on link 7.
+  const io::SpatialScene with = io::read_spatial_scene(s);
+  const io::SpatialScene without = io::read_spatial_scene(srdf_arm_scenario(srdf));
+  EXPECT_EQ(with.model.link_end(6) - with.model.link_begin(6), without.model.link_end(6) - without.model.link_begin(6) + 1);
+  // A link of the fixed base, or a half-space, is refused.
+  EXPECT_NE(srdf_error_of([&] {
+              srdf_arm_scenario("  attached: [{link: panda_link0, shapes: [{sphere: {center: [0, 0, 0], radius: 0.1}}]}]\n");
+            }).find("arm.attached[1].link (line 3): expected a link that moves with the arm"),
+            std::string::npos);
+  EXPECT_NE(srdf_error_of([&] { srdf_arm_scenario("  attached: [{link: panda_hand, shapes: [{ground: {}}]}]\n"); })
+                .find("arm.attached[1].shapes[1] (line 3): expected a bounded shape"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace varm
