@@ -6,6 +6,7 @@
 #include "varm/input_limits.hpp"
 #include "varm/io/goal_io.hpp"
 #include "varm/io/model_io.hpp"
+#include "varm/io/moveit.hpp"
 #include "varm/kinematics/kinematics.hpp"
 
 namespace varm::io {
@@ -60,6 +61,8 @@ Eigen::Vector3d goal_marker(const VirtualArms& arms, const GoalTarget& t) {
 }  // namespace
 
 Scenario read_scenario(const Field& root, const std::string& source) {
+  // A MoveIt problem: translated into the scenario document it stands for (io/moveit.hpp).
+  if (root.is_map() && root.has("moveit")) return read_scenario(Field{moveit_scenario(root, source), ""}, source);
   root.allow_only({"name", "description", "angles", "arm", "points", "task", "start", "goal", "goals", "obstacles",
                    "planner", "simulation"});
   const double angle_scale = read_angle_unit(root);
