@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include <Eigen/QR>
@@ -97,18 +98,126 @@ PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, 
   return plan_null_space(arms, World(obstacles, {o.link_radius, o.self_collision}), start, planar_goal(goal), o);
 }
 
-PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                           const Goal& goal, const NullSpaceOptions& options) {
-  validate(goal, arms);
-  if (goal.size() != 1 || goal[0].kind != GoalKind::Point)
-    throw InputError("goal", "a point goal (the null-space planner)", to_string(goal[0].kind) + " goal");
-  NullSpaceOptions o = options;
-  if (goal[0].position_tolerance) o.goal_tolerance = *goal[0].position_tolerance;
-  return plan_null_space(arms, world, start, goal[0].position, o);
+namespace {
+
+// rad per step: the tip's rotation toward a pose, f(n) over the activation distance.
+double ns_rotation_step(const NullSpaceOptions& o) { return o.step / o.activation_distance; }
+// 1/step: the posture's gain toward a joint target (the joints the primary
+// and obstacle tasks leave free), at most kNsPostureStep rad per joint and step.
+constexpr double kNsPostureGain = 0.5;
+constexpr double kNsPostureStep = 0.05;
+constexpr double kNsFullTurn = 2.0 * 3.14159265358979323846;
+
+// The tip's target of a pose or joint goal: its pose (joints: at the goal
+// configuration), the points' positions there (joints), the tolerances.
+struct NsTarget {
+  const GoalTarget* t = nullptr;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d orientation = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3Xd points;  // joints: every point at the goal configuration
+};
+
+struct NsError {
+  double measure = 0.0;
+  double tip = 0.0, orientation = 0.0;
+  double joint = std::numeric_limits<double>::quiet_NaN();
+  bool met = false, points_near = false;
+};
+
+NsError ns_error(const VirtualArms& arms, int dim, const NsTarget& g, const KinematicsData& now,
+                 const Eigen::VectorXd& q, const NullSpaceOptions& o) {
+  NsError e;
+  const int n = arms.num_points();
+  e.tip = (g.position - now.points.col(n - 1)).head(dim).norm();
+  e.orientation = tip_rotation_error(now, g.orientation, dim == 2).norm();
+  if (g.t->kind == GoalKind::Pose) {
+    e.measure = e.tip + o.activation_distance * e.orientation;
+    e.met = e.tip <= g.t->position_tolerance.value_or(0.001) && e.orientation <= g.t->orientation_tolerance;
+    return e;
+  }
+  e.points_near = true;
+  for (int i = 0; i < n; ++i) {
+    const double d = (g.points.col(i) - now.points.col(i)).head(dim).norm();
+    e.measure += d;
+    e.points_near = e.points_near && d <= o.step;
+  }
+  double worst = 0.0;
+  for (int k = 0; k < arms.dof(); ++k) {
+    const LinkSpec& link = arms.chain().link(k);
+    const double d = q[k] - g.t->joints[k];
+    worst = std::max(worst,
+                     std::abs(!link.limits && link.joint == JointType::Revolute ? std::remainder(d, kNsFullTurn) : d));
+  }
+  e.joint = worst;
+  e.met = worst <= g.t->joint_tolerance;
+  return e;
 }
 
-PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                           const Eigen::Vector3d& goal_in, const NullSpaceOptions& o) {
+// The step toward a pose or joint target: the primary task the tip's pose
+// error (position rows and rotation rows, each limited per step), the
+// nearest point's push away in its null space (as null_space_step), and for a
+// joint target the posture toward the goal configuration in what remains.
+Eigen::VectorXd ns_goal_step(const VirtualArms& arms, const KinematicsData& now, const ArmClearance& nearest,
+                             const NsTarget& g, int dim, const Eigen::VectorXd& q, const NullSpaceOptions& o) {
+  const int m = arms.dof(), n = arms.num_points();
+  const int rot = dim == 2 ? 1 : 3;
+  const Eigen::VectorXd ep = (g.position - now.points.col(n - 1)).head(dim);
+  const Eigen::Vector3d er = tip_rotation_error(now, g.orientation, dim == 2);
+  Eigen::VectorXd dxe(dim + rot);
+  const double dp = ep.norm(), dr = er.norm();
+  dxe.head(dim) = dp > 0 ? Eigen::VectorXd(ep * std::min(1.0, o.step / dp)) : Eigen::VectorXd::Zero(dim);
+  const Eigen::Vector3d r = dr > 0 ? Eigen::Vector3d(er * std::min(1.0, ns_rotation_step(o) / dr)) : Eigen::Vector3d::Zero();
+  if (rot == 1)
+    dxe[dim] = r.z();
+  else
+    dxe.tail<3>() = r;
+  Eigen::MatrixXd je(dim + rot, m);
+  je.topRows(dim) = now.jacobian.bottomRows(dim);
+  tip_rotation_jacobian(arms, now, je.bottomRows(rot));
+  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod_e(je);
+  const Eigen::MatrixXd je_pinv = cod_e.pseudoInverse();
+  Eigen::VectorXd dq = je_pinv * dxe;
+  Eigen::MatrixXd null = Eigen::MatrixXd::Identity(m, m) - je_pinv * je;
+  if (nearest.distance < o.activation_distance && nearest.link >= 0) {
+    const Eigen::Vector3d away = nearest.on_link - nearest.on_other;
+    const double len = away.norm();
+    if (len > 0) {
+      const Eigen::VectorXd dxo =
+          (away / len * o.gain * o.step * (o.activation_distance - nearest.distance) / o.activation_distance)
+              .head(dim);
+      Eigen::MatrixXd jo = Eigen::MatrixXd::Zero(dim, m);
+      for (int j = 0; j <= nearest.link; ++j) {
+        const Eigen::Vector3d a = nearest.on_link - now.joint_positions.col(j);
+        const bool revolute = arms.chain().link(j).joint == JointType::Revolute;
+        if (dim == 2)
+          jo.col(j) = revolute ? Eigen::Vector2d(now.joint_axes(2, j) * Eigen::Vector2d(-a.y(), a.x()))
+                               : Eigen::Vector2d(now.joint_axes.col(j).head<2>());
+        else
+          jo.col(j) = revolute ? Eigen::Vector3d(now.joint_axes.col(j).cross(a)) : Eigen::Vector3d(now.joint_axes.col(j));
+      }
+      const Eigen::MatrixXd jon = jo * null;
+      const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod_o(jon);
+      dq += null * cod_o.solve(dxo - jo * dq);
+      // What the obstacle task leaves: N (I - (Jo N)^+ (Jo N)).
+      null = null * (Eigen::MatrixXd::Identity(m, m) - cod_o.pseudoInverse() * jon);
+    }
+  }
+  if (g.t->kind == GoalKind::Joints) {
+    Eigen::VectorXd u(m);
+    for (int k = 0; k < m; ++k) {
+      const LinkSpec& link = arms.chain().link(k);
+      const double d = g.t->joints[k] - q[k];
+      const double to = !link.limits && link.joint == JointType::Revolute ? std::remainder(d, kNsFullTurn) : d;
+      u[k] = std::clamp(kNsPostureGain * to, -kNsPostureStep, kNsPostureStep);
+    }
+    dq += null * u;
+  }
+  return dq;
+}
+
+// The planner toward `goal_in` (t == nullptr: a point) or the pose or joint target *t.
+PlanResult ns_plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                   const Eigen::Vector3d& goal_in, const GoalTarget* t, const NullSpaceOptions& o) {
   const auto t0 = detail::Clock::now();
   validate(o);
   const int m = arms.dof(), n = arms.num_points(), dim = world.dim();
@@ -126,6 +235,20 @@ PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Ei
   KinematicsData now(arms), trial(arms);
   Eigen::VectorXd q = start, dq(m), q_trial(m), dx(arms.rows());
 
+  NsTarget target;
+  if (t) {
+    target.t = t;
+    target.position = t->position;
+    target.orientation = t->orientation;
+    if (t->kind == GoalKind::Joints) {
+      KinematicsData at_goal(arms);
+      compute_positions(arms, t->joints, at_goal);
+      target.position = at_goal.tip.translation();
+      target.orientation = at_goal.tip.linear();
+      target.points = at_goal.points;
+    }
+    if (dim == 2) target.position.z() = 0.0;
+  }
   PlanResult result;
   result.path.push_back(q);
   compute_kinematics(arms, q, now);
@@ -135,8 +258,14 @@ PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Ei
     return p;
   };
   result.end_error = (goal - end_point(now)).norm();
-  detail::PlanEnding ending(result.end_error, o.goal_tolerance, o.deadlock_progress,
+  // Pose and joint targets: the deadlock rule on the target's error measure;
+  // the target met ends the plan.
+  detail::PlanEnding ending(t ? ns_error(arms, dim, target, now, q, o).measure : result.end_error,
+                            t ? -std::numeric_limits<double>::infinity() : o.goal_tolerance, o.deadlock_progress,
                             o.deadlock_steps, o.max_steps);
+  PathCheckOptions piece_options;
+  piece_options.resolution = o.check_resolution;
+  piece_options.deadline = deadline;
   ArmClearance c_now = arm_nearest(arms, world, now, wd);
   if (!(c_now.distance > 0)) {
     result.status = PlanStatus::StartInCollision;
@@ -147,11 +276,27 @@ PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Ei
         break;
       }
       result.end_error = (goal - end_point(now)).norm();
-      if (result.end_error <= o.goal_tolerance) {
+      NsError e;
+      if (t) e = ns_error(arms, dim, target, now, q, o);
+      if (t ? e.met : result.end_error <= o.goal_tolerance) {
         result.status = PlanStatus::Reached;
         break;
       }
-      dq = null_space_step(arms, now, c_now, goal, dim, o);
+      if (t && t->kind == GoalKind::Joints && e.points_near) {
+        // Every point near its goal: the straight joint-space motion to the
+        // goal configuration, when the world's piece check finds it clear.
+        const double c0 = clearance(arms, world, now, wd);
+        const PieceCheckResult3d piece = check_piece(arms, world, q, t->joints, c0, piece_options, true, trial, wd, q_trial);
+        if (piece.collision_free) {
+          q = t->joints;
+          compute_kinematics(arms, q, now);
+          c_now = arm_nearest(arms, world, now, wd);
+          ++result.steps;
+          result.path.push_back(q);
+          continue;  // met at the next check
+        }
+      }
+      dq = t ? ns_goal_step(arms, now, c_now, target, dim, q, o) : null_space_step(arms, now, c_now, goal, dim, o);
       if (!dq.allFinite()) {
         result.status = PlanStatus::Numerical;
         break;
@@ -196,12 +341,56 @@ PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Ei
       result.path.push_back(q);
       const double dg = (goal - end_point(now)).norm();
       result.end_error = dg;
+      if (t) {
+        const NsError after = ns_error(arms, dim, target, now, q, o);
+        if (after.met) {
+          result.status = PlanStatus::Reached;
+          break;
+        }
+        if (ending.ends(result.steps, after.measure, result.status)) break;
+        continue;
+      }
       if (ending.ends(result.steps, dg, result.status)) break;
     }
   }
-  detail::check_plan(arms, world, o.check_resolution, deadline, goal, o.goal_tolerance, result);
+  if (t)
+    detail::check_goal_plan(arms, world, o.check_resolution, deadline, Goal({*t}), o.goal_tolerance, result);
+  else
+    detail::check_plan(arms, world, o.check_resolution, deadline, goal, o.goal_tolerance, result);
   result.time_ms = detail::ms_since(t0);
   return result;
+}
+
+PlanResult ns_plan_target(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                          const GoalTarget& t, const NullSpaceOptions& options) {
+  if (t.kind != GoalKind::Point) return ns_plan(arms, world, start, t.position, &t, options);
+  NullSpaceOptions o = options;
+  if (t.position_tolerance) o.goal_tolerance = *t.position_tolerance;
+  return ns_plan(arms, world, start, t.position, nullptr, o);
+}
+
+}  // namespace
+
+PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                           const Eigen::Vector3d& goal, const NullSpaceOptions& o) {
+  return ns_plan(arms, world, start, goal, nullptr, o);
+}
+
+PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                           const Goal& goal, const NullSpaceOptions& options) {
+  validate(goal, arms);
+  validate(options);
+  if (start.size() != arms.dof())
+    throw InputError("start", std::to_string(arms.dof()) + " joint values", std::to_string(start.size()));
+  if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
+  if (goal.size() == 1) return ns_plan_target(arms, world, start, goal[0], options);
+  return detail::plan_nearest_first(arms, goal, start, options.activation_distance, options.max_steps,
+                                    options.time_limit, [&](const GoalTarget& t, int max_steps, double time_limit) {
+                                      NullSpaceOptions o = options;
+                                      o.max_steps = max_steps;
+                                      o.time_limit = time_limit;
+                                      return ns_plan_target(arms, world, start, t, o);
+                                    });
 }
 
 }  // namespace varm

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,6 +14,7 @@
 #include "varm/geometry/collision.hpp"
 #include "varm/planning/path_check.hpp"
 #include "varm/error.hpp"
+#include "varm/planning/goal.hpp"
 #include "varm/planning/planner.hpp"
 #include "varm/planning/world.hpp"
 
@@ -140,6 +142,70 @@ inline void check_plan(const VirtualArms& arms, const World& world, double resol
     result.status = result.check.timed_out && result.check.first_bad_piece < 0 ? PlanStatus::TimeLimit
                                                                               : PlanStatus::PathInCollision;
   result.reached = result.status == PlanStatus::Reached;
+}
+
+/// check_plan for a pose or joint target (`goal` holds that one): the
+/// errors (end_error, orientation_error, joint_error) from match_goal at
+/// the last waypoint, by its own forward kinematics; a "reached" that does
+/// not meet the target becomes StepLimit, one whose path the check rejects
+/// PathInCollision (or TimeLimit, as check_plan).
+inline void check_goal_plan(const VirtualArms& arms, const World& world, double resolution,
+                            std::chrono::steady_clock::time_point deadline, const Goal& goal,
+                            double point_tolerance, PlanResult& result) {
+  PathCheckOptions check;
+  check.resolution = resolution;
+  check.deadline = deadline;
+  result.check = check_path(arms, world, result.path, check);
+  result.min_clearance = result.check.min_clearance;
+  const GoalMatch match = match_goal(arms, goal, result.path.back(), point_tolerance);
+  result.end_error = match.error.end_error;
+  result.orientation_error = match.error.orientation_error;
+  result.joint_error = match.error.joint_error;
+  if (result.status == PlanStatus::Reached && !match.met()) result.status = PlanStatus::StepLimit;
+  if (result.status == PlanStatus::Reached && !result.check.collision_free)
+    result.status = result.check.timed_out && result.check.first_bad_piece < 0 ? PlanStatus::TimeLimit
+                                                                              : PlanStatus::PathInCollision;
+  result.reached = result.status == PlanStatus::Reached;
+}
+
+/// Several targets: `attempt(target, max_steps, time_limit)` plans from the
+/// start toward one; first toward the target nearest the start by
+/// goal_measure (ties: the first listed), then, after a failure and while
+/// steps (of max_steps in all) and time (of time_limit in all) remain, toward
+/// the next nearest. The first reached attempt's result, else the nearest
+/// target's; goal_index names the target, time_ms counts every attempt. A
+/// start in collision or the time limit ends the attempts.
+template <typename Attempt>
+PlanResult plan_nearest_first(const VirtualArms& arms, const Goal& goal, const Eigen::VectorXd& start,
+                              double rotation_length, int max_steps, double time_limit, Attempt attempt) {
+  const auto t0 = Clock::now();
+  std::vector<std::pair<double, int>> order;
+  for (int i = 0; i < goal.size(); ++i) order.emplace_back(goal_measure(arms, goal[i], start, rotation_length), i);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const std::pair<double, int>& a, const std::pair<double, int>& b) { return a.first < b.first; });
+  PlanResult first;
+  bool have = false;
+  int used = 0;
+  for (const auto& entry : order) {
+    const int left = max_steps - used;
+    const double time_left = time_limit - seconds_since(t0);
+    if (have && (left <= 0 || !(time_left > 0))) break;
+    PlanResult r = attempt(goal[entry.second], have ? left : max_steps, have ? time_left : time_limit);
+    r.goal_index = entry.second;
+    used += r.steps;
+    if (r.status == PlanStatus::Reached) {
+      r.time_ms = ms_since(t0);
+      return r;
+    }
+    const bool last = r.status == PlanStatus::StartInCollision || r.status == PlanStatus::TimeLimit;
+    if (!have) {
+      first = std::move(r);
+      have = true;
+    }
+    if (last) break;
+  }
+  first.time_ms = ms_since(t0);
+  return first;
 }
 
 }  // namespace varm::detail

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
+
+#include <Eigen/Geometry>
 
 #include "elapsed.hpp"
 #include "plan_ending.hpp"
@@ -13,6 +16,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTiny = 1e-9;  // floor of distances, keeps eq. (20)-(21) finite
+constexpr double kFullTurn = 2.0 * 3.14159265358979323846;
 
 // Point i of `d`: in a planar world its (x, y, 0), so that 2D and 3D share the code.
 Eigen::Vector3d point_at(const KinematicsData& d, int i, bool spatial) {
@@ -187,6 +191,84 @@ PlannerWorkspace::PlannerWorkspace(const VirtualArms& arms, const World& world, 
   }
 }
 
+void PlannerWorkspace::set_goal(const VirtualArms& arms, const GoalTarget& t) {
+  target = t;
+  const int n = arms.num_points(), m = arms.dof();
+  const bool planar = arms.chain().is_planar();
+  point_goals.setZero(3, n);
+  if (t.kind == GoalKind::Joints) {
+    KinematicsData at_goal(arms);
+    compute_positions(arms, t.joints, at_goal);
+    point_goals = at_goal.points;
+    if (planar) point_goals.row(2).setZero();
+  }
+  q_check.resize(m);
+  rotation_rows = t.kind == GoalKind::Pose ? (planar ? 1 : 3) : 0;
+  const Eigen::Index rows = arms.rows() + rotation_rows;
+  if (solver.rows() != rows) solver = PrioritySolver(m, std::vector<int>(static_cast<size_t>(rows), 1), solver.options());
+  dx_star.resize(rows);
+  weights.resize(rows);
+  dx.resize(rows);
+  dx_star_0.resize(rows);
+  jacobian.resize(rows, m);
+  approach_solver.reset();
+  if (rotation_rows > 0) {
+    // The tip's rows (the end-point's and the rotation's) at level 1, the other points' at 2.
+    std::vector<int> levels(static_cast<size_t>(rows), 2);
+    const int dim = static_cast<int>(arms.rows() / n);
+    for (Eigen::Index r = dim * (n - 1); r < rows; ++r) levels[static_cast<size_t>(r)] = 1;
+    approach_solver.emplace(m, levels, solver.options());
+  }
+}
+
+bool PlannerWorkspace::has_goal(const GoalTarget& t) const {
+  if (t.kind != target.kind) return false;
+  switch (t.kind) {
+    case GoalKind::Point: return t.position == target.position;
+    case GoalKind::Pose: return t.position == target.position && t.orientation == target.orientation;
+    case GoalKind::Joints:
+      return t.joints.size() == target.joints.size() && t.joints == target.joints && point_goals.cols() > 0;
+  }
+  return false;
+}
+
+void tip_rotation_jacobian(const VirtualArms& arms, const KinematicsData& kin, Eigen::Ref<Eigen::MatrixXd> out) {
+  const Chain& chain = arms.chain();
+  const bool planar = chain.is_planar();
+  for (int k = 0; k < chain.dof(); ++k) {
+    const bool revolute = chain.link(k).joint == JointType::Revolute;
+    if (planar)
+      out(0, k) = revolute ? kin.joint_axes(2, k) : 0.0;
+    else
+      out.col(k) = revolute ? Eigen::Vector3d(kin.joint_axes.col(k)) : Eigen::Vector3d::Zero();
+  }
+}
+
+Eigen::Vector3d tip_rotation_error(const KinematicsData& kin, const Eigen::Matrix3d& goal, bool planar) {
+  const Eigen::Matrix3d r = goal * kin.tip.linear().transpose();
+  if (planar) return {0.0, 0.0, std::remainder(std::atan2(r(1, 0), r(0, 0)), kFullTurn)};
+  const Eigen::AngleAxisd aa(Eigen::Quaterniond(r).normalized());
+  return aa.angle() * aa.axis();
+}
+
+double goal_measure(const VirtualArms& arms, const GoalTarget& t, const Eigen::VectorXd& q, double rotation_length) {
+  const int n = arms.num_points();
+  const bool planar = arms.chain().is_planar();
+  KinematicsData kin(arms);
+  compute_positions(arms, q, kin);
+  const int dim = planar ? 2 : 3;
+  if (t.kind == GoalKind::Joints) {
+    KinematicsData at_goal(arms);
+    compute_positions(arms, t.joints, at_goal);
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) sum += (at_goal.points.col(i) - kin.points.col(i)).head(dim).norm();
+    return sum / n;
+  }
+  const double dg = (t.position - kin.points.col(n - 1)).head(dim).norm();
+  if (t.kind == GoalKind::Point) return dg;
+  return dg + rotation_length * tip_rotation_error(kin, t.orientation, planar).norm();
+}
+
 namespace {
 
 // Step 1 in a planar world: obstacles within the searched area, and the
@@ -264,16 +346,21 @@ int spatial_neighbours(const World& world, const PlannerOptions& o, const Planne
 // rad: the largest joint motion the posture level asks for in one step.
 constexpr double kStepPosture = 0.05;
 
-// The posture level's u (eq. 12) at q into ws.posture_u: posture_gain times
+// 1/step: the posture level's gain toward a joint target when
+// PlannerOptions::posture_gain is 0 (the joints the points leave free close
+// half their distance per step, at most kStepPosture rad).
+constexpr double kGoalPostureGain = 0.5;
+
+// The posture level's u (eq. 12) at q into ws.posture_u: `gain` times
 // the target minus q, per joint at most kStepPosture. False when it is off.
-bool posture_vector(const Chain& chain, const PlannerOptions& o, PlannerWorkspace& ws,
+bool posture_vector(const Chain& chain, double gain, const Eigen::VectorXd& target, PlannerWorkspace& ws,
                     const Eigen::Ref<const Eigen::VectorXd>& q) {
-  if (!(o.posture_gain > 0) || ws.posture_target.size() != q.size()) return false;
+  if (!(gain > 0) || target.size() != q.size()) return false;
   for (int k = 0; k < chain.dof(); ++k) {
     const LinkSpec& link = chain.link(k);
-    const double d = ws.posture_target[k] - q[k];
+    const double d = target[k] - q[k];
     const double to = !link.limits && link.joint == JointType::Revolute ? std::remainder(d, 2 * EIGEN_PI) : d;
-    ws.posture_u[k] = std::clamp(o.posture_gain * to, -kStepPosture, kStepPosture);
+    ws.posture_u[k] = std::clamp(gain * to, -kStepPosture, kStepPosture);
   }
   return true;
 }
@@ -329,14 +416,145 @@ StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles, con
   return planner_step(arms, planar_world(obstacles, o), planar_goal(goal), o, ws, q);
 }
 
-StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen::Vector3d& goal_in,
-                        const PlannerOptions& o, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q) {
+namespace {
+
+// The tolerance of a pose target's position, m.
+double pose_tolerance(const GoalTarget& t) { return t.position_tolerance.value_or(0.001); }
+
+// Steps 1-3 for point i toward a pose or joint target (ws.target), at `now`:
+// as plan_point_motion, with point i's own goal g_i where it has one (joints:
+// every point, its position at the goal configuration; pose: the end-point,
+// the target's position): alpha_i the unit sum of the avoidance and the
+// direction to g_i, delta_i = min(f(i), d*_oi, d_gi) (eq. 18-19) and the goal
+// weight k_g / d_gi of eq. (21) beside eq. (20)'s. Beyond the paper, the
+// avoidance direction fades as the goal comes nearer than the nearest
+// obstacle (times d_gi / d*_oi), so that a goal near a surface is not held
+// off by it. In the pose's final approach the end-point heads straight for its goal.
+void goal_point_motion(const VirtualArms& arms, const World& world, const PlannerOptions& o, PlannerWorkspace& ws,
+                       int i, bool approach) {
+  const int n = arms.num_points(), dim = world.dim();
+  const bool spatial = world.spatial();
+  const GoalTarget& t = ws.target;
+  const Eigen::Vector3d p = point_at(ws.now, i, spatial);
+  Neighbour* list = &ws.neighbours[static_cast<size_t>(i * ws.capacity())];
+  const int count = spatial ? spatial_neighbours(world, o, ws, i, p, list)
+                            : planar_neighbours(arms, world, o, ws, i, p.head<2>(), list);
+  ws.neighbour_count[static_cast<size_t>(i)] = count;
+  Eigen::Vector3d avoid = Eigen::Vector3d::Zero();  // Step 2-1
+  double nearest = kInf;
+  for (int k = 0; k < count; ++k) {
+    avoid += list[k].away / list[k].distance;
+    nearest = std::min(nearest, list[k].distance);
+  }
+  const double an = avoid.norm();
+  if (an > 0) avoid /= an;
+  ws.nearest[i] = nearest;
+  Eigen::Vector3d alpha = avoid;
+  const double f = o.step * ws.step_scale * arms.arc_length(i) / arms.arc_length(n - 1);  // f(i)
+  double delta = std::min(f, nearest);                                                   // eq. (19)
+  const double du = nearest / o.weight_unit;
+  double w = count > 0 ? o.k_o / (du * du) : 1.0;  // eq. (20)
+  if (t.kind == GoalKind::Joints || i == n - 1) {
+    const Eigen::Vector3d target =
+        t.kind == GoalKind::Joints ? Eigen::Vector3d(ws.point_goals.col(i))
+                                   : (spatial ? t.position : Eigen::Vector3d(t.position.x(), t.position.y(), 0.0));
+    const Eigen::Vector3d g = target - p;
+    const double dg = g.norm();
+    if (approach && i == n - 1) {
+      alpha = dg > 0 ? Eigen::Vector3d(g / dg) : Eigen::Vector3d(Eigen::Vector3d::Zero());
+      delta = dg;
+    } else {
+      alpha = count > 0 ? Eigen::Vector3d(std::min(1.0, dg / nearest) * avoid) : Eigen::Vector3d::Zero();
+      if (dg > 0) alpha += g / dg;
+      const double norm = alpha.norm();
+      alpha = norm > 1e-12 ? Eigen::Vector3d(alpha / norm) : Eigen::Vector3d(Eigen::Vector3d::Zero());
+      delta = std::min(delta, dg);
+    }
+    const double tolerance = t.kind == GoalKind::Pose ? pose_tolerance(t) : o.goal_tolerance;
+    const double kg = o.k_g / (std::max(dg, 0.5 * tolerance) / o.weight_unit);
+    w = count > 0 ? w + kg : kg;  // eq. (21)
+  }
+  ws.alpha.col(i) = alpha;
+  ws.dx_star.segment(dim * i, dim) = delta * alpha.head(dim);  // eq. (18)
+  ws.weights.segment(dim * i, dim).setConstant(w);
+}
+
+// The errors of the configuration at `kin` (q) against ws.target: the
+// measure (StepResult::goal_distance), the tip's distance d_g, the
+// orientation and joint errors, and whether the target is met.
+struct StepError {
+  double measure = 0.0, tip = 0.0;
+  double orientation = std::numeric_limits<double>::quiet_NaN();
+  double joint = std::numeric_limits<double>::quiet_NaN();
+  bool met = false;
+  bool points_near = false;  ///< joints: every point within `step` of its goal
+};
+
+StepError step_error(const VirtualArms& arms, const World& world, const PlannerOptions& o, const PlannerWorkspace& ws,
+                     const KinematicsData& kin, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  const int n = arms.num_points();
+  const bool spatial = world.spatial();
+  const GoalTarget& t = ws.target;
+  StepError e;
+  if (t.kind == GoalKind::Joints) {
+    e.points_near = true;
+    for (int i = 0; i < n; ++i) {
+      const double d = (Eigen::Vector3d(ws.point_goals.col(i)) - point_at(kin, i, spatial)).norm();
+      e.measure += d;
+      e.points_near = e.points_near && d <= o.step;
+      if (i == n - 1) e.tip = d;
+    }
+    double worst = 0.0;
+    for (int k = 0; k < arms.dof(); ++k) {
+      const LinkSpec& link = arms.chain().link(k);
+      const double d = q[k] - t.joints[k];
+      worst = std::max(worst, std::abs(!link.limits && link.joint == JointType::Revolute
+                                           ? std::remainder(d, kFullTurn) : d));
+    }
+    e.joint = worst;
+    e.met = worst <= t.joint_tolerance;
+    return e;
+  }
+  const Eigen::Vector3d goal = spatial ? t.position : Eigen::Vector3d(t.position.x(), t.position.y(), 0.0);
+  e.tip = (goal - point_at(kin, n - 1, spatial)).norm();
+  e.measure = e.tip;
+  if (t.kind == GoalKind::Point) {
+    e.met = e.tip <= t.position_tolerance.value_or(o.goal_tolerance);
+    return e;
+  }
+  e.orientation = tip_rotation_error(kin, t.orientation, !spatial).norm();
+  e.measure += o.search_radius * e.orientation;
+  e.met = e.tip <= pose_tolerance(t) && e.orientation <= t.orientation_tolerance;
+  return e;
+}
+
+void fill_step_error(const StepError& e, StepResult& r) {
+  r.goal_distance = e.measure;
+  r.orientation_error = e.orientation;
+  r.joint_error = e.joint;
+  r.met = e.met;
+}
+
+// Steps 1-5 toward `goal` (the Vector3d step: t == nullptr) or toward
+// ws.target (t != nullptr: a pose or joint target; a point target goes the
+// Vector3d way with its own tolerance).
+StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen::Vector3d& goal_in,
+                       const GoalTarget* t, const PlannerOptions& o, PlannerWorkspace& ws,
+                       Eigen::Ref<Eigen::VectorXd> q) {
   const int n = arms.num_points(), m = arms.dof(), dim = world.dim();
   const bool spatial = world.spatial();
   const Eigen::Vector3d goal = spatial ? goal_in : planar_goal(goal_in.head<2>());
+  const int rot = t ? ws.rotation_rows : 0;  // the tip's rotation rows (pose)
+  const Eigen::Index point_rows = arms.rows();
   StepResult r;
   compute_kinematics(arms, q, ws.now);
-  ws.goal_distance = (goal - point_at(ws.now, n - 1, spatial)).norm();
+  StepError e_now;
+  if (t) {
+    e_now = step_error(arms, world, o, ws, ws.now, q);
+    ws.goal_distance = e_now.tip;
+  } else {
+    ws.goal_distance = (goal - point_at(ws.now, n - 1, spatial)).norm();
+  }
   // Step 5 compares clearances below `margin` only (c <= 0, or c < margin and
   // c < the clearance before): in 3D, where exact clearances cost most of a
   // step, what lies farther is not measured exactly. The grown step needs
@@ -346,17 +564,66 @@ StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen
   const double cutoff_now = spatial && grows ? std::max(cutoff, o.step_growth * o.search_radius) : cutoff;
   link_clearances(arms, world, ws.now, ws.world, ws.link_clearance_now, cutoff_now);  // places the primitives at `now`
   r.goal_distance = ws.goal_distance;
+  if (t) fill_step_error(e_now, r);
   r.clearance = ws.link_clearance_now.minCoeff();
   // f(n) = step * clamp(c / r, 1, step_growth), at most max(step, max_point_step).
   const double ratio = r.clearance / o.search_radius;
   const double most = std::max(1.0, std::min(o.step_growth, o.max_point_step / o.step));
   ws.step_scale = grows && ratio > 1 ? std::min(ratio, most) : 1.0;
-  if (ws.goal_distance <= o.goal_tolerance) {
+  if (t ? e_now.met : ws.goal_distance <= o.goal_tolerance) {
     r.status = StepStatus::AtGoal;
     return r;
   }
+  if (t && t->kind == GoalKind::Joints && e_now.points_near) {
+    // Every point near its goal: the straight joint-space motion to the goal
+    // configuration, when the world's piece check finds it clear.
+    PathCheckOptions check;
+    check.resolution = o.check_resolution;
+    check.deadline = ws.deadline;
+    const double c0 = clearance(arms, world, ws.now, ws.world);
+    ws.q_trial = q;
+    const PieceCheckResult3d piece =
+        check_piece(arms, world, ws.q_trial, t->joints, c0, check, true, ws.trial, ws.world, ws.q_check);
+    if (piece.collision_free) {
+      q = t->joints;
+      compute_positions(arms, q, ws.trial);
+      link_clearances(arms, world, ws.trial, ws.world, ws.link_clearance_trial, cutoff);
+      r.status = StepStatus::Moved;
+      r.final_step = true;
+      fill_step_error(step_error(arms, world, o, ws, ws.trial, q), r);
+      r.clearance = ws.link_clearance_trial.minCoeff();
+      return r;
+    }
+    // Otherwise on by Steps 1-5; the primitives back at `now`.
+    link_clearances(arms, world, ws.now, ws.world, ws.link_clearance_now, cutoff_now);
+  }
+  // Pose: the final approach once the tip is within a step of its pose.
+  const double rotation_step = o.step * ws.step_scale / o.search_radius;  // rad: f(n) over the searched radius
+  const bool approach = rot > 0 && e_now.tip <= o.step * ws.step_scale && e_now.orientation <= rotation_step;
   // Steps 1-3, point by point.
-  for (int i = 0; i < n; ++i) plan_point_motion(arms, world, goal, o, ws, i);
+  for (int i = 0; i < n; ++i) {
+    if (t)
+      goal_point_motion(arms, world, o, ws, i, approach);
+    else
+      plan_point_motion(arms, world, goal, o, ws, i);
+  }
+  if (rot > 0) {
+    // Pose: the tip's rotation rows, toward the goal orientation by at most
+    // rotation_step, weighted as eq. (21)'s goal term at the distance
+    // search_radius * angle.
+    const Eigen::Vector3d err = tip_rotation_error(ws.now, t->orientation, !spatial);
+    const double angle = err.norm();
+    const double step = approach ? angle : std::min(angle, rotation_step);
+    const Eigen::Vector3d d = angle > 0 ? Eigen::Vector3d(err * (step / angle)) : Eigen::Vector3d::Zero();
+    if (spatial)
+      ws.dx_star.tail<3>() = d;
+    else
+      ws.dx_star[point_rows] = d.z();
+    const double length = std::max(o.search_radius * angle, 0.5 * o.search_radius * t->orientation_tolerance);
+    ws.weights.tail(rot).setConstant(o.k_g / (length / o.weight_unit));
+    ws.jacobian.topRows(point_rows) = ws.now.jacobian;
+    tip_rotation_jacobian(arms, ws.now, ws.jacobian.bottomRows(rot));
+  }
   r.commanded = ws.dx_star.segment(dim * (n - 1), dim).norm();
   ws.dx_star_0 = ws.dx_star;
   int reweights_left = o.max_reweights, halvings_left = o.max_halvings, frozen = 0;
@@ -365,7 +632,13 @@ StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen
   // The joint limits hold in the step itself (options.solver.limits): the
   // bounds at q, the same for every attempt.
   step_bounds(arms.chain(), q, kInf, ws.bounds);
-  const bool posture = posture_vector(arms.chain(), o, ws, q);  // below the points' level
+  // Below the points' level: the posture toward the start (posture_gain) or,
+  // for a joint target, toward the goal configuration (eq. 12's u).
+  const bool joints = t && t->kind == GoalKind::Joints;
+  const bool posture = joints ? posture_vector(arms.chain(), o.posture_gain > 0 ? o.posture_gain : kGoalPostureGain,
+                                               t->joints, ws, q)
+                              : posture_vector(arms.chain(), o.posture_gain, ws.posture_target, ws, q);
+  PrioritySolver& solver = approach ? *ws.approach_solver : ws.solver;
   for (int attempt = 0;; ++attempt) {
     // Step 4: eq. (11), (13), (14). After a halving of dX* alone W and J are
     // unchanged, and the step, linear in dX*, is halved without a new solve.
@@ -376,8 +649,9 @@ StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen
         r.status = StepStatus::TimeLimit;
         return r;
       }
-      const PriorityResult ik = ws.solver.solve(frozen > 0 ? ws.jacobian : ws.now.jacobian, ws.weights, ws.dx_star,
-                                                posture ? ws.posture_u : ws.no_posture, &ws.bounds, ws.dq, ws.dx);
+      const PriorityResult ik = solver.solve(frozen > 0 || rot > 0 ? ws.jacobian : ws.now.jacobian, ws.weights,
+                                             ws.dx_star, posture ? ws.posture_u : ws.no_posture, &ws.bounds, ws.dq,
+                                             ws.dx);
       r.rank = ik.rank;
       for (int k = 0; k < m && frozen > 0; ++k)
         if (ws.frozen[static_cast<size_t>(k)]) ws.dq[k] = 0.0;  // exactly: their column of J is zero
@@ -424,7 +698,10 @@ StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen
     if (!colliding) {
       q = ws.q_trial;
       r.status = StepStatus::Moved;
-      r.goal_distance = (goal - point_at(ws.trial, n - 1, spatial)).norm();
+      if (t)
+        fill_step_error(step_error(arms, world, o, ws, ws.trial, q), r);
+      else
+        r.goal_distance = (goal - point_at(ws.trial, n - 1, spatial)).norm();
       r.clearance = ws.link_clearance_trial.minCoeff();
       r.frozen = frozen;
       return r;
@@ -481,11 +758,31 @@ StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen
       ws.dx_star = ws.dx_star_0;
       halvings_left = o.max_halvings;
     }
-    ws.jacobian = ws.now.jacobian;
+    ws.jacobian.topRows(point_rows) = ws.now.jacobian;
+    if (rot > 0) tip_rotation_jacobian(arms, ws.now, ws.jacobian.bottomRows(rot));
     for (int k = 0; k < m; ++k)
       if (ws.frozen[static_cast<size_t>(k)]) ws.jacobian.col(k).setZero();
     solve = true;
   }
+}
+
+}  // namespace
+
+StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen::Vector3d& goal_in,
+                        const PlannerOptions& o, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q) {
+  return step_toward(arms, world, goal_in, nullptr, o, ws, q);
+}
+
+StepResult planner_step(const VirtualArms& arms, const World& world, const GoalTarget& target,
+                        const PlannerOptions& options, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q) {
+  if (target.kind == GoalKind::Point) {
+    if (!target.position_tolerance) return step_toward(arms, world, target.position, nullptr, options, ws, q);
+    PlannerOptions o = options;  // no allocation: SolverOptions holds no heap buffers
+    o.goal_tolerance = *target.position_tolerance;
+    return step_toward(arms, world, target.position, nullptr, o, ws, q);
+  }
+  if (!ws.has_goal(target)) ws.set_goal(arms, target);
+  return step_toward(arms, world, target.position, &ws.target, options, ws, q);
 }
 
 PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
@@ -493,18 +790,12 @@ PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen
   return plan(arms, planar_world(obstacles, options), start, planar_goal(goal), options);
 }
 
-PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start, const Goal& goal,
-                const PlannerOptions& options) {
-  validate(goal, arms);
-  if (goal.size() != 1 || goal[0].kind != GoalKind::Point)
-    throw InputError("goal", "a point goal (the local planner)", to_string(goal[0].kind) + " goal");
-  PlannerOptions o = options;
-  if (goal[0].position_tolerance) o.goal_tolerance = *goal[0].position_tolerance;
-  return plan(arms, world, start, goal[0].position, o);
-}
+namespace {
 
-PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                const Eigen::Vector3d& goal_in, const PlannerOptions& options) {
+// Steps 1-5 from `start` toward `goal` (t == nullptr: the paper's point
+// goal) or toward the pose or joint target *t, then the final path check.
+PlanResult plan_toward(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                       const Eigen::Vector3d& goal_in, const GoalTarget* t, const PlannerOptions& options) {
   const auto t0 = detail::Clock::now();
   if (start.size() != arms.dof())
     throw InputError("start", std::to_string(arms.dof()) + " joint values",
@@ -515,8 +806,11 @@ PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::Vector
   const Eigen::Vector3d goal = spatial ? goal_in : planar_goal(goal_in.head<2>());
   PlannerWorkspace ws(arms, world, options);
   ws.posture_target = start;  // the posture level's, when on
+  if (t) ws.set_goal(arms, *t);
   detail::require_check_resolution(arms, options.check_resolution);
-  detail::require_start_precision(arms, start, options.goal_tolerance);
+  detail::require_start_precision(arms, start,
+                                  t && t->kind == GoalKind::Pose ? std::min(options.goal_tolerance, pose_tolerance(*t))
+                                                                 : options.goal_tolerance);
   const auto deadline = detail::deadline_after(t0, options.time_limit);
   ws.deadline = deadline;
   PlanResult result;
@@ -525,7 +819,10 @@ PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::Vector
   result.path.push_back(q);
   compute_positions(arms, q, ws.now);
   result.end_error = (goal - point_at(ws.now, arms.num_points() - 1, spatial)).norm();
-  detail::PlanEnding ending(result.end_error, options.goal_tolerance, options.deadlock_progress,
+  // Pose and joint targets: the deadlock rule on the target's error measure
+  // (StepResult::goal_distance); the target met ends the plan, never a distance.
+  const double start_measure = t ? step_error(arms, world, options, ws, ws.now, q).measure : result.end_error;
+  detail::PlanEnding ending(start_measure, t ? -kInf : options.goal_tolerance, options.deadlock_progress,
                             options.deadlock_steps, options.max_steps,
                             {options.stall_steps, options.stall_approach, options.stall_motion,
                              point_at(ws.now, arms.num_points() - 1, spatial)});
@@ -537,7 +834,8 @@ PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::Vector
         result.status = PlanStatus::TimeLimit;
         break;
       }
-      const StepResult s = planner_step(arms, world, goal, options, ws, q);
+      const StepResult s = t ? step_toward(arms, world, goal, &ws.target, options, ws, q)
+                             : planner_step(arms, world, goal, options, ws, q);
       result.end_error = s.goal_distance;
       result.reweights += s.reweights;
       result.halvings += s.halvings;
@@ -561,6 +859,10 @@ PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::Vector
       }
       ++result.steps;
       result.path.push_back(q);
+      if (t && s.met) {
+        result.status = PlanStatus::Reached;
+        break;
+      }
       if (ending.ends(result.steps, s.goal_distance, result.status, s.commanded,
                       point_at(ws.trial, arms.num_points() - 1, spatial))) {  // the positions at the new q
         // No progress while the margin held joints still: that is what stopped it.
@@ -573,9 +875,47 @@ PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::Vector
       }
     }
   }
-  detail::check_plan(arms, world, options.check_resolution, deadline, goal, options.goal_tolerance, result);
+  if (t)
+    detail::check_goal_plan(arms, world, options.check_resolution, deadline, Goal({*t}), options.goal_tolerance,
+                            result);
+  else
+    detail::check_plan(arms, world, options.check_resolution, deadline, goal, options.goal_tolerance, result);
   result.time_ms = detail::ms_since(t0);
   return result;
+}
+
+// One target of a goal: a point as the paper's (with its own tolerance when it has one).
+PlanResult plan_target(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                       const GoalTarget& t, const PlannerOptions& options) {
+  if (t.kind != GoalKind::Point) return plan_toward(arms, world, start, t.position, &t, options);
+  PlannerOptions o = options;
+  if (t.position_tolerance) o.goal_tolerance = *t.position_tolerance;
+  return plan_toward(arms, world, start, t.position, nullptr, o);
+}
+
+}  // namespace
+
+PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start, const Goal& goal,
+                const PlannerOptions& options) {
+  validate(goal, arms);
+  validate(options);
+  if (start.size() != arms.dof())
+    throw InputError("start", std::to_string(arms.dof()) + " joint values", std::to_string(start.size()));
+  if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
+  if (goal.size() == 1) return plan_target(arms, world, start, goal[0], options);
+  return detail::plan_nearest_first(
+      arms, goal, start, options.search_radius, options.max_steps, options.time_limit,
+      [&](const GoalTarget& t, int max_steps, double time_limit) {
+        PlannerOptions o = options;
+        o.max_steps = max_steps;
+        o.time_limit = time_limit;
+        return plan_target(arms, world, start, t, o);
+      });
+}
+
+PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                const Eigen::Vector3d& goal_in, const PlannerOptions& options) {
+  return plan_toward(arms, world, start, goal_in, nullptr, options);
 }
 
 }  // namespace varm

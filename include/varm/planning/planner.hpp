@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -146,6 +147,25 @@ class PlannerWorkspace {
   /// PlannerOptions::time_limit. Default: none.
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 
+  // The target of the Goal steps (set_goal); a Point target by default, as
+  // the Vector3d steps aim at.
+  GoalTarget target;
+  /// Joints: every point's position at the goal configuration (3 x n; planar: z = 0).
+  Eigen::Matrix3Xd point_goals;
+  /// Pose: rows of the tip's rotation after the points' rows in J, dX*, W
+  /// (3 spatial, 1 planar: about z); 0 otherwise.
+  int rotation_rows = 0;
+  /// Pose: the final approach's solver, the tip's rows (position and
+  /// rotation) a level above the other points'.
+  std::optional<PrioritySolver> approach_solver;
+  Eigen::VectorXd q_check;  ///< Joints: the final joint-space step's check buffer
+  /// Sizes the buffers for `target` (validated by the caller): the points'
+  /// goals, the rotation rows. Allocates; planner_step calls it when the
+  /// target differs from the last one.
+  void set_goal(const VirtualArms& arms, const GoalTarget& target);
+  /// Whether set_goal was last called with this target (compares values).
+  bool has_goal(const GoalTarget& target) const;
+
   int capacity() const { return capacity_; }
   const Neighbour& neighbour(int point, int k) const {
     return neighbours[static_cast<size_t>(point * capacity_ + k)];
@@ -172,13 +192,25 @@ struct StepResult {
   StepStatus status = StepStatus::Moved;
   int reweights = 0;         ///< Step 5 re-weightings used
   int halvings = 0;          ///< Step 5 halvings used
-  double goal_distance = 0;  ///< d_g after the step
+  /// d_g after the step; Goal steps: the target's error measure (pose:
+  /// d_g + search_radius * orientation error; joints: the sum over the
+  /// points of their distances to their goals).
+  double goal_distance = 0;
   /// Arm clearance after the step (infinity when nothing is near); in a
   /// spatial world exact only below `margin`, otherwise some value >= margin.
   double clearance = 0;
   double commanded = 0;      ///< |dX_n*| of Step 2: the end-point's desired displacement, m
   Eigen::Index rank = 0;     ///< p of the last solve
   int frozen = 0;            ///< joints Step 5 held still
+  /// Goal steps (pose, joints): the target is met at the new q (point
+  /// targets: false, the plan's ending decides), and the tip's orientation
+  /// error and the joint error there (NaN where the kind has none).
+  bool met = false;
+  double orientation_error = std::numeric_limits<double>::quiet_NaN();
+  double joint_error = std::numeric_limits<double>::quiet_NaN();
+  /// Joints: this step was the final straight joint-space step to the goal
+  /// configuration (every point near its goal, the motion checked clear).
+  bool final_step = false;
   /// Blocked, MarginBlocked: the pair that stopped the step; Moved with
   /// frozen > 0: the last pair held. With its clearance before the step;
   /// link -1 when none.
@@ -205,6 +237,26 @@ StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen
 StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles,
                         const Eigen::Vector2d& goal, const PlannerOptions& options,
                         PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q);
+
+/// One iteration toward any target (goal.hpp; validated by the caller):
+/// a point as the Vector3d step (with the target's tolerance when it has
+/// one, else options.goal_tolerance); a joint target by every point toward its
+/// own position at the goal configuration (eq. 18-21 for each point), the
+/// posture toward it a level below, and a final joint-space step; a pose
+/// target with the tip's rotation rows added (docs/PLANNER.md, "Joint and
+/// pose goals"). Allocates nothing once ws.set_goal(arms, target) was called
+/// (it calls it itself when the target changed).
+StepResult planner_step(const VirtualArms& arms, const World& world, const GoalTarget& target,
+                        const PlannerOptions& options, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q);
+
+/// The tip's angular Jacobian at `kin` (compute_positions): column k the
+/// world axis of joint k when it is revolute, 0 when prismatic; a planar
+/// arm's single row is the rotation about z. `out` is 3 x m (planar: 1 x m).
+void tip_rotation_jacobian(const VirtualArms& arms, const KinematicsData& kin, Eigen::Ref<Eigen::MatrixXd> out);
+/// The rotation vector (axis times angle, world frame) from the tip's
+/// orientation at `kin` to `goal`: log(R_goal R_tip^T); planar: (0, 0, angle
+/// about z in (-pi, pi]).
+Eigen::Vector3d tip_rotation_error(const KinematicsData& kin, const Eigen::Matrix3d& goal, bool planar);
 
 enum class PlanStatus {
   Reached,          ///< the goal is reached and the final path check passed
@@ -264,11 +316,23 @@ PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen
 /// To any goal kind (goal.hpp): a point as above; a joint goal by virtual
 /// arms, each point's goal its own position at the goal configuration, the
 /// posture at a lower level; a pose goal with the tip's orientation rows
-/// added to the task. Reached when the last waypoint meets a target
-/// (match_goal) and the final path check passes. Throws InputError naming
-/// "goal" for a goal that does not suit the arm (validate).
+/// added to the task. Several targets: toward the nearest at the start
+/// (goal_measure), then, while steps and time remain after a failure, the
+/// next nearest, each from the start; the result is the first reached
+/// attempt's, else the nearest target's. Reached when the last waypoint
+/// meets the target (match_goal) and the final path check passes;
+/// goal_index, end_error, orientation_error, joint_error from match_goal
+/// at the last waypoint. Throws InputError naming "goal" for a goal that
+/// does not suit the arm (validate).
 PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start, const Goal& goal,
                 const PlannerOptions& options = {});
+
+/// How far q is from a target, in m, for choosing among several targets and
+/// for the deadlock rule: point: the tip's distance d_g; pose: d_g +
+/// `rotation_length` times the orientation error; joints: the mean distance
+/// of the points to their positions at the goal configuration. Allocates.
+double goal_measure(const VirtualArms& arms, const GoalTarget& target, const Eigen::VectorXd& q,
+                    double rotation_length);
 
 /// The planar world the options describe for `obstacles`.
 inline World planar_world(const Obstacles& obstacles, const PlannerOptions& options) {
