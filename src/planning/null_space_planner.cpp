@@ -135,12 +135,9 @@ NsError ns_error(const VirtualArms& arms, int dim, const NsTarget& g, const Kine
     e.met = e.tip <= g.t->position_tolerance.value_or(0.001) && e.orientation <= g.t->orientation_tolerance;
     return e;
   }
-  e.points_near = true;
-  for (int i = 0; i < n; ++i) {
-    const double d = (g.points.col(i) - now.points.col(i)).head(dim).norm();
-    e.measure += d;
-    e.points_near = e.points_near && d <= o.step;
-  }
+  // The final joint-space step once the primary task is done to a step.
+  e.points_near = e.tip <= o.step && e.orientation <= ns_rotation_step(o);
+  for (int i = 0; i < n; ++i) e.measure += (g.points.col(i) - now.points.col(i)).head(dim).norm();
   double worst = 0.0;
   for (int k = 0; k < arms.dof(); ++k) {
     const LinkSpec& link = arms.chain().link(k);

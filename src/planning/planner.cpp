@@ -218,6 +218,15 @@ void PlannerWorkspace::set_goal(const VirtualArms& arms, const GoalTarget& t) {
     const int dim = static_cast<int>(arms.rows() / n);
     for (Eigen::Index r = dim * (n - 1); r < rows; ++r) levels[static_cast<size_t>(r)] = 1;
     approach_solver.emplace(m, levels, solver.options());
+    // A first solve sizes the buffers its two levels need (planner_step allocates nothing).
+    for (Eigen::Index r = 0; r < rows; ++r)
+      for (int c = 0; c < m; ++c) jacobian(r, c) = std::cos(1.0 + r + 0.7 * c * (r + 1));
+    weights.setOnes();
+    dx_star.setOnes();
+    StepBounds free_bounds{Eigen::VectorXd::Constant(m, -1.0), Eigen::VectorXd::Constant(m, 1.0)};
+    posture_u.setZero();
+    approach_solver->solve(jacobian, weights, dx_star, posture_u, &free_bounds, dq, dx);
+    approach_solver->solve(jacobian, weights, dx_star, no_posture, &free_bounds, dq, dx);
   }
 }
 
@@ -609,8 +618,8 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
   }
   if (rot > 0) {
     // Pose: the tip's rotation rows, toward the goal orientation by at most
-    // rotation_step, weighted as eq. (21)'s goal term at the distance
-    // search_radius * angle.
+    // rotation_step, weighted as the end-point's rows (eq. 21): more would
+    // pin the tip's orientation against its way to the position.
     const Eigen::Vector3d err = tip_rotation_error(ws.now, t->orientation, !spatial);
     const double angle = err.norm();
     const double step = approach ? angle : std::min(angle, rotation_step);
@@ -619,8 +628,7 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
       ws.dx_star.tail<3>() = d;
     else
       ws.dx_star[point_rows] = d.z();
-    const double length = std::max(o.search_radius * angle, 0.5 * o.search_radius * t->orientation_tolerance);
-    ws.weights.tail(rot).setConstant(o.k_g / (length / o.weight_unit));
+    ws.weights.tail(rot).setConstant(ws.weights[dim * (n - 1)]);
     ws.jacobian.topRows(point_rows) = ws.now.jacobian;
     tip_rotation_jacobian(arms, ws.now, ws.jacobian.bottomRows(rot));
   }

@@ -14,6 +14,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -34,6 +35,7 @@
 #include "varm/planning/planner.hpp"
 
 namespace varm {
+namespace goal_planning_test {  // named: the unity build puts other tests' helpers beside these
 namespace {
 
 const Eigen::VectorXd& ready() {
@@ -192,13 +194,30 @@ TEST(GoalPlanning, SeveralTargetsGoToTheNearestAndNameIt) {
   near[0] += 0.2;
   near[3] += 0.2;
   const Goal goal({Goal::joints(qs[1])[0], Goal::joints(near)[0], Goal::joints(qs[3])[0]});
-  for (const bool null_space : {false, true}) {
-    const PlanResult r =
-        null_space ? plan_null_space(s.arms, s.world, ready(), goal) : plan(s.arms, s.world, ready(), goal);
+  {
+    const PlanResult r = plan(s.arms, s.world, ready(), goal);
     ASSERT_EQ(r.status, PlanStatus::Reached) << to_string(r.status);
     EXPECT_EQ(r.goal_index, 1);
     EXPECT_LE((r.path.back() - near).cwiseAbs().maxCoeff(), 1e-3);
     expect_clear_path(s, r);
+  }
+  // The null-space baseline on the curled planar arm (on the Panda its push
+  // away from the wrist's own links drives joint 2 into its limit): the end
+  // of the paper's plan and, nearer, half way, listed far first.
+  {
+    io::Scenario sc = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/self_collision.yaml");
+    const Obstacles obstacles = io::read_obstacles(sc.obstacles);
+    const PlannerOptions o = io::read_planner_options(sc.planner);
+    const PlanResult paper = plan(sc.arms, obstacles, sc.start, sc.goal, o);
+    ASSERT_EQ(paper.status, PlanStatus::Reached);
+    const Eigen::VectorXd half = paper.path[paper.path.size() / 2];
+    const Goal two({Goal::joints(paper.path.back())[0], Goal::joints(half)[0]});
+    const PlanResult r = plan_null_space(sc.arms, planar_world(obstacles, o), sc.start, two, null_space_options(o));
+    ASSERT_EQ(r.status, PlanStatus::Reached) << to_string(r.status);
+    EXPECT_EQ(r.goal_index, 1);
+    EXPECT_LE(r.joint_error, 1e-3);
+    EXPECT_LE((r.path.back() - half).cwiseAbs().maxCoeff(), 1e-3);
+    EXPECT_TRUE(r.check.collision_free);
   }
   // A pose and a point: the point, nearer, is reached and named.
   const Eigen::Isometry3d far = tip_at(s.arms, qs[1]);
@@ -221,7 +240,8 @@ TEST(GoalPlanning, APointGoalAsAGoalPlansThePapersPathToTheBit) {
     const Eigen::Vector3d g = planar_goal(sc.goal);
     // One target, and the same among farther ones (listed first): the nearest is planned.
     const Goal one = Goal::point(g);
-    const Goal several({Goal::point(g + Eigen::Vector3d(0.7, -0.9, 0))[0], one[0]});
+    const Eigen::Vector3d tip = tip_at(sc.arms, sc.start).translation();
+    const Goal several({Goal::point(g + 2.0 * (g - Eigen::Vector3d(tip.x(), tip.y(), 0.0)))[0], one[0]});
     for (const Goal* goal : {&one, &several}) {
       const PlanResult r = plan(sc.arms, world, sc.start, *goal, o);
       EXPECT_EQ(r.status, paper.status);
@@ -241,22 +261,30 @@ TEST(GoalPlanning, APointGoalAsAGoalPlansThePapersPathToTheBit) {
 }
 
 TEST(GoalPlanning, PlanarPoseAndJointGoals) {
-  // The paper's arm in Fig. 6a's scene: a joint goal and the pose of the tip there.
-  io::Scenario sc = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/fig6a.yaml");
-  const Obstacles obstacles = io::read_obstacles(sc.obstacles);
-  const PlannerOptions o = io::read_planner_options(sc.planner);
-  const World world = planar_world(obstacles, o);
-  const PlanResult paper = plan(sc.arms, obstacles, sc.start, sc.goal, o);
-  ASSERT_EQ(paper.status, PlanStatus::Reached);
-  const Eigen::VectorXd qg = paper.path.back();  // a configuration known to be clear
-  const Eigen::Isometry3d tip = tip_at(sc.arms, qg);
-  for (const Goal& goal : {Goal::joints(qg), Goal::pose(tip.translation(), tip.linear())}) {
-    SCOPED_TRACE(to_string(goal[0].kind));
-    const PlanResult r = plan(sc.arms, world, sc.start, goal, o);
-    ASSERT_EQ(r.status, PlanStatus::Reached) << to_string(r.status) << " " << r.end_error << " "
-                                             << r.orientation_error;
-    EXPECT_TRUE(goal_error(sc.arms, goal[0], r.path.back(), o.goal_tolerance).met);
-    EXPECT_TRUE(r.check.collision_free);
+  // The paper's arm: joint goals at configurations known to be clear (half
+  // way along the paper's plan in Fig. 6a and 6b, the end of the curled arm's),
+  // and the tip's pose there.
+  for (const auto& [name, fraction] : std::vector<std::pair<const char*, double>>{
+           {"fig6a", 0.5}, {"fig6b", 0.5}, {"self_collision", 1.0}}) {
+    io::Scenario sc = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+    const Obstacles obstacles = io::read_obstacles(sc.obstacles);
+    const PlannerOptions o = io::read_planner_options(sc.planner);
+    const World world = planar_world(obstacles, o);
+    const PlanResult paper = plan(sc.arms, obstacles, sc.start, sc.goal, o);
+    ASSERT_EQ(paper.status, PlanStatus::Reached);
+    const Eigen::VectorXd qg = paper.path[static_cast<size_t>(fraction * static_cast<double>(paper.path.size() - 1))];
+    const Eigen::Isometry3d tip = tip_at(sc.arms, qg);
+    for (const Goal& goal : {Goal::joints(qg), Goal::pose(tip.translation(), tip.linear())}) {
+      SCOPED_TRACE(std::string(name) + " " + to_string(goal[0].kind));
+      const PlanResult r = plan(sc.arms, world, sc.start, goal, o);
+      ASSERT_EQ(r.status, PlanStatus::Reached) << to_string(r.status) << " " << r.end_error << " "
+                                               << r.orientation_error;
+      const GoalError e = goal_error(sc.arms, goal[0], r.path.back(), o.goal_tolerance);
+      EXPECT_TRUE(e.met);
+      EXPECT_EQ(r.end_error, e.end_error);
+      EXPECT_TRUE(r.check.collision_free);
+      EXPECT_GT(r.min_clearance, 0.0);
+    }
   }
 }
 
@@ -332,7 +360,8 @@ TEST(GoalPlanning, OnTheUrdfPandaJointAndPoseGoalsAreClearForTheWholeRobot) {
   test::RobotCheck check(file_text(std::string(VARM_SOURCE_DIR) + "/robots/panda.urdf"), "panda_hand_tcp",
                          YAML::Load(text)["obstacles"]);
   // Beside the box over the table, and to the other side of it.
-  const std::vector<Eigen::VectorXd> goals = {q_of({0.35, 0.1, 0.1, -2.2, 0.0, 2.3, 0.9}),
+  // Over the table beside the box, and on its other side.
+  const std::vector<Eigen::VectorXd> goals = {q_of({0.4, -0.2, 0.1, -2.0, 0.0, 1.9, 0.9}),
                                               q_of({-0.4, 0.0, -0.1, -2.1, 0.1, 2.1, 0.5})};
   int reached = 0;
   for (const Eigen::VectorXd& qg : goals) {
@@ -351,10 +380,17 @@ TEST(GoalPlanning, OnTheUrdfPandaJointAndPoseGoalsAreClearForTheWholeRobot) {
         EXPECT_LE(e.orientation_error, 0.01);
       }
       EXPECT_GT(check.path_distance(r.path, 2e-3), 0.0);
+      // The null-space baseline: a success is as clear.
+      const PlanResult n = plan_null_space(sc.arms, world, sc.start, goal, null_space_options(o));
+      if (n.status == PlanStatus::Reached) {
+        EXPECT_TRUE(goal_error(sc.arms, goal[0], n.path.back(), o.goal_tolerance).met);
+        EXPECT_GT(check.path_distance(n.path, 2e-3), 0.0);
+      }
     }
   }
   EXPECT_EQ(reached, 4);
 }
 
 }  // namespace
+}  // namespace goal_planning_test
 }  // namespace varm

@@ -69,7 +69,13 @@ PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, 
 /// the options' are not used; a spatial one with its collision model).
 PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                            const Eigen::Vector3d& goal, const NullSpaceOptions& options = {});
-/// To any goal kind (goal.hpp); see plan() of planner.hpp for the result.
+/// To any goal kind (goal.hpp): a pose target's primary task is the tip's
+/// pose error (position and rotation rows, each limited per step: step, and
+/// step / activation_distance rad); a joint target's the tip's pose at the
+/// goal configuration, the posture toward it in what the primary and the
+/// obstacle tasks leave, and a final joint-space step when every point is
+/// within `step` of its position there and the piece check finds the motion
+/// clear; several targets as plan() of planner.hpp, which see for the result.
 PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                            const Goal& goal, const NullSpaceOptions& options = {});
 
