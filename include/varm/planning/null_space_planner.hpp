@@ -73,9 +73,9 @@ PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Ei
 /// pose error (position and rotation rows, each limited per step: step, and
 /// step / activation_distance rad); a joint target's the tip's pose at the
 /// goal configuration, the posture toward it in what the primary and the
-/// obstacle tasks leave, and a final joint-space step when every point is
-/// within `step` of its position there and the piece check finds the motion
-/// clear; several targets as plan() of planner.hpp, which see for the result.
+/// obstacle tasks leave, and a final joint-space step once the tip is within
+/// `step` (and one rotation step) of that pose and the piece check finds the
+/// motion clear; several targets as plan() of planner.hpp, which see for the result.
 PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                            const Goal& goal, const NullSpaceOptions& options = {});
 
