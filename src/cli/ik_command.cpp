@@ -15,6 +15,7 @@ Command add_ik_command(CLI::App& app) {
               "2 invalid input or usage, 3 standard output could not be written.");
   return {cmd, [path] {
             const io::IkRequest request = io::read_ik_request(io::load_document(*path), *path);
+            for (const std::string& w : request.warnings) std::cerr << "varm: warning: " << w << "\n";
             bool all_solved = false;
             std::cout << io::run_ik(request, &all_solved);
             flush_stdout();

@@ -1,5 +1,6 @@
 #include "varm/io/ik_request.hpp"
 
+#include <chrono>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -8,6 +9,8 @@
 #include "varm/input_limits.hpp"
 #include "varm/io/model_io.hpp"
 #include "varm/io/solver_io.hpp"
+#include "varm/planning/collision_free_ik.hpp"
+#include "varm/planning/world.hpp"
 
 namespace varm::io {
 
@@ -96,11 +99,27 @@ int ik_read_count(const Field& f, int lo) {
 
 IkRequest read_ik_request(const Field& root, const std::string& source) {
   root.allow_only({"angles", "arm", "points", "levels", "posture", "target", "targets", "seed", "seeds",
-                   "tolerance", "time_limit", "max_iterations", "max_restarts", "random_seed", "solver"});
+                   "tolerance", "time_limit", "max_iterations", "max_restarts", "random_seed", "solver",
+                   "obstacles", "min_clearance"});
   const double angle_scale = read_angle_unit(root);
-  Chain chain = read_arm(root.required("arm", "an arm description"), angle_scale, source);
+  ArmInfo info;
+  Chain chain = read_arm(root.required("arm", "an arm description"), angle_scale, source, &info);
   const bool planar = chain.is_planar();
   const int m = chain.dof();
+  // The collision model and the obstacles, read as a scenario's.
+  std::shared_ptr<const SpatialScene> scene;
+  if (root.has("obstacles")) {
+    const Field obstacles = root.optional("obstacles");
+    if (planar) obstacles.fail("obstacles only for a spatial arm (a URDF arm: its collision model)", "a planar arm");
+    scene = std::make_shared<const SpatialScene>(read_spatial_scene(chain, info, obstacles, source));
+  }
+  double min_clearance = 0.004;
+  if (root.has("min_clearance")) {
+    const Field c = root.optional("min_clearance");
+    if (!scene) c.fail("min_clearance only with obstacles", "no obstacles");
+    min_clearance = c.as_non_negative();
+    if (min_clearance > 1.0) c.fail("a clearance 0 <= c <= 1 (m)", c.describe());
+  }
   std::vector<PointSpec> points = read_points(root.optional("points"));
 
   if (root.has("target") && root.has("targets"))
@@ -192,20 +211,56 @@ IkRequest read_ik_request(const Field& root, const std::string& source) {
   }
   // Options that PositionIk checks again (and the levels against the points).
   PositionIk check(arms, options);
-  return IkRequest{std::move(arms), std::move(targets), std::move(seeds), std::move(options), batch};
+  std::vector<std::string> warnings = scene ? scene->warnings : std::vector<std::string>{};
+  return IkRequest{std::move(arms),  std::move(targets), std::move(seeds),   std::move(options),
+                   batch,            std::move(scene),   min_clearance,      std::move(warnings)};
 }
 
-std::vector<PositionIkResult> solve_ik(const IkRequest& request) {
-  PositionIk ik(request.arms, request.options);
-  std::vector<PositionIkResult> results;
-  results.reserve(request.targets.size());
-  for (size_t i = 0; i < request.targets.size(); ++i)
-    results.push_back(ik.solve(request.targets[i], request.seeds[i]));
-  return results;
+std::vector<IkAnswer> solve_ik(const IkRequest& request) {
+  std::vector<IkAnswer> answers(request.targets.size());
+  if (!request.scene) {
+    PositionIk ik(request.arms, request.options);
+    for (size_t i = 0; i < request.targets.size(); ++i)
+      answers[i].result = ik.solve(request.targets[i], request.seeds[i]);
+    return answers;
+  }
+  // Every seed is one attempt; the restarts are CollisionFreeIk's seeds.
+  const World world(request.scene->model, request.scene->shapes);
+  PositionIkOptions one = request.options;
+  one.max_restarts = 0;
+  CollisionFreeIk ik(request.arms, world, one, request.min_clearance);
+  const double limit = request.options.time_limit;
+  for (size_t i = 0; i < request.targets.size(); ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto deadline = limit < 1e6 ? t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                 std::chrono::duration<double>(limit))
+                                      : std::chrono::steady_clock::time_point::max();
+    const CollisionFreeIkResult c = ik.solve_from_seeds(request.targets[i], request.seeds[i],
+                                                        1 + request.options.max_restarts,
+                                                        request.options.random_seed, deadline);
+    IkAnswer& a = answers[i];
+    a.result = c.ik;
+    a.result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    a.checked = true;
+    a.solutions = c.solutions;
+    a.collided = c.collided;
+    if (c.status == CollisionFreeIkStatus::Clear) {
+      a.clearance = c.nearest.distance;
+      continue;
+    }
+    a.result.status = PositionIkStatus::NotSolved;
+    a.reason = c.collided == 0 ? std::string("no solution found")
+                               : "collides: each of the " + std::to_string(c.collided) +
+                                     " solutions found meets an obstacle or the arm itself (or comes within "
+                                     "min_clearance " + format_length(request.min_clearance) +
+                                     "); at q: " + describe_pair(c.nearest);
+  }
+  return answers;
 }
 
-nlohmann::json ik_result_json(const PositionIkResult& r) {
+nlohmann::json ik_result_json(const IkAnswer& a) {
   using nlohmann::json;
+  const PositionIkResult& r = a.result;
   json out;
   out["status"] = to_string(r.status);
   json q = json::array();
@@ -216,22 +271,29 @@ nlohmann::json ik_result_json(const PositionIkResult& r) {
   out["iterations"] = r.iterations;
   out["restarts"] = r.restarts;
   out["time_ms"] = 1e3 * r.time_s;
+  if (a.checked) {
+    const bool solved = r.status == PositionIkStatus::Solved;
+    out["clearance"] = solved && std::isfinite(a.clearance) ? json(a.clearance) : json(nullptr);
+    out["solutions"] = a.solutions;
+    out["collided"] = a.collided;
+    if (!solved) out["reason"] = a.reason;
+  }
   return out;
 }
 
-std::string ik_json_lines(const std::vector<PositionIkResult>& results) {
+std::string ik_json_lines(const std::vector<IkAnswer>& answers) {
   std::string text;
-  for (const PositionIkResult& r : results) text += ik_result_json(r).dump() + "\n";
+  for (const IkAnswer& a : answers) text += ik_result_json(a).dump() + "\n";
   return text;
 }
 
 std::string run_ik(const IkRequest& request, bool* all_solved) {
-  const std::vector<PositionIkResult> results = solve_ik(request);
+  const std::vector<IkAnswer> answers = solve_ik(request);
   if (all_solved) {
     *all_solved = true;
-    for (const PositionIkResult& r : results) *all_solved = *all_solved && r.status == PositionIkStatus::Solved;
+    for (const IkAnswer& a : answers) *all_solved = *all_solved && a.result.status == PositionIkStatus::Solved;
   }
-  return ik_json_lines(results);
+  return ik_json_lines(answers);
 }
 
 }  // namespace varm::io

@@ -79,13 +79,16 @@ std::vector<LinkPrimitive> urdf_base_primitives(const UrdfArm& urdf) {
 }
 
 SpatialScene read_spatial_scene(const Scenario& scenario) {
-  const Chain& chain = scenario.arms.chain();
-  const ArmInfo& info = scenario.arm_info;
+  return read_spatial_scene(scenario.arms.chain(), scenario.arm_info, scenario.obstacles, scenario.source);
+}
+
+SpatialScene read_spatial_scene(const Chain& chain, const ArmInfo& info, const Field& obstacles,
+                                const std::string& source) {
   std::vector<LinkPair> ignore;
   for (const auto& p : info.ignore_self_pairs)
     if (p[0] >= 1 && p[1] >= 1) ignore.push_back({p[0], p[1]});
-  const std::string dir = source_directory(scenario.source);
-  Shapes shapes = read_shapes(scenario.obstacles, dir);
+  const std::string dir = source_directory(source);
+  Shapes shapes = read_shapes(obstacles, dir);
   const UrdfArm* urdf = info.urdf.get();
   const std::string field = urdf ? "arm.urdf (" + urdf->source + ")" : "arm.urdf";
   std::vector<UrdfLeftOut> left_out;

@@ -367,7 +367,7 @@ BenchScene3d generate_bench_scene_3d(const VirtualArms& arms, const ArmCollision
   }
   const std::vector<Shape> ground = {Shape::plane(Eigen::Vector3d::UnitZ(), 0.0)};
   Checker check(arms, model);
-  Goal g;
+  scenes3d::Goal g;  // not varm::Goal (goal.hpp, in the unity build)
   g.wrist = std::max(model.link_radius(m - 1), m > 1 ? model.link_radius(m - 2) : 0.0);
   double offset = 0.0;  // the wrist's links before the last, up to the first long one (the Panda's 6, the UR5's 4, 5)
   for (int k = m - 2; k >= 0 && chain.segment_length(k) < 0.15; --k)

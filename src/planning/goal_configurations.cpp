@@ -10,6 +10,8 @@
 #include "varm/kinematics/inverse_kinematics.hpp"
 #include "varm/kinematics/priority_solver.hpp"
 #include "varm/kinematics/kinematics.hpp"
+#include "varm/kinematics/position_ik.hpp"
+#include "varm/planning/collision_free_ik.hpp"
 #include "varm/planning/world.hpp"
 
 namespace varm {
@@ -41,6 +43,97 @@ double distance_to(const Chain& chain, const Eigen::VectorXd& a, const Eigen::Ve
     d2 += d * d;
   }
   return std::sqrt(d2);
+}
+
+// The seeds of the inverse kinematics, in order: the extra seeds, the start
+// (wrapped), then random ones, alternately near the start (normal, 0.6 rad
+// per joint) and uniform within the limits ([-pi, pi] without).
+class SeedSequence {
+ public:
+  SeedSequence(const Chain& chain, const Eigen::VectorXd& start_w, const std::vector<Eigen::VectorXd>& extra,
+               unsigned seed)
+      : chain_(chain), start_w_(start_w), extra_(extra), rng_(seed) {}
+  int extra() const { return static_cast<int>(extra_.size()); }
+  /// Seed i (called for i = 0, 1, 2, ... in turn: the random ones are drawn then).
+  void get(int i, Eigen::VectorXd& q) {
+    if (i < extra()) q = extra_[static_cast<size_t>(i)];
+    else if (i == extra()) q = start_w_;
+    else random((i - extra()) % 2 == 1, q);
+  }
+
+ private:
+  void random(bool near_start, Eigen::VectorXd& s) {
+    s.resize(chain_.dof());
+    for (int k = 0; k < chain_.dof(); ++k) {
+      const auto& lim = chain_.link(k).limits;
+      const double lo = lim ? lim->lower : -EIGEN_PI, hi = lim ? lim->upper : EIGEN_PI;
+      s[k] = near_start ? start_w_[k] + normal_(rng_) : lo + (hi - lo) * unit_(rng_);
+    }
+  }
+  const Chain& chain_;
+  const Eigen::VectorXd& start_w_;
+  const std::vector<Eigen::VectorXd>& extra_;
+  std::mt19937 rng_;
+  std::uniform_real_distribution<double> unit_{0.0, 1.0};
+  std::normal_distribution<double> normal_{0.0, 0.6};
+};
+
+// Configurations nearest the start first (stable: equal distances keep the
+// seeds' order).
+void sort_by_distance(const Chain& chain, const Eigen::VectorXd& start_w, std::vector<Eigen::VectorXd>& configurations) {
+  std::vector<double> distance;
+  for (const Eigen::VectorXd& c : configurations) distance.push_back(distance_to(chain, c, start_w));
+  std::vector<size_t> order(configurations.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return distance[a] < distance[b]; });
+  std::vector<Eigen::VectorXd> sorted;
+  for (const size_t i : order) sorted.push_back(std::move(configurations[i]));
+  configurations = std::move(sorted);
+}
+
+bool distinct_from(const std::vector<Eigen::VectorXd>& configurations, const Eigen::VectorXd& q, double separation) {
+  return std::none_of(configurations.begin(), configurations.end(),
+                      [&](const Eigen::VectorXd& c) { return (c - q).cwiseAbs().maxCoeff() <= separation; });
+}
+
+// A pose target's configurations (GoalConfigurations for a Goal): the IK
+// with orientation from each seed, one attempt each, kept when clear.
+void pose_configurations(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start_w,
+                         const GoalTarget& t, const GoalConfigurationOptions& o, GoalConfigurations& out,
+                         std::vector<Eigen::VectorXd>& found) {
+  const Chain& chain = arms.chain();
+  const VirtualArms ik_arms(chain, {}, world.dim() == 2 ? Task::planar_xyphi() : Task::spatial_full());
+  PositionIkOptions io;
+  io.tolerance = std::min({1e-5, 0.1 * t.position_tolerance.value_or(0.001), 0.1 * t.orientation_tolerance});
+  io.time_limit = std::numeric_limits<double>::infinity();  // the iterations bound it; the deadline, the seeds
+  io.max_iterations = o.max_iterations;
+  io.max_restarts = 0;  // the seeds are these
+  io.solver = o.solver;
+  CollisionFreeIk ik(ik_arms, world, io, o.min_clearance);
+  IkTarget target;
+  target.position = t.position;
+  target.orientation = t.orientation;
+  SeedSequence seeds(chain, start_w, o.extra_seeds, o.seed);
+  Eigen::VectorXd q;
+  CollisionFreeIkResult r;
+  const int count = o.max_seeds + seeds.extra();
+  for (int i = 0; i < count && static_cast<int>(found.size()) < o.count; ++i) {
+    if (detail::past(o.deadline)) {
+      out.time_limited = true;
+      break;
+    }
+    seeds.get(i, q);
+    normalise(chain, q);
+    ++out.seeds_tried;
+    ik.solve(target, q, r);
+    if (r.status == CollisionFreeIkStatus::NotSolved) continue;
+    ++out.converged;
+    if (r.status != CollisionFreeIkStatus::Clear) continue;
+    // Whole turns toward the start: the same pose, the same clearance.
+    Eigen::VectorXd c = wrap_angles(chain, nearest_turns(chain, r.ik.q, start_w));
+    if (distinct_from(found, c, o.min_separation)) found.push_back(std::move(c));
+  }
+  sort_by_distance(chain, start_w, found);
 }
 
 }  // namespace
@@ -84,6 +177,7 @@ void validate(const GoalConfigurationOptions& o) {
   require_positive(o.min_clearance, "goals", "min_clearance");
   require_non_negative(o.min_separation, "goals", "min_separation");
   require_in_range(o.posture_iterations, 0, 100000, "goals", "posture_iterations");
+  require_non_negative(o.joint_min_clearance, "goals", "joint_min_clearance");
 }
 
 GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles& obstacles,
@@ -116,18 +210,7 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
   StepBounds bounds{Eigen::VectorXd::Zero(m), Eigen::VectorXd::Zero(m)};
   const Eigen::VectorXd weights = Eigen::VectorXd::Ones(dim);
   Eigen::VectorXd dx_star(dim), dx(dim), dq(m), q(m), u(m), pulled(m), nearer(m);
-  std::mt19937 rng(o.seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::normal_distribution<double> normal(0.0, 0.6);
-  auto random_seed = [&](bool near_start) {
-    Eigen::VectorXd s(m);
-    for (int k = 0; k < m; ++k) {
-      const auto& lim = arms.chain().link(k).limits;
-      const double lo = lim ? lim->lower : -EIGEN_PI, hi = lim ? lim->upper : EIGEN_PI;
-      s[k] = near_start ? start_w[k] + normal(rng) : lo + (hi - lo) * unit(rng);
-    }
-    return s;
-  };
+  SeedSequence seeds(arms.chain(), start_w, o.extra_seeds, o.seed);
 
   const auto clear = [&](const Eigen::VectorXd& c) {
     compute_positions(arms, c, arm_data);
@@ -196,12 +279,9 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
   };
 
   GoalConfigurations out;
-  const int seeds = o.max_seeds + static_cast<int>(o.extra_seeds.size());
-  for (int i = 0; i < seeds && static_cast<int>(out.configurations.size()) < o.count && !out.time_limited; ++i) {
-    const int extra = static_cast<int>(o.extra_seeds.size());
-    if (i < extra) q = o.extra_seeds[static_cast<size_t>(i)];
-    else if (i == extra) q = start_w;
-    else q = random_seed((i - extra) % 2 == 1);
+  const int count = o.max_seeds + seeds.extra();
+  for (int i = 0; i < count && static_cast<int>(out.configurations.size()) < o.count && !out.time_limited; ++i) {
+    seeds.get(i, q);
     normalise(arms.chain(), q);
     ++out.seeds_tried;
     bool converged = false;
@@ -233,21 +313,68 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
     const bool pulled_near = o.posture_iterations > 0 && pull_toward_start(q, q_clear, nearer);
     if (pulled_near) q = wrap_angles(arms.chain(), nearest_turns(arms.chain(), nearer, start_w));
     else if (!q_clear) continue;
-    const bool distinct = std::none_of(out.configurations.begin(), out.configurations.end(),
-                                       [&](const Eigen::VectorXd& c) {
-                                         return (c - q).cwiseAbs().maxCoeff() <= o.min_separation;
-                                       });
-    if (distinct) out.configurations.push_back(q);
+    if (distinct_from(out.configurations, q, o.min_separation)) out.configurations.push_back(q);
   }
-  // Nearest the start first (stable: equal distances keep the seeds' order).
-  std::vector<double> distance;
-  for (const Eigen::VectorXd& c : out.configurations) distance.push_back(distance_to(arms.chain(), c, start_w));
-  std::vector<size_t> order(out.configurations.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return distance[a] < distance[b]; });
-  std::vector<Eigen::VectorXd> sorted;
-  for (const size_t i : order) sorted.push_back(std::move(out.configurations[i]));
-  out.configurations = std::move(sorted);
+  sort_by_distance(arms.chain(), start_w, out.configurations);
+  out.target_index.assign(out.configurations.size(), 0);
+  out.time_ms = detail::ms_since(t0);
+  return out;
+}
+
+GoalConfigurations goal_configurations(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                                       const Goal& goal, const GoalConfigurationOptions& o) {
+  const auto t0 = detail::Clock::now();
+  validate(o);
+  validate(goal, arms);
+  const int m = arms.dof();
+  if (start.size() != m) throw InputError("start", std::to_string(m) + " joint values", std::to_string(start.size()));
+  if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
+  world.require_arm(arms);
+  for (const Eigen::VectorXd& s : o.extra_seeds)
+    if (s.size() != m || !s.allFinite())
+      throw InputError("goals.extra_seeds", std::to_string(m) + " finite joint values", "another vector");
+  const Chain& chain = arms.chain();
+  const Eigen::VectorXd start_w = wrap_angles(chain, start);
+  GoalConfigurations out;
+  for (int i = 0; i < goal.size() && !out.time_limited; ++i) {
+    const GoalTarget& t = goal[i];
+    std::vector<Eigen::VectorXd> found;
+    switch (t.kind) {
+      case GoalKind::Point: {
+        GoalConfigurationOptions p = o;
+        if (t.position_tolerance) p.tolerance = std::min(p.tolerance, 0.5 * *t.position_tolerance);
+        GoalConfigurations g = goal_configurations(arms, world, start, t.position, p);
+        found = std::move(g.configurations);
+        out.seeds_tried += g.seeds_tried;
+        out.converged += g.converged;
+        out.time_limited = out.time_limited || g.time_limited;
+        break;
+      }
+      case GoalKind::Pose:
+        pose_configurations(arms, world, start_w, t, o, out, found);
+        break;
+      case GoalKind::Joints: {
+        // The configuration itself, when the final path check can certify it.
+        KinematicsData kin(arms);
+        WorldData data(world);
+        compute_positions(arms, t.joints, kin);
+        const ArmClearance near = arm_nearest(arms, world, kin, data);
+        if (!(near.distance > o.joint_min_clearance)) {
+          const std::string field = goal.size() == 1 ? "goal" : "goal[" + std::to_string(i) + "]";
+          throw InputError(field, "a collision-free goal configuration (clearance above " +
+                                      format_length(o.joint_min_clearance) + ")",
+                           near.distance <= 0 ? "one in collision: " + describe_pair(near)
+                                              : "one nearer than that: " + describe_pair(near));
+        }
+        found.push_back(t.joints);
+        break;
+      }
+    }
+    for (Eigen::VectorXd& c : found) {
+      out.configurations.push_back(std::move(c));
+      out.target_index.push_back(i);
+    }
+  }
   out.time_ms = detail::ms_since(t0);
   return out;
 }

@@ -17,6 +17,15 @@ namespace {
 using detail::Clock;
 using detail::ms_since;
 
+// The hybrid planner to `goal`. `point`: the goal is its one point target,
+// to options.local.goal_tolerance, planned as the Vector3d overloads always
+// did (plan() to the point, the end-point bound of the shortening); every
+// phase then gives what it gave before the Goal type. Otherwise the local
+// phases take the Goal, the goal configurations serve every target (joint
+// targets as they are) and the last waypoint is measured by match_goal.
+HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start, const Goal& goal,
+                    bool point, const HybridOptions& options);
+
 }  // namespace
 
 std::string to_string(HybridStatus s) {
@@ -65,20 +74,30 @@ HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, co
 HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                          const Goal& goal, const HybridOptions& options) {
   validate(goal, arms);
-  if (goal.size() != 1 || goal[0].kind != GoalKind::Point)
-    throw InputError("goal", "a point goal (the hybrid planner)", to_string(goal[0].kind) + " goal");
-  HybridOptions o = options;
-  if (goal[0].position_tolerance) o.local.goal_tolerance = *goal[0].position_tolerance;
-  return plan_hybrid(arms, world, start, goal[0].position, o);
+  // One point target: the paper's goal, as the Vector3d overload plans it
+  // (its own tolerance, if it has one, the planner's goal tolerance).
+  if (goal.size() == 1 && goal[0].kind == GoalKind::Point) {
+    HybridOptions o = options;
+    if (goal[0].position_tolerance) o.local.goal_tolerance = *goal[0].position_tolerance;
+    return hybrid(arms, world, start, Goal::point(goal[0].position), true, o);
+  }
+  return hybrid(arms, world, start, goal, false, options);
 }
 
 HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                         const Eigen::Vector3d& goal_in, const HybridOptions& options) {
+                         const Eigen::Vector3d& goal, const HybridOptions& options) {
+  return hybrid(arms, world, start, Goal::point(goal), true, options);
+}
+
+namespace {
+
+HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                    const Goal& goal_set, bool point, const HybridOptions& options) {
   const auto t0 = Clock::now();
   validate(options);
   world.require_arm(arms);
   const int dim = world.dim();
-  Eigen::Vector3d goal = goal_in;
+  Eigen::Vector3d goal = goal_set[0].position;  // the point (`point`)
   if (dim == 2) goal.z() = 0.0;
   const auto deadline = detail::deadline_after(t0, options.time_limit);
   const auto left = [deadline] { return detail::seconds_left(deadline); };
@@ -106,13 +125,29 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
   };
 
   HybridResult r;
+  // The target the global path ends at (target_index), -1 when none: its
+  // errors are measured first.
+  int preferred = -1;
+  // Not `point`: r.plan's goal_index and errors at q by match_goal (the
+  // preferred target when it meets), the point targets to `tolerance`;
+  // whether q meets a target.
+  const auto measure = [&](const Eigen::VectorXd& q, double tolerance) {
+    GoalMatch match;
+    if (preferred >= 0) match = {preferred, goal_error(arms, goal_set[preferred], q, tolerance)};
+    if (!match.met()) match = match_goal(arms, goal_set, q, tolerance);
+    r.plan.goal_index = match.index;
+    r.plan.end_error = match.error.end_error;
+    r.plan.orientation_error = match.error.orientation_error;
+    r.plan.joint_error = match.error.joint_error;
+    return match.met();
+  };
   auto done = [&](HybridStatus s) {
     if (shifted && !r.plan.path.empty()) {
       for (Eigen::VectorXd& q : r.plan.path) q += offset;
       r.plan.path.front() = start;
       // The path returned is the one certified and measured (past the
       // deadline its check would be cut: the unshifted path's stays).
-      r.plan.end_error = detail::path_end_error(arms, world, r.plan.path, goal);
+      if (point) r.plan.end_error = detail::path_end_error(arms, world, r.plan.path, goal);
       if (s != HybridStatus::TimeLimit) {
         r.plan.check = check_path(arms, world, r.plan.path, check);
         r.plan.min_clearance = r.plan.check.timed_out ? std::numeric_limits<double>::quiet_NaN()
@@ -121,12 +156,18 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
       if (s == HybridStatus::ReachedLocal || s == HybridStatus::ReachedGlobal) {
         if (!r.plan.check.collision_free)
           s = r.plan.check.timed_out ? HybridStatus::TimeLimit : HybridStatus::PathInCollision;
-        else if (!(r.plan.end_error <= options.local.goal_tolerance))
+        else if (point && !(r.plan.end_error <= options.local.goal_tolerance))
           s = HybridStatus::GlobalFailed;  // by rounding only: the phases planned within the tolerance less it
         if (s != HybridStatus::ReachedLocal && s != HybridStatus::ReachedGlobal &&
             r.plan.status == PlanStatus::Reached)
           r.plan.status = PlanStatus::StepLimit;
       }
+    }
+    // Any goal: reached only when the last waypoint meets a target.
+    if (!point && !r.plan.path.empty() && !measure(r.plan.path.back(), options.local.goal_tolerance) &&
+        (s == HybridStatus::ReachedLocal || s == HybridStatus::ReachedGlobal)) {
+      s = HybridStatus::GlobalFailed;
+      if (r.plan.status == PlanStatus::Reached) r.plan.status = PlanStatus::StepLimit;
     }
     r.status = s;
     r.plan.reached = s == HybridStatus::ReachedLocal || s == HybridStatus::ReachedGlobal;
@@ -149,6 +190,10 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
     }
     r.plan.min_clearance =
         r.plan.check.timed_out ? std::numeric_limits<double>::quiet_NaN() : r.plan.check.min_clearance;
+    if (!point) {
+      measure(r.plan.path.back(), lo.goal_tolerance);
+      return;
+    }
     KinematicsData data(arms);
     compute_positions(arms, r.plan.path.back(), data);
     r.plan.end_error = (goal.head(dim) - data.points.col(arms.num_points() - 1).head(dim)).norm();
@@ -178,7 +223,7 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
     // quarter of what is left): a shortening cut by the time limit then still
     // ends in a certified path, within the limit.
     so.time_limit = std::min(so.time_limit, std::max(1e-9, left() - std::min(options.reserve, 0.25 * left())));
-    if (!world.spatial() && options.shorten_to_bound && so.end_length_bound == 0) {
+    if (point && !world.spatial() && options.shorten_to_bound && so.end_length_bound == 0) {
       EndPointBoundOptions bo;
       bo.deadline = check.deadline;
       const double b = end_point_bound(arms, world, path.front(), goal, bo);
@@ -194,7 +239,7 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
   std::vector<Eigen::VectorXd> extra_seeds;
   if (options.local_first) {
     const auto t = Clock::now();
-    r.plan = plan(arms, world, start_w, goal, local_options());
+    r.plan = point ? plan(arms, world, start_w, goal, local_options()) : plan(arms, world, start_w, goal_set, local_options());
     r.phases.push_back({"local", to_string(r.plan.status), ms_since(t), static_cast<int>(r.plan.path.size())});
     if (r.plan.reached) {
       std::vector<Eigen::VectorXd> shorter = shorten(r.plan.path);
@@ -224,11 +269,13 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
   go.seed = options.seed;
   go.deadline = deadline;
   go.solver.limits = lo.solver.limits;  // the planner's solver section decides for both
+  go.joint_min_clearance = check.resolution;  // a joint target below it could not pass the final check
   // In space most IK solutions of a point goal meet the fixture around it
   // (the end-point's 3 coordinates leave 4 of 7 joints free): more seeds.
   if (world.spatial()) go.max_seeds = std::max(go.max_seeds, options.spatial_goal_seeds);
   go.extra_seeds.insert(go.extra_seeds.end(), extra_seeds.begin(), extra_seeds.end());
-  const GoalConfigurations goals = goal_configurations(arms, world, start_w, goal, go);
+  const GoalConfigurations goals =
+      point ? goal_configurations(arms, world, start_w, goal, go) : goal_configurations(arms, world, start_w, goal_set, go);
   r.goal_configurations = static_cast<int>(goals.configurations.size());
   r.time_limited = r.time_limited || goals.time_limited;
   r.phases.push_back({"goal_configurations",
@@ -260,12 +307,17 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
   if (g.status == GlobalStatus::StartInCollision) return done(HybridStatus::StartInCollision);
   if (!g.solved) return done(HybridStatus::GlobalFailed);
   std::vector<Eigen::VectorXd> path = g.path;
+  if (!point) preferred = goals.target_index[static_cast<size_t>(g.goal_index)];
 
   // 4. The virtual-arm planner finishes (the goal configuration is within
-  //    half the goal tolerance, so this is usually a check of zero steps).
-  if (options.local_first && left() > 0) {
+  //    half the goal tolerance, so this is usually a check of zero steps;
+  //    for other goals it runs only when the end does not meet its target,
+  //    toward that target).
+  const bool finish = point || !goal_error(arms, goal_set[preferred], path.back(), lo.goal_tolerance).met;
+  if (options.local_first && finish && left() > 0) {
     const auto t = Clock::now();
-    const PlanResult f = plan(arms, world, path.back(), goal, local_options());
+    const PlanResult f = point ? plan(arms, world, path.back(), goal, local_options())
+                               : plan(arms, world, path.back(), Goal({goal_set[preferred]}), local_options());
     r.time_limited = r.time_limited || f.status == PlanStatus::TimeLimit;
     r.phases.push_back({"finish", to_string(f.status), ms_since(t), static_cast<int>(f.path.size()) - 1});
     if (f.reached) path.insert(path.end(), f.path.begin() + 1, f.path.end());
@@ -280,9 +332,11 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
   r.plan.status = local_status;
   if (r.plan.check.timed_out) return done(HybridStatus::TimeLimit);
   if (!r.plan.check.collision_free) return done(HybridStatus::PathInCollision);
-  if (r.plan.end_error > lo.goal_tolerance)
-    return done(r.time_limited ? HybridStatus::TimeLimit : HybridStatus::GlobalFailed);
+  const bool met = point ? !(r.plan.end_error > lo.goal_tolerance) : measure(r.plan.path.back(), lo.goal_tolerance);
+  if (!met) return done(r.time_limited ? HybridStatus::TimeLimit : HybridStatus::GlobalFailed);
   return done(HybridStatus::ReachedGlobal);
 }
+
+}  // namespace
 
 }  // namespace varm

@@ -43,6 +43,11 @@ struct SpatialScene {
 /// link 0, the fixed base_link, have nothing to ignore: the base is left out).
 /// Throws InputError for bad obstacles.
 SpatialScene read_spatial_scene(const Scenario& scenario);
+/// The same for `chain` with `info` (read_arm's) among `obstacles` (relative
+/// mesh paths against `source`'s directory): what a `varm ik` request with
+/// `obstacles:` checks its solutions against.
+SpatialScene read_spatial_scene(const Chain& chain, const ArmInfo& info, const Field& obstacles,
+                                const std::string& source);
 
 /// `{"geometry", "left_out": [{"link", "reason"}], "bare_segments": [k],
 /// "joint_values": {name: value}}`: the plan's and the simulation's JSON.

@@ -14,6 +14,13 @@
 // limits are periodic: the configurations lie in [-pi, pi] (wrap_angles),
 // whatever the period of the start (the global planner takes each in the
 // start's period, nearest_turns).
+// For any goal (goal.hpp): a point target as above; a pose target through
+// the inverse kinematics with orientation (collision_free_ik.hpp, the
+// solver of `varm ik`) from the same seeds, kept when collision-free and
+// brought near the start by whole turns (no null-space pull: a 7-joint arm
+// keeps one free joint at a pose, and the pull would have to hold the
+// orientation too); a joint target is its own configuration, refused when it
+// collides.
 
 #include <chrono>
 #include <vector>
@@ -24,6 +31,7 @@
 #include "varm/geometry/obstacles.hpp"
 #include "varm/kinematics/inverse_kinematics.hpp"
 #include "varm/model/virtual_arms.hpp"
+#include "varm/planning/goal.hpp"
 #include "varm/planning/world.hpp"
 
 namespace varm {
@@ -38,6 +46,10 @@ struct GoalConfigurationOptions {
   /// m: a kept configuration's clearance exceeds this (> 0); above the final
   /// path check's resolution, so that the check accepts it.
   double min_clearance = 0.004;
+  /// m, >= 0: a joint target's configuration is refused (InputError naming
+  /// "goal") when its clearance is at most this: in collision, or nearer than
+  /// the final path check certifies (its resolution).
+  double joint_min_clearance = 0.002;
   /// rad: kept configurations differ by more than this in some joint (>= 0).
   double min_separation = 0.05;
   /// >= 0 (0: off): iterations of the null-space pull toward the start after
@@ -64,6 +76,9 @@ void validate(const GoalConfigurationOptions& options);
 
 struct GoalConfigurations {
   std::vector<Eigen::VectorXd> configurations;  ///< collision-free, end-point within tolerance
+  /// Parallel to configurations: the goal's target each one serves (the
+  /// Goal overload; 0 for the point overloads).
+  std::vector<int> target_index;
   int seeds_tried = 0;
   int converged = 0;   ///< seeds whose IK reached the goal (colliding or not)
   double time_ms = 0;  ///< wall time
@@ -93,5 +108,18 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles&
 /// goal's z is not used in a planar one. For a spatial arm the tip's [x, y, z].
 GoalConfigurations goal_configurations(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                                        const Eigen::Vector3d& goal, const GoalConfigurationOptions& options = {});
+/// For every target of `goal`, in order (target_index says which): a point
+/// target as the overload above (to its own position_tolerance's half when
+/// it has one, if that is tighter than options.tolerance); a pose target up
+/// to options.count configurations whose tip meets the pose (position and
+/// orientation within a tenth of the target's tolerances, at most 1e-5),
+/// collision-free (clearance > min_clearance), from the same seeds (each
+/// one attempt of options.max_iterations), nearest the start first; a joint
+/// target its configuration as given. Throws InputError naming "goal" for a
+/// goal that does not suit the arm (validate) and for a joint target whose
+/// configuration collides or lies within joint_min_clearance of something
+/// ("goal[i]" in a set).
+GoalConfigurations goal_configurations(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                                       const Goal& goal, const GoalConfigurationOptions& options = {});
 
 }  // namespace varm
