@@ -34,7 +34,7 @@ std::string describe_pair(const ArmClearance& c) {
   if (c.link < 0) return "nothing near";
   const std::string distance = " (clearance " + format_length(c.distance) + ")";
   if (c.obstacle >= 0)
-    return "link " + std::to_string(c.link + 1) + " and obstacles[" + std::to_string(c.obstacle) + "]" + distance;
+    return "link " + std::to_string(c.link + 1) + " and obstacles[" + std::to_string(c.obstacle + 1) + "]" + distance;
   return "links " + std::to_string(c.link + 1) + " and " + std::to_string(c.other_link + 1) + distance;
 }
 

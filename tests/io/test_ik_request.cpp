@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/panda_table.hpp"
+#include "support/robot_check.hpp"
 #include "varm/error.hpp"
 #include "varm/kinematics/kinematics.hpp"
 
@@ -150,6 +152,81 @@ TEST(IkRequest, AnswersAreJsonLinesCheckedByForwardKinematics) {
     EXPECT_GE(j["time_ms"].get<double>(), 0.0);
   }
   EXPECT_LE(lines[1]["orientation_error"].get<double>(), r.options.tolerance);
+}
+
+// Issue 27: `obstacles:` makes the answers collision-free. The Panda with open
+// fingers reaching level (the tool along +x) under a shelf board 21 cm above
+// a table: where the IK's first solutions meet the board, the answer is a
+// clear one found from another seed, clear for the whole robot by the
+// independent check; where every solution meets it, the target is not solved
+// and the answer says why. Without obstacles the first answer collides.
+std::vector<nlohmann::json> answer_lines(const std::string& text) {
+  std::vector<nlohmann::json> lines;
+  size_t start = 0;
+  for (size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1)
+    lines.push_back(nlohmann::json::parse(text.substr(start, end - start)));
+  return lines;
+}
+
+Eigen::VectorXd q_of(const nlohmann::json& j) {
+  Eigen::VectorXd q(static_cast<Eigen::Index>(j["q"].size()));
+  for (Eigen::Index k = 0; k < q.size(); ++k) q[k] = j["q"][static_cast<size_t>(k)];
+  return q;
+}
+
+TEST(IkRequest, ObstaclesMakeTheAnswersCollisionFree) {
+  const std::string targets =
+      "targets:\n"
+      "  - {position: [0.45, 0.15, 0.3], rpy: [0, 1.5707963267948966, 0]}\n"
+      "  - {position: [0.55, -0.15, 0.3], rpy: [0, 1.5707963267948966, 0]}\n"
+      "  - {position: [0.55, 0.15, 0.3], rpy: [0, 1.5707963267948966, 0]}\n"
+      "time_limit: 3600\nmax_restarts: 60\nrandom_seed: 3\n";
+  const std::string obstacles = std::string("obstacles:\n") + test::kTableAndShelf;
+  const io::IkRequest r = read(test::panda_arm_yaml() + targets + obstacles);
+  ASSERT_TRUE(r.scene);
+  bool all_solved = true;
+  const std::vector<nlohmann::json> lines = answer_lines(io::run_ik(r, &all_solved));
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_FALSE(all_solved);
+  test::RobotCheck check(test::read_text(std::string(VARM_SOURCE_DIR) + "/robots/panda.urdf"), "panda_hand_tcp",
+                         YAML::Load(obstacles)["obstacles"], {{"panda_finger_joint1", 0.04}});
+  int solved = 0, solved_after_collisions = 0;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const nlohmann::json& j = lines[i];
+    SCOPED_TRACE(j.dump());
+    ASSERT_TRUE(j.contains("collided"));
+    EXPECT_GE(j["solutions"].get<int>(), j["collided"].get<int>());
+    if (j["status"] == "solved") {
+      ++solved;
+      solved_after_collisions += j["collided"].get<int>() > 0;
+      EXPECT_GT(check.distance(q_of(j)), 0.0);
+      EXPECT_GT(j["clearance"].get<double>(), r.min_clearance);
+      EXPECT_LE(j["position_error"].get<double>(), r.options.tolerance);
+      EXPECT_LE(j["orientation_error"].get<double>(), r.options.tolerance);
+      EXPECT_FALSE(j.contains("reason"));
+    } else {
+      EXPECT_TRUE(j["clearance"].is_null());
+      EXPECT_EQ(j["reason"].get<std::string>().rfind("collides", 0), 0u);
+      EXPECT_EQ(j["restarts"].get<int>(), 60);
+    }
+  }
+  EXPECT_GE(solved, 2);
+  EXPECT_GE(solved_after_collisions, 1);
+  EXPECT_EQ(lines[2]["status"], "not_solved");  // the forearm meets the board in every solution
+  // Without obstacles, the IK's answer to target 2 meets the board.
+  const std::vector<nlohmann::json> plain = answer_lines(io::run_ik(read(test::panda_arm_yaml() + targets)));
+  ASSERT_EQ(plain[2]["status"], "solved");
+  EXPECT_FALSE(plain[2].contains("collided"));
+  EXPECT_LE(check.distance(q_of(plain[2])), 0.0);
+}
+
+TEST(IkRequest, ObstaclesNeedASpatialArmAndMinClearanceNeedsObstacles) {
+  const std::string t = "target: [0.4, 0.1, 0.5]\n";
+  EXPECT_EQ(field_of(kPlanar + "target: [0.5, 0.1]\nobstacles: []\n").rfind("obstacles", 0), 0u);
+  EXPECT_EQ(field_of(kPanda + t + "min_clearance: 0.01\n").rfind("min_clearance", 0), 0u);
+  EXPECT_EQ(field_of(kPanda + t + "obstacles: []\nmin_clearance: -1\n").rfind("min_clearance", 0), 0u);
+  EXPECT_EQ(field_of(kPanda + t + "obstacles: [{box: {center: [0, 0, 0]}}]\n").rfind("obstacles[1]", 0), 0u);
+  EXPECT_EQ(read(kPanda + t + "obstacles: []\nmin_clearance: 0.01\n").min_clearance, 0.01);
 }
 
 }  // namespace

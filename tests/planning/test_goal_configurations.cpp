@@ -10,11 +10,13 @@
 
 #include <gtest/gtest.h>
 
+#include "support/panda_table.hpp"
 #include "support/planning_scenes.hpp"
 #include "support/sample_arms.hpp"
 #include "varm/geometry/arm_collision.hpp"
 #include "varm/error.hpp"
 #include "varm/kinematics/kinematics.hpp"
+#include "varm/planning/goal.hpp"
 
 namespace varm {
 namespace {
@@ -210,6 +212,146 @@ TEST(GoalConfigurations, BadOptionsNameTheField) {
     FAIL() << "no exception";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "goals.posture_iterations");
+  }
+}
+
+// Issue 27: goals of every kind. The gripper pointing down (the tool's z
+// axis along -z), its tool point 10 cm above the table beside the box.
+const Eigen::Matrix3d kDown = Eigen::Vector3d(1, -1, -1).asDiagonal();
+const Eigen::Vector3d kBesideTheBox(0.45, 0.15, 0.30);
+
+// Every configuration meets its target by goal.hpp's own forward kinematics,
+// is clear of the obstacles by varm's model and by the independent check of
+// the whole robot (hand and open fingers), and lies within the limits.
+void expect_serves(test::PandaAmong& p, const Goal& goal, const GoalConfigurations& g,
+                   const GoalConfigurationOptions& o) {
+  const VirtualArms& arms = p.scenario.arms;
+  ASSERT_EQ(g.target_index.size(), g.configurations.size());
+  KinematicsData d(arms);
+  WorldData w(p.world);
+  for (size_t i = 0; i < g.configurations.size(); ++i) {
+    const Eigen::VectorXd& q = g.configurations[i];
+    const int t = g.target_index[i];
+    ASSERT_GE(t, 0);
+    ASSERT_LT(t, goal.size());
+    EXPECT_TRUE(goal_error(arms, goal[t], q, o.tolerance).met) << "configuration " << i << " of target " << t;
+    compute_positions(arms, q, d);
+    if (goal[t].kind != GoalKind::Joints) {
+      EXPECT_GT(clearance(arms, p.world, d, w), o.min_clearance);
+    }
+    EXPECT_GT(p.check.distance(q), 0.0) << "configuration " << i;
+    for (int k = 0; k < arms.dof(); ++k) {
+      EXPECT_GE(q[k], arms.chain().link(k).limits->lower);
+      EXPECT_LE(q[k], arms.chain().link(k).limits->upper);
+    }
+  }
+}
+
+TEST(GoalConfigurations, PoseTargetsMeetThePoseCollisionFree) {
+  test::PandaAmong p(test::kTableAndBox);
+  const Goal goal = Goal::pose(kBesideTheBox, kDown);
+  GoalConfigurationOptions o;
+  o.count = 4;
+  const GoalConfigurations g = goal_configurations(p.scenario.arms, p.world, p.scenario.start, goal, o);
+  ASSERT_GE(g.configurations.size(), 2u);
+  EXPECT_LE(static_cast<int>(g.configurations.size()), o.count);
+  expect_serves(p, goal, g, o);
+  for (const Eigen::VectorXd& q : g.configurations) {
+    const GoalError e = goal_error(p.scenario.arms, goal[0], q, o.tolerance);
+    EXPECT_LE(e.end_error, 1e-4);
+    EXPECT_LE(e.orientation_error, 1e-3);
+    // The URDF's own tree: the tool point there, the hand above it.
+    EXPECT_LE((p.check.link_origin(q, "panda_hand_tcp") - kBesideTheBox).norm(), 1e-4);
+    const Eigen::Vector3d approach = p.check.link_origin(q, "panda_hand_tcp") - p.check.link_origin(q, "panda_hand");
+    EXPECT_NEAR(approach.normalized().z(), -1.0, 1e-6);
+  }
+  for (size_t i = 1; i < g.configurations.size(); ++i)  // nearest the start first
+    EXPECT_GE((g.configurations[i] - p.scenario.start).norm(),
+              (g.configurations[i - 1] - p.scenario.start).norm() - 1e-12);
+}
+
+TEST(GoalConfigurations, APoseOnlyCollidingConfigurationsReachGetsNone) {
+  // The tool point 1 cm above the table, pointing down: the fingers (4.6 cm
+  // below the hand's base) are in the table in every configuration.
+  test::PandaAmong p(test::kTableAndBox);
+  const Goal goal = Goal::pose(Eigen::Vector3d(0.45, 0.15, 0.21), kDown);
+  GoalConfigurationOptions o;
+  o.max_seeds = 30;
+  const GoalConfigurations g = goal_configurations(p.scenario.arms, p.world, p.scenario.start, goal, o);
+  EXPECT_TRUE(g.configurations.empty());
+  EXPECT_GT(g.converged, 0);  // the IK reached it: collisions ruled them out
+  EXPECT_EQ(g.seeds_tried, o.max_seeds);  // the start and random ones, all tried
+}
+
+TEST(GoalConfigurations, AJointTargetIsItselfAndOneInCollisionIsRefusedNamingTheGoal) {
+  test::PandaAmong p(test::kTableAndBox);
+  const VirtualArms& arms = p.scenario.arms;
+  Eigen::VectorXd free(7), into_table(7);
+  free << 0.3, 0.2, 0.0, -2.0, 0.0, 2.2, 0.785;
+  into_table << 0.0, 1.2, 0.0, -0.8, 0.0, 1.5, 0.785;  // leaning forward, the hand in the table
+  ASSERT_GT(p.check.distance(free), 0.01);
+  ASSERT_LT(p.check.distance(into_table), 0.0);
+  const GoalConfigurations g = goal_configurations(arms, p.world, p.scenario.start, Goal::joints(free));
+  ASSERT_EQ(g.configurations.size(), 1u);
+  EXPECT_EQ(g.configurations[0], free);
+  EXPECT_EQ(g.target_index, std::vector<int>{0});
+  try {
+    goal_configurations(arms, p.world, p.scenario.start, Goal::joints(into_table));
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "goal");
+    EXPECT_NE(std::string(e.what()).find("collision-free goal configuration"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("obstacles[2]"), std::string::npos) << e.what();  // the table (1-based)
+  }
+  // In a set, the target's own index.
+  const Goal set({Goal::joints(free)[0], Goal::joints(into_table)[0]});
+  try {
+    goal_configurations(arms, p.world, p.scenario.start, set);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "goal[1]");
+  }
+}
+
+TEST(GoalConfigurations, SeveralTargetsSayWhichTargetEachConfigurationServes) {
+  test::PandaAmong p(test::kTableAndBox);
+  Eigen::VectorXd free(7);
+  free << 0.3, 0.2, 0.0, -2.0, 0.0, 2.2, 0.785;
+  // A pose out of reach (no configuration), a reachable pose, a joint
+  // target and a point: configurations of targets 1, 2 and 3 only.
+  const Goal goal({Goal::pose(Eigen::Vector3d(1.5, 0.0, 0.5), kDown)[0], Goal::pose(kBesideTheBox, kDown)[0],
+                   Goal::joints(free)[0], Goal::point(Eigen::Vector3d(0.45, -0.15, 0.32))[0]});
+  GoalConfigurationOptions o;
+  o.count = 3;
+  o.max_seeds = 20;
+  const GoalConfigurations g = goal_configurations(p.scenario.arms, p.world, p.scenario.start, goal, o);
+  expect_serves(p, goal, g, o);
+  for (const int t : {1, 2, 3})
+    EXPECT_NE(std::find(g.target_index.begin(), g.target_index.end(), t), g.target_index.end()) << t;
+  EXPECT_EQ(std::find(g.target_index.begin(), g.target_index.end(), 0), g.target_index.end());
+  EXPECT_TRUE(std::is_sorted(g.target_index.begin(), g.target_index.end()));
+  EXPECT_EQ(std::count(g.target_index.begin(), g.target_index.end(), 2), 1);
+}
+
+TEST(GoalConfigurations, APlanarPoseTarget) {
+  // A planar arm's pose: the tip at a point with its angle phi.
+  const test::PlanningScene s = test::easy_scene();
+  const World world(s.obstacles, {});
+  const double phi = 0.7;
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Goal goal = Goal::pose(Eigen::Vector3d(s.goal.x(), s.goal.y(), 0.0), r);
+  GoalConfigurationOptions o;
+  o.count = 3;
+  const GoalConfigurations g = goal_configurations(s.arms, world, s.start, goal, o);
+  ASSERT_FALSE(g.configurations.empty());
+  KinematicsData d(s.arms);
+  WorldData w(world);
+  for (const Eigen::VectorXd& q : g.configurations) {
+    EXPECT_TRUE(goal_error(s.arms, goal[0], q, o.tolerance).met);
+    compute_positions(s.arms, q, d);
+    EXPECT_LE((d.tip.translation().head<2>() - s.goal).norm(), 1e-4);
+    EXPECT_NEAR(std::remainder(std::atan2(d.tip.linear()(1, 0), d.tip.linear()(0, 0)) - phi, 2 * EIGEN_PI), 0.0, 1e-3);
+    EXPECT_GT(clearance(s.arms, world, d, w), o.min_clearance);
   }
 }
 

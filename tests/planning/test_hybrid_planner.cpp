@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/panda_table.hpp"
 #include "support/planning_scenes.hpp"
 #include "support/sample_arms.hpp"
 #include "support/sanitize.hpp"
@@ -344,6 +345,152 @@ TEST(HybridPlanner, EndsWithinItsTimeLimitAndSaysWhenItBound) {
     } else {
       EXPECT_TRUE(r.time_limited) << to_string(r.status);
     }
+  }
+}
+
+// Issue 27: every goal kind, the global planner alone (local_first off; the
+// hybrid's local phases take the Goal from plan(), whose joint and pose goals
+// come with issue 27's local planner). A URDF arm's paths pass the
+// independent check of the whole robot.
+const Eigen::Matrix3d kGripperDown = Eigen::Vector3d(1, -1, -1).asDiagonal();
+
+HybridOptions global_by_counts() {
+  HybridOptions o;
+  o.local_first = false;
+  o.time_limit = HUGE_VAL;  // counts end every phase, OMPL's search too
+  o.global.max_iterations = kSearchIterations;
+  return o;
+}
+
+void expect_clear_for_the_robot(test::PandaAmong& p, const HybridResult& r) {
+  int piece = -1;
+  std::string link;
+  const double d = p.check.path_distance(r.plan.path, 2e-3, &piece, &link);
+  EXPECT_GT(d, 0.0) << link << " meets an obstacle on piece " << piece;
+}
+
+TEST(HybridPlanner, GlobalReachesAJointGoalOnThePandaAmongObstacles) {
+  test::PandaAmong p(test::kTableAndBox);
+  // From the ready pose to a configuration with the hand down beside the box.
+  Eigen::VectorXd goal_q(7);
+  goal_q << 0.3, 0.2, 0.0, -2.0, 0.0, 2.2, 0.785;
+  ASSERT_GT(p.check.distance(goal_q), 0.01);
+  const HybridOptions o = global_by_counts();
+  const HybridResult r = plan_hybrid(p.scenario.arms, p.world, p.scenario.start, Goal::joints(goal_q), o);
+  ASSERT_EQ(r.status, HybridStatus::ReachedGlobal) << to_string(r.status);
+  EXPECT_TRUE(r.plan.reached);
+  EXPECT_EQ(r.plan.path.front(), p.scenario.start);
+  EXPECT_LE((r.plan.path.back() - goal_q).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_EQ(r.plan.goal_index, 0);
+  EXPECT_LE(r.plan.joint_error, 0.001);
+  EXPECT_LE(r.plan.end_error, 1e-9);
+  EXPECT_TRUE(r.plan.check.collision_free);
+  EXPECT_EQ(r.goal_configurations, 1);
+  expect_clear_for_the_robot(p, r);
+}
+
+TEST(HybridPlanner, GlobalMeetsAPoseGoalWithinAMillimetreAndAHundredthOfARadian) {
+  test::PandaAmong p(test::kTableAndBox);
+  const Eigen::Vector3d position(0.45, 0.15, 0.30);  // 10 cm above the table beside the box
+  const Goal goal = Goal::pose(position, kGripperDown, 0.001, 0.01);
+  HybridOptions o = global_by_counts();
+  o.spatial_goal_seeds = 40;
+  const HybridResult r = plan_hybrid(p.scenario.arms, p.world, p.scenario.start, goal, o);
+  ASSERT_EQ(r.status, HybridStatus::ReachedGlobal) << to_string(r.status);
+  EXPECT_LE(r.plan.end_error, 0.001);
+  EXPECT_LE(r.plan.orientation_error, 0.01);
+  EXPECT_TRUE(std::isnan(r.plan.joint_error));
+  const GoalError e = goal_error(p.scenario.arms, goal[0], r.plan.path.back(), 0.005);
+  EXPECT_TRUE(e.met);
+  EXPECT_DOUBLE_EQ(e.end_error, r.plan.end_error);
+  // The URDF's own tree agrees: the tool point there, the hand above it.
+  const Eigen::Vector3d tcp = p.check.link_origin(r.plan.path.back(), "panda_hand_tcp");
+  EXPECT_LE((tcp - position).norm(), 0.001);
+  EXPECT_NEAR((tcp - p.check.link_origin(r.plan.path.back(), "panda_hand")).normalized().z(), -1.0, 1e-4);
+  expect_clear_for_the_robot(p, r);
+}
+
+TEST(HybridPlanner, TheGoalIndexIsTheTargetsNotTheConfigurations) {
+  test::PandaAmong p(test::kTableAndBox);
+  Eigen::VectorXd goal_q(7);
+  goal_q << 0.3, 0.2, 0.0, -2.0, 0.0, 2.2, 0.785;
+  // Target 0 is out of reach: the one configuration (index 0) serves target 1.
+  const Goal goal({Goal::pose(Eigen::Vector3d(1.5, 0.0, 0.5), kGripperDown)[0], Goal::joints(goal_q)[0]});
+  HybridOptions o = global_by_counts();
+  o.spatial_goal_seeds = 10;
+  const HybridResult r = plan_hybrid(p.scenario.arms, p.world, p.scenario.start, goal, o);
+  ASSERT_EQ(r.status, HybridStatus::ReachedGlobal) << to_string(r.status);
+  EXPECT_EQ(r.plan.goal_index, 1);
+  EXPECT_LE(r.plan.joint_error, 0.001);
+  EXPECT_LE((r.plan.path.back() - goal_q).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(HybridPlanner, NoTargetWithAConfigurationIsNoGoalConfiguration) {
+  test::PandaAmong p(test::kTableAndBox);
+  HybridOptions o = global_by_counts();
+  o.spatial_goal_seeds = 10;
+  const HybridResult r =
+      plan_hybrid(p.scenario.arms, p.world, p.scenario.start, Goal::pose({1.5, 0.0, 0.5}, kGripperDown), o);
+  EXPECT_EQ(r.status, HybridStatus::NoGoalConfiguration);
+  EXPECT_FALSE(r.plan.reached);
+  EXPECT_FALSE(r.used_global);
+}
+
+TEST(HybridPlanner, AJointGoalInCollisionIsRefusedNamingTheGoal) {
+  test::PandaAmong p(test::kTableAndBox);
+  Eigen::VectorXd into_table(7);
+  into_table << 0.0, 1.2, 0.0, -0.8, 0.0, 1.5, 0.785;
+  for (const bool local_first : {false, true}) {
+    HybridOptions o = global_by_counts();
+    o.local_first = local_first;
+    try {
+      plan_hybrid(p.scenario.arms, p.world, p.scenario.start, Goal::joints(into_table), o);
+      FAIL() << "no exception";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "goal") << e.what();
+      EXPECT_NE(std::string(e.what()).find("in collision"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(HybridPlanner, APlanarJointGoalEndsAtItModuloWholeTurns) {
+  // Revolute joints without limits are periodic: a goal 2 pi away in joint 1
+  // is the same configuration; the path ends at it modulo 2 pi, joint_error 0.
+  const test::PlanningScene s = test::deadlock_scene();
+  HybridOptions o = global_by_counts();
+  const World world = planar_world(s.obstacles, o.local);
+  const HybridResult reach = plan_hybrid(s.arms, world, s.start, planar_goal(s.goal), o);
+  ASSERT_TRUE(reach.plan.reached);
+  Eigen::VectorXd goal_q = reach.plan.path.back();
+  goal_q[0] += 2 * EIGEN_PI;
+  const HybridResult r = plan_hybrid(s.arms, world, s.start, Goal::joints(goal_q), o);
+  ASSERT_EQ(r.status, HybridStatus::ReachedGlobal) << to_string(r.status);
+  EXPECT_LE(r.plan.joint_error, 1e-9);
+  EXPECT_NEAR(std::remainder(r.plan.path.back()[0] - goal_q[0], 2 * EIGEN_PI), 0.0, 1e-9);
+  expect_reached(s, r, o);  // also within the point tolerance of the point goal: the same end-point
+}
+
+// Needs plan() to take joint and pose goals (issue 27's local planner): the
+// hybrid's local phases serve them.
+TEST(HybridPlanner, DISABLED_TheHybridReachesJointAndPoseGoalsOnThePanda) {
+  test::PandaAmong p(test::kTableAndBox);
+  Eigen::VectorXd goal_q(7);
+  goal_q << 0.3, 0.2, 0.0, -2.0, 0.0, 2.2, 0.785;
+  HybridOptions o;
+  o.time_limit = HUGE_VAL;
+  o.global.max_iterations = kSearchIterations;
+  o.spatial_goal_seeds = 40;
+  for (const Goal& goal : {Goal::joints(goal_q), Goal::pose({0.45, 0.15, 0.30}, kGripperDown)}) {
+    const HybridResult r = plan_hybrid(p.scenario.arms, p.world, p.scenario.start, goal, o);
+    ASSERT_TRUE(r.plan.reached) << to_string(r.status);
+    EXPECT_TRUE(goal_error(p.scenario.arms, goal[0], r.plan.path.back(), 0.005).met);
+    if (goal[0].kind == GoalKind::Joints) {
+      EXPECT_LE((r.plan.path.back() - goal_q).cwiseAbs().maxCoeff(), 0.001);
+    } else {
+      EXPECT_LE(r.plan.end_error, 0.001);
+      EXPECT_LE(r.plan.orientation_error, 0.01);
+    }
+    expect_clear_for_the_robot(p, r);
   }
 }
 

@@ -38,8 +38,8 @@ struct CollisionFreeIkResult {
   int seeds_tried = 0;   ///< solve_from_seeds: seeds the IK started from
 };
 
-/// "link 7 and obstacles[0] (clearance -3 mm)", "links 2 and 6 (clearance
-/// 1 mm)": the pair of `c` (links 1-based), for messages.
+/// "link 7 and obstacles[1] (clearance -3 mm)", "links 2 and 6 (clearance
+/// 1 mm)": the pair of `c` (links and obstacles 1-based, as in messages).
 std::string describe_pair(const ArmClearance& c);
 
 /// Buffers sized once; the world (and what it refers to) must outlive it.
