@@ -98,13 +98,14 @@ void bind_io(py::module_& m) {
         return call_interruptible([&] { return io::run_solve(r); });
       },
       py::arg("text"), py::arg("source"));
-  // `varm ik`'s JSON lines, and whether the request was a batch (`targets:`).
+  // `varm ik`'s JSON lines, whether the request was a batch (`targets:`), and
+  // its warnings (with `obstacles:`, the links left out of the collision model).
   m.def(
       "_ik_json",
       [](const std::optional<std::string>& text, const std::string& source) {
         const io::IkRequest r = io::read_ik_request(document(text, source), source);
         const std::string lines = call_interruptible([&] { return io::run_ik(r); });
-        return py::make_tuple(lines, r.batch);
+        return py::make_tuple(lines, r.batch, r.warnings);
       },
       py::arg("text"), py::arg("source"));
   m.def(

@@ -65,3 +65,32 @@ def test_bad_input_raises_input_error_naming_the_field():
     with pytest.raises(varm.InputError) as e:
         varm.ik(dict(PLANAR, tolerance=-1))
     assert e.value.field == "tolerance"
+
+
+def test_obstacles_make_the_answers_collision_free(tmp_path):
+    # The Panda, fingers open, reaching level under a shelf board above a table
+    # (tests/io/test_ik_request.cpp has the independent check of the same answers).
+    level = [0, 1.5707963267948966, 0]
+    request = {
+        "arm": {"urdf": str(ROOT / "robots" / "panda.urdf"), "tip_link": "panda_hand_tcp",
+                "srdf": str(ROOT / "robots" / "panda.srdf"), "joint_values": {"panda_finger_joint1": 0.04}},
+        "targets": [{"position": [0.45, 0.15, 0.3], "rpy": level}, {"position": [0.55, -0.15, 0.3], "rpy": level},
+                    {"position": [0.55, 0.15, 0.3], "rpy": level}],
+        "time_limit": 3600,
+        "max_restarts": 60,
+        "random_seed": 3,
+        "obstacles": [{"ground": {"z": 0}}, {"box": {"center": [0.6, 0, 0.1], "size": [0.6, 0.8, 0.2]}},
+                      {"box": {"center": [0.6, 0, 0.43], "size": [0.6, 0.8, 0.02]}}],
+    }
+    path = tmp_path / "request.json"
+    path.write_text(json.dumps(request))
+    code, expected = cli_lines(path)
+    assert code == 1
+    with pytest.warns(varm.VarmWarning, match="panda_link0"):
+        got = varm.ik(request)
+    assert [g["status"] for g in got] == ["solved", "solved", "not_solved"]
+    assert got[1]["collided"] >= 1  # its first solutions met the board
+    assert got[2]["reason"].startswith("collides")
+    assert got[2]["clearance"] is None and got[0]["clearance"] > 0.004
+    for g, e in zip(got, expected):
+        assert_identical(without_time(g), without_time(e))

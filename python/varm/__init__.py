@@ -76,9 +76,12 @@ def solve(request):
 
 def ik(request):
     """Inverse kinematics to a target, as `varm ik REQUEST`: a dict for `target:`,
-    a list of dicts (one per target, in order) for `targets:`."""
+    a list of dicts (one per target, in order) for `targets:`. With `obstacles:`
+    every answer is collision-free or not_solved (with its "reason")."""
     text, name = _document(request)
-    lines, batch = _varm._ik_json(text, name)
+    lines, batch, warnings = _varm._ik_json(text, name)
+    for w in warnings:
+        _warnings.warn(w, VarmWarning, stacklevel=2)
     answers = [_arrays(_json.loads(line)) for line in lines.splitlines()]
     return answers if batch else answers[0]
 

@@ -80,7 +80,8 @@ class SeedSequence {
 
 // Configurations nearest the start first (stable: equal distances keep the
 // seeds' order).
-void sort_by_distance(const Chain& chain, const Eigen::VectorXd& start_w, std::vector<Eigen::VectorXd>& configurations) {
+void sort_by_distance(const Chain& chain, const Eigen::VectorXd& start_w,
+                      std::vector<Eigen::VectorXd>& configurations) {
   std::vector<double> distance;
   for (const Eigen::VectorXd& c : configurations) distance.push_back(distance_to(chain, c, start_w));
   std::vector<size_t> order(configurations.size());

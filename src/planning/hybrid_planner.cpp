@@ -239,7 +239,8 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
   std::vector<Eigen::VectorXd> extra_seeds;
   if (options.local_first) {
     const auto t = Clock::now();
-    r.plan = point ? plan(arms, world, start_w, goal, local_options()) : plan(arms, world, start_w, goal_set, local_options());
+    r.plan = point ? plan(arms, world, start_w, goal, local_options())
+                   : plan(arms, world, start_w, goal_set, local_options());
     r.phases.push_back({"local", to_string(r.plan.status), ms_since(t), static_cast<int>(r.plan.path.size())});
     if (r.plan.reached) {
       std::vector<Eigen::VectorXd> shorter = shorten(r.plan.path);
@@ -274,8 +275,8 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
   // (the end-point's 3 coordinates leave 4 of 7 joints free): more seeds.
   if (world.spatial()) go.max_seeds = std::max(go.max_seeds, options.spatial_goal_seeds);
   go.extra_seeds.insert(go.extra_seeds.end(), extra_seeds.begin(), extra_seeds.end());
-  const GoalConfigurations goals =
-      point ? goal_configurations(arms, world, start_w, goal, go) : goal_configurations(arms, world, start_w, goal_set, go);
+  const GoalConfigurations goals = point ? goal_configurations(arms, world, start_w, goal, go)
+                                         : goal_configurations(arms, world, start_w, goal_set, go);
   r.goal_configurations = static_cast<int>(goals.configurations.size());
   r.time_limited = r.time_limited || goals.time_limited;
   r.phases.push_back({"goal_configurations",
