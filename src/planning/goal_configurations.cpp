@@ -322,6 +322,23 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
   return out;
 }
 
+void require_clear_joint_targets(const VirtualArms& arms, const World& world, const Goal& goal,
+                                 double min_clearance) {
+  KinematicsData kin(arms);
+  WorldData data(world);
+  for (int i = 0; i < goal.size(); ++i) {
+    const GoalTarget& t = goal[i];
+    if (t.kind != GoalKind::Joints) continue;
+    compute_positions(arms, t.joints, kin);
+    const ArmClearance near = arm_nearest(arms, world, kin, data);
+    if (near.distance > min_clearance) continue;
+    const std::string field = goal.size() == 1 ? "goal" : "goal[" + std::to_string(i) + "]";
+    throw InputError(field, "a collision-free goal configuration (clearance above " + format_length(min_clearance) + ")",
+                     near.distance <= 0 ? "one in collision: " + describe_pair(near)
+                                        : "one nearer than that: " + describe_pair(near));
+  }
+}
+
 GoalConfigurations goal_configurations(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                                        const Goal& goal, const GoalConfigurationOptions& o) {
   const auto t0 = detail::Clock::now();
@@ -334,6 +351,8 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
   for (const Eigen::VectorXd& s : o.extra_seeds)
     if (s.size() != m || !s.allFinite())
       throw InputError("goals.extra_seeds", std::to_string(m) + " finite joint values", "another vector");
+  // A joint target is itself, when the final path check can certify it.
+  require_clear_joint_targets(arms, world, goal, o.joint_min_clearance);
   const Chain& chain = arms.chain();
   const Eigen::VectorXd start_w = wrap_angles(chain, start);
   GoalConfigurations out;
@@ -354,22 +373,9 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
       case GoalKind::Pose:
         pose_configurations(arms, world, start_w, t, o, out, found);
         break;
-      case GoalKind::Joints: {
-        // The configuration itself, when the final path check can certify it.
-        KinematicsData kin(arms);
-        WorldData data(world);
-        compute_positions(arms, t.joints, kin);
-        const ArmClearance near = arm_nearest(arms, world, kin, data);
-        if (!(near.distance > o.joint_min_clearance)) {
-          const std::string field = goal.size() == 1 ? "goal" : "goal[" + std::to_string(i) + "]";
-          throw InputError(field, "a collision-free goal configuration (clearance above " +
-                                      format_length(o.joint_min_clearance) + ")",
-                           near.distance <= 0 ? "one in collision: " + describe_pair(near)
-                                              : "one nearer than that: " + describe_pair(near));
-        }
-        found.push_back(t.joints);
+      case GoalKind::Joints:
+        found.push_back(t.joints);  // itself (checked above)
         break;
-      }
     }
     for (Eigen::VectorXd& c : found) {
       out.configurations.push_back(std::move(c));

@@ -81,6 +81,10 @@ HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eige
     if (goal[0].position_tolerance) o.local.goal_tolerance = *goal[0].position_tolerance;
     return hybrid(arms, world, start, Goal::point(goal[0].position), true, o);
   }
+  // A joint target in collision is refused before any phase runs (the
+  // final check could never certify a path to it).
+  world.require_arm(arms);
+  require_clear_joint_targets(arms, world, goal, options.local.check_resolution);
   return hybrid(arms, world, start, goal, false, options);
 }
 

@@ -371,15 +371,23 @@ void expect_clear_for_the_robot(test::PandaAmong& p, const HybridResult& r) {
 
 TEST(HybridPlanner, GlobalReachesAJointGoalOnThePandaAmongObstacles) {
   test::PandaAmong p(test::kTableAndBox);
-  // From the ready pose to a configuration with the hand down beside the box.
-  Eigen::VectorXd goal_q(7);
-  goal_q << 0.3, 0.2, 0.0, -2.0, 0.0, 2.2, 0.785;
-  ASSERT_GT(p.check.distance(goal_q), 0.01);
+  // The hand pointing down 7 cm above the table, 12 cm to one side of the box
+  // and then to the other (goal configurations of those poses): the straight
+  // joint-space motion takes the hand through the box.
+  Eigen::VectorXd from(7), goal_q(7);
+  from << 0.015382387280215465, -0.031901732371754796, 0.21920724511771042, -2.2640540123521942,
+      0.0087942079154608045, 2.2328964391537829, 1.014473454351817;
+  goal_q << -0.0156069075418835, -0.031900141208925238, -0.21898373029319093, -2.2640540292782854,
+      -0.0087849464536479682, 2.232896499993716, 0.55631605958389907;
+  ASSERT_GT(p.check.distance(from), 0.0);
+  ASSERT_GT(p.check.distance(goal_q), 0.0);
+  ASSERT_LT(p.check.path_distance({from, goal_q}, 2e-3), 0.0);
   const HybridOptions o = global_by_counts();
-  const HybridResult r = plan_hybrid(p.scenario.arms, p.world, p.scenario.start, Goal::joints(goal_q), o);
+  const HybridResult r = plan_hybrid(p.scenario.arms, p.world, from, Goal::joints(goal_q), o);
   ASSERT_EQ(r.status, HybridStatus::ReachedGlobal) << to_string(r.status);
   EXPECT_TRUE(r.plan.reached);
-  EXPECT_EQ(r.plan.path.front(), p.scenario.start);
+  EXPECT_GT(r.plan.path.size(), 2u);  // around the box
+  EXPECT_EQ(r.plan.path.front(), from);
   EXPECT_LE((r.plan.path.back() - goal_q).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_EQ(r.plan.goal_index, 0);
   EXPECT_LE(r.plan.joint_error, 0.001);

@@ -108,6 +108,12 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles&
 /// goal's z is not used in a planar one. For a spatial arm the tip's [x, y, z].
 GoalConfigurations goal_configurations(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                                        const Eigen::Vector3d& goal, const GoalConfigurationOptions& options = {});
+/// Throws InputError naming "goal" ("goal[i]" in a set) for the first joint
+/// target whose configuration collides or lies within `min_clearance` of
+/// something (the pair named, 1-based).
+void require_clear_joint_targets(const VirtualArms& arms, const World& world, const Goal& goal,
+                                 double min_clearance);
+
 /// For every target of `goal`, in order (target_index says which): a point
 /// target as the overload above (to its own position_tolerance's half when
 /// it has one, if that is tighter than options.tolerance); a pose target up
