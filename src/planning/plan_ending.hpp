@@ -164,7 +164,6 @@ inline void check_goal_plan(const VirtualArms& arms, const World& world, double 
   if (result.status == PlanStatus::Reached && !result.check.collision_free)
     result.status = result.check.timed_out && result.check.first_bad_piece < 0 ? PlanStatus::TimeLimit
                                                                               : PlanStatus::PathInCollision;
-  result.reached = result.status == PlanStatus::Reached;
 }
 
 /// Several targets: `attempt(target, max_steps, time_limit)` plans from the

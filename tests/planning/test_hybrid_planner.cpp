@@ -385,7 +385,7 @@ TEST(HybridPlanner, GlobalReachesAJointGoalOnThePandaAmongObstacles) {
   const HybridOptions o = global_by_counts();
   const HybridResult r = plan_hybrid(p.scenario.arms, p.world, from, Goal::joints(goal_q), o);
   ASSERT_EQ(r.status, HybridStatus::ReachedGlobal) << to_string(r.status);
-  EXPECT_TRUE(r.plan.reached);
+  EXPECT_TRUE(r.plan.reached());
   EXPECT_GT(r.plan.path.size(), 2u);  // around the box
   EXPECT_EQ(r.plan.path.front(), from);
   EXPECT_LE((r.plan.path.back() - goal_q).cwiseAbs().maxCoeff(), 1e-12);
@@ -440,7 +440,7 @@ TEST(HybridPlanner, NoTargetWithAConfigurationIsNoGoalConfiguration) {
   const HybridResult r =
       plan_hybrid(p.scenario.arms, p.world, p.scenario.start, Goal::pose({1.5, 0.0, 0.5}, kGripperDown), o);
   EXPECT_EQ(r.status, HybridStatus::NoGoalConfiguration);
-  EXPECT_FALSE(r.plan.reached);
+  EXPECT_FALSE(r.plan.reached());
   EXPECT_FALSE(r.used_global);
 }
 
@@ -468,7 +468,7 @@ TEST(HybridPlanner, APlanarJointGoalEndsAtItModuloWholeTurns) {
   HybridOptions o = global_by_counts();
   const World world = planar_world(s.obstacles, o.local);
   const HybridResult reach = plan_hybrid(s.arms, world, s.start, planar_goal(s.goal), o);
-  ASSERT_TRUE(reach.plan.reached);
+  ASSERT_TRUE(reach.plan.reached());
   Eigen::VectorXd goal_q = reach.plan.path.back();
   goal_q[0] += 2 * EIGEN_PI;
   const HybridResult r = plan_hybrid(s.arms, world, s.start, Goal::joints(goal_q), o);
@@ -480,7 +480,7 @@ TEST(HybridPlanner, APlanarJointGoalEndsAtItModuloWholeTurns) {
 
 // Needs plan() to take joint and pose goals (issue 27's local planner): the
 // hybrid's local phases serve them.
-TEST(HybridPlanner, DISABLED_TheHybridReachesJointAndPoseGoalsOnThePanda) {
+TEST(HybridPlanner, TheHybridReachesJointAndPoseGoalsOnThePanda) {
   test::PandaAmong p(test::kTableAndBox);
   Eigen::VectorXd goal_q(7);
   goal_q << 0.3, 0.2, 0.0, -2.0, 0.0, 2.2, 0.785;
@@ -490,7 +490,7 @@ TEST(HybridPlanner, DISABLED_TheHybridReachesJointAndPoseGoalsOnThePanda) {
   o.spatial_goal_seeds = 40;
   for (const Goal& goal : {Goal::joints(goal_q), Goal::pose({0.45, 0.15, 0.30}, kGripperDown)}) {
     const HybridResult r = plan_hybrid(p.scenario.arms, p.world, p.scenario.start, goal, o);
-    ASSERT_TRUE(r.plan.reached) << to_string(r.status);
+    ASSERT_TRUE(r.plan.reached()) << to_string(r.status);
     EXPECT_TRUE(goal_error(p.scenario.arms, goal[0], r.plan.path.back(), 0.005).met);
     if (goal[0].kind == GoalKind::Joints) {
       EXPECT_LE((r.plan.path.back() - goal_q).cwiseAbs().maxCoeff(), 0.001);
