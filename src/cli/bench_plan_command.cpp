@@ -17,6 +17,7 @@
 #include "varm/planning/end_point_bound.hpp"
 #include "varm/planning/hybrid_planner.hpp"
 #include "varm/io/bench_report.hpp"
+#include "varm/io/moveit.hpp"
 #include "varm/io/obstacles_io.hpp"
 #include "varm/io/output.hpp"
 #include "varm/io/yaml_fields.hpp"
@@ -70,12 +71,49 @@ io::BenchRecord run_one(const std::string& planner, const io::Scenario& s, const
     for (int k = 0; k < s.arms.dof(); ++k)
       if (const auto& lim = s.arms.chain().link(k).limits)
         rec.check_passed = rec.check_passed && q[k] >= lim->lower && q[k] <= lim->upper;
+  // The goal met at the last waypoint, by goal.hpp's own forward kinematics.
+  if (rec.success)
+    rec.check_passed = rec.check_passed && !r.path.empty() &&
+                       match_goal(s.arms, s.plan_goal, r.path.back(), settings.local.goal_tolerance).met();
   if (rec.success) {
     rec.joint_length = joint_path_length(r.path);
     rec.end_length = end_point_path_length(s.arms, r.path);
     rec.min_clearance = r.min_clearance;
   }
   return rec;
+}
+
+// One MotionBenchMaker-layout problem: DIR/<family>/sceneNNNN.yaml and requestNNNN.yaml.
+struct MoveitProblem {
+  std::filesystem::path scene, request;
+  std::string family, number;
+};
+
+// Every sceneNNNN.yaml below `dir` (any depth) with its requestNNNN.yaml, in
+// path order; the family is the scene's folder. InputError naming SCENES for
+// a folder without problems or a scene without its request.
+std::vector<MoveitProblem> moveit_problems(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw InputError("SCENES", "a folder of MoveIt problems (with --arm)", "\"" + dir + "\"");
+  std::vector<MoveitProblem> out;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    const fs::path& f = it->path();
+    const std::string stem = f.stem().string();
+    if (!it->is_regular_file(ec) || f.extension() != ".yaml" || stem.rfind("scene", 0) != 0) continue;
+    const std::string number = stem.substr(5);
+    if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos) continue;
+    const fs::path request = f.parent_path() / ("request" + number + ".yaml");
+    if (!fs::is_regular_file(request, ec))
+      throw InputError("SCENES", "a request" + number + ".yaml beside " + f.string(), "none");
+    out.push_back({f, request, f.parent_path().filename().string(), number});
+  }
+  if (ec) throw InputError("SCENES", "a readable folder", "\"" + dir + "\": " + ec.message());
+  if (out.empty()) throw InputError("SCENES", "MoveIt problems (sceneNNNN.yaml + requestNNNN.yaml)", "none in " + dir);
+  std::sort(out.begin(), out.end(), [](const MoveitProblem& a, const MoveitProblem& b) { return a.scene < b.scene; });
+  return out;
 }
 
 void progress(size_t done, size_t total, const std::string& what) {
@@ -97,13 +135,18 @@ Command add_bench_plan_command(CLI::App& app) {
     int runs = 1;
     unsigned seed = 1;
     std::string table, jsonl, svg;
+    std::string arm;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "bench-plan", "Runs every scenario of a folder with every planner; a table per planner and scene family");
   cmd->add_option("SCENES", args->scenes,
-                  "Scenario files, or folders of them (*.yaml, *.yml, *.json); family = file name up to '-'")
+                  "Scenario files, or folders of them (*.yaml, *.yml, *.json); family = file name up to '-'. "
+                  "With --arm: folders of MoveIt problems (sceneNNNN.yaml + requestNNNN.yaml; family = subfolder)")
       ->required();
+  cmd->add_option("--arm", args->arm,
+                  "An arm file (a top-level arm: as robots/panda_moveit.yaml): SCENES are then MotionBenchMaker-"
+                  "layout folders of moveit_msgs/PlanningScene and MotionPlanRequest YAML files");
   cmd->add_option("--planners", args->planners,
                   "Planners: local, null_space, hybrid, and OMPL alone: global (RRTConnect), rrt_connect, "
                   "rrt_connect_raw (without OMPL's simplifier), prm, kpiece1, bitrrt, rrt")
@@ -127,7 +170,19 @@ Command add_bench_plan_command(CLI::App& app) {
             for (const std::string& p : args->planners) find_planner(p, "--planners");
             namespace fs = std::filesystem;
             std::vector<fs::path> files;
-            for (const std::string& arg : args->scenes) {
+            std::vector<MoveitProblem> problems;
+            if (!args->arm.empty()) {
+              for (const std::string& arg : args->scenes) {
+                const std::vector<MoveitProblem> found = moveit_problems(arg);
+                problems.insert(problems.end(), found.begin(), found.end());
+              }
+              for (const MoveitProblem& p : problems) {
+                files.push_back(p.scene);
+                files.push_back(p.request);
+              }
+              files.emplace_back(args->arm);
+            }
+            for (const std::string& arg : args->arm.empty() ? args->scenes : std::vector<std::string>{}) {
               std::error_code ec;
               if (fs::is_directory(arg, ec)) {
                 std::vector<fs::path> in_dir;
@@ -168,8 +223,22 @@ Command add_bench_plan_command(CLI::App& app) {
               }
             };
             std::vector<Scene> scenes;
-            for (const fs::path& f : files) {
-              io::Scenario s = io::load_scenario(f.string());
+            std::vector<io::Scenario> loaded;
+            std::vector<std::string> families;
+            if (!args->arm.empty()) {
+              for (const MoveitProblem& p : problems) {
+                loaded.push_back(io::load_moveit_problem(args->arm, p.scene.string(), p.request.string()));
+                loaded.back().name = p.family + "-" + p.number;
+                families.push_back(p.family);
+              }
+            } else {
+              for (const fs::path& f : files) {
+                loaded.push_back(io::load_scenario(f.string()));
+                families.push_back(family_of(f));
+              }
+            }
+            for (size_t i = 0; i < loaded.size(); ++i) {
+              io::Scenario& s = loaded[i];
               PlannerOptions p = io::read_planner_options(s.planner);
               Obstacles o;
               std::optional<io::SpatialScene> spatial;
@@ -180,7 +249,7 @@ Command add_bench_plan_command(CLI::App& app) {
                 o = io::read_obstacles(s.obstacles);
               }
               const PlannerOptions h = io::read_planner_options(s.planner, hybrid_local_defaults());
-              scenes.push_back({std::move(s), std::move(o), std::move(spatial), p, h, family_of(f)});
+              scenes.push_back({std::move(s), std::move(o), std::move(spatial), p, h, families[i]});
               Scene& sc = scenes.back();
               sc.bound = end_point_bound(sc.s.arms, sc.world(), sc.s.start,
                                          sc.s.spatial() ? sc.s.goal_point : planar_goal(sc.s.goal));
