@@ -18,6 +18,7 @@
 #include "varm/planning/hybrid_planner.hpp"
 #include "varm/io/bench_report.hpp"
 #include "varm/io/moveit.hpp"
+#include "varm/kinematics/kinematics.hpp"
 #include "varm/io/obstacles_io.hpp"
 #include "varm/io/output.hpp"
 #include "varm/io/yaml_fields.hpp"
@@ -83,6 +84,24 @@ io::BenchRecord run_one(const std::string& planner, const io::Scenario& s, const
   return rec;
 }
 
+// The goal with each joint target replaced by the tip's pose (or position)
+// at its configuration, 1 mm and 0.01 rad.
+Goal tip_goals(const io::Scenario& s, bool pose) {
+  std::vector<GoalTarget> out;
+  KinematicsData kin(s.arms);
+  for (const GoalTarget& t : s.plan_goal.targets()) {
+    if (t.kind != GoalKind::Joints) {
+      out.push_back(t);
+      continue;
+    }
+    compute_positions(s.arms, t.joints, kin);
+    const Goal g = pose ? Goal::pose(kin.tip.translation(), kin.tip.linear(), 0.001, 0.01)
+                        : Goal::point(kin.tip.translation(), 0.001);
+    out.push_back(g[0]);
+  }
+  return Goal(std::move(out));
+}
+
 // One MotionBenchMaker-layout problem: DIR/<family>/sceneNNNN.yaml and requestNNNN.yaml.
 struct MoveitProblem {
   std::filesystem::path scene, request;
@@ -136,6 +155,7 @@ Command add_bench_plan_command(CLI::App& app) {
     unsigned seed = 1;
     std::string table, jsonl, svg;
     std::string arm;
+    std::string goals = "as_given";
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -147,6 +167,11 @@ Command add_bench_plan_command(CLI::App& app) {
   cmd->add_option("--arm", args->arm,
                   "An arm file (a top-level arm: as robots/panda_moveit.yaml): SCENES are then MotionBenchMaker-"
                   "layout folders of moveit_msgs/PlanningScene and MotionPlanRequest YAML files");
+  cmd->add_option("--goals", args->goals,
+                  "as_given, or every joint goal replaced by the tip's pose (1 mm, 0.01 rad) or point (1 mm) at "
+                  "its configuration: pose, point")
+      ->check(CLI::IsMember({"as_given", "pose", "point"}))
+      ->capture_default_str();
   cmd->add_option("--planners", args->planners,
                   "Planners: local, null_space, hybrid, and OMPL alone: global (RRTConnect), rrt_connect, "
                   "rrt_connect_raw (without OMPL's simplifier), prm, kpiece1, bitrrt, rrt")
@@ -229,6 +254,7 @@ Command add_bench_plan_command(CLI::App& app) {
               for (const MoveitProblem& p : problems) {
                 loaded.push_back(io::load_moveit_problem(args->arm, p.scene.string(), p.request.string()));
                 loaded.back().name = p.family + "-" + p.number;
+                if (args->goals != "as_given") loaded.back().plan_goal = tip_goals(loaded.back(), args->goals == "pose");
                 families.push_back(p.family);
               }
             } else {
