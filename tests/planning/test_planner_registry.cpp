@@ -1,0 +1,74 @@
+// The planner registry: one table of names for the CLI, bench-plan and
+// Python; every entry plans the same problem, and its outcome's bool is its
+// status (no separate flag that could disagree).
+#include "varm/planning/planner_registry.hpp"
+
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "support/planning_scenes.hpp"
+#include "varm/error.hpp"
+
+namespace varm {
+namespace {
+
+TEST(PlannerRegistry, NamesAreUniqueAndFoundAndAMisspellingIsRefusedWithTheList) {
+  const std::vector<std::string> names = planner_names();
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
+  for (const char* must : {"local", "null_space", "hybrid", "global", "rrt_connect", "rrt_connect_raw"})
+    EXPECT_EQ(find_planner(must, "--planner").name, must);
+  try {
+    find_planner("hybird", "--planners");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("--planners", 0), 0u) << what;
+    EXPECT_NE(what.find("did you mean \"hybrid\""), std::string::npos) << what;
+    for (const std::string& n : names) EXPECT_NE(what.find(n), std::string::npos) << n;
+  }
+}
+
+TEST(PlannerRegistry, EveryEntryPlansAndItsOutcomeIsItsStatus) {
+  const test::PlanningScene s = test::easy_scene();
+  const World world = planar_world(s.obstacles, PlannerOptions{});
+  const Eigen::VectorXd start = s.start;
+  const Goal goal = Goal::point(planar_goal(s.goal));
+  for (const PlannerEntry& e : planner_registry()) {
+    PlanSettings settings;
+    settings.local = e.hybrid_defaults ? hybrid_local_defaults() : PlannerOptions{};
+    settings.time_limit = 5.0;  // an outer bound only: nothing below depends on it binding
+    const PlannerOutcome o = e.run({s.arms, world, start, goal}, settings);
+    EXPECT_EQ(static_cast<bool>(o), o.plan.status == PlanStatus::Reached) << e.name;
+    EXPECT_EQ(static_cast<bool>(o), o.plan.reached()) << e.name;
+    EXPECT_FALSE(o.status.empty()) << e.name;
+    EXPECT_EQ(o.hybrid.has_value(), e.name != "local" && e.name != "null_space") << e.name;
+    if (o.hybrid) {
+      EXPECT_EQ(static_cast<bool>(*o.hybrid), static_cast<bool>(o)) << e.name;
+    }
+    // The local planner reaches the easy scene's goal by its steps alone, and
+    // the hybrid's local phase with it (no search whose end depends on time).
+    if (e.name == "local" || e.name == "hybrid") {
+      EXPECT_TRUE(o) << e.name << ": " << o.status;
+      ASSERT_FALSE(o.plan.path.empty());
+      EXPECT_EQ(o.plan.path.front(), start) << e.name;
+    }
+  }
+}
+
+TEST(PlannerRegistry, ThePlanResultsBoolFollowsItsStatus) {
+  PlanResult r;
+  for (PlanStatus st : {PlanStatus::Reached, PlanStatus::Deadlock, PlanStatus::PathInCollision, PlanStatus::TimeLimit}) {
+    r.status = st;
+    EXPECT_EQ(r.reached(), st == PlanStatus::Reached);
+    EXPECT_EQ(static_cast<bool>(r), st == PlanStatus::Reached);
+  }
+  GlobalPlanResult g;
+  g.status = GlobalStatus::Solved;
+  EXPECT_TRUE(g.solved());
+  g.status = GlobalStatus::Timeout;
+  EXPECT_FALSE(static_cast<bool>(g));
+}
+
+}  // namespace
+}  // namespace varm
