@@ -85,7 +85,9 @@ void validate(const Goal& goal, const VirtualArms& arms, const std::string& fiel
   const bool planar = chain.is_planar();
   for (int i = 0; i < goal.size(); ++i) {
     const GoalTarget& t = goal[i];
-    const std::string f = goal.size() == 1 ? field : field + "[" + std::to_string(i) + "]";
+    // A set is the scenario's `goals:` list.
+    const std::string f =
+        goal.size() == 1 ? field : (field == "goal" ? std::string("goals") : field) + "[" + std::to_string(i) + "]";
     if (t.position_tolerance && !(*t.position_tolerance > 0 && std::isfinite(*t.position_tolerance)))
       throw InputError(f + ".position_tolerance", "a positive finite distance (m)",
                        format_number(*t.position_tolerance));

@@ -332,7 +332,7 @@ void require_clear_joint_targets(const VirtualArms& arms, const World& world, co
     compute_positions(arms, t.joints, kin);
     const ArmClearance near = arm_nearest(arms, world, kin, data);
     if (near.distance > min_clearance) continue;
-    const std::string field = goal.size() == 1 ? "goal" : "goal[" + std::to_string(i) + "]";
+    const std::string field = goal.size() == 1 ? "goal" : "goals[" + std::to_string(i) + "]";
     throw InputError(field, "a collision-free goal configuration (clearance above " + format_length(min_clearance) + ")",
                      near.distance <= 0 ? "one in collision: " + describe_pair(near)
                                         : "one nearer than that: " + describe_pair(near));

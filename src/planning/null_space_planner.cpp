@@ -11,6 +11,7 @@
 #include "plan_ending.hpp"
 #include "varm/geometry/collision.hpp"
 #include "varm/error.hpp"
+#include "varm/planning/goal_configurations.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/path_check.hpp"
 
@@ -380,6 +381,8 @@ PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Ei
   if (start.size() != arms.dof())
     throw InputError("start", std::to_string(arms.dof()) + " joint values", std::to_string(start.size()));
   if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
+  world.require_arm(arms);
+  require_clear_joint_targets(arms, world, goal, options.check_resolution);  // as plan()
   if (goal.size() == 1) return ns_plan_target(arms, world, start, goal[0], options);
   return detail::plan_nearest_first(arms, goal, start, options.activation_distance, options.max_steps,
                                     options.time_limit, [&](const GoalTarget& t, int max_steps, double time_limit) {

@@ -10,6 +10,7 @@
 #include "elapsed.hpp"
 #include "plan_ending.hpp"
 #include "varm/error.hpp"
+#include "varm/planning/goal_configurations.hpp"
 
 namespace varm {
 namespace {
@@ -910,6 +911,10 @@ PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::Vector
   if (start.size() != arms.dof())
     throw InputError("start", std::to_string(arms.dof()) + " joint values", std::to_string(start.size()));
   if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
+  // A goal configuration in collision (or within the check's resolution of
+  // something) can never be reached by a checked path: refused, as input.
+  world.require_arm(arms);
+  require_clear_joint_targets(arms, world, goal, options.check_resolution);
   if (goal.size() == 1) return plan_target(arms, world, start, goal[0], options);
   return detail::plan_nearest_first(
       arms, goal, start, options.search_radius, options.max_steps, options.time_limit,

@@ -98,7 +98,7 @@ TEST(Goal, BadTargetsNameTheirField) {
   std::mt19937 rng(7);
   b.joints = test::panda_random_q(rng);
   b.joint_tolerance = 0;
-  EXPECT_NE(message(Goal({a, b})).find("goal[1].tolerance"), std::string::npos);
+  EXPECT_NE(message(Goal({a, b})).find("goals[1].tolerance"), std::string::npos);
 }
 
 }  // namespace

@@ -309,7 +309,7 @@ TEST(GoalConfigurations, AJointTargetIsItselfAndOneInCollisionIsRefusedNamingThe
     goal_configurations(arms, p.world, p.scenario.start, set);
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "goal[1]");
+    EXPECT_EQ(e.field(), "goals[1]");
   }
 }
 

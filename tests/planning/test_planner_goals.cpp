@@ -23,6 +23,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "support/alloc_counter.hpp"
+#include "support/panda_table.hpp"
 #include "support/robot_check.hpp"
 #include "support/sample_arms.hpp"
 #include "varm/error.hpp"
@@ -31,6 +32,7 @@
 #include "varm/io/scenario.hpp"
 #include "varm/io/spatial_scene.hpp"
 #include "varm/planning/goal.hpp"
+#include "varm/planning/hybrid_planner.hpp"
 #include "varm/planning/null_space_planner.hpp"
 #include "varm/planning/planner.hpp"
 
@@ -393,4 +395,39 @@ TEST(GoalPlanning, OnTheUrdfPandaJointAndPoseGoalsAreClearForTheWholeRobot) {
 
 }  // namespace
 }  // namespace goal_planning_test
+}  // namespace varm
+
+namespace varm {
+namespace {
+
+TEST(GoalPlanning, AJointGoalInCollisionIsRefusedByEveryPlannerNamingGoal) {
+  test::PandaAmong s(test::kTableAndBox);
+  // The ready pose with joint 2 leaned forward until the hand meets the table
+  // or the box, by the independent check (urdfdom + FCL).
+  Eigen::VectorXd q = s.scenario.start;
+  while (q[1] < 1.7 && s.check.distance(q) > -0.01) q[1] += 0.05;
+  ASSERT_LT(s.check.distance(q), 0.0) << q.transpose();
+  for (const Goal& goal : {Goal::joints(q), Goal({Goal::joints(s.scenario.start + Eigen::VectorXd::Constant(7, 0.01))[0],
+                                                  Goal::joints(q)[0]})}) {
+    const std::string field = goal.size() == 1 ? "goal" : "goals[1]";
+    auto refused = [&](auto&& run) {
+      try {
+        run();
+      } catch (const InputError& e) {
+        return std::string(e.what()).rfind(field + ": ", 0) == 0 &&
+               std::string(e.what()).find("collision") != std::string::npos;
+      }
+      return false;
+    };
+    EXPECT_TRUE(refused([&] { plan(s.scenario.arms, s.world, s.scenario.start, goal); })) << field;
+    EXPECT_TRUE(refused([&] { plan_null_space(s.scenario.arms, s.world, s.scenario.start, goal); })) << field;
+    HybridOptions h;
+    for (const bool local_first : {true, false}) {
+      h.local_first = local_first;
+      EXPECT_TRUE(refused([&] { plan_hybrid(s.scenario.arms, s.world, s.scenario.start, goal, h); })) << field;
+    }
+  }
+}
+
+}  // namespace
 }  // namespace varm

@@ -61,8 +61,8 @@ class Goal {
   std::vector<GoalTarget> targets_;
 };
 
-/// Throws InputError naming `field` (a single target) or `field`[i] (a set;
-/// "goals[i]") unless the goal suits the arm: at least one target, finite
+/// Throws InputError naming `field` (a single target) or, in a set of
+/// several, "goals[i]" (`field`[i] for another field) unless the goal suits the arm: at least one target, finite
 /// values, positions within kMaxCoordinate (input_limits.hpp), an orthonormal
 /// right-handed orientation (planar arms: a rotation about z), m joint
 /// values within the joint limits, tolerances > 0.

@@ -108,7 +108,7 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles&
 /// goal's z is not used in a planar one. For a spatial arm the tip's [x, y, z].
 GoalConfigurations goal_configurations(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                                        const Eigen::Vector3d& goal, const GoalConfigurationOptions& options = {});
-/// Throws InputError naming "goal" ("goal[i]" in a set) for the first joint
+/// Throws InputError naming "goal" ("goals[i]" in a set) for the first joint
 /// target whose configuration collides or lies within `min_clearance` of
 /// something (the pair named, 1-based).
 void require_clear_joint_targets(const VirtualArms& arms, const World& world, const Goal& goal,
