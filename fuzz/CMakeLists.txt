@@ -19,7 +19,10 @@ set(VARM_FUZZ_SOURCES
   src/io/moveit_scene.cpp src/io/moveit_request.cpp src/io/moveit_problem.cpp src/io/shapes_io.cpp src/io/mesh_io.cpp
   # planner: and simulation: blocks (fuzz_scenario reads them as plan and simulate do)
   src/planning/planner.cpp src/planning/world.cpp src/planning/path_check.cpp src/planning/self_collision_pairs.cpp src/dynamics/dynamics.cpp src/dynamics/pd_control.cpp src/simulation/simulation.cpp
-  src/io/planner_io.cpp src/io/simulation_io.cpp src/io/scenario_checks.cpp src/io/svg.cpp)
+  src/io/planner_io.cpp src/io/simulation_io.cpp src/io/scenario_checks.cpp src/io/svg.cpp
+  # goals (scenario.cpp), and the joint-goal check of the local planner
+  src/planning/goal.cpp src/io/goal_io.cpp src/planning/goal_configurations.cpp src/planning/collision_free_ik.cpp
+  src/kinematics/position_ik.cpp)
 
 set(srcs)
 if(VARM_FUZZ_ALL_SOURCES)
