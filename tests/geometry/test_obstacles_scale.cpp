@@ -21,6 +21,7 @@
 #endif
 #include <gtest/gtest.h>
 
+#include "varm/error.hpp"
 #include "varm/input_limits.hpp"
 #include "varm/geometry/obstacles.hpp"
 

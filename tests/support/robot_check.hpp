@@ -102,6 +102,12 @@ class RobotCheck {
     return frames_.at(name).translation();
   }
 
+  /// The frame of URDF link `name` at the chain's joint values `q`, in the root's frame.
+  Eigen::Isometry3d link_frame(const Eigen::VectorXd& q, const std::string& name) {
+    compute_frames(q);
+    return frames_.at(name);
+  }
+
   /// The smallest distance between a link's geometry and an obstacle at the
   /// chain's joint values `q` (<= 0: in collision); `link` gets its name.
   double distance(const Eigen::VectorXd& q, std::string* link = nullptr) {
