@@ -88,6 +88,8 @@ GoalTarget read_goal_target(const Field& f, const VirtualArms& arms, double angl
                       format_number(lim->lower / angle_scale) + ", " + format_number(lim->upper / angle_scale) + "]" +
                       (angle_scale == 1.0 ? "" : " deg"),
                   j.at(static_cast<size_t>(k)).describe());
+      if (!lim && !(std::abs(t.joints[k]) <= kMaxCoordinate))  // validate's range, here with the line
+        j.at(static_cast<size_t>(k)).fail("a joint value within \u00b11e6", j.at(static_cast<size_t>(k)).describe());
     }
     if (f.has("tolerance")) t.joint_tolerance = f.optional("tolerance").as_positive() * angle_scale;
     return t;

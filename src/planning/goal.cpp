@@ -85,7 +85,7 @@ void validate(const Goal& goal, const VirtualArms& arms, const std::string& fiel
   const bool planar = chain.is_planar();
   for (int i = 0; i < goal.size(); ++i) {
     const GoalTarget& t = goal[i];
-    const std::string f = goal.size() == 1 ? field : field + "[" + std::to_string(i) + "]";
+    const std::string f = goal.size() == 1 ? field : field + "[" + std::to_string(i + 1) + "]";  // 1-based, as io paths
     if (t.position_tolerance && !(*t.position_tolerance > 0 && std::isfinite(*t.position_tolerance)))
       throw InputError(f + ".position_tolerance", "a positive finite distance (m)",
                        format_number(*t.position_tolerance));
@@ -97,7 +97,7 @@ void validate(const Goal& goal, const VirtualArms& arms, const std::string& fiel
         throw InputError(f + ".tolerance", "a positive finite joint tolerance", format_number(t.joint_tolerance));
       for (int k = 0; k < chain.dof(); ++k) {
         const double v = t.joints[k];
-        const std::string fk = f + ".joints[" + std::to_string(k) + "]";
+        const std::string fk = f + ".joints[" + std::to_string(k + 1) + "]";
         if (!std::isfinite(v)) throw InputError(fk, "a finite joint value", format_number(v));
         const auto& lim = chain.link(k).limits;
         if (lim && (v < lim->lower || v > lim->upper))
@@ -111,7 +111,7 @@ void validate(const Goal& goal, const VirtualArms& arms, const std::string& fiel
     }
     for (int a = 0; a < (planar ? 2 : 3); ++a)
       if (!std::isfinite(t.position[a]) || std::abs(t.position[a]) > kMaxCoordinate)
-        throw InputError(f + ".position[" + std::to_string(a) + "]", std::string("a coordinate ") + kCoordinateRangeText,
+        throw InputError(f + ".position[" + std::to_string(a + 1) + "]", std::string("a coordinate ") + kCoordinateRangeText,
                          format_number(t.position[a]));
     if (t.kind != GoalKind::Pose) continue;
     if (!(t.orientation_tolerance > 0 && std::isfinite(t.orientation_tolerance)))

@@ -91,14 +91,14 @@ TEST(Goal, BadTargetsNameTheirField) {
   EXPECT_NE(message(Goal::joints(Eigen::VectorXd::Zero(3))).find("goal.joints"), std::string::npos);
   EXPECT_NE(message(Goal::pose(Eigen::Vector3d::Zero(), Eigen::Matrix3d::Zero())).find("goal.orientation"),
             std::string::npos);
-  EXPECT_NE(message(Goal::point(Eigen::Vector3d(NAN, 0, 0))).find("goal.position[0]"), std::string::npos);
+  EXPECT_NE(message(Goal::point(Eigen::Vector3d(NAN, 0, 0))).find("goal.position[1]"), std::string::npos);
   EXPECT_NE(message(Goal()).find("goal"), std::string::npos);
   GoalTarget a, b;
   b.kind = GoalKind::Joints;
   std::mt19937 rng(7);
   b.joints = test::panda_random_q(rng);
   b.joint_tolerance = 0;
-  EXPECT_NE(message(Goal({a, b})).find("goal[1].tolerance"), std::string::npos);
+  EXPECT_NE(message(Goal({a, b})).find("goal[2].tolerance"), std::string::npos);
 }
 
 }  // namespace
