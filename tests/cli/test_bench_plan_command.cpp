@@ -2,6 +2,10 @@
 // check rejects, the table, the JSON lines and the plot written whole.
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
 #include <filesystem>
 #include <sstream>
 #include <vector>
@@ -130,6 +134,72 @@ TEST(BenchPlanCommand, TakesSceneFilesAsWellAsFolders) {
                 .exit_code,
             2);
   EXPECT_EQ(test::read_text(scenes + "/wall-00.yaml"), before);
+}
+
+// Issue 27: `--arm ARM.yaml DIR` over a MotionBenchMaker-layout folder of
+// MoveIt problems (scenarios/moveit/box: scene0001.yaml + request0001.yaml, ...).
+TEST(BenchPlanCommand, MoveitProblemsWithTheArmGiveARecordPerProblemAndPlanner) {
+  const std::string root = VARM_SOURCE_DIR;
+  const std::string box = root + "/scenarios/moveit/box";
+  int problems = 0;
+  for (const auto& f : std::filesystem::directory_iterator(box))
+    if (f.path().filename().string().rfind("scene", 0) == 0) ++problems;
+  ASSERT_GE(problems, 10);
+  const test::CliRun r = test::run_varm({"bench-plan", "--arm", root + "/robots/panda_moveit.yaml", box, "--planners",
+                                         "hybrid,rrt_connect", "--time-limit", "2", "--jsonl", "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::map<std::string, std::vector<std::string>> planners_of;  // scene -> planners, in order
+  for (std::string line; std::getline(lines, line);) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    EXPECT_EQ(j["family"], "box") << line;
+    planners_of[j["scene"].get<std::string>()].push_back(j["planner"]);
+    EXPECT_FALSE(j["success"] == true && j["check_passed"] != true) << line;
+    EXPECT_EQ(j["links"], 7) << line;
+  }
+  ASSERT_EQ(planners_of.size(), static_cast<size_t>(problems));
+  int n = 0;
+  for (const auto& [scene, planners] : planners_of) {
+    char expected[16];
+    std::snprintf(expected, sizeof expected, "box-%04d", ++n);
+    EXPECT_EQ(scene, expected);
+    EXPECT_EQ(planners, (std::vector<std::string>{"hybrid", "rrt_connect"})) << scene;
+  }
+  EXPECT_NE(r.err.find(std::to_string(2 * problems) + " runs over " + std::to_string(problems) + " scenes"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(BenchPlanCommand, MoveitFoldersWithoutProblemsOrRequestsExitTwo) {
+  const std::string root = VARM_SOURCE_DIR;
+  const std::string arm = root + "/robots/panda_moveit.yaml";
+  const std::string dir = test::temp_dir();
+  // A family folder with no sceneNNNN.yaml.
+  std::filesystem::create_directories(dir + "/empty/box");
+  test::CliRun r = test::run_varm({"bench-plan", "--arm", arm, dir + "/empty", "--jsonl", dir + "/r.jsonl"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind("varm: error: SCENES: expected MoveIt problems", 0), 0u) << r.err;
+  EXPECT_EQ(r.out, "");
+  // A scene without its request.
+  std::filesystem::create_directories(dir + "/lone/box");
+  std::filesystem::copy_file(root + "/scenarios/moveit/box/scene0001.yaml", dir + "/lone/box/scene0001.yaml");
+  r = test::run_varm({"bench-plan", "--arm", arm, dir + "/lone", "--jsonl", dir + "/r.jsonl"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind("varm: error: SCENES: expected a request0001.yaml beside", 0), 0u) << r.err;
+  // A scenario file in place of the folder.
+  r = test::run_varm({"bench-plan", "--arm", arm, root + "/scenarios/panda_reach.yaml"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("SCENES"), std::string::npos) << r.err;
+  // A bad scene: exit 2 naming its field, nothing written.
+  std::filesystem::create_directories(dir + "/bad/box");
+  std::string scene = test::read_text(root + "/scenarios/moveit/box/scene0001.yaml");
+  scene.replace(scene.find("type: 1,"), 8, "type: 9,");
+  std::ofstream(dir + "/bad/box/scene0001.yaml") << scene;
+  std::filesystem::copy_file(root + "/scenarios/moveit/box/request0001.yaml", dir + "/bad/box/request0001.yaml");
+  r = test::run_varm({"bench-plan", "--arm", arm, dir + "/bad", "--jsonl", dir + "/r.jsonl"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("moveit.scene: world.collision_objects[1].primitives[1].type"), std::string::npos) << r.err;
+  EXPECT_FALSE(test::file_exists(dir + "/r.jsonl"));
 }
 
 }  // namespace

@@ -143,6 +143,7 @@ TEST(PlanGoals, APoseGoalWithEveryPlanner) {
   int reached = 0;
   check_every_planner(s, e, reached);
   RecordProperty("reached", reached);
+  EXPECT_GE(reached, 1);  // the checks are not empty (the local planner, bound by its steps, reaches)
 }
 
 TEST(PlanGoals, AJointGoalWithEveryPlanner) {
@@ -153,6 +154,7 @@ TEST(PlanGoals, AJointGoalWithEveryPlanner) {
   int reached = 0;
   check_every_planner(s, e, reached);
   RecordProperty("reached", reached);
+  EXPECT_GE(reached, 1);  // the checks are not empty (the local planner, bound by its steps, reaches)
 }
 
 TEST(PlanGoals, AMoveitProblemWithEveryPlannerAgainstTheMoveitScene) {
@@ -184,6 +186,7 @@ TEST(PlanGoals, AMoveitProblemWithEveryPlannerAgainstTheMoveitScene) {
   int reached = 0;
   check_every_planner(s, e, reached);
   RecordProperty("reached", reached);
+  EXPECT_GE(reached, 1);  // the checks are not empty (the local planner, bound by its steps, reaches)
 }
 
 }  // namespace
