@@ -409,7 +409,7 @@ TEST(GoalPlanning, AJointGoalInCollisionIsRefusedByEveryPlannerNamingGoal) {
   ASSERT_LT(s.check.distance(q), 0.0) << q.transpose();
   for (const Goal& goal : {Goal::joints(q), Goal({Goal::joints(s.scenario.start + Eigen::VectorXd::Constant(7, 0.01))[0],
                                                   Goal::joints(q)[0]})}) {
-    const std::string field = goal.size() == 1 ? "goal" : "goals[1]";
+    const std::string field = goal.size() == 1 ? "goal" : "goals[2]";
     auto refused = [&](auto&& run) {
       try {
         run();
