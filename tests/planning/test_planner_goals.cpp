@@ -341,7 +341,7 @@ TEST(GoalPlanning, AJointGoalOutOfTheLimitsOrOfTheWrongSizeIsRefusedNamingGoal) 
       }
     }
   }
-  // ... while a valid joint goal is planned (the stub refused every joint goal).
+  // ... while a valid joint goal is planned.
   EXPECT_EQ(plan(s.arms, s.world, ready(), Goal::joints(joint_goals()[2])).status, PlanStatus::Reached);
 }
 
