@@ -140,11 +140,25 @@ TEST(BenchPlanCommand, TakesSceneFilesAsWellAsFolders) {
 // MoveIt problems (scenarios/moveit/box: scene0001.yaml + request0001.yaml, ...).
 TEST(BenchPlanCommand, MoveitProblemsWithTheArmGiveARecordPerProblemAndPlanner) {
   const std::string root = VARM_SOURCE_DIR;
-  const std::string box = root + "/scenarios/moveit/box";
-  int problems = 0;
+  // The committed family (10 problems), or its first 3 under ASan (a copy in a
+  // folder of the same name: the family is the folder's name).
+  std::string box = root + "/scenarios/moveit/box";
+  const int problems = test::sized(10, 3);
+  if (test::kSanitized) {
+    const std::string copy = test::temp_dir() + "/box";
+    std::filesystem::create_directories(copy);
+    for (int k = 1; k <= problems; ++k)
+      for (const char* kind : {"scene", "request"}) {
+        char file[32];
+        std::snprintf(file, sizeof file, "/%s%04d.yaml", kind, k);
+        std::filesystem::copy_file(box + file, copy + file);
+      }
+    box = copy;
+  }
+  int found = 0;
   for (const auto& f : std::filesystem::directory_iterator(box))
-    if (f.path().filename().string().rfind("scene", 0) == 0) ++problems;
-  ASSERT_GE(problems, 10);
+    if (f.path().filename().string().rfind("scene", 0) == 0) ++found;
+  ASSERT_EQ(found, problems);
   const test::CliRun r = test::run_varm({"bench-plan", "--arm", root + "/robots/panda_moveit.yaml", box, "--planners",
                                          "hybrid,rrt_connect", "--time-limit", "2", "--jsonl", "-"});
   ASSERT_EQ(r.exit_code, 0) << r.err;

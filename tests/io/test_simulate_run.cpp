@@ -38,8 +38,8 @@ simulation:
 )";
 
 TEST(SimulateRun, JsonAgreesWithTheResultAndTheCli) {
-  // Under ASan + UBSan one planar and the spatial scene (each simulated three
-  // times; the slowest ASan test with fig4b too).
+  // Under ASan + UBSan one planar and the spatial scene (each simulated
+  // twice: here and by the CLI; the slowest ASan test with fig4b too).
   for (const char* name : {"fig4a", "fig4b", "panda_reach"}) {
     if (test::kSanitized && std::string(name) == "fig4b") continue;
     SCOPED_TRACE(name);
@@ -62,10 +62,12 @@ TEST(SimulateRun, JsonAgreesWithTheResultAndTheCli) {
       EXPECT_TRUE(run.min_clearance_between.is_null());
     }
     // The simulation is deterministic and its outputs hold no wall time: byte for byte.
-    const test::CliRun cli = test::run_varm({"simulate", path});
+    // One CLI run writes both (under ASan a spatial simulation takes seconds).
+    const std::string dir = test::temp_dir();
+    const test::CliRun cli = test::run_varm({"simulate", path, "--json", dir + "/run.json", "--csv", dir + "/run.csv"});
     EXPECT_EQ(cli.exit_code, run.reached() ? 0 : 1) << cli.err;
-    EXPECT_EQ(text, cli.out);
-    EXPECT_EQ(simulate_run_csv(run), test::run_varm({"simulate", path, "--csv", "-"}).out);
+    EXPECT_EQ(text, test::read_text(dir + "/run.json"));
+    EXPECT_EQ(simulate_run_csv(run), test::read_text(dir + "/run.csv"));
     // The last stderr line is the summary; every run warning is printed before it.
     EXPECT_NE(cli.err.find("varm simulate: " + s.name + ": " + run.summary + "\n"), std::string::npos) << cli.err;
     for (const std::string& w : run.warnings)
