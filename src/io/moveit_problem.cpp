@@ -37,6 +37,19 @@ Eigen::Quaterniond read_ros_quaternion(const Field& q) {
   return out;
 }
 
+std::vector<std::pair<Field, Field>> read_ros_joint_state(const Field& js) {
+  std::vector<std::pair<Field, Field>> out;
+  if (!js.node.IsDefined() || js.node.IsNull()) return out;
+  const Field names = js.optional("name"), positions = js.optional("position");
+  if (names.node.IsDefined() && !names.node.IsNull()) {
+    const size_t n = names.sequence_size();
+    if (!positions.is_sequence() || positions.node.size() != n)
+      positions.fail(std::to_string(n) + " positions (one per name)", positions.describe());
+    for (size_t i = 0; i < n; ++i) out.emplace_back(names.at(i), positions.at(i));
+  }
+  return out;
+}
+
 Eigen::Isometry3d read_ros_pose(const Field& pose) {
   if (!pose.is_map()) pose.fail("a pose {position: {x, y, z}, orientation: {x, y, z, w}}", pose.describe());
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();

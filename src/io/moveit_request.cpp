@@ -151,16 +151,7 @@ MoveitRequest read_moveit_request(const Field& request, const MoveitArm& arm) {
       out.group_field.fail("the arm's group '" + arm.group + "' (arm.group)", "'" + out.group_name + "'");
   }
   out.start_field = request.optional("start_state");
-  const Field js = out.start_field.optional("joint_state");
-  if (js.node.IsDefined() && !js.node.IsNull()) {
-    const Field names = js.optional("name"), positions = js.optional("position");
-    if (names.node.IsDefined() && !names.node.IsNull()) {
-      const size_t n = names.sequence_size();
-      if (!positions.is_sequence() || positions.node.size() != n)
-        positions.fail(std::to_string(n) + " positions (one per name)", positions.describe());
-      for (size_t i = 0; i < n; ++i) out.start.emplace_back(names.at(i), positions.at(i));
-    }
-  }
+  out.start = read_ros_joint_state(out.start_field.optional("joint_state"));
   const Field path = request.optional("path_constraints");
   for (const char* key : {"joint_constraints", "position_constraints", "orientation_constraints", "visibility_constraints"})
     if (mr_nonempty(path.optional(key))) path.optional(key).fail("no path constraints (not supported)", path.optional(key).describe());

@@ -187,16 +187,7 @@ MoveitScene read_moveit_scene(const Field& scene, const MoveitArm& arm) {
     octomap.fail("no octomap (not supported)", "an octomap with data");
   // robot_state: the joint state (a start) and the attached objects.
   const Field state = scene.optional("robot_state");
-  const Field js = state.optional("joint_state");
-  if (js.node.IsDefined() && !js.node.IsNull()) {
-    const Field names = js.optional("name"), positions = js.optional("position");
-    if (names.node.IsDefined() && !names.node.IsNull()) {
-      const size_t n = names.sequence_size();
-      if (!positions.is_sequence() || positions.node.size() != n)
-        positions.fail(std::to_string(n) + " positions (one per name)", positions.describe());
-      for (size_t i = 0; i < n; ++i) out.joint_state.emplace_back(names.at(i), positions.at(i));
-    }
-  }
+  out.joint_state = read_ros_joint_state(state.optional("joint_state"));
   std::set<std::string> attached_ids;
   const Field att = state.optional("attached_collision_objects");
   if (att.node.IsDefined() && !att.node.IsNull()) {

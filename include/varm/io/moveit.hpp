@@ -57,6 +57,9 @@ Eigen::Isometry3d read_ros_pose(const Field& pose);
 Eigen::Quaterniond read_ros_quaternion(const Field& q);
 /// A vector {x, y, z} (geometry_msgs/Point, Vector3).
 Eigen::Vector3d read_ros_vector(const Field& v);
+/// A sensor_msgs/JointState: its (name, position) fields in order; empty when
+/// absent or null. InputError unless `position` has one entry per name.
+std::vector<std::pair<Field, Field>> read_ros_joint_state(const Field& joint_state);
 /// Throws unless `header.frame_id` (absent or "": the planning frame) names
 /// the planning frame.
 void check_planning_frame(const Field& header, const MoveitArm& arm);
