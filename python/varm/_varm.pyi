@@ -1,7 +1,9 @@
 # Type stubs of varm's compiled module (python/src). Everything here is also
 # importable from `varm` itself. Arrays are numpy float64; "view" means the
 # array shares the C++ object's memory (read-only, valid while the object
-# lives); every other returned array is a copy.
+# lives); every other returned array is a copy. `name: T` is an attribute
+# Python may set, `@property` one it may only read (the results' fields).
+# python/tests/test_stubs.py checks every name here against the module, both ways.
 from enum import Enum
 from os import PathLike
 from typing import Any, List, Optional, Sequence, Tuple, Union, overload
@@ -165,18 +167,28 @@ class SolverOptions:
                  limits: LimitMode = ...) -> None: ...
 
 class IkResult:
-    ik_case: IkCase
-    rank: int
-    clamped: bool
-    step_scale: float
+    @property
+    def ik_case(self) -> IkCase: ...
+    @property
+    def rank(self) -> int: ...
+    @property
+    def clamped(self) -> bool: ...
+    @property
+    def step_scale(self) -> float: ...
 
 class SolveResult:
-    ik_case: IkCase
-    rank: int
-    clamped: bool
-    step_scale: float
-    dq: Vector  # dtheta (m)
-    dx: Vector  # dX = J dtheta (l n)
+    @property
+    def ik_case(self) -> IkCase: ...
+    @property
+    def rank(self) -> int: ...
+    @property
+    def clamped(self) -> bool: ...
+    @property
+    def step_scale(self) -> float: ...
+    @property
+    def dq(self) -> Vector: ...  # dtheta (m)
+    @property
+    def dx(self) -> Vector: ...  # dX = J dtheta (l n)
 
 class Solver:
     """The virtual-arm solver (eq. 11-14) with all its buffers, for J of rows x cols."""
@@ -209,22 +221,36 @@ def step_bounds(chain: Chain, q: ArrayLike, dt: float = ...) -> Tuple[Vector, Ve
     """(lower, upper): the joint limits at q as bounds on one step dq (velocity limits times dt too)."""
 
 class LevelResult:
-    level: int
-    rows: int
-    ik_case: IkCase  # of the level's projected Jacobian J_k P_{k-1}
-    rank: int
-    scale: float     # task scaling factor: 1 met as asked, 0 left out to keep the bounds
-    null_space_vector: bool
+    @property
+    def level(self) -> int: ...
+    @property
+    def rows(self) -> int: ...
+    @property
+    def ik_case(self) -> IkCase: ...  # of the level's projected Jacobian J_k P_{k-1}
+    @property
+    def rank(self) -> int: ...
+    @property
+    def scale(self) -> float: ...  # task scaling factor: 1 met as asked, 0 left out to keep the bounds
+    @property
+    def null_space_vector(self) -> bool: ...
 
 class PrioritySolveResult:
-    ik_case: IkCase  # level 1's
-    rank: int
-    scale: float
-    clamped: bool
-    levels: List[LevelResult]
-    saturated: Any   # per joint: -1 at its lower bound, +1 at its upper, 0 free
-    dq: Vector
-    dx: Vector
+    @property
+    def ik_case(self) -> IkCase: ...  # level 1's
+    @property
+    def rank(self) -> int: ...
+    @property
+    def scale(self) -> float: ...
+    @property
+    def clamped(self) -> bool: ...
+    @property
+    def levels(self) -> List[LevelResult]: ...
+    @property
+    def saturated(self) -> Any: ...  # per joint: -1 at its lower bound, +1 at its upper, 0 free
+    @property
+    def dq(self) -> Vector: ...
+    @property
+    def dx(self) -> Vector: ...
 
 class PrioritySolver:
     """Strict priority levels and hard joint limits on the virtual-arm step."""
@@ -311,13 +337,20 @@ class World:
     def check_path(self, arms: VirtualArms, path: ArrayLike, resolution: float = 0.002) -> "PathCheck": ...
 
 class PathCheck:
-    collision_free: bool
-    min_clearance: float
-    first_bad_piece: int
-    checks: int
-    timed_out: bool
-    nearest: str   # "link 3 to obstacles[2]", "links 2 and 4", or ""
-    nearest_at: float
+    @property
+    def collision_free(self) -> bool: ...
+    @property
+    def min_clearance(self) -> float: ...
+    @property
+    def first_bad_piece(self) -> int: ...
+    @property
+    def checks(self) -> int: ...
+    @property
+    def timed_out(self) -> bool: ...
+    @property
+    def nearest(self) -> str: ...  # "link 3 to obstacles[2]", "links 2 and 4", or ""
+    @property
+    def nearest_at(self) -> float: ...
 
 class PlannerOptions:
     """The scenario's `planner:` keys, same names and defaults (docs/PLANNER.md)."""
@@ -358,15 +391,24 @@ class StepStatus(Enum):
     TimeLimit = ...
 
 class StepResult:
-    status: StepStatus
-    reweights: int
-    halvings: int
-    goal_distance: float
-    clearance: float
-    commanded: float
-    rank: int
-    frozen: int      # joints Step 5 held still
-    blocking: Optional[dict]  # Blocked, MarginBlocked: {"links": (i, j)} or {"link", "obstacle"}, and "clearance"
+    @property
+    def status(self) -> StepStatus: ...
+    @property
+    def reweights(self) -> int: ...
+    @property
+    def halvings(self) -> int: ...
+    @property
+    def goal_distance(self) -> float: ...
+    @property
+    def clearance(self) -> float: ...
+    @property
+    def commanded(self) -> float: ...
+    @property
+    def rank(self) -> int: ...
+    @property
+    def frozen(self) -> int: ...  # joints Step 5 held still
+    @property
+    def blocking(self) -> Optional[dict]: ...  # Blocked, MarginBlocked: {"links": (i, j)} or {"link", "obstacle"}, and "clearance"
 
 class Planner:
     """Steps 1-5 one at a time: a PlannerWorkspace for arms in world toward goal (x, y[, z])."""
@@ -392,18 +434,30 @@ class PlanStatus(Enum):
     TimeLimit = ...
 
 class PlanResult:
-    status: PlanStatus
-    reached: bool
-    steps: int
-    path: Matrix          # (steps + 1) x m
-    end_error: float
-    min_clearance: float
-    reweights: int
-    halvings: int
-    time_ms: float
-    check: PathCheck
-    blocking: Optional[dict]  # collision, margin_blocked: the pair (1-based) and its clearance, as JSON's blocked_by
-    hint: str              # what frees it ("" otherwise)
+    @property
+    def status(self) -> PlanStatus: ...
+    @property
+    def reached(self) -> bool: ...
+    @property
+    def steps(self) -> int: ...
+    @property
+    def path(self) -> Matrix: ...  # (steps + 1) x m
+    @property
+    def end_error(self) -> float: ...
+    @property
+    def min_clearance(self) -> float: ...
+    @property
+    def reweights(self) -> int: ...
+    @property
+    def halvings(self) -> int: ...
+    @property
+    def time_ms(self) -> float: ...
+    @property
+    def check(self) -> PathCheck: ...
+    @property
+    def blocking(self) -> Optional[dict]: ...  # collision, margin_blocked: the pair (1-based) and its clearance, as JSON's blocked_by
+    @property
+    def hint(self) -> str: ...  # what frees it ("" otherwise)
 
 class HybridStatus(Enum):
     ReachedLocal = ...
@@ -415,18 +469,28 @@ class HybridStatus(Enum):
     TimeLimit = ...
 
 class Phase:
-    name: str
-    status: str
-    time_ms: float
-    waypoints: int
+    @property
+    def name(self) -> str: ...
+    @property
+    def status(self) -> str: ...
+    @property
+    def time_ms(self) -> float: ...
+    @property
+    def waypoints(self) -> int: ...
 
 class HybridResult:
-    status: HybridStatus
-    plan: PlanResult
-    phases: list[Phase]
-    goal_configurations: int
-    used_global: bool
-    time_limited: bool
+    @property
+    def status(self) -> HybridStatus: ...
+    @property
+    def plan(self) -> PlanResult: ...
+    @property
+    def phases(self) -> list[Phase]: ...
+    @property
+    def goal_configurations(self) -> int: ...
+    @property
+    def used_global(self) -> bool: ...
+    @property
+    def time_limited(self) -> bool: ...
 
 class GlobalAlgorithm(Enum):
     RRTConnect = ...
@@ -460,25 +524,44 @@ class SimulationStatus(Enum):
     Collision = ...
 
 class Trajectory:
-    t: Vector       # samples
-    q: Matrix       # samples x m
-    qd: Matrix      # samples x m
-    tau: Matrix     # samples x m
-    points: Matrix  # samples x (d n): x, y (, z) of every point, the end-point last
+    @property
+    def t(self) -> Vector: ...  # samples
+    @property
+    def q(self) -> Matrix: ...  # samples x m
+    @property
+    def qd(self) -> Matrix: ...  # samples x m
+    @property
+    def tau(self) -> Matrix: ...  # samples x m
+    @property
+    def points(self) -> Matrix: ...  # samples x (d n): x, y (, z) of every point, the end-point last
 
 class SimulationResult:
-    status: SimulationStatus
-    reached: bool
-    time: float
-    time_to_goal: float
-    end_error: float
-    min_clearance: float
-    peak_speed: float
-    peak_torque: float
-    periods: int
-    warnings: list[str]
-    final_q: Vector
-    trajectory: Trajectory
+    @property
+    def status(self) -> SimulationStatus: ...
+    @property
+    def reached(self) -> bool: ...
+    @property
+    def time(self) -> float: ...
+    @property
+    def time_to_goal(self) -> float: ...
+    @property
+    def start_error(self) -> float: ...  # m, end-point distance from the goal at the start
+    @property
+    def end_error(self) -> float: ...
+    @property
+    def min_clearance(self) -> float: ...
+    @property
+    def peak_speed(self) -> float: ...
+    @property
+    def peak_torque(self) -> float: ...
+    @property
+    def periods(self) -> int: ...
+    @property
+    def warnings(self) -> list[str]: ...
+    @property
+    def final_q(self) -> Vector: ...
+    @property
+    def trajectory(self) -> Trajectory: ...
 
 class Simulation:
     """Immutable controller and options of a scenario's `simulation:` block (Scenario.simulation())."""
@@ -513,12 +596,18 @@ class SolveRequest:
     """A `varm solve` request, read and validated."""
     @property
     def arms(self) -> VirtualArms: ...
-    q: Vector
-    dx: Vector
-    weights: Vector
-    u: Vector
-    solver: SolverOptions
-    force: Vector  # empty when absent
+    @property
+    def q(self) -> Vector: ...
+    @property
+    def dx(self) -> Vector: ...
+    @property
+    def weights(self) -> Vector: ...
+    @property
+    def u(self) -> Vector: ...
+    @property
+    def solver(self) -> SolverOptions: ...
+    @property
+    def force(self) -> Vector: ...  # empty when absent
 
 # varm.load_scenario(source) and varm.load_solve_request(source) (a dict or a path) are in varm/__init__.py,
 # with varm.solve, varm.ik, varm.plan and varm.simulate.
@@ -526,7 +615,7 @@ def _load_scenario(text: Optional[str], source: str) -> Scenario: ...
 def _load_moveit_json(arm_text: Optional[str], arm_source: str, scene: str, request: str) -> str: ...
 def _load_solve_request(text: Optional[str], source: str) -> SolveRequest: ...
 def _solve_json(text: Optional[str], source: str) -> str: ...
-def _ik_json(text: Optional[str], source: str) -> tuple[str, bool]: ...  # JSON lines, batch (`targets:`)
+def _ik_json(text: Optional[str], source: str) -> tuple[str, bool, list[str]]: ...  # JSON lines, batch (`targets:`), warnings
 def _plan_json(text: Optional[str], source: str, planner: str, global_planner: str, time_limit: float,
                seed: int) -> tuple[str, list[str]]: ...
 def _simulate_json(text: Optional[str], source: str) -> tuple[str, list[str]]: ...
