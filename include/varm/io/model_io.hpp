@@ -15,8 +15,8 @@
 namespace varm::io {
 
 /// Size limits of a file's arm: the solver's work grows like rows x cols x
-/// min(rows, cols), so 1000 links with a point on every link (J 2002 x 1000)
-/// take about a second; ten times that would run for many minutes.
+/// min(rows, cols); these keep one solve to seconds, not minutes (the
+/// measurement: docs/PERFORMANCE.md).
 inline constexpr size_t kMaxLinks = 1000;
 inline constexpr size_t kMaxPoints = 4000;
 

@@ -39,8 +39,8 @@ struct GlobalPlannerOptions {
   /// that may find nothing (the tests set it with an infinite time limit).
   long long max_iterations = 0;
   /// rad, >= 0: the planner's step length (0: OMPL's default, 0.2 of the
-  /// space's extent, which is several radians for many joints). 0.5 was
-  /// the fastest of 0, 0.2, 0.5 and 1 on six benchmark scenes (one run each).
+  /// space's extent, which is several radians for many joints; why 0.5:
+  /// docs/PERFORMANCE.md).
   double range = 0.5;
   bool simplify = true;     ///< shorten the path (PathSimplifier) when one is found
   /// >= 1: rounds of OMPL's simplification (shortcuts, B-spline smoothing,

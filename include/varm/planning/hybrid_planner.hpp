@@ -49,17 +49,13 @@ struct HybridOptions {
   /// >= 0: in a spatial world the shortening makes at most this many
   /// attempts (its stall window a third of them). In any world OMPL's
   /// simplifier is left out when the shortening follows (it does the same
-  /// job). On the 50
-  /// scenes of scenarios/bench3d, 1000 attempts took a median of 84 ms for
-  /// 0.90 m of end-point path, 150 took 28 ms for 0.94 m (one run each).
-  /// Issue 26: 300, with spatial_joint_weight, for the joints' sake (two
-  /// runs each: median joint length 2.89 rad instead of 3.56, the longest
-  /// 9.5 instead of 11.6, end-point paths within 2% per scene in the median).
+  /// job). Fewer attempts: less time, longer paths (the measurements:
+  /// docs/PERFORMANCE.md).
   int spatial_shortening_attempts = 300;
   /// m per rad, >= 0: in a spatial world the shortening's joint_weight is at
-  /// least this. 0.01 (the planar default) left the random search's wander in
-  /// joint space (a 7-DoF path of 11 rad for a 0.6 m reach); 0.1 counts a
-  /// radian as 10 cm of end-point path.
+  /// least this: 0.1 counts a radian as 10 cm of end-point path, so that
+  /// the random search's wander does not stay in joint space (the planar
+  /// default 0.01 left it there: docs/PERFORMANCE.md).
   double spatial_joint_weight = 0.1;
   GlobalPlannerOptions global;      ///< its check options are set from `local`; time limit: what is left
   /// s, > 0: for everything. Beyond 1e9 s (or infinite): none.

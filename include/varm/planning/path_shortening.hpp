@@ -57,10 +57,8 @@ struct ShorteningOptions {
   /// it, the shortening stops (status NearBound) once the end-point length is
   /// at most bound_factor times it: what is left to gain is that small.
   double end_length_bound = 0.0;
-  /// >= 1. On the 20 planar bench scenes (hybrid, one run each) 1.03 and
-  /// 1.05 left the median end-point length at 1.058 of the bound and saved
-  /// little time; 1.10 gave 1.098 and the hybrid's median time fell by about
-  /// a fifth (docs/PLANNING.md).
+  /// >= 1. Smaller: shorter paths for more time (the measurements behind
+  /// 1.10: docs/PERFORMANCE.md).
   double bound_factor = 1.10;
   unsigned seed = 1;           ///< of the shortcuts tried
   PathCheckOptions check;      ///< the final check the result must pass; its deadline ends the attempts too

@@ -69,8 +69,8 @@ struct PlannerOptions {
   double check_resolution = 0.002;  ///< m: PathCheckOptions::resolution of the final check
   /// rad: the largest joint step |dq|_inf the planner takes (the joint step
   /// itself, not its first-order point motion); a step beyond it is scaled
-  /// down. A quarter turn: near a singularity the step ran away (1e4 rad and
-  /// more), while ordinary scenes take up to about 1 rad (arm20: 0.96).
+  /// down. A quarter turn: it stops a step running away near a singularity
+  /// and leaves ordinary steps alone (docs/PERFORMANCE.md).
   double max_joint_step = 1.5707963267948966;
   /// >= 0, 1/step (0: off, the paper's minimum-norm step of eq. 13): the
   /// posture level, below the points' level: eq. (12)'s null-space vector is
