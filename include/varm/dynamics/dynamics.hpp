@@ -10,6 +10,12 @@
 // Transforms are kept as a rotation and a translation and inertias as
 // (m, h, I), never as 6x6 matrices. The tip transform carries no mass and
 // does not enter the dynamics; zero-length links are ordinary links.
+//
+// Units and contracts of every function below: q in rad (revolute) or m
+// (prismatic), qd in rad/s or m/s, qdd in rad/s^2 or m/s^2, tau in N m or N,
+// gravity in m/s^2 (world frame), energies in J. Every vector has m = dof
+// entries (asserted) and `data` was made from `chain`; values are not checked
+// (non-finite input gives non-finite output). Nothing throws.
 
 #include <vector>
 
@@ -87,7 +93,8 @@ void gravity_torques(const Chain& chain, DynamicsData& data,
                      Eigen::Ref<Eigen::VectorXd> out);
 
 /// Forward dynamics: qdd = M(q)^-1 (tau - C(q, qd) qd - g(q)). Returns false when
-/// M(q) is not positive definite (massless links) or the result is not finite.
+/// M(q) is not positive definite (massless links) or the result is not finite
+/// (qdd then holds no meaningful value).
 /// Allocates nothing.
 bool forward_dynamics(const Chain& chain, DynamicsData& data,
                       const Eigen::Ref<const Eigen::VectorXd>& q,

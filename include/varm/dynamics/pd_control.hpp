@@ -63,11 +63,13 @@ struct PdGains {
 class PdController {
  public:
   /// `rules` has one entry per point (virtual points in order, the end-point
-  /// last). Throws InputError naming the field ("rules[i].step", "gains.k[j]",
-  /// "task", "goal") on invalid data: a task other than [x, y] (planar arm)
-  /// or [x, y, z] (spatial arm), a wrong number of rules or gains,
-  /// non-positive steps, weights or gains, a joint that does not exist,
-  /// non-finite numbers. A planar arm's goal and targets have z = 0.
+  /// last). Throws InputError naming the field on invalid data: "task" (other
+  /// than [x, y] on a planar arm or [x, y, z] on a spatial one), "goal" (not
+  /// finite), "rules" (not one per point), "rules[i].weight" (not finite > 0),
+  /// "rules[i].step" (not finite > 0, unless Hold), "rules[i].point" (not
+  /// finite), "rules[i].joint" (not in 1..m), "gains.k", "gains.b" (not m
+  /// entries), "gains.k[j]", "gains.b[j]" (not finite > 0); i and j from 1.
+  /// A planar arm's goal and targets have z = 0 (not checked).
   PdController(VirtualArms arms, std::vector<PointRule> rules, const Eigen::Vector3d& goal,
                PdGains gains, const SolverOptions& solver = {});
   PdController(VirtualArms arms, std::vector<PointRule> rules, const Eigen::Vector2d& goal,
@@ -109,12 +111,14 @@ struct PdControlData {
   IkResult ik;
 };
 
-/// Kinematics at q and dX_v* from the rules, into data.dx_desired.
+/// Kinematics at q (m entries) and dX_v* (metres) from the rules, into
+/// data.dx_desired; `data` was made from `controller`.
 void desired_displacements(const PdController& controller, PdControlData& data,
                            const Eigen::Ref<const Eigen::VectorXd>& q);
 
 /// Eq. (17): dX_v* from the rules, dtheta from eq. (11) and (13), then
-/// tau = K dtheta - B qd. Allocates nothing.
+/// tau = K dtheta - B qd (N m or N). q, qd (rad/s or m/s) and tau have m
+/// entries (asserted). Allocates nothing, throws nothing.
 IkResult pd_torque(const PdController& controller, PdControlData& data,
                    const Eigen::Ref<const Eigen::VectorXd>& q,
                    const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::VectorXd> tau);
@@ -126,7 +130,7 @@ IkResult pd_torque_weighted(const PdController& controller, PdControlData& data,
                             const Eigen::Ref<const Eigen::VectorXd>& weights,
                             const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::VectorXd> tau);
 
-/// Distance of the actual end-point from the goal after a call above.
+/// Distance (m) of the actual end-point from the goal after a call above.
 double end_point_error(const PdController& controller, const PdControlData& data);
 
 }  // namespace varm

@@ -51,12 +51,15 @@ class ArmCollisionModel {
   /// `ignore_self_pairs`: link pairs in the paper's numbering (1..m) never
   /// checked against each other, as an SRDF's disable_collisions.
   /// `self_collision` false checks no pair at all.
-  /// Throws InputError naming "arm.link_radius" or "arm.ignore_self_pairs[i]" (from 1).
+  /// Throws InputError naming "arm.link_radius" (neither 1 nor m values),
+  /// "arm.link_radius[k]" or "arm.link_radius" (not finite >= 0) or
+  /// "arm.ignore_self_pairs[i]" (not two different links in 1..m); k, i from 1.
   ArmCollisionModel(const Chain& chain, const std::vector<double>& link_radius,
                     const std::vector<LinkPair>& ignore_self_pairs = {}, bool self_collision = true);
   /// Explicit primitives: `primitives[k]` are link k's (0-based; m lists, a
-  /// list may be empty). Throws InputError naming "arm.collision[k]" (from 1)
-  /// for non-finite or negative numbers, and as above for the pairs.
+  /// list may be empty). Throws InputError naming "arm.collision" (not m
+  /// lists), "arm.collision[k]" (from 1) for non-finite end-points or a
+  /// radius not finite >= 0, and as above for the pairs.
   static ArmCollisionModel with_primitives(const Chain& chain,
                                            const std::vector<std::vector<LinkPrimitive>>& primitives,
                                            const std::vector<LinkPair>& ignore_self_pairs = {},
@@ -109,7 +112,9 @@ struct ArmCollisionData {
 };
 
 /// Places the primitives at the frames of `kin` (compute_positions) into
-/// `data`. The queries below call it themselves.
+/// `data`. The queries below call it themselves. Every query takes `kin` of
+/// the chain the model was built from and `data` made from the model;
+/// distances in m; nothing throws.
 void place_primitives(const ArmCollisionModel& model, const KinematicsData& kin, ArmCollisionData& data);
 
 /// The nearest pair found by arm_clearance_3d.
@@ -151,7 +156,7 @@ ArmClearance arm_clearance_3d(const ArmCollisionModel& model, const Shapes& shap
                               ArmCollisionData& data,
                               double cutoff = std::numeric_limits<double>::infinity());
 
-/// The clearance of every link k into out[k] (m values): to every shape and
+/// The clearance of every link k into out[k] (out has m entries): to every shape and
 /// to every link it is checked against, each pair measured once; exact when
 /// below `cutoff`, otherwise some value >= cutoff. Allocates nothing.
 void link_clearances_3d(const ArmCollisionModel& model, const Shapes& shapes, const KinematicsData& kin,
@@ -159,7 +164,7 @@ void link_clearances_3d(const ArmCollisionModel& model, const Shapes& shapes, co
                         double cutoff = std::numeric_limits<double>::infinity());
 
 /// The nearest pair of link k alone (to every shape and every link it is
-/// checked against) at the frames of `kin`: exact when below `cutoff`,
+/// checked against; 0 <= k < m) at the frames of `kin`: exact when below `cutoff`,
 /// otherwise some value >= cutoff with link -1. A self pair comes with
 /// link < other_link, whichever of the two k is. Allocates nothing.
 ArmClearance link_nearest_3d(const ArmCollisionModel& model, const Shapes& shapes, const KinematicsData& kin,

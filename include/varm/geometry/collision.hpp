@@ -30,7 +30,11 @@ struct Clearance {
   Eigen::Vector2d on_other = Eigen::Vector2d::Zero();  ///< on the obstacle or the other link
 };
 
-/// Link k (0-based) of a planar arm after compute_positions: from joint k to k+1.
+/// Every function below takes a planar arm's `data` after compute_positions
+/// (or compute_kinematics) for the same arms, and validated obstacles;
+/// distances in m. Nothing throws; options are not checked (link_radius >= 0).
+
+/// Link k (0 <= k < m) of a planar arm after compute_positions: from joint k to k+1.
 inline Eigen::Vector2d link_start(const KinematicsData& data, int k) {
   return data.joint_positions.col(k).head<2>();
 }
@@ -38,11 +42,11 @@ inline Eigen::Vector2d link_end(const KinematicsData& data, int k) {
   return data.joint_positions.col(k + 1).head<2>();
 }
 
-/// Clearance of link k alone (to every obstacle and every non-adjacent link).
+/// Clearance of link k (0 <= k < m) alone (to every obstacle and every non-adjacent link).
 Clearance link_clearance(const Obstacles& obstacles, const KinematicsData& data, int k,
                          const CollisionOptions& options = {});
 
-/// link_clearance(...).distance of every link k into out[k] (m values), in
+/// link_clearance(...).distance of every link k into out[k] (out has m entries), in
 /// one pass: each link pair is measured once, and what the bounding boxes
 /// rule out is skipped. Allocates nothing.
 void link_clearances(const VirtualArms& arms, const Obstacles& obstacles, const KinematicsData& data,

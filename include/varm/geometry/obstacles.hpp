@@ -18,9 +18,11 @@ const char* to_string(ObstacleKind kind);
 
 using Points2d = std::vector<Eigen::Vector2d, Eigen::aligned_allocator<Eigen::Vector2d>>;
 
-/// One obstacle. Circle: `points` = {center}, `radius` > 0. Polygon: the
-/// vertices of a simple polygon, either winding, closed implicitly. Segment:
-/// its two end-points. Polyline: two or more vertices, open.
+/// One obstacle (coordinates and radius in m). Circle: `points` = {center},
+/// `radius` > 0. Polygon: the vertices of a simple polygon, either winding,
+/// closed implicitly. Segment: its two end-points. Polyline: two or more
+/// vertices, open. Not validated until it is put in an Obstacles; the
+/// queries below take validated obstacles only.
 struct Obstacle {
   ObstacleKind kind = ObstacleKind::Circle;
   Points2d points;
@@ -33,7 +35,7 @@ struct Obstacle {
 
   /// Number of boundary edges (polygon: vertices, segment: 1, polyline: vertices - 1).
   int num_edges() const;
-  /// Edge e of a polygon, segment or polyline.
+  /// Edge e (0 <= e < num_edges()) of a polygon, segment or polyline.
   Eigen::Vector2d edge_start(int e) const { return points[static_cast<size_t>(e)]; }
   Eigen::Vector2d edge_end(int e) const {
     return points[static_cast<size_t>(e + 1) % points.size()];
@@ -134,15 +136,19 @@ bool contains(const Obstacle& obstacle, const Eigen::Vector2d& p);
 class Obstacles {
  public:
   Obstacles() = default;
-  /// Throws InputError naming "obstacles[i]" (from 1) and the part: non-finite
-  /// numbers, a non-positive radius, a polygon with fewer than 3 vertices,
-  /// repeated consecutive vertices, zero area or crossing edges, a segment or a
-  /// polyline piece of zero length.
+  /// Throws InputError naming "obstacles[i]" (from 1) and the part (e.g.
+  /// "obstacles[2].circle.radius", "obstacles[1].polygon[3]"): non-finite
+  /// numbers, coordinates or a radius beyond ±1e6 m (kMaxCoordinate), a
+  /// non-positive radius, a circle without one center, a segment without 2
+  /// end-points, a polyline of fewer than 2 or a polygon of fewer than 3
+  /// vertices, repeated consecutive vertices (a piece of zero length), a
+  /// polygon of zero area or with crossing edges. The count is not limited
+  /// here (the file readers: kMaxObstacles).
   explicit Obstacles(std::vector<Obstacle> obstacles);
 
   int size() const { return static_cast<int>(obstacles_.size()); }
   bool empty() const { return obstacles_.empty(); }
-  const Obstacle& operator[](int i) const { return obstacles_[static_cast<size_t>(i)]; }
+  const Obstacle& operator[](int i) const { return obstacles_[static_cast<size_t>(i)]; }  ///< 0 <= i < size()
   const std::vector<Obstacle>& all() const { return obstacles_; }
   /// Bounding box of all obstacles (empty box when there are none).
   const Eigen::AlignedBox2d& bounds() const { return bounds_; }

@@ -36,11 +36,13 @@ struct TriangleMesh {
 /// The FCL model of a mesh (defined in shapes.cpp).
 struct MeshModel;
 
-/// One obstacle, in world coordinates; immutable once built. The factories
+/// One obstacle, in world coordinates (m); immutable once built. The factories
 /// validate and throw InputError naming the field as in a scenario, relative to
 /// the obstacle ("sphere.radius", "box.size", "mesh.triangles[3]", ...): non-finite
-/// numbers, coordinates beyond kMaxCoordinate, non-positive radii or sizes, zero
-/// axes or normals, a rotation that is not one.
+/// numbers, coordinates or lengths beyond ±1e6 m (kMaxCoordinate), non-positive
+/// radii or sizes, zero axes or normals, a rotation that is not one; a mesh
+/// without triangles, with more than kMaxMeshTriangles, with an index out of
+/// range or only zero-area triangles.
 class Shape {
  public:
   static Shape sphere(const Eigen::Vector3d& center, double radius);
@@ -125,14 +127,15 @@ struct ShapeProximity {
 
 /// Signed point-shape distance (the gradient of distance is `away`). Allocates nothing.
 ShapeProximity point_proximity(const Shape& shape, const Eigen::Vector3d& p);
-/// Segment [a, b] (a == b allowed) against a shape. `cutoff`: the caller only
+/// Segment [a, b] (a == b allowed) against a shape. `cutoff` (m, >= 0): the caller only
 /// needs distances below it; the result is exact when its distance is below
 /// `cutoff`, and otherwise may be any value >= cutoff (the points then only
 /// consistent with it). Allocates nothing.
 ShapeProximity segment_proximity(const Shape& shape, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                  double cutoff = std::numeric_limits<double>::infinity());
 
-/// Immutable set of 3D obstacles with their world bounding boxes.
+/// Immutable set of 3D obstacles (each validated when built) with their world
+/// bounding boxes. Throws nothing; the count is limited by the file readers.
 class Shapes {
  public:
   Shapes() = default;
@@ -140,7 +143,7 @@ class Shapes {
 
   int size() const { return static_cast<int>(shapes_.size()); }
   bool empty() const { return shapes_.empty(); }
-  const Shape& operator[](int i) const { return shapes_[static_cast<size_t>(i)]; }
+  const Shape& operator[](int i) const { return shapes_[static_cast<size_t>(i)]; }  ///< 0 <= i < size()
   const std::vector<Shape>& all() const { return shapes_; }
   /// World bounding box of shape i (may be unbounded for a plane).
   const Eigen::AlignedBox3d& box(int i) const { return boxes_[static_cast<size_t>(i)]; }

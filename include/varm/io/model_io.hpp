@@ -48,6 +48,11 @@ std::string source_directory(const std::string& source);
 /// `path` resolved against `directory` (absolute paths as they are).
 std::string resolve_path(const std::string& directory, const std::string& path);
 
+/// The readers below throw InputError naming the key's path and line (e.g.
+/// "arm.planar.links[2].length (line 7)") for an unknown or missing key, a
+/// wrong type, a value out of range, more than kMaxLinks links or kMaxPoints
+/// points, and what Chain, VirtualArms and Task refuse.
+
 /// `angles: rad|deg` of a scenario or request (default rad): the factor that
 /// turns the file's joint angles into radians (1 or pi/180).
 double read_angle_unit(const Field& root);

@@ -7,7 +7,8 @@
 namespace varm::io {
 
 /// {decomposition: qr|lu|svd, rank_tolerance: 0 < t < 1, absolute_tolerance: >= 0,
-///  max_step_norm: > 0, limits: hard|clamp|off}; absent keys keep SolverOptions' defaults.
+///  max_step_norm: > 0, limits: hard|hold|clamp|off}; absent keys keep SolverOptions' defaults.
+/// Throws InputError naming the key (e.g. planner.solver.rank_tolerance) when unknown or out of range.
 SolverOptions read_solver_options(const Field& solver);
 
 }  // namespace varm::io

@@ -20,7 +20,8 @@ enum class IkCase {
   Exact,            ///< p = rows = cols: J square and invertible
   Singular,         ///< p < min(rows, cols) (Fig. 3c)
 };
-std::string to_string(IkCase c);
+std::string to_string(IkCase c);  ///< "redundant", "over-constrained", "exact", "singular"
+/// The case of rank p, 0 <= p <= min(rows, cols).
 IkCase classify(Eigen::Index rank, Eigen::Index rows, Eigen::Index cols);
 
 /// How J = Ja Jb (eq. 5) is computed. The step does not depend on the choice.
@@ -52,8 +53,11 @@ inline constexpr double kMaxWeightRatio = 1e20;
 /// a task bends instead of shrinking, what an iterative IK wants); Clamp, by
 /// clipping each joint of the finished step to its bounds; Off, not at all.
 enum class LimitMode { Hard, Hold, Clamp, Off };
-std::string to_string(LimitMode mode);
+std::string to_string(LimitMode mode);  ///< "hard", "hold", "clamp", "off"
 
+/// Not validated here (the solvers assert rank_tolerance >= 0,
+/// absolute_tolerance >= 0, max_step_norm > 0): the file readers check
+/// user input (io/solver_io.hpp).
 struct SolverOptions {
   RankDecomposition decomposition = RankDecomposition::ColumnPivotingQR;
   /// Rank tolerance, relative: a pivot (QR, LU) or singular value (SVD) of J
@@ -84,14 +88,17 @@ struct IkResult {
 };
 
 /// SolverOptions::max_step_norm on a finished step: dq, and dx with it, scaled
-/// down so that |dq| = max_norm when it is longer. Returns the factor (1 when not).
+/// down so that |dq| = max_norm (> 0; infinite: never) when it is longer.
+/// Returns the factor in (0, 1] (1 when not scaled).
 double limit_step_norm(double max_norm, Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx);
 
 /// Solver object holding every buffer of the step, sized once for J of
 /// rows x cols. solve() allocates nothing on the heap (ColumnPivotingQR and
-/// FullPivotingLU; the SVD path may allocate inside Eigen).
+/// FullPivotingLU; the SVD path may allocate inside Eigen). Throws nothing:
+/// sizes and options are preconditions (asserted), values are not checked.
 class VirtualArmSolver {
  public:
+  /// rows, cols > 0; options as SolverOptions says (asserted).
   VirtualArmSolver(Eigen::Index rows, Eigen::Index cols, const SolverOptions& options = {});
 
   /// One step of eq. (11), (12)/(13) and (14):
@@ -100,7 +107,8 @@ class VirtualArmSolver {
   ///   dX = Ja dXb                                             (14)
   /// `weights` is the diagonal of W (eq. 10), all > 0; `dx_desired` is dX_v*
   /// (rows); `u` the null-space vector (cols); `dq` (cols) and `dx` (rows)
-  /// receive dtheta and dX. Sizes are asserted; values are not checked here.
+  /// receive dtheta (rad or m per joint) and dX. Sizes are asserted; values
+  /// are not checked here (non-finite input gives a non-finite step).
   /// Weights below max W / kMaxWeightRatio count as that. Eq. (11) is a
   /// weighted least-squares problem solved by Householder QR of W^1/2 Ja (or,
   /// for LU and SVD beyond a weight ratio of 1e8, of W^1/2 Q, Ja = Q R; below
@@ -118,7 +126,8 @@ class VirtualArmSolver {
                  Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx);
 
   /// The step for another dX* with the J and weights of the last solve, whose
-  /// decomposition it reuses (u = 0). The step is linear in dX*.
+  /// decomposition it reuses (u = 0). The step is linear in dX*. Precondition:
+  /// a solve() before, and J and weights unchanged since.
   IkResult resolve(const Eigen::Ref<const Eigen::MatrixXd>& J,
                    const Eigen::Ref<const Eigen::VectorXd>& weights,
                    const Eigen::Ref<const Eigen::VectorXd>& dx_desired, Eigen::Ref<Eigen::VectorXd> dq,
@@ -128,7 +137,8 @@ class VirtualArmSolver {
   Eigen::Index cols() const { return cols_; }
   const SolverOptions& options() const { return options_; }
 
-  /// The factors of the last solve: Ja (rows x p) and Jb (p x cols), J = Ja Jb.
+  /// The factors of the last solve (call one first): Ja (rows x p) and Jb
+  /// (p x cols), J = Ja Jb; views valid until the next solve.
   /// (At full column rank the QR path does not need them for the step; they
   /// are then formed on the first call.)
   Eigen::Block<const Eigen::MatrixXd> ja() const;

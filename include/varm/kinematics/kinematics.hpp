@@ -12,7 +12,8 @@
 
 namespace varm {
 
-/// Workspace of compute_kinematics, sized once from the description.
+/// Workspace of compute_kinematics, sized once from the description: use it
+/// only with the VirtualArms it was made for. Lengths in m, angles in rad.
 struct KinematicsData {
   explicit KinematicsData(const VirtualArms& arms);
 
@@ -32,28 +33,36 @@ struct KinematicsData {
 /// Forward kinematics of every link and point and the concatenated Jacobian,
 /// in one pass: all row blocks share the joint positions and axes, and the
 /// block of a point on link k is zero beyond column k. Allocates nothing.
-/// `q` has m entries (radians or metres).
+/// `q` has m entries (rad for a revolute joint, m for a prismatic one; size
+/// asserted, values not checked: a non-finite q gives non-finite results);
+/// `data` was made for `arms`. J's position rows are in m/rad (revolute) or
+/// m/m (prismatic), its rotation rows in rad/rad or 0. Throws nothing.
 void compute_kinematics(const VirtualArms& arms, const Eigen::Ref<const Eigen::VectorXd>& q,
                         KinematicsData& data);
 
-/// Forward kinematics only (frames, joint positions and axes, points); no Jacobian.
+/// Forward kinematics only (frames, joint positions and axes, points); no
+/// Jacobian (data.jacobian keeps what it held). Preconditions as compute_kinematics.
 void compute_positions(const VirtualArms& arms, const Eigen::Ref<const Eigen::VectorXd>& q,
                        KinematicsData& data);
 
 /// Task coordinates of point i after compute_positions: x, y, z as selected,
 /// and for planar rz the absolute angle phi of the point's link. Rotation
 /// components of spatial tasks have no coordinate; they are reported as 0.
+/// 0 <= i < n; `out` has l entries (asserted).
 void point_task_coordinates(const VirtualArms& arms, const KinematicsData& data, int i,
                             Eigen::Ref<Eigen::VectorXd> out);
 
-/// Absolute orientation of the link that point i lies on (world frame).
+/// Absolute orientation of the link that point i (0 <= i < n) lies on
+/// (world frame), after compute_positions.
 inline const Eigen::Isometry3d& point_frame(const VirtualArms& arms, const KinematicsData& data,
                                             int i) {
   return data.frames[static_cast<size_t>(arms.point(i).link0)];
 }
 
-/// Eq. (4): joint forces from the concatenated point forces, tau = J^T F_v.
-/// `forces` has l n entries; `tau` m entries.
+/// Eq. (4): joint forces from the concatenated point forces, tau = J^T F_v,
+/// with J of the last compute_kinematics. `forces` has l n entries (N for
+/// position rows, N m for rotation rows); `tau` m entries (N m for a
+/// revolute joint, N for a prismatic one); sizes asserted.
 void joint_forces(const KinematicsData& data, const Eigen::Ref<const Eigen::VectorXd>& forces,
                   Eigen::Ref<Eigen::VectorXd> tau);
 

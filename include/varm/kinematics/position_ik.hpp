@@ -78,7 +78,9 @@ struct PositionIkResult {
 /// Rows of the step: level 1 the tip's position axes of arms.task() (and its
 /// rotation axes when the target has an orientation); the virtual points'
 /// position axes at their levels. Throws InputError on bad options
-/// ("tolerance", "time_limit", "max_iterations", "max_restarts", "point_levels").
+/// ("tolerance": finite > 0, "time_limit": > 0, "max_iterations": >= 1,
+/// "max_restarts": >= 0, "point_levels": one level >= 2 per virtual point),
+/// and "task" when the task lacks a position axis (x, y; spatial also z).
 class PositionIk {
  public:
   explicit PositionIk(const VirtualArms& arms, const PositionIkOptions& options = {});
@@ -87,9 +89,10 @@ class PositionIk {
   PositionIk& operator=(PositionIk&&) noexcept;
 
   /// Solves from `seed` (m values, clamped into the limits; empty: middle_of_limits()).
-  /// Throws InputError when the target needs what the arms' task lacks
-  /// ("target.orientation"), when `posture` has the wrong shape ("posture") or
-  /// values are not finite ("target", "seed").
+  /// Throws InputError naming "target.position" (not finite or beyond
+  /// ±1e6 m), "target.orientation" (the task has no rotation axes, not a
+  /// rotation, or not about z on a planar arm), "posture" (not n - 1
+  /// finite columns within ±1e6 m) or "seed" (neither empty nor m finite values).
   void solve(const IkTarget& target, const Eigen::Ref<const Eigen::VectorXd>& seed,
              PositionIkResult& result);
   PositionIkResult solve(const IkTarget& target, const Eigen::Ref<const Eigen::VectorXd>& seed);

@@ -24,8 +24,9 @@ struct StepBounds {
   bool any() const;  ///< some bound is finite
 };
 
-/// The step bounds at q: position limits as (q_min - q, q_max - q), and, when
-/// dt is finite and positive, velocity limits as |dtheta| <= v_max dt. A joint
+/// The step bounds at q (m entries, asserted): position limits as
+/// (q_min - q, q_max - q), and, when dt (s) is finite and positive, velocity
+/// limits as |dtheta| <= v_max dt. A joint
 /// already beyond a limit may stay where it is but not go farther. Allocates
 /// nothing when `out` is sized m.
 void step_bounds(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q, double dt,
@@ -56,10 +57,12 @@ struct PriorityResult {
 /// u (optional) is the task dtheta = u at `u_level` (by default below every
 /// level, the paper's null-space term of eq. 12). With one level, u below it
 /// and no bound reached, the step is VirtualArmSolver's, bit for bit.
-/// solve() allocates nothing on the heap (QR and LU decompositions).
+/// solve() allocates nothing on the heap (QR and LU decompositions). Throws
+/// nothing: sizes, levels and options are preconditions (asserted).
 class PrioritySolver {
  public:
-  /// `row_levels` has one entry >= 1 per row of J. `u_level` 0 puts u below
+  /// cols > 0; `row_levels` (not empty) has one entry >= 1 per row of J;
+  /// u_level >= 0; options as SolverOptions says. `u_level` 0 puts u below
   /// every level; a level k >= 1 puts it right after level k's rows. Levels
   /// need not be contiguous. options.limits says how bounds are held: Hard
   /// (saturation per level, task scaling), Hold (an active set over the whole
@@ -74,8 +77,8 @@ class PrioritySolver {
   PrioritySolver& operator=(PrioritySolver&&) noexcept;
 
   /// J (rows x cols), weights and dx_desired (rows) as VirtualArmSolver::solve;
-  /// u (cols) or empty; bounds (cols each) or nullptr. dq receives dtheta,
-  /// dx = J dtheta.
+  /// u (cols) or empty; bounds (cols each, lower <= 0 <= upper) or nullptr.
+  /// dq receives dtheta, dx = J dtheta. Sizes asserted, values not checked.
   PriorityResult solve(const Eigen::Ref<const Eigen::MatrixXd>& J,
                        const Eigen::Ref<const Eigen::VectorXd>& weights,
                        const Eigen::Ref<const Eigen::VectorXd>& dx_desired,

@@ -22,6 +22,7 @@ namespace varm {
 
 enum class JointType { Revolute, Prismatic };
 
+/// Position limits (rad for a revolute joint, m for a prismatic one), finite, lower < upper.
 struct JointLimits {
   double lower;
   double upper;
@@ -44,15 +45,20 @@ struct LinkSpec {
 /// Immutable, validated description of a serial chain.
 class Chain {
  public:
-  /// Throws InputError naming "links[k]" (paper numbering) on invalid data:
-  /// empty chain, non-finite numbers, zero axis, negative length, negative
-  /// mass, non-symmetric or indefinite inertia, lower >= upper limits; "base" or
-  /// "tip" when that transform is not rigid and finite.
+  /// Throws InputError naming "links" (an empty chain), "links[k].<part>" (k
+  /// from 1: axis, origin, length, mass, com, inertia, limits) on invalid
+  /// data: non-finite numbers, a zero axis, a rotation that is not one, a
+  /// negative length or mass, a non-symmetric or indefinite inertia, limits
+  /// not finite with lower < upper, a velocity limit not > 0, lengths,
+  /// translations or the reach (sum of the lengths and origin translations)
+  /// beyond ±1e6 m (kMaxCoordinate); "base" or "tip" when that transform is
+  /// not rigid and finite within ±1e6 m (the tip: also the reach with it).
   explicit Chain(std::vector<LinkSpec> links,
                  const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity(),
                  const Eigen::Isometry3d& tip = Eigen::Isometry3d::Identity());
 
   int dof() const { return static_cast<int>(links_.size()); }
+  /// Accessors by 0-based index take 0 <= index0 < dof() (not checked).
   const LinkSpec& link(int index0) const { return links_[static_cast<size_t>(index0)]; }
   const std::vector<LinkSpec>& links() const { return links_; }
   const Eigen::Isometry3d& base() const { return base_; }
@@ -91,7 +97,9 @@ struct PlanarLink {
 };
 
 /// Planar arm of the paper: links along x, revolute joints about z, relative
-/// joint angles. `limits`, if not empty, has one pair per joint.
+/// joint angles; lengths and com in m, mass in kg, inertia in kg m^2.
+/// `limits`, if not empty, has one pair per joint (else InputError naming
+/// "limits"); the rest is validated by Chain (InputError naming "links[k]...").
 Chain make_planar_chain(const std::vector<PlanarLink>& links,
                         const Eigen::Vector2d& base = Eigen::Vector2d::Zero(),
                         const std::vector<JointLimits>& limits = {});

@@ -38,7 +38,7 @@ enum class TaskAxis { X = 0, Y = 1, Z = 2, RX = 3, RY = 4, RZ = 5 };
 /// The task coordinates, the same for every point (the paper's l).
 class Task {
  public:
-  /// Throws InputError on an empty list or a repeated axis.
+  /// Throws InputError naming "task" on an empty list, "task[i]" (from 1) on a repeated axis.
   explicit Task(std::vector<TaskAxis> axes);
   static Task planar_xy() { return Task({TaskAxis::X, TaskAxis::Y}); }
   static Task planar_xyphi() { return Task({TaskAxis::X, TaskAxis::Y, TaskAxis::RZ}); }
@@ -69,10 +69,12 @@ struct PointAttachment {
 /// end-point) and the task coordinates.
 class VirtualArms {
  public:
-  /// Throws InputError naming "points[i]" (i counted from 1, as links and joints) when a
-  /// point is on joint 1 (the fixed base: its Jacobian is zero), on a joint or
-  /// link that does not exist, at a fraction outside (0, 1], or non-finite; or
-  /// when the task's axes do not suit the chain (z or rx, ry on a planar chain).
+  /// Throws InputError naming "points[i].joint", ".link", ".at" or ".offset"
+  /// (i counted from 1, as links and joints) when a point is on joint 1 (the
+  /// fixed base: its Jacobian is zero), on a joint or link that does not
+  /// exist, at a fraction outside (0, 1], at an offset that is not finite,
+  /// beyond ±1e6 m or (planar chain) off z = 0; "task[i]" when the task's
+  /// axes do not suit the chain (z or rx, ry on a planar chain).
   VirtualArms(Chain chain, const std::vector<PointSpec>& virtual_points, Task task);
 
   const Chain& chain() const { return chain_; }
@@ -81,11 +83,12 @@ class VirtualArms {
   int num_points() const { return static_cast<int>(points_.size()); }  ///< n
   int task_dim() const { return task_.size(); }      ///< l
   int rows() const { return task_dim() * num_points(); }  ///< l * n
+  /// 0 <= i < num_points() (not checked), the end-point last.
   const PointAttachment& point(int i) const { return points_[static_cast<size_t>(i)]; }
   const std::vector<PointAttachment>& points() const { return points_; }
   /// The specs as given, plus the actual end-point last (Kind::LinkFraction, at = 1 on link m).
   const std::vector<PointSpec>& specs() const { return specs_; }
-  /// Arc length of point i from the base along the arm (used by the planner's f(i)).
+  /// Arc length (m) of point i from the base along the arm (used by the planner's f(i)).
   double arc_length(int i) const { return arc_lengths_[static_cast<size_t>(i)]; }
 
  private:

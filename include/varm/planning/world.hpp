@@ -39,8 +39,8 @@ class World {
   const Shapes& shapes() const { return *shapes_; }           ///< spatial only
 
   /// InputError naming "task" unless the arm fits the world: planar [x, y]
-  /// for a planar world; a spatial [x, y, z] arm whose chain has as many
-  /// links as the model for a spatial one.
+  /// for a planar world; a spatial [x, y, z] arm for a spatial one, and
+  /// "arm" when its chain has not as many links as the model.
   void require_arm(const VirtualArms& arms) const;
 
  private:

@@ -21,6 +21,7 @@
 
 namespace varm {
 
+/// Every field finite and > 0 (gravity: finite), checked by Simulation.
 struct SimulationOptions {
   double duration = 20.0;         ///< s, time limit
   double step = 0.0005;           ///< s, integration step h
@@ -64,9 +65,11 @@ std::string to_string(SimulationStatus status);
 class Simulation {
  public:
   /// Throws InputError naming "simulation.<option>" on non-positive or
-  /// non-finite durations, steps, tolerances, a control period that is not a
-  /// whole number of steps, or more than 10^7 control periods, and
-  /// "planner.<option>" for invalid Steps 1-3 constants.
+  /// non-finite durations, steps, tolerances, rest_speed, energy_tolerance
+  /// or max_joint_motion, a non-finite gravity, a control period that is not
+  /// a whole number of steps, or more than 10^7 control periods or steps per
+  /// period ("simulation.duration"), and "planner.<option>" (validate) for
+  /// invalid Steps 1-3 constants.
   Simulation(PdController controller, const SimulationOptions& options,
              std::optional<SimulationObstacles> obstacles = std::nullopt);
 
@@ -96,7 +99,8 @@ struct Rk4Data {
   Eigen::VectorXd kq[4], kv[4];   ///< stage derivatives of q and qd
 };
 
-/// One RK4 step of length h of M qdd + C qd + g = tau with tau constant.
+/// One RK4 step of length h (s, > 0) of M qdd + C qd + g = tau with tau constant
+/// (units and sizes as dynamics.hpp).
 /// Returns false when the forward dynamics fails (state unchanged) or the new
 /// state is not finite. Allocates nothing.
 bool rk4_step(const Chain& chain, DynamicsData& dynamics, Rk4Data& rk4,
@@ -133,7 +137,8 @@ struct SimulationData {
 };
 
 /// Sets t = 0, q = start, qd = 0, tau = 0 and clears the checks (the
-/// clearance is that of the start).
+/// clearance is that of the start). start has m entries (asserted; not
+/// checked otherwise: simulate() checks it); `data` was made from `simulation`.
 void reset(const Simulation& simulation, SimulationData& data,
            const Eigen::Ref<const Eigen::VectorXd>& start);
 
@@ -197,9 +202,10 @@ struct SimulationResult {
   Trajectory trajectory;
 };
 
-/// Runs from `start` (at rest) until the goal is reached, the time limit, a
-/// failed check or a numerical failure. Throws InputError ("start") for a
-/// start of the wrong size, non-finite, or (with obstacles) in collision.
+/// Runs from `start` (m joint values, rad or m, at rest) until the goal is
+/// reached, the time limit, a failed check or a numerical failure (outcomes
+/// in the status, not exceptions). Throws InputError ("start") for a start
+/// of the wrong size, non-finite, or (with obstacles) in collision.
 /// Allocates the trajectory once up front.
 SimulationResult simulate(const Simulation& simulation, const Eigen::Ref<const Eigen::VectorXd>& start);
 
