@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 
 #include "support/alloc_counter.hpp"
+#include "support/random.hpp"
 #include "support/sample_arms.hpp"
 #include "varm/kinematics/kinematics.hpp"
 
@@ -79,7 +80,7 @@ TEST(InverseKinematics, Fig3aRedundantIsExact) {
   ASSERT_EQ(J.cols(), 7);
   std::mt19937 rng(7);
   for (RankDecomposition d : test::kAllDecompositions) {
-    const Eigen::VectorXd dx = Eigen::VectorXd::Random(6) * 0.01;
+    const Eigen::VectorXd dx = test::random_vector(rng, 6) * 0.01;
     const Step s = solve(J, random_positive(rng, 6), dx, d);
     EXPECT_EQ(s.result.rank, 6);
     EXPECT_EQ(s.result.ik_case, IkCase::Redundant);
@@ -99,7 +100,7 @@ TEST(InverseKinematics, Fig3bOverConstrainedSatisfiesNormalEquations) {
   std::mt19937 rng(8);
   for (RankDecomposition d : test::kAllDecompositions) {
     const Eigen::VectorXd w = random_positive(rng, 18);
-    const Eigen::VectorXd dx = Eigen::VectorXd::Random(18) * 0.01;
+    const Eigen::VectorXd dx = test::random_vector(rng, 18) * 0.01;
     const Step s = solve(J, w, dx, d);
     EXPECT_EQ(s.result.rank, 7);
     EXPECT_EQ(s.result.ik_case, IkCase::OverConstrained);
@@ -119,7 +120,7 @@ TEST(InverseKinematics, Fig3cSingularIsWeightedMinimumNorm) {
   std::mt19937 rng(9);
   for (RankDecomposition d : test::kAllDecompositions) {
     const Eigen::VectorXd w = random_positive(rng, 6);
-    const Eigen::VectorXd dx = Eigen::VectorXd::Random(6) * 0.01;
+    const Eigen::VectorXd dx = test::random_vector(rng, 6) * 0.01;
     const Step s = solve(J, w, dx, d);
     EXPECT_EQ(s.result.rank, 4);
     EXPECT_EQ(s.result.ik_case, IkCase::Singular);
@@ -173,7 +174,7 @@ TEST(InverseKinematics, RankOfJAtExtremeWeightRatios) {
     Eigen::Index rank_h = 0;
     while (rank_h < svd_h.singularValues().size() && svd_h.singularValues()[rank_h] > 1e-9) ++rank_h;
     const Eigen::MatrixXd N = svd_h.matrixV().rightCols(7 - rank_h);
-    const Eigen::VectorXd dx = Eigen::VectorXd::Random(rows) * 0.01;
+    const Eigen::VectorXd dx = test::random_vector(rng, rows) * 0.01;
     for (double ratio : {1.0, 1e4, 1e10, 1e16, 1e20}) {
       Eigen::VectorXd w = random_positive(rng, rows) / 10;  // 0.01..1
       w.tail(l).setConstant(ratio);
@@ -256,7 +257,8 @@ TEST(InverseKinematics, WeightRatioIsCapped) {
   for (int k = 2; k <= 6; ++k) five.push_back(PointSpec::on_link(k, 0.5));
   const Fig3 f(five);
   const Eigen::MatrixXd J = f.jacobian();
-  const Eigen::VectorXd dx = Eigen::VectorXd::Random(J.rows()) * 0.01;
+  std::mt19937 rng(13);
+  const Eigen::VectorXd dx = test::random_vector(rng, J.rows()) * 0.01;
   for (RankDecomposition d : test::kAllDecompositions) {
     Eigen::VectorXd capped = Eigen::VectorXd::Ones(J.rows()), beyond = capped;
     capped.tail(3).setConstant(kMaxWeightRatio);
@@ -279,7 +281,7 @@ TEST(InverseKinematics, RandomProblemsMatchWeightedPseudoInverse) {
     const int rank = std::uniform_int_distribution<int>(1, std::min(rows, cols))(rng);
     const Eigen::MatrixXd J = random_matrix(rng, rows, cols, rank);
     const Eigen::VectorXd w = random_positive(rng, rows);
-    const Eigen::VectorXd dx = Eigen::VectorXd::Random(rows);
+    const Eigen::VectorXd dx = test::random_vector(rng, rows);
     const Eigen::VectorXd ref = reference_step(J, w, dx);
     Eigen::VectorXd first;
     for (RankDecomposition d : test::kAllDecompositions) {
@@ -294,7 +296,7 @@ TEST(InverseKinematics, RandomProblemsMatchWeightedPseudoInverse) {
       const Step scaled = solve(J, 37.5 * w, dx, d);
       EXPECT_LT((scaled.dq - s.dq).norm(), 1e-10 * (1 + ref.norm()));
       // The null-space term leaves J dq unchanged (eq. 12).
-      const Eigen::VectorXd u = Eigen::VectorXd::Random(cols);
+      const Eigen::VectorXd u = test::random_vector(rng, cols);
       const Step with_u = solve(J, w, dx, d, &u);
       EXPECT_LT((J * with_u.dq - J * s.dq).norm(), 1e-9 * (1 + (J * s.dq).norm()));
       // ... and it adds exactly the projection of u onto the null space of J.
@@ -308,7 +310,8 @@ TEST(InverseKinematics, RandomProblemsMatchWeightedPseudoInverse) {
 
 TEST(InverseKinematics, ZeroJacobianGivesNullSpaceStep) {
   const Eigen::MatrixXd J = Eigen::MatrixXd::Zero(4, 3);
-  const Eigen::VectorXd u = Eigen::VectorXd::Random(3);
+  std::mt19937 rng(14);
+  const Eigen::VectorXd u = test::random_vector(rng, 3);
   const Step s = solve(J, Eigen::VectorXd::Ones(4), Eigen::VectorXd::Ones(4),
                        RankDecomposition::ColumnPivotingQR, &u);
   EXPECT_EQ(s.result.rank, 0);
@@ -350,8 +353,8 @@ TEST(InverseKinematics, KinematicsAndSolveAllocateNothing) {
       VirtualArmSolver solver(arms.rows(), arms.dof(), {d, 1e-9});
       Eigen::VectorXd q = test::random_q(rng, arms.dof());
       const Eigen::VectorXd w = random_positive(rng, arms.rows());
-      const Eigen::VectorXd dx = Eigen::VectorXd::Random(arms.rows()) * 0.01;
-      const Eigen::VectorXd u = Eigen::VectorXd::Random(arms.dof());
+      const Eigen::VectorXd dx = test::random_vector(rng, arms.rows()) * 0.01;
+      const Eigen::VectorXd u = test::random_vector(rng, arms.dof());
       Eigen::VectorXd dq(arms.dof()), res(arms.rows()), tau(arms.dof());
       test::AllocationCounter counter;
       for (int it = 0; it < 20; ++it) {

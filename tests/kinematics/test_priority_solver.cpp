@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 
 #include "support/alloc_counter.hpp"
+#include "support/random.hpp"
 #include "support/sample_arms.hpp"
 #include "varm/kinematics/kinematics.hpp"
 
@@ -21,12 +22,7 @@ Eigen::MatrixXd random_matrix(std::mt19937& rng, Eigen::Index r, Eigen::Index c)
   return a;
 }
 
-Eigen::VectorXd random_vector(std::mt19937& rng, Eigen::Index r, double lo = -1.0, double hi = 1.0) {
-  std::uniform_real_distribution<double> u(lo, hi);
-  Eigen::VectorXd v(r);
-  for (Eigen::Index i = 0; i < r; ++i) v[i] = u(rng);
-  return v;
-}
+using test::random_vector;
 
 StepBounds random_bounds(std::mt19937& rng, Eigen::Index m, double size) {
   StepBounds b;

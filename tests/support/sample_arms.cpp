@@ -1,5 +1,7 @@
 #include "sample_arms.hpp"
 
+#include "random.hpp"
+
 namespace varm::test {
 
 Chain paper_arm() { return make_planar_chain(std::vector<PlanarLink>(5, {0.4, 0.5, 0.2, 0.0067})); }
@@ -26,7 +28,7 @@ Chain random_chain(std::mt19937& rng, int links, bool planar) {
     s.length = len(rng);
     s.mass = 0.5 + 0.5 * (u(rng) + 1);
     s.com = Eigen::Vector3d(s.length * 0.5 * (u(rng) + 1), planar ? 0.0 : 0.05 * u(rng), 0.0);
-    Eigen::Matrix3d a = Eigen::Matrix3d::Random() * 0.05;
+    const Eigen::Matrix3d a = random_matrix(rng, 3, 3) * 0.05;
     s.inertia = a * a.transpose() + 1e-3 * Eigen::Matrix3d::Identity();
     if (planar) {
       s.axis = Eigen::Vector3d::UnitZ();
@@ -65,12 +67,7 @@ std::vector<PointSpec> random_points(std::mt19937& rng, int links, int count, bo
   return pts;
 }
 
-Eigen::VectorXd random_q(std::mt19937& rng, int n, double scale) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Eigen::VectorXd q(n);
-  for (int i = 0; i < n; ++i) q[i] = u(rng);
-  return q;
-}
+Eigen::VectorXd random_q(std::mt19937& rng, int n, double scale) { return random_vector(rng, n, -scale, scale); }
 
 Chain panda_like_chain() {
   const double pi = 3.14159265358979323846;
