@@ -117,8 +117,8 @@ void desired_displacements(const PdController& controller, PdControlData& data,
                            const Eigen::Ref<const Eigen::VectorXd>& q);
 
 /// Eq. (17): dX_v* from the rules, dtheta from eq. (11) and (13), then
-/// tau = K dtheta - B qd (N m or N). q, qd (rad/s or m/s) and tau have m
-/// entries (asserted). Allocates nothing, throws nothing.
+/// tau = K dtheta - B qd (N m or N). q (rad or m), qd (rad/s or m/s) and tau
+/// have m entries (asserted). Allocates nothing, throws nothing.
 IkResult pd_torque(const PdController& controller, PdControlData& data,
                    const Eigen::Ref<const Eigen::VectorXd>& q,
                    const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::Ref<Eigen::VectorXd> tau);

@@ -49,7 +49,7 @@ class Chain {
   /// from 1: axis, origin, length, mass, com, inertia, limits) on invalid
   /// data: non-finite numbers, a zero axis, a rotation that is not one, a
   /// negative length or mass, a non-symmetric or indefinite inertia, limits
-  /// not finite with lower < upper, a velocity limit not > 0, lengths,
+  /// that are not finite with lower < upper, a velocity limit not > 0, lengths,
   /// translations or the reach (sum of the lengths and origin translations)
   /// beyond ±1e6 m (kMaxCoordinate); "base" or "tip" when that transform is
   /// not rigid and finite within ±1e6 m (the tip: also the reach with it).
