@@ -15,8 +15,8 @@
 namespace varm::io {
 
 /// Size limits of a file's arm: the solver's work grows like rows x cols x
-/// min(rows, cols), so 1000 links with a point on every link (J 2002 x 1000)
-/// take about a second; ten times that would run for many minutes.
+/// min(rows, cols); these keep one solve to seconds, not minutes (the
+/// measurement: docs/PERFORMANCE.md).
 inline constexpr size_t kMaxLinks = 1000;
 inline constexpr size_t kMaxPoints = 4000;
 
@@ -47,6 +47,11 @@ struct ArmInfo {
 std::string source_directory(const std::string& source);
 /// `path` resolved against `directory` (absolute paths as they are).
 std::string resolve_path(const std::string& directory, const std::string& path);
+
+/// The readers below throw InputError naming the key's path and line (e.g.
+/// "arm.planar.links[2].length (line 7)") for an unknown or missing key, a
+/// wrong type, a value out of range, more than kMaxLinks links or kMaxPoints
+/// points, and what Chain, VirtualArms and Task refuse.
 
 /// `angles: rad|deg` of a scenario or request (default rad): the factor that
 /// turns the file's joint angles into radians (1 or pi/180).
