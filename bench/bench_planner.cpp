@@ -27,7 +27,7 @@ MidScene load(const std::string& name) {
 
 void step_ours(benchmark::State& state, const std::string& name) {
   const MidScene sc = load(name);
-  PlannerWorkspace ws(sc.s.arms, sc.obstacles, sc.options);
+  PlannerWorkspace ws(sc.s.arms, planar_world(sc.obstacles, sc.options), sc.options);
   Eigen::VectorXd q = sc.q_mid;
   auto run = [&] {
     q = sc.q_mid;
@@ -55,7 +55,7 @@ void step_kdl_tip(benchmark::State& state, const std::string& name) {
 // Steps 1-3 for every point, on this thread or split over two.
 void steps_1_3(benchmark::State& state, const std::string& name, int threads) {
   const MidScene sc = load(name);
-  PlannerWorkspace ws(sc.s.arms, sc.obstacles, sc.options);
+  PlannerWorkspace ws(sc.s.arms, planar_world(sc.obstacles, sc.options), sc.options);
   compute_kinematics(sc.s.arms, sc.q_mid, ws.now);
   const int n = sc.s.arms.num_points();
   auto range = [&](int a, int b) {

@@ -13,6 +13,7 @@
 #include "support/spatial_scenes.hpp"
 #include "varm/planning/null_space_planner.hpp"
 #include "varm/planning/planner.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm::bench {
 namespace {

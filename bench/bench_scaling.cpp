@@ -7,6 +7,7 @@
 #include "support/sample_arms.hpp"
 #include "varm/planning/global_planner.hpp"
 #include "varm/planning/goal_configurations.hpp"
+#include "varm/planning/planar.hpp"
 #include "scenes.hpp"
 
 namespace varm::bench {
@@ -60,7 +61,7 @@ void scaling_step(benchmark::State& state, int m) {
   // links two apart are then always "too near": the step would be blocked.
   PlannerOptions options;
   options.margin = std::min(options.margin, 0.25 * 2.0 / m);
-  PlannerWorkspace ws(sc.arms, sc.obstacles, options);
+  PlannerWorkspace ws(sc.arms, planar_world(sc.obstacles, options), options);
   Eigen::VectorXd q = sc.q;
   StepResult last;
   auto run = [&] {

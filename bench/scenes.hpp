@@ -10,6 +10,7 @@
 #include "varm/io/scenario.hpp"
 #include "varm/geometry/obstacles.hpp"
 #include "varm/planning/planner.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm::bench {
 

@@ -86,4 +86,12 @@ void require_in_range(int value, int lo, int hi, const char* section, const char
           "an integer from " + std::to_string(lo) + " to " + std::to_string(hi), value);
 }
 
+void check_choice(const std::string& option, const std::string& found, const std::vector<std::string>& valid) {
+  for (const std::string& v : valid)
+    if (v == found) return;
+  std::string list;
+  for (size_t i = 0; i < valid.size(); ++i) list += (i ? ", " : "") + valid[i];
+  throw InputError(option, "one of " + list, "\"" + found + "\"" + did_you_mean(found, valid));
+}
+
 }  // namespace varm

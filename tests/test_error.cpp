@@ -59,5 +59,21 @@ TEST(Error, DidYouMeanSuggestsOnlyNearMisses) {
   EXPECT_EQ(did_you_mean("anything", {}), "");
 }
 
+// One check_choice for the CLI and the runs: a valid name passes, another
+// names the option, the choices and the nearest one.
+TEST(Error, CheckChoiceNamesTheOptionTheChoicesAndTheNearest) {
+  const std::vector<std::string> valid = {"local", "hybrid", "null_space"};
+  EXPECT_NO_THROW(check_choice("--planner", "hybrid", valid));
+  try {
+    check_choice("--planner", "hybird", valid);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("--planner"), std::string::npos) << m;
+    EXPECT_NE(m.find("one of local, hybrid, null_space"), std::string::npos) << m;
+    EXPECT_NE(m.find("did you mean \"hybrid\"?"), std::string::npos) << m;
+  }
+}
+
 }  // namespace
 }  // namespace varm

@@ -48,6 +48,10 @@ std::string format_quantity(double value, const char* unit);
 /// max(1, a third of the longer word); case-insensitive).
 std::string did_you_mean(const std::string& found, const std::vector<std::string>& valid);
 
+/// Throws InputError(option, "one of <valid>", "\"found\"; did you mean ...")
+/// unless `found` is one of `valid`.
+void check_choice(const std::string& option, const std::string& found, const std::vector<std::string>& valid);
+
 /// Unless `ok`, throws InputError("<section>.<name>", expected, format_number(found)):
 /// the options checks of the planners ("planner.step: expected ..., found -1").
 void require(bool ok, const char* section, const char* name, const std::string& expected,

@@ -11,6 +11,7 @@
 #include "varm/planning/hybrid_planner.hpp"
 #include "varm/planning/null_space_planner.hpp"
 #include "varm/planning/planner.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm::python {
 
@@ -147,7 +148,7 @@ void bind_planning(py::module_& m) {
                   "The half-space normal . x <= offset is solid (the ground: plane((0, 0, 1), 0))")
       .def_property_readonly("kind", &Shape::kind);
 
-  using Check = PathCheckResult3d;
+  using Check = PathCheckResult;
   py::class_<Check>(m, "PathCheck", "The whole-path check: conservative advancement along straight joint-space pieces")
       .def_readonly("collision_free", &Check::collision_free)
       .def_readonly("min_clearance", &Check::min_clearance)

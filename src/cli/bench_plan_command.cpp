@@ -27,6 +27,7 @@
 #include "varm/io/spatial_scene.hpp"
 #include "varm/planning/planner_registry.hpp"
 #include "varm/planning/path_metrics.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm::cli {
 namespace {

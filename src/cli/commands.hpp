@@ -17,10 +17,6 @@ struct Command {
   std::function<int()> run;
 };
 
-/// Throws InputError(option, "one of <valid>", "\"found\"; did you mean ...")
-/// unless `found` is one of `valid`.
-void check_choice(const std::string& option, const std::string& found, const std::vector<std::string>& valid);
-
 /// Flushes std::cout (and C's stdout); throws io::OutputError (exit 3) when
 /// standard output could not be written (a full disk, /dev/full, a closed pipe).
 /// Every command's output to standard output ends here (main.cpp calls it again

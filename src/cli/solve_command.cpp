@@ -67,8 +67,4 @@ CLI::Validator positive_seconds() {
       "POSITIVE");
 }
 
-void check_choice(const std::string& option, const std::string& found, const std::vector<std::string>& valid) {
-  io::check_choice(option, found, valid);
-}
-
 }  // namespace varm::cli

@@ -14,6 +14,7 @@
 #include "varm/io/viewer3d.hpp"
 #include "varm/planning/path_check.hpp"
 #include "varm/planning/path_metrics.hpp"
+#include "varm/planning/planar.hpp"
 #include "varm/io/svg.hpp"
 #include "varm/kinematics/kinematics.hpp"
 

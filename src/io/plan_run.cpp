@@ -10,17 +10,10 @@
 #include "varm/io/plan_output.hpp"
 #include "varm/io/planner_io.hpp"
 #include "varm/io/scenario_checks.hpp"
+#include "varm/planning/planar.hpp"
 #include "varm/planning/planner_registry.hpp"
 
 namespace varm::io {
-
-void check_choice(const std::string& option, const std::string& found, const std::vector<std::string>& valid) {
-  for (const std::string& v : valid)
-    if (v == found) return;
-  std::string list;
-  for (size_t i = 0; i < valid.size(); ++i) list += (i ? ", " : "") + valid[i];
-  throw InputError(option, "one of " + list, "\"" + found + "\"" + did_you_mean(found, valid));
-}
 
 void check_plan_run_options(const PlanRunOptions& options) {
   check_choice("--planner", options.planner, planner_names());

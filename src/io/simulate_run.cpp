@@ -31,7 +31,7 @@ SimulateRun run_simulate(const Scenario& scenario) {
   SimulationResult& result = run.result;
   result = simulate(run.simulation, scenario.start);
   if (run.scene) {
-    const PathCheckResult3d check =
+    const PathCheckResult check =
         check_spatial_motion(scenario, *run.scene, result.trajectory.q, result.trajectory.samples);
     result.min_clearance = check.min_clearance;
     run.nearest = describe_nearest(check);

@@ -302,7 +302,7 @@ void check_spatial_goal_point(const Scenario& scenario, const SpatialScene& scen
   }
 }
 
-PathCheckResult3d check_spatial_motion(const Scenario& scenario, const SpatialScene& scene,
+PathCheckResult check_spatial_motion(const Scenario& scenario, const SpatialScene& scene,
                                        const Eigen::MatrixXd& q, int samples) {
   std::vector<Eigen::VectorXd> path;
   path.reserve(static_cast<size_t>(samples));

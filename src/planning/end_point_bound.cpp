@@ -195,8 +195,10 @@ void validate(const EndPointBoundOptions& o) {
   require_positive(o.thickness, "bound", "thickness");
 }
 
-double end_point_bound(const Obstacles& obstacles, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
-                       const EndPointBoundOptions& options) {
+namespace {
+
+double planar_bound(const Obstacles& obstacles, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                    const EndPointBoundOptions& options) {
   validate(options);
   if (!from.allFinite()) throw InputError("bound.from", "a finite point", "a non-finite coordinate");
   if (!to.allFinite()) throw InputError("bound.to", "a finite point", "a non-finite coordinate");
@@ -206,9 +208,11 @@ double end_point_bound(const Obstacles& obstacles, const Eigen::Vector2d& from, 
   return g.shortest(from, to);
 }
 
+}  // namespace
+
 double end_point_bound(const World& world, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                        const EndPointBoundOptions& options) {
-  if (!world.spatial()) return end_point_bound(world.obstacles(), from.head<2>(), to.head<2>(), options);
+  if (!world.spatial()) return planar_bound(world.obstacles(), from.head<2>(), to.head<2>(), options);
   validate(options);
   if (!from.allFinite()) throw InputError("bound.from", "a finite point", "a non-finite coordinate");
   if (!to.allFinite()) throw InputError("bound.to", "a finite point", "a non-finite coordinate");

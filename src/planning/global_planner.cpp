@@ -127,7 +127,7 @@ class CheckPathMotionValidator : public ob::MotionValidator {
     if (!(configuration_clearance(arms_, world_, b_, data_, world_data_) > res)) return false;
     const double c = configuration_clearance(arms_, world_, a_, data_, world_data_);
     if (!(c > res)) return false;
-    const PieceCheckResult3d p = check_piece(arms_, world_, a_, b_, c, check_, true, data_, world_data_, q_);
+    const PieceCheckResult p = check_piece(arms_, world_, a_, b_, c, check_, true, data_, world_data_, q_);
     last = p.last_free;
     return p.collision_free;
   }
@@ -263,12 +263,6 @@ void validate(const GlobalPlannerOptions& o) {
   require_in_range(o.simplify_rounds, 1, 1000, "global", "simplify_rounds");
   require_positive(o.goal_threshold, "global", "goal_threshold");
   require_positive(o.check.resolution, "global", "check.resolution");
-}
-
-GlobalPlanResult plan_global(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
-                             const std::vector<Eigen::VectorXd>& goals, const GlobalPlannerOptions& o,
-                             unsigned seed) {
-  return plan_global(arms, World(obstacles, o.check.collision), start, goals, o, seed);
 }
 
 GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,

@@ -181,12 +181,6 @@ void validate(const GoalConfigurationOptions& o) {
   require_non_negative(o.joint_min_clearance, "goals", "joint_min_clearance");
 }
 
-GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles& obstacles,
-                                       const Eigen::VectorXd& start, const Eigen::Vector2d& goal,
-                                       const GoalConfigurationOptions& o) {
-  return goal_configurations(arms, World(obstacles, o.collision), start, Eigen::Vector3d(goal.x(), goal.y(), 0.0), o);
-}
-
 GoalConfigurations goal_configurations(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                                        const Eigen::Vector3d& goal3, const GoalConfigurationOptions& o) {
   const auto t0 = detail::Clock::now();

@@ -66,11 +66,6 @@ void validate(const HybridOptions& o) {
   validate(o.shortening);
 }
 
-HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
-                         const Eigen::Vector2d& goal, const HybridOptions& options) {
-  return plan_hybrid(arms, planar_world(obstacles, options.local), start, planar_goal(goal), options);
-}
-
 HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                          const Goal& goal, const HybridOptions& options) {
   validate(goal, arms);
@@ -181,7 +176,7 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
   };
   // The fields of r.plan for `path`, from a check of it (a single waypoint
   // is checked whatever the time: one clearance).
-  auto describe = [&](std::vector<Eigen::VectorXd> path, const PathCheckResult3d* checked) {
+  auto describe = [&](std::vector<Eigen::VectorXd> path, const PathCheckResult* checked) {
     r.plan.path = std::move(path);
     r.plan.steps = static_cast<int>(r.plan.path.size()) - 1;
     if (checked) {
@@ -248,7 +243,7 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
     if (r.plan.reached()) {
       std::vector<Eigen::VectorXd> shorter = shorten(r.plan.path);
       if (shorter != r.plan.path) {
-        const PathCheckResult3d c = check_path(arms, world, shorter, check);
+        const PathCheckResult c = check_path(arms, world, shorter, check);
         if (c.collision_free) describe(std::move(shorter), &c);
         else r.time_limited = r.time_limited || c.timed_out;  // the local path, checked, stays
       }

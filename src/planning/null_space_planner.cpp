@@ -54,11 +54,6 @@ void validate(const NullSpaceOptions& o) {
   require(o.time_limit > 0, "null_space", "time_limit", "a positive number of seconds (or infinity)", o.time_limit);
 }
 
-Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& now, const Clearance& nearest,
-                                const Eigen::Vector2d& goal, const NullSpaceOptions& o) {
-  return null_space_step(arms, now, to_3d(nearest), planar_goal(goal), 2, o);
-}
-
 Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& now, const ArmClearance& nearest,
                                 const Eigen::Vector3d& goal, int dim, const NullSpaceOptions& o) {
   const int m = arms.dof(), n = arms.num_points();
@@ -92,11 +87,6 @@ Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& n
   // [Jo N]^+ (dxo - Jo Je^+ dxe); its range lies in the null space of Je.
   dq += null * cod_o.solve(dxo - jo * dq);
   return dq;
-}
-
-PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
-                           const Eigen::Vector2d& goal, const NullSpaceOptions& o) {
-  return plan_null_space(arms, World(obstacles, {o.link_radius, o.self_collision}), start, planar_goal(goal), o);
 }
 
 namespace {
@@ -284,7 +274,7 @@ PlanResult ns_plan(const VirtualArms& arms, const World& world, const Eigen::Vec
         // Every point near its goal: the straight joint-space motion to the
         // goal configuration, when the world's piece check finds it clear.
         const double c0 = clearance(arms, world, now, wd);
-        const PieceCheckResult3d piece = check_piece(arms, world, q, t->joints, c0, piece_options, true, trial, wd, q_trial);
+        const PieceCheckResult piece = check_piece(arms, world, q, t->joints, c0, piece_options, true, trial, wd, q_trial);
         if (piece.collision_free) {
           q = t->joints;
           compute_kinematics(arms, q, now);

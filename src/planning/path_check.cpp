@@ -7,6 +7,7 @@
 #include "varm/error.hpp"
 #include "varm/interrupt.hpp"
 #include "varm/kinematics/kinematics.hpp"
+#include "varm/planning/world.hpp"
 
 namespace varm {
 namespace {
@@ -32,8 +33,7 @@ double min_check_resolution(const VirtualArms& arms) {
 
 namespace {
 
-template <typename Nearest>
-std::string describe_nearest_of(const Nearest& n) {
+std::string describe_nearest_of(const ArmClearance& n) {
   if (n.link < 0) return "";
   if (n.obstacle >= 0) return "link " + std::to_string(n.link + 1) + " to obstacles[" + std::to_string(n.obstacle + 1) + "]";
   if (n.other_link >= 0)
@@ -45,7 +45,6 @@ std::string describe_nearest_of(const Nearest& n) {
 }  // namespace
 
 std::string describe_nearest(const PathCheckResult& r) { return describe_nearest_of(r.nearest); }
-std::string describe_nearest(const PathCheckResult3d& r) { return describe_nearest_of(r.nearest); }
 
 double motion_bound(const VirtualArms& arms, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb) {
   const Chain& chain = arms.chain();
@@ -141,34 +140,23 @@ double motion_bound(const VirtualArms& arms, const ArmCollisionModel& model, con
   return bound;
 }
 
-double configuration_clearance(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& q,
-                               const PathCheckOptions& options, KinematicsData& data) {
-  compute_positions(arms, q, data);
-  return clearance(arms, obstacles, data, options.collision);
-}
-
-Clearance configuration_nearest(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& q,
-                                const PathCheckOptions& options, KinematicsData& data) {
-  compute_positions(arms, q, data);
-  return arm_clearance(arms, obstacles, data, options.collision);
-}
-
 namespace {
 
 // What a check measures, planar or spatial: the nearest pair of a
 // configuration and the motion bound of a piece.
 struct PlanarCheckScene {
-  using Nearest = Clearance;
   const VirtualArms& arms;
   const Obstacles& obstacles;
-  const PathCheckOptions& options;
+  const CollisionOptions& collision;
   KinematicsData& data;
-  Clearance nearest(const Eigen::VectorXd& q) const { return configuration_nearest(arms, obstacles, q, options, data); }
+  ArmClearance nearest(const Eigen::VectorXd& q) const {
+    compute_positions(arms, q, data);
+    return to_3d(arm_clearance(arms, obstacles, data, collision));
+  }
   double bound(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const { return motion_bound(arms, a, b); }
 };
 
 struct SpatialCheckScene {
-  using Nearest = ArmClearance;
   const VirtualArms& arms;
   const ArmCollisionModel& model;
   const Shapes& shapes;
@@ -181,11 +169,10 @@ struct SpatialCheckScene {
 };
 
 template <typename Scene>
-BasicPieceCheckResult<typename Scene::Nearest> check_piece_in(const Scene& scene, const Eigen::VectorXd& a,
-                                                              const Eigen::VectorXd& b, double clearance_a,
-                                                              const PathCheckOptions& options, bool stop_at_failure,
-                                                              Eigen::VectorXd& q) {
-  BasicPieceCheckResult<typename Scene::Nearest> r;
+PieceCheckResult check_piece_in(const Scene& scene, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                double clearance_a, const PathCheckOptions& options, bool stop_at_failure,
+                                Eigen::VectorXd& q) {
+  PieceCheckResult r;
   r.min_clearance = std::numeric_limits<double>::infinity();
   r.collision_free = true;
   // Conservative advancement: from a configuration of clearance c, the next
@@ -202,7 +189,7 @@ BasicPieceCheckResult<typename Scene::Nearest> check_piece_in(const Scene& scene
     if (!(next > s)) next = std::nextafter(s, 2.0);  // the step fell below the rounding of s
     s = next;
     if (s < 1.0) q = a + (b - a) * s;
-    const typename Scene::Nearest near = scene.nearest(s < 1.0 ? q : b);
+    const ArmClearance near = scene.nearest(s < 1.0 ? q : b);
     c = near.distance;
     ++r.checks;
     if (c < r.min_clearance) {
@@ -227,11 +214,10 @@ BasicPieceCheckResult<typename Scene::Nearest> check_piece_in(const Scene& scene
 }
 
 template <typename Scene>
-BasicPathCheckResult<typename Scene::Nearest> check_path_in(const Scene& scene,
-                                                            const std::vector<Eigen::VectorXd>& path,
-                                                            const PathCheckOptions& options) {
-  using Nearest = typename Scene::Nearest;
-  BasicPathCheckResult<Nearest> r;
+PathCheckResult check_path_in(const Scene& scene, const std::vector<Eigen::VectorXd>& path,
+                              const PathCheckOptions& options) {
+  using Nearest = ArmClearance;
+  PathCheckResult r;
   r.min_clearance = std::numeric_limits<double>::infinity();
   if (path.empty()) return r;
   Eigen::VectorXd q(scene.arms.dof());
@@ -275,7 +261,7 @@ BasicPathCheckResult<typename Scene::Nearest> check_path_in(const Scene& scene,
       r.collision_free = false;
       continue;
     }
-    const BasicPieceCheckResult<Nearest> p = check_piece_in(scene, a, b, r.min_clearance_last, options, false, q);
+    const PieceCheckResult p = check_piece_in(scene, a, b, r.min_clearance_last, options, false, q);
     r.checks += p.checks;
     unclocked += p.checks;
     if (p.min_clearance < r.min_clearance) {
@@ -297,27 +283,13 @@ BasicPathCheckResult<typename Scene::Nearest> check_path_in(const Scene& scene,
 
 }  // namespace
 
-PieceCheckResult check_piece(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& a,
-                             const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
-                             bool stop_at_failure, KinematicsData& data, Eigen::VectorXd& q) {
-  return check_piece_in(PlanarCheckScene{arms, obstacles, options, data}, a, b, clearance_a, options,
-                        stop_at_failure, q);
-}
-
-PathCheckResult check_path(const VirtualArms& arms, const Obstacles& obstacles,
-                           const std::vector<Eigen::VectorXd>& path,
-                           const PathCheckOptions& options) {
-  KinematicsData data(arms);
-  return check_path_in(PlanarCheckScene{arms, obstacles, options, data}, path, options);
-}
-
 ArmClearance configuration_nearest(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
                                    const Eigen::VectorXd& q, KinematicsData& data, ArmCollisionData& work) {
   compute_positions(arms, q, data);
   return arm_clearance_3d(model, shapes, data, work);
 }
 
-PieceCheckResult3d check_piece(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
+PieceCheckResult check_piece(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
                                const Eigen::VectorXd& a, const Eigen::VectorXd& b, double clearance_a,
                                const PathCheckOptions& options, bool stop_at_failure, KinematicsData& data,
                                ArmCollisionData& work, Eigen::VectorXd& q) {
@@ -325,11 +297,28 @@ PieceCheckResult3d check_piece(const VirtualArms& arms, const ArmCollisionModel&
                         stop_at_failure, q);
 }
 
-PathCheckResult3d check_path(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
+PathCheckResult check_path(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
                              const std::vector<Eigen::VectorXd>& path, const PathCheckOptions& options) {
   KinematicsData data(arms);
   ArmCollisionData work(model);
   return check_path_in(SpatialCheckScene{arms, model, shapes, data, work}, path, options);
+}
+
+PieceCheckResult check_piece(const VirtualArms& arms, const World& world, const Eigen::VectorXd& a,
+                             const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
+                             bool stop_at_failure, KinematicsData& kin, WorldData& data, Eigen::VectorXd& q) {
+  if (world.spatial())
+    return check_piece(arms, world.model(), world.shapes(), a, b, clearance_a, options, stop_at_failure, kin,
+                       *data.arm, q);
+  return check_piece_in(PlanarCheckScene{arms, world.obstacles(), world.collision(), kin}, a, b, clearance_a,
+                        options, stop_at_failure, q);
+}
+
+PathCheckResult check_path(const VirtualArms& arms, const World& world, const std::vector<Eigen::VectorXd>& path,
+                           const PathCheckOptions& options) {
+  if (world.spatial()) return check_path(arms, world.model(), world.shapes(), path, options);
+  KinematicsData data(arms);
+  return check_path_in(PlanarCheckScene{arms, world.obstacles(), world.collision(), data}, path, options);
 }
 
 }  // namespace varm

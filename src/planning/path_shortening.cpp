@@ -153,11 +153,6 @@ double shortening_objective(const VirtualArms& arms, const std::vector<Eigen::Ve
   return j;
 }
 
-ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacles,
-                              const std::vector<Eigen::VectorXd>& path, const ShorteningOptions& o) {
-  return shorten_path(arms, World(obstacles, o.check.collision), path, o);
-}
-
 ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const std::vector<Eigen::VectorXd>& path,
                               const ShorteningOptions& o) {
   const auto t0 = Clock::now();
@@ -180,7 +175,7 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
     return r;
   };
   if (o.check_input) {
-    const PathCheckResult3d c = check_path(arms, world, path, oc.check);
+    const PathCheckResult c = check_path(arms, world, path, oc.check);
     if (c.timed_out) return finish(ShorteningStatus::TimeLimit);
     if (!c.collision_free) return finish(ShorteningStatus::InputRejected);
   }

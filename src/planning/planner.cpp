@@ -109,10 +109,6 @@ std::string margin_hint(PlanStatus status, const ArmClearance& b, double margin,
          fix + "; the hybrid planner's global search does not use the margin";
 }
 
-PlannerWorkspace::PlannerWorkspace(const VirtualArms& arms, const Obstacles& obstacles,
-                                   const PlannerOptions& options)
-    : PlannerWorkspace(arms, planar_world(obstacles, options), options) {}
-
 PlannerWorkspace::PlannerWorkspace(const VirtualArms& arms, const World& world, const PlannerOptions& options)
     : now(arms),
       trial(arms),
@@ -377,11 +373,6 @@ bool posture_vector(const Chain& chain, double gain, const Eigen::VectorXd& targ
 
 }  // namespace
 
-void plan_point_motion(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::Vector2d& goal,
-                       const PlannerOptions& o, PlannerWorkspace& ws, int i) {
-  plan_point_motion(arms, planar_world(obstacles, o), planar_goal(goal), o, ws, i);
-}
-
 void plan_point_motion(const VirtualArms& arms, const World& world, const Eigen::Vector3d& goal,
                        const PlannerOptions& o, PlannerWorkspace& ws, int i) {
   const int n = arms.num_points(), dim = world.dim();
@@ -407,7 +398,7 @@ void plan_point_motion(const VirtualArms& arms, const World& world, const Eigen:
   double w = count > 0 ? o.k_o / (du * du) : 1.0;  // eq. (20)
   if (i == n - 1) {
     // The actual end-point: plus the unit direction to the goal, normalised.
-    const Eigen::Vector3d g = (world.spatial() ? goal : planar_goal(goal.head<2>())) - p;
+    const Eigen::Vector3d g = (world.spatial() ? goal : lift(goal.head<2>())) - p;
     const double dg = g.norm();
     if (dg > 0) alpha += g / dg;
     const double norm = alpha.norm();
@@ -419,11 +410,6 @@ void plan_point_motion(const VirtualArms& arms, const World& world, const Eigen:
   ws.alpha.col(i) = alpha;
   ws.dx_star.segment(dim * i, dim) = delta * alpha.head(dim);  // eq. (18)
   ws.weights.segment(dim * i, dim).setConstant(w);
-}
-
-StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::Vector2d& goal,
-                        const PlannerOptions& o, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q) {
-  return planner_step(arms, planar_world(obstacles, o), planar_goal(goal), o, ws, q);
 }
 
 namespace {
@@ -553,7 +539,7 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
                        Eigen::Ref<Eigen::VectorXd> q) {
   const int n = arms.num_points(), m = arms.dof(), dim = world.dim();
   const bool spatial = world.spatial();
-  const Eigen::Vector3d goal = spatial ? goal_in : planar_goal(goal_in.head<2>());
+  const Eigen::Vector3d goal = spatial ? goal_in : lift(goal_in.head<2>());
   const int rot = t ? ws.rotation_rows : 0;  // the tip's rotation rows (pose)
   const Eigen::Index point_rows = arms.rows();
   StepResult r;
@@ -592,7 +578,7 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
     check.deadline = ws.deadline;
     const double c0 = clearance(arms, world, ws.now, ws.world);
     ws.q_trial = q;
-    const PieceCheckResult3d piece =
+    const PieceCheckResult piece =
         check_piece(arms, world, ws.q_trial, t->joints, c0, check, true, ws.trial, ws.world, ws.q_check);
     if (piece.collision_free) {
       q = t->joints;
@@ -794,11 +780,6 @@ StepResult planner_step(const VirtualArms& arms, const World& world, const GoalT
   return step_toward(arms, world, target.position, &ws.target, options, ws, q);
 }
 
-PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
-                const Eigen::Vector2d& goal, const PlannerOptions& options) {
-  return plan(arms, planar_world(obstacles, options), start, planar_goal(goal), options);
-}
-
 namespace {
 
 // Steps 1-5 from `start` toward `goal` (t == nullptr: the paper's point
@@ -812,7 +793,7 @@ PlanResult plan_toward(const VirtualArms& arms, const World& world, const Eigen:
   if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
   if (!goal_in.head(world.dim()).allFinite()) throw InputError("goal", "finite coordinates", "a non-finite value");
   const bool spatial = world.spatial();
-  const Eigen::Vector3d goal = spatial ? goal_in : planar_goal(goal_in.head<2>());
+  const Eigen::Vector3d goal = spatial ? goal_in : lift(goal_in.head<2>());
   PlannerWorkspace ws(arms, world, options);
   ws.posture_target = start;  // the posture level's, when on
   if (t) ws.set_goal(arms, *t);

@@ -8,25 +8,6 @@
 namespace varm {
 namespace {
 
-PieceCheckResult3d to_3d(const PieceCheckResult& p) {
-  PieceCheckResult3d r;
-  r.collision_free = p.collision_free;
-  r.min_clearance = p.min_clearance;
-  r.end_clearance = p.end_clearance;
-  r.last_free = p.last_free;
-  r.checks = p.checks;
-  r.timed_out = p.timed_out;
-  r.nearest = to_3d(p.nearest);
-  r.nearest_s = p.nearest_s;
-  return r;
-}
-
-PathCheckOptions planar_options(const World& world, const PathCheckOptions& options) {
-  PathCheckOptions o = options;
-  o.collision = world.collision();
-  return o;
-}
-
 std::string task_names(const VirtualArms& arms) {
   std::string s;
   for (const auto& n : arms.task().names(arms.chain().is_planar())) s += (s.empty() ? "" : ", ") + n;
@@ -74,19 +55,6 @@ ArmClearance to_3d(const Clearance& c) {
   return r;
 }
 
-PathCheckResult3d to_3d(const PathCheckResult& p) {
-  PathCheckResult3d r;
-  r.collision_free = p.collision_free;
-  r.min_clearance = p.min_clearance;
-  r.first_bad_piece = p.first_bad_piece;
-  r.checks = p.checks;
-  r.min_clearance_last = p.min_clearance_last;
-  r.timed_out = p.timed_out;
-  r.nearest = to_3d(p.nearest);
-  r.nearest_at = p.nearest_at;
-  return r;
-}
-
 ArmClearance arm_nearest(const VirtualArms& arms, const World& world, const KinematicsData& kin, WorldData& data) {
   if (world.spatial()) return arm_clearance_3d(world.model(), world.shapes(), kin, *data.arm);
   return to_3d(arm_clearance(arms, world.obstacles(), kin, world.collision()));
@@ -130,22 +98,6 @@ double configuration_clearance(const VirtualArms& arms, const World& world, cons
 double motion_bound(const VirtualArms& arms, const World& world, const Eigen::VectorXd& qa,
                     const Eigen::VectorXd& qb) {
   return world.spatial() ? motion_bound(arms, world.model(), qa, qb) : motion_bound(arms, qa, qb);
-}
-
-PieceCheckResult3d check_piece(const VirtualArms& arms, const World& world, const Eigen::VectorXd& a,
-                               const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
-                               bool stop_at_failure, KinematicsData& kin, WorldData& data, Eigen::VectorXd& q) {
-  if (world.spatial())
-    return check_piece(arms, world.model(), world.shapes(), a, b, clearance_a, options, stop_at_failure, kin,
-                       *data.arm, q);
-  return to_3d(check_piece(arms, world.obstacles(), a, b, clearance_a, planar_options(world, options),
-                           stop_at_failure, kin, q));
-}
-
-PathCheckResult3d check_path(const VirtualArms& arms, const World& world, const std::vector<Eigen::VectorXd>& path,
-                             const PathCheckOptions& options) {
-  if (world.spatial()) return check_path(arms, world.model(), world.shapes(), path, options);
-  return to_3d(check_path(arms, world.obstacles(), path, planar_options(world, options)));
 }
 
 }  // namespace varm

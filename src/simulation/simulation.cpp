@@ -9,6 +9,7 @@
 
 #include "varm/error.hpp"
 #include "varm/planning/path_check.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm {
 namespace {
@@ -104,7 +105,8 @@ SimulationData::SimulationData(const Simulation& simulation)
       qd(Eigen::VectorXd::Zero(simulation.chain().dof())),
       tau(Eigen::VectorXd::Zero(simulation.chain().dof())) {
   if (simulation.avoids_obstacles())
-    avoidance.emplace(simulation.arms(), simulation.obstacles()->obstacles, simulation.obstacles()->planner);
+    avoidance.emplace(simulation.arms(), planar_world(simulation.obstacles()->obstacles, simulation.obstacles()->planner),
+                      simulation.obstacles()->planner);
 }
 
 namespace {
@@ -181,8 +183,9 @@ IkResult update_control(const Simulation& simulation, SimulationData& data) {
   PlannerWorkspace& ws = *data.avoidance;
   compute_kinematics(arms, data.q, data.control.kinematics);
   ws.now = data.control.kinematics;
+  const World world = planar_world(scene.obstacles, scene.planner);
   for (int i = 0; i < arms.num_points(); ++i)
-    plan_point_motion(arms, scene.obstacles, controller.goal(), scene.planner, ws, i);
+    plan_point_motion(arms, world, planar_goal(controller.goal()), scene.planner, ws, i);
   data.control.dx_desired = ws.dx_star;
   return pd_torque_weighted(controller, data.control, ws.weights, data.qd, data.tau);
 }

@@ -21,6 +21,7 @@
 #include "varm/io/scenario.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/hybrid_planner.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm {
 namespace {

@@ -4,6 +4,7 @@
 
 #include "varm/io/plan_run.hpp"
 #include "varm/planning/planner_registry.hpp"
+#include "varm/planning/planar.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,6 +6,7 @@
 
 #include "support/io_section.hpp"
 #include "varm/planning/hybrid_planner.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm {
 namespace {

@@ -17,6 +17,7 @@
 #include "varm/io/scenario.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/path_check.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm {
 namespace {

@@ -11,6 +11,7 @@
 #include "varm/geometry/collision.hpp"
 #include "varm/error.hpp"
 #include "varm/planning/goal_configurations.hpp"
+#include "varm/planning/planar.hpp"
 #include "varm/kinematics/kinematics.hpp"
 
 namespace varm {

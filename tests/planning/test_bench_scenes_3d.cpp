@@ -16,6 +16,7 @@
 #include "varm/io/bench_scenes_io.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/path_check.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm {
 namespace {

@@ -17,6 +17,7 @@
 #include "varm/io/bench_scenes_io.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/world.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm {
 namespace {

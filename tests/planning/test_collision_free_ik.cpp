@@ -4,6 +4,7 @@
 // collides is named with the pair it collides by.
 
 #include "varm/planning/collision_free_ik.hpp"
+#include "varm/planning/planar.hpp"
 
 #include <cmath>
 #include <string>

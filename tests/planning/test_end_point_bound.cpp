@@ -20,6 +20,7 @@
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/hybrid_planner.hpp"
 #include "varm/planning/path_metrics.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm {
 namespace {

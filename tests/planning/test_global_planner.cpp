@@ -16,6 +16,7 @@
 #include "varm/planning/goal_configurations.hpp"
 #include "varm/planning/path_metrics.hpp"
 #include "varm/planning/planner.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm {
 namespace {

@@ -1,4 +1,5 @@
 #include "varm/planning/goal.hpp"
+#include "varm/planning/planar.hpp"
 
 #include <cmath>
 #include <random>

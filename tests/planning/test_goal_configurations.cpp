@@ -17,6 +17,7 @@
 #include "varm/error.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/goal.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm {
 namespace {

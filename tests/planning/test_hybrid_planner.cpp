@@ -3,6 +3,7 @@
 // hybrid reaches the goal; every reported success passes the final check.
 
 #include "varm/planning/hybrid_planner.hpp"
+#include "varm/planning/planar.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -314,7 +315,7 @@ TEST(HybridPlanner, EndsWithinItsTimeLimitWithAThousandLinks) {
   HybridOptions o;
   o.time_limit = 1.0;
   const double one_step = seconds_of([&] {  // the workspace, the kinematics and one solve
-    PlannerWorkspace ws(arms, obstacles, o.local);
+    PlannerWorkspace ws(arms, planar_world(obstacles, o.local), o.local);
     compute_kinematics(arms, start, ws.now);
     ws.weights.setOnes();
     ws.dx_star.setConstant(1e-3);

@@ -4,6 +4,7 @@
 // success passes the final path check.
 
 #include "varm/planning/null_space_planner.hpp"
+#include "varm/planning/planar.hpp"
 
 #include <random>
 

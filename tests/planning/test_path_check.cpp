@@ -2,9 +2,11 @@
 // collision-free waypoints, bounds the motion between checks.
 
 #include "varm/planning/path_check.hpp"
+#include "varm/planning/planar.hpp"
 
 #include <chrono>
 #include <random>
+#include <type_traits>
 
 #include <gtest/gtest.h>
 
@@ -46,6 +48,25 @@ TEST(PathCheck, RejectsAPathThroughAnObstacleBetweenFreeWaypoints) {
   const PathCheckResult ok = check_path(arms, obs, away);
   EXPECT_TRUE(ok.collision_free);
   EXPECT_GT(ok.min_clearance, 0.0);
+}
+
+// One result type for planar and spatial checks: a planar check reports its
+// nearest pair in 3D, z = 0, the same as the planar forwarder's.
+TEST(PathCheck, PlanarResultIsTheSpatialTypeWithZeroZ) {
+  static_assert(std::is_same<decltype(PathCheckResult::nearest), ArmClearance>::value, "one result type");
+  static_assert(std::is_same<decltype(PieceCheckResult::nearest), ArmClearance>::value, "one result type");
+  const VirtualArms arms = two_link();
+  const Obstacles obs({Obstacle::circle({0.7, 0.3}, 0.02)});
+  const std::vector<Eigen::VectorXd> path = {q2(-0.5, 0.0), q2(0.0, 0.0)};
+  const PathCheckResult r = check_path(arms, World(obs, {}), path);
+  ASSERT_GE(r.nearest.link, 0);
+  EXPECT_EQ(r.nearest.obstacle, 0);
+  EXPECT_EQ(r.nearest.on_link.z(), 0.0);
+  EXPECT_EQ(r.nearest.on_other.z(), 0.0);
+  const PathCheckResult f = check_path(arms, obs, path);  // planar.hpp
+  EXPECT_EQ(f.min_clearance, r.min_clearance);
+  EXPECT_EQ(f.checks, r.checks);
+  EXPECT_EQ(f.nearest_at, r.nearest_at);
 }
 
 TEST(PathCheck, RejectsSelfCollisionAlongThePath) {
@@ -351,13 +372,13 @@ TEST(PathCheck3d, RejectsAPathThatGrazesAnObstacleBetweenFreeWaypoints) {
       compute_positions(arms, q, kin);
       ASSERT_GT(arm_clearance_3d(model, shapes, kin, work).distance, 0.01);  // the waypoints are free
     }
-    const PathCheckResult3d r = check_path(arms, model, shapes, path);
+    const PathCheckResult r = check_path(arms, model, shapes, path);
     EXPECT_FALSE(r.collision_free);
     EXPECT_EQ(r.first_bad_piece, 0);
     EXPECT_LE(r.min_clearance, 0.0);
     EXPECT_EQ(describe_nearest(r), "link 7 to obstacles[1]");
     // The same turn away from it is certified.
-    const PathCheckResult3d away = check_path(arms, model, shapes, {panda_pose(0.4), panda_pose(1.4)});
+    const PathCheckResult away = check_path(arms, model, shapes, {panda_pose(0.4), panda_pose(1.4)});
     EXPECT_TRUE(away.collision_free);
     EXPECT_GT(away.min_clearance, 0.0);
   }
@@ -376,7 +397,7 @@ TEST(PathCheck3d, AcceptedPathsAreFreeAtEveryDenselySampledConfiguration) {
     const Shapes shapes = test::random_shapes(rng, 8);
     const Eigen::VectorXd a = test::random_within_limits(rng, chain);
     const Eigen::VectorXd b = a + 0.3 * test::random_q(rng, 7, 1.0);
-    const PathCheckResult3d r = check_path(arms, model, shapes, {a, b});
+    const PathCheckResult r = check_path(arms, model, shapes, {a, b});
     double brute = INFINITY;
     for (int s = 0; s <= 1000; ++s) {
       compute_positions(arms, a + (b - a) * (s / 1000.0), kin);
@@ -413,14 +434,14 @@ TEST(PathCheck3d, APathPassesExactlyWhenItsStartAndEveryPiecePass) {
     int checks = 1;
     for (size_t w = 0; w + 1 < path.size(); ++w) {
       const double ca = configuration_nearest(arms, model, shapes, path[w], kin, work).distance;
-      const PieceCheckResult3d full = check_piece(arms, model, shapes, path[w], path[w + 1], ca, o, false, kin, work, q);
-      const PieceCheckResult3d early = check_piece(arms, model, shapes, path[w], path[w + 1], ca, o, true, kin, work, q);
+      const PieceCheckResult full = check_piece(arms, model, shapes, path[w], path[w + 1], ca, o, false, kin, work, q);
+      const PieceCheckResult early = check_piece(arms, model, shapes, path[w], path[w + 1], ca, o, true, kin, work, q);
       EXPECT_EQ(full.collision_free, early.collision_free);
       EXPECT_LE(early.checks, full.checks);
       pieces = pieces && full.collision_free;
       checks += full.checks;
     }
-    const PathCheckResult3d r = check_path(arms, model, shapes, path, o);
+    const PathCheckResult r = check_path(arms, model, shapes, path, o);
     EXPECT_EQ(r.collision_free, pieces);
     EXPECT_EQ(r.checks, checks);
   }
@@ -437,7 +458,7 @@ TEST(PathCheck3d, TheDeadlineEndsTheCheck) {
     PathCheckOptions o;
     const auto t0 = std::chrono::steady_clock::now();
     o.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(wait));
-    const PathCheckResult3d r = check_path(arms, model, far, {panda_pose(0.0), panda_pose(0.3), huge}, o);
+    const PathCheckResult r = check_path(arms, model, far, {panda_pose(0.0), panda_pose(0.3), huge}, o);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_TRUE(r.timed_out);
     EXPECT_FALSE(r.collision_free);
@@ -461,7 +482,7 @@ TEST(PathCheck3d, ACheckedPieceAllocatesNothing) {
   const PathCheckOptions o;
   test::AllocationCounter counter;
   const double ca = configuration_nearest(arms, model, shapes, a, kin, work).distance;
-  const PieceCheckResult3d p = check_piece(arms, model, shapes, a, b, ca, o, false, kin, work, q);
+  const PieceCheckResult p = check_piece(arms, model, shapes, a, b, ca, o, false, kin, work, q);
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_GT(p.checks, 1);
 }

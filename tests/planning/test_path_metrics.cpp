@@ -12,6 +12,7 @@
 #include "support/sample_arms.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/path_check.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm {
 namespace {

@@ -15,6 +15,7 @@
 #include "varm/error.hpp"
 #include "varm/planning/path_metrics.hpp"
 #include "varm/planning/planner.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm {
 namespace {

@@ -3,6 +3,7 @@
 // Steps 1-3 hold, and a step allocates nothing.
 
 #include "varm/planning/planner.hpp"
+#include "varm/planning/planar.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -115,7 +116,7 @@ TEST(Planner, StepsOneToThreeFollowEquations18To21) {
   const Loaded l = load("fig6a");
   const VirtualArms& arms = l.scenario.arms;
   const PlannerOptions& o = l.options;
-  PlannerWorkspace ws(arms, l.obstacles, o);
+  PlannerWorkspace ws(arms, planar_world(l.obstacles, o), o);
   // A configuration where some points are near the lower circle.
   const int n = arms.num_points();
   Eigen::VectorXd q = l.scenario.start;
@@ -174,7 +175,7 @@ TEST(Planner, StepsOneToThreeFollowEquations18To21) {
 
 TEST(Planner, SelfCollisionRuleFindsTheArmsOwnLinks) {
   const Loaded l = load("self_collision");
-  PlannerWorkspace ws(l.scenario.arms, l.obstacles, l.options);
+  PlannerWorkspace ws(l.scenario.arms, planar_world(l.obstacles, l.options), l.options);
   // Along the plan, points find the arm's own links within their areas.
   Eigen::VectorXd q = l.scenario.start;
   int self = 0;
@@ -198,7 +199,7 @@ TEST(Planner, StepFiveAloneKeepsEveryAcceptedStepOutOfCollision) {
   // Searched areas too small to see anything: only Step 5 stands between the arm and the circles.
   Loaded l = load("fig6a");
   l.options.search_radius = 1e-6;
-  PlannerWorkspace ws(l.scenario.arms, l.obstacles, l.options);
+  PlannerWorkspace ws(l.scenario.arms, planar_world(l.obstacles, l.options), l.options);
   Eigen::VectorXd q = l.scenario.start;
   KinematicsData d(l.scenario.arms);
   int retried = 0;
@@ -218,7 +219,7 @@ TEST(Planner, StepAllocatesNothing) {
   for (const double growth : {1.0, 2.0}) {  // the paper's step and the clearance-grown one
     Loaded l = load("fig6a");
     l.options.step_growth = growth;
-    PlannerWorkspace ws(l.scenario.arms, l.obstacles, l.options);
+    PlannerWorkspace ws(l.scenario.arms, planar_world(l.obstacles, l.options), l.options);
     Eigen::VectorXd q = l.scenario.start;
     planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q);
     size_t allocations = 0;
@@ -237,7 +238,7 @@ TEST(Planner, StepAllocatesNothing) {
 TEST(Planner, RejectsNonPlanarTasksAndBadOptions) {
   const VirtualArms xyphi(test::paper_arm(), test::paper_points(), Task::planar_xyphi());
   try {
-    PlannerWorkspace ws(xyphi, Obstacles(), PlannerOptions{});
+    PlannerWorkspace ws(xyphi, planar_world(Obstacles(), PlannerOptions{}), PlannerOptions{});
     ADD_FAILURE();
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "task");
@@ -277,7 +278,7 @@ TEST(Planner, APairWithinTheMarginIsHeldAndTheRestOfTheArmMoves) {
   o.margin = 0.05;
   o.search_radius = 0.001;
   const Eigen::Vector2d goal(1.0, 1.0);
-  PlannerWorkspace ws(arms, disc, o);
+  PlannerWorkspace ws(arms, planar_world(disc, o), o);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(2);
   size_t allocations = 0;
   int held = 0, moved = 0;
@@ -358,7 +359,7 @@ TEST(Planner, AStepNeverExceedsMaxJointStep) {
   const NearSingular scene;
   PlannerOptions o;
   for (const double bend : {1e-6, 1e-8, 1e-3}) {
-    PlannerWorkspace ws(scene.arms, scene.obstacles, o);
+    PlannerWorkspace ws(scene.arms, planar_world(scene.obstacles, o), o);
     Eigen::VectorXd q = scene.start(bend);
     for (int k = 0; k < 40; ++k) {
       const Eigen::VectorXd before = q;
@@ -448,7 +449,7 @@ TEST(Planner, AStepPastTheDeadlineStartsNoFurtherSolve) {
   // take it again with the workspace's deadline passed.
   Loaded l = load("fig6a");
   l.options.search_radius = 1e-6;
-  PlannerWorkspace ws(l.scenario.arms, l.obstacles, l.options);
+  PlannerWorkspace ws(l.scenario.arms, planar_world(l.obstacles, l.options), l.options);
   Eigen::VectorXd q = l.scenario.start;
   bool found = false;
   for (int s = 0; s < 200 && !found; ++s) {
@@ -537,7 +538,7 @@ TEST(Planner, AGrownStepFollowsTheClearanceWithinItsBounds) {
       o.step_growth = growth;
       o.max_point_step = max_point_step;
       const VirtualArms& arms = l.scenario.arms;
-      PlannerWorkspace ws(arms, l.obstacles, o);
+      PlannerWorkspace ws(arms, planar_world(l.obstacles, o), o);
       Eigen::VectorXd q = l.scenario.start;
       double before = std::nan("");  // the arm's clearance before the step, as the last step left it
       const double cap = std::max(1.0, std::min(growth, max_point_step / o.step));

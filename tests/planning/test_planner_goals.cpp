@@ -35,6 +35,7 @@
 #include "varm/planning/hybrid_planner.hpp"
 #include "varm/planning/null_space_planner.hpp"
 #include "varm/planning/planner.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm {
 namespace goal_planning_test {  // named: the unity build puts other tests' helpers beside these

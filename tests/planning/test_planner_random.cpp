@@ -18,6 +18,7 @@
 #include "varm/planning/null_space_planner.hpp"
 #include "varm/planning/path_check.hpp"
 #include "varm/planning/planner.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm {
 namespace {

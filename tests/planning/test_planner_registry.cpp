@@ -2,6 +2,7 @@
 // Python; every entry plans the same problem, and its outcome's bool is its
 // status (no separate flag that could disagree).
 #include "varm/planning/planner_registry.hpp"
+#include "varm/planning/planar.hpp"
 
 #include <set>
 

@@ -25,6 +25,7 @@
 #include "varm/planning/hybrid_planner.hpp"
 #include "varm/planning/null_space_planner.hpp"
 #include "varm/planning/path_metrics.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm {
 namespace {

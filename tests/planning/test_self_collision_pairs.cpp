@@ -3,6 +3,7 @@
 // shipped arms' URDF geometry and on small made-up chains.
 
 #include "varm/planning/self_collision_pairs.hpp"
+#include "varm/planning/planar.hpp"
 
 #include <map>
 #include <string>

@@ -23,10 +23,6 @@ namespace varm::io {
 /// of planning/planner_registry.hpp).
 inline const std::vector<std::string> kPlanRunGlobalPlanners = {"rrt_connect", "prm", "kpiece1", "bitrrt", "rrt"};
 
-/// Throws InputError(option, "one of <valid>", "\"found\"; did you mean ...")
-/// unless `found` is one of `valid`.
-void check_choice(const std::string& option, const std::string& found, const std::vector<std::string>& valid);
-
 /// The command-line options of `varm plan` (same names and defaults).
 struct PlanRunOptions {
   std::string planner = "hybrid";            ///< --planner: a name of planner_registry()

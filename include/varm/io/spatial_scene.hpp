@@ -78,7 +78,7 @@ void check_spatial_plan(const Scenario& scenario, const SpatialScene& scene, dou
 /// The whole-path check (conservative advancement) of the straight
 /// joint-space pieces between the columns of `q` (m x samples, the first
 /// `samples` columns).
-PathCheckResult3d check_spatial_motion(const Scenario& scenario, const SpatialScene& scene,
+PathCheckResult check_spatial_motion(const Scenario& scenario, const SpatialScene& scene,
                                        const Eigen::MatrixXd& q, int samples);
 
 }  // namespace varm::io

@@ -40,13 +40,11 @@ struct EndPointBoundOptions {
 /// Throws InputError naming "bound.<name>" for a value out of range.
 void validate(const EndPointBoundOptions& options);
 
-/// The planar bound from `from` to `to` around `obstacles`; symmetric in
-/// `from` and `to`, >= |to - from|, equal to it when the segment is free.
-/// Infinity when the obstacles separate the two points. Throws InputError for
-/// non-finite points or bad options.
-double end_point_bound(const Obstacles& obstacles, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
-                       const EndPointBoundOptions& options = {});
-/// In any world: the planar bound (z ignored), or in space the straight-line distance.
+/// In a planar world the bound from `from` to `to` around its obstacles (z
+/// ignored); symmetric in `from` and `to`, >= |to - from|, equal to it when
+/// the segment is free; infinity when the obstacles separate the two points.
+/// In space the straight-line distance. Throws InputError for non-finite
+/// points or bad options.
 double end_point_bound(const World& world, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                        const EndPointBoundOptions& options = {});
 /// From the end-point of the configuration `start` to `goal` (planar: z ignored).

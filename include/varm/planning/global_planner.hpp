@@ -85,7 +85,7 @@ struct GlobalPlanResult {
   /// The time limit ended the search, the simplification or the final check
   /// (the path, if any, may then differ from another run with the seed).
   bool time_limited = false;
-  PathCheckResult3d check;  ///< the final check (planar: z = 0 in its points)
+  PathCheckResult check;  ///< the final check (planar: z = 0 in its points)
 };
 
 /// Plans from `start` to any of `goals` (each m joint values). Revolute
@@ -102,9 +102,6 @@ struct GlobalPlanResult {
 /// in a thread for as long as it runs and KPIECE1 keeps a generator OMPL
 /// does not let a caller seed: those two are not reproducible.
 /// Throws InputError for sizes that do not match the arm or bad options.
-GlobalPlanResult plan_global(const VirtualArms& arms, const Obstacles& obstacles,
-                             const Eigen::VectorXd& start, const std::vector<Eigen::VectorXd>& goals,
-                             const GlobalPlannerOptions& options = {}, unsigned seed = 1);
 /// In any world (options.check.collision is not used: the world has its own).
 GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                              const std::vector<Eigen::VectorXd>& goals, const GlobalPlannerOptions& options = {},

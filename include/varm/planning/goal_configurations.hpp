@@ -98,14 +98,11 @@ Eigen::VectorXd nearest_turns(const Chain& chain, const Eigen::VectorXd& q, cons
 /// Up to options.count configurations of m joint values (within the joint
 /// limits when the chain has them; otherwise angles in [-pi, pi]) whose
 /// end-point is within `tolerance` of `goal`. Throws InputError for a start of
-/// the wrong size, a non-finite goal, a non-planar [x, y] task or bad options.
-/// Ordered by joint-space distance to the start (nearest first; whole turns
-/// of joints without limits do not count).
-GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles& obstacles,
-                                       const Eigen::VectorXd& start, const Eigen::Vector2d& goal,
-                                       const GoalConfigurationOptions& options = {});
-/// In any world (options.collision is not used: the world has its own); the
-/// goal's z is not used in a planar one. For a spatial arm the tip's [x, y, z].
+/// the wrong size, a non-finite goal, a task that does not fit the world or
+/// bad options. Ordered by joint-space distance to the start (nearest first;
+/// whole turns of joints without limits do not count). In any world
+/// (options.collision is not used: the world has its own); the goal's z is
+/// not used in a planar one. For a spatial arm the tip's [x, y, z].
 GoalConfigurations goal_configurations(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                                        const Eigen::Vector3d& goal, const GoalConfigurationOptions& options = {});
 /// Throws InputError naming "goal" ("goals[i]" in a set) for the first joint

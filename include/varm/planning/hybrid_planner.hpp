@@ -133,9 +133,6 @@ struct HybridResult {
   bool time_limited = false;
 };
 
-/// Plans from `start` to the end-point `goal`. Throws InputError as plan() does.
-HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
-                         const Eigen::Vector2d& goal, const HybridOptions& options = {});
 /// In any world (a planar one with its own link radius and self-collision;
 /// a spatial one with its collision model); the goal's z is not used in a planar one.
 HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,

@@ -48,23 +48,15 @@ NullSpaceOptions null_space_options(const PlannerOptions& planner);
 void validate(const NullSpaceOptions& options);
 
 /// The step at the configuration whose kinematics `now` holds
-/// (compute_kinematics), with `nearest` its arm_clearance: the end-point's
-/// desired displacement (step toward the goal) through Je^+, plus the
-/// nearest point's push away (when nearer than the activation distance)
-/// through the null space of Je, so Je dq is unchanged by it. Before the
-/// scaling to max_point_step. Allocates.
-Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& now, const Clearance& nearest,
-                                const Eigen::Vector2d& goal, const NullSpaceOptions& options);
-/// The same in `dim` (2: planar, 3: spatial) task rows per point, with the
-/// nearest pair in 3D (World's arm_nearest; planar: z = 0).
+/// (compute_kinematics), with `nearest` its pair from World's arm_nearest
+/// (planar: z = 0) and `dim` task rows per point (2: planar, 3: spatial): the
+/// end-point's desired displacement (step toward the goal) through Je^+,
+/// plus the nearest point's push away (when nearer than the activation
+/// distance) through the null space of Je, so Je dq is unchanged by it.
+/// Before the scaling to max_point_step. Allocates.
 Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& now, const ArmClearance& nearest,
                                 const Eigen::Vector3d& goal, int dim, const NullSpaceOptions& options);
 
-/// Plans from `start` toward the end-point `goal`; the result and its
-/// statuses are those of the virtual-arm planner's plan() (Reached only when
-/// the final path check passes). Throws InputError as plan() does.
-PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
-                           const Eigen::Vector2d& goal, const NullSpaceOptions& options = {});
 /// In any world (a planar one with its own link radius and self-collision:
 /// the options' are not used; a spatial one with its collision model).
 PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,

@@ -73,9 +73,8 @@ struct StartPrecision {
 };
 StartPrecision start_precision(const VirtualArms& arms, const Eigen::VectorXd& start, double tolerance);
 
-/// PathCheckResult (planar: Clearance) and PathCheckResult3d (ArmClearance).
-template <typename Nearest>
-struct BasicPathCheckResult {
+/// What check_path finds, planar or spatial (planar: z = 0 in the points of `nearest`).
+struct PathCheckResult {
   bool collision_free = false;
   /// Smallest clearance over all checked configurations (metres; <= 0 when one
   /// collides; +infinity when there is nothing to collide with).
@@ -87,23 +86,19 @@ struct BasicPathCheckResult {
   /// What set min_clearance: the link and the obstacle or other link nearest
   /// there (link -1 when nothing was measured or the configuration was not
   /// finite).
-  Nearest nearest;
+  ArmClearance nearest;
   /// Where along the path: waypoint index (0-based, as in the path) plus the
   /// fraction of the piece to the next waypoint (4.25: a quarter of the way
   /// from waypoint 4 to 5); -1 when no configuration was checked.
   double nearest_at = -1.0;
 };
-using PathCheckResult = BasicPathCheckResult<Clearance>;
-using PathCheckResult3d = BasicPathCheckResult<ArmClearance>;
 
 /// What set a check's min_clearance, for messages: "link 3 to obstacles[2]",
 /// "links 2 and 4" (1-based), or "" when nothing did.
 std::string describe_nearest(const PathCheckResult& result);
-std::string describe_nearest(const PathCheckResult3d& result);
 
 /// What check_path finds on one straight piece a -> b (a not included).
-template <typename Nearest>
-struct BasicPieceCheckResult {
+struct PieceCheckResult {
   bool collision_free = false;  ///< every sample has a clearance above the resolution
   /// Smallest clearance over the samples checked (+infinity when none was).
   double min_clearance = 0.0;
@@ -111,40 +106,21 @@ struct BasicPieceCheckResult {
   double last_free = 0.0;       ///< fraction s in (0, 1] of the last sample that passed, 0 when none did
   int checks = 0;               ///< samples checked
   bool timed_out = false;       ///< the deadline ended the piece (then not collision-free)
-  Nearest nearest;              ///< what set min_clearance (link -1 when no sample was checked)
+  ArmClearance nearest;         ///< what set min_clearance (link -1 when no sample was checked; planar: z = 0)
   double nearest_s = 0.0;       ///< fraction s of the piece where it was set
 };
-using PieceCheckResult = BasicPieceCheckResult<Clearance>;
-using PieceCheckResult3d = BasicPieceCheckResult<ArmClearance>;
 
-/// The samples check_path takes on the straight piece from a (whose clearance
-/// is `clearance_a`) to b, by conservative advancement; the last sample is b
-/// itself, so a piece's verdict depends on a and b alone and a path passes
-/// check_path exactly when its first waypoint and every piece pass. With
-/// `stop_at_failure` it stops at the first sample that fails (what a motion
-/// validator needs); check_path measures the whole piece. Each sample
-/// advances s by at least one unit in its last place, and the clock is read
-/// every kClockEvery samples against options.deadline. a and b must be
-/// finite; `data` and `q` (m values) are workspaces, so it allocates nothing.
-PieceCheckResult check_piece(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& a,
-                             const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
-                             bool stop_at_failure, KinematicsData& data, Eigen::VectorXd& q);
-
-/// Clearance of configuration q (compute_positions + clearance).
-double configuration_clearance(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& q,
-                               const PathCheckOptions& options, KinematicsData& data);
-
-/// The nearest pair of configuration q (compute_positions + arm_clearance).
-Clearance configuration_nearest(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& q,
-                                const PathCheckOptions& options, KinematicsData& data);
-
-/// Checks `path` (waypoints of m joint values each; at least one). Throws
-/// nothing; non-finite waypoints fail the check. The first waypoint is always
-/// checked; past options.deadline the check stops with timed_out (and
-/// min_clearance over what it checked).
-PathCheckResult check_path(const VirtualArms& arms, const Obstacles& obstacles,
-                           const std::vector<Eigen::VectorXd>& path,
-                           const PathCheckOptions& options = {});
+// The samples of a piece (check_piece of world.hpp, and the spatial one
+// below) from a (whose clearance is `clearance_a`) to b, by conservative
+// advancement; the last sample is b itself, so a piece's verdict depends on
+// a and b alone and a path passes check_path exactly when its first waypoint
+// and every piece pass. With `stop_at_failure` it stops at the first sample
+// that fails (what a motion validator needs); check_path measures the whole
+// piece. Each sample advances s by at least one unit in its last place, and
+// the clock is read every kClockEvery samples against options.deadline. a
+// and b must be finite. check_path throws nothing; non-finite waypoints fail
+// it; its first waypoint is always checked; past options.deadline it stops
+// with timed_out (and min_clearance over what it checked).
 
 /// The bound of the largest point motion between configurations qa and qb (see
 /// PathCheckOptions::resolution).
@@ -165,13 +141,13 @@ ArmClearance configuration_nearest(const VirtualArms& arms, const ArmCollisionMo
                                    const Eigen::VectorXd& q, KinematicsData& data, ArmCollisionData& work);
 
 /// check_piece for a spatial arm: `data`, `work` and `q` are workspaces; allocates nothing.
-PieceCheckResult3d check_piece(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
-                               const Eigen::VectorXd& a, const Eigen::VectorXd& b, double clearance_a,
-                               const PathCheckOptions& options, bool stop_at_failure, KinematicsData& data,
-                               ArmCollisionData& work, Eigen::VectorXd& q);
+PieceCheckResult check_piece(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
+                             const Eigen::VectorXd& a, const Eigen::VectorXd& b, double clearance_a,
+                             const PathCheckOptions& options, bool stop_at_failure, KinematicsData& data,
+                             ArmCollisionData& work, Eigen::VectorXd& q);
 
 /// check_path for a spatial arm (`model` built on arms.chain()).
-PathCheckResult3d check_path(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
-                             const std::vector<Eigen::VectorXd>& path, const PathCheckOptions& options = {});
+PathCheckResult check_path(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
+                           const std::vector<Eigen::VectorXd>& path, const PathCheckOptions& options = {});
 
 }  // namespace varm

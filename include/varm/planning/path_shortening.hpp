@@ -111,9 +111,6 @@ double shortening_objective(const VirtualArms& arms, const std::vector<Eigen::Ve
 /// seed the result is the same whenever the time limit did not bind (status
 /// not TimeLimit). Throws InputError for waypoints of the wrong size or bad
 /// options.
-ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacles,
-                              const std::vector<Eigen::VectorXd>& path, const ShorteningOptions& options = {});
-/// In any world (options.check.collision is not used: the world has its own).
 ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const std::vector<Eigen::VectorXd>& path,
                               const ShorteningOptions& options = {});
 

@@ -104,8 +104,6 @@ class PlannerWorkspace {
   /// Throws InputError ("task") unless the arm fits the world
   /// (World::require_arm), and for invalid options.
   PlannerWorkspace(const VirtualArms& arms, const World& world, const PlannerOptions& options);
-  /// The planar world of `obstacles` with the options' link radius and self-collision.
-  PlannerWorkspace(const VirtualArms& arms, const Obstacles& obstacles, const PlannerOptions& options);
 
   KinematicsData now;    ///< kinematics at the current q
   KinematicsData trial;  ///< positions after the tried step (Step 5)
@@ -226,17 +224,11 @@ struct StepResult {
 /// ws.world must be placed at `now` (place_primitives; planner_step does it).
 void plan_point_motion(const VirtualArms& arms, const World& world, const Eigen::Vector3d& goal,
                        const PlannerOptions& options, PlannerWorkspace& ws, int i);
-void plan_point_motion(const VirtualArms& arms, const Obstacles& obstacles,
-                       const Eigen::Vector2d& goal, const PlannerOptions& options,
-                       PlannerWorkspace& ws, int i);
 
 /// One iteration of Steps 1-5 from `q`; on Moved, `q` holds the new joint
 /// values (within the chain's joint limits). Allocates nothing.
 StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen::Vector3d& goal,
                         const PlannerOptions& options, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q);
-StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles,
-                        const Eigen::Vector2d& goal, const PlannerOptions& options,
-                        PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q);
 
 /// One iteration toward any target (goal.hpp; validated by the caller):
 /// a point as the Vector3d step (with the target's tolerance when it has
@@ -291,7 +283,7 @@ struct PlanResult {
   double min_clearance = 0.0;    ///< from the final path check, m
   int reweights = 0, halvings = 0;  ///< Step 5 totals
   double time_ms = 0.0;          ///< wall time of planning and checking
-  PathCheckResult3d check;       ///< the final check (planar: z = 0 in its points)
+  PathCheckResult check;       ///< the final check (planar: z = 0 in its points)
   /// Collision, MarginBlocked: the pair that stopped the planner (links
   /// 0-based, link -1 when none) and its clearance there; `hint` says what
   /// to change (planner.margin, arm.ignore_self_pairs). A deadlock or stall
@@ -312,9 +304,6 @@ std::string margin_hint(PlanStatus status, const ArmClearance& blocking, double 
 /// invalid options.
 PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                 const Eigen::Vector3d& goal, const PlannerOptions& options = {});
-/// The planar world of `obstacles` with the options' link radius and self-collision.
-PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
-                const Eigen::Vector2d& goal, const PlannerOptions& options = {});
 /// To any goal kind (goal.hpp): a point as above; a joint goal by virtual
 /// arms, each point's goal its own position at the goal configuration, the
 /// posture at a lower level; a pose goal with the tip's orientation rows
@@ -335,12 +324,5 @@ PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::Vector
 /// of the points to their positions at the goal configuration. Allocates.
 double goal_measure(const VirtualArms& arms, const GoalTarget& target, const Eigen::VectorXd& q,
                     double rotation_length);
-
-/// The planar world the options describe for `obstacles`.
-inline World planar_world(const Obstacles& obstacles, const PlannerOptions& options) {
-  return World(obstacles, {options.link_radius, options.self_collision});
-}
-/// (x, y, 0).
-inline Eigen::Vector3d planar_goal(const Eigen::Vector2d& goal) { return {goal.x(), goal.y(), 0.0}; }
 
 }  // namespace varm

@@ -58,7 +58,6 @@ struct WorldData {
 
 /// A planar Clearance in the 3D form (z = 0, no primitives).
 ArmClearance to_3d(const Clearance& c);
-PathCheckResult3d to_3d(const PathCheckResult& r);
 
 /// The nearest pair at the positions of `kin` (compute_positions). Allocates nothing.
 ArmClearance arm_nearest(const VirtualArms& arms, const World& world, const KinematicsData& kin, WorldData& data);
@@ -86,14 +85,16 @@ double configuration_clearance(const VirtualArms& arms, const World& world, cons
 double motion_bound(const VirtualArms& arms, const World& world, const Eigen::VectorXd& qa,
                     const Eigen::VectorXd& qb);
 
-/// check_piece of path_check.hpp in this world (options.collision is taken
-/// from the world). Allocates nothing.
-PieceCheckResult3d check_piece(const VirtualArms& arms, const World& world, const Eigen::VectorXd& a,
-                               const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
-                               bool stop_at_failure, KinematicsData& kin, WorldData& data, Eigen::VectorXd& q);
+/// The samples check_path takes on the straight piece a -> b in this world
+/// (path_check.hpp; options.collision is not used: the world has its own).
+/// `kin`, `data` and `q` (m values) are workspaces: allocates nothing.
+PieceCheckResult check_piece(const VirtualArms& arms, const World& world, const Eigen::VectorXd& a,
+                             const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
+                             bool stop_at_failure, KinematicsData& kin, WorldData& data, Eigen::VectorXd& q);
 
-/// check_path of path_check.hpp in this world (options.collision is taken from the world).
-PathCheckResult3d check_path(const VirtualArms& arms, const World& world, const std::vector<Eigen::VectorXd>& path,
-                             const PathCheckOptions& options = {});
+/// Checks `path` (waypoints of m joint values each; at least one) in this
+/// world (path_check.hpp; options.collision is not used: the world has its own).
+PathCheckResult check_path(const VirtualArms& arms, const World& world, const std::vector<Eigen::VectorXd>& path,
+                           const PathCheckOptions& options = {});
 
 }  // namespace varm
