@@ -25,11 +25,10 @@ void plan_rrtconnect(benchmark::State& state, const std::string& name) {
   const GoalConfigurations goals =
       goal_configurations(sc.s.arms, sc.obstacles, sc.s.start, sc.s.goal, g);
   GlobalPlannerOptions o;
-  o.time_limit = 2.0;
   GlobalPlanResult r;
   int solved = 0, runs = 0;
   for (auto _ : state) {
-    r = plan_global(sc.s.arms, sc.obstacles, sc.s.start, goals.configurations, o);
+    r = plan_global(sc.s.arms, sc.obstacles, sc.s.start, goals.configurations, o, 1, Deadline::in(2.0));
     solved += r.solved();
     ++runs;
     benchmark::DoNotOptimize(r.path.data());

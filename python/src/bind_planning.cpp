@@ -2,6 +2,7 @@
 // baseline, the hybrid and OMPL alone.
 
 #include <array>
+#include <limits>
 
 #include "bindings.hpp"
 #include "varm/error.hpp"
@@ -51,11 +52,11 @@ struct PyPlanner {
   PlannerWorkspace ws;
 };
 
-constexpr std::array<const char*, 25> kPlannerKeys = {
+constexpr std::array<const char*, 24> kPlannerKeys = {
     "search_radius", "k_o",   "k_g",           "k_i",          "weight_unit",    "step",           "max_point_step",
     "goal_tolerance", "margin", "max_steps",    "max_reweights", "max_halvings",  "deadlock_steps", "deadlock_progress",
     "stall_steps", "stall_approach", "stall_motion", "step_growth",
-    "self_collision", "link_radius", "check_resolution", "max_joint_step", "posture_gain", "time_limit", "solver"};
+    "self_collision", "link_radius", "check_resolution", "max_joint_step", "posture_gain", "solver"};
 
 // The pair that stopped Step 5, as the JSON's blocked_by (1-based), or None.
 py::object blocking_out(const ArmClearance& b) {
@@ -82,12 +83,11 @@ HybridResult run_hybrid(const VirtualArms& arms, const PyWorld& world, const InA
   HybridOptions h;
   h.local = options;
   h.global.algorithm = algorithm_in(algorithm);
-  h.time_limit = time_limit;
   h.seed = seed;
   h.local_first = local_first;
   const Eigen::VectorXd q0 = vector_in(start, arms.dof(), "start");
   const Eigen::Vector3d g = goal_in(goal);
-  return call_interruptible([&] { return plan_hybrid(arms, *world.world, q0, g, h); });
+  return call_interruptible([&] { return plan_hybrid(arms, *world.world, q0, g, h, Deadline::in(time_limit)); });
 }
 
 }  // namespace
@@ -246,7 +246,6 @@ void bind_planning(py::module_& m) {
       .def_readwrite("check_resolution", &PlannerOptions::check_resolution)
       .def_readwrite("max_joint_step", &PlannerOptions::max_joint_step)
       .def_readwrite("posture_gain", &PlannerOptions::posture_gain)
-      .def_readwrite("time_limit", &PlannerOptions::time_limit)
       .def_readwrite("solver", &PlannerOptions::solver)
       .def("validate", [](const PlannerOptions& o) { validate(o); });
 
@@ -345,23 +344,26 @@ void bind_planning(py::module_& m) {
   m.def(
       "plan_local",
       [](const VirtualArms& arms, const PyWorld& world, const InArray& start, const InArray& goal,
-         const PlannerOptions& options) {
+         const PlannerOptions& options, double time_limit) {
         const Eigen::VectorXd q0 = vector_in(start, arms.dof(), "start");
         const Eigen::Vector3d g = goal_in(goal);
-        return call_interruptible([&] { return plan(arms, *world.world, q0, g, options); });
+        return call_interruptible([&] { return plan(arms, *world.world, q0, g, options, Deadline::in(time_limit)); });
       },
       py::arg("arms"), py::arg("world"), py::arg("start"), py::arg("goal"), py::arg("options") = PlannerOptions{},
-      "Steps 1-5 until the goal or a stop, then the final path check");
+      py::arg("time_limit") = std::numeric_limits<double>::infinity(),
+      "Steps 1-5 until the goal or a stop, then the final path check (time_limit: s, beyond 1e9: none)");
   m.def(
       "plan_null_space",
       [](const VirtualArms& arms, const PyWorld& world, const InArray& start, const InArray& goal,
-         const PlannerOptions& options) {
+         const PlannerOptions& options, double time_limit) {
         const Eigen::VectorXd q0 = vector_in(start, arms.dof(), "start");
         const Eigen::Vector3d g = goal_in(goal);
         const NullSpaceOptions o = null_space_options(options);
-        return call_interruptible([&] { return plan_null_space(arms, *world.world, q0, g, o); });
+        return call_interruptible(
+            [&] { return plan_null_space(arms, *world.world, q0, g, o, Deadline::in(time_limit)); });
       },
       py::arg("arms"), py::arg("world"), py::arg("start"), py::arg("goal"), py::arg("options") = PlannerOptions{},
+      py::arg("time_limit") = std::numeric_limits<double>::infinity(),
       "The Maciejewski-Klein baseline with the same limits and tolerances as options");
   m.def(
       "plan_hybrid",

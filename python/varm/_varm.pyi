@@ -344,7 +344,6 @@ class PlannerOptions:
     check_resolution: float
     max_joint_step: float
     posture_gain: float
-    time_limit: float
     solver: SolverOptions
     def __init__(self, **kwargs: object) -> None: ...
     def validate(self) -> None: ...  # InputError naming planner.<key>
@@ -436,10 +435,10 @@ class GlobalAlgorithm(Enum):
     RRT = ...
 
 def plan_local(arms: VirtualArms, world: World, start: ArrayLike, goal: ArrayLike,
-               options: PlannerOptions = ...) -> PlanResult:
-    """Steps 1-5 until the goal or a stop, then the final path check (GIL released)."""
+               options: PlannerOptions = ..., time_limit: float = ...) -> PlanResult:
+    """Steps 1-5 until the goal or a stop, then the final path check (GIL released); time_limit: s, default none."""
 def plan_null_space(arms: VirtualArms, world: World, start: ArrayLike, goal: ArrayLike,
-                    options: PlannerOptions = ...) -> PlanResult:
+                    options: PlannerOptions = ..., time_limit: float = ...) -> PlanResult:
     """The Maciejewski-Klein baseline with the same limits and tolerances as `options`."""
 def plan_hybrid(arms: VirtualArms, world: World, start: ArrayLike, goal: ArrayLike,
                 options: PlannerOptions = ..., algorithm: Union[GlobalAlgorithm, str] = "rrt_connect",

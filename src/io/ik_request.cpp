@@ -190,9 +190,7 @@ std::vector<IkAnswer> solve_ik(const IkRequest& request) {
   const double limit = request.options.time_limit;
   for (size_t i = 0; i < request.targets.size(); ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    const auto deadline = limit < 1e6 ? t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                 std::chrono::duration<double>(limit))
-                                      : std::chrono::steady_clock::time_point::max();
+    const Deadline deadline = limit < 1e6 ? Deadline::after(t0, limit) : Deadline::none();
     const CollisionFreeIkResult c = ik.solve_from_seeds(request.targets[i], request.seeds[i],
                                                         1 + request.options.max_restarts,
                                                         request.options.random_seed, deadline);

@@ -38,7 +38,6 @@ PlannerOptions read_plan_run_planner(const Scenario& s, const PlanRunOptions& op
   // The hybrid's local phases have their own defaults (stall rule, grown step on).
   const bool hybrid = find_planner(options.planner, "--planner").hybrid_defaults;
   PlannerOptions planner = read_planner_options(s.planner, hybrid ? hybrid_local_defaults() : PlannerOptions{});
-  planner.time_limit = std::min(planner.time_limit, options.time_limit);
   if (s.spatial())
     for (const char* key : {"link_radius", "self_collision"})
       if (s.planner.node.IsDefined() && s.planner.node.IsMap() && s.planner.has(key))

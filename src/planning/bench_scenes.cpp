@@ -198,7 +198,8 @@ BenchScene generate_bench_scene(SceneFamily family, int index, unsigned seed) {
     g.count = 1;
     g.max_seeds = 40;
     g.min_clearance = 0.01;
-    if (goal_configurations(arms, obstacles, s.start, s.goal, g).configurations.empty()) continue;
+    const Eigen::Vector3d goal(s.goal.x(), s.goal.y(), 0.0);
+    if (goal_configurations(arms, World(obstacles, g.collision), s.start, goal, g).configurations.empty()) continue;
     return s;
   }
 }

@@ -69,7 +69,7 @@ void CollisionFreeIk::solve(const IkTarget& target, const Eigen::VectorXd& seed,
 
 CollisionFreeIkResult CollisionFreeIk::solve_from_seeds(const IkTarget& target, const Eigen::VectorXd& first,
                                                         int max_seeds, unsigned random_seed,
-                                                        std::chrono::steady_clock::time_point deadline) {
+                                                        const Deadline& deadline) {
   const Chain& chain = check_arms_.chain();
   const int m = chain.dof();
   std::mt19937 rng(random_seed);
@@ -80,7 +80,7 @@ CollisionFreeIkResult CollisionFreeIk::solve_from_seeds(const IkTarget& target, 
   Eigen::VectorXd seed = first.size() == m ? first : ik_.middle_of_limits();
   for (int i = 0; i < max_seeds; ++i) {
     if (i > 0) {
-      if (detail::past(deadline)) {
+      if (deadline.expired()) {
         time_limited = true;
         break;
       }

@@ -60,7 +60,7 @@ Points2d thicken(const Points2d& pts, double h) {
 
 class Graph {
  public:
-  Graph(const Obstacles& obstacles, const EndPointBoundOptions& o) : deadline_(o.deadline) {
+  Graph(const Obstacles& obstacles, const EndPointBoundOptions& o, const Deadline& deadline) : deadline_(deadline) {
     for (const Obstacle& ob : obstacles.all()) {
       Solid s;
       switch (ob.kind) {
@@ -162,9 +162,7 @@ class Graph {
       done[i] = 1;
       if (i == 1) return dd;
       // Every path to `to` is at least as long as the distance settled last.
-      if ((deadline_ != std::chrono::steady_clock::time_point::max() && std::chrono::steady_clock::now() >= deadline_) ||
-          interrupted())
-        return std::max(straight, dd);
+      if (deadline_.expired()) return std::max(straight, dd);
       for (size_t j = 0; j < n; ++j) {
         if (done[j]) continue;
         const double w = dd + stable_norm(nodes[j] - nodes[i]);
@@ -185,7 +183,7 @@ class Graph {
   std::vector<Solid> solids_;
   std::vector<double> ts_;
   double scale_ = 1.0;
-  std::chrono::steady_clock::time_point deadline_;
+  Deadline deadline_;
 };
 
 }  // namespace bound_detail
@@ -198,11 +196,11 @@ void validate(const EndPointBoundOptions& o) {
 namespace {
 
 double planar_bound(const Obstacles& obstacles, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
-                    const EndPointBoundOptions& options) {
+                    const EndPointBoundOptions& options, const Deadline& deadline) {
   validate(options);
   if (!from.allFinite()) throw InputError("bound.from", "a finite point", "a non-finite coordinate");
   if (!to.allFinite()) throw InputError("bound.to", "a finite point", "a non-finite coordinate");
-  bound_detail::Graph g(obstacles, options);
+  bound_detail::Graph g(obstacles, options, deadline);
   g.include(from);
   g.include(to);
   return g.shortest(from, to);
@@ -211,8 +209,8 @@ double planar_bound(const Obstacles& obstacles, const Eigen::Vector2d& from, con
 }  // namespace
 
 double end_point_bound(const World& world, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                       const EndPointBoundOptions& options) {
-  if (!world.spatial()) return planar_bound(world.obstacles(), from.head<2>(), to.head<2>(), options);
+                       const EndPointBoundOptions& options, const Deadline& deadline) {
+  if (!world.spatial()) return planar_bound(world.obstacles(), from.head<2>(), to.head<2>(), options, deadline);
   validate(options);
   if (!from.allFinite()) throw InputError("bound.from", "a finite point", "a non-finite coordinate");
   if (!to.allFinite()) throw InputError("bound.to", "a finite point", "a non-finite coordinate");
@@ -220,12 +218,13 @@ double end_point_bound(const World& world, const Eigen::Vector3d& from, const Ei
 }
 
 double end_point_bound(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                       const Eigen::Vector3d& goal, const EndPointBoundOptions& options) {
+                       const Eigen::Vector3d& goal, const EndPointBoundOptions& options,
+                       const Deadline& deadline) {
   if (start.size() != arms.dof())
     throw InputError("start", std::to_string(arms.dof()) + " joint values", std::to_string(start.size()));
   KinematicsData data(arms);
   compute_positions(arms, start, data);
-  return end_point_bound(world, data.points.col(arms.num_points() - 1), goal, options);
+  return end_point_bound(world, data.points.col(arms.num_points() - 1), goal, options, deadline);
 }
 
 }  // namespace varm

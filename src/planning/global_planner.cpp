@@ -87,9 +87,9 @@ class ClearanceChecker : public ob::StateValidityChecker {
 class CheckPathMotionValidator : public ob::MotionValidator {
  public:
   CheckPathMotionValidator(const ob::SpaceInformationPtr& si, const VirtualArms& arms, const World& world,
-                           const PathCheckOptions& check)
-      : ob::MotionValidator(si), arms_(arms), world_(world), check_(check), data_(arms), world_data_(world),
-        a_(arms.dof()), b_(arms.dof()), q_(arms.dof()) {}
+                           const PathCheckOptions& check, const Deadline& deadline)
+      : ob::MotionValidator(si), arms_(arms), world_(world), check_(check), deadline_(deadline), data_(arms),
+        world_data_(world), a_(arms.dof()), b_(arms.dof()), q_(arms.dof()) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     double last = 0.0;
     const bool ok = advance(s1, s2, last);
@@ -120,14 +120,14 @@ class CheckPathMotionValidator : public ob::MotionValidator {
   bool advance(const ob::State* s1, const ob::State* s2, double& last) const {
     // Past the deadline every motion is invalid: the search and the
     // simplifier then end at once (check_piece stops at it too).
-    if (detail::past(check_.deadline)) return false;
+    if (deadline_.expired()) return false;
     const double res = check_.resolution;
     copy_state(s1, a_);
     copy_state(s2, b_);
     if (!(configuration_clearance(arms_, world_, b_, data_, world_data_) > res)) return false;
     const double c = configuration_clearance(arms_, world_, a_, data_, world_data_);
     if (!(c > res)) return false;
-    const PieceCheckResult p = check_piece(arms_, world_, a_, b_, c, check_, true, data_, world_data_, q_);
+    const PieceCheckResult p = check_piece(arms_, world_, a_, b_, c, check_, true, data_, world_data_, q_, deadline_);
     last = p.last_free;
     return p.collision_free;
   }
@@ -135,6 +135,7 @@ class CheckPathMotionValidator : public ob::MotionValidator {
   const VirtualArms& arms_;
   const World& world_;
   PathCheckOptions check_;
+  Deadline deadline_;
   mutable KinematicsData data_;
   mutable WorldData world_data_;
   mutable Eigen::VectorXd a_, b_, q_;
@@ -202,17 +203,17 @@ ob::PlannerPtr make_planner(GlobalAlgorithm a, const ob::SpaceInformationPtr& si
 // at the deadline. Every new motion goes through the motion validator.
 // Returns the rounds done; `cut` says whether the deadline ended it.
 int simplify_by_rounds(og::PathSimplifier& simplifier, og::PathGeometric& path, int rounds,
-                       detail::Clock::time_point deadline, bool& cut) {
+                       const Deadline& deadline, bool& cut) {
   int done = 0;
   cut = false;
   for (int round = 0; round < rounds && path.getStateCount() >= 3; ++round) {
-    for (int k = 0; k < 6 && !detail::past(deadline); ++k)
+    for (int k = 0; k < 6 && !deadline.expired(); ++k)
       if (!simplifier.shortcutPath(path)) break;
-    if (!detail::past(deadline)) simplifier.smoothBSpline(path, 3, path.length() / 100.0);
-    bool more = !detail::past(deadline) && simplifier.reduceVertices(path);
-    if (!detail::past(deadline)) simplifier.collapseCloseVertices(path);
-    for (int k = 0; k < 5 && more && !detail::past(deadline); ++k) more = simplifier.reduceVertices(path);
-    if (detail::past(deadline)) {
+    if (!deadline.expired()) simplifier.smoothBSpline(path, 3, path.length() / 100.0);
+    bool more = !deadline.expired() && simplifier.reduceVertices(path);
+    if (!deadline.expired()) simplifier.collapseCloseVertices(path);
+    for (int k = 0; k < 5 && more && !deadline.expired(); ++k) more = simplifier.reduceVertices(path);
+    if (deadline.expired()) {
       cut = true;
       break;
     }
@@ -254,7 +255,6 @@ std::string to_string(GlobalStatus s) {
 }
 
 void validate(const GlobalPlannerOptions& o) {
-  require(o.time_limit > 0, "global", "time_limit", "a positive number of seconds", o.time_limit);
   require_non_negative(o.range, "global", "range");
   require(o.max_iterations >= 0, "global", "max_iterations", "an integer >= 0 (0: no limit)",
           static_cast<double>(o.max_iterations));
@@ -267,7 +267,7 @@ void validate(const GlobalPlannerOptions& o) {
 
 GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                              const std::vector<Eigen::VectorXd>& goals, const GlobalPlannerOptions& o,
-                             unsigned seed) {
+                             unsigned seed, const Deadline& deadline) {
   const auto t0 = Clock::now();
   validate(o);
   world.require_arm(arms);
@@ -285,10 +285,7 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const 
     // change no nearest-neighbour answer) still draws from this sequence.
     ompl::RNG::setSeed(seed == 0 ? 1 : seed);
   });
-  // Everything ends here: the time limit or the caller's check deadline.
-  const auto deadline = std::min(detail::deadline_after(t0, o.time_limit), o.check.deadline);
-  PathCheckOptions check = o.check;
-  check.deadline = deadline;
+  const PathCheckOptions& check = o.check;  // everything ends at `deadline`
 
   GlobalPlanResult r;
   auto finish = [&](GlobalStatus s) {
@@ -338,7 +335,7 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const 
   auto si = std::make_shared<ob::SpaceInformation>(space);
   auto checker = std::make_shared<ClearanceChecker>(si, arms, world, check);
   si->setStateValidityChecker(checker);
-  si->setMotionValidator(std::make_shared<CheckPathMotionValidator>(si, arms, world, check));
+  si->setMotionValidator(std::make_shared<CheckPathMotionValidator>(si, arms, world, check, deadline));
   si->setup();
 
   ob::ScopedState<> s(space);
@@ -371,17 +368,15 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const 
   // timed one converts the seconds to its own clock, which overflows).
   // Without the simplification only the check of the path keeps a share
   // (a fifth of simplify_time).
-  const double limit = std::min(o.time_limit, detail::seconds_left(deadline));
+  const double limit = deadline.seconds_left();
   const double kept = o.simplify ? o.simplify_time : 0.2 * o.simplify_time;
-  const auto plan_deadline = limit > 4 * kept && deadline != Clock::time_point::max()
-                                 ? deadline - detail::seconds(kept)
-                                 : deadline;
+  const Deadline plan_deadline = limit > 4 * kept && !deadline.is_none() ? deadline.sooner(limit - kept) : deadline;
   const auto t_plan = Clock::now();
   std::atomic<long long> evaluations{0};  // PRM's second thread evaluates the condition too
   const long long max_evaluations = o.max_iterations;
   const ob::PlannerStatus status = planner->solve(ob::PlannerTerminationCondition([&] {
     if (max_evaluations > 0 && ++evaluations > max_evaluations) return true;
-    return detail::past(plan_deadline);
+    return plan_deadline.expired();
   }));
   r.planning_ms = ms_since(t_plan);
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->getSolutionPath()) {
@@ -402,7 +397,7 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const 
     ob::ScopedState<> g(space);
     from_eigen(target, g.get());
     if (!si->checkMotion(path.getState(path.getStateCount() - 1), g.get())) {
-      r.time_limited = detail::past(deadline);
+      r.time_limited = deadline.expired();
       return finish(GlobalStatus::Timeout);
     }
     path.append(g.get());
@@ -421,7 +416,7 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const 
   // The goal as given where it lies in the start's period.
   const Eigen::VectorXd& given = goals[static_cast<size_t>(r.goal_index)];
   for (int k = 0; k < m; ++k) r.path.back()[k] = given[k] - target[k] == offset[k] ? given[k] : target[k] + offset[k];
-  r.check = check_path(arms, world, r.path, check);
+  r.check = check_path(arms, world, r.path, check, deadline);
   if (r.check.timed_out) {
     r.time_limited = true;
     return finish(GlobalStatus::Timeout);

@@ -100,8 +100,8 @@ bool distinct_from(const std::vector<Eigen::VectorXd>& configurations, const Eig
 // A pose target's configurations (GoalConfigurations for a Goal): the IK
 // with orientation from each seed, one attempt each, kept when clear.
 void pose_configurations(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start_w,
-                         const GoalTarget& t, const GoalConfigurationOptions& o, GoalConfigurations& out,
-                         std::vector<Eigen::VectorXd>& found) {
+                         const GoalTarget& t, const GoalConfigurationOptions& o, const Deadline& deadline,
+                         GoalConfigurations& out, std::vector<Eigen::VectorXd>& found) {
   const Chain& chain = arms.chain();
   const VirtualArms ik_arms(chain, {}, world.dim() == 2 ? Task::planar_xyphi() : Task::spatial_full());
   PositionIkOptions io;
@@ -119,7 +119,7 @@ void pose_configurations(const VirtualArms& arms, const World& world, const Eige
   CollisionFreeIkResult r;
   const int count = o.max_seeds + seeds.extra();
   for (int i = 0; i < count && static_cast<int>(found.size()) < o.count; ++i) {
-    if (detail::past(o.deadline)) {
+    if (deadline.expired()) {
       out.time_limited = true;
       break;
     }
@@ -182,7 +182,8 @@ void validate(const GoalConfigurationOptions& o) {
 }
 
 GoalConfigurations goal_configurations(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                                       const Eigen::Vector3d& goal3, const GoalConfigurationOptions& o) {
+                                       const Eigen::Vector3d& goal3, const GoalConfigurationOptions& o,
+                                       const Deadline& deadline) {
   const auto t0 = detail::Clock::now();
   validate(o);
   const int m = arms.dof(), dim = world.dim();
@@ -241,7 +242,7 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
     Eigen::VectorXd& p = pulled;
     p = from;
     bool found = false, known_clear = q_clear;
-    for (int it = 1; it <= o.posture_iterations && !detail::past(o.deadline); ++it) {
+    for (int it = 1; it <= o.posture_iterations && !deadline.expired(); ++it) {
       for (int k = 0; k < m; ++k) {
         const LinkSpec& link = arms.chain().link(k);
         const double d = !link.limits && link.joint == JointType::Revolute
@@ -281,7 +282,7 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
     ++out.seeds_tried;
     bool converged = false;
     for (int it = 0; it < o.max_iterations; ++it) {
-      if (detail::past(o.deadline)) {
+      if (deadline.expired()) {
         out.time_limited = true;
         break;
       }
@@ -334,7 +335,8 @@ void require_clear_joint_targets(const VirtualArms& arms, const World& world, co
 }
 
 GoalConfigurations goal_configurations(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                                       const Goal& goal, const GoalConfigurationOptions& o) {
+                                       const Goal& goal, const GoalConfigurationOptions& o,
+                                       const Deadline& deadline) {
   const auto t0 = detail::Clock::now();
   validate(o);
   validate(goal, arms);
@@ -357,7 +359,7 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
       case GoalKind::Point: {
         GoalConfigurationOptions p = o;
         if (t.position_tolerance) p.tolerance = std::min(p.tolerance, 0.5 * *t.position_tolerance);
-        GoalConfigurations g = goal_configurations(arms, world, start, t.position, p);
+        GoalConfigurations g = goal_configurations(arms, world, start, t.position, p, deadline);
         found = std::move(g.configurations);
         out.seeds_tried += g.seeds_tried;
         out.converged += g.converged;
@@ -365,7 +367,7 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
         break;
       }
       case GoalKind::Pose:
-        pose_configurations(arms, world, start_w, t, o, out, found);
+        pose_configurations(arms, world, start_w, t, o, deadline, out, found);
         break;
       case GoalKind::Joints:
         found.push_back(t.joints);  // itself (checked above)

@@ -17,6 +17,12 @@ namespace {
 using detail::Clock;
 using detail::ms_since;
 
+// s: kept back from the global search for the finish, the shortening and the
+// final check when the time left is more than 4 times as long (the global
+// planner keeps its own simplify_time too); and from the shortening for the
+// final check (at most a quarter of what is left then).
+constexpr double kReserve = 0.025;
+
 // The hybrid planner to `goal`. `point`: the goal is its one point target,
 // to options.local.goal_tolerance, planned as the Vector3d overloads always
 // did (plan() to the point, the end-point bound of the shortening); every
@@ -24,7 +30,7 @@ using detail::ms_since;
 // phases take the Goal, the goal configurations serve every target (joint
 // targets as they are) and the last waypoint is measured by match_goal.
 HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start, const Goal& goal,
-                    bool point, const HybridOptions& options);
+                    bool point, const HybridOptions& options, const Deadline& deadline);
 
 }  // namespace
 
@@ -52,10 +58,6 @@ PlannerOptions hybrid_local_defaults() {
 }
 
 void validate(const HybridOptions& o) {
-  if (!(o.time_limit > 0))
-    throw InputError("time_limit", "a positive number of seconds", format_number(o.time_limit));
-  if (!(o.reserve >= 0 && std::isfinite(o.reserve)))
-    throw InputError("reserve", "a non-negative number of seconds", format_number(o.reserve));
   validate(o.local);
   validate(o.goals);
   require_in_range(o.spatial_goal_seeds, 1, 100000, "goals", "spatial_goal_seeds");
@@ -67,39 +69,38 @@ void validate(const HybridOptions& o) {
 }
 
 HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                         const Goal& goal, const HybridOptions& options) {
+                         const Goal& goal, const HybridOptions& options, const Deadline& deadline) {
   validate(goal, arms);
   // One point target: the paper's goal, as the Vector3d overload plans it
   // (its own tolerance, if it has one, the planner's goal tolerance).
   if (goal.size() == 1 && goal[0].kind == GoalKind::Point) {
     HybridOptions o = options;
     if (goal[0].position_tolerance) o.local.goal_tolerance = *goal[0].position_tolerance;
-    return hybrid(arms, world, start, Goal::point(goal[0].position), true, o);
+    return hybrid(arms, world, start, Goal::point(goal[0].position), true, o, deadline);
   }
   // A joint target in collision is refused before any phase runs (the
   // final check could never certify a path to it).
   world.require_arm(arms);
   require_clear_joint_targets(arms, world, goal, options.local.check_resolution);
-  return hybrid(arms, world, start, goal, false, options);
+  return hybrid(arms, world, start, goal, false, options, deadline);
 }
 
 HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                         const Eigen::Vector3d& goal, const HybridOptions& options) {
-  return hybrid(arms, world, start, Goal::point(goal), true, options);
+                         const Eigen::Vector3d& goal, const HybridOptions& options, const Deadline& deadline) {
+  return hybrid(arms, world, start, Goal::point(goal), true, options, deadline);
 }
 
 namespace {
 
 HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                    const Goal& goal_set, bool point, const HybridOptions& options) {
+                    const Goal& goal_set, bool point, const HybridOptions& options, const Deadline& deadline) {
   const auto t0 = Clock::now();
   validate(options);
   world.require_arm(arms);
   const int dim = world.dim();
   Eigen::Vector3d goal = goal_set[0].position;  // the point (`point`)
   if (dim == 2) goal.z() = 0.0;
-  const auto deadline = detail::deadline_after(t0, options.time_limit);
-  const auto left = [deadline] { return detail::seconds_left(deadline); };
+  const auto left = [&deadline] { return deadline.seconds_left(); };
   detail::require_start_precision(arms, start, options.local.goal_tolerance);
   // Periodic joints are wrapped to [-pi, pi] before planning, so that every
   // start of the same configuration plans alike; the path is shifted back
@@ -114,14 +115,6 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
   if (shifted) lo.goal_tolerance -= joint_rounding(arms, start).motion;
   PathCheckOptions check;  // the final check's; every check stops at the deadline
   check.resolution = lo.check_resolution;
-  check.deadline = deadline;
-  // A local phase gets what is left of the time limit (a positive value,
-  // which then ends it at once, when nothing is left).
-  const auto local_options = [&] {
-    PlannerOptions p = lo;
-    p.time_limit = std::max(1e-9, std::min(p.time_limit, left()));
-    return p;
-  };
 
   HybridResult r;
   // The target the global path ends at (target_index), -1 when none: its
@@ -148,7 +141,7 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
       // deadline its check would be cut: the unshifted path's stays).
       if (point) r.plan.end_error = detail::path_end_error(arms, world, r.plan.path, goal);
       if (s != HybridStatus::TimeLimit) {
-        r.plan.check = check_path(arms, world, r.plan.path, check);
+        r.plan.check = check_path(arms, world, r.plan.path, check, deadline);
         r.plan.min_clearance = r.plan.check.timed_out ? std::numeric_limits<double>::quiet_NaN()
                                                       : r.plan.check.min_clearance;
       }
@@ -182,9 +175,7 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
     if (checked) {
       r.plan.check = *checked;
     } else {
-      PathCheckOptions c = check;
-      if (r.plan.path.size() == 1) c.deadline = Clock::time_point::max();
-      r.plan.check = check_path(arms, world, r.plan.path, c);
+      r.plan.check = check_path(arms, world, r.plan.path, check, r.plan.path.size() == 1 ? Deadline::none() : deadline);
     }
     r.plan.min_clearance =
         r.plan.check.timed_out ? std::numeric_limits<double>::quiet_NaN() : r.plan.check.min_clearance;
@@ -218,16 +209,14 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
     so.check_input = false;
     so.seed = options.seed;
     // The final check of the whole path keeps its share (the reserve, at most a
-    // quarter of what is left): a shortening cut by the time limit then still
-    // ends in a certified path, within the limit.
-    so.time_limit = std::min(so.time_limit, std::max(1e-9, left() - std::min(options.reserve, 0.25 * left())));
+    // quarter of what is left): a shortening cut by the deadline then still
+    // ends in a certified path, before it.
+    const Deadline shortening_deadline = deadline.sooner(std::max(1e-9, left() - std::min(kReserve, 0.25 * left())));
     if (point && !world.spatial() && options.shorten_to_bound && so.end_length_bound == 0) {
-      EndPointBoundOptions bo;
-      bo.deadline = check.deadline;
-      const double b = end_point_bound(arms, world, path.front(), goal, bo);
+      const double b = end_point_bound(arms, world, path.front(), goal, EndPointBoundOptions{}, deadline);
       if (std::isfinite(b)) so.end_length_bound = b;
     }
-    const ShorteningResult s = shorten_path(arms, world, path, so);
+    const ShorteningResult s = shorten_path(arms, world, path, so, shortening_deadline);
     r.time_limited = r.time_limited || s.status == ShorteningStatus::TimeLimit;
     r.phases.push_back({"shorten", to_string(s.status), s.time_ms, static_cast<int>(s.path.size())});
     return s.path;
@@ -237,13 +226,12 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
   std::vector<Eigen::VectorXd> extra_seeds;
   if (options.local_first) {
     const auto t = Clock::now();
-    r.plan = point ? plan(arms, world, start_w, goal, local_options())
-                   : plan(arms, world, start_w, goal_set, local_options());
+    r.plan = point ? plan(arms, world, start_w, goal, lo, deadline) : plan(arms, world, start_w, goal_set, lo, deadline);
     r.phases.push_back({"local", to_string(r.plan.status), ms_since(t), static_cast<int>(r.plan.path.size())});
     if (r.plan.reached()) {
       std::vector<Eigen::VectorXd> shorter = shorten(r.plan.path);
       if (shorter != r.plan.path) {
-        const PathCheckResult c = check_path(arms, world, shorter, check);
+        const PathCheckResult c = check_path(arms, world, shorter, check, deadline);
         if (c.collision_free) describe(std::move(shorter), &c);
         else r.time_limited = r.time_limited || c.timed_out;  // the local path, checked, stays
       }
@@ -266,15 +254,14 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
   go.min_clearance = std::max(go.min_clearance, 2 * check.resolution);
   go.tolerance = std::min(go.tolerance, 0.5 * lo.goal_tolerance);
   go.seed = options.seed;
-  go.deadline = deadline;
   go.solver.limits = lo.solver.limits;  // the planner's solver section decides for both
   go.joint_min_clearance = check.resolution;  // a joint target below it could not pass the final check
   // In space most IK solutions of a point goal meet the fixture around it
   // (the end-point's 3 coordinates leave 4 of 7 joints free): more seeds.
   if (world.spatial()) go.max_seeds = std::max(go.max_seeds, options.spatial_goal_seeds);
   go.extra_seeds.insert(go.extra_seeds.end(), extra_seeds.begin(), extra_seeds.end());
-  const GoalConfigurations goals = point ? goal_configurations(arms, world, start_w, goal, go)
-                                         : goal_configurations(arms, world, start_w, goal_set, go);
+  const GoalConfigurations goals = point ? goal_configurations(arms, world, start_w, goal, go, deadline)
+                                         : goal_configurations(arms, world, start_w, goal_set, go, deadline);
   r.goal_configurations = static_cast<int>(goals.configurations.size());
   r.time_limited = r.time_limited || goals.time_limited;
   r.phases.push_back({"goal_configurations",
@@ -286,19 +273,20 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
   // 3. The global planner, from the start, in the time that is left.
   GlobalPlannerOptions gl = options.global;
   gl.check = check;
-  gl.time_limit = left();
+  double global_time = left();
   const bool shorten_after = options.local_first && options.shorten;
   // The shortening that follows does the simplifier's work, and more per ms
   // (on the planar bench scenes the hybrid's median time fell from about 1.4
   // to about 1.0 times RRTConnect's without it, for the same end-point lengths).
   if (shorten_after) gl.simplify = false;
   // The finish, the shortening and the final check keep their share.
-  if (gl.time_limit > 4 * options.reserve && std::isfinite(gl.time_limit)) gl.time_limit -= options.reserve;
-  if (!(gl.time_limit > 0)) {
+  if (global_time > 4 * kReserve && std::isfinite(global_time)) global_time -= kReserve;
+  if (!(global_time > 0)) {
     r.phases.push_back({"global", to_string(GlobalStatus::Timeout), 0.0, 0});
     return done(HybridStatus::TimeLimit);
   }
-  const GlobalPlanResult g = plan_global(arms, world, start_w, goals.configurations, gl, options.seed);
+  const GlobalPlanResult g =
+      plan_global(arms, world, start_w, goals.configurations, gl, options.seed, deadline.sooner(global_time));
   r.used_global = true;
   r.time_limited = r.time_limited || g.time_limited;
   r.phases.push_back({"global", to_string(g.status) + (g.solved() && g.time_limited ? ", time_limit" : ""),
@@ -315,8 +303,8 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
   const bool finish = point || !goal_error(arms, goal_set[preferred], path.back(), lo.goal_tolerance).met;
   if (options.local_first && finish && left() > 0) {
     const auto t = Clock::now();
-    const PlanResult f = point ? plan(arms, world, path.back(), goal, local_options())
-                               : plan(arms, world, path.back(), Goal({goal_set[preferred]}), local_options());
+    const PlanResult f = point ? plan(arms, world, path.back(), goal, lo, deadline)
+                               : plan(arms, world, path.back(), Goal({goal_set[preferred]}), lo, deadline);
     r.time_limited = r.time_limited || f.status == PlanStatus::TimeLimit;
     r.phases.push_back({"finish", to_string(f.status), ms_since(t), static_cast<int>(f.path.size()) - 1});
     if (f.reached()) path.insert(path.end(), f.path.begin() + 1, f.path.end());

@@ -32,7 +32,6 @@ NullSpaceOptions null_space_options(const PlannerOptions& p) {
   o.link_radius = p.link_radius;
   o.check_resolution = p.check_resolution;
   o.max_joint_step = p.max_joint_step;
-  o.time_limit = p.time_limit;
   return o;
 }
 
@@ -51,7 +50,6 @@ void validate(const NullSpaceOptions& o) {
   require_non_negative(o.link_radius, "null_space", "link_radius");
   require_positive(o.check_resolution, "null_space", "check_resolution");
   require_positive(o.max_joint_step, "null_space", "max_joint_step");
-  require(o.time_limit > 0, "null_space", "time_limit", "a positive number of seconds (or infinity)", o.time_limit);
 }
 
 Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& now, const ArmClearance& nearest,
@@ -205,7 +203,8 @@ Eigen::VectorXd ns_goal_step(const VirtualArms& arms, const KinematicsData& now,
 
 // The planner toward `goal_in` (t == nullptr: a point) or the pose or joint target *t.
 PlanResult ns_plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                   const Eigen::Vector3d& goal_in, const GoalTarget* t, const NullSpaceOptions& o) {
+                   const Eigen::Vector3d& goal_in, const GoalTarget* t, const NullSpaceOptions& o,
+                   const Deadline& deadline) {
   const auto t0 = detail::Clock::now();
   validate(o);
   const int m = arms.dof(), n = arms.num_points(), dim = world.dim();
@@ -215,7 +214,6 @@ PlanResult ns_plan(const VirtualArms& arms, const World& world, const Eigen::Vec
   world.require_arm(arms);
   detail::require_check_resolution(arms, o.check_resolution);
   detail::require_start_precision(arms, start, o.goal_tolerance);
-  const auto deadline = detail::deadline_after(t0, o.time_limit);
   Eigen::Vector3d goal = goal_in;
   if (dim == 2) goal.z() = 0.0;
 
@@ -253,13 +251,12 @@ PlanResult ns_plan(const VirtualArms& arms, const World& world, const Eigen::Vec
                             o.deadlock_steps, o.max_steps);
   PathCheckOptions piece_options;
   piece_options.resolution = o.check_resolution;
-  piece_options.deadline = deadline;
   ArmClearance c_now = arm_nearest(arms, world, now, wd);
   if (!(c_now.distance > 0)) {
     result.status = PlanStatus::StartInCollision;
   } else {
     for (;;) {
-      if (detail::past(deadline)) {
+      if (deadline.expired()) {
         result.status = PlanStatus::TimeLimit;
         break;
       }
@@ -274,7 +271,7 @@ PlanResult ns_plan(const VirtualArms& arms, const World& world, const Eigen::Vec
         // Every point near its goal: the straight joint-space motion to the
         // goal configuration, when the world's piece check finds it clear.
         const double c0 = clearance(arms, world, now, wd);
-        const PieceCheckResult piece = check_piece(arms, world, q, t->joints, c0, piece_options, true, trial, wd, q_trial);
+        const PieceCheckResult piece = check_piece(arms, world, q, t->joints, c0, piece_options, true, trial, wd, q_trial, deadline);
         if (piece.collision_free) {
           q = t->joints;
           compute_kinematics(arms, q, now);
@@ -350,22 +347,22 @@ PlanResult ns_plan(const VirtualArms& arms, const World& world, const Eigen::Vec
 }
 
 PlanResult ns_plan_target(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                          const GoalTarget& t, const NullSpaceOptions& options) {
-  if (t.kind != GoalKind::Point) return ns_plan(arms, world, start, t.position, &t, options);
+                          const GoalTarget& t, const NullSpaceOptions& options, const Deadline& deadline) {
+  if (t.kind != GoalKind::Point) return ns_plan(arms, world, start, t.position, &t, options, deadline);
   NullSpaceOptions o = options;
   if (t.position_tolerance) o.goal_tolerance = *t.position_tolerance;
-  return ns_plan(arms, world, start, t.position, nullptr, o);
+  return ns_plan(arms, world, start, t.position, nullptr, o, deadline);
 }
 
 }  // namespace
 
 PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                           const Eigen::Vector3d& goal, const NullSpaceOptions& o) {
-  return ns_plan(arms, world, start, goal, nullptr, o);
+                           const Eigen::Vector3d& goal, const NullSpaceOptions& o, const Deadline& deadline) {
+  return ns_plan(arms, world, start, goal, nullptr, o, deadline);
 }
 
 PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                           const Goal& goal, const NullSpaceOptions& options) {
+                           const Goal& goal, const NullSpaceOptions& options, const Deadline& deadline) {
   validate(goal, arms);
   validate(options);
   if (start.size() != arms.dof())
@@ -373,13 +370,12 @@ PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Ei
   if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
   world.require_arm(arms);
   require_clear_joint_targets(arms, world, goal, options.check_resolution);  // as plan()
-  if (goal.size() == 1) return ns_plan_target(arms, world, start, goal[0], options);
-  return detail::plan_nearest_first(arms, goal, start, options.activation_distance, options.max_steps,
-                                    options.time_limit, [&](const GoalTarget& t, int max_steps, double time_limit) {
+  if (goal.size() == 1) return ns_plan_target(arms, world, start, goal[0], options, deadline);
+  return detail::plan_nearest_first(arms, goal, start, options.activation_distance, options.max_steps, deadline,
+                                    [&](const GoalTarget& t, int max_steps) {
                                       NullSpaceOptions o = options;
                                       o.max_steps = max_steps;
-                                      o.time_limit = time_limit;
-                                      return ns_plan_target(arms, world, start, t, o);
+                                      return ns_plan_target(arms, world, start, t, o, deadline);
                                     });
 }
 

@@ -10,14 +10,6 @@
 #include "varm/planning/world.hpp"
 
 namespace varm {
-namespace {
-
-using CheckClock = std::chrono::steady_clock;
-
-bool has_deadline(const PathCheckOptions& o) { return o.deadline != CheckClock::time_point::max(); }
-
-}  // namespace
-
 double min_check_resolution(const VirtualArms& arms) {
   const Chain& chain = arms.chain();
   double size = 0.0;
@@ -171,7 +163,7 @@ struct SpatialCheckScene {
 template <typename Scene>
 PieceCheckResult check_piece_in(const Scene& scene, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                                 double clearance_a, const PathCheckOptions& options, bool stop_at_failure,
-                                Eigen::VectorXd& q) {
+                                Eigen::VectorXd& q, const Deadline& deadline) {
   PieceCheckResult r;
   r.min_clearance = std::numeric_limits<double>::infinity();
   r.collision_free = true;
@@ -181,7 +173,6 @@ PieceCheckResult check_piece_in(const Scene& scene, const Eigen::VectorXd& a, co
   // A resolution below what the arm's size allows is raised to it (stricter, never looser).
   const double res = std::max(options.resolution, min_check_resolution(scene.arms));
   const double bound = scene.bound(a, b);
-  const bool timed = has_deadline(options);
   double s = 0.0, c = clearance_a;
   while (s < 1.0) {
     const double motion = std::max(res, 0.5 * (c - res));
@@ -203,7 +194,7 @@ PieceCheckResult check_piece_in(const Scene& scene, const Eigen::VectorXd& a, co
       r.collision_free = false;
       if (stop_at_failure) break;
     }
-    if (s < 1.0 && r.checks % kClockEvery == 0 && ((timed && CheckClock::now() >= options.deadline) || interrupted())) {
+    if (s < 1.0 && r.checks % kClockEvery == 0 && deadline.expired()) {
       r.timed_out = true;
       r.collision_free = false;
       break;
@@ -215,7 +206,7 @@ PieceCheckResult check_piece_in(const Scene& scene, const Eigen::VectorXd& a, co
 
 template <typename Scene>
 PathCheckResult check_path_in(const Scene& scene, const std::vector<Eigen::VectorXd>& path,
-                              const PathCheckOptions& options) {
+                              const PathCheckOptions& options, const Deadline& deadline) {
   using Nearest = ArmClearance;
   PathCheckResult r;
   r.min_clearance = std::numeric_limits<double>::infinity();
@@ -241,12 +232,11 @@ PathCheckResult check_path_in(const Scene& scene, const std::vector<Eigen::Vecto
   };
   r.collision_free = check(path[0], 0.0);
   if (!r.collision_free) r.first_bad_piece = 0;
-  const bool timed = has_deadline(options);
   int unclocked = 1;  // samples since the clock was last read
   for (size_t w = 0; w + 1 < path.size(); ++w) {
     if (unclocked >= kClockEvery) {
       unclocked = 0;
-      if ((timed && CheckClock::now() >= options.deadline) || interrupted()) {
+      if (deadline.expired()) {
         r.timed_out = true;
         r.collision_free = false;
         break;
@@ -261,7 +251,7 @@ PathCheckResult check_path_in(const Scene& scene, const std::vector<Eigen::Vecto
       r.collision_free = false;
       continue;
     }
-    const PieceCheckResult p = check_piece_in(scene, a, b, r.min_clearance_last, options, false, q);
+    const PieceCheckResult p = check_piece_in(scene, a, b, r.min_clearance_last, options, false, q, deadline);
     r.checks += p.checks;
     unclocked += p.checks;
     if (p.min_clearance < r.min_clearance) {
@@ -290,35 +280,37 @@ ArmClearance configuration_nearest(const VirtualArms& arms, const ArmCollisionMo
 }
 
 PieceCheckResult check_piece(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
-                               const Eigen::VectorXd& a, const Eigen::VectorXd& b, double clearance_a,
-                               const PathCheckOptions& options, bool stop_at_failure, KinematicsData& data,
-                               ArmCollisionData& work, Eigen::VectorXd& q) {
+                             const Eigen::VectorXd& a, const Eigen::VectorXd& b, double clearance_a,
+                             const PathCheckOptions& options, bool stop_at_failure, KinematicsData& data,
+                             ArmCollisionData& work, Eigen::VectorXd& q, const Deadline& deadline) {
   return check_piece_in(SpatialCheckScene{arms, model, shapes, data, work}, a, b, clearance_a, options,
-                        stop_at_failure, q);
+                        stop_at_failure, q, deadline);
 }
 
 PathCheckResult check_path(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
-                             const std::vector<Eigen::VectorXd>& path, const PathCheckOptions& options) {
+                           const std::vector<Eigen::VectorXd>& path, const PathCheckOptions& options,
+                           const Deadline& deadline) {
   KinematicsData data(arms);
   ArmCollisionData work(model);
-  return check_path_in(SpatialCheckScene{arms, model, shapes, data, work}, path, options);
+  return check_path_in(SpatialCheckScene{arms, model, shapes, data, work}, path, options, deadline);
 }
 
 PieceCheckResult check_piece(const VirtualArms& arms, const World& world, const Eigen::VectorXd& a,
                              const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
-                             bool stop_at_failure, KinematicsData& kin, WorldData& data, Eigen::VectorXd& q) {
+                             bool stop_at_failure, KinematicsData& kin, WorldData& data, Eigen::VectorXd& q,
+                             const Deadline& deadline) {
   if (world.spatial())
     return check_piece(arms, world.model(), world.shapes(), a, b, clearance_a, options, stop_at_failure, kin,
-                       *data.arm, q);
+                       *data.arm, q, deadline);
   return check_piece_in(PlanarCheckScene{arms, world.obstacles(), world.collision(), kin}, a, b, clearance_a,
-                        options, stop_at_failure, q);
+                        options, stop_at_failure, q, deadline);
 }
 
 PathCheckResult check_path(const VirtualArms& arms, const World& world, const std::vector<Eigen::VectorXd>& path,
-                           const PathCheckOptions& options) {
-  if (world.spatial()) return check_path(arms, world.model(), world.shapes(), path, options);
+                           const PathCheckOptions& options, const Deadline& deadline) {
+  if (world.spatial()) return check_path(arms, world.model(), world.shapes(), path, options, deadline);
   KinematicsData data(arms);
-  return check_path_in(PlanarCheckScene{arms, world.obstacles(), world.collision(), data}, path, options);
+  return check_path_in(PlanarCheckScene{arms, world.obstacles(), world.collision(), data}, path, options, deadline);
 }
 
 }  // namespace varm

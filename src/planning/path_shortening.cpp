@@ -106,20 +106,19 @@ void pull(const VirtualArms& arms, const Eigen::VectorXd& q, const Eigen::Vector
 // a positive clearance everywhere (PathCheckOptions::resolution), so one that
 // collides there cannot pass, and most failing shortcuts fail at once.
 bool piece_passes(const VirtualArms& arms, const World& world, const Eigen::VectorXd& a,
-                  const Eigen::VectorXd& b, const ShorteningOptions& o, Workspace& ws) {
+                  const Eigen::VectorXd& b, const ShorteningOptions& o, const Deadline& deadline, Workspace& ws) {
   for (const double s : {0.5, 0.25, 0.75}) {
     ws.qa = a + (b - a) * s;
     if (!(configuration_clearance(arms, world, ws.qa, ws.data, ws.world) > 0.0)) return false;
   }
   const double ca = configuration_clearance(arms, world, a, ws.data, ws.world);
   if (!(ca > o.check.resolution)) return false;
-  return check_piece(arms, world, a, b, ca, o.check, true, ws.data, ws.world, ws.q).collision_free;
+  return check_piece(arms, world, a, b, ca, o.check, true, ws.data, ws.world, ws.q, deadline).collision_free;
 }
 
 }  // namespace
 
 void validate(const ShorteningOptions& o) {
-  require(o.time_limit > 0, "shortening", "time_limit", "a positive number of seconds", o.time_limit);
   require(o.max_attempts >= 0, "shortening", "max_attempts", "a non-negative count",
           o.max_attempts);
   require(o.stall_attempts >= 1, "shortening", "stall_attempts", "a positive count",
@@ -154,7 +153,7 @@ double shortening_objective(const VirtualArms& arms, const std::vector<Eigen::Ve
 }
 
 ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const std::vector<Eigen::VectorXd>& path,
-                              const ShorteningOptions& o) {
+                              const ShorteningOptions& o, const Deadline& deadline) {
   const auto t0 = Clock::now();
   validate(o);
   world.require_arm(arms);
@@ -163,9 +162,6 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
     if (path[w].size() != arms.dof())
       throw InputError("path[" + std::to_string(w + 1) + "]", std::to_string(arms.dof()) + " joint values",
                        std::to_string(path[w].size()));
-  const auto deadline = std::min(detail::deadline_after(t0, o.time_limit), o.check.deadline);
-  ShorteningOptions oc = o;  // the checks stop at the deadline too
-  oc.check.deadline = deadline;
   ShorteningResult r;
   r.path = path;
   r.joint_length_before = r.joint_length_after = joint_path_length(path);
@@ -175,7 +171,7 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
     return r;
   };
   if (o.check_input) {
-    const PathCheckResult c = check_path(arms, world, path, oc.check);
+    const PathCheckResult c = check_path(arms, world, path, o.check, deadline);
     if (c.timed_out) return finish(ShorteningStatus::TimeLimit);
     if (!c.collision_free) return finish(ShorteningStatus::InputRejected);
   }
@@ -242,7 +238,7 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
     }
     if (!(new_cost < target)) return false;
     for (size_t k = 0; k <= fresh.size(); ++k)
-      if (!piece_passes(arms, world, piece_start(k), piece_end(k), oc, ws)) return false;
+      if (!piece_passes(arms, world, piece_start(k), piece_end(k), o, deadline, ws)) return false;
     // Take it: waypoints i+1 .. j-1 give way to `fresh`.
     const auto first = static_cast<std::ptrdiff_t>(i) + 1, last = static_cast<std::ptrdiff_t>(j);
     p.erase(p.begin() + first, p.begin() + last);
@@ -261,7 +257,7 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
   double objective = r.objective_before, window_start = objective;
   bool cut = false;
   while (r.attempts < o.max_attempts) {
-    if (detail::past(deadline)) {
+    if (deadline.expired()) {
       cut = true;
       break;
     }
@@ -332,7 +328,7 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
   }
   // A piece check that the deadline stopped rejected its move; the moves
   // taken passed their checks in full.
-  cut = cut || detail::past(deadline);
+  cut = cut || deadline.expired();
   if (r.accepted > 0) {
     r.objective_after = r.end_length_after = 0.0;
     for (size_t w = 0; w < cost.size(); ++w) r.objective_after += cost[w], r.end_length_after += end[w];

@@ -129,12 +129,11 @@ inline double path_end_error(const VirtualArms& arms, const World& world, const 
 /// StepLimit, one whose path the check rejects PathInCollision, or TimeLimit
 /// when the deadline ended the check before it found a collision.
 inline void check_plan(const VirtualArms& arms, const World& world, double resolution,
-                       std::chrono::steady_clock::time_point deadline, const Eigen::Vector3d& goal,
+                       const Deadline& deadline, const Eigen::Vector3d& goal,
                        double tolerance, PlanResult& result) {
   PathCheckOptions check;
   check.resolution = resolution;
-  check.deadline = deadline;
-  result.check = check_path(arms, world, result.path, check);
+  result.check = check_path(arms, world, result.path, check, deadline);
   result.min_clearance = result.check.min_clearance;
   result.end_error = path_end_error(arms, world, result.path, goal);
   if (result.status == PlanStatus::Reached && !(result.end_error <= tolerance)) result.status = PlanStatus::StepLimit;
@@ -149,12 +148,11 @@ inline void check_plan(const VirtualArms& arms, const World& world, double resol
 /// not meet the target becomes StepLimit, one whose path the check rejects
 /// PathInCollision (or TimeLimit, as check_plan).
 inline void check_goal_plan(const VirtualArms& arms, const World& world, double resolution,
-                            std::chrono::steady_clock::time_point deadline, const Goal& goal,
+                            const Deadline& deadline, const Goal& goal,
                             double point_tolerance, PlanResult& result) {
   PathCheckOptions check;
   check.resolution = resolution;
-  check.deadline = deadline;
-  result.check = check_path(arms, world, result.path, check);
+  result.check = check_path(arms, world, result.path, check, deadline);
   result.min_clearance = result.check.min_clearance;
   const GoalMatch match = match_goal(arms, goal, result.path.back(), point_tolerance);
   result.end_error = match.error.end_error;
@@ -166,16 +164,16 @@ inline void check_goal_plan(const VirtualArms& arms, const World& world, double 
                                                                               : PlanStatus::PathInCollision;
 }
 
-/// Several targets: `attempt(target, max_steps, time_limit)` plans from the
-/// start toward one; first toward the target nearest the start by
+/// Several targets: `attempt(target, max_steps)` plans from the start toward
+/// one (before `deadline`); first toward the target nearest the start by
 /// goal_measure (ties: the first listed), then, after a failure and while
-/// steps (of max_steps in all) and time (of time_limit in all) remain, toward
+/// steps (of max_steps in all) and time (before `deadline`) remain, toward
 /// the next nearest. The first reached attempt's result, else the nearest
 /// target's; goal_index names the target, time_ms counts every attempt. A
-/// start in collision or the time limit ends the attempts.
+/// start in collision or the deadline ends the attempts.
 template <typename Attempt>
 PlanResult plan_nearest_first(const VirtualArms& arms, const Goal& goal, const Eigen::VectorXd& start,
-                              double rotation_length, int max_steps, double time_limit, Attempt attempt) {
+                              double rotation_length, int max_steps, const Deadline& deadline, Attempt attempt) {
   const auto t0 = Clock::now();
   std::vector<std::pair<double, int>> order;
   for (int i = 0; i < goal.size(); ++i) order.emplace_back(goal_measure(arms, goal[i], start, rotation_length), i);
@@ -186,9 +184,8 @@ PlanResult plan_nearest_first(const VirtualArms& arms, const Goal& goal, const E
   int used = 0;
   for (const auto& entry : order) {
     const int left = max_steps - used;
-    const double time_left = time_limit - seconds_since(t0);
-    if (have && (left <= 0 || !(time_left > 0))) break;
-    PlanResult r = attempt(goal[entry.second], have ? left : max_steps, have ? time_left : time_limit);
+    if (have && (left <= 0 || !(deadline.seconds_left() > 0))) break;
+    PlanResult r = attempt(goal[entry.second], have ? left : max_steps);
     r.goal_index = entry.second;
     used += r.steps;
     if (r.status == PlanStatus::Reached) {

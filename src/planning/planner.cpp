@@ -56,7 +56,6 @@ void validate(const PlannerOptions& o) {
   require_positive(o.max_joint_step, "planner", "max_joint_step");
   require(o.posture_gain >= 0 && o.posture_gain <= 1, "planner", "posture_gain", "a number in [0, 1]",
           o.posture_gain);
-  require(o.time_limit > 0, "planner", "time_limit", "a positive number of seconds (or infinity)", o.time_limit);
 }
 
 std::string to_string(StepStatus s) {
@@ -536,7 +535,7 @@ void fill_step_error(const StepError& e, StepResult& r) {
 // Vector3d way with its own tolerance).
 StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen::Vector3d& goal_in,
                        const GoalTarget* t, const PlannerOptions& o, PlannerWorkspace& ws,
-                       Eigen::Ref<Eigen::VectorXd> q) {
+                       Eigen::Ref<Eigen::VectorXd> q, const Deadline& deadline) {
   const int n = arms.num_points(), m = arms.dof(), dim = world.dim();
   const bool spatial = world.spatial();
   const Eigen::Vector3d goal = spatial ? goal_in : lift(goal_in.head<2>());
@@ -575,11 +574,10 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
     // configuration, when the world's piece check finds it clear.
     PathCheckOptions check;
     check.resolution = o.check_resolution;
-    check.deadline = ws.deadline;
     const double c0 = clearance(arms, world, ws.now, ws.world);
     ws.q_trial = q;
     const PieceCheckResult piece =
-        check_piece(arms, world, ws.q_trial, t->joints, c0, check, true, ws.trial, ws.world, ws.q_check);
+        check_piece(arms, world, ws.q_trial, t->joints, c0, check, true, ws.trial, ws.world, ws.q_check, deadline);
     if (piece.collision_free) {
       q = t->joints;
       compute_positions(arms, q, ws.trial);
@@ -639,8 +637,7 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
     // unchanged, and the step, linear in dX*, is halved without a new solve.
     if (solve) {
       // A re-weighted solve costs as much as the first: not past the deadline.
-      if (attempt > 0 && ((ws.deadline != detail::Clock::time_point::max() && detail::Clock::now() >= ws.deadline) ||
-                          interrupted())) {
+      if (attempt > 0 && deadline.expired()) {
         r.status = StepStatus::TimeLimit;
         return r;
       }
@@ -764,20 +761,23 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
 }  // namespace
 
 StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen::Vector3d& goal_in,
-                        const PlannerOptions& o, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q) {
-  return step_toward(arms, world, goal_in, nullptr, o, ws, q);
+                        const PlannerOptions& o, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q,
+                        const Deadline& deadline) {
+  return step_toward(arms, world, goal_in, nullptr, o, ws, q, deadline);
 }
 
 StepResult planner_step(const VirtualArms& arms, const World& world, const GoalTarget& target,
-                        const PlannerOptions& options, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q) {
+                        const PlannerOptions& options, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q,
+                        const Deadline& deadline) {
   if (target.kind == GoalKind::Point) {
-    if (!target.position_tolerance) return step_toward(arms, world, target.position, nullptr, options, ws, q);
+    if (!target.position_tolerance)
+      return step_toward(arms, world, target.position, nullptr, options, ws, q, deadline);
     PlannerOptions o = options;  // no allocation: SolverOptions holds no heap buffers
     o.goal_tolerance = *target.position_tolerance;
-    return step_toward(arms, world, target.position, nullptr, o, ws, q);
+    return step_toward(arms, world, target.position, nullptr, o, ws, q, deadline);
   }
   if (!ws.has_goal(target)) ws.set_goal(arms, target);
-  return step_toward(arms, world, target.position, &ws.target, options, ws, q);
+  return step_toward(arms, world, target.position, &ws.target, options, ws, q, deadline);
 }
 
 namespace {
@@ -785,7 +785,8 @@ namespace {
 // Steps 1-5 from `start` toward `goal` (t == nullptr: the paper's point
 // goal) or toward the pose or joint target *t, then the final path check.
 PlanResult plan_toward(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                       const Eigen::Vector3d& goal_in, const GoalTarget* t, const PlannerOptions& options) {
+                       const Eigen::Vector3d& goal_in, const GoalTarget* t, const PlannerOptions& options,
+                       const Deadline& deadline) {
   const auto t0 = detail::Clock::now();
   if (start.size() != arms.dof())
     throw InputError("start", std::to_string(arms.dof()) + " joint values",
@@ -801,8 +802,6 @@ PlanResult plan_toward(const VirtualArms& arms, const World& world, const Eigen:
   detail::require_start_precision(arms, start,
                                   t && t->kind == GoalKind::Pose ? std::min(options.goal_tolerance, pose_tolerance(*t))
                                                                  : options.goal_tolerance);
-  const auto deadline = detail::deadline_after(t0, options.time_limit);
-  ws.deadline = deadline;
   PlanResult result;
   result.path.reserve(static_cast<size_t>(std::min(options.max_steps, 100000)) + 1);
   Eigen::VectorXd q = start;
@@ -820,12 +819,12 @@ PlanResult plan_toward(const VirtualArms& arms, const World& world, const Eigen:
     result.status = PlanStatus::StartInCollision;
   } else {
     for (;;) {
-      if (detail::past(deadline)) {  // once per step: a clock reading costs far less
+      if (deadline.expired()) {  // once per step: a clock reading costs far less
         result.status = PlanStatus::TimeLimit;
         break;
       }
-      const StepResult s = t ? step_toward(arms, world, goal, &ws.target, options, ws, q)
-                             : planner_step(arms, world, goal, options, ws, q);
+      const StepResult s = t ? step_toward(arms, world, goal, &ws.target, options, ws, q, deadline)
+                             : planner_step(arms, world, goal, options, ws, q, deadline);
       result.end_error = s.goal_distance;
       result.reweights += s.reweights;
       result.halvings += s.halvings;
@@ -876,17 +875,17 @@ PlanResult plan_toward(const VirtualArms& arms, const World& world, const Eigen:
 
 // One target of a goal: a point as the paper's (with its own tolerance when it has one).
 PlanResult plan_target(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                       const GoalTarget& t, const PlannerOptions& options) {
-  if (t.kind != GoalKind::Point) return plan_toward(arms, world, start, t.position, &t, options);
+                       const GoalTarget& t, const PlannerOptions& options, const Deadline& deadline) {
+  if (t.kind != GoalKind::Point) return plan_toward(arms, world, start, t.position, &t, options, deadline);
   PlannerOptions o = options;
   if (t.position_tolerance) o.goal_tolerance = *t.position_tolerance;
-  return plan_toward(arms, world, start, t.position, nullptr, o);
+  return plan_toward(arms, world, start, t.position, nullptr, o, deadline);
 }
 
 }  // namespace
 
 PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start, const Goal& goal,
-                const PlannerOptions& options) {
+                const PlannerOptions& options, const Deadline& deadline) {
   validate(goal, arms);
   validate(options);
   if (start.size() != arms.dof())
@@ -896,20 +895,18 @@ PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::Vector
   // something) can never be reached by a checked path: refused, as input.
   world.require_arm(arms);
   require_clear_joint_targets(arms, world, goal, options.check_resolution);
-  if (goal.size() == 1) return plan_target(arms, world, start, goal[0], options);
-  return detail::plan_nearest_first(
-      arms, goal, start, options.search_radius, options.max_steps, options.time_limit,
-      [&](const GoalTarget& t, int max_steps, double time_limit) {
-        PlannerOptions o = options;
-        o.max_steps = max_steps;
-        o.time_limit = time_limit;
-        return plan_target(arms, world, start, t, o);
-      });
+  if (goal.size() == 1) return plan_target(arms, world, start, goal[0], options, deadline);
+  return detail::plan_nearest_first(arms, goal, start, options.search_radius, options.max_steps, deadline,
+                                    [&](const GoalTarget& t, int max_steps) {
+                                      PlannerOptions o = options;
+                                      o.max_steps = max_steps;
+                                      return plan_target(arms, world, start, t, o, deadline);
+                                    });
 }
 
 PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                const Eigen::Vector3d& goal_in, const PlannerOptions& options) {
-  return plan_toward(arms, world, start, goal_in, nullptr, options);
+                const Eigen::Vector3d& goal_in, const PlannerOptions& options, const Deadline& deadline) {
+  return plan_toward(arms, world, start, goal_in, nullptr, options, deadline);
 }
 
 }  // namespace varm

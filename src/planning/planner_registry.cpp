@@ -9,11 +9,8 @@ namespace varm {
 
 namespace {
 
-PlannerOptions bounded(const PlanSettings& s) {
-  PlannerOptions o = s.local;
-  o.time_limit = std::min(o.time_limit, s.time_limit);
-  return o;
-}
+// The run's deadline: the settings' time limit from now.
+Deadline run_deadline(const PlanSettings& s) { return Deadline::in(s.time_limit); }
 
 PlannerOutcome local_outcome(PlanResult r) {
   PlannerOutcome out;
@@ -23,24 +20,24 @@ PlannerOutcome local_outcome(PlanResult r) {
 }
 
 PlannerOutcome run_local(const PlanProblem& p, const PlanSettings& s) {
-  return local_outcome(plan(p.arms, p.world, p.start, p.goal, bounded(s)));
+  return local_outcome(plan(p.arms, p.world, p.start, p.goal, s.local, run_deadline(s)));
 }
 
 PlannerOutcome run_null_space(const PlanProblem& p, const PlanSettings& s) {
-  return local_outcome(plan_null_space(p.arms, p.world, p.start, p.goal, null_space_options(bounded(s))));
+  return local_outcome(
+      plan_null_space(p.arms, p.world, p.start, p.goal, null_space_options(s.local), run_deadline(s)));
 }
 
 PlannerOutcome hybrid_outcome(const PlanProblem& p, const PlanSettings& s, bool local_first, GlobalAlgorithm a,
                               bool simplify = true) {
   HybridOptions h;
-  h.local = bounded(s);
-  h.time_limit = s.time_limit;
+  h.local = s.local;
   h.seed = s.seed;
   h.local_first = local_first;
   h.global.algorithm = a;
   h.global.simplify = simplify;
   PlannerOutcome out;
-  out.hybrid = plan_hybrid(p.arms, p.world, p.start, p.goal, h);
+  out.hybrid = plan_hybrid(p.arms, p.world, p.start, p.goal, h, run_deadline(s));
   out.plan = out.hybrid->plan;
   out.status = to_string(out.hybrid->status);
   return out;

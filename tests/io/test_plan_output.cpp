@@ -17,6 +17,7 @@
 #include "varm/io/obstacles_io.hpp"
 #include "varm/io/planner_io.hpp"
 #include "varm/io/svg.hpp"
+#include "varm/planning/planar.hpp"
 
 namespace varm {
 namespace {

@@ -209,15 +209,15 @@ goal: [2, 0]
         << key;
 }
 
-TEST(PlanRun, PlannerSectionIsCappedByTheTimeLimit) {
+// The time limit is the run's deadline, not a planner option: the section
+// reads the same whatever it is.
+TEST(PlanRun, PlannerSectionIsReadWhateverTheTimeLimit) {
   PlanRunOptions o;
   const Scenario s = plan_run_planar("planner: {step: 0.01}\n");
-  const double own = read_planner_options(s.planner).time_limit;
   for (double limit : {0.25, 1e12}) {
     o.time_limit = limit;
-    EXPECT_EQ(read_plan_run_planner(s, o).time_limit, std::min(own, limit));
     EXPECT_EQ(read_plan_run_planner(s, o).step, 0.01);
-    EXPECT_EQ(run_plan(s, o).planner.time_limit, std::min(own, limit));
+    EXPECT_EQ(run_plan(s, o).planner.step, 0.01);
   }
   // The planar keys are read on planar arms and refused on spatial ones by the same function.
   EXPECT_EQ(read_plan_run_planner(plan_run_planar("planner: {link_radius: 0.01}\n"), o).link_radius, 0.01);

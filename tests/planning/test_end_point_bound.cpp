@@ -111,9 +111,7 @@ TEST(EndPointBound, AtLeastTheStraightLineAndSymmetric) {
 TEST(EndPointBound, ADeadlineGivesAWeakerBoundStill) {
   const Obstacles square = bound_square(1);
   const Vector2d a(-3, -0.5), b(3, 0.8);
-  EndPointBoundOptions past;
-  past.deadline = std::chrono::steady_clock::now();
-  const double full = end_point_bound(square, a, b), cut = end_point_bound(square, a, b, past);
+  const double full = end_point_bound(square, a, b), cut = end_point_bound(square, a, b, {}, Deadline::in(0.0));
   EXPECT_GE(cut, (b - a).norm());
   EXPECT_LE(cut, full);
 }
@@ -158,7 +156,6 @@ TEST(EndPointBound, NoPlannedPathOnTheBenchScenesIsShorter) {
         // Counts end every phase (the local planner's steps, the goal
         // configurations' seeds, OMPL's iterations, the shortening's attempts),
         // not the clock: 2 s once cut a hybrid run short under ASan (9 paths of 10).
-        h.time_limit = std::numeric_limits<double>::infinity();
         h.global.max_iterations = kEndPointBoundSearchIterations;
         h.local_first = local_first;
         h.global.simplify = simplify;

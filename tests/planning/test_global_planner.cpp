@@ -42,7 +42,6 @@ void expect_sound(const test::PlanningScene& s, const std::vector<Eigen::VectorX
 // on the machine's speed): a solvable scene is solved long before the count.
 GlobalPlannerOptions counted() {
   GlobalPlannerOptions o;
-  o.time_limit = std::numeric_limits<double>::infinity();
   o.max_iterations = 200000;
   return o;
 }
@@ -116,8 +115,7 @@ TEST(GlobalPlanner, APeriodicJointTakesTheShortWayToItsGoal) {
   goal[0] = -3.0;
   goal[1] = 0.5;
   GlobalPlannerOptions o;
-  o.time_limit = 20.0;
-  const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, {goal}, o);
+  const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, {goal}, o, 1, Deadline::in(20.0));
   expect_sound(s, {goal}, r);
   EXPECT_LT(joint_path_lengths(r.path)[0], 1.0);  // 0.28 straight; the long way is 6
   EXPECT_NEAR(r.path.back()[0], -3.0 + 2 * EIGEN_PI, 1e-12);
@@ -150,11 +148,9 @@ TEST(GlobalPlanner, HugeAndTinyTimeLimits) {
   const test::PlanningScene s = test::deadlock_scene();
   const auto goals = goal_configurations(s.arms, s.obstacles, s.start, s.goal).configurations;
   GlobalPlannerOptions o;
-  o.time_limit = 1e12;
-  expect_sound(s, goals, plan_global(s.arms, s.obstacles, s.start, goals, o));
-  o.time_limit = 1e-6;
+  expect_sound(s, goals, plan_global(s.arms, s.obstacles, s.start, goals, o, 1, Deadline::in(1e12)));
   const auto t0 = std::chrono::steady_clock::now();
-  const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, goals, o);
+  const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, goals, o, 1, Deadline::in(1e-6));
   EXPECT_LE(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0);
   EXPECT_FALSE(r.solved());
   EXPECT_EQ(r.status, GlobalStatus::Timeout);
@@ -176,10 +172,9 @@ TEST(GlobalPlanner, EndsWithinItsTimeLimitOnAMotionOfAMillionRadians) {
   goal << 1.6 + 2 * EIGEN_PI * 143239, -0.5, -0.5, -0.5, -0.5;
   GlobalPlannerOptions o;
   o.range = 0;  // OMPL's default: 0.2 of the extent, 4e5 rad
-  o.time_limit = 1.0;
   const auto t0 = std::chrono::steady_clock::now();
-  const GlobalPlanResult r = plan_global(arms, obstacles, start, {goal}, o);
-  EXPECT_LE(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), o.time_limit + 2.0);
+  const GlobalPlanResult r = plan_global(arms, obstacles, start, {goal}, o, 1, Deadline::in(1.0));
+  EXPECT_LE(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0 + 2.0);
   if (r.solved()) {
     EXPECT_TRUE(check_path(arms, obstacles, r.path).collision_free);
   }
@@ -206,12 +201,12 @@ TEST(GlobalPlanner, ACountEndsASearchThatFindsNothing) {
 TEST(GlobalPlanner, BadInputNamesTheField) {
   const test::PlanningScene s = test::easy_scene();
   GlobalPlannerOptions o;
-  o.time_limit = 0;
+  o.range = -1;
   try {
     plan_global(s.arms, s.obstacles, s.start, {s.start}, o);
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "global.time_limit");
+    EXPECT_EQ(e.field(), "global.range");
   }
   EXPECT_THROW(plan_global(s.arms, s.obstacles, s.start, {Eigen::VectorXd::Zero(2)}), InputError);
   EXPECT_THROW(parse_global_algorithm("astar", "--global-planner"), InputError);

@@ -115,8 +115,7 @@ TEST(GoalConfigurations, AShiftedStartGivesTheSameConfigurations) {
 TEST(GoalConfigurations, ADeadlineInThePastEndsTheSearchAndSaysSo) {
   const test::PlanningScene s = test::deadlock_scene();
   GoalConfigurationOptions o;
-  o.deadline = std::chrono::steady_clock::now();
-  const GoalConfigurations g = goal_configurations(s.arms, s.obstacles, s.start, s.goal, o);
+  const GoalConfigurations g = goal_configurations(s.arms, s.obstacles, s.start, s.goal, o, Deadline::in(0.0));
   EXPECT_TRUE(g.time_limited);
   EXPECT_TRUE(g.configurations.empty());
   EXPECT_FALSE(goal_configurations(s.arms, s.obstacles, s.start, s.goal).time_limited);

@@ -81,7 +81,7 @@ TEST(HybridPlanner, SolvesTheSceneWhereTheLocalPlannerDeadlocks) {
   HybridOptions o;
   // Seeded counts, not time, end the phases (under ASan on 2 busy cores this
   // run once took more than 5 s).
-  o.time_limit = HUGE_VAL;  // counts end every phase, OMPL's search too
+  // No deadline: counts end every phase, OMPL's search too
   o.global.max_iterations = kSearchIterations;
   const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
   EXPECT_EQ(r.status, HybridStatus::ReachedGlobal);
@@ -108,7 +108,7 @@ TEST(HybridPlanner, ItsLocalPhaseHasTheStallRuleAndTheGrownStepUnlessTurnedOff) 
   off.local.stall_steps = 0;
   off.local.step_growth = 1.0;
   off.local.posture_gain = 0.0;
-  off.time_limit = HUGE_VAL;  // counts end every phase, OMPL's search too
+  // No deadline: counts end every phase, OMPL's search too
   off.global.max_iterations = kSearchIterations;
   const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, off);
   ASSERT_FALSE(r.phases.empty());
@@ -121,7 +121,7 @@ TEST(HybridPlanner, GlobalAloneReachesToo) {
   const test::PlanningScene s = test::deadlock_scene();
   HybridOptions o;
   o.local_first = false;
-  o.time_limit = HUGE_VAL;  // counts end every phase, OMPL's search too
+  // No deadline: counts end every phase, OMPL's search too
   o.global.max_iterations = kSearchIterations;
   const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
   EXPECT_EQ(r.status, HybridStatus::ReachedGlobal);
@@ -138,15 +138,16 @@ TEST(HybridPlanner, UnreachableGoalIsAStatus) {
   EXPECT_FALSE(r.plan.reached());
 }
 
-TEST(HybridPlanner, BadTimeLimitNamesTheField) {
+// A deadline already past (a time limit of 0 or less) ends the run at its
+// first phase: time_limit, no step taken.
+TEST(HybridPlanner, APastDeadlineEndsTheRunAtOnce) {
   const test::PlanningScene s = test::easy_scene();
-  HybridOptions o;
-  o.time_limit = -1;
-  try {
-    plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
-    FAIL() << "no exception";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "time_limit");
+  for (const double limit : {-1.0, 0.0}) {
+    const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, HybridOptions{}, Deadline::in(limit));
+    EXPECT_EQ(r.status, HybridStatus::TimeLimit);
+    EXPECT_TRUE(r.time_limited);
+    ASSERT_EQ(r.plan.path.size(), 1u);
+    EXPECT_EQ(r.plan.path.front(), s.start);
   }
 }
 
@@ -184,8 +185,7 @@ TEST(HybridPlanner, AHugeTimeLimitIsNoLimit) {
   for (const double limit : {1e12, 1e300, HUGE_VAL}) {
     SCOPED_TRACE(limit);
     HybridOptions o;
-    o.time_limit = limit;
-    const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+    const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o, Deadline::in(limit));
     EXPECT_EQ(r.status, HybridStatus::ReachedGlobal);
     EXPECT_FALSE(r.time_limited);
     expect_reached(s, r, o);
@@ -197,7 +197,7 @@ TEST(HybridPlanner, AHugeTimeLimitIsNoLimit) {
 TEST(HybridPlanner, TheSameSeedGivesTheSamePathUnderLoadAndAfterOtherRuns) {
   const test::PlanningScene s = test::deadlock_scene();
   HybridOptions o;
-  o.time_limit = HUGE_VAL;  // counts end every phase, OMPL's search too
+  // No deadline: counts end every phase, OMPL's search too
   o.global.max_iterations = kSearchIterations;
   o.seed = 1;
   const HybridResult a = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
@@ -231,7 +231,7 @@ TEST(HybridPlanner, EquivalentStartsPlanAlike) {
   for (const bool local_first : {true, false}) {
     SCOPED_TRACE(local_first);
     HybridOptions o;
-    o.time_limit = HUGE_VAL;  // counts end every phase, OMPL's search too
+    // No deadline: counts end every phase, OMPL's search too
     o.global.max_iterations = kSearchIterations;
     o.local_first = local_first;
     Eigen::VectorXd shifted = s.start;
@@ -259,8 +259,7 @@ TEST(HybridPlanner, AFailedRunHasHonestFields) {
   const test::PlanningScene s = test::deadlock_scene();
   HybridOptions o;
   o.local_first = false;
-  o.time_limit = 1e-4;
-  const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+  const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o, Deadline::in(1e-4));
   ASSERT_FALSE(r.plan.reached());
   ASSERT_FALSE(r.plan.path.empty());
   EXPECT_EQ(r.plan.path.front(), s.start);
@@ -291,10 +290,11 @@ TEST(HybridPlanner, EndsWithinItsTimeLimitNearASingularity) {
     SCOPED_TRACE(local_first);
     HybridOptions o;
     o.local_first = local_first;
-    o.time_limit = 2.0;
+    const double time_limit = 2.0;
     HybridResult r;
-    const double t = seconds_of([&] { r = plan_hybrid(arms, obstacles, start, {1.1, 0.0}, o); });
-    EXPECT_LE(t, o.time_limit + 2.0) << to_string(r.status);
+    const double t =
+        seconds_of([&] { r = plan_hybrid(arms, obstacles, start, {1.1, 0.0}, o, Deadline::in(time_limit)); });
+    EXPECT_LE(t, time_limit + 2.0) << to_string(r.status);
     if (r.plan.reached()) {
       EXPECT_TRUE(r.plan.check.collision_free);
     }
@@ -313,7 +313,7 @@ TEST(HybridPlanner, EndsWithinItsTimeLimitWithAThousandLinks) {
   const Eigen::VectorXd start = Eigen::VectorXd::Constant(n, 1.0 / n);  // the same 2 m arm, curled by 1 rad
   const Eigen::Vector2d goal(0.2, 1.6);
   HybridOptions o;
-  o.time_limit = 1.0;
+  const double time_limit = 1.0;
   const double one_step = seconds_of([&] {  // the workspace, the kinematics and one solve
     PlannerWorkspace ws(arms, planar_world(obstacles, o.local), o.local);
     compute_kinematics(arms, start, ws.now);
@@ -322,8 +322,8 @@ TEST(HybridPlanner, EndsWithinItsTimeLimitWithAThousandLinks) {
     ws.solver.solve(ws.now.jacobian, ws.weights, ws.dx_star, Eigen::VectorXd(), nullptr, ws.dq, ws.dx);
   });
   HybridResult r;
-  const double t = seconds_of([&] { r = plan_hybrid(arms, obstacles, start, goal, o); });
-  EXPECT_LE(t, o.time_limit + 1.5 * one_step + 2.0) << to_string(r.status) << ", one step " << one_step << " s";
+  const double t = seconds_of([&] { r = plan_hybrid(arms, obstacles, start, goal, o, Deadline::in(time_limit)); });
+  EXPECT_LE(t, time_limit + 1.5 * one_step + 2.0) << to_string(r.status) << ", one step " << one_step << " s";
   if (r.plan.reached()) {
     EXPECT_TRUE(r.plan.check.collision_free);
   }
@@ -337,9 +337,8 @@ TEST(HybridPlanner, EndsWithinItsTimeLimitAndSaysWhenItBound) {
     SCOPED_TRACE(limit);
     HybridOptions o;
     o.local_first = false;
-    o.time_limit = limit;
     HybridResult r;
-    const double t = seconds_of([&] { r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o); });
+    const double t = seconds_of([&] { r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o, Deadline::in(limit)); });
     EXPECT_LE(t, limit + 2.0);
     if (r.plan.reached()) {
       expect_reached(s, r, o);
@@ -358,7 +357,7 @@ const Eigen::Matrix3d kGripperDown = Eigen::Vector3d(1, -1, -1).asDiagonal();
 HybridOptions global_by_counts() {
   HybridOptions o;
   o.local_first = false;
-  o.time_limit = HUGE_VAL;  // counts end every phase, OMPL's search too
+  // No deadline: counts end every phase, OMPL's search too
   o.global.max_iterations = kSearchIterations;
   return o;
 }
@@ -486,7 +485,6 @@ TEST(HybridPlanner, TheHybridReachesJointAndPoseGoalsOnThePanda) {
   Eigen::VectorXd goal_q(7);
   goal_q << 0.3, 0.2, 0.0, -2.0, 0.0, 2.2, 0.785;
   HybridOptions o;
-  o.time_limit = HUGE_VAL;
   o.global.max_iterations = kSearchIterations;
   o.spatial_goal_seeds = 40;
   for (const Goal& goal : {Goal::joints(goal_q), Goal::pose({0.45, 0.15, 0.30}, kGripperDown)}) {

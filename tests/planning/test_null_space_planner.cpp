@@ -103,30 +103,27 @@ TEST(NullSpacePlanner, NearASingularityEveryStepIsBoundedAndTheTimeLimitHolds) {
   const VirtualArms arms(test::planar_arm(3, 0.4), {}, Task::planar_xy());
   const Obstacles obs({Obstacle::circle({0.6, 0.6}, 0.1)});
   NullSpaceOptions o;
-  o.time_limit = 5.0;
   for (const double bend : {1e-4, 1e-6, 1e-8, 1e-10}) {
-    const PlanResult r = plan_null_space(arms, obs, Eigen::Vector3d(0.0, bend, 0.0), Eigen::Vector2d(1.1, 0.0), o);
+    const PlanResult r =
+        plan_null_space(arms, obs, Eigen::Vector3d(0.0, bend, 0.0), Eigen::Vector2d(1.1, 0.0), o, Deadline::in(5.0));
     SCOPED_TRACE(::testing::Message() << "bend " << bend << ": " << to_string(r.status));
     for (size_t w = 0; w + 1 < r.path.size(); ++w)
       ASSERT_LE((r.path[w + 1] - r.path[w]).cwiseAbs().maxCoeff(), o.max_joint_step * (1 + 1e-12));
-    EXPECT_LT(r.time_ms, 1000 * (o.time_limit + 2.0));
+    EXPECT_LT(r.time_ms, 1000 * (5.0 + 2.0));
     if (r.reached()) {
       EXPECT_TRUE(check_path(arms, obs, r.path).collision_free);
     }
   }
   // A limit that is over before the first step.
   const test::PlanningScene s = test::easy_scene();
-  o.time_limit = 1e-9;
-  const PlanResult r = plan_null_space(s.arms, s.obstacles, s.start, s.goal, o);
+  const PlanResult r = plan_null_space(s.arms, s.obstacles, s.start, s.goal, o, Deadline::in(1e-9));
   EXPECT_EQ(r.status, PlanStatus::TimeLimit);
   EXPECT_FALSE(r.reached());
   EXPECT_EQ(r.steps, 0);
-  // The planner's options carry both over.
+  // The planner's options carry it over.
   PlannerOptions p;
   p.max_joint_step = 0.1;
-  p.time_limit = 3.0;
   EXPECT_EQ(null_space_options(p).max_joint_step, 0.1);
-  EXPECT_EQ(null_space_options(p).time_limit, 3.0);
   o.max_joint_step = -1;
   EXPECT_THROW(plan_null_space(s.arms, s.obstacles, s.start, s.goal, o), InputError);
 }

@@ -259,9 +259,8 @@ TEST(PathCheck, ATinyResolutionEndsAndStillFindsTheCollision) {
   Eigen::VectorXd q(1), far(1);
   far << 1e12;
   PathCheckOptions soon;
-  soon.deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(50);
   const PieceCheckResult p = check_piece(arms, obs, a, far, configuration_clearance(arms, obs, a, soon, d), soon,
-                                         false, d, q);
+                                         false, d, q, Deadline::in(0.05));
   EXPECT_TRUE(p.timed_out);
   EXPECT_FALSE(p.collision_free);
 }
@@ -274,8 +273,7 @@ TEST(PathCheck, TheDeadlineEndsTheCheck) {
   for (const double wait : {0.0, 0.05}) {
     PathCheckOptions o;
     const auto t0 = std::chrono::steady_clock::now();
-    o.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(wait));
-    const PathCheckResult r = check_path(arms, obs, path, o);
+    const PathCheckResult r = check_path(arms, obs, path, o, Deadline::after(t0, wait));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_TRUE(r.timed_out);
     EXPECT_FALSE(r.collision_free);
@@ -457,8 +455,7 @@ TEST(PathCheck3d, TheDeadlineEndsTheCheck) {
   for (const double wait : {0.0, 0.05}) {
     PathCheckOptions o;
     const auto t0 = std::chrono::steady_clock::now();
-    o.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(wait));
-    const PathCheckResult r = check_path(arms, model, far, {panda_pose(0.0), panda_pose(0.3), huge}, o);
+    const PathCheckResult r = check_path(arms, model, far, {panda_pose(0.0), panda_pose(0.3), huge}, o, Deadline::after(t0, wait));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_TRUE(r.timed_out);
     EXPECT_FALSE(r.collision_free);

@@ -23,7 +23,6 @@ namespace {
 // Attempts, not time, end the runs of these tests (so they are repeatable).
 ShorteningOptions by_attempts(int attempts, unsigned seed = 1) {
   ShorteningOptions o;
-  o.time_limit = 60.0;
   o.max_attempts = attempts;
   o.stall_gain = 0.0;
   o.seed = seed;
@@ -186,18 +185,13 @@ TEST(PathShortening, TheDefaultsEndByAttemptsAndTheTimeLimitSaysWhenItBinds) {
   const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal);
   ASSERT_TRUE(local.reached());
   const ShorteningOptions o;
-  EXPECT_FALSE(std::isfinite(o.time_limit));
-  const ShorteningResult a = shorten_path(s.arms, s.obstacles, local.path, o);
+  const ShorteningResult a = shorten_path(s.arms, s.obstacles, local.path, o);  // no deadline
   EXPECT_NE(a.status, ShorteningStatus::TimeLimit);
-  ShorteningOptions past = o;
-  past.check.deadline = std::chrono::steady_clock::now();
-  const ShorteningResult b = shorten_path(s.arms, s.obstacles, local.path, past);
+  const ShorteningResult b = shorten_path(s.arms, s.obstacles, local.path, o, Deadline::in(0.0));
   EXPECT_EQ(b.status, ShorteningStatus::TimeLimit);
   EXPECT_EQ(to_string(b.status), "time_limit");
   EXPECT_EQ(b.path, local.path);
-  ShorteningOptions huge = o;
-  huge.time_limit = 1e12;  // no overflow: the same as none
-  const ShorteningResult c = shorten_path(s.arms, s.obstacles, local.path, huge);
+  const ShorteningResult c = shorten_path(s.arms, s.obstacles, local.path, o, Deadline::in(1e12));  // none
   EXPECT_EQ(c.path, a.path);
 }
 
@@ -280,9 +274,6 @@ TEST(PathShortening, BadInputNamesTheField) {
     return std::string("no error");
   };
   ShorteningOptions o;
-  o.time_limit = 0.0;
-  EXPECT_EQ(field(o, path), "shortening.time_limit");
-  o = {};
   o.joint_weight = -1.0;
   EXPECT_EQ(field(o, path), "shortening.joint_weight");
   o = {};

@@ -187,7 +187,7 @@ TEST(Planner, SelfCollisionRuleFindsTheArmsOwnLinks) {
   EXPECT_GT(self, 0);
   PlannerOptions off = l.options;
   off.self_collision = false;
-  PlannerWorkspace ws2(l.scenario.arms, l.obstacles, off);
+  PlannerWorkspace ws2(l.scenario.arms, planar_world(l.obstacles, off), off);
   compute_kinematics(l.scenario.arms, l.scenario.start, ws2.now);
   for (int i = 0; i < l.scenario.arms.num_points(); ++i) {
     plan_point_motion(l.scenario.arms, l.obstacles, l.scenario.goal, off, ws2, i);
@@ -385,9 +385,8 @@ TEST(Planner, NearASingularityThePlanIsQuickAndHonest) {
   // check sampled a step of millions of radians).
   const NearSingular scene;
   PlannerOptions o;
-  o.time_limit = 5.0;
-  const PlanResult r = plan(scene.arms, scene.obstacles, scene.start(1e-8), scene.goal, o);
-  EXPECT_LT(r.time_ms, 1000 * (o.time_limit + 2.0));
+  const PlanResult r = plan(scene.arms, scene.obstacles, scene.start(1e-8), scene.goal, o, Deadline::in(5.0));
+  EXPECT_LT(r.time_ms, 1000 * (5.0 + 2.0));
   EXPECT_LT(r.check.checks, 100000);
   if (r.reached()) {
     PathCheckOptions c;
@@ -397,29 +396,22 @@ TEST(Planner, NearASingularityThePlanIsQuickAndHonest) {
 
 TEST(Planner, TheTimeLimitEndsThePlanWhichIsThenNotReached) {
   const Loaded l = load("arm20");
-  PlannerOptions o = l.options;
-  o.time_limit = 1e-9;  // over before the first step
-  const PlanResult r = plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o);
-  EXPECT_EQ(r.status, PlanStatus::TimeLimit);
-  EXPECT_FALSE(r.reached());
-  EXPECT_EQ(r.path.size(), static_cast<size_t>(r.steps) + 1);
-  EXPECT_LT(r.time_ms, 1000 * (o.time_limit + 2.0));
+  const PlannerOptions o = l.options;
+  // Over before the first step: a tiny limit, and zero, negative, NaN (a
+  // deadline already past).
+  for (const double limit : {1e-9, 0.0, -1.0, std::nan("")}) {
+    const PlanResult r =
+        plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o, Deadline::in(limit));
+    EXPECT_EQ(r.status, PlanStatus::TimeLimit) << limit;
+    EXPECT_FALSE(r.reached());
+    EXPECT_EQ(r.path.size(), static_cast<size_t>(r.steps) + 1);
+    EXPECT_LT(r.time_ms, 1000 * (1e-9 + 2.0));
+  }
   EXPECT_EQ(to_string(PlanStatus::TimeLimit), "time_limit");
   // Huge and infinite limits are no limit (no overflow of the clock's ticks).
   for (const double big : {1e12, 1e300, std::numeric_limits<double>::infinity()}) {
-    o.time_limit = big;
-    EXPECT_EQ(plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o).status,
+    EXPECT_EQ(plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o, Deadline::in(big)).status,
               run(l).status);
-  }
-  // Not a limit: zero, negative, NaN.
-  for (const double bad : {0.0, -1.0, std::nan("")}) {
-    o.time_limit = bad;
-    try {
-      plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o);
-      ADD_FAILURE() << bad;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.field(), "planner.time_limit");
-    }
   }
 }
 
@@ -437,16 +429,15 @@ TEST(Planner, RefusesACheckResolutionBelowWhatTheArmAllows) {
     EXPECT_NE(std::string(e.what()).find("at least"), std::string::npos) << e.what();
   }
   o.check_resolution = min_check_resolution(arms);  // the smallest allowed plans, and ends
-  o.time_limit = 5.0;
-  const PlanResult r = plan(arms, obs, Eigen::VectorXd::Zero(1), Eigen::Vector2d(0.0, 1.0), o);
-  EXPECT_LT(r.time_ms, 1000 * (o.time_limit + 2.0));
+  const PlanResult r = plan(arms, obs, Eigen::VectorXd::Zero(1), Eigen::Vector2d(0.0, 1.0), o, Deadline::in(5.0));
+  EXPECT_LT(r.time_ms, 1000 * (5.0 + 2.0));
   o.max_joint_step = 0.0;
   EXPECT_THROW(plan(arms, obs, Eigen::VectorXd::Zero(1), Eigen::Vector2d(0.0, 1.0), o), InputError);
 }
 
 TEST(Planner, AStepPastTheDeadlineStartsNoFurtherSolve) {
   // The scene of the Step 5 test above: find a step that re-weights, then
-  // take it again with the workspace's deadline passed.
+  // take it again with its deadline passed.
   Loaded l = load("fig6a");
   l.options.search_radius = 1e-6;
   PlannerWorkspace ws(l.scenario.arms, planar_world(l.obstacles, l.options), l.options);
@@ -463,12 +454,11 @@ TEST(Planner, AStepPastTheDeadlineStartsNoFurtherSolve) {
   }
   ASSERT_TRUE(found);
   const Eigen::VectorXd before = q;
-  ws.deadline = std::chrono::steady_clock::now();
-  const StepResult late = planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q);
+  const StepResult late =
+      planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q, Deadline::in(0.0));
   EXPECT_EQ(late.status, StepStatus::TimeLimit);
   EXPECT_EQ(to_string(late.status), "time_limit");
   EXPECT_EQ(q, before);  // not moved
-  ws.deadline = std::chrono::steady_clock::time_point::max();
   EXPECT_EQ(planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q).status, StepStatus::Moved);
 }
 

@@ -185,12 +185,12 @@ TEST(PlannerRandom, NearSingularStartsEndWithinTheTimeLimitAndReachedMeansTheChe
     }
     const Obstacles obstacles(list);
     PlannerOptions o;
-    o.time_limit = kLimit;
     for (const bool null_space : {false, true}) {
       SCOPED_TRACE(::testing::Message() << "run " << run << (null_space ? " null_space" : " local") << ", start "
                                         << start.transpose() << ", goal " << goal.transpose());
-      const PlanResult r = null_space ? plan_null_space(arms, obstacles, start, goal, null_space_options(o))
-                                      : plan(arms, obstacles, start, goal, o);
+      const PlanResult r =
+          null_space ? plan_null_space(arms, obstacles, start, goal, null_space_options(o), Deadline::in(kLimit))
+                     : plan(arms, obstacles, start, goal, o, Deadline::in(kLimit));
       ++seen[r.status];
       EXPECT_LT(r.time_ms, 1000 * (kLimit + 2.0)) << to_string(r.status);
       EXPECT_EQ(r.reached(), r.status == PlanStatus::Reached);

@@ -208,7 +208,7 @@ TEST(SpatialPlanner, EverySuccessPassesTheIndependentCheck) {
     for (int k = 0; k < s.shapes.size(); ++k) goal_free = goal_free && point_proximity(s.shapes[k], goal).distance > 0.06;
     if (!goal_free) continue;
     HybridOptions h;
-    h.time_limit = std::numeric_limits<double>::infinity();  // counts end every phase, not the clock
+    // No deadline: counts end every phase, not the clock
     h.global.max_iterations = 200000;
     h.seed = static_cast<unsigned>(scene + 1);
     const PlanResult local = plan(s.arms, s.world, ready(), goal, h.local);
@@ -233,7 +233,7 @@ TEST(SpatialPlanner, HybridGoesAroundAWallTheLocalPlannerCannot) {
   const Eigen::Vector3d goal(0.6, 0.0, 0.1);
   EXPECT_FALSE(plan(s.arms, s.world, ready(), goal).reached());
   HybridOptions h;
-  h.time_limit = std::numeric_limits<double>::infinity();  // seeded counts end the phases
+  // No deadline: seeded counts end the phases
   h.global.max_iterations = 200000;
   const HybridResult r = plan_hybrid(s.arms, s.world, ready(), goal, h);
   ASSERT_TRUE(r.plan.reached()) << to_string(r.status);
@@ -303,7 +303,7 @@ TEST(SpatialPlanner, GlobalPlannerAndGoalConfigurationsWorkInSpace) {
     EXPECT_GT(arm_clearance_3d(s.model, s.shapes, d, work).distance, go.min_clearance);
   }
   GlobalPlannerOptions o;
-  o.time_limit = std::numeric_limits<double>::infinity();  // a count bounds the search
+  // No deadline: a count bounds the search
   o.max_iterations = 200000;
   const GlobalPlanResult r = plan_global(s.arms, s.world, ready(), g.configurations, o);
   ASSERT_TRUE(r.solved()) << to_string(r.status);
@@ -315,11 +315,9 @@ TEST(SpatialPlanner, TheTimeLimitEndsEveryPlanner) {
   PandaScene s({Shape::plane({0, 0, 1}, 0.0), Shape::box({0.45, 0.0, 0.3}, {0.04, 0.6, 0.6})});
   const Eigen::Vector3d goal(0.62, 0.0, 0.25);
   HybridOptions h;
-  h.time_limit = 0.05;
-  h.local.time_limit = 0.05;
   const auto t0 = std::chrono::steady_clock::now();
-  const HybridResult r = plan_hybrid(s.arms, s.world, ready(), goal, h);
-  const PlanResult l = plan(s.arms, s.world, ready(), goal, h.local);
+  const HybridResult r = plan_hybrid(s.arms, s.world, ready(), goal, h, Deadline::in(0.05));
+  const PlanResult l = plan(s.arms, s.world, ready(), goal, h.local, Deadline::in(0.05));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // Two runs of 50 ms each, with room for a loaded machine (the bound is the
   // limits plus the last clearance computations, not a speed claim).
@@ -335,7 +333,7 @@ TEST(SpatialPlanner, ArmsThatDoNotFitTheWorldAreRefused) {
   const VirtualArms planar(test::paper_arm(), test::paper_points(), Task::planar_xy());
   EXPECT_THROW(PlannerWorkspace(planar, s.world, PlannerOptions{}), InputError);
   const Obstacles none;
-  EXPECT_THROW(PlannerWorkspace(s.arms, none, PlannerOptions{}), InputError);
+  EXPECT_THROW(PlannerWorkspace(s.arms, planar_world(none, PlannerOptions{}), PlannerOptions{}), InputError);
 }
 
 }  // namespace

@@ -38,7 +38,7 @@ void check_plan_run_options(const PlanRunOptions& options);
 /// Everything the outputs of one `varm plan` need.
 struct PlanRun {
   PlanRunOptions options;
-  PlannerOptions planner;                  ///< `planner:`, time_limit capped by options.time_limit
+  PlannerOptions planner;                  ///< `planner:` (the time limit is options.time_limit)
   Obstacles obstacles;                     ///< planar arms (empty on spatial ones)
   std::optional<SpatialScene> scene;       ///< spatial arms
   PlanResult result;                       ///< the path (hybrid/global: hybrid->plan)
@@ -51,8 +51,7 @@ struct PlanRun {
 };
 
 /// The `planner:` section as run_plan reads it: read_planner_options (over
-/// hybrid_local_defaults() for the planner "hybrid"), its time_limit capped
-/// by options.time_limit, and on spatial arms the refusal
+/// hybrid_local_defaults() for the planner "hybrid"), and on spatial arms the refusal
 /// of planner.link_radius and planner.self_collision (InputError naming them).
 PlannerOptions read_plan_run_planner(const Scenario& scenario, const PlanRunOptions& options);
 

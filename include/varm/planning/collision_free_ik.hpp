@@ -7,11 +7,11 @@
 // obstacles and, as the world's self pairs say, against the arm's own links)
 // above a minimum.
 
-#include <chrono>
 #include <string>
 
 #include <Eigen/Core>
 
+#include "varm/deadline.hpp"
 #include "varm/geometry/arm_collision.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/kinematics/position_ik.hpp"
@@ -65,9 +65,7 @@ class CollisionFreeIk {
   /// Counts in solutions, collided, seeds_tried; ik.iterations, restarts
   /// (seeds_tried - 1) and time_s of the whole search.
   CollisionFreeIkResult solve_from_seeds(const IkTarget& target, const Eigen::VectorXd& first, int max_seeds,
-                                         unsigned random_seed,
-                                         std::chrono::steady_clock::time_point deadline =
-                                             std::chrono::steady_clock::time_point::max());
+                                         unsigned random_seed, const Deadline& deadline = {});
 
   /// The nearest pair at q (the clearance check alone).
   ArmClearance nearest(const Eigen::VectorXd& q);

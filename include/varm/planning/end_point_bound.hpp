@@ -18,10 +18,10 @@
 // allocates (graph of the obstacles' vertices): call it once per run.
 // The semantics are those of scripts/end_point_bound.py.
 
-#include <chrono>
 
 #include <Eigen/Core>
 
+#include "varm/deadline.hpp"
 #include "varm/geometry/obstacles.hpp"
 #include "varm/model/virtual_arms.hpp"
 #include "varm/planning/world.hpp"
@@ -31,10 +31,6 @@ namespace varm {
 struct EndPointBoundOptions {
   int circle_sides = 64;     ///< >= 3: vertices of a circle's inscribed polygon
   double thickness = 1e-4;   ///< m, > 0: half width of a segment's or polyline's thin polygon
-  /// When it passes, the search stops and returns the distance it had
-  /// settled last (or the straight line, if longer): a lower bound still,
-  /// only a weaker one.
-  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 /// Throws InputError naming "bound.<name>" for a value out of range.
@@ -44,11 +40,14 @@ void validate(const EndPointBoundOptions& options);
 /// ignored); symmetric in `from` and `to`, >= |to - from|, equal to it when
 /// the segment is free; infinity when the obstacles separate the two points.
 /// In space the straight-line distance. Throws InputError for non-finite
-/// points or bad options.
+/// points or bad options. When `deadline` passes, the search stops and
+/// returns the distance it had settled last (or the straight line, if
+/// longer): a lower bound still, only a weaker one.
 double end_point_bound(const World& world, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                       const EndPointBoundOptions& options = {});
+                       const EndPointBoundOptions& options = {}, const Deadline& deadline = {});
 /// From the end-point of the configuration `start` to `goal` (planar: z ignored).
 double end_point_bound(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                       const Eigen::Vector3d& goal, const EndPointBoundOptions& options = {});
+                       const Eigen::Vector3d& goal, const EndPointBoundOptions& options = {},
+                       const Deadline& deadline = {});
 
 }  // namespace varm

@@ -29,14 +29,10 @@ GlobalAlgorithm parse_global_algorithm(const std::string& name, const std::strin
 
 struct GlobalPlannerOptions {
   GlobalAlgorithm algorithm = GlobalAlgorithm::RRTConnect;
-  /// s, > 0 (beyond 1e9 or infinite: none): of everything, the final check
-  /// included; the search stops simplify_time before it (a fifth of it
-  /// without the simplification).
-  double time_limit = 1.0;
   /// >= 0 (0: none): the search stops after this many evaluations of its
   /// termination condition (OMPL's planners evaluate it about once per
   /// iteration): a bound by count, the same on any machine, for a search
-  /// that may find nothing (the tests set it with an infinite time limit).
+  /// that may find nothing (the tests set it without a deadline).
   long long max_iterations = 0;
   /// rad, >= 0: the planner's step length (0: OMPL's default, 0.2 of the
   /// space's extent, which is several radians for many joints). 0.5 was
@@ -46,17 +42,16 @@ struct GlobalPlannerOptions {
   /// >= 1: rounds of OMPL's simplification (shortcuts, B-spline smoothing,
   /// vertex reduction, as PathSimplifier::simplify does them), fewer when a
   /// round removes nothing. Rounds, not time, end it, so that a seed gives
-  /// the same path whatever the load; the time limit is its outer bound.
+  /// the same path whatever the load; the deadline is its outer bound.
   int simplify_rounds = 3;
   /// s, > 0: kept back from the search for the simplification and the final
-  /// check when the time limit is more than 4 times as long (without the
-  /// simplification, a fifth of it for the check).
+  /// check when the time left to the deadline is more than 4 times as long
+  /// (without the simplification, a fifth of it for the check).
   double simplify_time = 0.05;
   /// rad, > 0: a planner that only gets near a goal configuration (KPIECE1)
   /// counts when it is this close; the goal configuration is then appended.
   double goal_threshold = 0.05;
-  /// Validity: clearance above check.resolution, motions as check_path. Its
-  /// deadline, if earlier than the time limit's, ends everything too.
+  /// Validity: clearance above check.resolution, motions as check_path.
   PathCheckOptions check;
 };
 
@@ -65,7 +60,7 @@ void validate(const GlobalPlannerOptions& options);
 
 enum class GlobalStatus {
   Solved,            ///< a path to a goal configuration that passes the final check
-  Timeout,           ///< no path within the time limit (or its final check did not end within it)
+  Timeout,           ///< no path before the deadline (or its final check did not end before it)
   NoGoal,            ///< no valid goal configuration was given
   StartInCollision,  ///< the start is not valid
   PathInCollision,   ///< a path was found but the final check rejected it (a bug if it happens)
@@ -82,7 +77,7 @@ struct GlobalPlanResult {
   double simplify_ms = 0;             ///< shortening's time
   double time_ms = 0;                 ///< all, with the final check
   int simplify_rounds = 0;            ///< rounds of simplification done
-  /// The time limit ended the search, the simplification or the final check
+  /// The deadline ended the search, the simplification or the final check
   /// (the path, if any, may then differ from another run with the seed).
   bool time_limited = false;
   PathCheckResult check;  ///< the final check (planar: z = 0 in its points)
@@ -98,13 +93,14 @@ struct GlobalPlanResult {
 /// Seeding: every generator that RRTConnect, RRT and BiTRRT draw from in
 /// this call (the state sampler, the planner's own, the simplifier's) is
 /// seeded from `seed`, so the same seed gives the same path in any process,
-/// after any other call, unless the time limit binds. PRM grows its roadmap
+/// after any other call, unless the deadline binds. PRM grows its roadmap
 /// in a thread for as long as it runs and KPIECE1 keeps a generator OMPL
 /// does not let a caller seed: those two are not reproducible.
 /// Throws InputError for sizes that do not match the arm or bad options.
-/// In any world (options.check.collision is not used: the world has its own).
+/// In any world (options.check.collision is not used: the world has its
+/// own). `deadline` bounds everything, the final check included.
 GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                              const std::vector<Eigen::VectorXd>& goals, const GlobalPlannerOptions& options = {},
-                             unsigned seed = 1);
+                             unsigned seed = 1, const Deadline& deadline = {});
 
 }  // namespace varm

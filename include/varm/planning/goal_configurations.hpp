@@ -22,11 +22,11 @@
 // orientation too); a joint target is its own configuration, refused when it
 // collides.
 
-#include <chrono>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "varm/deadline.hpp"
 #include "varm/geometry/collision.hpp"
 #include "varm/geometry/obstacles.hpp"
 #include "varm/kinematics/inverse_kinematics.hpp"
@@ -65,10 +65,6 @@ struct GoalConfigurationOptions {
   CollisionOptions collision;
   /// The IK step's solver; its `limits` say how the joint limits hold in it.
   SolverOptions solver;
-  /// An outer bound: no iteration starts after it (GoalConfigurations::
-  /// time_limited). The seeds and iterations, not the time, end the search
-  /// otherwise, so a seed gives the same result whatever the load.
-  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 /// Throws InputError naming "goals.<name>" for a value out of range.
@@ -103,8 +99,13 @@ Eigen::VectorXd nearest_turns(const Chain& chain, const Eigen::VectorXd& q, cons
 /// whole turns of joints without limits do not count). In any world
 /// (options.collision is not used: the world has its own); the goal's z is
 /// not used in a planar one. For a spatial arm the tip's [x, y, z].
+/// `deadline` is an outer bound: no iteration starts after it
+/// (GoalConfigurations::time_limited). The seeds and iterations, not the
+/// time, end the search otherwise, so a seed gives the same result whatever
+/// the load.
 GoalConfigurations goal_configurations(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                                       const Eigen::Vector3d& goal, const GoalConfigurationOptions& options = {});
+                                       const Eigen::Vector3d& goal, const GoalConfigurationOptions& options = {},
+                                       const Deadline& deadline = {});
 /// Throws InputError naming "goal" ("goals[i]" in a set) for the first joint
 /// target whose configuration collides or lies within `min_clearance` of
 /// something (the pair named, 1-based).
@@ -123,6 +124,7 @@ void require_clear_joint_targets(const VirtualArms& arms, const World& world, co
 /// configuration collides or lies within joint_min_clearance of something
 /// ("goal[i]" in a set).
 GoalConfigurations goal_configurations(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                                       const Goal& goal, const GoalConfigurationOptions& options = {});
+                                       const Goal& goal, const GoalConfigurationOptions& options = {},
+                                       const Deadline& deadline = {});
 
 }  // namespace varm

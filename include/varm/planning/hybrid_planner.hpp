@@ -7,10 +7,10 @@
 // path (local parts too) is then shortened (path_shortening.hpp). The one
 // path returned has passed the final whole-path check whenever it reports
 // success.
-// The time limit bounds the whole run, every phase and check included. The
+// The deadline bounds the whole run, every phase and check included. The
 // seeded phases (goal configurations, OMPL, shortening) end by their counts
 // of seeds, iterations, rounds and attempts, not by time, so a seed gives the
-// same path whatever the load whenever the time limit did not bind
+// same path whatever the load whenever the deadline did not bind
 // (HybridResult::time_limited).
 // Revolute joints without limits are periodic: every phase plans from the
 // start wrapped to [-pi, pi] (wrap_angles), and the path is shifted back by
@@ -61,20 +61,12 @@ struct HybridOptions {
   /// joint space (a 7-DoF path of 11 rad for a 0.6 m reach); 0.1 counts a
   /// radian as 10 cm of end-point path.
   double spatial_joint_weight = 0.1;
-  GlobalPlannerOptions global;      ///< its check options are set from `local`; time limit: what is left
-  /// s, > 0: for everything. Beyond 1e9 s (or infinite): none.
-  double time_limit = 5.0;
-  /// s, >= 0: kept back from the global search for the finish, the
-  /// shortening and the final check when the time left is more than 4
-  /// times as long (the global planner keeps its own simplify_time too);
-  /// and from the shortening for the final check (at most a quarter of
-  /// what is left then).
-  double reserve = 0.025;
+  GlobalPlannerOptions global;      ///< its check options are set from `local`; its deadline: the run's, less a reserve
   bool local_first = true;          ///< false: the global planner alone (never shortened further: OMPL's shortening only)
   /// Shorten the whole path before the final check (hybrid only, local_first).
   bool shorten = true;
-  /// Its check is set from `local`, its seed from `seed`; its time limit is
-  /// at most what is left of `time_limit`.
+  /// Its check is set from `local`, its seed from `seed`; its deadline the
+  /// run's, less a reserve for the final check.
   ShorteningOptions shortening;
   /// Planar worlds: the shortening stops once the end-point length is within
   /// shortening.bound_factor of the point-robot lower bound from the start's
@@ -92,9 +84,9 @@ enum class HybridStatus {
   ReachedGlobal,         ///< reached with the global planner's help
   StartInCollision,
   NoGoalConfiguration,   ///< the inverse kinematics found no collision-free goal configuration
-  GlobalFailed,          ///< the global planner found no path within the time limit
+  GlobalFailed,          ///< the global planner found no path before its deadline
   PathInCollision,       ///< a path was made but the final check rejected it
-  /// The time limit ended a phase other than the global search (the local
+  /// The deadline ended a phase other than the global search (the local
   /// planner, the goal configurations, the finish or the final check)
   /// before a path was certified.
   TimeLimit,
@@ -105,7 +97,7 @@ std::string to_string(HybridStatus s);
 struct PhaseInfo {
   std::string name;    ///< "local", "goal_configurations", "global", "finish", "shorten"
   /// The phase's own status; "time_limit" (or ", time_limit" after it) when
-  /// the time limit ended it before its own counts did.
+  /// the deadline ended it before its own counts did.
   std::string status;
   double time_ms = 0;
   int waypoints = 0;   ///< waypoints the phase contributed (shorten: of the path after it)
@@ -123,24 +115,28 @@ struct HybridResult {
   /// when reached, else the local planner's status. Every field describes
   /// the path returned, success or not: end_error is its end's, and
   /// min_clearance comes from a check of it (NaN when that check was cut by
-  /// the time limit).
+  /// the deadline).
   PlanResult plan;
   std::vector<PhaseInfo> phases;
   int goal_configurations = 0;  ///< found (0 when not needed)
   bool used_global = false;
-  /// The time limit ended some phase before its own counts did: another run
+  /// The deadline ended some phase before its own counts did: another run
   /// with the seed may give another path.
   bool time_limited = false;
 };
 
-/// In any world (a planar one with its own link radius and self-collision;
-/// a spatial one with its collision model); the goal's z is not used in a planar one.
+/// Plans from `start` to the end-point `goal`, everything before `deadline`
+/// (the CLI's and Python's: 5 s by default). Throws InputError as plan()
+/// does. In any world (a planar one with its own link radius and
+/// self-collision; a spatial one with its collision model); the goal's z is
+/// not used in a planar one.
 HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                         const Eigen::Vector3d& goal, const HybridOptions& options = {});
+                         const Eigen::Vector3d& goal, const HybridOptions& options = {},
+                         const Deadline& deadline = {});
 /// To any goal kind (goal.hpp): joint targets are goal configurations as
 /// they are; point and pose targets get theirs from the inverse kinematics
 /// (with orientation for a pose), collision-free.
 HybridResult plan_hybrid(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                         const Goal& goal, const HybridOptions& options = {});
+                         const Goal& goal, const HybridOptions& options = {}, const Deadline& deadline = {});
 
 }  // namespace varm

@@ -35,9 +35,6 @@ struct NullSpaceOptions {
   double link_radius = 0.0;           ///< m, >= 0
   double check_resolution = 0.002;    ///< m, > 0: of the final path check
   double max_joint_step = 1.5707963267948966;  ///< rad, > 0: the largest joint step |dq|_inf (scaled down beyond it)
-  /// s, > 0: wall-time limit of the whole plan_null_space(), final check
-  /// included (infinity: none); when it binds the status is TimeLimit.
-  double time_limit = std::numeric_limits<double>::infinity();
 };
 
 /// The same limits, tolerances and collision model as the virtual-arm
@@ -57,10 +54,15 @@ void validate(const NullSpaceOptions& options);
 Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& now, const ArmClearance& nearest,
                                 const Eigen::Vector3d& goal, int dim, const NullSpaceOptions& options);
 
-/// In any world (a planar one with its own link radius and self-collision:
-/// the options' are not used; a spatial one with its collision model).
+/// Plans from `start` toward the end-point `goal`; the result and its
+/// statuses are those of the virtual-arm planner's plan() (Reached only when
+/// the final path check passes; `deadline` bounds everything, final check
+/// included: TimeLimit when it binds). Throws InputError as plan() does. In
+/// any world (a planar one with its own link radius and self-collision: the
+/// options' are not used; a spatial one with its collision model).
 PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                           const Eigen::Vector3d& goal, const NullSpaceOptions& options = {});
+                           const Eigen::Vector3d& goal, const NullSpaceOptions& options = {},
+                           const Deadline& deadline = {});
 /// To any goal kind (goal.hpp): a pose target's primary task is the tip's
 /// pose error (position and rotation rows, each limited per step: step, and
 /// step / activation_distance rad); a joint target's the tip's pose at the
@@ -69,6 +71,6 @@ PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Ei
 /// `step` (and one rotation step) of that pose and the piece check finds the
 /// motion clear; several targets as plan() of planner.hpp, which see for the result.
 PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                           const Goal& goal, const NullSpaceOptions& options = {});
+                           const Goal& goal, const NullSpaceOptions& options = {}, const Deadline& deadline = {});
 
 }  // namespace varm

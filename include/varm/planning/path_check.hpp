@@ -5,12 +5,12 @@
 // among planar obstacles, and for spatial arms (ArmCollisionModel) among 3D
 // shapes: the same conservative advancement with the motion bound of each.
 
-#include <chrono>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "varm/deadline.hpp"
 #include "varm/geometry/arm_collision.hpp"
 #include "varm/geometry/collision.hpp"
 #include "varm/kinematics/kinematics.hpp"
@@ -33,14 +33,12 @@ struct PathCheckOptions {
   /// Planar checks only: a spatial check takes the link radii and the link
   /// pairs from its ArmCollisionModel.
   CollisionOptions collision;
-  /// The check gives up at this time (PathCheckResult::timed_out; never
-  /// collision-free then). The clock is read once per kClockEvery samples, so
-  /// the check overruns it by at most that many clearance computations.
-  /// Default: no deadline.
-  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
-/// Samples between two readings of the clock against PathCheckOptions::deadline.
+/// Samples between two polls of a check's deadline (its `deadline`
+/// parameter; past it the check gives up, PathCheckResult::timed_out, never
+/// collision-free then): the check overruns it by at most that many
+/// clearance computations.
 constexpr int kClockEvery = 32;
 
 /// The smallest check resolution that means something for `arms`: 1e-9 of
@@ -117,10 +115,10 @@ struct PieceCheckResult {
 // and every piece pass. With `stop_at_failure` it stops at the first sample
 // that fails (what a motion validator needs); check_path measures the whole
 // piece. Each sample advances s by at least one unit in its last place, and
-// the clock is read every kClockEvery samples against options.deadline. a
-// and b must be finite. check_path throws nothing; non-finite waypoints fail
-// it; its first waypoint is always checked; past options.deadline it stops
-// with timed_out (and min_clearance over what it checked).
+// the deadline is polled every kClockEvery samples. a and b must be finite.
+// check_path throws nothing; non-finite waypoints fail it; its first
+// waypoint is always checked; past the deadline it stops with timed_out (and
+// min_clearance over what it checked).
 
 /// The bound of the largest point motion between configurations qa and qb (see
 /// PathCheckOptions::resolution).
@@ -144,10 +142,11 @@ ArmClearance configuration_nearest(const VirtualArms& arms, const ArmCollisionMo
 PieceCheckResult check_piece(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
                              const Eigen::VectorXd& a, const Eigen::VectorXd& b, double clearance_a,
                              const PathCheckOptions& options, bool stop_at_failure, KinematicsData& data,
-                             ArmCollisionData& work, Eigen::VectorXd& q);
+                             ArmCollisionData& work, Eigen::VectorXd& q, const Deadline& deadline = {});
 
 /// check_path for a spatial arm (`model` built on arms.chain()).
 PathCheckResult check_path(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
-                           const std::vector<Eigen::VectorXd>& path, const PathCheckOptions& options = {});
+                           const std::vector<Eigen::VectorXd>& path, const PathCheckOptions& options = {},
+                           const Deadline& deadline = {});
 
 }  // namespace varm

@@ -31,10 +31,6 @@
 namespace varm {
 
 struct ShorteningOptions {
-  /// s, > 0 (infinity: none): an outer bound, no attempt starts after it
-  /// (status TimeLimit). The attempts, not the time, end the shortening
-  /// otherwise, so that a seed gives the same path whatever the load.
-  double time_limit = std::numeric_limits<double>::infinity();
   int max_attempts = 1000;     ///< >= 0: attempts (shortcuts and pulls) at most
   /// >= 1, with stall_gain: stop when the last `stall_attempts` attempts
   /// together lowered J by less than `stall_gain` (>= 0) times J.
@@ -63,7 +59,7 @@ struct ShorteningOptions {
   /// a fifth (docs/PLANNING.md).
   double bound_factor = 1.10;
   unsigned seed = 1;           ///< of the shortcuts tried
-  PathCheckOptions check;      ///< the final check the result must pass; its deadline ends the attempts too
+  PathCheckOptions check;      ///< the final check the result must pass
 };
 
 /// Throws InputError naming "shortening.<name>" for a value out of range.
@@ -73,7 +69,7 @@ enum class ShorteningStatus {
   Shortened,      ///< at least one shortcut was taken
   Unchanged,      ///< no shortcut lowered the objective (or fewer than 3 waypoints)
   InputRejected,  ///< the input path does not pass check_path; returned as it was
-  /// The time limit (or the check's deadline) ended the attempts: the path
+  /// The deadline ended the attempts: the path
   /// may be partly shortened, and passes check_path as the others do.
   TimeLimit,
   /// The end-point length came within bound_factor of end_length_bound
@@ -107,11 +103,12 @@ struct ShorteningResult {
 double shortening_objective(const VirtualArms& arms, const std::vector<Eigen::VectorXd>& path,
                             const ShorteningOptions& options = {});
 
-/// Shortens `path` (waypoints of m joint values). With the same options and
-/// seed the result is the same whenever the time limit did not bind (status
-/// not TimeLimit). Throws InputError for waypoints of the wrong size or bad
-/// options.
+/// Shortens `path` (waypoints of m joint values). `deadline` is an outer
+/// bound: no attempt starts after it (status TimeLimit). The attempts, not
+/// the time, end the shortening otherwise: with the same options and seed
+/// the result is the same whenever the deadline did not bind. Throws
+/// InputError for waypoints of the wrong size or bad options.
 ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const std::vector<Eigen::VectorXd>& path,
-                              const ShorteningOptions& options = {});
+                              const ShorteningOptions& options = {}, const Deadline& deadline = {});
 
 }  // namespace varm

@@ -34,8 +34,9 @@ inline World planar_world(const Obstacles& obstacles, const PlannerOptions& opti
 inline Eigen::Vector3d planar_goal(const Eigen::Vector2d& goal) { return {goal.x(), goal.y(), 0.0}; }
 
 inline PlanResult plan(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
-                       const Eigen::Vector2d& goal, const PlannerOptions& options = {}) {
-  return plan(arms, planar_world(obstacles, options), start, planar_goal(goal), options);
+                       const Eigen::Vector2d& goal, const PlannerOptions& options = {},
+                       const Deadline& deadline = {}) {
+  return plan(arms, planar_world(obstacles, options), start, planar_goal(goal), options, deadline);
 }
 
 inline void plan_point_motion(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::Vector2d& goal,
@@ -44,14 +45,16 @@ inline void plan_point_motion(const VirtualArms& arms, const Obstacles& obstacle
 }
 
 inline StepResult planner_step(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::Vector2d& goal,
-                               const PlannerOptions& options, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q) {
-  return planner_step(arms, planar_world(obstacles, options), planar_goal(goal), options, ws, q);
+                               const PlannerOptions& options, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q,
+                               const Deadline& deadline = {}) {
+  return planner_step(arms, planar_world(obstacles, options), planar_goal(goal), options, ws, q, deadline);
 }
 
 inline PlanResult plan_null_space(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
-                                  const Eigen::Vector2d& goal, const NullSpaceOptions& options = {}) {
+                                  const Eigen::Vector2d& goal, const NullSpaceOptions& options = {},
+                                  const Deadline& deadline = {}) {
   return plan_null_space(arms, World(obstacles, {options.link_radius, options.self_collision}), start,
-                         planar_goal(goal), options);
+                         planar_goal(goal), options, deadline);
 }
 
 inline Eigen::VectorXd null_space_step(const VirtualArms& arms, const KinematicsData& now, const Clearance& nearest,
@@ -60,39 +63,45 @@ inline Eigen::VectorXd null_space_step(const VirtualArms& arms, const Kinematics
 }
 
 inline HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
-                                const Eigen::Vector2d& goal, const HybridOptions& options = {}) {
-  return plan_hybrid(arms, planar_world(obstacles, options.local), start, planar_goal(goal), options);
+                                const Eigen::Vector2d& goal, const HybridOptions& options = {},
+                                const Deadline& deadline = {}) {
+  return plan_hybrid(arms, planar_world(obstacles, options.local), start, planar_goal(goal), options, deadline);
 }
 
 inline GlobalPlanResult plan_global(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,
                                     const std::vector<Eigen::VectorXd>& goals,
-                                    const GlobalPlannerOptions& options = {}, unsigned seed = 1) {
-  return plan_global(arms, World(obstacles, options.check.collision), start, goals, options, seed);
+                                    const GlobalPlannerOptions& options = {}, unsigned seed = 1,
+                                    const Deadline& deadline = {}) {
+  return plan_global(arms, World(obstacles, options.check.collision), start, goals, options, seed, deadline);
 }
 
 inline GoalConfigurations goal_configurations(const VirtualArms& arms, const Obstacles& obstacles,
                                               const Eigen::VectorXd& start, const Eigen::Vector2d& goal,
-                                              const GoalConfigurationOptions& options = {}) {
-  return goal_configurations(arms, World(obstacles, options.collision), start, planar_goal(goal), options);
+                                              const GoalConfigurationOptions& options = {},
+                                              const Deadline& deadline = {}) {
+  return goal_configurations(arms, World(obstacles, options.collision), start, planar_goal(goal), options, deadline);
 }
 
 inline ShorteningResult shorten_path(const VirtualArms& arms, const Obstacles& obstacles,
-                                     const std::vector<Eigen::VectorXd>& path, const ShorteningOptions& options = {}) {
-  return shorten_path(arms, World(obstacles, options.check.collision), path, options);
+                                     const std::vector<Eigen::VectorXd>& path, const ShorteningOptions& options = {},
+                                     const Deadline& deadline = {}) {
+  return shorten_path(arms, World(obstacles, options.check.collision), path, options, deadline);
 }
 
 inline PathCheckResult check_path(const VirtualArms& arms, const Obstacles& obstacles,
-                                  const std::vector<Eigen::VectorXd>& path, const PathCheckOptions& options = {}) {
-  return check_path(arms, World(obstacles, options.collision), path, options);
+                                  const std::vector<Eigen::VectorXd>& path, const PathCheckOptions& options = {},
+                                  const Deadline& deadline = {}) {
+  return check_path(arms, World(obstacles, options.collision), path, options, deadline);
 }
 
 /// Allocates nothing (a planar world's WorldData is empty).
 inline PieceCheckResult check_piece(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& a,
                                     const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
-                                    bool stop_at_failure, KinematicsData& data, Eigen::VectorXd& q) {
+                                    bool stop_at_failure, KinematicsData& data, Eigen::VectorXd& q,
+                                    const Deadline& deadline = {}) {
   const World world(obstacles, options.collision);
   WorldData wd(world);
-  return check_piece(arms, world, a, b, clearance_a, options, stop_at_failure, data, wd, q);
+  return check_piece(arms, world, a, b, clearance_a, options, stop_at_failure, data, wd, q, deadline);
 }
 
 inline double configuration_clearance(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& q,
@@ -103,8 +112,8 @@ inline double configuration_clearance(const VirtualArms& arms, const Obstacles& 
 }
 
 inline double end_point_bound(const Obstacles& obstacles, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
-                              const EndPointBoundOptions& options = {}) {
-  return end_point_bound(World(obstacles, {}), planar_goal(from), planar_goal(to), options);
+                              const EndPointBoundOptions& options = {}, const Deadline& deadline = {}) {
+  return end_point_bound(World(obstacles, {}), planar_goal(from), planar_goal(to), options, deadline);
 }
 
 }  // namespace varm

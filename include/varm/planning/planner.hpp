@@ -5,7 +5,6 @@
 // eq. (11), (13), (14) turns them into one joint step; a feasibility check
 // re-weights colliding points. docs/PLANNER.md states how the paper was read.
 
-#include <chrono>
 #include <limits>
 #include <optional>
 #include <string>
@@ -13,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "varm/deadline.hpp"
 #include "varm/geometry/collision.hpp"
 #include "varm/kinematics/inverse_kinematics.hpp"
 #include "varm/kinematics/priority_solver.hpp"
@@ -80,9 +80,6 @@ struct PlannerOptions {
   /// staying where other steps left them. It moves nothing the points' level
   /// asks for: J u's projection is 0, dX of eq. (14) is unchanged.
   double posture_gain = 0.0;
-  /// s: wall-time limit of the whole plan(), final check included (infinity:
-  /// none). When it binds the status is TimeLimit, never Reached.
-  double time_limit = std::numeric_limits<double>::infinity();
   SolverOptions solver;
 };
 
@@ -140,10 +137,6 @@ class PlannerWorkspace {
   /// f(n) / step at the current q (PlannerOptions::step_growth); planner_step
   /// sets it before Steps 1-3, plan_point_motion uses it.
   double step_scale = 1.0;
-  /// planner_step ends with StepStatus::TimeLimit rather than start another
-  /// solve (Step 5's re-weighting) past this time; plan() sets it from
-  /// PlannerOptions::time_limit. Default: none.
-  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 
   // The target of the Goal steps (set_goal); a Point target by default, as
   // the Vector3d steps aim at.
@@ -182,7 +175,7 @@ enum class StepStatus {
   /// crossed below it (StepResult::blocking).
   MarginBlocked,
   Numerical,  ///< the solver gave a non-finite step
-  TimeLimit,  ///< the workspace's deadline passed before a collision-free step was found
+  TimeLimit,  ///< the step's deadline passed before a collision-free step was found
 };
 std::string to_string(StepStatus s);
 
@@ -226,9 +219,12 @@ void plan_point_motion(const VirtualArms& arms, const World& world, const Eigen:
                        const PlannerOptions& options, PlannerWorkspace& ws, int i);
 
 /// One iteration of Steps 1-5 from `q`; on Moved, `q` holds the new joint
-/// values (within the chain's joint limits). Allocates nothing.
+/// values (within the chain's joint limits). Allocates nothing. Past
+/// `deadline` it ends with StepStatus::TimeLimit rather than start another
+/// solve (Step 5's re-weighting).
 StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen::Vector3d& goal,
-                        const PlannerOptions& options, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q);
+                        const PlannerOptions& options, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q,
+                        const Deadline& deadline = {});
 
 /// One iteration toward any target (goal.hpp; validated by the caller):
 /// a point as the Vector3d step (with the target's tolerance when it has
@@ -239,7 +235,8 @@ StepResult planner_step(const VirtualArms& arms, const World& world, const Eigen
 /// pose goals"). Allocates nothing once ws.set_goal(arms, target) was called
 /// (it calls it itself when the target changed).
 StepResult planner_step(const VirtualArms& arms, const World& world, const GoalTarget& target,
-                        const PlannerOptions& options, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q);
+                        const PlannerOptions& options, PlannerWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q,
+                        const Deadline& deadline = {});
 
 /// The tip's angular Jacobian at `kin` (compute_positions): column k the
 /// world axis of joint k when it is revolute, 0 when prismatic; a planar
@@ -263,7 +260,7 @@ enum class PlanStatus {
   StartInCollision, ///< the start configuration collides
   PathInCollision,  ///< the goal was reached but the final path check failed
   Numerical,        ///< the solver gave a non-finite step
-  TimeLimit,        ///< the time limit ended the planning or the final check
+  TimeLimit,        ///< the deadline ended the planning or the final check
 };
 std::string to_string(PlanStatus s);
 
@@ -299,16 +296,17 @@ struct PlanResult {
 std::string margin_hint(PlanStatus status, const ArmClearance& blocking, double margin, bool spatial);
 
 /// Steps 1-5 repeated from `start` until the goal is reached or the planner is
-/// stuck, then the final path check. Throws InputError for a start of the
-/// wrong size, a non-finite goal, a task that does not fit the world or
-/// invalid options.
+/// stuck, then the final path check. `deadline` bounds the whole plan(),
+/// final check included; when it binds the status is TimeLimit, never
+/// Reached. Throws InputError for a start of the wrong size, a non-finite
+/// goal, a task that does not fit the world or invalid options.
 PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                const Eigen::Vector3d& goal, const PlannerOptions& options = {});
+                const Eigen::Vector3d& goal, const PlannerOptions& options = {}, const Deadline& deadline = {});
 /// To any goal kind (goal.hpp): a point as above; a joint goal by virtual
 /// arms, each point's goal its own position at the goal configuration, the
 /// posture at a lower level; a pose goal with the tip's orientation rows
 /// added to the task. Several targets: toward the nearest at the start
-/// (goal_measure), then, while steps and time remain after a failure, the
+/// (goal_measure), then, while steps and the deadline remain after a failure, the
 /// next nearest, each from the start; the result is the first reached
 /// attempt's, else the nearest target's. Reached when the last waypoint
 /// meets the target (match_goal) and the final path check passes;
@@ -316,7 +314,7 @@ PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::Vector
 /// at the last waypoint. Throws InputError naming "goal" for a goal that
 /// does not suit the arm (validate).
 PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start, const Goal& goal,
-                const PlannerOptions& options = {});
+                const PlannerOptions& options = {}, const Deadline& deadline = {});
 
 /// How far q is from a target, in m, for choosing among several targets and
 /// for the deadlock rule: point: the tip's distance d_g; pose: d_g +

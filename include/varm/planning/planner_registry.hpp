@@ -28,7 +28,8 @@ struct PlanProblem {
 
 /// How: the local planner's options (for an entry with hybrid_defaults,
 /// read over hybrid_local_defaults()), the time limit of the whole run (s,
-/// > 0; it also caps local.time_limit) and the seed of the seeded phases.
+/// > 0; beyond 1e9: none; the run's Deadline starts with it) and the seed of
+/// the seeded phases.
 struct PlanSettings {
   PlannerOptions local;
   double time_limit = 5.0;

@@ -90,11 +90,12 @@ double motion_bound(const VirtualArms& arms, const World& world, const Eigen::Ve
 /// `kin`, `data` and `q` (m values) are workspaces: allocates nothing.
 PieceCheckResult check_piece(const VirtualArms& arms, const World& world, const Eigen::VectorXd& a,
                              const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
-                             bool stop_at_failure, KinematicsData& kin, WorldData& data, Eigen::VectorXd& q);
+                             bool stop_at_failure, KinematicsData& kin, WorldData& data, Eigen::VectorXd& q,
+                             const Deadline& deadline = {});
 
 /// Checks `path` (waypoints of m joint values each; at least one) in this
 /// world (path_check.hpp; options.collision is not used: the world has its own).
 PathCheckResult check_path(const VirtualArms& arms, const World& world, const std::vector<Eigen::VectorXd>& path,
-                           const PathCheckOptions& options = {});
+                           const PathCheckOptions& options = {}, const Deadline& deadline = {});
 
 }  // namespace varm
