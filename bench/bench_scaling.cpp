@@ -7,6 +7,7 @@
 #include "support/sample_arms.hpp"
 #include "varm/planning/global_planner.hpp"
 #include "varm/planning/goal_configurations.hpp"
+#include "varm/planning/planar.hpp"
 #include "scenes.hpp"
 
 namespace varm::bench {
@@ -24,11 +25,10 @@ void plan_rrtconnect(benchmark::State& state, const std::string& name) {
   const GoalConfigurations goals =
       goal_configurations(sc.s.arms, sc.obstacles, sc.s.start, sc.s.goal, g);
   GlobalPlannerOptions o;
-  o.time_limit = 2.0;
   GlobalPlanResult r;
   int solved = 0, runs = 0;
   for (auto _ : state) {
-    r = plan_global(sc.s.arms, sc.obstacles, sc.s.start, goals.configurations, o);
+    r = plan_global(sc.s.arms, sc.obstacles, sc.s.start, goals.configurations, o, 1, Deadline::in(2.0));
     solved += r.solved();
     ++runs;
     benchmark::DoNotOptimize(r.path.data());
@@ -60,7 +60,7 @@ void scaling_step(benchmark::State& state, int m) {
   // links two apart are then always "too near": the step would be blocked.
   PlannerOptions options;
   options.margin = std::min(options.margin, 0.25 * 2.0 / m);
-  PlannerWorkspace ws(sc.arms, sc.obstacles, options);
+  PlannerWorkspace ws(sc.arms, planar_world(sc.obstacles, options), options);
   Eigen::VectorXd q = sc.q;
   StepResult last;
   auto run = [&] {

@@ -10,17 +10,10 @@
 #include "varm/io/plan_output.hpp"
 #include "varm/io/planner_io.hpp"
 #include "varm/io/scenario_checks.hpp"
+#include "varm/planning/planar.hpp"
 #include "varm/planning/planner_registry.hpp"
 
 namespace varm::io {
-
-void check_choice(const std::string& option, const std::string& found, const std::vector<std::string>& valid) {
-  for (const std::string& v : valid)
-    if (v == found) return;
-  std::string list;
-  for (size_t i = 0; i < valid.size(); ++i) list += (i ? ", " : "") + valid[i];
-  throw InputError(option, "one of " + list, "\"" + found + "\"" + did_you_mean(found, valid));
-}
 
 void check_plan_run_options(const PlanRunOptions& options) {
   check_choice("--planner", options.planner, planner_names());
@@ -45,7 +38,6 @@ PlannerOptions read_plan_run_planner(const Scenario& s, const PlanRunOptions& op
   // The hybrid's local phases have their own defaults (stall rule, grown step on).
   const bool hybrid = find_planner(options.planner, "--planner").hybrid_defaults;
   PlannerOptions planner = read_planner_options(s.planner, hybrid ? hybrid_local_defaults() : PlannerOptions{});
-  planner.time_limit = std::min(planner.time_limit, options.time_limit);
   if (s.spatial())
     for (const char* key : {"link_radius", "self_collision"})
       if (s.planner.node.IsDefined() && s.planner.node.IsMap() && s.planner.has(key))

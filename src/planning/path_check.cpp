@@ -7,16 +7,9 @@
 #include "varm/error.hpp"
 #include "varm/interrupt.hpp"
 #include "varm/kinematics/kinematics.hpp"
+#include "varm/planning/world.hpp"
 
 namespace varm {
-namespace {
-
-using CheckClock = std::chrono::steady_clock;
-
-bool has_deadline(const PathCheckOptions& o) { return o.deadline != CheckClock::time_point::max(); }
-
-}  // namespace
-
 double min_check_resolution(const VirtualArms& arms) {
   const Chain& chain = arms.chain();
   double size = 0.0;
@@ -32,8 +25,7 @@ double min_check_resolution(const VirtualArms& arms) {
 
 namespace {
 
-template <typename Nearest>
-std::string describe_nearest_of(const Nearest& n) {
+std::string describe_nearest_of(const ArmClearance& n) {
   if (n.link < 0) return "";
   if (n.obstacle >= 0) return "link " + std::to_string(n.link + 1) + " to obstacles[" + std::to_string(n.obstacle + 1) + "]";
   if (n.other_link >= 0)
@@ -45,7 +37,6 @@ std::string describe_nearest_of(const Nearest& n) {
 }  // namespace
 
 std::string describe_nearest(const PathCheckResult& r) { return describe_nearest_of(r.nearest); }
-std::string describe_nearest(const PathCheckResult3d& r) { return describe_nearest_of(r.nearest); }
 
 double motion_bound(const VirtualArms& arms, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb) {
   const Chain& chain = arms.chain();
@@ -141,34 +132,23 @@ double motion_bound(const VirtualArms& arms, const ArmCollisionModel& model, con
   return bound;
 }
 
-double configuration_clearance(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& q,
-                               const PathCheckOptions& options, KinematicsData& data) {
-  compute_positions(arms, q, data);
-  return clearance(arms, obstacles, data, options.collision);
-}
-
-Clearance configuration_nearest(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& q,
-                                const PathCheckOptions& options, KinematicsData& data) {
-  compute_positions(arms, q, data);
-  return arm_clearance(arms, obstacles, data, options.collision);
-}
-
 namespace {
 
 // What a check measures, planar or spatial: the nearest pair of a
 // configuration and the motion bound of a piece.
 struct PlanarCheckScene {
-  using Nearest = Clearance;
   const VirtualArms& arms;
   const Obstacles& obstacles;
-  const PathCheckOptions& options;
+  const CollisionOptions& collision;
   KinematicsData& data;
-  Clearance nearest(const Eigen::VectorXd& q) const { return configuration_nearest(arms, obstacles, q, options, data); }
+  ArmClearance nearest(const Eigen::VectorXd& q) const {
+    compute_positions(arms, q, data);
+    return to_3d(arm_clearance(arms, obstacles, data, collision));
+  }
   double bound(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const { return motion_bound(arms, a, b); }
 };
 
 struct SpatialCheckScene {
-  using Nearest = ArmClearance;
   const VirtualArms& arms;
   const ArmCollisionModel& model;
   const Shapes& shapes;
@@ -181,11 +161,10 @@ struct SpatialCheckScene {
 };
 
 template <typename Scene>
-BasicPieceCheckResult<typename Scene::Nearest> check_piece_in(const Scene& scene, const Eigen::VectorXd& a,
-                                                              const Eigen::VectorXd& b, double clearance_a,
-                                                              const PathCheckOptions& options, bool stop_at_failure,
-                                                              Eigen::VectorXd& q) {
-  BasicPieceCheckResult<typename Scene::Nearest> r;
+PieceCheckResult check_piece_in(const Scene& scene, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                double clearance_a, const PathCheckOptions& options, bool stop_at_failure,
+                                Eigen::VectorXd& q, const Deadline& deadline) {
+  PieceCheckResult r;
   r.min_clearance = std::numeric_limits<double>::infinity();
   r.collision_free = true;
   // Conservative advancement: from a configuration of clearance c, the next
@@ -194,7 +173,6 @@ BasicPieceCheckResult<typename Scene::Nearest> check_piece_in(const Scene& scene
   // A resolution below what the arm's size allows is raised to it (stricter, never looser).
   const double res = std::max(options.resolution, min_check_resolution(scene.arms));
   const double bound = scene.bound(a, b);
-  const bool timed = has_deadline(options);
   double s = 0.0, c = clearance_a;
   while (s < 1.0) {
     const double motion = std::max(res, 0.5 * (c - res));
@@ -202,7 +180,7 @@ BasicPieceCheckResult<typename Scene::Nearest> check_piece_in(const Scene& scene
     if (!(next > s)) next = std::nextafter(s, 2.0);  // the step fell below the rounding of s
     s = next;
     if (s < 1.0) q = a + (b - a) * s;
-    const typename Scene::Nearest near = scene.nearest(s < 1.0 ? q : b);
+    const ArmClearance near = scene.nearest(s < 1.0 ? q : b);
     c = near.distance;
     ++r.checks;
     if (c < r.min_clearance) {
@@ -216,7 +194,7 @@ BasicPieceCheckResult<typename Scene::Nearest> check_piece_in(const Scene& scene
       r.collision_free = false;
       if (stop_at_failure) break;
     }
-    if (s < 1.0 && r.checks % kClockEvery == 0 && ((timed && CheckClock::now() >= options.deadline) || interrupted())) {
+    if (s < 1.0 && r.checks % kClockEvery == 0 && deadline.expired()) {
       r.timed_out = true;
       r.collision_free = false;
       break;
@@ -227,11 +205,10 @@ BasicPieceCheckResult<typename Scene::Nearest> check_piece_in(const Scene& scene
 }
 
 template <typename Scene>
-BasicPathCheckResult<typename Scene::Nearest> check_path_in(const Scene& scene,
-                                                            const std::vector<Eigen::VectorXd>& path,
-                                                            const PathCheckOptions& options) {
-  using Nearest = typename Scene::Nearest;
-  BasicPathCheckResult<Nearest> r;
+PathCheckResult check_path_in(const Scene& scene, const std::vector<Eigen::VectorXd>& path,
+                              const PathCheckOptions& options, const Deadline& deadline) {
+  using Nearest = ArmClearance;
+  PathCheckResult r;
   r.min_clearance = std::numeric_limits<double>::infinity();
   if (path.empty()) return r;
   Eigen::VectorXd q(scene.arms.dof());
@@ -255,12 +232,11 @@ BasicPathCheckResult<typename Scene::Nearest> check_path_in(const Scene& scene,
   };
   r.collision_free = check(path[0], 0.0);
   if (!r.collision_free) r.first_bad_piece = 0;
-  const bool timed = has_deadline(options);
   int unclocked = 1;  // samples since the clock was last read
   for (size_t w = 0; w + 1 < path.size(); ++w) {
     if (unclocked >= kClockEvery) {
       unclocked = 0;
-      if ((timed && CheckClock::now() >= options.deadline) || interrupted()) {
+      if (deadline.expired()) {
         r.timed_out = true;
         r.collision_free = false;
         break;
@@ -275,7 +251,7 @@ BasicPathCheckResult<typename Scene::Nearest> check_path_in(const Scene& scene,
       r.collision_free = false;
       continue;
     }
-    const BasicPieceCheckResult<Nearest> p = check_piece_in(scene, a, b, r.min_clearance_last, options, false, q);
+    const PieceCheckResult p = check_piece_in(scene, a, b, r.min_clearance_last, options, false, q, deadline);
     r.checks += p.checks;
     unclocked += p.checks;
     if (p.min_clearance < r.min_clearance) {
@@ -297,39 +273,44 @@ BasicPathCheckResult<typename Scene::Nearest> check_path_in(const Scene& scene,
 
 }  // namespace
 
-PieceCheckResult check_piece(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& a,
-                             const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
-                             bool stop_at_failure, KinematicsData& data, Eigen::VectorXd& q) {
-  return check_piece_in(PlanarCheckScene{arms, obstacles, options, data}, a, b, clearance_a, options,
-                        stop_at_failure, q);
-}
-
-PathCheckResult check_path(const VirtualArms& arms, const Obstacles& obstacles,
-                           const std::vector<Eigen::VectorXd>& path,
-                           const PathCheckOptions& options) {
-  KinematicsData data(arms);
-  return check_path_in(PlanarCheckScene{arms, obstacles, options, data}, path, options);
-}
-
 ArmClearance configuration_nearest(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
                                    const Eigen::VectorXd& q, KinematicsData& data, ArmCollisionData& work) {
   compute_positions(arms, q, data);
   return arm_clearance_3d(model, shapes, data, work);
 }
 
-PieceCheckResult3d check_piece(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
-                               const Eigen::VectorXd& a, const Eigen::VectorXd& b, double clearance_a,
-                               const PathCheckOptions& options, bool stop_at_failure, KinematicsData& data,
-                               ArmCollisionData& work, Eigen::VectorXd& q) {
+PieceCheckResult check_piece(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
+                             const Eigen::VectorXd& a, const Eigen::VectorXd& b, double clearance_a,
+                             const PathCheckOptions& options, bool stop_at_failure, KinematicsData& data,
+                             ArmCollisionData& work, Eigen::VectorXd& q, const Deadline& deadline) {
   return check_piece_in(SpatialCheckScene{arms, model, shapes, data, work}, a, b, clearance_a, options,
-                        stop_at_failure, q);
+                        stop_at_failure, q, deadline);
 }
 
-PathCheckResult3d check_path(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
-                             const std::vector<Eigen::VectorXd>& path, const PathCheckOptions& options) {
+PathCheckResult check_path(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
+                           const std::vector<Eigen::VectorXd>& path, const PathCheckOptions& options,
+                           const Deadline& deadline) {
   KinematicsData data(arms);
   ArmCollisionData work(model);
-  return check_path_in(SpatialCheckScene{arms, model, shapes, data, work}, path, options);
+  return check_path_in(SpatialCheckScene{arms, model, shapes, data, work}, path, options, deadline);
+}
+
+PieceCheckResult check_piece(const VirtualArms& arms, const World& world, const Eigen::VectorXd& a,
+                             const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
+                             bool stop_at_failure, KinematicsData& kin, WorldData& data, Eigen::VectorXd& q,
+                             const Deadline& deadline) {
+  if (world.spatial())
+    return check_piece(arms, world.model(), world.shapes(), a, b, clearance_a, options, stop_at_failure, kin,
+                       *data.arm, q, deadline);
+  return check_piece_in(PlanarCheckScene{arms, world.obstacles(), world.collision(), kin}, a, b, clearance_a,
+                        options, stop_at_failure, q, deadline);
+}
+
+PathCheckResult check_path(const VirtualArms& arms, const World& world, const std::vector<Eigen::VectorXd>& path,
+                           const PathCheckOptions& options, const Deadline& deadline) {
+  if (world.spatial()) return check_path(arms, world.model(), world.shapes(), path, options, deadline);
+  KinematicsData data(arms);
+  return check_path_in(PlanarCheckScene{arms, world.obstacles(), world.collision(), data}, path, options, deadline);
 }
 
 }  // namespace varm

@@ -3,6 +3,7 @@
 // Steps 1-3 hold, and a step allocates nothing.
 
 #include "varm/planning/planner.hpp"
+#include "varm/planning/planar.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -115,7 +116,7 @@ TEST(Planner, StepsOneToThreeFollowEquations18To21) {
   const Loaded l = load("fig6a");
   const VirtualArms& arms = l.scenario.arms;
   const PlannerOptions& o = l.options;
-  PlannerWorkspace ws(arms, l.obstacles, o);
+  PlannerWorkspace ws(arms, planar_world(l.obstacles, o), o);
   // A configuration where some points are near the lower circle.
   const int n = arms.num_points();
   Eigen::VectorXd q = l.scenario.start;
@@ -174,7 +175,7 @@ TEST(Planner, StepsOneToThreeFollowEquations18To21) {
 
 TEST(Planner, SelfCollisionRuleFindsTheArmsOwnLinks) {
   const Loaded l = load("self_collision");
-  PlannerWorkspace ws(l.scenario.arms, l.obstacles, l.options);
+  PlannerWorkspace ws(l.scenario.arms, planar_world(l.obstacles, l.options), l.options);
   // Along the plan, points find the arm's own links within their areas.
   Eigen::VectorXd q = l.scenario.start;
   int self = 0;
@@ -186,7 +187,7 @@ TEST(Planner, SelfCollisionRuleFindsTheArmsOwnLinks) {
   EXPECT_GT(self, 0);
   PlannerOptions off = l.options;
   off.self_collision = false;
-  PlannerWorkspace ws2(l.scenario.arms, l.obstacles, off);
+  PlannerWorkspace ws2(l.scenario.arms, planar_world(l.obstacles, off), off);
   compute_kinematics(l.scenario.arms, l.scenario.start, ws2.now);
   for (int i = 0; i < l.scenario.arms.num_points(); ++i) {
     plan_point_motion(l.scenario.arms, l.obstacles, l.scenario.goal, off, ws2, i);
@@ -198,7 +199,7 @@ TEST(Planner, StepFiveAloneKeepsEveryAcceptedStepOutOfCollision) {
   // Searched areas too small to see anything: only Step 5 stands between the arm and the circles.
   Loaded l = load("fig6a");
   l.options.search_radius = 1e-6;
-  PlannerWorkspace ws(l.scenario.arms, l.obstacles, l.options);
+  PlannerWorkspace ws(l.scenario.arms, planar_world(l.obstacles, l.options), l.options);
   Eigen::VectorXd q = l.scenario.start;
   KinematicsData d(l.scenario.arms);
   int retried = 0;
@@ -218,7 +219,7 @@ TEST(Planner, StepAllocatesNothing) {
   for (const double growth : {1.0, 2.0}) {  // the paper's step and the clearance-grown one
     Loaded l = load("fig6a");
     l.options.step_growth = growth;
-    PlannerWorkspace ws(l.scenario.arms, l.obstacles, l.options);
+    PlannerWorkspace ws(l.scenario.arms, planar_world(l.obstacles, l.options), l.options);
     Eigen::VectorXd q = l.scenario.start;
     planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q);
     size_t allocations = 0;
@@ -237,7 +238,7 @@ TEST(Planner, StepAllocatesNothing) {
 TEST(Planner, RejectsNonPlanarTasksAndBadOptions) {
   const VirtualArms xyphi(test::paper_arm(), test::paper_points(), Task::planar_xyphi());
   try {
-    PlannerWorkspace ws(xyphi, Obstacles(), PlannerOptions{});
+    PlannerWorkspace ws(xyphi, planar_world(Obstacles(), PlannerOptions{}), PlannerOptions{});
     ADD_FAILURE();
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "task");
@@ -277,7 +278,7 @@ TEST(Planner, APairWithinTheMarginIsHeldAndTheRestOfTheArmMoves) {
   o.margin = 0.05;
   o.search_radius = 0.001;
   const Eigen::Vector2d goal(1.0, 1.0);
-  PlannerWorkspace ws(arms, disc, o);
+  PlannerWorkspace ws(arms, planar_world(disc, o), o);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(2);
   size_t allocations = 0;
   int held = 0, moved = 0;
@@ -358,7 +359,7 @@ TEST(Planner, AStepNeverExceedsMaxJointStep) {
   const NearSingular scene;
   PlannerOptions o;
   for (const double bend : {1e-6, 1e-8, 1e-3}) {
-    PlannerWorkspace ws(scene.arms, scene.obstacles, o);
+    PlannerWorkspace ws(scene.arms, planar_world(scene.obstacles, o), o);
     Eigen::VectorXd q = scene.start(bend);
     for (int k = 0; k < 40; ++k) {
       const Eigen::VectorXd before = q;
@@ -384,9 +385,8 @@ TEST(Planner, NearASingularityThePlanIsQuickAndHonest) {
   // check sampled a step of millions of radians).
   const NearSingular scene;
   PlannerOptions o;
-  o.time_limit = 5.0;
-  const PlanResult r = plan(scene.arms, scene.obstacles, scene.start(1e-8), scene.goal, o);
-  EXPECT_LT(r.time_ms, 1000 * (o.time_limit + 2.0));
+  const PlanResult r = plan(scene.arms, scene.obstacles, scene.start(1e-8), scene.goal, o, Deadline::in(5.0));
+  EXPECT_LT(r.time_ms, 1000 * (5.0 + 2.0));
   EXPECT_LT(r.check.checks, 100000);
   if (r.reached()) {
     PathCheckOptions c;
@@ -396,29 +396,22 @@ TEST(Planner, NearASingularityThePlanIsQuickAndHonest) {
 
 TEST(Planner, TheTimeLimitEndsThePlanWhichIsThenNotReached) {
   const Loaded l = load("arm20");
-  PlannerOptions o = l.options;
-  o.time_limit = 1e-9;  // over before the first step
-  const PlanResult r = plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o);
-  EXPECT_EQ(r.status, PlanStatus::TimeLimit);
-  EXPECT_FALSE(r.reached());
-  EXPECT_EQ(r.path.size(), static_cast<size_t>(r.steps) + 1);
-  EXPECT_LT(r.time_ms, 1000 * (o.time_limit + 2.0));
+  const PlannerOptions o = l.options;
+  // Over before the first step: a tiny limit, and zero, negative, NaN (a
+  // deadline already past).
+  for (const double limit : {1e-9, 0.0, -1.0, std::nan("")}) {
+    const PlanResult r =
+        plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o, Deadline::in(limit));
+    EXPECT_EQ(r.status, PlanStatus::TimeLimit) << limit;
+    EXPECT_FALSE(r.reached());
+    EXPECT_EQ(r.path.size(), static_cast<size_t>(r.steps) + 1);
+    EXPECT_LT(r.time_ms, 1000 * (1e-9 + 2.0));
+  }
   EXPECT_EQ(to_string(PlanStatus::TimeLimit), "time_limit");
   // Huge and infinite limits are no limit (no overflow of the clock's ticks).
   for (const double big : {1e12, 1e300, std::numeric_limits<double>::infinity()}) {
-    o.time_limit = big;
-    EXPECT_EQ(plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o).status,
+    EXPECT_EQ(plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o, Deadline::in(big)).status,
               run(l).status);
-  }
-  // Not a limit: zero, negative, NaN.
-  for (const double bad : {0.0, -1.0, std::nan("")}) {
-    o.time_limit = bad;
-    try {
-      plan(l.scenario.arms, l.obstacles, l.scenario.start, l.scenario.goal, o);
-      ADD_FAILURE() << bad;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.field(), "planner.time_limit");
-    }
   }
 }
 
@@ -436,19 +429,18 @@ TEST(Planner, RefusesACheckResolutionBelowWhatTheArmAllows) {
     EXPECT_NE(std::string(e.what()).find("at least"), std::string::npos) << e.what();
   }
   o.check_resolution = min_check_resolution(arms);  // the smallest allowed plans, and ends
-  o.time_limit = 5.0;
-  const PlanResult r = plan(arms, obs, Eigen::VectorXd::Zero(1), Eigen::Vector2d(0.0, 1.0), o);
-  EXPECT_LT(r.time_ms, 1000 * (o.time_limit + 2.0));
+  const PlanResult r = plan(arms, obs, Eigen::VectorXd::Zero(1), Eigen::Vector2d(0.0, 1.0), o, Deadline::in(5.0));
+  EXPECT_LT(r.time_ms, 1000 * (5.0 + 2.0));
   o.max_joint_step = 0.0;
   EXPECT_THROW(plan(arms, obs, Eigen::VectorXd::Zero(1), Eigen::Vector2d(0.0, 1.0), o), InputError);
 }
 
 TEST(Planner, AStepPastTheDeadlineStartsNoFurtherSolve) {
   // The scene of the Step 5 test above: find a step that re-weights, then
-  // take it again with the workspace's deadline passed.
+  // take it again with its deadline passed.
   Loaded l = load("fig6a");
   l.options.search_radius = 1e-6;
-  PlannerWorkspace ws(l.scenario.arms, l.obstacles, l.options);
+  PlannerWorkspace ws(l.scenario.arms, planar_world(l.obstacles, l.options), l.options);
   Eigen::VectorXd q = l.scenario.start;
   bool found = false;
   for (int s = 0; s < 200 && !found; ++s) {
@@ -462,12 +454,11 @@ TEST(Planner, AStepPastTheDeadlineStartsNoFurtherSolve) {
   }
   ASSERT_TRUE(found);
   const Eigen::VectorXd before = q;
-  ws.deadline = std::chrono::steady_clock::now();
-  const StepResult late = planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q);
+  const StepResult late =
+      planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q, Deadline::in(0.0));
   EXPECT_EQ(late.status, StepStatus::TimeLimit);
   EXPECT_EQ(to_string(late.status), "time_limit");
   EXPECT_EQ(q, before);  // not moved
-  ws.deadline = std::chrono::steady_clock::time_point::max();
   EXPECT_EQ(planner_step(l.scenario.arms, l.obstacles, l.scenario.goal, l.options, ws, q).status, StepStatus::Moved);
 }
 
@@ -537,7 +528,7 @@ TEST(Planner, AGrownStepFollowsTheClearanceWithinItsBounds) {
       o.step_growth = growth;
       o.max_point_step = max_point_step;
       const VirtualArms& arms = l.scenario.arms;
-      PlannerWorkspace ws(arms, l.obstacles, o);
+      PlannerWorkspace ws(arms, planar_world(l.obstacles, o), o);
       Eigen::VectorXd q = l.scenario.start;
       double before = std::nan("");  // the arm's clearance before the step, as the last step left it
       const double cap = std::max(1.0, std::min(growth, max_point_step / o.step));
