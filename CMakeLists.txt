@@ -101,10 +101,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(ompl REQUIRED)  # Debian: /usr/share/ompl/cmake/omplConfig.cmake (OMPL_INCLUDE_DIRS, OMPL_LIBRARIES)
 find_package(fcl 0.7 REQUIRED)  # Debian libfcl-dev: target fcl (meshes in geometry/shapes.cpp)
-find_package(assimp REQUIRED)   # Debian libassimp-dev: target assimp::assimp (io/mesh_io.cpp)
-find_package(urdfdom REQUIRED)  # Debian liburdfdom-dev: urdfdom::urdfdom_model (io/urdf.cpp)
+find_package(assimp REQUIRED)   # Debian libassimp-dev: target assimp::assimp (io/read/mesh_io.cpp)
+find_package(urdfdom REQUIRED)  # Debian liburdfdom-dev: urdfdom::urdfdom_model (io/read/urdf.cpp)
 # TinyXML (Debian libtinyxml-dev, which liburdfdom-dev depends on): SRDF files
-# (io/srdf.cpp), and io/urdf.cpp counts the <collision> elements as written.
+# (io/read/srdf.cpp), and io/read/urdf.cpp counts the <collision> elements as written.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 
@@ -131,11 +131,11 @@ target_link_libraries(varm PRIVATE fcl)
 varm_compile_setup(varm <Eigen/Dense> <Eigen/StdVector> <algorithm> <cmath> <string> <vector>)
 
 # io: scenario files, results, pictures.
-file(GLOB VARM_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
+file(GLOB VARM_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*/*.cpp)
 add_library(varm_io ${VARM_IO_SOURCES})
 add_library(varm::io ALIAS varm_io)
 target_link_libraries(varm_io PUBLIC varm yaml-cpp nlohmann_json::nlohmann_json)
-# Mesh files (io/mesh_io.cpp) and URDF arms (io/urdf.cpp); no assimp or urdfdom type in a header.
+# Mesh files (io/read/mesh_io.cpp) and URDF arms (io/read/urdf.cpp); no assimp or urdfdom type in a header.
 target_link_libraries(varm_io PRIVATE assimp::assimp urdfdom::urdfdom_model PkgConfig::TINYXML)
 varm_compile_setup(varm_io)
 include(cmake/three_js.cmake)  # the 3D viewer's three.js, embedded

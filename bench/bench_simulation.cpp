@@ -8,7 +8,7 @@
 
 #include "comparison.hpp"
 #include "support/sample_arms.hpp"
-#include "varm/io/simulation_io.hpp"
+#include "varm/io/read/simulation_io.hpp"
 
 namespace varm::bench {
 namespace {

@@ -26,7 +26,7 @@
 #include "ik_targets.hpp"
 #include "support/kdl_chain.hpp"
 #include "varm/error.hpp"
-#include "varm/io/urdf.hpp"
+#include "varm/io/read/urdf.hpp"
 #include "varm/kinematics/position_ik.hpp"
 
 namespace varm::bench {

@@ -5,9 +5,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "varm/io/obstacles_io.hpp"
-#include "varm/io/planner_io.hpp"
-#include "varm/io/scenario.hpp"
+#include "varm/io/read/obstacles_io.hpp"
+#include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/scenario.hpp"
 #include "varm/geometry/obstacles.hpp"
 #include "varm/planning/planner.hpp"
 

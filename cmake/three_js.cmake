@@ -1,6 +1,6 @@
 # Included after varm_io is defined (CMakeLists.txt).
 # The 3D viewer's three.js (third_party/three, committed: the build needs no
-# npm) and its licence, embedded as text (io/viewer3d.cpp).
+# npm) and its licence, embedded as text (io/write/viewer3d.cpp).
 set(VARM_THREE_CPP ${PROJECT_BINARY_DIR}/generated/three_js.cpp)
 set(VARM_THREE_FILES ${PROJECT_SOURCE_DIR}/third_party/three/three.min.js
                      ${PROJECT_SOURCE_DIR}/third_party/three/LICENSE)

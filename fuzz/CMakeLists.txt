@@ -13,15 +13,15 @@
 option(VARM_FUZZ_ALL_SOURCES "Link the fuzz targets against a copy of all of the core and io" OFF)
 set(VARM_FUZZ_SOURCES
   src/model/chain.cpp src/geometry/collision.cpp src/geometry/arm_collision.cpp src/geometry/shapes.cpp src/error.cpp src/kinematics/inverse_kinematics.cpp src/kinematics/priority_solver.cpp src/kinematics/kinematics.cpp src/geometry/obstacles.cpp
-  src/model/virtual_arms.cpp src/io/model_io.cpp src/io/obstacles_io.cpp src/io/scenario.cpp src/io/solve_request.cpp
-  src/io/solver_io.cpp src/io/yaml_fields.cpp src/io/urdf.cpp src/io/srdf.cpp src/interrupt.cpp
+  src/model/virtual_arms.cpp src/io/read/model_io.cpp src/io/read/obstacles_io.cpp src/io/read/scenario.cpp src/io/run/solve_request.cpp
+  src/io/read/solver_io.cpp src/io/read/yaml_fields.cpp src/io/read/urdf.cpp src/io/read/srdf.cpp src/interrupt.cpp
   # MoveIt problems (scenario.cpp) and arm.attached (model_io.cpp)
-  src/io/moveit_scene.cpp src/io/moveit_request.cpp src/io/moveit_problem.cpp src/io/shapes_io.cpp src/io/mesh_io.cpp
+  src/io/read/moveit_scene.cpp src/io/read/moveit_request.cpp src/io/read/moveit_problem.cpp src/io/read/shapes_io.cpp src/io/read/mesh_io.cpp
   # planner: and simulation: blocks (fuzz_scenario reads them as plan and simulate do)
   src/planning/planner.cpp src/planning/world.cpp src/planning/path_check.cpp src/planning/self_collision_pairs.cpp src/dynamics/dynamics.cpp src/dynamics/pd_control.cpp src/simulation/simulation.cpp
-  src/io/planner_io.cpp src/io/simulation_io.cpp src/io/scenario_checks.cpp src/io/svg.cpp
+  src/io/read/planner_io.cpp src/io/read/simulation_io.cpp src/io/read/scenario_checks.cpp src/io/write/svg.cpp
   # goals (scenario.cpp), and the joint-goal check of the local planner
-  src/planning/goal.cpp src/io/goal_io.cpp src/planning/goal_configurations.cpp src/planning/collision_free_ik.cpp
+  src/planning/goal.cpp src/io/read/goal_io.cpp src/planning/goal_configurations.cpp src/planning/collision_free_ik.cpp
   src/kinematics/position_ik.cpp)
 
 set(srcs)

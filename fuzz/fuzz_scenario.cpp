@@ -18,11 +18,11 @@
 #include "varm/geometry/collision.hpp"
 #include "varm/error.hpp"
 #include "varm/input_limits.hpp"
-#include "varm/io/obstacles_io.hpp"
-#include "varm/io/planner_io.hpp"
-#include "varm/io/simulation_io.hpp"
-#include "varm/io/scenario.hpp"
-#include "varm/io/yaml_fields.hpp"
+#include "varm/io/read/obstacles_io.hpp"
+#include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/simulation_io.hpp"
+#include "varm/io/read/scenario.hpp"
+#include "varm/io/read/yaml_fields.hpp"
 #include "varm/kinematics/kinematics.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

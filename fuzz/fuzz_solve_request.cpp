@@ -10,8 +10,8 @@
 #include <string>
 
 #include "varm/error.hpp"
-#include "varm/io/solve_request.hpp"
-#include "varm/io/yaml_fields.hpp"
+#include "varm/io/run/solve_request.hpp"
+#include "varm/io/read/yaml_fields.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

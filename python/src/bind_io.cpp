@@ -3,14 +3,14 @@
 #include "bindings.hpp"
 #include <nlohmann/json.hpp>
 
-#include "varm/io/ik_request.hpp"
-#include "varm/io/moveit.hpp"
-#include "varm/io/obstacles_io.hpp"
-#include "varm/io/plan_run.hpp"
-#include "varm/io/planner_io.hpp"
-#include "varm/io/simulation_io.hpp"
-#include "varm/io/simulate_run.hpp"
-#include "varm/io/solve_request.hpp"
+#include "varm/io/run/ik_request.hpp"
+#include "varm/io/read/moveit.hpp"
+#include "varm/io/read/obstacles_io.hpp"
+#include "varm/io/run/plan_run.hpp"
+#include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/simulation_io.hpp"
+#include "varm/io/run/simulate_run.hpp"
+#include "varm/io/run/solve_request.hpp"
 
 namespace varm::python {
 

@@ -2,7 +2,7 @@
 
 #include "bindings.hpp"
 #include "varm/error.hpp"
-#include "varm/io/urdf.hpp"
+#include "varm/io/read/urdf.hpp"
 #include "varm/model/chain.hpp"
 #include "varm/model/virtual_arms.hpp"
 

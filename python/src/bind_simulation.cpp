@@ -1,7 +1,7 @@
 // The dynamic simulation with the PD law of eq. (17) (Fig. 4).
 
 #include "bindings.hpp"
-#include "varm/io/simulation_io.hpp"
+#include "varm/io/read/simulation_io.hpp"
 #include "varm/simulation/simulation.hpp"
 
 namespace varm::python {

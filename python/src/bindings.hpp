@@ -15,8 +15,8 @@
 
 #include "varm/geometry/obstacles.hpp"
 #include "varm/interrupt.hpp"
-#include "varm/io/scenario.hpp"
-#include "varm/io/spatial_scene.hpp"
+#include "varm/io/read/scenario.hpp"
+#include "varm/io/read/spatial_scene.hpp"
 #include "varm/model/virtual_arms.hpp"
 #include "varm/planning/world.hpp"
 

@@ -69,7 +69,7 @@ def test_bad_input_raises_input_error_naming_the_field():
 
 def test_obstacles_make_the_answers_collision_free(tmp_path):
     # The Panda, fingers open, reaching level under a shelf board above a table
-    # (tests/io/test_ik_request.cpp has the independent check of the same answers).
+    # (tests/io/run/test_ik_request.cpp has the independent check of the same answers).
     level = [0, 1.5707963267948966, 0]
     request = {
         "arm": {"urdf": str(ROOT / "robots" / "panda.urdf"), "tip_link": "panda_hand_tcp",

@@ -14,8 +14,8 @@
 #include "varm/planning/bench_scenes.hpp"
 #include "varm/planning/bench_scenes_3d.hpp"
 #include "varm/planning/bench_scenes_moveit.hpp"
-#include "varm/io/bench_scenes_io.hpp"
-#include "varm/io/output.hpp"
+#include "varm/io/write/bench_scenes_io.hpp"
+#include "varm/io/write/output.hpp"
 
 namespace varm::cli {
 namespace {

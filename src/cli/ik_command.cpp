@@ -2,7 +2,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "varm/io/ik_request.hpp"
+#include "varm/io/run/ik_request.hpp"
 
 namespace varm::cli {
 

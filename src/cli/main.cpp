@@ -8,7 +8,7 @@
 
 #include "commands.hpp"
 #include "varm/error.hpp"
-#include "varm/io/output.hpp"
+#include "varm/io/write/output.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"varm: trajectories for redundant manipulators with virtual arms"};

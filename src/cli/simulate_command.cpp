@@ -3,9 +3,9 @@
 
 #include "commands.hpp"
 #include "varm/error.hpp"
-#include "varm/io/output.hpp"
-#include "varm/io/scenario.hpp"
-#include "varm/io/simulate_run.hpp"
+#include "varm/io/write/output.hpp"
+#include "varm/io/read/scenario.hpp"
+#include "varm/io/run/simulate_run.hpp"
 
 namespace varm::cli {
 

@@ -7,9 +7,9 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "varm/io/output.hpp"
-#include "varm/io/plan_run.hpp"
-#include "varm/io/solve_request.hpp"
+#include "varm/io/write/output.hpp"
+#include "varm/io/run/plan_run.hpp"
+#include "varm/io/run/solve_request.hpp"
 
 namespace varm::cli {
 

@@ -3,8 +3,8 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "varm/io/output.hpp"
-#include "varm/io/srdf_run.hpp"
+#include "varm/io/write/output.hpp"
+#include "varm/io/run/srdf_run.hpp"
 
 namespace varm::cli {
 

@@ -2,7 +2,7 @@
 # The 3D viewer in a real browser: `varm simulate scenarios/panda_reach.yaml
 # --html` (under a name that is markup) loaded in headless Chromium (WebGL on SwiftShader). Passes when
 # nothing is logged to the console, nothing is thrown, and the page says after
-# its first frame (<body data-*>, written by src/io/viewer3d.cpp's script) that
+# its first frame (<body data-*>, written by src/io/write/viewer3d.cpp's script) that
 # it put one mesh per collision primitive in the scene and that the arm's
 # colour covers part of the canvas (read back with readPixels); and, not
 # paused, that it plays.

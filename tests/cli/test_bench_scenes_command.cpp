@@ -11,8 +11,8 @@
 #include <gtest/gtest.h>
 
 #include "support/run_cli.hpp"
-#include "varm/io/scenario.hpp"
-#include "varm/io/spatial_scene.hpp"
+#include "varm/io/read/scenario.hpp"
+#include "varm/io/read/spatial_scene.hpp"
 
 namespace varm {
 namespace {

@@ -18,14 +18,14 @@
 
 #include "support/run_cli.hpp"
 #include "varm/error.hpp"
-#include "varm/io/ik_request.hpp"
-#include "varm/io/model_io.hpp"
-#include "varm/io/obstacles_io.hpp"
-#include "varm/io/planner_io.hpp"
-#include "varm/io/scenario.hpp"
-#include "varm/io/shapes_io.hpp"
-#include "varm/io/simulation_io.hpp"
-#include "varm/io/solve_request.hpp"
+#include "varm/io/run/ik_request.hpp"
+#include "varm/io/read/model_io.hpp"
+#include "varm/io/read/obstacles_io.hpp"
+#include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/scenario.hpp"
+#include "varm/io/read/shapes_io.hpp"
+#include "varm/io/read/simulation_io.hpp"
+#include "varm/io/run/solve_request.hpp"
 
 namespace varm {
 namespace {

@@ -18,7 +18,7 @@
 
 #include "support/run_cli.hpp"
 #include "varm/error.hpp"
-#include "varm/io/scenario.hpp"
+#include "varm/io/read/scenario.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/hybrid_planner.hpp"
 

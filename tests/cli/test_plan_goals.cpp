@@ -19,8 +19,8 @@
 
 #include "support/robot_check.hpp"
 #include "support/run_cli.hpp"
-#include "varm/io/moveit.hpp"
-#include "varm/io/yaml_fields.hpp"
+#include "varm/io/read/moveit.hpp"
+#include "varm/io/read/yaml_fields.hpp"
 
 namespace varm {
 namespace {

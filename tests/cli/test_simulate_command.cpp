@@ -11,8 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_cli.hpp"
-#include "varm/io/scenario.hpp"
-#include "varm/io/simulation_io.hpp"
+#include "varm/io/read/scenario.hpp"
+#include "varm/io/read/simulation_io.hpp"
 
 namespace varm {
 namespace {

@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "varm/error.hpp"
-#include "varm/io/bench_scenes_io.hpp"
+#include "varm/io/write/bench_scenes_io.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/path_check.hpp"
 

@@ -14,9 +14,9 @@
 #include <gtest/gtest.h>
 
 #include "varm/error.hpp"
-#include "varm/io/obstacles_io.hpp"
-#include "varm/io/planner_io.hpp"
-#include "varm/io/scenario.hpp"
+#include "varm/io/read/obstacles_io.hpp"
+#include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/scenario.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/hybrid_planner.hpp"
 #include "varm/planning/path_metrics.hpp"

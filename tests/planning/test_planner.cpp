@@ -16,9 +16,9 @@
 #include "support/alloc_counter.hpp"
 #include "support/sample_arms.hpp"
 #include "varm/error.hpp"
-#include "varm/io/obstacles_io.hpp"
-#include "varm/io/planner_io.hpp"
-#include "varm/io/scenario.hpp"
+#include "varm/io/read/obstacles_io.hpp"
+#include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/scenario.hpp"
 
 namespace varm {
 namespace {

@@ -11,8 +11,8 @@
 #include <gtest/gtest.h>
 
 #include "varm/geometry/collision.hpp"
-#include "varm/io/planner_io.hpp"
-#include "varm/io/scenario.hpp"
+#include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/scenario.hpp"
 #include "support/sample_arms.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/null_space_planner.hpp"

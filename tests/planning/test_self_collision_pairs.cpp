@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "varm/io/scenario.hpp"
-#include "varm/io/spatial_scene.hpp"
-#include "varm/io/yaml_fields.hpp"
+#include "varm/io/read/scenario.hpp"
+#include "varm/io/read/spatial_scene.hpp"
+#include "varm/io/read/yaml_fields.hpp"
 #include "varm/kinematics/kinematics.hpp"
 
 namespace varm {

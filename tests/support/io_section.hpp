@@ -5,7 +5,7 @@
 #include <string>
 
 #include "varm/error.hpp"
-#include "varm/io/yaml_fields.hpp"
+#include "varm/io/read/yaml_fields.hpp"
 
 namespace varm::test {
 

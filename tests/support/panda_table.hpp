@@ -2,7 +2,7 @@
 // The Panda of robots/panda.urdf (tip panda_hand_tcp, its own collision
 // geometry, robots/panda.srdf, the fingers open 4 cm) from the ready pose
 // among obstacles given as a scenario's `obstacles:` YAML: varm's world
-// (io/spatial_scene.hpp) and the independent check (robot_check.hpp) of the
+// (io/read/spatial_scene.hpp) and the independent check (robot_check.hpp) of the
 // same robot and obstacles.
 
 #include <fstream>
@@ -12,9 +12,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include "support/robot_check.hpp"
-#include "varm/io/scenario.hpp"
-#include "varm/io/spatial_scene.hpp"
-#include "varm/io/yaml_fields.hpp"
+#include "varm/io/read/scenario.hpp"
+#include "varm/io/read/spatial_scene.hpp"
+#include "varm/io/read/yaml_fields.hpp"
 #include "varm/planning/world.hpp"
 
 namespace varm::test {

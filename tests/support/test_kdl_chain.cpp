@@ -12,7 +12,7 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 
 #include "support/kdl_chain.hpp"
-#include "varm/io/urdf.hpp"
+#include "varm/io/read/urdf.hpp"
 #include "varm/kinematics/kinematics.hpp"
 
 namespace varm::test {

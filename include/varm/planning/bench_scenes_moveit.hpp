@@ -1,6 +1,6 @@
 #pragma once
 // Seeded Panda problems in MotionBenchMaker's families (Chamzas et al. 2022),
-// written as MoveIt messages by io/moveit_writer.hpp (`varm bench-scenes
+// written as MoveIt messages by io/write/moveit_writer.hpp (`varm bench-scenes
 // --moveit DIR`):
 //   table_pick        a table (top and four legs) with 3-6 cans and boxes on
 //                     it; the goal grasps one of them from the side or above

@@ -1,4 +1,4 @@
-# A moveit_msgs/MotionPlanRequest as YAML: a joint goal (tests/io/test_moveit_request.cpp).
+# A moveit_msgs/MotionPlanRequest as YAML: a joint goal (tests/io/read/test_moveit_request.cpp).
 workspace_parameters:
   header: {frame_id: world}
   min_corner: {x: -1, y: -1, z: -1}

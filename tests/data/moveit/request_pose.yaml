@@ -1,6 +1,6 @@
 # A moveit_msgs/MotionPlanRequest as YAML: a pose goal of panda_link8 (the
 # flange, fixed to the tip panda_hand_tcp) with a point offset, and a second
-# Constraints entry with a position alone of the tip (tests/io/test_moveit_request.cpp).
+# Constraints entry with a position alone of the tip (tests/io/read/test_moveit_request.cpp).
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7]

@@ -1,5 +1,5 @@
 # A moveit_msgs/PlanningScene as YAML (field names of the message), written
-# for tests/io/test_moveit_scene.cpp: one of each primitive, a rotated object
+# for tests/io/read/test_moveit_scene.cpp: one of each primitive, a rotated object
 # pose composed with a primitive pose, a mesh, an allowed-collision matrix, an
 # attached object and a robot state.
 name: test_scene

@@ -1,0 +1,56 @@
+#pragma once
+// A scenario file (DESIGN.md): the arm, its points, the task, start and goal,
+// and the sections that the planner and the simulation read themselves.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "varm/io/read/model_io.hpp"
+#include "varm/io/read/yaml_fields.hpp"
+#include "varm/model/virtual_arms.hpp"
+#include "varm/planning/goal.hpp"
+
+namespace varm::io {
+
+struct Scenario {
+  std::string source;       ///< the file it came from (for messages)
+  std::string name;         ///< optional `name:`, else the file's stem
+  VirtualArms arms;
+  Eigen::VectorXd start;    ///< m joint values
+  Eigen::Vector2d goal;     ///< goal of the actual end-point (planar); x, y of goal_point on spatial arms
+  /// The first target's tip position in 3D (planar arms: z = 0): the point of
+  /// `goal: [x, y(, z)]`, a pose's position, the tip at a configuration.
+  Eigen::Vector3d goal_point = Eigen::Vector3d::Zero();
+  Field obstacles;          ///< `obstacles:` (undefined when absent), read by the planner's io
+  Field planner;            ///< `planner:` (undefined when absent)
+  Field simulation;         ///< `simulation:` (undefined when absent)
+  Field root;               ///< the whole document
+  /// `angles:` rad (1, the default) or deg (pi/180): the factor that turned
+  /// the file's joint angles into radians. `start`, `arm.limits` are already
+  /// in radians; a section reader with angle-valued keys multiplies by it.
+  double angle_scale = 1.0;
+  /// Legal but suspicious input ("start[1] (line 9): joint 1 starts at 30 rad,
+  /// more than one turn ..."): the commands print each on stderr as
+  /// "varm: warning: ...".
+  std::vector<std::string> warnings;
+  /// URDF arms: the file's data, `link_radius`, `ignore_self_pairs` (io/read/model_io.hpp).
+  ArmInfo arm_info;
+  /// `goal:` or `goals:` as the planners take it (goal.hpp, io/read/goal_io.hpp).
+  Goal plan_goal;
+  /// True for an arm whose points move in 3D (the goal is [x, y, z]): every
+  /// chain that is not planar, URDF or not.
+  bool spatial() const { return !arms.chain().is_planar(); }
+};
+
+/// Reads and validates the common part of a scenario; unknown top-level keys,
+/// a start of the wrong length, a non-finite goal etc. are InputErrors.
+Scenario read_scenario(const Field& root, const std::string& source);
+/// Each warning on `err` as "varm: warning: ...\n".
+void print_warnings(const Scenario& scenario, std::ostream& err);
+/// load_document + read_scenario.
+Scenario load_scenario(const std::string& path);
+
+}  // namespace varm::io

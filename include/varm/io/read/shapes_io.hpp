@@ -1,0 +1,25 @@
+#pragma once
+// The 3D scenario's `obstacles:` list (DESIGN.md, "Spatial arms and 3D
+// scenes"; docs/FORMAT.md, "3D obstacles").
+
+#include <string>
+
+#include "varm/geometry/shapes.hpp"
+#include "varm/io/read/yaml_fields.hpp"
+
+namespace varm::io {
+
+/// `obstacles:` (undefined or null: none). Each entry is one of
+///   {sphere: {center: [x, y, z], radius: r}}
+///   {box: {center: [x, y, z], size: [sx, sy, sz], rpy: [r, p, y]}}      (rpy optional, 0)
+///   {capsule: {a: [x, y, z], b: [x, y, z], radius: r}}
+///   {cylinder: {center: [x, y, z], axis: [x, y, z], radius: r, length: l}}
+///   {plane: {normal: [x, y, z], offset: d}}    (solid: normal . x <= offset)
+///   {ground: {z: h}}                           (solid: z <= h; `ground: {}` is z <= 0)
+///   {mesh: {file: f, xyz: [x, y, z], rpy: [r, p, y], scale: s | [sx, sy, sz]}}
+/// Mesh files are relative to `base_dir` (the scenario's directory; "" for the
+/// working directory). Throws InputError naming e.g.
+/// "obstacles[2].sphere.radius (line 9)".
+Shapes read_shapes(const Field& obstacles, const std::string& base_dir = "");
+
+}  // namespace varm::io

@@ -1,0 +1,126 @@
+// `planner:` of a scenario: defaults, every key, and errors naming the key.
+
+#include "varm/io/read/planner_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/io_section.hpp"
+#include "varm/planning/hybrid_planner.hpp"
+
+namespace varm {
+namespace {
+
+PlannerOptions read_planner(const std::string& text) {
+  return test::read_section(text, "planner", [](const io::Field& f) { return io::read_planner_options(f); });
+}
+std::string planner_error_of(const std::string& text) {
+  return test::input_error_of([&] { read_planner(text); });
+}
+
+TEST(PlannerIo, DefaultsAreThePapersConstants) {
+  const PlannerOptions o = io::read_planner_options(io::Field{});
+  EXPECT_EQ(o.k_o, 500.0);
+  EXPECT_EQ(o.k_g, 300.0);
+  EXPECT_EQ(o.k_i, 100.0);
+  EXPECT_EQ(o.search_radius, 0.12);
+  const PlannerOptions empty = read_planner("planner: {}\n");
+  EXPECT_EQ(empty.max_steps, o.max_steps);
+  EXPECT_EQ(o.stall_steps, 0);  // the paper's planner: no stall rule, the fixed step
+  EXPECT_EQ(o.step_growth, 1.0);
+  EXPECT_EQ(o.posture_gain, 0.0);  // and no posture level
+}
+
+TEST(PlannerIo, ReadsOverGivenDefaultsWhichTheBlockCanTurnOff) {
+  const PlannerOptions hybrid = hybrid_local_defaults();
+  ASSERT_GT(hybrid.stall_steps, 0);
+  ASSERT_GT(hybrid.step_growth, 1.0);
+  const PlannerOptions none = io::read_planner_options(io::Field{}, hybrid);
+  EXPECT_EQ(none.stall_steps, hybrid.stall_steps);
+  EXPECT_EQ(none.step_growth, hybrid.step_growth);
+  const PlannerOptions off = test::read_section("planner: {stall_steps: 0, k_o: 400}\n", "planner",
+                                                [&](const io::Field& f) { return io::read_planner_options(f, hybrid); });
+  EXPECT_EQ(off.stall_steps, 0);
+  EXPECT_EQ(off.step_growth, hybrid.step_growth);
+  EXPECT_EQ(off.k_o, 400);
+}
+
+TEST(PlannerIo, ReadsEveryKey) {
+  const PlannerOptions o = read_planner(R"(
+planner:
+  search_radius: 0.1
+  k_o: 400
+  k_g: 200
+  k_i: 50
+  weight_unit: 1
+  step: 0.02
+  max_point_step: 0.05
+  goal_tolerance: 0.001
+  margin: 0
+  max_steps: 77
+  max_reweights: 2
+  max_halvings: 1
+  deadlock_steps: 9
+  deadlock_progress: 0.01
+  self_collision: false
+  link_radius: 0.02
+  check_resolution: 0.001
+  stall_steps: 12
+  stall_approach: 0.02
+  stall_motion: 0.1
+  step_growth: 3
+  posture_gain: 0.25
+  solver: {decomposition: svd, rank_tolerance: 1e-8}
+)");
+  EXPECT_EQ(o.stall_steps, 12);
+  EXPECT_EQ(o.stall_approach, 0.02);
+  EXPECT_EQ(o.stall_motion, 0.1);
+  EXPECT_EQ(o.step_growth, 3);
+  EXPECT_EQ(o.posture_gain, 0.25);
+  EXPECT_EQ(o.search_radius, 0.1);
+  EXPECT_EQ(o.k_o, 400);
+  EXPECT_EQ(o.k_g, 200);
+  EXPECT_EQ(o.k_i, 50);
+  EXPECT_EQ(o.weight_unit, 1);
+  EXPECT_EQ(o.step, 0.02);
+  EXPECT_EQ(o.max_point_step, 0.05);
+  EXPECT_EQ(o.goal_tolerance, 0.001);
+  EXPECT_EQ(o.margin, 0);
+  EXPECT_EQ(o.max_steps, 77);
+  EXPECT_EQ(o.max_reweights, 2);
+  EXPECT_EQ(o.max_halvings, 1);
+  EXPECT_EQ(o.deadlock_steps, 9);
+  EXPECT_EQ(o.deadlock_progress, 0.01);
+  EXPECT_FALSE(o.self_collision);
+  EXPECT_EQ(o.link_radius, 0.02);
+  EXPECT_EQ(o.check_resolution, 0.001);
+  EXPECT_EQ(o.solver.decomposition, RankDecomposition::Svd);
+  EXPECT_EQ(o.solver.rank_tolerance, 1e-8);
+}
+
+TEST(PlannerIo, ErrorsNameTheKeyAndLine) {
+  const std::string k = planner_error_of("planner:\n  k_o: 500\n  k_i: 1\n");
+  EXPECT_NE(k.find("planner.k_i (line 3)"), std::string::npos) << k;
+  EXPECT_NE(k.find("> 1"), std::string::npos) << k;
+  const std::string neg = planner_error_of("planner:\n  k_o: -5\n");
+  EXPECT_NE(neg.find("planner.k_o (line 2)"), std::string::npos) << neg;
+  const std::string unknown = planner_error_of("planner:\n  k_s: 300\n");
+  EXPECT_NE(unknown.find("planner.k_s (line 2)"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("unknown key"), std::string::npos) << unknown;
+  const std::string steps = planner_error_of("planner:\n  max_steps: 0\n");
+  EXPECT_NE(steps.find("planner.max_steps"), std::string::npos) << steps;
+  const std::string frac = planner_error_of("planner:\n  max_steps: 2.5\n");
+  EXPECT_NE(frac.find("an integer"), std::string::npos) << frac;
+  const std::string dec = planner_error_of("planner:\n  solver: {decomposition: cholesky}\n");
+  EXPECT_NE(dec.find("planner.solver.decomposition"), std::string::npos) << dec;
+  const std::string b = planner_error_of("planner:\n  self_collision: maybe\n");
+  EXPECT_NE(b.find("planner.self_collision"), std::string::npos) << b;
+  for (const char* bad : {"stall_steps: -1", "stall_approach: 0", "stall_motion: 1.5", "step_growth: 0.5",
+                          "step_growth: .inf", "posture_gain: -0.1", "posture_gain: 2", "posture_gain: .nan"}) {
+    const std::string e = planner_error_of(std::string("planner:\n  ") + bad + "\n");
+    const std::string key = std::string("planner.") + std::string(bad).substr(0, std::string(bad).find(':'));
+    EXPECT_NE(e.find(key + " (line 2)"), std::string::npos) << e;
+  }
+}
+
+}  // namespace
+}  // namespace varm
