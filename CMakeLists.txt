@@ -130,14 +130,27 @@ target_link_libraries(varm PRIVATE fcl)
 
 varm_compile_setup(varm <Eigen/Dense> <Eigen/StdVector> <algorithm> <cmath> <string> <vector>)
 
-# io: scenario files, results, pictures.
-file(GLOB VARM_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*/*.cpp)
-add_library(varm_io ${VARM_IO_SOURCES})
-add_library(varm::io ALIAS varm_io)
-target_link_libraries(varm_io PUBLIC varm yaml-cpp nlohmann_json::nlohmann_json)
+# io: scenario files, results, pictures, in three layers (src/io/<layer>,
+# include/varm/io/<layer>), each a library that links only the ones before it:
+# read (scenario files and the other inputs, parsed and validated), write
+# (results, pictures, OutputSet) and run (the commands as library calls, which
+# the CLI and Python use). cmake/check_io_layers.cmake refuses an #include
+# against that order (also the test io_layers). varm_io is all three.
+include(cmake/check_io_layers.cmake)
+foreach(layer read write run)
+  file(GLOB VARM_IO_${layer}_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/${layer}/*.cpp)
+  list(APPEND VARM_IO_SOURCES ${VARM_IO_${layer}_SOURCES})
+  add_library(varm_io_${layer} ${VARM_IO_${layer}_SOURCES})
+  varm_compile_setup(varm_io_${layer})
+endforeach()
+target_link_libraries(varm_io_read PUBLIC varm yaml-cpp nlohmann_json::nlohmann_json)
 # Mesh files (io/read/mesh_io.cpp) and URDF arms (io/read/urdf.cpp); no assimp or urdfdom type in a header.
-target_link_libraries(varm_io PRIVATE assimp::assimp urdfdom::urdfdom_model PkgConfig::TINYXML)
-varm_compile_setup(varm_io)
+target_link_libraries(varm_io_read PRIVATE assimp::assimp urdfdom::urdfdom_model PkgConfig::TINYXML)
+target_link_libraries(varm_io_write PUBLIC varm_io_read)
+target_link_libraries(varm_io_run PUBLIC varm_io_write)
+add_library(varm_io INTERFACE)
+add_library(varm::io ALIAS varm_io)
+target_link_libraries(varm_io INTERFACE varm_io_run)
 include(cmake/three_js.cmake)  # the 3D viewer's three.js, embedded
 
 # The command line.

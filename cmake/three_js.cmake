@@ -1,4 +1,4 @@
-# Included after varm_io is defined (CMakeLists.txt).
+# Included after varm_io_write is defined (CMakeLists.txt).
 # The 3D viewer's three.js (third_party/three, committed: the build needs no
 # npm) and its licence, embedded as text (io/write/viewer3d.cpp).
 set(VARM_THREE_CPP ${PROJECT_BINARY_DIR}/generated/three_js.cpp)
@@ -14,4 +14,4 @@ add_custom_command(OUTPUT ${VARM_THREE_CPP}
 # wait for varm_io's dependencies (the whole core), and every object that
 # includes varm_io's headers would wait for it.
 add_library(varm_three_js OBJECT ${VARM_THREE_CPP})
-target_sources(varm_io PRIVATE $<TARGET_OBJECTS:varm_three_js>)
+target_sources(varm_io_write PRIVATE $<TARGET_OBJECTS:varm_three_js>)

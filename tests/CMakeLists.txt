@@ -52,3 +52,7 @@ add_test(NAME browser.viewer_in_chromium
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer_in_chromium.sh $<TARGET_FILE:varm_cli>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser)
 set_tests_properties(browser.viewer_in_chromium PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 240)
+
+# The io layers (read < write < run): no #include against their order.
+add_test(NAME io_layers COMMAND ${CMAKE_COMMAND} -DVARM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                                -P ${PROJECT_SOURCE_DIR}/cmake/check_io_layers.cmake)

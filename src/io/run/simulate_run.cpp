@@ -7,6 +7,7 @@
 #include "varm/io/read/obstacles_io.hpp"
 #include "varm/io/read/scenario_checks.hpp"
 #include "varm/io/read/simulation_io.hpp"
+#include "varm/io/write/simulation_output.hpp"
 #include "varm/io/write/viewer3d.hpp"
 #include "varm/planning/path_check.hpp"
 

@@ -1,4 +1,5 @@
 #include "varm/io/read/simulation_io.hpp"
+#include "varm/io/write/simulation_output.hpp"
 
 #include <cmath>
 #include <sstream>

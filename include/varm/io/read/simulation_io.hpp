@@ -1,9 +1,6 @@
 #pragma once
-// `varm simulate`: the `simulation:` block of a scenario and the result files
-// (JSON summary, CSV trajectory, SVG picture like the paper's Fig. 4).
-// Keys and defaults: docs/SIMULATION.md.
-
-#include <string>
+// `varm simulate`: the `simulation:` block of a scenario (its result files:
+// io/write/simulation_output.hpp). Keys and defaults: docs/SIMULATION.md.
 
 #include "varm/io/read/scenario.hpp"
 #include "varm/simulation/simulation.hpp"
@@ -13,18 +10,5 @@ namespace varm::io {
 /// The simulation of a scenario: its arms, goal and `simulation:` block
 /// (absent: all defaults). Throws InputError naming "simulation.<key>" and the line.
 Simulation read_simulation(const Scenario& scenario);
-
-/// JSON summary: status, reached, times, errors, peaks, final state, path lengths.
-std::string simulation_json(const Scenario& scenario, const Simulation& simulation,
-                            const SimulationResult& result);
-/// CSV trajectory: t, q1..qm, qd1..qdm, tau1..taum, x and y of every point (the end-point last).
-std::string simulation_csv(const Simulation& simulation, const SimulationResult& result);
-/// SVG: the arm at regular intervals, traces of all points, goal, base, scale.
-std::string simulation_svg(const Scenario& scenario, const Simulation& simulation,
-                           const SimulationResult& result);
-
-/// Path length of point i over the trajectory (metres).
-/// `dim`: coordinates per point in the trajectory, 2 (planar) or 3 (spatial).
-double path_length(const Trajectory& trajectory, int point, int dim = 2);
 
 }  // namespace varm::io
