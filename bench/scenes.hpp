@@ -21,8 +21,8 @@ struct Scene {
 
 inline Scene load_scene(const std::string& name) {
   io::Scenario s = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
-  Obstacles obs = io::read_obstacles(s.obstacles);
-  const PlannerOptions o = io::read_planner_options(s.planner);
+  Obstacles obs = s.obstacles;
+  const PlannerOptions o = s.planner.local;
   return {std::move(s), std::move(obs), o};
 }
 

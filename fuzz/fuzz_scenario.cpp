@@ -34,8 +34,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (s.goal.cwiseAbs().maxCoeff() > varm::kMaxCoordinate) std::abort();
     for (const std::string& w : s.warnings)
       if (w.empty()) std::abort();
-    const varm::Obstacles obstacles = varm::io::read_obstacles(s.obstacles);
-    const varm::PlannerOptions options = varm::io::read_planner_options(s.planner);
+    const varm::Obstacles obstacles = s.obstacles;
+    const varm::PlannerOptions options = s.planner.local;
     if (!(options.max_joint_step > 0) || !(options.check_resolution > 0)) std::abort();
     if (s.arms.dof() <= 64) {
       const varm::Simulation sim = varm::io::read_simulation(s);

@@ -90,12 +90,12 @@ void bind_io(py::module_& m) {
       .def_property_readonly("obstacles",
                              [](const io::Scenario& s) {
                                return std::make_shared<Obstacles>(s.spatial() ? Obstacles()
-                                                                              : io::read_obstacles(s.obstacles));
+                                                                              : s.obstacles);
                              })
       .def(
           "planner_options",
           [](const io::Scenario& s, bool hybrid) {
-            return io::read_planner_options(s.planner, hybrid ? hybrid_local_defaults() : PlannerOptions{});
+            return hybrid ? s.planner.hybrid : s.planner.local;
           },
           py::arg("hybrid") = false, "planner: over the paper's defaults, or (hybrid) over the hybrid's local phase's")
       .def(
@@ -103,8 +103,8 @@ void bind_io(py::module_& m) {
           [](const io::Scenario& s) {
             if (s.spatial())
               return PyWorld::spatial(std::make_shared<const io::SpatialScene>(io::read_spatial_scene(s)));
-            const PlannerOptions o = io::read_planner_options(s.planner);
-            return PyWorld::planar(std::make_shared<const Obstacles>(io::read_obstacles(s.obstacles)), o.link_radius,
+            const PlannerOptions o = s.planner.local;
+            return PyWorld::planar(std::make_shared<const Obstacles>(s.obstacles), o.link_radius,
                                    o.self_collision);
           },
           "The planar world of planner: and obstacles:, or the spatial arm's collision model and 3D obstacles")

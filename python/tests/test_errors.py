@@ -33,6 +33,7 @@ BAD_SCENARIOS = [
      "obstacles[1].circle.colour"),
     ("negative_search_radius", changed(FIG6A, "search_radius: 0.12", "search_radius: -0.12"),
      "planner.search_radius"),
+    ("negative_simulation_duration", FIG6A + "simulation: {duration: -1}\n", "simulation.duration"),
     ("start_of_wrong_length", changed(THREE_LINKS, "start: [0.1, 0.2, 0.3]", "start: [0.1, 0.2]"), "start"),
     ("goal_inside_an_obstacle", changed(FIG6A, "goal: [0.3, 1.4]", "goal: [0.6, 1.05]"), "goal"),
     ("a_word_for_a_number", changed(THREE_LINKS, "goal: [0.3, 0.4]", "goal: [0.3, far]"), "goal[2]"),
@@ -58,11 +59,11 @@ def test_a_bad_scenario_file_raises_the_command_lines_message(tmp_path, name, te
     path = tmp_path / f"{name}.yaml"
     path.write_text(text)
     message = cli_error("plan", path, "--json", "-")
-    # load_scenario reads the common part; the sections (obstacles:, planner:) are read by what uses them,
-    # Scenario.world() here; a goal inside an obstacle is a check of the run (plan, simulate).
+    # load_scenario reads every section (obstacles:, planner:, simulation:), so plan and simulate refuse
+    # each bad one; a goal inside an obstacle is a check of the run (plan, simulate).
     calls = [lambda: varm.plan(path), lambda: varm.simulate(path)]
     if name != "goal_inside_an_obstacle":
-        calls.append(lambda: varm.load_scenario(path).world())
+        calls.append(lambda: varm.load_scenario(path))
     for call in calls:
         with pytest.raises(varm.InputError) as raised:
             call()

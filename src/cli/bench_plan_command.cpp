@@ -265,16 +265,16 @@ Command add_bench_plan_command(CLI::App& app) {
             }
             for (size_t i = 0; i < loaded.size(); ++i) {
               io::Scenario& s = loaded[i];
-              PlannerOptions p = io::read_planner_options(s.planner);
+              PlannerOptions p = s.planner.local;
               Obstacles o;
               std::optional<io::SpatialScene> spatial;
               if (s.spatial()) {
                 spatial = io::read_spatial_scene(s);
                 io::check_spatial_plan(s, *spatial, p.check_resolution);
               } else {
-                o = io::read_obstacles(s.obstacles);
+                o = s.obstacles;
               }
-              const PlannerOptions h = io::read_planner_options(s.planner, hybrid_local_defaults());
+              const PlannerOptions h = s.planner.hybrid;
               scenes.push_back({std::move(s), std::move(o), std::move(spatial), p, h, families[i]});
               Scene& sc = scenes.back();
               sc.bound = end_point_bound(sc.s.arms, sc.world(), sc.s.start,

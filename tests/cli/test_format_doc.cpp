@@ -125,8 +125,8 @@ TEST(FormatDoc, BenchScenesExampleIsAWrittenScene) {
   const std::string path = test::temp_file(doc_example("bench-scenes"));
   const io::Scenario shown = io::load_scenario(path);
   std::set<std::string> a, b;
-  for (const auto& kv : written.root.node) a.insert(kv.first.Scalar());
-  for (const auto& kv : shown.root.node) b.insert(kv.first.Scalar());
+  for (const auto& kv : io::load_document(dir + "/wall-00.yaml").node) a.insert(kv.first.Scalar());
+  for (const auto& kv : io::load_document(path).node) b.insert(kv.first.Scalar());
   EXPECT_EQ(a, b);
   EXPECT_EQ(shown.name, written.name);
   const test::CliRun p = run_varm({"plan", path, "--planner", "local"});

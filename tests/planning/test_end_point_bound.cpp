@@ -138,8 +138,8 @@ TEST(EndPointBound, NoPlannedPathOnTheBenchScenesIsShorter) {
   int paths = 0;
   for (const char* name : {"wall-00", "passage-01", "channel-01", "random-00", "random-01"}) {
     const io::Scenario s = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/bench/" + name + ".yaml");
-    const PlannerOptions po = io::read_planner_options(s.planner);
-    const Obstacles obstacles = io::read_obstacles(s.obstacles);
+    const PlannerOptions po = s.planner.local;
+    const Obstacles obstacles = s.obstacles;
     const World world = planar_world(obstacles, po);
     KinematicsData data(s.arms);
     const auto tip = [&](const Eigen::VectorXd& q) -> Vector2d {

@@ -31,8 +31,8 @@ struct Loaded {
 
 Loaded load(const std::string& name) {
   io::Scenario s = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
-  Obstacles obs = io::read_obstacles(s.obstacles);
-  PlannerOptions o = io::read_planner_options(s.planner);
+  Obstacles obs = s.obstacles;
+  PlannerOptions o = s.planner.local;
   return {std::move(s), std::move(obs), o};
 }
 

@@ -208,8 +208,8 @@ TEST(GoalPlanning, SeveralTargetsGoToTheNearestAndNameIt) {
   // of the paper's plan and, nearer, half way, listed far first.
   {
     io::Scenario sc = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/self_collision.yaml");
-    const Obstacles obstacles = io::read_obstacles(sc.obstacles);
-    const PlannerOptions o = io::read_planner_options(sc.planner);
+    const Obstacles obstacles = sc.obstacles;
+    const PlannerOptions o = sc.planner.local;
     const PlanResult paper = plan(sc.arms, obstacles, sc.start, sc.goal, o);
     ASSERT_EQ(paper.status, PlanStatus::Reached);
     const Eigen::VectorXd half = paper.path[paper.path.size() / 2];
@@ -235,8 +235,8 @@ TEST(GoalPlanning, APointGoalAsAGoalPlansThePapersPathToTheBit) {
   for (const char* name : {"fig6a", "fig6b", "wall_gap", "self_collision", "concave", "arm10", "deadlock"}) {
     SCOPED_TRACE(name);
     io::Scenario sc = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
-    const Obstacles obstacles = io::read_obstacles(sc.obstacles);
-    const PlannerOptions o = io::read_planner_options(sc.planner);
+    const Obstacles obstacles = sc.obstacles;
+    const PlannerOptions o = sc.planner.local;
     const World world = planar_world(obstacles, o);
     const PlanResult paper = plan(sc.arms, obstacles, sc.start, sc.goal, o);
     const Eigen::Vector3d g = planar_goal(sc.goal);
@@ -269,8 +269,8 @@ TEST(GoalPlanning, PlanarPoseAndJointGoals) {
   for (const auto& [name, fraction] : std::vector<std::pair<const char*, double>>{
            {"fig6a", 0.5}, {"fig6b", 0.5}, {"self_collision", 1.0}}) {
     io::Scenario sc = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
-    const Obstacles obstacles = io::read_obstacles(sc.obstacles);
-    const PlannerOptions o = io::read_planner_options(sc.planner);
+    const Obstacles obstacles = sc.obstacles;
+    const PlannerOptions o = sc.planner.local;
     const World world = planar_world(obstacles, o);
     const PlanResult paper = plan(sc.arms, obstacles, sc.start, sc.goal, o);
     ASSERT_EQ(paper.status, PlanStatus::Reached);
@@ -358,7 +358,7 @@ TEST(GoalPlanning, OnTheUrdfPandaJointAndPoseGoalsAreClearForTheWholeRobot) {
   const io::Scenario sc = io::read_scenario(io::parse_document(text, source), source);
   const io::SpatialScene scene = io::read_spatial_scene(sc);
   const World world(scene.model, scene.shapes);
-  PlannerOptions o = io::read_planner_options(sc.planner);
+  PlannerOptions o = sc.planner.local;
   test::RobotCheck check(file_text(std::string(VARM_SOURCE_DIR) + "/robots/panda.urdf"), "panda_hand_tcp",
                          YAML::Load(text)["obstacles"]);
   // Beside the box over the table, and to the other side of it.

@@ -115,7 +115,7 @@ TEST(PlannerRandom, EveryRunEndsWithinItsBoundsAndReachedMeansTheWholePathIsFree
   int runs = 0;
   for (const char* name : kArms) {
     const io::Scenario s = load_scene(name);
-    PlannerOptions o = io::read_planner_options(s.planner);
+    PlannerOptions o = s.planner.local;
     o.max_steps = 250;
     std::mt19937 rng(1234);
     for (int k = 0; k < kScenesPerArm; ++k) {

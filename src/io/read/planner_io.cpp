@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "varm/io/read/solver_io.hpp"
+#include "varm/planning/hybrid_planner.hpp"
 
 namespace varm::io {
 namespace {
@@ -78,6 +79,16 @@ PlannerOptions read_planner_options(const Field& p, const PlannerOptions& defaul
   if (p.has("solver")) o.solver = read_solver_options(p.optional("solver"));
   validate(o);
   return o;
+}
+
+PlannerSection read_planner_section(const Field& p) {
+  PlannerSection section{read_planner_options(p), read_planner_options(p, hybrid_local_defaults()), {}};
+  if (p.is_map())
+    for (const auto& kv : p.node) {
+      const std::string key = kv.first.Scalar();
+      section.keys.emplace(key, p.optional(key).place());
+    }
+  return section;
 }
 
 }  // namespace varm::io

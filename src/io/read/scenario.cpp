@@ -7,6 +7,8 @@
 #include "varm/io/read/goal_io.hpp"
 #include "varm/io/read/model_io.hpp"
 #include "varm/io/read/moveit.hpp"
+#include "varm/io/read/obstacles_io.hpp"
+#include "varm/io/read/shapes_io.hpp"
 #include "varm/kinematics/kinematics.hpp"
 
 namespace varm::io {
@@ -69,8 +71,7 @@ Scenario read_scenario(const Field& root, const std::string& source) {
   ArmInfo info;
   VirtualArms arms = read_virtual_arms(root, angle_scale, source, &info);
   const int m = arms.dof();
-  Scenario s{source, "", std::move(arms), {}, Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero(),
-             root.optional("obstacles"), root.optional("planner"), root.optional("simulation"), root,
+  Scenario s{source, "", std::move(arms), {}, Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero(), {}, {}, {}, {}, {}, {},
              angle_scale, info.warnings, std::move(info), {}};
   if (root.has("name")) s.name = root.optional("name").as_string();
   if (root.has("description")) root.optional("description").as_string();
@@ -85,6 +86,7 @@ Scenario read_scenario(const Field& root, const std::string& source) {
   if (!start.is_sequence() || static_cast<int>(start.node.size()) != m)
     start.fail(std::to_string(m) + " joint angles (one per joint)", start.describe());
   s.start = start.as_vector(m) * angle_scale;
+  s.start_field = start.place();
   for (int k = 0; k < m; ++k) {
     const LinkSpec& l = s.arms.chain().link(k);
     if (l.limits && (s.start[k] < l.limits->lower || s.start[k] > l.limits->upper))
@@ -119,6 +121,16 @@ Scenario read_scenario(const Field& root, const std::string& source) {
   s.plan_goal = read_goal(root, s.arms, angle_scale);
   s.goal_point = goal_marker(s.arms, s.plan_goal[0]);
   s.goal = s.goal_point.head<2>();
+  s.goal_field = root.optional("goal").place();
+  // The sections that the planners and the simulation use, read now so that
+  // a bad one fails at load (the planners' and the simulation's own checks
+  // of start and goal against them are theirs).
+  s.planner = read_planner_section(root.optional("planner"));
+  if (s.spatial())
+    s.shapes = read_shapes(root.optional("obstacles"), source_directory(source));
+  else
+    s.obstacles = read_obstacles(root.optional("obstacles"));
+  s.simulation = read_simulation_section(root.optional("simulation"), s.arms, s.spatial() ? 3 : 2);
   return s;
 }
 

@@ -23,14 +23,14 @@ std::string partner_of(const Clearance& c) {
 void check_start_and_goal(const Scenario& scenario, const Obstacles& obstacles, const CollisionOptions& options,
                           double resolution, double goal_tolerance) {
   const VirtualArms& arms = scenario.arms;
-  const Field start = scenario.root.optional("start");
-  const Field goal = scenario.root.optional("goal");
+  const FieldPlace& start = scenario.start_field;
+  const FieldPlace& goal = scenario.goal_field;
   if (resolution > 0) {
     const double lowest = min_check_resolution(arms);
     if (!(resolution >= lowest)) {
       const std::string expected = "at least " + format_length(lowest) + " for this arm (1e-9 of its size)";
-      if (scenario.planner.has("check_resolution"))
-        scenario.planner.optional("check_resolution").fail(expected, format_number(resolution));
+      if (scenario.planner.sets("check_resolution"))
+        scenario.planner.keys.at("check_resolution").fail(expected, format_number(resolution));
       throw InputError("planner.check_resolution", expected, format_number(resolution));
     }
   }
@@ -86,7 +86,7 @@ void check_spatial_goal(const Scenario& scenario) {
   }
   const double d = (scenario.goal_point - chain.base().translation()).norm();
   if (d > reach * (1 + 1e-12))
-    scenario.root.optional("goal").fail("a goal within the arm's reach (" + format_length(reach) + " from the base)",
+    scenario.goal_field.fail("a goal within the arm's reach (" + format_length(reach) + " from the base)",
                                         "one " + format_length(d) + " away");
 }
 

@@ -5,8 +5,7 @@
 #include <cstdio>
 
 #include "varm/error.hpp"
-#include "varm/io/read/obstacles_io.hpp"
-#include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/scenario.hpp"
 #include "varm/io/read/scenario_checks.hpp"
 #include "varm/io/read/solver_io.hpp"
 #include "varm/kinematics/kinematics.hpp"
@@ -74,28 +73,16 @@ PointRule read_rule(const Field& f, int m, const PointRule& fallback, int dim) {
 
 }  // namespace
 
-Simulation read_simulation(const Scenario& scenario) {
-  const VirtualArms& arms = scenario.arms;
+SimulationSection read_simulation_section(const Field& s, const VirtualArms& arms, int dim) {
   const int m = arms.dof(), n = arms.num_points();
-  const Field& s = scenario.simulation;
-  const bool present = s.node.IsDefined() && !s.node.IsNull();
+  SimulationSection section;
+  section.present = s.node.IsDefined() && !s.node.IsNull();
+  const bool present = section.present;
   if (present)
     s.allow_only({"duration", "step", "control_period", "tolerance", "rest_speed", "gravity", "gains",
                   "end_point", "virtual_points", "rules", "solver", "energy_tolerance", "max_joint_motion",
                   "avoid_obstacles"});
-  // The dynamics needs mass on every link (a massless link can make M singular).
-  const std::shared_ptr<const UrdfArm>& urdf = scenario.arm_info.urdf;
-  for (int k = 0; k < m; ++k)
-    if (!(arms.chain().link(k).mass > 0))
-      throw InputError(urdf ? "arm.urdf" : "arm.planar.links[" + std::to_string(k + 1) + "].mass",
-                       urdf ? "a positive mass on link " + std::to_string(k + 1) + " ('" +
-                                  urdf->link_names[static_cast<size_t>(k)].front() +
-                                  "' and its fixed children: the simulation needs the dynamics)"
-                            : "a positive mass (the simulation needs the dynamics, Table 1)",
-                       format_number(arms.chain().link(k).mass));
-  const int dim = scenario.spatial() ? 3 : 2;
-
-  SimulationOptions o;
+  SimulationOptions& o = section.options;
   if (present) {
     if (s.has("duration")) o.duration = s.optional("duration").as_positive();
     if (s.has("step")) o.step = s.optional("step").as_positive();
@@ -118,14 +105,16 @@ Simulation read_simulation(const Scenario& scenario) {
       }
     }
   }
-  PdGains gains{Eigen::VectorXd::Constant(m, kDefaultK), Eigen::VectorXd::Constant(m, kDefaultB)};
+  PdGains& gains = section.gains;
+  gains = {Eigen::VectorXd::Constant(m, kDefaultK), Eigen::VectorXd::Constant(m, kDefaultB)};
   if (present && s.has("gains")) {
     const Field g = s.optional("gains");
     g.allow_only({"k", "b"});
     if (g.has("k")) gains.k = read_gain(g.optional("k"), m);
     if (g.has("b")) gains.b = read_gain(g.optional("b"), m);
   }
-  std::vector<PointRule> rules(static_cast<size_t>(n), PointRule::hold());
+  std::vector<PointRule>& rules = section.rules;
+  rules.assign(static_cast<size_t>(n), PointRule::hold());
   for (PointRule& r : rules) r.step = kDefaultStep;
   rules.back() = PointRule::toward_goal(kDefaultStep);
   if (present) {
@@ -146,33 +135,57 @@ Simulation read_simulation(const Scenario& scenario) {
             read_rule(list.at(static_cast<size_t>(i)), m, rules[static_cast<size_t>(i)], dim);
     }
     if (s.has("end_point")) rules.back() = read_rule(s.optional("end_point"), m, rules.back(), dim);
+    for (const char* key : {"virtual_points", "rules", "end_point"})
+      if (s.has(key)) section.rule_keys.emplace_back(key, s.optional(key).place());
   }
-  const SolverOptions solver = present && s.has("solver") ? read_solver_options(s.optional("solver")) : SolverOptions{};
+  if (present && s.has("solver")) section.solver = read_solver_options(s.optional("solver"));
+  if (present && s.has("avoid_obstacles")) {
+    const Field a = s.optional("avoid_obstacles");
+    section.avoid_obstacles = a.as_bool();
+    section.avoid_obstacles_place = a.place();
+  }
+  return section;
+}
+
+Simulation read_simulation(const Scenario& scenario) {
+  const VirtualArms& arms = scenario.arms;
+  const int m = arms.dof();
+  const SimulationSection& s = scenario.simulation;
+  // The dynamics needs mass on every link (a massless link can make M singular).
+  const std::shared_ptr<const UrdfArm>& urdf = scenario.arm_info.urdf;
+  for (int k = 0; k < m; ++k)
+    if (!(arms.chain().link(k).mass > 0))
+      throw InputError(urdf ? "arm.urdf" : "arm.planar.links[" + std::to_string(k + 1) + "].mass",
+                       urdf ? "a positive mass on link " + std::to_string(k + 1) + " ('" +
+                                  urdf->link_names[static_cast<size_t>(k)].front() +
+                                  "' and its fixed children: the simulation needs the dynamics)"
+                            : "a positive mass (the simulation needs the dynamics, Table 1)",
+                       format_number(arms.chain().link(k).mass));
+  const int dim = scenario.spatial() ? 3 : 2;
   // Obstacles: avoided by Steps 1-3 (eq. 18-21) with the planner's constants,
   // or (avoid_obstacles: false) only checked; the start must be clear of them.
   std::optional<SimulationObstacles> scene;
-  Obstacles obstacles = dim == 3 ? Obstacles() : read_obstacles(scenario.obstacles);
   if (dim == 3) {
     check_spatial_goal(scenario);  // 3D obstacles are checked along the motion by the command, not avoided
-    if (present && s.has("avoid_obstacles") && s.optional("avoid_obstacles").as_bool())
-      s.optional("avoid_obstacles")
-          .fail("false on a spatial arm (its 3D obstacles are checked along the motion, not avoided)", "true");
+    if (s.avoid_obstacles.value_or(false))
+      s.avoid_obstacles_place.fail("false on a spatial arm (its 3D obstacles are checked along the motion, not avoided)",
+                                   "true");
   }
-  if (!obstacles.empty()) {
+  if (dim == 2 && !scenario.obstacles.empty()) {
     scene.emplace();
-    scene->planner = read_planner_options(scenario.planner);
-    if (present && s.has("avoid_obstacles")) scene->avoid = s.optional("avoid_obstacles").as_bool();
-    if (scene->avoid)
-      for (const char* key : {"virtual_points", "rules", "end_point"})
-        if (present && s.has(key))
-          s.optional(key).fail("no rules among obstacles: Steps 1-3 (eq. 18-21) set every point's displacement "
-                               "and weight (avoid_obstacles: false drives the arm by the rules instead)",
-                               "'" + std::string(key) + "'");
-    check_start_and_goal(scenario, obstacles, {scene->planner.link_radius, scene->planner.self_collision});
-    scene->obstacles = std::move(obstacles);
+    scene->planner = scenario.planner.local;
+    scene->avoid = s.avoid_obstacles.value_or(scene->avoid);
+    if (scene->avoid && !s.rule_keys.empty())
+      s.rule_keys.front().second.fail(
+          "no rules among obstacles: Steps 1-3 (eq. 18-21) set every point's displacement "
+          "and weight (avoid_obstacles: false drives the arm by the rules instead)",
+          "'" + s.rule_keys.front().first + "'");
+    check_start_and_goal(scenario, scenario.obstacles, {scene->planner.link_radius, scene->planner.self_collision});
+    scene->obstacles = scenario.obstacles;
   }
   try {
-    return Simulation(PdController(arms, rules, scenario.goal_point, gains, solver), o, std::move(scene));
+    return Simulation(PdController(arms, s.rules, scenario.goal_point, s.gains, s.solver), s.options,
+                      std::move(scene));
   } catch (const InputError& e) {
     const std::string what = e.what();
     throw InputError(what.rfind("simulation.", 0) == 0 || what.rfind("planner.", 0) == 0 ? what

@@ -79,16 +79,18 @@ std::vector<LinkPrimitive> urdf_base_primitives(const UrdfArm& urdf) {
 }
 
 SpatialScene read_spatial_scene(const Scenario& scenario) {
-  return read_spatial_scene(scenario.arms.chain(), scenario.arm_info, scenario.obstacles, scenario.source);
+  return spatial_scene(scenario.arms.chain(), scenario.arm_info, scenario.shapes);
 }
 
 SpatialScene read_spatial_scene(const Chain& chain, const ArmInfo& info, const Field& obstacles,
                                 const std::string& source) {
+  return spatial_scene(chain, info, read_shapes(obstacles, source_directory(source)));
+}
+
+SpatialScene spatial_scene(const Chain& chain, const ArmInfo& info, Shapes shapes) {
   std::vector<LinkPair> ignore;
   for (const auto& p : info.ignore_self_pairs)
     if (p[0] >= 1 && p[1] >= 1) ignore.push_back({p[0], p[1]});
-  const std::string dir = source_directory(source);
-  Shapes shapes = read_shapes(obstacles, dir);
   const UrdfArm* urdf = info.urdf.get();
   const std::string field = urdf ? "arm.urdf (" + urdf->source + ")" : "arm.urdf";
   std::vector<UrdfLeftOut> left_out;
@@ -248,7 +250,7 @@ void check_spatial_start(const Scenario& scenario, const SpatialScene& scene) {
   compute_positions(scenario.arms, scenario.start, kin);
   const ArmClearance c = arm_clearance_3d(scene.model, scene.shapes, kin, work);
   if (c.distance <= 0)
-    scenario.root.optional("start").fail(
+    scenario.start_field.fail(
         "a start clear of the obstacles and of the arm itself (geometry: " + scene.geometry + ")",
         describe(c) + (c.distance < 0 ? " (" + format_length(-c.distance) + " deep)" : " (touching)") +
             self_pair_hint(c));
@@ -262,7 +264,7 @@ void check_spatial_plan(const Scenario& scenario, const SpatialScene& scene, dou
   const ArmClearance c = arm_clearance_3d(scene.model, scene.shapes, kin, work);
   // The final path check passes only above its resolution: such a start can never pass it.
   if (c.distance <= resolution)
-    scenario.root.optional("start").fail(
+    scenario.start_field.fail(
         "a start whose clearance is above the check resolution (planner.check_resolution, " +
             format_length(resolution) + ")",
         "clearance " + format_length(c.distance) + " (" + describe(c) + ")" + self_pair_hint(c));
@@ -294,7 +296,7 @@ void check_spatial_goal_point(const Scenario& scenario, const SpatialScene& scen
   for (int k = 0; k < scene.shapes.size(); ++k) {
     const double d = point_proximity(scene.shapes[k], scenario.goal_point).distance;
     if (d < -rounding)
-      scenario.root.optional("goal").fail(
+      scenario.goal_field.fail(
           "a goal outside every obstacle, or inside one only where the tip link's collision geometry is not "
           "(the tool point lies within link " +
               std::to_string(tool.link0 + 1) + "'s geometry, " + scene.geometry + ")",

@@ -6,9 +6,7 @@
 
 #include "varm/error.hpp"
 #include "varm/io/write/hybrid_output.hpp"
-#include "varm/io/read/obstacles_io.hpp"
 #include "varm/io/write/plan_output.hpp"
-#include "varm/io/read/planner_io.hpp"
 #include "varm/io/read/scenario_checks.hpp"
 #include "varm/planning/planner_registry.hpp"
 
@@ -44,12 +42,12 @@ bool plan_run_is_local(const PlanRun& run) { return !run.hybrid; }
 PlannerOptions read_plan_run_planner(const Scenario& s, const PlanRunOptions& options) {
   // The hybrid's local phases have their own defaults (stall rule, grown step on).
   const bool hybrid = find_planner(options.planner, "--planner").hybrid_defaults;
-  PlannerOptions planner = read_planner_options(s.planner, hybrid ? hybrid_local_defaults() : PlannerOptions{});
+  PlannerOptions planner = hybrid ? s.planner.hybrid : s.planner.local;
   planner.time_limit = std::min(planner.time_limit, options.time_limit);
   if (s.spatial())
     for (const char* key : {"link_radius", "self_collision"})
-      if (s.planner.node.IsDefined() && s.planner.node.IsMap() && s.planner.has(key))
-        s.planner.optional(key).fail(
+      if (s.planner.sets(key))
+        s.planner.keys.at(key).fail(
             "no such key on a spatial arm (arm.link_radius and arm.ignore_self_pairs set its geometry)",
             "'" + std::string(key) + "'");
   return planner;
@@ -63,14 +61,14 @@ PlanRun run_plan(const Scenario& s, const PlanRunOptions& options) {
   // A start whose joint values lose more than the goal tolerance to rounding
   // (wrapped and shifted back, or stepped) ends where rounding puts it.
   const StartPrecision precision = start_precision(s.arms, s.start, run.planner.goal_tolerance);
-  if (!precision.ok) s.root.optional("start").fail(precision.expected, precision.found);
+  if (!precision.ok) s.start_field.fail(precision.expected, precision.found);
   // A planar arm among planar obstacles, or a spatial one (URDF) among 3D shapes.
   if (s.spatial()) {
     run.scene = read_spatial_scene(s);
     run.warnings = run.scene->warnings;
     check_spatial_plan(s, *run.scene, run.planner.check_resolution);
   } else {
-    run.obstacles = read_obstacles(s.obstacles);
+    run.obstacles = s.obstacles;
     check_start_and_goal(s, run.obstacles, {run.planner.link_radius, run.planner.self_collision},
                          run.planner.check_resolution, run.planner.goal_tolerance);
   }

@@ -4,7 +4,6 @@
 #include <sstream>
 
 #include "varm/error.hpp"
-#include "varm/io/read/obstacles_io.hpp"
 #include "varm/io/read/scenario_checks.hpp"
 #include "varm/io/read/simulation_io.hpp"
 #include "varm/io/write/simulation_output.hpp"
@@ -27,7 +26,7 @@ SimulateRun run_simulate(const Scenario& scenario) {
     // The goal must be reachable and outside the obstacles (the start is
     // checked by read_simulation with the planner's collision options; on
     // spatial arms read_simulation checked the goal's reach in 3D).
-    check_start_and_goal(scenario, read_obstacles(scenario.obstacles), {});
+    check_start_and_goal(scenario, scenario.obstacles, {});
   }
   SimulationResult& result = run.result;
   result = simulate(run.simulation, scenario.start);

@@ -17,6 +17,7 @@
 #include "support/run_cli.hpp"
 #include "varm/error.hpp"
 #include "varm/io/read/obstacles_io.hpp"
+#include "varm/planning/hybrid_planner.hpp"
 #include "varm/io/run/solve_request.hpp"
 
 namespace varm::io {
@@ -45,11 +46,10 @@ std::string with_text(std::string s, const std::string& from, const std::string&
   return s;
 }
 
-// The message of reading `text` as a scenario and its obstacles, or "".
+// The message of reading `text` as a scenario (its obstacles too), or "".
 std::string scenario_error(const std::string& text) {
   try {
-    const Scenario s = read_scenario(parse_document(text, "scene.yaml"), "scene.yaml");
-    read_obstacles(s.obstacles);
+    read_scenario(parse_document(text, "scene.yaml"), "scene.yaml");
   } catch (const InputError& e) {
     return e.what();
   }
@@ -247,6 +247,75 @@ TEST(Scenario, UrdfArmRelativeToTheFileWith3dGoal) {
   EXPECT_FALSE(planar.spatial());
   EXPECT_FALSE(planar.arm_info.urdf);
   EXPECT_EQ(planar.goal_point.z(), 0.0);
+}
+
+// Issue 28: every section is read when the scenario is loaded. A bad
+// `planner:`, `simulation:` or `obstacles:` block fails read_scenario itself
+// (before, `planner:` failed only when planning, `simulation:` only when
+// simulating), with the message the command gave.
+TEST(Scenario, EverySectionIsReadAtLoad) {
+  const std::string fig6a = fig6a_text();
+  EXPECT_EQ(scenario_error(with_text(fig6a, "search_radius: 0.12", "search_radius: -0.12")),
+            "planner.search_radius (line 27): expected a positive number, found -0.12");
+  EXPECT_NE(scenario_error(with_text(fig6a, "search_radius: 0.12", "search_radiuss: 0.12"))
+                .find("did you mean 'search_radius'"),
+            std::string::npos);
+  EXPECT_EQ(scenario_error(fig6a + "simulation: {duration: -1}\n"),
+            "simulation.duration (line 28): expected a positive number, found -1");
+  EXPECT_EQ(scenario_error(fig6a + "simulation: {rules: [{rule: hold}]}\n"),
+            "simulation.rules (line 28): expected 9 rules (one per virtual point, in the order of 'points'), found "
+            "a list of 1");
+  EXPECT_EQ(scenario_error(fig6a + "simulation: {avoid_obstacles: maybe}\n"),
+            "simulation.avoid_obstacles (line 28): expected true or false, found 'maybe'");
+  EXPECT_EQ(scenario_error(fig6a_with_obstacles("[{circle: {center: [0.6, 1.05], radius: -1}}]")),
+            "obstacles[1].circle.radius (line 23): expected a positive number, found -1");
+  // A spatial arm's 3D obstacles.
+  const std::string panda = std::string(VARM_SOURCE_DIR) + "/scenarios/panda_reach.yaml";
+  const std::string text = with_text(test::read_text(panda), "size: [0.2, 0.2, 0.2]", "size: [0.2, -0.2, 0.2]");
+  try {
+    read_scenario(parse_document(text, panda), panda);
+    ADD_FAILURE() << "a box of negative size was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("obstacles[2].box.size"), std::string::npos) << e.what();
+  }
+}
+
+// The commands that do not use a section still refuse a bad one (each used
+// to read only its own): `varm plan` a bad `simulation:`, `varm simulate` a
+// bad `planner:` of a scene without obstacles. Exit 2, nothing written.
+TEST(Scenario, EveryCommandRefusesABadSection) {
+  const std::string fig4a = test::read_text(std::string(VARM_SOURCE_DIR) + "/scenarios/fig4a.yaml");
+  const std::string bad_simulation = with_text(fig4a, "duration: 20", "duration: -20");
+  const std::string json = test::temp_dir() + "/plan.json";
+  const test::CliRun plan = test::run_varm({"plan", test::temp_file(bad_simulation), "--planner", "local", "--json", json});
+  EXPECT_EQ(plan.exit_code, 2) << plan.err;
+  EXPECT_NE(plan.err.find("simulation.duration (line 30): expected a positive number, found -20"), std::string::npos)
+      << plan.err;
+  EXPECT_FALSE(std::ifstream(json).good());
+  const test::CliRun sim = test::run_varm({"simulate", test::temp_file(fig4a + "planner: {k_o: 0}\n")});
+  EXPECT_EQ(sim.exit_code, 2) << sim.err;
+  EXPECT_NE(sim.err.find("planner.k_o (line 41): expected a positive number, found 0"), std::string::npos) << sim.err;
+}
+
+// What the sections hold: `planner:` over both default sets and where each
+// key stood, the simulation's keys, the obstacles.
+TEST(Scenario, TheSectionsAreTyped) {
+  const Scenario s = scenario_from(fig6a_text() + "simulation: {duration: 3, avoid_obstacles: false}\n");
+  EXPECT_EQ(s.planner.local.search_radius, 0.12);
+  EXPECT_EQ(s.planner.hybrid.search_radius, 0.12);
+  EXPECT_EQ(s.planner.local.stall_steps, PlannerOptions{}.stall_steps);
+  EXPECT_EQ(s.planner.hybrid.stall_steps, hybrid_local_defaults().stall_steps);
+  ASSERT_TRUE(s.planner.sets("search_radius"));
+  EXPECT_EQ(s.planner.keys.at("search_radius").name, "planner.search_radius (line 27)");
+  EXPECT_FALSE(s.planner.sets("k_o"));
+  EXPECT_EQ(s.obstacles.size(), 2);
+  EXPECT_TRUE(s.shapes.empty());
+  EXPECT_TRUE(s.simulation.present);
+  EXPECT_EQ(s.simulation.options.duration, 3.0);
+  EXPECT_EQ(s.simulation.avoid_obstacles, std::optional<bool>(false));
+  EXPECT_EQ(s.simulation.rules.size(), 10u);
+  EXPECT_EQ(s.start_field.name, "start (line 21)");
+  EXPECT_EQ(s.goal_field.name, "goal (line 22)");
 }
 
 }  // namespace

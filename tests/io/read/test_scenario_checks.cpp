@@ -144,7 +144,7 @@ TEST(ScenarioChecks, ACheckResolutionBelowWhatTheArmAllowsIsRefused) {
       "arm: {planar: {links: {count: 1, length: 1.0}}}\nstart: [0]\ngoal: [0, 1]\n"
       "obstacles: [{circle: {center: [0.5, 0.5], radius: 1e-6}}]\nplanner: {check_resolution: 1e-17}\n";
   const Scenario s = read_scenario(parse_document(text, "tiny.yaml"), "tiny.yaml");
-  const PlannerOptions o = read_planner_options(s.planner);
+  const PlannerOptions o = s.planner.local;
   const std::string e = planner_error_of(s, Obstacles({Obstacle::circle({0.5, 0.5}, 1e-6)}), o);
   EXPECT_NE(e.find("planner.check_resolution"), std::string::npos) << e;
   EXPECT_NE(e.find("at least"), std::string::npos) << e;

@@ -211,7 +211,7 @@ goal: [2, 0]
 TEST(PlanRun, PlannerSectionIsCappedByTheTimeLimit) {
   PlanRunOptions o;
   const Scenario s = plan_run_planar("planner: {step: 0.01}\n");
-  const double own = read_planner_options(s.planner).time_limit;
+  const double own = s.planner.local.time_limit;
   for (double limit : {0.25, 1e12}) {
     o.time_limit = limit;
     EXPECT_EQ(read_plan_run_planner(s, o).time_limit, std::min(own, limit));

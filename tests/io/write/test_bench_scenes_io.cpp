@@ -31,7 +31,7 @@ TEST(BenchScenesIo, RoundTripThroughTheScenarioReader) {
     const BenchScene s = generate_bench_scene(f, 1, 3);
     const std::string text = io::bench_scene_yaml(s, 3);
     const io::Scenario back = io::read_scenario(io::parse_document(text, "scene.yaml"), "scene.yaml");
-    const Obstacles obstacles = io::read_obstacles(back.obstacles);
+    const Obstacles obstacles = back.obstacles;
     EXPECT_EQ(back.name, s.name);
     EXPECT_EQ(back.start, s.start);
     EXPECT_EQ(back.goal, s.goal);

@@ -23,8 +23,8 @@ namespace {
 
 struct Fixture {
   io::Scenario s = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/fig6a.yaml");
-  Obstacles obs = io::read_obstacles(s.obstacles);
-  PlannerOptions o = io::read_planner_options(s.planner);
+  Obstacles obs = s.obstacles;
+  PlannerOptions o = s.planner.local;
   PlanResult r = plan(s.arms, obs, s.start, s.goal, o);
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 // A scenario file (DESIGN.md): the arm, its points, the task, start and goal,
-// and the sections that the planner and the simulation read themselves.
+// the obstacles and the `planner:` and `simulation:` sections, every one read
+// and validated when the file is loaded.
 
 #include <ostream>
 #include <string>
@@ -8,7 +9,11 @@
 
 #include <Eigen/Core>
 
+#include "varm/geometry/obstacles.hpp"
+#include "varm/geometry/shapes.hpp"
 #include "varm/io/read/model_io.hpp"
+#include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/simulation_io.hpp"
 #include "varm/io/read/yaml_fields.hpp"
 #include "varm/model/virtual_arms.hpp"
 #include "varm/planning/goal.hpp"
@@ -24,10 +29,12 @@ struct Scenario {
   /// The first target's tip position in 3D (planar arms: z = 0): the point of
   /// `goal: [x, y(, z)]`, a pose's position, the tip at a configuration.
   Eigen::Vector3d goal_point = Eigen::Vector3d::Zero();
-  Field obstacles;          ///< `obstacles:` (undefined when absent), read by the planner's io
-  Field planner;            ///< `planner:` (undefined when absent)
-  Field simulation;         ///< `simulation:` (undefined when absent)
-  Field root;               ///< the whole document
+  FieldPlace start_field;   ///< where `start:` stood, for the checks made when planning or simulating
+  FieldPlace goal_field;    ///< where `goal:` stood ("goal" when the file has `goals:`)
+  Obstacles obstacles;      ///< `obstacles:` of a planar arm (io/read/obstacles_io.hpp; empty on spatial ones)
+  Shapes shapes;            ///< `obstacles:` of a spatial arm (io/read/shapes_io.hpp; empty on planar ones)
+  PlannerSection planner;   ///< `planner:` (io/read/planner_io.hpp)
+  SimulationSection simulation;  ///< `simulation:` (io/read/simulation_io.hpp)
   /// `angles:` rad (1, the default) or deg (pi/180): the factor that turned
   /// the file's joint angles into radians. `start`, `arm.limits` are already
   /// in radians; a section reader with angle-valued keys multiplies by it.
@@ -45,8 +52,10 @@ struct Scenario {
   bool spatial() const { return !arms.chain().is_planar(); }
 };
 
-/// Reads and validates the common part of a scenario; unknown top-level keys,
-/// a start of the wrong length, a non-finite goal etc. are InputErrors.
+/// Reads and validates a scenario, every section; unknown top-level keys, a
+/// start of the wrong length, a non-finite goal, a bad obstacle, `planner:`
+/// or `simulation:` key etc. are InputErrors. What depends on a command (a
+/// start in collision, a goal out of reach) is checked by the run.
 Scenario read_scenario(const Field& root, const std::string& source);
 /// Each warning on `err` as "varm: warning: ...\n".
 void print_warnings(const Scenario& scenario, std::ostream& err);

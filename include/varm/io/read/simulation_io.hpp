@@ -2,13 +2,42 @@
 // `varm simulate`: the `simulation:` block of a scenario (its result files:
 // io/write/simulation_output.hpp). Keys and defaults: docs/SIMULATION.md.
 
-#include "varm/io/read/scenario.hpp"
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "varm/dynamics/pd_control.hpp"
+#include "varm/io/read/yaml_fields.hpp"
+#include "varm/kinematics/inverse_kinematics.hpp"
+#include "varm/model/virtual_arms.hpp"
 #include "varm/simulation/simulation.hpp"
 
 namespace varm::io {
 
-/// The simulation of a scenario: its arms, goal and `simulation:` block
-/// (absent: all defaults). Throws InputError naming "simulation.<key>" and the line.
+struct Scenario;
+
+/// `simulation:` as a scenario holds it (read when the scenario is loaded):
+/// every key read and range-checked; read_simulation builds the Simulation.
+struct SimulationSection {
+  bool present = false;        ///< the block is there (and not null)
+  SimulationOptions options;
+  PdGains gains;               ///< `gains:` (default k 20 N m/rad, b 2 N m s/rad on every joint)
+  std::vector<PointRule> rules;  ///< one per point, the end-point's last
+  SolverOptions solver;
+  std::optional<bool> avoid_obstacles;  ///< `avoid_obstacles:` when set
+  FieldPlace avoid_obstacles_place;
+  /// virtual_points, rules and end_point as set, in that order, and where (refused among avoided obstacles).
+  std::vector<std::pair<std::string, FieldPlace>> rule_keys;
+};
+
+/// `simulation:` (undefined or null: all defaults) of an arm with `dim` (2 or 3)
+/// coordinates per point. Throws InputError naming "simulation.<key>" and the line.
+SimulationSection read_simulation_section(const Field& simulation, const VirtualArms& arms, int dim);
+
+/// The simulation of a scenario: its arms, goal, obstacles and `simulation:`
+/// block. Throws InputError for an arm without mass, a start in collision, and
+/// the rules or avoid_obstacles that the scenario's obstacles exclude.
 Simulation read_simulation(const Scenario& scenario);
 
 }  // namespace varm::io

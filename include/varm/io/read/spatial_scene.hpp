@@ -41,13 +41,16 @@ struct SpatialScene {
 /// carries: fixed children and the links on moving joints off the chain at
 /// `arm.joint_values`); `arm.ignore_self_pairs` are never checked (pairs with
 /// link 0, the fixed base_link, have nothing to ignore: the base is left out).
-/// Throws InputError for bad obstacles.
+/// Its obstacles are the scenario's (read at load): nothing here fails on input.
 SpatialScene read_spatial_scene(const Scenario& scenario);
 /// The same for `chain` with `info` (read_arm's) among `obstacles` (relative
 /// mesh paths against `source`'s directory): what a `varm ik` request with
 /// `obstacles:` checks its solutions against.
+/// Throws InputError for bad obstacles.
 SpatialScene read_spatial_scene(const Chain& chain, const ArmInfo& info, const Field& obstacles,
                                 const std::string& source);
+/// The scene of `chain` with `info` among `shapes`, already read.
+SpatialScene spatial_scene(const Chain& chain, const ArmInfo& info, Shapes shapes);
 
 /// `{"geometry", "left_out": [{"link", "reason"}], "bare_segments": [k],
 /// "joint_values": {name: value}}`: the plan's and the simulation's JSON.

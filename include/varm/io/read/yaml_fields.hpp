@@ -15,6 +15,15 @@
 
 namespace varm::io {
 
+/// Where a field stood in its document, kept after the document is gone (a
+/// check made after loading names it as Field::fail would).
+struct FieldPlace {
+  std::string name;  ///< the path and " (line N)": "start (line 7)"; without a line, the path
+  [[noreturn]] void fail(const std::string& expected, const std::string& found) const {
+    throw InputError(name, expected, found);
+  }
+};
+
 /// A node and its path in the document.
 struct Field {
   YAML::Node node;
@@ -33,6 +42,7 @@ struct Field {
 
   [[noreturn]] void fail(const std::string& expected, const std::string& found) const;
   std::string where() const;  ///< " (line N)" or ""
+  FieldPlace place() const { return {path + where()}; }
   std::string describe() const;  ///< what the node holds, for "found ..."
 
   bool is_map() const { return node.IsMap(); }

@@ -54,8 +54,8 @@ struct PlanRun {
   World world() const;
 };
 
-/// The `planner:` section as run_plan reads it: read_planner_options (over
-/// hybrid_local_defaults() for the planner "hybrid"), its time_limit capped
+/// The `planner:` section as run_plan reads it: the scenario's (read at load;
+/// over hybrid_local_defaults() for the planner "hybrid"), its time_limit capped
 /// by options.time_limit, and on spatial arms the refusal
 /// of planner.link_radius and planner.self_collision (InputError naming them).
 PlannerOptions read_plan_run_planner(const Scenario& scenario, const PlanRunOptions& options);
