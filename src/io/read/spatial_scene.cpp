@@ -213,17 +213,6 @@ SpatialScene spatial_scene(const Chain& chain, const ArmInfo& info, Shapes shape
   return finish(std::move(scene));
 }
 
-nlohmann::json collision_model_json(const SpatialScene& scene, const ArmInfo& info) {
-  nlohmann::json left_out = nlohmann::json::array();
-  for (const UrdfLeftOut& l : scene.left_out) left_out.push_back({{"link", l.link}, {"reason", l.reason}});
-  nlohmann::json j = {{"geometry", scene.geometry}, {"left_out", left_out}, {"bare_segments", scene.bare_segments}};
-  nlohmann::json values = nlohmann::json::object();
-  if (info.urdf)
-    for (const UrdfJointValue& v : info.urdf->joint_values) values[v.name] = v.value;
-  j["joint_values"] = values;
-  return j;
-}
-
 namespace {
 
 std::string describe(const ArmClearance& c) {

@@ -1,3 +1,4 @@
+#include "varm/io/write/collision_model.hpp"
 #include "varm/io/run/simulate_run.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+#include "varm/io/write/collision_model.hpp"
 #include "varm/io/write/hybrid_output.hpp"
 
 #include <cmath>

@@ -52,10 +52,6 @@ SpatialScene read_spatial_scene(const Chain& chain, const ArmInfo& info, const F
 /// The scene of `chain` with `info` among `shapes`, already read.
 SpatialScene spatial_scene(const Chain& chain, const ArmInfo& info, Shapes shapes);
 
-/// `{"geometry", "left_out": [{"link", "reason"}], "bare_segments": [k],
-/// "joint_values": {name: value}}`: the plan's and the simulation's JSON.
-nlohmann::json collision_model_json(const SpatialScene& scene, const ArmInfo& info);
-
 /// base_link's <collision> elements as primitives in its frame, converted as
 /// the links' are (meshes left out): the base of self-pair sampling
 /// (planning/self_collision_pairs.hpp); the scene's model has no base.
