@@ -228,7 +228,7 @@ TEST(FormatDoc, EveryKeyTheLoadersAcceptIsDocumented) {
       {"3d obstacle", [&] { io::read_shapes(io::parse_document("obstacles: [{zzzzzz: 1}]", "t").optional("obstacles")); }},
       {"cone", [&] { io::read_shapes(io::parse_document("obstacles: [{cone: {zzzzzz: 1}}]", "t").optional("obstacles")); }},
       {"mesh", [&] { io::read_shapes(io::parse_document("obstacles: [{mesh: {zzzzzz: 1}}]", "t").optional("obstacles")); }},
-      {"planner", [&] { io::read_planner_options(scenario(scene + "planner: {zzzzzz: 1}\n").planner); }},
+      {"planner", [&] { scenario(scene + "planner: {zzzzzz: 1}\n"); }},
       {"solver", [&] { request(arm + "q: [0, 0]\ndx: [0, 0]\nsolver: {zzzzzz: 1}\n"); }},
       {"simulation", [&] { io::read_simulation(scenario(scene + "simulation: {zzzzzz: 1}\n")); }},
       {"gains", [&] { io::read_simulation(scenario(scene + "simulation: {gains: {zzzzzz: 1}}\n")); }},

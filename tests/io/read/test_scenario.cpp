@@ -257,9 +257,9 @@ TEST(Scenario, EverySectionIsReadAtLoad) {
   const std::string fig6a = fig6a_text();
   EXPECT_EQ(scenario_error(with_text(fig6a, "search_radius: 0.12", "search_radius: -0.12")),
             "planner.search_radius (line 27): expected a positive number, found -0.12");
-  EXPECT_NE(scenario_error(with_text(fig6a, "search_radius: 0.12", "search_radiuss: 0.12"))
-                .find("did you mean 'search_radius'"),
-            std::string::npos);
+  EXPECT_EQ(scenario_error(with_text(fig6a, "search_radius: 0.12", "search_radiuss: 0.12"))
+                .rfind("planner.search_radiuss (line 27): expected one of the keys search_radius, ", 0),
+            0u);
   EXPECT_EQ(scenario_error(fig6a + "simulation: {duration: -1}\n"),
             "simulation.duration (line 28): expected a positive number, found -1");
   EXPECT_EQ(scenario_error(fig6a + "simulation: {rules: [{rule: hold}]}\n"),
