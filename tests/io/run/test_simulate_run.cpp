@@ -113,10 +113,11 @@ TEST(SimulateRun, SpatialObstaclesWarnAndPlanarArmsHaveNoViewer) {
   EXPECT_NE(simulate_run_svg(planar, flat).find("<svg"), std::string::npos);
 }
 
+// The `simulation:` block is read with the scenario (issue 28): the error comes at load.
 TEST(SimulateRun, BadSimulationNamesItsField) {
-  const Scenario s = read_scenario(
-      parse_document(std::string(kSimulateRunUnstable) + "  step: -1\n", "u.yaml"), "u.yaml");
   try {
+    const Scenario s = read_scenario(
+        parse_document(std::string(kSimulateRunUnstable) + "  step: -1\n", "u.yaml"), "u.yaml");
     run_simulate(s);
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
