@@ -147,6 +147,7 @@ target_link_libraries(varm_io_read PUBLIC varm yaml-cpp nlohmann_json::nlohmann_
 # Mesh files (io/read/mesh_io.cpp) and URDF arms (io/read/urdf.cpp); no assimp or urdfdom type in a header.
 target_link_libraries(varm_io_read PRIVATE assimp::assimp urdfdom::urdfdom_model PkgConfig::TINYXML)
 target_link_libraries(varm_io_write PUBLIC varm_io_read)
+target_link_libraries(varm_io_write PRIVATE PkgConfig::TINYXML)  # SRDF files (io/write/srdf_writer.cpp)
 target_link_libraries(varm_io_run PUBLIC varm_io_write)
 add_library(varm_io INTERFACE)
 add_library(varm::io ALIAS varm_io)

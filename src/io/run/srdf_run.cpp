@@ -1,3 +1,4 @@
+#include "varm/io/write/srdf_writer.hpp"
 #include "varm/io/run/srdf_run.hpp"
 
 #include <utility>

@@ -1,9 +1,9 @@
 #pragma once
 // SRDF files (MoveIt's Semantic Robot Description Format) for URDF arms: the
 // `<disable_collisions link1= link2= reason=/>` elements read as ignored
-// self-collision pairs of the chain (`arm.srdf`, docs/FORMAT.md), and written
-// from the pairs that sampling finds (planning/self_collision_pairs.hpp; the
-// `varm srdf` command).
+// self-collision pairs of the chain (`arm.srdf`, docs/FORMAT.md). Written from
+// the pairs that sampling finds by io/write/srdf_writer.hpp (the `varm srdf`
+// command).
 //
 // URDF links map to chain links through UrdfArm::link_names (chain link k+1's
 // rigid body) and base_link's body (link 0: base_link and the links of its
@@ -68,13 +68,5 @@ SrdfPairs load_srdf(const std::string& path, const UrdfArm& arm, const std::stri
 
 /// The names of the <link> elements of a URDF text (for parse_srdf).
 std::vector<std::string> urdf_link_names(const std::string& urdf_xml);
-
-/// An SRDF document: <robot name> with one group (a chain from base_link to
-/// tip_link) and a disable_collisions for every pair of URDF links with
-/// geometry of each disabled chain-link pair (reason as MSA writes it), and
-/// for the pairs within one rigid body ("Adjacent": they never move apart).
-/// `comment` goes into an XML comment at the top.
-std::string write_srdf(const UrdfArm& arm, const SelfPairsResult& pairs, const std::string& group,
-                       const std::string& comment);
 
 }  // namespace varm::io
