@@ -101,10 +101,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(ompl REQUIRED)  # Debian: /usr/share/ompl/cmake/omplConfig.cmake (OMPL_INCLUDE_DIRS, OMPL_LIBRARIES)
 find_package(fcl 0.7 REQUIRED)  # Debian libfcl-dev: target fcl (meshes in geometry/shapes.cpp)
-find_package(assimp REQUIRED)   # Debian libassimp-dev: target assimp::assimp (io/mesh_io.cpp)
-find_package(urdfdom REQUIRED)  # Debian liburdfdom-dev: urdfdom::urdfdom_model (io/urdf.cpp)
+find_package(assimp REQUIRED)   # Debian libassimp-dev: target assimp::assimp (io/read/mesh_io.cpp)
+find_package(urdfdom REQUIRED)  # Debian liburdfdom-dev: urdfdom::urdfdom_model (io/read/urdf.cpp)
 # TinyXML (Debian libtinyxml-dev, which liburdfdom-dev depends on): SRDF files
-# (io/srdf.cpp), and io/urdf.cpp counts the <collision> elements as written.
+# (io/read/srdf.cpp), and io/read/urdf.cpp counts the <collision> elements as written.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 
@@ -130,14 +130,28 @@ target_link_libraries(varm PRIVATE fcl)
 
 varm_compile_setup(varm <Eigen/Dense> <Eigen/StdVector> <algorithm> <cmath> <string> <vector>)
 
-# io: scenario files, results, pictures.
-file(GLOB VARM_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
-add_library(varm_io ${VARM_IO_SOURCES})
+# io: scenario files, results, pictures, in three layers (src/io/<layer>,
+# include/varm/io/<layer>), each a library that links only the ones before it:
+# read (scenario files and the other inputs, parsed and validated), write
+# (results, pictures, OutputSet) and run (the commands as library calls, which
+# the CLI and Python use). cmake/check_io_layers.cmake refuses an #include
+# against that order (also the test io_layers). varm_io is all three.
+include(cmake/check_io_layers.cmake)
+foreach(layer read write run)
+  file(GLOB VARM_IO_${layer}_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/${layer}/*.cpp)
+  list(APPEND VARM_IO_SOURCES ${VARM_IO_${layer}_SOURCES})
+  add_library(varm_io_${layer} ${VARM_IO_${layer}_SOURCES})
+  varm_compile_setup(varm_io_${layer})
+endforeach()
+target_link_libraries(varm_io_read PUBLIC varm yaml-cpp nlohmann_json::nlohmann_json)
+# Mesh files (io/read/mesh_io.cpp) and URDF arms (io/read/urdf.cpp); no assimp or urdfdom type in a header.
+target_link_libraries(varm_io_read PRIVATE assimp::assimp urdfdom::urdfdom_model PkgConfig::TINYXML)
+target_link_libraries(varm_io_write PUBLIC varm_io_read)
+target_link_libraries(varm_io_write PRIVATE PkgConfig::TINYXML)  # SRDF files (io/write/srdf_writer.cpp)
+target_link_libraries(varm_io_run PUBLIC varm_io_write)
+add_library(varm_io INTERFACE)
 add_library(varm::io ALIAS varm_io)
-target_link_libraries(varm_io PUBLIC varm yaml-cpp nlohmann_json::nlohmann_json)
-# Mesh files (io/mesh_io.cpp) and URDF arms (io/urdf.cpp); no assimp or urdfdom type in a header.
-target_link_libraries(varm_io PRIVATE assimp::assimp urdfdom::urdfdom_model PkgConfig::TINYXML)
-varm_compile_setup(varm_io)
+target_link_libraries(varm_io INTERFACE varm_io_run)
 include(cmake/three_js.cmake)  # the 3D viewer's three.js, embedded
 
 # The command line.

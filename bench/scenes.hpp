@@ -5,9 +5,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "varm/io/obstacles_io.hpp"
-#include "varm/io/planner_io.hpp"
-#include "varm/io/scenario.hpp"
+#include "varm/io/read/obstacles_io.hpp"
+#include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/scenario.hpp"
 #include "varm/geometry/obstacles.hpp"
 #include "varm/planning/planner.hpp"
 #include "varm/planning/planar.hpp"
@@ -22,8 +22,8 @@ struct Scene {
 
 inline Scene load_scene(const std::string& name) {
   io::Scenario s = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
-  Obstacles obs = io::read_obstacles(s.obstacles);
-  const PlannerOptions o = io::read_planner_options(s.planner);
+  Obstacles obs = s.obstacles;
+  const PlannerOptions o = s.planner.local;
   return {std::move(s), std::move(obs), o};
 }
 

@@ -18,11 +18,11 @@
 #include "varm/geometry/collision.hpp"
 #include "varm/error.hpp"
 #include "varm/input_limits.hpp"
-#include "varm/io/obstacles_io.hpp"
-#include "varm/io/planner_io.hpp"
-#include "varm/io/simulation_io.hpp"
-#include "varm/io/scenario.hpp"
-#include "varm/io/yaml_fields.hpp"
+#include "varm/io/read/obstacles_io.hpp"
+#include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/simulation_io.hpp"
+#include "varm/io/read/scenario.hpp"
+#include "varm/io/read/yaml_fields.hpp"
 #include "varm/kinematics/kinematics.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -34,8 +34,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (s.goal.cwiseAbs().maxCoeff() > varm::kMaxCoordinate) std::abort();
     for (const std::string& w : s.warnings)
       if (w.empty()) std::abort();
-    const varm::Obstacles obstacles = varm::io::read_obstacles(s.obstacles);
-    const varm::PlannerOptions options = varm::io::read_planner_options(s.planner);
+    const varm::Obstacles obstacles = s.obstacles;
+    const varm::PlannerOptions options = s.planner.local;
     if (!(options.max_joint_step > 0) || !(options.check_resolution > 0)) std::abort();
     if (s.arms.dof() <= 64) {
       const varm::Simulation sim = varm::io::read_simulation(s);

@@ -16,15 +16,15 @@
 #include "varm/error.hpp"
 #include "varm/planning/end_point_bound.hpp"
 #include "varm/planning/hybrid_planner.hpp"
-#include "varm/io/bench_report.hpp"
-#include "varm/io/moveit.hpp"
+#include "varm/io/write/bench_report.hpp"
+#include "varm/io/read/moveit.hpp"
 #include "varm/kinematics/kinematics.hpp"
-#include "varm/io/obstacles_io.hpp"
-#include "varm/io/output.hpp"
-#include "varm/io/yaml_fields.hpp"
-#include "varm/io/planner_io.hpp"
-#include "varm/io/scenario.hpp"
-#include "varm/io/spatial_scene.hpp"
+#include "varm/io/read/obstacles_io.hpp"
+#include "varm/io/write/output.hpp"
+#include "varm/io/read/yaml_fields.hpp"
+#include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/scenario.hpp"
+#include "varm/io/read/spatial_scene.hpp"
 #include "varm/planning/planner_registry.hpp"
 #include "varm/planning/path_metrics.hpp"
 #include "varm/planning/planar.hpp"
@@ -266,16 +266,16 @@ Command add_bench_plan_command(CLI::App& app) {
             }
             for (size_t i = 0; i < loaded.size(); ++i) {
               io::Scenario& s = loaded[i];
-              PlannerOptions p = io::read_planner_options(s.planner);
+              PlannerOptions p = s.planner.local;
               Obstacles o;
               std::optional<io::SpatialScene> spatial;
               if (s.spatial()) {
                 spatial = io::read_spatial_scene(s);
                 io::check_spatial_plan(s, *spatial, p.check_resolution);
               } else {
-                o = io::read_obstacles(s.obstacles);
+                o = s.obstacles;
               }
-              const PlannerOptions h = io::read_planner_options(s.planner, hybrid_local_defaults());
+              const PlannerOptions h = s.planner.hybrid;
               scenes.push_back({std::move(s), std::move(o), std::move(spatial), p, h, families[i]});
               Scene& sc = scenes.back();
               sc.bound = end_point_bound(sc.s.arms, sc.world(), sc.s.start,

@@ -18,14 +18,14 @@
 
 #include "support/run_cli.hpp"
 #include "varm/error.hpp"
-#include "varm/io/ik_request.hpp"
-#include "varm/io/model_io.hpp"
-#include "varm/io/obstacles_io.hpp"
-#include "varm/io/planner_io.hpp"
-#include "varm/io/scenario.hpp"
-#include "varm/io/shapes_io.hpp"
-#include "varm/io/simulation_io.hpp"
-#include "varm/io/solve_request.hpp"
+#include "varm/io/run/ik_request.hpp"
+#include "varm/io/read/model_io.hpp"
+#include "varm/io/read/obstacles_io.hpp"
+#include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/scenario.hpp"
+#include "varm/io/read/shapes_io.hpp"
+#include "varm/io/read/simulation_io.hpp"
+#include "varm/io/run/solve_request.hpp"
 
 namespace varm {
 namespace {
@@ -125,8 +125,8 @@ TEST(FormatDoc, BenchScenesExampleIsAWrittenScene) {
   const std::string path = test::temp_file(doc_example("bench-scenes"));
   const io::Scenario shown = io::load_scenario(path);
   std::set<std::string> a, b;
-  for (const auto& kv : written.root.node) a.insert(kv.first.Scalar());
-  for (const auto& kv : shown.root.node) b.insert(kv.first.Scalar());
+  for (const auto& kv : io::load_document(dir + "/wall-00.yaml").node) a.insert(kv.first.Scalar());
+  for (const auto& kv : io::load_document(path).node) b.insert(kv.first.Scalar());
   EXPECT_EQ(a, b);
   EXPECT_EQ(shown.name, written.name);
   const test::CliRun p = run_varm({"plan", path, "--planner", "local"});
@@ -228,7 +228,7 @@ TEST(FormatDoc, EveryKeyTheLoadersAcceptIsDocumented) {
       {"3d obstacle", [&] { io::read_shapes(io::parse_document("obstacles: [{zzzzzz: 1}]", "t").optional("obstacles")); }},
       {"cone", [&] { io::read_shapes(io::parse_document("obstacles: [{cone: {zzzzzz: 1}}]", "t").optional("obstacles")); }},
       {"mesh", [&] { io::read_shapes(io::parse_document("obstacles: [{mesh: {zzzzzz: 1}}]", "t").optional("obstacles")); }},
-      {"planner", [&] { io::read_planner_options(scenario(scene + "planner: {zzzzzz: 1}\n").planner); }},
+      {"planner", [&] { scenario(scene + "planner: {zzzzzz: 1}\n"); }},
       {"solver", [&] { request(arm + "q: [0, 0]\ndx: [0, 0]\nsolver: {zzzzzz: 1}\n"); }},
       {"simulation", [&] { io::read_simulation(scenario(scene + "simulation: {zzzzzz: 1}\n")); }},
       {"gains", [&] { io::read_simulation(scenario(scene + "simulation: {gains: {zzzzzz: 1}}\n")); }},

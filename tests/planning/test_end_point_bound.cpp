@@ -14,9 +14,9 @@
 #include <gtest/gtest.h>
 
 #include "varm/error.hpp"
-#include "varm/io/obstacles_io.hpp"
-#include "varm/io/planner_io.hpp"
-#include "varm/io/scenario.hpp"
+#include "varm/io/read/obstacles_io.hpp"
+#include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/scenario.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/hybrid_planner.hpp"
 #include "varm/planning/path_metrics.hpp"
@@ -137,8 +137,8 @@ TEST(EndPointBound, NoPlannedPathOnTheBenchScenesIsShorter) {
   int paths = 0;
   for (const char* name : {"wall-00", "passage-01", "channel-01", "random-00", "random-01"}) {
     const io::Scenario s = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/bench/" + name + ".yaml");
-    const PlannerOptions po = io::read_planner_options(s.planner);
-    const Obstacles obstacles = io::read_obstacles(s.obstacles);
+    const PlannerOptions po = s.planner.local;
+    const Obstacles obstacles = s.obstacles;
     const World world = planar_world(obstacles, po);
     KinematicsData data(s.arms);
     const auto tip = [&](const Eigen::VectorXd& q) -> Vector2d {

@@ -17,9 +17,9 @@
 #include "support/alloc_counter.hpp"
 #include "support/sample_arms.hpp"
 #include "varm/error.hpp"
-#include "varm/io/obstacles_io.hpp"
-#include "varm/io/planner_io.hpp"
-#include "varm/io/scenario.hpp"
+#include "varm/io/read/obstacles_io.hpp"
+#include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/scenario.hpp"
 
 namespace varm {
 namespace {
@@ -32,8 +32,8 @@ struct Loaded {
 
 Loaded load(const std::string& name) {
   io::Scenario s = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
-  Obstacles obs = io::read_obstacles(s.obstacles);
-  PlannerOptions o = io::read_planner_options(s.planner);
+  Obstacles obs = s.obstacles;
+  PlannerOptions o = s.planner.local;
   return {std::move(s), std::move(obs), o};
 }
 

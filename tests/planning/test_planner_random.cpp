@@ -11,8 +11,8 @@
 #include <gtest/gtest.h>
 
 #include "varm/geometry/collision.hpp"
-#include "varm/io/planner_io.hpp"
-#include "varm/io/scenario.hpp"
+#include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/scenario.hpp"
 #include "support/sample_arms.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/null_space_planner.hpp"
@@ -116,7 +116,7 @@ TEST(PlannerRandom, EveryRunEndsWithinItsBoundsAndReachedMeansTheWholePathIsFree
   int runs = 0;
   for (const char* name : kArms) {
     const io::Scenario s = load_scene(name);
-    PlannerOptions o = io::read_planner_options(s.planner);
+    PlannerOptions o = s.planner.local;
     o.max_steps = 250;
     std::mt19937 rng(1234);
     for (int k = 0; k < kScenesPerArm; ++k) {
