@@ -82,8 +82,9 @@ void require_non_negative(double value, const char* section, const char* name) {
 }
 
 void require_in_range(int value, int lo, int hi, const char* section, const char* name) {
-  require(value >= lo && value <= hi, section, name,
-          "an integer from " + std::to_string(lo) + " to " + std::to_string(hi), value);
+  if (!(value >= lo && value <= hi))
+    throw InputError(std::string(section) + "." + name,
+                     "an integer from " + std::to_string(lo) + " to " + std::to_string(hi), std::to_string(value));
 }
 
 }  // namespace varm

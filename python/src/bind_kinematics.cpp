@@ -140,19 +140,15 @@ void bind_kinematics(py::module_& m) {
       .value("Clamp", LimitMode::Clamp)
       .value("Off", LimitMode::Off);
 
-  py::class_<SolverOptions>(m, "SolverOptions")
-      .def(py::init([](RankDecomposition d, double rank_tolerance, double absolute_tolerance, double max_step_norm,
+  py::class_<SolverOptions> solver_options(m, "SolverOptions");
+  solver_options.def(py::init([](RankDecomposition d, double rank_tolerance, double absolute_tolerance, double max_step_norm,
                        LimitMode limits) {
              return SolverOptions{d, rank_tolerance, absolute_tolerance, max_step_norm, limits};
            }),
            py::arg("decomposition") = RankDecomposition::ColumnPivotingQR, py::arg("rank_tolerance") = 1e-9,
            py::arg("absolute_tolerance") = 1e-9,
-           py::arg("max_step_norm") = std::numeric_limits<double>::infinity(), py::arg("limits") = LimitMode::Hard)
-      .def_readwrite("limits", &SolverOptions::limits)
-      .def_readwrite("decomposition", &SolverOptions::decomposition)
-      .def_readwrite("rank_tolerance", &SolverOptions::rank_tolerance)
-      .def_readwrite("absolute_tolerance", &SolverOptions::absolute_tolerance)
-      .def_readwrite("max_step_norm", &SolverOptions::max_step_norm);
+           py::arg("max_step_norm") = std::numeric_limits<double>::infinity(), py::arg("limits") = LimitMode::Hard);
+  def_fields(solver_options);
 
   py::class_<IkResult>(m, "IkResult")
       .def_readonly("ik_case", &IkResult::ik_case)

@@ -1,7 +1,7 @@
 // Obstacles, worlds and the planners: Steps 1-5 (eq. 18-21), the null-space
 // baseline, the hybrid and OMPL alone.
 
-#include <array>
+#include <algorithm>
 
 #include "bindings.hpp"
 #include "varm/error.hpp"
@@ -50,11 +50,15 @@ struct PyPlanner {
   PlannerWorkspace ws;
 };
 
-constexpr std::array<const char*, 25> kPlannerKeys = {
-    "search_radius", "k_o",   "k_g",           "k_i",          "weight_unit",    "step",           "max_point_step",
-    "goal_tolerance", "margin", "max_steps",    "max_reweights", "max_halvings",  "deadlock_steps", "deadlock_progress",
-    "stall_steps", "stall_approach", "stall_motion", "step_growth",
-    "self_collision", "link_radius", "check_resolution", "max_joint_step", "posture_gain", "time_limit", "solver"};
+// The keyword arguments of PlannerOptions(...): its fields and the time limit.
+const std::vector<std::string>& planner_keys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k = field_names<PlannerOptions>();
+    k.push_back("time_limit");
+    return k;
+  }();
+  return keys;
+}
 
 // The pair that stopped Step 5, as the JSON's blocked_by (1-based), or None.
 py::object blocking_out(const ArmClearance& b) {
@@ -207,47 +211,22 @@ void bind_planning(py::module_& m) {
           },
           py::arg("arms"), py::arg("path"), py::arg("resolution") = 0.002);
 
-  py::class_<PlannerOptions>(m, "PlannerOptions", "The scenario's planner: keys, same names and defaults")
+  py::class_<PlannerOptions> planner_options(m, "PlannerOptions", "The scenario's planner: keys, same names and defaults");
+  planner_options
       .def(py::init([](const py::kwargs& kw) {
         py::object o = py::cast(PlannerOptions{});
         for (const auto& item : kw) {
           const std::string key = py::str(item.first);
-          bool known = false;
-          for (const char* k : kPlannerKeys) known = known || key == k;
-          if (!known) {
-            std::vector<std::string> keys(kPlannerKeys.begin(), kPlannerKeys.end());
+          const std::vector<std::string>& keys = planner_keys();
+          if (std::find(keys.begin(), keys.end(), key) == keys.end())
             throw InputError("planner." + key, "a planner option", "'" + key + "'" + did_you_mean(key, keys));
-          }
           o.attr(item.first) = item.second;
         }
         return o.cast<PlannerOptions>();
       }))
-      .def_readwrite("search_radius", &PlannerOptions::search_radius)
-      .def_readwrite("k_o", &PlannerOptions::k_o)
-      .def_readwrite("k_g", &PlannerOptions::k_g)
-      .def_readwrite("k_i", &PlannerOptions::k_i)
-      .def_readwrite("weight_unit", &PlannerOptions::weight_unit)
-      .def_readwrite("step", &PlannerOptions::step)
-      .def_readwrite("max_point_step", &PlannerOptions::max_point_step)
-      .def_readwrite("goal_tolerance", &PlannerOptions::goal_tolerance)
-      .def_readwrite("margin", &PlannerOptions::margin)
-      .def_readwrite("max_steps", &PlannerOptions::max_steps)
-      .def_readwrite("max_reweights", &PlannerOptions::max_reweights)
-      .def_readwrite("max_halvings", &PlannerOptions::max_halvings)
-      .def_readwrite("deadlock_steps", &PlannerOptions::deadlock_steps)
-      .def_readwrite("deadlock_progress", &PlannerOptions::deadlock_progress)
-      .def_readwrite("stall_steps", &PlannerOptions::stall_steps)
-      .def_readwrite("stall_approach", &PlannerOptions::stall_approach)
-      .def_readwrite("stall_motion", &PlannerOptions::stall_motion)
-      .def_readwrite("step_growth", &PlannerOptions::step_growth)
-      .def_readwrite("self_collision", &PlannerOptions::self_collision)
-      .def_readwrite("link_radius", &PlannerOptions::link_radius)
-      .def_readwrite("check_resolution", &PlannerOptions::check_resolution)
-      .def_readwrite("max_joint_step", &PlannerOptions::max_joint_step)
-      .def_readwrite("posture_gain", &PlannerOptions::posture_gain)
       .def_readwrite("time_limit", &PlannerOptions::time_limit)
-      .def_readwrite("solver", &PlannerOptions::solver)
       .def("validate", [](const PlannerOptions& o) { validate(o); });
+  def_fields(planner_options);
 
   py::enum_<StepStatus>(m, "StepStatus")
       .value("Moved", StepStatus::Moved)

@@ -13,6 +13,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "varm/fields.hpp"
 #include "varm/geometry/obstacles.hpp"
 #include "varm/interrupt.hpp"
 #include "varm/io/scenario.hpp"
@@ -48,6 +49,37 @@ auto call_interruptible(F&& f) -> decltype(f()) {
   }
   if (raised) throw py::error_already_set();
   return std::move(*out);
+}
+
+namespace detail {
+template <class O, class... Extra>
+struct DefField {
+  py::class_<O, Extra...>& cls;
+  const O& proto;
+  template <class T>
+  void operator()(const char* name, T& field) const {
+    const std::ptrdiff_t at = reinterpret_cast<const char*>(&field) - reinterpret_cast<const char*>(&proto);
+    cls.def_property(
+        name, [at](const O& o) -> const T& { return *reinterpret_cast<const T*>(reinterpret_cast<const char*>(&o) + at); },
+        [at](O& o, const T& v) { *reinterpret_cast<T*>(reinterpret_cast<char*>(&o) + at) = v; });
+  }
+  template <class E, std::size_t N>
+  void operator()(const char* name, E& field, const EnumName<E> (&)[N]) const {
+    (*this)(name, field);
+  }
+};
+}  // namespace detail
+
+/// The attributes of an options struct from its field list (visit_fields,
+/// varm/fields.hpp), by the same names, as def_readwrite would define them:
+/// a field's place is its offset in a default-built O (as Drake's
+/// DefAttributesUsingSerialize); a nested struct is returned by reference
+/// (o.solver.limits = ... changes o).
+template <class O, class... Extra>
+void def_fields(py::class_<O, Extra...>& cls) {
+  O proto;
+  detail::DefField<O, Extra...> def{cls, proto};
+  proto.visit_fields(def);
 }
 
 /// Read-only input arrays: the array itself when it is float64 and contiguous

@@ -11,6 +11,7 @@
 
 #include "numbers.hpp"
 #include "varm/error.hpp"
+#include "varm/io/options_io.hpp"
 #include "varm/io/viewer3d.hpp"
 #include "varm/planning/path_check.hpp"
 #include "varm/planning/path_metrics.hpp"
@@ -87,16 +88,9 @@ json obstacles_json(const Obstacles& obstacles) {
 }
 
 json options_json(const PlannerOptions& o) {
-  return {{"search_radius", o.search_radius}, {"k_o", o.k_o}, {"k_g", o.k_g}, {"k_i", o.k_i}, {"weight_unit", o.weight_unit},
-          {"step", o.step}, {"max_point_step", o.max_point_step},
-          {"goal_tolerance", o.goal_tolerance}, {"margin", o.margin}, {"max_steps", o.max_steps},
-          {"max_reweights", o.max_reweights}, {"max_halvings", o.max_halvings},
-          {"deadlock_steps", o.deadlock_steps}, {"deadlock_progress", o.deadlock_progress},
-          {"stall_steps", o.stall_steps}, {"stall_approach", o.stall_approach},
-          {"stall_motion", o.stall_motion}, {"step_growth", o.step_growth},
-          {"self_collision", o.self_collision}, {"link_radius", o.link_radius},
-          {"check_resolution", o.check_resolution}, {"max_joint_step", o.max_joint_step},
-          {"posture_gain", o.posture_gain}};
+  json j = fields_json(o);
+  j.erase("solver");  // the planner's numbers only, as before
+  return j;
 }
 
 

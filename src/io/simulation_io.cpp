@@ -9,6 +9,7 @@
 #include "numbers.hpp"
 #include "varm/error.hpp"
 #include "varm/io/obstacles_io.hpp"
+#include "varm/io/options_io.hpp"
 #include "varm/io/planner_io.hpp"
 #include "varm/io/scenario_checks.hpp"
 #include "varm/io/solver_io.hpp"
@@ -103,10 +104,14 @@ Simulation read_simulation(const Scenario& scenario) {
   const int m = arms.dof(), n = arms.num_points();
   const Field& s = scenario.simulation;
   const bool present = s.node.IsDefined() && !s.node.IsNull();
-  if (present)
-    s.allow_only({"duration", "step", "control_period", "tolerance", "rest_speed", "gravity", "gains",
-                  "end_point", "virtual_points", "rules", "solver", "energy_tolerance", "max_joint_motion",
-                  "avoid_obstacles"});
+  // SimulationOptions' fields (read below) and the controller's keys.
+  const std::vector<std::string> other_keys = {"gravity", "gains", "end_point", "virtual_points", "rules", "solver",
+                                               "avoid_obstacles"};
+  if (present) {
+    std::vector<std::string> keys = field_names<SimulationOptions>();
+    keys.insert(keys.end(), other_keys.begin(), other_keys.end());
+    s.allow_only(keys);
+  }
   // The dynamics needs mass on every link (a massless link can make M singular).
   const std::shared_ptr<const UrdfArm>& urdf = scenario.arm_info.urdf;
   for (int k = 0; k < m; ++k)
@@ -121,13 +126,7 @@ Simulation read_simulation(const Scenario& scenario) {
 
   SimulationOptions o;
   if (present) {
-    if (s.has("duration")) o.duration = s.optional("duration").as_positive();
-    if (s.has("step")) o.step = s.optional("step").as_positive();
-    if (s.has("control_period")) o.control_period = s.optional("control_period").as_positive();
-    if (s.has("tolerance")) o.tolerance = s.optional("tolerance").as_positive();
-    if (s.has("rest_speed")) o.rest_speed = s.optional("rest_speed").as_positive();
-    if (s.has("energy_tolerance")) o.energy_tolerance = s.optional("energy_tolerance").as_positive();
-    if (s.has("max_joint_motion")) o.max_joint_motion = s.optional("max_joint_motion").as_positive();
+    read_fields(s, o, other_keys);
     if (s.has("gravity")) {
       const Field g = s.optional("gravity");
       if (g.is_sequence()) {
@@ -141,6 +140,7 @@ Simulation read_simulation(const Scenario& scenario) {
         g.fail("true, false or a vector [gx, gy, gz]", g.describe());
       }
     }
+    check_as_written(s, "simulation", [&] { validate(o); });
   }
   PdGains gains{Eigen::VectorXd::Constant(m, kDefaultK), Eigen::VectorXd::Constant(m, kDefaultB)};
   if (present && s.has("gains")) {
@@ -255,10 +255,8 @@ std::string simulation_json(const Scenario& scenario, const Simulation& simulati
   json rules = json::array();
   for (const PointRule& rule : simulation.controller().rules()) rules.push_back(to_string(rule.rule));
   out["rules"] = rules;
-  out["options"] = {{"duration", o.duration},     {"step", o.step},
-                    {"control_period", o.control_period}, {"tolerance", o.tolerance},
-                    {"rest_speed", o.rest_speed}, {"gravity", array(o.gravity)},
-                    {"energy_tolerance", o.energy_tolerance}, {"max_joint_motion", o.max_joint_motion}};
+  out["options"] = fields_json(o);
+  out["options"]["gravity"] = array(o.gravity);
   return out.dump(2) + "\n";
 }
 

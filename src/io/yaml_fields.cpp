@@ -75,6 +75,10 @@ Field Field::at(size_t i) const {
 }
 
 void Field::allow_only(std::initializer_list<const char*> allowed) const {
+  allow_only(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void Field::allow_only(const std::vector<std::string>& allowed) const {
   if (!node.IsMap()) fail("a mapping", describe());
   std::vector<std::string> seen;
   for (const auto& kv : node) {
@@ -87,13 +91,13 @@ void Field::allow_only(std::initializer_list<const char*> allowed) const {
       }
     seen.push_back(key);
     bool ok = false;
-    for (const char* a : allowed) ok = ok || key == a;
+    for (const std::string& a : allowed) ok = ok || key == a;
     if (!ok) {
       std::string list;
-      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
       Field k{kv.first, path.empty() ? key : path + "." + key};
       throw InputError(k.path + k.where(), "one of the keys " + list,
-                       "an unknown key '" + key + "'" + did_you_mean(key, {allowed.begin(), allowed.end()}));
+                       "an unknown key '" + key + "'" + did_you_mean(key, allowed));
     }
   }
 }

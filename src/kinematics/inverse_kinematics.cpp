@@ -6,6 +6,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "varm/error.hpp"
+
 namespace varm {
 
 std::string to_string(IkCase c) {
@@ -18,14 +20,13 @@ std::string to_string(IkCase c) {
   return "unknown";
 }
 
-std::string to_string(LimitMode mode) {
-  switch (mode) {
-    case LimitMode::Hard: return "hard";
-    case LimitMode::Hold: return "hold";
-    case LimitMode::Clamp: return "clamp";
-    case LimitMode::Off: return "off";
-  }
-  return "unknown";
+std::string to_string(LimitMode mode) { return name_of(mode, kLimitModeNames); }
+
+void validate(const SolverOptions& o, const char* section) {
+  require_positive(o.rank_tolerance, section, "rank_tolerance");
+  require(o.rank_tolerance < 1, section, "rank_tolerance", "a relative tolerance 0 < t < 1", o.rank_tolerance);
+  require_non_negative(o.absolute_tolerance, section, "absolute_tolerance");
+  require(o.max_step_norm > 0, section, "max_step_norm", "a positive number", o.max_step_norm);
 }
 
 IkCase classify(Eigen::Index rank, Eigen::Index rows, Eigen::Index cols) {

@@ -64,6 +64,33 @@ void validate(const HybridOptions& o) {
           "a finite number >= 0", o.spatial_joint_weight);
   validate(o.global);
   validate(o.shortening);
+  // What plan_hybrid sets in the nested options from `local` and `seed`: left
+  // at its default or given the value it gets, never overwritten silently.
+  const auto derived = [](bool ok, const char* field, const std::string& from) {
+    if (!ok) throw InputError(field, "its default or " + from + " (plan_hybrid sets it from there)", "another value");
+  };
+  const GoalConfigurationOptions goals;
+  const PathCheckOptions check;
+  const ShorteningOptions shortening;
+  const auto default_check = [&](const PathCheckOptions& c) {
+    return (c.resolution == check.resolution || c.resolution == o.local.check_resolution) &&
+           c.collision.link_radius == check.collision.link_radius &&
+           c.collision.self_collision == check.collision.self_collision;
+  };
+  derived(o.goals.seed == goals.seed || o.goals.seed == o.seed, "goals.seed", "seed");
+  derived(o.goals.solver.limits == goals.solver.limits || o.goals.solver.limits == o.local.solver.limits,
+          "goals.solver.limits", "local.solver.limits");
+  derived(o.goals.joint_min_clearance == goals.joint_min_clearance ||
+              o.goals.joint_min_clearance == o.local.check_resolution,
+          "goals.joint_min_clearance", "local.check_resolution");
+  derived(default_check(o.global.check), "global.check",
+          "local.check_resolution (the world gives the collision model)");
+  derived(default_check(o.shortening.check), "shortening.check",
+          "local.check_resolution (the world gives the collision model)");
+  derived(o.goals.collision.link_radius == goals.collision.link_radius &&
+              o.goals.collision.self_collision == goals.collision.self_collision,
+          "goals.collision", "the world's (local.link_radius and local.self_collision in a planar world)");
+  derived(o.shortening.seed == shortening.seed || o.shortening.seed == o.seed, "shortening.seed", "seed");
 }
 
 HybridResult plan_hybrid(const VirtualArms& arms, const Obstacles& obstacles, const Eigen::VectorXd& start,

@@ -42,8 +42,7 @@ void validate(const PlannerOptions& o) {
   require_in_range(o.max_steps, 1, 1000000, "planner", "max_steps");
   require_in_range(o.max_reweights, 0, 100, "planner", "max_reweights");
   require_in_range(o.max_halvings, 0, 30, "planner", "max_halvings");
-  require(o.deadlock_steps >= 1, "planner", "deadlock_steps", "a positive integer",
-          o.deadlock_steps);
+  require_in_range(o.deadlock_steps, 1, 1000000, "planner", "deadlock_steps");
   require_non_negative(o.deadlock_progress, "planner", "deadlock_progress");
   require_in_range(o.stall_steps, 0, 1000000, "planner", "stall_steps");
   require(o.stall_approach > 0 && o.stall_approach <= 1, "planner", "stall_approach", "a number in (0, 1]",
@@ -57,6 +56,7 @@ void validate(const PlannerOptions& o) {
   require(o.posture_gain >= 0 && o.posture_gain <= 1, "planner", "posture_gain", "a number in [0, 1]",
           o.posture_gain);
   require(o.time_limit > 0, "planner", "time_limit", "a positive number of seconds (or infinity)", o.time_limit);
+  validate(o.solver, "planner.solver");
 }
 
 std::string to_string(StepStatus s) {

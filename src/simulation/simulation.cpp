@@ -32,29 +32,35 @@ std::string to_string(SimulationStatus status) {
   return "unknown";
 }
 
+void validate(const SimulationOptions& o) {
+  check_positive(o.energy_tolerance, "energy_tolerance");
+  check_positive(o.max_joint_motion, "max_joint_motion");
+  check_positive(o.duration, "duration");
+  check_positive(o.step, "step");
+  check_positive(o.control_period, "control_period");
+  check_positive(o.tolerance, "tolerance");
+  check_positive(o.rest_speed, "rest_speed");
+  if (!o.gravity.allFinite())
+    throw InputError("simulation.gravity", "finite numbers", "a non-finite value");
+  const double ratio = o.control_period / o.step;
+  const double whole = std::round(ratio);
+  if (whole < 1 || std::abs(ratio - whole) > 1e-9 * ratio)
+    throw InputError("simulation.control_period",
+                     "a whole multiple of the integration step " + format_number(o.step),
+                     format_number(o.control_period));
+  const double periods = std::ceil(o.duration / o.control_period - 1e-9);
+  if (periods > 1e7 || whole > 1e7)
+    throw InputError("simulation.duration", "at most 10^7 control periods and 10^7 steps per period",
+                     format_number(periods) + " periods of " + format_number(whole) + " steps");
+}
+
 Simulation::Simulation(PdController controller, const SimulationOptions& options,
                        std::optional<SimulationObstacles> obstacles)
     : controller_(std::move(controller)), options_(options), obstacles_(std::move(obstacles)) {
   if (obstacles_) validate(obstacles_->planner);
-  check_positive(options_.energy_tolerance, "energy_tolerance");
-  check_positive(options_.max_joint_motion, "max_joint_motion");
-  check_positive(options_.duration, "duration");
-  check_positive(options_.step, "step");
-  check_positive(options_.control_period, "control_period");
-  check_positive(options_.tolerance, "tolerance");
-  check_positive(options_.rest_speed, "rest_speed");
-  if (!options_.gravity.allFinite())
-    throw InputError("simulation.gravity", "finite numbers", "a non-finite value");
-  const double ratio = options_.control_period / options_.step;
-  const double whole = std::round(ratio);
-  if (whole < 1 || std::abs(ratio - whole) > 1e-9 * ratio)
-    throw InputError("simulation.control_period",
-                     "a whole multiple of the integration step " + format_number(options_.step),
-                     format_number(options_.control_period));
+  validate(options_);
+  const double whole = std::round(options_.control_period / options_.step);
   const double periods = std::ceil(options_.duration / options_.control_period - 1e-9);
-  if (periods > 1e7 || whole > 1e7)
-    throw InputError("simulation.duration", "at most 10^7 control periods and 10^7 steps per period",
-                     format_number(periods) + " periods of " + format_number(whole) + " steps");
   steps_per_period_ = static_cast<int>(whole);
   max_periods_ = std::max(1, static_cast<int>(periods));
 }

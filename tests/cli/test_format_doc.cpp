@@ -18,6 +18,7 @@
 
 #include "support/run_cli.hpp"
 #include "varm/error.hpp"
+#include "varm/fields.hpp"
 #include "varm/io/ik_request.hpp"
 #include "varm/io/model_io.hpp"
 #include "varm/io/obstacles_io.hpp"
@@ -239,6 +240,25 @@ TEST(FormatDoc, EveryKeyTheLoadersAcceptIsDocumented) {
     const std::vector<std::string> keys = keys_allowed_by(load);
     EXPECT_FALSE(keys.empty()) << what;
     for (const std::string& k : keys) EXPECT_NE(format_doc().find("`" + k + "`"), std::string::npos) << what << ": " << k;
+  }
+}
+
+// Every field of the options structs (their visit_fields lists) has a row in
+// its section's table: "| `key` |" between the section's heading and the next.
+TEST(FormatDoc, EveryOptionFieldHasARowInItsTable) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> tables = {
+      {"## `planner:`", field_names<PlannerOptions>()},
+      {"## `solver:`", field_names<SolverOptions>()},
+      {"## `simulation:`", field_names<SimulationOptions>()},
+  };
+  const std::string& d = format_doc();
+  for (const auto& [heading, keys] : tables) {
+    const size_t begin = d.find(heading + "\n");
+    ASSERT_NE(begin, std::string::npos) << heading;
+    const std::string section = d.substr(begin, d.find("\n## ", begin + 1) - begin);
+    EXPECT_FALSE(keys.empty()) << heading;
+    for (const std::string& k : keys)
+      EXPECT_NE(section.find("\n| `" + k + "` |"), std::string::npos) << heading << ": " << k;
   }
 }
 

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "varm/error.hpp"
+#include "varm/fields.hpp"
+
 #include "support/io_section.hpp"
 #include "varm/planning/hybrid_planner.hpp"
 
@@ -120,6 +123,60 @@ TEST(PlannerIo, ErrorsNameTheKeyAndLine) {
     const std::string key = std::string("planner.") + std::string(bad).substr(0, std::string(bad).find(':'));
     EXPECT_NE(e.find(key + " (line 2)"), std::string::npos) << e;
   }
+}
+
+// The ranges are validate()'s alone: the file's errors are its messages with
+// the key as written and its line, and validate() holds every bound the
+// reader held (some were the reader's only).
+TEST(PlannerIo, RangesAreValidatesWithTheKeyAndLineOfTheFile) {
+  struct Case {
+    const char* yaml;
+    const char* message;
+    void (*set)(PlannerOptions&);
+  };
+  const Case cases[] = {
+      {"deadlock_steps: 2000000", "planner.deadlock_steps (line 2): expected an integer from 1 to 1000000, found 2000000",
+       [](PlannerOptions& o) { o.deadlock_steps = 2000000; }},
+      {"max_reweights: 101", "planner.max_reweights (line 2): expected an integer from 0 to 100, found 101",
+       [](PlannerOptions& o) { o.max_reweights = 101; }},
+      {"max_halvings: 31", "planner.max_halvings (line 2): expected an integer from 0 to 30, found 31",
+       [](PlannerOptions& o) { o.max_halvings = 31; }},
+      {"k_i: 0.5", "planner.k_i (line 2): expected a number > 1, found 0.5", [](PlannerOptions& o) { o.k_i = 0.5; }},
+      {"posture_gain: 2", "planner.posture_gain (line 2): expected a number in [0, 1], found 2",
+       [](PlannerOptions& o) { o.posture_gain = 2; }},
+      {"step_growth: 0.5", "planner.step_growth (line 2): expected a finite number >= 1, found 0.5",
+       [](PlannerOptions& o) { o.step_growth = 0.5; }},
+      {"solver: {rank_tolerance: 2}",
+       "planner.solver.rank_tolerance (line 2): expected a relative tolerance 0 < t < 1, found 2",
+       [](PlannerOptions& o) { o.solver.rank_tolerance = 2; }},
+      {"solver: {max_step_norm: 0}", "planner.solver.max_step_norm (line 2): expected a positive number, found 0",
+       [](PlannerOptions& o) { o.solver.max_step_norm = 0; }},
+  };
+  for (const Case& c : cases) {
+    EXPECT_EQ(planner_error_of(std::string("planner:\n  ") + c.yaml + "\n"), c.message);
+    PlannerOptions o;
+    c.set(o);
+    const std::string key = std::string(c.message).substr(0, std::string(c.message).find(" (line"));
+    try {
+      validate(o);
+      ADD_FAILURE() << "validate accepts " << c.yaml;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), key);
+    }
+  }
+}
+
+// The block accepts exactly the fields PlannerOptions lists (visit_fields).
+TEST(PlannerIo, AcceptsTheFieldList) {
+  const std::vector<std::string> keys = field_names<PlannerOptions>();
+  EXPECT_EQ(keys.front(), "search_radius");
+  EXPECT_EQ(keys.back(), "solver");
+  const std::string unknown = planner_error_of("planner:\n  zzzzzz: 1\n");
+  std::string list;
+  for (const std::string& k : keys) list += (list.empty() ? "" : ", ") + k;
+  EXPECT_NE(unknown.find("one of the keys " + list + ", found"), std::string::npos) << unknown;
+  EXPECT_EQ(field_names<SolverOptions>(),
+            (std::vector<std::string>{"decomposition", "rank_tolerance", "absolute_tolerance", "max_step_norm", "limits"}));
 }
 
 }  // namespace

@@ -222,6 +222,31 @@ TEST(SimulationIo, CliBadSimulationBlocksExitTwoAndWriteNothing) {
   }
 }
 
+// The options' ranges are validate(SimulationOptions)'s alone; the file's
+// errors name the key as written with its line, the rules between keys too.
+TEST(SimulationIo, OptionErrorsAreValidatesWithTheLineOfTheKey) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"simulation:\n  step: 0.001\n  control_period: 0.0015\n",
+       "simulation.control_period (line 11): expected a whole multiple of the integration step 0.001, found 0.0015"},
+      {"simulation:\n  duration: 1e300\n", "simulation.duration (line 10): expected at most 10^7 control periods"},
+      {"simulation:\n  rest_speed: 0\n", "simulation.rest_speed (line 10): expected a positive number, found 0"},
+  };
+  for (const auto& [block, message] : cases) {
+    const test::CliRun r = test::run_varm({"simulate", test::temp_file(scenario_with(block))});
+    EXPECT_EQ(r.exit_code, 2) << block;
+    EXPECT_NE(r.err.find(message), std::string::npos) << block << " -> " << r.err;
+  }
+  SimulationOptions o;
+  EXPECT_NO_THROW(validate(o));
+  o.control_period = 0.0013;
+  try {
+    validate(o);
+    ADD_FAILURE() << "validate accepts a control period of 2.6 steps";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "simulation.control_period");
+  }
+}
+
 TEST(SimulationIo, MasslessLinksAreRejected) {
   const std::string text =
       "arm:\n  planar:\n    links: [{length: 0.4, mass: 1, com: 0.2}, {length: 0.4}]\n"

@@ -41,6 +41,46 @@ void expect_reached(const test::PlanningScene& s, const HybridResult& r, const H
   EXPECT_LE(r.plan.end_error, o.local.goal_tolerance);
 }
 
+// The nested options plan_hybrid derives from `local` and `seed` are refused
+// when set otherwise, not overwritten; their defaults and the values they get pass.
+TEST(HybridPlanner, RefusesNestedOptionsItWouldOverwrite) {
+  EXPECT_NO_THROW(validate(HybridOptions{}));
+  const std::vector<std::pair<const char*, std::function<void(HybridOptions&)>>> set = {
+      {"goals.seed", [](HybridOptions& o) { o.goals.seed = 7; }},
+      {"goals.solver.limits", [](HybridOptions& o) { o.goals.solver.limits = LimitMode::Clamp; }},
+      {"goals.joint_min_clearance", [](HybridOptions& o) { o.goals.joint_min_clearance = 0.01; }},
+      {"goals.collision", [](HybridOptions& o) { o.goals.collision.link_radius = 0.02; }},
+      {"global.check", [](HybridOptions& o) { o.global.check.resolution = 0.01; }},
+      {"shortening.check", [](HybridOptions& o) { o.shortening.check.collision.self_collision = false; }},
+      {"shortening.seed", [](HybridOptions& o) { o.shortening.seed = 7; }},
+  };
+  for (const auto& [field, change] : set) {
+    HybridOptions o;
+    change(o);
+    try {
+      validate(o);
+      ADD_FAILURE() << field << " set is accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), field);
+    }
+  }
+  HybridOptions same;  // set to what the hybrid gives them
+  same.seed = 7;
+  same.goals.seed = 7;
+  same.shortening.seed = 7;
+  same.local.solver.limits = LimitMode::Clamp;
+  same.goals.solver.limits = LimitMode::Clamp;
+  same.local.check_resolution = 0.004;
+  same.goals.joint_min_clearance = 0.004;
+  same.global.check.resolution = 0.004;
+  same.shortening.check.resolution = 0.004;
+  EXPECT_NO_THROW(validate(same));
+  const test::PlanningScene s = test::easy_scene();
+  HybridOptions bad;
+  bad.goals.seed = 7;
+  EXPECT_THROW(plan_hybrid(s.arms, s.obstacles, s.start, s.goal, bad), InputError);
+}
+
 TEST(HybridPlanner, KeepsTheLocalResultWhenItReachesAndShorteningIsOff) {
   const test::PlanningScene s = test::easy_scene();
   const PlanResult local = plan(s.arms, s.obstacles, s.start, s.goal, hybrid_local_defaults());

@@ -30,6 +30,7 @@ struct Field {
 
   /// Throws naming the first key that is not in `allowed`.
   void allow_only(std::initializer_list<const char*> allowed) const;
+  void allow_only(const std::vector<std::string>& allowed) const;
 
   [[noreturn]] void fail(const std::string& expected, const std::string& found) const;
   std::string where() const;  ///< " (line N)" or ""

@@ -11,6 +11,8 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
+#include "varm/fields.hpp"
+
 namespace varm {
 
 /// What rank p = rank J says about eq. (2), with rows = l n and cols = m.
@@ -54,6 +56,12 @@ inline constexpr double kMaxWeightRatio = 1e20;
 enum class LimitMode { Hard, Hold, Clamp, Off };
 std::string to_string(LimitMode mode);
 
+/// The names of the enums in files and outputs (`solver:`).
+inline constexpr EnumName<RankDecomposition> kRankDecompositionNames[] = {
+    {RankDecomposition::ColumnPivotingQR, "qr"}, {RankDecomposition::FullPivotingLU, "lu"}, {RankDecomposition::Svd, "svd"}};
+inline constexpr EnumName<LimitMode> kLimitModeNames[] = {
+    {LimitMode::Hard, "hard"}, {LimitMode::Hold, "hold"}, {LimitMode::Clamp, "clamp"}, {LimitMode::Off, "off"}};
+
 struct SolverOptions {
   RankDecomposition decomposition = RankDecomposition::ColumnPivotingQR;
   /// Rank tolerance, relative: a pivot (QR, LU) or singular value (SVD) of J
@@ -74,7 +82,22 @@ struct SolverOptions {
   double max_step_norm = std::numeric_limits<double>::infinity();
   /// Joint limits in PrioritySolver (VirtualArmSolver, one unbounded level, ignores it).
   LimitMode limits = LimitMode::Hard;
+
+  /// The fields by their names in `solver:` (varm/fields.hpp).
+  template <class Visitor>
+  void visit_fields(Visitor& v) {
+    v("decomposition", decomposition, kRankDecompositionNames);
+    v("rank_tolerance", rank_tolerance);
+    v("absolute_tolerance", absolute_tolerance);
+    v("max_step_norm", max_step_norm);
+    v("limits", limits, kLimitModeNames);
+  }
 };
+
+/// Throws InputError naming "<section>.<name>" for a value out of range:
+/// rank_tolerance in (0, 1), absolute_tolerance finite >= 0, max_step_norm > 0
+/// (infinity: no bound).
+void validate(const SolverOptions& options, const char* section = "solver");
 
 struct IkResult {
   IkCase ik_case = IkCase::Singular;

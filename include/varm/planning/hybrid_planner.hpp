@@ -43,7 +43,9 @@ struct HybridOptions {
   /// and the posture level off (stall_steps 0, step_growth 1, posture_gain 0
   /// do so explicitly).
   PlannerOptions local = hybrid_local_defaults();
-  GoalConfigurationOptions goals;   ///< its collision options are set from `local`
+  /// seed, solver.limits, joint_min_clearance and collision are derived
+  /// (validate); min_clearance and tolerance are bounded by `local`'s.
+  GoalConfigurationOptions goals;
   /// >= 1: goals.max_seeds at least this in a spatial world.
   int spatial_goal_seeds = 300;
   /// >= 0: in a spatial world the shortening makes at most this many
@@ -61,7 +63,7 @@ struct HybridOptions {
   /// joint space (a 7-DoF path of 11 rad for a 0.6 m reach); 0.1 counts a
   /// radian as 10 cm of end-point path.
   double spatial_joint_weight = 0.1;
-  GlobalPlannerOptions global;      ///< its check options are set from `local`; time limit: what is left
+  GlobalPlannerOptions global;      ///< its check is derived from `local` (validate); time limit: what is left
   /// s, > 0: for everything. Beyond 1e9 s (or infinite): none.
   double time_limit = 5.0;
   /// s, >= 0: kept back from the global search for the finish, the
@@ -73,8 +75,8 @@ struct HybridOptions {
   bool local_first = true;          ///< false: the global planner alone (never shortened further: OMPL's shortening only)
   /// Shorten the whole path before the final check (hybrid only, local_first).
   bool shorten = true;
-  /// Its check is set from `local`, its seed from `seed`; its time limit is
-  /// at most what is left of `time_limit`.
+  /// Its check is derived from `local`, its seed from `seed` (validate);
+  /// its time limit is at most what is left of `time_limit`.
   ShorteningOptions shortening;
   /// Planar worlds: the shortening stops once the end-point length is within
   /// shortening.bound_factor of the point-robot lower bound from the start's
@@ -84,7 +86,13 @@ struct HybridOptions {
   unsigned seed = 1;                ///< of the goal configurations and OMPL
 };
 
-/// Throws InputError naming the option for a value out of range.
+/// Throws InputError naming the option for a value out of range, and for a
+/// nested option that plan_hybrid derives set to anything but its default
+/// or the value it gets: goals.seed and shortening.seed (from `seed`),
+/// goals.solver.limits (local.solver.limits), goals.joint_min_clearance and
+/// the resolution of global.check and shortening.check
+/// (local.check_resolution), goals.collision and the checks' collision
+/// options (the world's).
 void validate(const HybridOptions& options);
 
 enum class HybridStatus {

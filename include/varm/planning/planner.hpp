@@ -84,9 +84,40 @@ struct PlannerOptions {
   /// none). When it binds the status is TimeLimit, never Reached.
   double time_limit = std::numeric_limits<double>::infinity();
   SolverOptions solver;
+
+  /// The fields by their names in `planner:` (varm/fields.hpp): the reader,
+  /// the JSON's "planner", the Python attributes and docs/FORMAT.md's table.
+  template <class Visitor>
+  void visit_fields(Visitor& v) {
+    v("search_radius", search_radius);
+    v("k_o", k_o);
+    v("k_g", k_g);
+    v("k_i", k_i);
+    v("weight_unit", weight_unit);
+    v("step", step);
+    v("max_point_step", max_point_step);
+    v("goal_tolerance", goal_tolerance);
+    v("margin", margin);
+    v("max_steps", max_steps);
+    v("max_reweights", max_reweights);
+    v("max_halvings", max_halvings);
+    v("deadlock_steps", deadlock_steps);
+    v("deadlock_progress", deadlock_progress);
+    v("stall_steps", stall_steps);
+    v("stall_approach", stall_approach);
+    v("stall_motion", stall_motion);
+    v("step_growth", step_growth);
+    v("self_collision", self_collision);
+    v("link_radius", link_radius);
+    v("check_resolution", check_resolution);
+    v("max_joint_step", max_joint_step);
+    v("posture_gain", posture_gain);
+    v("solver", solver);
+  }
 };
 
-/// Throws InputError naming "planner.<name>" for a value out of range.
+/// Throws InputError naming "planner.<name>" for a value out of range
+/// ("planner.solver.<name>" for the solver's, validate(SolverOptions)).
 void validate(const PlannerOptions& options);
 
 /// Something within a point's searched area (Step 1).

@@ -38,7 +38,26 @@ struct SimulationOptions {
   /// Accuracy check, motion per step: rad (m for prismatic joints), the largest
   /// |q_j(t + h) - q_j(t)| accepted over one integration step.
   double max_joint_motion = 0.05;
+
+  /// The fields by their names in `simulation:` (varm/fields.hpp); `gravity`
+  /// (true, false or a vector there) is read and written beside them.
+  template <class Visitor>
+  void visit_fields(Visitor& v) {
+    v("duration", duration);
+    v("step", step);
+    v("control_period", control_period);
+    v("tolerance", tolerance);
+    v("rest_speed", rest_speed);
+    v("energy_tolerance", energy_tolerance);
+    v("max_joint_motion", max_joint_motion);
+  }
 };
+
+/// Throws InputError naming "simulation.<option>" on non-positive or
+/// non-finite durations, steps, tolerances, a non-finite gravity, a control
+/// period that is not a whole number of steps, or more than 10^7 control
+/// periods or steps per period.
+void validate(const SimulationOptions& options);
 
 /// Obstacles of a simulation and how they are used.
 struct SimulationObstacles {
@@ -63,10 +82,8 @@ std::string to_string(SimulationStatus status);
 /// Immutable, validated description: controller and options.
 class Simulation {
  public:
-  /// Throws InputError naming "simulation.<option>" on non-positive or
-  /// non-finite durations, steps, tolerances, a control period that is not a
-  /// whole number of steps, or more than 10^7 control periods, and
-  /// "planner.<option>" for invalid Steps 1-3 constants.
+  /// Throws InputError naming "simulation.<option>" for invalid options
+  /// (validate) and "planner.<option>" for invalid Steps 1-3 constants.
   Simulation(PdController controller, const SimulationOptions& options,
              std::optional<SimulationObstacles> obstacles = std::nullopt);
 
