@@ -344,6 +344,7 @@ class PlannerOptions:
     check_resolution: float
     max_joint_step: float
     posture_gain: float
+    posture_step: float
     time_limit: float
     solver: SolverOptions
     def __init__(self, **kwargs: object) -> None: ...

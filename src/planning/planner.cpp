@@ -55,6 +55,7 @@ void validate(const PlannerOptions& o) {
   require_positive(o.max_joint_step, "planner", "max_joint_step");
   require(o.posture_gain >= 0 && o.posture_gain <= 1, "planner", "posture_gain", "a number in [0, 1]",
           o.posture_gain);
+  require_positive(o.posture_step, "planner", "posture_step");
   require(o.time_limit > 0, "planner", "time_limit", "a positive number of seconds (or infinity)", o.time_limit);
   validate(o.solver, "planner.solver");
 }
@@ -353,24 +354,21 @@ int spatial_neighbours(const World& world, const PlannerOptions& o, const Planne
   return count;
 }
 
-// rad: the largest joint motion the posture level asks for in one step.
-constexpr double kStepPosture = 0.05;
-
 // 1/step: the posture level's gain toward a joint target when
 // PlannerOptions::posture_gain is 0 (the joints the points leave free close
-// half their distance per step, at most kStepPosture rad).
+// half their distance per step, at most posture_step).
 constexpr double kGoalPostureGain = 0.5;
 
 // The posture level's u (eq. 12) at q into ws.posture_u: `gain` times
-// the target minus q, per joint at most kStepPosture. False when it is off.
-bool posture_vector(const Chain& chain, double gain, const Eigen::VectorXd& target, PlannerWorkspace& ws,
+// the target minus q, per joint at most `cap`. False when it is off.
+bool posture_vector(const Chain& chain, double gain, double cap, const Eigen::VectorXd& target, PlannerWorkspace& ws,
                     const Eigen::Ref<const Eigen::VectorXd>& q) {
   if (!(gain > 0) || target.size() != q.size()) return false;
   for (int k = 0; k < chain.dof(); ++k) {
     const LinkSpec& link = chain.link(k);
     const double d = target[k] - q[k];
     const double to = !link.limits && link.joint == JointType::Revolute ? std::remainder(d, 2 * EIGEN_PI) : d;
-    ws.posture_u[k] = std::clamp(gain * to, -kStepPosture, kStepPosture);
+    ws.posture_u[k] = std::clamp(gain * to, -cap, cap);
   }
   return true;
 }
@@ -644,9 +642,10 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
   // Below the points' level: the posture toward the start (posture_gain) or,
   // for a joint target, toward the goal configuration (eq. 12's u).
   const bool joints = t && t->kind == GoalKind::Joints;
-  const bool posture = joints ? posture_vector(arms.chain(), o.posture_gain > 0 ? o.posture_gain : kGoalPostureGain,
-                                               t->joints, ws, q)
-                              : posture_vector(arms.chain(), o.posture_gain, ws.posture_target, ws, q);
+  const bool posture =
+      joints ? posture_vector(arms.chain(), o.posture_gain > 0 ? o.posture_gain : kGoalPostureGain, o.posture_step,
+                              t->joints, ws, q)
+             : posture_vector(arms.chain(), o.posture_gain, o.posture_step, ws.posture_target, ws, q);
   PrioritySolver& solver = approach ? *ws.approach_solver : ws.solver;
   for (int attempt = 0;; ++attempt) {
     // Step 4: eq. (11), (13), (14). After a halving of dX* alone W and J are

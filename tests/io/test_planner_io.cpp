@@ -72,8 +72,10 @@ planner:
   stall_motion: 0.1
   step_growth: 3
   posture_gain: 0.25
+  posture_step: 0.02
   solver: {decomposition: svd, rank_tolerance: 1e-8}
 )");
+  EXPECT_EQ(o.posture_step, 0.02);
   EXPECT_EQ(o.stall_steps, 12);
   EXPECT_EQ(o.stall_approach, 0.02);
   EXPECT_EQ(o.stall_motion, 0.1);
@@ -146,6 +148,8 @@ TEST(PlannerIo, RangesAreValidatesWithTheKeyAndLineOfTheFile) {
        [](PlannerOptions& o) { o.posture_gain = 2; }},
       {"step_growth: 0.5", "planner.step_growth (line 2): expected a finite number >= 1, found 0.5",
        [](PlannerOptions& o) { o.step_growth = 0.5; }},
+      {"posture_step: 0", "planner.posture_step (line 2): expected a positive number, found 0",
+       [](PlannerOptions& o) { o.posture_step = 0; }},
       {"solver: {rank_tolerance: 2}",
        "planner.solver.rank_tolerance (line 2): expected a relative tolerance 0 < t < 1, found 2",
        [](PlannerOptions& o) { o.solver.rank_tolerance = 2; }},

@@ -288,6 +288,26 @@ TEST(SpatialPlanner, ThePostureLevelPullsTowardTheStartInTheNullSpaceOnly) {
       << null_offset(b.path.back()) << " " << null_offset(a.path.back());
 }
 
+// PlannerOptions::posture_step caps the posture level's u per joint.
+TEST(SpatialPlanner, PostureStepCapsThePostureLevelPerJoint) {
+  const VirtualArms arms(test::panda_chain(), {}, Task::spatial_xyz());
+  const ArmCollisionModel model(arms.chain(), {0.04, 0.04, 0.04, 0.04, 0.04, 0.04, 0.03}, {{2, 4}});
+  const Shapes shapes({Shape::plane({0, 0, 1}, 0.0)});
+  const World world(model, shapes);
+  const Eigen::Vector3d goal(0.4, 0.35, 0.35);
+  for (const double cap : {0.05, 0.01}) {
+    PlannerOptions o;
+    o.posture_gain = 1.0;
+    o.posture_step = cap;
+    Eigen::VectorXd q = ready();
+    q[6] -= 0.5;  // u of joint 7 would be 0.5 uncapped
+    PlannerWorkspace ws(arms, world, o);
+    ws.posture_target = ready();
+    ASSERT_EQ(planner_step(arms, world, goal, o, ws, q).status, StepStatus::Moved);
+    EXPECT_DOUBLE_EQ(ws.posture_u.cwiseAbs().maxCoeff(), cap);
+  }
+}
+
 TEST(SpatialPlanner, GlobalPlannerAndGoalConfigurationsWorkInSpace) {
   PandaScene s(table());
   const Eigen::Vector3d goal(0.3, 0.4, 0.3);

@@ -75,11 +75,12 @@ struct PlannerOptions {
   /// >= 0, 1/step (0: off, the paper's minimum-norm step of eq. 13): the
   /// posture level, below the points' level: eq. (12)'s null-space vector is
   /// u = posture_gain * (start - q) (periodic joints the short way round),
-  /// each joint's at most 0.05 rad, so that the joints the points leave free
+  /// each joint's at most posture_step, so that the joints the points leave free
   /// (a wrist roll on a position task) go back toward the start instead of
   /// staying where other steps left them. It moves nothing the points' level
   /// asks for: J u's projection is 0, dX of eq. (14) is unchanged.
   double posture_gain = 0.0;
+  double posture_step = 0.05;  ///< rad, > 0: the posture level's u per joint at most this
   /// s: wall-time limit of the whole plan(), final check included (infinity:
   /// none). When it binds the status is TimeLimit, never Reached.
   double time_limit = std::numeric_limits<double>::infinity();
@@ -112,6 +113,7 @@ struct PlannerOptions {
     v("check_resolution", check_resolution);
     v("max_joint_step", max_joint_step);
     v("posture_gain", posture_gain);
+    v("posture_step", posture_step);
     v("solver", solver);
   }
 };
