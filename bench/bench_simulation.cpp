@@ -8,6 +8,7 @@
 
 #include "comparison.hpp"
 #include "support/sample_arms.hpp"
+#include "varm/io/read/scenario.hpp"
 #include "varm/io/read/simulation_io.hpp"
 
 namespace varm::bench {

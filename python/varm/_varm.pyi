@@ -377,6 +377,7 @@ class PlannerOptions:
     check_resolution: float
     max_joint_step: float
     posture_gain: float
+    posture_step: float
     solver: SolverOptions
     def __init__(self, **kwargs: object) -> None: ...
     def validate(self) -> None: ...  # InputError naming planner.<key>

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "varm/error.hpp"
+#include "varm/io/read/options_io.hpp"
 #include "varm/io/read/scenario.hpp"
 #include "varm/io/read/scenario_checks.hpp"
 #include "varm/io/read/solver_io.hpp"
@@ -78,19 +79,17 @@ SimulationSection read_simulation_section(const Field& s, const VirtualArms& arm
   SimulationSection section;
   section.present = s.node.IsDefined() && !s.node.IsNull();
   const bool present = section.present;
-  if (present)
-    s.allow_only({"duration", "step", "control_period", "tolerance", "rest_speed", "gravity", "gains",
-                  "end_point", "virtual_points", "rules", "solver", "energy_tolerance", "max_joint_motion",
-                  "avoid_obstacles"});
+  // SimulationOptions' fields (read below) and the controller's keys.
+  const std::vector<std::string> other_keys = {"gravity", "gains", "end_point", "virtual_points", "rules", "solver",
+                                               "avoid_obstacles"};
+  if (present) {
+    std::vector<std::string> keys = field_names<SimulationOptions>();
+    keys.insert(keys.end(), other_keys.begin(), other_keys.end());
+    s.allow_only(keys);
+  }
   SimulationOptions& o = section.options;
   if (present) {
-    if (s.has("duration")) o.duration = s.optional("duration").as_positive();
-    if (s.has("step")) o.step = s.optional("step").as_positive();
-    if (s.has("control_period")) o.control_period = s.optional("control_period").as_positive();
-    if (s.has("tolerance")) o.tolerance = s.optional("tolerance").as_positive();
-    if (s.has("rest_speed")) o.rest_speed = s.optional("rest_speed").as_positive();
-    if (s.has("energy_tolerance")) o.energy_tolerance = s.optional("energy_tolerance").as_positive();
-    if (s.has("max_joint_motion")) o.max_joint_motion = s.optional("max_joint_motion").as_positive();
+    read_fields(s, o, other_keys);
     if (s.has("gravity")) {
       const Field g = s.optional("gravity");
       if (g.is_sequence()) {
@@ -104,6 +103,7 @@ SimulationSection read_simulation_section(const Field& s, const VirtualArms& arm
         g.fail("true, false or a vector [gx, gy, gz]", g.describe());
       }
     }
+    check_as_written(s, "simulation", [&] { validate(o); });
   }
   PdGains& gains = section.gains;
   gains = {Eigen::VectorXd::Constant(m, kDefaultK), Eigen::VectorXd::Constant(m, kDefaultB)};

@@ -8,6 +8,7 @@
 
 #include "numbers.hpp"
 #include "varm/error.hpp"
+#include "varm/io/read/options_io.hpp"
 #include "varm/io/write/svg.hpp"
 #include "varm/kinematics/kinematics.hpp"
 
@@ -87,10 +88,8 @@ std::string simulation_json(const Scenario& scenario, const Simulation& simulati
   json rules = json::array();
   for (const PointRule& rule : simulation.controller().rules()) rules.push_back(to_string(rule.rule));
   out["rules"] = rules;
-  out["options"] = {{"duration", o.duration},     {"step", o.step},
-                    {"control_period", o.control_period}, {"tolerance", o.tolerance},
-                    {"rest_speed", o.rest_speed}, {"gravity", array(o.gravity)},
-                    {"energy_tolerance", o.energy_tolerance}, {"max_joint_motion", o.max_joint_motion}};
+  out["options"] = fields_json(o);
+  out["options"]["gravity"] = array(o.gravity);
   return out.dump(2) + "\n";
 }
 
