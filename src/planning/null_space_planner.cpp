@@ -338,20 +338,9 @@ PlanResult ns_plan(const VirtualArms& arms, const World& world, const Eigen::Vec
       if (ending.ends(result.steps, dg, result.status)) break;
     }
   }
-  if (t)
-    detail::check_goal_plan(arms, world, o.check_resolution, deadline, Goal({*t}), o.goal_tolerance, result);
-  else
-    detail::check_plan(arms, world, o.check_resolution, deadline, goal, o.goal_tolerance, result);
+  detail::check_plan(arms, world, o.check_resolution, deadline, goal, t, o.goal_tolerance, result);
   result.time_ms = detail::ms_since(t0);
   return result;
-}
-
-PlanResult ns_plan_target(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                          const GoalTarget& t, const NullSpaceOptions& options, const Deadline& deadline) {
-  if (t.kind != GoalKind::Point) return ns_plan(arms, world, start, t.position, &t, options, deadline);
-  NullSpaceOptions o = options;
-  if (t.position_tolerance) o.goal_tolerance = *t.position_tolerance;
-  return ns_plan(arms, world, start, t.position, nullptr, o, deadline);
 }
 
 }  // namespace
@@ -363,20 +352,10 @@ PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Ei
 
 PlanResult plan_null_space(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                            const Goal& goal, const NullSpaceOptions& options, const Deadline& deadline) {
-  validate(goal, arms);
-  validate(options);
-  if (start.size() != arms.dof())
-    throw InputError("start", std::to_string(arms.dof()) + " joint values", std::to_string(start.size()));
-  if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
-  world.require_arm(arms);
-  require_clear_joint_targets(arms, world, goal, options.check_resolution);  // as plan()
-  if (goal.size() == 1) return ns_plan_target(arms, world, start, goal[0], options, deadline);
-  return detail::plan_nearest_first(arms, goal, start, options.activation_distance, options.max_steps, deadline,
-                                    [&](const GoalTarget& t, int max_steps) {
-                                      NullSpaceOptions o = options;
-                                      o.max_steps = max_steps;
-                                      return ns_plan_target(arms, world, start, t, o, deadline);
-                                    });
+  return detail::plan_goal(arms, world, start, goal, options, options.activation_distance, deadline,
+                           [&](const Eigen::Vector3d& p, const GoalTarget* t, const NullSpaceOptions& o) {
+                             return ns_plan(arms, world, start, p, t, o, deadline);
+                           });
 }
 
 }  // namespace varm

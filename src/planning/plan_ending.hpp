@@ -15,6 +15,7 @@
 #include "varm/planning/path_check.hpp"
 #include "varm/error.hpp"
 #include "varm/planning/goal.hpp"
+#include "varm/planning/goal_configurations.hpp"
 #include "varm/planning/planner.hpp"
 #include "varm/planning/world.hpp"
 
@@ -124,41 +125,30 @@ inline double path_end_error(const VirtualArms& arms, const World& world, const 
 }
 
 /// The final whole-path check at `resolution`, ending at `deadline`, of the
-/// path as returned: end_error from its last waypoint, min_clearance from the
-/// check; a "reached" whose end is beyond `tolerance` of `goal` becomes
-/// StepLimit, one whose path the check rejects PathInCollision, or TimeLimit
-/// when the deadline ended the check before it found a collision.
-inline void check_plan(const VirtualArms& arms, const World& world, double resolution,
-                       const Deadline& deadline, const Eigen::Vector3d& goal,
-                       double tolerance, PlanResult& result) {
+/// path as returned, and the errors at its last waypoint: toward the point
+/// `goal` (end_error; within `tolerance`), or, for a pose or joint `target`,
+/// from match_goal by its own forward kinematics (end_error,
+/// orientation_error, joint_error). A "reached" that does not meet its goal
+/// becomes StepLimit, one whose path the check rejects PathInCollision, or
+/// TimeLimit when the deadline ended the check before it found a collision.
+inline void check_plan(const VirtualArms& arms, const World& world, double resolution, const Deadline& deadline,
+                       const Eigen::Vector3d& goal, const GoalTarget* target, double tolerance, PlanResult& result) {
   PathCheckOptions check;
   check.resolution = resolution;
   result.check = check_path(arms, world, result.path, check, deadline);
   result.min_clearance = result.check.min_clearance;
-  result.end_error = path_end_error(arms, world, result.path, goal);
-  if (result.status == PlanStatus::Reached && !(result.end_error <= tolerance)) result.status = PlanStatus::StepLimit;
-  if (result.status == PlanStatus::Reached && !result.check.collision_free)
-    result.status = result.check.timed_out && result.check.first_bad_piece < 0 ? PlanStatus::TimeLimit
-                                                                              : PlanStatus::PathInCollision;
-}
-
-/// check_plan for a pose or joint target (`goal` holds that one): the
-/// errors (end_error, orientation_error, joint_error) from match_goal at
-/// the last waypoint, by its own forward kinematics; a "reached" that does
-/// not meet the target becomes StepLimit, one whose path the check rejects
-/// PathInCollision (or TimeLimit, as check_plan).
-inline void check_goal_plan(const VirtualArms& arms, const World& world, double resolution,
-                            const Deadline& deadline, const Goal& goal,
-                            double point_tolerance, PlanResult& result) {
-  PathCheckOptions check;
-  check.resolution = resolution;
-  result.check = check_path(arms, world, result.path, check, deadline);
-  result.min_clearance = result.check.min_clearance;
-  const GoalMatch match = match_goal(arms, goal, result.path.back(), point_tolerance);
-  result.end_error = match.error.end_error;
-  result.orientation_error = match.error.orientation_error;
-  result.joint_error = match.error.joint_error;
-  if (result.status == PlanStatus::Reached && !match.met()) result.status = PlanStatus::StepLimit;
+  bool met = false;
+  if (target) {
+    const GoalMatch match = match_goal(arms, Goal({*target}), result.path.back(), tolerance);
+    result.end_error = match.error.end_error;
+    result.orientation_error = match.error.orientation_error;
+    result.joint_error = match.error.joint_error;
+    met = match.met();
+  } else {
+    result.end_error = path_end_error(arms, world, result.path, goal);
+    met = result.end_error <= tolerance;
+  }
+  if (result.status == PlanStatus::Reached && !met) result.status = PlanStatus::StepLimit;
   if (result.status == PlanStatus::Reached && !result.check.collision_free)
     result.status = result.check.timed_out && result.check.first_bad_piece < 0 ? PlanStatus::TimeLimit
                                                                               : PlanStatus::PathInCollision;
@@ -201,6 +191,38 @@ PlanResult plan_nearest_first(const VirtualArms& arms, const Goal& goal, const E
   }
   first.time_ms = ms_since(t0);
   return first;
+}
+
+/// A local planner's plan toward `goal`: the input checks (the goal against
+/// the arm, the options, the start's size and values, the arm against the
+/// world; a joint target in collision can never be reached by a checked path:
+/// all InputErrors), then `toward(point, target, options)` for the one target
+/// (a point target with its own position tolerance as goal_tolerance and
+/// target null; a pose or joint target passed as `target`), or
+/// plan_nearest_first over several (`activation` for its goal_measure).
+template <typename Options, typename Toward>
+PlanResult plan_goal(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start, const Goal& goal,
+                     const Options& options, double activation, const Deadline& deadline, Toward toward) {
+  validate(goal, arms);
+  validate(options);
+  if (start.size() != arms.dof())
+    throw InputError("start", std::to_string(arms.dof()) + " joint values", std::to_string(start.size()));
+  if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
+  world.require_arm(arms);
+  require_clear_joint_targets(arms, world, goal, options.check_resolution);
+  const auto one = [&](const GoalTarget& t, const Options& o) {
+    if (t.kind != GoalKind::Point) return toward(t.position, &t, o);
+    Options own = o;
+    if (t.position_tolerance) own.goal_tolerance = *t.position_tolerance;
+    return toward(t.position, nullptr, own);
+  };
+  if (goal.size() == 1) return one(goal[0], options);
+  return plan_nearest_first(arms, goal, start, activation, options.max_steps, deadline,
+                            [&](const GoalTarget& t, int max_steps) {
+                              Options o = options;
+                              o.max_steps = max_steps;
+                              return one(t, o);
+                            });
 }
 
 }  // namespace varm::detail

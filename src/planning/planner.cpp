@@ -368,18 +368,17 @@ bool posture_vector(const Chain& chain, double gain, double cap, const Eigen::Ve
   return true;
 }
 
-}  // namespace
-
-void plan_point_motion(const VirtualArms& arms, const World& world, const Eigen::Vector3d& goal,
-                       const PlannerOptions& o, PlannerWorkspace& ws, int i) {
-  const int n = arms.num_points(), dim = world.dim();
-  const Eigen::Vector3d p = point_at(ws.now, i, world.spatial());
+// Steps 1 and 2-1 for point i at p: its neighbours into ws (their count is
+// returned), d*_oi into ws.nearest[i] (infinity when none) and, in `avoid`,
+// the unit sum of the directions away from them weighted by 1/d_oi(k) (zero
+// when none).
+int point_avoidance(const VirtualArms& arms, const World& world, const PlannerOptions& o, PlannerWorkspace& ws,
+                    int i, const Eigen::Vector3d& p, Eigen::Vector3d& avoid) {
   Neighbour* list = &ws.neighbours[static_cast<size_t>(i * ws.capacity())];
   const int count = world.spatial() ? spatial_neighbours(world, o, ws, i, p, list)
                                     : planar_neighbours(arms, world, o, ws, i, p.head<2>(), list);
   ws.neighbour_count[static_cast<size_t>(i)] = count;
-  // Step 2-1: the sum of unit vectors away from each neighbour, weighted by 1/d_oi(k).
-  Eigen::Vector3d avoid = Eigen::Vector3d::Zero();
+  avoid.setZero();
   double nearest = kInf;
   for (int k = 0; k < count; ++k) {
     avoid += list[k].away / list[k].distance;
@@ -388,6 +387,18 @@ void plan_point_motion(const VirtualArms& arms, const World& world, const Eigen:
   const double an = avoid.norm();
   if (an > 0) avoid /= an;
   ws.nearest[i] = nearest;
+  return count;
+}
+
+}  // namespace
+
+void plan_point_motion(const VirtualArms& arms, const World& world, const Eigen::Vector3d& goal,
+                       const PlannerOptions& o, PlannerWorkspace& ws, int i) {
+  const int n = arms.num_points(), dim = world.dim();
+  const Eigen::Vector3d p = point_at(ws.now, i, world.spatial());
+  Eigen::Vector3d avoid;
+  const int count = point_avoidance(arms, world, o, ws, i, p, avoid);
+  const double nearest = ws.nearest[i];
   Eigen::Vector3d alpha = avoid;
   const double f = o.step * ws.step_scale * arms.arc_length(i) / arms.arc_length(n - 1);  // f(i), increasing in s_i
   double delta = std::min(f, nearest);                                     // eq. (19)
@@ -429,19 +440,9 @@ void goal_point_motion(const VirtualArms& arms, const World& world, const Planne
   const bool spatial = world.spatial();
   const GoalTarget& t = ws.target;
   const Eigen::Vector3d p = point_at(ws.now, i, spatial);
-  Neighbour* list = &ws.neighbours[static_cast<size_t>(i * ws.capacity())];
-  const int count = spatial ? spatial_neighbours(world, o, ws, i, p, list)
-                            : planar_neighbours(arms, world, o, ws, i, p.head<2>(), list);
-  ws.neighbour_count[static_cast<size_t>(i)] = count;
-  Eigen::Vector3d avoid = Eigen::Vector3d::Zero();  // Step 2-1
-  double nearest = kInf;
-  for (int k = 0; k < count; ++k) {
-    avoid += list[k].away / list[k].distance;
-    nearest = std::min(nearest, list[k].distance);
-  }
-  const double an = avoid.norm();
-  if (an > 0) avoid /= an;
-  ws.nearest[i] = nearest;
+  Eigen::Vector3d avoid;
+  const int count = point_avoidance(arms, world, o, ws, i, p, avoid);
+  const double nearest = ws.nearest[i];
   Eigen::Vector3d alpha = avoid;
   const double f = o.step * ws.step_scale * arms.arc_length(i) / arms.arc_length(n - 1);  // f(i)
   double delta = std::min(f, nearest);                                                   // eq. (19)
@@ -863,44 +864,19 @@ PlanResult plan_toward(const VirtualArms& arms, const World& world, const Eigen:
       }
     }
   }
-  if (t)
-    detail::check_goal_plan(arms, world, options.check_resolution, deadline, Goal({*t}), options.goal_tolerance,
-                            result);
-  else
-    detail::check_plan(arms, world, options.check_resolution, deadline, goal, options.goal_tolerance, result);
+  detail::check_plan(arms, world, options.check_resolution, deadline, goal, t, options.goal_tolerance, result);
   result.time_ms = detail::ms_since(t0);
   return result;
-}
-
-// One target of a goal: a point as the paper's (with its own tolerance when it has one).
-PlanResult plan_target(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
-                       const GoalTarget& t, const PlannerOptions& options, const Deadline& deadline) {
-  if (t.kind != GoalKind::Point) return plan_toward(arms, world, start, t.position, &t, options, deadline);
-  PlannerOptions o = options;
-  if (t.position_tolerance) o.goal_tolerance = *t.position_tolerance;
-  return plan_toward(arms, world, start, t.position, nullptr, o, deadline);
 }
 
 }  // namespace
 
 PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start, const Goal& goal,
                 const PlannerOptions& options, const Deadline& deadline) {
-  validate(goal, arms);
-  validate(options);
-  if (start.size() != arms.dof())
-    throw InputError("start", std::to_string(arms.dof()) + " joint values", std::to_string(start.size()));
-  if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
-  // A goal configuration in collision (or within the check's resolution of
-  // something) can never be reached by a checked path: refused, as input.
-  world.require_arm(arms);
-  require_clear_joint_targets(arms, world, goal, options.check_resolution);
-  if (goal.size() == 1) return plan_target(arms, world, start, goal[0], options, deadline);
-  return detail::plan_nearest_first(arms, goal, start, options.search_radius, options.max_steps, deadline,
-                                    [&](const GoalTarget& t, int max_steps) {
-                                      PlannerOptions o = options;
-                                      o.max_steps = max_steps;
-                                      return plan_target(arms, world, start, t, o, deadline);
-                                    });
+  return detail::plan_goal(arms, world, start, goal, options, options.search_radius, deadline,
+                           [&](const Eigen::Vector3d& p, const GoalTarget* t, const PlannerOptions& o) {
+                             return plan_toward(arms, world, start, p, t, o, deadline);
+                           });
 }
 
 PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,

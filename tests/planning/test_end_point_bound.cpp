@@ -10,8 +10,11 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
+
+#include "support/sanitize.hpp"
 
 #include "varm/error.hpp"
 #include "varm/io/read/obstacles_io.hpp"
@@ -135,7 +138,10 @@ constexpr long long kEndPointBoundSearchIterations = 200000;
 
 TEST(EndPointBound, NoPlannedPathOnTheBenchScenesIsShorter) {
   int paths = 0;
-  for (const char* name : {"wall-00", "passage-01", "channel-01", "random-00", "random-01"}) {
+  // Under ASan + UBSan three of the five scenes (the slowest ASan test with all five).
+  std::vector<const char*> names = {"wall-00", "passage-01", "random-00", "channel-01", "random-01"};
+  names.resize(static_cast<size_t>(test::sized(5, 3)));
+  for (const char* name : names) {
     const io::Scenario s = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/bench/" + name + ".yaml");
     const PlannerOptions po = s.planner.local;
     const Obstacles obstacles = s.obstacles;
@@ -168,7 +174,7 @@ TEST(EndPointBound, NoPlannedPathOnTheBenchScenesIsShorter) {
             << name << (local_first ? " hybrid" : simplify ? " rrt_connect" : " rrt_connect_raw");
       }
   }
-  EXPECT_GE(paths, 10);
+  EXPECT_GE(paths, 2 * static_cast<int>(names.size()));
 }
 
 }  // namespace
