@@ -10,7 +10,7 @@
 //   }
 //
 // in the order the files, the JSON and the docs give them. That list drives
-// the YAML reader (io/options_io.hpp), the JSON writers, the Python
+// the YAML reader (io/read/options_io.hpp), the JSON writers, the Python
 // attributes and the check that docs/FORMAT.md names every key. Ranges are
 // not part of it: they live in the struct's validate().
 
