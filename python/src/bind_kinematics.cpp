@@ -32,7 +32,12 @@ void check_weights(const Eigen::Map<const Eigen::VectorXd>& w) {
 }
 
 struct PySolver {
-  PySolver(Eigen::Index rows, Eigen::Index cols, const SolverOptions& o) : s(rows, cols, o) {}
+  // The solvers only assert their options' ranges: checked here, as the file readers do.
+  PySolver(Eigen::Index rows, Eigen::Index cols, const SolverOptions& o) : s(rows, cols, checked(o)) {}
+  static const SolverOptions& checked(const SolverOptions& o) {
+    validate(o, "solver");
+    return o;
+  }
   VirtualArmSolver s;
   IkResult last;
 };
@@ -67,7 +72,7 @@ struct SolveInputs {
 
 struct PyPrioritySolver {
   PyPrioritySolver(Eigen::Index cols, std::vector<int> levels, const SolverOptions& o, int u_level)
-      : s(cols, std::move(levels), o, u_level) {}
+      : s(cols, std::move(levels), PySolver::checked(o), u_level) {}
   PrioritySolver s;
   PriorityResult last;
 };

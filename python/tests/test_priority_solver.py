@@ -82,3 +82,15 @@ def test_bad_arguments_are_value_errors():
         s.solve(np.ones((2, 2)), np.ones(2), np.ones(2))
     with pytest.raises(ValueError, match="bounds"):
         s.solve(np.eye(2, 3), np.ones(2), np.ones(2), lower=np.ones(3))
+
+
+@pytest.mark.parametrize("field, value", [("rank_tolerance", -1.0), ("rank_tolerance", 2.0),
+                                          ("absolute_tolerance", -1.0), ("max_step_norm", 0.0)])
+def test_solver_options_out_of_range_are_refused(field, value):
+    # The C++ solvers only assert these ranges; the bindings check them as the file readers do.
+    o = varm.SolverOptions()
+    setattr(o, field, value)
+    with pytest.raises(varm.InputError, match="solver." + field):
+        varm.PrioritySolver(3, [1, 1], o)
+    with pytest.raises(varm.InputError, match="solver." + field):
+        varm.Solver(2, 3, o)
