@@ -22,10 +22,7 @@ set(VARM_FUZZ_SOURCES
   src/io/read/planner_io.cpp src/io/read/simulation_io.cpp src/io/read/scenario_checks.cpp src/io/write/svg.cpp
   # goals (scenario.cpp), and the joint-goal check of the local planner
   src/planning/goal.cpp src/io/read/goal_io.cpp src/planning/goal_configurations.cpp src/planning/collision_free_ik.cpp
-  src/kinematics/position_ik.cpp
-  # planner: is read at load over the hybrid's defaults too (hybrid_local_defaults, io/read/planner_io.cpp)
-  src/planning/hybrid_planner.cpp src/planning/global_planner.cpp src/planning/path_shortening.cpp
-  src/planning/end_point_bound.cpp src/planning/path_metrics.cpp)
+  src/kinematics/position_ik.cpp src/io/read/options_io.cpp)
 
 set(srcs)
 if(VARM_FUZZ_ALL_SOURCES)

@@ -47,16 +47,6 @@ std::string to_string(HybridStatus s) {
   return "unknown";
 }
 
-PlannerOptions hybrid_local_defaults() {
-  PlannerOptions o;
-  o.stall_steps = 30;
-  o.stall_approach = 0.01;
-  o.stall_motion = 0.05;
-  o.step_growth = 2.0;
-  o.posture_gain = 0.1;
-  return o;
-}
-
 void validate(const HybridOptions& o) {
   validate(o.local);
   validate(o.goals);

@@ -29,6 +29,16 @@ Eigen::Vector3d lift(const Eigen::Vector2d& v) { return {v.x(), v.y(), 0.0}; }
 
 }  // namespace
 
+PlannerOptions hybrid_local_defaults() {
+  PlannerOptions o;
+  o.stall_steps = 30;
+  o.stall_approach = 0.01;
+  o.stall_motion = 0.05;
+  o.step_growth = 2.0;
+  o.posture_gain = 0.1;
+  return o;
+}
+
 void validate(const PlannerOptions& o) {
   require_positive(o.search_radius, "planner", "search_radius");
   require_positive(o.k_o, "planner", "k_o");

@@ -31,12 +31,7 @@
 
 namespace varm {
 
-/// The options of the hybrid's local phases (the first one and the finish):
-/// PlannerOptions{} with the stall rule (stall_steps 30, stall_approach 0.01,
-/// stall_motion 0.05), the clearance-grown step (step_growth 2) and the
-/// posture level (posture_gain 0.1) on. The paper's planner (`plan()` with
-/// PlannerOptions{}) has all three off.
-PlannerOptions hybrid_local_defaults();
+/// hybrid_local_defaults(), the options of its local phases: planner.hpp.
 
 struct HybridOptions {
   /// Copying a PlannerOptions{} here turns the stall rule, the grown step

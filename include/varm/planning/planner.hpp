@@ -119,6 +119,13 @@ struct PlannerOptions {
 /// ("planner.solver.<name>" for the solver's, validate(SolverOptions)).
 void validate(const PlannerOptions& options);
 
+/// The options of the hybrid's local phases (the first one and the finish):
+/// PlannerOptions{} with the stall rule (stall_steps 30, stall_approach 0.01,
+/// stall_motion 0.05), the clearance-grown step (step_growth 2) and the
+/// posture level (posture_gain 0.1) on. The paper's planner (`plan()` with
+/// PlannerOptions{}) has all three off.
+PlannerOptions hybrid_local_defaults();
+
 /// Something within a point's searched area (Step 1).
 struct Neighbour {
   double distance = 0.0;        ///< d_oi(k), m (>= a tiny positive floor)

@@ -1,7 +1,7 @@
 #include "varm/io/read/planner_io.hpp"
 
 #include "varm/io/read/options_io.hpp"
-#include "varm/planning/hybrid_planner.hpp"
+#include "varm/planning/planner.hpp"
 
 namespace varm::io {
 
