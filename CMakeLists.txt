@@ -129,6 +129,19 @@ target_link_libraries(varm PRIVATE ${OMPL_LIBRARIES})
 target_link_libraries(varm PRIVATE fcl)
 
 varm_compile_setup(varm <Eigen/Dense> <Eigen/StdVector> <algorithm> <cmath> <string> <vector>)
+# The sphere checker's kernels (src/geometry/sphere_kernel*.cpp): compiled alone
+# (no unity batch, no precompiled header: the AVX2 one has flags of its own and
+# must share no inline code with the rest), without fused multiply-adds so that
+# both kernels round alike. Only the AVX2 kernel gets -mavx2 -mfma; sphere_check.cpp
+# calls it when __builtin_cpu_supports("avx2") (never -march=native: CI machines differ).
+set(VARM_SPHERE_KERNELS ${CMAKE_CURRENT_SOURCE_DIR}/src/geometry/sphere_kernel_scalar.cpp
+                        ${CMAKE_CURRENT_SOURCE_DIR}/src/geometry/sphere_kernel_avx2.cpp)
+set_source_files_properties(${VARM_SPHERE_KERNELS} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
+                            SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS -ffp-contract=off)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64|i.86")
+  set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/src/geometry/sphere_kernel_avx2.cpp APPEND PROPERTY
+               COMPILE_OPTIONS -mavx2 -mfma)
+endif()
 
 # io: scenario files, results, pictures, in three layers (src/io/<layer>,
 # include/varm/io/<layer>), each a library that links only the ones before it:

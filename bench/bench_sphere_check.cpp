@@ -1,0 +1,163 @@
+// Validity checks of the sphere checker (issue 29's target: one Panda
+// configuration, sphere model, 20 primitives, under 100 ns amortized over a
+// SIMD batch): the URDF Panda's ~20 spheres against 20 mixed primitives
+// (spheres, boxes, capsules, cylinders) and its own self pairs, 64 random
+// configurations within the limits per iteration (counter: configs per
+// second), forward kinematics included on every side. Peers: the portable
+// kernel (one configuration at a time), and the exact double checks of the
+// same sphere model (compute_positions + in_collision_3d, + arm_clearance_3d).
+// Then a motion check: 32 straight motions of 1 rad (joint-space norm) from
+// valid configurations, the sphere checker's rake against the exact
+// check_piece (resolution 2 mm, the sphere checker at step 4 mm and margin
+// 6 mm, the pairing of SphereCheckOptions::motion_step).
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "comparison.hpp"
+#include "support/random.hpp"
+#include "support/spatial_scenes.hpp"
+#include "support/sphere_check_scenes.hpp"
+#include "varm/geometry/sphere_check.hpp"
+#include "varm/planning/path_check.hpp"
+
+namespace varm::bench {
+namespace {
+
+constexpr int kBatch = 64;
+constexpr int kMotions = 32;
+
+struct SphereScene {
+  Chain chain = test::panda_urdf_chain();
+  VirtualArms arms{chain, {}, Task::spatial_xyz()};
+  ArmCollisionModel model = test::panda_sphere_model(chain);
+  Shapes shapes;
+  Eigen::MatrixXd qs;
+  std::vector<Eigen::VectorXd> from, to;
+
+  SphereScene() : qs(7, kBatch) {
+    std::mt19937 rng(2029);
+    shapes = test::random_shapes(rng, 20);
+    for (int i = 0; i < kBatch; ++i) qs.col(i) = test::random_within_limits(rng, chain);
+    SphereCheckOptions o;
+    const SphereChecker check(chain, model, shapes, o);
+    while (static_cast<int>(from.size()) < kMotions) {
+      const Eigen::VectorXd a = test::random_within_limits(rng, chain);
+      if (!check.valid(a)) continue;
+      from.push_back(a);
+      to.push_back(a + test::random_vector(rng, 7, -1.0, 1.0).normalized());
+    }
+  }
+  std::string label() const {
+    const SphereChecker check(chain, model, shapes);
+    return std::to_string(model.num_primitives()) + " spheres, " + std::to_string(shapes.size()) + " primitives, " +
+           std::to_string(check.num_sphere_pairs()) + " sphere pairs, " +
+           std::to_string(__builtin_popcountll(check.valid_batch(qs))) + "/64 valid";
+  }
+};
+
+const SphereScene& sphere_scene() {
+  static const SphereScene scene;
+  return scene;
+}
+
+void per_config(benchmark::State& state, int n) {
+  state.counters["configs_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void batch(benchmark::State& state, bool force_scalar) {
+  const SphereScene& s = sphere_scene();
+  SphereCheckOptions o;
+  o.force_scalar = force_scalar;
+  const SphereChecker check(s.chain, s.model, s.shapes, o);
+  auto run = [&] { benchmark::DoNotOptimize(check.valid_batch(s.qs)); };
+  time_and_count(state, run);
+  per_config(state, kBatch);
+  state.SetLabel(s.label() + (check.simd() ? ", AVX2" : ", portable"));
+}
+void batch_ours(benchmark::State& state) { batch(state, false); }
+void batch_scalar(benchmark::State& state) { batch(state, true); }
+
+template <bool clearance>
+void batch_exact(benchmark::State& state) {
+  const SphereScene& s = sphere_scene();
+  KinematicsData kin(s.arms);
+  ArmCollisionData work(s.model);
+  auto run = [&] {
+    int free = 0;
+    for (int i = 0; i < kBatch; ++i) {
+      compute_positions(s.arms, s.qs.col(i), kin);
+      free += clearance ? arm_clearance_3d(s.model, s.shapes, kin, work).distance > 0.0
+                        : !in_collision_3d(s.model, s.shapes, kin, work);
+    }
+    benchmark::DoNotOptimize(free);
+  };
+  time_and_count(state, run);
+  per_config(state, kBatch);
+  state.SetLabel(s.label());
+}
+
+void motion(benchmark::State& state, bool force_scalar) {
+  const SphereScene& s = sphere_scene();
+  SphereCheckOptions o;
+  o.motion_step = 0.004;
+  o.margin = 0.006;
+  o.force_scalar = force_scalar;
+  const SphereChecker check(s.chain, s.model, s.shapes, o);
+  std::int64_t samples = 0;
+  int ok = 0;
+  for (int i = 0; i < kMotions; ++i) {
+    samples += check.motion_samples(s.from[static_cast<size_t>(i)], s.to[static_cast<size_t>(i)]);
+    ok += check.motion_valid(s.from[static_cast<size_t>(i)], s.to[static_cast<size_t>(i)]);
+  }
+  auto run = [&] {
+    int n = 0;
+    for (int i = 0; i < kMotions; ++i) n += check.motion_valid(s.from[static_cast<size_t>(i)], s.to[static_cast<size_t>(i)]);
+    benchmark::DoNotOptimize(n);
+  };
+  time_and_count(state, run);
+  state.SetLabel(std::to_string(kMotions) + " motions of 1 rad, " + std::to_string(samples / kMotions) +
+                 " samples each (mean), " + std::to_string(ok) + " valid" + (check.simd() ? ", AVX2" : ", portable"));
+}
+void motion_ours(benchmark::State& state) { motion(state, false); }
+void motion_scalar(benchmark::State& state) { motion(state, true); }
+
+void motion_exact(benchmark::State& state) {
+  const SphereScene& s = sphere_scene();
+  KinematicsData kin(s.arms);
+  ArmCollisionData work(s.model);
+  Eigen::VectorXd q(7);
+  PathCheckOptions po;
+  po.resolution = 0.002;
+  std::vector<double> ca;
+  for (int i = 0; i < kMotions; ++i)
+    ca.push_back(configuration_nearest(s.arms, s.model, s.shapes, s.from[static_cast<size_t>(i)], kin, work).distance);
+  int checks = 0, ok = 0;
+  auto run = [&] {
+    checks = ok = 0;
+    for (int i = 0; i < kMotions; ++i) {
+      const PieceCheckResult r = check_piece(s.arms, s.model, s.shapes, s.from[static_cast<size_t>(i)],
+                                             s.to[static_cast<size_t>(i)], ca[static_cast<size_t>(i)], po, true, kin, work, q);
+      checks += r.checks;
+      ok += r.collision_free;
+    }
+  };
+  time_and_count(state, run);
+  state.SetLabel(std::to_string(kMotions) + " motions of 1 rad, " + std::to_string(checks / kMotions) +
+                 " clearances each (mean), " + std::to_string(ok) + " free");
+}
+
+const bool sphere_check_registered = [] {
+  compare("sphere_check/panda_20_spheres_20_primitives_64_configs", "ours", batch_ours);
+  compare("sphere_check/panda_20_spheres_20_primitives_64_configs", "portable_kernel", batch_scalar);
+  compare("sphere_check/panda_20_spheres_20_primitives_64_configs", "exact_in_collision_3d", batch_exact<false>);
+  compare("sphere_check/panda_20_spheres_20_primitives_64_configs", "exact_arm_clearance_3d", batch_exact<true>);
+  compare("sphere_motion/panda_32_motions_of_1_rad", "ours", motion_ours);
+  compare("sphere_motion/panda_32_motions_of_1_rad", "portable_kernel", motion_scalar);
+  compare("sphere_motion/panda_32_motions_of_1_rad", "exact_check_piece", motion_exact);
+  return true;
+}();
+
+}  // namespace
+}  // namespace varm::bench

@@ -1,0 +1,383 @@
+#include "varm/geometry/sphere_check.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <string>
+
+#include "sphere_kernel.hpp"
+#include "varm/error.hpp"
+
+namespace varm {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr std::int64_t kMaxMotionSamples = 1000000000;
+
+// The float at or above v (so that an inflated radius never shrinks).
+float round_up(double v) {
+  float f = static_cast<float>(v);
+  if (static_cast<double>(f) < v) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  return f;
+}
+
+void store(float* out, const Eigen::Vector3d& v) {
+  for (int i = 0; i < 3; ++i) out[i] = static_cast<float>(v[i]);
+}
+
+void store_rows(float* out, const Eigen::Matrix3d& m) {  // row-major
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out[3 * r + c] = static_cast<float>(m(r, c));
+}
+
+void check_option(const char* field, double value, double lo, double hi) {
+  if (!(std::isfinite(value) && value >= lo && value <= hi))
+    throw InputError(std::string("sphere_check.") + field,
+                     "a finite number in [" + format_number(lo) + ", " + format_number(hi) + "] m",
+                     format_number(value));
+}
+
+bool cpu_has_avx2() {
+#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+  return __builtin_cpu_supports("avx2");
+#else
+  return false;
+#endif
+}
+
+// The joint value as the kernels take it: a revolute one reduced to [-pi, pi]
+// (exactly, in double), then rounded to float.
+inline float kernel_value(double v, bool revolute) {
+  if (revolute && std::abs(v) > kPi) v = std::remainder(v, 2 * kPi);
+  return static_cast<float>(v);
+}
+
+}  // namespace
+
+struct SphereChecker::Impl {
+  std::vector<detail::SkJoint> joints;
+  std::vector<detail::SkShape> shapes;
+  std::vector<detail::SkLinkPair> link_pairs;
+  std::vector<int> link_begin, pairs_of_link, sphere_pairs;
+  std::vector<float> local, r_obs, r_self, bound;
+  std::vector<char> revolute;
+  std::vector<double> link_reach, segment_length;
+  detail::SkModel km;
+};
+
+SphereChecker::SphereChecker(const Chain& chain, const ArmCollisionModel& model, const Shapes& shapes,
+                             const SphereCheckOptions& options)
+    : options_(options), dof_(chain.dof()) {
+  check_option("margin", options.margin, 0.0, 1e3);
+  check_option("motion_step", options.motion_step, 1e-6, 1e3);
+  const int m = dof_;
+  if (model.num_links() != m)
+    throw InputError("arm.collision", std::to_string(m) + " lists of primitives (one per link)",
+                     std::to_string(model.num_links()));
+  for (int p = 0; p < model.num_primitives(); ++p)
+    if (model.primitive(p).kind != LinkPrimitive::Kind::Sphere)
+      throw InputError("arm.collision[" + std::to_string(model.primitive_link(p) + 1) + "]",
+                       "spheres only (the sphere checker)", "a capsule");
+  num_spheres_ = model.num_primitives();
+  if (num_spheres_ + m > detail::kSkMaxItems)
+    throw InputError("arm.collision", "at most " + std::to_string(detail::kSkMaxItems) + " spheres and links in all",
+                     std::to_string(num_spheres_) + " spheres on " + std::to_string(m) + " links");
+
+  auto impl = std::make_unique<Impl>();
+  Impl& d = *impl;
+
+  // The size S of the float error bound (see the header).
+  double size = chain.base().translation().norm();
+  double max_reach = 0.0, max_radius = 0.0;
+  for (int k = 0; k < m; ++k) {
+    const LinkSpec& link = chain.link(k);
+    size += link.origin.translation().norm() + link.length;
+    if (link.joint == JointType::Prismatic && link.limits)
+      size += std::max(std::abs(link.limits->lower), std::abs(link.limits->upper));
+    max_reach = std::max(max_reach, model.link_reach(k));
+  }
+  for (int p = 0; p < num_spheres_; ++p) max_radius = std::max(max_radius, model.primitive(p).radius);
+  double shape_size = 0.0;
+  for (const Shape& s : shapes.all()) {
+    double extent = 0.0;
+    switch (s.kind()) {
+      case ShapeKind::Plane: extent = std::abs(s.offset()); break;
+      case ShapeKind::Capsule: extent = std::max(s.a().norm(), s.b().norm()) + s.radius(); break;
+      case ShapeKind::Mesh: {
+        const Eigen::AlignedBox3d box = s.bounds();
+        extent = std::max(box.min().norm(), box.max().norm());
+        break;
+      }
+      default: extent = s.center().norm() + s.half_size().norm() + s.radius(); break;
+    }
+    shape_size = std::max(shape_size, extent);
+  }
+  size += max_reach + shape_size + options.margin + max_radius;
+  eps_ = 64.0 * (m + 4) * std::ldexp(1.0, -24) * size;
+
+  // Joints: T_0 = base * origin_0, T_k = Translation(length_{k-1} x) * origin_k,
+  // turned so that each revolute axis is z (sphere_kernel.hpp).
+  d.joints.resize(static_cast<size_t>(m));
+  d.revolute.resize(static_cast<size_t>(m));
+  std::vector<Eigen::Matrix3d, Eigen::aligned_allocator<Eigen::Matrix3d>> turn(static_cast<size_t>(m));  // B_k
+  Eigen::Matrix3d prev = Eigen::Matrix3d::Identity();                                                  // B_{k-1}
+  for (int k = 0; k < m; ++k) {
+    const LinkSpec& link = chain.link(k);
+    const Eigen::Isometry3d T =
+        k == 0 ? chain.base() * link.origin
+               : Eigen::Isometry3d(Eigen::Translation3d(chain.link(k - 1).length, 0.0, 0.0)) * link.origin;
+    const Eigen::Vector3d a = link.axis.normalized();
+    const bool revolute = link.joint == JointType::Revolute;
+    Eigen::Matrix3d B = Eigen::Matrix3d::Identity();
+    if (revolute && a != Eigen::Vector3d::UnitZ()) {  // columns e1, a x e1, a
+      const Eigen::Vector3d other = std::abs(a.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+      const Eigen::Vector3d e1 = (other - other.dot(a) * a).normalized();
+      B << e1, a.cross(e1), a;
+    }
+    turn[static_cast<size_t>(k)] = B;
+    detail::SkJoint& j = d.joints[static_cast<size_t>(k)];
+    const Eigen::Matrix3d A = prev.transpose() * T.linear() * B;
+    store(j.t, prev.transpose() * T.translation());
+    store_rows(j.A, A);
+    d.revolute[static_cast<size_t>(k)] = revolute;
+    if (!revolute) {
+      j.prismatic = 1;
+      store(j.pa, A * a);
+    }
+    prev = B;
+    d.link_reach.push_back(model.link_reach(k));
+    d.segment_length.push_back(model.segment_length(k));
+  }
+
+  // Spheres (in the model's order: by link) and a bound per link.
+  d.link_begin.resize(static_cast<size_t>(m) + 1);
+  d.bound.assign(5 * static_cast<size_t>(m), 0.0f);
+  for (int k = 0; k < m; ++k) {
+    d.link_begin[static_cast<size_t>(k)] = model.link_begin(k);
+    if (model.link_begin(k) == model.link_end(k)) continue;
+    Eigen::AlignedBox3d box;
+    for (int p = model.link_begin(k); p < model.link_end(k); ++p) box.extend(model.primitive(p).a);
+    const Eigen::Vector3d centre = box.center();
+    double r_obs = 0.0, r_self = 0.0;
+    for (int p = model.link_begin(k); p < model.link_end(k); ++p) {
+      const double far = (model.primitive(p).a - centre).norm();
+      r_obs = std::max(r_obs, far + model.primitive(p).radius + options.margin + eps_);
+      r_self = std::max(r_self, far + model.primitive(p).radius + 0.5 * options.margin + eps_);
+    }
+    float* b = d.bound.data() + 5 * k;
+    store(b, turn[static_cast<size_t>(k)].transpose() * centre);
+    b[3] = round_up(r_obs + 2 * eps_);
+    b[4] = round_up(r_self + 2 * eps_);
+  }
+  d.link_begin[static_cast<size_t>(m)] = num_spheres_;
+  for (int p = 0; p < num_spheres_; ++p) {
+    const LinkPrimitive& s = model.primitive(p);
+    const Eigen::Vector3d c = turn[static_cast<size_t>(model.primitive_link(p))].transpose() * s.a;
+    for (int i = 0; i < 3; ++i) d.local.push_back(static_cast<float>(c[i]));
+    d.r_obs.push_back(round_up(s.radius + options.margin + eps_));
+    d.r_self.push_back(round_up(s.radius + 0.5 * options.margin + eps_));
+  }
+
+  // Shapes in float, each with a bounding sphere (eps larger).
+  for (const Shape& s : shapes.all()) {
+    detail::SkShape f;
+    Eigen::Vector3d centre = s.center();
+    double reach = 0.0;
+    switch (s.kind()) {
+      case ShapeKind::Sphere:
+        f.kind = detail::kSkSphere;
+        store(f.p, s.center());
+        f.p[3] = round_up(s.radius());
+        reach = s.radius();
+        break;
+      case ShapeKind::Mesh: {
+        // Its bounding box: conservative, coarse (supported() false).
+        supported_ = false;
+        const Eigen::AlignedBox3d box = s.bounds();
+        f.kind = detail::kSkBox;
+        centre = box.center();
+        store(f.p, centre);
+        store_rows(f.p + 3, Eigen::Matrix3d::Identity());
+        for (int i = 0; i < 3; ++i) f.p[12 + i] = round_up(0.5 * box.sizes()[i]);
+        reach = 0.5 * box.sizes().norm();
+        break;
+      }
+      case ShapeKind::Box:
+        f.kind = detail::kSkBox;
+        store(f.p, s.center());
+        store_rows(f.p + 3, s.rotation().transpose());  // rows: the box's axes
+        for (int i = 0; i < 3; ++i) f.p[12 + i] = round_up(s.half_size()[i]);
+        reach = s.half_size().norm();
+        break;
+      case ShapeKind::Capsule: {
+        f.kind = detail::kSkCapsule;
+        const Eigen::Vector3d dir = s.b() - s.a();
+        double radius = s.radius();
+        store(f.p, s.a());
+        const float dd = static_cast<float>(dir.squaredNorm());
+        if (dd > 1e-20f) {
+          store(f.p + 3, dir);
+          f.p[6] = 1.0f / dd;
+        } else {
+          radius += dir.norm();  // a sphere at a, around the whole capsule
+        }
+        f.p[7] = round_up(radius);
+        centre = 0.5 * (s.a() + s.b());
+        reach = 0.5 * dir.norm() + s.radius();
+        break;
+      }
+      case ShapeKind::Cylinder:
+      case ShapeKind::Cone:  // its enclosing cylinder: the same centre, axis, radius and length
+        f.kind = detail::kSkCylinder;
+        store(f.p, s.center());
+        store(f.p + 3, s.axis());
+        f.p[6] = round_up(s.radius());
+        f.p[7] = round_up(s.half_size().z());
+        reach = std::hypot(s.radius(), s.half_size().z());
+        break;
+      case ShapeKind::Plane:
+        f.kind = detail::kSkPlane;
+        store(f.p, s.axis());
+        f.p[3] = static_cast<float>(s.offset());
+        break;
+    }
+    store(f.bound, centre);
+    f.bound[3] = round_up(reach + 2 * eps_);
+    d.shapes.push_back(f);
+  }
+
+  // Self pairs, ordered by their later link (checked as soon as it is placed).
+  std::vector<LinkPair> pairs = model.self_pairs();
+  std::sort(pairs.begin(), pairs.end(),
+            [](const LinkPair& x, const LinkPair& y) { return x[1] != y[1] ? x[1] < y[1] : x[0] < y[0]; });
+  d.pairs_of_link.assign(static_cast<size_t>(m) + 1, 0);
+  for (const LinkPair& lp : pairs) {
+    detail::SkLinkPair p;
+    p.a = lp[0];
+    p.b = lp[1];
+    p.begin = static_cast<int>(d.sphere_pairs.size() / 2);
+    for (int i = model.link_begin(lp[0]); i < model.link_end(lp[0]); ++i)
+      for (int j = model.link_begin(lp[1]); j < model.link_end(lp[1]); ++j) {
+        d.sphere_pairs.push_back(i);
+        d.sphere_pairs.push_back(j);
+      }
+    p.end = static_cast<int>(d.sphere_pairs.size() / 2);
+    d.link_pairs.push_back(p);
+    ++d.pairs_of_link[static_cast<size_t>(lp[1]) + 1];
+  }
+  for (int k = 0; k < m; ++k) d.pairs_of_link[static_cast<size_t>(k) + 1] += d.pairs_of_link[static_cast<size_t>(k)];
+
+  detail::SkModel& km = d.km;
+  km.dof = m;
+  km.joints = d.joints.data();
+  km.link_begin = d.link_begin.data();
+  km.local = d.local.data();
+  km.r_obs = d.r_obs.data();
+  km.r_self = d.r_self.data();
+  km.bound = d.bound.data();
+  km.n_shapes = static_cast<int>(d.shapes.size());
+  km.shapes = d.shapes.data();
+  km.link_pairs = d.link_pairs.data();
+  km.pairs_of_link = d.pairs_of_link.data();
+  km.sphere_pairs = d.sphere_pairs.data();
+  impl_ = std::move(impl);
+
+  lanes_ = !options.force_scalar && cpu_has_avx2() ? 8 : 1;
+}
+
+SphereChecker::~SphereChecker() = default;
+
+int SphereChecker::num_sphere_pairs() const { return static_cast<int>(impl_->sphere_pairs.size() / 2); }
+
+std::uint32_t SphereChecker::run(const float* soa, std::uint32_t live, bool stop_any, bool wide) const {
+#if defined(__x86_64__) || defined(__i386__)
+  if (wide) return detail::sphere_kernel_avx2(impl_->km, soa, live, stop_any);
+#else
+  (void)wide;
+#endif
+  return detail::sphere_kernel_scalar(impl_->km, soa, live, stop_any);
+}
+
+bool SphereChecker::valid(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  assert(q.size() == dof_);
+  float soa[detail::kSkMaxItems];
+  for (int k = 0; k < dof_; ++k) {
+    if (!std::isfinite(q[k])) return false;
+    soa[k] = kernel_value(q[k], impl_->revolute[static_cast<size_t>(k)]);
+  }
+  return run(soa, 1u, true, false) == 0;
+}
+
+std::uint64_t SphereChecker::valid_batch(const Eigen::Ref<const Eigen::MatrixXd>& qs) const {
+  assert(qs.rows() == dof_ && qs.cols() <= 64);
+  const int n = static_cast<int>(qs.cols());
+  const int w = lanes_;
+  float soa[detail::kSkMaxItems * 8];
+  std::uint64_t ok = 0;
+  for (int first = 0; first < n; first += w) {
+    std::uint32_t live = 0;
+    for (int l = 0; l < w; ++l) {
+      const int col = std::min(first + l, n - 1);  // lanes past the end: copies of the last column
+      bool finite = true;
+      for (int k = 0; k < dof_; ++k) finite = finite && std::isfinite(qs(k, col));
+      for (int k = 0; k < dof_; ++k)
+        soa[k * w + l] = finite ? kernel_value(qs(k, col), impl_->revolute[static_cast<size_t>(k)]) : 0.0f;
+      if (finite && first + l < n) live |= 1u << l;
+    }
+    const std::uint32_t hits = run(soa, live, false, w > 1);
+    ok |= static_cast<std::uint64_t>(live & ~hits) << first;
+  }
+  return ok;
+}
+
+std::int64_t SphereChecker::motion_samples(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                           const Eigen::Ref<const Eigen::VectorXd>& b) const {
+  assert(a.size() == dof_ && b.size() == dof_);
+  // motion_bound of path_check.cpp: R_k = max(link_reach(k), |segment_end(k)| + slide_{k+1} + R_{k+1}).
+  const Impl& d = *impl_;
+  double reach = 0.0, bound = 0.0;
+  for (int k = dof_ - 1; k >= 0; --k) {
+    const size_t ku = static_cast<size_t>(k);
+    if (k + 1 < dof_) {
+      double beyond = d.segment_length[ku] + reach;
+      if (!d.revolute[ku + 1]) beyond += std::max(std::abs(a[k + 1]), std::abs(b[k + 1]));
+      reach = std::max(d.link_reach[ku], beyond);
+    } else {
+      reach = d.link_reach[ku];
+    }
+    const double dq = std::abs(b[k] - a[k]);
+    bound += d.revolute[ku] ? reach * dq : dq;
+  }
+  const double n = std::ceil(bound / options_.motion_step);
+  if (!(n <= static_cast<double>(kMaxMotionSamples))) return -1;  // also NaN
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(n));
+}
+
+bool SphereChecker::motion_valid(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                 const Eigen::Ref<const Eigen::VectorXd>& b) const {
+  assert(a.size() == dof_ && b.size() == dof_);
+  if (!a.allFinite() || !b.allFinite()) return false;
+  const std::int64_t n = motion_samples(a, b);
+  if (n < 0) return false;
+  const int w = lanes_;
+  // VAMP's rake: round j checks samples l r + j + 1 in lane l (r rounds), so
+  // that the first round already spans the motion.
+  const std::int64_t rounds = (n + w - 1) / w;
+  float soa[detail::kSkMaxItems * 8];
+  const double inv_n = 1.0 / static_cast<double>(n);
+  for (std::int64_t j = 0; j < rounds; ++j) {
+    for (int l = 0; l < w; ++l) {
+      const std::int64_t i = std::min<std::int64_t>(n, l * rounds + j + 1);
+      const double s = static_cast<double>(i) * inv_n;
+      for (int k = 0; k < dof_; ++k) {
+        const double v = i == n ? b[k] : a[k] + s * (b[k] - a[k]);
+        soa[k * w + l] = kernel_value(v, impl_->revolute[static_cast<size_t>(k)]);
+      }
+    }
+    if (run(soa, w > 1 ? 0xffu : 1u, true, w > 1) != 0) return false;
+  }
+  return true;
+}
+
+}  // namespace varm

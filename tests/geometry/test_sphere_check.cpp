@@ -1,0 +1,318 @@
+// The vectorized sphere checker against itself (AVX2 and portable kernels,
+// lane for lane) and against the exact double clearance of the same sphere
+// model (arm_clearance_3d, check_piece): conservative, and sharp up to the
+// documented float bound.
+
+#include "varm/geometry/sphere_check.hpp"
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "support/alloc_counter.hpp"
+#include "support/random.hpp"
+#include "support/sphere_check_scenes.hpp"
+#include "support/spatial_scenes.hpp"
+#include "varm/error.hpp"
+#include "varm/kinematics/kinematics.hpp"
+#include "varm/planning/path_check.hpp"
+
+namespace varm {
+namespace {
+
+struct Scene {
+  Chain chain = test::panda_urdf_chain();
+  VirtualArms arms{chain, {}, Task::spatial_xyz()};
+  ArmCollisionModel model = test::panda_sphere_model(chain);
+  Shapes shapes;
+};
+
+// 20 mixed primitives around the arm, and with `extra` a ground plane below the base.
+Shapes scene_shapes(std::mt19937& rng, bool extra) {
+  std::vector<Shape> all = test::random_shapes(rng, 20).all();
+  if (extra) all.push_back(Shape::plane(Eigen::Vector3d(0.1, 0.0, 1.0), -0.05));
+  return Shapes(all);
+}
+
+// Within the limits, and every fourth beyond them (revolute values up to 10 rad: the reduction to [-pi, pi]).
+Eigen::VectorXd random_configuration(std::mt19937& rng, const Chain& chain, int i) {
+  return i % 4 == 3 ? test::random_vector(rng, chain.dof(), -10.0, 10.0) : test::random_within_limits(rng, chain);
+}
+
+double exact_clearance(const Scene& s, const Eigen::VectorXd& q) {
+  KinematicsData kin(s.arms);
+  ArmCollisionData work(s.model);
+  compute_positions(s.arms, q, kin);
+  return arm_clearance_3d(s.model, s.shapes, kin, work).distance;
+}
+
+bool has_avx2() {
+#if defined(__x86_64__) || defined(__i386__)
+  return __builtin_cpu_supports("avx2");
+#else
+  return false;
+#endif
+}
+
+TEST(SphereCheck, SimdAndScalarKernelsAgreeLaneForLane) {
+  if (!has_avx2()) GTEST_SKIP() << "no AVX2 on this CPU: only the portable kernel runs";
+  std::mt19937 rng(291);
+  int valid = 0, invalid = 0;
+  for (int scene = 0; scene < 6; ++scene) {
+    Scene s;
+    s.shapes = scene_shapes(rng, scene % 2 == 1);
+    SphereCheckOptions o;
+    o.margin = 0.01 * scene;
+    const SphereChecker simd(s.chain, s.model, s.shapes, o);
+    o.force_scalar = true;
+    const SphereChecker scalar(s.chain, s.model, s.shapes, o);
+    ASSERT_EQ(simd.lanes(), 8);
+    ASSERT_EQ(scalar.lanes(), 1);
+    Eigen::MatrixXd qs(7, 61);  // not a multiple of 8: the last call has idle lanes
+    for (int i = 0; i < qs.cols(); ++i) qs.col(i) = random_configuration(rng, s.chain, i);
+    const std::uint64_t a = simd.valid_batch(qs), b = scalar.valid_batch(qs);
+    EXPECT_EQ(a, b) << "scene " << scene;
+    for (int i = 0; i < qs.cols(); ++i) {
+      const bool v = simd.valid(qs.col(i));
+      EXPECT_EQ(v, ((a >> i) & 1u) != 0) << "scene " << scene << " configuration " << i;
+      (v ? valid : invalid) += 1;
+    }
+    EXPECT_EQ(a >> qs.cols(), 0u);
+    for (int i = 0; i + 1 < qs.cols(); ++i)
+      EXPECT_EQ(simd.motion_valid(qs.col(i), qs.col(i + 1)), scalar.motion_valid(qs.col(i), qs.col(i + 1)))
+          << "scene " << scene << " motion " << i;
+  }
+  EXPECT_GT(valid, 20);
+  EXPECT_GT(invalid, 20);
+}
+
+// valid => exact clearance > margin; exact clearance > margin + 4 eps => valid.
+TEST(SphereCheck, ConservativeAndSharpAgainstTheExactClearance) {
+  std::mt19937 rng(292);
+  int valid = 0, invalid = 0;
+  for (int scene = 0; scene < 4; ++scene) {
+    Scene s;
+    s.shapes = scene_shapes(rng, scene % 2 == 0);
+    for (double margin : {0.0, 0.004, 0.03}) {
+      SphereCheckOptions o;
+      o.margin = margin;
+      for (bool force_scalar : {false, true}) {
+        o.force_scalar = force_scalar;
+        const SphereChecker check(s.chain, s.model, s.shapes, o);
+        const double tol = 4 * check.float_bound();
+        EXPECT_GT(check.float_bound(), 0.0);
+        EXPECT_LT(check.float_bound(), 1e-3);
+        Eigen::MatrixXd qs(7, 40);
+        for (int i = 0; i < qs.cols(); ++i) qs.col(i) = random_configuration(rng, s.chain, i);
+        const std::uint64_t batch = check.valid_batch(qs);
+        for (int i = 0; i < qs.cols(); ++i) {
+          const double exact = exact_clearance(s, qs.col(i));
+          const bool v = check.valid(qs.col(i));
+          EXPECT_EQ(v, ((batch >> i) & 1u) != 0);
+          if (v) {
+            EXPECT_GT(exact, margin) << "valid but the exact clearance is " << exact;
+          }
+          if (exact > margin + tol) {
+            EXPECT_TRUE(v) << "exact clearance " << exact << " > " << margin + tol;
+          }
+          (v ? valid : invalid) += 1;
+        }
+      }
+    }
+  }
+  EXPECT_GT(valid, 50);
+  EXPECT_GT(invalid, 50);
+}
+
+// At a margin just below a configuration's exact clearance it is valid, at
+// that clearance it is not: both implications hold to within the float bound.
+TEST(SphereCheck, SharpAtTheMarginOfEachConfiguration) {
+  std::mt19937 rng(293);
+  Scene s;
+  s.shapes = scene_shapes(rng, true);
+  const SphereChecker probe(s.chain, s.model, s.shapes);
+  int tested = 0;
+  for (int i = 0; tested < 15 && i < 500; ++i) {
+    const Eigen::VectorXd q = test::random_within_limits(rng, s.chain);
+    const double exact = exact_clearance(s, q);
+    if (!(exact > 0.01 && exact < 1.0)) continue;
+    ++tested;
+    SphereCheckOptions o;
+    o.margin = exact;
+    EXPECT_FALSE(SphereChecker(s.chain, s.model, s.shapes, o).valid(q)) << "clearance " << exact;
+    o.margin = exact - 5 * probe.float_bound();
+    EXPECT_TRUE(SphereChecker(s.chain, s.model, s.shapes, o).valid(q)) << "clearance " << exact;
+  }
+  EXPECT_EQ(tested, 15);
+}
+
+// With margin >= resolution + motion_step, motion_valid(a, b) (a valid) implies
+// that the exact check_piece at that resolution passes a -> b.
+TEST(SphereCheck, MotionValidImpliesTheExactPieceCheck) {
+  std::mt19937 rng(294);
+  Scene s;
+  s.shapes = scene_shapes(rng, true);
+  PathCheckOptions po;
+  po.resolution = 0.002;
+  SphereCheckOptions o;
+  o.motion_step = 0.004;
+  o.margin = po.resolution + o.motion_step;
+  KinematicsData kin(s.arms);
+  ArmCollisionData work(s.model);
+  Eigen::VectorXd q(7);
+  int passed = 0, refused = 0;
+  for (bool force_scalar : {false, true}) {
+    o.force_scalar = force_scalar;
+    const SphereChecker check(s.chain, s.model, s.shapes, o);
+    for (int i = 0; i < 60; ++i) {
+      const Eigen::VectorXd a = test::random_within_limits(rng, s.chain);
+      if (!check.valid(a)) continue;
+      const Eigen::VectorXd b = a + test::random_vector(rng, 7, -0.6, 0.6);
+      if (!check.motion_valid(a, b)) {
+        ++refused;
+        continue;
+      }
+      ++passed;
+      EXPECT_TRUE(check.valid(b));
+      const double ca = configuration_nearest(s.arms, s.model, s.shapes, a, kin, work).distance;
+      const PieceCheckResult piece = check_piece(s.arms, s.model, s.shapes, a, b, ca, po, true, kin, work, q);
+      EXPECT_TRUE(piece.collision_free) << "motion " << i << ": exact min clearance " << piece.min_clearance;
+    }
+  }
+  EXPECT_GT(passed, 10);
+  EXPECT_GT(refused, 5);
+}
+
+// The samples of a motion are spaced by at most the motion step (motion_bound of path_check.hpp).
+TEST(SphereCheck, MotionSamplesFollowTheMotionBound) {
+  std::mt19937 rng(295);
+  Scene s;
+  SphereCheckOptions o;
+  o.motion_step = 0.01;
+  const SphereChecker check(s.chain, s.model, s.shapes, o);
+  for (int i = 0; i < 20; ++i) {
+    const Eigen::VectorXd a = test::random_within_limits(rng, s.chain);
+    const Eigen::VectorXd b = a + test::random_vector(rng, 7, -1.0, 1.0);
+    const double bound = motion_bound(s.arms, s.model, a, b);
+    const std::int64_t n = check.motion_samples(a, b);
+    EXPECT_EQ(n, std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(bound / o.motion_step))));
+    EXPECT_LE(bound / static_cast<double>(n), o.motion_step);
+  }
+  EXPECT_EQ(check.motion_samples(Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7)), 1);
+  Eigen::VectorXd far = Eigen::VectorXd::Zero(7);
+  far[0] = 1e12;
+  EXPECT_EQ(check.motion_samples(Eigen::VectorXd::Zero(7), far), -1);
+  EXPECT_FALSE(check.motion_valid(Eigen::VectorXd::Zero(7), far));
+}
+
+TEST(SphereCheck, NothingAllocatedPerCall) {
+  if (!test::allocation_counting_available()) GTEST_SKIP() << "allocations are not counted in this build";
+  std::mt19937 rng(296);
+  Scene s;
+  s.shapes = scene_shapes(rng, true);
+  for (bool force_scalar : {false, true}) {
+    SphereCheckOptions o;
+    o.force_scalar = force_scalar;
+    const SphereChecker check(s.chain, s.model, s.shapes, o);
+    Eigen::MatrixXd qs(7, 16);
+    for (int i = 0; i < qs.cols(); ++i) qs.col(i) = test::random_within_limits(rng, s.chain);
+    const Eigen::VectorXd a = qs.col(0), b = qs.col(1);
+    test::AllocationCounter counter;
+    int sum = 0;
+    for (int i = 0; i < qs.cols(); ++i) sum += check.valid(qs.col(i));
+    sum += static_cast<int>(check.valid_batch(qs) & 1u);
+    sum += check.motion_valid(a, b);
+    sum += static_cast<int>(check.motion_samples(a, b));
+    EXPECT_EQ(counter.count(), 0u);
+    EXPECT_GE(sum, 0);
+  }
+}
+
+TEST(SphereCheck, NonFiniteConfigurationsAreNotValid) {
+  Scene s;
+  const SphereChecker check(s.chain, s.model, s.shapes);
+  Eigen::VectorXd q(7);
+  q << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;  // the Panda's ready pose
+  ASSERT_TRUE(check.valid(q));
+  Eigen::MatrixXd qs(7, 3);
+  qs << q, q, q;
+  qs(2, 1) = std::nan("");
+  EXPECT_EQ(check.valid_batch(qs), 0b101u);
+  Eigen::VectorXd bad = q;
+  bad[5] = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(check.valid(bad));
+  EXPECT_FALSE(check.motion_valid(q, bad));
+  EXPECT_FALSE(check.motion_valid(bad, q));
+}
+
+// A cone is checked as its enclosing cylinder, a mesh as its bounding box:
+// still conservative; a mesh makes supported() false.
+TEST(SphereCheck, ConesAndMeshesAreEnclosedConservatively) {
+  std::mt19937 rng(297);
+  Scene s;
+  TriangleMesh mesh;
+  mesh.vertices = {{0.3, -0.3, 0.2}, {0.6, 0.3, 0.3}, {0.4, 0.2, 0.8}};
+  mesh.triangles = {{0, 1, 2}};
+  s.shapes = Shapes({Shape::cone({-0.4, 0.2, 0.5}, {0.3, 0.2, 1.0}, 0.15, 0.4), Shape::mesh(mesh)});
+  const SphereChecker check(s.chain, s.model, s.shapes);
+  EXPECT_FALSE(check.supported());
+  EXPECT_TRUE(SphereChecker(s.chain, s.model, Shapes({s.shapes[0]})).supported());
+  int invalid = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::VectorXd q = test::random_within_limits(rng, s.chain);
+    if (check.valid(q)) {
+      EXPECT_GT(exact_clearance(s, q), 0.0);
+    } else {
+      ++invalid;
+    }
+  }
+  EXPECT_GT(invalid, 0);
+}
+
+TEST(SphereCheck, BadInputNamesTheField) {
+  Scene s;
+  auto field_of = [&](const ArmCollisionModel& model, const SphereCheckOptions& o) -> std::string {
+    try {
+      SphereChecker check(s.chain, model, s.shapes, o);
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return "";
+  };
+  std::vector<std::vector<LinkPrimitive>> prims(7);
+  for (int k = 0; k < 7; ++k) prims[static_cast<size_t>(k)].push_back(LinkPrimitive::sphere({0, 0, 0}, 0.05));
+  prims[3].push_back(LinkPrimitive::capsule({0, 0, 0}, {0.1, 0, 0}, 0.05));
+  EXPECT_EQ(field_of(ArmCollisionModel::with_primitives(s.chain, prims), {}), "arm.collision[4]");
+  const Chain planar = make_planar_chain({{1.0}, {1.0}});
+  EXPECT_EQ(field_of(ArmCollisionModel(planar, {0.1}), {}), "arm.collision");
+  SphereCheckOptions o;
+  for (double bad : {-0.1, std::nan(""), 1e4}) {
+    o.margin = bad;
+    EXPECT_EQ(field_of(s.model, o), "sphere_check.margin") << bad;
+  }
+  o.margin = 0.0;
+  for (double bad : {0.0, -1.0, std::numeric_limits<double>::infinity()}) {
+    o.motion_step = bad;
+    EXPECT_EQ(field_of(s.model, o), "sphere_check.motion_step") << bad;
+  }
+  std::vector<std::vector<LinkPrimitive>> many(7);
+  for (int i = 0; i < 600; ++i) many[0].push_back(LinkPrimitive::sphere({0, 0, 0.001 * i}, 0.01));
+  EXPECT_EQ(field_of(ArmCollisionModel::with_primitives(s.chain, many), {}), "arm.collision");
+}
+
+TEST(SphereCheck, ForceScalarAndDispatch) {
+  Scene s;
+  SphereCheckOptions o;
+  o.force_scalar = true;
+  EXPECT_EQ(SphereChecker(s.chain, s.model, s.shapes, o).lanes(), 1);
+  const SphereChecker check(s.chain, s.model, s.shapes);
+  EXPECT_EQ(check.lanes(), has_avx2() ? 8 : 1);
+  EXPECT_EQ(check.num_spheres(), s.model.num_primitives());
+  EXPECT_GT(check.num_sphere_pairs(), 0);
+}
+
+}  // namespace
+}  // namespace varm
