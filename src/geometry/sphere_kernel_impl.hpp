@@ -52,12 +52,16 @@ inline M sk_link_hits(const varm::detail::SkShape& sh, const float* work, const 
       const P cx = bcast(p[0]), cy = bcast(p[1]), cz = bcast(p[2]);
       for (int i = begin; i < end; ++i) {
         const float* w = work + 3 * W * i;
+        const P bdx = loadp(w) - bcast(sh.bound[0]), bdy = loadp(w + W) - bcast(sh.bound[1]), bdz = loadp(w + 2 * W) - bcast(sh.bound[2]);
+        const P brr = bcast(r_obs[i]) + bcast(sh.bound[3]);
+        const M pre = mand(cull, bdx * bdx + bdy * bdy + bdz * bdz <= brr * brr);
+        if (!any(pre)) continue;
         const P vx = loadp(w) - cx, vy = loadp(w + W) - cy, vz = loadp(w + 2 * W) - cz;
         const P e0 = vmax(vabs(vx * bcast(p[3]) + vy * bcast(p[4]) + vz * bcast(p[5])) - bcast(p[12]), zero);
         const P e1 = vmax(vabs(vx * bcast(p[6]) + vy * bcast(p[7]) + vz * bcast(p[8])) - bcast(p[13]), zero);
         const P e2 = vmax(vabs(vx * bcast(p[9]) + vy * bcast(p[10]) + vz * bcast(p[11])) - bcast(p[14]), zero);
         const P r = bcast(r_obs[i]);
-        hit = mor(hit, mand(cull, e0 * e0 + e1 * e1 + e2 * e2 <= r * r));
+        hit = mor(hit, mand(pre, e0 * e0 + e1 * e1 + e2 * e2 <= r * r));
       }
       return hit;
     }
@@ -66,11 +70,15 @@ inline M sk_link_hits(const varm::detail::SkShape& sh, const float* work, const 
       const P dx = bcast(p[3]), dy = bcast(p[4]), dz = bcast(p[5]), inv = bcast(p[6]), R = bcast(p[7]);
       for (int i = begin; i < end; ++i) {
         const float* w = work + 3 * W * i;
+        const P bdx = loadp(w) - bcast(sh.bound[0]), bdy = loadp(w + W) - bcast(sh.bound[1]), bdz = loadp(w + 2 * W) - bcast(sh.bound[2]);
+        const P brr = bcast(r_obs[i]) + bcast(sh.bound[3]);
+        const M pre = mand(cull, bdx * bdx + bdy * bdy + bdz * bdz <= brr * brr);
+        if (!any(pre)) continue;
         const P vx = loadp(w) - ax, vy = loadp(w + W) - ay, vz = loadp(w + 2 * W) - az;
         const P t = vmin(vmax((vx * dx + vy * dy + vz * dz) * inv, zero), bcast(1.0f));
         const P ex = vx - t * dx, ey = vy - t * dy, ez = vz - t * dz;
         const P rr = bcast(r_obs[i]) + R;
-        hit = mor(hit, mand(cull, ex * ex + ey * ey + ez * ez <= rr * rr));
+        hit = mor(hit, mand(pre, ex * ex + ey * ey + ez * ez <= rr * rr));
       }
       return hit;
     }
@@ -79,13 +87,17 @@ inline M sk_link_hits(const varm::detail::SkShape& sh, const float* work, const 
       const P ax = bcast(p[3]), ay = bcast(p[4]), az = bcast(p[5]), R = bcast(p[6]), H = bcast(p[7]);
       for (int i = begin; i < end; ++i) {
         const float* w = work + 3 * W * i;
+        const P bdx = loadp(w) - bcast(sh.bound[0]), bdy = loadp(w + W) - bcast(sh.bound[1]), bdz = loadp(w + 2 * W) - bcast(sh.bound[2]);
+        const P brr = bcast(r_obs[i]) + bcast(sh.bound[3]);
+        const M pre = mand(cull, bdx * bdx + bdy * bdy + bdz * bdz <= brr * brr);
+        if (!any(pre)) continue;
         const P vx = loadp(w) - cx, vy = loadp(w + W) - cy, vz = loadp(w + 2 * W) - cz;
         const P h = vx * ax + vy * ay + vz * az;
         const P wx = vx - h * ax, wy = vy - h * ay, wz = vz - h * az;
         const P er = vmax(vsqrt(wx * wx + wy * wy + wz * wz) - R, zero);
         const P eh = vmax(vabs(h) - H, zero);
         const P r = bcast(r_obs[i]);
-        hit = mor(hit, mand(cull, er * er + eh * eh <= r * r));
+        hit = mor(hit, mand(pre, er * er + eh * eh <= r * r));
       }
       return hit;
     }
