@@ -140,6 +140,21 @@ SphereChecker::SphereChecker(const Chain& chain, const ArmCollisionModel& model,
     const Eigen::Matrix3d A = prev.transpose() * T.linear() * B;
     store(j.t, prev.transpose() * T.translation());
     store_rows(j.A, A);
+    j.is_perm = 1;
+    for (int c = 0; c < 3; ++c) {
+      int ones = 0;
+      for (int r = 0; r < 3; ++r) {
+        const double v = A(r, c);
+        if (std::abs(std::abs(v) - 1.0) < 1e-12) {
+          ++ones;
+          j.perm[c] = r;
+          j.sign[c] = v > 0 ? 1.0f : -1.0f;
+        } else if (std::abs(v) >= 1e-12) {
+          j.is_perm = 0;
+        }
+      }
+      if (ones != 1) j.is_perm = 0;
+    }
     d.revolute[static_cast<size_t>(k)] = revolute;
     if (!revolute) {
       j.prismatic = 1;

@@ -19,6 +19,11 @@ struct SkJoint {
   float t[3] = {0, 0, 0};  ///< translation of T'_k
   float A[9] = {0};        ///< rotation of T'_k
   float pa[3] = {0, 0, 0}; ///< prismatic: the slide direction A a
+  /// A is a signed permutation (to 1e-12; URDF rpy in multiples of pi/2):
+  /// column c of A is sign[c] e_perm[c], and R A needs no arithmetic.
+  int is_perm = 0;
+  int perm[3] = {0, 1, 2};
+  float sign[3] = {1, 1, 1};
 };
 
 enum SkKind : int { kSkSphere = 0, kSkBox, kSkCapsule, kSkCylinder, kSkPlane };

@@ -134,9 +134,18 @@ std::uint32_t sk_run(const varm::detail::SkModel& km, const float* q, std::uint3
       tn[r] = t[r] + (R[3 * r] * bcast(jt.t[0]) + R[3 * r + 1] * bcast(jt.t[1]) + R[3 * r + 2] * bcast(jt.t[2]));
     // G = R A'; a revolute joint then turns G's first two columns: G Rz(q).
     P Rn[9];
-    for (int r = 0; r < 3; ++r)
-      for (int col = 0; col < 3; ++col)
-        Rn[3 * r + col] = R[3 * r] * bcast(jt.A[col]) + R[3 * r + 1] * bcast(jt.A[3 + col]) + R[3 * r + 2] * bcast(jt.A[6 + col]);
+    if (jt.is_perm) {
+      for (int col = 0; col < 3; ++col) {
+        const P sg = bcast(jt.sign[col]);
+        const int from = jt.perm[col];
+        for (int r = 0; r < 3; ++r) Rn[3 * r + col] = R[3 * r + from] * sg;
+      }
+    } else {
+      for (int r = 0; r < 3; ++r)
+        for (int col = 0; col < 3; ++col)
+          Rn[3 * r + col] =
+              R[3 * r] * bcast(jt.A[col]) + R[3 * r + 1] * bcast(jt.A[3 + col]) + R[3 * r + 2] * bcast(jt.A[6 + col]);
+    }
     const P qk = loadp(q + k * W);
     if (jt.prismatic) {
       for (int r = 0; r < 3; ++r)
