@@ -42,12 +42,14 @@ Eigen::VectorXd random_configuration(std::mt19937& rng, const Chain& chain, int 
   return i % 4 == 3 ? test::random_vector(rng, chain.dof(), -10.0, 10.0) : test::random_within_limits(rng, chain);
 }
 
-double exact_clearance(const Scene& s, const Eigen::VectorXd& q) {
-  KinematicsData kin(s.arms);
-  ArmCollisionData work(s.model);
-  compute_positions(s.arms, q, kin);
-  return arm_clearance_3d(s.model, s.shapes, kin, work).distance;
+double exact_clearance(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
+                       const Eigen::VectorXd& q) {
+  KinematicsData kin(arms);
+  ArmCollisionData work(model);
+  compute_positions(arms, q, kin);
+  return arm_clearance_3d(model, shapes, kin, work).distance;
 }
+double exact_clearance(const Scene& s, const Eigen::VectorXd& q) { return exact_clearance(s.arms, s.model, s.shapes, q); }
 
 bool has_avx2() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -125,6 +127,64 @@ TEST(SphereCheck, ConservativeAndSharpAgainstTheExactClearance) {
   }
   EXPECT_GT(valid, 50);
   EXPECT_GT(invalid, 50);
+}
+
+// A general chain: tilted joint origins, joint axes off z, a prismatic
+// joint, non-zero link lengths and a base transform (the turned frames and
+// the general rotation path of the kernels).
+TEST(SphereCheck, GeneralChainsAgreeWithTheExactClearance) {
+  std::mt19937 rng(298);
+  int valid = 0, invalid = 0;
+  for (int arm = 0; arm < 4; ++arm) {
+    std::vector<LinkSpec> links(6);
+    for (size_t k = 0; k < links.size(); ++k) {
+      LinkSpec& l = links[k];
+      const Eigen::Vector3d dir = test::random_vector(rng, 3).normalized();
+      l.origin = Eigen::Translation3d(test::random_vector(rng, 3, -0.15, 0.15)) *
+                 Eigen::AngleAxisd(test::random_vector(rng, 1, -3.0, 3.0)[0], dir);
+      l.axis = k == 1 ? Eigen::Vector3d::UnitZ() : k == 2 ? Eigen::Vector3d(0, 0, -1) : Eigen::Vector3d(test::random_vector(rng, 3));
+      l.length = k % 2 == 0 ? 0.0 : 0.12;
+      if (k == 3) {
+        l.joint = JointType::Prismatic;
+        l.limits = JointLimits{-0.2, 0.3};
+      } else {
+        l.limits = JointLimits{-3.0, 3.0};
+      }
+    }
+    const Eigen::Isometry3d base = Eigen::Translation3d(0.1, -0.2, 0.3) * Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1, 0).normalized());
+    const Chain chain(links, base);
+    const VirtualArms arms(chain, {}, Task::spatial_xyz());
+    std::vector<std::vector<LinkPrimitive>> prims(links.size());
+    for (int k = 0; k < chain.dof(); ++k)
+      for (int i = 0; i < 3; ++i)
+        prims[static_cast<size_t>(k)].push_back(LinkPrimitive::sphere(
+            chain.segment_end(k) * (i / 2.0) + test::random_vector(rng, 3, -0.03, 0.03), 0.02 + 0.02 * i));
+    const ArmCollisionModel model = ArmCollisionModel::with_primitives(chain, prims);
+    const Shapes shapes = scene_shapes(rng, true);
+    for (double margin : {0.0, 0.01}) {
+      SphereCheckOptions o;
+      o.margin = margin;
+      const SphereChecker check(chain, model, shapes, o);
+      o.force_scalar = true;
+      const SphereChecker scalar(chain, model, shapes, o);
+      Eigen::MatrixXd qs(6, 48);
+      for (int i = 0; i < qs.cols(); ++i) qs.col(i) = test::random_within_limits(rng, chain);
+      EXPECT_EQ(check.valid_batch(qs), scalar.valid_batch(qs));
+      for (int i = 0; i < qs.cols(); ++i) {
+        const double exact = exact_clearance(arms, model, shapes, qs.col(i));
+        const bool v = check.valid(qs.col(i));
+        if (v) {
+          EXPECT_GT(exact, margin) << "arm " << arm << ": valid but the exact clearance is " << exact;
+        }
+        if (exact > margin + 4 * check.float_bound()) {
+          EXPECT_TRUE(v) << "arm " << arm << ": exact clearance " << exact;
+        }
+        (v ? valid : invalid) += 1;
+      }
+    }
+  }
+  EXPECT_GT(valid, 30);
+  EXPECT_GT(invalid, 30);
 }
 
 // At a margin just below a configuration's exact clearance it is valid, at
