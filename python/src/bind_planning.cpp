@@ -314,7 +314,8 @@ void bind_planning(py::module_& m) {
       .value("PRM", GlobalAlgorithm::PRM)
       .value("KPIECE1", GlobalAlgorithm::KPIECE1)
       .value("BiTRRT", GlobalAlgorithm::BiTRRT)
-      .value("RRT", GlobalAlgorithm::RRT);
+      .value("RRT", GlobalAlgorithm::RRT)
+      .value("VarmRRTConnect", GlobalAlgorithm::VarmRRTConnect);
 
   m.def(
       "plan_local",
@@ -347,8 +348,9 @@ void bind_planning(py::module_& m) {
         return run_hybrid(arms, world, start, goal, options, algorithm, time_limit, seed, true);
       },
       py::arg("arms"), py::arg("world"), py::arg("start"), py::arg("goal"), py::arg("options") = hybrid_local_defaults(),
-      py::arg("algorithm") = "rrt_connect", py::arg("time_limit") = 5.0, py::arg("seed") = 1u,
-      "Local first, then goal configurations and OMPL on a deadlock, the finish and the shortening");
+      py::arg("algorithm") = "varm_rrt_connect", py::arg("time_limit") = 5.0, py::arg("seed") = 1u,
+      "Local first, then goal configurations and a global search (varm's RRTConnect by default) on a deadlock, "
+      "the finish and the shortening");
   m.def(
       "plan_global",
       [](const VirtualArms& arms, const PyWorld& world, const InArray& start, const InArray& goal,

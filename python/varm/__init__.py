@@ -108,7 +108,7 @@ class VarmWarning(UserWarning):
     """Legal but suspicious input (the command line's "varm: warning: ..." lines)."""
 
 
-def plan(scenario, planner="hybrid", global_planner="rrt_connect", time_limit=5.0, seed=1):
+def plan(scenario, planner="hybrid", global_planner="varm_rrt_connect", time_limit=5.0, seed=1):
     """The obstacle-avoidance planner, as `varm plan SCENARIO --planner P --global-planner G
     --time-limit T --seed S --json -`: planner is local, global, hybrid or null_space."""
     text, name = _document(scenario)

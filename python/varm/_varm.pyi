@@ -498,6 +498,7 @@ class GlobalAlgorithm(Enum):
     KPIECE1 = ...
     BiTRRT = ...
     RRT = ...
+    VarmRRTConnect = ...
 
 def plan_local(arms: VirtualArms, world: World, start: ArrayLike, goal: ArrayLike,
                options: PlannerOptions = ..., time_limit: float = ...) -> PlanResult:
@@ -506,9 +507,9 @@ def plan_null_space(arms: VirtualArms, world: World, start: ArrayLike, goal: Arr
                     options: PlannerOptions = ..., time_limit: float = ...) -> PlanResult:
     """The Maciejewski-Klein baseline with the same limits and tolerances as `options`."""
 def plan_hybrid(arms: VirtualArms, world: World, start: ArrayLike, goal: ArrayLike,
-                options: PlannerOptions = ..., algorithm: Union[GlobalAlgorithm, str] = "rrt_connect",
+                options: PlannerOptions = ..., algorithm: Union[GlobalAlgorithm, str] = "varm_rrt_connect",
                 time_limit: float = 5.0, seed: int = 1) -> HybridResult:
-    """Local first, then goal configurations and OMPL on a deadlock, then the finish and the shortening."""
+    """Local first, then goal configurations and a global search (varm's RRTConnect by default) on a deadlock, then the finish and the shortening."""
 def plan_global(arms: VirtualArms, world: World, start: ArrayLike, goal: ArrayLike,
                 options: PlannerOptions = ..., algorithm: Union[GlobalAlgorithm, str] = "rrt_connect",
                 time_limit: float = 5.0, seed: int = 1) -> HybridResult:

@@ -150,7 +150,8 @@ void progress(size_t done, size_t total, const std::string& what) {
 Command add_bench_plan_command(CLI::App& app) {
   struct Args {
     std::vector<std::string> scenes;
-    std::vector<std::string> planners = {"local", "null_space", "rrt_connect", "rrt_connect_raw", "hybrid"};
+    std::vector<std::string> planners = {"local", "null_space", "varm_rrt_connect", "rrt_connect", "rrt_connect_raw",
+                                         "hybrid"};
     double time_limit = 2.0;
     int runs = 1;
     unsigned seed = 1;
@@ -174,8 +175,9 @@ Command add_bench_plan_command(CLI::App& app) {
       ->check(CLI::IsMember({"as_given", "pose", "point"}))
       ->capture_default_str();
   cmd->add_option("--planners", args->planners,
-                  "Planners: local, null_space, hybrid, and OMPL alone: global (RRTConnect), rrt_connect, "
-                  "rrt_connect_raw (without OMPL's simplifier), prm, kpiece1, bitrrt, rrt")
+                  "Planners: local, null_space, hybrid, and a global planner alone: global (--global-planner's "
+                  "default, varm's RRTConnect), varm_rrt_connect (varm's, with its shortcutting), and OMPL's "
+                  "rrt_connect, rrt_connect_raw (without OMPL's simplifier), prm, kpiece1, bitrrt, rrt")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--time-limit", args->time_limit, "Time limit of every planner's run, s")

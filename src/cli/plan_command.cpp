@@ -23,10 +23,10 @@ Command add_plan_command(CLI::App& app) {
   add_output_options(cmd, args->out, true);
   cmd->add_flag("--areas", args->areas, "Draw the searched areas in the SVG");
   cmd->add_option("--planner", args->run.planner,
-                  "local: the virtual-arm planner; global: OMPL alone toward IK goal configurations; "
+                  "local: the virtual-arm planner; global: the global planner alone toward IK goal configurations; "
                   "hybrid: local, then global on a deadlock; null_space: the Maciejewski-Klein baseline")
       ->capture_default_str();
-  cmd->add_option("--global-planner", args->run.global_planner, "OMPL planner: rrt_connect, prm, kpiece1, bitrrt, rrt")
+  cmd->add_option("--global-planner", args->run.global_planner, "Global planner: varm_rrt_connect (varm's), or OMPL's rrt_connect, prm, kpiece1, bitrrt, rrt")
       ->capture_default_str();
   cmd->add_option("--time-limit", args->run.time_limit,
                   "Time limit of the whole run (every planner, final check included), s; beyond 1e9: none")

@@ -29,6 +29,8 @@
 #include "varm/error.hpp"
 #include "varm/planning/goal_configurations.hpp"
 #include "varm/kinematics/kinematics.hpp"
+#include "varm/planning/motion_checker.hpp"
+#include "varm/planning/rrt_connect.hpp"
 
 namespace varm {
 namespace {
@@ -193,6 +195,7 @@ ob::PlannerPtr make_planner(GlobalAlgorithm a, const ob::SpaceInformationPtr& si
       if (range > 0) p->setRange(range);
       return p;
     }
+    case GlobalAlgorithm::VarmRRTConnect: break;  // not OMPL's (plan_global runs it)
   }
   return nullptr;
 }
@@ -232,15 +235,16 @@ std::string to_string(GlobalAlgorithm a) {
     case GlobalAlgorithm::KPIECE1: return "kpiece1";
     case GlobalAlgorithm::BiTRRT: return "bitrrt";
     case GlobalAlgorithm::RRT: return "rrt";
+    case GlobalAlgorithm::VarmRRTConnect: return "varm_rrt_connect";
   }
   return "unknown";
 }
 
 GlobalAlgorithm parse_global_algorithm(const std::string& name, const std::string& field) {
   for (GlobalAlgorithm a : {GlobalAlgorithm::RRTConnect, GlobalAlgorithm::PRM, GlobalAlgorithm::KPIECE1,
-                            GlobalAlgorithm::BiTRRT, GlobalAlgorithm::RRT})
+                            GlobalAlgorithm::BiTRRT, GlobalAlgorithm::RRT, GlobalAlgorithm::VarmRRTConnect})
     if (to_string(a) == name) return a;
-  throw InputError(field, "one of rrt_connect, prm, kpiece1, bitrrt, rrt", "\"" + name + "\"");
+  throw InputError(field, "one of varm_rrt_connect, rrt_connect, prm, kpiece1, bitrrt, rrt", "\"" + name + "\"");
 }
 
 std::string to_string(GlobalStatus s) {
@@ -262,6 +266,10 @@ void validate(const GlobalPlannerOptions& o) {
           "a positive number of seconds", o.simplify_time);
   require_in_range(o.simplify_rounds, 1, 1000, "global", "simplify_rounds");
   require_positive(o.goal_threshold, "global", "goal_threshold");
+  require(o.shortcut_attempts >= 0, "global", "shortcut_attempts", "a non-negative count", o.shortcut_attempts);
+  require(o.shortcut_stall_attempts >= 1, "global", "shortcut_stall_attempts", "a positive count",
+          o.shortcut_stall_attempts);
+  require_in_range(o.node_capacity, 2, 100000000, "global", "node_capacity");
   require_positive(o.check.resolution, "global", "check.resolution");
 }
 
@@ -313,8 +321,7 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const 
     goals_w.push_back(std::move(w));
   }
 
-  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(m));
-  ob::RealVectorBounds bounds(static_cast<unsigned>(m));
+  Eigen::VectorXd lower(m), upper(m);
   for (int k = 0; k < m; ++k) {
     const auto& lim = chain.link(k).limits;
     double lo = lim ? lim->lower : -EIGEN_PI, hi = lim ? lim->upper : EIGEN_PI;
@@ -323,12 +330,77 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const 
       hi = std::max(hi, start_w[k]);
       for (const auto& g : goals_w) lo = std::min(lo, g[k]), hi = std::max(hi, g[k]);
     }
-    bounds.setLow(static_cast<unsigned>(k), lo);
-    bounds.setHigh(static_cast<unsigned>(k), hi);
+    lower[k] = lo;
+    upper[k] = hi;
   }
-  space->setBounds(bounds);
   // The seeds of this call's generators, in the order they are made.
   const SeedSource seeds = std::make_shared<std::mt19937>(seed);
+  // Keep the shortening's and the final check's share of the time when there
+  // is room for it. Without the simplification only the check of the path
+  // keeps a share (a fifth of simplify_time).
+  const double limit = deadline.seconds_left();
+  const double kept = o.simplify ? o.simplify_time : 0.2 * o.simplify_time;
+  const Deadline plan_deadline = limit > 4 * kept && !deadline.is_none() ? deadline.sooner(limit - kept) : deadline;
+
+  // The path found (in the wrapped period, ending exactly at goals_w[r.goal_index])
+  // back to the start's period and through the final check.
+  const auto certify = [&](const std::vector<Eigen::VectorXd>& path_w) {
+    const Eigen::VectorXd& target = goals_w[static_cast<size_t>(r.goal_index)];
+    // Back to the start's period: the first waypoint is the start itself.
+    for (const Eigen::VectorXd& q : path_w) r.path.push_back(q + offset);
+    r.path.front() = start;
+    // The goal as given where it lies in the start's period.
+    const Eigen::VectorXd& given = goals[static_cast<size_t>(r.goal_index)];
+    for (int k = 0; k < m; ++k)
+      r.path.back()[k] = given[k] - target[k] == offset[k] ? given[k] : target[k] + offset[k];
+    r.check = check_path(arms, world, r.path, check, deadline);
+    if (r.check.timed_out) {
+      r.time_limited = true;
+      return finish(GlobalStatus::Timeout);
+    }
+    return finish(r.check.collision_free ? GlobalStatus::Solved : GlobalStatus::PathInCollision);
+  };
+
+  if (o.algorithm == GlobalAlgorithm::VarmRRTConnect) {
+    // varm's RRTConnect: the same checks through a MotionChecker (every
+    // motion invalid past the deadline, as the OMPL validator's).
+    MotionChecker checker(arms, world, check, deadline);
+    if (!checker.valid(start_w)) return finish(GlobalStatus::StartInCollision);
+    RrtWorkspace ws(m, o.node_capacity);
+    RrtConnectOptions ro;
+    ro.range = o.range > 0 ? o.range : 0.2 * (upper - lower).norm();  // OMPL's default range otherwise
+    ro.max_iterations = o.max_iterations;
+    const std::uint64_t search_seed = (*seeds)(), shortcut_seed = (*seeds)();
+    const auto t_plan = Clock::now();
+    const RrtResult found = rrt_connect(checker, lower, upper, start_w, goals_w, ro, search_seed, ws, plan_deadline);
+    r.planning_ms = ms_since(t_plan);
+    if (found.status == RrtStatus::StartInvalid) return finish(GlobalStatus::StartInCollision);
+    if (found.status == RrtStatus::NoValidGoal) return finish(GlobalStatus::NoGoal);
+    if (!found.solved()) {
+      r.time_limited = true;
+      return finish(GlobalStatus::Timeout);
+    }
+    r.goal_index = found.goal_index;
+    if (o.simplify) {
+      const auto t_simplify = Clock::now();
+      ShortcutOptions so;
+      so.max_attempts = o.shortcut_attempts;
+      so.stall_attempts = o.shortcut_stall_attempts;
+      const ShortcutResult sr = shortcut_path(checker, ws, so, shortcut_seed, deadline);
+      r.simplify_rounds = 1;
+      r.time_limited = r.time_limited || sr.time_limited;
+      r.simplify_ms = ms_since(t_simplify);
+    }
+    return certify(ws.path());
+  }
+
+  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(m));
+  ob::RealVectorBounds bounds(static_cast<unsigned>(m));
+  for (int k = 0; k < m; ++k) {
+    bounds.setLow(static_cast<unsigned>(k), lower[k]);
+    bounds.setHigh(static_cast<unsigned>(k), upper[k]);
+  }
+  space->setBounds(bounds);
   space->setStateSamplerAllocator([seeds](const ob::StateSpace* sp) -> ob::StateSamplerPtr {
     return std::make_shared<SeededSampler>(sp, (*seeds)());
   });
@@ -363,14 +435,8 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const 
   ob::PlannerPtr planner = make_planner(o.algorithm, si, o.range, (*seeds)());
   planner->setProblemDefinition(pdef);
   planner->setup();
-  // Keep the shortening's and the final check's share of the time when there
-  // is room for it. The termination condition reads the clock itself (OMPL's
-  // timed one converts the seconds to its own clock, which overflows).
-  // Without the simplification only the check of the path keeps a share
-  // (a fifth of simplify_time).
-  const double limit = deadline.seconds_left();
-  const double kept = o.simplify ? o.simplify_time : 0.2 * o.simplify_time;
-  const Deadline plan_deadline = limit > 4 * kept && !deadline.is_none() ? deadline.sooner(limit - kept) : deadline;
+  // The termination condition reads the clock itself (OMPL's timed one
+  // converts the seconds to its own clock, which overflows).
   const auto t_plan = Clock::now();
   std::atomic<long long> evaluations{0};  // PRM's second thread evaluates the condition too
   const long long max_evaluations = o.max_iterations;
@@ -410,18 +476,9 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const 
     r.time_limited = r.time_limited || cut;
     r.simplify_ms = ms_since(t_simplify);
   }
-  // Back to the start's period: the first waypoint is the start itself.
-  for (size_t i = 0; i < path.getStateCount(); ++i) r.path.push_back(to_eigen(path.getState(i), m) + offset);
-  r.path.front() = start;
-  // The goal as given where it lies in the start's period.
-  const Eigen::VectorXd& given = goals[static_cast<size_t>(r.goal_index)];
-  for (int k = 0; k < m; ++k) r.path.back()[k] = given[k] - target[k] == offset[k] ? given[k] : target[k] + offset[k];
-  r.check = check_path(arms, world, r.path, check, deadline);
-  if (r.check.timed_out) {
-    r.time_limited = true;
-    return finish(GlobalStatus::Timeout);
-  }
-  return finish(r.check.collision_free ? GlobalStatus::Solved : GlobalStatus::PathInCollision);
+  std::vector<Eigen::VectorXd> path_w;
+  for (size_t i = 0; i < path.getStateCount(); ++i) path_w.push_back(to_eigen(path.getState(i), m));
+  return certify(path_w);
 }
 
 }  // namespace varm

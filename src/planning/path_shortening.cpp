@@ -9,6 +9,7 @@
 #include "varm/error.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/geometry/collision.hpp"
+#include "varm/planning/motion_checker.hpp"
 #include "varm/planning/path_metrics.hpp"
 
 namespace varm {
@@ -20,12 +21,14 @@ constexpr int kShortSpan = 4;  // a short cut (ShorteningResult::short_cuts) spa
 
 // Buffers of the shortcut attempts, sized once.
 struct Workspace {
-  Workspace(const VirtualArms& arms, const World& world)
-      : data(arms), trace(arms), world(world), q(arms.dof()), qa(arms.dof()), qb(arms.dof()), dq(arms.dof()),
-        jt(2, arms.dof()), jt3(3, arms.dof()) {}
+  Workspace(const VirtualArms& arms, const World& world, const PathCheckOptions& check, const Deadline& deadline)
+      : data(arms), trace(arms), checker(arms, world, check, deadline), q(arms.dof()), qa(arms.dof()),
+        qb(arms.dof()), dq(arms.dof()), jt(2, arms.dof()), jt3(3, arms.dof()) {}
   KinematicsData data;
   TraceWorkspace trace;
-  WorldData world;
+  /// The piece checks (check_piece through the motion checker, so that a
+  /// fast pre-check there serves the shortening too).
+  MotionChecker checker;
   Eigen::VectorXd q, qa, qb, dq;
   Eigen::Matrix<double, 2, Eigen::Dynamic> jt;   ///< the end-point's Jacobian (x, y rows), planar
   Eigen::Matrix<double, 3, Eigen::Dynamic> jt3;  ///< the same in space
@@ -105,15 +108,12 @@ void pull(const VirtualArms& arms, const Eigen::VectorXd& q, const Eigen::Vector
 // configurations inside it (1/2, 1/4, 3/4): a piece that passes the check has
 // a positive clearance everywhere (PathCheckOptions::resolution), so one that
 // collides there cannot pass, and most failing shortcuts fail at once.
-bool piece_passes(const VirtualArms& arms, const World& world, const Eigen::VectorXd& a,
-                  const Eigen::VectorXd& b, const ShorteningOptions& o, const Deadline& deadline, Workspace& ws) {
+bool piece_passes(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Workspace& ws) {
   for (const double s : {0.5, 0.25, 0.75}) {
     ws.qa = a + (b - a) * s;
-    if (!(configuration_clearance(arms, world, ws.qa, ws.data, ws.world) > 0.0)) return false;
+    if (!(ws.checker.clearance(ws.qa) > 0.0)) return false;
   }
-  const double ca = configuration_clearance(arms, world, a, ws.data, ws.world);
-  if (!(ca > o.check.resolution)) return false;
-  return check_piece(arms, world, a, b, ca, o.check, true, ws.data, ws.world, ws.q, deadline).collision_free;
+  return ws.checker.motion_valid(a, b);  // its ends, then check_piece (stopping at the deadline)
 }
 
 }  // namespace
@@ -146,7 +146,8 @@ std::string to_string(ShorteningStatus s) {
 double shortening_objective(const VirtualArms& arms, const std::vector<Eigen::VectorXd>& path,
                             const ShorteningOptions& options) {
   const Obstacles none;
-  Workspace ws(arms, World(none, {}));
+  const World free(none, {});
+  Workspace ws(arms, free, options.check, Deadline::none());
   double j = 0.0;
   for (size_t w = 0; w + 1 < path.size(); ++w) j += piece_objective(arms, path[w], path[w + 1], options, ws);
   return j;
@@ -176,7 +177,7 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
     if (!c.collision_free) return finish(ShorteningStatus::InputRejected);
   }
 
-  Workspace ws(arms, world);
+  Workspace ws(arms, world, o.check, deadline);
   std::vector<double> cost, end;  // per piece: objective and end-point trace
   for (size_t w = 0; w + 1 < path.size(); ++w) {
     double e = 0.0;
@@ -238,7 +239,7 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
     }
     if (!(new_cost < target)) return false;
     for (size_t k = 0; k <= fresh.size(); ++k)
-      if (!piece_passes(arms, world, piece_start(k), piece_end(k), o, deadline, ws)) return false;
+      if (!piece_passes(piece_start(k), piece_end(k), ws)) return false;
     // Take it: waypoints i+1 .. j-1 give way to `fresh`.
     const auto first = static_cast<std::ptrdiff_t>(i) + 1, last = static_cast<std::ptrdiff_t>(j);
     p.erase(p.begin() + first, p.begin() + last);

@@ -47,7 +47,7 @@ PlannerOutcome run_hybrid(const PlanProblem& p, const PlanSettings& s) { return 
 PlannerOutcome run_global(const PlanProblem& p, const PlanSettings& s) { return hybrid_outcome(p, s, false, s.global); }
 
 template <GlobalAlgorithm A>
-PlannerOutcome run_ompl(const PlanProblem& p, const PlanSettings& s) {
+PlannerOutcome run_alone(const PlanProblem& p, const PlanSettings& s) {
   return hybrid_outcome(p, s, false, A);
 }
 
@@ -61,15 +61,18 @@ const std::vector<PlannerEntry>& planner_registry() {
   static const std::vector<PlannerEntry> entries = {
       {"local", "the virtual-arm planner, Steps 1-5 (the paper's)", false, &run_local},
       {"null_space", "the null-space method (Maciejewski and Klein), a baseline", false, &run_null_space},
-      {"hybrid", "Steps 1-5 first, then goal configurations and a global OMPL search; shortened", true, &run_hybrid},
-      {"global", "OMPL alone (the algorithm of --global-planner) with the hybrid's goal configurations", false,
-       &run_global},
-      {"rrt_connect", "OMPL's RRTConnect with its simplifier", false, &run_ompl<GlobalAlgorithm::RRTConnect>},
+      {"hybrid", "Steps 1-5 first, then goal configurations and a global search (--global-planner); shortened", true,
+       &run_hybrid},
+      {"global", "the global planner alone (the algorithm of --global-planner) with the hybrid's goal configurations",
+       false, &run_global},
+      {"varm_rrt_connect", "varm's RRTConnect with its shortcutting", false,
+       &run_alone<GlobalAlgorithm::VarmRRTConnect>},
+      {"rrt_connect", "OMPL's RRTConnect with its simplifier", false, &run_alone<GlobalAlgorithm::RRTConnect>},
       {"rrt_connect_raw", "OMPL's RRTConnect without its simplifier", false, &run_rrt_connect_raw},
-      {"prm", "OMPL's PRM", false, &run_ompl<GlobalAlgorithm::PRM>},
-      {"kpiece1", "OMPL's KPIECE1", false, &run_ompl<GlobalAlgorithm::KPIECE1>},
-      {"bitrrt", "OMPL's BiTRRT", false, &run_ompl<GlobalAlgorithm::BiTRRT>},
-      {"rrt", "OMPL's RRT", false, &run_ompl<GlobalAlgorithm::RRT>},
+      {"prm", "OMPL's PRM", false, &run_alone<GlobalAlgorithm::PRM>},
+      {"kpiece1", "OMPL's KPIECE1", false, &run_alone<GlobalAlgorithm::KPIECE1>},
+      {"bitrrt", "OMPL's BiTRRT", false, &run_alone<GlobalAlgorithm::BiTRRT>},
+      {"rrt", "OMPL's RRT", false, &run_alone<GlobalAlgorithm::RRT>},
   };
   return entries;
 }

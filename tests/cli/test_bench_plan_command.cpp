@@ -23,9 +23,9 @@ TEST(BenchPlanCommand, RunsEveryScenarioWithEveryPlanner) {
   const std::string dir = test::temp_dir();
   const std::string scenes = dir + "/scenes";
   ASSERT_EQ(test::run_varm({"bench-scenes", scenes, "--per-family", "1", "--seed", "2"}).exit_code, 0);
+  // The default planners: local, null_space, varm_rrt_connect, rrt_connect, rrt_connect_raw, hybrid.
   const test::CliRun r =
-      test::run_varm({"bench-plan", scenes, "--planners", "local,null_space,hybrid,rrt_connect,rrt_connect_raw",
-                      "--time-limit", "0.2", "--jsonl", dir + "/runs.jsonl", "--svg", dir + "/plot.svg", "--table",
+      test::run_varm({"bench-plan", scenes, "--time-limit", "0.2", "--jsonl", dir + "/runs.jsonl", "--svg", dir + "/plot.svg", "--table",
                       dir + "/table.md"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream lines(test::read_text(dir + "/runs.jsonl"));
@@ -53,9 +53,10 @@ TEST(BenchPlanCommand, RunsEveryScenarioWithEveryPlanner) {
       EXPECT_TRUE(j["bound_ratio"].is_null()) << line;
     }
   }
-  EXPECT_EQ(count, 4 * 5);
+  EXPECT_EQ(count, 4 * 6);
   EXPECT_EQ(test::read_text(dir + "/table.md"), r.out);
   for (const char* p : {"| local | all |", "| hybrid | channel |", "| rrt_connect | wall |", "| rrt_connect_raw | all |",
+                        "| varm_rrt_connect | passage |",
                         "| median end-point / bound |", "| median time without goal configurations ms |"})
     EXPECT_NE(r.out.find(p), std::string::npos) << p;
   EXPECT_NE(test::read_text(dir + "/plot.svg").find("</svg>"), std::string::npos);
@@ -70,15 +71,15 @@ TEST(BenchPlanCommand, RunKEqualsAStandaloneRunWithItsSeed) {
   std::filesystem::copy_file(scene, dir + "/scenes/deadlock_escape.yaml");
   // Two runs under ASan + UBSan (each is a bench run and a standalone one), three in Release.
   const int n = test::sized(3, 2);
-  const test::CliRun bench = test::run_varm({"bench-plan", dir + "/scenes", "--planners", "rrt_connect,hybrid", "--runs",
+  const test::CliRun bench = test::run_varm({"bench-plan", dir + "/scenes", "--planners", "varm_rrt_connect,hybrid", "--runs",
                                              std::to_string(n), "--seed", "1", "--time-limit", "60", "--jsonl",
                                              dir + "/runs.jsonl"});
   ASSERT_EQ(bench.exit_code, 0) << bench.err;
   std::istringstream lines(test::read_text(dir + "/runs.jsonl"));
-  std::vector<nlohmann::json> runs;  // for each run: rrt_connect, hybrid
+  std::vector<nlohmann::json> runs;  // for each run: varm_rrt_connect, hybrid
   for (std::string line; std::getline(lines, line);) runs.push_back(nlohmann::json::parse(line));
   ASSERT_EQ(runs.size(), static_cast<size_t>(2 * n));
-  const std::pair<const char*, const char*> planners[] = {{"rrt_connect", "global"}, {"hybrid", "hybrid"}};
+  const std::pair<const char*, const char*> planners[] = {{"varm_rrt_connect", "global"}, {"hybrid", "hybrid"}};
   for (int run = 0; run < n; ++run)
     for (int p = 0; p < 2; ++p) {
       const nlohmann::json& rec = runs[static_cast<size_t>(2 * run + p)];

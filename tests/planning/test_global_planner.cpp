@@ -59,7 +59,7 @@ TEST(GlobalPlanner, EveryAlgorithmGivesACheckedPath) {
   const auto goals = goal_configurations(s.arms, s.obstacles, s.start, s.goal).configurations;
   ASSERT_FALSE(goals.empty());
   for (GlobalAlgorithm a : {GlobalAlgorithm::RRTConnect, GlobalAlgorithm::PRM, GlobalAlgorithm::KPIECE1,
-                            GlobalAlgorithm::BiTRRT, GlobalAlgorithm::RRT}) {
+                            GlobalAlgorithm::BiTRRT, GlobalAlgorithm::RRT, GlobalAlgorithm::VarmRRTConnect}) {
     SCOPED_TRACE(to_string(a));
     GlobalPlannerOptions o = counted();  // each stops at its first solution
     o.algorithm = a;
@@ -71,19 +71,37 @@ TEST(GlobalPlanner, EveryAlgorithmGivesACheckedPath) {
 TEST(GlobalPlanner, UnshortenedPathsPassTheCheckToo) {
   const test::PlanningScene s = test::deadlock_scene();
   const auto goals = goal_configurations(s.arms, s.obstacles, s.start, s.goal).configurations;
-  GlobalPlannerOptions o = counted();
-  o.simplify = false;
-  const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, goals, o);
-  expect_sound(s, goals, r);
-  EXPECT_EQ(r.simplify_ms, 0.0);
+  for (GlobalAlgorithm a : {GlobalAlgorithm::RRTConnect, GlobalAlgorithm::VarmRRTConnect}) {
+    SCOPED_TRACE(to_string(a));
+    GlobalPlannerOptions o = counted();
+    o.algorithm = a;
+    o.simplify = false;
+    const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, goals, o);
+    expect_sound(s, goals, r);
+    EXPECT_EQ(r.simplify_ms, 0.0);
+    // Shortened: never longer.
+    o.simplify = true;
+    const GlobalPlanResult shorter = plan_global(s.arms, s.obstacles, s.start, goals, o);
+    expect_sound(s, goals, shorter);
+    EXPECT_EQ(shorter.goal_index, r.goal_index);
+    EXPECT_LE(joint_path_length(shorter.path), joint_path_length(r.path) + 1e-9);
+  }
 }
 
 TEST(GlobalPlanner, FailuresAreStatuses) {
   const test::PlanningScene s = test::easy_scene();
   const auto goals = goal_configurations(s.arms, s.obstacles, s.start, s.goal).configurations;
-  EXPECT_EQ(plan_global(s.arms, s.obstacles, s.start, {}).status, GlobalStatus::NoGoal);
-  const Obstacles on_start({Obstacle::circle({0.2, 0.05}, 0.1)});
-  EXPECT_EQ(plan_global(s.arms, on_start, s.start, goals).status, GlobalStatus::StartInCollision);
+  for (GlobalAlgorithm a : {GlobalAlgorithm::RRTConnect, GlobalAlgorithm::VarmRRTConnect}) {
+    SCOPED_TRACE(to_string(a));
+    GlobalPlannerOptions o;
+    o.algorithm = a;
+    EXPECT_EQ(plan_global(s.arms, s.obstacles, s.start, {}, o).status, GlobalStatus::NoGoal);
+    const Obstacles on_start({Obstacle::circle({0.2, 0.05}, 0.1)});
+    EXPECT_EQ(plan_global(s.arms, on_start, s.start, goals, o).status, GlobalStatus::StartInCollision);
+    // Every goal configuration in collision.
+    const Obstacles on_goals({Obstacle::circle({0.3, 1.4}, 0.3)});
+    EXPECT_EQ(plan_global(s.arms, on_goals, s.start, goals, o).status, GlobalStatus::NoGoal);
+  }
 }
 
 // issue 18 item 7: OMPL searches the periodic joints in [-pi, pi]: a start
@@ -95,12 +113,17 @@ TEST(GlobalPlanner, APeriodicJointFarOutIsWrapped) {
   ASSERT_FALSE(goals.empty());
   const double shift = 2 * EIGEN_PI * 159155;
   s.start[0] += shift;
-  const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, goals, counted());
-  ASSERT_TRUE(r.solved()) << to_string(r.status);
-  EXPECT_EQ(r.path.front(), s.start);
-  EXPECT_TRUE(check_path(s.arms, s.obstacles, r.path).collision_free);
-  EXPECT_LE(std::abs(r.path.back()[0] - shift - goals[static_cast<size_t>(r.goal_index)][0]), 1e-6);
-  EXPECT_LE(joint_path_length(r.path), 100.0);
+  for (GlobalAlgorithm a : {GlobalAlgorithm::RRTConnect, GlobalAlgorithm::VarmRRTConnect}) {
+    SCOPED_TRACE(to_string(a));
+    GlobalPlannerOptions o = counted();
+    o.algorithm = a;
+    const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, goals, o);
+    ASSERT_TRUE(r.solved()) << to_string(r.status);
+    EXPECT_EQ(r.path.front(), s.start);
+    EXPECT_TRUE(check_path(s.arms, s.obstacles, r.path).collision_free);
+    EXPECT_LE(std::abs(r.path.back()[0] - shift - goals[static_cast<size_t>(r.goal_index)][0]), 1e-6);
+    EXPECT_LE(joint_path_length(r.path), 100.0);
+  }
 }
 
 // issue 26 item 6: a periodic joint's goal at -3 rad from a start at 3 rad is
@@ -113,11 +136,15 @@ TEST(GlobalPlanner, APeriodicJointTakesTheShortWayToItsGoal) {
   Eigen::VectorXd goal = s.start;
   goal[0] = -3.0;
   goal[1] = 0.5;
-  GlobalPlannerOptions o;
-  const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, {goal}, o, 1, Deadline::in(20.0));
-  expect_sound(s, {goal}, r);
-  EXPECT_LT(joint_path_lengths(r.path)[0], 1.0);  // 0.28 straight; the long way is 6
-  EXPECT_NEAR(r.path.back()[0], -3.0 + 2 * EIGEN_PI, 1e-12);
+  for (GlobalAlgorithm a : {GlobalAlgorithm::RRTConnect, GlobalAlgorithm::VarmRRTConnect}) {
+    SCOPED_TRACE(to_string(a));
+    GlobalPlannerOptions o;
+    o.algorithm = a;
+    const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, {goal}, o, 1, Deadline::in(20.0));
+    expect_sound(s, {goal}, r);
+    EXPECT_LT(joint_path_lengths(r.path)[0], 1.0);  // 0.28 straight; the long way is 6
+    EXPECT_NEAR(r.path.back()[0], -3.0 + 2 * EIGEN_PI, 1e-12);
+  }
 }
 
 // issue 18 item 6: OMPL is seeded per call: the same seed gives the same
@@ -128,7 +155,7 @@ TEST(GlobalPlanner, TheSameSeedGivesTheSamePathInAnyOrder) {
   const auto goals = goal_configurations(s.arms, s.obstacles, s.start, s.goal).configurations;
   GlobalPlannerOptions o = counted();
   // RRT is seeded the same way, but takes seconds on this scene.
-  for (GlobalAlgorithm a : {GlobalAlgorithm::RRTConnect, GlobalAlgorithm::BiTRRT}) {
+  for (GlobalAlgorithm a : {GlobalAlgorithm::RRTConnect, GlobalAlgorithm::BiTRRT, GlobalAlgorithm::VarmRRTConnect}) {
     SCOPED_TRACE(to_string(a));
     o.algorithm = a;
     const GlobalPlanResult r1 = plan_global(s.arms, s.obstacles, s.start, goals, o, 1);
@@ -146,12 +173,16 @@ TEST(GlobalPlanner, TheSameSeedGivesTheSamePathInAnyOrder) {
 TEST(GlobalPlanner, HugeAndTinyTimeLimits) {
   const test::PlanningScene s = test::deadlock_scene();
   const auto goals = goal_configurations(s.arms, s.obstacles, s.start, s.goal).configurations;
-  GlobalPlannerOptions o;
-  expect_sound(s, goals, plan_global(s.arms, s.obstacles, s.start, goals, o, 1, Deadline::in(1e12)));
-  const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, goals, o, 1, Deadline::in(1e-6));
-  EXPECT_FALSE(r.solved());
-  EXPECT_EQ(r.status, GlobalStatus::Timeout);
-  EXPECT_TRUE(r.time_limited);
+  for (GlobalAlgorithm a : {GlobalAlgorithm::RRTConnect, GlobalAlgorithm::VarmRRTConnect}) {
+    SCOPED_TRACE(to_string(a));
+    GlobalPlannerOptions o;
+    o.algorithm = a;
+    expect_sound(s, goals, plan_global(s.arms, s.obstacles, s.start, goals, o, 1, Deadline::in(1e12)));
+    const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, goals, o, 1, Deadline::in(1e-6));
+    EXPECT_FALSE(r.solved());
+    EXPECT_EQ(r.status, GlobalStatus::Timeout);
+    EXPECT_TRUE(r.time_limited);
+  }
 }
 
 // issue 18 item 5: one motion across 1e6 rad (a joint with wide limits and
@@ -167,12 +198,15 @@ TEST(GlobalPlanner, EndsWithinItsTimeLimitOnAMotionOfAMillionRadians) {
   // The deadlock scene's start, 9e5 rad below and above (2 pi k).
   start << 1.6 - 2 * EIGEN_PI * 143239, -0.5, -0.5, -0.5, -0.5;
   goal << 1.6 + 2 * EIGEN_PI * 143239, -0.5, -0.5, -0.5, -0.5;
-  GlobalPlannerOptions o;
-  o.range = 0;  // OMPL's default: 0.2 of the extent, 4e5 rad
-  // The deadline ends it (a hang would be the ctest timeout, not a wall-clock assertion).
-  const GlobalPlanResult r = plan_global(arms, obstacles, start, {goal}, o, 1, Deadline::in(1.0));
-  if (r.solved()) {
-    EXPECT_TRUE(check_path(arms, obstacles, r.path).collision_free);
+  for (GlobalAlgorithm a : {GlobalAlgorithm::RRTConnect, GlobalAlgorithm::VarmRRTConnect}) {
+    GlobalPlannerOptions o;
+    o.algorithm = a;
+    o.range = 0;  // OMPL's default: 0.2 of the extent, 4e5 rad
+    // The deadline ends it (a hang would be the ctest timeout, not a wall-clock assertion).
+    const GlobalPlanResult r = plan_global(arms, obstacles, start, {goal}, o, 1, Deadline::in(1.0));
+    if (r.solved()) {
+      EXPECT_TRUE(check_path(arms, obstacles, r.path).collision_free);
+    }
   }
 }
 
@@ -185,13 +219,17 @@ TEST(GlobalPlanner, ACountEndsASearchThatFindsNothing) {
   const Obstacles blocked({Obstacle::circle({0, 0.3}, 0.2), Obstacle::circle({0, -0.3}, 0.2)});
   Eigen::VectorXd start = Eigen::VectorXd::Zero(2), goal(2);
   goal << EIGEN_PI, 0.3;
-  GlobalPlannerOptions o = counted();
-  o.max_iterations = 2000;
-  const GlobalPlanResult r = plan_global(arms, blocked, start, {goal}, o);
-  EXPECT_FALSE(r.solved());
-  EXPECT_EQ(r.status, GlobalStatus::Timeout);
-  o.max_iterations = -1;
-  EXPECT_THROW(plan_global(arms, blocked, start, {goal}, o), InputError);
+  for (GlobalAlgorithm a : {GlobalAlgorithm::RRTConnect, GlobalAlgorithm::VarmRRTConnect}) {
+    SCOPED_TRACE(to_string(a));
+    GlobalPlannerOptions o = counted();
+    o.algorithm = a;
+    o.max_iterations = 2000;
+    const GlobalPlanResult r = plan_global(arms, blocked, start, {goal}, o);
+    EXPECT_FALSE(r.solved());
+    EXPECT_EQ(r.status, GlobalStatus::Timeout);
+    o.max_iterations = -1;
+    EXPECT_THROW(plan_global(arms, blocked, start, {goal}, o), InputError);
+  }
 }
 
 TEST(GlobalPlanner, BadInputNamesTheField) {
@@ -206,6 +244,10 @@ TEST(GlobalPlanner, BadInputNamesTheField) {
   }
   EXPECT_THROW(plan_global(s.arms, s.obstacles, s.start, {Eigen::VectorXd::Zero(2)}), InputError);
   EXPECT_THROW(parse_global_algorithm("astar", "--global-planner"), InputError);
+  EXPECT_EQ(parse_global_algorithm("varm_rrt_connect", "x"), GlobalAlgorithm::VarmRRTConnect);
+  o = GlobalPlannerOptions();
+  o.shortcut_stall_attempts = 0;
+  EXPECT_THROW(plan_global(s.arms, s.obstacles, s.start, {s.start}, o), InputError);
 }
 
 }  // namespace

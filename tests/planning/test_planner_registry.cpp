@@ -17,7 +17,7 @@ namespace {
 TEST(PlannerRegistry, NamesAreUniqueAndFoundAndAMisspellingIsRefusedWithTheList) {
   const std::vector<std::string> names = planner_names();
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
-  for (const char* must : {"local", "null_space", "hybrid", "global", "rrt_connect", "rrt_connect_raw"})
+  for (const char* must : {"local", "null_space", "hybrid", "global", "varm_rrt_connect", "rrt_connect", "rrt_connect_raw"})
     EXPECT_EQ(find_planner(must, "--planner").name, must);
   try {
     find_planner("hybird", "--planners");
@@ -28,6 +28,25 @@ TEST(PlannerRegistry, NamesAreUniqueAndFoundAndAMisspellingIsRefusedWithTheList)
     EXPECT_NE(what.find("did you mean \"hybrid\""), std::string::npos) << what;
     for (const std::string& n : names) EXPECT_NE(what.find(n), std::string::npos) << n;
   }
+}
+
+// The hybrid's global phase and "global" are varm's RRTConnect unless told
+// otherwise; OMPL's stays for its names.
+TEST(PlannerRegistry, TheGlobalSearchIsVarmsRrtConnectByDefault) {
+  EXPECT_EQ(PlanSettings{}.global, GlobalAlgorithm::VarmRRTConnect);
+  EXPECT_EQ(HybridOptions{}.global.algorithm, GlobalAlgorithm::VarmRRTConnect);
+  const test::PlanningScene s = test::deadlock_scene();
+  const World world = planar_world(s.obstacles, PlannerOptions{});
+  const Goal goal = Goal::point(planar_goal(s.goal));
+  PlanSettings settings;
+  settings.time_limit = 1e12;  // the counts end every phase
+  const PlannerOutcome h = find_planner("hybrid", "x").run({s.arms, world, s.start, goal}, settings);
+  ASSERT_TRUE(h.hybrid);
+  EXPECT_TRUE(h) << h.status;
+  EXPECT_TRUE(h.hybrid->used_global);
+  const PlannerOutcome v = find_planner("varm_rrt_connect", "x").run({s.arms, world, s.start, goal}, settings);
+  EXPECT_TRUE(v) << v.status;
+  EXPECT_TRUE(check_path(s.arms, world, v.plan.path).collision_free);
 }
 
 TEST(PlannerRegistry, EveryEntryPlansAndItsOutcomeIsItsStatus) {

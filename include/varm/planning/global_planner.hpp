@@ -1,11 +1,13 @@
 #pragma once
-// A global planner in joint space (OMPL), with varm's own collision checking:
+// A global planner in joint space (varm's own RRTConnect, rrt_connect.hpp, or
+// one of OMPL's), with varm's own collision checking:
 // a configuration is valid when the arm's clearance (arm_clearance) exceeds
 // the final path check's resolution, and a straight joint-space motion is
 // valid when the conservative advancement of check_path accepts it, so every
 // path it returns passes the final whole-path check. The goal is a set of
 // goal configurations (see goal_configurations.hpp); a path is shortened by
-// OMPL's PathSimplifier with the same checks.
+// OMPL's PathSimplifier (varm's RRTConnect: by its shortcutting,
+// shortcut_path) with the same checks.
 
 #include <string>
 #include <vector>
@@ -20,9 +22,9 @@
 
 namespace varm {
 
-/// OMPL's geometric planners that varm offers.
-enum class GlobalAlgorithm { RRTConnect, PRM, KPIECE1, BiTRRT, RRT };
-/// "rrt_connect", "prm", "kpiece1", "bitrrt", "rrt".
+/// varm's own RRTConnect (rrt_connect.hpp) and OMPL's geometric planners that varm offers.
+enum class GlobalAlgorithm { RRTConnect, PRM, KPIECE1, BiTRRT, RRT, VarmRRTConnect };
+/// "rrt_connect" (OMPL's), "prm", "kpiece1", "bitrrt", "rrt", "varm_rrt_connect" (varm's).
 std::string to_string(GlobalAlgorithm a);
 /// The reverse of to_string; throws InputError naming `field` for another name.
 GlobalAlgorithm parse_global_algorithm(const std::string& name, const std::string& field);
@@ -31,14 +33,21 @@ struct GlobalPlannerOptions {
   GlobalAlgorithm algorithm = GlobalAlgorithm::RRTConnect;
   /// >= 0 (0: none): the search stops after this many evaluations of its
   /// termination condition (OMPL's planners evaluate it about once per
-  /// iteration): a bound by count, the same on any machine, for a search
-  /// that may find nothing (the tests set it without a deadline).
+  /// iteration; varm's RRTConnect counts its iterations): a bound by count,
+  /// the same on any machine, for a search that may find nothing (the tests
+  /// set it without a deadline).
   long long max_iterations = 0;
   /// rad, >= 0: the planner's step length (0: OMPL's default, 0.2 of the
   /// space's extent, which is several radians for many joints; why 0.5:
   /// docs/PERFORMANCE.md).
   double range = 0.5;
-  bool simplify = true;     ///< shorten the path (PathSimplifier) when one is found
+  bool simplify = true;     ///< shorten the path (PathSimplifier; varm's: shortcut_path) when one is found
+  /// varm_rrt_connect: the shortcutting's attempts at most (>= 0), and the
+  /// attempts in a row without a gain that end it (>= 1): ShortcutOptions.
+  int shortcut_attempts = 100;
+  int shortcut_stall_attempts = 30;
+  /// varm_rrt_connect: nodes per tree that its workspace holds before it grows (>= 2).
+  int node_capacity = 4096;
   /// >= 1: rounds of OMPL's simplification (shortcuts, B-spline smoothing,
   /// vertex reduction, as PathSimplifier::simplify does them), fewer when a
   /// round removes nothing. Rounds, not time, end it, so that a seed gives
@@ -90,7 +99,11 @@ struct GlobalPlanResult {
 /// configuration equal to the goal modulo 2 pi (equal when both lie in the
 /// same period). The joint bounds are the limits, or [-pi, pi] (widened to
 /// hold start and goals for unlimited prismatic joints).
-/// Seeding: every generator that RRTConnect, RRT and BiTRRT draw from in
+/// varm_rrt_connect runs rrt_connect and shortcut_path (rrt_connect.hpp)
+/// with a MotionChecker of the same checks, in the same bounds, with the
+/// same deadline and final check.
+/// Seeding: varm_rrt_connect's generators are its own, seeded from `seed`;
+/// every generator that RRTConnect, RRT and BiTRRT draw from in
 /// this call (the state sampler, the planner's own, the simplifier's) is
 /// seeded from `seed`, so the same seed gives the same path in any process,
 /// after any other call, unless the deadline binds. PRM grows its roadmap

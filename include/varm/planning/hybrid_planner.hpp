@@ -1,8 +1,9 @@
 #pragma once
 // The hybrid planner: the virtual-arm planner (Steps 1-5) first; when it
 // stops without reaching the goal (deadlock, stall, collision, step limit), goal
-// configurations from the virtual-arm inverse kinematics and a global OMPL
-// planner in joint space take over from the start, and the
+// configurations from the virtual-arm inverse kinematics and a global
+// planner in joint space (varm's RRTConnect by default, or one of OMPL's)
+// take over from the start, and the
 // virtual-arm planner finishes from where the global path ends. The whole
 // path (local parts too) is then shortened (path_shortening.hpp). The one
 // path returned has passed the final whole-path check whenever it reports
@@ -33,6 +34,13 @@ namespace varm {
 
 /// hybrid_local_defaults(), the options of its local phases: planner.hpp.
 
+/// The hybrid's global phase: GlobalPlannerOptions{} with varm's RRTConnect.
+inline GlobalPlannerOptions hybrid_global_defaults() {
+  GlobalPlannerOptions g;
+  g.algorithm = GlobalAlgorithm::VarmRRTConnect;
+  return g;
+}
+
 struct HybridOptions {
   /// Copying a PlannerOptions{} here turns the stall rule, the grown step
   /// and the posture level off (stall_steps 0, step_growth 1, posture_gain 0
@@ -54,7 +62,9 @@ struct HybridOptions {
   /// the random search's wander does not stay in joint space (the planar
   /// default 0.01 left it there: docs/PERFORMANCE.md).
   double spatial_joint_weight = 0.1;
-  GlobalPlannerOptions global;      ///< its check is derived from `local` (validate); its deadline: the run's, less a reserve
+  /// varm's RRTConnect by default (rrt_connect.hpp); its check is derived
+  /// from `local` (validate); its deadline: the run's, less a reserve.
+  GlobalPlannerOptions global = hybrid_global_defaults();
   bool local_first = true;          ///< false: the global planner alone (never shortened further: OMPL's shortening only)
   /// Shorten the whole path before the final check (hybrid only, local_first).
   bool shorten = true;

@@ -36,7 +36,7 @@ struct PlanSettings {
   unsigned seed = 1;
   /// The global search of "hybrid" and "global" (the entries named after an
   /// algorithm use their own).
-  GlobalAlgorithm global = GlobalAlgorithm::RRTConnect;
+  GlobalAlgorithm global = GlobalAlgorithm::VarmRRTConnect;
 };
 
 /// Every planner's outcome. True when the goal was reached and the final
@@ -57,9 +57,9 @@ struct PlannerEntry {
   PlannerOutcome (*run)(const PlanProblem& problem, const PlanSettings& settings) = nullptr;
 };
 
-/// local, null_space, hybrid, global (OMPL alone, PlanSettings::global), rrt_connect, rrt_connect_raw (without OMPL's
-/// simplifier), prm, kpiece1, bitrrt, rrt (OMPL alone, with the hybrid's
-/// goal configurations).
+/// local, null_space, hybrid, global (the global planner alone, PlanSettings::global), varm_rrt_connect (varm's
+/// RRTConnect with its shortcutting), rrt_connect, rrt_connect_raw (without OMPL's simplifier), prm, kpiece1,
+/// bitrrt, rrt (each alone, with the hybrid's goal configurations).
 const std::vector<PlannerEntry>& planner_registry();
 std::vector<std::string> planner_names();
 /// The entry called `name`; InputError naming `field` (with the list and a

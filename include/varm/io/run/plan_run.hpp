@@ -21,12 +21,13 @@ namespace varm::io {
 
 /// The choices of PlanRunOptions::global_planner (::planner: planner_names()
 /// of planning/planner_registry.hpp).
-inline const std::vector<std::string> kPlanRunGlobalPlanners = {"rrt_connect", "prm", "kpiece1", "bitrrt", "rrt"};
+inline const std::vector<std::string> kPlanRunGlobalPlanners = {"varm_rrt_connect", "rrt_connect", "prm",
+                                                                  "kpiece1", "bitrrt", "rrt"};
 
 /// The command-line options of `varm plan` (same names and defaults).
 struct PlanRunOptions {
   std::string planner = "hybrid";            ///< --planner: a name of planner_registry()
-  std::string global_planner = "rrt_connect";  ///< --global-planner: one of kPlanRunGlobalPlanners
+  std::string global_planner = "varm_rrt_connect";  ///< --global-planner: one of kPlanRunGlobalPlanners
   double time_limit = 5.0;                   ///< --time-limit, s, > 0 (beyond 1e9: none)
   unsigned seed = 1;                         ///< --seed
 };

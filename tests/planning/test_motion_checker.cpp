@@ -1,0 +1,89 @@
+// The motion checker answers as the final path check: a configuration is
+// valid exactly when its clearance exceeds the resolution, a motion exactly
+// when check_path accepts the piece; its queries allocate nothing.
+
+#include "varm/planning/motion_checker.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/alloc_counter.hpp"
+#include "support/planning_scenes.hpp"
+#include "support/sample_arms.hpp"
+#include "support/spatial_scenes.hpp"
+
+namespace varm {
+namespace {
+
+TEST(MotionChecker, AgreesWithTheFinalPathCheckInThePlane) {
+  const test::PlanningScene s = test::deadlock_scene();
+  const World world(s.obstacles, CollisionOptions{});
+  PathCheckOptions check;
+  MotionChecker checker(s.arms, world, check);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-EIGEN_PI, EIGEN_PI);
+  int valid = 0, motions = 0;
+  for (int i = 0; i < 200; ++i) {
+    Eigen::VectorXd a(5), b(5);
+    for (int k = 0; k < 5; ++k) a[k] = u(rng), b[k] = a[k] + 0.3 * u(rng) / EIGEN_PI;
+    const bool path_ok = check_path(s.arms, world, {a, b}, check).collision_free;
+    EXPECT_EQ(checker.motion_valid(a, b), path_ok) << i;
+    const bool one_ok = check_path(s.arms, world, {a}, check).collision_free;
+    EXPECT_EQ(checker.valid(a), one_ok) << i;
+    valid += one_ok;
+    motions += path_ok;
+  }
+  EXPECT_GT(valid, 0);
+  EXPECT_GT(motions, 0);
+  EXPECT_LT(motions, 200);
+  EXPECT_EQ(checker.counters().motions, 200);
+  EXPECT_EQ(checker.counters().motions_valid, motions);
+  EXPECT_GT(checker.counters().configurations, 400);
+}
+
+TEST(MotionChecker, AgreesWithTheFinalPathCheckInSpaceAndAllocatesNothing) {
+  const VirtualArms arms(test::panda_chain(), test::panda_points(), Task::spatial_xyz());
+  const ArmCollisionModel model = test::panda_with_hand(arms.chain());
+  std::mt19937 rng(7);
+  const Shapes shapes = test::random_shapes(rng, 20);
+  const World world(model, shapes);
+  PathCheckOptions check;
+  MotionChecker checker(arms, world, check);
+  std::vector<Eigen::VectorXd> qs;
+  for (int i = 0; i < 60; ++i) qs.push_back(test::random_within_limits(rng, arms.chain()));
+  std::vector<char> expect_motion, expect_valid;
+  for (size_t i = 0; i + 1 < qs.size(); ++i) {
+    const Eigen::VectorXd b = qs[i] + 0.2 * (qs[i + 1] - qs[i]);
+    expect_motion.push_back(check_path(arms, world, {qs[i], b}, check).collision_free);
+    expect_valid.push_back(check_path(arms, world, {qs[i]}, check).collision_free);
+  }
+  std::vector<Eigen::VectorXd> ends;
+  for (size_t i = 0; i + 1 < qs.size(); ++i) ends.push_back(qs[i] + 0.2 * (qs[i + 1] - qs[i]));
+  int agree = 0;
+  const bool counting = test::allocation_counting_available();  // (it allocates: not inside the count)
+  {
+    test::AllocationCounter counter;
+    for (size_t i = 0; i + 1 < qs.size(); ++i) {
+      agree += checker.motion_valid(qs[i], ends[i]) == static_cast<bool>(expect_motion[i]);
+      agree += checker.valid(qs[i]) == static_cast<bool>(expect_valid[i]);
+    }
+    if (counting) {
+      EXPECT_EQ(counter.count(), 0u);
+    }
+  }
+  EXPECT_EQ(agree, 2 * static_cast<int>(qs.size() - 1));
+}
+
+TEST(MotionChecker, EveryMotionIsInvalidPastTheDeadline) {
+  const test::PlanningScene s = test::easy_scene();
+  const World world(Obstacles(), CollisionOptions{});
+  MotionChecker checker(s.arms, world, PathCheckOptions{}, Deadline::in(0.0));
+  Eigen::VectorXd b = s.start;
+  b[0] += 0.1;
+  EXPECT_TRUE(checker.valid(s.start));
+  EXPECT_FALSE(checker.motion_valid(s.start, b));
+  checker.set_deadline(Deadline::none());
+  EXPECT_TRUE(checker.motion_valid(s.start, b));
+}
+
+}  // namespace
+}  // namespace varm
