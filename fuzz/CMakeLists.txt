@@ -12,7 +12,7 @@
 # so: then add the file here.
 option(VARM_FUZZ_ALL_SOURCES "Link the fuzz targets against a copy of all of the core and io" OFF)
 set(VARM_FUZZ_SOURCES
-  src/model/chain.cpp src/geometry/collision.cpp src/geometry/arm_collision.cpp src/geometry/shapes.cpp src/error.cpp src/kinematics/inverse_kinematics.cpp src/kinematics/priority_solver.cpp src/kinematics/kinematics.cpp src/geometry/obstacles.cpp
+  src/model/chain.cpp src/geometry/collision.cpp src/geometry/arm_collision.cpp src/geometry/sphere_model.cpp src/geometry/shapes.cpp src/error.cpp src/kinematics/inverse_kinematics.cpp src/kinematics/priority_solver.cpp src/kinematics/kinematics.cpp src/geometry/obstacles.cpp
   src/model/virtual_arms.cpp src/io/read/model_io.cpp src/io/read/obstacles_io.cpp src/io/read/scenario.cpp src/io/run/solve_request.cpp
   src/io/read/solver_io.cpp src/io/read/yaml_fields.cpp src/io/read/urdf.cpp src/io/read/srdf.cpp src/interrupt.cpp
   # MoveIt problems (scenario.cpp) and arm.attached (model_io.cpp)

@@ -8,6 +8,7 @@
 #include "varm/error.hpp"
 #include "varm/geometry/arm_collision.hpp"
 #include "varm/geometry/shapes.hpp"
+#include "varm/geometry/sphere_model.hpp"
 #include "varm/planning/global_planner.hpp"
 #include "varm/planning/hybrid_planner.hpp"
 #include "varm/planning/null_space_planner.hpp"
@@ -147,6 +148,23 @@ void bind_planning(py::module_& m) {
       .def_static("plane", &Shape::plane, py::arg("normal"), py::arg("offset"),
                   "The half-space normal . x <= offset is solid (the ground: plane((0, 0, 1), 0))")
       .def_property_readonly("kind", &Shape::kind);
+
+  m.def(
+      "fit_spheres",
+      [](const Shape& shape, double max_excess, int max_spheres_per_primitive) {
+        std::vector<SolidPrimitive> solids;
+        if (!solid_of(shape, Eigen::Isometry3d::Identity(), solids))
+          throw InputError("shape", "a bounded shape (sphere, box, capsule, cylinder, cone, mesh)", "a plane");
+        const std::vector<LinkPrimitive> fit =
+            fit_link_spheres(solids, {max_excess, max_spheres_per_primitive}, "spheres");
+        Eigen::Matrix<double, Eigen::Dynamic, 4> out(static_cast<Eigen::Index>(fit.size()), 4);
+        for (size_t i = 0; i < fit.size(); ++i)
+          out.row(static_cast<Eigen::Index>(i)) << fit[i].a.transpose(), fit[i].radius;
+        return out;
+      },
+      py::arg("shape"), py::arg("max_excess") = 0.01, py::arg("max_spheres_per_primitive") = 256,
+      "Spheres covering every point of the shape (a cone as its cylinder, a mesh as its box), each reaching at "
+      "most max_excess (m) beyond it, the fewest of the fit's pattern: rows [x, y, z, radius] (arm.spheres' fit)");
 
   using Check = PathCheckResult;
   py::class_<Check>(m, "PathCheck", "The whole-path check: conservative advancement along straight joint-space pieces")

@@ -320,6 +320,11 @@ class Shape:
     @property
     def kind(self) -> ShapeKind: ...
 
+def fit_spheres(shape: Shape, max_excess: float = ..., max_spheres_per_primitive: int = ...) -> Matrix:
+    """Spheres covering every point of the shape (a cone as its cylinder, a mesh as its box), each reaching
+    at most max_excess (m) beyond it: rows [x, y, z, radius] (arm.spheres' fit); InputError for a plane or
+    a fit that needs more than max_spheres_per_primitive spheres."""
+
 class World:
     """What the planners plan among: planar obstacles, or a spatial arm's collision model among 3D shapes."""
     @staticmethod

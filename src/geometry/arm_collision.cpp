@@ -170,6 +170,23 @@ ArmCollisionModel ArmCollisionModel::with_primitives(const Chain& chain,
   return model;
 }
 
+ArmCollisionModel ArmCollisionModel::with_self_pairs(const Chain& chain,
+                                                     const std::vector<std::vector<LinkPrimitive>>& primitives,
+                                                     const std::vector<LinkPair>& self_pairs) {
+  ArmCollisionModel model = with_primitives(chain, primitives, {}, false);
+  const int m = chain.dof();
+  for (size_t i = 0; i < self_pairs.size(); ++i) {
+    const LinkPair& p = self_pairs[i];
+    if (p[0] < 0 || p[0] >= m || p[1] < 0 || p[1] >= m || p[0] == p[1])
+      throw InputError("arm.self_pairs[" + std::to_string(i + 1) + "]",
+                       "two different links in 0.." + std::to_string(m - 1) + " (0-based)", arm3d_pair_text(p));
+    model.self_pairs_.push_back({std::min(p[0], p[1]), std::max(p[0], p[1])});
+  }
+  std::sort(model.self_pairs_.begin(), model.self_pairs_.end());
+  model.self_pairs_.erase(std::unique(model.self_pairs_.begin(), model.self_pairs_.end()), model.self_pairs_.end());
+  return model;
+}
+
 void ArmCollisionModel::build(const Chain& chain, const std::vector<LinkPair>& ignore, bool self_collision) {
   const int m = chain.dof();
   link_radius_.assign(static_cast<size_t>(m), 0.0);

@@ -65,6 +65,15 @@ class ArmCollisionModel {
                                            const std::vector<LinkPair>& ignore_self_pairs = {},
                                            bool self_collision = true);
 
+  /// Explicit primitives (as with_primitives) and explicit self pairs
+  /// (0-based, e.g. another model's self_pairs(), as a sphere model keeps its
+  /// source's): each two different links in 0..m-1; stored sorted, first <
+  /// second, each once. Throws InputError naming "arm.collision..." as
+  /// with_primitives, or "arm.self_pairs[i]" (from 1) for a pair out of range.
+  static ArmCollisionModel with_self_pairs(const Chain& chain,
+                                           const std::vector<std::vector<LinkPrimitive>>& primitives,
+                                           const std::vector<LinkPair>& self_pairs);
+
   int num_links() const { return static_cast<int>(link_begin_.size()) - 1; }  ///< m
   int num_primitives() const { return static_cast<int>(primitives_.size()); }
   const LinkPrimitive& primitive(int p) const { return primitives_[static_cast<size_t>(p)]; }

@@ -116,7 +116,8 @@ std::vector<std::string> urdf_arm_link_names(const UrdfArm& urdf) {
 // half-diagonal of its cross-section), a cylinder or cone the capsule of its
 // axis and radius, a mesh the capsule enclosing its vertices' bounding box.
 void attached_primitives(const Shape& shape, const Eigen::Isometry3d& pose, const Field& f,
-                         std::vector<LinkPrimitive>& out) {
+                         std::vector<LinkPrimitive>& out, std::vector<SolidPrimitive>& solids) {
+  solid_of(shape, pose, solids);  // the solid as it is (what a sphere model fits)
   auto box_capsule = [&](const Eigen::Vector3d& centre, const Eigen::Matrix3d& R, const Eigen::Vector3d& h) {
     Eigen::Index axis = 0;
     h.maxCoeff(&axis);
@@ -152,6 +153,31 @@ void attached_primitives(const Shape& shape, const Eigen::Isometry3d& pose, cons
   f.fail("a bounded shape (sphere, box, capsule, cylinder, cone, mesh) to ride on a link", "a half-space");
 }
 
+// `arm.spheres: auto | none | {fit: auto | none, max_excess, max_spheres_per_primitive}`.
+void read_spheres(const Field& f, ArmInfo& out) {
+  const std::vector<std::string> fits{"auto", "none"};
+  const std::string expected = "auto, none or {fit: auto, max_excess, max_spheres_per_primitive}";
+  if (f.is_scalar()) {
+    out.spheres = f.as_choice(fits, expected) == "auto";
+    return;
+  }
+  if (!f.is_map()) f.fail(expected, f.describe());
+  f.allow_only({"fit", "max_excess", "max_spheres_per_primitive"});
+  out.spheres = !f.has("fit") || f.optional("fit").as_choice(fits, "auto or none") == "auto";
+  if (f.has("max_excess")) out.sphere_fit.max_excess = f.optional("max_excess").as_positive();
+  if (f.has("max_spheres_per_primitive")) {
+    const Field n = f.optional("max_spheres_per_primitive");
+    out.sphere_fit.max_spheres_per_primitive = n.as_int();
+    if (out.sphere_fit.max_spheres_per_primitive < 1 || out.sphere_fit.max_spheres_per_primitive > 4096)
+      n.fail("a number of spheres from 1 to 4096", std::to_string(out.sphere_fit.max_spheres_per_primitive));
+  }
+  try {
+    check_sphere_fit_options(out.sphere_fit, f.path);
+  } catch (const InputError&) {
+    f.optional("max_excess").fail("a length > 0 (m, at most 1e6)", format_number(out.sphere_fit.max_excess));
+  }
+}
+
 // `arm.attached: [{link, name, shapes, touch_links}]`: shapes in the URDF
 // link's frame ride on its chain link.
 void read_attached(const Field& arm, const UrdfArm& urdf, const std::string& source, ArmInfo& out) {
@@ -177,7 +203,7 @@ void read_attached(const Field& arm, const UrdfArm& urdf, const std::string& sou
     if (shapes.sequence_size(1) == 0) shapes.fail("at least one shape", "none");
     const Shapes read = read_shapes(shapes, source_directory(source));
     for (int k = 0; k < read.size(); ++k)
-      attached_primitives(read[k], frame.pose, shapes.at(static_cast<size_t>(k)), obj.primitives);
+      attached_primitives(read[k], frame.pose, shapes.at(static_cast<size_t>(k)), obj.primitives, obj.solids);
     out.attached.push_back(std::move(obj));
   }
 }
@@ -229,7 +255,7 @@ void read_ignore_link_pairs(const Field& arm, const UrdfArm& urdf, const std::st
 // `arm: {urdf, base_link, tip_link, link_radius, ignore_self_pairs, joint_values}` (DESIGN.md, "Spatial arms").
 Chain read_urdf_arm(const Field& arm, const std::string& source, ArmInfo* info) {
   arm.allow_only({"urdf", "base_link", "tip_link", "link_radius", "ignore_self_pairs", "joint_values", "srdf", "group",
-                  "ignore_link_pairs", "attached"});
+                  "ignore_link_pairs", "attached", "spheres"});
   const Field file = arm.optional("urdf");
   const std::string written = file.as_string();
   if (written.empty()) file.fail("the path of a URDF file", "an empty string");
@@ -319,6 +345,7 @@ Chain read_urdf_arm(const Field& arm, const std::string& source, ArmInfo* info) 
     }
   }
   out.group = group;
+  if (arm.has("spheres")) read_spheres(arm.optional("spheres"), out);
   read_attached(arm, *urdf, source, out);
   const bool by_name = arm.has("ignore_link_pairs") || !out.attached.empty();
   std::set<std::pair<std::string, std::string>> disabled;

@@ -87,7 +87,60 @@ SpatialScene read_spatial_scene(const Chain& chain, const ArmInfo& info, const F
   return spatial_scene(chain, info, read_shapes(obstacles, source_directory(source)));
 }
 
+namespace {
+
+// A URDF <collision> element as a solid in F_k, as it is (a mesh: none).
+bool urdf_solid(const UrdfCollision& c, std::vector<SolidPrimitive>& out) {
+  switch (c.kind) {
+    case UrdfCollision::Kind::Sphere: out.push_back(SolidPrimitive::sphere(c.pose.translation(), c.radius)); return true;
+    case UrdfCollision::Kind::Box: out.push_back(SolidPrimitive::box(c.pose, c.size)); return true;
+    case UrdfCollision::Kind::Cylinder: out.push_back(SolidPrimitive::cylinder(c.pose, c.radius, c.length)); return true;
+    case UrdfCollision::Kind::Mesh: return false;
+  }
+  return false;
+}
+
+// The solids of every link behind the scene's model: the link_radius capsules
+// or the bare segments as ArmCollisionModel places them, or the URDF's
+// elements (boxes and cylinders as they are, a bare link its segment), and
+// the attached objects.
+std::vector<std::vector<SolidPrimitive>> scene_solids(const Chain& chain, const ArmInfo& info, const SpatialScene& scene) {
+  const size_t m = static_cast<size_t>(chain.dof());
+  std::vector<std::vector<SolidPrimitive>> solids(m);
+  if (scene.geometry == "urdf") {
+    const UrdfArm& urdf = *info.urdf;
+    for (size_t k = 0; k < m && k < urdf.collisions.size(); ++k)
+      for (const UrdfCollision& c : urdf.collisions[k]) urdf_solid(c, solids[k]);
+    const ArmCollisionModel bare(chain, {0.0});
+    for (int k : scene.bare_segments)
+      solids[static_cast<size_t>(k - 1)].push_back(SolidPrimitive::of(bare.primitive(bare.link_begin(k - 1))));
+  } else {
+    const ArmCollisionModel own = scene.geometry == "link_radius" ? ArmCollisionModel(chain, info.link_radius)
+                                                                   : ArmCollisionModel(chain, {0.0});
+    for (int k = 0; k < own.num_links(); ++k)
+      for (int p = own.link_begin(k); p < own.link_end(k); ++p)
+        solids[static_cast<size_t>(k)].push_back(SolidPrimitive::of(own.primitive(p)));
+  }
+  for (const AttachedObject& a : info.attached)
+    solids[static_cast<size_t>(a.link - 1)].insert(solids[static_cast<size_t>(a.link - 1)].end(), a.solids.begin(),
+                                                   a.solids.end());
+  return solids;
+}
+
+}  // namespace
+
 SpatialScene spatial_scene(const Chain& chain, const ArmInfo& info, Shapes shapes) {
+  SpatialScene scene = primitive_scene(chain, info, std::move(shapes));
+  if (!info.spheres) return scene;
+  // arm.spheres: the same links and self pairs, every solid covered by spheres.
+  scene.model = sphere_model(chain, scene_solids(chain, info, scene), scene.model.self_pairs(), info.sphere_fit,
+                             "arm.spheres");
+  scene.fitted_from = scene.geometry;
+  scene.geometry = "spheres";
+  return scene;
+}
+
+SpatialScene primitive_scene(const Chain& chain, const ArmInfo& info, Shapes shapes) {
   std::vector<LinkPair> ignore;
   for (const auto& p : info.ignore_self_pairs)
     if (p[0] >= 1 && p[1] >= 1) ignore.push_back({p[0], p[1]});

@@ -217,6 +217,11 @@ std::vector<UrdfCollision> collisions_of(const std::vector<RigidPart>& body, con
           s.kind = UrdfCollision::Kind::Sphere;
           s.radius = static_cast<const urdf::Sphere&>(*c->geometry).radius;
           urdf_check_collision_number(field, name, element, "sphere radius", s.radius, true);
+          if (!(s.radius > 0.0))  // a sphere of radius 0 covers nothing (issue 29: a clear error)
+            throw InputError(field,
+                             "link " + urdf_quoted(name) + "'s <collision> element " + std::to_string(element) +
+                                 " with a sphere radius > 0 (m)",
+                             format_number(s.radius));
           break;
         case urdf::Geometry::BOX: {
           const urdf::Vector3& d = static_cast<const urdf::Box&>(*c->geometry).dim;

@@ -14,6 +14,7 @@
 
 #include "support/run_cli.hpp"
 #include "varm/error.hpp"
+#include "varm/geometry/sphere_model.hpp"
 #include "varm/io/read/scenario.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/path_check.hpp"
@@ -401,6 +402,70 @@ TEST(SpatialScene, AGoalInsideAnObjectIsRefusedOnlyWhereTheTipLinksGeometryIs) {
   const io::SpatialScene beside{ArmCollisionModel::with_primitives(chain, {{}, {}, {}, {}, {}, {}, {LinkPrimitive::capsule(t - z, t, 0.02)}}),
                                 "urdf", 0, Shapes({Shape::box(s.goal_point + Eigen::Vector3d(0, 0, 0.025), {0.03, 0.03, 0.03})}), {}, {}, {}};
   EXPECT_NO_THROW(io::check_spatial_goal_point(s, beside));
+}
+
+}  // namespace
+}  // namespace varm
+
+namespace varm {
+namespace {
+
+// `arm.spheres: auto`: the same links and self pairs, spheres only, covering
+// every URDF primitive as it is (a box or cylinder, not its capsule).
+TEST(SpatialScene, SpheresAutoCoversEveryUrdfPrimitiveWithTheSameSelfPairs) {
+  const io::Scenario s = load(panda_scenario(", spheres: auto, joint_values: {panda_finger_joint1: 0.04}", ""));
+  const io::SpatialScene spheres = io::read_spatial_scene(s);
+  const io::SpatialScene urdf =
+      io::read_spatial_scene(load(panda_scenario(", joint_values: {panda_finger_joint1: 0.04}", "")));
+  EXPECT_EQ(spheres.geometry, "spheres");
+  EXPECT_EQ(spheres.fitted_from, "urdf");
+  ASSERT_EQ(spheres.model.num_links(), urdf.model.num_links());
+  EXPECT_EQ(spheres.model.self_pairs(), urdf.model.self_pairs());
+  EXPECT_EQ(spheres.left_out.size(), urdf.left_out.size());
+  const SphereFitOptions defaults;
+  for (int k = 0; k < spheres.model.num_links(); ++k) {
+    std::vector<LinkPrimitive> link;
+    for (int p = spheres.model.link_begin(k); p < spheres.model.link_end(k); ++p) {
+      EXPECT_EQ(spheres.model.primitive(p).kind, LinkPrimitive::Kind::Sphere);
+      link.push_back(spheres.model.primitive(p));
+    }
+    std::vector<SolidPrimitive> solids;
+    for (const io::UrdfCollision& c : s.arm_info.urdf->collisions[static_cast<size_t>(k)]) {
+      if (c.kind == io::UrdfCollision::Kind::Sphere) solids.push_back(SolidPrimitive::sphere(c.pose.translation(), c.radius));
+      if (c.kind == io::UrdfCollision::Kind::Box) solids.push_back(SolidPrimitive::box(c.pose, c.size));
+      if (c.kind == io::UrdfCollision::Kind::Cylinder) solids.push_back(SolidPrimitive::cylinder(c.pose, c.radius, c.length));
+    }
+    ASSERT_FALSE(solids.empty()) << "link " << k + 1;
+    for (const SolidPrimitive& solid : solids) EXPECT_LE(uncovered_distance(solid, link, 40), 1e-9) << "link " << k + 1;
+    EXPECT_LE(sphere_excess(solids, link, 2000), defaults.max_excess + 1e-6) << "link " << k + 1;
+  }
+  // link_radius capsules too; the start stays clear.
+  const io::Scenario r = load(panda_scenario(", link_radius: 0.04, ignore_self_pairs: [[2, 4]], spheres: {max_excess: 0.005}", ""));
+  const io::SpatialScene capsules = io::read_spatial_scene(r);
+  EXPECT_EQ(capsules.fitted_from, "link_radius");
+  for (int p = 0; p < capsules.model.num_primitives(); ++p)
+    EXPECT_LE(capsules.model.primitive(p).radius, 0.04 + 0.005 + 1e-8);
+  EXPECT_NO_THROW(io::check_spatial_start(r, capsules));
+  // none: today's model.
+  EXPECT_EQ(io::read_spatial_scene(load(panda_scenario(", spheres: none", ""))).geometry, "urdf");
+}
+
+TEST(SpatialScene, SpheresThatCannotCoverALinkOrABadSpheresKeyAreInputErrors) {
+  try {
+    io::read_spatial_scene(load(panda_scenario(", spheres: {max_excess: 0.0001, max_spheres_per_primitive: 2}", "")));
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field().rfind("arm.spheres", 0), 0u) << e.what();
+  }
+  for (const char* bad : {", spheres: maybe", ", spheres: {max_excess: 0}", ", spheres: {max_spheres_per_primitive: 0}",
+                          ", spheres: {fit: auto, radius: 1}"}) {
+    try {
+      load(panda_scenario(bad, ""));
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(e.field().find("arm.spheres"), std::string::npos) << bad << ": " << e.what();
+    }
+  }
 }
 
 }  // namespace

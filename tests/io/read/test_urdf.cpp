@@ -592,6 +592,11 @@ TEST(Urdf, ACollisionElementUrdfdomDropsIsRefusedNamingTheLink) {
   negative.replace(negative.find("<sphere radius=\"0.03\"/>"), 23, "<sphere radius=\"-0.03\"/>");
   EXPECT_PRED2(has_text, urdf_error_of("", "tool", negative),
                "arm.urdf: expected link 'sensor''s <collision> element 1 with a sphere radius from 0 to 1e6 m, found -0.03");
+  // A sphere of radius 0 covers nothing: refused (issue 29), naming the element.
+  std::string zero = kForeign;
+  zero.replace(zero.find("<sphere radius=\"0.03\"/>"), 23, "<sphere radius=\"0\"/>");
+  EXPECT_PRED2(has_text, urdf_error_of("", "tool", zero),
+               "arm.urdf: expected link 'sensor''s <collision> element 1 with a sphere radius > 0 (m), found 0");
   std::string huge = kForeign;
   huge.replace(huge.find("size=\"0.2 0.2 0.04\""), 19, "size=\"0.2 2e6 0.04\"");
   EXPECT_PRED2(has_text, urdf_error_of("", "tool", huge), "link 'base''s <collision> element 1 with a box size from 0 to 1e6 m, found 2");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "varm/geometry/arm_collision.hpp"
+#include "varm/geometry/sphere_model.hpp"
 #include "varm/io/read/urdf.hpp"
 #include "varm/io/read/yaml_fields.hpp"
 #include "varm/model/virtual_arms.hpp"
@@ -28,6 +29,9 @@ struct AttachedObject {
   std::string urdf_link;                 ///< the URDF link it rides on
   int link = 0;                          ///< the chain link of that URDF link, 1..m
   std::vector<LinkPrimitive> primitives; ///< in F_k
+  /// The same shapes as solids in F_k, as they are (a cone as its cylinder, a
+  /// mesh as its vertices' bounding box): what a sphere model fits.
+  std::vector<SolidPrimitive> solids;
 };
 
 /// What a file says about its arm beyond the chain (URDF arms; empty for planar ones).
@@ -39,6 +43,10 @@ struct ArmInfo {
   std::string srdf;                  ///< `arm.srdf` resolved against the file's directory; empty when absent
   std::string group;                 ///< `arm.group` (the SRDF group naming the chain); empty when absent
   std::vector<AttachedObject> attached;  ///< `arm.attached`
+  /// `arm.spheres`: `auto` (or {fit: auto, ...}) makes the scene's collision
+  /// model spheres (io/read/spatial_scene.hpp); `none` (the default) keeps it.
+  bool spheres = false;
+  SphereFitOptions sphere_fit;  ///< `arm.spheres.max_excess`, `.max_spheres_per_primitive`
   std::vector<std::string> warnings; ///< legal but suspicious (an SRDF pair disabled in part)
 };
 
@@ -61,7 +69,8 @@ double read_angle_unit(const Field& root);
 /// `urdf:` (a path relative to `source`'s directory, io/read/urdf.hpp) with
 /// optional `base_link`, `tip_link`, `link_radius`, `ignore_self_pairs`,
 /// `joint_values` (a mapping: URDF joint name -> value, checked by parse_urdf)
-/// and `srdf` (a path as `urdf`; its disable_collisions, io/read/srdf.hpp).
+/// `srdf` (a path as `urdf`; its disable_collisions, io/read/srdf.hpp) and
+/// `spheres` (auto, none, or {fit, max_excess, max_spheres_per_primitive}).
 /// The URDF's data and the extra keys go to `info` when given.
 Chain read_arm(const Field& arm, double angle_scale = 1.0, const std::string& source = "",
                ArmInfo* info = nullptr);

@@ -21,7 +21,8 @@ struct SpatialScene {
   /// Where the links' geometry came from: "link_radius" (capsules of
   /// `arm.link_radius`), "urdf" (the URDF's <collision> primitives: spheres,
   /// cylinders as capsules, boxes as the capsules enclosing them; meshes are
-  /// not read) or "segments" (neither: the link segments, radius 0).
+  /// not read), "segments" (neither: the link segments, radius 0) or
+  /// "spheres" (`arm.spheres: auto`: spheres covering what `fitted_from` names).
   std::string geometry;
   int skipped_meshes = 0;  ///< URDF <collision> meshes left out ("urdf")
   Shapes shapes;           ///< `obstacles:`
@@ -34,6 +35,9 @@ struct SpatialScene {
   /// Links (1..m) without a <collision> element that is read, when others
   /// have some ("urdf"): each is its bare segment (radius 0).
   std::vector<int> bare_segments;
+  /// With "spheres": the geometry the spheres cover ("link_radius", "urdf",
+  /// "segments"; URDF boxes and cylinders as they are, not as capsules); else "".
+  std::string fitted_from = {};
 };
 
 /// The scene of a spatial scenario (scenario.spatial()): `arm.link_radius`
@@ -49,8 +53,13 @@ SpatialScene read_spatial_scene(const Scenario& scenario);
 /// Throws InputError for bad obstacles.
 SpatialScene read_spatial_scene(const Chain& chain, const ArmInfo& info, const Field& obstacles,
                                 const std::string& source);
-/// The scene of `chain` with `info` among `shapes`, already read.
+/// The scene of `chain` with `info` among `shapes`, already read. With
+/// `arm.spheres: auto` (info.spheres) its model is the sphere model
+/// (geometry/sphere_model.hpp) of what primitive_scene's would hold, with its
+/// self pairs; InputError naming "arm.spheres" for a fit its options cannot meet.
 SpatialScene spatial_scene(const Chain& chain, const ArmInfo& info, Shapes shapes);
+/// The scene with the primitives' model, whatever `arm.spheres` says.
+SpatialScene primitive_scene(const Chain& chain, const ArmInfo& info, Shapes shapes);
 
 /// base_link's <collision> elements as primitives in its frame, converted as
 /// the links' are (meshes left out): the base of self-pair sampling
