@@ -186,12 +186,13 @@ Fit fit_cylinder(const SolidPrimitive& s, const std::vector<SolidPrimitive>& lin
   if (H > 0.0) {
     const double t_max = std::sqrt(2.0 * r * e + e * e);
     const double need = std::ceil(H / t_max - 1e-12);
-    if (need <= cap) {
-      const int n = std::max(1, static_cast<int>(need));
+    // The fewest first; one or two more reach less far radially (a radial
+    // reach of exactly e is measured with the rounding of the radii).
+    for (int n = std::max(1, static_cast<int>(std::min<double>(need, cap + 1.0))); n <= cap && n <= need + 2; ++n) {
       const double t = H / n, R = std::sqrt(r * r + t * t);
       std::vector<LinkPrimitive> axis = cylinder_axis_spheres(s, n);
       // The bound is exact for the cylinder alone; beside other geometry, measured on dense samples.
-      if (R - std::min(r, t) <= e || (link.size() > 1 && sphere_excess(link, axis, 2000) <= e)) {
+      if (R - std::min(r, t) <= e || (link.size() > 1 && sphere_excess(link, axis, 2000) <= e + 2.0 * kPad)) {
         fit.spheres = std::move(axis);
         fit.ok = true;
         return fit;

@@ -104,12 +104,18 @@ TEST(SphereModel, ACylinderCappedBySpheresGetsFewSpheresOnItsAxis) {
   const std::vector<SolidPrimitive> link{SolidPrimitive::cylinder(pose, 0.06, 0.21),
                                          SolidPrimitive::sphere({0, 0, -0.05}, 0.06),
                                          SolidPrimitive::sphere({0, 0, -0.26}, 0.06)};
-  const SphereFitOptions o{0.01, 256};
-  const std::vector<LinkPrimitive> capped = fit_link_spheres(link, o, "arm.spheres");
-  const std::vector<LinkPrimitive> alone = fit_link_spheres({link[0]}, o, "arm.spheres");
-  EXPECT_LT(capped.size(), alone.size());  // the flat ends need cells only when nothing covers them
-  EXPECT_LE(sphere_excess(link, capped, 3000), o.max_excess + 1e-8);
-  for (const SolidPrimitive& s : link) EXPECT_LE(uncovered_distance(s, capped, 48), 1e-9);
+  // 5 mm: three spheres reach exactly max_excess out radially (within rounding).
+  for (double excess : {0.005, 0.01, 0.02}) {
+    const SphereFitOptions o{excess, 256};
+    const std::vector<LinkPrimitive> capped = fit_link_spheres(link, o, "arm.spheres");
+    // The two spheres, and on the axis slabs of half-thickness up to sqrt(2 r e + e^2) (two more at most).
+    EXPECT_LE(static_cast<double>(capped.size()), 2 + std::ceil(0.105 / std::sqrt(2 * 0.06 * excess + excess * excess)) + 2)
+        << excess;
+    const std::vector<LinkPrimitive> alone = fit_link_spheres({link[0]}, {excess, 4096}, "arm.spheres");
+    EXPECT_LT(capped.size(), alone.size()) << excess;  // the flat ends need cells only when nothing covers them
+    EXPECT_LE(sphere_excess(link, capped, 3000), o.max_excess + 1e-8) << excess;
+    for (const SolidPrimitive& s : link) EXPECT_LE(uncovered_distance(s, capped, 48), 1e-9) << excess;
+  }
 }
 
 TEST(SphereModel, AFitThatCannotMeetItsOptionsIsAnInputError) {
