@@ -28,7 +28,7 @@ std::shared_ptr<PyWorld> PyWorld::planar(std::shared_ptr<const Obstacles> obstac
 std::shared_ptr<PyWorld> PyWorld::spatial(std::shared_ptr<const io::SpatialScene> scene) {
   auto w = std::make_shared<PyWorld>();
   w->scene = std::move(scene);
-  w->world.emplace(w->scene->model, w->scene->shapes);
+  w->world.emplace(w->scene->model, w->scene->shapes, w->scene->spheres);
   return w;
 }
 
@@ -197,6 +197,7 @@ void bind_planning(py::module_& m) {
             auto scene = std::make_shared<io::SpatialScene>(io::SpatialScene{
                 ArmCollisionModel(arms.chain(), radii, ignore_self_pairs, self_collision), "link_radius", 0,
                 Shapes(std::move(shapes)), {}, {}, {}});
+            scene->spheres = covering_spheres(arms.chain(), scene->model);
             return PyWorld::spatial(std::move(scene));
           },
           py::arg("arms"), py::arg("shapes"), py::arg("link_radius"),

@@ -247,7 +247,7 @@ Command add_bench_plan_command(CLI::App& app) {
               std::string family;
               double bound = 0.0;  // end_point_bound.hpp, once per scene
               World world() const {
-                return spatial ? World(spatial->model, spatial->shapes) : planar_world(obstacles, options);
+                return spatial ? World(spatial->model, spatial->shapes, spatial->spheres) : planar_world(obstacles, options);
               }
             };
             std::vector<Scene> scenes;

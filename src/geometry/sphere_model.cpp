@@ -12,7 +12,7 @@ namespace varm {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 
 // Fitted radii are rounded outward by this much (m, plus a relative part):
 // the coverage of a fit holds by construction, exactly; rounding must not undo it.
@@ -137,7 +137,7 @@ Fit fit_box(const SolidPrimitive& s, const SphereFitOptions& o) {
   const int cap = o.max_spheres_per_primitive;
   std::array<int, 3> best{0, 0, 0};
   long best_count = cap + 1L;
-  double best_excess = kInf;
+  double best_excess = kUnbounded;
   for (int n1 = 1; n1 <= cap; ++n1)
     for (int n2 = 1; n1 * n2 <= cap; ++n2)
       for (int n3 = 1; n1 * n2 * n3 <= cap && n1 * n2 * n3 <= best_count; ++n3) {
@@ -367,7 +367,7 @@ double solid_distance(const SolidPrimitive& s, const Eigen::Vector3d& p) {
       return box_signed<2>(Eigen::Vector2d(q.head<2>().norm(), q.z()), Eigen::Vector2d(s.radius, 0.5 * s.length));
     }
   }
-  return kInf;
+  return kUnbounded;
 }
 
 std::vector<LinkPrimitive> fit_link_spheres(const std::vector<SolidPrimitive>& link_solids,
@@ -507,7 +507,7 @@ std::vector<Eigen::Vector3d> solid_samples(const SolidPrimitive& s, int n) {
 double uncovered_distance(const SolidPrimitive& s, const std::vector<LinkPrimitive>& spheres, int n) {
   double worst = 0.0;
   for (const Eigen::Vector3d& p : solid_samples(s, n)) {
-    double nearest = kInf;
+    double nearest = kUnbounded;
     for (const LinkPrimitive& b : spheres) {
       nearest = std::min(nearest, (p - b.a).norm() - b.radius);
       if (nearest <= 0.0) break;
@@ -523,11 +523,23 @@ double sphere_excess(const std::vector<SolidPrimitive>& solids, const std::vecto
   for (const LinkPrimitive& b : spheres)
     for (const Eigen::Vector3d& u : dirs) {
       const Eigen::Vector3d p = b.a + b.radius * u;
-      double d = kInf;
+      double d = kUnbounded;
       for (const SolidPrimitive& s : solids) d = std::min(d, solid_distance(s, p));
       worst = std::max(worst, d);
     }
   return worst;
+}
+
+std::shared_ptr<const ArmCollisionModel> covering_spheres(const Chain& chain, const ArmCollisionModel& model) {
+  bool spheres = true;
+  for (int p = 0; p < model.num_primitives(); ++p)
+    spheres = spheres && model.primitive(p).kind == LinkPrimitive::Kind::Sphere;
+  if (spheres) return std::make_shared<const ArmCollisionModel>(model);
+  try {
+    return std::make_shared<const ArmCollisionModel>(sphere_model(chain, model, SphereFitOptions{}));
+  } catch (const InputError&) {
+    return nullptr;
+  }
 }
 
 }  // namespace varm

@@ -1,40 +1,79 @@
 #include "varm/planning/motion_checker.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace varm {
 
 MotionChecker::MotionChecker(const VirtualArms& arms, const World& world, const PathCheckOptions& check,
-                             const Deadline& deadline)
-    : arms_(arms), world_(world), check_(check), deadline_(deadline), kin_(arms), data_(world), q_(arms.dof()) {}
+                             const Deadline& deadline, bool fast)
+    : arms_(arms), world_(world), check_(check), deadline_(deadline), kin_(arms), data_(world), q_(arms.dof()) {
+  if (!fast || !world.spatial() || world.sphere_model() == nullptr) return;
+  SphereCheckOptions o;
+  o.margin = check_.resolution + kFastMotionStep;
+  o.motion_step = kFastMotionStep;
+  try {
+    auto c = std::make_unique<const SphereChecker>(arms.chain(), *world.sphere_model(), world.shapes(), o);
+    // A mesh among the shapes is only its box to the spheres: too coarse to answer first.
+    if (c->supported()) fast_ = std::move(c);
+  } catch (const InputError&) {
+    // More spheres than the kernel takes: the exact checks alone.
+  }
+}
+
+MotionChecker::~MotionChecker() = default;
 
 double MotionChecker::clearance(const Eigen::VectorXd& q) {
   ++counters_.configurations;
   return configuration_clearance(arms_, world_, q, kin_, data_);
 }
 
+bool MotionChecker::valid(const Eigen::VectorXd& q) {
+  if (fast_ && fast_->valid(q)) {
+    ++counters_.fast_configurations;
+    return true;
+  }
+  return clearance(q) > check_.resolution;
+}
+
 bool MotionChecker::motion_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  ++counters_.motions;
-  if (deadline_.expired()) return false;
-  const double cb = clearance(b);
-  if (!valid_clearance(cb)) return false;
-  const double ca = clearance(a);
-  if (!valid_clearance(ca)) return false;
-  return piece(a, ca, b);
+  return motion_valid(a, std::numeric_limits<double>::quiet_NaN(), b, nullptr, false);
 }
 
 bool MotionChecker::motion_valid(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b,
                                  double* clearance_b) {
+  return motion_valid(a, clearance_a, b, clearance_b, true);
+}
+
+bool MotionChecker::motion_valid(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b,
+                                 double* clearance_b, bool a_checked) {
   ++counters_.motions;
   if (clearance_b) *clearance_b = -std::numeric_limits<double>::infinity();
   // Past the deadline every motion is invalid (check_piece stops at it too).
-  if (!valid_clearance(clearance_a) || deadline_.expired()) return false;
+  if (deadline_.expired()) return false;
+  if (a_checked && !valid_clearance(clearance_a)) return false;
+  bool ends_fast = false;
+  if (fast_) {
+    ends_fast = fast_->valid(b) && ((a_checked && std::isnan(clearance_a)) || fast_->valid(a));
+    if (ends_fast) {
+      ++counters_.fast_motions;
+      if (!fast_->motion_valid(a, b)) return false;
+      if (clearance_b) *clearance_b = std::numeric_limits<double>::quiet_NaN();
+      ++counters_.motions_valid;
+      return true;
+    }
+  }
   // check_piece's last sample is b itself: its end first, so that a motion
   // into an obstacle fails after one clearance.
   const double cb = clearance(b);
   if (clearance_b) *clearance_b = cb;
-  if (!valid_clearance(cb)) return false;
-  return piece(a, clearance_a, b);
+  if (!(cb > check_.resolution)) return false;
+  double ca = clearance_a;
+  if (std::isnan(ca)) {
+    ca = clearance(a);
+    if (!(ca > check_.resolution)) return false;
+  }
+  return piece(a, ca, b);
 }
 
 bool MotionChecker::piece(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b) {

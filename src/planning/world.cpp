@@ -21,6 +21,13 @@ World::World(const Obstacles& obstacles, const CollisionOptions& collision)
 
 World::World(const ArmCollisionModel& model, const Shapes& shapes) : model_(&model), shapes_(&shapes) {}
 
+World::World(const ArmCollisionModel& model, const Shapes& shapes, std::shared_ptr<const ArmCollisionModel> spheres)
+    : model_(&model), shapes_(&shapes), spheres_(std::move(spheres)) {
+  if (spheres_ && spheres_->num_links() != model.num_links())
+    throw InputError("arm.spheres", "a sphere model of " + std::to_string(model.num_links()) + " links",
+                     std::to_string(spheres_->num_links()) + " links");
+}
+
 int World::num_obstacles() const { return spatial() ? static_cast<int>(shapes_->size()) : obstacles_->size(); }
 
 void World::require_arm(const VirtualArms& arms) const {

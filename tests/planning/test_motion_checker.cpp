@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "support/alloc_counter.hpp"
+#include "varm/geometry/sphere_model.hpp"
 #include "support/planning_scenes.hpp"
 #include "support/sample_arms.hpp"
 #include "support/spatial_scenes.hpp"
@@ -83,6 +84,90 @@ TEST(MotionChecker, EveryMotionIsInvalidPastTheDeadline) {
   EXPECT_FALSE(checker.motion_valid(s.start, b));
   checker.set_deadline(Deadline::none());
   EXPECT_TRUE(checker.motion_valid(s.start, b));
+}
+
+// With a covering sphere model the spheres answer first: a configuration
+// is valid exactly as before (the spheres accept only what the exact check
+// accepts, the rest goes to it), and every motion the checker accepts passes
+// the final path check of the exact model.
+TEST(MotionChecker, TheSpheresAcceptOnlyWhatTheFinalPathCheckAccepts) {
+  const VirtualArms arms(test::panda_chain(), test::panda_points(), Task::spatial_xyz());
+  const ArmCollisionModel model = test::panda_with_hand(arms.chain());
+  const std::shared_ptr<const ArmCollisionModel> spheres = covering_spheres(arms.chain(), model);
+  ASSERT_NE(spheres, nullptr);
+  std::mt19937 rng(11);
+  const Shapes shapes = test::random_shapes(rng, 20);
+  const World exact_world(model, shapes);
+  const World world(model, shapes, spheres);
+  PathCheckOptions check;
+  MotionChecker fast(arms, world, check);
+  MotionChecker exact(arms, exact_world, check);
+  MotionChecker off(arms, world, check, {}, false);
+  ASSERT_TRUE(fast.fast());
+  EXPECT_FALSE(exact.fast());
+  EXPECT_FALSE(off.fast());
+  int valid = 0, accepted = 0, exact_accepted = 0;
+  for (int i = 0; i < 150; ++i) {
+    const Eigen::VectorXd a = test::random_within_limits(rng, arms.chain());
+    const Eigen::VectorXd b = a + 0.3 * (test::random_within_limits(rng, arms.chain()) - a);
+    const bool v = fast.valid(a);
+    EXPECT_EQ(v, exact.valid(a)) << i;
+    valid += v;
+    const bool e = exact.motion_valid(a, b);
+    exact_accepted += e;
+    if (fast.motion_valid(a, b)) {
+      ++accepted;
+      EXPECT_TRUE(check_path(arms, exact_world, {a, b}, check).collision_free) << i;
+      EXPECT_TRUE(e) << i;
+    }
+  }
+  EXPECT_GT(valid, 0);
+  EXPECT_GT(accepted, 0);
+  EXPECT_LE(accepted, exact_accepted);
+  EXPECT_GT(fast.counters().fast_configurations + fast.counters().fast_motions, 0);
+  EXPECT_EQ(exact.counters().fast_configurations + exact.counters().fast_motions, 0);
+}
+
+// A node the spheres accepted carries NaN as its clearance; a motion from it
+// is checked as from any valid configuration, and allocates nothing.
+TEST(MotionChecker, ANodeTheSpheresAcceptedChainsOnWithoutAllocating) {
+  const VirtualArms arms(test::panda_chain(), test::panda_points(), Task::spatial_xyz());
+  const ArmCollisionModel model = test::panda_with_hand(arms.chain());
+  const Shapes shapes;  // no obstacles: the links alone
+  const World world(model, shapes, covering_spheres(arms.chain(), model));
+  const World exact_world(model, shapes);
+  MotionChecker checker(arms, world, PathCheckOptions{});
+  ASSERT_TRUE(checker.fast());
+  std::mt19937 rng(5);
+  Eigen::VectorXd a = test::random_within_limits(rng, arms.chain());
+  std::vector<Eigen::VectorXd> targets;
+  for (int i = 0; i < 20; ++i) targets.push_back(a + 0.05 * (test::random_within_limits(rng, arms.chain()) - a));
+  std::vector<char> taken(targets.size(), 0);
+  const Eigen::VectorXd* last = &a;
+  double ca = checker.clearance(a);
+  int accepted = 0;
+  const bool counting = test::allocation_counting_available();
+  {
+    test::AllocationCounter counter;
+    for (size_t i = 0; i < targets.size(); ++i) {
+      double cb = 0.0;
+      if (!checker.motion_valid(*last, ca, targets[i], &cb)) continue;
+      ++accepted;
+      taken[i] = checker.valid_clearance(cb);
+      ca = cb;
+      last = &targets[i];
+    }
+    if (counting) {
+      EXPECT_EQ(counter.count(), 0u);
+    }
+  }
+  std::vector<Eigen::VectorXd> path{a};
+  for (size_t i = 0; i < targets.size(); ++i)
+    if (taken[i]) path.push_back(targets[i]);
+  EXPECT_EQ(static_cast<int>(path.size()) - 1, accepted);
+  EXPECT_GT(accepted, 0);
+  EXPECT_GT(checker.counters().fast_motions, 0);
+  EXPECT_TRUE(check_path(arms, exact_world, path, PathCheckOptions{}).collision_free);
 }
 
 }  // namespace

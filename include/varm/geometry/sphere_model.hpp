@@ -8,6 +8,7 @@
 // that reach at most `max_excess` beyond the link's geometry; a fit that
 // cannot is an InputError, never a model that leaves part of a link out.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -86,6 +87,12 @@ ArmCollisionModel sphere_model(const Chain& chain, const ArmCollisionModel& mode
 ArmCollisionModel sphere_model(const Chain& chain, const std::vector<std::vector<SolidPrimitive>>& solids,
                                const std::vector<LinkPair>& self_pairs, const SphereFitOptions& options,
                                const std::string& field = "arm.spheres");
+
+/// What the fast checks of a World use (world.hpp): `model` itself when its
+/// primitives are all spheres, else its sphere model with the default
+/// options; nullptr when that fit cannot meet them (the planners then use
+/// the exact checks alone). Throws nothing.
+std::shared_ptr<const ArmCollisionModel> covering_spheres(const Chain& chain, const ArmCollisionModel& model);
 
 /// Points of the solid for coverage checks: on its surface (a grid of about
 /// `n` per edge or per turn on each face) and inside it (a coarser grid).

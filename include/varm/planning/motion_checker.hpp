@@ -6,14 +6,26 @@
 //  - a straight joint-space motion a -> b is valid when check_piece accepts
 //    it (conservative advancement, stopping at the first sample that fails).
 // A concrete class (no virtual calls) that owns its buffers: no query
-// allocates. The exact path (World's clearance, check_piece) is the default
-// and the certificate; a fast conservative pre-check (e.g. a float SIMD
-// sphere checker) may later reject before it, never accept in its place.
+// allocates. In a spatial world with a sphere model (World::sphere_model) the
+// float SphereChecker (sphere_check.hpp) answers first, on spheres that cover
+// the exact model, with margin resolution + kFastMotionStep and its motions
+// sampled every kFastMotionStep of point motion: what it accepts the exact
+// check accepts too (the spheres hold the model, the float bound is inside
+// the margin, and between two samples no point moves more than half a step:
+// a pair's distance changes by at most a step). What it rejects goes to the
+// exact check only where the exact answer may differ usefully: a
+// configuration always; a motion only when one of its ends is not valid for
+// the spheres (a start or goal near an obstacle, kept by the exact check). A
+// motion between two sphere-valid configurations that the spheres block is
+// rejected. The final path check is exact whatever answered here.
 // Not thread-safe: one checker per thread.
+
+#include <memory>
 
 #include <Eigen/Core>
 
 #include "varm/deadline.hpp"
+#include "varm/geometry/sphere_check.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/model/virtual_arms.hpp"
 #include "varm/planning/path_check.hpp"
@@ -21,14 +33,24 @@
 
 namespace varm {
 
+/// m: the point motion between two samples of the fast motion check.
+constexpr double kFastMotionStep = 0.004;
+
 class MotionChecker {
  public:
   /// Holds references to `arms` and `world`, which must outlive it; the arm
   /// must fit the world (World::require_arm, which the planners call first).
   /// options.collision is not used (the world has its own). `deadline`
   /// bounds every motion check: past it a motion is invalid.
+  /// `fast` false: the exact checks alone, even with a sphere model.
   MotionChecker(const VirtualArms& arms, const World& world, const PathCheckOptions& check,
-                const Deadline& deadline = {});
+                const Deadline& deadline = {}, bool fast = true);
+  ~MotionChecker();
+  MotionChecker(const MotionChecker&) = delete;
+  MotionChecker& operator=(const MotionChecker&) = delete;
+
+  /// Whether the float sphere checks answer first.
+  bool fast() const { return fast_ != nullptr; }
 
   const VirtualArms& arms() const { return arms_; }
   const World& world() const { return world_; }
@@ -40,17 +62,22 @@ class MotionChecker {
 
   /// The clearance of q (m values; compute_positions + World's clearance).
   double clearance(const Eigen::VectorXd& q);
-  /// clearance(q) > resolution: what check_path asks of every sample.
-  bool valid(const Eigen::VectorXd& q) { return valid_clearance(clearance(q)); }
-  bool valid_clearance(double c) const { return c > check_.resolution; }
+  /// clearance(q) > resolution: what check_path asks of every sample
+  /// (the spheres first when fast()).
+  bool valid(const Eigen::VectorXd& q);
+  /// c > resolution, or c NaN: the value motion_valid gives for a
+  /// configuration that the spheres accepted without measuring it.
+  bool valid_clearance(double c) const { return c > check_.resolution || c != c; }
 
   /// Whether check_path would accept the straight piece a -> b (a and b
   /// included): b first (a motion into an obstacle fails after one
   /// clearance), then a, then check_piece. False past the deadline.
   bool motion_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
   /// The same when a's clearance `clearance_a` is known (e.g. kept with a
-  /// tree node: one clearance fewer); b's clearance goes to *clearance_b
-  /// when given (-infinity when the deadline ended the check before it).
+  /// tree node: one clearance fewer; NaN: a configuration the spheres
+  /// accepted); b's clearance goes to *clearance_b when given (-infinity when
+  /// the deadline ended the check before it; NaN when the spheres accepted
+  /// the motion without measuring it).
   bool motion_valid(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b,
                     double* clearance_b = nullptr);
 
@@ -59,11 +86,16 @@ class MotionChecker {
     long long configurations = 0;  ///< clearance computations (check_piece's samples included)
     long long motions = 0;         ///< motion checks
     long long motions_valid = 0;   ///< of which valid
+    long long fast_configurations = 0;  ///< configurations the spheres answered (motions' samples not counted)
+    long long fast_motions = 0;         ///< motions the spheres answered
   };
   const Counters& counters() const { return counters_; }
   void reset_counters() { counters_ = {}; }
 
  private:
+  // Both motion_valid: `a_checked` false when clearance_a was not given (NaN).
+  bool motion_valid(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b, double* clearance_b,
+                    bool a_checked);
   // check_piece from a (valid, of clearance clearance_a) to b (valid).
   bool piece(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b);
 
@@ -75,6 +107,7 @@ class MotionChecker {
   WorldData data_;
   Eigen::VectorXd q_;  // check_piece's sample
   Counters counters_;
+  std::unique_ptr<const SphereChecker> fast_;
 };
 
 }  // namespace varm

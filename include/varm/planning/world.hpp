@@ -7,6 +7,7 @@
 // in both cases: the clearance of the arm and of each link, collision, and
 // the final path check. Results are in 3D (z = 0 for a planar arm).
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -29,6 +30,12 @@ class World {
   World(const Obstacles& obstacles, const CollisionOptions& collision);
   /// A spatial arm (the model built on its chain) among 3D shapes.
   World(const ArmCollisionModel& model, const Shapes& shapes);
+  /// The same, with a sphere model that covers `model` (sphere_model.hpp:
+  /// every point of its primitives inside some sphere, the same self pairs;
+  /// or `model` itself when it is all spheres): the sampling planners'
+  /// float pre-checks (MotionChecker, sphere_check.hpp) use it, the exact
+  /// checks and the final certificate always `model`. nullptr: none.
+  World(const ArmCollisionModel& model, const Shapes& shapes, std::shared_ptr<const ArmCollisionModel> spheres);
 
   bool spatial() const { return model_ != nullptr; }
   int dim() const { return spatial() ? 3 : 2; }  ///< task rows per point
@@ -37,6 +44,8 @@ class World {
   const CollisionOptions& collision() const { return collision_; }  ///< planar only
   const ArmCollisionModel& model() const { return *model_; }  ///< spatial only
   const Shapes& shapes() const { return *shapes_; }           ///< spatial only
+  /// The covering sphere model (spatial only), or nullptr.
+  const ArmCollisionModel* sphere_model() const { return spheres_.get(); }
 
   /// InputError naming "task" unless the arm fits the world: planar [x, y]
   /// for a planar world; a spatial [x, y, z] arm for a spatial one, and
@@ -48,6 +57,7 @@ class World {
   CollisionOptions collision_;
   const ArmCollisionModel* model_ = nullptr;
   const Shapes* shapes_ = nullptr;
+  std::shared_ptr<const ArmCollisionModel> spheres_;
 };
 
 /// The buffers of a world's queries, sized once (empty for a planar world).

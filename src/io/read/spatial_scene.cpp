@@ -131,12 +131,16 @@ std::vector<std::vector<SolidPrimitive>> scene_solids(const Chain& chain, const 
 
 SpatialScene spatial_scene(const Chain& chain, const ArmInfo& info, Shapes shapes) {
   SpatialScene scene = primitive_scene(chain, info, std::move(shapes));
-  if (!info.spheres) return scene;
+  if (!info.spheres) {
+    scene.spheres = covering_spheres(chain, scene.model);
+    return scene;
+  }
   // arm.spheres: the same links and self pairs, every solid covered by spheres.
   scene.model = sphere_model(chain, scene_solids(chain, info, scene), scene.model.self_pairs(), info.sphere_fit,
                              "arm.spheres");
   scene.fitted_from = scene.geometry;
   scene.geometry = "spheres";
+  scene.spheres = covering_spheres(chain, scene.model);
   return scene;
 }
 

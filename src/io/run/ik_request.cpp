@@ -183,7 +183,7 @@ std::vector<IkAnswer> solve_ik(const IkRequest& request) {
     return answers;
   }
   // Every seed is one attempt; the restarts are CollisionFreeIk's seeds.
-  const World world(request.scene->model, request.scene->shapes);
+  const World world(request.scene->model, request.scene->shapes, request.scene->spheres);
   PositionIkOptions one = request.options;
   one.max_restarts = 0;
   CollisionFreeIk ik(request.arms, world, one, request.min_clearance);

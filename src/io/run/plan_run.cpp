@@ -23,7 +23,7 @@ void check_plan_run_options(const PlanRunOptions& options) {
 }
 
 World PlanRun::world() const {
-  return scene ? World(scene->model, scene->shapes) : planar_world(obstacles, planner);
+  return scene ? World(scene->model, scene->shapes, scene->spheres) : planar_world(obstacles, planner);
 }
 
 namespace {

@@ -3,6 +3,7 @@
 // obstacles (io/read/shapes_io.hpp), and the checks of a start and of a motion
 // against them (planning/path_check.hpp).
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,9 @@ struct SpatialScene {
   /// With "spheres": the geometry the spheres cover ("link_radius", "urdf",
   /// "segments"; URDF boxes and cylinders as they are, not as capsules); else "".
   std::string fitted_from = {};
+  /// The spheres of the planners' fast checks (World's third argument):
+  /// covering_spheres of `model` (sphere_model.hpp), nullptr when none fits.
+  std::shared_ptr<const ArmCollisionModel> spheres = {};
 };
 
 /// The scene of a spatial scenario (scenario.spatial()): `arm.link_radius`
