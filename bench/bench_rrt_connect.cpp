@@ -7,7 +7,7 @@
 // iteration plans with the next of 16 seeds; the counters give the median
 // time of a plan over them (median_ms), the success rate and the median
 // joint-space length of the paths found. Scenes: some of scenarios/bench3d
-// and of the planar scenarios/bench.
+// and of the planar scenarios/bench (not channel-00: neither solves it in 5 s).
 
 #include <algorithm>
 #include <memory>
@@ -75,18 +75,22 @@ void plan_with(benchmark::State& state, const std::string& name, GlobalAlgorithm
   GlobalPlannerOptions o;
   o.algorithm = a;
   o.check = g.check;
-  std::vector<double> times, lengths;
+  std::vector<double> times, lengths, search, shorten;
   int solved = 0, runs = 0;
   unsigned seed = 0;
   for (auto _ : state) {
     const GlobalPlanResult r =
         plan_global(g.s.arms, *g.world, g.s.start, g.goals, o, 1 + seed++ % 16, Deadline::in(5.0));
     times.push_back(r.time_ms);
+    search.push_back(r.planning_ms);
+    shorten.push_back(r.simplify_ms);
     ++runs;
     if (r.solved()) ++solved, lengths.push_back(joint_path_length(r.path));
     benchmark::DoNotOptimize(r.path.data());
   }
   state.counters["median_ms"] = median(times);
+  state.counters["search_ms"] = median(search);     // the search alone
+  state.counters["simplify_ms"] = median(shorten);  // the shortcutting (OMPL: its simplifier)
   state.counters["success"] = runs ? static_cast<double>(solved) / runs : 0.0;
   state.counters["length"] = median(lengths);
   state.SetLabel(g.label);
@@ -95,7 +99,7 @@ void plan_with(benchmark::State& state, const std::string& name, GlobalAlgorithm
 const bool rrt_connect_registered = [] {
   for (const char* scene : {"bench3d/panda-tabletop-00", "bench3d/panda-bookshelf-00", "bench3d/panda-cage-00",
                             "bench3d/panda-box-00", "bench3d/panda-window-00", "bench3d/ur5-bookshelf-00",
-                            "bench/channel-00", "bench/passage-00", "bench/random-00", "bench/wall-00"}) {
+                            "bench/passage-00", "bench/random-00", "bench/wall-00", "bench/wall-01"}) {
     const std::string name = scene;
     const std::string comparison = "global/rrt_connect/" + name.substr(name.find('/') + 1);
     compare(comparison, "ours", [name](benchmark::State& st) { plan_with(st, name, GlobalAlgorithm::VarmRRTConnect); })

@@ -37,11 +37,25 @@ bool MotionChecker::motion_valid(const Eigen::VectorXd& a, double clearance_a, c
   return piece(a, clearance_a, b);
 }
 
+bool MotionChecker::piece_valid(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b) {
+  ++counters_.motions;
+  if (!valid_clearance(clearance_a) || deadline_.expired()) return false;
+  return piece(a, clearance_a, b);
+}
+
 bool MotionChecker::piece(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b) {
   const PieceCheckResult p = check_piece(arms_, world_, a, b, clearance_a, check_, true, kin_, data_, q_, deadline_);
   counters_.configurations += p.checks;
   if (p.collision_free) ++counters_.motions_valid;
   return p.collision_free;
+}
+
+bool MotionChecker::inner_clear(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::VectorXd& buffer) {
+  for (const double s : {0.5, 0.25, 0.75}) {
+    buffer = a + (b - a) * s;
+    if (!(clearance(buffer) > 0.0)) return false;
+  }
+  return true;
 }
 
 }  // namespace varm

@@ -109,11 +109,7 @@ void pull(const VirtualArms& arms, const Eigen::VectorXd& q, const Eigen::Vector
 // a positive clearance everywhere (PathCheckOptions::resolution), so one that
 // collides there cannot pass, and most failing shortcuts fail at once.
 bool piece_passes(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Workspace& ws) {
-  for (const double s : {0.5, 0.25, 0.75}) {
-    ws.qa = a + (b - a) * s;
-    if (!(ws.checker.clearance(ws.qa) > 0.0)) return false;
-  }
-  return ws.checker.motion_valid(a, b);  // its ends, then check_piece (stopping at the deadline)
+  return ws.checker.inner_clear(a, b, ws.qa) && ws.checker.motion_valid(a, b);  // its ends, then check_piece (stopping at the deadline)
 }
 
 }  // namespace

@@ -174,10 +174,17 @@ struct RrtSearch {
     const bool whole = d <= range;
     if (whole) ws.next_ = target;
     else ws.next_ = t.q.col(near) + (target - t.q.col(near)) * (range / d);
-    // The node's start of the motion from the tree (its clearance kept).
+    // The edge in the direction the path takes it (check_path's verdict on
+    // a piece may differ from the reversed piece's): from the node in the
+    // start tree, toward the node in the goal tree. The node's clearance is kept.
     ws.p1_ = t.q.col(near);
     double c = 0.0;
-    if (!checker.motion_valid(ws.p1_, t.clearance[static_cast<size_t>(near)], ws.next_, &c)) return Extend::Trapped;
+    if (&t == &ws.tree_[0]) {
+      if (!checker.motion_valid(ws.p1_, t.clearance[static_cast<size_t>(near)], ws.next_, &c)) return Extend::Trapped;
+    } else {
+      c = checker.clearance(ws.next_);
+      if (!checker.valid_clearance(c) || !checker.piece_valid(ws.next_, c, ws.p1_)) return Extend::Trapped;
+    }
     add(t, ws.next_, near, t.root[static_cast<size_t>(near)], c);
     reached = t.size - 1;
     return whole ? Extend::Reached : Extend::Advanced;
@@ -369,7 +376,7 @@ ShortcutResult shortcut_path(MotionChecker& checker, RrtWorkspace& ws, const Sho
       b = sc.at(j);
       const double new_len = (b - a).norm();
       if (!(new_len < old_len - kMinGain)) continue;
-      if (!checker.motion_valid(a, b)) continue;
+      if (!checker.inner_clear(a, b, ws.p1_) || !checker.motion_valid(a, b)) continue;
       sc.remove_between(i, j);
     } else {
       // A shortcut between two random points of the path (by length), on
@@ -396,7 +403,7 @@ ShortcutResult shortcut_path(MotionChecker& checker, RrtWorkspace& ws, const Sho
       // Every new piece: p1 -> p2 first (the one that fails most), then the
       // two parts of the old pieces (a part of a piece that passed need not
       // pass check_piece itself: its samples differ).
-      if (!checker.motion_valid(ws.p1_, ws.p2_)) continue;
+      if (!checker.inner_clear(ws.p1_, ws.p2_, a) || !checker.motion_valid(ws.p1_, ws.p2_)) continue;
       a = sc.at(i);
       if (!checker.motion_valid(a, ws.p1_)) continue;
       b = sc.at(j + 1);

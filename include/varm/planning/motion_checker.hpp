@@ -54,6 +54,15 @@ class MotionChecker {
   bool motion_valid(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b,
                     double* clearance_b = nullptr);
 
+  /// check_piece alone from a (valid, of clearance `clearance_a`) to b, which
+  /// the caller knows to be valid (e.g. a tree node): its last sample.
+  bool piece_valid(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b);
+  /// A quick test before a motion check: false when a configuration inside
+  /// the motion a -> b (at 1/2, then 1/4 and 3/4) touches something, which a
+  /// valid motion never does (check_piece keeps its clearance positive
+  /// throughout); true says nothing. `buffer` (dof values) holds the samples.
+  bool inner_clear(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::VectorXd& buffer);
+
   /// Counters since construction (or reset_counters).
   struct Counters {
     long long configurations = 0;  ///< clearance computations (check_piece's samples included)
