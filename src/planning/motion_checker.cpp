@@ -36,6 +36,14 @@ bool MotionChecker::valid(const Eigen::VectorXd& q) {
   return clearance(q) > check_.resolution;
 }
 
+double MotionChecker::screened_clearance(const Eigen::VectorXd& q) {
+  if (fast_ && fast_->valid(q)) {
+    ++counters_.fast_configurations;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return clearance(q);
+}
+
 bool MotionChecker::motion_valid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return motion_valid(a, std::numeric_limits<double>::quiet_NaN(), b, nullptr, false);
 }
@@ -76,11 +84,37 @@ bool MotionChecker::motion_valid(const Eigen::VectorXd& a, double clearance_a, c
   return piece(a, ca, b);
 }
 
+bool MotionChecker::piece_valid(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b) {
+  ++counters_.motions;
+  if (!valid_clearance(clearance_a) || deadline_.expired()) return false;
+  if (fast_ && (std::isnan(clearance_a) || fast_->valid(a)) && fast_->valid(b)) {
+    ++counters_.fast_motions;
+    if (!fast_->motion_valid(a, b)) return false;
+    ++counters_.motions_valid;
+    return true;
+  }
+  if (std::isnan(clearance_a)) {
+    clearance_a = clearance(a);
+    if (!(clearance_a > check_.resolution)) return false;
+  }
+  return piece(a, clearance_a, b);
+}
+
 bool MotionChecker::piece(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b) {
   const PieceCheckResult p = check_piece(arms_, world_, a, b, clearance_a, check_, true, kin_, data_, q_, deadline_);
   counters_.configurations += p.checks;
   if (p.collision_free) ++counters_.motions_valid;
   return p.collision_free;
+}
+
+bool MotionChecker::inner_clear(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::VectorXd& buffer) {
+  // The spheres' motion check spreads its first samples over the motion itself.
+  if (fast_) return true;
+  for (const double s : {0.5, 0.25, 0.75}) {
+    buffer = a + (b - a) * s;
+    if (!(clearance(buffer) > 0.0)) return false;
+  }
+  return true;
 }
 
 }  // namespace varm
