@@ -17,24 +17,48 @@ std::string arm3d_pair_text(const LinkPair& p) {
   return "[" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + "]";
 }
 
-// The gap between boxes [lo1, hi1] and [lo2, hi2] (0 where they overlap), per axis.
-Eigen::Vector3d arm3d_box_gaps(const Eigen::Vector3d& lo1, const Eigen::Vector3d& hi1, const Eigen::Vector3d& lo2,
-                               const Eigen::Vector3d& hi2) {
-  return (lo2 - hi1).cwiseMax(lo1 - hi2).cwiseMax(0.0);
-}
-
-// Whether the box gap is a lower bound >= `best` of every distance between
+// Whether the gap between boxes [lo1, hi1] and [lo2, hi2] (per axis, 0
+// where they overlap) is a lower bound >= `best` of every distance between
 // what the boxes hold: the gap must be positive (a zero gap bounds nothing,
 // the pair may penetrate) and at least `best`. Exact at every scale (squares
-// only where they cannot overflow).
-bool arm3d_boxes_beyond(const Eigen::Vector3d& lo1, const Eigen::Vector3d& hi1, const Eigen::Vector3d& lo2,
-                        const Eigen::Vector3d& hi2, double best) {
-  const Eigen::Vector3d g = arm3d_box_gaps(lo1, hi1, lo2, hi2);
-  if (!(g.maxCoeff() > 0.0)) return false;
+// only where they cannot overflow). Any 3-vector expressions (columns of the
+// workspace's matrices are read in place).
+template <class Lo1, class Hi1, class Lo2, class Hi2>
+inline bool arm3d_boxes_beyond(const Lo1& lo1, const Hi1& hi1, const Lo2& lo2, const Hi2& hi2, double best) {
+  double g[3], most = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    g[i] = std::max(std::max(lo2[i] - hi1[i], lo1[i] - hi2[i]), 0.0);
+    most = std::max(most, g[i]);
+  }
+  if (!(most > 0.0)) return false;
   if (best <= 0.0) return true;
-  if (g.maxCoeff() >= best) return true;
-  if (best < 1e150) return g.squaredNorm() >= best * best;
-  return g.norm() >= best;
+  if (most >= best) return true;
+  const double g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+  if (best < 1e150) return g2 >= best * best;
+  return std::sqrt(g2) >= best;
+}
+
+// Whether a point at squared distance `d2` (a lower bound) from something,
+// with `radius` (>= 0) to subtract, cannot come nearer than `best`. A slack
+// of 1e-12 of |best| + radius keeps the test clear of the exact queries' own
+// rounding (a few ulps of the same magnitudes); it decides nothing when
+// best + radius is not positive or not finite (the caller measures the pair).
+bool arm3d_point_beyond(double d2, double radius, double best) {
+  const double reach = best + radius;
+  if (!(reach > 0.0) || !(reach < 1e150)) return false;
+  const double bound = reach + 1e-12 * (std::abs(best) + radius);
+  return d2 > bound * bound;
+}
+
+// The squared distance from point c to the box [lo, hi] (0 inside).
+template <class C>
+inline double arm3d_point_box2(const C& c, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  double g2 = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const double g = std::max(std::max(lo[i] - c[i], c[i] - hi[i]), 0.0);
+    g2 += g * g;
+  }
+  return g2;
 }
 
 Eigen::Vector3d closest_on_segment_3d(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -214,7 +238,13 @@ ArmCollisionData::ArmCollisionData(const ArmCollisionModel& model)
       lo(3, model.num_primitives()),
       hi(3, model.num_primitives()),
       link_lo(3, model.num_links()),
-      link_hi(3, model.num_links()) {}
+      link_hi(3, model.num_links()),
+      nearest(static_cast<size_t>(model.num_links())) {
+  int most = 0;
+  for (int k = 0; k < model.num_links(); ++k) most = std::max(most, model.link_end(k) - model.link_begin(k));
+  near_first.resize(static_cast<size_t>(most));
+  near_second.resize(static_cast<size_t>(most));
+}
 
 void place_primitives(const ArmCollisionModel& model, const KinematicsData& kin, ArmCollisionData& data) {
   for (int k = 0; k < model.num_links(); ++k) {
@@ -222,6 +252,17 @@ void place_primitives(const ArmCollisionModel& model, const KinematicsData& kin,
     Eigen::Vector3d llo = Eigen::Vector3d::Constant(kArmInf), lhi = Eigen::Vector3d::Constant(-kArmInf);
     for (int p = model.link_begin(k); p < model.link_end(k); ++p) {
       const LinkPrimitive& prim = model.primitive(p);
+      if (prim.kind == LinkPrimitive::Kind::Sphere) {  // one point: its box is the centre +- r
+        const Eigen::Vector3d c = f * prim.a;
+        data.a.col(p) = c;
+        data.b.col(p) = c;
+        const Eigen::Vector3d plo = c.array() - prim.radius, phi = c.array() + prim.radius;
+        data.lo.col(p) = plo;
+        data.hi.col(p) = phi;
+        llo = llo.cwiseMin(plo);
+        lhi = lhi.cwiseMax(phi);
+        continue;
+      }
       data.a.col(p) = f * prim.a;
       data.b.col(p) = prim.kind == LinkPrimitive::Kind::Sphere ? data.a.col(p) : f * prim.b;
       data.lo.col(p) = data.a.col(p).cwiseMin(data.b.col(p)).array() - prim.radius;
@@ -247,9 +288,15 @@ bool arm3d_link_shapes(const ArmCollisionModel& model, const Shapes& shapes, con
     const Eigen::AlignedBox3d& box = shapes.box(o);
     if (arm3d_boxes_beyond(data.link_lo.col(k), data.link_hi.col(k), box.min(), box.max(), best.distance)) continue;
     for (int p = model.link_begin(k); p < model.link_end(k); ++p) {
-      if (!single && arm3d_boxes_beyond(data.lo.col(p), data.hi.col(p), box.min(), box.max(), best.distance))
+      const LinkPrimitive& prim = model.primitive(p);
+      const double r = prim.radius;
+      if (prim.kind == LinkPrimitive::Kind::Sphere) {
+        // A sphere: its centre's distance to the shape's box, less r, bounds it.
+        if (arm3d_point_beyond(arm3d_point_box2(data.a.col(p), box.min(), box.max()), r, best.distance)) continue;
+      } else if (!single &&
+                 arm3d_boxes_beyond(data.lo.col(p), data.hi.col(p), box.min(), box.max(), best.distance)) {
         continue;
-      const double r = model.primitive(p).radius;
+      }
       // The query is exact below `limit` only (above, any value >= limit): a
       // value at or above it is not a distance, however it rounds less r.
       // One ulp up, so that no distance nearer than best by rounding is missed.
@@ -272,31 +319,84 @@ bool arm3d_link_shapes(const ArmCollisionModel& model, const Shapes& shapes, con
   return false;
 }
 
-// The primitives of links i and j against each other, into `best`.
-bool arm3d_link_pair(const ArmCollisionModel& model, const ArmCollisionData& data, int i, int j,
-                     bool stop_at_contact, ArmClearance& best) {
+// Primitives p and q (of links i and j) against each other, into `best`.
+// Two spheres: the distance of their centres, as segment_segment_3d gives it
+// for two points, skipped when its square cannot beat `best`.
+bool arm3d_primitive_pair(const ArmCollisionModel& model, const ArmCollisionData& data, int i, int j, int p, int q,
+                          bool stop_at_contact, ArmClearance& best) {
+  const LinkPrimitive& pp = model.primitive(p);
+  const LinkPrimitive& pq = model.primitive(q);
+  double dist;
+  Eigen::Vector3d on_first, on_second;
+  if (pp.kind == LinkPrimitive::Kind::Sphere && pq.kind == LinkPrimitive::Kind::Sphere) {
+    on_first = data.a.col(p);
+    on_second = data.a.col(q);
+    const double d2 = (on_second - on_first).squaredNorm();
+    if (arm3d_point_beyond(d2, pp.radius + pq.radius, best.distance)) return false;
+    dist = (on_second - on_first).norm();
+  } else {
+    if (arm3d_boxes_beyond(data.lo.col(p), data.hi.col(p), data.lo.col(q), data.hi.col(q), best.distance))
+      return false;
+    const SegmentPair3d s = segment_segment_3d(data.a.col(p), data.b.col(p), data.a.col(q), data.b.col(q));
+    dist = s.distance;
+    on_first = s.on_first;
+    on_second = s.on_second;
+  }
+  const double d = dist - pp.radius - pq.radius;
+  if (d < best.distance) {
+    best.distance = d;
+    best.link = i;
+    best.primitive = p;
+    best.obstacle = -1;
+    best.other_link = j;
+    best.other_primitive = q;
+    best.on_link = on_first;
+    best.on_other = on_second;
+    if (stop_at_contact && d <= 0.0) return true;
+  }
+  return false;
+}
+
+// The primitives of links i and j against each other, into `best`. With
+// several primitives, first those of each link whose box is within best of
+// the other link's box (best only falls, so none that could beat it is left
+// out), then the pairs among them in the same order as without.
+bool arm3d_link_pair(const ArmCollisionModel& model, ArmCollisionData& data, int i, int j, bool stop_at_contact,
+                     ArmClearance& best) {
   if (arm3d_boxes_beyond(data.link_lo.col(i), data.link_hi.col(i), data.link_lo.col(j), data.link_hi.col(j),
                          best.distance))
     return false;
-  const bool single = model.link_end(i) - model.link_begin(i) == 1 && model.link_end(j) - model.link_begin(j) == 1;
-  for (int p = model.link_begin(i); p < model.link_end(i); ++p)
-    for (int q = model.link_begin(j); q < model.link_end(j); ++q) {
-      if (!single && arm3d_boxes_beyond(data.lo.col(p), data.hi.col(p), data.lo.col(q), data.hi.col(q), best.distance))
-        continue;
-      const SegmentPair3d s = segment_segment_3d(data.a.col(p), data.b.col(p), data.a.col(q), data.b.col(q));
-      const double d = s.distance - model.primitive(p).radius - model.primitive(q).radius;
-      if (d < best.distance) {
-        best.distance = d;
-        best.link = i;
-        best.primitive = p;
-        best.obstacle = -1;
-        best.other_link = j;
-        best.other_primitive = q;
-        best.on_link = s.on_first;
-        best.on_other = s.on_second;
-        if (stop_at_contact && d <= 0.0) return true;
-      }
+  const int ni = model.link_end(i) - model.link_begin(i), nj = model.link_end(j) - model.link_begin(j);
+  if (ni == 1 && nj == 1) {
+    const int p = model.link_begin(i), q = model.link_begin(j);
+    const SegmentPair3d s = segment_segment_3d(data.a.col(p), data.b.col(p), data.a.col(q), data.b.col(q));
+    const double d = s.distance - model.primitive(p).radius - model.primitive(q).radius;
+    if (d < best.distance) {
+      best.distance = d;
+      best.link = i;
+      best.primitive = p;
+      best.obstacle = -1;
+      best.other_link = j;
+      best.other_primitive = q;
+      best.on_link = s.on_first;
+      best.on_other = s.on_second;
+      if (stop_at_contact && d <= 0.0) return true;
     }
+    return false;
+  }
+  int count_i = 0, count_j = 0;
+  for (int p = model.link_begin(i); p < model.link_end(i); ++p)
+    if (!arm3d_boxes_beyond(data.lo.col(p), data.hi.col(p), data.link_lo.col(j), data.link_hi.col(j), best.distance))
+      data.near_first[static_cast<size_t>(count_i++)] = p;
+  if (count_i == 0) return false;
+  for (int q = model.link_begin(j); q < model.link_end(j); ++q)
+    if (!arm3d_boxes_beyond(data.lo.col(q), data.hi.col(q), data.link_lo.col(i), data.link_hi.col(i), best.distance))
+      data.near_second[static_cast<size_t>(count_j++)] = q;
+  for (int u = 0; u < count_i; ++u)
+    for (int v = 0; v < count_j; ++v)
+      if (arm3d_primitive_pair(model, data, i, j, data.near_first[static_cast<size_t>(u)],
+                               data.near_second[static_cast<size_t>(v)], stop_at_contact, best))
+        return true;
   return false;
 }
 
@@ -323,19 +423,24 @@ void link_clearances_3d(const ArmCollisionModel& model, const Shapes& shapes, co
                         ArmCollisionData& data, Eigen::Ref<Eigen::VectorXd> out, double cutoff) {
   place_primitives(model, kin, data);
   for (int k = 0; k < model.num_links(); ++k) {
-    ArmClearance c;
+    ArmClearance& c = data.nearest[static_cast<size_t>(k)];
+    c = ArmClearance();
     c.distance = cutoff;
     arm3d_link_shapes(model, shapes, data, k, false, c);
     out[k] = c.distance;
   }
   // A pair's distance is the same from either link: measured once, and
-  // skipped when it cannot lower either link's clearance.
+  // skipped when it cannot lower either link's clearance. The first pair
+  // that lowers a link's is its nearest, as link_nearest_3d finds it.
   for (const LinkPair& pair : model.self_pairs()) {
     ArmClearance c;
     c.distance = std::max(out[pair[0]], out[pair[1]]);
     arm3d_link_pair(model, data, pair[0], pair[1], false, c);
-    out[pair[0]] = std::min(out[pair[0]], c.distance);
-    out[pair[1]] = std::min(out[pair[1]], c.distance);
+    for (const int k : pair)
+      if (c.distance < out[k]) {
+        out[k] = c.distance;
+        data.nearest[static_cast<size_t>(k)] = c;
+      }
   }
 }
 

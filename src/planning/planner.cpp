@@ -336,10 +336,25 @@ int spatial_neighbours(const World& world, const PlannerOptions& o, const Planne
     if (d < o.search_radius) list[count++] = {std::max(d, kTiny), sp.on_shape, sp.away, k, -1};
   }
   const ArmCollisionData& placed = *ws.world.arm;
+  // The squared distance from p to a box (radii included): a lower bound.
+  auto box2 = [&p](const auto& lo, const auto& hi) { return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).squaredNorm(); };
+  // Whether what lies at squared distance >= d2 from p cannot come nearer
+  // than `limit` (finite): with a slack of 1e-12 of the magnitudes, clear of
+  // the rounding of the exact distance below.
+  auto beyond = [r](double d2, double limit) {
+    const double reach = limit + r;
+    if (!(reach > 0)) return false;
+    const double bound = reach + 1e-12 * (std::abs(limit) + r);
+    return d2 > bound * bound;
+  };
   for (int s = ws.self_begin[static_cast<size_t>(i)]; s < ws.self_begin[static_cast<size_t>(i) + 1]; ++s) {
     const int j = ws.self_links[static_cast<size_t>(s)];
+    // A link whose box lies beyond the searched ball is no neighbour.
+    if (beyond(box2(placed.link_lo.col(j), placed.link_hi.col(j)), o.search_radius)) continue;
     Neighbour best{std::numeric_limits<double>::infinity(), Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), -1, j};
     for (int q = model.link_begin(j); q < model.link_end(j); ++q) {
+      // A primitive whose box is no nearer than the best so far (or the ball) cannot beat it.
+      if (beyond(box2(placed.lo.col(q), placed.hi.col(q)), std::min(best.distance, o.search_radius))) continue;
       const Eigen::Vector3d a = placed.a.col(q), b = placed.b.col(q);
       const Eigen::Vector3d ab = b - a;
       const double len2 = ab.squaredNorm();
@@ -539,6 +554,15 @@ void fill_step_error(const StepError& e, StepResult& r) {
   r.met = e.met;
 }
 
+// Link k's nearest pair at ws.trial right after link_clearances there with
+// `cutoff`: in a spatial world the one that query found (ArmCollisionData::
+// nearest), without a second query.
+ArmClearance trial_link_nearest(const VirtualArms& arms, const World& world, PlannerWorkspace& ws, int k,
+                                double cutoff) {
+  if (world.spatial()) return ws.world.arm->nearest[static_cast<size_t>(k)];
+  return link_nearest(arms, world, ws.trial, ws.world, k, cutoff);
+}
+
 // Steps 1-5 toward `goal` (the Vector3d step: t == nullptr) or toward
 // ws.target (t != nullptr: a pose or joint target; a point target goes the
 // Vector3d way with its own tolerance).
@@ -733,7 +757,7 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
     for (int k = 0; k < m; ++k) {
       const double c = ws.link_clearance_trial[k];
       if (c > 0.0 && !(c < o.margin && c < ws.link_clearance_now[k] - ws.rounding)) continue;
-      const ArmClearance pair = link_nearest(arms, world, ws.trial, ws.world, k, cutoff);
+      const ArmClearance pair = trial_link_nearest(arms, world, ws, k, cutoff);
       if (pair.link < 0) continue;
       const int lo = pair.obstacle >= 0 ? 0 : pair.link + 1;
       const int hi = std::min(pair.obstacle >= 0 ? pair.link : pair.other_link, m - 1);
@@ -746,7 +770,7 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
     }
     // The pair of the nearest failing link, with its clearance before the
     // step (exact below the cutoff): what holds the arm, or what stops it.
-    r.blocking = link_nearest(arms, world, ws.trial, ws.world, worst, cutoff);
+    r.blocking = trial_link_nearest(arms, world, ws, worst, cutoff);
     if (ws.link_clearance_now[worst] < cutoff_now) r.blocking.distance = ws.link_clearance_now[worst];
     r.blocking.on_link = r.blocking.on_other = Eigen::Vector3d::Zero();
     if (!more || frozen == m) {

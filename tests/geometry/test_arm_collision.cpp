@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -181,12 +182,26 @@ BruteForce brute_force(const ArmCollisionModel& model, const Shapes& shapes, Arm
   return r;
 }
 
+// The capsule models, many-sphere models of them (issue 29: spheres at most
+// 2 cm apart along each capsule) and a model with both on every link.
+std::vector<ArmCollisionModel> capsule_and_sphere_models(const Chain& chain) {
+  const ArmCollisionModel capsules(chain, {0.04});
+  const ArmCollisionModel hand = test::panda_with_hand(chain);
+  const ArmCollisionModel coarse = test::spheres_along_capsules(chain, hand, 0.05);
+  std::vector<std::vector<LinkPrimitive>> both(static_cast<size_t>(chain.dof()));
+  for (const ArmCollisionModel* m : {&hand, &coarse})
+    for (int p = 0; p < m->num_primitives(); ++p)
+      both[static_cast<size_t>(m->primitive_link(p))].push_back(m->primitive(p));
+  return {capsules, hand, test::spheres_along_capsules(chain, capsules, 0.02),
+          test::spheres_along_capsules(chain, hand, 0.02), ArmCollisionModel::with_primitives(chain, both, {{2, 4}})};
+}
+
 TEST(ArmClearance3d, PrunedQueriesEqualBruteForceAndAgreeWithEachOther) {
   std::mt19937 rng(11);
   const Chain chain = test::panda_like_chain();
   const VirtualArms arms(chain, {}, Task::spatial_xyz());
   KinematicsData kin(arms);
-  for (const ArmCollisionModel& model : {ArmCollisionModel(chain, {0.04}), test::panda_with_hand(chain)}) {
+  for (const ArmCollisionModel& model : capsule_and_sphere_models(chain)) {
     ArmCollisionData work(model);
     Eigen::VectorXd links(model.num_links());
     for (int trial = 0; trial < 300; ++trial) {
@@ -207,6 +222,8 @@ TEST(ArmClearance3d, PrunedQueriesEqualBruteForceAndAgreeWithEachOther) {
       ASSERT_EQ(c.distance, ref.arm) << "trial " << trial;
       link_clearances_3d(model, shapes, kin, work, links);
       for (int k = 0; k < model.num_links(); ++k) EXPECT_EQ(links[k], ref.links[k]) << "link " << k;
+      for (int k = 0; k < model.num_links(); ++k)
+        EXPECT_EQ(link_nearest_3d(model, shapes, kin, work, k).distance, ref.links[k]) << "link " << k;
       EXPECT_EQ(in_collision_3d(model, shapes, kin, work), ref.arm <= 0.0);
       // Below a cutoff the value is exact; above, at least the cutoff.
       for (double cutoff : {0.01, 0.05, 0.2}) {
@@ -224,9 +241,64 @@ TEST(ArmClearance3d, PrunedQueriesEqualBruteForceAndAgreeWithEachOther) {
             EXPECT_GE(links[k], cutoff);
           }
         }
+        for (int k = 0; k < model.num_links(); ++k) {
+          const double d = link_nearest_3d(model, shapes, kin, work, k, cutoff).distance;
+          if (ref.links[k] < cutoff) {
+            EXPECT_EQ(d, ref.links[k]);
+          } else {
+            EXPECT_GE(d, cutoff);
+          }
+        }
       }
     }
   }
+}
+
+void expect_same_pair(const ArmClearance& a, const ArmClearance& b, const std::string& what) {
+  EXPECT_EQ(a.distance, b.distance) << what;
+  EXPECT_EQ(a.link, b.link) << what;
+  if (a.link < 0 || b.link < 0) return;  // not below the cutoff: the pair is unspecified
+  EXPECT_EQ(a.primitive, b.primitive) << what;
+  EXPECT_EQ(a.obstacle, b.obstacle) << what;
+  EXPECT_EQ(a.other_link, b.other_link) << what;
+  EXPECT_EQ(a.other_primitive, b.other_primitive) << what;
+  EXPECT_EQ(a.on_link, b.on_link) << what;
+  EXPECT_EQ(a.on_other, b.on_other) << what;
+}
+
+// link_clearances_3d leaves each link's nearest pair in the workspace
+// (issue 29: the planner's Step 5 needs no second query), as
+// link_nearest_3d finds it with the same cutoff, on capsule and sphere models.
+TEST(ArmClearance3d, LinkClearancesLeaveEachLinksNearestPairAsLinkNearestFindsIt) {
+  std::mt19937 rng(29);
+  const Chain chain = test::panda_like_chain();
+  const VirtualArms arms(chain, {}, Task::spatial_xyz());
+  KinematicsData kin(arms);
+  int found = 0, self = 0, none = 0;
+  for (const ArmCollisionModel& model : capsule_and_sphere_models(chain)) {
+    ArmCollisionData work(model);
+    ArmCollisionData other(model);
+    Eigen::VectorXd links(model.num_links());
+    for (int trial = 0; trial < 100; ++trial) {
+      const Shapes shapes = test::random_shapes(rng, 20);
+      compute_positions(arms, test::random_within_limits(rng, chain), kin);
+      for (double cutoff : {0.01, 0.05, 0.2, kArm3dInfinity}) {
+        link_clearances_3d(model, shapes, kin, work, links, cutoff);
+        for (int k = 0; k < model.num_links(); ++k) {
+          const ArmClearance ref = link_nearest_3d(model, shapes, kin, other, k, cutoff);
+          const ArmClearance& kept = work.nearest[static_cast<size_t>(k)];
+          EXPECT_EQ(kept.distance, links[k]);
+          expect_same_pair(kept, ref, "trial " + std::to_string(trial) + " link " + std::to_string(k));
+          found += ref.link >= 0;
+          self += ref.link >= 0 && ref.obstacle < 0;
+          none += ref.link < 0;
+        }
+      }
+    }
+  }
+  EXPECT_GT(found, 500);
+  EXPECT_GT(self, 50);
+  EXPECT_GT(none, 500);
 }
 
 TEST(ArmClearance3d, NearestPointsRealiseTheDistance) {
@@ -317,19 +389,26 @@ TEST(ArmClearance3d, QueriesAllocateNothing) {
   std::mt19937 rng(14);
   const Chain chain = test::panda_like_chain();
   const VirtualArms arms(chain, {}, Task::spatial_xyz());
-  const ArmCollisionModel model = test::panda_with_hand(chain);
   const Shapes shapes = test::random_shapes(rng, 20);
   KinematicsData kin(arms);
-  ArmCollisionData work(model);
-  Eigen::VectorXd links(model.num_links());
-  const Eigen::VectorXd q = test::random_within_limits(rng, chain);
-  test::AllocationCounter counter;
-  compute_positions(arms, q, kin);
-  const double c = arm_clearance_3d(model, shapes, kin, work).distance;
-  link_clearances_3d(model, shapes, kin, work, links, 0.1);
-  const bool hit = in_collision_3d(model, shapes, kin, work);
-  EXPECT_EQ(counter.count(), 0u);
-  EXPECT_EQ(hit, c <= 0);
+  // Capsules and many spheres (the link pairs' culling lists are sized once).
+  for (const ArmCollisionModel& model : capsule_and_sphere_models(chain)) {
+    ArmCollisionData work(model);
+    Eigen::VectorXd links(model.num_links());
+    const Eigen::VectorXd q = test::random_within_limits(rng, chain);
+    test::AllocationCounter counter;
+    compute_positions(arms, q, kin);
+    const double c = arm_clearance_3d(model, shapes, kin, work).distance;
+    link_clearances_3d(model, shapes, kin, work, links, 0.1);
+    link_clearances_3d(model, shapes, kin, work, links);
+    double nearest = kArm3dInfinity;
+    for (int k = 0; k < model.num_links(); ++k)
+      nearest = std::min(nearest, link_nearest_3d(model, shapes, kin, work, k, 0.1).distance);
+    const bool hit = in_collision_3d(model, shapes, kin, work);
+    EXPECT_EQ(counter.count(), 0u);
+    EXPECT_EQ(nearest, std::min(c, nearest));
+    EXPECT_EQ(hit, c <= 0);
+  }
 }
 
 }  // namespace

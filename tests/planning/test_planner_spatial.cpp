@@ -19,6 +19,7 @@
 
 #include "support/alloc_counter.hpp"
 #include "support/sample_arms.hpp"
+#include "support/spatial_scenes.hpp"
 #include "varm/error.hpp"
 #include "varm/planning/global_planner.hpp"
 #include "varm/planning/goal_configurations.hpp"
@@ -131,6 +132,50 @@ TEST(SpatialPlanner, StepOneFindsTheShapesAndLinksWithinTheBall) {
   }
   EXPECT_GT(neighbours, 50);
   EXPECT_GT(self, 0);
+}
+
+// Step 1's culling (link boxes, primitive boxes) leaves the neighbours as
+// measuring every primitive gives them: on a many-sphere model (issue 29),
+// each checked link within the ball listed once, at exactly the distance of
+// its nearest sphere, and no other.
+TEST(SpatialPlanner, StepOneOnManySpheresListsTheLinksThatEveryPrimitiveGives) {
+  std::mt19937 rng(29);
+  PandaScene s(table());
+  const ArmCollisionModel spheres = test::spheres_along_capsules(s.arms.chain(), s.model, 0.02);
+  const World world(spheres, s.shapes);
+  PlannerOptions o;
+  o.search_radius = 0.2;
+  PlannerWorkspace ws(s.arms, world, o);
+  const Eigen::Vector3d goal(0.5, 0.2, 0.4);
+  int self = 0, beyond = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    compute_kinematics(s.arms, test::panda_random_q(rng), ws.now);
+    place_primitives(spheres, ws.now, *ws.world.arm);
+    const ArmCollisionData& placed = *ws.world.arm;
+    for (int i = 0; i < s.arms.num_points(); ++i) {
+      plan_point_motion(s.arms, world, goal, o, ws, i);
+      const Eigen::Vector3d p = ws.now.points.col(i);
+      const double r = ws.point_radius[static_cast<size_t>(i)];
+      for (int t = ws.self_begin[static_cast<size_t>(i)]; t < ws.self_begin[static_cast<size_t>(i) + 1]; ++t) {
+        const int j = ws.self_links[static_cast<size_t>(t)];
+        double nearest = std::numeric_limits<double>::infinity();
+        for (int q = spheres.link_begin(j); q < spheres.link_end(j); ++q)
+          nearest = std::min(nearest, (p - placed.a.col(q)).norm() - spheres.primitive(q).radius - r);
+        int listed = 0;
+        for (int n = 0; n < ws.neighbour_count[static_cast<size_t>(i)]; ++n) {
+          const Neighbour& nb = ws.neighbour(i, n);
+          if (nb.link != j) continue;
+          ++listed;
+          EXPECT_EQ(nb.distance, std::max(nearest, 1e-9)) << "point " << i << " link " << j;
+        }
+        EXPECT_EQ(listed, nearest < o.search_radius ? 1 : 0) << "point " << i << " link " << j;
+        self += listed;
+        beyond += nearest >= o.search_radius;
+      }
+    }
+  }
+  EXPECT_GT(self, 20);
+  EXPECT_GT(beyond, 20);
 }
 
 TEST(SpatialPlanner, AStepAllocatesNothingAndKeepsTheBounds) {

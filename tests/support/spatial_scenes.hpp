@@ -3,6 +3,8 @@
 // mixed primitives around a Panda-like arm, random configurations within the
 // limits, and the Panda-like arm's 8 capsules.
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -60,6 +62,37 @@ inline ArmCollisionModel panda_with_hand(const Chain& chain) {
                                  Eigen::Vector3d(0, 0.1, 0);
   prims[6].push_back(LinkPrimitive::capsule(mid - across, mid + across, 0.03));
   return ArmCollisionModel::with_primitives(chain, prims, {{2, 4}});
+}
+
+// Each capsule of `model` as spheres along its axis, at most `spacing` apart
+// (n + 1 spheres for n equal intervals), each of radius sqrt(r^2 + (h/2)^2)
+// for interval h: every point of the capsule lies in some sphere. Spheres stay
+// as they are; the checked link pairs are the model's own.
+inline ArmCollisionModel spheres_along_capsules(const Chain& chain, const ArmCollisionModel& model,
+                                                double spacing = 0.02) {
+  const int m = model.num_links();
+  std::vector<std::vector<LinkPrimitive>> prims(static_cast<size_t>(m));
+  for (int p = 0; p < model.num_primitives(); ++p) {
+    const LinkPrimitive& c = model.primitive(p);
+    auto& list = prims[static_cast<size_t>(model.primitive_link(p))];
+    const double length = (c.b - c.a).norm();
+    if (c.kind == LinkPrimitive::Kind::Sphere || !(length > 0)) {
+      list.push_back(LinkPrimitive::sphere(c.a, c.radius));
+      continue;
+    }
+    const int n = static_cast<int>(std::ceil(length / spacing));
+    const double h = length / n;
+    const double r = std::sqrt(c.radius * c.radius + 0.25 * h * h);
+    for (int i = 0; i <= n; ++i) list.push_back(LinkPrimitive::sphere(c.a + (c.b - c.a) * (double(i) / n), r));
+  }
+  // Every pair the model does not check is ignored (paper numbering, from 1).
+  std::vector<LinkPair> ignore;
+  for (int i = 0; i < m; ++i)
+    for (int j = i + 1; j < m; ++j) {
+      const auto& pairs = model.self_pairs();
+      if (std::find(pairs.begin(), pairs.end(), LinkPair{i, j}) == pairs.end()) ignore.push_back({i + 1, j + 1});
+    }
+  return ArmCollisionModel::with_primitives(chain, prims, ignore, !model.self_pairs().empty());
 }
 
 }  // namespace varm::test

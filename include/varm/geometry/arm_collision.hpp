@@ -102,21 +102,6 @@ class ArmCollisionModel {
   std::vector<LinkPair> self_pairs_;
 };
 
-/// Workspace of the queries, sized once from the model: the primitives placed
-/// in the world and their bounding boxes. Allocation-free after construction.
-struct ArmCollisionData {
-  explicit ArmCollisionData(const ArmCollisionModel& model);
-  Eigen::Matrix3Xd a, b;              ///< 3 x P: primitive segment end-points, world
-  Eigen::Matrix3Xd lo, hi;            ///< 3 x P: primitive boxes (radius included)
-  Eigen::Matrix3Xd link_lo, link_hi;  ///< 3 x m: link boxes (empty box when no primitive)
-};
-
-/// Places the primitives at the frames of `kin` (compute_positions) into
-/// `data`. The queries below call it themselves. Every query takes `kin` of
-/// the chain the model was built from and `data` made from the model;
-/// distances in m; nothing throws.
-void place_primitives(const ArmCollisionModel& model, const KinematicsData& kin, ArmCollisionData& data);
-
 /// The nearest pair found by arm_clearance_3d.
 struct ArmClearance {
   /// Smallest signed distance between a primitive and a shape, or two
@@ -135,6 +120,27 @@ struct ArmClearance {
   Eigen::Vector3d on_link = Eigen::Vector3d::Zero();
   Eigen::Vector3d on_other = Eigen::Vector3d::Zero();
 };
+
+/// Workspace of the queries, sized once from the model: the primitives placed
+/// in the world and their bounding boxes. Allocation-free after construction.
+struct ArmCollisionData {
+  explicit ArmCollisionData(const ArmCollisionModel& model);
+  Eigen::Matrix3Xd a, b;              ///< 3 x P: primitive segment end-points, world
+  Eigen::Matrix3Xd lo, hi;            ///< 3 x P: primitive boxes (radius included)
+  Eigen::Matrix3Xd link_lo, link_hi;  ///< 3 x m: link boxes (empty box when no primitive)
+  /// After link_clearances_3d: link k's nearest pair (m entries), as
+  /// link_nearest_3d(k) with the same frames and cutoff returns it (distance
+  /// out[k]; link -1 when nothing is nearer than the cutoff), so that a caller
+  /// needs no second query at the same frames. Unspecified after other queries.
+  std::vector<ArmClearance> nearest;
+  std::vector<int> near_first, near_second;  ///< link pair culling: the primitives of each link left
+};
+
+/// Places the primitives at the frames of `kin` (compute_positions) into
+/// `data`. The queries below call it themselves. Every query takes `kin` of
+/// the chain the model was built from and `data` made from the model;
+/// distances in m; nothing throws.
+void place_primitives(const ArmCollisionModel& model, const KinematicsData& kin, ArmCollisionData& data);
 
 /// Nearest points of segments [a, b] and [c, d] in 3D.
 struct SegmentPair3d {
