@@ -38,11 +38,19 @@ struct SphereScene {
 
   SphereScene() : qs(7, kBatch) {
     std::mt19937 rng(2029);
-    shapes = test::random_shapes(rng, 20);
+    // 20 of the random primitives, leaving out those within 8 cm of the
+    // column of links 1 and 2 above the base (they would block every configuration).
+    std::vector<Shape> kept;
+    while (kept.size() < 20) {
+      const Shapes drawn = test::random_shapes(rng, 20);
+      for (const Shape& sh : drawn.all())
+        if (kept.size() < 20 && segment_proximity(sh, {0, 0, 0}, {0, 0, 0.45}).distance > 0.08) kept.push_back(sh);
+    }
+    shapes = Shapes(kept);
     for (int i = 0; i < kBatch; ++i) qs.col(i) = test::random_within_limits(rng, chain);
     SphereCheckOptions o;
     const SphereChecker check(chain, model, shapes, o);
-    while (static_cast<int>(from.size()) < kMotions) {
+    for (int tries = 0; static_cast<int>(from.size()) < kMotions && tries < 100000; ++tries) {
       const Eigen::VectorXd a = test::random_within_limits(rng, chain);
       if (!check.valid(a)) continue;
       from.push_back(a);
@@ -107,13 +115,13 @@ void motion(benchmark::State& state, bool force_scalar) {
   const SphereChecker check(s.chain, s.model, s.shapes, o);
   std::int64_t samples = 0;
   int ok = 0;
-  for (int i = 0; i < kMotions; ++i) {
+  for (int i = 0; i < static_cast<int>(s.from.size()); ++i) {
     samples += check.motion_samples(s.from[static_cast<size_t>(i)], s.to[static_cast<size_t>(i)]);
     ok += check.motion_valid(s.from[static_cast<size_t>(i)], s.to[static_cast<size_t>(i)]);
   }
   auto run = [&] {
     int n = 0;
-    for (int i = 0; i < kMotions; ++i) n += check.motion_valid(s.from[static_cast<size_t>(i)], s.to[static_cast<size_t>(i)]);
+    for (int i = 0; i < static_cast<int>(s.from.size()); ++i) n += check.motion_valid(s.from[static_cast<size_t>(i)], s.to[static_cast<size_t>(i)]);
     benchmark::DoNotOptimize(n);
   };
   time_and_count(state, run);
@@ -131,12 +139,12 @@ void motion_exact(benchmark::State& state) {
   PathCheckOptions po;
   po.resolution = 0.002;
   std::vector<double> ca;
-  for (int i = 0; i < kMotions; ++i)
+  for (int i = 0; i < static_cast<int>(s.from.size()); ++i)
     ca.push_back(configuration_nearest(s.arms, s.model, s.shapes, s.from[static_cast<size_t>(i)], kin, work).distance);
   int checks = 0, ok = 0;
   auto run = [&] {
     checks = ok = 0;
-    for (int i = 0; i < kMotions; ++i) {
+    for (int i = 0; i < static_cast<int>(s.from.size()); ++i) {
       const PieceCheckResult r = check_piece(s.arms, s.model, s.shapes, s.from[static_cast<size_t>(i)],
                                              s.to[static_cast<size_t>(i)], ca[static_cast<size_t>(i)], po, true, kin, work, q);
       checks += r.checks;

@@ -376,21 +376,25 @@ bool SphereChecker::motion_valid(const Eigen::Ref<const Eigen::VectorXd>& a,
   const std::int64_t n = motion_samples(a, b);
   if (n < 0) return false;
   const int w = lanes_;
-  // VAMP's rake: round j checks samples l r + j + 1 in lane l (r rounds), so
-  // that the first round already spans the motion.
-  const std::int64_t rounds = (n + w - 1) / w;
+  // VAMP's rake: round j checks samples l r + j + 1 in lane l (r rounds of
+  // 8), so that the first round already spans the motion. The portable
+  // kernel takes the same 8 samples of a round one after the other.
+  constexpr int kRake = 8;
+  const std::int64_t rounds = (n + kRake - 1) / kRake;
   float soa[detail::kSkMaxItems * 8];
   const double inv_n = 1.0 / static_cast<double>(n);
   for (std::int64_t j = 0; j < rounds; ++j) {
-    for (int l = 0; l < w; ++l) {
-      const std::int64_t i = std::min<std::int64_t>(n, l * rounds + j + 1);
+    for (int lane = 0; lane < kRake; ++lane) {
+      const std::int64_t i = std::min<std::int64_t>(n, lane * rounds + j + 1);
       const double s = static_cast<double>(i) * inv_n;
+      const int l = w > 1 ? lane : 0;
       for (int k = 0; k < dof_; ++k) {
         const double v = i == n ? b[k] : a[k] + s * (b[k] - a[k]);
         soa[k * w + l] = kernel_value(v, impl_->revolute[static_cast<size_t>(k)]);
       }
+      if (w == 1 && run(soa, 1u, true, false) != 0) return false;
     }
-    if (run(soa, w > 1 ? 0xffu : 1u, true, w > 1) != 0) return false;
+    if (w > 1 && run(soa, 0xffu, true, true) != 0) return false;
   }
   return true;
 }
