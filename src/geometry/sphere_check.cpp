@@ -302,6 +302,8 @@ SphereChecker::SphereChecker(const Chain& chain, const ArmCollisionModel& model,
 }
 
 SphereChecker::~SphereChecker() = default;
+SphereChecker::SphereChecker(SphereChecker&&) noexcept = default;
+SphereChecker& SphereChecker::operator=(SphereChecker&&) noexcept = default;
 
 int SphereChecker::num_sphere_pairs() const { return static_cast<int>(impl_->sphere_pairs.size() / 2); }
 

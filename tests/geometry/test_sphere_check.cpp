@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -372,6 +373,13 @@ TEST(SphereCheck, ForceScalarAndDispatch) {
   EXPECT_EQ(check.lanes(), has_avx2() ? 8 : 1);
   EXPECT_EQ(check.num_spheres(), s.model.num_primitives());
   EXPECT_GT(check.num_sphere_pairs(), 0);
+  // Movable (an owner can hold it by value); the moved-to checker answers alike.
+  Eigen::VectorXd ready(7);
+  ready << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;
+  SphereChecker first(s.chain, s.model, s.shapes);
+  const SphereChecker moved(std::move(first));
+  EXPECT_EQ(moved.valid(ready), check.valid(ready));
+  EXPECT_EQ(moved.lanes(), check.lanes());
 }
 
 }  // namespace

@@ -68,6 +68,8 @@ class SphereChecker {
   ~SphereChecker();
   SphereChecker(const SphereChecker&) = delete;
   SphereChecker& operator=(const SphereChecker&) = delete;
+  SphereChecker(SphereChecker&&) noexcept;
+  SphereChecker& operator=(SphereChecker&&) noexcept;
 
   /// False when a shape was replaced by a coarse enclosure (a mesh by its box).
   bool supported() const { return supported_; }
