@@ -63,7 +63,7 @@ const GlobalScene& global_scene(const std::string& name) {
   return *cache.back();
 }
 
-double median(std::vector<double> v) {
+double median_of(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
@@ -88,11 +88,11 @@ void plan_with(benchmark::State& state, const std::string& name, GlobalAlgorithm
     if (r.solved()) ++solved, lengths.push_back(joint_path_length(r.path));
     benchmark::DoNotOptimize(r.path.data());
   }
-  state.counters["median_ms"] = median(times);
-  state.counters["search_ms"] = median(search);     // the search alone
-  state.counters["simplify_ms"] = median(shorten);  // the shortcutting (OMPL: its simplifier)
+  state.counters["median_ms"] = median_of(times);
+  state.counters["search_ms"] = median_of(search);     // the search alone
+  state.counters["simplify_ms"] = median_of(shorten);  // the shortcutting (OMPL: its simplifier)
   state.counters["success"] = runs ? static_cast<double>(solved) / runs : 0.0;
-  state.counters["length"] = median(lengths);
+  state.counters["length"] = median_of(lengths);
   state.SetLabel(g.label);
 }
 

@@ -47,7 +47,7 @@ class RrtRandom {
 // Throws InputError naming `field` (its index 1-based when >= 0) unless q
 // has m finite values; builds no string unless it throws (a warm search
 // allocates nothing).
-void require_size(const Eigen::VectorXd& q, int m, const char* field, int index = -1) {
+void rrt_require_size(const Eigen::VectorXd& q, int m, const char* field, int index = -1) {
   if (q.size() == m && q.allFinite()) return;
   const std::string name = index < 0 ? std::string(field) : std::string(field) + "[" + std::to_string(index + 1) + "]";
   throw InputError(name, std::to_string(m) + " finite joint values", std::to_string(q.size()) + " values");
@@ -111,7 +111,7 @@ std::vector<Eigen::VectorXd> RrtWorkspace::path() const {
 
 void RrtWorkspace::set_path(const std::vector<Eigen::VectorXd>& path) {
   if (path.empty()) throw InputError("path", "at least one waypoint", "none");
-  for (size_t i = 0; i < path.size(); ++i) require_size(path[i], dof_, "path", static_cast<int>(i));
+  for (size_t i = 0; i < path.size(); ++i) rrt_require_size(path[i], dof_, "path", static_cast<int>(i));
   reserve_path(static_cast<int>(path.size()) + 1);
   for (size_t i = 0; i < path.size(); ++i) path_.col(static_cast<Eigen::Index>(i)) = path[i];
   path_size_ = static_cast<int>(path.size());
@@ -226,12 +226,12 @@ RrtResult rrt_connect(MotionChecker& checker, const Eigen::VectorXd& lower, cons
   const int m = checker.dof();
   if (ws.dof() != m) throw InputError("workspace", std::to_string(m) + " joints", std::to_string(ws.dof()));
   // Sizes first (a goal's is read below).
-  require_size(lower, m, "lower");
-  require_size(upper, m, "upper");
+  rrt_require_size(lower, m, "lower");
+  rrt_require_size(upper, m, "upper");
   if (!(lower.array() <= upper.array()).all())
     throw InputError("upper", "bounds at least the lower ones", "a bound below its lower one");
-  require_size(start, m, "start");
-  for (size_t i = 0; i < goals.size(); ++i) require_size(goals[i], m, "goals", static_cast<int>(i));
+  rrt_require_size(start, m, "start");
+  for (size_t i = 0; i < goals.size(); ++i) rrt_require_size(goals[i], m, "goals", static_cast<int>(i));
   const Deadline saved = checker.deadline();
   checker.set_deadline(saved.sooner(deadline));
   struct Restore {  // the checker's deadline as it was

@@ -19,24 +19,24 @@
 namespace varm {
 namespace {
 
-const Eigen::VectorXd& bound(double v) {
+const Eigen::VectorXd& rrt_bound(double v) {
   static const Eigen::VectorXd lo = Eigen::VectorXd::Constant(5, -EIGEN_PI), hi = Eigen::VectorXd::Constant(5, EIGEN_PI);
   return v < 0 ? lo : hi;
 }
 
-struct Planar {
+struct RrtPlanar {
   test::PlanningScene s = test::deadlock_scene();
   World world{s.obstacles, CollisionOptions{}};
   std::vector<Eigen::VectorXd> goals = goal_configurations(s.arms, s.obstacles, s.start, s.goal).configurations;
 };
 
-RrtConnectOptions counted() {
+RrtConnectOptions rrt_counted() {
   RrtConnectOptions o;
   o.max_iterations = 20000;  // a bound by count: solvable scenes are solved long before
   return o;
 }
 
-void expect_sound(const MotionChecker& c, const RrtWorkspace& ws, const Eigen::VectorXd& start,
+void expect_rrt_sound(const MotionChecker& c, const RrtWorkspace& ws, const Eigen::VectorXd& start,
                   const std::vector<Eigen::VectorXd>& goals, const RrtResult& r) {
   ASSERT_TRUE(r.solved()) << to_string(r.status);
   ASSERT_GE(ws.path_size(), 2);
@@ -48,31 +48,31 @@ void expect_sound(const MotionChecker& c, const RrtWorkspace& ws, const Eigen::V
 }
 
 TEST(RrtConnect, SolvesTheDeadlockSceneWithACheckedPath) {
-  Planar f;
+  RrtPlanar f;
   ASSERT_FALSE(f.goals.empty());
   MotionChecker c(f.s.arms, f.world, PathCheckOptions{});
   RrtWorkspace ws(5, 64);  // small: the trees grow past it
-  const RrtResult r = rrt_connect(c, bound(-1), bound(1), f.s.start, f.goals, counted(), 1, ws);
-  expect_sound(c, ws, f.s.start, f.goals, r);
+  const RrtResult r = rrt_connect(c, rrt_bound(-1), rrt_bound(1), f.s.start, f.goals, rrt_counted(), 1, ws);
+  expect_rrt_sound(c, ws, f.s.start, f.goals, r);
   EXPECT_GT(r.iterations, 0);  // the straight motion is blocked by the wall
   EXPECT_GE(r.nodes, 2);
 }
 
 TEST(RrtConnect, TheSameSeedGivesTheSamePathAfterOtherSeeds) {
-  Planar f;
+  RrtPlanar f;
   MotionChecker c(f.s.arms, f.world, PathCheckOptions{});
   RrtWorkspace ws(5);
-  ASSERT_TRUE(rrt_connect(c, bound(-1), bound(1), f.s.start, f.goals, counted(), 5, ws).solved());
+  ASSERT_TRUE(rrt_connect(c, rrt_bound(-1), rrt_bound(1), f.s.start, f.goals, rrt_counted(), 5, ws).solved());
   const std::vector<Eigen::VectorXd> first = ws.path();
   std::vector<std::vector<Eigen::VectorXd>> others;
   for (std::uint64_t seed : {1, 2, 3, 4}) {
-    const RrtResult r = rrt_connect(c, bound(-1), bound(1), f.s.start, f.goals, counted(), seed, ws);
-    expect_sound(c, ws, f.s.start, f.goals, r);  // every seed solves
+    const RrtResult r = rrt_connect(c, rrt_bound(-1), rrt_bound(1), f.s.start, f.goals, rrt_counted(), seed, ws);
+    expect_rrt_sound(c, ws, f.s.start, f.goals, r);  // every seed solves
     others.push_back(ws.path());
   }
   RrtWorkspace fresh(5, 16);
   MotionChecker c2(f.s.arms, f.world, PathCheckOptions{});
-  ASSERT_TRUE(rrt_connect(c2, bound(-1), bound(1), f.s.start, f.goals, counted(), 5, fresh).solved());
+  ASSERT_TRUE(rrt_connect(c2, rrt_bound(-1), rrt_bound(1), f.s.start, f.goals, rrt_counted(), 5, fresh).solved());
   EXPECT_EQ(fresh.path(), first);
   int differ = 0;
   for (const auto& p : others) differ += p != first;
@@ -80,31 +80,31 @@ TEST(RrtConnect, TheSameSeedGivesTheSamePathAfterOtherSeeds) {
 }
 
 TEST(RrtConnect, FailuresAreStatuses) {
-  Planar f;
+  RrtPlanar f;
   MotionChecker c(f.s.arms, f.world, PathCheckOptions{});
   RrtWorkspace ws(5);
-  EXPECT_EQ(rrt_connect(c, bound(-1), bound(1), f.s.start, {}, counted(), 1, ws).status, RrtStatus::NoValidGoal);
+  EXPECT_EQ(rrt_connect(c, rrt_bound(-1), rrt_bound(1), f.s.start, {}, rrt_counted(), 1, ws).status, RrtStatus::NoValidGoal);
   // A goal in the wall: left out, none left.
   Eigen::VectorXd in_wall = Eigen::VectorXd::Zero(5);  // straight, through the wall at x = 1.45 (y = 0.79 there)
   in_wall[0] = 0.5;
   ASSERT_FALSE(c.valid(in_wall));
-  EXPECT_EQ(rrt_connect(c, bound(-1), bound(1), f.s.start, {in_wall}, counted(), 1, ws).status,
+  EXPECT_EQ(rrt_connect(c, rrt_bound(-1), rrt_bound(1), f.s.start, {in_wall}, rrt_counted(), 1, ws).status,
             RrtStatus::NoValidGoal);
   // A start in the wall.
-  EXPECT_EQ(rrt_connect(c, bound(-1), bound(1), in_wall, f.goals, counted(), 1, ws).status, RrtStatus::StartInvalid);
+  EXPECT_EQ(rrt_connect(c, rrt_bound(-1), rrt_bound(1), in_wall, f.goals, rrt_counted(), 1, ws).status, RrtStatus::StartInvalid);
   EXPECT_EQ(ws.path_size(), 0);
   // Bad sizes and options.
-  EXPECT_THROW(rrt_connect(c, bound(-1), bound(1), Eigen::VectorXd::Zero(4), f.goals, counted(), 1, ws), InputError);
-  RrtConnectOptions bad = counted();
+  EXPECT_THROW(rrt_connect(c, rrt_bound(-1), rrt_bound(1), Eigen::VectorXd::Zero(4), f.goals, rrt_counted(), 1, ws), InputError);
+  RrtConnectOptions bad = rrt_counted();
   bad.range = 0;
-  EXPECT_THROW(rrt_connect(c, bound(-1), bound(1), f.s.start, f.goals, bad, 1, ws), InputError);
+  EXPECT_THROW(rrt_connect(c, rrt_bound(-1), rrt_bound(1), f.s.start, f.goals, bad, 1, ws), InputError);
   RrtWorkspace other(4);
-  EXPECT_THROW(rrt_connect(c, bound(-1), bound(1), f.s.start, f.goals, counted(), 1, other), InputError);
+  EXPECT_THROW(rrt_connect(c, rrt_bound(-1), rrt_bound(1), f.s.start, f.goals, rrt_counted(), 1, other), InputError);
 }
 
 // Link 1 (0.4 m) cannot pass the two small circles on the x axis at 0.3 m:
 // pointing up and pointing down are in two components of the free space.
-struct Split {
+struct RrtSplit {
   test::PlanningScene s = test::deadlock_scene();
   Obstacles obstacles{{Obstacle::circle({0.3, 0.0}, 0.05), Obstacle::circle({-0.3, 0.0}, 0.05)}};
   World world{obstacles, CollisionOptions{}};
@@ -113,20 +113,20 @@ struct Split {
 };
 
 TEST(RrtConnect, TheIterationCountEndsASearchThatCannotSucceed) {
-  Split f;
+  RrtSplit f;
   MotionChecker c(f.s.arms, f.world, PathCheckOptions{});
   ASSERT_TRUE(c.valid(f.up));
   ASSERT_TRUE(c.valid(f.down));
   RrtWorkspace ws(5);
   RrtConnectOptions o;
   o.max_iterations = 700;
-  const RrtResult r = rrt_connect(c, bound(-1), bound(1), f.up, {f.down}, o, 1, ws);
+  const RrtResult r = rrt_connect(c, rrt_bound(-1), rrt_bound(1), f.up, {f.down}, o, 1, ws);
   EXPECT_EQ(r.status, RrtStatus::IterationLimit);
   EXPECT_EQ(r.iterations, 700);
   EXPECT_GT(r.nodes, 50);
   // And the deadline, when it has passed.
   o.max_iterations = 0;
-  const RrtResult t = rrt_connect(c, bound(-1), bound(1), f.up, {f.down}, o, 1, ws, Deadline::in(0.0));
+  const RrtResult t = rrt_connect(c, rrt_bound(-1), rrt_bound(1), f.up, {f.down}, o, 1, ws, Deadline::in(0.0));
   EXPECT_EQ(t.status, RrtStatus::TimeLimit);
 }
 
@@ -134,38 +134,38 @@ TEST(RrtConnect, TheIterationCountEndsASearchThatCannotSucceed) {
 // nothing (the whole call: checks, samples, nearest nodes, new nodes).
 TEST(RrtConnect, AWarmSearchAllocatesNothing) {
   if (!test::allocation_counting_available()) GTEST_SKIP() << "no allocation counting in this build";
-  Split f;
+  RrtSplit f;
   MotionChecker c(f.s.arms, f.world, PathCheckOptions{});
   RrtWorkspace ws(5, 256);
   RrtConnectOptions o;
   o.max_iterations = 3000;
   const std::vector<Eigen::VectorXd> goals{f.down};
-  ASSERT_EQ(rrt_connect(c, bound(-1), bound(1), f.up, goals, o, 1, ws).status, RrtStatus::IterationLimit);
+  ASSERT_EQ(rrt_connect(c, rrt_bound(-1), rrt_bound(1), f.up, goals, o, 1, ws).status, RrtStatus::IterationLimit);
   RrtResult r;
   {
     test::AllocationCounter counter;
-    r = rrt_connect(c, bound(-1), bound(1), f.up, goals, o, 1, ws);  // the same nodes again
+    r = rrt_connect(c, rrt_bound(-1), rrt_bound(1), f.up, goals, o, 1, ws);  // the same nodes again
     EXPECT_EQ(counter.count(), 0u);
   }
   EXPECT_EQ(r.iterations, 3000);
   EXPECT_GT(r.nodes, 256);  // past the first capacity: the warm-up grew it
   // A solving search allocates nothing either.
-  Planar p;
+  RrtPlanar p;
   MotionChecker cp(p.s.arms, p.world, PathCheckOptions{});
-  ASSERT_TRUE(rrt_connect(cp, bound(-1), bound(1), p.s.start, p.goals, counted(), 2, ws).solved());
+  ASSERT_TRUE(rrt_connect(cp, rrt_bound(-1), rrt_bound(1), p.s.start, p.goals, rrt_counted(), 2, ws).solved());
   test::AllocationCounter counter;
-  EXPECT_TRUE(rrt_connect(cp, bound(-1), bound(1), p.s.start, p.goals, counted(), 2, ws).solved());
+  EXPECT_TRUE(rrt_connect(cp, rrt_bound(-1), rrt_bound(1), p.s.start, p.goals, rrt_counted(), 2, ws).solved());
   EXPECT_EQ(counter.count(), 0u);
 }
 
 TEST(RrtConnect, ShortcutsNeverLengthenAndKeepThePathValid) {
-  Planar f;
+  RrtPlanar f;
   MotionChecker c(f.s.arms, f.world, PathCheckOptions{});
   RrtWorkspace ws(5);
   int shortened = 0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     SCOPED_TRACE(seed);
-    const RrtResult r = rrt_connect(c, bound(-1), bound(1), f.s.start, f.goals, counted(), seed, ws);
+    const RrtResult r = rrt_connect(c, rrt_bound(-1), rrt_bound(1), f.s.start, f.goals, rrt_counted(), seed, ws);
     ASSERT_TRUE(r.solved());
     const std::vector<Eigen::VectorXd> before = ws.path();
     const double length = joint_path_length(before);
@@ -189,10 +189,10 @@ TEST(RrtConnect, ShortcutsNeverLengthenAndKeepThePathValid) {
 }
 
 TEST(RrtConnect, ShortcutsAreBoundedByTheirAttempts) {
-  Planar f;
+  RrtPlanar f;
   MotionChecker c(f.s.arms, f.world, PathCheckOptions{});
   RrtWorkspace ws(5);
-  ASSERT_TRUE(rrt_connect(c, bound(-1), bound(1), f.s.start, f.goals, counted(), 3, ws).solved());
+  ASSERT_TRUE(rrt_connect(c, rrt_bound(-1), rrt_bound(1), f.s.start, f.goals, rrt_counted(), 3, ws).solved());
   const std::vector<Eigen::VectorXd> before = ws.path();
   ShortcutOptions none;
   none.max_attempts = 0;
@@ -219,8 +219,8 @@ TEST(RrtConnect, SolvesInSpaceWithACheckedPath) {
   RrtWorkspace ws(7);
   for (std::uint64_t seed : {1, 2, 3}) {
     SCOPED_TRACE(seed);
-    const RrtResult r = rrt_connect(c, lo, hi, ready, g.configurations, counted(), seed, ws);
-    expect_sound(c, ws, ready, g.configurations, r);
+    const RrtResult r = rrt_connect(c, lo, hi, ready, g.configurations, rrt_counted(), seed, ws);
+    expect_rrt_sound(c, ws, ready, g.configurations, r);
     const double length = ws.path_length();
     shortcut_path(c, ws, ShortcutOptions{}, seed);
     EXPECT_LE(ws.path_length(), length);

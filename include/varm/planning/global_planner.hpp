@@ -82,10 +82,10 @@ struct GlobalPlanResult {
   explicit operator bool() const { return solved(); }
   std::vector<Eigen::VectorXd> path;  ///< from the start to a goal configuration
   int goal_index = -1;                ///< which goal configuration the path ends at
-  double planning_ms = 0;             ///< the OMPL planner's time
-  double simplify_ms = 0;             ///< shortening's time
+  double planning_ms = 0;             ///< the search's time (OMPL's planner or varm's RRTConnect)
+  double simplify_ms = 0;             ///< shortening's time (OMPL's simplifier or varm's shortcutting)
   double time_ms = 0;                 ///< all, with the final check
-  int simplify_rounds = 0;            ///< rounds of simplification done
+  int simplify_rounds = 0;            ///< rounds of simplification done (varm's shortcutting: 1)
   /// The deadline ended the search, the simplification or the final check
   /// (the path, if any, may then differ from another run with the seed).
   bool time_limited = false;
