@@ -175,6 +175,58 @@ std::vector<LinkPrimitive> cylinder_axis_spheres(const SolidPrimitive& s, int n)
   return out;
 }
 
+// The fewest cells of one end layer (half-thickness t) of a cylinder of
+// radius r, each within e: rings and sectors per ring; count 0 when none
+// within `budget` spheres.
+struct RingCells {
+  int count = 0;
+  int rings = 0;
+  std::vector<int> sectors;
+};
+RingCells ring_cells(double r, double t, double e, long budget) {
+  RingCells best;
+  auto bound = [&](int j, double w, int ns) {
+    const SectorSphere c = sector_sphere(j * w, (j + 1) * w, ns);
+    return std::sqrt(c.planar * c.planar + t * t) - std::min(r - c.rho, t);
+  };
+  std::vector<int> sectors;
+  for (int nr = 1; nr <= budget && (best.count == 0 || nr < best.count); ++nr) {
+    const double w = r / nr;
+    // Many sectors tend to a sphere over the ring's width: if even that
+    // bulges too far in the outer ring, more rings are needed.
+    if (std::sqrt(0.25 * w * w + t * t) - std::min(0.5 * w, t) > e) continue;
+    const long limit = best.count == 0 ? budget : std::min<long>(budget, best.count - 1);
+    sectors.assign(static_cast<size_t>(nr), 0);
+    long total = 0;
+    bool ok = true;
+    for (int j = 0; j < nr; ++j) {
+      // The most sectors this ring may get (each later ring needs one).
+      const long most = limit - total - (nr - 1 - j);
+      if (most < 1 || bound(j, w, static_cast<int>(most)) > e) {
+        ok = false;
+        break;
+      }
+      // The fewest sectors meeting the bound (it falls with more sectors, nearly monotonically).
+      int lo = 1, hi = static_cast<int>(most);
+      while (lo < hi) {
+        const int mid = lo + (hi - lo) / 2;
+        if (bound(j, w, mid) <= e)
+          hi = mid;
+        else
+          lo = mid + 1;
+      }
+      sectors[static_cast<size_t>(j)] = lo;
+      total += lo;
+    }
+    if (ok && total <= limit) {
+      best.count = static_cast<int>(total);
+      best.rings = nr;
+      best.sectors = sectors;
+    }
+  }
+  return best;
+}
+
 Fit fit_cylinder(const SolidPrimitive& s, const std::vector<SolidPrimitive>& link, const SphereFitOptions& o) {
   Fit fit;
   const double r = s.radius, H = 0.5 * s.length, e = o.max_excess;
@@ -199,66 +251,69 @@ Fit fit_cylinder(const SolidPrimitive& s, const std::vector<SolidPrimitive>& lin
       }
     }
   }
-  // Cells: layers of thickness 2t, rings of width w, sectors per ring; the
-  // ball inside the cylinder about a sphere's centre has radius min(r - rho,
-  // H - |z|) (t in an end layer): a sphere reaches at most its radius less that.
-  long best_count = cap + 1L;
-  int best_layers = 0, best_rings = 0;
-  std::vector<int> best_sectors;
-  std::vector<int> sectors;
-  auto bound = [&](int j, double w, double t, int ns) {
-    const SectorSphere c = sector_sphere(j * w, (j + 1) * w, ns);
-    return std::sqrt(c.planar * c.planar + t * t) - std::min(r - c.rho, t);
+  // Cells of one layer of half-thickness t: rings of width w = r / nr,
+  // sectors per ring. The ball inside the cylinder about a sphere's centre has
+  // radius min(r - rho, H - |z|) (t in an end layer): a sphere reaches at most
+  // its radius less that. Layers in the middle are bounded the same way (more
+  // conservatively). Either uniform layers, or one end layer at each end and
+  // the middle on the axis (its end spheres bulge into the end layers).
+  const int plan_none = 0;
+  int best_count = cap + 1;
+  int best_layers = plan_none;  // > 0: uniform layers; < 0: -(end layer thickness index k)
+  RingCells best_rings;
+  int best_core = 0;
+  double best_te = 0.0;
+  auto consider_uniform = [&](int nz) {
+    const RingCells rc = ring_cells(r, H / nz, e, (best_count - 1) / nz);
+    if (rc.count > 0 && nz * rc.count < best_count) {
+      best_count = nz * rc.count;
+      best_layers = nz;
+      best_rings = rc;
+    }
   };
-  for (int nz = 1; nz < best_count; ++nz) {
-    const double t = H / nz;
-    for (int nr = 1; static_cast<long>(nz) * nr < best_count; ++nr) {
-      const double w = r / nr;
-      // Many sectors tend to a sphere over the ring's width: if even that
-      // bulges too far in the outer ring, more rings are needed.
-      if (std::sqrt(0.25 * w * w + t * t) - std::min(0.5 * w, t) > e) continue;
-      sectors.assign(static_cast<size_t>(nr), 0);
-      long total = 0;
-      bool ok = true;
-      for (int j = 0; j < nr && ok; ++j) {
-        // The most sectors this ring may get and still beat the best (each later ring needs one).
-        const long most = (best_count - 1) / nz - total - (nr - 1 - j);
-        if (most < 1 || bound(j, w, t, static_cast<int>(most)) > e) {
-          ok = false;
-          break;
-        }
-        // The fewest sectors meeting the bound (it falls with more sectors, nearly monotonically).
-        int lo = 1, hi = static_cast<int>(most);
-        while (lo < hi) {
-          const int mid = lo + (hi - lo) / 2;
-          if (bound(j, w, t, mid) <= e)
-            hi = mid;
-          else
-            lo = mid + 1;
-        }
-        sectors[static_cast<size_t>(j)] = lo;
-        total += lo;
-      }
-      if (ok && nz * total < best_count) {
-        best_count = nz * total;
-        best_layers = nz;
-        best_rings = nr;
-        best_sectors = sectors;
+  for (int nz = 1; nz < best_count; ++nz) consider_uniform(nz);
+  if (H > 0.0 && r > 0.0) {
+    const double t_max = std::sqrt(2.0 * r * e + e * e);
+    for (int k = 2; k <= 4 * cap && k < best_count * 4; ++k) {
+      const double te = H / k;            // end layers: [H - 2 te, H] and its mirror
+      const double Hc = H - 2.0 * te;     // the middle's half-length
+      const int nc = std::max(1, static_cast<int>(std::ceil(Hc / t_max - 1e-12)));
+      const double tc = Hc / nc, Rc = std::sqrt(r * r + tc * tc);
+      if (Rc - std::min(r, tc + 2.0 * te) > e || nc >= best_count) continue;
+      const RingCells rc = ring_cells(r, te, e, (best_count - 1 - nc) / 2);
+      if (rc.count > 0 && 2 * rc.count + nc < best_count) {
+        best_count = 2 * rc.count + nc;
+        best_layers = -1;
+        best_rings = rc;
+        best_core = nc;
+        best_te = te;
       }
     }
   }
-  if (best_layers == 0) return fit;
-  const double t = H / best_layers, w = r / best_rings;
-  for (int j = 0; j < best_rings; ++j) {
-    const int ns = best_sectors[static_cast<size_t>(j)];
-    const SectorSphere c = sector_sphere(j * w, (j + 1) * w, ns);
-    const double radius = padded(std::sqrt(c.planar * c.planar + t * t));
-    for (int i = 0; i < best_layers; ++i)
-      for (int k = 0; k < ns; ++k) {
-        const double phi = (k + 0.5) * 2.0 * kPi / ns;
-        const Eigen::Vector3d local(c.rho * std::cos(phi), c.rho * std::sin(phi), -H + (2 * i + 1) * t);
-        fit.spheres.push_back(LinkPrimitive::sphere(s.pose * local, radius));
+  if (best_layers == plan_none) return fit;
+  auto emit_layer = [&](double z, double t) {
+    const double w = r / best_rings.rings;
+    for (int j = 0; j < best_rings.rings; ++j) {
+      const int ns = best_rings.sectors[static_cast<size_t>(j)];
+      const SectorSphere c = sector_sphere(j * w, (j + 1) * w, ns);
+      const double radius = padded(std::sqrt(c.planar * c.planar + t * t));
+      for (int q = 0; q < ns; ++q) {
+        const double phi = (q + 0.5) * 2.0 * kPi / ns;
+        fit.spheres.push_back(
+            LinkPrimitive::sphere(s.pose * Eigen::Vector3d(c.rho * std::cos(phi), c.rho * std::sin(phi), z), radius));
       }
+    }
+  };
+  if (best_layers > 0) {
+    const double t = H / best_layers;
+    for (int i = 0; i < best_layers; ++i) emit_layer(-H + (2 * i + 1) * t, t);
+  } else {
+    emit_layer(-H + best_te, best_te);
+    emit_layer(H - best_te, best_te);
+    const double Hc = H - 2.0 * best_te, tc = Hc / best_core;
+    const double radius = padded(std::sqrt(r * r + tc * tc));
+    for (int i = 0; i < best_core; ++i)
+      fit.spheres.push_back(LinkPrimitive::sphere(s.pose * Eigen::Vector3d(0, 0, -Hc + (2 * i + 1) * tc), radius));
   }
   fit.ok = true;
   return fit;

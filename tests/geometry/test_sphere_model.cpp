@@ -111,7 +111,13 @@ TEST(SphereModel, ACylinderCappedBySpheresGetsFewSpheresOnItsAxis) {
     // The two spheres, and on the axis slabs of half-thickness up to sqrt(2 r e + e^2) (two more at most).
     EXPECT_LE(static_cast<double>(capped.size()), 2 + std::ceil(0.105 / std::sqrt(2 * 0.06 * excess + excess * excess)) + 2)
         << excess;
-    const std::vector<LinkPrimitive> alone = fit_link_spheres({link[0]}, {excess, 4096}, "arm.spheres");
+    // Alone, its flat ends get thin layers of cells and the middle spheres on the axis: within the
+    // default max_spheres_per_primitive from 1 cm up.
+    const std::vector<LinkPrimitive> alone =
+        fit_link_spheres({link[0]}, {excess, excess >= 0.01 ? SphereFitOptions{}.max_spheres_per_primitive : 4096},
+                         "arm.spheres");
+    EXPECT_LE(sphere_excess({link[0]}, alone, 3000), excess + 1e-8) << excess;
+    EXPECT_LE(uncovered_distance(link[0], alone, 48), 1e-9) << excess;
     EXPECT_LT(capped.size(), alone.size()) << excess;  // the flat ends need cells only when nothing covers them
     EXPECT_LE(sphere_excess(link, capped, 3000), o.max_excess + 1e-8) << excess;
     for (const SolidPrimitive& s : link) EXPECT_LE(uncovered_distance(s, capped, 48), 1e-9) << excess;
