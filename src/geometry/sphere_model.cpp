@@ -585,13 +585,18 @@ double sphere_excess(const std::vector<SolidPrimitive>& solids, const std::vecto
   return worst;
 }
 
+// m: how far the spheres of covering_spheres may reach beyond the model.
+constexpr double kCoveringExcess = 0.003;
+
 std::shared_ptr<const ArmCollisionModel> covering_spheres(const Chain& chain, const ArmCollisionModel& model) {
   bool spheres = true;
   for (int p = 0; p < model.num_primitives(); ++p)
     spheres = spheres && model.primitive(p).kind == LinkPrimitive::Kind::Sphere;
   if (spheres) return std::make_shared<const ArmCollisionModel>(model);
   try {
-    return std::make_shared<const ArmCollisionModel>(sphere_model(chain, model, SphereFitOptions{}));
+    SphereFitOptions o;
+    o.max_excess = kCoveringExcess;
+    return std::make_shared<const ArmCollisionModel>(sphere_model(chain, model, o));
   } catch (const InputError&) {
     return nullptr;
   }

@@ -54,6 +54,8 @@ void validate(const HybridOptions& o) {
   require_in_range(o.spatial_shortening_attempts, 0, 1000000, "shortening", "spatial_attempts");
   require(o.spatial_joint_weight >= 0 && std::isfinite(o.spatial_joint_weight), "shortening", "spatial_joint_weight",
           "a finite number >= 0", o.spatial_joint_weight);
+  require(o.spatial_spacing > 0 && std::isfinite(o.spatial_spacing), "shortening", "spatial_spacing",
+          "a finite number > 0", o.spatial_spacing);
   validate(o.global);
   validate(o.shortening);
   // What plan_hybrid sets in the nested options from `local` and `seed`: left
@@ -219,6 +221,7 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
       so.max_attempts = std::min(so.max_attempts, options.spatial_shortening_attempts);
       so.stall_attempts = std::min(so.stall_attempts, std::max(1, so.max_attempts / 3));
       so.joint_weight = std::max(so.joint_weight, options.spatial_joint_weight);
+      so.spacing = std::max(so.spacing, options.spatial_spacing);
     }
     so.check = check;
     // Every part (local, global, finish) passed check_path with `check`, and

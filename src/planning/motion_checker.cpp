@@ -60,16 +60,13 @@ bool MotionChecker::motion_valid(const Eigen::VectorXd& a, double clearance_a, c
   // Past the deadline every motion is invalid (check_piece stops at it too).
   if (deadline_.expired()) return false;
   if (a_checked && !valid_clearance(clearance_a)) return false;
-  bool ends_fast = false;
-  if (fast_) {
-    ends_fast = fast_->valid(b) && ((a_checked && std::isnan(clearance_a)) || fast_->valid(a));
-    if (ends_fast) {
-      ++counters_.fast_motions;
-      if (!fast_->motion_valid(a, b)) return false;
-      if (clearance_b) *clearance_b = std::numeric_limits<double>::quiet_NaN();
-      ++counters_.motions_valid;
-      return true;
-    }
+  if (fast_ && fast_->valid(b) && ((a_checked && std::isnan(clearance_a)) || fast_->valid(a))) {
+    // Both ends clear for the spheres: their motion check decides.
+    ++counters_.fast_motions;
+    if (!fast_->motion_valid(a, b)) return false;
+    if (clearance_b) *clearance_b = std::numeric_limits<double>::quiet_NaN();
+    ++counters_.motions_valid;
+    return true;
   }
   // check_piece's last sample is b itself: its end first, so that a motion
   // into an obstacle fails after one clearance.

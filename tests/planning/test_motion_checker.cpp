@@ -76,7 +76,8 @@ TEST(MotionChecker, AgreesWithTheFinalPathCheckInSpaceAndAllocatesNothing) {
 
 TEST(MotionChecker, EveryMotionIsInvalidPastTheDeadline) {
   const test::PlanningScene s = test::easy_scene();
-  const World world(Obstacles(), CollisionOptions{});
+  const Obstacles none;
+  const World world(none, CollisionOptions{});
   MotionChecker checker(s.arms, world, PathCheckOptions{}, Deadline::in(0.0));
   Eigen::VectorXd b = s.start;
   b[0] += 0.1;
@@ -86,13 +87,24 @@ TEST(MotionChecker, EveryMotionIsInvalidPastTheDeadline) {
   EXPECT_TRUE(checker.motion_valid(s.start, b));
 }
 
+// The Panda with its hand, without the link pairs that are always within
+// 2 cm (links 4 and 5 across link 6 from link 7), as the bench3d scenes and
+// the SRDF leave them out: the spheres' margin would block every configuration.
+ArmCollisionModel panda_for_spheres(const Chain& chain) {
+  const ArmCollisionModel hand = test::panda_with_hand(chain);
+  std::vector<std::vector<LinkPrimitive>> prims(static_cast<size_t>(hand.num_links()));
+  for (int k = 0; k < hand.num_links(); ++k)
+    for (int p = hand.link_begin(k); p < hand.link_end(k); ++p) prims[static_cast<size_t>(k)].push_back(hand.primitive(p));
+  return ArmCollisionModel::with_primitives(chain, prims, {{2, 4}, {4, 7}, {5, 7}});
+}
+
 // With a covering sphere model the spheres answer first: a configuration
 // is valid exactly as before (the spheres accept only what the exact check
 // accepts, the rest goes to it), and every motion the checker accepts passes
 // the final path check of the exact model.
 TEST(MotionChecker, TheSpheresAcceptOnlyWhatTheFinalPathCheckAccepts) {
   const VirtualArms arms(test::panda_chain(), test::panda_points(), Task::spatial_xyz());
-  const ArmCollisionModel model = test::panda_with_hand(arms.chain());
+  const ArmCollisionModel model = panda_for_spheres(arms.chain());
   const std::shared_ptr<const ArmCollisionModel> spheres = covering_spheres(arms.chain(), model);
   ASSERT_NE(spheres, nullptr);
   std::mt19937 rng(11);
@@ -132,7 +144,7 @@ TEST(MotionChecker, TheSpheresAcceptOnlyWhatTheFinalPathCheckAccepts) {
 // is checked as from any valid configuration, and allocates nothing.
 TEST(MotionChecker, ANodeTheSpheresAcceptedChainsOnWithoutAllocating) {
   const VirtualArms arms(test::panda_chain(), test::panda_points(), Task::spatial_xyz());
-  const ArmCollisionModel model = test::panda_with_hand(arms.chain());
+  const ArmCollisionModel model = panda_for_spheres(arms.chain());
   const Shapes shapes;  // no obstacles: the links alone
   const World world(model, shapes, covering_spheres(arms.chain(), model));
   const World exact_world(model, shapes);

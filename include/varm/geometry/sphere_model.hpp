@@ -89,9 +89,9 @@ ArmCollisionModel sphere_model(const Chain& chain, const std::vector<std::vector
                                const std::string& field = "arm.spheres");
 
 /// What the fast checks of a World use (world.hpp): `model` itself when its
-/// primitives are all spheres, else its sphere model with the default
-/// options; nullptr when that fit cannot meet them (the planners then use
-/// the exact checks alone). Throws nothing.
+/// primitives are all spheres, else its sphere model with a max_excess
+/// of 1 cm; nullptr when that fit cannot meet it (the planners then
+/// use the exact checks alone). Throws nothing.
 std::shared_ptr<const ArmCollisionModel> covering_spheres(const Chain& chain, const ArmCollisionModel& model);
 
 /// Points of the solid for coverage checks: on its surface (a grid of about

@@ -12,12 +12,13 @@
 // sampled every kFastMotionStep of point motion: what it accepts the exact
 // check accepts too (the spheres hold the model, the float bound is inside
 // the margin, and between two samples no point moves more than half a step:
-// a pair's distance changes by at most a step). What it rejects goes to the
-// exact check only where the exact answer may differ usefully: a
-// configuration always; a motion only when one of its ends is not valid for
-// the spheres (a start or goal near an obstacle, kept by the exact check). A
-// motion between two sphere-valid configurations that the spheres block is
-// rejected. The final path check is exact whatever answered here.
+// a pair's distance changes by at most a step). A configuration it refuses
+// is measured exactly. A motion goes to the exact check only when one of its
+// ends is refused by the spheres (a start or goal near an obstacle, kept by
+// the exact check); a motion between two configurations clear for the
+// spheres is decided by them, so it may be refused where check_piece would
+// pass it (within about 2 cm of an obstacle). The final path check is exact
+// whatever answered here.
 // Not thread-safe: one checker per thread.
 
 #include <memory>
