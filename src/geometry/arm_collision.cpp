@@ -336,6 +336,22 @@ bool arm3d_link_shapes(const ArmCollisionModel& model, const Shapes& shapes, con
   return false;
 }
 
+// A link pair's distance d (primitives p of link i, q of link j, with their
+// nearest points) into `best` when it is nearer; true when it stops the query.
+bool arm3d_take_pair(double d, int i, int p, int j, int q, const Eigen::Vector3d& on_first,
+                     const Eigen::Vector3d& on_second, bool stop_at_contact, ArmClearance& best) {
+  if (!(d < best.distance)) return false;
+  best.distance = d;
+  best.link = i;
+  best.primitive = p;
+  best.obstacle = -1;
+  best.other_link = j;
+  best.other_primitive = q;
+  best.on_link = on_first;
+  best.on_other = on_second;
+  return stop_at_contact && d <= 0.0;
+}
+
 // Primitives p and q (of links i and j) against each other, into `best`.
 // Two spheres: the distance of their centres, as segment_segment_3d gives it
 // for two points, skipped when its square cannot beat `best`.
@@ -359,19 +375,7 @@ bool arm3d_primitive_pair(const ArmCollisionModel& model, const ArmCollisionData
     on_first = s.on_first;
     on_second = s.on_second;
   }
-  const double d = dist - pp.radius - pq.radius;
-  if (d < best.distance) {
-    best.distance = d;
-    best.link = i;
-    best.primitive = p;
-    best.obstacle = -1;
-    best.other_link = j;
-    best.other_primitive = q;
-    best.on_link = on_first;
-    best.on_other = on_second;
-    if (stop_at_contact && d <= 0.0) return true;
-  }
-  return false;
+  return arm3d_take_pair(dist - pp.radius - pq.radius, i, p, j, q, on_first, on_second, stop_at_contact, best);
 }
 
 // The primitives of links i and j against each other, into `best`. With
@@ -387,19 +391,8 @@ bool arm3d_link_pair(const ArmCollisionModel& model, ArmCollisionData& data, int
   if (ni == 1 && nj == 1) {
     const int p = model.link_begin(i), q = model.link_begin(j);
     const SegmentPair3d s = segment_segment_3d(data.a.col(p), data.b.col(p), data.a.col(q), data.b.col(q));
-    const double d = s.distance - model.primitive(p).radius - model.primitive(q).radius;
-    if (d < best.distance) {
-      best.distance = d;
-      best.link = i;
-      best.primitive = p;
-      best.obstacle = -1;
-      best.other_link = j;
-      best.other_primitive = q;
-      best.on_link = s.on_first;
-      best.on_other = s.on_second;
-      if (stop_at_contact && d <= 0.0) return true;
-    }
-    return false;
+    return arm3d_take_pair(s.distance - model.primitive(p).radius - model.primitive(q).radius, i, p, j, q,
+                           s.on_first, s.on_second, stop_at_contact, best);
   }
   int count_i = 0, count_j = 0;
   for (int p = model.link_begin(i); p < model.link_end(i); ++p)

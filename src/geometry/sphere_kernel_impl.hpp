@@ -36,6 +36,13 @@ inline M sk_link_hits(const varm::detail::SkShape& sh, const float* work, const 
   using namespace varm::detail;
   const float* p = sh.p;
   const P zero = bcast(0.0f);
+  // The lanes whose sphere (centres at w, radius r) meets the shape's bounding sphere.
+  const auto meets_bound = [&sh](const float* w, float r) {
+    const P bdx = loadp(w) - bcast(sh.bound[0]), bdy = loadp(w + W) - bcast(sh.bound[1]),
+            bdz = loadp(w + 2 * W) - bcast(sh.bound[2]);
+    const P brr = bcast(r) + bcast(sh.bound[3]);
+    return bdx * bdx + bdy * bdy + bdz * bdz <= brr * brr;
+  };
   switch (sh.kind) {
     case kSkSphere: {
       const P cx = bcast(p[0]), cy = bcast(p[1]), cz = bcast(p[2]), R = bcast(p[3]);
@@ -52,9 +59,7 @@ inline M sk_link_hits(const varm::detail::SkShape& sh, const float* work, const 
       const P cx = bcast(p[0]), cy = bcast(p[1]), cz = bcast(p[2]);
       for (int i = begin; i < end; ++i) {
         const float* w = work + 3 * W * i;
-        const P bdx = loadp(w) - bcast(sh.bound[0]), bdy = loadp(w + W) - bcast(sh.bound[1]), bdz = loadp(w + 2 * W) - bcast(sh.bound[2]);
-        const P brr = bcast(r_obs[i]) + bcast(sh.bound[3]);
-        const M pre = mand(cull, bdx * bdx + bdy * bdy + bdz * bdz <= brr * brr);
+        const M pre = mand(cull, meets_bound(w, r_obs[i]));
         if (!any(pre)) continue;
         const P vx = loadp(w) - cx, vy = loadp(w + W) - cy, vz = loadp(w + 2 * W) - cz;
         const P e0 = vmax(vabs(vx * bcast(p[3]) + vy * bcast(p[4]) + vz * bcast(p[5])) - bcast(p[12]), zero);
@@ -70,9 +75,7 @@ inline M sk_link_hits(const varm::detail::SkShape& sh, const float* work, const 
       const P dx = bcast(p[3]), dy = bcast(p[4]), dz = bcast(p[5]), inv = bcast(p[6]), R = bcast(p[7]);
       for (int i = begin; i < end; ++i) {
         const float* w = work + 3 * W * i;
-        const P bdx = loadp(w) - bcast(sh.bound[0]), bdy = loadp(w + W) - bcast(sh.bound[1]), bdz = loadp(w + 2 * W) - bcast(sh.bound[2]);
-        const P brr = bcast(r_obs[i]) + bcast(sh.bound[3]);
-        const M pre = mand(cull, bdx * bdx + bdy * bdy + bdz * bdz <= brr * brr);
+        const M pre = mand(cull, meets_bound(w, r_obs[i]));
         if (!any(pre)) continue;
         const P vx = loadp(w) - ax, vy = loadp(w + W) - ay, vz = loadp(w + 2 * W) - az;
         const P t = vmin(vmax((vx * dx + vy * dy + vz * dz) * inv, zero), bcast(1.0f));
@@ -87,9 +90,7 @@ inline M sk_link_hits(const varm::detail::SkShape& sh, const float* work, const 
       const P ax = bcast(p[3]), ay = bcast(p[4]), az = bcast(p[5]), R = bcast(p[6]), H = bcast(p[7]);
       for (int i = begin; i < end; ++i) {
         const float* w = work + 3 * W * i;
-        const P bdx = loadp(w) - bcast(sh.bound[0]), bdy = loadp(w + W) - bcast(sh.bound[1]), bdz = loadp(w + 2 * W) - bcast(sh.bound[2]);
-        const P brr = bcast(r_obs[i]) + bcast(sh.bound[3]);
-        const M pre = mand(cull, bdx * bdx + bdy * bdy + bdz * bdz <= brr * brr);
+        const M pre = mand(cull, meets_bound(w, r_obs[i]));
         if (!any(pre)) continue;
         const P vx = loadp(w) - cx, vy = loadp(w + W) - cy, vz = loadp(w + 2 * W) - cz;
         const P h = vx * ax + vy * ay + vz * az;
