@@ -15,7 +15,12 @@ MotionChecker::MotionChecker(const VirtualArms& arms, const World& world, const 
   try {
     auto c = std::make_unique<const SphereChecker>(arms.chain(), *world.sphere_model(), world.shapes(), o);
     // A mesh among the shapes is only its box to the spheres: too coarse to answer first.
-    if (c->supported()) fast_ = std::move(c);
+    if (c->supported()) {
+      fast_ = std::move(c);
+      o.margin = check_.resolution + kCoarseMotionStep;
+      o.motion_step = kCoarseMotionStep;
+      coarse_ = std::make_unique<const SphereChecker>(arms.chain(), *world.sphere_model(), world.shapes(), o);
+    }
   } catch (const InputError&) {
     // More spheres than the kernel takes: the exact checks alone.
   }
@@ -60,10 +65,11 @@ bool MotionChecker::motion_valid(const Eigen::VectorXd& a, double clearance_a, c
   // Past the deadline every motion is invalid (check_piece stops at it too).
   if (deadline_.expired()) return false;
   if (a_checked && !valid_clearance(clearance_a)) return false;
-  if (fast_ && fast_->valid(b) && ((a_checked && std::isnan(clearance_a)) || fast_->valid(a))) {
+  const bool b_fast = fast_ && fast_->valid(b);
+  if (b_fast && ((a_checked && std::isnan(clearance_a)) || fast_->valid(a))) {
     // Both ends clear for the spheres: their motion check decides.
     ++counters_.fast_motions;
-    if (!fast_->motion_valid(a, b)) return false;
+    if (!fast_motion(a, b)) return false;
     if (clearance_b) *clearance_b = std::numeric_limits<double>::quiet_NaN();
     ++counters_.motions_valid;
     return true;
@@ -78,15 +84,25 @@ bool MotionChecker::motion_valid(const Eigen::VectorXd& a, double clearance_a, c
     ca = clearance(a);
     if (!(ca > check_.resolution)) return false;
   }
-  return piece(a, ca, b);
+  return piece(a, ca, b, b_fast);
+}
+
+bool MotionChecker::fast_motion(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  // Far from everything the coarse samples suffice; else the fine ones decide.
+  if (coarse_->valid(a) && coarse_->motion_valid(a, b)) {
+    ++counters_.coarse_motions;
+    return true;
+  }
+  return fast_->motion_valid(a, b);
 }
 
 bool MotionChecker::piece_valid(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b) {
   ++counters_.motions;
   if (!valid_clearance(clearance_a) || deadline_.expired()) return false;
-  if (fast_ && (std::isnan(clearance_a) || fast_->valid(a)) && fast_->valid(b)) {
+  const bool b_fast = fast_ && fast_->valid(b);
+  if (b_fast && (std::isnan(clearance_a) || fast_->valid(a))) {
     ++counters_.fast_motions;
-    if (!fast_->motion_valid(a, b)) return false;
+    if (!fast_motion(a, b)) return false;
     ++counters_.motions_valid;
     return true;
   }
@@ -94,14 +110,30 @@ bool MotionChecker::piece_valid(const Eigen::VectorXd& a, double clearance_a, co
     clearance_a = clearance(a);
     if (!(clearance_a > check_.resolution)) return false;
   }
-  return piece(a, clearance_a, b);
+  return piece(a, clearance_a, b, b_fast);
 }
 
-bool MotionChecker::piece(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b) {
-  const PieceCheckResult p = check_piece(arms_, world_, a, b, clearance_a, check_, true, kin_, data_, q_, deadline_);
+namespace {
+bool mc_sphere_valid(const void* checker, const Eigen::VectorXd& q) {
+  return static_cast<const SphereChecker*>(checker)->valid(q);
+}
+}  // namespace
+
+bool MotionChecker::piece(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b, bool b_fast) {
+  // b clear for the spheres: the exact samples from a only until one is clear
+  // for them too, the spheres' motion check from there (PieceHandoff).
+  PieceHandoff handoff;
+  if (b_fast) handoff = PieceHandoff{check_.resolution + kFastMotionStep, &mc_sphere_valid, fast_.get()};
+  const PieceCheckResult p =
+      check_piece(arms_, world_, a, b, clearance_a, check_, true, kin_, data_, q_, deadline_, b_fast ? &handoff : nullptr);
   counters_.configurations += p.checks;
-  if (p.collision_free) ++counters_.motions_valid;
-  return p.collision_free;
+  bool free = p.collision_free;
+  if (free && p.handed_off >= 0) {
+    ++counters_.handoffs;
+    free = fast_motion(q_, b);
+  }
+  if (free) ++counters_.motions_valid;
+  return free;
 }
 
 bool MotionChecker::inner_clear(const Eigen::VectorXd& a, const Eigen::VectorXd& b, Eigen::VectorXd& buffer) {

@@ -163,7 +163,7 @@ struct SpatialCheckScene {
 template <typename Scene>
 PieceCheckResult check_piece_in(const Scene& scene, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                                 double clearance_a, const PathCheckOptions& options, bool stop_at_failure,
-                                Eigen::VectorXd& q, const Deadline& deadline) {
+                                Eigen::VectorXd& q, const Deadline& deadline, const PieceHandoff* handoff = nullptr) {
   PieceCheckResult r;
   r.min_clearance = std::numeric_limits<double>::infinity();
   r.collision_free = true;
@@ -190,6 +190,10 @@ PieceCheckResult check_piece_in(const Scene& scene, const Eigen::VectorXd& a, co
     }
     if (c > res) {
       if (r.collision_free) r.last_free = s;
+      if (handoff && s < 1.0 && r.collision_free && c > handoff->above && handoff->accept(handoff->context, q)) {
+        r.handed_off = s;
+        break;
+      }
     } else {
       r.collision_free = false;
       if (stop_at_failure) break;
@@ -282,9 +286,10 @@ ArmClearance configuration_nearest(const VirtualArms& arms, const ArmCollisionMo
 PieceCheckResult check_piece(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
                              const Eigen::VectorXd& a, const Eigen::VectorXd& b, double clearance_a,
                              const PathCheckOptions& options, bool stop_at_failure, KinematicsData& data,
-                             ArmCollisionData& work, Eigen::VectorXd& q, const Deadline& deadline) {
+                             ArmCollisionData& work, Eigen::VectorXd& q, const Deadline& deadline,
+                             const PieceHandoff* handoff) {
   return check_piece_in(SpatialCheckScene{arms, model, shapes, data, work}, a, b, clearance_a, options,
-                        stop_at_failure, q, deadline);
+                        stop_at_failure, q, deadline, handoff);
 }
 
 PathCheckResult check_path(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
@@ -298,12 +303,12 @@ PathCheckResult check_path(const VirtualArms& arms, const ArmCollisionModel& mod
 PieceCheckResult check_piece(const VirtualArms& arms, const World& world, const Eigen::VectorXd& a,
                              const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
                              bool stop_at_failure, KinematicsData& kin, WorldData& data, Eigen::VectorXd& q,
-                             const Deadline& deadline) {
+                             const Deadline& deadline, const PieceHandoff* handoff) {
   if (world.spatial())
     return check_piece(arms, world.model(), world.shapes(), a, b, clearance_a, options, stop_at_failure, kin,
-                       *data.arm, q, deadline);
+                       *data.arm, q, deadline, handoff);
   return check_piece_in(PlanarCheckScene{arms, world.obstacles(), world.collision(), kin}, a, b, clearance_a,
-                        options, stop_at_failure, q, deadline);
+                        options, stop_at_failure, q, deadline, handoff);
 }
 
 PathCheckResult check_path(const VirtualArms& arms, const World& world, const std::vector<Eigen::VectorXd>& path,

@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "support/alloc_counter.hpp"
 #include "varm/geometry/sphere_model.hpp"
 #include "support/planning_scenes.hpp"
@@ -180,6 +183,54 @@ TEST(MotionChecker, ANodeTheSpheresAcceptedChainsOnWithoutAllocating) {
   EXPECT_GT(accepted, 0);
   EXPECT_GT(checker.counters().fast_motions, 0);
   EXPECT_TRUE(check_path(arms, exact_world, path, PathCheckOptions{}).collision_free);
+}
+
+// A motion from a start near an obstacle (refused by the spheres, clear for
+// the exact check) to an end the spheres accept: the exact samples only until
+// the spheres accept one, their motion check from there, and the motion still
+// passes the final path check of the exact model.
+TEST(MotionChecker, AMotionFromARefusedStartHandsOverToTheSpheres) {
+  const VirtualArms arms(test::panda_chain(), test::panda_points(), Task::spatial_xyz());
+  const ArmCollisionModel model = panda_for_spheres(arms.chain());
+  const std::shared_ptr<const ArmCollisionModel> spheres = covering_spheres(arms.chain(), model);
+  ASSERT_NE(spheres, nullptr);
+  Eigen::VectorXd a(7), b(7);
+  a << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;  // the Panda's ready pose
+  b = a;
+  b[0] += 1.0;  // the hand swings about the vertical axis, away from above its start
+  KinematicsData kin(arms);
+  compute_positions(arms, a, kin);
+  const Eigen::Vector3d centre = kin.tip.translation() + Eigen::Vector3d(0, 0, 0.3);
+  PathCheckOptions check;
+  // A ball above the hand, grown until the arm's clearance to it is 4 mm:
+  // above the resolution, below the spheres' margin.
+  const double free_clearance = [&] {
+    const Shapes probe(std::vector<Shape>{Shape::sphere(centre, 0.05)});
+    const World w(model, probe);
+    return MotionChecker(arms, w, check).clearance(a) + 0.05;
+  }();
+  const Shapes shapes(std::vector<Shape>{Shape::sphere(centre, free_clearance - 0.004)});
+  const World world(model, shapes, spheres);
+  const World exact_world(model, shapes);
+  MotionChecker fast(arms, world, check);
+  MotionChecker exact(arms, exact_world, check);
+  ASSERT_TRUE(fast.fast());
+  const double ca = fast.screened_clearance(a);
+  ASSERT_FALSE(std::isnan(ca));  // refused by the spheres, measured exactly
+  ASSERT_NEAR(ca, 0.004, 1e-9);
+  ASSERT_TRUE(std::isnan(fast.screened_clearance(b)));  // clear for the spheres
+  const auto before = fast.counters();
+  ASSERT_TRUE(exact.motion_valid(a, ca, b));
+  EXPECT_TRUE(fast.motion_valid(a, ca, b));
+  EXPECT_EQ(fast.counters().handoffs - before.handoffs, 1);
+  EXPECT_TRUE(check_path(arms, exact_world, {a, b}, check).collision_free);
+  // Fewer exact samples than the exact checker's (b's own included in both).
+  EXPECT_LT(fast.counters().configurations - before.configurations, exact.counters().configurations);
+  // The other way the refused configuration is the end: no handoff (the
+  // exact samples from b would differ from check_path's of b -> a beyond it).
+  const auto mid = fast.counters();
+  EXPECT_TRUE(fast.piece_valid(b, std::numeric_limits<double>::quiet_NaN(), a));
+  EXPECT_EQ(fast.counters().handoffs, mid.handoffs);
 }
 
 }  // namespace

@@ -465,6 +465,70 @@ TEST(PathCheck3d, TheDeadlineEndsTheCheck) {
   }
 }
 
+// A handoff ends the exact samples at the first one above its clearance that
+// it accepts: those samples are check_piece's own up to there, it is asked
+// only of samples above `above` before b, and one that accepts nothing
+// changes nothing.
+TEST(PathCheck3d, AHandoffTakesTheRestOfThePieceAtTheFirstSampleItAccepts) {
+  std::mt19937 rng(29);
+  const Chain chain = test::panda_like_chain();
+  const VirtualArms arms(chain, {}, Task::spatial_xyz());
+  const ArmCollisionModel model = test::panda_with_hand(chain);
+  KinematicsData kin(arms);
+  ArmCollisionData work(model);
+  Eigen::VectorXd q(7);
+  const PathCheckOptions o;
+  struct Asked {
+    KinematicsData* kin;
+    ArmCollisionData* work;
+    const VirtualArms* arms;
+    const ArmCollisionModel* model;
+    const Shapes* shapes;
+    int calls = 0;
+    int accept_at = 0;  // accepts its accept_at-th call (from 1); 0: none
+    double lowest = std::numeric_limits<double>::infinity();
+  };
+  const auto ask = [](const void* context, const Eigen::VectorXd& config) {
+    auto* a = const_cast<Asked*>(static_cast<const Asked*>(context));
+    ++a->calls;
+    a->lowest = std::min(a->lowest, configuration_nearest(*a->arms, *a->model, *a->shapes, config, *a->kin, *a->work).distance);
+    return a->calls == a->accept_at;
+  };
+  int handed = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const Shapes shapes = test::random_shapes(rng, 6);
+    const Eigen::VectorXd a = test::random_within_limits(rng, chain);
+    const Eigen::VectorXd b = a + 0.3 * test::random_q(rng, 7, 1.0);
+    const double ca = configuration_nearest(arms, model, shapes, a, kin, work).distance;
+    if (!(ca > o.resolution)) continue;
+    const PieceCheckResult plain = check_piece(arms, model, shapes, a, b, ca, o, true, kin, work, q);
+    EXPECT_LT(plain.handed_off, 0.0);
+    KinematicsData kin2(arms);
+    ArmCollisionData work2(model);
+    Asked none{&kin2, &work2, &arms, &model, &shapes};
+    const PieceHandoff h_none{0.01, ask, &none};
+    const PieceCheckResult same = check_piece(arms, model, shapes, a, b, ca, o, true, kin, work, q, {}, &h_none);
+    EXPECT_EQ(same.collision_free, plain.collision_free);
+    EXPECT_EQ(same.checks, plain.checks);
+    EXPECT_LT(same.handed_off, 0.0);
+    EXPECT_GT(none.lowest, 0.01);  // asked only above `above`
+    if (none.calls < 2) continue;
+    Asked second{&kin2, &work2, &arms, &model, &shapes};
+    second.accept_at = 2;
+    const PieceHandoff h_second{0.01, ask, &second};
+    const PieceCheckResult r = check_piece(arms, model, shapes, a, b, ca, o, true, kin, work, q, {}, &h_second);
+    EXPECT_TRUE(r.collision_free);
+    EXPECT_GT(r.handed_off, 0.0);
+    EXPECT_LT(r.handed_off, 1.0);
+    EXPECT_LT(r.checks, plain.checks);
+    EXPECT_EQ(second.calls, 2);
+    // q holds the configuration at handed_off.
+    EXPECT_LT((q - (a + (b - a) * r.handed_off)).lpNorm<Eigen::Infinity>(), 1e-12);
+    ++handed;
+  }
+  EXPECT_GT(handed, 0);
+}
+
 TEST(PathCheck3d, ACheckedPieceAllocatesNothing) {
   if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable here";
   std::mt19937 rng(24);

@@ -15,8 +15,11 @@
 // a pair's distance changes by at most a step). A configuration it refuses
 // is measured exactly. A motion goes to the exact check only when one of its
 // ends is refused by the spheres (a start or goal near an obstacle, kept by
-// the exact check); a motion between two configurations clear for the
-// spheres is decided by them, so it may be refused where check_piece would
+// the exact check); from a refused start it hands over to the spheres at the
+// first exact sample they accept, when they accept the end (PieceHandoff);
+// a motion between two configurations clear for the
+// spheres is decided by them (the coarse samples of kCoarseMotionStep
+// first, then the fine ones where those refuse), so it may be refused where check_piece would
 // pass it (within about 2 cm of an obstacle). The final path check is exact
 // whatever answered here.
 // Not thread-safe: one checker per thread.
@@ -36,6 +39,10 @@ namespace varm {
 
 /// m: the point motion between two samples of the fast motion check.
 constexpr double kFastMotionStep = 0.004;
+/// m: the same for the coarse check that a motion between configurations
+/// clear for the spheres meets first, with margin resolution + this: where it
+/// accepts, the fine samples are not needed (a quarter of them far from obstacles).
+constexpr double kCoarseMotionStep = 0.016;
 
 class MotionChecker {
  public:
@@ -100,6 +107,10 @@ class MotionChecker {
     long long motions_valid = 0;   ///< of which valid
     long long fast_configurations = 0;  ///< configurations the spheres answered (motions' samples not counted)
     long long fast_motions = 0;         ///< motions the spheres answered
+    long long coarse_motions = 0;       ///< of which the coarse samples accepted
+    /// exact motion checks from an end refused by the spheres, finished by
+    /// them from the first sample they accept (PieceHandoff, path_check.hpp)
+    long long handoffs = 0;
   };
   const Counters& counters() const { return counters_; }
   void reset_counters() { counters_ = {}; }
@@ -109,7 +120,7 @@ class MotionChecker {
   bool motion_valid(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b, double* clearance_b,
                     bool a_checked);
   // check_piece from a (valid, of clearance clearance_a) to b (valid).
-  bool piece(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b);
+  bool piece(const Eigen::VectorXd& a, double clearance_a, const Eigen::VectorXd& b, bool b_fast);
 
   const VirtualArms& arms_;
   const World& world_;
@@ -120,6 +131,9 @@ class MotionChecker {
   Eigen::VectorXd q_;  // check_piece's sample
   Counters counters_;
   std::unique_ptr<const SphereChecker> fast_;
+  std::unique_ptr<const SphereChecker> coarse_;
+  // The spheres' check of a -> b (a and b clear for fast_): coarse_ first.
+  bool fast_motion(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
 };
 
 }  // namespace varm

@@ -96,6 +96,20 @@ struct PathCheckResult {
 std::string describe_nearest(const PathCheckResult& result);
 
 /// What check_path finds on one straight piece a -> b (a not included).
+/// A check_piece may hand the rest of its piece to a faster check: at a
+/// sample q before b whose clearance is above `above`, accept(context, q)
+/// true ends the exact samples there (PieceCheckResult::handed_off, q left
+/// in the check's q workspace). The caller then owes the check of q -> b;
+/// when that check guarantees every configuration of q -> b a clearance
+/// above the resolution (the SphereChecker with a margin of resolution +
+/// motion_step), check_path's samples of a -> b beyond s pass too, so the
+/// piece passes check_path: up to s its samples are these ones.
+struct PieceHandoff {
+  double above = 0.0;
+  bool (*accept)(const void* context, const Eigen::VectorXd& q) = nullptr;
+  const void* context = nullptr;
+};
+
 struct PieceCheckResult {
   bool collision_free = false;  ///< every sample has a clearance above the resolution
   /// Smallest clearance over the samples checked (+infinity when none was).
@@ -106,6 +120,8 @@ struct PieceCheckResult {
   bool timed_out = false;       ///< the deadline ended the piece (then not collision-free)
   ArmClearance nearest;         ///< what set min_clearance (link -1 when no sample was checked; planar: z = 0)
   double nearest_s = 0.0;       ///< fraction s of the piece where it was set
+  /// Fraction s of the sample where a PieceHandoff took the rest, -1 when none did.
+  double handed_off = -1.0;
 };
 
 // The samples of a piece (check_piece of world.hpp, and the spatial one
@@ -142,7 +158,8 @@ ArmClearance configuration_nearest(const VirtualArms& arms, const ArmCollisionMo
 PieceCheckResult check_piece(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
                              const Eigen::VectorXd& a, const Eigen::VectorXd& b, double clearance_a,
                              const PathCheckOptions& options, bool stop_at_failure, KinematicsData& data,
-                             ArmCollisionData& work, Eigen::VectorXd& q, const Deadline& deadline = {});
+                             ArmCollisionData& work, Eigen::VectorXd& q, const Deadline& deadline = {},
+                             const PieceHandoff* handoff = nullptr);
 
 /// check_path for a spatial arm (`model` built on arms.chain()).
 PathCheckResult check_path(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,

@@ -101,7 +101,8 @@ double motion_bound(const VirtualArms& arms, const World& world, const Eigen::Ve
 PieceCheckResult check_piece(const VirtualArms& arms, const World& world, const Eigen::VectorXd& a,
                              const Eigen::VectorXd& b, double clearance_a, const PathCheckOptions& options,
                              bool stop_at_failure, KinematicsData& kin, WorldData& data, Eigen::VectorXd& q,
-                             const Deadline& deadline = {});
+                             const Deadline& deadline = {},
+                             const PieceHandoff* handoff = nullptr);
 
 /// Checks `path` (waypoints of m joint values each; at least one) in this
 /// world (path_check.hpp; options.collision is not used: the world has its own).
