@@ -110,9 +110,9 @@ pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 
 # Core: model, kinematics, solver, planner, simulation. Knows nothing of files.
 # Laid out by subsystem; each depends only on the ones before it:
-# model -> kinematics -> geometry, dynamics -> planning -> simulation (io and
+# model -> kinematics -> geometry, dynamics -> planning -> trajectory -> simulation (io and
 # cli on top).
-set(VARM_CORE_DIRS model kinematics geometry dynamics planning simulation)
+set(VARM_CORE_DIRS model kinematics geometry dynamics planning trajectory simulation)
 set(VARM_CORE_GLOBS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 foreach(dir ${VARM_CORE_DIRS})
   list(APPEND VARM_CORE_GLOBS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)

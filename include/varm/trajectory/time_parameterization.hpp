@@ -16,7 +16,8 @@ namespace varm {
 
 /// Per-joint limits of the timing, one value per joint (rad/s, rad/s^2,
 /// rad/s^3; m for prismatic joints). velocity and acceleration finite and > 0;
-/// jerk empty (no jerk limit) or finite and > 0 per joint.
+/// jerk must be empty: a jerk limit is not supported yet (time_parameterize
+/// throws InputError naming "limits.jerk" rather than ignore it).
 struct TimingLimits {
   Eigen::VectorXd velocity;
   Eigen::VectorXd acceleration;
@@ -31,8 +32,10 @@ enum class TimingMethod {
 /// Every number finite; checked by time_parameterize.
 struct TimingOptions {
   TimingMethod method = TimingMethod::TimeOptimal;
-  /// rad (inf-norm in joint space), the largest distance of a blend from its
-  /// waypoint, >= 0; 0: no blends (the path stops at every corner).
+  /// rad (inf-norm in joint space), >= 0: the largest distance of a blend's
+  /// nearest point from its waypoint (the trajectory passes every waypoint
+  /// that close); 0: no blends (the path stops at every corner). Each blend
+  /// also takes at most half of each piece next to it.
   double max_deviation = 0.01;
   double rate = 1000.0;                 ///< Hz, > 0: the samples' spacing is 1/rate
   double velocity_scaling = 1.0;        ///< in (0, 1], MoveIt's max_velocity_scaling_factor
@@ -54,7 +57,8 @@ struct TimedTrajectory {
   Eigen::VectorXd t;
   Eigen::MatrixXd q, qd, qdd;
   /// The time at which the trajectory passes each waypoint of the input path
-  /// (first 0, last `duration`); a blended waypoint: the middle of its blend.
+  /// (first 0, last `duration`); a blended waypoint: the middle of its blend
+  /// (its nearest point); a repeated waypoint: the time of the one it repeats.
   std::vector<double> waypoint_times;
   double duration = 0.0;
 };
@@ -62,11 +66,16 @@ struct TimedTrajectory {
 struct TimingResult {
   TimingStatus status = TimingStatus::Ok;
   TimedTrajectory trajectory;
-  /// rad, the largest inf-norm distance of the blended path from the input
-  /// polyline (<= options.max_deviation).
+  /// rad, the largest inf-norm distance of a blend's nearest point from its
+  /// waypoint (<= options.max_deviation).
   double max_deviation = 0.0;
   /// The waypoints of the input after repeated ones are dropped.
   int waypoints = 0;
+  /// time_parameterize_checked (timed_path_check.hpp): the blends whose
+  /// deviation was halved because the blended path failed the path check,
+  /// and those of them halved down to none (the path stops at that corner).
+  int blends_shrunk = 0;
+  int blends_removed = 0;
 };
 
 /// Times `path` (joint values, at least one waypoint, all of `limits`'
@@ -74,8 +83,11 @@ struct TimingResult {
 /// "limits.jerk", "trajectory.rate", "trajectory.max_deviation",
 /// "trajectory.velocity_scaling", "trajectory.acceleration_scaling" (what
 /// was expected, what was found) or "path" (empty, sizes, not finite).
-/// Repeated waypoints are dropped; a reversal (a corner of 180 degrees) is
-/// not blended: the trajectory stops there.
+/// Repeated waypoints (closer than 1e-12 rad, relative to their values) are
+/// dropped; a reversal (a corner of 180 degrees) is not blended: the
+/// trajectory stops there. Every sample is within the (scaled) velocity and
+/// acceleration limits: on blends the limits are enforced over every
+/// integration interval, not only at its ends (docs/TRAJECTORIES.md).
 TimingResult time_parameterize(const std::vector<Eigen::VectorXd>& path, const TimingLimits& limits,
                                const TimingOptions& options = {});
 
