@@ -11,7 +11,7 @@
 //
 // Here the integration is exact on lines (q'' = 0: constant bounds, the
 // trapezoid of trapezoid.cpp between the junction speeds) and discretized on
-// arcs in intervals of at most kArcStep rad with s'' constant on each
+// arcs in intervals of kArcStep to kArcCoarsest rad with s'' constant on each
 // (x linear in s). The limits are enforced not only at the interval ends but
 // over the whole interval: g(s) = q_i'(s) s'' + q_i''(s) x(s) deviates from
 // its chord by at most (ds^2 / 8) max|g''|, with g'' = 5 q_i''' s'' + q_i'''' x
@@ -35,8 +35,13 @@ namespace varm::timing {
 
 namespace {
 
-/// rad: the longest arc interval.
-constexpr double kArcStep = 0.025;
+/// rad: the longest arc interval of a blend as long as the path's average
+/// piece. The profile's loss on a blend (s'' constant per interval where the
+/// optimum follows the maximum velocity curve) is first order in the step
+/// and in proportion to the time spent on the blend: a blend k times shorter
+/// gets a step up to min(k, kArcCoarsest / kArcStep) times longer.
+constexpr double kArcStep = 0.02;
+constexpr double kArcCoarsest = 0.1;
 
 /// A row a x + b y <= c in (x, y) = (x at an interval's start, at its end),
 /// kept as a bound on y: y <= icpt + slope x (b > 0) or y >= icpt + slope x (b < 0).
@@ -150,6 +155,7 @@ class ArcRows {
 
 Profile time_optimal_profile(const BlendedPath& path, const Eigen::VectorXd& vmax, const Eigen::VectorXd& amax) {
   const std::vector<PathPiece>& pieces = path.pieces();
+  const double mean_piece = path.length() / std::max<size_t>(pieces.size(), 1);
   std::vector<OptElement> el;
   std::vector<char> rest;  // per node: the path is at rest there
   for (int k = 0; k < static_cast<int>(pieces.size()); ++k) {
@@ -162,7 +168,8 @@ Profile time_optimal_profile(const BlendedPath& path, const Eigen::VectorXd& vma
       rest.push_back(p.stop_before);
       el.push_back(e);
     } else {
-      const int n = std::max(2, static_cast<int>(std::ceil(p.angle / kArcStep)));
+      const double step = std::clamp(kArcStep * mean_piece / p.length, kArcStep, kArcCoarsest);
+      const int n = std::max(2, static_cast<int>(std::ceil(p.angle / step)));
       for (int j = 0; j < n; ++j) {
         const double th0 = p.angle * j / n, th1 = p.angle * (j + 1) / n;
         rest.push_back(j == 0 && p.stop_before);

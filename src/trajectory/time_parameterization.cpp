@@ -114,10 +114,26 @@ void sample_profile(const BlendedPath& path, const Profile& profile, double rate
     const double tau = std::clamp(t - f.t0, 0.0, t_end - f.t0);
     const double s = std::clamp(f.s0 + f.v0 * tau + 0.5 * f.a * tau * tau, f.s0, s_end);
     const double sd = std::max(f.v0 + f.a * tau, 0.0);
-    path.evaluate(f.piece, s, out.q.col(k), dq, ddq);
     // qd = q' s', qdd = q' s'' + q'' s'^2.
-    out.qd.col(k) = dq * sd;
-    out.qdd.col(k) = dq * f.a + ddq * (sd * sd);
+    double* q = out.q.col(k).data();
+    double* qd = out.qd.col(k).data();
+    double* qdd = out.qdd.col(k).data();
+    const PathPiece& piece = path.pieces()[f.piece];
+    if (piece.kind == PathPiece::Kind::Line) {
+      // BlendedPath::evaluate of a line, unrolled: the samples are most of a timing's work.
+      const double u = std::clamp(s - piece.s0, 0.0, piece.length) / piece.length;
+      for (int i = 0; i < n; ++i) {
+        q[i] = piece.start[i] + u * (piece.end[i] - piece.start[i]);
+        qd[i] = piece.dir[i] * sd;
+        qdd[i] = piece.dir[i] * f.a;
+      }
+    } else {
+      path.evaluate(f.piece, s, out.q.col(k), dq, ddq);
+      for (int i = 0; i < n; ++i) {
+        qd[i] = dq[i] * sd;
+        qdd[i] = dq[i] * f.a + ddq[i] * (sd * sd);
+      }
+    }
   }
   out.q.col(0) = first;
   out.qd.col(0).setZero();

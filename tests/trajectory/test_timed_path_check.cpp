@@ -24,7 +24,9 @@ double smallest_sample_clearance(const VirtualArms& arms, const World& world, co
 
 TEST(TimedPathCheck, ABlendIntoAnObstacleIsShrunkUntilThePathCheckPasses) {
   const VirtualArms arms(test::planar_arm(2, 0.5), {}, Task::planar_xy());
-  const std::vector<Eigen::VectorXd> path{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1)};
+  // The elbow bends, then the bent arm turns: cutting the corner swings the
+  // tip out beyond both motions' sweeps.
+  const std::vector<Eigen::VectorXd> path{Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d(1, 1)};
   TimingLimits limits;
   limits.velocity = Eigen::Vector2d(1, 1);
   limits.acceleration = Eigen::Vector2d(3, 3);
@@ -40,7 +42,7 @@ TEST(TimedPathCheck, ABlendIntoAnObstacleIsShrunkUntilThePathCheckPasses) {
   const Eigen::Vector3d elbow = kin.joint_positions.col(1), tip = kin.joint_positions.col(2);
   bool found = false;
   Obstacles obs;
-  for (double f = 0.95; f > 0.2 && !found; f -= 0.05) {
+  for (double f = 1.0; f > 0.2 && !found; f -= 0.05) {
     const Eigen::Vector3d c = elbow + f * (tip - elbow);
     obs = Obstacles({Obstacle::circle({c.x(), c.y()}, 0.01)});
     found = check_path(arms, World(obs, {}), path).collision_free;
