@@ -2,7 +2,7 @@
 // per joint, Panda-like limits), the time-optimal profile with blends of
 // 0.01 and 0.1 rad against the trapezoid baseline, sampled at 1 kHz (and at
 // 100 Hz: the profile without most of the sampling). The label gives the
-// trajectory's duration.
+// trajectory's duration and samples.
 
 #include <random>
 
@@ -38,13 +38,15 @@ void register_timing(const std::string& name, TimingMethod method, double deviat
             o.method = method;
             o.max_deviation = deviation;
             o.rate = rate;
-            double duration = 0;
+            // Into one result: its sample buffers are reused (fresh ones cost page
+            // faults, most of a 1 kHz timing's time on a virtual machine).
+            TimingResult r;
             for (auto _ : state) {
-              const TimingResult r = time_parameterize(path, limits, o);
-              duration = r.trajectory.duration;
+              time_parameterize(path, limits, o, r);
               benchmark::DoNotOptimize(r.trajectory.q.data());
             }
-            state.SetLabel("duration " + std::to_string(duration) + " s");
+            state.SetLabel("duration " + std::to_string(r.trajectory.duration) + " s, " +
+                           std::to_string(r.trajectory.t.size()) + " samples");
           });
 }
 

@@ -142,12 +142,14 @@ void sample_profile(const BlendedPath& path, const Profile& profile, double rate
   out.duration = T;
 }
 
-TimingResult time_blended(const std::vector<Eigen::VectorXd>& input, const std::vector<Eigen::VectorXd>& kept,
-                          const std::vector<int>& index, const BlendedPath& path, const TimingLimits& limits,
-                          const TimingOptions& options) {
+void time_blended(const std::vector<Eigen::VectorXd>& input, const std::vector<Eigen::VectorXd>& kept,
+                  const std::vector<int>& index, const BlendedPath& path, const TimingLimits& limits,
+                  const TimingOptions& options, TimingResult& r) {
   const Eigen::VectorXd vmax = limits.velocity * options.velocity_scaling;
   const Eigen::VectorXd amax = limits.acceleration * options.acceleration_scaling;
-  TimingResult r;
+  r.status = TimingStatus::Ok;
+  r.max_deviation = 0.0;
+  r.blends_shrunk = r.blends_removed = 0;
   r.waypoints = static_cast<int>(kept.size());
   for (double d : path.deviation()) r.max_deviation = std::max(r.max_deviation, d);
   const Profile profile = options.method == TimingMethod::Trapezoid ? trapezoid_profile(path, vmax, amax)
@@ -160,22 +162,32 @@ TimingResult time_blended(const std::vector<Eigen::VectorXd>& input, const std::
   r.trajectory.waypoint_times.back() = profile.duration;
   if (profile.duration * options.rate + 2 > static_cast<double>(kMaxTimingSamples)) {
     r.status = TimingStatus::TooLong;
-    return r;
+    r.trajectory.t.resize(0);
+    r.trajectory.q.resize(path.dim(), 0);
+    r.trajectory.qd.resize(path.dim(), 0);
+    r.trajectory.qdd.resize(path.dim(), 0);
+    return;
   }
   sample_profile(path, profile, options.rate, input.front(), input.back(), r.trajectory);
-  return r;
 }
 
 }  // namespace timing
 
-TimingResult time_parameterize(const std::vector<Eigen::VectorXd>& path, const TimingLimits& limits,
-                               const TimingOptions& options) {
+void time_parameterize(const std::vector<Eigen::VectorXd>& path, const TimingLimits& limits,
+                       const TimingOptions& options, TimingResult& result) {
   timing::validate_timing(path, limits, options);
   std::vector<int> index;
   const std::vector<Eigen::VectorXd> kept = timing::drop_repeated(path, index);
   const double d = options.method == TimingMethod::Trapezoid ? 0.0 : options.max_deviation;
   const BlendedPath blended(kept, std::vector<double>(std::max<size_t>(kept.size(), 2) - 2, d));
-  return timing::time_blended(path, kept, index, blended, limits, options);
+  timing::time_blended(path, kept, index, blended, limits, options, result);
+}
+
+TimingResult time_parameterize(const std::vector<Eigen::VectorXd>& path, const TimingLimits& limits,
+                               const TimingOptions& options) {
+  TimingResult r;
+  time_parameterize(path, limits, options, r);
+  return r;
 }
 
 }  // namespace varm

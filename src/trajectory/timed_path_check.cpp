@@ -77,7 +77,8 @@ TimingResult time_parameterize_checked(const VirtualArms& arms, const World& wor
       again = true;
     }
     if (again) continue;
-    TimingResult r = timing::time_blended(path, kept, index, blended, limits, options);
+    TimingResult r;
+    timing::time_blended(path, kept, index, blended, limits, options, r);
     r.blends_shrunk = static_cast<int>(std::count(shrunk.begin(), shrunk.end(), 1));
     r.blends_removed = static_cast<int>(std::count(removed.begin(), removed.end(), 1));
     if (check) *check = check_path(arms, world, blended_check_polyline(arms, world, blended, resolution), check_options);

@@ -19,9 +19,10 @@ void validate_timing(const std::vector<Eigen::VectorXd>& path, const TimingLimit
 /// the kept waypoint that input waypoint w is.
 std::vector<Eigen::VectorXd> drop_repeated(const std::vector<Eigen::VectorXd>& path, std::vector<int>& index);
 
-/// The timing of `path` (built on `kept`), sampled; `input` and `index` as drop_repeated's.
-TimingResult time_blended(const std::vector<Eigen::VectorXd>& input, const std::vector<Eigen::VectorXd>& kept,
-                          const std::vector<int>& index, const BlendedPath& path, const TimingLimits& limits,
-                          const TimingOptions& options);
+/// The timing of `path` (built on `kept`), sampled into r (its buffers
+/// reused); `input` and `index` as drop_repeated's.
+void time_blended(const std::vector<Eigen::VectorXd>& input, const std::vector<Eigen::VectorXd>& kept,
+                  const std::vector<int>& index, const BlendedPath& path, const TimingLimits& limits,
+                  const TimingOptions& options, TimingResult& r);
 
 }  // namespace varm::timing

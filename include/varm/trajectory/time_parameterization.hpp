@@ -90,5 +90,9 @@ struct TimingResult {
 /// integration interval, not only at its ends (docs/TRAJECTORIES.md).
 TimingResult time_parameterize(const std::vector<Eigen::VectorXd>& path, const TimingLimits& limits,
                                const TimingOptions& options = {});
+/// The same into `result`, whose sample buffers are reused when they have
+/// the size already (a timing repeated at one rate: no fresh pages to touch).
+void time_parameterize(const std::vector<Eigen::VectorXd>& path, const TimingLimits& limits,
+                       const TimingOptions& options, TimingResult& result);
 
 }  // namespace varm
