@@ -56,6 +56,7 @@ struct OptElement {
   double s0, length;
   double th0, dth;        // arc
   double accel, vmax2;    // line
+  double ca, sa, cb, sb;  // arc: cos and sin of the interval's ends' angles
 };
 
 class ArcRows {
@@ -70,8 +71,8 @@ class ArcRows {
     upper_.clear();
     lower_.clear();
     xcap_ = std::numeric_limits<double>::infinity();
-    const double r = p.radius, th_a = e.th0, th_b = e.th0 + e.dth, ds = e.length;
-    const double ca = std::cos(th_a), sa = std::sin(th_a), cb = std::cos(th_b), sb = std::sin(th_b);
+    const double r = p.radius, ds = e.length;
+    const double ca = e.ca, sa = e.sa, cb = e.cb, sb = e.sb;
     const double h = 1.0 / (2 * ds), d2 = e.dth * e.dth / 8.0;
     double cap = std::numeric_limits<double>::infinity();
     for (Eigen::Index i = 0; i < vmax_.size(); ++i) {
@@ -161,7 +162,7 @@ Profile time_optimal_profile(const BlendedPath& path, const Eigen::VectorXd& vma
   for (int k = 0; k < static_cast<int>(pieces.size()); ++k) {
     const PathPiece& p = pieces[k];
     if (p.kind == PathPiece::Kind::Line) {
-      OptElement e{k, true, p.s0, p.length, 0, 0, 0, 0};
+      OptElement e{k, true, p.s0, p.length, 0, 0, 0, 0, 0, 0, 0, 0};
       double speed;
       line_bounds(p.dir, vmax, amax, speed, e.accel);
       e.vmax2 = speed * speed;
@@ -170,10 +171,14 @@ Profile time_optimal_profile(const BlendedPath& path, const Eigen::VectorXd& vma
     } else {
       const double step = std::clamp(kArcStep * mean_piece / p.length, kArcStep, kArcCoarsest);
       const int n = std::max(2, static_cast<int>(std::ceil(p.angle / step)));
+      double c0 = 1.0, s0 = 0.0;
       for (int j = 0; j < n; ++j) {
         const double th0 = p.angle * j / n, th1 = p.angle * (j + 1) / n;
+        const double c1 = std::cos(th1), s1 = std::sin(th1);
         rest.push_back(j == 0 && p.stop_before);
-        el.push_back({k, false, p.s0 + p.radius * th0, p.radius * (th1 - th0), th0, th1 - th0, 0, 0});
+        el.push_back({k, false, p.s0 + p.radius * th0, p.radius * (th1 - th0), th0, th1 - th0, 0, 0, c0, s0, c1, s1});
+        c0 = c1;
+        s0 = s1;
       }
     }
   }
