@@ -22,7 +22,8 @@
 // reached (the envelope of all the backward integrations from the switching
 // points and the end, capped by the maximum velocity curve), and the
 // forward pass accelerates as hard as it can below it. Per arc interval both
-// are two-variable linear programs in (x_k, x_k+1) with 8 rows per joint.
+// are two-variable linear programs in (x_k, x_k+1) with 4 rows per joint
+// (8 for the joint of the largest |q'|, whose rows bound |s''|).
 
 #include <algorithm>
 #include <cassert>
@@ -74,6 +75,21 @@ class ArcRows {
     const double r = p.radius, ds = e.length;
     const double ca = e.ca, sa = e.sa, cb = e.cb, sb = e.sb;
     const double h = 1.0 / (2 * ds), d2 = e.dth * e.dth / 8.0;
+    // The joint of the largest |q'| at an end (>= 1/sqrt(n): |q'| = 1): its rows
+    // bound |u| <= (a* + |q*''| (x + y)) / |q*'|, which the other joints' bulge
+    // terms k1 |u| use instead of a row per sign of u (4 rows a joint, not 8).
+    int star = -1;
+    double pstar = 0, qstar = 0;
+    for (Eigen::Index i = 0; i < vmax_.size(); ++i) {
+      const double xi = p.x[i], yi = p.y[i];
+      const double pa = std::abs(yi * ca - xi * sa), pb = std::abs(yi * cb - xi * sb);
+      if (std::max(pa, pb) > pstar) {
+        star = static_cast<int>(i);
+        pstar = std::max(pa, pb);
+        qstar = pa >= pb ? std::abs(xi * ca + yi * sa) / r : std::abs(xi * cb + yi * sb) / r;
+      }
+    }
+    const double astar = star >= 0 ? amax_[star] : 0.0;
     double cap = std::numeric_limits<double>::infinity();
     for (Eigen::Index i = 0; i < vmax_.size(); ++i) {
       const double xi = p.x[i], yi = p.y[i], rho = std::sqrt(xi * xi + yi * yi);
@@ -86,6 +102,17 @@ class ArcRows {
       // The bulge of g over the interval: (ds^2 / 8) (5 rho / r^2 |u| + rho / r^3 (x + y)).
       const double k1 = 5.0 * rho * d2, k2 = rho * d2 / r;
       const double ai = amax_[i];
+      const double rest = ai - k1 * astar / pstar;
+      if (i != star && rest > 0.5 * ai) {
+        // sigma (p_e u + q_e z_e) + (k1 q* / p* + k2) (x + y) <= a - k1 a* / p*.
+        const double k = k1 * qstar / pstar + k2;
+        for (int sigma = -1; sigma <= 1; sigma += 2) {
+          const double ua = sigma * pa * h, ub = sigma * pb * h;
+          add(-ua + sigma * qa + k, ua + k, rest);
+          add(-ub + k, ub + sigma * qb + k, rest);
+        }
+        continue;
+      }
       for (int sigma = -1; sigma <= 1; sigma += 2)
         for (int tau = -1; tau <= 1; tau += 2) {
           // sigma (p_e u + q_e z_e) + tau k1 u + k2 (x + y) <= a, u = (y - x) h.
