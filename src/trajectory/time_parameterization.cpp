@@ -42,8 +42,11 @@ void validate_timing(const std::vector<Eigen::VectorXd>& path, const TimingLimit
   check_limit_vector(limits.acceleration, n, "limits.acceleration");
   if (limits.jerk.size() != 0) {
     check_limit_vector(limits.jerk, n, "limits.jerk");
-    throw InputError("limits.jerk", "no jerk limit (jerk-limited timing is not supported yet)",
-                     std::to_string(n) + " values");
+    if (options.method != TimingMethod::Trapezoid)
+      throw InputError("limits.jerk",
+                       "no jerk limit with trajectory.method time_optimal (only the trapezoid baseline is "
+                       "jerk-limited so far)",
+                       std::to_string(n) + " values");
   }
   require_positive(options.rate, "trajectory", "rate");
   require_non_negative(options.max_deviation, "trajectory", "max_deviation");
@@ -112,8 +115,9 @@ void sample_profile(const BlendedPath& path, const Profile& profile, double rate
     const double t_end = p + 1 < ph.size() ? ph[p + 1].t0 : T;
     const double s_end = p + 1 < ph.size() ? ph[p + 1].s0 : path.length();
     const double tau = std::clamp(t - f.t0, 0.0, t_end - f.t0);
-    const double s = std::clamp(f.s0 + f.v0 * tau + 0.5 * f.a * tau * tau, f.s0, s_end);
-    const double sd = std::max(f.v0 + f.a * tau, 0.0);
+    const double s = std::clamp(f.s0 + tau * (f.v0 + tau * (0.5 * f.a + tau * f.j / 6)), f.s0, s_end);
+    const double sd = std::max(f.v0 + tau * (f.a + 0.5 * f.j * tau), 0.0);
+    const double sdd = f.a + f.j * tau;
     // qd = q' s', qdd = q' s'' + q'' s'^2.
     double* q = out.q.col(k).data();
     double* qd = out.qd.col(k).data();
@@ -125,13 +129,13 @@ void sample_profile(const BlendedPath& path, const Profile& profile, double rate
       for (int i = 0; i < n; ++i) {
         q[i] = piece.start[i] + u * (piece.end[i] - piece.start[i]);
         qd[i] = piece.dir[i] * sd;
-        qdd[i] = piece.dir[i] * f.a;
+        qdd[i] = piece.dir[i] * sdd;
       }
     } else {
       path.evaluate(f.piece, s, out.q.col(k), dq, ddq);
       for (int i = 0; i < n; ++i) {
         qd[i] = dq[i] * sd;
-        qdd[i] = dq[i] * f.a + ddq[i] * (sd * sd);
+        qdd[i] = dq[i] * sdd + ddq[i] * (sd * sd);
       }
     }
   }
@@ -152,7 +156,9 @@ void time_blended(const std::vector<Eigen::VectorXd>& input, const std::vector<E
   r.blends_shrunk = r.blends_removed = 0;
   r.waypoints = static_cast<int>(kept.size());
   for (double d : path.deviation()) r.max_deviation = std::max(r.max_deviation, d);
-  const Profile profile = options.method == TimingMethod::Trapezoid ? trapezoid_profile(path, vmax, amax)
+  Eigen::VectorXd jmax;
+  if (limits.jerk.size() != 0) jmax = limits.jerk;  // not scaled (MoveIt has no jerk factor)
+  const Profile profile = options.method == TimingMethod::Trapezoid ? trapezoid_profile(path, vmax, amax, jmax)
                                                                     : time_optimal_profile(path, vmax, amax);
   r.trajectory.duration = profile.duration;
   r.trajectory.waypoint_times.resize(input.size());

@@ -49,13 +49,64 @@ double append_line_phases(Profile& profile, int piece, double s0, double length,
   return dt;
 }
 
-Profile trapezoid_profile(const BlendedPath& path, const Eigen::VectorXd& vmax, const Eigen::VectorXd& amax) {
+void append_scurve_phases(Profile& profile, int piece, double s0, double length, double vmax, double amax,
+                          double jmax) {
+  // Accelerating from rest to speed v: jerk jmax for tj, acceleration
+  // jmax tj for ta, jerk -jmax for tj; it covers v (2 tj + ta) / 2.
+  auto shape = [&](double v, double& tj, double& ta) {
+    if (v * jmax >= amax * amax) {
+      tj = amax / jmax;
+      ta = v / amax - tj;
+    } else {
+      tj = std::sqrt(v / jmax);
+      ta = 0.0;
+    }
+    return 0.5 * v * (2 * tj + ta);
+  };
+  double tj, ta, v = vmax;
+  double half = shape(v, tj, ta);
+  if (2 * half > length) {
+    // The peak speed below vmax: the distance grows with it, bisection.
+    double lo = 0.0, hi = vmax;
+    for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
+      const double m = 0.5 * (lo + hi);
+      (2 * shape(m, tj, ta) <= length ? lo : hi) = m;
+    }
+    v = lo;
+    half = shape(v, tj, ta);
+  }
+  const double cruise = v > 0 ? std::max(length - 2 * half, 0.0) / v : 0.0;
+  const double a = jmax * tj;
+  const double steps[7][2] = {{tj, jmax}, {ta, 0}, {tj, -jmax}, {cruise, 0}, {tj, -jmax}, {ta, 0}, {tj, jmax}};
+  double t = profile.duration, s = s0, sd = 0.0, sdd = 0.0;
+  for (int k = 0; k < 7; ++k) {
+    const double dt = steps[k][0], j = steps[k][1];
+    // The acceleration at each phase start exactly (0, a, a, 0, 0, -a, -a).
+    const double starts[7] = {0.0, a, a, 0.0, 0.0, -a, -a};
+    sdd = starts[k];
+    if (!(dt > 0)) continue;
+    profile.phases.push_back({t, s, sd, sdd, piece, j});
+    s += dt * (sd + dt * (0.5 * sdd + dt * j / 6));
+    sd = std::max(sd + dt * (sdd + 0.5 * j * dt), 0.0);
+    t += dt;
+  }
+  profile.duration = t;
+}
+
+Profile trapezoid_profile(const BlendedPath& path, const Eigen::VectorXd& vmax, const Eigen::VectorXd& amax,
+                          const Eigen::VectorXd& jmax) {
   Profile profile;
   const std::vector<PathPiece>& pieces = path.pieces();
   for (int k = 0; k < static_cast<int>(pieces.size()); ++k) {
     double speed, accel;
     line_bounds(pieces[k].dir, vmax, amax, speed, accel);
-    append_line_phases(profile, k, pieces[k].s0, pieces[k].length, 0.0, 0.0, accel, speed * speed);
+    if (jmax.size() == 0) {
+      append_line_phases(profile, k, pieces[k].s0, pieces[k].length, 0.0, 0.0, accel, speed * speed);
+    } else {
+      double jerk, unused;
+      line_bounds(pieces[k].dir, jmax, jmax, jerk, unused);  // min_i j_i / |dir_i|
+      append_scurve_phases(profile, k, pieces[k].s0, pieces[k].length, speed, accel, jerk);
+    }
   }
   return profile;
 }
@@ -67,11 +118,20 @@ double time_at(const Profile& profile, double s) {
   if (it == ph.begin()) return 0.0;
   const Phase& p = *(it - 1);
   const double ds = s - p.s0;
+  const double end = it == ph.end() ? profile.duration : it->t0;
+  if (p.j != 0) {
+    // s(tau) increases on the phase: bisection.
+    double lo = 0.0, hi = end - p.t0;
+    for (int k = 0; k < 100; ++k) {
+      const double m = 0.5 * (lo + hi);
+      (m * (p.v0 + m * (0.5 * p.a + m * p.j / 6)) < ds ? lo : hi) = m;
+    }
+    return p.t0 + 0.5 * (lo + hi);
+  }
   // s0 + v0 tau + a tau^2 / 2 = s, the stable root.
   const double disc = std::max(p.v0 * p.v0 + 2 * p.a * ds, 0.0);
   const double den = p.v0 + std::sqrt(disc);
   double tau = den > 0 ? 2 * ds / den : 0.0;
-  const double end = it == ph.end() ? profile.duration : it->t0;
   return std::min(p.t0 + tau, end);
 }
 

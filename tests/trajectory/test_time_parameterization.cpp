@@ -212,6 +212,52 @@ TEST(TimeParameterization, TooManySamplesIsTooLongWithoutSamples) {
   EXPECT_GT(r.trajectory.duration, 1e7);
 }
 
+TEST(TimeParameterization, TheJerkLimitedBaselineStaysWithinEveryLimit) {
+  std::mt19937 rng(35);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int n = 2 + trial % 6;
+    const auto path = test::random_timing_path(rng, n, 2 + trial % 6, trial % 2 ? 0.05 : 1.0);
+    TimingLimits limits = test::random_timing_limits(rng, n);
+    limits.jerk = test::random_vector(rng, n, 5.0, 100.0);
+    TimingOptions o;
+    o.method = TimingMethod::Trapezoid;
+    o.rate = 2000;
+    const TimingResult r = time_parameterize(path, limits, o);
+    const TimedTrajectory& tr = r.trajectory;
+    EXPECT_LE(test::worst_limit_excess(tr, limits, o), 1e-9);
+    EXPECT_EQ(Eigen::VectorXd(tr.q.col(tr.t.size() - 1)), path.back());
+    // Jerk by differences of qdd (continuous now): |dqdd| <= j dt.
+    for (Eigen::Index k = 1; k < tr.t.size(); ++k) {
+      const double dt = tr.t[k] - tr.t[k - 1];
+      for (int i = 0; i < n; ++i)
+        ASSERT_LE(std::abs(tr.qdd(i, k) - tr.qdd(i, k - 1)), limits.jerk[i] * dt * (1 + 1e-9) + 1e-12)
+            << "trial " << trial << " sample " << k << " joint " << i;
+    }
+    // q from qd (the trapezoid rule errs by at most max|qdd| dt^2 / 4).
+    for (Eigen::Index k = 1; k < tr.t.size(); ++k) {
+      const double dt = tr.t[k] - tr.t[k - 1];
+      const Eigen::VectorXd e = tr.q.col(k) - tr.q.col(k - 1) - dt / 2 * (tr.qd.col(k) + tr.qd.col(k - 1));
+      ASSERT_LE(e.cwiseAbs().maxCoeff(), limits.acceleration.maxCoeff() * dt * dt / 4 + 1e-12);
+    }
+    // Never faster than without the jerk limit; the same as the limit grows.
+    TimingLimits loose = limits;
+    loose.jerk.resize(0);
+    const double base = time_parameterize(path, loose, o).trajectory.duration;
+    EXPECT_GE(tr.duration, base * (1 - 1e-12));
+    loose.jerk = limits.jerk * 1e9;
+    EXPECT_NEAR(time_parameterize(path, loose, o).trajectory.duration, base, 1e-6 * base);
+  }
+  // One piece reaching every limit: the S-curve's L / V + V / A + A / J.
+  TimingLimits l;
+  l.velocity = Eigen::Vector2d(1, 1);
+  l.acceleration = Eigen::Vector2d(2, 2);
+  l.jerk = Eigen::Vector2d(10, 10);
+  TimingOptions o;
+  o.method = TimingMethod::Trapezoid;
+  const double d = time_parameterize({Eigen::Vector2d(0, 0), Eigen::Vector2d(3, 0)}, l, o).trajectory.duration;
+  EXPECT_NEAR(d, 3.0 / 1 + 1.0 / 2 + 2.0 / 10, 1e-9);
+}
+
 std::string timing_error_field(const std::vector<Eigen::VectorXd>& path, const TimingLimits& l, const TimingOptions& o) {
   try {
     time_parameterize(path, l, o);
@@ -256,10 +302,15 @@ TEST(TimeParameterization, BadInputNamesTheField) {
   p = {};
   p.velocity_scaling = 1.5;
   EXPECT_EQ(timing_error_field(path, good, p), "trajectory.velocity_scaling");
-  // A jerk limit is refused, not ignored (not supported yet).
+  // A jerk limit with the time-optimal method is refused, not ignored (not supported yet).
   TimingLimits l = good;
   l.jerk = Eigen::Vector2d(10, 10);
   EXPECT_EQ(timing_error_field(path, l, o), "limits.jerk");
+  p = {};
+  p.method = TimingMethod::Trapezoid;
+  EXPECT_EQ(timing_error_field(path, l, p), "(no error)");
+  l.jerk = Eigen::Vector3d(10, 10, 10);
+  EXPECT_EQ(timing_error_field(path, l, p), "limits.jerk");
   // Sizes.
   l = good;
   l.acceleration = Eigen::Vector3d(1, 1, 1);

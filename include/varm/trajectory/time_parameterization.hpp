@@ -16,8 +16,10 @@ namespace varm {
 
 /// Per-joint limits of the timing, one value per joint (rad/s, rad/s^2,
 /// rad/s^3; m for prismatic joints). velocity and acceleration finite and > 0;
-/// jerk must be empty: a jerk limit is not supported yet (time_parameterize
-/// throws InputError naming "limits.jerk" rather than ignore it).
+/// jerk empty (no jerk limit) or finite and > 0 per joint. A jerk limit is
+/// supported by the trapezoid baseline only (an S-curve per piece, not
+/// scaled by the scaling factors); the time-optimal method refuses it
+/// (InputError naming "limits.jerk") rather than ignore it.
 struct TimingLimits {
   Eigen::VectorXd velocity;
   Eigen::VectorXd acceleration;
@@ -26,7 +28,7 @@ struct TimingLimits {
 
 enum class TimingMethod {
   TimeOptimal,  ///< Kunz-Stilman: blends, then the time-optimal profile
-  Trapezoid,    ///< stop at every waypoint, a trapezoid per piece (the baseline)
+  Trapezoid,    ///< stop at every waypoint, a trapezoid per piece (the baseline; with a jerk limit an S-curve)
 };
 
 /// Every number finite; checked by time_parameterize.
