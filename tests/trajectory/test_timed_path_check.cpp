@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "support/sample_arms.hpp"
+#include "support/spatial_scenes.hpp"
 #include "trajectory/timing_checks.hpp"
 #include "varm/planning/planar.hpp"
 
@@ -66,6 +67,47 @@ TEST(TimedPathCheck, ABlendIntoAnObstacleIsShrunkUntilThePathCheckPasses) {
   EXPECT_EQ(free.blends_shrunk, 0);
   EXPECT_TRUE(check.collision_free);
   EXPECT_EQ(free.trajectory.duration, loose.trajectory.duration);
+}
+
+// A spatial arm among random shapes: whenever the straight path passes, the
+// checked timing's blended path passes, and no sample collides; a small
+// sphere at the hand of the blend's middle configuration makes it shrink.
+TEST(TimedPathCheck, SpatialBlendsOfPassingPathsPassAndNoSampleCollides) {
+  std::mt19937 rng(36);
+  const Chain chain = test::panda_like_chain();
+  const VirtualArms arms(chain, {}, Task::spatial_xyz());
+  const ArmCollisionModel model = test::panda_with_hand(chain);
+  TimingLimits limits;
+  limits.velocity = Eigen::VectorXd::Constant(7, 2.0);
+  limits.acceleration = Eigen::VectorXd::Constant(7, 10.0);
+  TimingOptions o;
+  o.max_deviation = 0.4;
+  o.rate = 200;
+  KinematicsData kin(arms);
+  int timed = 0, shrunk = 0;
+  for (int trial = 0; trial < 80; ++trial) {
+    std::vector<Shape> shapes = test::random_shapes(rng, 4 + trial % 16).all();
+    const Eigen::VectorXd a = test::random_within_limits(rng, chain);
+    const Eigen::VectorXd b = a + 0.6 * test::random_q(rng, 7, 1.0);
+    const std::vector<Eigen::VectorXd> path{a, b, b + 0.6 * test::random_q(rng, 7, 1.0)};
+    const BlendedPath wide(path, {o.max_deviation});
+    if (wide.pieces().size() != 3) continue;
+    Eigen::VectorXd mid(7);
+    wide.position(1, wide.waypoint_s()[1], mid);
+    compute_positions(arms, mid, kin);
+    if (trial % 2) shapes.push_back(Shape::sphere(kin.tip.translation(), 0.01));
+    const Shapes scene(shapes);
+    const World world(model, scene);
+    if (!check_path(arms, world, path).collision_free) continue;
+    ++timed;
+    PathCheckResult check;
+    const TimingResult r = time_parameterize_checked(arms, world, path, limits, o, {}, &check);
+    EXPECT_TRUE(check.collision_free) << "trial " << trial;
+    EXPECT_GT(smallest_sample_clearance(arms, world, r.trajectory), 0.0) << "trial " << trial;
+    shrunk += r.blends_shrunk;
+  }
+  EXPECT_GT(timed, 5);
+  EXPECT_GT(shrunk, 0) << timed << " timed";  // some blends had to give way
 }
 
 TEST(TimedPathCheck, ArcPointsAreCloserThanHalfTheResolutionInMotion) {
