@@ -19,6 +19,8 @@ set(VARM_FUZZ_SOURCES
   src/io/read/moveit_scene.cpp src/io/read/moveit_request.cpp src/io/read/moveit_problem.cpp src/io/read/shapes_io.cpp src/io/read/mesh_io.cpp
   # planner: and simulation: blocks (fuzz_scenario reads them as plan and simulate do)
   src/planning/planner.cpp src/planning/world.cpp src/planning/path_check.cpp src/planning/self_collision_pairs.cpp src/dynamics/dynamics.cpp src/dynamics/pd_control.cpp src/simulation/simulation.cpp
+  # simulation.follow: the trajectory file, validated as the follower takes it
+  src/io/read/trajectory_file.cpp src/simulation/trajectory_following.cpp
   src/io/read/planner_io.cpp src/io/read/simulation_io.cpp src/io/read/scenario_checks.cpp src/io/write/svg.cpp
   # goals (scenario.cpp), and the joint-goal check of the local planner
   src/planning/goal.cpp src/io/read/goal_io.cpp src/planning/goal_configurations.cpp src/planning/collision_free_ik.cpp

@@ -35,4 +35,8 @@ inline constexpr std::size_t kMaxMeshTriangles = 1000000;
 /// kMaxMeshTriangles triangles takes 50 MB).
 inline constexpr std::size_t kMaxMeshFileBytes = 256u << 20;  // 256 MiB
 
+/// Largest trajectory file (`simulation.follow`, CSV or JSON), checked before
+/// it is read: some 250 s of a 7-joint arm at 1 kHz.
+inline constexpr std::size_t kMaxTrajectoryFileBytes = 64u << 20;  // 64 MiB
+
 }  // namespace varm

@@ -19,7 +19,10 @@ void bind_simulation(py::module_& m) {
       .value("TimeLimit", SimulationStatus::TimeLimit)
       .value("NumericalFailure", SimulationStatus::NumericalFailure)
       .value("Inaccurate", SimulationStatus::Inaccurate)
-      .value("Collision", SimulationStatus::Collision);
+      .value("Collision", SimulationStatus::Collision)
+      .value("Followed", SimulationStatus::Followed)
+      .value("TrackingErrorExceeded", SimulationStatus::TrackingErrorExceeded)
+      .value("EffortExceeded", SimulationStatus::EffortExceeded);
 
   py::class_<Trajectory>(m, "Trajectory", "The run sampled once per control period; row s is sample s")
       .def_property_readonly("t", [](const Trajectory& t) { return Eigen::VectorXd(t.t.head(t.samples)); })

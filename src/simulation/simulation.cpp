@@ -29,6 +29,9 @@ std::string to_string(SimulationStatus status) {
     case SimulationStatus::NumericalFailure: return "numerical failure";
     case SimulationStatus::Inaccurate: return "inaccurate";
     case SimulationStatus::Collision: return "collision";
+    case SimulationStatus::Followed: return "followed";
+    case SimulationStatus::TrackingErrorExceeded: return "tracking error exceeded";
+    case SimulationStatus::EffortExceeded: return "effort exceeded";
   }
   return "unknown";
 }

@@ -77,6 +77,10 @@ enum class SimulationStatus {
   NumericalFailure,  ///< singular mass matrix or a non-finite state, step or torque
   Inaccurate,        ///< the accuracy check failed: the integration cannot be trusted
   Collision,         ///< the clearance along the motion could fall to 0 (obstacles or the arm itself)
+  // Of follow() (trajectory_following.hpp) only:
+  Followed,               ///< the trajectory followed within the tracking tolerance and the effort limits
+  TrackingErrorExceeded,  ///< the tool left the tracking tolerance of the reference
+  EffortExceeded,         ///< a torque beyond a joint's effort limit was needed
 };
 std::string to_string(SimulationStatus status);
 

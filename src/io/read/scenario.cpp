@@ -130,7 +130,8 @@ Scenario read_scenario(const Field& root, const std::string& source) {
     s.shapes = read_shapes(root.optional("obstacles"), source_directory(source));
   else
     s.obstacles = read_obstacles(root.optional("obstacles"));
-  s.simulation = read_simulation_section(root.optional("simulation"), s.arms, s.spatial() ? 3 : 2);
+  s.simulation =
+      read_simulation_section(root.optional("simulation"), s.arms, s.spatial() ? 3 : 2, source_directory(source));
   return s;
 }
 

@@ -9,6 +9,8 @@
 #include "varm/io/read/scenario.hpp"
 #include "varm/io/read/scenario_checks.hpp"
 #include "varm/io/read/solver_io.hpp"
+#include "varm/io/read/trajectory_file.hpp"
+#include "varm/io/read/urdf.hpp"
 #include "varm/kinematics/kinematics.hpp"
 
 namespace varm::io {
@@ -72,16 +74,51 @@ PointRule read_rule(const Field& f, int m, const PointRule& fallback, int dim) {
   return r;
 }
 
+// `follow:` and its keys: the trajectory file read now (its errors name
+// simulation.follow), the keys that only a goal-seeking run uses refused.
+void read_follow(const Field& s, int m, const std::string& source_dir, SimulationSection& section) {
+  const char* only_with[] = {"settle_time", "tracking_tolerance", "feed_forward"};
+  if (!s.has("follow")) {
+    for (const char* key : only_with)
+      if (s.has(key)) s.optional(key).fail("'" + std::string(key) + "' only with 'follow: FILE'", "no 'follow'");
+    return;
+  }
+  const Field f = s.optional("follow");
+  const char* not_with[] = {"duration", "tolerance", "rest_speed", "virtual_points", "rules", "end_point", "solver"};
+  for (const char* key : not_with)
+    if (s.has(key))
+      s.optional(key).fail(
+          "no '" + std::string(key) + "' with 'follow' (the trajectory and settle_time set the run's length; " +
+              "eq. 17 acts on the trajectory's joint values, not on rules toward the goal)",
+          "'" + std::string(key) + "'");
+  if (section.avoid_obstacles.value_or(false))
+    section.avoid_obstacles_place.fail("false with 'follow' (the trajectory's motion is checked, not changed)", "true");
+  if (!f.is_scalar() || f.node.Scalar().empty())
+    f.fail("the path of a trajectory file (.csv or .json, as varm plan --trajectory writes)", f.describe());
+  section.follow_written = f.as_string();
+  section.follow_path = resolve_path(source_dir, section.follow_written);
+  section.follow_place = f.place();
+  section.follow = std::make_shared<const TimedTrajectory>(
+      read_trajectory_file(section.follow_path, m, f.place().name));
+  FollowOptions& o = section.follow_options;
+  if (s.has("settle_time")) o.settle_time = s.optional("settle_time").as_non_negative();
+  if (s.has("tracking_tolerance")) o.tracking_tolerance = s.optional("tracking_tolerance").as_positive();
+  if (s.has("feed_forward")) o.feed_forward = s.optional("feed_forward").as_bool();
+}
+
 }  // namespace
 
-SimulationSection read_simulation_section(const Field& s, const VirtualArms& arms, int dim) {
+SimulationSection read_simulation_section(const Field& s, const VirtualArms& arms, int dim,
+                                          const std::string& source_dir) {
   const int m = arms.dof(), n = arms.num_points();
   SimulationSection section;
   section.present = s.node.IsDefined() && !s.node.IsNull();
   const bool present = section.present;
   // SimulationOptions' fields (read below) and the controller's keys.
-  const std::vector<std::string> other_keys = {"gravity", "gains", "end_point", "virtual_points", "rules", "solver",
-                                               "avoid_obstacles"};
+  const std::vector<std::string> other_keys = {"gravity",         "gains",       "end_point",
+                                               "virtual_points",  "rules",       "solver",
+                                               "avoid_obstacles", "follow",      "settle_time",
+                                               "tracking_tolerance", "feed_forward"};
   if (present) {
     std::vector<std::string> keys = field_names<SimulationOptions>();
     keys.insert(keys.end(), other_keys.begin(), other_keys.end());
@@ -144,6 +181,7 @@ SimulationSection read_simulation_section(const Field& s, const VirtualArms& arm
     section.avoid_obstacles = a.as_bool();
     section.avoid_obstacles_place = a.place();
   }
+  if (present) read_follow(s, arms.dof(), source_dir, section);
   return section;
 }
 
@@ -174,7 +212,7 @@ Simulation read_simulation(const Scenario& scenario) {
   if (dim == 2 && !scenario.obstacles.empty()) {
     scene.emplace();
     scene->planner = scenario.planner.local;
-    scene->avoid = s.avoid_obstacles.value_or(scene->avoid);
+    scene->avoid = s.follow ? false : s.avoid_obstacles.value_or(scene->avoid);
     if (scene->avoid && !s.rule_keys.empty())
       s.rule_keys.front().second.fail(
           "no rules among obstacles: Steps 1-3 (eq. 18-21) set every point's displacement "
@@ -190,6 +228,27 @@ Simulation read_simulation(const Scenario& scenario) {
     const std::string what = e.what();
     throw InputError(what.rfind("simulation.", 0) == 0 || what.rfind("planner.", 0) == 0 ? what
                                                                                           : "simulation." + what);
+  }
+}
+
+TrajectoryFollowing read_following(const Scenario& scenario) {
+  const SimulationSection& s = scenario.simulation;
+  if (!s.follow) throw InputError("simulation.follow", "a trajectory file", "none");
+  FollowOptions options = s.follow_options;
+  if (const std::shared_ptr<const UrdfArm>& urdf = scenario.arm_info.urdf)
+    options.effort = Eigen::Map<const Eigen::VectorXd>(urdf->effort_limits.data(),
+                                                        static_cast<Eigen::Index>(urdf->effort_limits.size()));
+  Simulation simulation = read_simulation(scenario);
+  try {
+    return TrajectoryFollowing(std::move(simulation), *s.follow, options);
+  } catch (const InputError& e) {
+    // "follow.settle_time: ..." -> "simulation.settle_time: ..."; the others are the file's.
+    const std::string what = e.what();
+    const std::string key = what.substr(0, what.find(':'));
+    if (key == "follow.settle_time" || key == "follow.tracking_tolerance")
+      throw InputError::about("simulation." + key.substr(7), "simulation." + what.substr(7));
+    throw InputError::about("simulation.follow", s.follow_place.name + ": " + what.substr(what.find(": ") + 2) +
+                                                     " ('" + s.follow_written + "')");
   }
 }
 

@@ -93,7 +93,31 @@ std::string simulation_json(const Scenario& scenario, const Simulation& simulati
   return out.dump(2) + "\n";
 }
 
-std::string simulation_csv(const Simulation& simulation, const SimulationResult& r) {
+nlohmann::json tracking_json(const TrackingReport& t, const SimulationResult& r, const std::string& file) {
+  using nlohmann::json;
+  json out;
+  out["file"] = file;
+  out["followed"] = r.status == SimulationStatus::Followed;
+  out["duration"] = detail::finite_or_null(t.duration);
+  out["settle_time"] = detail::finite_or_null(t.settle_time);
+  out["tracking_tolerance"] = detail::finite_or_null(t.tolerance);
+  out["feed_forward"] = t.feed_forward;
+  out["max_tool_error"] = detail::finite_or_null(t.max_tool_error);
+  out["max_tool_error_time"] = detail::finite_or_null(t.max_tool_error_time);
+  out["final_tool_error"] = detail::finite_or_null(t.final_tool_error);
+  out["max_joint_error"] = detail::finite_or_null(t.max_joint_error);
+  out["max_joint_error_joint"] = t.max_joint_error_joint >= 0 ? json(t.max_joint_error_joint + 1) : json();
+  out["max_joint_error_time"] = detail::finite_or_null(t.max_joint_error_time);
+  out["peak_torques"] = array(t.peak_torque);
+  out["effort_limits"] = array(t.effort);  // null where there is none
+  json exceeded = json::array();
+  for (int j : t.effort_exceeded) exceeded.push_back(j + 1);
+  out["effort_exceeded_joints"] = exceeded;
+  out["clearance_held"] = r.status != SimulationStatus::Collision && !(r.min_clearance <= 0);
+  return out;
+}
+
+std::string simulation_csv(const Simulation& simulation, const SimulationResult& r, const TrackingReport* tracking) {
   const int m = simulation.chain().dof(), n = simulation.arms().num_points();
   const Trajectory& tr = r.trajectory;
   std::string out = "t";
@@ -103,11 +127,19 @@ std::string simulation_csv(const Simulation& simulation, const SimulationResult&
     const std::string p = i == n ? "end" : "p" + std::to_string(i);
     out += "," + p + "_x," + p + "_y" + (trajectory_dim(simulation) == 3 ? "," + p + "_z" : "");
   }
+  if (tracking) {
+    for (int j = 1; j <= m; ++j) out += ",q_ref" + std::to_string(j);
+    out += ",tool_error";
+  }
   out += "\n";
   for (int s = 0; s < tr.samples; ++s) {
     out += fmt(tr.t[s]);
     for (const Eigen::MatrixXd* mat : {&tr.q, &tr.qd, &tr.tau, &tr.points})
       for (Eigen::Index j = 0; j < mat->rows(); ++j) out += "," + fmt((*mat)(j, s));
+    if (tracking) {
+      for (int j = 0; j < m; ++j) out += "," + fmt(tracking->q_ref(j, s));
+      out += "," + fmt(tracking->tool_error[s]);
+    }
     out += "\n";
   }
   return out;

@@ -13,6 +13,7 @@
 #include "varm/io/read/scenario.hpp"
 #include "varm/io/read/spatial_scene.hpp"
 #include "varm/simulation/simulation.hpp"
+#include "varm/simulation/trajectory_following.hpp"
 
 namespace varm::io {
 
@@ -31,10 +32,14 @@ struct SimulateRun {
   /// The run's own warnings, in the CLI's order (the spatial scene's, spatial
   /// obstacles are checked, not avoided; then result.warnings); the scenario's are Scenario::warnings.
   std::vector<std::string> warnings;
+  /// With `simulation.follow`: the tracking report of follow() (result is
+  /// then the run of follow(), its status Followed when the trajectory was followed).
+  std::optional<TrackingReport> tracking;
   bool reached() const { return result.reached; }
 };
 
-/// Validates and runs, as `varm simulate` does: read_simulation; on spatial
+/// Validates and runs, as `varm simulate` does: read_simulation (with
+/// `simulation.follow`: read_following, and follow() instead of simulate()); on spatial
 /// arms read_spatial_scene, check_spatial_start and after the run
 /// check_spatial_motion; on planar arms check_start_and_goal. Throws
 /// InputError naming the field. The `--html` refusal on planar arms is the caller's.
