@@ -184,8 +184,8 @@ TEST(SimulateCommand, FollowsATimedTrajectoryWithinTheEffortLimits) {
 
 TEST(SimulateCommand, FollowReportsTheEffortTheCollisionAndBadFiles) {
   const std::string dir = test::temp_dir();
-  // Ten times as fast: the effort limits (87 and 12 N m) do not suffice.
-  write_quintic_csv(dir + "/fast.csv", 0.2);
+  // Twenty times as fast: the effort limits (87 and 12 N m) do not suffice.
+  write_quintic_csv(dir + "/fast.csv", 0.1);
   std::ofstream(dir + "/fast.yaml") << follow_scenario("fast.csv", "");
   const test::CliRun fast = run_varm({"simulate", dir + "/fast.yaml"});
   EXPECT_EQ(fast.exit_code, 1) << fast.err;

@@ -199,7 +199,8 @@ TEST(TrajectoryFollowing, InvalidReferencesAndOptionsAreInputErrors) {
   const TimedTrajectory good = quintic(start5(), end5(), 1.0, 0.1);
   auto refused = [&](TimedTrajectory r, FollowOptions o, const std::string& field) {
     try {
-      TrajectoryFollowing(sim, std::move(r), o);
+      const TrajectoryFollowing f(sim, std::move(r), o);
+      (void)f;
       ADD_FAILURE() << "accepted; expected " << field;
     } catch (const InputError& e) {
       EXPECT_EQ(std::string(e.what()).rfind(field + ":", 0), 0u) << e.what();

@@ -154,7 +154,8 @@ TimedTrajectory read_json(const std::string& text, int joints, const TrajectoryS
   };
   TimedTrajectory r = sized(joints, samples);
   for (size_t s = 0; s < samples; ++s) r.t[static_cast<Eigen::Index>(s)] = number(t[s], "t[" + std::to_string(s + 1) + "]");
-  for (const auto& [key, m] : {std::pair<const char*, Eigen::MatrixXd*>{"q", &r.q}, {"qd", &r.qd}, {"qdd", &r.qdd}}) {
+  const std::pair<const char*, Eigen::MatrixXd*> blocks[] = {{"q", &r.q}, {"qd", &r.qd}, {"qdd", &r.qdd}};
+  for (const auto& [key, m] : blocks) {
     const nlohmann::json& rows = j[key];
     if (rows.size() != samples)
       src.fail(std::string("one list \"") + key + "\" entry per sample of \"t\" (" + std::to_string(samples) + ")",
