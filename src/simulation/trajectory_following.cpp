@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Eigenvalues>
+
 #include "varm/error.hpp"
 #include "varm/kinematics/kinematics.hpp"
 
@@ -56,6 +58,28 @@ void quintic_hermite(const TimedTrajectory& r, int i, double t, Eigen::Ref<Eigen
     qd[j] = dx / h;
     qdd[j] = ddx / h2;
   }
+}
+
+// The linearised error dynamics of eq. (17'), e = q - q_r: M e'' + B e' +
+// (K + G) e = 0, G = dg/dq the Hessian of the potential energy. The least
+// eigenvalue of K + G at q (G by central differences); <= 0: gravity pulls
+// the arm off the reference faster than K restores it.
+double gravity_stiffness_margin(const Chain& chain, DynamicsData& dyn, const Eigen::VectorXd& k,
+                                const Eigen::Vector3d& gravity, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  const Eigen::Index m = q.size();
+  const double delta = 1e-6;
+  Eigen::MatrixXd stiffness = k.asDiagonal();
+  Eigen::VectorXd x = q, up(m), down(m);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    x[j] = q[j] + delta;
+    gravity_torques(chain, dyn, x, gravity, up);
+    x[j] = q[j] - delta;
+    gravity_torques(chain, dyn, x, gravity, down);
+    x[j] = q[j];
+    stiffness.col(j) += (up - down) / (2 * delta);
+  }
+  const Eigen::MatrixXd symmetric = 0.5 * (stiffness + stiffness.transpose());
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(symmetric, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
 }
 
 }  // namespace
@@ -150,6 +174,25 @@ FollowResult follow(const TrajectoryFollowing& following, const Eigen::Ref<const
   SimulationResult& result = out.run;
   TrackingReport& report = out.tracking;
   if (fo.feedback) result.warnings = stability_warnings(simulation, start);
+  report.gravity_margin = kFollowInfinity;
+  if (fo.feedback && o.gravity.squaredNorm() > 0) {
+    // The gains against gravity along the reference (at most ~1000 of its samples).
+    DynamicsData dyn(chain);
+    const Eigen::Index samples = ref.t.size(), stride = std::max<Eigen::Index>(1, samples / 1000);
+    for (Eigen::Index s = 0; s < samples; s += stride) {
+      const double margin = gravity_stiffness_margin(chain, dyn, gains.k, o.gravity, ref.q.col(s));
+      if (margin < report.gravity_margin) {
+        report.gravity_margin = margin;
+        report.gravity_margin_time = ref.t[s];
+      }
+    }
+    if (!(report.gravity_margin > 0))
+      result.warnings.push_back(
+          "K_j + dg/dq has the eigenvalue " + format_quantity(report.gravity_margin, "N m/rad") + " at t = " +
+          format_quantity(report.gravity_margin_time, "s") +
+          " of the trajectory, not above 0: gravity pulls the arm off the reference faster than eq. (17') "
+          "restores it (the tracking error grows there); raise simulation.gains.k");
+  }
   report.duration = following.duration();
   report.settle_time = fo.settle_time;
   report.tolerance = fo.tracking_tolerance;

@@ -181,6 +181,25 @@ TEST(TrajectoryFollowing, RunCoversTheTrajectoryAndTheSettleTime) {
   EXPECT_TRUE(std::isfinite(r.run.energy_error));  // checked every period
 }
 
+TEST(TrajectoryFollowing, GainsBelowTheGravityStiffnessAreWarnedOf) {
+  // Eq. (17') linearised: M e'' + B e' + (K + dg/dq) e = 0. The paper's arm
+  // raised against gravity has a negative dg/dq of some N m/rad: K = 0.2
+  // cannot hold it, K = 200 can.
+  auto warned = [](double k) {
+    FollowOptions o;
+    o.settle_time = 0.1;
+    const TrajectoryFollowing f(paper_simulation(5e-4, 1e-3, Eigen::Vector3d(0, -9.81, 0), k, 0.5),
+                                quintic(start5(), end5(), 1.0, 0.01), o);
+    const FollowResult r = follow(f, start5());
+    bool any = false;
+    for (const std::string& w : r.run.warnings) any = any || w.find("K_j + dg/dq") != std::string::npos;
+    EXPECT_EQ(any, !(r.tracking.gravity_margin > 0)) << k;
+    return any;
+  };
+  EXPECT_TRUE(warned(0.2));
+  EXPECT_FALSE(warned(200));
+}
+
 TEST(TrajectoryFollowing, AllocationsDoNotGrowWithTheRun) {
   if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable";
   auto count = [](double duration) {

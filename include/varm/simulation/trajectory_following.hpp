@@ -109,6 +109,12 @@ struct TrackingReport {
   Eigen::VectorXd peak_torque;  ///< m: max |tau_j| over the periods (N m or N)
   Eigen::VectorXd effort;       ///< m: the effort limits (+infinity where none)
   std::vector<int> effort_exceeded;  ///< the joints (0-based) whose peak torque exceeds the limit
+  /// N m/rad, with gravity and feedback: the least eigenvalue of K + dg/dq
+  /// (the stiffness of the linearised error dynamics, M e'' + B e' + (K + G) e = 0)
+  /// over the reference's samples (at most ~1000 of them), and its time; <= 0
+  /// gives a warning (the error grows there). +infinity without gravity.
+  double gravity_margin = 0;
+  double gravity_margin_time = 0;
   Eigen::MatrixXd q_ref;        ///< m x samples: the reference at each sample of the run
   Eigen::VectorXd tool_error;   ///< samples: the tool error at each
 };

@@ -113,6 +113,8 @@ nlohmann::json tracking_json(const TrackingReport& t, const SimulationResult& r,
   json exceeded = json::array();
   for (int j : t.effort_exceeded) exceeded.push_back(j + 1);
   out["effort_exceeded_joints"] = exceeded;
+  out["gravity_margin"] = detail::finite_or_null(t.gravity_margin);
+  out["gravity_margin_time"] = std::isfinite(t.gravity_margin) ? json(t.gravity_margin_time) : json();
   out["clearance_held"] = r.status != SimulationStatus::Collision && !(r.min_clearance <= 0);
   return out;
 }
