@@ -238,7 +238,10 @@ FollowResult follow(const TrajectoryFollowing& following, const Eigen::Ref<const
     tr.t[s] = data.t;
     tr.q.col(s) = data.q;
     tr.qd.col(s) = data.qd;
-    tr.tau.col(s) = with_torque ? data.tau : Eigen::VectorXd::Zero(m);
+    if (with_torque)
+      tr.tau.col(s) = data.tau;
+    else
+      tr.tau.col(s).setZero();
     for (int i = 0; i < n; ++i) tr.points.block(d * i, s, d, 1) = kin.points.col(i).head(d);
     report.q_ref.col(s) = q_r;
     const double tool = (kin.points.col(n - 1) - reference_kinematics.points.col(n - 1)).norm();

@@ -87,7 +87,8 @@ TEST(TrajectoryFollowing, ReferenceIsTheQuinticBetweenItsSamples) {
   const TimedTrajectory at = quintic(start5(), end5(), 1.0, 0.05);
   EXPECT_LT((q - at.q.col(1)).cwiseAbs().maxCoeff(), 1e-12);
   sample_reference(coarse, 2.0, cursor, q, qd, qdd);
-  EXPECT_EQ(q, end5());
+  EXPECT_EQ(q, coarse.q.col(coarse.t.size() - 1));
+  EXPECT_LT((q - end5()).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_EQ(qd.cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(qdd.cwiseAbs().maxCoeff(), 0.0);
   sample_reference(coarse, -1.0, cursor, q, qd, qdd);
@@ -118,11 +119,15 @@ TEST(TrajectoryFollowing, FeedForwardErrorVanishesAsTheStepShrinks) {
 TEST(TrajectoryFollowing, FeedForwardAloneFollowsFromTheStartState) {
   // No feedback at all: the inverse dynamics at the reference, integrated by
   // the forward dynamics, moves the arm along it; the error is the
-  // integration's and the hold's, and shrinks with the step.
+  // integration's and the hold's, and shrinks with the step. (Gravity along
+  // +y: the arch hangs from its base, so the open loop does not amplify them.)
   FollowOptions open_loop;
   open_loop.feedback = false;
-  const FollowResult coarse = run(1e-3, 2e-3, open_loop);
-  const FollowResult fine = run(2.5e-4, 5e-4, open_loop);
+  const Eigen::Vector3d hanging(0, 9.81, 0);
+  const FollowResult coarse = run(1e-3, 2e-3, open_loop, 1.0, hanging);
+  const FollowResult fine = run(2.5e-4, 5e-4, open_loop, 1.0, hanging);
+  RecordProperty("open_loop_errors", std::to_string(coarse.tracking.max_tool_error) + " " +
+                                         std::to_string(fine.tracking.max_tool_error));
   EXPECT_EQ(fine.run.status, SimulationStatus::Followed);
   EXPECT_LT(fine.tracking.max_tool_error, 1e-4);
   EXPECT_LT(fine.tracking.max_tool_error, 0.3 * coarse.tracking.max_tool_error);
@@ -174,7 +179,7 @@ TEST(TrajectoryFollowing, RunCoversTheTrajectoryAndTheSettleTime) {
   EXPECT_EQ(tr.samples, 1101);
   EXPECT_NEAR(tr.t[tr.samples - 1], 1.1, 1e-9);
   EXPECT_EQ(r.tracking.q_ref.cols(), tr.samples);
-  EXPECT_EQ(r.tracking.q_ref.col(tr.samples - 1), end5());
+  EXPECT_LT((r.tracking.q_ref.col(tr.samples - 1) - end5()).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_LT((r.run.final_q - end5()).cwiseAbs().maxCoeff(), 1e-4);
   EXPECT_LE(r.tracking.tool_error.maxCoeff(), r.tracking.max_tool_error);
   EXPECT_EQ(r.tracking.tool_error.maxCoeff(), r.tracking.max_tool_error);

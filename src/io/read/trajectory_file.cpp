@@ -110,7 +110,7 @@ TimedTrajectory read_csv(const std::string& text, int joints, const TrajectorySo
   TimedTrajectory r = sized(joints, lines.size() - 1);
   for (size_t row = 1; row < lines.size(); ++row) {
     const std::vector<std::string> cells = split(lines[row]);
-    const std::string at = "row " + std::to_string(row + 1) + " (line " + std::to_string(row + 1) + ")";
+    const std::string at = "line " + std::to_string(row + 1);
     if (cells.size() != expected.size())
       src.fail(std::to_string(expected.size()) + " numbers per row", std::to_string(cells.size()) + " at " + at);
     const auto s = static_cast<Eigen::Index>(row - 1);

@@ -15,7 +15,7 @@ namespace varm::io {
 /// `joints` joints: t finite, from 0, strictly increasing; q, qd, qdd finite,
 /// `joints` values per sample. Throws InputError naming `field` (e.g.
 /// "simulation.follow (line 7)") with the file and what was expected and
-/// found (the row or sample, from 1, and the column): a missing, unreadable or
+/// found (the CSV line or the sample, from 1, and the column): a missing, unreadable or
 /// oversized file (kMaxTrajectoryFileBytes), another extension, a bad header,
 /// a number that is not one, a joint count other than `joints`.
 /// duration is the last t; waypoint_times is left empty.
