@@ -14,6 +14,7 @@
 #include "support/alloc_counter.hpp"
 #include "support/sample_arms.hpp"
 #include "varm/error.hpp"
+#include "varm/kinematics/kinematics.hpp"
 
 namespace varm {
 namespace {
@@ -203,6 +204,33 @@ TEST(TrajectoryFollowing, GainsBelowTheGravityStiffnessAreWarnedOf) {
   };
   EXPECT_TRUE(warned(0.2));
   EXPECT_FALSE(warned(200));
+}
+
+TEST(TrajectoryFollowing, TheClearanceIsCheckedAlongTheExecutedMotion) {
+  // A circle where the trajectory's last pose puts the tip: a collision, found
+  // by the checks of simulate (between integration steps too), the run ends there.
+  const VirtualArms arms(test::paper_arm(), test::paper_points(), Task::planar_xy());
+  KinematicsData kin(arms);
+  compute_positions(arms, end5(), kin);
+  const Eigen::Vector2d tip = kin.tip.translation().head<2>();
+  auto among = [&](const Eigen::Vector2d& centre) {
+    SimulationObstacles scene;
+    scene.obstacles = Obstacles({Obstacle::circle(centre, 0.05)});
+    scene.avoid = false;
+    const Simulation plain = paper_simulation(5e-4, 1e-3, Eigen::Vector3d::Zero());
+    FollowOptions o;
+    o.settle_time = 0.1;
+    return follow(TrajectoryFollowing(Simulation(plain.controller(), plain.options(), scene),
+                                      quintic(start5(), end5(), 1.0, 0.01), o),
+                  start5());
+  };
+  const FollowResult hit = among(tip);
+  EXPECT_EQ(hit.run.status, SimulationStatus::Collision);
+  EXPECT_LE(hit.run.min_clearance, 0.0);
+  EXPECT_LT(hit.run.time, 1.0);
+  const FollowResult clear = among(tip + Eigen::Vector2d(0, 3));
+  EXPECT_EQ(clear.run.status, SimulationStatus::Followed);
+  EXPECT_GT(clear.run.min_clearance, 0.0);
 }
 
 TEST(TrajectoryFollowing, AllocationsDoNotGrowWithTheRun) {
