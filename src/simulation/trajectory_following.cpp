@@ -175,7 +175,8 @@ FollowResult follow(const TrajectoryFollowing& following, const Eigen::Ref<const
   TrackingReport& report = out.tracking;
   if (fo.feedback) result.warnings = stability_warnings(simulation, start);
   report.gravity_margin = kFollowInfinity;
-  if (fo.feedback && o.gravity.squaredNorm() > 0) {
+  // Gravity compensated at the measured q leaves the gains nothing to hold against.
+  if (fo.feedback && o.gravity.squaredNorm() > 0 && !(fo.feed_forward && fo.gravity_at_measured)) {
     // The gains against gravity along the reference (at most ~1000 of its samples).
     DynamicsData dyn(chain);
     const Eigen::Index samples = ref.t.size(), stride = std::max<Eigen::Index>(1, samples / 1000);
@@ -197,6 +198,7 @@ FollowResult follow(const TrajectoryFollowing& following, const Eigen::Ref<const
   report.settle_time = fo.settle_time;
   report.tolerance = fo.tracking_tolerance;
   report.feed_forward = fo.feed_forward;
+  report.gravity_at_measured = fo.feed_forward && fo.gravity_at_measured;
   report.feedback = fo.feedback;
   report.peak_torque = Eigen::VectorXd::Zero(m);
   report.effort = following.effort();
@@ -216,6 +218,8 @@ FollowResult follow(const TrajectoryFollowing& following, const Eigen::Ref<const
   DynamicsData inverse(chain);
   KinematicsData reference_kinematics(arms);
   Eigen::VectorXd q_r(m), qd_r(m), qdd_r(m), q_m(m), qd_m(m), qdd_m(m), tau_ff = Eigen::VectorXd::Zero(m);
+  Eigen::VectorXd g_measured = Eigen::VectorXd::Zero(m);
+  const bool compensate = fo.feed_forward && fo.gravity_at_measured && o.gravity.squaredNorm() > 0;
   int cursor = 0, cursor_mid = 0;
   const double tc = o.control_period;
   KinematicsData& kin = data.control.kinematics;
@@ -225,7 +229,17 @@ FollowResult follow(const TrajectoryFollowing& following, const Eigen::Ref<const
     sample_reference(ref, data.t, cursor, q_r, qd_r, qdd_r);
     if (fo.feed_forward) {
       sample_reference(ref, data.t + 0.5 * tc, cursor_mid, q_m, qd_m, qdd_m);
-      inverse_dynamics(chain, inverse, q_m, qd_m, qdd_m, o.gravity, tau_ff);
+      if (compensate) {
+        // M qdd + C qd of the reference, gravity where the arm is at the
+        // period's middle (extrapolated from the measured state: the held
+        // torque stays the period's mean to O(Tc^2)).
+        inverse_dynamics(chain, inverse, q_m, qd_m, qdd_m, Eigen::Vector3d::Zero(), tau_ff);
+        q_m = data.q + (0.5 * tc) * data.qd;
+        gravity_torques(chain, inverse, q_m, o.gravity, g_measured);
+        tau_ff += g_measured;
+      } else {
+        inverse_dynamics(chain, inverse, q_m, qd_m, qdd_m, o.gravity, tau_ff);
+      }
     }
     data.tau = tau_ff;
     if (fo.feedback) data.tau += gains.k.cwiseProduct(q_r - data.q) - gains.b.cwiseProduct(data.qd - qd_r);

@@ -194,6 +194,7 @@ TEST(TrajectoryFollowing, GainsBelowTheGravityStiffnessAreWarnedOf) {
   auto warned = [](double k) {
     FollowOptions o;
     o.settle_time = 0.1;
+    o.gravity_at_measured = false;  // gravity's stiffness against the gains alone
     const TrajectoryFollowing f(paper_simulation(5e-4, 1e-3, Eigen::Vector3d(0, -9.81, 0), k, 0.5),
                                 quintic(start5(), end5(), 1.0, 0.01), o);
     const FollowResult r = follow(f, start5());
@@ -204,6 +205,33 @@ TEST(TrajectoryFollowing, GainsBelowTheGravityStiffnessAreWarnedOf) {
   };
   EXPECT_TRUE(warned(0.2));
   EXPECT_FALSE(warned(200));
+}
+
+// With the feed-forward's gravity taken where the arm is, gravity's stiffness
+// no longer acts on the error: gains too low to hold the raised arm against
+// it with the reference's gravity (warned of above) follow it closely.
+TEST(TrajectoryFollowing, GravityCompensatedAtTheMeasuredConfigurationNeedsNoStiffGains) {
+  // Started 0.02 rad off the reference, gains below gravity's stiffness:
+  // with the reference's gravity the error grows (K + dg/dq < 0), with the
+  // measured configuration's it does not (K > 0 alone acts on it).
+  auto run = [](bool measured) {
+    FollowOptions o;
+    o.settle_time = 0.1;
+    o.gravity_at_measured = measured;
+    const TrajectoryFollowing f(paper_simulation(5e-4, 1e-3, Eigen::Vector3d(0, -9.81, 0), 0.2, 0.5),
+                                quintic(start5(), end5(), 1.0, 0.01), o);
+    Eigen::VectorXd off = start5();
+    off[1] += 0.02;
+    return follow(f, off);
+  };
+  const FollowResult at_reference = run(false), at_measured = run(true);
+  EXPECT_TRUE(at_measured.tracking.gravity_at_measured);
+  EXPECT_FALSE(at_reference.tracking.gravity_at_measured);
+  for (const std::string& w : at_measured.run.warnings) EXPECT_EQ(w.find("K_j + dg/dq"), std::string::npos) << w;
+  EXPECT_FALSE(std::isfinite(at_measured.tracking.gravity_margin));  // not evaluated: nothing to hold against
+  // The inertial coupling may move the offset between joints, not grow it much.
+  EXPECT_LT(at_measured.tracking.max_joint_error, 1.5 * 0.02);
+  EXPECT_GT(at_reference.tracking.max_joint_error, 2 * at_measured.tracking.max_joint_error);
 }
 
 TEST(TrajectoryFollowing, TheClearanceIsCheckedAlongTheExecutedMotion) {

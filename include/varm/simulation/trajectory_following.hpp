@@ -42,6 +42,11 @@ struct FollowOptions {
   double settle_time = 0.5;          ///< s, >= 0: the final reference held after the last sample
   double tracking_tolerance = 0.01;  ///< m, > 0: the largest tool error that counts as followed
   bool feed_forward = true;          ///< false: tau_ff = 0 (eq. 17 alone)
+  /// With feed_forward: the gravity part of tau_ff taken at the measured q
+  /// (gravity compensation), the rest of the inverse dynamics at the
+  /// reference; the error then obeys M e'' + B e' + K e = 0 to first order
+  /// whatever gravity's stiffness. false: all of it at the reference.
+  bool gravity_at_measured = true;
   bool feedback = true;              ///< false: tau = tau_ff (the gains taken as zero)
   /// Effort limits (N m, N for prismatic joints), m entries > 0, +infinity for
   /// none (a URDF's <limit effort>); empty: none on any joint.
@@ -95,6 +100,7 @@ struct TrackingReport {
   double settle_time = 0;       ///< s
   double tolerance = 0;         ///< m, tracking_tolerance
   bool feed_forward = true;
+  bool gravity_at_measured = true;
   bool feedback = true;
   /// rad (m for prismatic joints), max over the samples and joints of |q_j - q_r,j|,
   /// its joint (0-based; -1 before any sample) and time

@@ -77,7 +77,7 @@ PointRule read_rule(const Field& f, int m, const PointRule& fallback, int dim) {
 // `follow:` and its keys: the trajectory file read now (its errors name
 // simulation.follow), the keys that only a goal-seeking run uses refused.
 void read_follow(const Field& s, int m, const std::string& source_dir, SimulationSection& section) {
-  const char* only_with[] = {"settle_time", "tracking_tolerance", "feed_forward"};
+  const char* only_with[] = {"settle_time", "tracking_tolerance", "feed_forward", "gravity_compensation"};
   if (!s.has("follow")) {
     for (const char* key : only_with)
       if (s.has(key)) s.optional(key).fail("'" + std::string(key) + "' only with 'follow: FILE'", "no 'follow'");
@@ -104,6 +104,12 @@ void read_follow(const Field& s, int m, const std::string& source_dir, Simulatio
   if (s.has("settle_time")) o.settle_time = s.optional("settle_time").as_non_negative();
   if (s.has("tracking_tolerance")) o.tracking_tolerance = s.optional("tracking_tolerance").as_positive();
   if (s.has("feed_forward")) o.feed_forward = s.optional("feed_forward").as_bool();
+  if (s.has("gravity_compensation")) {
+    const Field g = s.optional("gravity_compensation");
+    const std::string v = g.is_scalar() ? g.node.Scalar() : "";
+    if (v != "measured" && v != "reference") g.fail("measured or reference", g.describe());
+    o.gravity_at_measured = v == "measured";
+  }
 }
 
 }  // namespace
@@ -118,7 +124,8 @@ SimulationSection read_simulation_section(const Field& s, const VirtualArms& arm
   const std::vector<std::string> other_keys = {"gravity",         "gains",       "end_point",
                                                "virtual_points",  "rules",       "solver",
                                                "avoid_obstacles", "follow",      "settle_time",
-                                               "tracking_tolerance", "feed_forward"};
+                                               "tracking_tolerance", "feed_forward",
+                                               "gravity_compensation"};
   if (present) {
     std::vector<std::string> keys = field_names<SimulationOptions>();
     keys.insert(keys.end(), other_keys.begin(), other_keys.end());

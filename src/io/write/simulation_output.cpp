@@ -102,6 +102,7 @@ nlohmann::json tracking_json(const TrackingReport& t, const SimulationResult& r,
   out["settle_time"] = detail::finite_or_null(t.settle_time);
   out["tracking_tolerance"] = detail::finite_or_null(t.tolerance);
   out["feed_forward"] = t.feed_forward;
+  out["gravity_compensation"] = t.feed_forward ? json(t.gravity_at_measured ? "measured" : "reference") : json();
   out["max_tool_error"] = detail::finite_or_null(t.max_tool_error);
   out["max_tool_error_time"] = detail::finite_or_null(t.max_tool_error_time);
   out["final_tool_error"] = detail::finite_or_null(t.final_tool_error);
