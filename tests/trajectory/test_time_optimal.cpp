@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "support/random.hpp"
+#include "support/sanitize.hpp"
 #include "trajectory/timing_checks.hpp"
 #include "varm/trajectory/path_blend.hpp"
 #include "varm/trajectory/time_parameterization.hpp"
@@ -126,7 +127,8 @@ double reference_duration(const BlendedPath& path, const TimingLimits& l, int li
 
 TEST(TimeOptimal, WithinOnePercentOfADensePhasePlaneReference) {
   std::mt19937 rng(41);
-  for (int trial = 0; trial < 24; ++trial) {
+  // Under ASan + UBSan 4 paths (the dense reference is seconds there).
+  for (int trial = 0; trial < test::sized(24, 4); ++trial) {
     const int n = 2 + trial % 6;
     const auto path = test::random_timing_path(rng, n, 3 + trial % 5);
     const TimingLimits limits = test::random_timing_limits(rng, n);
