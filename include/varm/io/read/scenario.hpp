@@ -1,6 +1,6 @@
 #pragma once
 // A scenario file (DESIGN.md): the arm, its points, the task, start and goal,
-// the obstacles and the `planner:` and `simulation:` sections, every one read
+// the obstacles, the `planner:`, `simulation:`, `limits:` and `trajectory:` sections, every one read
 // and validated when the file is loaded.
 
 #include <ostream>
@@ -14,6 +14,7 @@
 #include "varm/io/read/model_io.hpp"
 #include "varm/io/read/planner_io.hpp"
 #include "varm/io/read/simulation_io.hpp"
+#include "varm/io/read/trajectory_io.hpp"
 #include "varm/io/read/yaml_fields.hpp"
 #include "varm/model/virtual_arms.hpp"
 #include "varm/planning/goal.hpp"
@@ -47,6 +48,10 @@ struct Scenario {
   ArmInfo arm_info;
   /// `goal:` or `goals:` as the planners take it (goal.hpp, io/read/goal_io.hpp).
   Goal plan_goal;
+  /// `limits:` with the URDF's <limit velocity> (io/read/trajectory_io.hpp).
+  LimitsSection limits;
+  /// `trajectory:` (io/read/trajectory_io.hpp).
+  TrajectorySection trajectory;
   /// True for an arm whose points move in 3D (the goal is [x, y, z]): every
   /// chain that is not planar, URDF or not.
   bool spatial() const { return !arms.chain().is_planar(); }
