@@ -22,7 +22,9 @@ set(VARM_FUZZ_SOURCES
   src/io/read/planner_io.cpp src/io/read/simulation_io.cpp src/io/read/scenario_checks.cpp src/io/write/svg.cpp
   # goals (scenario.cpp), and the joint-goal check of the local planner
   src/planning/goal.cpp src/io/read/goal_io.cpp src/planning/goal_configurations.cpp src/planning/collision_free_ik.cpp
-  src/kinematics/position_ik.cpp src/io/read/options_io.cpp)
+  src/kinematics/position_ik.cpp src/io/read/options_io.cpp
+  # limits: and trajectory: (scenario.cpp)
+  src/io/read/trajectory_io.cpp)
 
 set(srcs)
 if(VARM_FUZZ_ALL_SOURCES)

@@ -147,17 +147,33 @@ void bind_io(py::module_& m) {
         return py::make_tuple(lines, r.batch, r.warnings);
       },
       py::arg("text"), py::arg("source"));
+  // `varm plan`'s JSON, the warnings, and with `trajectory` (the JSON of a
+  // `trajectory:` block whose keys replace the scenario's; "{}": the
+  // scenario's own) the --trajectory OUT.json text (None: no trajectory).
   m.def(
       "_plan_json",
       [](const std::optional<std::string>& text, const std::string& source, const std::string& planner,
-         const std::string& global_planner, double time_limit, unsigned seed) {
+         const std::string& global_planner, double time_limit, unsigned seed,
+         const std::optional<std::string>& trajectory) {
         const io::Scenario s = io::read_scenario(document(text, source), source);
-        const io::PlanRunOptions options{planner, global_planner, time_limit, seed};
-        return json_and_warnings(
-            s, [&] { return io::run_plan(s, options); }, [&](const io::PlanRun& r) { return io::plan_run_json(s, r); });
+        io::PlanRunOptions options{planner, global_planner, time_limit, seed};
+        if (trajectory) {
+          options.trajectory = true;
+          options.trajectory_options = io::read_trajectory_section(
+              io::Field{io::parse_document(*trajectory, "trajectory=").node, "trajectory"}, s.trajectory);
+        }
+        std::vector<std::string> warnings = s.warnings;
+        std::optional<std::string> timed;
+        const std::string json = call_interruptible([&] {
+          const io::PlanRun r = io::run_plan(s, options);
+          warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+          if (r.timed()) timed = io::plan_run_trajectory_json(r);
+          return io::plan_run_json(s, r);
+        });
+        return py::make_tuple(json, warnings, timed);
       },
       py::arg("text"), py::arg("source"), py::arg("planner"), py::arg("global_planner"), py::arg("time_limit"),
-      py::arg("seed"));
+      py::arg("seed"), py::arg("trajectory") = py::none());
   // varm.load_moveit: the scenario document of a MoveIt problem, as JSON text.
   m.def(
       "_load_moveit_json",

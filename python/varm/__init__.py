@@ -108,11 +108,33 @@ class VarmWarning(UserWarning):
     """Legal but suspicious input (the command line's "varm: warning: ..." lines)."""
 
 
-def plan(scenario, planner="hybrid", global_planner="varm_rrt_connect", time_limit=5.0, seed=1):
+def plan(scenario, planner="hybrid", global_planner="varm_rrt_connect", time_limit=5.0, seed=1, trajectory=None):
     """The obstacle-avoidance planner, as `varm plan SCENARIO --planner P --global-planner G
-    --time-limit T --seed S --json -`: planner is local, global, hybrid or null_space."""
+    --time-limit T --seed S --json -`: planner is local, global, hybrid or null_space.
+
+    trajectory: None (no timing), True (time the path with the scenario's `limits:` and
+    `trajectory:`) or a dict of `trajectory:` keys (rate, max_deviation, method,
+    max_velocity_scaling_factor, max_acceleration_scaling_factor) that replace the scenario's,
+    as `varm plan ... --trajectory OUT.json`. When the plan reached its goal, the result's
+    "trajectory" holds the content of OUT.json with numpy arrays: t (samples), q, qd, qdd
+    (samples x joints), waypoint_times, duration, ...; otherwise it is None."""
     text, name = _document(scenario)
-    return _result(_varm._plan_json(text, name, planner, global_planner, float(time_limit), int(seed)))
+    if trajectory is None or trajectory is False:
+        options = None
+    elif trajectory is True:
+        options = "{}"
+    elif isinstance(trajectory, dict):
+        options = _json.dumps(trajectory, allow_nan=True, default=_plain)
+    else:
+        raise TypeError("trajectory: expected None, True or a dict, found " + type(trajectory).__name__)
+    plan_text, warnings, timed = _varm._plan_json(text, name, planner, global_planner, float(time_limit), int(seed),
+                                                  options)
+    result = _result((plan_text, warnings))
+    if timed is not None:
+        full = _arrays(_json.loads(timed))
+        full["status"] = result["trajectory"]["status"]
+        result["trajectory"] = full
+    return result
 
 
 def simulate(scenario):

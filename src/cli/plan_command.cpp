@@ -6,6 +6,7 @@
 #include "varm/io/write/output.hpp"
 #include "varm/io/run/plan_run.hpp"
 #include "varm/io/read/scenario.hpp"
+#include "varm/io/write/trajectory_output.hpp"
 
 namespace varm::cli {
 
@@ -13,6 +14,7 @@ Command add_plan_command(CLI::App& app) {
   struct Args {
     std::string scenario;
     OutputPaths out;
+    std::string trajectory;
     bool areas = false;
     io::PlanRunOptions run;
   };
@@ -21,6 +23,9 @@ Command add_plan_command(CLI::App& app) {
       "plan", "Obstacle-avoidance planner with virtual arms (Steps 1-5) from start to goal");
   cmd->add_option("SCENARIO", args->scenario, "Scenario file (YAML or JSON), or - for standard input")->required();
   add_output_options(cmd, args->out, true);
+  cmd->add_option("--trajectory", args->trajectory,
+                  "Time the path within the joint limits (limits:, trajectory:) when it reaches its goal: "
+                  "OUT.csv or OUT.json, samples t, q, qd, qdd at trajectory.rate Hz");
   cmd->add_flag("--areas", args->areas, "Draw the searched areas in the SVG");
   cmd->add_option("--planner", args->run.planner,
                   "local: the virtual-arm planner; global: the global planner alone toward IK goal configurations; "
@@ -36,12 +41,17 @@ Command add_plan_command(CLI::App& app) {
   return {cmd, [args] {
             // The options first, then the output paths, before the scenario is read
             // (run_plan checks the options again, for callers other than the CLI).
+            args->run.trajectory = !args->trajectory.empty();
+            const std::string format = io::trajectory_format(args->trajectory);
+            if (args->run.trajectory && format.empty())
+              throw InputError("--trajectory", "a file name ending in .csv or .json", "\"" + args->trajectory + "\"");
             io::check_plan_run_options(args->run);
             // Plan's JSON goes to standard output unless --json names a file or another output takes it.
             io::OutputSet outputs({args->scenario});
             const size_t csv = outputs.add("--csv", args->out.csv);
             const size_t svg = outputs.add("--svg", args->out.svg);
             const size_t html = outputs.add("--html", args->out.html);
+            const size_t trajectory = outputs.add("--trajectory", args->trajectory);
             const size_t json = outputs.add(
                 "--json", args->out.json.empty() && !outputs.any_stdout() ? std::string("-") : args->out.json);
             const io::Scenario s = io::load_scenario(args->scenario);
@@ -57,9 +67,14 @@ Command add_plan_command(CLI::App& app) {
             outputs.write(csv, [&](std::ostream& o) { io::write_plan_run_csv(o, s, run); });
             outputs.write(svg, [&](std::ostream& o) { o << io::plan_run_svg(s, run, args->areas); });
             outputs.write(html, [&](std::ostream& o) { o << io::plan_run_html(s, run); });
+            // A plan that did not reach its goal (or a timing too long) has no trajectory file.
+            if (run.timed())
+              outputs.write(trajectory, [&](std::ostream& o) { io::write_plan_run_trajectory(o, run, format); });
+            else
+              outputs.skip(trajectory);
             outputs.commit();
             std::cerr << "varm plan: " << s.name << ": " << run.summary << "\n";
-            return run.reached() ? 0 : 1;
+            return run.reached() && (!args->run.trajectory || run.timed()) ? 0 : 1;
           }};
 }
 

@@ -7,8 +7,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -490,3 +492,177 @@ TEST(PlanCommandIssue26, TheNumbersReportedAreThoseOfThePathWritten) {
 
 }  // namespace
 }  // namespace varm
+
+// `varm plan --trajectory` (issue 30): the timed path of a plan that reached.
+namespace trajectory_cli {
+
+// fig6a with velocity and acceleration limits (and `extra` lines), in a folder of its own.
+std::string fig6a_with_limits(const std::string& extra = "") {
+  const std::string dir = test::temp_dir();
+  const std::string path = dir + "/fig6a_limits.yaml";
+  write_text_file(path, test::read_text(scenario("fig6a")) +
+                            "limits: {velocity: [1, 1.5, 2, 2, 2], acceleration: [3, 4, 5, 6, 6]}\n" + extra);
+  return path;
+}
+
+const Eigen::Matrix<double, 5, 1> kVelocity = (Eigen::Matrix<double, 5, 1>() << 1, 1.5, 2, 2, 2).finished();
+const Eigen::Matrix<double, 5, 1> kAcceleration = (Eigen::Matrix<double, 5, 1>() << 3, 4, 5, 6, 6).finished();
+
+struct Samples {
+  std::vector<std::vector<double>> rows;  // t, q, qd, qdd
+};
+
+Samples read_csv(const std::string& path, std::string* header) {
+  std::istringstream in(test::read_text(path));
+  std::string line;
+  std::getline(in, line);
+  if (header) *header = line;
+  Samples s;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream cells(line);
+    std::string c;
+    while (std::getline(cells, c, ',')) row.push_back(std::stod(c));
+    s.rows.push_back(row);
+  }
+  return s;
+}
+
+bool timing_built() { return __has_include("varm/trajectory/timed_path_check.hpp"); }
+#define VARM_SKIP_WITHOUT_TIMING() \
+  if (!timing_built()) GTEST_SKIP() << "built without the timing module (trajectory/timed_path_check.hpp)"
+
+TEST(PlanCommandTrajectory, CsvAndJsonHoldTheSameSamplesWithinTheLimits) {
+  VARM_SKIP_WITHOUT_TIMING();
+  const std::string path = fig6a_with_limits("trajectory: {rate: 200}\n");
+  const std::string dir = test::temp_dir();
+  const test::CliRun r = run_varm({"plan", path, "--planner", "local", "--json", dir + "/p.json", "--trajectory",
+                                   dir + "/t.csv", "--html", dir + "/p.html"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("; trajectory "), std::string::npos) << r.err;
+  std::string header;
+  const Samples s = read_csv(dir + "/t.csv", &header);
+  EXPECT_EQ(header, "t,q1,q2,q3,q4,q5,qd1,qd2,qd3,qd4,qd5,qdd1,qdd2,qdd3,qdd4,qdd5");
+  ASSERT_GE(s.rows.size(), 2u);
+  const nlohmann::json plan = nlohmann::json::parse(test::read_text(dir + "/p.json"));
+  ASSERT_EQ(plan["reached"], true);
+  const nlohmann::json& path_json = plan["path"];
+  for (size_t i = 0; i < s.rows.size(); ++i) {
+    const std::vector<double>& row = s.rows[i];
+    ASSERT_EQ(row.size(), 16u);
+    for (double v : row) ASSERT_TRUE(std::isfinite(v)) << "sample " << i;
+    if (i > 0) {
+      EXPECT_GT(row[0], s.rows[i - 1][0]);
+      EXPECT_LE(row[0] - s.rows[i - 1][0], 1.0 / 200 * (1 + 1e-9));
+    }
+    for (int k = 0; k < 5; ++k) {
+      EXPECT_LE(std::abs(row[6 + k]), kVelocity[k] * (1 + 1e-9)) << "qd, sample " << i << " joint " << k + 1;
+      EXPECT_LE(std::abs(row[11 + k]), kAcceleration[k] * (1 + 1e-9)) << "qdd, sample " << i << " joint " << k + 1;
+    }
+  }
+  // From the start at rest to the path's last waypoint at rest.
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_NEAR(s.rows.front()[1 + k], path_json.front()[k].get<double>(), 1e-12);
+    EXPECT_NEAR(s.rows.back()[1 + k], path_json.back()[k].get<double>(), 1e-9);
+    EXPECT_NEAR(s.rows.front()[6 + k], 0.0, 1e-12);
+    EXPECT_NEAR(s.rows.back()[6 + k], 0.0, 1e-9);
+  }
+  // The plan's JSON summary; the JSON file: the same numbers as the CSV.
+  const nlohmann::json& summary = plan["trajectory"];
+  EXPECT_EQ(summary["status"], "ok");
+  EXPECT_EQ(summary["samples"].get<size_t>(), s.rows.size());
+  EXPECT_EQ(summary["duration"].get<double>(), s.rows.back()[0]);
+  EXPECT_LE(summary["deviation"].get<double>(), 0.01);
+  const test::CliRun j = run_varm({"plan", path, "--planner", "local", "--trajectory", dir + "/t.json"});
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const nlohmann::json t = nlohmann::json::parse(test::read_text(dir + "/t.json"));
+  EXPECT_EQ(t["rate"], 200.0);
+  EXPECT_EQ(t["method"], "time_optimal");
+  EXPECT_EQ(t["joints"], nlohmann::json({"joint1", "joint2", "joint3", "joint4", "joint5"}));
+  EXPECT_EQ(t["limits"]["velocity"][1], 1.5);
+  EXPECT_TRUE(t["limits"]["jerk"].is_null());
+  ASSERT_EQ(t["t"].size(), s.rows.size());
+  for (size_t i = 0; i < s.rows.size(); ++i) {
+    ASSERT_EQ(t["t"][i].get<double>(), s.rows[i][0]);
+    for (int k = 0; k < 5; ++k) {
+      ASSERT_EQ(t["q"][i][k].get<double>(), s.rows[i][1 + k]);
+      ASSERT_EQ(t["qd"][i][k].get<double>(), s.rows[i][6 + k]);
+      ASSERT_EQ(t["qdd"][i][k].get<double>(), s.rows[i][11 + k]);
+    }
+  }
+  ASSERT_EQ(t["waypoint_times"].size(), static_cast<size_t>(t["waypoints"].get<int>()));
+  EXPECT_EQ(t["waypoint_times"].front(), 0.0);
+  EXPECT_EQ(t["waypoint_times"].back().get<double>(), t["duration"].get<double>());
+  // The animation plays at the trajectory's times.
+  const std::string html = test::read_text(dir + "/p.html");
+  EXPECT_NE(html.find("\"time\":[0.0,"), std::string::npos);
+}
+
+TEST(PlanCommandTrajectory, TheTrapezoidIsNoFasterThanTheTimeOptimal) {
+  VARM_SKIP_WITHOUT_TIMING();
+  const std::string dir = test::temp_dir();
+  const test::CliRun a = run_varm({"plan", fig6a_with_limits(), "--planner", "local", "--json", dir + "/a.json",
+                                   "--trajectory", dir + "/a.csv"});
+  const test::CliRun b = run_varm({"plan", fig6a_with_limits("trajectory: {method: trapezoid}\n"), "--planner",
+                                   "local", "--json", dir + "/b.json", "--trajectory", dir + "/b.csv"});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const double optimal = nlohmann::json::parse(test::read_text(dir + "/a.json"))["trajectory"]["duration"];
+  const double trapezoid = nlohmann::json::parse(test::read_text(dir + "/b.json"))["trajectory"]["duration"];
+  EXPECT_LE(optimal, trapezoid * (1 + 1e-9));
+}
+
+TEST(PlanCommandTrajectory, APlanThatDidNotReachWritesNoTrajectory) {
+  VARM_SKIP_WITHOUT_TIMING();
+  const std::string dir = test::temp_dir();
+  write_text_file(dir + "/deadlock.yaml", test::read_text(scenario("deadlock")) +
+                                              "limits: {velocity: [1, 1, 1, 1, 1], acceleration: [1, 1, 1, 1, 1]}\n");
+  write_text_file(dir + "/t.csv", "old");
+  const test::CliRun r = run_varm({"plan", dir + "/deadlock.yaml", "--planner", "local", "--trajectory",
+                                   dir + "/t.csv", "--json", dir + "/p.json"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("no trajectory: the plan did not reach its goal"), std::string::npos) << r.err;
+  EXPECT_EQ(test::read_text(dir + "/t.csv"), "old");
+  EXPECT_TRUE(nlohmann::json::parse(test::read_text(dir + "/p.json"))["trajectory"].is_null());
+  EXPECT_TRUE(test::files_starting_with(dir, ".varm-").empty());
+}
+
+TEST(PlanCommandTrajectory, BadLimitsOrOptionsExitTwoBeforePlanning) {
+  const std::string dir = test::temp_dir();
+  struct Case {
+    std::string scenario, out, message;
+  };
+  write_text_file(dir + "/no_limits.yaml", test::read_text(scenario("fig6a")));
+  const std::vector<Case> cases = {
+      {dir + "/no_limits.yaml", dir + "/t.csv", "limits.velocity: expected a velocity limit for every joint"},
+      {fig6a_with_limits("trajectory: {rate: 0}\n"), dir + "/t.csv", "trajectory.rate (line"},
+      {fig6a_with_limits(), dir + "/t.txt", "--trajectory: expected a file name ending in .csv or .json"},
+      {fig6a_with_limits(), "-", "--trajectory: expected a file name ending in .csv or .json"},
+      {fig6a_with_limits(), dir + "/nodir/t.csv", "--trajectory: expected a file in an existing folder"},
+  };
+  write_text_file(dir + "/acc.yaml", test::read_text(scenario("fig6a")) + "limits: {velocity: [1, 1, 1, 1, 1]}\n");
+  std::vector<Case> all = cases;
+  all.push_back({dir + "/acc.yaml", dir + "/t.csv",
+                 "limits.acceleration: expected an acceleration limit for every joint (limits.acceleration: [one per "
+                 "joint]), found none for joint 1"});
+  for (const Case& c : all) {
+    const test::CliRun r = run_varm({"plan", c.scenario, "--trajectory", c.out, "--json", dir + "/p.json"});
+    EXPECT_EQ(r.exit_code, 2) << c.message << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(file_exists(dir + "/p.json"));
+    EXPECT_FALSE(file_exists(dir + "/t.csv"));
+  }
+}
+
+TEST(PlanCommandTrajectory, AnUnwritableTrajectoryExitsThree) {
+  VARM_SKIP_WITHOUT_TIMING();
+  const std::string dir = test::temp_dir();
+  const test::CliRun r = run_varm({"plan", fig6a_with_limits(), "--planner", "local", "--json", dir + "/p.json",
+                                   "--trajectory", "/proc/t.csv"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("/proc does not take new files"), std::string::npos) << r.err;
+  EXPECT_FALSE(file_exists(dir + "/p.json"));
+}
+
+}  // namespace trajectory_cli

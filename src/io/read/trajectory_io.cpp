@@ -153,8 +153,10 @@ LimitsSection read_limits_section(const Field& limits, const VirtualArms& arms, 
     const std::string written = file.as_string();
     if (written.empty()) file.fail("the path of a MoveIt joint_limits.yaml", "an empty string");
     out.file = resolve_path(source_directory(source), written);
+    Field doc;
+    tl_in_file(file, "", [&] { doc = load_document(out.file); });
     tl_in_file(file, out.file, [&] {
-        LimitsSection read;
+      LimitsSection read;
       read.velocity.assign(static_cast<size_t>(m), {});
       read.acceleration.assign(static_cast<size_t>(m), {});
       read.jerk.assign(static_cast<size_t>(m), {});

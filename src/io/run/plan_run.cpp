@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
 
 #include "varm/error.hpp"
 #include "varm/io/write/hybrid_output.hpp"
@@ -10,6 +13,15 @@
 #include "varm/io/read/scenario_checks.hpp"
 #include "varm/planning/planar.hpp"
 #include "varm/planning/planner_registry.hpp"
+#include "varm/io/write/trajectory_output.hpp"
+// The timing of a path in its world (every blended configuration checked):
+// the timing module's; a build without it refuses --trajectory (exit 2).
+#if __has_include("varm/trajectory/timed_path_check.hpp")
+#include "varm/trajectory/timed_path_check.hpp"
+#define VARM_PLAN_RUN_TIMING 1
+#else
+#define VARM_PLAN_RUN_TIMING 0
+#endif
 
 namespace varm::io {
 
@@ -29,6 +41,33 @@ World PlanRun::world() const {
 namespace {
 
 bool plan_run_is_local(const PlanRun& run) { return !run.hybrid; }
+
+// The timing of the plan's path in its world, as the path was checked.
+TimingResult plan_run_timing(const Scenario& s, const PlanRun& run, const World& world) {
+#if VARM_PLAN_RUN_TIMING
+  PathCheckOptions check;
+  check.resolution = run.planner.check_resolution;
+  check.collision = {run.planner.link_radius, run.planner.self_collision};
+  return time_parameterize_checked(s.arms, world, run.result.path, run.timing_header.limits,
+                                   run.timing_header.options, check, nullptr);
+#else
+  (void)s, (void)run, (void)world;
+  throw InputError("--trajectory", "a varm built with the timing module (trajectory/timed_path_check.hpp)",
+                   "a build without it");
+#endif
+}
+
+// ", trajectory 2.345 s, 2346 samples at 1000 Hz" or why there is none.
+std::string timing_summary(const PlanRun& run) {
+  if (!run.options.trajectory) return "";
+  if (!run.timing) return "; no trajectory: the plan did not reach its goal";
+  const TimingResult& t = *run.timing;
+  if (t.status != TimingStatus::Ok)
+    return "; no trajectory: more than " + std::to_string(kMaxTimingSamples) +
+           " samples would be needed (a lower trajectory.rate, or higher limits)";
+  return "; trajectory " + format_quantity(t.trajectory.duration, "s") + ", " +
+         std::to_string(t.trajectory.t.size()) + " samples at " + format_quantity(run.timing_header.options.rate, "Hz");
+}
 
 }  // namespace
 
@@ -50,6 +89,15 @@ PlanRun run_plan(const Scenario& s, const PlanRunOptions& options) {
   PlanRun run;
   run.options = options;
   run.planner = read_plan_run_planner(s, options);
+  // The limits of a trajectory before any planning: a missing one is bad input.
+  if (options.trajectory) {
+    run.timing_header.limits = timing_limits(s);
+    run.timing_header.options = timing_options(s, options.trajectory_options.value_or(s.trajectory));
+    run.timing_header.joints = limit_joint_names(s.arms, s.arm_info);
+#if !VARM_PLAN_RUN_TIMING
+    plan_run_timing(s, run, run.world());
+#endif
+  }
   // A start whose joint values lose more than the goal tolerance to rounding
   // (wrapped and shifted back, or stepped) ends where rounding puts it.
   const StartPrecision precision = start_precision(s.arms, s.start, run.planner.goal_tolerance);
@@ -82,16 +130,36 @@ PlanRun run_plan(const Scenario& s, const PlanRunOptions& options) {
   if (plan_run_is_local(run) && (st == PlanStatus::Collision || st == PlanStatus::MarginBlocked) &&
       !run.result.hint.empty())
     run.summary += "; " + run.result.hint;
+  if (options.trajectory && run.reached()) run.timing = plan_run_timing(s, run, world);
+  run.summary += timing_summary(run);
   return run;
 }
 
 void write_plan_run_json(std::ostream& out, const Scenario& scenario, const PlanRun& run) {
+  // "trajectory": the timing's summary when one was asked for (null: the plan did not reach).
+  nlohmann::json extra = nlohmann::json::object();
+  if (run.options.trajectory)
+    extra["trajectory"] = run.timing ? trajectory_summary_json(run.timing_header, *run.timing) : nlohmann::json();
   if (run.hybrid)
     write_hybrid_plan_json(out, run.options.planner, run.options.global_planner, scenario, run.obstacles,
-                           run.planner, *run.hybrid, run.scene ? &*run.scene : nullptr);
+                           run.planner, *run.hybrid, run.scene ? &*run.scene : nullptr, &extra);
   else
     write_plan_json_for(out, run.options.planner, scenario, run.obstacles, run.planner, run.result,
-                        run.scene ? &*run.scene : nullptr);
+                        run.scene ? &*run.scene : nullptr, &extra);
+}
+
+void write_plan_run_trajectory(std::ostream& out, const PlanRun& run, const std::string& format) {
+  if (!run.timed()) throw std::logic_error("write_plan_run_trajectory: the run has no trajectory");
+  if (format == "csv")
+    write_trajectory_csv(out, run.timing->trajectory);
+  else
+    write_trajectory_json(out, run.timing_header, *run.timing);
+}
+
+std::string plan_run_trajectory_json(const PlanRun& run) {
+  std::ostringstream out;
+  write_plan_run_trajectory(out, run, "json");
+  return out.str();
 }
 
 std::string plan_run_json(const Scenario& scenario, const PlanRun& run) {
@@ -110,8 +178,9 @@ std::string plan_run_svg(const Scenario& scenario, const PlanRun& run, bool area
 }
 
 std::string plan_run_html(const Scenario& scenario, const PlanRun& run) {
-  return run.scene ? plan_html_3d(scenario, *run.scene, run.result)
-                   : plan_html(scenario, run.obstacles, run.planner, run.result);
+  const TimedTrajectory* timed = run.timed() ? &run.timing->trajectory : nullptr;
+  return run.scene ? plan_html_3d(scenario, *run.scene, run.result, timed)
+                   : plan_html(scenario, run.obstacles, run.planner, run.result, timed);
 }
 
 }  // namespace varm::io

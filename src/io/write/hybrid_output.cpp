@@ -20,11 +20,12 @@ using nlohmann::json;
 
 void write_plan_json_for(std::ostream& out, const std::string& planner, const Scenario& scenario,
                          const Obstacles& obstacles, const PlannerOptions& options, const PlanResult& result,
-                         const SpatialScene* scene) {
+                         const SpatialScene* scene, const json* extra) {
   (void)obstacles;
   json j = plan_json_fields(scenario, options, result);
   j["planner"] = planner;
   if (scene) j["collision_model"] = collision_model_json(*scene, scenario.arm_info);
+  if (extra) j.update(*extra);
   write_plan_json(out, j, scenario, result);
 }
 
@@ -37,7 +38,7 @@ std::string plan_json_for(const std::string& planner, const Scenario& scenario, 
 
 void write_hybrid_plan_json(std::ostream& out, const std::string& planner, const std::string& global_algorithm,
                             const Scenario& scenario, const Obstacles& obstacles, const PlannerOptions& options,
-                            const HybridResult& r, const SpatialScene* scene) {
+                            const HybridResult& r, const SpatialScene* scene, const json* extra) {
   (void)obstacles;
   json j = plan_json_fields(scenario, options, r.plan);
   j["planner"] = planner;
@@ -56,6 +57,7 @@ void write_hybrid_plan_json(std::ostream& out, const std::string& planner, const
                       {"time_ms", detail::finite_or_null(p.time_ms)},
                       {"waypoints", p.waypoints}});
   j["phases"] = phases;
+  if (extra) j.update(*extra);
   write_plan_json(out, j, scenario, r.plan);
 }
 

@@ -186,6 +186,7 @@ struct OutputSet::Item {
   std::string temp;          // the temporary of a file output
   std::FILE* buffer = nullptr;  // the anonymous temporary of a stream output
   bool written = false;
+  bool skipped = false;      // skip(): left as it was
 };
 
 OutputSet::OutputSet(const std::vector<std::string>& inputs) {
@@ -359,13 +360,26 @@ void OutputSet::write(size_t index, const std::string& text) {
   write(index, [&text](std::ostream& os) { os.write(text.data(), static_cast<std::streamsize>(text.size())); });
 }
 
+void OutputSet::skip(size_t index) {
+  if (index == none) return;
+  Item& it = items_.at(index);
+  SignalsHeld held;
+  if (!it.temp.empty()) {
+    ::unlink(it.temp.c_str());
+    unregister_temporary(it.temp);
+    it.temp.clear();
+  }
+  it.written = false;
+  it.skipped = true;
+}
+
 void OutputSet::commit() {
   for (const Item& it : items_)
-    if (!it.written) throw std::logic_error("OutputSet::commit: " + it.option + " was declared but not written");
+    if (!it.written && !it.skipped) throw std::logic_error("OutputSet::commit: " + it.option + " was declared but not written");
   // Standard output and devices first: if they fail, no file has changed yet.
   std::cout.flush();
   for (Item& it : items_) {
-    if (!it.stream) continue;
+    if (!it.stream || it.skipped) continue;
     const std::string shown = it.is_stdout ? std::string("standard output") : it.path;
     // O_TRUNC: only a regular file reached through a link no path resolves has
     // a length to cut (devices and pipes have none).
@@ -389,7 +403,7 @@ void OutputSet::commit() {
   // Then every file at once, with the fatal signals held back until all are renamed.
   SignalsHeld held;
   for (Item& it : items_) {
-    if (it.stream) continue;
+    if (it.stream || it.skipped) continue;
     if (std::rename(it.temp.c_str(), it.target.c_str()) != 0) fail(it.path, "renaming its temporary failed: ", errno);
     unregister_temporary(it.temp);
     it.temp.clear();

@@ -50,14 +50,18 @@ struct Frames {
   std::vector<double> clearance;
 };
 
+// The drawn configurations: at most kMaxDrawnWaypoints of `path`, evenly
+// spread, the first and the last included (their indices in `picked`).
 Frames frames_of(const Scenario& s, const Obstacles& obstacles, const PlannerOptions& o,
-                 const PlanResult& r) {
+                 const std::vector<Eigen::VectorXd>& path, std::vector<size_t>* picked = nullptr) {
   Frames f;
   KinematicsData data(s.arms);
   const CollisionOptions c{o.link_radius, o.self_collision};
-  const size_t n = r.path.size(), drawn = std::min(n, kMaxDrawnWaypoints);
+  const size_t n = path.size(), drawn = std::min(n, kMaxDrawnWaypoints);
   for (size_t d = 0; d < drawn; ++d) {
-    const Eigen::VectorXd& q = r.path[drawn == n ? d : d * (n - 1) / (drawn - 1)];
+    const size_t index = drawn == n ? d : d * (n - 1) / (drawn - 1);
+    if (picked) picked->push_back(index);
+    const Eigen::VectorXd& q = path[index];
     compute_positions(s.arms, q, data);
     Points2d j, p;
     for (Eigen::Index k = 0; k < data.joint_positions.cols(); ++k)
@@ -68,6 +72,18 @@ Frames frames_of(const Scenario& s, const Obstacles& obstacles, const PlannerOpt
     f.clearance.push_back(clearance(s.arms, obstacles, data, c));
   }
   return f;
+}
+
+Frames frames_of(const Scenario& s, const Obstacles& obstacles, const PlannerOptions& o, const PlanResult& r) {
+  return frames_of(s, obstacles, o, r.path);
+}
+
+// A timed trajectory's samples as configurations.
+std::vector<Eigen::VectorXd> sample_configurations(const TimedTrajectory& tr) {
+  std::vector<Eigen::VectorXd> q;
+  q.reserve(static_cast<size_t>(tr.q.cols()));
+  for (Eigen::Index c = 0; c < tr.q.cols(); ++c) q.emplace_back(tr.q.col(c));
+  return q;
 }
 
 // Per joint, how far it travels along the path (rad, m for prismatic joints).
@@ -389,9 +405,18 @@ std::string plan_svg(const Scenario& s, const Obstacles& obstacles, const Planne
 }
 
 std::string plan_html(const Scenario& s, const Obstacles& obstacles, const PlannerOptions& o,
-                      const PlanResult& r) {
+                      const PlanResult& r, const TimedTrajectory* timed) {
   using namespace plan_style;
-  const Frames f = frames_of(s, obstacles, o, r);
+  // A timed trajectory plays in real time: its samples (at most
+  // kMaxDrawnWaypoints, evenly in time) and their times; else a waypoint per frame.
+  std::vector<size_t> picked;
+  const Frames f = timed ? frames_of(s, obstacles, o, sample_configurations(*timed), &picked)
+                         : frames_of(s, obstacles, o, r);
+  json times = nullptr;
+  if (timed) {
+    times = json::array();
+    for (size_t index : picked) times.push_back(timed->t[static_cast<Eigen::Index>(index)]);
+  }
   const Eigen::AlignedBox2d box = world_box(s, obstacles, f, o.search_radius + 0.05);
   json joints = json::array(), points = json::array(), clear = json::array();
   for (size_t w = 0; w < f.joints.size(); ++w) {
@@ -412,6 +437,7 @@ std::string plan_html(const Scenario& s, const Obstacles& obstacles, const Plann
                      {"obstacles", obstacles_json(obstacles)},
                      {"joints", joints},      {"points", points},
                      {"clearance", clear},    {"goal", xy(s.goal)},
+                     {"time", times},
                      {"radius", o.search_radius},
                      {"scale_bar", {{"length", bar}, {"label", format_length(bar)}}},
                      {"style", style},
@@ -529,20 +555,43 @@ function draw(k) {
   label(D.goal, 'goal', S.goal);
   scaleBar();
   const c = D.clearance[k];
-  info.textContent = 'step ' + k + ' / ' + (N - 1) + (c === null ? '' : ', clearance ' + c);
+  info.textContent = (T ? 't = ' + T[k].toFixed(3) + ' s / ' + T[N - 1].toFixed(3) + ' s'
+                        : 'step ' + k + ' / ' + (N - 1)) + (c === null ? '' : ', clearance ' + c);
+  document.body.dataset.frame = k;
 }
-let playing = true, k = 0, last = 0;
-// "#frame=K" in the address opens the plan paused at step K.
-const start = location.hash.match(/frame=(\d+)/);
-if (start) { k = Math.min(N - 1, +start[1]); playing = false; playBtn.textContent = 'Play'; slider.value = k; }
-function tick(t) {
-  if (playing && t - last > 40) {
-    last = t; k = k + 1 >= N ? 0 : k + 1; slider.value = k; draw(k);
+// A timed trajectory (D.time, s) plays in real time, else a step every 40 ms.
+const T = D.time;
+let playing = true, k = 0, last = null, now = 0, hold = 0;
+function frameAt(t) {  // the last frame at or before t
+  let lo = 0, hi = N - 1;
+  while (lo < hi) { const h = (lo + hi + 1) >> 1; if (T[h] <= t) lo = h; else hi = h - 1; }
+  return lo;
+}
+// "#frame=K" in the address opens the plan paused at step K; "#t=SECONDS" at that time.
+const start = location.hash.match(/frame=(\d+)/), at = location.hash.match(/^#t=([0-9.eE+-]+)$/);
+if (start) k = Math.min(N - 1, +start[1]);
+if (at && T) { now = Math.min(Math.max(+at[1], 0), T[N - 1]); k = frameAt(now); }
+if (start || (at && T)) { playing = false; playBtn.textContent = 'Play'; slider.value = k; }
+function tick(ms) {
+  if (playing && T) {
+    if (last !== null) {
+      const dt = Math.min((ms - last) / 1000, 0.1);
+      if (k === N - 1) { hold += dt; if (hold > 1) { hold = 0; now = 0; } }  // hold the end a second
+      else now += dt;
+      const j = frameAt(now);
+      if (j !== k) { k = j; slider.value = k; draw(k); }
+    }
+    last = ms;
+  } else if (playing && (last === null || ms - last > 40)) {
+    last = ms; k = k + 1 >= N ? 0 : k + 1; slider.value = k; draw(k);
   }
   requestAnimationFrame(tick);
 }
-playBtn.onclick = () => { playing = !playing; playBtn.textContent = playing ? 'Pause' : 'Play'; };
-slider.oninput = () => { k = +slider.value; playing = false; playBtn.textContent = 'Play'; draw(k); };
+playBtn.onclick = () => {
+  playing = !playing; last = null; playBtn.textContent = playing ? 'Pause' : 'Play';
+  if (playing && T) now = T[k];
+};
+slider.oninput = () => { k = +slider.value; if (T) now = T[k]; playing = false; playBtn.textContent = 'Play'; draw(k); };
 areas.onchange = () => draw(k);
 draw(k); requestAnimationFrame(tick);
 </script></body></html>
@@ -550,7 +599,8 @@ draw(k); requestAnimationFrame(tick);
   return h.str();
 }
 
-std::string plan_html_3d(const Scenario& scenario, const SpatialScene& scene, const PlanResult& result) {
+std::string plan_html_3d(const Scenario& scenario, const SpatialScene& scene, const PlanResult& result,
+                         const TimedTrajectory* timed) {
   Viewer3dInput in;
   in.title = "varm plan: " + scenario.name;
   in.arms = &scenario.arms;
@@ -560,7 +610,15 @@ std::string plan_html_3d(const Scenario& scenario, const SpatialScene& scene, co
   // few, long ones), subdivided so that no point moves more than 1 cm.
   constexpr double kSpacing = 0.01;
   constexpr size_t kMaxFrames = 20000;
-  for (size_t w = 0; w < result.path.size(); ++w) {
+  // A timed trajectory: its samples (at most kMaxFrames, evenly in time) at their times, in real time.
+  const size_t samples = timed ? static_cast<size_t>(timed->t.size()) : 0;
+  const size_t kept = std::min(samples, kMaxFrames);
+  for (size_t d = 0; d < kept; ++d) {
+    const Eigen::Index index = static_cast<Eigen::Index>(kept == samples ? d : d * (samples - 1) / (kept - 1));
+    in.path.push_back(timed->q.col(index));
+    in.times.push_back(timed->t[index]);
+  }
+  for (size_t w = 0; !timed && w < result.path.size(); ++w) {
     if (w > 0) {
       const Eigen::VectorXd& a = result.path[w - 1];
       const Eigen::VectorXd& b = result.path[w];

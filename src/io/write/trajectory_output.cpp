@@ -75,7 +75,8 @@ void write_trajectory_csv(std::ostream& out, const TimedTrajectory& tr) {
   }
 }
 
-void write_trajectory_json(std::ostream& out, const TrajectoryHeader& h, const TimedTrajectory& tr) {
+void write_trajectory_json(std::ostream& out, const TrajectoryHeader& h, const TimingResult& r) {
+  const TimedTrajectory& tr = r.trajectory;
   const json limits = {{"velocity", tr_vector_json(h.limits.velocity)},
                        {"acceleration", tr_vector_json(h.limits.acceleration)},
                        {"jerk", h.limits.jerk.size() ? tr_vector_json(h.limits.jerk) : json(nullptr)}};
@@ -93,6 +94,9 @@ void write_trajectory_json(std::ostream& out, const TrajectoryHeader& h, const T
   tr_number(out, h.options.acceleration_scaling, true);
   out << ",\n \"joints\": " << json(h.joints).dump();
   out << ",\n \"limits\": " << limits.dump();
+  out << ",\n \"deviation\": ";
+  tr_number(out, r.max_deviation, true);
+  out << ",\n \"waypoints\": " << r.waypoints;
   out << ",\n \"samples\": " << tr.t.size();
   out << ",\n \"waypoint_times\": ";
   tr_list(out, Eigen::Map<const Eigen::VectorXd>(tr.waypoint_times.data(),
@@ -118,13 +122,14 @@ std::string trajectory_format(const std::string& path) {
 }
 
 nlohmann::json trajectory_summary_json(const TrajectoryHeader& h, const TimingResult& r) {
-  return {{"status", to_string(r.status)},
+  return {{"status", r.status == TimingStatus::Ok ? "ok" : "too_long"},
           {"duration", detail::finite_or_null(r.trajectory.duration)},
           {"samples", r.trajectory.t.size()},
           {"rate", detail::finite_or_null(h.options.rate)},
           {"method", timing_method_name(h.options.method)},
           {"waypoints", r.waypoints},
-          {"max_deviation", detail::finite_or_null(r.max_deviation)}};
+          {"max_deviation", detail::finite_or_null(h.options.max_deviation)},
+          {"deviation", detail::finite_or_null(r.max_deviation)}};
 }
 
 }  // namespace varm::io

@@ -1,5 +1,6 @@
 #include "varm/io/write/trajectory_output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -75,8 +76,12 @@ TEST(TrajectoryOutput, JsonReadsBackAsTheSameNumbers) {
   h.limits.velocity = Eigen::Vector2d(1.1, 2.2);
   h.limits.acceleration = Eigen::Vector2d(3.3, 4.4);
   h.joints = {"joint1", "joint2"};
+  TimingResult r;
+  r.trajectory = tr;
+  r.waypoints = 3;
+  r.max_deviation = 0.004;
   std::ostringstream out;
-  io::write_trajectory_json(out, h, tr);
+  io::write_trajectory_json(out, h, r);
   const nlohmann::json j = nlohmann::json::parse(out.str());
   EXPECT_EQ(j["rate"], 250.0);
   EXPECT_EQ(j["method"], "trapezoid");
@@ -89,6 +94,8 @@ TEST(TrajectoryOutput, JsonReadsBackAsTheSameNumbers) {
   EXPECT_EQ(j["limits"]["acceleration"], nlohmann::json({3.3, 4.4}));
   EXPECT_TRUE(j["limits"]["jerk"].is_null());
   EXPECT_EQ(j["samples"], 5);
+  EXPECT_EQ(j["waypoints"], 3);
+  EXPECT_EQ(j["deviation"], 0.004);
   ASSERT_EQ(j["waypoint_times"].size(), 3u);
   for (size_t w = 0; w < 3; ++w) EXPECT_EQ(j["waypoint_times"][w].get<double>(), tr.waypoint_times[w]);
   ASSERT_EQ(j["t"].size(), 5u);
@@ -104,7 +111,7 @@ TEST(TrajectoryOutput, JsonReadsBackAsTheSameNumbers) {
   // With jerk limits.
   h.limits.jerk = Eigen::Vector2d(50, 60);
   std::ostringstream with_jerk;
-  io::write_trajectory_json(with_jerk, h, tr);
+  io::write_trajectory_json(with_jerk, h, r);
   EXPECT_EQ(nlohmann::json::parse(with_jerk.str())["limits"]["jerk"], nlohmann::json({50.0, 60.0}));
 }
 
@@ -115,7 +122,9 @@ TEST(TrajectoryOutput, OneSampleIsStillAFile) {
   EXPECT_EQ(std::count(csv.str().begin(), csv.str().end(), '\n'), 2);
   io::TrajectoryHeader h;
   h.joints = {"a", "b", "c", "d"};
-  io::write_trajectory_json(json, h, tr);
+  TimingResult r;
+  r.trajectory = tr;
+  io::write_trajectory_json(json, h, r);
   const nlohmann::json j = nlohmann::json::parse(json.str());
   EXPECT_EQ(j["q"].size(), 1u);
   EXPECT_EQ(j["q"][0].size(), 4u);
@@ -140,7 +149,8 @@ TEST(TrajectoryOutput, SummaryHoldsTheTimingsNumbers) {
   EXPECT_EQ(j["samples"], 9);
   EXPECT_EQ(j["duration"].get<double>(), r.trajectory.duration);
   EXPECT_EQ(j["waypoints"], 4);
-  EXPECT_EQ(j["max_deviation"], 0.003);
+  EXPECT_EQ(j["deviation"], 0.003);
+  EXPECT_EQ(j["max_deviation"], 0.01);
   EXPECT_EQ(j["method"], "time_optimal");
 }
 

@@ -5,6 +5,8 @@
 #include <ostream>
 #include <string>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "varm/planning/hybrid_planner.hpp"
 #include "varm/io/read/scenario.hpp"
 #include "varm/io/read/spatial_scene.hpp"
@@ -18,13 +20,15 @@ std::string plan_json_for(const std::string& planner, const Scenario& scenario, 
                           const PlannerOptions& options, const PlanResult& result);
 
 /// plan_json_for and hybrid_plan_json streamed (write_plan_json); a spatial
-/// arm's `scene` adds "collision_model" (collision_model_json).
+/// arm's `scene` adds "collision_model" (collision_model_json); `extra`'s
+/// fields (an object) are added last (the trajectory's summary).
 void write_plan_json_for(std::ostream& out, const std::string& planner, const Scenario& scenario,
                          const Obstacles& obstacles, const PlannerOptions& options, const PlanResult& result,
-                         const SpatialScene* scene = nullptr);
+                         const SpatialScene* scene = nullptr, const nlohmann::json* extra = nullptr);
 void write_hybrid_plan_json(std::ostream& out, const std::string& planner, const std::string& global_algorithm,
                             const Scenario& scenario, const Obstacles& obstacles, const PlannerOptions& options,
-                            const HybridResult& result, const SpatialScene* scene = nullptr);
+                            const HybridResult& result, const SpatialScene* scene = nullptr,
+                            const nlohmann::json* extra = nullptr);
 
 /// plan_json of result.plan plus "planner" ("hybrid" or "global"),
 /// "planner_status" (to_string(HybridStatus)), "global_algorithm",

@@ -45,6 +45,9 @@ class OutputSet {
   /// does nothing. Throws OutputError when it cannot be written.
   void write(size_t index, const std::function<void(std::ostream&)>& fill);
   void write(size_t index, const std::string& text);
+  /// Output `index` is not written after all (a trajectory of a plan that did
+  /// not reach): its temporary, if any, removed; commit leaves its target as it was.
+  void skip(size_t index);
 
   /// Copies the outputs for standard output (and devices, pipes) out, then
   /// renames every temporary onto its target with SIGINT/SIGTERM held back, so

@@ -11,6 +11,7 @@
 #include "varm/io/read/spatial_scene.hpp"
 #include "varm/geometry/obstacles.hpp"
 #include "varm/planning/planner.hpp"
+#include "varm/trajectory/time_parameterization.hpp"
 
 namespace varm::io {
 
@@ -41,11 +42,15 @@ void write_plan_csv(std::ostream& out, const Scenario& scenario, const World& wo
 std::string plan_svg(const Scenario& scenario, const Obstacles& obstacles,
                      const PlannerOptions& options, const PlanResult& result, bool areas);
 /// One HTML file (no external resources) that animates the plan on a canvas,
-/// with play/pause and a time slider.
+/// with play/pause and a time slider: a waypoint per frame, or with `timed`
+/// the trajectory's samples in real time (its t; "#t=SECONDS" opens it paused there).
 std::string plan_html(const Scenario& scenario, const Obstacles& obstacles,
-                      const PlannerOptions& options, const PlanResult& result);
+                      const PlannerOptions& options, const PlanResult& result,
+                      const TimedTrajectory* timed = nullptr);
 /// A spatial plan in one HTML file (io/write/viewer3d.hpp): the arm's collision
-/// geometry along the path, the obstacles, the points' traces, start and goal.
-std::string plan_html_3d(const Scenario& scenario, const SpatialScene& scene, const PlanResult& result);
+/// geometry along the path, the obstacles, the points' traces, start and goal;
+/// with `timed`, the trajectory's samples at their times (real time).
+std::string plan_html_3d(const Scenario& scenario, const SpatialScene& scene, const PlanResult& result,
+                         const TimedTrajectory* timed = nullptr);
 
 }  // namespace varm::io

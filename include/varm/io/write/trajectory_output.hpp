@@ -7,8 +7,9 @@
 // CSV: a header `t,q1..qm,qd1..qdm,qdd1..qddm`, then one row per sample.
 // JSON: {"rate", "duration", "method", "max_deviation", "max_velocity_scaling_factor",
 //        "max_acceleration_scaling_factor", "joints", "limits": {"velocity",
-//        "acceleration", "jerk" (null: none)}, "samples", "waypoint_times",
-//        "t", "q", "qd", "qdd"} with q, qd, qdd one row [m numbers] per sample.
+//        "acceleration", "jerk" (null: none)}, "deviation", "waypoints", "samples",
+//        "waypoint_times", "t", "q", "qd", "qdd"} with q, qd, qdd one row [m
+//        numbers] per sample.
 // Every number is written in its shortest form that reads back as the same double.
 
 #include <ostream>
@@ -31,11 +32,12 @@ struct TrajectoryHeader {
 /// The CSV, a row at a time.
 void write_trajectory_csv(std::ostream& out, const TimedTrajectory& trajectory);
 /// The JSON, streamed (no DOM of the samples).
-void write_trajectory_json(std::ostream& out, const TrajectoryHeader& header, const TimedTrajectory& trajectory);
+void write_trajectory_json(std::ostream& out, const TrajectoryHeader& header, const TimingResult& result);
 /// "csv" or "json" by the name's extension (case-insensitive); "" for any other.
 std::string trajectory_format(const std::string& path);
-/// The short summary the plan JSON holds under "trajectory": duration,
-/// samples, rate, method, waypoints, max_deviation (the blended path's).
+/// The short summary the plan JSON holds under "trajectory": status ("ok",
+/// "too_long"), duration, samples, rate, method, waypoints, max_deviation (the
+/// option) and deviation (the blended path's largest from the waypoints' polyline).
 nlohmann::json trajectory_summary_json(const TrajectoryHeader& header, const TimingResult& result);
 
 }  // namespace varm::io
