@@ -235,6 +235,18 @@ TEST(FormatDoc, EveryKeyTheLoadersAcceptIsDocumented) {
       {"gains", [&] { io::read_simulation(scenario(scene + "simulation: {gains: {zzzzzz: 1}}\n")); }},
       {"rule point", [&] { io::read_simulation(scenario(scene + "simulation: {end_point: {rule: point, zzzzzz: 1}}\n")); }},
       {"rule joint", [&] { io::read_simulation(scenario(scene + "simulation: {end_point: {rule: joint, zzzzzz: 1}}\n")); }},
+      {"limits", [&] { scenario(scene + "limits: {zzzzzz: 1}\n"); }},
+      {"trajectory", [&] { scenario(scene + "trajectory: {zzzzzz: 1}\n"); }},
+      {"joint_limits.yaml", [&] {
+         const std::string dir = test::temp_dir();
+         std::ofstream(dir + "/jl.yaml") << "zzzzzz: 1\n";
+         scenario(scene + "limits: {file: " + dir + "/jl.yaml}\n");
+       }},
+      {"joint_limits.yaml joint", [&] {
+         const std::string dir = test::temp_dir();
+         std::ofstream(dir + "/jl.yaml") << "joint_limits: {joint1: {zzzzzz: 1}}\n";
+         scenario(scene + "limits: {file: " + dir + "/jl.yaml}\n");
+       }},
   };
   for (const auto& [what, load] : loaders) {
     const std::vector<std::string> keys = keys_allowed_by(load);

@@ -1,5 +1,6 @@
 #include "varm/io/read/trajectory_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -59,7 +60,7 @@ double tl_read_scaling(const Field& f) {
 // max_velocity, has_acceleration_limits, max_acceleration, has_jerk_limits,
 // max_jerk, (position and effort keys, ignored: the URDF's hold)}}}.
 void tl_read_file(const Field& root, const std::string& shown, const VirtualArms& arms, const ArmInfo& info,
-                      LimitsSection& out) {
+                  LimitsSection& out) {
   if (!root.is_map()) root.fail("a MoveIt joint_limits.yaml (a mapping with joint_limits:)", root.describe());
   root.allow_only({"joint_limits", "default_velocity_scaling_factor", "default_acceleration_scaling_factor"});
   if (root.has("default_velocity_scaling_factor"))
@@ -72,9 +73,13 @@ void tl_read_file(const Field& root, const std::string& shown, const VirtualArms
   std::vector<std::string> known = names;  // the chain's, then the joints off it (ignored)
   if (info.urdf)
     for (const UrdfJointValue& v : info.urdf->joint_values) known.push_back(v.name);
+  std::vector<std::string> seen;
   for (const auto& kv : joints.node) {
     const std::string name = kv.first.Scalar();
     const Field j{kv.second, joints.path.empty() ? name : joints.path + "." + name};
+    if (std::find(seen.begin(), seen.end(), name) != seen.end())
+      Field{kv.first, j.path}.fail("each joint once", "'" + name + "' repeated");
+    seen.push_back(name);
     size_t k = 0;
     while (k < names.size() && names[k] != name) ++k;
     bool off_chain = false;

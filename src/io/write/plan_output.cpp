@@ -557,7 +557,9 @@ function draw(k) {
   const c = D.clearance[k];
   info.textContent = (T ? 't = ' + T[k].toFixed(3) + ' s / ' + T[N - 1].toFixed(3) + ' s'
                         : 'step ' + k + ' / ' + (N - 1)) + (c === null ? '' : ', clearance ' + c);
+  // For tests and tools: the frame shown and its time (s; "" when untimed).
   document.body.dataset.frame = k;
+  document.body.dataset.time = T ? T[k] : '';
 }
 // A timed trajectory (D.time, s) plays in real time, else a step every 40 ms.
 const T = D.time;

@@ -286,6 +286,7 @@ slider.max = K - 1;
 function show(k) {
   frame = k;
   body.dataset.frame = k;
+  body.dataset.time = D.time[k];
   slider.value = k;
   pose(k);
   const t = D.time[k];

@@ -12,6 +12,7 @@
 #include "varm/io/read/scenario.hpp"
 
 namespace varm {
+namespace trajectory_io_test {
 namespace {
 
 const std::string kRobots = std::string(VARM_SOURCE_DIR) + "/robots/";
@@ -228,6 +229,8 @@ TEST(TrajectoryIo, BadMoveItFilesNameTheFileAndTheirField) {
       {"limits: {}\n", "limits (line 1): expected one of the keys joint_limits,"},
       {"default_velocity_scaling_factor: 1\n", ": expected a mapping: joint name -> its limits, found nothing"},
       {"joint_limits: [1]\n", "joint_limits (line 1): expected a mapping: joint name -> its limits"},
+      {"joint_limits:\n  panda_joint1: " + ok + "\n  panda_joint1: " + ok + "\n",
+       "joint_limits.panda_joint1 (line 3): expected each joint once, found 'panda_joint1' repeated"},
   };
   for (const auto& [text, message] : cases) {
     const std::string path = with_limits_file(kPanda + "limits: {file: jl.yaml}\n", "jl.yaml", text);
@@ -281,4 +284,5 @@ TEST(TrajectoryIo, LimitsPassThroughAMoveItProblem) {
 }
 
 }  // namespace
+}  // namespace trajectory_io_test
 }  // namespace varm

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 namespace varm {
+namespace trajectory_output_test {
 namespace {
 
 // A trajectory made by hand: m joints, n samples at `rate`, numbers that
@@ -155,4 +156,5 @@ TEST(TrajectoryOutput, SummaryHoldsTheTimingsNumbers) {
 }
 
 }  // namespace
+}  // namespace trajectory_output_test
 }  // namespace varm
