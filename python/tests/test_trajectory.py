@@ -2,8 +2,6 @@
 `varm plan ... --trajectory OUT.json`, within the limits; bad options raise InputError."""
 import json
 import math
-import pathlib
-import tempfile
 
 import numpy as np
 import pytest
@@ -22,18 +20,6 @@ def fig6a_with_limits(tmp_path, extra=""):
     return path
 
 
-def timing_built():
-    """Whether this build times paths (else --trajectory is refused, exit 2)."""
-    with tempfile.TemporaryDirectory() as d:
-        scenario = fig6a_with_limits(pathlib.Path(d))
-        code, _, err = run_cli("plan", scenario, "--planner", "local", "--trajectory", pathlib.Path(d) / "t.csv")
-    return "a build without it" not in err
-
-
-needs_timing = pytest.mark.skipif(not timing_built(), reason="built without the timing module")
-
-
-@needs_timing
 def test_trajectory_equals_the_command_line(tmp_path):
     scenario = fig6a_with_limits(tmp_path, "trajectory: {rate: 250}\n")
     out = tmp_path / "t.json"
@@ -52,7 +38,6 @@ def test_trajectory_equals_the_command_line(tmp_path):
     assert got["joints"] == ["joint1", "joint2", "joint3", "joint4", "joint5"]
 
 
-@needs_timing
 def test_trajectory_options_replace_the_scenarios(tmp_path):
     scenario = fig6a_with_limits(tmp_path, "trajectory: {rate: 250}\n")
     out = tmp_path / "t.json"

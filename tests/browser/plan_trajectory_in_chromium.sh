@@ -8,8 +8,7 @@
 # playing, after 2 s of virtual time it shows a time t between 0 and 2 s.
 #   sh plan_trajectory_in_chromium.sh VARM SOURCE_DIR WORK_DIR
 # Without chromium: exit 77 (ctest's SKIP_RETURN_CODE), or fail when
-# VARM_REQUIRE_BROWSER is set (CI). A build without the timing module
-# (--trajectory refused): exit 77 too.
+# VARM_REQUIRE_BROWSER is set (CI).
 set -u
 varm=$1 src=$2 work=$3
 fail() { echo "FAIL: $*"; exit 1; }
@@ -49,7 +48,6 @@ for arm in planar panda; do
   "$varm" plan "$work/$arm.yaml" --planner $planner --trajectory "$work/$arm.json" --html "$work/$arm.html" \
     2>"$work/varm.log"
   rc=$?
-  if [ $rc -eq 2 ] && grep -q "a build without it" "$work/varm.log"; then echo "SKIP: built without the timing module"; exit 77; fi
   [ $rc -eq 0 ] || { cat "$work/varm.log"; fail "varm plan $arm exited $rc"; }
   duration=$(sed -n 's/^ "duration": \([0-9.e+-]*\),$/\1/p' "$work/$arm.json")
   [ -n "$duration" ] || fail "no duration in $work/$arm.json"

@@ -528,12 +528,7 @@ Samples read_csv(const std::string& path, std::string* header) {
   return s;
 }
 
-bool timing_built() { return __has_include("varm/trajectory/timed_path_check.hpp"); }
-#define VARM_SKIP_WITHOUT_TIMING() \
-  if (!timing_built()) GTEST_SKIP() << "built without the timing module (trajectory/timed_path_check.hpp)"
-
 TEST(PlanCommandTrajectory, CsvAndJsonHoldTheSameSamplesWithinTheLimits) {
-  VARM_SKIP_WITHOUT_TIMING();
   const std::string path = fig6a_with_limits("trajectory: {rate: 200}\n");
   const std::string dir = test::temp_dir();
   const test::CliRun r = run_varm({"plan", path, "--planner", "local", "--json", dir + "/p.json", "--trajectory",
@@ -599,7 +594,6 @@ TEST(PlanCommandTrajectory, CsvAndJsonHoldTheSameSamplesWithinTheLimits) {
 }
 
 TEST(PlanCommandTrajectory, TheTrapezoidIsNoFasterThanTheTimeOptimal) {
-  VARM_SKIP_WITHOUT_TIMING();
   const std::string dir = test::temp_dir();
   const test::CliRun a = run_varm({"plan", fig6a_with_limits(), "--planner", "local", "--json", dir + "/a.json",
                                    "--trajectory", dir + "/a.csv"});
@@ -613,7 +607,6 @@ TEST(PlanCommandTrajectory, TheTrapezoidIsNoFasterThanTheTimeOptimal) {
 }
 
 TEST(PlanCommandTrajectory, APlanThatDidNotReachWritesNoTrajectory) {
-  VARM_SKIP_WITHOUT_TIMING();
   const std::string dir = test::temp_dir();
   write_text_file(dir + "/deadlock.yaml", test::read_text(scenario("deadlock")) +
                                               "limits: {velocity: [1, 1, 1, 1, 1], acceleration: [1, 1, 1, 1, 1]}\n");
@@ -641,7 +634,11 @@ TEST(PlanCommandTrajectory, BadLimitsOrOptionsExitTwoBeforePlanning) {
       {fig6a_with_limits(), dir + "/nodir/t.csv", "--trajectory: expected a file in an existing folder"},
   };
   write_text_file(dir + "/acc.yaml", test::read_text(scenario("fig6a")) + "limits: {velocity: [1, 1, 1, 1, 1]}\n");
+  write_text_file(dir + "/jerk.yaml", test::read_text(scenario("fig6a")) +
+                                         "limits: {velocity: [1, 1, 1, 1, 1], acceleration: [1, 1, 1, 1, 1], "
+                                         "jerk: [9, 9, 9, 9, 9]}\n");
   std::vector<Case> all = cases;
+  all.push_back({dir + "/jerk.yaml", dir + "/t.csv", "limits.jerk: expected no jerk limit"});
   all.push_back({dir + "/acc.yaml", dir + "/t.csv",
                  "limits.acceleration: expected an acceleration limit for every joint (limits.acceleration: [one per "
                  "joint]), found none for joint 1"});
@@ -656,7 +653,6 @@ TEST(PlanCommandTrajectory, BadLimitsOrOptionsExitTwoBeforePlanning) {
 }
 
 TEST(PlanCommandTrajectory, AnUnwritableTrajectoryExitsThree) {
-  VARM_SKIP_WITHOUT_TIMING();
   const std::string dir = test::temp_dir();
   const test::CliRun r = run_varm({"plan", fig6a_with_limits(), "--planner", "local", "--json", dir + "/p.json",
                                    "--trajectory", "/proc/t.csv"});

@@ -14,14 +14,7 @@
 #include "varm/planning/planar.hpp"
 #include "varm/planning/planner_registry.hpp"
 #include "varm/io/write/trajectory_output.hpp"
-// The timing of a path in its world (every blended configuration checked):
-// the timing module's; a build without it refuses --trajectory (exit 2).
-#if __has_include("varm/trajectory/timed_path_check.hpp")
 #include "varm/trajectory/timed_path_check.hpp"
-#define VARM_PLAN_RUN_TIMING 1
-#else
-#define VARM_PLAN_RUN_TIMING 0
-#endif
 
 namespace varm::io {
 
@@ -42,19 +35,14 @@ namespace {
 
 bool plan_run_is_local(const PlanRun& run) { return !run.hybrid; }
 
-// The timing of the plan's path in its world, as the path was checked.
+// The timing of the plan's path in its world, every blend checked as the
+// path was (trajectory/timed_path_check.hpp).
 TimingResult plan_run_timing(const Scenario& s, const PlanRun& run, const World& world) {
-#if VARM_PLAN_RUN_TIMING
   PathCheckOptions check;
   check.resolution = run.planner.check_resolution;
   check.collision = {run.planner.link_radius, run.planner.self_collision};
   return time_parameterize_checked(s.arms, world, run.result.path, run.timing_header.limits,
                                    run.timing_header.options, check, nullptr);
-#else
-  (void)s, (void)run, (void)world;
-  throw InputError("--trajectory", "a varm built with the timing module (trajectory/timed_path_check.hpp)",
-                   "a build without it");
-#endif
 }
 
 // ", trajectory 2.345 s, 2346 samples at 1000 Hz" or why there is none.
@@ -94,9 +82,9 @@ PlanRun run_plan(const Scenario& s, const PlanRunOptions& options) {
     run.timing_header.limits = timing_limits(s);
     run.timing_header.options = timing_options(s, options.trajectory_options.value_or(s.trajectory));
     run.timing_header.joints = limit_joint_names(s.arms, s.arm_info);
-#if !VARM_PLAN_RUN_TIMING
-    plan_run_timing(s, run, run.world());
-#endif
+    // What the timing refuses (a jerk limit, for now) is refused before
+    // planning too: the timing of the start alone checks limits and options.
+    time_parameterize({s.start}, run.timing_header.limits, run.timing_header.options);
   }
   // A start whose joint values lose more than the goal tolerance to rounding
   // (wrapped and shifted back, or stepped) ends where rounding puts it.

@@ -15,8 +15,8 @@ namespace {
 
 using nlohmann::json;
 
-// The shortest text that reads back as the same double ("null" when not
-// finite: a timing never gives one, but the JSON stays JSON).
+// The shortest text that reads back as the same double ("null" in JSON,
+// "nan" in CSV when not finite: a timing never gives one).
 void tr_number(std::ostream& out, double v, bool json_text) {
   if (!std::isfinite(v)) {
     out << (json_text ? "null" : "nan");
@@ -25,6 +25,8 @@ void tr_number(std::ostream& out, double v, bool json_text) {
   char buf[32];
   const auto res = std::to_chars(buf, buf + sizeof buf, v);
   out.write(buf, res.ptr - buf);
+  // JSON: ".0" on whole numbers, as the plan's JSON writes them (a double reads back as a double).
+  if (json_text && std::find_if(buf, res.ptr, [](char c) { return c == '.' || c == 'e'; }) == res.ptr) out << ".0";
 }
 
 void tr_list(std::ostream& out, const Eigen::VectorXd& v) {
@@ -122,14 +124,16 @@ std::string trajectory_format(const std::string& path) {
 }
 
 nlohmann::json trajectory_summary_json(const TrajectoryHeader& h, const TimingResult& r) {
-  return {{"status", r.status == TimingStatus::Ok ? "ok" : "too_long"},
+  return {{"status", to_string(r.status)},
           {"duration", detail::finite_or_null(r.trajectory.duration)},
           {"samples", r.trajectory.t.size()},
           {"rate", detail::finite_or_null(h.options.rate)},
           {"method", timing_method_name(h.options.method)},
           {"waypoints", r.waypoints},
           {"max_deviation", detail::finite_or_null(h.options.max_deviation)},
-          {"deviation", detail::finite_or_null(r.max_deviation)}};
+          {"deviation", detail::finite_or_null(r.max_deviation)},
+          {"blends_shrunk", r.blends_shrunk},
+          {"blends_removed", r.blends_removed}};
 }
 
 }  // namespace varm::io

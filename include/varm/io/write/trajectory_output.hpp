@@ -37,7 +37,9 @@ void write_trajectory_json(std::ostream& out, const TrajectoryHeader& header, co
 std::string trajectory_format(const std::string& path);
 /// The short summary the plan JSON holds under "trajectory": status ("ok",
 /// "too_long"), duration, samples, rate, method, waypoints, max_deviation (the
-/// option) and deviation (the blended path's largest from the waypoints' polyline).
+/// option), deviation (TimingResult::max_deviation: the largest distance of a
+/// blend's nearest point from its waypoint), blends_shrunk and blends_removed
+/// (the blends the path check made smaller, or removed).
 nlohmann::json trajectory_summary_json(const TrajectoryHeader& header, const TimingResult& result);
 
 }  // namespace varm::io
