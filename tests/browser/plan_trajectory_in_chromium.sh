@@ -46,6 +46,7 @@ for arm in planar panda; do
   planner=local
   [ $arm = panda ] && planner=hybrid
   "$varm" plan "$work/$arm.yaml" --planner $planner --trajectory "$work/$arm.json" --html "$work/$arm.html" \
+    --json "$work/$arm-plan.json" \
     2>"$work/varm.log"
   rc=$?
   [ $rc -eq 0 ] || { cat "$work/varm.log"; fail "varm plan $arm exited $rc"; }

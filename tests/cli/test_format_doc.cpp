@@ -105,9 +105,13 @@ TEST(FormatDoc, IkExampleIsSolved) {
 TEST(FormatDoc, PlanExampleReachesItsGoal) {
   const std::string dir = test::temp_dir();
   const test::CliRun r = run_varm({"plan", test::temp_file(doc_example("plan")), "--planner", "local", "--json",
-                                   dir + "/p.json", "--svg", dir + "/p.svg", "--html", dir + "/p.html"});
+                                   dir + "/p.json", "--svg", dir + "/p.svg", "--html", dir + "/p.html",
+                                   "--trajectory", dir + "/p.csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(test::read_text(dir + "/p.json"))["status"], "reached");
+  const nlohmann::json j = nlohmann::json::parse(test::read_text(dir + "/p.json"));
+  EXPECT_EQ(j["status"], "reached");
+  EXPECT_EQ(j["trajectory"]["status"], "ok");
+  EXPECT_EQ(j["trajectory"]["rate"], 500.0);
 }
 
 TEST(FormatDoc, SimulateExampleReachesItsGoal) {

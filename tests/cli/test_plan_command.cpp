@@ -494,6 +494,8 @@ TEST(PlanCommandIssue26, TheNumbersReportedAreThoseOfThePathWritten) {
 }  // namespace varm
 
 // `varm plan --trajectory` (issue 30): the timed path of a plan that reached.
+namespace varm {
+namespace {
 namespace trajectory_cli {
 
 // fig6a with velocity and acceleration limits (and `extra` lines), in a folder of its own.
@@ -662,3 +664,5 @@ TEST(PlanCommandTrajectory, AnUnwritableTrajectoryExitsThree) {
 }
 
 }  // namespace trajectory_cli
+}  // namespace
+}  // namespace varm
