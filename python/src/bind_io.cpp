@@ -156,7 +156,7 @@ void bind_io(py::module_& m) {
          const std::string& global_planner, double time_limit, unsigned seed,
          const std::optional<std::string>& trajectory) {
         const io::Scenario s = io::read_scenario(document(text, source), source);
-        io::PlanRunOptions options{planner, global_planner, time_limit, seed};
+        io::PlanRunOptions options{planner, global_planner, time_limit, seed, false, std::nullopt};
         if (trajectory) {
           options.trajectory = true;
           options.trajectory_options = io::read_trajectory_section(

@@ -16,6 +16,7 @@
 #include "varm/error.hpp"
 #include "varm/io/read/obstacles_io.hpp"
 #include "varm/io/read/planner_io.hpp"
+#include "varm/io/read/spatial_scene.hpp"
 #include "varm/io/write/svg.hpp"
 #include "varm/planning/planar.hpp"
 
@@ -329,6 +330,65 @@ TEST(PlanOutput, HtmlHasTheLegendScaleBarAndLabelsOfTheSvg) {
     EXPECT_EQ(count(markup, std::string("<") + tag + ">") + count(markup, std::string("<") + tag + " "),
               count(markup, std::string("</") + tag + ">"))
         << tag;
+}
+
+
+// A timed trajectory (issue 30): the canvas animation plays its samples at
+// their times; the 3D viewer's frames are in seconds.
+TimedTrajectory timed_along(const std::vector<Eigen::VectorXd>& path, double dt) {
+  TimedTrajectory tr;
+  const Eigen::Index n = static_cast<Eigen::Index>(path.size());
+  tr.t.resize(n);
+  tr.q.resize(path.front().size(), n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    tr.t[i] = i * dt;
+    tr.q.col(i) = path[static_cast<size_t>(i)];
+  }
+  tr.qd = tr.qdd = Eigen::MatrixXd::Zero(tr.q.rows(), n);
+  tr.duration = tr.t[n - 1];
+  return tr;
+}
+
+TEST(PlanOutput, HtmlOfATimedTrajectoryHoldsItsTimes) {
+  const Fixture f;
+  auto data = [](const std::string& html) {
+    const size_t a = html.find("const D = ") + 10, b = html.find(";\nconst cv");
+    return nlohmann::json::parse(html.substr(a, b - a));
+  };
+  EXPECT_TRUE(data(io::plan_html(f.s, f.obs, f.o, f.r))["time"].is_null());
+  std::vector<Eigen::VectorXd> samples;  // the path's waypoints, each twice: a sample every 4 ms
+  for (const Eigen::VectorXd& q : f.r.path) samples.insert(samples.end(), {q, q});
+  const TimedTrajectory tr = timed_along(samples, 0.004);
+  const nlohmann::json d = data(io::plan_html(f.s, f.obs, f.o, f.r, &tr));
+  ASSERT_EQ(d["time"].size(), samples.size());
+  ASSERT_EQ(d["joints"].size(), samples.size());
+  for (size_t i = 0; i < samples.size(); ++i) EXPECT_EQ(d["time"][i].get<double>(), tr.t[static_cast<Eigen::Index>(i)]);
+  // The script plays it in real time and says the time shown.
+  const std::string html = io::plan_html(f.s, f.obs, f.o, f.r, &tr);
+  EXPECT_NE(html.find("document.body.dataset.time = T ? T[k] : '';"), std::string::npos);
+}
+
+TEST(PlanOutput, Html3dOfATimedTrajectoryIsInSeconds) {
+  const io::Scenario s = io::load_scenario(std::string(VARM_SOURCE_DIR) + "/scenarios/panda_reach.yaml");
+  const io::SpatialScene scene = io::read_spatial_scene(s);
+  PlanResult r;
+  Eigen::VectorXd end = s.start;
+  end[0] += 0.2;
+  r.path = {s.start, end};
+  std::vector<Eigen::VectorXd> samples;
+  for (int i = 0; i <= 40; ++i) samples.push_back(s.start + (end - s.start) * (i / 40.0));
+  const TimedTrajectory tr = timed_along(samples, 0.025);
+  auto data = [](const std::string& html) {
+    const std::string head = "id=\"varm-data\">";
+    const size_t a = html.find(head) + head.size(), b = html.find("</script>", a);
+    return nlohmann::json::parse(html.substr(a, b - a));
+  };
+  const nlohmann::json timed = data(io::plan_html_3d(s, scene, r, &tr));
+  EXPECT_EQ(timed["unit"], "s");
+  EXPECT_EQ(timed["path_frames"], 41);
+  EXPECT_EQ(timed["time"].front(), 0.0);
+  EXPECT_EQ(timed["time"].back().get<double>(), tr.duration);
+  EXPECT_EQ(data(io::plan_html_3d(s, scene, r))["unit"], "step");
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ TimedTrajectory hand_made(int m, int n, double rate, unsigned seed = 1) {
   tr.qd.resize(m, n);
   tr.qdd.resize(m, n);
   for (int s = 0; s < n; ++s) {
-    tr.t[s] = s + 1 < n ? s / rate : (n - 1.5) / rate;
+    tr.t[s] = s + 1 < n || n == 1 ? s / rate : (n - 1.5) / rate;
     for (int k = 0; k < m; ++k) {
       tr.q(k, s) = u(rng) / 3.0;
       tr.qd(k, s) = u(rng) * 1e-7;
@@ -120,7 +120,8 @@ TEST(TrajectoryOutput, OneSampleIsStillAFile) {
   const TimedTrajectory tr = hand_made(4, 1, 1000);
   std::ostringstream csv, json;
   io::write_trajectory_csv(csv, tr);
-  EXPECT_EQ(std::count(csv.str().begin(), csv.str().end(), '\n'), 2);
+  const std::string text = csv.str();
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2);
   io::TrajectoryHeader h;
   h.joints = {"a", "b", "c", "d"};
   TimingResult r;
