@@ -11,7 +11,7 @@
 //
 // Here the integration is exact on lines (q'' = 0: constant bounds, the
 // trapezoid of trapezoid.cpp between the junction speeds) and discretized on
-// arcs in intervals of at most kArcStep rad with s'' constant on each
+// arcs in intervals of kArcStep to kArcCoarsest rad with s'' constant on each
 // (x linear in s). The limits are enforced not only at the interval ends but
 // over the whole interval: g(s) = q_i'(s) s'' + q_i''(s) x(s) deviates from
 // its chord by at most (ds^2 / 8) max|g''|, with g'' = 5 q_i''' s'' + q_i'''' x
@@ -22,7 +22,8 @@
 // reached (the envelope of all the backward integrations from the switching
 // points and the end, capped by the maximum velocity curve), and the
 // forward pass accelerates as hard as it can below it. Per arc interval both
-// are two-variable linear programs in (x_k, x_k+1) with 8 rows per joint.
+// are two-variable linear programs in (x_k, x_k+1) with 4 rows per joint
+// (8 for the joint of the largest |q'|, whose rows bound |s''|).
 
 #include <algorithm>
 #include <cassert>
@@ -35,8 +36,13 @@ namespace varm::timing {
 
 namespace {
 
-/// rad: the longest arc interval.
-constexpr double kArcStep = 0.025;
+/// rad: the longest arc interval of a blend as long as the path's average
+/// piece. The profile's loss on a blend (s'' constant per interval where the
+/// optimum follows the maximum velocity curve) is first order in the step
+/// and in proportion to the time spent on the blend: a blend k times shorter
+/// gets a step up to min(k, kArcCoarsest / kArcStep) times longer.
+constexpr double kArcStep = 0.02;
+constexpr double kArcCoarsest = 0.1;
 
 /// A row a x + b y <= c in (x, y) = (x at an interval's start, at its end),
 /// kept as a bound on y: y <= icpt + slope x (b > 0) or y >= icpt + slope x (b < 0).
@@ -51,6 +57,7 @@ struct OptElement {
   double s0, length;
   double th0, dth;        // arc
   double accel, vmax2;    // line
+  double ca, sa, cb, sb;  // arc: cos and sin of the interval's ends' angles
 };
 
 class ArcRows {
@@ -65,9 +72,24 @@ class ArcRows {
     upper_.clear();
     lower_.clear();
     xcap_ = std::numeric_limits<double>::infinity();
-    const double r = p.radius, th_a = e.th0, th_b = e.th0 + e.dth, ds = e.length;
-    const double ca = std::cos(th_a), sa = std::sin(th_a), cb = std::cos(th_b), sb = std::sin(th_b);
+    const double r = p.radius, ds = e.length;
+    const double ca = e.ca, sa = e.sa, cb = e.cb, sb = e.sb;
     const double h = 1.0 / (2 * ds), d2 = e.dth * e.dth / 8.0;
+    // The joint of the largest |q'| at an end (>= 1/sqrt(n): |q'| = 1): its rows
+    // bound |u| <= (a* + |q*''| (x + y)) / |q*'|, which the other joints' bulge
+    // terms k1 |u| use instead of a row per sign of u (4 rows a joint, not 8).
+    int star = -1;
+    double pstar = 0, qstar = 0;
+    for (Eigen::Index i = 0; i < vmax_.size(); ++i) {
+      const double xi = p.x[i], yi = p.y[i];
+      const double pa = std::abs(yi * ca - xi * sa), pb = std::abs(yi * cb - xi * sb);
+      if (std::max(pa, pb) > pstar) {
+        star = static_cast<int>(i);
+        pstar = std::max(pa, pb);
+        qstar = pa >= pb ? std::abs(xi * ca + yi * sa) / r : std::abs(xi * cb + yi * sb) / r;
+      }
+    }
+    const double astar = star >= 0 ? amax_[star] : 0.0;
     double cap = std::numeric_limits<double>::infinity();
     for (Eigen::Index i = 0; i < vmax_.size(); ++i) {
       const double xi = p.x[i], yi = p.y[i], rho = std::sqrt(xi * xi + yi * yi);
@@ -80,6 +102,17 @@ class ArcRows {
       // The bulge of g over the interval: (ds^2 / 8) (5 rho / r^2 |u| + rho / r^3 (x + y)).
       const double k1 = 5.0 * rho * d2, k2 = rho * d2 / r;
       const double ai = amax_[i];
+      const double rest = ai - k1 * astar / pstar;
+      if (i != star && rest > 0.5 * ai) {
+        // sigma (p_e u + q_e z_e) + (k1 q* / p* + k2) (x + y) <= a - k1 a* / p*.
+        const double k = k1 * qstar / pstar + k2;
+        for (int sigma = -1; sigma <= 1; sigma += 2) {
+          const double ua = sigma * pa * h, ub = sigma * pb * h;
+          add(-ua + sigma * qa + k, ua + k, rest);
+          add(-ub + k, ub + sigma * qb + k, rest);
+        }
+        continue;
+      }
       for (int sigma = -1; sigma <= 1; sigma += 2)
         for (int tau = -1; tau <= 1; tau += 2) {
           // sigma (p_e u + q_e z_e) + tau k1 u + k2 (x + y) <= a, u = (y - x) h.
@@ -150,23 +183,29 @@ class ArcRows {
 
 Profile time_optimal_profile(const BlendedPath& path, const Eigen::VectorXd& vmax, const Eigen::VectorXd& amax) {
   const std::vector<PathPiece>& pieces = path.pieces();
+  const double mean_piece = path.length() / std::max<size_t>(pieces.size(), 1);
   std::vector<OptElement> el;
   std::vector<char> rest;  // per node: the path is at rest there
   for (int k = 0; k < static_cast<int>(pieces.size()); ++k) {
     const PathPiece& p = pieces[k];
     if (p.kind == PathPiece::Kind::Line) {
-      OptElement e{k, true, p.s0, p.length, 0, 0, 0, 0};
+      OptElement e{k, true, p.s0, p.length, 0, 0, 0, 0, 0, 0, 0, 0};
       double speed;
       line_bounds(p.dir, vmax, amax, speed, e.accel);
       e.vmax2 = speed * speed;
       rest.push_back(p.stop_before);
       el.push_back(e);
     } else {
-      const int n = std::max(2, static_cast<int>(std::ceil(p.angle / kArcStep)));
+      const double step = std::clamp(kArcStep * mean_piece / p.length, kArcStep, kArcCoarsest);
+      const int n = std::max(2, static_cast<int>(std::ceil(p.angle / step)));
+      double c0 = 1.0, s0 = 0.0;
       for (int j = 0; j < n; ++j) {
         const double th0 = p.angle * j / n, th1 = p.angle * (j + 1) / n;
+        const double c1 = std::cos(th1), s1 = std::sin(th1);
         rest.push_back(j == 0 && p.stop_before);
-        el.push_back({k, false, p.s0 + p.radius * th0, p.radius * (th1 - th0), th0, th1 - th0, 0, 0});
+        el.push_back({k, false, p.s0 + p.radius * th0, p.radius * (th1 - th0), th0, th1 - th0, 0, 0, c0, s0, c1, s1});
+        c0 = c1;
+        s0 = s1;
       }
     }
   }

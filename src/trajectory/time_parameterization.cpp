@@ -42,8 +42,11 @@ void validate_timing(const std::vector<Eigen::VectorXd>& path, const TimingLimit
   check_limit_vector(limits.acceleration, n, "limits.acceleration");
   if (limits.jerk.size() != 0) {
     check_limit_vector(limits.jerk, n, "limits.jerk");
-    throw InputError("limits.jerk", "no jerk limit (jerk-limited timing is not supported yet)",
-                     std::to_string(n) + " values");
+    if (options.method != TimingMethod::Trapezoid)
+      throw InputError("limits.jerk",
+                       "no jerk limit with trajectory.method time_optimal (only the trapezoid baseline is "
+                       "jerk-limited so far)",
+                       std::to_string(n) + " values");
   }
   require_positive(options.rate, "trajectory", "rate");
   require_non_negative(options.max_deviation, "trajectory", "max_deviation");
@@ -112,12 +115,29 @@ void sample_profile(const BlendedPath& path, const Profile& profile, double rate
     const double t_end = p + 1 < ph.size() ? ph[p + 1].t0 : T;
     const double s_end = p + 1 < ph.size() ? ph[p + 1].s0 : path.length();
     const double tau = std::clamp(t - f.t0, 0.0, t_end - f.t0);
-    const double s = std::clamp(f.s0 + f.v0 * tau + 0.5 * f.a * tau * tau, f.s0, s_end);
-    const double sd = std::max(f.v0 + f.a * tau, 0.0);
-    path.evaluate(f.piece, s, out.q.col(k), dq, ddq);
+    const double s = std::clamp(f.s0 + tau * (f.v0 + tau * (0.5 * f.a + tau * f.j / 6)), f.s0, s_end);
+    const double sd = std::max(f.v0 + tau * (f.a + 0.5 * f.j * tau), 0.0);
+    const double sdd = f.a + f.j * tau;
     // qd = q' s', qdd = q' s'' + q'' s'^2.
-    out.qd.col(k) = dq * sd;
-    out.qdd.col(k) = dq * f.a + ddq * (sd * sd);
+    double* q = out.q.col(k).data();
+    double* qd = out.qd.col(k).data();
+    double* qdd = out.qdd.col(k).data();
+    const PathPiece& piece = path.pieces()[f.piece];
+    if (piece.kind == PathPiece::Kind::Line) {
+      // BlendedPath::evaluate of a line, unrolled: the samples are most of a timing's work.
+      const double u = std::clamp(s - piece.s0, 0.0, piece.length) / piece.length;
+      for (int i = 0; i < n; ++i) {
+        q[i] = piece.start[i] + u * (piece.end[i] - piece.start[i]);
+        qd[i] = piece.dir[i] * sd;
+        qdd[i] = piece.dir[i] * sdd;
+      }
+    } else {
+      path.evaluate(f.piece, s, out.q.col(k), dq, ddq);
+      for (int i = 0; i < n; ++i) {
+        qd[i] = dq[i] * sd;
+        qdd[i] = dq[i] * sdd + ddq[i] * (sd * sd);
+      }
+    }
   }
   out.q.col(0) = first;
   out.qd.col(0).setZero();
@@ -126,15 +146,19 @@ void sample_profile(const BlendedPath& path, const Profile& profile, double rate
   out.duration = T;
 }
 
-TimingResult time_blended(const std::vector<Eigen::VectorXd>& input, const std::vector<Eigen::VectorXd>& kept,
-                          const std::vector<int>& index, const BlendedPath& path, const TimingLimits& limits,
-                          const TimingOptions& options) {
+void time_blended(const std::vector<Eigen::VectorXd>& input, const std::vector<Eigen::VectorXd>& kept,
+                  const std::vector<int>& index, const BlendedPath& path, const TimingLimits& limits,
+                  const TimingOptions& options, TimingResult& r) {
   const Eigen::VectorXd vmax = limits.velocity * options.velocity_scaling;
   const Eigen::VectorXd amax = limits.acceleration * options.acceleration_scaling;
-  TimingResult r;
+  r.status = TimingStatus::Ok;
+  r.max_deviation = 0.0;
+  r.blends_shrunk = r.blends_removed = 0;
   r.waypoints = static_cast<int>(kept.size());
   for (double d : path.deviation()) r.max_deviation = std::max(r.max_deviation, d);
-  const Profile profile = options.method == TimingMethod::Trapezoid ? trapezoid_profile(path, vmax, amax)
+  Eigen::VectorXd jmax;
+  if (limits.jerk.size() != 0) jmax = limits.jerk;  // not scaled (MoveIt has no jerk factor)
+  const Profile profile = options.method == TimingMethod::Trapezoid ? trapezoid_profile(path, vmax, amax, jmax)
                                                                     : time_optimal_profile(path, vmax, amax);
   r.trajectory.duration = profile.duration;
   r.trajectory.waypoint_times.resize(input.size());
@@ -144,22 +168,32 @@ TimingResult time_blended(const std::vector<Eigen::VectorXd>& input, const std::
   r.trajectory.waypoint_times.back() = profile.duration;
   if (profile.duration * options.rate + 2 > static_cast<double>(kMaxTimingSamples)) {
     r.status = TimingStatus::TooLong;
-    return r;
+    r.trajectory.t.resize(0);
+    r.trajectory.q.resize(path.dim(), 0);
+    r.trajectory.qd.resize(path.dim(), 0);
+    r.trajectory.qdd.resize(path.dim(), 0);
+    return;
   }
   sample_profile(path, profile, options.rate, input.front(), input.back(), r.trajectory);
-  return r;
 }
 
 }  // namespace timing
 
-TimingResult time_parameterize(const std::vector<Eigen::VectorXd>& path, const TimingLimits& limits,
-                               const TimingOptions& options) {
+void time_parameterize(const std::vector<Eigen::VectorXd>& path, const TimingLimits& limits,
+                       const TimingOptions& options, TimingResult& result) {
   timing::validate_timing(path, limits, options);
   std::vector<int> index;
   const std::vector<Eigen::VectorXd> kept = timing::drop_repeated(path, index);
   const double d = options.method == TimingMethod::Trapezoid ? 0.0 : options.max_deviation;
   const BlendedPath blended(kept, std::vector<double>(std::max<size_t>(kept.size(), 2) - 2, d));
-  return timing::time_blended(path, kept, index, blended, limits, options);
+  timing::time_blended(path, kept, index, blended, limits, options, result);
+}
+
+TimingResult time_parameterize(const std::vector<Eigen::VectorXd>& path, const TimingLimits& limits,
+                               const TimingOptions& options) {
+  TimingResult r;
+  time_parameterize(path, limits, options, r);
+  return r;
 }
 
 }  // namespace varm
