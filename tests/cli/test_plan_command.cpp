@@ -608,6 +608,32 @@ TEST(PlanCommandTrajectory, TheTrapezoidIsNoFasterThanTheTimeOptimal) {
   EXPECT_LE(optimal, trapezoid * (1 + 1e-9));
 }
 
+// A jerk limit: the trapezoid's S-curves keep it (by finite differences of
+// qdd); the time-optimal method refuses it (BadLimitsOrOptionsExitTwoBeforePlanning).
+TEST(PlanCommandTrajectory, TheTrapezoidKeepsAJerkLimit) {
+  const std::string dir = test::temp_dir();
+  write_text_file(dir + "/jerk.yaml", test::read_text(scenario("fig6a")) +
+                                         "limits: {velocity: [1, 1.5, 2, 2, 2], acceleration: [3, 4, 5, 6, 6], "
+                                         "jerk: [40, 40, 50, 60, 60]}\ntrajectory: {method: trapezoid}\n");
+  const test::CliRun r = run_varm({"plan", dir + "/jerk.yaml", "--planner", "local", "--json", dir + "/p.json",
+                                   "--trajectory", dir + "/t.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json t = nlohmann::json::parse(test::read_text(dir + "/t.json"));
+  EXPECT_EQ(t["limits"]["jerk"], nlohmann::json({40.0, 40.0, 50.0, 60.0, 60.0}));
+  const nlohmann::json& qdd = t["qdd"];
+  const nlohmann::json& time = t["t"];
+  ASSERT_GE(qdd.size(), 3u);
+  const double jerk[] = {40, 40, 50, 60, 60};
+  for (size_t i = 1; i < qdd.size(); ++i) {
+    const double dt = time[i].get<double>() - time[i - 1].get<double>();
+    for (int k = 0; k < 5; ++k) {
+      // A sample spacing holds at most jerk * dt of change in qdd (and a corner of the S-curve inside it).
+      EXPECT_LE(std::abs(qdd[i][k].get<double>() - qdd[i - 1][k].get<double>()), jerk[k] * dt * (1 + 1e-6) + 1e-9)
+          << "sample " << i << " joint " << k + 1;
+    }
+  }
+}
+
 TEST(PlanCommandTrajectory, APlanThatDidNotReachWritesNoTrajectory) {
   const std::string dir = test::temp_dir();
   write_text_file(dir + "/deadlock.yaml", test::read_text(scenario("deadlock")) +
