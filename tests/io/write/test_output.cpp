@@ -66,6 +66,30 @@ TEST(Output, WithoutCommitNothingChangesAndNoTemporaryIsLeft) {
   EXPECT_TRUE(test::files_starting_with(dir, ".varm-").empty());
 }
 
+// skip(): an output declared but not written after all (a trajectory of a
+// plan that did not reach) leaves its file as it was; the others are committed.
+TEST(Output, ASkippedOutputIsLeftAsItWas) {
+  const std::string dir = test::temp_dir();
+  put(dir + "/t.csv", "old trajectory");
+  {
+    OutputSet out;
+    const size_t json = out.add("--json", dir + "/p.json");
+    const size_t trajectory = out.add("--trajectory", dir + "/t.csv");
+    const size_t fresh = out.add("--html", dir + "/new.html");
+    out.write(json, "{}");
+    out.write(trajectory, "half written");  // written, then skipped: its temporary goes
+    out.skip(trajectory);
+    out.skip(fresh);
+    out.skip(OutputSet::none);
+    EXPECT_EQ(test::files_starting_with(dir, ".varm-").size(), 1u);
+    out.commit();
+  }
+  EXPECT_EQ(test::read_text(dir + "/p.json"), "{}");
+  EXPECT_EQ(test::read_text(dir + "/t.csv"), "old trajectory");
+  EXPECT_FALSE(test::file_exists(dir + "/new.html"));
+  EXPECT_TRUE(test::files_starting_with(dir, ".varm-").empty());
+}
+
 TEST(Output, ALongestNameWorks) {
   const std::string dir = test::temp_dir();
   const std::string path = dir + "/" + std::string(250, 'n') + ".json";  // 255 characters, NAME_MAX
