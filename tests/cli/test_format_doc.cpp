@@ -105,9 +105,13 @@ TEST(FormatDoc, IkExampleIsSolved) {
 TEST(FormatDoc, PlanExampleReachesItsGoal) {
   const std::string dir = test::temp_dir();
   const test::CliRun r = run_varm({"plan", test::temp_file(doc_example("plan")), "--planner", "local", "--json",
-                                   dir + "/p.json", "--svg", dir + "/p.svg", "--html", dir + "/p.html"});
+                                   dir + "/p.json", "--svg", dir + "/p.svg", "--html", dir + "/p.html",
+                                   "--trajectory", dir + "/p.csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(test::read_text(dir + "/p.json"))["status"], "reached");
+  const nlohmann::json j = nlohmann::json::parse(test::read_text(dir + "/p.json"));
+  EXPECT_EQ(j["status"], "reached");
+  EXPECT_EQ(j["trajectory"]["status"], "ok");
+  EXPECT_EQ(j["trajectory"]["rate"], 500.0);
 }
 
 TEST(FormatDoc, SimulateExampleReachesItsGoal) {
@@ -235,6 +239,18 @@ TEST(FormatDoc, EveryKeyTheLoadersAcceptIsDocumented) {
       {"gains", [&] { io::read_simulation(scenario(scene + "simulation: {gains: {zzzzzz: 1}}\n")); }},
       {"rule point", [&] { io::read_simulation(scenario(scene + "simulation: {end_point: {rule: point, zzzzzz: 1}}\n")); }},
       {"rule joint", [&] { io::read_simulation(scenario(scene + "simulation: {end_point: {rule: joint, zzzzzz: 1}}\n")); }},
+      {"limits", [&] { scenario(scene + "limits: {zzzzzz: 1}\n"); }},
+      {"trajectory", [&] { scenario(scene + "trajectory: {zzzzzz: 1}\n"); }},
+      {"joint_limits.yaml", [&] {
+         const std::string dir = test::temp_dir();
+         std::ofstream(dir + "/jl.yaml") << "zzzzzz: 1\n";
+         scenario(scene + "limits: {file: " + dir + "/jl.yaml}\n");
+       }},
+      {"joint_limits.yaml joint", [&] {
+         const std::string dir = test::temp_dir();
+         std::ofstream(dir + "/jl.yaml") << "joint_limits: {joint1: {zzzzzz: 1}}\n";
+         scenario(scene + "limits: {file: " + dir + "/jl.yaml}\n");
+       }},
   };
   for (const auto& [what, load] : loaders) {
     const std::vector<std::string> keys = keys_allowed_by(load);
