@@ -289,17 +289,23 @@ std::vector<std::string> stability_warnings(const Simulation& simulation,
   return out;
 }
 
-SimulationResult simulate(const Simulation& simulation, const Eigen::Ref<const Eigen::VectorXd>& start) {
-  const int m = simulation.chain().dof(), n = simulation.arms().num_points();
-  const SimulationOptions& o = simulation.options();
+void reset_checked(const Simulation& simulation, SimulationData& data,
+                   const Eigen::Ref<const Eigen::VectorXd>& start) {
+  const int m = simulation.chain().dof();
   if (start.size() != m)
     throw InputError("start", std::to_string(m) + " joint values", std::to_string(start.size()));
   if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
-  SimulationData data(simulation);
   reset(simulation, data, start);
   if (!(data.checks.clearance > 0))
     throw InputError("start", "a configuration clear of the obstacles and of itself",
                      "clearance " + format_length(data.checks.clearance));
+}
+
+SimulationResult simulate(const Simulation& simulation, const Eigen::Ref<const Eigen::VectorXd>& start) {
+  const int m = simulation.chain().dof(), n = simulation.arms().num_points();
+  const SimulationOptions& o = simulation.options();
+  SimulationData data(simulation);
+  reset_checked(simulation, data, start);
   SimulationResult result;
   result.warnings = stability_warnings(simulation, start);
   Trajectory& tr = result.trajectory;

@@ -161,14 +161,8 @@ FollowResult follow(const TrajectoryFollowing& following, const Eigen::Ref<const
   const FollowOptions& fo = following.options();
   const TimedTrajectory& ref = following.reference();
   const PdGains& gains = simulation.controller().gains();
-  if (start.size() != m)
-    throw InputError("start", std::to_string(m) + " joint values", std::to_string(start.size()));
-  if (!start.allFinite()) throw InputError("start", "finite joint values", "a non-finite value");
   SimulationData data(simulation);
-  reset(simulation, data, start);
-  if (!(data.checks.clearance > 0))
-    throw InputError("start", "a configuration clear of the obstacles and of itself",
-                     "clearance " + format_length(data.checks.clearance));
+  reset_checked(simulation, data, start);
 
   FollowResult out;
   SimulationResult& result = out.run;

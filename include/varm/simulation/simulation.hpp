@@ -161,6 +161,11 @@ struct SimulationData {
 void reset(const Simulation& simulation, SimulationData& data,
            const Eigen::Ref<const Eigen::VectorXd>& start);
 
+/// reset() from a start given by the user: throws InputError ("start") for a
+/// start of the wrong size, non-finite, or (after the reset) in collision.
+void reset_checked(const Simulation& simulation, SimulationData& data,
+                   const Eigen::Ref<const Eigen::VectorXd>& start);
+
 /// Eq. (17) at the current state into data.tau (kinematics of all points in
 /// data.control): dX_v* and W from the rules, or among obstacles that are
 /// avoided from Steps 1-3 (eq. 18-21). Allocates nothing.
