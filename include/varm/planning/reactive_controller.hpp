@@ -1,0 +1,99 @@
+#pragma once
+// Reactive whole-arm control (DESIGN.md, "Moving obstacles and reactive
+// control"): the virtual-arm step of Steps 1-5 (eq. 18-21) every control
+// period, in closed loop, among obstacles that move between steps, with the
+// joint position and velocity limits as strict levels of the priority solver
+// and a velocity damper on each point's approach speed to its nearest
+// obstacle (distance and closing speed, so that a moving obstacle is avoided
+// before it is near). docs/REACTIVE.md states the law.
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "varm/geometry/obstacle_motion.hpp"
+#include "varm/planning/goal.hpp"
+#include "varm/planning/planner.hpp"
+#include "varm/planning/world.hpp"
+
+namespace varm {
+
+/// Constants of the controller; the scenario's `controller:` block sets them by these names.
+struct ReactiveOptions {
+  double rate = 1000.0;  ///< Hz, > 0: control periods per second
+  /// The velocity damper (NEO's form): a point at distance d < influence
+  /// from its nearest obstacle may approach it at most at
+  /// damper_gain (d - stop) / (influence - stop) m/s.
+  bool damper = true;
+  double influence = 0.3;     ///< m, > stop
+  double stop = 0.02;         ///< m, >= 0
+  double damper_gain = 1.0;   ///< m/s, > 0
+  /// Joint speeds at most this fraction of the velocity limits (0, 1].
+  double velocity_scaling = 1.0;
+  template <class Visitor>
+  void visit_fields(Visitor& v) {
+    v("rate", rate);
+    v("damper", damper);
+    v("influence", influence);
+    v("stop", stop);
+    v("damper_gain", damper_gain);
+    v("velocity_scaling", velocity_scaling);
+  }
+};
+/// Throws InputError naming "controller.<name>" for a value out of range.
+void validate(const ReactiveOptions& options);
+
+enum class ControlStatus {
+  Moving,     ///< a command toward the goal
+  AtGoal,     ///< the goal is met; the command holds the arm
+  Blocked,    ///< no step keeps the clearance; the command stops the arm
+  Numerical,  ///< the solver gave a non-finite step; the command stops the arm
+};
+std::string to_string(ControlStatus s);
+
+/// What one step returns (owned by the controller, valid until the next step).
+struct ControlCommand {
+  ControlStatus status = ControlStatus::Moving;
+  Eigen::VectorXd qd;  ///< m: joint velocity for the next period (rad/s or m/s)
+  Eigen::VectorXd dq;  ///< m: the position increment qd / rate
+  double clearance = 0.0;     ///< m, of the arm at the measured q (exact below influence)
+  double closing_speed = 0.0; ///< m/s, the fastest approach of a point to its nearest obstacle (>= 0)
+  double goal_distance = 0.0; ///< the target's measure at q (goal_measure)
+  bool damped = false;        ///< the damper bound some point this step
+  double step_time_us = 0.0;  ///< wall time of this step
+};
+
+/// Holds its own copies of the world's obstacles (placed by set_obstacle_pose
+/// or place_obstacles) and every buffer; `arms` and the world's model must
+/// outlive it.
+class ReactiveController {
+ public:
+  /// Throws InputError naming the field ("controller.<name>", "planner.<name>",
+  /// "goal", "velocity_limits" (not m finite values > 0)).
+  ReactiveController(const VirtualArms& arms, const World& world, const Goal& goal,
+                     const Eigen::VectorXd& velocity_limits, const ReactiveOptions& options = {},
+                     const PlannerOptions& planner = hybrid_local_defaults());
+
+  /// The command from the measured state at time t (s). InputError naming
+  /// "q" / "qd" for a size other than m or a non-finite value. Allocates nothing.
+  const ControlCommand& step(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                             double t);
+  /// Obstacle i (0-based) now has its reference point (reference_point) at
+  /// `position`, moving at `velocity`. InputError naming "obstacle" / "position"
+  /// / "velocity". Allocates nothing.
+  void set_obstacle_pose(int i, const Eigen::Vector3d& position,
+                         const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero());
+  /// Every obstacle where `motions` puts it at time t, with its velocity there. Allocates nothing.
+  void place_obstacles(const ObstacleMotions& motions, double t);
+  /// A new goal (may move). InputError naming "goal". Allocates when the goal's kind changes.
+  void set_goal(const Goal& goal);
+
+  const ReactiveOptions& options() const { return options_; }
+  const World& world() const;  ///< the world at the obstacles' current poses
+
+ private:
+  ReactiveOptions options_;
+  // Implementation in src/planning/reactive_controller.cpp.
+};
+
+}  // namespace varm
