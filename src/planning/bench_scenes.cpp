@@ -17,6 +17,8 @@ namespace {
 constexpr double kReach = 2.0;  // m: total length of every arm
 
 using Rng = std::mt19937;
+// One draw per statement: the order in which a call's arguments are evaluated
+// is unspecified, and the scenes must not depend on the compiler.
 double uniform(Rng& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
 int uniform_int(Rng& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
 
@@ -51,7 +53,8 @@ Obstacle random_obstacle(Rng& rng, const Eigen::Vector2d& c, double size) {
       return Obstacle::polygon(v);
     }
     case 2: {
-      const Eigen::Vector2d d = polar(size * uniform(rng, 1.0, 2.0), uniform(rng, 0, EIGEN_PI));
+      const double angle = uniform(rng, 0, EIGEN_PI);
+      const Eigen::Vector2d d = polar(size * uniform(rng, 1.0, 2.0), angle);
       return Obstacle::segment(c - d, c + d);
     }
     default: {
@@ -93,11 +96,12 @@ BenchScene attempt(SceneFamily family, int index, Rng& rng) {
       s.start[0] = uniform(rng, -EIGEN_PI, EIGEN_PI);
       for (int k = 1; k < s.links; ++k) s.start[k] = uniform(rng, -0.6, 0.6) * 5.0 / std::max(5, s.links);
       const int count = uniform_int(rng, 2, 8);
-      for (int i = 0; i < count; ++i)
-        s.obstacles.push_back(
-            random_obstacle(rng, polar(uniform(rng, 0.5, 1.9), uniform(rng, -EIGEN_PI, EIGEN_PI)),
-                            uniform(rng, 0.05, 0.15)));
-      s.goal = polar(uniform(rng, 0.6, 1.7), uniform(rng, -EIGEN_PI, EIGEN_PI));
+      for (int i = 0; i < count; ++i) {
+        const double size = uniform(rng, 0.05, 0.15), angle = uniform(rng, -EIGEN_PI, EIGEN_PI);
+        s.obstacles.push_back(random_obstacle(rng, polar(uniform(rng, 0.5, 1.9), angle), size));
+      }
+      const double goal_angle = uniform(rng, -EIGEN_PI, EIGEN_PI);
+      s.goal = polar(uniform(rng, 0.6, 1.7), goal_angle);
       return s;
     }
     case SceneFamily::Wall: {
@@ -108,9 +112,11 @@ BenchScene attempt(SceneFamily family, int index, Rng& rng) {
       const double turn = uniform(rng, -EIGEN_PI, EIGEN_PI);
       s.obstacles.push_back(rotated(Obstacle::polyline({{d, mid - gap / 2}, {d, -1.9}}), turn));
       s.obstacles.push_back(rotated(Obstacle::polyline({{d, mid + gap / 2}, {d, 1.9}}), turn));
-      s.start[0] = turn + uniform(rng, 0.8, 1.6) * (uniform_int(rng, 0, 1) ? 1 : -1);
+      const double swing = uniform(rng, 0.8, 1.6);
+      s.start[0] = turn + swing * (uniform_int(rng, 0, 1) ? 1 : -1);
       for (int k = 1; k < s.links; ++k) s.start[k] = uniform(rng, -0.5, 0.5) * 5.0 / s.links;
-      s.goal = rotate(Eigen::Vector2d(d + uniform(rng, 0.15, 0.45), mid + uniform(rng, -0.3, 0.3)), turn);
+      const double goal_y = mid + uniform(rng, -0.3, 0.3);
+      s.goal = rotate(Eigen::Vector2d(d + uniform(rng, 0.15, 0.45), goal_y), turn);
       return s;
     }
     case SceneFamily::Passage: {
@@ -120,9 +126,11 @@ BenchScene attempt(SceneFamily family, int index, Rng& rng) {
       const double turn = uniform(rng, -EIGEN_PI, EIGEN_PI);
       s.obstacles.push_back(rotated(box({x0, w}, {x0 + len, w + 0.6}), turn));
       s.obstacles.push_back(rotated(box({x0, -w - 0.6}, {x0 + len, -w}), turn));
-      s.start[0] = turn + uniform(rng, 1.2, 2.2) * (uniform_int(rng, 0, 1) ? 1 : -1);
+      const double swing = uniform(rng, 1.2, 2.2);
+      s.start[0] = turn + swing * (uniform_int(rng, 0, 1) ? 1 : -1);
       for (int k = 1; k < s.links; ++k) s.start[k] = uniform(rng, -0.4, 0.4) * 5.0 / s.links;
-      s.goal = rotate(Eigen::Vector2d(x0 + len + uniform(rng, 0.1, 0.35), uniform(rng, -0.25, 0.25)), turn);
+      const double goal_y = uniform(rng, -0.25, 0.25);
+      s.goal = rotate(Eigen::Vector2d(x0 + len + uniform(rng, 0.1, 0.35), goal_y), turn);
       return s;
     }
     case SceneFamily::Channel: {
@@ -144,7 +152,8 @@ BenchScene attempt(SceneFamily family, int index, Rng& rng) {
       const double from = a0 + c * k0, to = a0 + c * (s.links + 1.5);
       s.obstacles.push_back(Obstacle::polyline(arc(center, radius + w, from, to, 24)));
       s.obstacles.push_back(Obstacle::polyline(arc(center, radius - sagitta - w, from, to, 24)));
-      s.goal = rotate(Eigen::Vector2d(uniform(rng, 0.6, 1.2), -uniform(rng, 0.5, 1.0)), turn);
+      const double goal_y = -uniform(rng, 0.5, 1.0);
+      s.goal = rotate(Eigen::Vector2d(uniform(rng, 0.6, 1.2), goal_y), turn);
       return s;
     }
   }

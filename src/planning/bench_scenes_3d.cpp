@@ -22,6 +22,8 @@ constexpr int kAttempts = 2000;       // starts tried per scene
 constexpr int kGoalDraws = 200;       // goal configurations (and fixtures) per start
 
 using Rng = std::mt19937;
+// One draw per statement: the order in which a call's arguments are evaluated
+// is unspecified, and the scenes must not depend on the compiler.
 double uni(Rng& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
 int uni_int(Rng& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
 
@@ -139,7 +141,8 @@ bool tabletop(Rng& rng, const Goal& g, Checker& c, Draft& d) {
     Shape item = Shape::sphere(Eigen::Vector3d::Zero(), 1);
     switch (uni_int(rng, 0, 2)) {
       case 0: {
-        const Eigen::Vector3d size(uni(rng, 0.04, 0.12), uni(rng, 0.04, 0.12), uni(rng, 0.06, 0.25));
+        const double sz = uni(rng, 0.06, 0.25), sy = uni(rng, 0.04, 0.12);
+        const Eigen::Vector3d size(uni(rng, 0.04, 0.12), sy, sz);
         const Eigen::Vector3d lo(xy.x() - size.x() / 2, xy.y() - size.y() / 2, top);
         item = local_box(d.frame, lo, lo + size, uni(rng, -kPi / 2, kPi / 2));
         break;
@@ -205,7 +208,8 @@ bool cage(Rng& rng, const Goal& g, Checker& c, Draft& d) {
   d.frame.yaw = g.bearing() + uni(rng, -kPi / 4, kPi / 4);
   d.frame.origin = g.point;
   const double side = uni(rng, 0.4, 0.6), height = uni(rng, 0.3, 0.45), bar = uni(rng, 0.008, 0.015);
-  const Eigen::Vector2d centre(uni(rng, -0.04, 0.04), uni(rng, -0.04, 0.04));
+  const double centre_y = uni(rng, -0.04, 0.04);
+  const Eigen::Vector2d centre(uni(rng, -0.04, 0.04), centre_y);
   double bottom = -uni(rng, 0.35, 0.6) * height;
   bottom = std::max(bottom, -g.point.z());  // on the ground at the lowest
   if (-bottom < g.wrist + 0.05 || bottom + height < g.wrist + 0.05) return false;

@@ -18,6 +18,8 @@ namespace mbm {  // distinct names in the unity build
 constexpr double kPi = 3.14159265358979323846;
 
 using Rng = std::mt19937;
+// One draw per statement: the order in which a call's arguments are evaluated
+// is unspecified, and the scenes must not depend on the compiler.
 double uni(Rng& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
 int uni_int(Rng& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
 
@@ -153,7 +155,8 @@ Cell item_cell(const Eigen::Vector3d& base, double radius, double height, bool f
 Cell box_cell(const BenchObject& o, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double yaw_jitter) {
   return [=](Rng& rng) {
     Grasp g;
-    const Eigen::Vector3d local(uni(rng, lo.x(), hi.x()), uni(rng, lo.y(), hi.y()), uni(rng, lo.z(), hi.z()));
+    const double z = uni(rng, lo.z(), hi.z()), y = uni(rng, lo.y(), hi.y());
+    const Eigen::Vector3d local(uni(rng, lo.x(), hi.x()), y, z);
     g.position = world(o, local);
     const double yaw = uni(rng, -yaw_jitter, yaw_jitter);
     g.approach = world_dir(o, Eigen::Vector3d(std::cos(yaw), std::sin(yaw), uni(rng, -0.1, 0.1)).normalized());
@@ -327,8 +330,8 @@ void cage(Rng& rng, Draft& d) {
     Grasp g;
     const double a = std::atan2(dir.y(), dir.x()) + uni(g_rng, -0.35, 0.35);
     g.approach = Eigen::Vector3d(std::cos(a), std::sin(a), uni(g_rng, -0.1, 0.1)).normalized();
-    g.position = at + Eigen::Vector3d(0, 0, height_item * uni(g_rng, 0.45, 0.7)) -
-                 g.approach * (radius + uni(g_rng, 0.025, 0.045));
+    const double back = radius + uni(g_rng, 0.025, 0.045);
+    g.position = at + Eigen::Vector3d(0, 0, height_item * uni(g_rng, 0.45, 0.7)) - g.approach * back;
     g.fingers = Eigen::Vector3d::UnitZ().cross(g.approach);
     return g;
   });
