@@ -43,7 +43,10 @@ target_include_directories(varm_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(varm_fuzz_lib SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(varm_fuzz_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
                       PRIVATE urdfdom::urdfdom_model PkgConfig::TINYXML fcl assimp::assimp ${OMPL_LIBRARIES})
-target_compile_options(varm_fuzz_lib PRIVATE -fsanitize=fuzzer-no-link)
+# -O0 by default: CI fuzzes for a minute, so the copy's compile time (160 CPU-s
+# at -O1) weighs more than its speed; a long campaign can configure -O1.
+set(VARM_FUZZ_OPTIMIZE "-O0" CACHE STRING "Optimisation of the fuzz targets' copy of the sources")
+target_compile_options(varm_fuzz_lib PRIVATE -fsanitize=fuzzer-no-link ${VARM_FUZZ_OPTIMIZE})
 varm_compile_setup(varm_fuzz_lib <Eigen/Dense> <Eigen/StdVector> <algorithm> <cmath> <string> <vector>)
 
 foreach(t fuzz_scenario fuzz_solve_request)
