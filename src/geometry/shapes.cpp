@@ -10,6 +10,7 @@
 #include <fcl/math/bv/OBBRSS.h>
 
 #include "varm/error.hpp"
+#include "varm/geometry/obstacle_motion.hpp"
 #include "varm/input_limits.hpp"
 
 namespace varm {
@@ -19,6 +20,7 @@ struct MeshModel {
   TriangleMesh mesh;
   Points3d normals;
   Eigen::AlignedBox3d bounds;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< of the vertices (reference_point)
   std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> bvh;
 };
 
@@ -300,7 +302,7 @@ void shp_segment_triangle(const Vector3d& p, const Vector3d& q, const Vector3d& 
 // allocates in every call and is accurate only to its GJK tolerance).
 constexpr int kShapeBvhStack = 128;
 
-ShapeProximity shp_mesh_query(const Shape& shape, const Vector3d& a, const Vector3d& b, double cutoff) {
+ShapeProximity shp_mesh_query_built(const Shape& shape, const Vector3d& a, const Vector3d& b, double cutoff) {
   const MeshModel& m = *shape.mesh_model();
   ShapeProximity out;
   out.on_segment = out.on_shape = a;
@@ -383,6 +385,18 @@ ShapeProximity shp_mesh_query(const Shape& shape, const Vector3d& a, const Vecto
   out.distance = 0.0;
   out.depth_known = false;
   out.away = m.normals[static_cast<size_t>(best_tri)];
+  return out;
+}
+
+// A moved mesh (Shape::mesh_offset): the query of its built model with the
+// segment moved back, the nearest points moved forth (distances of a
+// translation are exact up to the rounding of the two shifts).
+ShapeProximity shp_mesh_query(const Shape& shape, const Vector3d& a, const Vector3d& b, double cutoff) {
+  const Vector3d& off = shape.mesh_offset();
+  if (off == Vector3d::Zero()) return shp_mesh_query_built(shape, a, b, cutoff);
+  ShapeProximity out = shp_mesh_query_built(shape, a - off, b - off, cutoff);
+  out.on_segment += off;
+  out.on_shape += off;
   return out;
 }
 
@@ -637,6 +651,8 @@ Shape Shape::mesh(TriangleMesh mesh) {
   if (!any_area) throw InputError("mesh.triangles", "at least one triangle of non-zero area", "only degenerate triangles");
   model->bounds.setEmpty();
   for (const Vector3d& v : mesh.vertices) model->bounds.extend(v);
+  for (const Vector3d& v : mesh.vertices) model->centroid += v;
+  if (!mesh.vertices.empty()) model->centroid /= static_cast<double>(mesh.vertices.size());
   model->bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
   std::vector<fcl::Vector3d> verts(mesh.vertices.begin(), mesh.vertices.end());
   std::vector<fcl::Triangle> tris;
@@ -688,9 +704,17 @@ Eigen::AlignedBox3d Shape::bounds() const {
       return {lo, hi};
     }
     case ShapeKind::Mesh:
-      return mesh_->bounds;
+      return {mesh_->bounds.min() + mesh_offset_, mesh_->bounds.max() + mesh_offset_};
   }
   return {};
+}
+
+Vector3d reference_point(const Shape& shape) {
+  switch (shape.kind()) {
+    case ShapeKind::Plane: return shape.offset() * shape.axis();
+    case ShapeKind::Mesh: return shape.mesh_model()->centroid + shape.mesh_offset();
+    default: return shape.center();  // a capsule's is its midpoint
+  }
 }
 
 ShapeProximity point_proximity(const Shape& shape, const Vector3d& p) {

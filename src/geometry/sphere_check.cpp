@@ -12,7 +12,7 @@ namespace varm {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kScPi = 3.14159265358979323846;
 constexpr std::int64_t kMaxMotionSamples = 1000000000;
 
 // The float at or above v (so that an inflated radius never shrinks).
@@ -49,7 +49,7 @@ bool cpu_has_avx2() {
 // The joint value as the kernels take it: a revolute one reduced to [-pi, pi]
 // (exactly, in double), then rounded to float.
 inline float kernel_value(double v, bool revolute) {
-  if (revolute && std::abs(v) > kPi) v = std::remainder(v, 2 * kPi);
+  if (revolute && std::abs(v) > kScPi) v = std::remainder(v, 2 * kScPi);
   return static_cast<float>(v);
 }
 

@@ -167,6 +167,10 @@ TEST(FormatDoc, FragmentsLoad) {
       EXPECT_FALSE(io::read_points(root.optional("points")).empty()) << b.yaml;
     } else if (b.name == "obstacles") {
       EXPECT_EQ(io::read_obstacles(root.optional("obstacles")).size(), 4) << b.yaml;
+    } else if (b.name == "moving-obstacles") {
+      ObstacleMotions motions;
+      EXPECT_EQ(io::read_obstacles(root.optional("obstacles"), &motions).size(), 4) << b.yaml;
+      EXPECT_TRUE(motions[0].moves() && motions[1].moves() && !motions[2].moves()) << b.yaml;
     } else {
       ADD_FAILURE() << "unknown fragment " << b.name;
     }
@@ -231,6 +235,20 @@ TEST(FormatDoc, EveryKeyTheLoadersAcceptIsDocumented) {
                   "/robots/ur5.urdf, attached: [{zzzzzz: 1}]}\nstart: [0, 0, 0, 0, 0, 0]\ngoal: [0.5, 0, 0.2]\n");
        }},
       {"3d obstacle", [&] { io::read_shapes(io::parse_document("obstacles: [{zzzzzz: 1}]", "t").optional("obstacles")); }},
+      {"moving 3d obstacle", [&] {
+         ObstacleMotions motions;
+         io::read_shapes(io::parse_document("obstacles: [{sphere: {zzzzzz: 1}}]", "t").optional("obstacles"), "", &motions);
+       }},
+      {"moving obstacle", [&] {
+         ObstacleMotions motions;
+         io::read_obstacles(io::parse_document("obstacles: [{circle: {zzzzzz: 1}}]", "t").optional("obstacles"), &motions);
+       }},
+      {"moving polygon", [&] {
+         ObstacleMotions motions;
+         io::read_obstacles(io::parse_document("obstacles: [{polygon: [[0, 0], [1, 0], [0, 1]], zzzzzz: 1}]", "t")
+                                .optional("obstacles"),
+                            &motions);
+       }},
       {"cone", [&] { io::read_shapes(io::parse_document("obstacles: [{cone: {zzzzzz: 1}}]", "t").optional("obstacles")); }},
       {"mesh", [&] { io::read_shapes(io::parse_document("obstacles: [{mesh: {zzzzzz: 1}}]", "t").optional("obstacles")); }},
       {"planner", [&] { scenario(scene + "planner: {zzzzzz: 1}\n"); }},

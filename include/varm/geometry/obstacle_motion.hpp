@@ -73,6 +73,9 @@ class ObstacleMotions {
 void place_shape(int i, const Eigen::Vector3d& offset, const Shapes& as_built, Shapes& out);
 /// The same for planar obstacle i (offset's z unused).
 void place_obstacle(int i, const Eigen::Vector3d& offset, const Obstacles& as_built, Obstacles& out);
+/// `shape` moved by `offset` (m): a new shape (a mesh shares its model and
+/// keeps the offset in mesh_offset()). Allocates nothing.
+Shape translated(const Shape& shape, const Eigen::Vector3d& offset);
 /// The reference point of a shape that a path moves (its centre; a capsule's
 /// midpoint; a mesh's vertex centroid; a plane's point nearest the origin)
 /// and of a planar obstacle (a circle's centre, otherwise the vertex centroid; z = 0).

@@ -18,6 +18,10 @@ const char* to_string(ObstacleKind kind);
 
 using Points2d = std::vector<Eigen::Vector2d, Eigen::aligned_allocator<Eigen::Vector2d>>;
 
+namespace detail {
+struct ShapePlacement;  // geometry/obstacle_motion.cpp: place_obstacle
+}  // namespace detail
+
 /// One obstacle (coordinates and radius in m). Circle: `points` = {center},
 /// `radius` > 0. Polygon: the vertices of a simple polygon, either winding,
 /// closed implicitly. Segment: its two end-points. Polyline: two or more
@@ -162,6 +166,7 @@ class Obstacles {
   std::vector<Eigen::AlignedBox2d, Eigen::aligned_allocator<Eigen::AlignedBox2d>> boxes_;
   Eigen::AlignedBox2d bounds_;
   double smallest_feature_ = 0.0;
+  friend struct detail::ShapePlacement;
 };
 
 }  // namespace varm

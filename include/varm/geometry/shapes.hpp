@@ -36,6 +36,12 @@ struct TriangleMesh {
 /// The FCL model of a mesh (defined in shapes.cpp).
 struct MeshModel;
 
+namespace detail {
+/// Moves copies of built shapes and obstacles without allocating
+/// (geometry/obstacle_motion.cpp: place_shape, place_obstacle).
+struct ShapePlacement;
+}  // namespace detail
+
 /// One obstacle, in world coordinates (m); immutable once built. The factories
 /// validate and throw InputError naming the field as in a scenario, relative to
 /// the obstacle ("sphere.radius", "box.size", "mesh.triangles[3]", ...): non-finite
@@ -82,8 +88,12 @@ class Shape {
   const Eigen::Vector3d& axis() const { return axis_; }
   /// Plane: the solid is axis().dot(x) <= offset().
   double offset() const { return offset_; }
-  /// Mesh: its triangles (world coordinates); empty for primitives.
+  /// Mesh: its triangles (world coordinates) as built; a mesh moved since
+  /// (place_shape) is these translated by mesh_offset(). Empty for primitives.
   const TriangleMesh& triangles() const;
+  /// Mesh: its translation from where it was built (its FCL model stays the
+  /// built one, shared; the queries apply the translation exactly). Zero otherwise.
+  const Eigen::Vector3d& mesh_offset() const { return mesh_offset_; }
   /// The FCL model of a mesh (nullptr for primitives).
   const MeshModel* mesh_model() const { return mesh_.get(); }
   /// World bounding box; a half-space's is unbounded (infinite) except along an
@@ -100,7 +110,9 @@ class Shape {
   Eigen::Vector3d axis_ = Eigen::Vector3d::UnitZ();
   double radius_ = 0.0;
   double offset_ = 0.0;
+  Eigen::Vector3d mesh_offset_ = Eigen::Vector3d::Zero();
   std::shared_ptr<const MeshModel> mesh_;  // shared: Shape is copyable and immutable
+  friend struct detail::ShapePlacement;
 };
 
 /// Result of a point-shape or segment-shape query.
@@ -156,6 +168,7 @@ class Shapes {
   std::vector<Shape> shapes_;
   std::vector<Eigen::AlignedBox3d, Eigen::aligned_allocator<Eigen::AlignedBox3d>> boxes_;
   Eigen::AlignedBox3d bounds_;
+  friend struct detail::ShapePlacement;
 };
 
 }  // namespace varm

@@ -1,6 +1,9 @@
 #include "varm/io/read/obstacles_io.hpp"
 
+#include <algorithm>
+
 #include "varm/input_limits.hpp"
+#include "varm/io/read/motion_io.hpp"
 
 namespace varm::io {
 namespace {
@@ -14,14 +17,27 @@ Points2d read_points2d(const Field& f, size_t min_size, const std::string& what)
   return out;
 }
 
-Obstacle read_one(const Field& item) {
-  if (!item.is_map() || item.node.size() != 1)
-    item.fail("one of {circle: ...}, {polygon: ...}, {segment: ...}, {polyline: ...}",
-              item.describe());
-  item.allow_only({"circle", "polygon", "segment", "polyline"});
+// `moving`: a circle's mapping may hold `velocity` or `path`, and an item of
+// a list kind (polygon, segment, polyline) may hold one of them beside it.
+Obstacle read_one(const Field& item, bool moving) {
+  static const char* const kExpected = "one of {circle: ...}, {polygon: ...}, {segment: ...}, {polyline: ...}";
+  if (!item.is_map()) item.fail(kExpected, item.describe());
+  if (moving)
+    item.allow_only({"circle", "polygon", "segment", "polyline", "velocity", "path"});
+  else
+    item.allow_only({"circle", "polygon", "segment", "polyline"});
+  const size_t beside = (item.has("velocity") ? 1 : 0) + (item.has("path") ? 1 : 0);
+  if (item.node.size() != 1 + beside) item.fail(kExpected, item.describe());
+  if (beside > 0 && item.has("circle")) {
+    const Field m = item.optional(item.has("velocity") ? "velocity" : "path");
+    m.fail("a circle's motion inside its mapping ({circle: {center, radius, velocity | path}})", "it beside the circle");
+  }
   if (item.has("circle")) {
     const Field c = item.optional("circle");
-    c.allow_only({"center", "radius"});
+    if (moving)
+      c.allow_only({"center", "radius", "velocity", "path"});
+    else
+      c.allow_only({"center", "radius"});
     return Obstacle::circle(c.required("center", "the center [x, y]").as_vector(2),
                             c.required("radius", "a positive radius in metres").as_positive());
   }
@@ -38,7 +54,7 @@ Obstacle read_one(const Field& item) {
 
 }  // namespace
 
-Obstacles read_obstacles(const Field& obstacles) {
+Obstacles read_obstacles(const Field& obstacles, ObstacleMotions* motions) {
   if (!obstacles.node.IsDefined() || obstacles.node.IsNull()) return Obstacles();
   if (!obstacles.is_sequence()) obstacles.fail("a list of obstacles", obstacles.describe());
   // parse_document counted these already; aliases (*name) can repeat a node
@@ -47,10 +63,20 @@ Obstacles read_obstacles(const Field& obstacles) {
     obstacles.fail("at most " + std::to_string(kMaxObstacles) + " obstacles",
                    "a list of " + std::to_string(obstacles.node.size()));
   std::vector<Obstacle> all;
+  std::vector<ObstacleMotion> moves;
   size_t vertices = 0;
   for (size_t i = 0; i < obstacles.node.size(); ++i) {
     const Field item = obstacles.at(i);
-    Obstacle o = read_one(item);
+    Obstacle o = read_one(item, motions != nullptr);
+    if (motions) {
+      moves.push_back(read_obstacle_motion(item.has("circle") ? item.optional("circle") : item, 2));
+      // A path puts the reference point (a circle's centre, else the vertex
+      // centroid) where the path is at t = 0.
+      if (moves.back().kind == MotionKind::Path) {
+        const Eigen::Vector3d d = moves.back().positions.front() - reference_point(o);
+        for (Eigen::Vector2d& p : o.points) p += d.head<2>();
+      }
+    }
     vertices += o.points.size();
     if (vertices > kMaxTotalVertices)
       item.fail("at most " + std::to_string(kMaxTotalVertices) + " vertices in all obstacles",
@@ -68,6 +94,7 @@ Obstacles read_obstacles(const Field& obstacles) {
     }
     all.push_back(std::move(o));
   }
+  if (motions) *motions = ObstacleMotions(std::move(moves));
   return Obstacles(std::move(all));
 }
 

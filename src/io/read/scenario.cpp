@@ -72,7 +72,7 @@ Scenario read_scenario(const Field& root, const std::string& source) {
   VirtualArms arms = read_virtual_arms(root, angle_scale, source, &info);
   const int m = arms.dof();
   Scenario s{source, "", std::move(arms), {}, Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero(), {}, {}, {}, {}, {}, {},
-             angle_scale, info.warnings, std::move(info), {}, {}, {}};
+             angle_scale, info.warnings, std::move(info), {}, {}, {}, {}};
   if (root.has("name")) s.name = root.optional("name").as_string();
   if (root.has("description")) root.optional("description").as_string();
   if (s.name.empty()) {
@@ -127,14 +127,26 @@ Scenario read_scenario(const Field& root, const std::string& source) {
   // of start and goal against them are theirs).
   s.planner = read_planner_section(root.optional("planner"));
   if (s.spatial())
-    s.shapes = read_shapes(root.optional("obstacles"), source_directory(source));
+    s.shapes = read_shapes(root.optional("obstacles"), source_directory(source), &s.motions);
   else
-    s.obstacles = read_obstacles(root.optional("obstacles"));
+    s.obstacles = read_obstacles(root.optional("obstacles"), &s.motions);
   s.simulation =
       read_simulation_section(root.optional("simulation"), s.arms, s.spatial() ? 3 : 2, source_directory(source));
   s.limits = read_limits_section(root.optional("limits"), s.arms, s.arm_info, source, angle_scale, &s.warnings);
   s.trajectory = read_trajectory_section(root.optional("trajectory"));
   return s;
+}
+
+std::string still_obstacles_warning(const Scenario& scenario, const std::string& command) {
+  std::vector<int> moving;
+  for (int i = 0; i < scenario.motions.size(); ++i)
+    if (scenario.motions[i].moves()) moving.push_back(i);
+  if (moving.empty()) return "";
+  std::string which = "obstacles[" + std::to_string(moving[0] + 1) + "] moves (" +
+                      to_string(scenario.motions[moving[0]].kind) + ")";
+  if (moving.size() > 1) which += " and " + std::to_string(moving.size() - 1) + " more move";
+  return "obstacles: " + which + "; `varm " + command +
+         "` takes every obstacle where it is at t = 0 (`varm react` moves them)";
 }
 
 void print_warnings(const Scenario& scenario, std::ostream& err) {

@@ -7,6 +7,7 @@
 
 #include "varm/input_limits.hpp"
 #include "varm/io/read/mesh_io.hpp"
+#include "varm/io/read/motion_io.hpp"
 
 namespace varm::io {
 namespace {
@@ -86,16 +87,25 @@ TriangleMesh shapes_io_inline_mesh(const Field& s, const Vector3d& scale, const 
   return mesh;
 }
 
-Shape shapes_io_one(const Field& item, const std::string& base_dir, std::size_t& triangles) {
+// allow_only with the motion keys when the obstacles may move.
+void shapes_io_allow(const Field& s, std::vector<std::string> keys, bool moving) {
+  if (moving) keys.insert(keys.end(), {"velocity", "path"});
+  s.allow_only(keys);
+}
+
+Shape shapes_io_one(const Field& item, const std::string& base_dir, std::size_t& triangles, bool moving) {
   static const char* const kExpected =
       "one of {sphere: ...}, {box: ...}, {capsule: ...}, {cylinder: ...}, {cone: ...}, {plane: ...}, {ground: ...}, "
       "{mesh: ...}";
+  if (moving && item.is_map() && (item.has("velocity") || item.has("path")))
+    item.optional(item.has("velocity") ? "velocity" : "path")
+        .fail("a shape's motion inside its mapping ({sphere: {center, radius, velocity | path}})", "it beside the shape");
   if (!item.is_map() || item.node.size() != 1) item.fail(kExpected, item.describe());
   item.allow_only({"sphere", "box", "capsule", "cylinder", "cone", "plane", "ground", "mesh"});
   if (item.has("sphere")) {
     const Field s = item.optional("sphere");
     if (!s.is_map()) s.fail("a mapping {center, radius}", s.describe());
-    s.allow_only({"center", "radius"});
+    shapes_io_allow(s, {"center", "radius"}, moving);
     const Vector3d c = shapes_io_vec3(s.required("center", "the center [x, y, z]"));
     const double r = s.required("radius", "a positive radius in metres").as_positive();
     return shapes_io_build(item, [&] { return Shape::sphere(c, r); });
@@ -103,7 +113,7 @@ Shape shapes_io_one(const Field& item, const std::string& base_dir, std::size_t&
   if (item.has("box")) {
     const Field s = item.optional("box");
     if (!s.is_map()) s.fail("a mapping {center, size, rpy}", s.describe());
-    s.allow_only({"center", "size", "rpy"});
+    shapes_io_allow(s, {"center", "size", "rpy"}, moving);
     const Vector3d c = shapes_io_vec3(s.required("center", "the center [x, y, z]"));
     const Vector3d size = shapes_io_vec3(s.required("size", "the edge lengths [sx, sy, sz] in metres"));
     const Eigen::Matrix3d R = shapes_io_rpy(shapes_io_rpy_field(s));
@@ -112,7 +122,7 @@ Shape shapes_io_one(const Field& item, const std::string& base_dir, std::size_t&
   if (item.has("capsule")) {
     const Field s = item.optional("capsule");
     if (!s.is_map()) s.fail("a mapping {a, b, radius}", s.describe());
-    s.allow_only({"a", "b", "radius"});
+    shapes_io_allow(s, {"a", "b", "radius"}, moving);
     const Vector3d a = shapes_io_vec3(s.required("a", "the end-point [x, y, z]"));
     const Vector3d b = shapes_io_vec3(s.required("b", "the end-point [x, y, z]"));
     const double r = s.required("radius", "a positive radius in metres").as_positive();
@@ -122,7 +132,7 @@ Shape shapes_io_one(const Field& item, const std::string& base_dir, std::size_t&
     const bool cone = item.has("cone");
     const Field s = item.optional(cone ? "cone" : "cylinder");
     if (!s.is_map()) s.fail("a mapping {center, axis, radius, length}", s.describe());
-    s.allow_only({"center", "axis", "radius", "length"});
+    shapes_io_allow(s, {"center", "axis", "radius", "length"}, moving);
     const Vector3d c = shapes_io_vec3(s.required("center", "the center [x, y, z]"));
     const Vector3d axis = shapes_io_vec3(s.required("axis", cone ? "the axis direction [x, y, z] (base to apex)"
                                                                  : "the axis direction [x, y, z]"));
@@ -134,7 +144,7 @@ Shape shapes_io_one(const Field& item, const std::string& base_dir, std::size_t&
   if (item.has("plane")) {
     const Field s = item.optional("plane");
     if (!s.is_map()) s.fail("a mapping {normal, offset}", s.describe());
-    s.allow_only({"normal", "offset"});
+    shapes_io_allow(s, {"normal", "offset"}, moving);
     const Vector3d n = shapes_io_vec3(s.required("normal", "the outward normal [x, y, z]"));
     const Field off = s.optional("offset");
     const double d = off.node.IsDefined() ? off.as_double() : 0.0;
@@ -145,7 +155,7 @@ Shape shapes_io_one(const Field& item, const std::string& base_dir, std::size_t&
     double z = 0.0;
     if (s.node.IsDefined() && !s.node.IsNull()) {
       if (!s.is_map()) s.fail("a mapping {z: height} or {}", s.describe());
-      s.allow_only({"z"});
+      shapes_io_allow(s, {"z"}, moving);
       const Field zf = s.optional("z");
       if (zf.node.IsDefined()) {
         z = zf.as_double();
@@ -156,7 +166,7 @@ Shape shapes_io_one(const Field& item, const std::string& base_dir, std::size_t&
   }
   const Field s = item.optional("mesh");
   if (!s.is_map()) s.fail("a mapping {file, xyz, rpy, scale} or {vertices, triangles, xyz, rpy, scale}", s.describe());
-  s.allow_only({"file", "vertices", "triangles", "xyz", "rpy", "scale"});
+  shapes_io_allow(s, {"file", "vertices", "triangles", "xyz", "rpy", "scale"}, moving);
   const bool inline_mesh = s.has("vertices") || s.has("triangles");
   if (inline_mesh && s.has("file")) s.fail("either 'file' or 'vertices' and 'triangles'", "both");
   const Field file = inline_mesh ? s.optional("file") : s.required("file", "a mesh file name (STL or OBJ), or 'vertices' and 'triangles'");
@@ -193,15 +203,27 @@ Shape shapes_io_one(const Field& item, const std::string& base_dir, std::size_t&
 
 }  // namespace
 
-Shapes read_shapes(const Field& obstacles, const std::string& base_dir) {
+Shapes read_shapes(const Field& obstacles, const std::string& base_dir, ObstacleMotions* motions) {
   if (!obstacles.node.IsDefined() || obstacles.node.IsNull()) return Shapes();
   if (!obstacles.is_sequence()) obstacles.fail("a list of obstacles", obstacles.describe());
   if (obstacles.node.size() > kMaxObstacles)
     obstacles.fail("at most " + std::to_string(kMaxObstacles) + " obstacles",
                    "a list of " + std::to_string(obstacles.node.size()));
   std::vector<Shape> all;
+  std::vector<ObstacleMotion> moves;
   std::size_t triangles = 0;
-  for (size_t i = 0; i < obstacles.node.size(); ++i) all.push_back(shapes_io_one(obstacles.at(i), base_dir, triangles));
+  for (size_t i = 0; i < obstacles.node.size(); ++i) {
+    const Field item = obstacles.at(i);
+    all.push_back(shapes_io_one(item, base_dir, triangles, motions != nullptr));
+    if (!motions) continue;
+    // The item's one key (checked above): its mapping holds `velocity` or `path`.
+    const Field kind = item.optional(item.node.begin()->first.as<std::string>());
+    moves.push_back(kind.is_map() ? read_obstacle_motion(kind, 3) : ObstacleMotion::still());
+    // A path puts the shape's reference point where the path is at t = 0.
+    if (moves.back().kind == MotionKind::Path)
+      all.back() = translated(all.back(), moves.back().positions.front() - reference_point(all.back()));
+  }
+  if (motions) *motions = ObstacleMotions(std::move(moves));
   return Shapes(std::move(all));
 }
 

@@ -100,6 +100,8 @@ PlanRun run_plan(const Scenario& s, const PlanRunOptions& options) {
     check_start_and_goal(s, run.obstacles, {run.planner.link_radius, run.planner.self_collision},
                          run.planner.check_resolution, run.planner.goal_tolerance);
   }
+  const std::string still = still_obstacles_warning(s, "plan");
+  if (!still.empty()) run.warnings.push_back(still);
   const World world = run.world();
   // "global" is OMPL alone with --global-planner's algorithm.
   const PlannerEntry& entry = find_planner(options.planner, "--planner");

@@ -62,6 +62,8 @@ SimulateRun run_simulate(const Scenario& scenario) {
     // spatial arms read_simulation checked the goal's reach in 3D).
     check_start_and_goal(scenario, scenario.obstacles, {});
   }
+  const std::string still = still_obstacles_warning(scenario, "simulate");
+  if (!still.empty()) run.warnings.push_back(still);
   if (following) check_follow_start(scenario, run.warnings);
   SimulationResult& result = run.result;
   if (following) {

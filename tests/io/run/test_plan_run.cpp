@@ -259,6 +259,21 @@ TEST(PlanRun, TheHybridReadsThePlannerBlockOverItsOwnDefaults) {
   EXPECT_EQ(off.step_growth, 1.0);
 }
 
+TEST(PlanRun, MovingObstaclesArePlannedAmongWhereTheyAreAtTimeZeroWithAWarning) {
+  // fig6a with its first disc moving: the same plan as the file's, and a warning.
+  std::string text = test::read_text(plan_run_scenario_path("fig6a"));
+  const std::string disc = "{circle: {center: [0.6, 1.05], radius: 0.12}}";
+  ASSERT_NE(text.find(disc), std::string::npos);
+  text.replace(text.find(disc), disc.size(), "{circle: {center: [0.6, 1.05], radius: 0.12, velocity: [0.5, 0]}}");
+  const Scenario moving = read_scenario(parse_document(text, "moving.yaml"), "moving.yaml");
+  const Scenario still = load_scenario(plan_run_scenario_path("fig6a"));
+  const PlanRun a = run_plan(moving, {}), b = run_plan(still, {});
+  ASSERT_EQ(a.warnings.size(), b.warnings.size() + 1);
+  EXPECT_NE(a.warnings.back().find("obstacles[1] moves (velocity)"), std::string::npos) << a.warnings.back();
+  EXPECT_NE(a.warnings.back().find("`varm plan` takes every obstacle where it is at t = 0"), std::string::npos);
+  EXPECT_EQ(a.result.path.size(), b.result.path.size());
+}
+
 TEST(PlanRun, PrintsNothingItself) {
   const Scenario s = load_scenario(plan_run_scenario_path("deadlock"));
   std::ostringstream err, out;

@@ -37,6 +37,19 @@ simulation:
   gravity: false
 )";
 
+TEST(SimulateRun, MovingObstaclesAreTakenAtTimeZeroWithAWarning) {
+  std::string text = test::read_text(simulate_run_scenario_path("panda_moving_sphere"));
+  // The scenario's URDF is relative to scenarios/.
+  const Scenario s = read_scenario(parse_document(text, simulate_run_scenario_path("panda_moving_sphere")),
+                                   simulate_run_scenario_path("panda_moving_sphere"));
+  ASSERT_TRUE(s.motions.any_moving());
+  const SimulateRun run = run_simulate(s);
+  const auto w = std::find_if(run.warnings.begin(), run.warnings.end(),
+                              [](const std::string& x) { return x.find("`varm simulate` takes every obstacle") != std::string::npos; });
+  ASSERT_NE(w, run.warnings.end());
+  EXPECT_NE(w->find("obstacles[2] moves (velocity) and 1 more move"), std::string::npos) << *w;
+}
+
 TEST(SimulateRun, JsonAgreesWithTheResultAndTheCli) {
   // Under ASan + UBSan one planar and the spatial scene (each simulated
   // twice: here and by the CLI; the slowest ASan test with fig4b too).

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "varm/geometry/obstacle_motion.hpp"
 #include "varm/geometry/obstacles.hpp"
 #include "varm/geometry/shapes.hpp"
 #include "varm/io/read/model_io.hpp"
@@ -52,6 +53,11 @@ struct Scenario {
   LimitsSection limits;
   /// `trajectory:` (io/read/trajectory_io.hpp).
   TrajectorySection trajectory;
+  /// The obstacles' `velocity:` or `path:` (io/read/motion_io.hpp), one per
+  /// obstacle of `obstacles` or `shapes` (which are where they are at t = 0);
+  /// all still when nothing moves. `plan` and `simulate` use the obstacles
+  /// at t = 0 (with a warning when any moves); `react` moves them.
+  ObstacleMotions motions;
   /// True for an arm whose points move in 3D (the goal is [x, y, z]): every
   /// chain that is not planar, URDF or not.
   bool spatial() const { return !arms.chain().is_planar(); }
@@ -62,6 +68,11 @@ struct Scenario {
 /// or `simulation:` key etc. are InputErrors. What depends on a command (a
 /// start in collision, a goal out of reach) is checked by the run.
 Scenario read_scenario(const Field& root, const std::string& source);
+/// The warning of a command that keeps the obstacles still (`plan`,
+/// `simulate`) when some move: "obstacles: obstacles[2] moves (path);
+/// `varm plan` takes every obstacle where it is at t = 0 (`varm react`
+/// moves them)"; "" when none moves.
+std::string still_obstacles_warning(const Scenario& scenario, const std::string& command);
 /// Each warning on `err` as "varm: warning: ...\n".
 void print_warnings(const Scenario& scenario, std::ostream& err);
 /// load_document + read_scenario.
