@@ -87,6 +87,27 @@ void bind_io(py::module_& m) {
       .def_readonly("goal", &io::Scenario::goal_point)
       .def_property_readonly("spatial", &io::Scenario::spatial)
       .def_readonly("warnings", &io::Scenario::warnings)
+      .def_property_readonly(
+          "motions",
+          [](const io::Scenario& s) {
+            // One dict per obstacle: {"kind": "still" | "velocity" | "path", "velocity": [..] | "times", "positions"}.
+            py::list out;
+            for (int i = 0; i < s.motions.size(); ++i) {
+              const ObstacleMotion& m = s.motions[i];
+              py::dict d;
+              d["kind"] = to_string(m.kind);
+              if (m.kind == MotionKind::Velocity) d["velocity"] = Eigen::Vector3d(m.velocity);
+              if (m.kind == MotionKind::Path) {
+                Eigen::MatrixXd positions(static_cast<Eigen::Index>(m.positions.size()), 3);
+                for (size_t k = 0; k < m.positions.size(); ++k) positions.row(static_cast<Eigen::Index>(k)) = m.positions[k];
+                d["times"] = m.times;
+                d["positions"] = positions;
+              }
+              out.append(d);
+            }
+            return out;
+          },
+          "The obstacles' motions (obstacles: velocity / path), one dict per obstacle")
       .def_property_readonly("obstacles",
                              [](const io::Scenario& s) {
                                return std::make_shared<Obstacles>(s.spatial() ? Obstacles()

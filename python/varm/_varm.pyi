@@ -597,6 +597,8 @@ class Scenario:
     def warnings(self) -> list[str]: ...
     @property
     def obstacles(self) -> Obstacles: ...  # planar obstacles (empty for a spatial arm)
+    @property
+    def motions(self) -> list[dict[str, Any]]: ...  # per obstacle: {"kind": "still"|"velocity"|"path", "velocity" | "times", "positions"}
     def world(self) -> World: ...          # the planar world of `planner:`, or the spatial scene
     def planner_options(self, hybrid: bool = False) -> PlannerOptions: ...
     def simulation(self) -> Simulation: ...    # the `simulation:` block (InputError naming simulation.<key>)

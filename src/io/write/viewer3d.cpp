@@ -59,6 +59,8 @@ void v3_check_input(const Viewer3dInput& in) {
     }
   }
   if (in.goal && !in.goal->allFinite()) throw InputError("goal", "a finite point", "a coordinate that is not");
+  if (in.motions && in.motions->any_moving() && in.times.empty())
+    throw InputError("times", "the frames' times (s) to place the moving obstacles", "none");
 }
 
 // The frames of the animation: all of them up to kViewerMaxFrames, otherwise
@@ -112,7 +114,7 @@ json v3_shape_json(const Shape& s, const Eigen::AlignedBox3d& scene) {
     }
     case ShapeKind::Mesh: {
       json v = json::array(), t = json::array();
-      for (const Eigen::Vector3d& p : s.triangles().vertices) v3_push(v, p);
+      for (const Eigen::Vector3d& p : s.triangles().vertices) v3_push(v, p + s.mesh_offset());
       for (const Eigen::Vector3i& tri : s.triangles().triangles)
         for (int j = 0; j < 3; ++j) t.push_back(tri[j]);
       o["vertices"] = v;
@@ -169,8 +171,13 @@ function capsuleMesh(a, b, r, material) {
 }
 // Obstacles.
 const obstacleMat = new THREE.MeshLambertMaterial({color: C.obstacle});
+// Each obstacle in a group of its own: a moving one's group is moved by its offset at each frame.
+const moving = [];
 for (const o of D.obstacles) {
   let m;
+  const group = new THREE.Group();
+  scene.add(group);
+  if (o.offsets) moving.push({group: group, offsets: o.offsets});
   if (o.kind === 'sphere') {
     m = new THREE.Mesh(new THREE.SphereGeometry(o.radius, 32, 20), obstacleMat);
     m.position.copy(V(o.center));
@@ -199,7 +206,7 @@ for (const o of D.obstacles) {
     const grid = new THREE.GridHelper(o.size, Math.round(o.size / 0.1), C.grid, C.grid);
     grid.quaternion.setFromUnitVectors(Y, V(o.normal));
     grid.position.copy(V(o.center)).addScaledVector(V(o.normal), 1e-4);
-    scene.add(grid);
+    group.add(grid);
   } else if (o.kind === 'mesh') {
     const g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.Float32BufferAttribute(o.vertices, 3));
@@ -208,7 +215,7 @@ for (const o of D.obstacles) {
     m = new THREE.Mesh(g, new THREE.MeshLambertMaterial({color: C.obstacle, side: THREE.DoubleSide}));
   } else continue;
   m.userData.obstacle = true;
-  scene.add(m);
+  group.add(m);
 }
 // Traces (every frame), start points, the goal.
 D.traces.forEach((tr, i) => {
@@ -253,6 +260,7 @@ const arm = D.primitives.map((p, j) => {
 });
 const A = new THREE.Vector3(), B = new THREE.Vector3(), dir = new THREE.Vector3();
 function pose(k) {
+  for (const o of moving) o.group.position.copy(V(o.offsets[k]));
   const f = D.arm[k];
   arm.forEach((m, j) => {
     A.set(f[6 * j], f[6 * j + 1], f[6 * j + 2]);
@@ -328,6 +336,7 @@ function report() {
   let meshes = 0;
   scene.traverse(o => { if (o.userData.arm) ++meshes; });
   Object.assign(body.dataset, {armMeshes: meshes, primitives: D.primitives.length, obstacles: D.obstacles.length,
+                               movingObstacles: moving.length,
                                frames: K, pixels: w * h, drawnPixels: drawn, armPixels: armPx, ready: '1'});
 }
 let reported = false;
@@ -414,12 +423,32 @@ std::string viewer3d_html(const Viewer3dInput& in) {
   if (in.goal) box.extend(*in.goal);
   const Shapes none;
   const Shapes& shapes = in.shapes ? *in.shapes : none;
-  for (int i = 0; i < shapes.size(); ++i)
-    if (shapes[i].kind() != ShapeKind::Plane) box.extend(shapes.box(i));
+  const ObstacleMotions still;
+  const ObstacleMotions& motions = in.motions ? *in.motions : still;
+  // A moving obstacle's displacement at each animation frame, its box at every one in the bounds.
+  std::vector<json> offsets(static_cast<size_t>(shapes.size()));
+  for (int i = 0; i < shapes.size(); ++i) {
+    const bool moves = motions[i].moves();
+    if (moves) offsets[static_cast<size_t>(i)] = json::array();
+    for (const json& t : time) {
+      const Eigen::Vector3d d = moves ? motions[i].displacement(t.get<double>()) : Eigen::Vector3d::Zero();
+      if (moves) offsets[static_cast<size_t>(i)].push_back(v3_xyz(d));
+      if (shapes[i].kind() != ShapeKind::Plane) {
+        box.extend(shapes.box(i).min() + d);
+        box.extend(shapes.box(i).max() + d);
+      }
+      if (!moves) break;
+    }
+  }
   json obstacles = json::array();
+  int moving = 0;
   for (int i = 0; i < shapes.size(); ++i) {
     json o = v3_shape_json(shapes[i], box);
     o["name"] = Shapes::name(i);
+    if (motions[i].moves()) {
+      o["offsets"] = std::move(offsets[static_cast<size_t>(i)]);
+      ++moving;
+    }
     obstacles.push_back(std::move(o));
   }
   json primitives = json::array();
@@ -446,6 +475,7 @@ std::string viewer3d_html(const Viewer3dInput& in) {
                      {"base", base},
                      {"base_radius", v3_r4(widest > 0 ? widest : 0.01)},
                      {"obstacles", obstacles},
+                     {"moving_obstacles", moving},
                      {"bounds", {v3_r4(box.min().x()), v3_r4(box.min().y()), v3_r4(box.min().z()), v3_r4(box.max().x()),
                                  v3_r4(box.max().y()), v3_r4(box.max().z())}},
                      {"marker", v3_r4(std::max(0.006, 0.008 * extent))},

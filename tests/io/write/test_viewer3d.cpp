@@ -292,6 +292,64 @@ TEST(Viewer3d, BadInputIsAnInputErrorNamingTheField) {
   EXPECT_EQ(field_of(in), "(no error)");
 }
 
+TEST(Viewer3d, MovingObstaclesHaveTheirDisplacementAtEveryFrame) {
+  const PandaScene scene;
+  const int n = scene.shapes.size();
+  std::vector<ObstacleMotion> list(static_cast<size_t>(n));
+  list[0] = ObstacleMotion::constant({0.0, 0.3, 0.0});
+  list[static_cast<size_t>(n - 1)] =  // the mesh, on a path
+      ObstacleMotion::path({0.5, 1.0}, Points3d{Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0.1, 0.2, 0.4)});
+  const ObstacleMotions motions(list);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
+  std::vector<Eigen::VectorXd> path(5, q);
+  const std::vector<double> times = {0.0, 0.3, 0.6, 0.9, 1.5};
+  io::Viewer3dInput in = scene.input(path, times);
+  in.motions = &motions;
+  const nlohmann::json d = viewer_data(io::viewer3d_html(in));
+  EXPECT_EQ(d.at("moving_obstacles"), 2);
+  const nlohmann::json& obstacles = d.at("obstacles");
+  for (int i = 0; i < n; ++i) {
+    const nlohmann::json& o = obstacles.at(static_cast<size_t>(i));
+    if (!motions[i].moves()) {
+      EXPECT_FALSE(o.contains("offsets")) << i;
+      continue;
+    }
+    ASSERT_EQ(o.at("offsets").size(), times.size()) << i;
+    for (size_t f = 0; f < times.size(); ++f) {
+      const Eigen::Vector3d d_f(o.at("offsets")[f][0].get<double>(), o.at("offsets")[f][1].get<double>(),
+                                o.at("offsets")[f][2].get<double>());
+      EXPECT_LT((d_f - motions[i].displacement(times[f])).cwiseAbs().maxCoeff(), kRounding) << i << " " << f;
+    }
+  }
+  // The bounds hold the sphere where it ends (0.45 m further along y).
+  const double y_end = scene.shapes.box(0).max().y() + 0.45;
+  EXPECT_GE(d.at("bounds")[4].get<double>(), y_end - kRounding);
+  // Moving obstacles need the frames' times; still ones do not.
+  in.times.clear();
+  EXPECT_THROW(io::viewer3d_html(in), InputError);
+  try {
+    io::viewer3d_html(in);
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "times");
+  }
+  const ObstacleMotions still(std::vector<ObstacleMotion>(static_cast<size_t>(n)));
+  in.motions = &still;
+  EXPECT_EQ(viewer_data(io::viewer3d_html(in)).at("moving_obstacles"), 0);
+}
+
+TEST(Viewer3d, AMovedMeshIsDrawnWhereItIs) {
+  const PandaScene scene;
+  const Shape& mesh = scene.shapes[scene.shapes.size() - 1];
+  const Eigen::Vector3d d(0.1, -0.2, 0.3);
+  const Shapes moved({translated(mesh, d)});
+  io::Viewer3dInput in = scene.input({Eigen::VectorXd::Zero(7)}, {});
+  in.shapes = &moved;
+  const nlohmann::json o = viewer_data(io::viewer3d_html(in)).at("obstacles").at(0);
+  const nlohmann::json& v = o.at("vertices");
+  for (size_t k = 0; k < mesh.triangles().vertices.size(); ++k)
+    EXPECT_LT((at(v, k) - (mesh.triangles().vertices[k] + d)).cwiseAbs().maxCoeff(), kRounding);
+}
+
 TEST(Viewer3d, SimulateHtmlShowsTheSpatialRunAndRefusesAPlanarArm) {
   const std::string dir = test::temp_dir();
   const test::CliRun run = test::run_varm({"simulate", std::string(VARM_SOURCE_DIR) + "/scenarios/panda_reach.yaml",

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "varm/geometry/arm_collision.hpp"
+#include "varm/geometry/obstacle_motion.hpp"
 #include "varm/geometry/shapes.hpp"
 #include "varm/model/virtual_arms.hpp"
 
@@ -20,7 +21,11 @@ struct Viewer3dInput {
   std::string title;                         ///< shown in the page
   const VirtualArms* arms = nullptr;         ///< a spatial arm (task [x, y, z])
   const ArmCollisionModel* model = nullptr;  ///< its collision primitives (capsules / spheres per link)
-  const Shapes* shapes = nullptr;            ///< the obstacles (nullptr: none)
+  const Shapes* shapes = nullptr;            ///< the obstacles (nullptr: none), where they are at t = 0
+  /// The obstacles' motions (nullptr or all still: they stay): each moving
+  /// one is drawn where its motion puts it at each frame's time (`times`
+  /// required then).
+  const ObstacleMotions* motions = nullptr;
   std::vector<Eigen::VectorXd> path;         ///< joint values per frame, from the start (>= 1)
   std::vector<double> times;                 ///< s per frame, same size as path; empty: evenly spaced (steps)
   std::optional<Eigen::Vector3d> goal;       ///< the end-point goal, drawn as a marker
@@ -34,7 +39,9 @@ struct Viewer3dInput {
 /// kept), every point's trace over all frames, start, goal and obstacles.
 /// Throws InputError for no arm or model, a model of another chain, an empty
 /// path, a configuration of the wrong size or not finite, times of another
-/// size, not finite or decreasing, a goal not finite.
+/// size, not finite or decreasing, a goal not finite, moving obstacles
+/// without times. A moving obstacle has "offsets": its displacement
+/// (m, rounded to 1e-4) at every animation frame.
 std::string viewer3d_html(const Viewer3dInput& in);
 
 /// The most animation frames a page holds.
