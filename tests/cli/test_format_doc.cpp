@@ -169,7 +169,7 @@ TEST(FormatDoc, FragmentsLoad) {
       EXPECT_EQ(io::read_obstacles(root.optional("obstacles")).size(), 4) << b.yaml;
     } else if (b.name == "moving-obstacles") {
       ObstacleMotions motions;
-      EXPECT_EQ(io::read_obstacles(root.optional("obstacles"), &motions).size(), 4) << b.yaml;
+      EXPECT_EQ(io::read_obstacles_and_motions(root.optional("obstacles"), motions).size(), 4) << b.yaml;
       EXPECT_TRUE(motions[0].moves() && motions[1].moves() && !motions[2].moves()) << b.yaml;
     } else {
       ADD_FAILURE() << "unknown fragment " << b.name;
@@ -237,17 +237,19 @@ TEST(FormatDoc, EveryKeyTheLoadersAcceptIsDocumented) {
       {"3d obstacle", [&] { io::read_shapes(io::parse_document("obstacles: [{zzzzzz: 1}]", "t").optional("obstacles")); }},
       {"moving 3d obstacle", [&] {
          ObstacleMotions motions;
-         io::read_shapes(io::parse_document("obstacles: [{sphere: {zzzzzz: 1}}]", "t").optional("obstacles"), "", &motions);
+         io::read_shapes_and_motions(io::parse_document("obstacles: [{sphere: {zzzzzz: 1}}]", "t").optional("obstacles"), "",
+                                     motions);
        }},
       {"moving obstacle", [&] {
          ObstacleMotions motions;
-         io::read_obstacles(io::parse_document("obstacles: [{circle: {zzzzzz: 1}}]", "t").optional("obstacles"), &motions);
+         io::read_obstacles_and_motions(io::parse_document("obstacles: [{circle: {zzzzzz: 1}}]", "t").optional("obstacles"),
+                                       motions);
        }},
       {"moving polygon", [&] {
          ObstacleMotions motions;
-         io::read_obstacles(io::parse_document("obstacles: [{polygon: [[0, 0], [1, 0], [0, 1]], zzzzzz: 1}]", "t")
-                                .optional("obstacles"),
-                            &motions);
+         io::read_obstacles_and_motions(
+             io::parse_document("obstacles: [{polygon: [[0, 0], [1, 0], [0, 1]], zzzzzz: 1}]", "t").optional("obstacles"),
+             motions);
        }},
       {"cone", [&] { io::read_shapes(io::parse_document("obstacles: [{cone: {zzzzzz: 1}}]", "t").optional("obstacles")); }},
       {"mesh", [&] { io::read_shapes(io::parse_document("obstacles: [{mesh: {zzzzzz: 1}}]", "t").optional("obstacles")); }},

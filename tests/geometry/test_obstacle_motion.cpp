@@ -173,15 +173,18 @@ TEST(ObstacleMotions, PlacedShapesAnswerAtTheMovedPointWhatTheBuiltOnesDid) {
         EXPECT_NEAR(sb.distance, sa.distance, 1e-9);
       }
       const Vector3d moved = reference_point(placed[i]) - reference_point(built[i]);
-      if (built[i].kind() == ShapeKind::Plane)  // its point nearest the origin: along the normal
+      if (built[i].kind() == ShapeKind::Plane) {  // its point nearest the origin: along the normal
         EXPECT_NEAR(built[i].axis().dot(moved), built[i].axis().dot(d), 1e-12);
-      else
+      } else {
         EXPECT_LT((moved - d).norm(), 1e-12);
+      }
       // The box follows: the built one moved (a plane's: along its normal only).
       const Eigen::AlignedBox3d box = built.box(i);
       if (built[i].kind() == ShapeKind::Plane) {
         EXPECT_EQ(placed.box(i).isEmpty(), box.isEmpty());
-        if (built[i].axis() == Vector3d::UnitZ()) EXPECT_NEAR(placed.box(i).max().z(), box.max().z() + d.z(), 1e-12);
+        if (built[i].axis() == Vector3d::UnitZ()) {
+          EXPECT_NEAR(placed.box(i).max().z(), box.max().z() + d.z(), 1e-12);
+        }
       } else {
         EXPECT_LT((placed.box(i).min() - (box.min() + d)).norm(), 1e-12);
         EXPECT_LT((placed.box(i).max() - (box.max() + d)).norm(), 1e-12);

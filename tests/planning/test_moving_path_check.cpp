@@ -127,8 +127,9 @@ TEST(MovingPathCheck, FindsASphereCrossingAStillPandaBetweenTwoClearSamples) {
   const World world(model, shapes);
   const ObstacleMotions motions({ObstacleMotion::constant({0.0, -1.0, 0.0})});
   const TimedMotion m = moving_test_still(moving_test_panda_pose(0.0), {0.0, 1.0});
-  ASSERT_GT(moving_test_clearance_at(arms, world, motions, m, 0.0), 0.1);
-  ASSERT_GT(moving_test_clearance_at(arms, world, motions, m, 1.0), 0.1);
+  // Both samples are clear (the nearest pair there is of links 5 and 7, 13 mm apart).
+  ASSERT_GT(moving_test_clearance_at(arms, world, motions, m, 0.0), 0.01);
+  ASSERT_GT(moving_test_clearance_at(arms, world, motions, m, 1.0), 0.01);
   const MovingCheckResult r = check_moving_motion(arms, world, motions, m.t, m.q);
   EXPECT_FALSE(r.collision_free);
   EXPECT_LE(r.min_clearance, 0.0);
@@ -171,8 +172,12 @@ TEST(MovingPathCheck, AgreesWithCheckPathWhenNothingMoves) {
         EXPECT_TRUE(r.collision_free);
         EXPECT_TRUE(p.collision_free);
       }
-      if (p.min_clearance <= 0) EXPECT_FALSE(r.collision_free);
-      if (r.collision_free) EXPECT_GT(p.min_clearance, 0.0);
+      if (p.min_clearance <= 0) {
+        EXPECT_FALSE(r.collision_free);
+      }
+      if (r.collision_free) {
+        EXPECT_GT(p.min_clearance, 0.0);
+      }
     }
     (p.collision_free ? clear : colliding)++;
   }
@@ -218,8 +223,12 @@ TEST(MovingPathCheck, MinClearanceIsALowerBoundOfDenselySampledClearances) {
     EXPECT_LE(r.min_clearance, dense + 1e-12) << "trial " << trial;
     EXPECT_GE(r.min_clearance, dense - res - between) << "trial " << trial;
     EXPECT_NEAR(r.clearance_at_time, moving_test_clearance_at(arms, world, motions, m, r.time), 1e-12);
-    if (r.collision_free) EXPECT_GT(dense, 0.0);
-    if (dense <= 0) EXPECT_FALSE(r.collision_free);
+    if (r.collision_free) {
+      EXPECT_GT(dense, 0.0);
+    }
+    if (dense <= 0) {
+      EXPECT_FALSE(r.collision_free);
+    }
     (r.collision_free ? clear : colliding)++;
   }
   EXPECT_GT(clear, 1);
@@ -247,17 +256,26 @@ TEST(MovingPathCheck, PlanarLowerBoundWithSelfPairs) {
     const double between = (2 * motion_bound(arms, world, a, b) + motions.max_speed()) / samples;
     EXPECT_LE(r.min_clearance, dense + 1e-12);
     EXPECT_GE(r.min_clearance, dense - PathCheckOptions().resolution - between);
-    if (r.collision_free) EXPECT_GT(dense, 0.0);
+    if (r.collision_free) {
+      EXPECT_GT(dense, 0.0);
+    }
   }
 }
 
 TEST(MovingPathCheck, TheDeadlineEndsTheCheck) {
   const VirtualArms arms = moving_test_two_link();
-  const Obstacles obstacles({Obstacle::circle({3.0, 0.0}, 0.1)});
+  const Obstacles obstacles({Obstacle::circle({0.5, 0.5}, 0.02)});
   const World world(obstacles, CollisionOptions{0.0, true});
-  // 1000 s of a disc orbiting at 10 m/s: far more than kClockEvery checks.
-  const ObstacleMotions motions({ObstacleMotion::constant({10.0, 10.0, 0.0})});
-  const TimedMotion m = moving_test_still(Eigen::Vector2d(0.3, 0.2), {0.0, 1000.0});
+  // 1000 s of a disc going to and fro along the still arm, 0.48 m from it:
+  // some 100 checks a second, far more than kClockEvery.
+  std::vector<double> times;
+  Points3d positions;
+  for (int k = 0; k <= 1000; ++k) {
+    times.push_back(k);
+    positions.emplace_back(k % 2 ? 0.6 : 0.5, 0.5, 0.0);
+  }
+  const ObstacleMotions motions({ObstacleMotion::path(times, positions)});
+  const TimedMotion m = moving_test_still(Eigen::Vector2d(0.0, 0.0), {0.0, 1000.0});
   const MovingCheckResult r =
       check_moving_motion(arms, world, motions, m.t, m.q, {}, Deadline::after(Deadline::Clock::now(), 0.0));
   EXPECT_TRUE(r.timed_out);
@@ -265,7 +283,7 @@ TEST(MovingPathCheck, TheDeadlineEndsTheCheck) {
   EXPECT_LE(r.checks, kClockEvery);
   EXPECT_GE(r.checks, 1);
   // Without a deadline, a short motion is checked whole.
-  const TimedMotion short_one = moving_test_still(Eigen::Vector2d(0.3, 0.2), {0.0, 0.1});
+  const TimedMotion short_one = moving_test_still(Eigen::Vector2d(0.0, 0.0), {0.0, 2.0});
   const MovingCheckResult whole = check_moving_motion(arms, world, motions, short_one.t, short_one.q);
   EXPECT_FALSE(whole.timed_out);
   EXPECT_TRUE(whole.collision_free);

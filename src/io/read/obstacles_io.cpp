@@ -54,7 +54,9 @@ Obstacle read_one(const Field& item, bool moving) {
 
 }  // namespace
 
-Obstacles read_obstacles(const Field& obstacles, ObstacleMotions* motions) {
+namespace {
+
+Obstacles obstacles_io_read(const Field& obstacles, ObstacleMotions* motions) {
   if (!obstacles.node.IsDefined() || obstacles.node.IsNull()) return Obstacles();
   if (!obstacles.is_sequence()) obstacles.fail("a list of obstacles", obstacles.describe());
   // parse_document counted these already; aliases (*name) can repeat a node
@@ -96,6 +98,14 @@ Obstacles read_obstacles(const Field& obstacles, ObstacleMotions* motions) {
   }
   if (motions) *motions = ObstacleMotions(std::move(moves));
   return Obstacles(std::move(all));
+}
+
+}  // namespace
+
+Obstacles read_obstacles(const Field& obstacles) { return obstacles_io_read(obstacles, nullptr); }
+
+Obstacles read_obstacles_and_motions(const Field& obstacles, ObstacleMotions& motions) {
+  return obstacles_io_read(obstacles, &motions);
 }
 
 }  // namespace varm::io

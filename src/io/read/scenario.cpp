@@ -127,9 +127,9 @@ Scenario read_scenario(const Field& root, const std::string& source) {
   // of start and goal against them are theirs).
   s.planner = read_planner_section(root.optional("planner"));
   if (s.spatial())
-    s.shapes = read_shapes(root.optional("obstacles"), source_directory(source), &s.motions);
+    s.shapes = read_shapes_and_motions(root.optional("obstacles"), source_directory(source), s.motions);
   else
-    s.obstacles = read_obstacles(root.optional("obstacles"), &s.motions);
+    s.obstacles = read_obstacles_and_motions(root.optional("obstacles"), s.motions);
   s.simulation =
       read_simulation_section(root.optional("simulation"), s.arms, s.spatial() ? 3 : 2, source_directory(source));
   s.limits = read_limits_section(root.optional("limits"), s.arms, s.arm_info, source, angle_scale, &s.warnings);

@@ -203,7 +203,9 @@ Shape shapes_io_one(const Field& item, const std::string& base_dir, std::size_t&
 
 }  // namespace
 
-Shapes read_shapes(const Field& obstacles, const std::string& base_dir, ObstacleMotions* motions) {
+namespace {
+
+Shapes shapes_io_read(const Field& obstacles, const std::string& base_dir, ObstacleMotions* motions) {
   if (!obstacles.node.IsDefined() || obstacles.node.IsNull()) return Shapes();
   if (!obstacles.is_sequence()) obstacles.fail("a list of obstacles", obstacles.describe());
   if (obstacles.node.size() > kMaxObstacles)
@@ -225,6 +227,16 @@ Shapes read_shapes(const Field& obstacles, const std::string& base_dir, Obstacle
   }
   if (motions) *motions = ObstacleMotions(std::move(moves));
   return Shapes(std::move(all));
+}
+
+}  // namespace
+
+Shapes read_shapes(const Field& obstacles, const std::string& base_dir) {
+  return shapes_io_read(obstacles, base_dir, nullptr);
+}
+
+Shapes read_shapes_and_motions(const Field& obstacles, const std::string& base_dir, ObstacleMotions& motions) {
+  return shapes_io_read(obstacles, base_dir, &motions);
 }
 
 }  // namespace varm::io

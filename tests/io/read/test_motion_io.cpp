@@ -21,10 +21,12 @@ namespace {
 using Eigen::Vector3d;
 
 Shapes motion_io_test_shapes(const std::string& text, ObstacleMotions* motions) {
-  return io::read_shapes(io::parse_document(text, "test").required("obstacles", "obstacles"), "", motions);
+  const io::Field f = io::parse_document(text, "test").required("obstacles", "obstacles");
+  return motions ? io::read_shapes_and_motions(f, "", *motions) : io::read_shapes(f);
 }
 Obstacles motion_io_test_obstacles(const std::string& text, ObstacleMotions* motions) {
-  return io::read_obstacles(io::parse_document(text, "test").required("obstacles", "obstacles"), motions);
+  const io::Field f = io::parse_document(text, "test").required("obstacles", "obstacles");
+  return motions ? io::read_obstacles_and_motions(f, *motions) : io::read_obstacles(f);
 }
 std::string motion_io_test_error3(const std::string& text) {
   ObstacleMotions motions;

@@ -19,12 +19,14 @@ namespace varm::io {
 ///   {ground: {z: h}}                           (solid: z <= h; `ground: {}` is z <= 0)
 ///   {mesh: {file: f, xyz: [x, y, z], rpy: [r, p, y], scale: s | [sx, sy, sz]}}
 /// Mesh files are relative to `base_dir` (the scenario's directory; "" for the
-/// working directory). With `motions`, each shape's mapping may also hold
-/// `velocity: [vx, vy, vz]` or `path: [[t, x, y, z], ...]`
-/// (io/read/motion_io.hpp), one motion per shape into *motions; a shape with
-/// a path is moved so that its reference_point is where the path is at t = 0.
-/// Without `motions` those keys are unknown. Throws InputError naming e.g.
+/// working directory). Throws InputError naming e.g.
 /// "obstacles[2].sphere.radius (line 9)".
-Shapes read_shapes(const Field& obstacles, const std::string& base_dir = "", ObstacleMotions* motions = nullptr);
+Shapes read_shapes(const Field& obstacles, const std::string& base_dir = "");
+/// The same list where a shape may move (a scenario's; io/read/motion_io.hpp):
+/// each shape's mapping may also hold `velocity: [vx, vy, vz]` or
+/// `path: [[t, x, y, z], ...]`, one motion per shape into `motions`; a shape
+/// with a path is moved so that its reference_point is where the path is at
+/// t = 0. (read_shapes refuses those keys: attached objects, MoveIt scenes.)
+Shapes read_shapes_and_motions(const Field& obstacles, const std::string& base_dir, ObstacleMotions& motions);
 
 }  // namespace varm::io
