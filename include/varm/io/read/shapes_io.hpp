@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "varm/geometry/obstacle_motion.hpp"
 #include "varm/geometry/shapes.hpp"
 #include "varm/io/read/yaml_fields.hpp"
 
@@ -21,5 +22,11 @@ namespace varm::io {
 /// working directory). Throws InputError naming e.g.
 /// "obstacles[2].sphere.radius (line 9)".
 Shapes read_shapes(const Field& obstacles, const std::string& base_dir = "");
+/// The same list where a shape may move (a scenario's; io/read/motion_io.hpp):
+/// each shape's mapping may also hold `velocity: [vx, vy, vz]` or
+/// `path: [[t, x, y, z], ...]`, one motion per shape into `motions`; a shape
+/// with a path is moved so that its reference_point is where the path is at
+/// t = 0. (read_shapes refuses those keys: attached objects, MoveIt scenes.)
+Shapes read_shapes_and_motions(const Field& obstacles, const std::string& base_dir, ObstacleMotions& motions);
 
 }  // namespace varm::io
