@@ -17,7 +17,7 @@ from ._varm import *  # noqa: F401,F403
 from ._varm import InputError, __version__  # noqa: F401
 from . import _varm
 
-__all__ = [n for n in dir(_varm) if not n.startswith("_")] + ["load_scenario", "load_solve_request", "solve", "ik", "plan", "simulate", "load_moveit", "VarmWarning"]
+__all__ = [n for n in dir(_varm) if not n.startswith("_")] + ["load_scenario", "load_solve_request", "solve", "ik", "plan", "simulate", "load_moveit", "VarmWarning", "batch"]
 
 
 def _plain(value):
@@ -141,3 +141,6 @@ def simulate(scenario):
     """The PD-controlled dynamic simulation, as `varm simulate SCENARIO --json -`."""
     text, name = _document(scenario)
     return _result(_varm._simulate_json(text, name))
+
+
+from . import batch  # noqa: E402 - varm.batch.plan / simulate / ik over many problems (docs/BATCH.md)

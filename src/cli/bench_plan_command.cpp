@@ -6,12 +6,15 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
 
+#include "bench_batch.hpp"
 #include "commands.hpp"
 #include "varm/error.hpp"
 #include "varm/planning/end_point_bound.hpp"
@@ -136,6 +139,22 @@ std::vector<MoveitProblem> moveit_problems(const std::string& dir) {
   return out;
 }
 
+// FNV-1a (64 bits) of the files' bytes: the batch's inputs as --resume compares them.
+std::string inputs_hash(const std::vector<std::filesystem::path>& files) {
+  std::uint64_t h = 14695981039346656037ull;
+  auto add = [&h](unsigned char c) { h = (h ^ c) * 1099511628211ull; };
+  for (const std::filesystem::path& f : files) {
+    for (char c : f.filename().string()) add(static_cast<unsigned char>(c));
+    add(0);
+    std::ifstream in(f, std::ios::binary);
+    for (std::istreambuf_iterator<char> it(in), end; it != end; ++it) add(static_cast<unsigned char>(*it));
+    add(0);
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
 void progress(size_t done, size_t total, const std::string& what) {
   const int width = 30;
   const int filled = total ? static_cast<int>(width * done / total) : width;
@@ -158,6 +177,9 @@ Command add_bench_plan_command(CLI::App& app) {
     std::string table, jsonl, svg;
     std::string arm;
     std::string goals = "as_given";
+    int jobs = 0;
+    std::string scheduler;
+    bool resume = false, worker = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -191,7 +213,20 @@ Command add_bench_plan_command(CLI::App& app) {
                   "Write the Markdown table here (it is printed on standard output anyway, unless an output is -)");
   cmd->add_option("--jsonl", args->jsonl, "Write one JSON record per run here (- for standard output)");
   cmd->add_option("--svg", args->svg, "Write the plot of success against time here (- for standard output)");
-  cmd->footer("Outputs are written all or none, and never over an input file. Exit codes: 0 success, 1 a planner "
+  CLI::Option* jobs = cmd->add_option("--jobs", args->jobs,
+                                      "Run in N worker processes (each run one JSON line of --jsonl as it ends; "
+                                      "docs/BATCH.md)")
+                          ->check(CLI::Range(1, 1024));
+  cmd->add_option("--scheduler", args->scheduler,
+                  "Run on a Dask cluster: its scheduler's address (tcp://HOST:8786), through python3 -m varm.batch "
+                  "(python3-distributed)")
+      ->excludes(jobs);
+  cmd->add_flag("--resume", args->resume,
+                "Keep the runs that --jsonl already holds (of this same batch: refused otherwise) and run the rest");
+  cmd->add_flag("--worker", args->worker, "")->group("");  // a batch's worker: task numbers in, JSON lines out
+  cmd->footer("With --jobs, --scheduler or --resume, --jsonl is written line by line as runs end, after a header "
+              "line naming the batch; the table and the plot at the end. "
+              "Outputs are written all or none, and never over an input file. Exit codes: 0 success, 1 a planner "
               "reported a success that the final check rejects, 2 invalid input or usage, 3 an output could not "
               "be written.");
   return {cmd, [args] {
@@ -236,7 +271,16 @@ Command add_bench_plan_command(CLI::App& app) {
             for (const fs::path& f : files) inputs.push_back(f.string());
             io::OutputSet outputs(inputs);
             const size_t table_out = outputs.add("--table", args->table);
-            const size_t jsonl_out = outputs.add("--jsonl", args->jsonl);
+            const bool batch = args->jobs > 0 || !args->scheduler.empty() || args->resume;
+            if (args->resume && (args->jsonl.empty() || args->jsonl == "-"))
+              throw InputError("--resume", "a --jsonl file to resume", args->jsonl.empty() ? "none" : "standard output");
+            // In a batch --jsonl is written as runs end (bench_batch.cpp), never over an input.
+            for (const std::string& in : batch ? inputs : std::vector<std::string>{}) {
+              std::error_code ec;
+              if (fs::equivalent(in, args->jsonl, ec))
+                throw InputError("--jsonl", "a file other than the inputs", "\"" + args->jsonl + "\", an input");
+            }
+            const size_t jsonl_out = outputs.add("--jsonl", batch ? std::string() : args->jsonl);
             const size_t svg_out = outputs.add("--svg", args->svg);
             // Read everything first: a bad file stops the run before any planning.
             struct Scene {
@@ -284,28 +328,76 @@ Command add_bench_plan_command(CLI::App& app) {
                                          sc.s.spatial() ? sc.s.goal_point : planar_goal(sc.s.goal));
             }
             const bool tty = isatty(fileno(stderr)) != 0;
-            const size_t total = scenes.size() * args->planners.size() * static_cast<size_t>(args->runs);
+            // Task k, the serial loop's k-th run: scene k / (runs * planners), then run, then planner.
+            const size_t planners = args->planners.size(), runs = static_cast<size_t>(args->runs);
+            const size_t total = scenes.size() * planners * runs;
+            auto seed_of = [&](size_t k) { return args->seed + static_cast<unsigned>((k / planners) % runs); };
+            auto describe = [&](size_t k) {
+              const Scene& sc = scenes[k / (planners * runs)];
+              io::BenchRecord rec;
+              rec.planner = args->planners[k % planners];
+              rec.scene = sc.s.name;
+              rec.family = sc.family;
+              rec.bound = sc.bound;
+              rec.time_limit_ms = 1000 * args->time_limit;
+              return rec;
+            };
+            auto run_task = [&](size_t k) {
+              const Scene& sc = scenes[k / (planners * runs)];
+              io::BenchRecord rec = run_one(args->planners[k % planners], sc.s, sc.world(), sc.options,
+                                            sc.hybrid_local, args->time_limit, seed_of(k));
+              const io::BenchRecord known = describe(k);
+              rec.scene = known.scene;
+              rec.family = known.family;
+              rec.bound = known.bound;
+              rec.time_limit_ms = known.time_limit_ms;
+              return rec;
+            };
+            if (args->worker) return run_worker(total, run_task, seed_of);
             std::vector<io::BenchRecord> records;
             std::string jsonl;
-            for (const Scene& sc : scenes)
-              for (int run = 0; run < args->runs; ++run)
-                for (const std::string& planner : args->planners) {
-                  if (tty) progress(records.size(), total, sc.s.name + " " + planner);
-                  io::BenchRecord rec = run_one(planner, sc.s, sc.world(), sc.options, sc.hybrid_local,
-                                                args->time_limit, args->seed + static_cast<unsigned>(run));
-                  rec.scene = sc.s.name;
-                  rec.family = sc.family;
-                  rec.bound = sc.bound;
-                  rec.time_limit_ms = 1000 * args->time_limit;
-                  jsonl += io::bench_record_json(rec);
-                  records.push_back(std::move(rec));
-                }
-            if (tty) progress(records.size(), total, "done");
+            if (batch) {
+              BatchSettings b;
+              b.jobs = args->jobs > 0 ? args->jobs : 1;
+              b.scheduler = args->scheduler;
+              b.resume = args->resume;
+              b.jsonl = args->jsonl;
+              b.tasks = total;
+              b.describe = describe;
+              b.seed_of = seed_of;
+              if (tty) b.progress = [](size_t done, size_t all) { progress(done, all, ""); };
+              std::string joined;
+              for (const std::string& p : args->planners) joined += (joined.empty() ? "" : ",") + p;
+              char limit[32];
+              std::snprintf(limit, sizeof limit, "%.17g", args->time_limit);
+              // Whole paths: a Dask worker may start in another folder.
+              b.worker_args = {"bench-plan"};
+              for (const std::string& a : args->scenes) b.worker_args.push_back(fs::absolute(a).string());
+              b.worker_args.insert(b.worker_args.end(), {"--planners", joined, "--time-limit", limit, "--runs",
+                                                         std::to_string(args->runs), "--seed", std::to_string(args->seed),
+                                                         "--goals", args->goals});
+              if (!args->arm.empty()) b.worker_args.insert(b.worker_args.end(), {"--arm", fs::absolute(args->arm).string()});
+              b.worker_args.push_back("--worker");
+              std::vector<std::string> names;
+              for (const Scene& sc : scenes) names.push_back(sc.s.name);
+              b.header = {{"varm_batch", 1},          {"kind", "bench-plan"},     {"tasks", total},
+                          {"planners", args->planners}, {"runs", args->runs},       {"seed", args->seed},
+                          {"time_limit", args->time_limit}, {"goals", args->goals}, {"scenes", names},
+                          {"inputs_fnv1a64", inputs_hash(files)}};
+              records = run_batch(b);
+            } else {
+              for (size_t k = 0; k < total; ++k) {
+                if (tty) progress(k, total, describe(k).scene + " " + describe(k).planner);
+                records.push_back(run_task(k));
+                jsonl += io::bench_record_json(records.back());
+              }
+            }
+            if (tty && !batch) progress(records.size(), total, "done");
             const std::string table = io::bench_table(records);
             outputs.write(table_out, table);
-            outputs.write(jsonl_out, jsonl);
+            if (!batch) outputs.write(jsonl_out, jsonl);
             outputs.write(svg_out, [&](std::ostream& o) { o << io::bench_svg(records, 1000 * args->time_limit); });
-            const bool table_to_stdout = !outputs.any_stdout();
+            const bool table_to_stdout = !outputs.any_stdout() && !(batch && args->jsonl == "-");
             outputs.commit();
             if (table_to_stdout) {
               std::cout << table;
