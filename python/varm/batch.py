@@ -195,9 +195,9 @@ def _worker_main(connection):
     while True:
         try:
             task = connection.recv()
-        except EOFError:
+            connection.send(_run(*task))
+        except (EOFError, OSError):  # the driver is gone, or has stopped the batch
             return
-        connection.send(_run(*task))
 
 
 def _processes(kind, tasks, options, jobs):
@@ -225,7 +225,10 @@ def _processes(kind, tasks, options, jobs):
             if task is None:
                 return False
         slot[1], slot[2] = task, attempts + 1
-        connection.send((kind, task[1], task[0], task[2], options))
+        try:
+            connection.send((kind, task[1], task[0], task[2], options))
+        except OSError:  # it died since its last line: the read side sees it, and gives the task again
+            pass
         return True
 
     try:
