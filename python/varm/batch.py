@@ -376,35 +376,9 @@ def ik(problems, client=None, jobs=None, out=None, seed=1):
 
 
 # ---------------------------------------------------------------------------------------------
-# `varm bench-plan --scheduler ADDRESS`: python3 -m varm.batch bench-plan --scheduler ADDRESS
-# --varm EXE -- ARGS. Task numbers on standard input (all of them first), each task's JSON line
-# on standard output as it ends. On the workers, each thread keeps one `EXE ARGS` process
-# (`varm bench-plan ... --worker`: it reads the scenes once) and hands it task numbers.
+# A cluster
 
-CONNECT_TIMEOUT = 10.0  # s: a scheduler that does not answer within it is an error
-_bench_workers = {}
-
-
-def _bench_task(exe, args, task):
-    import subprocess
-    import threading
-    key = (exe, tuple(args), threading.get_ident())
-    for attempt in range(2):  # a worker process that died is started again, once
-        child = _bench_workers.get(key)
-        if child is None or child.poll() is not None:
-            child = subprocess.Popen([exe, *args], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
-            _bench_workers[key] = child
-        try:
-            child.stdin.write(f"{task}\n")
-            child.stdin.flush()
-            line = child.stdout.readline()
-        except (BrokenPipeError, OSError):
-            line = ""
-        if line.endswith("\n"):
-            return line
-        child.kill()
-        child.wait()
-    raise RuntimeError(f"varm bench-plan --worker ended without answering task {task} (exit code {child.returncode})")
+CONNECT_TIMEOUT = 7.0  # s: a scheduler that does not answer within it is an error
 
 
 def connect(address, timeout=CONNECT_TIMEOUT):
@@ -418,57 +392,4 @@ def connect(address, timeout=CONNECT_TIMEOUT):
     try:
         return Client(address, timeout=timeout)
     except (OSError, TimeoutError) as e:
-        raise ValueError(f"scheduler: no Dask scheduler answered at {address} within {timeout:g} s ({e})") from None
-
-
-def _bench_main(argv):
-    import argparse
-    import sys
-    parser = argparse.ArgumentParser(prog="python3 -m varm.batch bench-plan")
-    parser.add_argument("--scheduler", required=True)
-    parser.add_argument("--varm", required=True)
-    parser.add_argument("args", nargs=argparse.REMAINDER)
-    a = parser.parse_args(argv)
-    args = a.args[1:] if a.args[:1] == ["--"] else a.args
-    tasks = [int(line) for line in sys.stdin if line.strip()]
-    try:
-        client = connect(a.scheduler)
-    except (ValueError, ImportError) as e:
-        print(f"varm: error: --scheduler: {e}", file=sys.stderr)
-        return 2
-    from distributed import as_completed
-    with client:
-        iterator = iter(tasks)
-        running = as_completed()
-        in_flight = max(16, 4 * (sum(client.nthreads().values()) or 1))
-        pending = {}
-
-        def submit():
-            task = next(iterator, None)
-            if task is not None:
-                future = client.submit(_bench_task, a.varm, args, task, pure=False)
-                pending[future] = task
-                running.add(future)
-
-        for _ in range(in_flight):
-            submit()
-        for future in running:
-            task = pending.pop(future)
-            try:
-                line = future.result()
-            except Exception as e:  # noqa: BLE001 - the task's error line; the batch goes on
-                line = json.dumps({"task": task, "status": "error", "success": False, "check_passed": False,
-                                   "error": f"{type(e).__name__}: {e}"}) + "\n"
-            future.release()
-            sys.stdout.write(line)
-            sys.stdout.flush()
-            submit()
-    return 0
-
-
-if __name__ == "__main__":
-    import sys
-    if sys.argv[1:2] != ["bench-plan"]:
-        print("usage: python3 -m varm.batch bench-plan --scheduler ADDRESS --varm EXE -- ARGS", file=sys.stderr)
-        sys.exit(2)
-    sys.exit(_bench_main(sys.argv[2:]))
+        raise ValueError(f"no Dask scheduler answered at {address} within {timeout:g} s ({e})") from None

@@ -208,8 +208,9 @@ std::vector<io::BenchRecord> run_batch(const BatchSettings& s) {
   const bool to_file = !s.jsonl.empty() && s.jsonl != "-";
   if (s.resume && to_file) resume_from(s, records);
   int out_fd = -1;
+  bool fresh = false;
   if (to_file) {
-    const bool fresh = !s.resume || !std::filesystem::exists(s.jsonl) || std::filesystem::file_size(s.jsonl) == 0;
+    fresh = !s.resume || !std::filesystem::exists(s.jsonl) || std::filesystem::file_size(s.jsonl) == 0;
     out_fd = ::open(s.jsonl.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | (fresh ? O_TRUNC : 0), 0644);
     if (out_fd < 0) throw io::OutputError("--jsonl " + s.jsonl + ": " + std::strerror(errno));
     if (fresh) write_all(out_fd, s.header.dump() + "\n", "--jsonl " + s.jsonl);
@@ -247,11 +248,11 @@ std::vector<io::BenchRecord> run_batch(const BatchSettings& s) {
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
   std::vector<Child> children;
   const bool dask = !s.scheduler.empty();
+  const char* py = std::getenv("VARM_PYTHON");
+  const std::string python = py && *py ? py : (::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3");
   if (!todo.empty()) {
     if (dask) {
-      const char* py = std::getenv("VARM_PYTHON");
-      const std::string python = py && *py ? py : (::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3");
-      std::vector<std::string> args = {"-m", "varm.batch", "bench-plan", "--scheduler", s.scheduler, "--varm", self, "--"};
+      std::vector<std::string> args = {"-m", "varm._dask_bench", "bench-plan", "--scheduler", s.scheduler, "--varm", self, "--"};
       args.insert(args.end(), s.worker_args.begin(), s.worker_args.end());
       children.push_back(spawn(python, args));
       std::string all;
@@ -324,9 +325,9 @@ std::vector<io::BenchRecord> run_batch(const BatchSettings& s) {
       if (dask) {
         if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
           const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-          failure = code == 127 ? "python3 with the varm module and Dask (python3-distributed) to run on a scheduler"
-                                : "the Dask driver (python3 -m varm.batch bench-plan) ended with exit code " +
-                                      std::to_string(code);
+          failure = code == 127 ? "no " + python + " to run the Dask driver (python3 -m varm._dask_bench)"
+                                : "the Dask driver (python3 -m varm._dask_bench) ended with exit code " +
+                                      std::to_string(code) + " (its message is above)";
         }
         continue;
       }
@@ -354,9 +355,12 @@ std::vector<io::BenchRecord> run_batch(const BatchSettings& s) {
   if (out_fd > 2) ::close(out_fd);
   size_t missing = 0;
   for (const auto& r : records) missing += !r;
-  if (!failure.empty())
-    throw InputError("--scheduler", failure, std::to_string(missing) + " of " + std::to_string(s.tasks) +
-                                                 " runs not done (--resume runs them later)");
+  if (!failure.empty()) {
+    // Nothing ran: no file (a fresh one holds only its header).
+    if (to_file && fresh && missing == s.tasks) std::filesystem::remove(s.jsonl);
+    throw InputError("--scheduler: " + failure + "; " + std::to_string(missing) + " of " + std::to_string(s.tasks) +
+                     " runs not done");
+  }
   if (missing)
     throw std::runtime_error("bench-plan: " + std::to_string(missing) + " runs were not done (--resume runs them)");
   std::vector<io::BenchRecord> out;
