@@ -178,7 +178,7 @@ def test_a_dask_worker_killed_mid_run_loses_nothing(cluster, tmp_path):
 CHILD = textwrap.dedent("""
     import json, sys
     import varm
-    for r in varm.batch.plan([json.loads(sys.argv[1])] * 12, planner="global", time_limit=0.3,
+    for r in varm.batch.plan([json.loads(sys.argv[1])] * 12, planner="global", time_limit=1.0,
                              jobs=int(sys.argv[3]) or None, out=sys.argv[2]):
         print(r["index"], flush=True)
 """)
@@ -197,7 +197,7 @@ def test_ctrl_c_leaves_a_valid_file_that_a_rerun_completes(tmp_path, jobs):
     header, lines = read_lines(out)  # every line whole
     assert 3 <= len(lines) < 12
     done = {line["index"] for line in lines}
-    rest = list(varm.batch.plan([BLOCKED] * 12, planner="global", time_limit=0.3, out=out))
+    rest = list(varm.batch.plan([BLOCKED] * 12, planner="global", time_limit=1.0, jobs=2, out=out))
     assert {r["index"] for r in rest} == set(range(12)) - done
     _, lines = read_lines(out)
     assert sorted(line["index"] for line in lines) == list(range(12))
@@ -259,11 +259,11 @@ def test_bench_plan_with_a_scheduler_that_does_not_answer_exits_two(tmp_path):
     assert code == 2 and "no Dask scheduler answered at tcp://127.0.0.1:9" in err
 
 
-def _bench_blocked(tmp_path, runs):
+def _bench_blocked(tmp_path, runs, time_limit="0.3"):
     scene = tmp_path / "blocked.json"
     scene.write_text(json.dumps(BLOCKED))
     return [str(EXECUTABLE), "bench-plan", str(scene), "--planners", "global", "--runs", str(runs),
-            "--time-limit", "0.3", "--jobs", "2", "--jsonl", str(tmp_path / "runs.jsonl")]
+            "--time-limit", time_limit, "--jobs", "2", "--jsonl", str(tmp_path / "runs.jsonl")]
 
 
 def _wait_for_lines(path, n, child):
@@ -291,7 +291,7 @@ def test_bench_plan_jobs_with_a_worker_killed_loses_nothing(tmp_path):
 
 
 def test_bench_plan_ctrl_c_leaves_whole_lines_that_resume_completes(tmp_path):
-    args = _bench_blocked(tmp_path, 10)
+    args = _bench_blocked(tmp_path, 10, "1.0")
     child = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     _wait_for_lines(tmp_path / "runs.jsonl", 3, child)
     child.send_signal(signal.SIGINT)

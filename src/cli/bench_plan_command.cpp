@@ -226,9 +226,9 @@ Command add_bench_plan_command(CLI::App& app) {
   cmd->add_flag("--worker", args->worker, "")->group("");  // a batch's worker: task numbers in, JSON lines out
   cmd->footer("With --jobs, --scheduler or --resume, --jsonl is written line by line as runs end, after a header "
               "line naming the batch; the table and the plot at the end. "
-              "Outputs are written all or none, and never over an input file. Exit codes: 0 success, 1 a planner "
-              "reported a success that the final check rejects, 2 invalid input or usage, 3 an output could not "
-              "be written.");
+              "Other outputs are written all or none, and never over an input file. Exit codes: 0 success, 1 a "
+              "planner reported a success that the final check rejects (or a batch's run failed to run), 2 invalid "
+              "input or usage, 3 an output could not be written.");
   return {cmd, [args] {
             for (const std::string& p : args->planners) find_planner(p, "--planners");
             namespace fs = std::filesystem;
@@ -421,8 +421,13 @@ Command add_bench_plan_command(CLI::App& app) {
             if (late > 0)
               std::cerr << "varm bench-plan: " << late << " run" << (late == 1 ? "" : "s")
                         << " ended after the time limit\n";
-            // Exit 1 when a planner reported a success that the final check rejects.
-            return rejected == 0 ? 0 : 1;
+            int errors = 0;  // batch runs that could not run (status error: a worker that died, ...)
+            for (const io::BenchRecord& r : records) errors += r.status == "error";
+            if (errors > 0)
+              std::cerr << "varm bench-plan: " << errors << " run" << (errors == 1 ? "" : "s")
+                        << " failed to run (status error in --jsonl)\n";
+            // Exit 1 when a planner reported a success that the final check rejects, or a run failed.
+            return rejected == 0 && errors == 0 ? 0 : 1;
           }};
 }
 
