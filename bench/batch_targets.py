@@ -99,14 +99,25 @@ def dask_runs(quick):
         start = time.perf_counter()
         serial = sum(1 for _ in varm.batch.ik(requests))
         t_serial = time.perf_counter() - start
+        print(f"Dask overhead, {n_overhead} tiny ik problems: serial {1e3 * t_serial / n_overhead:.3f} ms each "
+              f"({load()})")
+        # Dask's own cost: a task that does nothing, submitted and gathered as varm.batch does.
+        from distributed import as_completed
         start = time.perf_counter()
-        on_dask = sum(1 for _ in varm.batch.ik(requests, client=client))
-        t_dask = time.perf_counter() - start
-        assert serial == on_dask == n_overhead
-        per_task = (2 * t_dask - t_serial) / n_overhead  # worker time per task beyond the task's own
-        print(f"Dask overhead: {n_overhead} ik tasks, serial {1e3 * t_serial / n_overhead:.3f} ms each, "
-              f"2-worker cluster {1e3 * t_dask / n_overhead:.3f} ms wall each: overhead "
-              f"{1e3 * per_task:.2f} ms per task per worker ({load()})")
+        for future, _ in as_completed([client.submit(int, i, pure=False) for i in range(n_overhead)],
+                                      with_results=True):
+            future.release()
+        t_noop = time.perf_counter() - start
+        print(f"  no-op tasks: {1e3 * t_noop / n_overhead:.2f} ms wall each, "
+              f"{1e3 * 2 * t_noop / n_overhead:.2f} ms per task per worker ({load()})")
+        for chunk in (1, 10, 100):
+            start = time.perf_counter()
+            on_dask = sum(1 for _ in varm.batch.ik(requests, client=client, chunk=chunk))
+            t_dask = time.perf_counter() - start
+            assert serial == on_dask == n_overhead
+            per_task = (2 * t_dask - t_serial) / (n_overhead / chunk)  # worker time per task beyond its problems'
+            print(f"  varm.batch.ik chunk={chunk}: {1e3 * t_dask / n_overhead:.3f} ms wall per problem; overhead "
+                  f"{1e3 * per_task:.2f} ms per task per worker, {1e3 * per_task / chunk:.3f} ms per problem ({load()})")
 
         problems = ListOf(n_many, planar_problem)
         peak = rss_mb()
@@ -115,7 +126,7 @@ def dask_runs(quick):
         statuses = {}
         with tempfile.TemporaryDirectory() as tmp:
             out = pathlib.Path(tmp) / "runs.jsonl"
-            for k, r in enumerate(varm.batch.plan(problems, client=client, out=out, planner="local")):
+            for k, r in enumerate(varm.batch.plan(problems, client=client, out=out, planner="local", chunk=20)):
                 statuses[r["status"]] = statuses.get(r["status"], 0) + 1
                 if k % 200 == 0:
                     peak = max(peak, rss_mb())
@@ -123,7 +134,7 @@ def dask_runs(quick):
             peak = max(peak, rss_mb())
             size = out.stat().st_size
         workers = client.run(lambda: psutil.Process().memory_info().rss / 2 ** 20)
-        print(f"{n_many} planar problems (local planner) on a 2-worker cluster: {wall:.1f} s, "
+        print(f"{n_many} planar problems (local planner, chunk=20) on a 2-worker cluster: {wall:.1f} s, "
               f"{1e3 * wall / n_many:.2f} ms per problem wall; statuses {statuses}; out {size / 2 ** 20:.1f} MB "
               f"({size / n_many / 1024:.1f} KB per line)")
         print(f"  driver RSS {before:.0f} MB before, {peak:.0f} MB at most during the run "

@@ -55,7 +55,7 @@ def _bench_main(argv):
     from varm._dask_bench import _bench_task as task_function
     with client:
         iterator = iter(tasks)
-        running = as_completed()
+        running = as_completed(with_results=True, raise_errors=False)
         in_flight = max(16, 4 * (sum(client.nthreads().values()) or 1))
         pending = {}
 
@@ -68,13 +68,14 @@ def _bench_main(argv):
 
         for _ in range(in_flight):
             submit()
-        for future in running:
+        for future, result in running:
             task = pending.pop(future)
-            try:
-                line = future.result()
-            except Exception as e:  # noqa: BLE001 - the task's error line; the batch goes on
+            if future.status == "finished":
+                line = result
+            else:  # the task's error line (KilledWorker after the scheduler's retries, ...); the batch goes on
+                error = result[1] if isinstance(result, tuple) else result
                 line = json.dumps({"task": task, "status": "error", "success": False, "check_passed": False,
-                                   "error": f"{type(e).__name__}: {e}"}) + "\n"
+                                   "error": f"{type(error).__name__}: {error}"}) + "\n"
             future.release()
             sys.stdout.write(line)
             sys.stdout.flush()

@@ -13,6 +13,7 @@ with the same `out` runs only the problems it does not hold yet, and an `out` of
 is refused (ValueError naming what differs).
 """
 import hashlib
+import itertools
 import json
 import multiprocessing
 import multiprocessing.connection
@@ -272,47 +273,52 @@ def _processes(kind, tasks, options, jobs):
                 process.join()
 
 
-def _dask(kind, tasks, options, client):
-    """Tasks on a dask.distributed Client, a bounded number in flight (the driver holds no more
-    than that): the scheduler gives the task of a lost worker to another one."""
+def _run_many(kind, tasks, options):
+    """The lines of several problems (one Dask task of `chunk` problems)."""
+    return [_run(kind, problem, index, seed, options) for index, problem, seed in tasks]
+
+
+def _dask(kind, tasks, options, client, chunk):
+    """Tasks of `chunk` problems on a dask.distributed Client, a bounded number in flight (the
+    driver holds no more than that): the scheduler gives the tasks of a lost worker to another."""
     from distributed import as_completed
     threads = sum(client.nthreads().values()) or 1
     in_flight = max(16, 4 * threads)
+    running = as_completed(with_results=True, raise_errors=False)
     pending = {}
-    running = as_completed()
 
     def submit():
-        task = next(tasks, None)
-        if task is None:
-            return False
-        index, problem, seed = task
-        future = client.submit(_run, kind, problem, index, seed, options, pure=False)
-        pending[future] = task
-        running.add(future)
-        return True
+        group = list(itertools.islice(tasks, chunk))
+        if group:
+            future = client.submit(_run_many, kind, group, options, pure=False)
+            pending[future] = group
+            running.add(future)
 
     for _ in range(in_flight):
-        if not submit():
-            break
-    for future in running:
-        index, problem, seed = pending.pop(future)
-        try:
-            line = future.result()
-        except Exception as e:  # noqa: BLE001 - KilledWorker after the scheduler's own retries
-            line = json.dumps({"index": index, "problem": _identity(problem, index), "seed": seed,
-                               "status": "error", "error_type": type(e).__name__,
-                               "error": str(e) or type(e).__name__}) + "\n"
+        submit()
+    for future, result in running:
+        group = pending.pop(future)
+        if future.status == "finished":
+            lines = result
+        else:  # KilledWorker after the scheduler's own retries, or cancelled
+            error = result[1] if isinstance(result, tuple) else result
+            lines = [json.dumps({"index": index, "problem": _identity(problem, index), "seed": seed,
+                                 "status": "error", "error_type": type(error).__name__,
+                                 "error": str(error) or type(error).__name__}) + "\n"
+                     for index, problem, seed in group]
         future.release()
-        yield line
+        yield from lines
         submit()
 
 
 # ---------------------------------------------------------------------------------------------
 # The public functions
 
-def _batch(kind, problems, client, jobs, out, seed, options):
+def _batch(kind, problems, client, jobs, out, seed, options, chunk=1):
     if client is not None and jobs is not None:
         raise ValueError("client and jobs: give one of them (a Dask cluster, or local processes)")
+    if isinstance(chunk, bool) or not isinstance(chunk, int) or chunk < 1:
+        raise ValueError(f"chunk: expected a whole number >= 1, found {chunk!r}")
     if jobs is not None and (isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1):
         raise ValueError(f"jobs: expected a whole number >= 1, found {jobs!r}")
     if isinstance(problems, (str, os.PathLike, dict)):
@@ -330,7 +336,7 @@ def _batch(kind, problems, client, jobs, out, seed, options):
                 yield index, problem, _task_seed(kind, problem, seed, index)
 
     if client is not None:
-        lines = _dask(kind, tasks(), options, client)
+        lines = _dask(kind, tasks(), options, client, chunk)
     elif jobs is not None and jobs > 1:
         lines = _processes(kind, tasks(), options, jobs)
     else:
@@ -352,27 +358,28 @@ def _stream(lines, sink):
 
 
 def plan(problems, client=None, jobs=None, out=None, seed=1, planner="hybrid", global_planner="varm_rrt_connect",
-         time_limit=5.0, trajectory=None):
+         time_limit=5.0, trajectory=None, chunk=1):
     """varm.plan over `problems` (scenario dicts or paths, any goal), problem i with seed
     seed + i; yields the results as they finish (module docstring). client: a
     dask.distributed.Client; jobs: that many local processes; neither: one after another here.
-    out: the JSON-lines file (resumed when it holds this batch's first results)."""
+    out: the JSON-lines file (resumed when it holds this batch's first results). chunk: problems
+    per Dask task (more amortize the cost of a task over problems of a few milliseconds)."""
     options = {"planner": planner, "global_planner": global_planner, "time_limit": float(time_limit),
                "trajectory": trajectory}
-    return _batch("plan", problems, client, jobs, out, seed, options)
+    return _batch("plan", problems, client, jobs, out, seed, options, chunk)
 
 
-def simulate(problems, client=None, jobs=None, out=None):
+def simulate(problems, client=None, jobs=None, out=None, chunk=1):
     """varm.simulate over `problems` (scenario dicts or paths); as plan (no seed: a simulation
     draws no random numbers)."""
-    return _batch("simulate", problems, client, jobs, out, 0, {})
+    return _batch("simulate", problems, client, jobs, out, 0, {}, chunk)
 
 
-def ik(problems, client=None, jobs=None, out=None, seed=1):
+def ik(problems, client=None, jobs=None, out=None, seed=1, chunk=1):
     """varm.ik over `problems` (request dicts or paths); as plan. Request i as a dict takes
     seed + i as its random_seed unless it gives one; a file keeps its own. A request with
     targets: gives {"answers": [...]}, one per target."""
-    return _batch("ik", problems, client, jobs, out, seed, {})
+    return _batch("ik", problems, client, jobs, out, seed, {}, chunk)
 
 
 # ---------------------------------------------------------------------------------------------
