@@ -84,11 +84,14 @@ def test_serial_processes_and_a_dask_cluster_give_the_same_results(cluster):
         assert_identical({k: v for k, v in r.items() if k not in ("index", "problem", "seed")}, alone)
 
 
-def test_duplicates_are_kept_with_distinct_identities():
-    results = by_index(varm.batch.plan([PLANAR, PLANAR, BENCH[1], BENCH[1]], planner="local"))
-    assert [r["index"] for r in results] == [0, 1, 2, 3]
-    assert [r["problem"] for r in results] == [0, 1, BENCH[1], BENCH[1]]
-    assert len({r["seed"] for r in results}) == 4
+def test_duplicates_are_kept_with_distinct_identities_and_chunks_change_nothing(cluster):
+    _, client = cluster
+    same = [PLANAR, PLANAR, BENCH[1], BENCH[1], dict(PLANAR, goal=[0.2, 1.45])]
+    results = by_index(varm.batch.plan(same, planner="local"))
+    assert [r["index"] for r in results] == [0, 1, 2, 3, 4]
+    assert [r["problem"] for r in results] == [0, 1, BENCH[1], BENCH[1], 4]
+    assert len({r["seed"] for r in results}) == 5
+    assert_identical(results, by_index(varm.batch.plan(same, planner="local", client=client, chunk=2)), "chunk=2")
 
 
 def test_a_problem_that_errs_is_reported_and_the_batch_goes_on(tmp_path):
