@@ -46,7 +46,8 @@ def throughput(quick):
                             str(jobs), "--jsonl", f"{tmp}/cli{jobs}.jsonl"], check=True, capture_output=True)
             wall = time.perf_counter() - start
             rates[f"cli {jobs}"] = len(scenes) / wall
-            print(f"  varm bench-plan --jobs {jobs}: {wall:.2f} s, {len(scenes) / wall:.2f} problems/s ({load()})")
+            print(f"  varm bench-plan --jobs {jobs}: {wall:.2f} s, {len(scenes) / wall:.2f} problems/s; largest "
+                  f"process so far {resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024:.0f} MB ({load()})")
     for jobs in (None, 2):
         start = time.perf_counter()
         n = sum(1 for _ in varm.batch.plan(scenes, jobs=jobs, planner="hybrid", time_limit=5.0))
