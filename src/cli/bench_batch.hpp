@@ -2,7 +2,7 @@
 // bench-plan's batch mode (--jobs N, --scheduler ADDRESS, --resume; docs/BATCH.md): the runs
 // ("tasks", numbered as the serial loop takes them) go to worker processes, `varm bench-plan
 // ... --worker` (the same arguments: a worker reads the same scenes), started here or by the
-// Dask driver `python3 -m varm.batch bench-plan`; each finished run is one JSON line of --jsonl,
+// Dask driver `python3 -m varm._dask_bench bench-plan`; each finished run is one JSON line of --jsonl,
 // written whole as it comes, after a header line that names the batch.
 
 #include <functional>

@@ -218,7 +218,7 @@ Command add_bench_plan_command(CLI::App& app) {
                                       "docs/BATCH.md)")
                           ->check(CLI::Range(1, 1024));
   cmd->add_option("--scheduler", args->scheduler,
-                  "Run on a Dask cluster: its scheduler's address (tcp://HOST:8786), through python3 -m varm.batch "
+                  "Run on a Dask cluster: its scheduler's address (tcp://HOST:8786), through python3 -m varm._dask_bench "
                   "(python3-distributed)")
       ->excludes(jobs);
   cmd->add_flag("--resume", args->resume,
