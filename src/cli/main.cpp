@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
       varm::cli::add_ik_command(app),
       varm::cli::add_plan_command(app),
       varm::cli::add_simulate_command(app),
+      varm::cli::add_react_command(app),
       varm::cli::add_bench_plan_command(app),
       varm::cli::add_bench_scenes_command(app),
       varm::cli::add_srdf_command(app),

@@ -7,6 +7,7 @@
 // obstacle (distance and closing speed, so that a moving obstacle is avoided
 // before it is near). docs/REACTIVE.md states the law.
 
+#include <memory>
 #include <string>
 
 #include <Eigen/Core>
@@ -30,9 +31,13 @@ struct ReactiveOptions {
   double damper_gain = 1.0;   ///< m/s, > 0
   /// Joint speeds at most this fraction of the velocity limits (0, 1].
   double velocity_scaling = 1.0;
+  /// m/s, > 0: the actual end-point's desired speed: f(n) of eq. (19) is
+  /// speed / rate per period (planner.step is not used).
+  double speed = 0.25;
   template <class Visitor>
   void visit_fields(Visitor& v) {
     v("rate", rate);
+    v("speed", speed);
     v("damper", damper);
     v("influence", influence);
     v("stop", stop);
@@ -61,6 +66,17 @@ struct ControlCommand {
   double goal_distance = 0.0; ///< the target's measure at q (goal_measure)
   bool damped = false;        ///< the damper bound some point this step
   double step_time_us = 0.0;  ///< wall time of this step
+  StepStatus planner = StepStatus::Moved;  ///< what the planner's step (Steps 1-5) returned
+  /// Per point (n each): the distance d to its nearest obstacle (+infinity
+  /// beyond `influence` or with no obstacle), the command's approach speed
+  /// to it (m/s, first order: n . v_obstacle - n . J_i qd, n the unit vector
+  /// from the obstacle to the point; 0 where d is infinite) and the damper's
+  /// bound on it (+infinity where d is, or with the damper off).
+  Eigen::VectorXd distance, approach, bound;
+  int active = 0;  ///< points whose bound the step holds at equality (the damper level's rows)
+  /// The damper level was met within the joint bounds (false: no command
+  /// within the limits keeps every bound; the limits win).
+  bool damper_met = true;
 };
 
 /// Holds its own copies of the world's obstacles (placed by set_obstacle_pose
@@ -88,12 +104,24 @@ class ReactiveController {
   /// A new goal (may move). InputError naming "goal". Allocates when the goal's kind changes.
   void set_goal(const Goal& goal);
 
+  ~ReactiveController();
+  ReactiveController(ReactiveController&&) noexcept;
+  ReactiveController& operator=(ReactiveController&&) noexcept;
+
   const ReactiveOptions& options() const { return options_; }
   const World& world() const;  ///< the world at the obstacles' current poses
+  const Goal& goal() const;
+  const ControlCommand& command() const;  ///< the last step's
+  int num_obstacles() const;
+  /// Obstacle i's velocity as last set (m/s).
+  Eigen::Vector3d obstacle_velocity(int i) const;
+  /// The planner options the step runs with (step = speed / rate, ...).
+  const PlannerOptions& planner_options() const;
 
  private:
   ReactiveOptions options_;
-  // Implementation in src/planning/reactive_controller.cpp.
+  struct Impl;
+  std::unique_ptr<Impl> impl_;  // Implementation in src/planning/reactive_controller.cpp.
 };
 
 }  // namespace varm

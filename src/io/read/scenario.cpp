@@ -66,13 +66,13 @@ Scenario read_scenario(const Field& root, const std::string& source) {
   // A MoveIt problem: translated into the scenario document it stands for (io/read/moveit.hpp).
   if (root.is_map() && root.has("moveit")) return read_scenario(Field{moveit_scenario(root, source), ""}, source);
   root.allow_only({"name", "description", "angles", "arm", "points", "task", "start", "goal", "goals", "obstacles",
-                   "planner", "simulation", "limits", "trajectory"});
+                   "planner", "simulation", "limits", "trajectory", "controller"});
   const double angle_scale = read_angle_unit(root);
   ArmInfo info;
   VirtualArms arms = read_virtual_arms(root, angle_scale, source, &info);
   const int m = arms.dof();
   Scenario s{source, "", std::move(arms), {}, Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero(), {}, {}, {}, {}, {}, {},
-             angle_scale, info.warnings, std::move(info), {}, {}, {}};
+             angle_scale, info.warnings, std::move(info), {}, {}, {}, {}};
   if (root.has("name")) s.name = root.optional("name").as_string();
   if (root.has("description")) root.optional("description").as_string();
   if (s.name.empty()) {
@@ -134,6 +134,7 @@ Scenario read_scenario(const Field& root, const std::string& source) {
       read_simulation_section(root.optional("simulation"), s.arms, s.spatial() ? 3 : 2, source_directory(source));
   s.limits = read_limits_section(root.optional("limits"), s.arms, s.arm_info, source, angle_scale, &s.warnings);
   s.trajectory = read_trajectory_section(root.optional("trajectory"));
+  s.controller = read_controller_options(root.optional("controller"));
   return s;
 }
 

@@ -23,7 +23,7 @@ SrdfRun generate_srdf(const Field& root, const std::string& source, const SelfPa
   info.ignore_self_pairs.clear();  // sampled from scratch, as MSA does
   Scenario scenario{source, "", VirtualArms(std::move(chain), {}, Task::spatial_xyz()), Eigen::VectorXd::Zero(m),
                     Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero(), {}, {}, {}, {}, {}, {},
-                    angle_scale, {}, info, {}, {}, {}};
+                    angle_scale, {}, info, {}, {}, {}, {}};
   const SpatialScene scene = read_spatial_scene(scenario);
   const std::vector<LinkPrimitive> base =
       scene.geometry == "urdf" ? urdf_base_primitives(*info.urdf) : std::vector<LinkPrimitive>{};

@@ -11,6 +11,7 @@
 
 #include "varm/geometry/obstacles.hpp"
 #include "varm/geometry/shapes.hpp"
+#include "varm/io/read/controller_io.hpp"
 #include "varm/io/read/model_io.hpp"
 #include "varm/io/read/planner_io.hpp"
 #include "varm/io/read/simulation_io.hpp"
@@ -52,6 +53,8 @@ struct Scenario {
   LimitsSection limits;
   /// `trajectory:` (io/read/trajectory_io.hpp).
   TrajectorySection trajectory;
+  /// `controller:` (io/read/controller_io.hpp): the reactive controller of `varm react`.
+  ReactiveOptions controller;
   /// True for an arm whose points move in 3D (the goal is [x, y, z]): every
   /// chain that is not planar, URDF or not.
   bool spatial() const { return !arms.chain().is_planar(); }

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "varm/io/read/scenario.hpp"
+#include "varm/io/read/spatial_scene.hpp"
 #include "varm/planning/moving_path_check.hpp"
 #include "varm/planning/reactive_controller.hpp"
 #include "varm/simulation/simulation.hpp"
@@ -34,6 +35,14 @@ struct ReactRun {
   std::string summary;              ///< the stderr line after "varm react: <name>: "
   std::vector<std::string> warnings;
   bool reached() const { return result.reached; }
+  /// The dynamics and integrator (simulate's, control_period = 1 / controller.rate, no obstacles).
+  std::optional<Simulation> simulation;
+  std::optional<SpatialScene> scene;  ///< spatial arms: the arm's geometry and the obstacles as built
+  ReactiveOptions controller;         ///< the options run with (ReactRunOptions applied)
+  int damped_periods = 0;             ///< periods whose command the damper bound
+  int blocked_periods = 0;            ///< periods the planner's step was blocked (Step 5)
+  int damper_unmet_periods = 0;       ///< periods where no command within the limits kept every damper bound
+  double peak_closing_speed = 0.0;    ///< m/s, the largest commanded approach of a point to its nearest obstacle
 };
 
 /// Validates and runs as `varm react` does. Throws InputError naming the field.

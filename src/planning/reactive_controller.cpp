@@ -1,0 +1,350 @@
+#include "varm/planning/reactive_controller.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "varm/error.hpp"
+#include "varm/kinematics/priority_solver.hpp"
+
+namespace varm {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// m/s: an approach speed this far above its bound counts as violating it
+// (the solver's rounding on a bound held at equality stays far below).
+constexpr double kApproachSlack = 1e-9;
+
+// "3 joint values" / "a non-finite value": the InputError of a measured vector.
+void require_vector(const Eigen::Ref<const Eigen::VectorXd>& v, int m, const char* name) {
+  if (v.size() != m) throw InputError(name, std::to_string(m) + " values (one per joint)", std::to_string(v.size()));
+  for (Eigen::Index k = 0; k < v.size(); ++k)
+    if (!std::isfinite(v[k]))
+      throw InputError(name, "finite values", "a non-finite value at [" + std::to_string(k + 1) + "]");
+}
+
+void require_finite3(const Eigen::Vector3d& v, const char* name) {
+  if (!v.allFinite()) throw InputError(name, "finite coordinates", "a non-finite value");
+  if (v.cwiseAbs().maxCoeff() > 1e6) throw InputError(name, "coordinates within 1e6", "a larger value");
+}
+
+}  // namespace
+
+void validate(const ReactiveOptions& o) {
+  require(std::isfinite(o.rate) && o.rate > 0 && o.rate <= 1e6, "controller", "rate", "a number in (0, 1e6] (Hz)",
+          o.rate);
+  require_non_negative(o.stop, "controller", "stop");
+  require(std::isfinite(o.influence) && o.influence > o.stop, "controller", "influence",
+          "a finite number > controller.stop (m)", o.influence);
+  require_positive(o.damper_gain, "controller", "damper_gain");
+  require(o.velocity_scaling > 0 && o.velocity_scaling <= 1, "controller", "velocity_scaling", "a number in (0, 1]",
+          o.velocity_scaling);
+  require_positive(o.speed, "controller", "speed");
+}
+
+std::string to_string(ControlStatus s) {
+  switch (s) {
+    case ControlStatus::Moving: return "moving";
+    case ControlStatus::AtGoal: return "at_goal";
+    case ControlStatus::Blocked: return "blocked";
+    case ControlStatus::Numerical: return "numerical";
+  }
+  return "unknown";
+}
+
+struct ReactiveController::Impl {
+  const VirtualArms& arms;
+  // The obstacles as built (t = 0) and where they are now; the world refers to `shapes` / `obstacles`.
+  Shapes shapes0, shapes;
+  Obstacles obstacles0, obstacles;
+  std::optional<World> world;
+  Eigen::Matrix3Xd reference0;  // each obstacle's reference point as built
+  Eigen::Matrix3Xd velocity;    // each obstacle's velocity (m/s)
+  Goal goal;
+  GoalTarget target;
+  PlannerOptions planner;
+  PlannerWorkspace ws;
+  Eigen::VectorXd q_next, u, vmax;
+  // The damper level: one row per point, n . J_i (zero while inactive).
+  PrioritySolver damper_solver;
+  Eigen::MatrixXd damper_j;
+  Eigen::VectorXd damper_w, damper_dx, damper_out;
+  StepBounds bounds;
+  Eigen::Matrix3Xd away;        // per point: unit vector from its nearest obstacle
+  Eigen::Matrix3Xd point_obstacle_velocity;
+  std::vector<char> active;     // per point: its damper row is in level 1
+  ControlCommand cmd;
+
+  Impl(const VirtualArms& a, const World& w, const Goal& g, const PlannerOptions& p)
+      : arms(a),
+        shapes0(w.spatial() ? w.shapes() : Shapes()),
+        shapes(shapes0),
+        obstacles0(w.spatial() ? Obstacles() : w.obstacles()),
+        obstacles(obstacles0),
+        goal(g),
+        planner(p),
+        ws(a, w, p),
+        damper_solver(a.dof(), std::vector<int>(static_cast<size_t>(a.num_points()), 1)) {
+    if (w.spatial())
+      world.emplace(w.model(), shapes);  // the exact model: the planner's step uses no sphere pre-check
+    else
+      world.emplace(obstacles, w.collision());
+  }
+};
+
+ReactiveController::ReactiveController(const VirtualArms& arms, const World& world, const Goal& goal,
+                                       const Eigen::VectorXd& velocity_limits, const ReactiveOptions& options,
+                                       const PlannerOptions& planner)
+    : options_(options) {
+  validate(options_);
+  validate(planner);
+  world.require_arm(arms);
+  validate(goal, arms, "goal");
+  const int m = arms.dof(), n = arms.num_points();
+  if (velocity_limits.size() != m)
+    throw InputError("velocity_limits", std::to_string(m) + " values (one per joint)",
+                     std::to_string(velocity_limits.size()));
+  for (int k = 0; k < m; ++k)
+    if (!(velocity_limits[k] > 0) || !std::isfinite(velocity_limits[k]))
+      throw InputError("velocity_limits", "finite values > 0 (rad/s or m/s)",
+                       format_number(velocity_limits[k]) + " at [" + std::to_string(k + 1) + "]");
+  // The planner's step per period: f(n) = speed / rate (eq. 19); the point
+  // step bound keeps its ratio to the step.
+  PlannerOptions p = planner;
+  const double step = options_.speed / options_.rate;
+  p.max_point_step = planner.max_point_step / planner.step * step;
+  p.step = step;
+  validate(p);
+  impl_ = std::make_unique<Impl>(arms, world, goal, p);
+  Impl& s = *impl_;
+  s.vmax = options_.velocity_scaling * velocity_limits;
+  const int k = world.num_obstacles();
+  s.reference0.resize(3, k);
+  s.velocity.setZero(3, k);
+  for (int i = 0; i < k; ++i)
+    s.reference0.col(i) = world.spatial() ? reference_point(s.shapes0[i]) : reference_point(s.obstacles0[i]);
+  s.q_next.resize(m);
+  s.u.resize(m);
+  s.damper_j.setZero(n, m);
+  s.damper_w.setOnes(n);
+  s.damper_dx.setZero(n);
+  s.damper_out.resize(n);
+  s.bounds = {Eigen::VectorXd::Constant(m, -kInf), Eigen::VectorXd::Constant(m, kInf)};
+  s.away.setZero(3, n);
+  s.point_obstacle_velocity.setZero(3, n);
+  s.active.assign(static_cast<size_t>(n), 0);
+  ControlCommand& c = s.cmd;
+  c.qd.setZero(m);
+  c.dq.setZero(m);
+  c.distance.setConstant(n, kInf);
+  c.approach.setZero(n);
+  c.bound.setConstant(n, kInf);
+  set_goal(goal);
+  // A first solve of each kind sizes the solvers' buffers (step allocates nothing).
+  Eigen::VectorXd q0(m);
+  for (int j = 0; j < m; ++j) {
+    const auto& lim = arms.chain().link(j).limits;
+    q0[j] = lim ? 0.5 * (lim->lower + lim->upper) : 0.0;
+  }
+  for (int r = 0; r < n; ++r)
+    for (int j = 0; j < m; ++j) s.damper_j(r, j) = std::cos(1.0 + r + 0.7 * j * (r + 1));
+  s.u.setConstant(1e-3);
+  step_bounds(arms.chain(), q0, kInf, s.bounds);
+  s.damper_solver.solve(s.damper_j, s.damper_w, s.damper_dx, s.u, &s.bounds, c.dq, s.damper_out);
+  s.damper_j.setZero();
+  s.damper_solver.solve(s.damper_j, s.damper_w, s.damper_dx, s.u, &s.bounds, c.dq, s.damper_out);
+  s.q_next = q0;
+  planner_step(arms, *s.world, s.target, s.planner, s.ws, s.q_next);
+  c.dq.setZero();
+}
+
+ReactiveController::~ReactiveController() = default;
+ReactiveController::ReactiveController(ReactiveController&&) noexcept = default;
+ReactiveController& ReactiveController::operator=(ReactiveController&&) noexcept = default;
+
+const World& ReactiveController::world() const { return *impl_->world; }
+const Goal& ReactiveController::goal() const { return impl_->goal; }
+const ControlCommand& ReactiveController::command() const { return impl_->cmd; }
+int ReactiveController::num_obstacles() const { return static_cast<int>(impl_->velocity.cols()); }
+Eigen::Vector3d ReactiveController::obstacle_velocity(int i) const { return impl_->velocity.col(i); }
+const PlannerOptions& ReactiveController::planner_options() const { return impl_->planner; }
+
+void ReactiveController::set_goal(const Goal& goal) {
+  Impl& s = *impl_;
+  validate(goal, s.arms, "goal");
+  s.goal = goal;
+  // The first target (docs/REACTIVE.md); the workspace sized for it now, not in step().
+  s.target = goal[0];
+  if (s.target.kind != GoalKind::Point && !s.ws.has_goal(s.target)) s.ws.set_goal(s.arms, s.target);
+}
+
+void ReactiveController::set_obstacle_pose(int i, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
+  Impl& s = *impl_;
+  if (i < 0 || i >= num_obstacles())
+    throw InputError("obstacle", "an index in [0, " + std::to_string(num_obstacles()) + ")", std::to_string(i));
+  require_finite3(position, "position");
+  require_finite3(velocity, "velocity");
+  const Eigen::Vector3d offset = position - s.reference0.col(i);
+  if (s.world->spatial())
+    place_shape(i, offset, s.shapes0, s.shapes);
+  else
+    place_obstacle(i, offset, s.obstacles0, s.obstacles);
+  s.velocity.col(i) = s.world->spatial() ? velocity : Eigen::Vector3d(velocity.x(), velocity.y(), 0.0);
+}
+
+void ReactiveController::place_obstacles(const ObstacleMotions& motions, double t) {
+  Impl& s = *impl_;
+  if (!std::isfinite(t)) throw InputError("t", "a finite time (s)", "a non-finite value");
+  if (s.world->spatial())
+    motions.place(t, s.shapes0, s.shapes);
+  else
+    motions.place(t, s.obstacles0, s.obstacles);
+  for (int i = 0; i < num_obstacles(); ++i) {
+    const Eigen::Vector3d v = motions[i].velocity_at(t);
+    s.velocity.col(i) = s.world->spatial() ? v : Eigen::Vector3d(v.x(), v.y(), 0.0);
+  }
+}
+
+const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                               const Eigen::Ref<const Eigen::VectorXd>& qd, double t) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl& s = *impl_;
+  const VirtualArms& arms = s.arms;
+  const World& world = *s.world;
+  const int m = arms.dof(), n = arms.num_points(), dim = world.dim();
+  require_vector(q, m, "q");
+  require_vector(qd, m, "qd");
+  if (!std::isfinite(t)) throw InputError("t", "a finite time (s)", "a non-finite value");
+  const ReactiveOptions& o = options_;
+  const double dt = 1.0 / o.rate;
+  ControlCommand& c = s.cmd;
+  PlannerWorkspace& ws = s.ws;
+
+  // Steps 1-5 (eq. 18-21, 11-14) from the measured q: the planner's step of
+  // one period (f(n) = speed / rate), its dtheta the task of the level below
+  // the damper's (eq. 12's u).
+  s.q_next = q;
+  const StepResult r = planner_step(arms, world, s.target, s.planner, ws, s.q_next);
+  c.planner = r.status;
+  c.goal_distance = r.goal_distance;
+  c.clearance = ws.link_clearance_now.minCoeff();  // at the measured q (ws.now)
+  if (r.status == StepStatus::Moved)
+    s.u = s.q_next - q;
+  else
+    s.u.setZero();
+  c.status = r.status == StepStatus::Moved    ? ControlStatus::Moving
+             : r.status == StepStatus::AtGoal ? ControlStatus::AtGoal
+             : r.status == StepStatus::Numerical ? ControlStatus::Numerical
+                                                  : ControlStatus::Blocked;
+
+  // The joint position limits and the velocity limits as bounds on the
+  // period's step, held by the priority solver (saturation, task scaling).
+  step_bounds(arms.chain(), q, kInf, s.bounds);
+  for (int k = 0; k < m; ++k) {
+    const double v = s.vmax[k] * dt;
+    s.bounds.lower[k] = std::min(std::max(s.bounds.lower[k], -v), 0.0);
+    s.bounds.upper[k] = std::max(std::min(s.bounds.upper[k], v), 0.0);
+  }
+
+  // Each point's nearest obstacle within `influence` (distances from the
+  // point's surface, as Step 1's) and the damper's bound on its approach.
+  const double cutoff = o.influence;
+  const double span = o.influence - o.stop;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d p = world.spatial()
+                                  ? Eigen::Vector3d(ws.now.points.col(i))
+                                  : Eigen::Vector3d(ws.now.points(0, i), ws.now.points(1, i), 0.0);
+    const double radius = world.spatial() ? ws.point_radius[static_cast<size_t>(i)] : world.collision().link_radius;
+    double best = kInf;
+    int nearest = -1;
+    Eigen::Vector3d away = Eigen::Vector3d::UnitZ();
+    if (world.spatial()) {
+      for (int k = 0; k < s.shapes.size(); ++k) {
+        if (s.shapes.box(k).exteriorDistance(p) - radius >= std::min(best, cutoff)) continue;
+        const ShapeProximity sp = point_proximity(s.shapes[k], p);
+        const double d = sp.distance - radius;
+        if (d < best) {
+          best = d;
+          nearest = k;
+          away = sp.away;
+        }
+      }
+    } else {
+      for (int k = 0; k < s.obstacles.size(); ++k) {
+        const PointProximity pp = point_distance(s.obstacles[k], p.head<2>());
+        const double d = pp.distance - radius;
+        if (d < best) {
+          best = d;
+          nearest = k;
+          away = Eigen::Vector3d(pp.away.x(), pp.away.y(), 0.0);
+        }
+      }
+    }
+    if (nearest >= 0 && best < cutoff) {
+      c.distance[i] = best;
+      s.away.col(i) = away;
+      s.point_obstacle_velocity.col(i) = s.velocity.col(nearest);
+      c.bound[i] = o.damper ? o.damper_gain * (best - o.stop) / span : kInf;  // NEO's damper
+    } else {
+      c.distance[i] = kInf;
+      c.bound[i] = kInf;
+    }
+  }
+
+  // The approach speed of point i under the step dq: n . v_o - n . J_i dq / dt.
+  auto approach = [&](int i, const Eigen::VectorXd& dq) {
+    double own = 0.0;  // n . J_i dq
+    for (int r = 0; r < dim; ++r) own += s.away(r, i) * ws.now.jacobian.row(dim * i + r).dot(dq);
+    return s.away.col(i).dot(s.point_obstacle_velocity.col(i)) - own / dt;
+  };
+
+  // Level 1: the damper rows of the points whose bound the step would break,
+  // each held at its bound (an active set, a row added per violation);
+  // below it u, the planner's step; the joint bounds over both.
+  s.damper_j.setZero();
+  s.damper_dx.setZero();
+  c.active = 0;
+  std::fill(s.active.begin(), s.active.end(), 0);
+  for (int pass = 0; pass <= n; ++pass) {
+    s.damper_solver.solve(s.damper_j, s.damper_w, s.damper_dx, s.u, &s.bounds, c.dq, s.damper_out);
+    if (!c.dq.allFinite() || !o.damper) break;
+    bool added = false;
+    for (int i = 0; i < n; ++i) {
+      if (!(c.bound[i] < kInf) || s.active[static_cast<size_t>(i)]) continue;
+      if (approach(i, c.dq) > c.bound[i] + kApproachSlack) {
+        s.active[static_cast<size_t>(i)] = 1;
+        for (int r = 0; r < dim; ++r) s.damper_j.row(i) += s.away(r, i) * ws.now.jacobian.row(dim * i + r);
+        // n . J_i dq = dt (n . v_o - bound): the approach at its bound.
+        s.damper_dx[i] = dt * (s.away.col(i).dot(s.point_obstacle_velocity.col(i)) - c.bound[i]);
+        ++c.active;
+        added = true;
+      }
+    }
+    if (!added) break;
+  }
+  if (!c.dq.allFinite()) {
+    c.status = ControlStatus::Numerical;
+    c.dq.setZero();
+  }
+  c.qd = c.dq * o.rate;
+  c.damped = c.active > 0;
+  c.closing_speed = 0.0;
+  c.damper_met = true;
+  for (int i = 0; i < n; ++i) {
+    c.approach[i] = c.distance[i] < kInf ? approach(i, c.dq) : 0.0;
+    c.closing_speed = std::max(c.closing_speed, c.approach[i]);
+    // Met up to the solver's rounding of a row held at equality.
+    if (c.approach[i] > c.bound[i] + 1e-6 * (1.0 + std::abs(c.bound[i]))) c.damper_met = false;
+  }
+  (void)qd;
+  (void)t;
+  c.step_time_us = 1e-3 * static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                  std::chrono::steady_clock::now() - t0)
+                                                  .count());
+  return c;
+}
+
+}  // namespace varm
