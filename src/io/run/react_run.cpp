@@ -54,12 +54,6 @@ Eigen::VectorXd velocity_limits(const Scenario& s, std::vector<std::string>& war
   return v;
 }
 
-// The scenario's obstacle motions (Scenario::motions once the reader has them).
-const ObstacleMotions& scenario_motions(const Scenario&) {
-  static const ObstacleMotions none;
-  return none;
-}
-
 }  // namespace
 
 ReactRun run_react(const Scenario& scenario, const ReactRunOptions& options) {
@@ -96,7 +90,7 @@ ReactRun run_react(const Scenario& scenario, const ReactRunOptions& options) {
     check_start_and_goal(scenario, scenario.obstacles, {po.link_radius, po.self_collision});
     world.emplace(scenario.obstacles, CollisionOptions{po.link_radius, po.self_collision});
   }
-  const ObstacleMotions& motions = scenario_motions(scenario);
+  const ObstacleMotions& motions = scenario.motions;
   const Eigen::VectorXd vmax = velocity_limits(scenario, run.warnings);
   ReactiveController controller(arms, *world, scenario.plan_goal, vmax, ro, po);
 
@@ -286,6 +280,7 @@ std::string react_run_html(const Scenario& scenario, const ReactRun& run) {
   view.arms = &scenario.arms;
   view.model = &run.scene->model;
   view.shapes = &run.scene->shapes;
+  view.motions = &scenario.motions;  // the obstacles moving with the frames
   const Trajectory& tr = run.result.trajectory;
   for (int k = 0; k < tr.samples; ++k) {
     view.path.push_back(tr.q.col(k));
