@@ -23,6 +23,7 @@
 #include "varm/io/read/model_io.hpp"
 #include "varm/io/read/obstacles_io.hpp"
 #include "varm/io/read/planner_io.hpp"
+#include "varm/planning/reactive_controller.hpp"
 #include "varm/io/read/scenario.hpp"
 #include "varm/io/read/shapes_io.hpp"
 #include "varm/io/read/simulation_io.hpp"
@@ -252,6 +253,7 @@ TEST(FormatDoc, EveryKeyTheLoadersAcceptIsDocumented) {
       {"cone", [&] { io::read_shapes(io::parse_document("obstacles: [{cone: {zzzzzz: 1}}]", "t").optional("obstacles")); }},
       {"mesh", [&] { io::read_shapes(io::parse_document("obstacles: [{mesh: {zzzzzz: 1}}]", "t").optional("obstacles")); }},
       {"planner", [&] { scenario(scene + "planner: {zzzzzz: 1}\n"); }},
+      {"controller", [&] { scenario(scene + "controller: {zzzzzz: 1}\n"); }},
       {"solver", [&] { request(arm + "q: [0, 0]\ndx: [0, 0]\nsolver: {zzzzzz: 1}\n"); }},
       {"simulation", [&] { io::read_simulation(scenario(scene + "simulation: {zzzzzz: 1}\n")); }},
       {"gains", [&] { io::read_simulation(scenario(scene + "simulation: {gains: {zzzzzz: 1}}\n")); }},
@@ -284,6 +286,7 @@ TEST(FormatDoc, EveryOptionFieldHasARowInItsTable) {
       {"## `planner:`", field_names<PlannerOptions>()},
       {"## `solver:`", field_names<SolverOptions>()},
       {"## `simulation:`", field_names<SimulationOptions>()},
+      {"## `controller:`", field_names<ReactiveOptions>()},
   };
   const std::string& d = format_doc();
   for (const auto& [heading, keys] : tables) {

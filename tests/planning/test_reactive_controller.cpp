@@ -228,8 +228,8 @@ TEST(ReactiveController, AStepAndAnObstacleUpdateAllocateNothing) {
   for (int k = 0; k < 900; ++k) {
     const double t = k / o.rate;
     {
-      c.set_obstacle_pose(1, ball.at(t), ball.velocity);
       test::AllocationCounter count;
+      c.set_obstacle_pose(1, ball.at(t), ball.velocity);
       const ControlCommand& cmd = c.step(q, qd, t);
       allocations += count.count();
       damped += cmd.damped;

@@ -18,7 +18,6 @@
 namespace varm::io {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The q-th quantile (0..1) of `v` (sorted in place), nearest rank.
 double quantile(std::vector<double>& v, double q) {
@@ -52,6 +51,25 @@ Eigen::VectorXd velocity_limits(const Scenario& s, std::vector<std::string>& war
     warnings.push_back("joints " + missing + " have no velocity limit (limits.velocity or the URDF's <limit " +
                        "velocity>): the controller holds them to " + format_quantity(kDefaultSpeed, "rad/s"));
   return v;
+}
+
+// Whether some obstacle still moves at or after time t.
+bool moves_after(const ObstacleMotions& motions, double t) {
+  for (int i = 0; i < motions.size(); ++i) {
+    const ObstacleMotion& m = motions[i];
+    if (m.kind == MotionKind::Velocity && m.velocity.squaredNorm() > 0) return true;
+    if (m.kind == MotionKind::Path && !m.times.empty() && t < m.times.back()) return true;
+  }
+  return false;
+}
+
+// Microseconds with one decimal.
+std::string us(double x) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(1);
+  o << x << " us";
+  return o.str();
 }
 
 }  // namespace
@@ -169,12 +187,18 @@ ReactRun run_react(const Scenario& scenario, const ReactRunOptions& options) {
       ended = true;
       break;
     }
-    // The goal met with the arm at rest (as simulate's GoalReached).
-    if (cmd.status == ControlStatus::AtGoal && !cmd.damped && data.qd.cwiseAbs().maxCoeff() <= so.rest_speed) {
+    // The goal met with the arm at rest (as simulate's GoalReached): the run
+    // ends there once nothing moves any more, else at `duration`.
+    const bool at_goal =
+        cmd.status == ControlStatus::AtGoal && !cmd.damped && data.qd.cwiseAbs().maxCoeff() <= so.rest_speed;
+    if (at_goal && !moves_after(motions, data.t)) {
       result.status = SimulationStatus::GoalReached;
       break;
     }
-    if (p >= sim.max_periods()) break;
+    if (p >= sim.max_periods()) {
+      if (at_goal) result.status = SimulationStatus::GoalReached;
+      break;
+    }
     const PeriodOutcome outcome = integrate_period(sim, data);
     if (outcome != PeriodOutcome::Ok) {
       ended = true;
@@ -227,8 +251,7 @@ ReactRun run_react(const Scenario& scenario, const ReactRunOptions& options) {
                 format_length(result.end_error) +
                 (std::isfinite(result.min_clearance) ? ", min clearance " + format_length(result.min_clearance)
                                                      : std::string()) +
-                between + ", step " + format_number(run.step_time_median_us) + " us median, " +
-                format_number(run.step_time_p99_us) + " us p99";
+                between + ", step " + us(run.step_time_median_us) + " median, " + us(run.step_time_p99_us) + " p99";
   return run;
 }
 
