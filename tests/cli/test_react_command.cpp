@@ -24,6 +24,9 @@ std::string react_scenario_text() {
   // The file's arm path is relative to scenarios/.
   const std::string from = "urdf: ../robots/panda.urdf", to = "urdf: " + std::string(VARM_SOURCE_DIR) + "/robots/panda.urdf";
   text.replace(text.find(from), from.size(), to);
+  // Without its own controller: block (the tests add theirs).
+  const std::string block = "controller:\n  rate: 1000\n  speed: 0.25\n";
+  if (text.find(block) != std::string::npos) text.replace(text.find(block), block.size(), "");
   return text;
 }
 
