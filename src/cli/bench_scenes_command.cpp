@@ -14,6 +14,7 @@
 #include "varm/planning/bench_scenes.hpp"
 #include "varm/planning/bench_scenes_3d.hpp"
 #include "varm/planning/bench_scenes_moveit.hpp"
+#include "varm/planning/bench_scenes_moving.hpp"
 #include "varm/io/write/bench_scenes_io.hpp"
 #include "varm/io/write/output.hpp"
 
@@ -128,6 +129,47 @@ int write_moveit_suite(const std::string& dir, const std::vector<std::string>& f
   return 0;
 }
 
+// --moving: the dynamic suite of one arm, <arm>-moving-NN.yaml.
+int write_moving_suite(const std::string& dir, const std::string& arm_name, const std::string& urdf_option,
+                       int count, unsigned seed, const MovingSceneOptions& options, const std::string& speeds) {
+  namespace fs = std::filesystem;
+  validate(options);
+  const io::BenchArmSpec& spec = io::bench_arm_spec(arm_name, "--arm");
+  const std::string urdf = urdf_option.empty() ? default_robot_urdf(spec.name) : urdf_option;
+  const io::BenchArm arm = io::load_bench_arm(spec, urdf, "--urdf");
+  std::error_code ec;
+  const std::string ref = fs::absolute(urdf, ec)
+                              .lexically_normal()
+                              .lexically_relative(fs::absolute(dir, ec).lexically_normal())
+                              .generic_string();
+  const std::string command = "varm bench-scenes " + dir + " --moving --arm " + spec.name +
+                              (urdf_option.empty() ? "" : " --urdf " + urdf_option) + " --count " +
+                              std::to_string(count) + " --obstacles " + std::to_string(options.obstacles) +
+                              " --speeds " + speeds + " --seed " + std::to_string(seed);
+  std::vector<fs::path> made = missing_folders(dir);
+  int on_course = 0, moving = 0;
+  try {
+    make_folder(dir, "DIR");
+    io::OutputSet outputs;
+    for (int i = 0; i < count; ++i) {
+      const MovingScene3d s = generate_moving_scene_3d(arm.arms, arm.model, arm.arm, i, seed, options);
+      for (size_t k = 0; k < s.obstacles.size(); ++k) {
+        moving += s.motions[k].moves();
+        on_course += s.on_course[k];
+      }
+      const size_t at = outputs.add("DIR", (fs::path(dir) / (s.name + ".yaml")).string());
+      outputs.write(at, io::moving_scene_3d_yaml(s, spec, arm.arms, ref, seed, command));
+    }
+    outputs.commit();
+  } catch (...) {
+    for (const fs::path& p : made) fs::remove(p, ec);  // only when empty: made by us, deepest first
+    throw;
+  }
+  std::cerr << "varm bench-scenes: " << count << " moving scenes in " << dir << " (" << moving
+            << " moving obstacles, " << on_course << " on a collision course with the straight line)\n";
+  return 0;
+}
+
 }  // namespace
 
 Command add_bench_scenes_command(CLI::App& app) {
@@ -139,6 +181,9 @@ Command add_bench_scenes_command(CLI::App& app) {
     std::string arm, urdf;
     std::string moveit;
     int count = 10;
+    bool moving = false;
+    int obstacles = 3;
+    std::vector<double> speeds = {0.1, 1.0};
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("bench-scenes", "Writes seeded benchmark scenes (scenario files) into a folder");
@@ -163,11 +208,39 @@ Command add_bench_scenes_command(CLI::App& app) {
                   "and requestNNNN.yaml (moveit_msgs/MotionPlanRequest), families table_pick, table_under_pick, box, "
                   "bookshelf_small, bookshelf_tall, bookshelf_thin, cage");
   CLI::Option* count_option =
-      cmd->add_option("--count", args->count, "With --moveit: problems per family")
+      cmd->add_option("--count", args->count, "With --moveit: problems per family; with --moving: scenes")
           ->check(CLI::Range(1, 1000))
           ->capture_default_str();
+  cmd->add_flag("--moving", args->moving,
+                "Dynamic scenes for --arm: <arm>-moving-NN.yaml, spheres and boxes crossing the workspace, some on "
+                "a collision course with the straight joint-space motion (varm bench-react runs them)");
+  CLI::Option* obstacles_option =
+      cmd->add_option("--obstacles", args->obstacles, "With --moving: moving obstacles per scene (1-20)")
+          ->capture_default_str();
+  CLI::Option* speeds_option =
+      cmd->add_option("--speeds", args->speeds, "With --moving: the obstacles' lowest and highest speed, m/s")
+          ->delimiter(',')
+          ->expected(2)
+          ->capture_default_str();
   CLI::Option* per_family_option = cmd->get_option("--per-family");
-  return {cmd, [args, families_option, count_option, per_family_option] {
+  return {cmd, [args, families_option, count_option, per_family_option, obstacles_option, speeds_option] {
+            if (!args->moving && (obstacles_option->count() > 0 || speeds_option->count() > 0))
+              throw InputError(obstacles_option->count() > 0 ? "--obstacles" : "--speeds", "--moving with it",
+                               "no --moving");
+            if (args->moving) {
+              if (!args->moveit.empty()) throw InputError("--moving", "no --moveit with --moving", "--moveit");
+              if (args->dir.empty()) throw InputError("DIR", "a folder to write into", "nothing");
+              if (args->arm.empty()) throw InputError("--arm", "an arm (panda or ur5) with --moving", "no --arm");
+              if (families_option->count() > 0 || per_family_option->count() > 0)
+                throw InputError(families_option->count() > 0 ? "--families" : "--per-family",
+                                 "--count with --moving (one family)", "it");
+              MovingSceneOptions options;
+              options.obstacles = args->obstacles;
+              options.min_speed = args->speeds[0];
+              options.max_speed = args->speeds[1];
+              const std::string speeds = format_number(args->speeds[0]) + "," + format_number(args->speeds[1]);
+              return write_moving_suite(args->dir, args->arm, args->urdf, args->count, args->seed, options, speeds);
+            }
             if (!args->moveit.empty()) {
               if (!args->dir.empty()) throw InputError("DIR", "no DIR with --moveit DIR", "\"" + args->dir + "\"");
               if (!args->arm.empty()) throw InputError("--arm", "no --arm with --moveit (the Panda)", args->arm);
@@ -177,7 +250,7 @@ Command add_bench_scenes_command(CLI::App& app) {
               if (families_option->count() > 0) families = args->families;
               return write_moveit_suite(args->moveit, families, args->count, args->seed, args->urdf);
             }
-            if (count_option->count() > 0) throw InputError("--count", "--moveit with it", "no --moveit");
+            if (count_option->count() > 0) throw InputError("--count", "--moveit or --moving with it", "neither");
             if (args->dir.empty()) throw InputError("DIR", "a folder to write into (or --moveit DIR)", "nothing");
             const bool spatial = !args->arm.empty();
             if (!spatial && !args->urdf.empty()) throw InputError("--urdf", "--arm with it", "no --arm");

@@ -41,6 +41,7 @@ Command add_ik_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
 Command add_simulate_command(CLI::App& app);
 Command add_bench_plan_command(CLI::App& app);
+Command add_bench_react_command(CLI::App& app);
 Command add_bench_scenes_command(CLI::App& app);
 Command add_srdf_command(CLI::App& app);
 

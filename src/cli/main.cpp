@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
       varm::cli::add_plan_command(app),
       varm::cli::add_simulate_command(app),
       varm::cli::add_bench_plan_command(app),
+      varm::cli::add_bench_react_command(app),
       varm::cli::add_bench_scenes_command(app),
       varm::cli::add_srdf_command(app),
   };

@@ -197,3 +197,108 @@ TEST(BenchScenesCommand, MoveitOptionsAreChecked) {
 
 }  // namespace
 }  // namespace varm
+
+namespace varm {
+namespace {
+
+TEST(BenchScenesCommand, MovingWritesReproducibleScenesWithMovingObstacles) {
+  const std::string dir = test::temp_dir() + "/moving";
+  const std::vector<std::string> args = {"bench-scenes", dir, "--moving", "--arm", "ur5", "--count", "2",
+                                         "--obstacles", "2", "--seed", "3"};
+  const test::CliRun r = test::run_varm(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> again_args = args;
+  again_args[1] = dir + "2";
+  ASSERT_EQ(test::run_varm(again_args).exit_code, 0);
+  for (const char* name : {"ur5-moving-00.yaml", "ur5-moving-01.yaml"}) {
+    SCOPED_TRACE(name);
+    const std::string path = dir + "/" + name;
+    ASSERT_TRUE(test::file_exists(path));
+    const std::string text = test::read_text(path);
+    EXPECT_EQ(text, test::read_text(dir + "2/" + name));
+    EXPECT_NE(text.find("--moving --arm ur5 --count 2 --obstacles 2 --speeds 0.1,1 --seed 3"), std::string::npos);
+    EXPECT_TRUE(text.find("velocity: [") != std::string::npos || text.find("path: [") != std::string::npos);
+    const io::Scenario s = io::load_scenario(path);
+    EXPECT_TRUE(s.spatial());
+    const io::SpatialScene scene = io::read_spatial_scene(s);
+    ASSERT_EQ(scene.shapes.size(), 3);  // the ground and two moving ones
+    EXPECT_TRUE(s.motions.any_moving());
+    EXPECT_FALSE(s.motions[0].moves());
+    EXPECT_TRUE(s.motions[1].moves());
+    EXPECT_TRUE(s.motions[2].moves());
+    EXPECT_LE(s.motions.max_speed(), 1.0 + 1e-12);
+    EXPECT_NO_THROW(io::check_spatial_start(s, scene));
+  }
+}
+
+TEST(BenchScenesCommand, MovingOptionsAreCheckedAndNothingIsWritten) {
+  const std::string dir = test::temp_dir() + "/new";
+  const std::vector<std::string> base = {"bench-scenes", dir, "--moving", "--arm", "panda"};
+  auto run = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return test::run_varm(args);
+  };
+  const std::pair<std::vector<std::string>, const char*> cases[] = {
+      {{"--speeds", "0,1"}, "--speeds"},      {{"--speeds", "1,0.5"}, "--speeds"},
+      {{"--speeds", "0.1,20"}, "--speeds"},   {{"--speeds", "nan,1"}, "--speeds"},
+      {{"--speeds", "0.5"}, "--speeds"},      {{"--obstacles", "0"}, "--obstacles"},
+      {{"--obstacles", "21"}, "--obstacles"}, {{"--count", "0"}, "--count"},
+      {{"--families", "box"}, "--families"},  {{"--per-family", "2"}, "--per-family"},
+  };
+  for (const auto& [extra, option] : cases) {
+    const test::CliRun r = run(extra);
+    EXPECT_EQ(r.exit_code, 2) << extra[0] << " " << (extra.size() > 1 ? extra[1] : "");
+    EXPECT_NE(r.err.find(option), std::string::npos) << r.err;
+  }
+  const test::CliRun no_arm = test::run_varm({"bench-scenes", dir, "--moving"});
+  EXPECT_EQ(no_arm.exit_code, 2);
+  EXPECT_NE(no_arm.err.find("--arm"), std::string::npos) << no_arm.err;
+  const test::CliRun not_moving = test::run_varm({"bench-scenes", dir, "--arm", "panda", "--obstacles", "2"});
+  EXPECT_EQ(not_moving.exit_code, 2);
+  EXPECT_NE(not_moving.err.find("--moving"), std::string::npos) << not_moving.err;
+  EXPECT_FALSE(test::file_exists(dir));
+}
+
+const std::string kMoving = std::string(VARM_SOURCE_DIR) + "/scenarios/moving";
+
+TEST(BenchScenesCommand, CommittedMovingScenesAreWhatTheCommandWrites) {
+#ifdef VARM_SANITIZE
+  GTEST_SKIP() << "byte-equality of the generated scenes holds for the Release build only";
+#endif
+  namespace fs = std::filesystem;
+  const std::string root = test::temp_dir();
+  fs::create_directory_symlink(std::string(VARM_SOURCE_DIR) + "/robots", root + "/robots");
+  const fs::path here = fs::current_path();
+  fs::current_path(root);
+  const test::CliRun panda = test::run_varm({"bench-scenes", "scenarios/moving", "--moving", "--arm", "panda",
+                                             "--count", "10"});
+  const test::CliRun ur5 = test::run_varm({"bench-scenes", "scenarios/moving", "--moving", "--arm", "ur5",
+                                           "--count", "10"});
+  fs::current_path(here);
+  ASSERT_EQ(panda.exit_code, 0) << panda.err;
+  ASSERT_EQ(ur5.exit_code, 0) << ur5.err;
+  const std::string made = root + "/scenarios/moving";
+  const std::vector<std::string> names = yaml_names(made);
+  EXPECT_EQ(names.size(), 20u);
+  EXPECT_EQ(names, yaml_names(kMoving));
+  for (const std::string& n : names)
+    EXPECT_EQ(test::read_text(made + "/" + n), test::read_text(kMoving + "/" + n))
+        << n << " differs: regenerate scenarios/moving (scenarios/moving/README.md)";
+}
+
+TEST(BenchScenesCommand, EveryCommittedMovingSceneLoadsWithMovingObstacles) {
+  const std::vector<std::string> names = yaml_names(kMoving);
+  ASSERT_EQ(names.size(), 20u);
+  for (const std::string& n : names) {
+    SCOPED_TRACE(n);
+    const io::Scenario s = io::load_scenario(kMoving + "/" + n);
+    EXPECT_TRUE(s.motions.any_moving());
+    EXPECT_GT(s.simulation.options.duration, 0.0);
+    const io::SpatialScene scene = io::read_spatial_scene(s);
+    EXPECT_NO_THROW(io::check_spatial_start(s, scene));
+  }
+}
+
+}  // namespace
+}  // namespace varm

@@ -95,6 +95,72 @@ void shape(YAML::Emitter& e, const Shape& s) {
   e << YAML::EndMap;
 }
 
+// `velocity: [vx, vy, vz]` or `path: [[t, x, y, z], ...]` of a moving obstacle (none when still).
+void motion_keys(YAML::Emitter& e, const ObstacleMotion& m) {
+  if (m.kind == MotionKind::Velocity) {
+    e << YAML::Key << "velocity" << YAML::Value;
+    xyz(e, m.velocity);
+  } else if (m.kind == MotionKind::Path) {
+    e << YAML::Key << "path" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (size_t i = 0; i < m.times.size(); ++i)
+      e << YAML::Flow << YAML::BeginSeq << m.times[i] << m.positions[i].x() << m.positions[i].y()
+        << m.positions[i].z() << YAML::EndSeq;
+    e << YAML::EndSeq;
+  }
+}
+
+// A sphere or a box with its motion.
+void moving_shape(YAML::Emitter& e, const Shape& s, const ObstacleMotion& m) {
+  if (!m.moves()) return shape(e, s);
+  e << YAML::Flow << YAML::BeginMap;
+  if (s.kind() == ShapeKind::Sphere) {
+    e << YAML::Key << "sphere" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "center" << YAML::Value;
+    xyz(e, s.center());
+    e << YAML::Key << "radius" << YAML::Value << s.radius();
+  } else if (s.kind() == ShapeKind::Box) {
+    e << YAML::Key << "box" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "center" << YAML::Value;
+    xyz(e, s.center());
+    e << YAML::Key << "size" << YAML::Value;
+    xyz(e, 2 * s.half_size());
+    e << YAML::Key << "rpy" << YAML::Value;
+    xyz(e, rpy(s.rotation()));
+  } else {
+    throw std::logic_error("moving_scene_3d_yaml: only spheres and boxes move");
+  }
+  motion_keys(e, m);
+  e << YAML::EndMap << YAML::EndMap;
+}
+
+// The `arm:` block, the points and the task of a bench arm (the static and the moving scenes).
+void bench_arm_block(YAML::Emitter& e, const BenchArmSpec& spec, const VirtualArms& arms, const std::string& urdf) {
+  e << YAML::Key << "arm" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "urdf" << YAML::Value << urdf;
+  e << YAML::Key << "base_link" << YAML::Value << spec.base_link;
+  e << YAML::Key << "tip_link" << YAML::Value << spec.tip_link;
+  e << YAML::Key << "link_radius" << YAML::Value;
+  if (spec.link_radius.size() == 1) {
+    e << spec.link_radius[0];
+  } else {
+    e << YAML::Flow << YAML::BeginSeq;
+    for (double r : spec.link_radius) e << r;
+    e << YAML::EndSeq;
+  }
+  e << YAML::Key << "ignore_self_pairs" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const auto& p : spec.ignore_self_pairs) e << YAML::Flow << YAML::BeginSeq << p[0] << p[1] << YAML::EndSeq;
+  e << YAML::EndSeq << YAML::EndMap;
+  e << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
+  const std::vector<PointSpec>& specs = arms.specs();
+  for (size_t i = 0; i + 1 < specs.size(); ++i) {  // the last is the end-point
+    const PointSpec& p = specs[i];
+    e << YAML::Flow << YAML::BeginMap;
+    if (p.kind == PointSpec::Kind::Joint) e << YAML::Key << "joint" << YAML::Value << p.index;
+    else e << YAML::Key << "link" << YAML::Value << p.index << YAML::Key << "at" << YAML::Value << p.at;
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "task" << YAML::Value << YAML::Flow << YAML::BeginSeq << "x" << "y" << "z" << YAML::EndSeq;
+}
+
 std::string numbers(const Eigen::VectorXd& v) {
   YAML::Emitter e;
   e.SetDoublePrecision(17);
@@ -152,11 +218,16 @@ const std::vector<BenchArmSpec>& bench_arm_specs() {
   // (across link 6) in every configuration, so these pairs can never keep 2 cm.
   // UR5: links 3 and 5, 4 and 6 are within one wrist link of each other
   // always (robots/README.md); the wrist's capsules are thinner than the arm's.
+  // Accelerations (rad/s^2, the moving scenes' `limits:`): the Panda's of
+  // robots/panda_joint_limits.yaml; the UR5's URDF and ur_description give
+  // none, so pi rad/s^2 per joint, of the order of the Panda's.
   static const std::vector<BenchArmSpec> specs = {
       {"panda", "panda_link0", "panda_hand_tcp", {0.04}, {{2, 4}, {4, 7}, {5, 7}},
-       {0, -0.785, 0, -2.356, 0, 1.571, 0.785}},
+       {0, -0.785, 0, -2.356, 0, 1.571, 0.785},
+       {3.75, 1.875, 2.5, 3.125, 3.75, 5.0, 5.0}},
       {"ur5", "base_link", "tool0", {0.06, 0.06, 0.05, 0.045, 0.045, 0.045}, {{3, 5}, {4, 6}},
-       {0, -1.571, 1.571, -1.571, -1.571, 0}},
+       {0, -1.571, 1.571, -1.571, -1.571, 0},
+       {3.14, 3.14, 3.14, 3.14, 3.14, 3.14}},
   };
   return specs;
 }
@@ -210,32 +281,7 @@ std::string bench_scene_3d_yaml(const BenchScene3d& s, const BenchArmSpec& spec,
   e << YAML::Key << "name" << YAML::Value << s.name;
   e << YAML::Key << "description" << YAML::Value
     << "varm bench-scenes: family " + to_string(s.family) + ", arm " + spec.name + ", seed " + std::to_string(seed);
-  e << YAML::Key << "arm" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "urdf" << YAML::Value << urdf;
-  e << YAML::Key << "base_link" << YAML::Value << spec.base_link;
-  e << YAML::Key << "tip_link" << YAML::Value << spec.tip_link;
-  e << YAML::Key << "link_radius" << YAML::Value;
-  if (spec.link_radius.size() == 1) {
-    e << spec.link_radius[0];
-  } else {
-    e << YAML::Flow << YAML::BeginSeq;
-    for (double r : spec.link_radius) e << r;
-    e << YAML::EndSeq;
-  }
-  e << YAML::Key << "ignore_self_pairs" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (const auto& p : spec.ignore_self_pairs) e << YAML::Flow << YAML::BeginSeq << p[0] << p[1] << YAML::EndSeq;
-  e << YAML::EndSeq << YAML::EndMap;
-  e << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
-  const std::vector<PointSpec>& specs = arms.specs();
-  for (size_t i = 0; i + 1 < specs.size(); ++i) {  // the last is the end-point
-    const PointSpec& p = specs[i];
-    e << YAML::Flow << YAML::BeginMap;
-    if (p.kind == PointSpec::Kind::Joint) e << YAML::Key << "joint" << YAML::Value << p.index;
-    else e << YAML::Key << "link" << YAML::Value << p.index << YAML::Key << "at" << YAML::Value << p.at;
-    e << YAML::EndMap;
-  }
-  e << YAML::EndSeq;
-  e << YAML::Key << "task" << YAML::Value << YAML::Flow << YAML::BeginSeq << "x" << "y" << "z" << YAML::EndSeq;
+  bench_arm_block(e, spec, arms, urdf);
   e << YAML::Key << "start" << YAML::Value;
   values(e, s.start);
   e << YAML::Key << "goal" << YAML::Value;
@@ -243,6 +289,44 @@ std::string bench_scene_3d_yaml(const BenchScene3d& s, const BenchArmSpec& spec,
   e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
   for (const Shape& o : s.obstacles) shape(e, o);
   e << YAML::EndSeq;
+  e << YAML::EndMap;
+  return head.str() + e.c_str() + "\n";
+}
+
+std::string moving_scene_3d_yaml(const MovingScene3d& s, const BenchArmSpec& spec, const VirtualArms& arms,
+                                 const std::string& urdf, unsigned seed, const std::string& command) {
+  std::ostringstream head;
+  head.precision(3);
+  head << "# A dynamic benchmark scene for robots/" << spec.name << ".urdf, written by\n#   " << command
+       << "\n# Spheres and boxes cross the workspace (obstacles[2] on; obstacles[1] is the ground). The start\n"
+          "# and the goal configuration keep more than 5 cm from every obstacle at t = 0 and 2 cm from\n"
+          "# the arm itself; the straight joint-space line between them is free of the ground. At the\n"
+          "# nominal speed (every joint at most half its velocity limit) it takes "
+       << s.nominal_duration << " s, and these obstacles\n# meet it:";
+  int courses = 0;
+  for (size_t i = 0; i < s.obstacles.size(); ++i)
+    if (s.on_course[i]) {
+      head << (courses++ ? "," : "") << " obstacles[" << i + 1 << "] at t = " << s.course_time[i] << " s";
+    }
+  head << "\n# goal configuration (rad; its end-point is the goal): " << numbers(s.goal_configuration) << "\n";
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap;
+  e << YAML::Key << "name" << YAML::Value << s.name;
+  e << YAML::Key << "description" << YAML::Value
+    << "varm bench-scenes --moving: arm " + spec.name + ", seed " + std::to_string(seed);
+  bench_arm_block(e, spec, arms, urdf);
+  e << YAML::Key << "start" << YAML::Value;
+  values(e, s.start);
+  e << YAML::Key << "goal" << YAML::Value;
+  xyz(e, s.goal);
+  e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+  for (size_t i = 0; i < s.obstacles.size(); ++i) moving_shape(e, s.obstacles[i], s.motions[i]);
+  e << YAML::EndSeq;
+  e << YAML::Key << "limits" << YAML::Value << YAML::BeginMap << YAML::Key << "acceleration" << YAML::Value
+    << YAML::Flow << spec.acceleration << YAML::EndMap;
+  e << YAML::Key << "simulation" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "duration"
+    << YAML::Value << s.duration << YAML::EndMap;
   e << YAML::EndMap;
   return head.str() + e.c_str() + "\n";
 }

@@ -13,6 +13,7 @@
 #include "varm/model/virtual_arms.hpp"
 #include "varm/planning/bench_scenes.hpp"
 #include "varm/planning/bench_scenes_3d.hpp"
+#include "varm/planning/bench_scenes_moving.hpp"
 #include "varm/planning/bench_scenes_moveit.hpp"
 
 namespace varm::io {
@@ -31,6 +32,7 @@ struct BenchArmSpec {
   std::vector<double> link_radius;  ///< one value, or one per link (m)
   std::vector<std::array<int, 2>> ignore_self_pairs;
   std::vector<double> ready;
+  std::vector<double> acceleration;  ///< rad/s^2, one per joint: `limits.acceleration` of the moving scenes
 };
 /// The arms known by name: "panda", "ur5".
 const std::vector<BenchArmSpec>& bench_arm_specs();
@@ -56,6 +58,14 @@ BenchArm load_bench_arm(const BenchArmSpec& spec, const std::string& urdf_path, 
 /// header comment.
 std::string bench_scene_3d_yaml(const BenchScene3d& scene, const BenchArmSpec& spec, const VirtualArms& arms,
                                 const std::string& urdf, unsigned seed, const std::string& command);
+
+/// A moving scene (bench_scenes_moving.hpp) as a scenario document, as
+/// bench_scene_3d_yaml writes a static one, with each moving obstacle's
+/// `velocity:` or `path:`, the arm's `limits: {acceleration: ...}` (the
+/// replanning peer times its plans) and `simulation: {duration: ...}`; the
+/// header comment names the obstacles on a collision course and when.
+std::string moving_scene_3d_yaml(const MovingScene3d& scene, const BenchArmSpec& spec, const VirtualArms& arms,
+                                 const std::string& urdf, unsigned seed, const std::string& command);
 
 /// The Panda of `varm bench-scenes --moveit`: a scenario document made in
 /// memory, `arm: {urdf, srdf, base_link: panda_link0, tip_link: panda_hand_tcp,
