@@ -24,6 +24,7 @@
 
 namespace varm::cli {
 namespace {
+namespace bench_react {  // distinct names in the unity build (bench_plan_command.cpp has its own)
 
 // The scene family: the file name without its trailing "-NN" ("panda-moving-03" -> "panda-moving").
 std::string family_of(const std::filesystem::path& file) {
@@ -59,6 +60,7 @@ std::vector<std::filesystem::path> scenario_files(const std::vector<std::string>
   return files;
 }
 
+}  // namespace bench_react
 }  // namespace
 
 Command add_bench_react_command(CLI::App& app) {
@@ -98,6 +100,7 @@ Command add_bench_react_command(CLI::App& app) {
               "written all or none, and never over an input file. Exit codes: 0 the benchmark ran, 2 invalid "
               "input or usage, 3 an output could not be written.");
   return {cmd, [args] {
+            using namespace bench_react;
             std::vector<io::MovingMethod> methods;
             for (const std::string& m : args->methods) methods.push_back(io::parse_moving_method(m, "--methods"));
             if (methods.empty()) throw InputError("--methods", "at least one method", "none");

@@ -298,9 +298,9 @@ std::string moving_scene_3d_yaml(const MovingScene3d& s, const BenchArmSpec& spe
   std::ostringstream head;
   head.precision(3);
   head << "# A dynamic benchmark scene for robots/" << spec.name << ".urdf, written by\n#   " << command
-       << "\n# Spheres and boxes cross the workspace (obstacles[2] on; obstacles[1] is the ground). The start\n"
-          "# and the goal configuration keep more than 5 cm from every obstacle at t = 0 and 2 cm from\n"
-          "# the arm itself; the straight joint-space line between them is free of the ground. At the\n"
+       << "\n# Spheres and boxes cross the workspace (obstacles[2] and after; obstacles[1] is the ground). The\n"
+          "# start and the goal configuration keep more than 5 cm from every obstacle at t = 0 and 2 cm\n"
+          "# from the arm itself; the straight joint-space line between them is free of the ground. At the\n"
           "# nominal speed (every joint at most half its velocity limit) it takes "
        << s.nominal_duration << " s, and these obstacles\n# meet it:";
   int courses = 0;

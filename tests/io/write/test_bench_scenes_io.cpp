@@ -107,6 +107,41 @@ TEST(BenchScenesIo, ThreeDimensionalSceneReadsBackAsTheSameScene) {
     }
 }
 
+TEST(BenchScenesIo, MovingSceneReadsBackWithItsMotionsLimitsAndDuration) {
+  const std::string source = std::string(VARM_SOURCE_DIR) + "/scenarios/moving/x.yaml";
+  for (const io::BenchArmSpec& spec : io::bench_arm_specs()) {
+    SCOPED_TRACE(spec.name);
+    const io::BenchArm arm = io::load_bench_arm(spec, robot_file(spec.name));
+    const MovingScene3d s = generate_moving_scene_3d(arm.arms, arm.model, arm.arm, 2, 4);
+    const std::string text =
+        io::moving_scene_3d_yaml(s, spec, arm.arms, "../../robots/" + spec.name + ".urdf", 4, "varm bench-scenes ...");
+    const io::Scenario back = io::read_scenario(io::parse_document(text, source), source);
+    EXPECT_EQ(back.name, s.name);
+    EXPECT_EQ(back.start, s.start);
+    EXPECT_EQ(back.goal_point, s.goal);
+    EXPECT_EQ(back.simulation.options.duration, s.duration);
+    // The shapes at t = 0 and their motions, as generated.
+    const io::SpatialScene scene = io::read_spatial_scene(back);
+    ASSERT_EQ(scene.shapes.size(), static_cast<int>(s.obstacles.size()));
+    ASSERT_EQ(back.motions.size(), static_cast<int>(s.motions.size()));
+    for (int i = 0; i < scene.shapes.size(); ++i) {
+      const size_t k = static_cast<size_t>(i);
+      EXPECT_EQ(scene.shapes[i].kind(), s.obstacles[k].kind());
+      EXPECT_EQ(scene.shapes[i].center(), s.obstacles[k].center());
+      EXPECT_EQ(back.motions[i].kind, s.motions[k].kind);
+      for (double t : {0.0, 0.3, 1.1, 2.5, 9.0})
+        EXPECT_LT((back.motions[i].displacement(t) - moving_offset(s.motions[k], t)).norm(), 1e-12)
+            << "obstacle " << i << " at t = " << t;
+    }
+    // The accelerations for the replanning peer's timing, the velocities from the URDF.
+    const TimingLimits limits = io::timing_limits(back);
+    for (int k = 0; k < back.arms.dof(); ++k) {
+      EXPECT_EQ(limits.acceleration[k], spec.acceleration[static_cast<size_t>(k)]);
+      EXPECT_EQ(limits.velocity[k], back.arms.chain().link(k).limits->velocity);
+    }
+  }
+}
+
 TEST(BenchScenesIo, ThreeDimensionalArmsHaveAPointOnEveryJointAndLinkButNoTwoAtOnePlace) {
   for (const io::BenchArmSpec& spec : io::bench_arm_specs()) {
     SCOPED_TRACE(spec.name);
