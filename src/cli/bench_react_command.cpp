@@ -27,7 +27,7 @@ namespace {
 namespace bench_react {  // distinct names in the unity build (bench_plan_command.cpp has its own)
 
 // The scene family: the file name without its trailing "-NN" ("panda-moving-03" -> "panda-moving").
-std::string family_of(const std::filesystem::path& file) {
+std::string react_family(const std::filesystem::path& file) {
   const std::string stem = file.stem().string();
   const size_t dash = stem.rfind('-');
   return dash == std::string::npos || dash == 0 ? stem : stem.substr(0, dash);
@@ -130,7 +130,7 @@ Command add_bench_react_command(CLI::App& app) {
                                       (scenes[i].name + " " + io::to_string(m)).c_str());
                 io::ReactBenchRecord rec = io::run_react_bench(scenes[i], m, options);
                 rec.scene = scenes[i].name;
-                rec.family = family_of(files[i]);
+                rec.family = react_family(files[i]);
                 jsonl += io::react_bench_record_json(rec);
                 records.push_back(std::move(rec));
               }
