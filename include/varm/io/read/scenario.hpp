@@ -12,6 +12,7 @@
 #include "varm/geometry/obstacle_motion.hpp"
 #include "varm/geometry/obstacles.hpp"
 #include "varm/geometry/shapes.hpp"
+#include "varm/io/read/controller_io.hpp"
 #include "varm/io/read/model_io.hpp"
 #include "varm/io/read/planner_io.hpp"
 #include "varm/io/read/simulation_io.hpp"
@@ -58,6 +59,8 @@ struct Scenario {
   /// all still when nothing moves. `plan` and `simulate` use the obstacles
   /// at t = 0 (with a warning when any moves); `react` moves them.
   ObstacleMotions motions;
+  /// `controller:` (io/read/controller_io.hpp): the reactive controller of `varm react`.
+  ReactiveOptions controller;
   /// True for an arm whose points move in 3D (the goal is [x, y, z]): every
   /// chain that is not planar, URDF or not.
   bool spatial() const { return !arms.chain().is_planar(); }
