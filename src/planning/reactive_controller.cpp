@@ -13,7 +13,7 @@
 namespace varm {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kReactInf = std::numeric_limits<double>::infinity();
 // m/s: an approach speed this far above its bound counts as violating it
 // (the solver's rounding on a bound held at equality stays far below).
 constexpr double kApproachSlack = 1e-9;
@@ -132,16 +132,16 @@ ReactiveController::ReactiveController(const VirtualArms& arms, const World& wor
   s.damper_w.setOnes(n);
   s.damper_dx.setZero(n);
   s.damper_out.resize(n);
-  s.bounds = {Eigen::VectorXd::Constant(m, -kInf), Eigen::VectorXd::Constant(m, kInf)};
+  s.bounds = {Eigen::VectorXd::Constant(m, -kReactInf), Eigen::VectorXd::Constant(m, kReactInf)};
   s.away.setZero(3, n);
   s.point_obstacle_velocity.setZero(3, n);
   s.active.assign(static_cast<size_t>(n), 0);
   ControlCommand& c = s.cmd;
   c.qd.setZero(m);
   c.dq.setZero(m);
-  c.distance.setConstant(n, kInf);
+  c.distance.setConstant(n, kReactInf);
   c.approach.setZero(n);
-  c.bound.setConstant(n, kInf);
+  c.bound.setConstant(n, kReactInf);
   set_goal(goal);
   // A first solve of each kind sizes the solvers' buffers (step allocates nothing).
   Eigen::VectorXd q0(m);
@@ -152,7 +152,7 @@ ReactiveController::ReactiveController(const VirtualArms& arms, const World& wor
   for (int r = 0; r < n; ++r)
     for (int j = 0; j < m; ++j) s.damper_j(r, j) = std::cos(1.0 + r + 0.7 * j * (r + 1));
   s.u.setConstant(1e-3);
-  step_bounds(arms.chain(), q0, kInf, s.bounds);
+  step_bounds(arms.chain(), q0, kReactInf, s.bounds);
   s.damper_solver.solve(s.damper_j, s.damper_w, s.damper_dx, s.u, &s.bounds, c.dq, s.damper_out);
   s.damper_j.setZero();
   s.damper_solver.solve(s.damper_j, s.damper_w, s.damper_dx, s.u, &s.bounds, c.dq, s.damper_out);
@@ -242,7 +242,7 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
 
   // The joint position limits and the velocity limits as bounds on the
   // period's step, held by the priority solver (saturation, task scaling).
-  step_bounds(arms.chain(), q, kInf, s.bounds);
+  step_bounds(arms.chain(), q, kReactInf, s.bounds);
   for (int k = 0; k < m; ++k) {
     const double v = s.vmax[k] * dt;
     s.bounds.lower[k] = std::min(std::max(s.bounds.lower[k], -v), 0.0);
@@ -258,7 +258,7 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
                                   ? Eigen::Vector3d(ws.now.points.col(i))
                                   : Eigen::Vector3d(ws.now.points(0, i), ws.now.points(1, i), 0.0);
     const double radius = world.spatial() ? ws.point_radius[static_cast<size_t>(i)] : world.collision().link_radius;
-    double best = kInf;
+    double best = kReactInf;
     int nearest = -1;
     Eigen::Vector3d away = Eigen::Vector3d::UnitZ();
     if (world.spatial()) {
@@ -287,10 +287,10 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
       c.distance[i] = best;
       s.away.col(i) = away;
       s.point_obstacle_velocity.col(i) = s.velocity.col(nearest);
-      c.bound[i] = o.damper ? o.damper_gain * (best - o.stop) / span : kInf;  // NEO's damper
+      c.bound[i] = o.damper ? o.damper_gain * (best - o.stop) / span : kReactInf;  // NEO's damper
     } else {
-      c.distance[i] = kInf;
-      c.bound[i] = kInf;
+      c.distance[i] = kReactInf;
+      c.bound[i] = kReactInf;
     }
   }
 
@@ -313,7 +313,7 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
     if (!c.dq.allFinite() || !o.damper) break;
     bool added = false;
     for (int i = 0; i < n; ++i) {
-      if (!(c.bound[i] < kInf) || s.active[static_cast<size_t>(i)]) continue;
+      if (!(c.bound[i] < kReactInf) || s.active[static_cast<size_t>(i)]) continue;
       if (approach(i, c.dq) > c.bound[i] + kApproachSlack) {
         s.active[static_cast<size_t>(i)] = 1;
         for (int r = 0; r < dim; ++r) s.damper_j.row(i) += s.away(r, i) * ws.now.jacobian.row(dim * i + r);
@@ -334,7 +334,7 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
   c.closing_speed = 0.0;
   c.damper_met = true;
   for (int i = 0; i < n; ++i) {
-    c.approach[i] = c.distance[i] < kInf ? approach(i, c.dq) : 0.0;
+    c.approach[i] = c.distance[i] < kReactInf ? approach(i, c.dq) : 0.0;
     c.closing_speed = std::max(c.closing_speed, c.approach[i]);
     // Met up to the solver's rounding of a row held at equality.
     if (c.approach[i] > c.bound[i] + 1e-6 * (1.0 + std::abs(c.bound[i]))) c.damper_met = false;

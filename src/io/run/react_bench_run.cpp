@@ -83,7 +83,10 @@ ReactBenchRecord run_react_bench(const Scenario& s, MovingMethod method, const R
   const ReactRun run = run_react(s, o);
   ReactBenchRecord rec;
   rec.method = to_string(method);
-  rec.reached = run.reached();
+  // The goal met and the arm at rest there (varm react's goal_reached); a run
+  // with a contact is "collision" whatever else happened, so it counts as
+  // reached when the goal was met at some sample (the contact counted apart).
+  rec.reached = run.reached() || (run.contact() && run.result.time_to_goal >= 0);
   rec.contact = run.contact();
   rec.status = to_string(run.result.status);
   rec.min_clearance = run.check.min_clearance;
