@@ -7,7 +7,6 @@
 #include "varm/io/read/spatial_scene.hpp"
 #include "varm/io/read/trajectory_io.hpp"
 #include "varm/io/run/react_run.hpp"
-#include "varm/io/write/bench_report.hpp"
 #include "varm/planning/moving_path_check.hpp"
 #include "varm/trajectory/moving_replanner.hpp"
 
@@ -35,6 +34,17 @@ MovingMethod parse_moving_method(const std::string& name, const std::string& fie
 }
 
 namespace {
+namespace react_bench {  // distinct names in the unity build (react_run.cpp has its own quantile)
+
+// The q-quantile (0..1, linear between order statistics) of `v`; 0 when empty.
+double plan_time_quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const size_t i = static_cast<size_t>(pos);
+  const size_t j = std::min(v.size() - 1, i + 1);
+  return v[i] + (v[j] - v[i]) * (pos - static_cast<double>(i));
+}
 
 ReactBenchRecord replan_record(const Scenario& s, const ReactBenchOptions& options) {
   if (!s.spatial()) throw InputError("arm", "a spatial arm (replan runs on 3D scenes)", "a planar arm");
@@ -65,8 +75,8 @@ ReactBenchRecord replan_record(const Scenario& s, const ReactBenchOptions& optio
   rec.duration = o.duration;
   std::vector<double> us;
   for (double p : r.plan_times_s) us.push_back(1e6 * p);
-  rec.step_median_us = quantile(us, 0.5);
-  rec.step_p99_us = quantile(us, 0.99);
+  rec.step_median_us = plan_time_quantile(us, 0.5);
+  rec.step_p99_us = plan_time_quantile(us, 0.99);
   rec.step_max_us = us.empty() ? 0.0 : *std::max_element(us.begin(), us.end());
   rec.steps = r.plans;
   rec.failed_plans = r.failed_plans;
@@ -74,10 +84,11 @@ ReactBenchRecord replan_record(const Scenario& s, const ReactBenchOptions& optio
   return rec;
 }
 
+}  // namespace react_bench
 }  // namespace
 
 ReactBenchRecord run_react_bench(const Scenario& s, MovingMethod method, const ReactBenchOptions& options) {
-  if (method == MovingMethod::Replan) return replan_record(s, options);
+  if (method == MovingMethod::Replan) return react_bench::replan_record(s, options);
   ReactRunOptions o;
   o.damper = method == MovingMethod::React;
   const ReactRun run = run_react(s, o);
