@@ -41,9 +41,14 @@ TEST(BenchReactCommand, EveryMethodGetsARecordJudgedByTheMovingCheck) {
     EXPECT_EQ(j["scene"], "ur5-moving-00");
     EXPECT_EQ(j["family"], "ur5-moving");
     EXPECT_EQ(j["success"].get<bool>(), j["reached"].get<bool>() && !j["contact"].get<bool>()) << line;
-    if (j["contact"].get<bool>()) EXPECT_LE(j["min_clearance"].get<double>(), 0.0) << line;
-    if (!j["contact"].get<bool>()) EXPECT_GT(j["min_clearance"].get<double>(), 0.0) << line;
-    if (j["reached"].get<bool>()) EXPECT_GE(j["time_to_goal"].get<double>(), 0.0) << line;
+    if (j["contact"].get<bool>()) {
+      EXPECT_LE(j["min_clearance"].get<double>(), 0.0) << line;
+    } else {
+      EXPECT_GT(j["min_clearance"].get<double>(), 0.0) << line;
+    }
+    if (j["reached"].get<bool>()) {
+      EXPECT_GE(j["time_to_goal"].get<double>(), 0.0) << line;
+    }
     EXPECT_GE(j["steps"].get<int>(), 1) << line;
   }
   EXPECT_EQ(records, 3);
