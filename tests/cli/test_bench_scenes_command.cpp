@@ -215,7 +215,7 @@ TEST(BenchScenesCommand, MovingWritesReproducibleScenesWithMovingObstacles) {
     const std::string path = dir + "/" + name;
     ASSERT_TRUE(test::file_exists(path));
     const std::string text = test::read_text(path);
-    EXPECT_EQ(text, test::read_text(dir + "2/" + name));
+    EXPECT_EQ(without_comments(text), without_comments(test::read_text(dir + "2/" + name)));  // the header names DIR
     EXPECT_NE(text.find("--moving --arm ur5 --count 2 --obstacles 2 --speeds 0.1,1 --seed 3"), std::string::npos);
     EXPECT_TRUE(text.find("velocity: [") != std::string::npos || text.find("path: [") != std::string::npos);
     const io::Scenario s = io::load_scenario(path);
