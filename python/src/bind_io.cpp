@@ -9,6 +9,7 @@
 #include "varm/io/run/plan_run.hpp"
 #include "varm/io/read/planner_io.hpp"
 #include "varm/io/read/simulation_io.hpp"
+#include "varm/io/run/react_run.hpp"
 #include "varm/io/run/simulate_run.hpp"
 #include "varm/io/run/solve_request.hpp"
 
@@ -220,6 +221,73 @@ void bind_io(py::module_& m) {
             [&](const io::SimulateRun& r) { return io::simulate_run_json(s, r); });
       },
       py::arg("text"), py::arg("source"));
+  m.def(
+      "_react_json",
+      [](const std::optional<std::string>& text, const std::string& source, std::optional<bool> damper) {
+        const io::Scenario s = io::read_scenario(document(text, source), source);
+        io::ReactRunOptions options;
+        options.damper = damper;
+        return json_and_warnings(
+            s, [&] { return io::run_react(s, options); },
+            [&](const io::ReactRun& r) { return io::react_run_json(s, r); });
+      },
+      py::arg("text"), py::arg("source"), py::arg("damper") = py::none());
+  // varm.Controller: the scenario's reactive controller, stepped by the caller.
+  py::class_<io::ScenarioController>(m, "_Controller")
+      .def(py::init([](const std::optional<std::string>& text, const std::string& source, std::optional<bool> damper) {
+             io::ReactRunOptions options;
+             options.damper = damper;
+             return std::make_unique<io::ScenarioController>(io::read_scenario(document(text, source), source),
+                                                             options);
+           }),
+           py::arg("text"), py::arg("source"), py::arg("damper") = py::none())
+      .def_property_readonly("warnings",
+                             [](const io::ScenarioController& c) {
+                               std::vector<std::string> w = c.scenario().warnings;
+                               w.insert(w.end(), c.warnings().begin(), c.warnings().end());
+                               return w;
+                             })
+      .def_property_readonly("start", [](const io::ScenarioController& c) { return c.scenario().start; })
+      .def_property_readonly("velocity_limits", &io::ScenarioController::velocity_limits)
+      .def_property_readonly("rate", [](const io::ScenarioController& c) { return c.controller().options().rate; })
+      .def_property_readonly("num_obstacles",
+                             [](const io::ScenarioController& c) { return c.controller().num_obstacles(); })
+      .def(
+          "step",
+          [](io::ScenarioController& c, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) {
+            const ControlCommand& cmd = c.controller().step(q, qd, t);
+            py::dict d;
+            d["status"] = to_string(cmd.status);
+            d["qd"] = cmd.qd;
+            d["dq"] = cmd.dq;
+            d["clearance"] = cmd.clearance;
+            d["closing_speed"] = cmd.closing_speed;
+            d["goal_distance"] = cmd.goal_distance;
+            d["damped"] = cmd.damped;
+            d["step_time_us"] = cmd.step_time_us;
+            return d;
+          },
+          py::arg("q"), py::arg("qd"), py::arg("t"))
+      .def(
+          "place_obstacles",
+          [](io::ScenarioController& c, double t) { c.controller().place_obstacles(c.scenario().motions, t); },
+          py::arg("t"))
+      .def(
+          "set_obstacle_pose",
+          [](io::ScenarioController& c, int i, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
+            c.controller().set_obstacle_pose(i, position, velocity);
+          },
+          py::arg("i"), py::arg("position"), py::arg("velocity") = Eigen::Vector3d::Zero().eval())
+      .def(
+          "set_goal_point",
+          [](io::ScenarioController& c, const Eigen::Vector3d& position) {
+            c.controller().set_goal(Goal::point(position));
+          },
+          py::arg("position"))
+      .def(
+          "set_goal_joints",
+          [](io::ScenarioController& c, const Eigen::VectorXd& q) { c.controller().set_goal(Goal::joints(q)); },
+          py::arg("q"));
 }
 
 }  // namespace varm::python

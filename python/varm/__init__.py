@@ -17,7 +17,7 @@ from ._varm import *  # noqa: F401,F403
 from ._varm import InputError, __version__  # noqa: F401
 from . import _varm
 
-__all__ = [n for n in dir(_varm) if not n.startswith("_")] + ["load_scenario", "load_solve_request", "solve", "ik", "plan", "simulate", "load_moveit", "VarmWarning", "batch"]
+__all__ = [n for n in dir(_varm) if not n.startswith("_")] + ["load_scenario", "load_solve_request", "solve", "ik", "plan", "simulate", "react", "Controller", "load_moveit", "VarmWarning", "batch"]
 
 
 def _plain(value):
@@ -141,6 +141,63 @@ def simulate(scenario):
     """The PD-controlled dynamic simulation, as `varm simulate SCENARIO --json -`."""
     text, name = _document(scenario)
     return _result(_varm._simulate_json(text, name))
+
+
+def react(scenario, damper=None):
+    """The reactive controller in closed loop among the moving obstacles, as `varm react SCENARIO --json -`
+    (damper=False: without its velocity damper, whatever the scenario's `controller.damper`)."""
+    text, name = _document(scenario)
+    return _result(_varm._react_json(text, name, damper))
+
+
+class Controller:
+    """The scenario's reactive controller (docs/REACTIVE.md), stepped by the caller once per period:
+    step(q, qd, t) returns the command as a dict (status, qd, dq, clearance, closing_speed,
+    goal_distance, damped, step_time_us). Obstacles are where the scenario builds them until
+    place_obstacles(t) (their motions at time t) or set_obstacle_pose(i, position, velocity) moves them;
+    set_goal(position) or set_goal(joints=q) changes the goal."""
+
+    def __init__(self, scenario, damper=None):
+        text, name = _document(scenario)
+        self._c = _varm._Controller(text, name, damper)
+        for w in self._c.warnings:
+            _warnings.warn(w, VarmWarning, stacklevel=2)
+
+    @property
+    def start(self):
+        return self._c.start
+
+    @property
+    def rate(self):
+        return self._c.rate
+
+    @property
+    def velocity_limits(self):
+        return self._c.velocity_limits
+
+    @property
+    def num_obstacles(self):
+        return self._c.num_obstacles
+
+    def step(self, q, qd, t):
+        return self._c.step(_np.asarray(q, dtype=float), _np.asarray(qd, dtype=float), float(t))
+
+    def place_obstacles(self, t):
+        self._c.place_obstacles(float(t))
+
+    def set_obstacle_pose(self, i, position, velocity=(0.0, 0.0, 0.0)):
+        self._c.set_obstacle_pose(int(i), _np.asarray(position, dtype=float), _np.asarray(velocity, dtype=float))
+
+    def set_goal(self, position=None, joints=None):
+        if (position is None) == (joints is None):
+            raise TypeError("set_goal: give either a position or joints")
+        if joints is not None:
+            self._c.set_goal_joints(_np.asarray(joints, dtype=float))
+        else:
+            p = _np.zeros(3)
+            v = _np.asarray(position, dtype=float)
+            p[: len(v)] = v
+            self._c.set_goal_point(p)
 
 
 from . import batch  # noqa: E402 - varm.batch.plan / simulate / ik over many problems (docs/BATCH.md)

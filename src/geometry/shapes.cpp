@@ -443,7 +443,10 @@ ShapeProximity shp_segment_box(const Shape& box, const Vector3d& a, const Vector
       num += (la[i] - face) * ld[i];
       den += ld[i] * ld[i];
     }
-    const double t = den > 0 ? std::clamp(-num / den, t0, t1) : t0;
+    // A piece inside the box: its midpoint, where every coordinate is inside
+    // (at a break a rounded coordinate may lie 1e-17 beyond its face, and an
+    // overlap would read as a touch).
+    const double t = den > 0 ? std::clamp(-num / den, t0, t1) : tm;
     for (double c : {t, t1}) {
       const double e = excess2(c);
       if (e < best) best = e, best_t = c;

@@ -166,11 +166,20 @@ MovingScene3d generate_moving_scene_3d(const VirtualArms& arms, const ArmCollisi
       for (int tries = 0; tries < kObstacleTries && !placed; ++tries) {
         // The shape, centred at the origin for now.
         const bool sphere = uni_int(rng, 0, 1) == 0;
+        // One draw per statement (a call's arguments are evaluated in an
+        // unspecified order): the scenes must not depend on the compiler.
+        Eigen::Vector3d size = Eigen::Vector3d::Zero();
+        double yaw = 0.0, radius = 0.0;
+        if (sphere) {
+          radius = uni(rng, 0.05, 0.12);
+        } else {
+          yaw = uni(rng, -kPi, kPi);
+          for (int k = 2; k >= 0; --k) size[k] = uni(rng, 0.08, 0.25);
+        }
         const Shape shape0 =
-            sphere ? Shape::sphere(Eigen::Vector3d::Zero(), uni(rng, 0.05, 0.12))
-                   : Shape::box(Eigen::Vector3d::Zero(),
-                                Eigen::Vector3d(uni(rng, 0.08, 0.25), uni(rng, 0.08, 0.25), uni(rng, 0.08, 0.25)),
-                                Eigen::AngleAxisd(uni(rng, -kPi, kPi), Eigen::Vector3d::UnitZ()).toRotationMatrix());
+            sphere ? Shape::sphere(Eigen::Vector3d::Zero(), radius)
+                   : Shape::box(Eigen::Vector3d::Zero(), size,
+                                Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix());
         const double reach = sphere ? shape0.radius() : shape0.half_size().norm();  // bounding radius
         // Where and when it meets the line (course) or crosses the workspace.
         double tc = 0.0;
@@ -200,7 +209,8 @@ MovingScene3d generate_moving_scene_3d(const VirtualArms& arms, const ArmCollisi
           const Eigen::Vector3d v1 = speed * mostly_horizontal(rng);
           const Eigen::Vector3d p0 = meet - v1 * tc;
           const double dt = uni(rng, 0.5, 1.5);
-          const Eigen::Vector3d v2 = uni(rng, options.min_speed, options.max_speed) * mostly_horizontal(rng);
+          const Eigen::Vector3d heading = mostly_horizontal(rng);
+          const Eigen::Vector3d v2 = uni(rng, options.min_speed, options.max_speed) * heading;
           motion.times = {0.0, tc, tc + dt};
           motion.positions = {p0, meet, Eigen::Vector3d(meet + v2 * dt)};
           if (tc <= 0.0) {  // crossing from the start: the first piece is the second

@@ -230,6 +230,22 @@ TEST(Shapes, PenetrationDepthIsTheLeastSeparatingTranslation) {
   EXPECT_GT(checked, 100);
 }
 
+// A segment through a turned box whose nearest point falls on a face break:
+// the rounded coordinate there lay 1e-17 outside the face and the overlap
+// read as a touch (distance +3e-17 instead of minus the depth).
+TEST(Shapes, ASegmentThroughABoxOverlapsItWhereverItsPiecesBreak) {
+  const Matrix3d R = Eigen::AngleAxisd(0.7, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Shape box = Shape::box({0.2, 0.1, -0.1}, {0.4, 0.2, 0.6}, R);
+  const Vector3d a(0.70943966305535611, 0.0117755716959278, -0.23706388120885913);
+  const Vector3d b(-0.41275113447958905, 0.16544155824432993, 0.47120194720381381);
+  const ShapeProximity s = segment_proximity(box, a, b);
+  EXPECT_LT(s.distance, -0.1);
+  // The segment's midpoint of its inside part is inside: some point is at least that deep.
+  double deepest = 0;
+  for (int k = 0; k <= 1000; ++k) deepest = std::min(deepest, point_proximity(box, a + (b - a) * (k / 1000.0)).distance);
+  EXPECT_LE(s.distance, deepest + 1e-12);
+}
+
 TEST(Shapes, PointDistanceAgreesWithFclAndIsSignedInside) {
   ShapesTestSegments gen;
   int inside = 0;

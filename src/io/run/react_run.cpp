@@ -255,6 +255,25 @@ ReactRun run_react(const Scenario& scenario, const ReactRunOptions& options) {
   return run;
 }
 
+ScenarioController::ScenarioController(Scenario scenario, const ReactRunOptions& options)
+    : scenario_(std::move(scenario)) {
+  ReactiveOptions ro = scenario_.controller;
+  if (options.damper) ro.damper = *options.damper;
+  validate(ro);
+  const PlannerOptions& po = scenario_.planner.hybrid;
+  if (scenario_.spatial()) {
+    scene_ = read_spatial_scene(scenario_);
+    warnings_ = scene_->warnings;
+    check_spatial_start(scenario_, *scene_);
+    world_.emplace(scene_->model, scene_->shapes);
+  } else {
+    check_start_and_goal(scenario_, scenario_.obstacles, {po.link_radius, po.self_collision});
+    world_.emplace(scenario_.obstacles, CollisionOptions{po.link_radius, po.self_collision});
+  }
+  velocity_limits_ = io::velocity_limits(scenario_, warnings_);
+  controller_.emplace(scenario_.arms, *world_, scenario_.plan_goal, velocity_limits_, ro, po);
+}
+
 std::string react_run_json(const Scenario& scenario, const ReactRun& run) {
   using nlohmann::json;
   json j = json::parse(simulation_json(scenario, *run.simulation, run.result));

@@ -29,12 +29,12 @@ const std::string kPandaDeg = "angles: deg\narm: {urdf: " + kPandaUrdf + ", tip_
 const std::string kPlanar3 = "arm: {planar: {links: {count: 3, length: 0.4}}}\nstart: [0.3, 0.3, 0.3]\n";
 constexpr double kPi = 3.14159265358979323846;
 
-Scenario scenario_from(const std::string& text) {
+Scenario goal_scenario_from(const std::string& text) {
   return read_scenario(parse_document(text, "scene.yaml"), "scene.yaml");
 }
 
 std::string error_of(const std::string& text) {
-  return test::input_error_of([&] { scenario_from(text); });
+  return test::input_error_of([&] { goal_scenario_from(text); });
 }
 
 // URDF's rpy, written out element by element (not through Eigen's AngleAxis as the reader does).
@@ -50,7 +50,7 @@ Eigen::Matrix3d rpy_matrix(double r, double p, double y) {
 #define EXPECT_HAS(text, part) EXPECT_NE((text).find(part), std::string::npos) << (text)
 
 TEST(GoalIo, APointIsAPointTargetWithoutItsOwnTolerance) {
-  const Scenario s = scenario_from(kPanda + "goal: [0.5, 0.2, 0.4]\n");
+  const Scenario s = goal_scenario_from(kPanda + "goal: [0.5, 0.2, 0.4]\n");
   ASSERT_EQ(s.plan_goal.size(), 1);
   EXPECT_EQ(s.plan_goal[0].kind, GoalKind::Point);
   EXPECT_TRUE(s.plan_goal.is_single_point());
@@ -58,14 +58,14 @@ TEST(GoalIo, APointIsAPointTargetWithoutItsOwnTolerance) {
   EXPECT_FALSE(s.plan_goal[0].position_tolerance);
   EXPECT_EQ(s.goal_point, Eigen::Vector3d(0.5, 0.2, 0.4));
   // A planar arm's point has two coordinates, z = 0.
-  const Scenario p = scenario_from(kPlanar3 + "goal: [0.5, 0.6]\n");
+  const Scenario p = goal_scenario_from(kPlanar3 + "goal: [0.5, 0.6]\n");
   EXPECT_EQ(p.plan_goal[0].position, Eigen::Vector3d(0.5, 0.6, 0.0));
   EXPECT_TRUE(p.plan_goal.is_single_point());
 }
 
 TEST(GoalIo, APoseByQuaternionWXYZOrByRpyAsUrdf) {
   // [w, x, y, z] = [0, 1, 0, 0]: half a turn about x, the tool's z axis down.
-  const Scenario q = scenario_from(kPanda + "goal: {position: [0.5, 0.2, 0.4], quaternion: [0, 1, 0, 0]}\n");
+  const Scenario q = goal_scenario_from(kPanda + "goal: {position: [0.5, 0.2, 0.4], quaternion: [0, 1, 0, 0]}\n");
   ASSERT_EQ(q.plan_goal.size(), 1);
   const GoalTarget& t = q.plan_goal[0];
   EXPECT_EQ(t.kind, GoalKind::Pose);
@@ -80,9 +80,9 @@ TEST(GoalIo, APoseByQuaternionWXYZOrByRpyAsUrdf) {
   EXPECT_EQ(q.goal_point, Eigen::Vector3d(0.5, 0.2, 0.4));
 
   // The same rotation as rpy [pi, 0, 0]; and a general rpy is Rz(y) Ry(p) Rx(r).
-  const Scenario r = scenario_from(kPanda + "goal: {position: [0.5, 0.2, 0.4], rpy: [3.141592653589793, 0, 0]}\n");
+  const Scenario r = goal_scenario_from(kPanda + "goal: {position: [0.5, 0.2, 0.4], rpy: [3.141592653589793, 0, 0]}\n");
   EXPECT_TRUE(r.plan_goal[0].orientation.isApprox(t.orientation, 1e-12));
-  const Scenario g = scenario_from(kPanda +
+  const Scenario g = goal_scenario_from(kPanda +
                                    "goal: {position: [0.5, 0.2, 0.4], rpy: [0.1, -0.2, 0.3], "
                                    "position_tolerance: 0.002, orientation_tolerance: 0.02}\n");
   EXPECT_TRUE(g.plan_goal[0].orientation.isApprox(rpy_matrix(0.1, -0.2, 0.3), 1e-12)) << g.plan_goal[0].orientation;
@@ -94,13 +94,13 @@ TEST(GoalIo, APoseByQuaternionWXYZOrByRpyAsUrdf) {
   const double k = 1.0001;
   const std::string quat = "[" + std::to_string(k * e.w()) + ", " + std::to_string(k * e.x()) + ", " +
                            std::to_string(k * e.y()) + ", " + std::to_string(k * e.z()) + "]";
-  const Scenario n = scenario_from(kPanda + "goal: {position: [0.5, 0.2, 0.4], quaternion: " + quat + "}\n");
+  const Scenario n = goal_scenario_from(kPanda + "goal: {position: [0.5, 0.2, 0.4], quaternion: " + quat + "}\n");
   EXPECT_TRUE(n.plan_goal[0].orientation.isApprox(rpy_matrix(0.1, -0.2, 0.3), 1e-5));
   EXPECT_NEAR(std::abs(n.plan_goal[0].orientation.determinant()), 1.0, 1e-12);
 }
 
 TEST(GoalIo, AnglesInDegreesScaleRpyAndTheOrientationTolerance) {
-  const Scenario s = scenario_from(kPandaDeg +
+  const Scenario s = goal_scenario_from(kPandaDeg +
                                    "goal: {position: [0.5, 0.2, 0.4], rpy: [180, 0, 90], orientation_tolerance: 1}\n");
   EXPECT_TRUE(s.plan_goal[0].orientation.isApprox(rpy_matrix(kPi, 0, kPi / 2), 1e-12));
   EXPECT_NEAR(s.plan_goal[0].orientation_tolerance, kPi / 180, 1e-15);
@@ -110,12 +110,12 @@ TEST(GoalIo, AnglesInDegreesScaleRpyAndTheOrientationTolerance) {
 }
 
 TEST(GoalIo, APlanarPoseIsPhiAboutZ) {
-  const Scenario s = scenario_from(kPlanar3 + "goal: {position: [0.5, 0.6], phi: 0.5}\n");
+  const Scenario s = goal_scenario_from(kPlanar3 + "goal: {position: [0.5, 0.6], phi: 0.5}\n");
   const GoalTarget& t = s.plan_goal[0];
   EXPECT_EQ(t.kind, GoalKind::Pose);
   EXPECT_EQ(t.position, Eigen::Vector3d(0.5, 0.6, 0.0));
   EXPECT_TRUE(t.orientation.isApprox(rpy_matrix(0, 0, 0.5), 1e-12));
-  const Scenario d = scenario_from("angles: deg\narm: {planar: {links: {count: 3, length: 0.4}}}\nstart: [10, 10, 10]\n"
+  const Scenario d = goal_scenario_from("angles: deg\narm: {planar: {links: {count: 3, length: 0.4}}}\nstart: [10, 10, 10]\n"
                                    "goal: {position: [0.5, 0.6], phi: 90, orientation_tolerance: 2}\n");
   EXPECT_TRUE(d.plan_goal[0].orientation.isApprox(rpy_matrix(0, 0, kPi / 2), 1e-12));
   EXPECT_NEAR(d.plan_goal[0].orientation_tolerance, 2 * kPi / 180, 1e-15);
@@ -126,7 +126,7 @@ TEST(GoalIo, APlanarPoseIsPhiAboutZ) {
 
 TEST(GoalIo, AConfigurationIsAJointTargetAndItsTipIsTheGoalPoint) {
   const Scenario s =
-      scenario_from(kPanda + "goal: {joints: [-0.64, -0.0725, 0.2515, -1.9637, 0.0195, 1.8936, 0.39], tolerance: 0.002}\n");
+      goal_scenario_from(kPanda + "goal: {joints: [-0.64, -0.0725, 0.2515, -1.9637, 0.0195, 1.8936, 0.39], tolerance: 0.002}\n");
   ASSERT_EQ(s.plan_goal.size(), 1);
   const GoalTarget& t = s.plan_goal[0];
   EXPECT_EQ(t.kind, GoalKind::Joints);
@@ -139,12 +139,12 @@ TEST(GoalIo, AConfigurationIsAJointTargetAndItsTipIsTheGoalPoint) {
   EXPECT_LT((s.goal_point - urdf.link_origin(q, "panda_hand_tcp")).norm(), 1e-9)
       << s.goal_point.transpose() << " vs " << urdf.link_origin(q, "panda_hand_tcp").transpose();
   // Without a tolerance: 0.001.
-  const Scenario d = scenario_from(kPanda + "goal: {joints: [0, 0, 0, -1, 0, 1, 0]}\n");
+  const Scenario d = goal_scenario_from(kPanda + "goal: {joints: [0, 0, 0, -1, 0, 1, 0]}\n");
   EXPECT_EQ(d.plan_goal[0].joint_tolerance, 0.001);
 }
 
 TEST(GoalIo, AConfigurationInDegrees) {
-  const Scenario s = scenario_from(kPandaDeg + "goal: {joints: [10, -20, 30, -90, 0, 90, 45], tolerance: 0.1}\n");
+  const Scenario s = goal_scenario_from(kPandaDeg + "goal: {joints: [10, -20, 30, -90, 0, 90, 45], tolerance: 0.1}\n");
   const GoalTarget& t = s.plan_goal[0];
   ASSERT_EQ(t.joints.size(), 7);
   const double deg[] = {10, -20, 30, -90, 0, 90, 45};
@@ -157,7 +157,7 @@ TEST(GoalIo, AConfigurationInDegrees) {
 }
 
 TEST(GoalIo, GoalsIsAListOfAnyKindsInOrder) {
-  const Scenario s = scenario_from(kPanda +
+  const Scenario s = goal_scenario_from(kPanda +
                                    "goals:\n"
                                    "  - {position: [0.5, 0.2, 0.4], rpy: [3.141592653589793, 0, 0]}\n"
                                    "  - [0.4, -0.2, 0.5]\n"
@@ -172,7 +172,7 @@ TEST(GoalIo, GoalsIsAListOfAnyKindsInOrder) {
   // The marker is the first target's position.
   EXPECT_EQ(s.goal_point, Eigen::Vector3d(0.5, 0.2, 0.4));
   // One target in a list is a list of one.
-  EXPECT_EQ(scenario_from(kPanda + "goals: [[0.4, -0.2, 0.5]]\n").plan_goal.size(), 1);
+  EXPECT_EQ(goal_scenario_from(kPanda + "goals: [[0.4, -0.2, 0.5]]\n").plan_goal.size(), 1);
 }
 
 TEST(GoalIo, GoalAndGoalsTogetherOrNeitherOrAnEmptyList) {

@@ -48,6 +48,32 @@ struct ReactRun {
 /// Validates and runs as `varm react` does. Throws InputError naming the field.
 ReactRun run_react(const Scenario& scenario, const ReactRunOptions& options = {});
 
+/// The controller of a scenario as run_react builds it, with the world and
+/// geometry it refers to (Python's varm.Controller). Neither copied nor moved:
+/// the controller holds references into it.
+class ScenarioController {
+ public:
+  /// Throws InputError naming the field, as run_react does before its run.
+  explicit ScenarioController(Scenario scenario, const ReactRunOptions& options = {});
+  ScenarioController(const ScenarioController&) = delete;
+  ScenarioController& operator=(const ScenarioController&) = delete;
+
+  const Scenario& scenario() const { return scenario_; }
+  ReactiveController& controller() { return *controller_; }
+  const ReactiveController& controller() const { return *controller_; }
+  /// The velocity limits the controller holds (rad/s or m/s per joint).
+  const Eigen::VectorXd& velocity_limits() const { return velocity_limits_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+ private:
+  Scenario scenario_;
+  std::optional<SpatialScene> scene_;
+  std::optional<World> world_;
+  Eigen::VectorXd velocity_limits_;
+  std::vector<std::string> warnings_;
+  std::optional<ReactiveController> controller_;
+};
+
 std::string react_run_json(const Scenario& scenario, const ReactRun& run);
 std::string react_run_csv(const ReactRun& run);
 /// The 3D viewer with the obstacles moving (spatial arms; InputError naming "--html" otherwise).
