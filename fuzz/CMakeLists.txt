@@ -26,7 +26,10 @@ set(VARM_FUZZ_SOURCES
   src/planning/goal.cpp src/io/read/goal_io.cpp src/planning/goal_configurations.cpp src/planning/collision_free_ik.cpp
   src/kinematics/position_ik.cpp src/io/read/options_io.cpp
   # limits: and trajectory: (scenario.cpp)
-  src/io/read/trajectory_io.cpp)
+  src/io/read/trajectory_io.cpp
+  # moving obstacles (velocity:, path:) and controller: (scenario.cpp)
+  src/geometry/obstacle_motion.cpp src/io/read/motion_io.cpp src/io/read/controller_io.cpp
+  src/planning/reactive_controller.cpp)
 
 set(srcs)
 if(VARM_FUZZ_ALL_SOURCES)

@@ -45,5 +45,11 @@ if(VARM_BUILD_TESTS)
     set_tests_properties(python.${name} PROPERTIES LABELS python TIMEOUT 600
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;VARM_EXECUTABLE=$<TARGET_FILE:varm_cli>;VARM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endforeach()
+  # The longest tests start first (COST orders a run without earlier timings, as on
+  # a fresh clone): test_batch (100 s, much of it waiting for worker processes and a
+  # Dask cluster) would otherwise start last and run alone at the end.
+  if(TEST python.test_batch)
+    set_tests_properties(python.test_batch PROPERTIES COST 1000)
+  endif()
   add_dependencies(varm_tests varm_python)
 endif()

@@ -51,12 +51,12 @@ endif()
 add_test(NAME browser.viewer_in_chromium
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer_in_chromium.sh $<TARGET_FILE:varm_cli>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser)
-set_tests_properties(browser.viewer_in_chromium PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 240)
+set_tests_properties(browser.viewer_in_chromium PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 240 COST 500)
 # The planar canvas and the 3D viewer play a timed trajectory at its times (`varm plan --trajectory --html`).
 add_test(NAME browser.plan_trajectory_in_chromium
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/browser/plan_trajectory_in_chromium.sh $<TARGET_FILE:varm_cli>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser_trajectory)
-set_tests_properties(browser.plan_trajectory_in_chromium PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 400)
+set_tests_properties(browser.plan_trajectory_in_chromium PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 400 COST 800)
 
 # The io layers (read < write < run): no #include against their order.
 add_test(NAME io_layers COMMAND ${CMAKE_COMMAND} -DVARM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
