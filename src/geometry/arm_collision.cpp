@@ -429,6 +429,37 @@ ArmClearance arm_clearance_3d(const ArmCollisionModel& model, const Shapes& shap
   return arm3d_nearest(model, shapes, kin, data, cutoff, false);
 }
 
+LinkMotionBounds::LinkMotionBounds(const Chain& chain, const ArmCollisionModel& model) {
+  const int m = chain.dof();
+  for (int k = 0; k < m; ++k) {
+    reach_.push_back(model.link_reach(k));
+    segment_.push_back(model.segment_length(k));
+    revolute_.push_back(chain.link(k).joint == JointType::Revolute);
+  }
+}
+
+void LinkMotionBounds::compute(const Eigen::Ref<const Eigen::VectorXd>& qa, const Eigen::Ref<const Eigen::VectorXd>& qb,
+                               Eigen::Ref<Eigen::VectorXd> out) const {
+  // Running sums over j <= k: turn = sum |dq_j| (revolute), lever = sum |dq_j|
+  // sum_{i=j}^{k-1} L_i (revolute), slide = sum |dq_j| (prismatic).
+  double turn = 0.0, lever = 0.0, slide = 0.0;
+  const int m = dof();
+  for (int k = 0; k < m; ++k) {
+    const size_t ku = static_cast<size_t>(k);
+    if (k > 0) {
+      double link = segment_[ku - 1];
+      if (!revolute_[ku]) link += std::max(std::abs(qa[k]), std::abs(qb[k]));
+      lever += turn * link;
+    }
+    const double dq = std::abs(qb[k] - qa[k]);
+    if (revolute_[ku])
+      turn += dq;
+    else
+      slide += dq;
+    out[k] = lever + turn * reach_[ku] + slide;
+  }
+}
+
 void link_clearances_3d(const ArmCollisionModel& model, const Shapes& shapes, const KinematicsData& kin,
                         ArmCollisionData& data, Eigen::Ref<Eigen::VectorXd> out, double cutoff) {
   place_primitives(model, kin, data);

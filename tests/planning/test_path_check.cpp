@@ -302,6 +302,7 @@ Eigen::Vector3d point_of_primitive(std::mt19937& rng, const LinkPrimitive& prim)
   return prim.a + f(rng) * (prim.b - prim.a) + depth * prim.radius * dir;
 }
 
+// motion_bound for the whole arm, LinkMotionBounds (arm_collision.hpp) per link.
 TEST(PathCheck3d, MotionBoundHoldsForEveryPointOfThePrimitives) {
   std::mt19937 rng(21);
   const Chain panda = test::panda_like_chain();
@@ -323,11 +324,18 @@ TEST(PathCheck3d, MotionBoundHoldsForEveryPointOfThePrimitives) {
   for (const auto& [chain, model] : arms_and_models) {
     const VirtualArms arms(chain, {}, Task::spatial_xyz());
     KinematicsData d0(arms), d1(arms);
-    double tightest = 0.0;  // the largest ratio of a displacement to its bound
+    const LinkMotionBounds per_link(chain, model);
+    Eigen::VectorXd link_bound(chain.dof());
+    double tightest = 0.0, tightest_link = 0.0;  // the largest ratios of a displacement to its bounds
     for (int trial = 0; trial < 60; ++trial) {
       const Eigen::VectorXd qa = test::random_q(rng, chain.dof(), 1.5);
       const Eigen::VectorXd qb = qa + test::random_q(rng, chain.dof(), trial % 2 ? 0.05 : 1.0);
       const double bound = motion_bound(arms, model, qa, qb);
+      per_link.compute(qa, qb, link_bound);
+      // The arm-wide bound holds every link's; the first link moves with its own joint alone.
+      EXPECT_LE(link_bound.maxCoeff(), bound * (1 + 1e-12));
+      const double turn0 = std::abs(qb[0] - qa[0]);
+      EXPECT_DOUBLE_EQ(link_bound[0], chain.link(0).joint == JointType::Revolute ? turn0 * model.link_reach(0) : turn0);
       for (int sample = 0; sample < 20; ++sample) {
         const double s0 = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
         const double s1 = std::uniform_real_distribution<double>(s0, 1.0)(rng);
@@ -339,11 +347,16 @@ TEST(PathCheck3d, MotionBoundHoldsForEveryPointOfThePrimitives) {
           const double moved = (d1.frames[k] * local - d0.frames[k] * local).norm();
           // Chord <= arc <= (s1 - s0) * bound: no point moves further on any part of the piece.
           ASSERT_LE(moved, (s1 - s0) * bound * (1 + 1e-12) + 1e-15);
-          if (s1 - s0 > 1e-3) tightest = std::max(tightest, moved / ((s1 - s0) * bound));
+          ASSERT_LE(moved, (s1 - s0) * link_bound[static_cast<Eigen::Index>(k)] * (1 + 1e-12) + 1e-15);
+          if (s1 - s0 > 1e-3) {
+            tightest = std::max(tightest, moved / ((s1 - s0) * bound));
+            tightest_link = std::max(tightest_link, moved / ((s1 - s0) * link_bound[static_cast<Eigen::Index>(k)]));
+          }
         }
       }
     }
-    EXPECT_GT(tightest, 0.05);  // and the bound is not vacuous
+    EXPECT_GT(tightest, 0.05);  // and the bounds are not vacuous
+    EXPECT_GT(tightest_link, tightest);
   }
 }
 

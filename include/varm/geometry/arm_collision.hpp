@@ -111,6 +111,30 @@ class ArmCollisionModel {
   std::vector<LinkPair> self_pairs_;
 };
 
+/// A bound per link on how far the points of its primitives move along a
+/// straight joint motion qa -> qb (per-link conservative advancement; the
+/// arm-wide motion_bound of path_check.hpp is at least the largest of them):
+///   B_k = sum_{j <= k} |dq_j| (sum_{i=j}^{k-1} L_i + link_reach(k))   (revolute j)
+///       + sum_{j <= k} |dq_j|                                          (prismatic j),
+/// L_i = segment_length(i) + the slide of joint i+1 when it is prismatic
+/// (max(|qa|, |qb|) there), by the triangle inequality along the chain. A
+/// value type (a checker may hold it): the numbers of the chain and model
+/// that the bound needs.
+class LinkMotionBounds {
+ public:
+  LinkMotionBounds() = default;
+  /// `model` built on `chain`.
+  LinkMotionBounds(const Chain& chain, const ArmCollisionModel& model);
+  int dof() const { return static_cast<int>(reach_.size()); }
+  /// out[k] = B_k (out has dof() entries), O(dof()). Allocates nothing.
+  void compute(const Eigen::Ref<const Eigen::VectorXd>& qa, const Eigen::Ref<const Eigen::VectorXd>& qb,
+               Eigen::Ref<Eigen::VectorXd> out) const;
+
+ private:
+  std::vector<double> reach_, segment_;
+  std::vector<char> revolute_;
+};
+
 /// The nearest pair found by arm_clearance_3d.
 struct ArmClearance {
   /// Smallest signed distance between a primitive and a shape, or two
