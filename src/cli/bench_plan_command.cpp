@@ -1,11 +1,9 @@
 // varm bench-plan DIR: every scenario of a folder with every planner; a table
 // per planner and scene family, JSON lines, and a plot of success against time.
 
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -34,14 +32,6 @@
 
 namespace varm::cli {
 namespace {
-
-// The scene family: the file name without its trailing "-NN" ("wall-03.yaml"
-// -> "wall", "panda-bookshelf-02.yaml" -> "panda-bookshelf").
-std::string family_of(const std::filesystem::path& file) {
-  const std::string stem = file.stem().string();
-  const size_t dash = stem.rfind('-');
-  return dash == std::string::npos || dash == 0 ? stem : stem.substr(0, dash);
-}
 
 // `options`: the scene's `planner:` over PlannerOptions{} (the paper's planner);
 // `hybrid_local`: the same over hybrid_local_defaults() (stall rule, grown step).
@@ -245,27 +235,9 @@ Command add_bench_plan_command(CLI::App& app) {
               }
               files.emplace_back(args->arm);
             }
-            for (const std::string& arg : args->arm.empty() ? args->scenes : std::vector<std::string>{}) {
-              std::error_code ec;
-              if (fs::is_directory(arg, ec)) {
-                std::vector<fs::path> in_dir;
-                for (const auto& e : fs::directory_iterator(arg)) {
-                  const std::string ext = e.path().extension().string();
-                  if (e.is_regular_file() && (ext == ".yaml" || ext == ".yml" || ext == ".json"))
-                    in_dir.push_back(e.path());
-                }
-                if (in_dir.empty())
-                  throw InputError("SCENES", "scenario files (*.yaml, *.yml, *.json)", "none in " + arg);
-                std::sort(in_dir.begin(), in_dir.end());
-                files.insert(files.end(), in_dir.begin(), in_dir.end());
-              } else if (fs::is_regular_file(arg, ec)) {
-                files.emplace_back(arg);
-              } else {
-                struct stat st{};
-                const int err = ::stat(arg.c_str(), &st) != 0 ? errno : 0;
-                throw InputError("SCENES", "a scenario file or a folder of them",
-                                 "\"" + arg + "\": " + (err ? io::path_error_text(err) : std::string("not a regular file")));
-              }
+            if (args->arm.empty()) {
+              const std::vector<fs::path> found = scenario_files(args->scenes);
+              files.insert(files.end(), found.begin(), found.end());
             }
             std::vector<std::string> inputs;
             for (const fs::path& f : files) inputs.push_back(f.string());
@@ -307,7 +279,7 @@ Command add_bench_plan_command(CLI::App& app) {
             } else {
               for (const fs::path& f : files) {
                 loaded.push_back(io::load_scenario(f.string()));
-                families.push_back(family_of(f));
+                families.push_back(scene_family(f));
               }
             }
             for (size_t i = 0; i < loaded.size(); ++i) {

@@ -4,11 +4,9 @@
 // hybrid replanning on the frozen world; a table per method and scene
 // family, and JSON lines.
 
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -23,46 +21,6 @@
 #include "varm/io/write/react_bench_report.hpp"
 
 namespace varm::cli {
-namespace {
-namespace bench_react {  // distinct names in the unity build (bench_plan_command.cpp has its own)
-
-// The scene family: the file name without its trailing "-NN" ("panda-moving-03" -> "panda-moving").
-std::string react_family(const std::filesystem::path& file) {
-  const std::string stem = file.stem().string();
-  const size_t dash = stem.rfind('-');
-  return dash == std::string::npos || dash == 0 ? stem : stem.substr(0, dash);
-}
-
-// Scenario files, folders expanded (*.yaml, *.yml, *.json, in name order). InputError naming SCENES.
-std::vector<std::filesystem::path> scenario_files(const std::vector<std::string>& args) {
-  namespace fs = std::filesystem;
-  std::vector<fs::path> files;
-  for (const std::string& arg : args) {
-    std::error_code ec;
-    if (fs::is_directory(arg, ec)) {
-      std::vector<fs::path> in_dir;
-      for (const auto& e : fs::directory_iterator(arg, ec)) {
-        const std::string ext = e.path().extension().string();
-        if (e.is_regular_file() && (ext == ".yaml" || ext == ".yml" || ext == ".json")) in_dir.push_back(e.path());
-      }
-      if (in_dir.empty()) throw InputError("SCENES", "scenario files (*.yaml, *.yml, *.json)", "none in " + arg);
-      std::sort(in_dir.begin(), in_dir.end());
-      files.insert(files.end(), in_dir.begin(), in_dir.end());
-    } else if (fs::is_regular_file(arg, ec)) {
-      files.emplace_back(arg);
-    } else {
-      struct stat st{};
-      const int err = ::stat(arg.c_str(), &st) != 0 ? errno : 0;
-      throw InputError("SCENES", "a scenario file or a folder of them",
-                       "\"" + arg + "\": " + (err ? io::path_error_text(err) : std::string("not a regular file")));
-    }
-  }
-  return files;
-}
-
-}  // namespace bench_react
-}  // namespace
-
 Command add_bench_react_command(CLI::App& app) {
   struct Args {
     std::vector<std::string> scenes;
@@ -100,7 +58,6 @@ Command add_bench_react_command(CLI::App& app) {
               "written all or none, and never over an input file. Exit codes: 0 the benchmark ran, 2 invalid "
               "input or usage, 3 an output could not be written.");
   return {cmd, [args] {
-            using namespace bench_react;
             std::vector<io::MovingMethod> methods;
             for (const std::string& m : args->methods) methods.push_back(io::parse_moving_method(m, "--methods"));
             if (methods.empty()) throw InputError("--methods", "at least one method", "none");
@@ -130,7 +87,7 @@ Command add_bench_react_command(CLI::App& app) {
                                       (scenes[i].name + " " + io::to_string(m)).c_str());
                 io::ReactBenchRecord rec = io::run_react_bench(scenes[i], m, options);
                 rec.scene = scenes[i].name;
-                rec.family = react_family(files[i]);
+                rec.family = scene_family(files[i]);
                 jsonl += io::react_bench_record_json(rec);
                 records.push_back(std::move(rec));
               }

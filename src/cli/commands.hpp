@@ -4,6 +4,7 @@
 // did not succeed); invalid input is thrown as varm::InputError (exit 2), an
 // output that could not be written as varm::io::OutputError (exit 3).
 
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -35,6 +36,14 @@ struct OutputPaths {
 };
 /// Adds --json, --csv, --svg (and --html when `html`) to `app`.
 void add_output_options(CLI::App* app, OutputPaths& paths, bool html);
+
+/// The scenario files of a bench command's SCENES: files as given, folders
+/// expanded to their *.yaml, *.yml and *.json in name order. Throws
+/// InputError naming SCENES (a folder without any, a path that is neither).
+std::vector<std::filesystem::path> scenario_files(const std::vector<std::string>& args);
+/// A bench scene's family: the file name without its trailing "-NN"
+/// ("wall-03.yaml" -> "wall", "panda-bookshelf-02.yaml" -> "panda-bookshelf").
+std::string scene_family(const std::filesystem::path& file);
 
 Command add_solve_command(CLI::App& app);
 Command add_ik_command(CLI::App& app);
