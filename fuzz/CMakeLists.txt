@@ -4,36 +4,32 @@
 #
 # libFuzzer's coverage (-fsanitize=fuzzer-no-link) stays off the core and io
 # that the tests run: with it on the whole ASan build, 126 ASan tests took 1.9
-# times as long in all as without (up to 2.8 times; trace-cmp on every comparison). The targets link a copy of just the files
-# they reach (the model, kinematics and IK, the YAML readers, the planner: and
-# simulation: blocks), compiled with coverage, in unity batches with a precompiled
-# Eigen as the core's. If they ever need more, the link fails and fuzz/run
-# rebuilds with all of the core and io (-DVARM_FUZZ_ALL_SOURCES=ON) and says
-# so: then add the file here.
-option(VARM_FUZZ_ALL_SOURCES "Link the fuzz targets against a copy of all of the core and io" OFF)
+# times as long in all as without (up to 2.8 times; trace-cmp on every
+# comparison). The targets link the ASan build's core (`varm`) and a copy of
+# the io files they reach (the YAML, URDF, SRDF and MoveIt readers, the solve
+# request), compiled with coverage: the readers are what is fuzzed, and a copy
+# of the core as well cost 135 CPU-s of the CI's build. If they ever need more
+# of io, the link fails and fuzz/run rebuilds with all of io
+# (-DVARM_FUZZ_ALL_SOURCES=ON) and says so: then add the file here.
+option(VARM_FUZZ_ALL_SOURCES "Link the fuzz targets against a copy of all of io" OFF)
 set(VARM_FUZZ_SOURCES
-  src/model/chain.cpp src/geometry/collision.cpp src/geometry/arm_collision.cpp src/geometry/sphere_model.cpp src/geometry/shapes.cpp src/error.cpp src/kinematics/inverse_kinematics.cpp src/kinematics/priority_solver.cpp src/kinematics/kinematics.cpp src/geometry/obstacles.cpp
-  src/model/virtual_arms.cpp src/io/read/model_io.cpp src/io/read/obstacles_io.cpp src/io/read/scenario.cpp src/io/run/solve_request.cpp
-  src/io/read/solver_io.cpp src/io/read/yaml_fields.cpp src/io/read/urdf.cpp src/io/read/srdf.cpp src/interrupt.cpp
+  src/io/read/model_io.cpp src/io/read/obstacles_io.cpp src/io/read/scenario.cpp src/io/run/solve_request.cpp
+  src/io/read/solver_io.cpp src/io/read/yaml_fields.cpp src/io/read/urdf.cpp src/io/read/srdf.cpp
   # MoveIt problems (scenario.cpp) and arm.attached (model_io.cpp)
   src/io/read/moveit_scene.cpp src/io/read/moveit_request.cpp src/io/read/moveit_problem.cpp src/io/read/shapes_io.cpp src/io/read/mesh_io.cpp
-  # planner: and simulation: blocks (fuzz_scenario reads them as plan and simulate do)
-  src/planning/planner.cpp src/planning/world.cpp src/planning/path_check.cpp src/planning/self_collision_pairs.cpp src/dynamics/dynamics.cpp src/dynamics/pd_control.cpp src/simulation/simulation.cpp
   # simulation.follow: the trajectory file, validated as the follower takes it
-  src/io/read/trajectory_file.cpp src/simulation/trajectory_following.cpp
+  src/io/read/trajectory_file.cpp
   src/io/read/planner_io.cpp src/io/read/simulation_io.cpp src/io/read/scenario_checks.cpp src/io/write/svg.cpp
-  # goals (scenario.cpp), and the joint-goal check of the local planner
-  src/planning/goal.cpp src/io/read/goal_io.cpp src/planning/goal_configurations.cpp src/planning/collision_free_ik.cpp
-  src/kinematics/position_ik.cpp src/io/read/options_io.cpp
+  # goals (scenario.cpp)
+  src/io/read/goal_io.cpp src/io/read/options_io.cpp
   # limits: and trajectory: (scenario.cpp)
   src/io/read/trajectory_io.cpp
   # moving obstacles (velocity:, path:) and controller: (scenario.cpp)
-  src/geometry/obstacle_motion.cpp src/io/read/motion_io.cpp src/io/read/controller_io.cpp
-  src/planning/reactive_controller.cpp)
+  src/io/read/motion_io.cpp src/io/read/controller_io.cpp)
 
 set(srcs)
 if(VARM_FUZZ_ALL_SOURCES)
-  set(srcs ${VARM_CORE_SOURCES} ${VARM_IO_SOURCES} $<TARGET_OBJECTS:varm_three_js>)
+  set(srcs ${VARM_IO_SOURCES} $<TARGET_OBJECTS:varm_three_js>)
 else()
   foreach(f ${VARM_FUZZ_SOURCES})
     if(EXISTS ${PROJECT_SOURCE_DIR}/${f})  # a file gone: the link says what is missing
@@ -44,10 +40,10 @@ endif()
 add_library(varm_fuzz_lib STATIC ${srcs})
 target_include_directories(varm_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(varm_fuzz_lib SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(varm_fuzz_lib PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
+target_link_libraries(varm_fuzz_lib PUBLIC varm Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
                       PRIVATE urdfdom::urdfdom_model PkgConfig::TINYXML fcl assimp::assimp ${OMPL_LIBRARIES})
-# -O0 by default: CI fuzzes for a minute, so the copy's compile time (160 CPU-s
-# at -O1) weighs more than its speed; a long campaign can configure -O1.
+# -O0 by default: CI fuzzes for a minute, so the copy's compile time
+# weighs more than its speed; a long campaign can configure -O1.
 set(VARM_FUZZ_OPTIMIZE "-O0" CACHE STRING "Optimisation of the fuzz targets' copy of the sources")
 target_compile_options(varm_fuzz_lib PRIVATE -fsanitize=fuzzer-no-link ${VARM_FUZZ_OPTIMIZE})
 varm_compile_setup(varm_fuzz_lib <Eigen/Dense> <Eigen/StdVector> <algorithm> <cmath> <string> <vector>)

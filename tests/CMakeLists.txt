@@ -33,10 +33,19 @@ else()
 endif()
 varm_compile_setup(varm_unit_tests <gtest/gtest.h> <Eigen/Dense> <Eigen/StdVector> <cmath> <random>
                    <sstream> <string> <vector>)
-# Not -O0 for the test files under ASan (a batch compiles in 14 CPU-s against
-# 39): the linker keeps the tests' -O0 copies of the Eigen templates that the
-# core instantiates too, so the core ran them; spatial planner tests took 8
-# times as long and a time-limited one failed.
+# VARM_TEST_OPTIMIZE: the test files' own optimisation, after the build
+# type's (scripts/go: -O0 in the ASan build, where a batch of test files
+# compiled in 30 CPU-s at -O0 against 85 at -O1). The library archives are
+# then linked whole before the test objects: the linker keeps the first copy
+# of a template that both instantiate (Eigen's), and the core must run its
+# own optimised copies, not the tests' (without this, spatial planner tests
+# took 8 times as long).
+set(VARM_TEST_OPTIMIZE "" CACHE STRING "Optimisation flags of the test files alone (e.g. -O0)")
+if(VARM_TEST_OPTIMIZE)
+  target_compile_options(varm_unit_tests PRIVATE ${VARM_TEST_OPTIMIZE})
+  target_link_options(varm_unit_tests PRIVATE
+    "SHELL:-Wl,--whole-archive $<TARGET_FILE:varm_io_run> $<TARGET_FILE:varm_io_write> $<TARGET_FILE:varm_io_read> $<TARGET_FILE:varm> -Wl,--no-whole-archive")
+endif()
 # PRE_TEST: the list of tests is read when ctest starts, not at every link.
 gtest_discover_tests(varm_unit_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
