@@ -297,42 +297,51 @@ namespace {
 // Link k's primitives against every shape: the nearest into `best` when
 // below best.distance. A shape is skipped when the link's box (then the
 // primitive's) is no nearer. True when stopping at a contact.
+// Link k's primitives against shape o: the nearest into `best` when below
+// best.distance, skipped when the link's box (then the primitive's) is no
+// nearer. True when stopping at a contact.
+bool arm3d_link_shape(const ArmCollisionModel& model, const Shapes& shapes, const ArmCollisionData& data, int k,
+                      int o, bool stop_at_contact, ArmClearance& best) {
+  const bool single = model.link_end(k) - model.link_begin(k) == 1;
+  const Eigen::AlignedBox3d& box = shapes.box(o);
+  if (arm3d_boxes_beyond(data.link_lo.col(k), data.link_hi.col(k), box.min(), box.max(), best.distance)) return false;
+  for (int p = model.link_begin(k); p < model.link_end(k); ++p) {
+    const LinkPrimitive& prim = model.primitive(p);
+    const double r = prim.radius;
+    if (prim.kind == LinkPrimitive::Kind::Sphere) {
+      // A sphere: its centre's distance to the shape's box, less r, bounds it.
+      if (arm3d_point_beyond(arm3d_point_box2(data.a.col(p), box.min(), box.max()), r, best.distance)) continue;
+    } else if (!single &&
+               arm3d_boxes_beyond(data.lo.col(p), data.hi.col(p), box.min(), box.max(), best.distance)) {
+      continue;
+    }
+    // The query is exact below `limit` only (above, any value >= limit): a
+    // value at or above it is not a distance, however it rounds less r.
+    // One ulp up, so that no distance nearer than best by rounding is missed.
+    const double limit = std::nextafter(best.distance + r, kArmInf);
+    const ShapeProximity s = segment_proximity(shapes[o], data.a.col(p), data.b.col(p), limit);
+    if (!(s.distance < limit)) continue;
+    const double d = s.distance - r;
+    if (d < best.distance) {
+      best.distance = d;
+      best.link = k;
+      best.primitive = p;
+      best.obstacle = o;
+      best.other_link = best.other_primitive = -1;
+      best.on_link = s.on_segment;
+      best.on_other = s.on_shape;
+      if (stop_at_contact && d <= 0.0) return true;
+    }
+  }
+  return false;
+}
+
+// Link k's primitives against every shape (arm3d_link_shape each).
 bool arm3d_link_shapes(const ArmCollisionModel& model, const Shapes& shapes, const ArmCollisionData& data, int k,
                        bool stop_at_contact, ArmClearance& best) {
   if (model.link_begin(k) == model.link_end(k)) return false;
-  const bool single = model.link_end(k) - model.link_begin(k) == 1;
-  for (int o = 0; o < shapes.size(); ++o) {
-    const Eigen::AlignedBox3d& box = shapes.box(o);
-    if (arm3d_boxes_beyond(data.link_lo.col(k), data.link_hi.col(k), box.min(), box.max(), best.distance)) continue;
-    for (int p = model.link_begin(k); p < model.link_end(k); ++p) {
-      const LinkPrimitive& prim = model.primitive(p);
-      const double r = prim.radius;
-      if (prim.kind == LinkPrimitive::Kind::Sphere) {
-        // A sphere: its centre's distance to the shape's box, less r, bounds it.
-        if (arm3d_point_beyond(arm3d_point_box2(data.a.col(p), box.min(), box.max()), r, best.distance)) continue;
-      } else if (!single &&
-                 arm3d_boxes_beyond(data.lo.col(p), data.hi.col(p), box.min(), box.max(), best.distance)) {
-        continue;
-      }
-      // The query is exact below `limit` only (above, any value >= limit): a
-      // value at or above it is not a distance, however it rounds less r.
-      // One ulp up, so that no distance nearer than best by rounding is missed.
-      const double limit = std::nextafter(best.distance + r, kArmInf);
-      const ShapeProximity s = segment_proximity(shapes[o], data.a.col(p), data.b.col(p), limit);
-      if (!(s.distance < limit)) continue;
-      const double d = s.distance - r;
-      if (d < best.distance) {
-        best.distance = d;
-        best.link = k;
-        best.primitive = p;
-        best.obstacle = o;
-        best.other_link = best.other_primitive = -1;
-        best.on_link = s.on_segment;
-        best.on_other = s.on_shape;
-        if (stop_at_contact && d <= 0.0) return true;
-      }
-    }
-  }
+  for (int o = 0; o < shapes.size(); ++o)
+    if (arm3d_link_shape(model, shapes, data, k, o, stop_at_contact, best)) return true;
   return false;
 }
 
@@ -493,6 +502,14 @@ ArmClearance link_nearest_3d(const ArmCollisionModel& model, const Shapes& shape
   arm3d_link_shapes(model, shapes, data, k, false, best);
   for (const LinkPair& pair : model.self_pairs())
     if (pair[0] == k || pair[1] == k) arm3d_link_pair(model, data, pair[0], pair[1], false, best);
+  return best;
+}
+
+ArmClearance link_shape_nearest_3d(const ArmCollisionModel& model, const Shapes& shapes, const ArmCollisionData& data,
+                                   int k, int o, double cutoff) {
+  ArmClearance best;
+  best.distance = cutoff;
+  if (model.link_begin(k) != model.link_end(k)) arm3d_link_shape(model, shapes, data, k, o, false, best);
   return best;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "varm/error.hpp"
+#include "varm/geometry/arm_collision.hpp"
 #include "varm/kinematics/priority_solver.hpp"
 
 namespace varm {
@@ -76,6 +77,15 @@ struct ReactiveController::Impl {
   Eigen::Matrix3Xd away;        // per point: unit vector from its nearest obstacle
   Eigen::Matrix3Xd point_obstacle_velocity;
   std::vector<char> active;     // per point: its damper row is in level 1
+  // The link rows (spatial): each link's nearest point to each obstacle
+  // within influence, pair c of pairs (capacity m K); an active pair's row
+  // takes the next of the level's rows after the n points'.
+  std::optional<ArmCollisionData> link_data;
+  int pairs = 0;
+  std::vector<int> pair_link;
+  Eigen::VectorXd pair_distance, pair_bound, pair_closing;  // pair_closing: n . v_o
+  Eigen::MatrixXd pair_row;    // n^T J_p(q) at the link's nearest point (capacity x m)
+  std::vector<char> pair_active;
   ControlCommand cmd;
 
   Impl(const VirtualArms& a, const World& w, const Goal& g, const PlannerOptions& p)
@@ -87,11 +97,15 @@ struct ReactiveController::Impl {
         goal(g),
         planner(p),
         ws(a, w, p),
-        damper_solver(a.dof(), std::vector<int>(static_cast<size_t>(a.num_points()), 1)) {
+        damper_solver(a.dof(), std::vector<int>(static_cast<size_t>(a.num_points() + link_rows(a, w)), 1)) {
     if (w.spatial())
       world.emplace(w.model(), shapes);  // the exact model: the planner's step uses no sphere pre-check
     else
       world.emplace(obstacles, w.collision());
+  }
+  // Rows for the link-obstacle pairs: m per obstacle (spatial), none planar.
+  static int link_rows(const VirtualArms& a, const World& w) {
+    return w.spatial() ? a.dof() * w.num_obstacles() : 0;
   }
 };
 
@@ -128,10 +142,18 @@ ReactiveController::ReactiveController(const VirtualArms& arms, const World& wor
     s.reference0.col(i) = world.spatial() ? reference_point(s.shapes0[i]) : reference_point(s.obstacles0[i]);
   s.q_next.resize(m);
   s.u.resize(m);
-  s.damper_j.setZero(n, m);
-  s.damper_w.setOnes(n);
-  s.damper_dx.setZero(n);
-  s.damper_out.resize(n);
+  const int capacity = Impl::link_rows(arms, world);
+  s.damper_j.setZero(n + capacity, m);
+  s.damper_w.setOnes(n + capacity);
+  s.damper_dx.setZero(n + capacity);
+  s.damper_out.resize(n + capacity);
+  if (world.spatial()) s.link_data.emplace(world.model());
+  s.pair_link.assign(static_cast<size_t>(capacity), -1);
+  s.pair_distance.setZero(capacity);
+  s.pair_bound.setZero(capacity);
+  s.pair_closing.setZero(capacity);
+  s.pair_row.setZero(capacity, m);
+  s.pair_active.assign(static_cast<size_t>(capacity), 0);
   s.bounds = {Eigen::VectorXd::Constant(m, -kReactInf), Eigen::VectorXd::Constant(m, kReactInf)};
   s.away.setZero(3, n);
   s.point_obstacle_velocity.setZero(3, n);
@@ -142,6 +164,9 @@ ReactiveController::ReactiveController(const VirtualArms& arms, const World& wor
   c.distance.setConstant(n, kReactInf);
   c.approach.setZero(n);
   c.bound.setConstant(n, kReactInf);
+  c.link_distance.setConstant(m, kReactInf);
+  c.link_approach.setZero(m);
+  c.link_bound.setConstant(m, kReactInf);
   set_goal(goal);
   // A first solve of each kind sizes the solvers' buffers (step allocates nothing).
   Eigen::VectorXd q0(m);
@@ -149,7 +174,7 @@ ReactiveController::ReactiveController(const VirtualArms& arms, const World& wor
     const auto& lim = arms.chain().link(j).limits;
     q0[j] = lim ? 0.5 * (lim->lower + lim->upper) : 0.0;
   }
-  for (int r = 0; r < n; ++r)
+  for (int r = 0; r < n + capacity; ++r)
     for (int j = 0; j < m; ++j) s.damper_j(r, j) = std::cos(1.0 + r + 0.7 * j * (r + 1));
   s.u.setConstant(1e-3);
   step_bounds(arms.chain(), q0, kReactInf, s.bounds);
@@ -294,6 +319,48 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
     }
   }
 
+  // Each link's nearest point p to each obstacle within `influence` (the
+  // pair of link_shape_nearest_3d: on the primitive's axis, the distance
+  // from its surface), its row n^T J_p(q) and the damper's bound on it.
+  s.pairs = 0;
+  if (world.spatial()) {
+    const ArmCollisionModel& model = world.model();
+    ArmCollisionData& data = *s.link_data;
+    place_primitives(model, ws.now, data);
+    for (int k = 0; k < m; ++k) {
+      for (int ob = 0; ob < s.shapes.size(); ++ob) {
+        const ArmClearance pair = link_shape_nearest_3d(model, s.shapes, data, k, ob, cutoff);
+        if (pair.link < 0 || !(pair.distance < cutoff)) continue;
+        // n from the obstacle to the link: on_link - on_other, reversed when
+        // the primitive's axis itself is inside the shape.
+        Eigen::Vector3d away = pair.on_link - pair.on_other;
+        const double norm = away.norm();
+        if (!(norm > 1e-12)) continue;  // the axis on the surface: no direction
+        away /= norm;
+        if (pair.distance + model.primitive(pair.primitive).radius < 0) away = -away;
+        const int e = s.pairs++;
+        s.pair_link[static_cast<size_t>(e)] = k;
+        s.pair_distance[e] = pair.distance;
+        s.pair_bound[e] = o.damper ? o.damper_gain * (pair.distance - o.stop) / span : kReactInf;
+        s.pair_closing[e] = away.dot(s.velocity.col(ob));
+        // J_p: joint j <= k moves p by axis_j x (p - origin_j) (revolute) or axis_j (prismatic).
+        for (int j = 0; j < m; ++j) {
+          double v = 0.0;
+          if (j <= k) {
+            const Eigen::Vector3d axis = ws.now.joint_axes.col(j);
+            v = arms.chain().link(j).joint == JointType::Prismatic
+                    ? away.dot(axis)
+                    : away.dot(axis.cross(pair.on_link - ws.now.joint_positions.col(j)));
+          }
+          s.pair_row(e, j) = v;
+        }
+      }
+    }
+  }
+  auto pair_approach = [&](int e, const Eigen::VectorXd& dq) {
+    return s.pair_closing[e] - s.pair_row.row(e).dot(dq) / dt;
+  };
+
   // The approach speed of point i under the step dq: n . v_o - n . J_i dq / dt.
   auto approach = [&](int i, const Eigen::VectorXd& dq) {
     double own = 0.0;  // n . J_i dq
@@ -301,14 +368,17 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
     return s.away.col(i).dot(s.point_obstacle_velocity.col(i)) - own / dt;
   };
 
-  // Level 1: the damper rows of the points whose bound the step would break,
-  // each held at its bound (an active set, a row added per violation);
+  // Level 1: the damper rows of the points and the link pairs whose bound
+  // the step would break, each held at its bound (an active set, a row added
+  // per violation; a pair's row in the next row after the n points');
   // below it u, the planner's step; the joint bounds over both.
   s.damper_j.setZero();
   s.damper_dx.setZero();
   c.active = 0;
+  c.link_active = 0;
   std::fill(s.active.begin(), s.active.end(), 0);
-  for (int pass = 0; pass <= n; ++pass) {
+  std::fill(s.pair_active.begin(), s.pair_active.end(), 0);
+  for (int pass = 0; pass <= n + s.pairs; ++pass) {
     s.damper_solver.solve(s.damper_j, s.damper_w, s.damper_dx, s.u, &s.bounds, c.dq, s.damper_out);
     if (!c.dq.allFinite() || !o.damper) break;
     bool added = false;
@@ -323,6 +393,17 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
         added = true;
       }
     }
+    for (int e = 0; e < s.pairs; ++e) {
+      if (!(s.pair_bound[e] < kReactInf) || s.pair_active[static_cast<size_t>(e)]) continue;
+      if (pair_approach(e, c.dq) > s.pair_bound[e] + kApproachSlack) {
+        s.pair_active[static_cast<size_t>(e)] = 1;
+        const int row = n + c.link_active++;
+        s.damper_j.row(row) = s.pair_row.row(e);
+        // n^T J_p dq = dt (n . v_o - bound): the approach at its bound.
+        s.damper_dx[row] = dt * (s.pair_closing[e] - s.pair_bound[e]);
+        added = true;
+      }
+    }
     if (!added) break;
   }
   if (!c.dq.allFinite()) {
@@ -330,14 +411,34 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
     c.dq.setZero();
   }
   c.qd = c.dq * o.rate;
-  c.damped = c.active > 0;
+  c.damped = c.active + c.link_active > 0;
   c.closing_speed = 0.0;
   c.damper_met = true;
+  // Met up to the solver's rounding of a row held at equality.
+  auto met = [](double approach_speed, double bound) {
+    return !(approach_speed > bound + 1e-6 * (1.0 + std::abs(bound)));
+  };
   for (int i = 0; i < n; ++i) {
     c.approach[i] = c.distance[i] < kReactInf ? approach(i, c.dq) : 0.0;
     c.closing_speed = std::max(c.closing_speed, c.approach[i]);
-    // Met up to the solver's rounding of a row held at equality.
-    if (c.approach[i] > c.bound[i] + 1e-6 * (1.0 + std::abs(c.bound[i]))) c.damper_met = false;
+    if (!met(c.approach[i], c.bound[i])) c.damper_met = false;
+  }
+  // Per link: the pair whose approach is nearest its bound (or farthest beyond).
+  c.link_distance.setConstant(kReactInf);
+  c.link_approach.setZero();
+  c.link_bound.setConstant(kReactInf);
+  for (int e = 0; e < s.pairs; ++e) {
+    const int k = s.pair_link[static_cast<size_t>(e)];
+    const double a = pair_approach(e, c.dq);
+    c.closing_speed = std::max(c.closing_speed, a);
+    if (!met(a, s.pair_bound[e])) c.damper_met = false;
+    const bool first = !(c.link_distance[k] < kReactInf);
+    if (first || s.pair_bound[e] - a < c.link_bound[k] - c.link_approach[k] ||
+        (!(s.pair_bound[e] < kReactInf) && s.pair_distance[e] < c.link_distance[k])) {
+      c.link_distance[k] = s.pair_distance[e];
+      c.link_approach[k] = a;
+      c.link_bound[k] = s.pair_bound[e];
+    }
   }
   (void)qd;
   (void)t;

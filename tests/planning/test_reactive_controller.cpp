@@ -112,6 +112,115 @@ TEST(ReactiveController, ASphereOnACollisionCourseIsAvoidedWithTheDamperAndHitsW
   EXPECT_EQ(free.damped, 0);
 }
 
+// The Panda with virtual points on its joints only (and the tip): link 7's
+// middle is 0.1 m from the nearest point.
+struct ReactPandaJointPoints : ReactPanda {
+  explicit ReactPandaJointPoints(std::vector<Shape> s) : ReactPanda(std::move(s)) {
+    std::vector<PointSpec> pts;
+    for (int k = 2; k <= 7; ++k) pts.push_back(PointSpec::on_joint(k));
+    arms = VirtualArms(test::panda_chain(), pts, Task::spatial_xyz());
+  }
+  Eigen::Vector3d link7_middle(const Eigen::VectorXd& q) const {
+    KinematicsData d(arms);
+    compute_positions(arms, q, d);
+    return 0.5 * (d.joint_positions.col(6) + d.joint_positions.col(7));
+  }
+};
+
+struct LinkHitResult {
+  double min_clearance = std::numeric_limits<double>::infinity();
+  int nearest_link = -1;  // of the least clearance (0-based)
+  int link_damped = 0;    // steps with a link row held
+  int violations = 0;     // steps where a link pair's approach exceeded its bound
+};
+
+// A sphere (obstacle 0) through the middle of link 7 (3 cm off its axis)
+// along y at 0.5 m/s, from 0.6 m away, with the arm holding its tip.
+LinkHitResult link7_hit(const ReactiveOptions& o) {
+  ReactPandaJointPoints s({});
+  const Eigen::Vector3d start = s.link7_middle(react_ready()) + Eigen::Vector3d(0.03, -0.6, 0.0);
+  const Eigen::Vector3d v(0.0, 0.5, 0.0);
+  s.shapes = Shapes({Shape::sphere(start, 0.05)});
+  ReactiveController c(s.arms, s.world, Goal::point(s.tip(react_ready())), react_panda_velocity(), o);
+  Eigen::VectorXd q = react_ready(), qd = Eigen::VectorXd::Zero(7);
+  KinematicsData kin(s.arms);
+  WorldData data(c.world());
+  LinkHitResult out;
+  for (int k = 0; k < 1500; ++k) {
+    const double t = k / o.rate;
+    c.set_obstacle_pose(0, start + v * t, v);
+    const ControlCommand& cmd = c.step(q, qd, t);
+    compute_positions(s.arms, q, kin);
+    const ArmClearance near = arm_nearest(s.arms, c.world(), kin, data);
+    if (near.distance < out.min_clearance) {
+      out.min_clearance = near.distance;
+      out.nearest_link = near.link;
+    }
+    if (out.min_clearance <= 0) break;
+    out.link_damped += cmd.link_active > 0;
+    for (int j = 0; j < 7; ++j)
+      if (cmd.link_approach[j] > cmd.link_bound[j] + 1e-6) ++out.violations;
+    q += cmd.dq;
+    qd = cmd.qd;
+  }
+  return out;
+}
+
+TEST(ReactiveController, ASphereIntoLink7AwayFromEveryPointIsAvoidedWithTheDamperAndHitsWithout) {
+  // The points' dampers alone do not see it coming (their distances stay
+  // above `stop` while the sphere cuts through link 7); the damper row on
+  // link 7's nearest point to it does.
+  ReactiveOptions o;
+  o.rate = 500;
+  const LinkHitResult damped = link7_hit(o);
+  EXPECT_GT(damped.min_clearance, 0.0);
+  EXPECT_GT(damped.link_damped, 0);
+  EXPECT_EQ(damped.violations, 0);
+  o.damper = false;
+  const LinkHitResult free = link7_hit(o);
+  EXPECT_LE(free.min_clearance, 0.0);
+  EXPECT_EQ(free.nearest_link, 6);
+  EXPECT_EQ(free.link_damped, 0);
+}
+
+TEST(ReactiveController, ALinkRowIsTheRateOfItsNearestPointsDistance) {
+  // n^T J_p(q) dq / dt against the distance's own change over a small step,
+  // for every link near a box (the first-order model the damper holds).
+  ReactPanda s({Shape::box({0.45, 0.0, 0.35}, {0.1, 0.3, 0.1}), Shape::sphere({0.1, 0.3, 0.6}, 0.08)});
+  ReactiveOptions o;
+  o.damper = false;  // the command is the planner's step alone
+  ReactiveController c(s.arms, s.world, Goal::point(Eigen::Vector3d(0.3, 0.3, 0.5)), react_panda_velocity(), o);
+  const Eigen::VectorXd q = react_ready(), qd = Eigen::VectorXd::Zero(7);
+  const ControlCommand& cmd = c.step(q, qd, 0.0);
+  const Eigen::VectorXd dq = cmd.dq;
+  const Eigen::VectorXd approach = cmd.link_approach, distance = cmd.link_distance;
+  ASSERT_GT(dq.norm(), 0.0);
+  KinematicsData kin(s.arms);
+  ArmCollisionData data(s.model);
+  int checked = 0;
+  for (int k = 0; k < 7; ++k) {
+    if (!(distance[k] < o.influence)) continue;
+    // The link's distance to each shape after a step 1e-3 of dq: its least change rate
+    // over the shapes nearest it equals the reported approach to first order.
+    double best = std::numeric_limits<double>::infinity();
+    for (int ob = 0; ob < s.shapes.size(); ++ob) {
+      compute_positions(s.arms, q, kin);
+      place_primitives(s.model, kin, data);
+      const double d0 = link_shape_nearest_3d(s.model, s.shapes, data, k, ob).distance;
+      if (std::abs(d0 - distance[k]) > 1e-12) continue;
+      const double h = 1e-3;
+      compute_positions(s.arms, q + h * dq, kin);
+      place_primitives(s.model, kin, data);
+      const double d1 = link_shape_nearest_3d(s.model, s.shapes, data, k, ob).distance;
+      best = -(d1 - d0) / (h / o.rate);
+    }
+    ASSERT_TRUE(std::isfinite(best)) << "link " << k + 1;
+    EXPECT_NEAR(approach[k], best, 1e-3 * (1.0 + std::abs(best))) << "link " << k + 1;
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
 TEST(ReactiveController, TheDamperBoundHoldsAtEveryStepForSlowerAndFasterObstacles) {
   for (const double speed : {0.2, 0.5}) {
     ReactiveOptions o;

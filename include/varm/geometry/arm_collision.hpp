@@ -210,6 +210,14 @@ ArmClearance link_nearest_3d(const ArmCollisionModel& model, const Shapes& shape
                              ArmCollisionData& data, int k,
                              double cutoff = std::numeric_limits<double>::infinity());
 
+/// The nearest pair of link k and shape o alone (0 <= k < m, 0 <= o <
+/// shapes.size()) at the primitives already placed in `data`
+/// (place_primitives): exact when below `cutoff`, otherwise some value >=
+/// cutoff with link -1. on_link is on the primitive's axis, on_other on the
+/// shape's surface. Allocates nothing.
+ArmClearance link_shape_nearest_3d(const ArmCollisionModel& model, const Shapes& shapes, const ArmCollisionData& data,
+                                   int k, int o, double cutoff = std::numeric_limits<double>::infinity());
+
 /// True when a primitive touches or penetrates a shape or a primitive of a
 /// checked link pair (clearance <= 0); stops at the first such pair.
 /// Allocates nothing.

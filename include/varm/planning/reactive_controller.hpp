@@ -3,9 +3,10 @@
 // control"): the virtual-arm step of Steps 1-5 (eq. 18-21) every control
 // period, in closed loop, among obstacles that move between steps, with the
 // joint position and velocity limits as strict levels of the priority solver
-// and a velocity damper on each point's approach speed to its nearest
-// obstacle (distance and closing speed, so that a moving obstacle is avoided
-// before it is near). docs/REACTIVE.md states the law.
+// and a velocity damper on the approach speed of each point to its nearest
+// obstacle and of each link's nearest point to each near obstacle (distance
+// and closing speed, so that a moving obstacle is avoided before it is
+// near). docs/REACTIVE.md states the law.
 
 #include <memory>
 #include <string>
@@ -23,7 +24,8 @@ namespace varm {
 struct ReactiveOptions {
   double rate = 1000.0;  ///< Hz, > 0: control periods per second
   /// The velocity damper (NEO's form): a point at distance d < influence
-  /// from its nearest obstacle may approach it at most at
+  /// from its nearest obstacle, and (spatial arms) a link's nearest point to
+  /// an obstacle at distance d < influence, may approach it at most at
   /// damper_gain (d - stop) / (influence - stop) m/s.
   bool damper = true;
   double influence = 0.3;     ///< m, > stop
@@ -62,9 +64,9 @@ struct ControlCommand {
   Eigen::VectorXd qd;  ///< m: joint velocity for the next period (rad/s or m/s)
   Eigen::VectorXd dq;  ///< m: the position increment qd / rate
   double clearance = 0.0;     ///< m, of the arm at the measured q (exact below influence)
-  double closing_speed = 0.0; ///< m/s, the fastest approach of a point to its nearest obstacle (>= 0)
+  double closing_speed = 0.0; ///< m/s, the fastest approach of a point or a link to a near obstacle (>= 0)
   double goal_distance = 0.0; ///< the target's measure at q (goal_measure)
-  bool damped = false;        ///< the damper bound some point this step
+  bool damped = false;        ///< the damper bound some point or link this step
   double step_time_us = 0.0;  ///< wall time of this step
   StepStatus planner = StepStatus::Moved;  ///< what the planner's step (Steps 1-5) returned
   /// Per point (n each): the distance d to its nearest obstacle (+infinity
@@ -74,6 +76,13 @@ struct ControlCommand {
   /// bound on it (+infinity where d is, or with the damper off).
   Eigen::VectorXd distance, approach, bound;
   int active = 0;  ///< points whose bound the step holds at equality (the damper level's rows)
+  /// Per link (m each; spatial arms): the damper on each link's nearest point
+  /// to each obstacle within `influence` (the point of the link's primitives
+  /// nearest the shape). Of link k's pairs, the one whose approach is nearest
+  /// its bound (or farthest beyond): its distance, approach and bound, as per
+  /// point above (+infinity, 0, +infinity when no obstacle is near, and on a planar arm).
+  Eigen::VectorXd link_distance, link_approach, link_bound;
+  int link_active = 0;  ///< link-obstacle pairs whose bound the step holds at equality
   /// The damper level was met within the joint bounds (false: no command
   /// within the limits keeps every bound; the limits win).
   bool damper_met = true;

@@ -156,6 +156,8 @@ SimulationSection read_simulation_section(const Field& s, const VirtualArms& arm
     g.allow_only({"k", "b"});
     if (g.has("k")) gains.k = read_gain(g.optional("k"), m);
     if (g.has("b")) gains.b = read_gain(g.optional("b"), m);
+    section.k_written = g.has("k");
+    section.b_written = g.has("b");
   }
   std::vector<PointRule>& rules = section.rules;
   rules.assign(static_cast<size_t>(n), PointRule::hold());

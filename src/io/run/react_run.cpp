@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "varm/dynamics/dynamics.hpp"
+#include "varm/dynamics/inertia_gains.hpp"
 #include "varm/error.hpp"
 #include "varm/io/read/options_io.hpp"
 #include "varm/io/read/scenario_checks.hpp"
@@ -92,10 +93,24 @@ ReactRun run_react(const Scenario& scenario, const ReactRunOptions& options) {
                                             format_quantity(so.step, "s") + ")",
                      format_number(ro.rate) + " Hz");
   so.control_period = period;
-  run.simulation.emplace(base.controller(), so);
-  const Simulation& sim = *run.simulation;
   const VirtualArms& arms = scenario.arms;
   const Chain& chain = arms.chain();
+  // The gains: as written, else from the arm's own inertia at the start for
+  // this control period (dynamics/inertia_gains.hpp, docs/REACTIVE.md "Gains").
+  const PdController& pd = base.controller();
+  PdGains gains = pd.gains();
+  const SimulationSection& section = scenario.simulation;
+  if (!section.k_written || !section.b_written) {
+    const InertiaGains derived = inertia_gains(chain, scenario.start, period);
+    if (!section.k_written) gains.k = derived.gains.k;
+    if (!section.b_written) gains.b = derived.gains.b;
+    run.gains_rule = section.k_written || section.b_written ? "partly inertia" : "inertia";
+    run.bandwidth = derived.bandwidth;
+  }
+  run.gains = gains;
+  run.simulation.emplace(PdController(arms, pd.rules(), pd.goal_point(), gains, pd.solver_options()), so);
+  const Simulation& sim = *run.simulation;
+  run.damping_margin = stability_margins(sim, scenario.start).damping;
   const int m = chain.dof(), n = arms.num_points();
   const PlannerOptions& po = scenario.planner.hybrid;
   std::optional<World> world;
@@ -133,7 +148,6 @@ ReactRun run_react(const Scenario& scenario, const ReactRunOptions& options) {
   DynamicsData inverse(chain);
   Eigen::VectorXd q_r = scenario.start, qd_r = Eigen::VectorXd::Zero(m), qdd_r(m), q_mid(m), tau_ff(m), g(m);
   Eigen::VectorXd qd_prev = Eigen::VectorXd::Zero(m);
-  const PdGains& gains = sim.controller().gains();
   const bool gravity = so.gravity.squaredNorm() > 0;
   KinematicsData& kin = data.control.kinematics;
   const double tol = so.tolerance;
@@ -302,6 +316,11 @@ std::string react_run_json(const Scenario& scenario, const ReactRun& run) {
   j["damper_unmet_periods"] = run.damper_unmet_periods;
   j["peak_closing_speed"] = num(run.peak_closing_speed);
   j["controller"] = fields_json(run.controller);
+  j["gains"] = {{"k", std::vector<double>(run.gains.k.data(), run.gains.k.data() + run.gains.k.size())},
+                {"b", std::vector<double>(run.gains.b.data(), run.gains.b.data() + run.gains.b.size())},
+                {"rule", run.gains_rule},
+                {"bandwidth", run.bandwidth > 0 ? json(run.bandwidth) : json()},
+                {"damping_margin", num(run.damping_margin)}};
   if (run.scene) {
     j["collision_geometry"] = run.scene->geometry;
     j["collision_model"] = collision_model_json(*run.scene, scenario.arm_info);

@@ -25,6 +25,9 @@ struct SimulationSection {
   bool present = false;        ///< the block is there (and not null)
   SimulationOptions options;
   PdGains gains;               ///< `gains:` (default k 20 N m/rad, b 2 N m s/rad on every joint)
+  /// `gains.k` / `gains.b` written (`varm react` derives the others from the
+  /// arm's inertia: dynamics/inertia_gains.hpp).
+  bool k_written = false, b_written = false;
   std::vector<PointRule> rules;  ///< one per point, the end-point's last
   SolverOptions solver;
   std::optional<bool> avoid_obstacles;  ///< `avoid_obstacles:` when set

@@ -43,6 +43,12 @@ struct ReactRun {
   int blocked_periods = 0;            ///< periods the planner's step was blocked (Step 5)
   int damper_unmet_periods = 0;       ///< periods where no command within the limits kept every damper bound
   double peak_closing_speed = 0.0;    ///< m/s, the largest commanded approach of a point to its nearest obstacle
+  PdGains gains;                      ///< K_j, B_j of the run (eq. 17')
+  /// "inertia": both derived from the arm's inertia at the start (inertia_gains),
+  /// "partly inertia": one of k, b written, "written": both as the scenario writes them.
+  std::string gains_rule = "written";
+  double bandwidth = 0.0;             ///< rad/s, omega of the derived gains (0 when written)
+  double damping_margin = 0.0;        ///< Tc lambda_max(M^-1 B) at the start (< 2 for a stable held law)
 };
 
 /// Validates and runs as `varm react` does. Throws InputError naming the field.

@@ -1,0 +1,113 @@
+// PD gains from the arm's own inertia (dynamics/inertia_gains.hpp). Properties:
+// at the configuration they are derived at, the held law's damping margin
+// Tc lambda_max(M^-1 B) is the asked one and Tc K/B is at most a quarter of
+// it; derived anywhere, the margin stays below the stability bound 2
+// wherever the Panda and the UR5 go (so that a `varm react` run's loop is
+// stable along its whole motion); the default constant gains of `simulate`
+// are not (the UR5's light wrist); bad input names its field.
+
+#include "varm/dynamics/inertia_gains.hpp"
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "support/sample_arms.hpp"
+#include "varm/error.hpp"
+#include "varm/io/read/urdf.hpp"
+
+namespace varm {
+namespace {
+
+Chain inertia_gains_ur5() {
+  return io::load_urdf(std::string(VARM_SOURCE_DIR) + "/robots/ur5.urdf", "base_link", "tool0").chain();
+}
+Chain inertia_gains_panda() {
+  return io::load_urdf(std::string(VARM_SOURCE_DIR) + "/robots/panda.urdf", "panda_link0", "panda_hand_tcp").chain();
+}
+
+Eigen::VectorXd inertia_gains_random_q(const Chain& chain, std::mt19937& rng) {
+  Eigen::VectorXd q(chain.dof());
+  for (int j = 0; j < chain.dof(); ++j) {
+    const auto& lim = chain.link(j).limits;
+    const double lo = lim ? std::max(lim->lower, -M_PI) : -M_PI, hi = lim ? std::min(lim->upper, M_PI) : M_PI;
+    q[j] = std::uniform_real_distribution<double>(lo, hi)(rng);
+  }
+  return q;
+}
+
+TEST(InertiaGains, TheMarginIsTheAskedOneWhereTheyAreDerivedAndBelowTwoEverywhere) {
+  std::mt19937 rng(31);
+  for (const Chain& chain : {inertia_gains_panda(), inertia_gains_ur5()}) {
+    for (const double tc : {0.001, 0.002}) {
+      double worst = 0.0;
+      for (int start = 0; start < 20; ++start) {
+        const Eigen::VectorXd q0 = inertia_gains_random_q(chain, rng);
+        const InertiaGains g = inertia_gains(chain, q0, tc);
+        ASSERT_GE(g.coupling, 1.0 - 1e-12);
+        EXPECT_NEAR(damping_margin(chain, q0, g.gains.b, tc), 0.25, 1e-9);
+        // Tc K_j / B_j = omega Tc / (2 zeta) <= mu / 4.
+        EXPECT_LE(tc * g.gains.k.cwiseQuotient(g.gains.b).maxCoeff(), 0.25 / 4 + 1e-12);
+        EXPECT_GT(g.gains.k.minCoeff(), 0.0);
+        for (int other = 0; other < 30; ++other) {
+          const Eigen::VectorXd q = inertia_gains_random_q(chain, rng);
+          worst = std::max(worst, damping_margin(chain, q, g.gains.b, tc));
+        }
+      }
+      EXPECT_LT(worst, 2.0) << chain.dof() << " joints, Tc " << tc;
+    }
+  }
+}
+
+TEST(InertiaGains, TheConstantDefaultGainsAreUnstableOnTheUr5AndNotTheDerivedOnes) {
+  // simulate's default b = 2 N m s/rad on every joint, at 1 kHz: the UR5's
+  // wrist has far less inertia than 2 Tc / 2.
+  const Chain ur5 = inertia_gains_ur5();
+  const Eigen::VectorXd q = (Eigen::VectorXd(6) << 0.1, -1.7, 1.5, -1.6, -1.5, -0.08).finished();
+  EXPECT_GT(damping_margin(ur5, q, Eigen::VectorXd::Constant(6, 2.0), 0.001), 2.0);
+  EXPECT_LT(damping_margin(ur5, q, inertia_gains(ur5, q, 0.001).gains.b, 0.001), 2.0);
+}
+
+TEST(InertiaGains, OptionsScaleTheRule) {
+  const Chain panda = inertia_gains_panda();
+  const Eigen::VectorXd q = (Eigen::VectorXd(7) << 0, -0.785, 0, -2.356, 0, 1.571, 0.785).finished();
+  InertiaGainOptions o;
+  o.damping_margin = 0.5;
+  o.damping_ratio = 2.0;
+  const InertiaGains g = inertia_gains(panda, q, 0.001, o);
+  EXPECT_NEAR(damping_margin(panda, q, g.gains.b, 0.001), 0.5, 1e-9);
+  // b = 2 zeta omega M_jj and k = omega^2 M_jj: k / b = omega / (2 zeta) on every joint.
+  for (int j = 0; j < 7; ++j) EXPECT_NEAR(g.gains.k[j] / g.gains.b[j], g.bandwidth / 4.0, 1e-9 * g.bandwidth);
+}
+
+template <class F>
+std::string inertia_gains_error(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.field();
+  }
+  return "(no error)";
+}
+
+TEST(InertiaGains, BadInputNamesTheField) {
+  const Chain panda = inertia_gains_panda();
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
+  EXPECT_EQ(inertia_gains_error([&] { inertia_gains(panda, q, 0.0); }), "control_period");
+  EXPECT_EQ(inertia_gains_error([&] { inertia_gains(panda, q, std::nan("")); }), "control_period");
+  EXPECT_EQ(inertia_gains_error([&] { inertia_gains(panda, Eigen::VectorXd::Zero(6), 0.001); }), "q");
+  Eigen::VectorXd bad = q;
+  bad[2] = INFINITY;
+  EXPECT_EQ(inertia_gains_error([&] { inertia_gains(panda, bad, 0.001); }), "q");
+  InertiaGainOptions o;
+  o.damping_margin = 2.0;
+  EXPECT_EQ(inertia_gains_error([&] { inertia_gains(panda, q, 0.001, o); }), "damping_margin");
+  o = {};
+  o.damping_ratio = 0.0;
+  EXPECT_EQ(inertia_gains_error([&] { inertia_gains(panda, q, 0.001, o); }), "damping_ratio");
+}
+
+}  // namespace
+}  // namespace varm

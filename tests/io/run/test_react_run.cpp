@@ -1,0 +1,84 @@
+// run_react (io/run/react_run.hpp): the closed loop on the arm's dynamics.
+// Properties: with no gains written, the gains come from the arm's own
+// inertia (dynamics/inertia_gains.hpp), so that a UR5 run (whose light wrist
+// made simulate's constant default gains unstable: every run ended
+// `inaccurate`) runs with the accuracy checks passing, a Panda run reaches
+// its goal, and the
+// held law's damping margin stays below 2 at every sample of the run, for
+// the UR5 and the Panda; gains as written are kept.
+
+#include "varm/io/run/react_run.hpp"
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "support/run_cli.hpp"
+#include "varm/dynamics/inertia_gains.hpp"
+
+namespace varm::io {
+namespace {
+
+// scenarios/moving/<name>.yaml with only the ground as obstacle (a free
+// scene) and `simulation:` replaced by `simulation_block`.
+Scenario react_run_free_scene(const std::string& name, const std::string& simulation_block) {
+  const std::string path = std::string(VARM_SOURCE_DIR) + "/scenarios/moving/" + name + ".yaml";
+  std::string text = test::read_text(path);
+  const size_t from = text.find("obstacles:"), to = text.find("limits:");
+  text.replace(from, to - from, "obstacles:\n  - {ground: {z: 0}}\n");
+  const size_t sim = text.find("simulation:");
+  text.replace(sim, text.find('\n', sim) - sim, simulation_block);
+  return read_scenario(parse_document(text, path), path);
+}
+
+void expect_stable_along(const Scenario& s, const ReactRun& run) {
+  const double tc = 1.0 / run.controller.rate;
+  const Trajectory& tr = run.result.trajectory;
+  ASSERT_GT(tr.samples, 1);
+  for (int k = 0; k < tr.samples; k += 20)
+    ASSERT_LT(damping_margin(s.arms.chain(), tr.q.col(k), run.gains.b, tc), 2.0) << "sample " << k;
+}
+
+TEST(ReactRun, AUr5WithDefaultGainsRunsItsWholeDurationWithTheAccuracyChecksPassing) {
+  // It used to end `inaccurate` within 4 ms. (It does not reach this goal:
+  // the controller's step settles into a two-period oscillation about 2 cm
+  // short of it, kinematically too; `varm plan --planner local` deadlocks
+  // on the same scene. That is the local step's, not the dynamics'.)
+  const Scenario s = react_run_free_scene("ur5-moving-00", "simulation: {duration: 3}");
+  const ReactRun run = run_react(s);
+  EXPECT_NE(run.result.status, SimulationStatus::Inaccurate) << run.summary;
+  EXPECT_NE(run.result.status, SimulationStatus::NumericalFailure) << run.summary;
+  EXPECT_NEAR(run.result.time, 3.0, 1e-9) << run.summary;
+  EXPECT_LT(run.result.end_error, 0.5 * run.result.start_error);
+  EXPECT_FALSE(run.contact());
+  EXPECT_LE(run.result.energy_error, s.simulation.options.energy_tolerance);
+  EXPECT_LE(run.result.max_joint_motion, s.simulation.options.max_joint_motion);
+  EXPECT_EQ(run.gains_rule, "inertia");
+  EXPECT_NEAR(run.damping_margin, InertiaGainOptions().damping_margin, 1e-9);
+  EXPECT_TRUE(run.warnings.empty() || run.warnings.front().find("unstable") == std::string::npos);
+  expect_stable_along(s, run);
+}
+
+TEST(ReactRun, APandaWithDefaultGainsReachesItsGoalStableAlongTheRun) {
+  const Scenario s = react_run_free_scene("panda-moving-00", "simulation: {duration: 10}");
+  const ReactRun run = run_react(s);
+  EXPECT_EQ(run.result.status, SimulationStatus::GoalReached) << run.summary;
+  EXPECT_EQ(run.gains_rule, "inertia");
+  expect_stable_along(s, run);
+}
+
+TEST(ReactRun, WrittenGainsAreKept) {
+  const Scenario s = react_run_free_scene("panda-moving-00", "simulation: {duration: 0.01, gains: {k: 40, b: 4}}");
+  const ReactRun run = run_react(s);
+  EXPECT_EQ(run.gains_rule, "written");
+  EXPECT_EQ(run.gains.k, Eigen::VectorXd::Constant(7, 40.0));
+  EXPECT_EQ(run.gains.b, Eigen::VectorXd::Constant(7, 4.0));
+  const Scenario half = react_run_free_scene("panda-moving-00", "simulation: {duration: 0.01, gains: {b: 4}}");
+  const ReactRun r2 = run_react(half);
+  EXPECT_EQ(r2.gains_rule, "partly inertia");
+  EXPECT_EQ(r2.gains.b, Eigen::VectorXd::Constant(7, 4.0));
+  EXPECT_EQ(r2.gains.k, inertia_gains(half.arms.chain(), half.start, 0.001).gains.k);
+}
+
+}  // namespace
+}  // namespace varm::io
