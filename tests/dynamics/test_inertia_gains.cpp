@@ -1,9 +1,8 @@
 // PD gains from the arm's own inertia (dynamics/inertia_gains.hpp). Properties:
 // at the configuration they are derived at, the held law's damping margin
 // Tc lambda_max(M^-1 B) is the asked one and Tc K/B is at most a quarter of
-// it; derived anywhere, the margin stays below the stability bound 2
-// wherever the Panda and the UR5 go (so that a `varm react` run's loop is
-// stable along its whole motion); the default constant gains of `simulate`
+// it (that it stays below 2 along a run: tests/io/run/test_react_run.cpp);
+// the default constant gains of `simulate`
 // are not (the UR5's light wrist); bad input names its field.
 
 #include "varm/dynamics/inertia_gains.hpp"
@@ -38,11 +37,10 @@ Eigen::VectorXd inertia_gains_random_q(const Chain& chain, std::mt19937& rng) {
   return q;
 }
 
-TEST(InertiaGains, TheMarginIsTheAskedOneWhereTheyAreDerivedAndBelowTwoEverywhere) {
+TEST(InertiaGains, TheMarginIsTheAskedOneWhereTheyAreDerived) {
   std::mt19937 rng(31);
   for (const Chain& chain : {inertia_gains_panda(), inertia_gains_ur5()}) {
     for (const double tc : {0.001, 0.002}) {
-      double worst = 0.0;
       for (int start = 0; start < 20; ++start) {
         const Eigen::VectorXd q0 = inertia_gains_random_q(chain, rng);
         const InertiaGains g = inertia_gains(chain, q0, tc);
@@ -51,12 +49,7 @@ TEST(InertiaGains, TheMarginIsTheAskedOneWhereTheyAreDerivedAndBelowTwoEverywher
         // Tc K_j / B_j = omega Tc / (2 zeta) <= mu / 4.
         EXPECT_LE(tc * g.gains.k.cwiseQuotient(g.gains.b).maxCoeff(), 0.25 / 4 + 1e-12);
         EXPECT_GT(g.gains.k.minCoeff(), 0.0);
-        for (int other = 0; other < 30; ++other) {
-          const Eigen::VectorXd q = inertia_gains_random_q(chain, rng);
-          worst = std::max(worst, damping_margin(chain, q, g.gains.b, tc));
-        }
       }
-      EXPECT_LT(worst, 2.0) << chain.dof() << " joints, Tc " << tc;
     }
   }
 }
