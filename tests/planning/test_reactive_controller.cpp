@@ -133,13 +133,14 @@ struct LinkHitResult {
   int link_damped = 0;    // steps with a link row held
 };
 
-// A sphere (obstacle 0) through the middle of link 7 (3 cm off its axis)
-// along y at 0.5 m/s, from 0.6 m away, with the arm holding its tip.
+// A sphere of 3 cm (obstacle 0) through the middle of link 7 (3 cm off its
+// axis) along y at 0.5 m/s, from 0.6 m away, with the arm holding its tip.
+// (The points' dampers alone, before the link rows: it touches link 7.)
 LinkHitResult link7_hit(const ReactiveOptions& o) {
   ReactPandaJointPoints s({});
   const Eigen::Vector3d start = s.link7_middle(react_ready()) + Eigen::Vector3d(0.03, -0.6, 0.0);
   const Eigen::Vector3d v(0.0, 0.5, 0.0);
-  s.shapes = Shapes({Shape::sphere(start, 0.05)});
+  s.shapes = Shapes({Shape::sphere(start, 0.03)});
   ReactiveController c(s.arms, s.world, Goal::point(s.tip(react_ready())), react_panda_velocity(), o);
   Eigen::VectorXd q = react_ready(), qd = Eigen::VectorXd::Zero(7);
   KinematicsData kin(s.arms);
