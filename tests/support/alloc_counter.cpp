@@ -51,11 +51,13 @@ bool allocation_counting_available() {
 #ifdef VARM_SANITIZE
   return false;
 #else
-  // Check that the interposition works: a new must be counted.
+  // Check that the interposition works: an allocation must be counted. A
+  // direct call of ::operator new, which the compiler may not elide as it may
+  // a new-expression whose result is never used (clang at -O3 did).
   AllocationCounter c;
-  int* volatile p = new int(1);
+  void* p = ::operator new(sizeof(int));
   const bool seen = c.count() > 0;
-  delete p;
+  ::operator delete(p);
   return seen;
 #endif
 }
