@@ -9,8 +9,10 @@
 // Then a motion check: 32 straight motions of 1 rad (joint-space norm) from
 // valid configurations, the sphere checker's rake against the exact
 // check_piece (resolution 2 mm, the sphere checker at step 4 mm and margin
-// 6 mm, the pairing of SphereCheckOptions::motion_step).
+// 6 mm, the pairing of SphereCheckOptions::motion_step). Last, the planners'
+// coarse check on a table (TableScene below).
 
+#include <algorithm>
 #include <random>
 #include <string>
 #include <vector>
@@ -156,6 +158,74 @@ void motion_exact(benchmark::State& state) {
                  " clearances each (mean), " + std::to_string(ok) + " free");
 }
 
+// The MotionBenchMaker layout: the same Panda with link 1's lowest sphere
+// 14 mm above a table (a box under the whole arm), 32 motions of the wrist
+// (joints 5-7, 1 rad) from configurations valid at the fine margin. The
+// planners' coarse check (margin 18 mm, a sample every 16 mm, the start
+// checked too) with margins per link, against the fine samples (margin 6 mm,
+// every 4 mm) that decided every such motion while the coarse check's full
+// margin refused the table's neighbourhood.
+struct TableScene {
+  Chain chain = test::panda_urdf_chain();
+  VirtualArms arms{chain, {}, Task::spatial_xyz()};
+  ArmCollisionModel model = test::panda_sphere_model(chain);
+  Shapes shapes;
+  std::vector<Eigen::VectorXd> from, to;
+
+  TableScene() {
+    KinematicsData kin(arms);
+    ArmCollisionData work(model);
+    compute_positions(arms, Eigen::VectorXd::Zero(7), kin);
+    place_primitives(model, kin, work);
+    double lowest = 1e9;
+    for (int p = model.link_begin(0); p < model.link_end(0); ++p)
+      lowest = std::min(lowest, work.a(2, p) - model.primitive(p).radius);
+    const double top = lowest - 0.014;
+    shapes = Shapes({Shape::box(Eigen::Vector3d(0, 0, top - 0.05), Eigen::Vector3d(2.0, 2.0, 0.1))});
+    std::mt19937 rng(2030);
+    SphereCheckOptions o;
+    o.margin = 0.006;
+    const SphereChecker fine(chain, model, shapes, o);
+    for (int tries = 0; static_cast<int>(from.size()) < kMotions && tries < 100000; ++tries) {
+      const Eigen::VectorXd a = test::random_within_limits(rng, chain);
+      if (!fine.valid(a)) continue;
+      Eigen::VectorXd b = a;
+      b.tail(3) += test::random_vector(rng, 3, -1.0, 1.0).normalized();
+      from.push_back(a);
+      to.push_back(b);
+    }
+  }
+};
+
+const TableScene& table_scene() {
+  static const TableScene scene;
+  return scene;
+}
+
+void table_motion(benchmark::State& state, bool coarse) {
+  const TableScene& s = table_scene();
+  SphereCheckOptions o;
+  o.motion_step = coarse ? 0.016 : 0.004;
+  o.margin = 0.002 + o.motion_step;
+  const SphereChecker check(s.chain, s.model, s.shapes, o);
+  std::int64_t samples = 0;
+  int ok = 0;
+  for (size_t i = 0; i < s.from.size(); ++i) {
+    samples += check.motion_samples(s.from[i], s.to[i]) + (coarse ? 1 : 0);
+    ok += check.motion_valid(s.from[i], s.to[i], coarse);
+  }
+  auto run = [&] {
+    int n = 0;
+    for (size_t i = 0; i < s.from.size(); ++i) n += check.motion_valid(s.from[i], s.to[i], coarse);
+    benchmark::DoNotOptimize(n);
+  };
+  time_and_count(state, run);
+  state.SetLabel(std::to_string(kMotions) + " wrist motions of 1 rad, " + std::to_string(samples / kMotions) +
+                 " samples each (mean), " + std::to_string(ok) + " valid" + (check.simd() ? ", AVX2" : ", portable"));
+}
+void table_coarse(benchmark::State& state) { table_motion(state, true); }
+void table_fine(benchmark::State& state) { table_motion(state, false); }
+
 const bool sphere_check_registered = [] {
   compare("sphere_check/panda_20_spheres_20_primitives_64_configs", "ours", batch_ours);
   compare("sphere_check/panda_20_spheres_20_primitives_64_configs", "portable_kernel", batch_scalar);
@@ -164,6 +234,8 @@ const bool sphere_check_registered = [] {
   compare("sphere_motion/panda_32_motions_of_1_rad", "ours", motion_ours);
   compare("sphere_motion/panda_32_motions_of_1_rad", "portable_kernel", motion_scalar);
   compare("sphere_motion/panda_32_motions_of_1_rad", "exact_check_piece", motion_exact);
+  compare("sphere_motion/panda_table_32_wrist_motions", "ours_coarse_per_link", table_coarse);
+  compare("sphere_motion/panda_table_32_wrist_motions", "fine_samples", table_fine);
   return true;
 }();
 

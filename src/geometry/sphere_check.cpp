@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <string>
 
 #include "sphere_kernel.hpp"
@@ -15,10 +17,21 @@ namespace {
 constexpr double kScPi = 3.14159265358979323846;
 constexpr std::int64_t kMaxMotionSamples = 1000000000;
 
-// The float at or above v (so that an inflated radius never shrinks).
-float round_up(double v) {
+// The float at or above v (so that an inflated radius never shrinks); for
+// v >= 0 the next float up is the next bit pattern (cheap: motion_valid
+// rounds every radius of the motion).
+inline float round_up(double v) {
   float f = static_cast<float>(v);
-  if (static_cast<double>(f) < v) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  if (static_cast<double>(f) < v) {
+    if (f >= 0.0f && f < std::numeric_limits<float>::max()) {
+      std::uint32_t u;
+      std::memcpy(&u, &f, sizeof u);
+      ++u;
+      std::memcpy(&f, &u, sizeof f);
+    } else {
+      f = std::nextafter(f, std::numeric_limits<float>::infinity());
+    }
+  }
   return f;
 }
 
@@ -60,10 +73,40 @@ struct SphereChecker::Impl {
   std::vector<detail::SkShape> shapes;
   std::vector<detail::SkLinkPair> link_pairs;
   std::vector<int> link_begin, pairs_of_link, sphere_pairs;
-  std::vector<float> local, r_obs, r_self, bound;
+  std::vector<float> local, r_obs, r_self, bound;  // at the full margin
   std::vector<char> revolute;
   std::vector<double> link_reach, segment_length;
+  std::vector<double> radius;        // per sphere
+  std::vector<double> bound_extent;  // per link: max over its spheres of |centre - bound centre| + radius
+  LinkMotionBounds motion_bounds;    // B_k of motion_valid's margins
   detail::SkModel km;
+
+  // The kernel's radii with link k's spheres at margin[k] (m entries):
+  // r_obs = radius + margin + eps, r_self = radius + margin / 2 + eps, and
+  // each link's bound 2 eps larger than its spheres (centres copied from
+  // `bound`). r_obs, r_self: a float per sphere; out_bound: 5 per link.
+  void radii(const double* margin, double eps, float* out_obs, float* out_self, float* out_bound) const {
+    const int m = static_cast<int>(joints.size());
+    for (int k = 0; k < m; ++k) {
+      const double mk = margin[k];
+      for (int i = link_begin[static_cast<size_t>(k)]; i < link_begin[static_cast<size_t>(k) + 1]; ++i) {
+        out_obs[i] = round_up(radius[static_cast<size_t>(i)] + mk + eps);
+        out_self[i] = round_up(radius[static_cast<size_t>(i)] + 0.5 * mk + eps);
+      }
+      float* b = out_bound + 5 * k;
+      const float* from = bound.data() + 5 * k;
+      b[0] = from[0];
+      b[1] = from[1];
+      b[2] = from[2];
+      if (link_begin[static_cast<size_t>(k)] == link_begin[static_cast<size_t>(k) + 1]) {
+        b[3] = b[4] = 0.0f;
+        continue;
+      }
+      const double extent = bound_extent[static_cast<size_t>(k)];
+      b[3] = round_up(extent + mk + eps + 2 * eps);
+      b[4] = round_up(extent + 0.5 * mk + eps + 2 * eps);
+    }
+  }
 };
 
 SphereChecker::SphereChecker(const Chain& chain, const ArmCollisionModel& model, const Shapes& shapes,
@@ -165,34 +208,37 @@ SphereChecker::SphereChecker(const Chain& chain, const ArmCollisionModel& model,
     d.segment_length.push_back(model.segment_length(k));
   }
 
-  // Spheres (in the model's order: by link) and a bound per link.
+  // Spheres (in the model's order: by link) and a bound per link (its radii
+  // from Impl::radii, here at the full margin; motion_valid's per link).
   d.link_begin.resize(static_cast<size_t>(m) + 1);
   d.bound.assign(5 * static_cast<size_t>(m), 0.0f);
+  d.bound_extent.assign(static_cast<size_t>(m), 0.0);
   for (int k = 0; k < m; ++k) {
     d.link_begin[static_cast<size_t>(k)] = model.link_begin(k);
     if (model.link_begin(k) == model.link_end(k)) continue;
     Eigen::AlignedBox3d box;
     for (int p = model.link_begin(k); p < model.link_end(k); ++p) box.extend(model.primitive(p).a);
     const Eigen::Vector3d centre = box.center();
-    double r_obs = 0.0, r_self = 0.0;
-    for (int p = model.link_begin(k); p < model.link_end(k); ++p) {
-      const double far = (model.primitive(p).a - centre).norm();
-      r_obs = std::max(r_obs, far + model.primitive(p).radius + options.margin + eps_);
-      r_self = std::max(r_self, far + model.primitive(p).radius + 0.5 * options.margin + eps_);
-    }
-    float* b = d.bound.data() + 5 * k;
-    store(b, turn[static_cast<size_t>(k)].transpose() * centre);
-    b[3] = round_up(r_obs + 2 * eps_);
-    b[4] = round_up(r_self + 2 * eps_);
+    double extent = 0.0;
+    for (int p = model.link_begin(k); p < model.link_end(k); ++p)
+      extent = std::max(extent, (model.primitive(p).a - centre).norm() + model.primitive(p).radius);
+    d.bound_extent[static_cast<size_t>(k)] = extent;
+    store(d.bound.data() + 5 * k, turn[static_cast<size_t>(k)].transpose() * centre);
   }
   d.link_begin[static_cast<size_t>(m)] = num_spheres_;
   for (int p = 0; p < num_spheres_; ++p) {
     const LinkPrimitive& s = model.primitive(p);
     const Eigen::Vector3d c = turn[static_cast<size_t>(model.primitive_link(p))].transpose() * s.a;
     for (int i = 0; i < 3; ++i) d.local.push_back(static_cast<float>(c[i]));
-    d.r_obs.push_back(round_up(s.radius + options.margin + eps_));
-    d.r_self.push_back(round_up(s.radius + 0.5 * options.margin + eps_));
+    d.radius.push_back(s.radius);
   }
+  d.r_obs.resize(static_cast<size_t>(num_spheres_));
+  d.r_self.resize(static_cast<size_t>(num_spheres_));
+  {
+    const std::vector<double> full(static_cast<size_t>(m), options.margin);
+    d.radii(full.data(), eps_, d.r_obs.data(), d.r_self.data(), d.bound.data());
+  }
+  d.motion_bounds = LinkMotionBounds(chain, model);
 
   // Shapes in float, each with a bounding sphere (eps larger).
   for (const Shape& s : shapes.all()) {
@@ -307,14 +353,16 @@ SphereChecker& SphereChecker::operator=(SphereChecker&&) noexcept = default;
 
 int SphereChecker::num_sphere_pairs() const { return static_cast<int>(impl_->sphere_pairs.size() / 2); }
 
-std::uint32_t SphereChecker::run(const float* soa, std::uint32_t live, bool stop_any, bool wide) const {
+namespace {
+std::uint32_t run(const detail::SkModel& km, const float* soa, std::uint32_t live, bool stop_any, bool wide) {
 #if defined(__x86_64__) || defined(__i386__)
-  if (wide) return detail::sphere_kernel_avx2(impl_->km, soa, live, stop_any);
+  if (wide) return detail::sphere_kernel_avx2(km, soa, live, stop_any);
 #else
   (void)wide;
 #endif
-  return detail::sphere_kernel_scalar(impl_->km, soa, live, stop_any);
+  return detail::sphere_kernel_scalar(km, soa, live, stop_any);
 }
+}  // namespace
 
 bool SphereChecker::valid(const Eigen::Ref<const Eigen::VectorXd>& q) const {
   assert(q.size() == dof_);
@@ -323,7 +371,7 @@ bool SphereChecker::valid(const Eigen::Ref<const Eigen::VectorXd>& q) const {
     if (!std::isfinite(q[k])) return false;
     soa[k] = kernel_value(q[k], impl_->revolute[static_cast<size_t>(k)]);
   }
-  return run(soa, 1u, true, false) == 0;
+  return run(impl_->km, soa, 1u, true, false) == 0;
 }
 
 std::uint64_t SphereChecker::valid_batch(const Eigen::Ref<const Eigen::MatrixXd>& qs) const {
@@ -342,7 +390,7 @@ std::uint64_t SphereChecker::valid_batch(const Eigen::Ref<const Eigen::MatrixXd>
         soa[k * w + l] = finite ? kernel_value(qs(k, col), impl_->revolute[static_cast<size_t>(k)]) : 0.0f;
       if (finite && first + l < n) live |= 1u << l;
     }
-    const std::uint32_t hits = run(soa, live, false, w > 1);
+    const std::uint32_t hits = run(impl_->km, soa, live, false, w > 1);
     ok |= static_cast<std::uint64_t>(live & ~hits) << first;
   }
   return ok;
@@ -371,32 +419,69 @@ std::int64_t SphereChecker::motion_samples(const Eigen::Ref<const Eigen::VectorX
   return std::max<std::int64_t>(1, static_cast<std::int64_t>(n));
 }
 
+void SphereChecker::link_margins(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
+                                 std::int64_t n, double* margin) const {
+  // m_k = max(0, margin - step + x_k), x_k = B_k / n (SphereCheckOptions::motion_step);
+  // x_k <= step up to rounding, kept there so that m_k <= margin.
+  Eigen::Map<Eigen::VectorXd> bounds(margin, dof_);
+  impl_->motion_bounds.compute(a, b, bounds);
+  const double step = options_.motion_step, full = options_.margin;
+  const double samples = static_cast<double>(n);
+  for (int k = 0; k < dof_; ++k) {
+    const double x = std::min(margin[k] / samples, step);
+    margin[k] = std::min(full, std::max(0.0, full - step + x));
+  }
+}
+
+bool SphereChecker::motion_margins(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
+                                   Eigen::Ref<Eigen::VectorXd> out) const {
+  assert(a.size() == dof_ && b.size() == dof_ && out.size() == dof_);
+  if (!a.allFinite() || !b.allFinite()) return false;
+  const std::int64_t n = motion_samples(a, b);
+  if (n < 0) return false;
+  double margin[detail::kSkMaxItems];
+  link_margins(a, b, n, margin);
+  for (int k = 0; k < dof_; ++k) out[k] = margin[k];
+  return true;
+}
+
 bool SphereChecker::motion_valid(const Eigen::Ref<const Eigen::VectorXd>& a,
-                                 const Eigen::Ref<const Eigen::VectorXd>& b) const {
+                                 const Eigen::Ref<const Eigen::VectorXd>& b, bool check_start) const {
   assert(a.size() == dof_ && b.size() == dof_);
   if (!a.allFinite() || !b.allFinite()) return false;
   const std::int64_t n = motion_samples(a, b);
   if (n < 0) return false;
+  // The kernel's model with this motion's radii (margins per link).
+  double margin[detail::kSkMaxItems];
+  link_margins(a, b, n, margin);
+  float r_obs[detail::kSkMaxItems], r_self[detail::kSkMaxItems], bound[5 * detail::kSkMaxItems];
+  impl_->radii(margin, eps_, r_obs, r_self, bound);
+  detail::SkModel km = impl_->km;
+  km.r_obs = r_obs;
+  km.r_self = r_self;
+  km.bound = bound;
   const int w = lanes_;
-  // VAMP's rake: round j checks samples l r + j + 1 in lane l (r rounds of
-  // 8), so that the first round already spans the motion. The portable
-  // kernel takes the same 8 samples of a round one after the other.
+  // VAMP's rake: round j checks sample first + l r + j in lane l (r rounds
+  // of 8; first = 1, or 0 with check_start), so that the first round already
+  // spans the motion. The portable kernel takes the same 8 samples of a
+  // round one after the other.
   constexpr int kRake = 8;
-  const std::int64_t rounds = (n + kRake - 1) / kRake;
+  const std::int64_t first = check_start ? 0 : 1;
+  const std::int64_t rounds = (n - first + 1 + kRake - 1) / kRake;
   float soa[detail::kSkMaxItems * 8];
   const double inv_n = 1.0 / static_cast<double>(n);
   for (std::int64_t j = 0; j < rounds; ++j) {
     for (int lane = 0; lane < kRake; ++lane) {
-      const std::int64_t i = std::min<std::int64_t>(n, lane * rounds + j + 1);
+      const std::int64_t i = std::min<std::int64_t>(n, first + lane * rounds + j);
       const double s = static_cast<double>(i) * inv_n;
       const int l = w > 1 ? lane : 0;
       for (int k = 0; k < dof_; ++k) {
         const double v = i == n ? b[k] : a[k] + s * (b[k] - a[k]);
         soa[k * w + l] = kernel_value(v, impl_->revolute[static_cast<size_t>(k)]);
       }
-      if (w == 1 && run(soa, 1u, true, false) != 0) return false;
+      if (w == 1 && run(km, soa, 1u, true, false) != 0) return false;
     }
-    if (w > 1 && run(soa, 0xffu, true, true) != 0) return false;
+    if (w > 1 && run(km, soa, 0xffu, true, true) != 0) return false;
   }
   return true;
 }

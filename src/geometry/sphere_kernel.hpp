@@ -52,6 +52,8 @@ struct SkModel {
   const SkJoint* joints = nullptr;
   const int* link_begin = nullptr;  ///< dof + 1: link k's spheres [link_begin[k], link_begin[k+1])
   const float* local = nullptr;     ///< 3 per sphere: centre in F_k
+  /// Radii per call (SphereChecker::Impl::radii): the full margin for a
+  /// configuration, link k's margin m_k in a motion (sphere_check.hpp).
   const float* r_obs = nullptr;     ///< per sphere: radius + margin + eps (against shapes)
   const float* r_self = nullptr;    ///< per sphere: radius + margin / 2 + eps (pairs)
   const float* bound = nullptr;     ///< 5 per link: centre in F_k, radius over r_obs, over r_self

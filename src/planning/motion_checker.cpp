@@ -88,8 +88,11 @@ bool MotionChecker::motion_valid(const Eigen::VectorXd& a, double clearance_a, c
 }
 
 bool MotionChecker::fast_motion(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  // Far from everything the coarse samples suffice; else the fine ones decide.
-  if (coarse_->valid(a) && coarse_->motion_valid(a, b)) {
+  // Far from everything the coarse samples suffice, a among them (at the
+  // motion's margins per link: the full coarse margin would refuse a link
+  // that rests near an obstacle, e.g. the base links above a table); else
+  // the fine ones decide (a is valid at their full margin).
+  if (coarse_->motion_valid(a, b, true)) {
     ++counters_.coarse_motions;
     return true;
   }

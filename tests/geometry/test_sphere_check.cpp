@@ -5,7 +5,9 @@
 
 #include "varm/geometry/sphere_check.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 #include <utility>
@@ -85,8 +87,10 @@ TEST(SphereCheck, SimdAndScalarKernelsAgreeLaneForLane) {
     }
     EXPECT_EQ(a >> qs.cols(), 0u);
     for (int i = 0; i + 1 < qs.cols(); ++i)
-      EXPECT_EQ(simd.motion_valid(qs.col(i), qs.col(i + 1)), scalar.motion_valid(qs.col(i), qs.col(i + 1)))
-          << "scene " << scene << " motion " << i;
+      for (bool check_start : {false, true})
+        EXPECT_EQ(simd.motion_valid(qs.col(i), qs.col(i + 1), check_start),
+                  scalar.motion_valid(qs.col(i), qs.col(i + 1), check_start))
+            << "scene " << scene << " motion " << i;
   }
   EXPECT_GT(valid, 20);
   EXPECT_GT(invalid, 20);
@@ -281,12 +285,15 @@ TEST(SphereCheck, NothingAllocatedPerCall) {
     Eigen::MatrixXd qs(7, 16);
     for (int i = 0; i < qs.cols(); ++i) qs.col(i) = test::random_within_limits(rng, s.chain);
     const Eigen::VectorXd a = qs.col(0), b = qs.col(1);
+    Eigen::VectorXd margins(7);
     test::AllocationCounter counter;
     int sum = 0;
     for (int i = 0; i < qs.cols(); ++i) sum += check.valid(qs.col(i));
     sum += static_cast<int>(check.valid_batch(qs) & 1u);
     sum += check.motion_valid(a, b);
+    sum += check.motion_valid(a, b, true);
     sum += static_cast<int>(check.motion_samples(a, b));
+    sum += check.motion_margins(a, b, margins);
     EXPECT_EQ(counter.count(), 0u);
     EXPECT_GE(sum, 0);
   }
@@ -380,6 +387,156 @@ TEST(SphereCheck, ForceScalarAndDispatch) {
   const SphereChecker moved(std::move(first));
   EXPECT_EQ(moved.valid(ready), check.valid(ready));
   EXPECT_EQ(moved.lanes(), check.lanes());
+}
+
+
+// The Panda's ready pose, and a table under it: a slab whose top lies
+// `gap` below the lowest sphere of link 1 (which turns about the vertical
+// axis: the gap holds at every configuration).
+Eigen::VectorXd ready_pose() {
+  Eigen::VectorXd q(7);
+  q << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;
+  return q;
+}
+Shape table_below_link_1(const Scene& s, double gap) {
+  KinematicsData kin(s.arms);
+  ArmCollisionData work(s.model);
+  compute_positions(s.arms, ready_pose(), kin);
+  place_primitives(s.model, kin, work);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int p = s.model.link_begin(0); p < s.model.link_end(0); ++p)
+    lowest = std::min(lowest, work.a(2, p) - s.model.primitive(p).radius);
+  const double top = lowest - gap;
+  return Shape::box(Eigen::Vector3d(0.0, 0.0, top - 0.05), Eigen::Vector3d(1.6, 1.6, 0.1));
+}
+
+// Each link's margin in a motion: max(0, margin - step + B_k / n), B_k its
+// LinkMotionBounds bound, at most the full margin; a link that does not move
+// gets margin - step.
+TEST(SphereCheck, MotionMarginsFollowEachLinksOwnMotion) {
+  std::mt19937 rng(300);
+  Scene s;
+  SphereCheckOptions o;
+  o.motion_step = 0.016;
+  o.margin = 0.018;
+  const SphereChecker check(s.chain, s.model, s.shapes, o);
+  const LinkMotionBounds bounds(s.chain, s.model);
+  Eigen::VectorXd margins(7), B(7);
+  for (int i = 0; i < 30; ++i) {
+    const Eigen::VectorXd a = test::random_within_limits(rng, s.chain);
+    Eigen::VectorXd b = a + test::random_vector(rng, 7, -0.8, 0.8);
+    if (i % 3 == 0) b.head(4 - i % 4) = a.head(4 - i % 4);  // the first joints at rest
+    ASSERT_TRUE(check.motion_margins(a, b, margins));
+    bounds.compute(a, b, B);
+    const double n = static_cast<double>(check.motion_samples(a, b));
+    for (int k = 0; k < 7; ++k) {
+      EXPECT_LE(B[k] / n, o.motion_step * (1 + 1e-12)) << "motion " << i << " link " << k;
+      EXPECT_LE(margins[k], o.margin);
+      EXPECT_NEAR(margins[k], std::max(0.0, o.margin - o.motion_step + B[k] / n), 1e-15) << "motion " << i << " link " << k;
+    }
+    if (i % 3 == 0) {
+      EXPECT_EQ(margins[0], o.margin - o.motion_step);
+    }
+  }
+  Eigen::VectorXd far = Eigen::VectorXd::Zero(7);
+  far[0] = 1e12;
+  EXPECT_FALSE(check.motion_margins(Eigen::VectorXd::Zero(7), far, margins));
+}
+
+// The coarse check of the planners (margin resolution + 16 mm, samples every
+// 16 mm) with the base links 14 mm above a table: the full margin refuses
+// every configuration, the margins per link accept a motion of the wrist
+// (the base links rest), and the exact check of the same spheres agrees.
+TEST(SphereCheck, AMotionOfTheWristPassesWithTheBaseLinksNearATable) {
+  Scene s;
+  s.shapes = Shapes({table_below_link_1(s, 0.014)});
+  PathCheckOptions po;  // resolution 2 mm
+  SphereCheckOptions o;
+  o.motion_step = 0.016;
+  o.margin = po.resolution + o.motion_step;
+  const Eigen::VectorXd a = ready_pose();
+  Eigen::VectorXd b = a;
+  b.tail(3) += Eigen::Vector3d(0.7, -0.6, 1.2);
+  ASSERT_NEAR(exact_clearance(s, a), 0.014, 1e-9);
+  for (bool force_scalar : {false, true}) {
+    o.force_scalar = force_scalar;
+    const SphereChecker coarse(s.chain, s.model, s.shapes, o);
+    EXPECT_FALSE(coarse.valid(a));  // link 1 within the full margin
+    EXPECT_FALSE(coarse.valid(b));
+    EXPECT_TRUE(coarse.motion_valid(a, b));
+    EXPECT_TRUE(coarse.motion_valid(b, a));
+    KinematicsData kin(s.arms);
+    ArmCollisionData work(s.model);
+    Eigen::VectorXd q(7);
+    const PieceCheckResult piece = check_piece(s.arms, s.model, s.shapes, a, b, exact_clearance(s, a), po, true, kin, work, q);
+    EXPECT_TRUE(piece.collision_free);
+    Eigen::VectorXd margins(7);
+    ASSERT_TRUE(coarse.motion_margins(a, b, margins));
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(margins[k], po.resolution, 1e-15) << "link " << k + 1 << " rests";
+    EXPECT_GT(margins[6], margins[4]);
+  }
+  // Never below the resolution: the table 1 mm below link 1 refuses the motion.
+  s.shapes = Shapes({table_below_link_1(s, 0.001)});
+  EXPECT_FALSE(SphereChecker(s.chain, s.model, s.shapes, o).motion_valid(a, b));
+}
+
+// With margin = resolution + motion_step, what motion_valid accepts (a
+// valid, or a checked with check_start) the exact checks of the same spheres
+// accept: check_piece at the resolution, and the clearance of every
+// configuration of a dense sampling of the motion is above it. Motions in
+// which the links move very unequally (the first joints slowly) near a
+// table and a tilted plane beside the base, obstacles around the arm.
+TEST(SphereCheck, MotionValidWithMarginsPerLinkImpliesTheExactChecks) {
+  std::mt19937 rng(301);
+  PathCheckOptions po;
+  po.resolution = 0.002;
+  int passed = 0, refused = 0, started = 0;
+  for (int scene = 0; scene < 3; ++scene) {
+    Scene s;
+    std::vector<Shape> all = test::random_shapes(rng, 8).all();
+    all.push_back(table_below_link_1(s, 0.004 + 0.005 * scene));
+    all.push_back(Shape::plane(Eigen::Vector3d(1.0, 0.2, 0.0).normalized(), -0.13 - 0.02 * scene));  // a wall behind
+    s.shapes = Shapes(all);
+    KinematicsData kin(s.arms);
+    ArmCollisionData work(s.model);
+    Eigen::VectorXd q(7);
+    for (double step : {0.004, 0.016}) {
+      SphereCheckOptions o;
+      o.motion_step = step;
+      o.margin = po.resolution + step;
+      for (bool force_scalar : {false, true}) {
+        o.force_scalar = force_scalar;
+        const SphereChecker check(s.chain, s.model, s.shapes, o);
+        SphereCheckOptions at_resolution = o;
+        at_resolution.margin = po.resolution;
+        const SphereChecker start_check(s.chain, s.model, s.shapes, at_resolution);
+        for (int i = 0; i < 40; ++i) {
+          const Eigen::VectorXd a = test::random_within_limits(rng, s.chain);
+          if (!start_check.valid(a)) continue;
+          Eigen::VectorXd dq = test::random_vector(rng, 7, -0.9, 0.9);
+          dq.head(2) *= 0.05 * (i % 4);  // the first two joints 0 to 15% as fast
+          const Eigen::VectorXd b = a + dq;
+          const bool checked_start = !check.valid(a);
+          if (!check.motion_valid(a, b, checked_start)) {
+            ++refused;
+            continue;
+          }
+          ++passed;
+          started += checked_start;
+          const double ca = exact_clearance(s, a);
+          EXPECT_GT(ca, po.resolution);
+          const PieceCheckResult piece = check_piece(s.arms, s.model, s.shapes, a, b, ca, po, true, kin, work, q);
+          EXPECT_TRUE(piece.collision_free) << "motion " << i << ": exact min clearance " << piece.min_clearance;
+          double lowest = ca;
+          for (int t = 1; t <= 400; ++t) lowest = std::min(lowest, exact_clearance(s, a + (t / 400.0) * dq));
+          EXPECT_GT(lowest, po.resolution) << "scene " << scene << " step " << step << " motion " << i;
+        }
+      }
+    }
+  }
+  EXPECT_GT(passed, 40);
+  EXPECT_GT(refused, 20);
+  EXPECT_GT(started, 5);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -231,6 +232,46 @@ TEST(MotionChecker, AMotionFromARefusedStartHandsOverToTheSpheres) {
   const auto mid = fast.counters();
   EXPECT_TRUE(fast.piece_valid(b, std::numeric_limits<double>::quiet_NaN(), a));
   EXPECT_EQ(fast.counters().handoffs, mid.handoffs);
+}
+
+
+// The MotionBenchMaker layout: the base links 14 mm above a table, inside the
+// coarse check's full margin (resolution + 16 mm) at every configuration. A
+// motion of the wrist leaves them at rest: the coarse samples accept it (the
+// margins per link), and the final path check of the exact model agrees.
+TEST(MotionChecker, TheCoarseCheckAcceptsAWristMotionAboveATable) {
+  const VirtualArms arms(test::panda_chain(), test::panda_points(), Task::spatial_xyz());
+  const ArmCollisionModel model = panda_for_spheres(arms.chain());
+  const std::shared_ptr<const ArmCollisionModel> spheres = covering_spheres(arms.chain(), model);
+  ASSERT_NE(spheres, nullptr);
+  Eigen::VectorXd a(7);
+  a << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;  // the Panda's ready pose
+  Eigen::VectorXd b = a;
+  b.tail(3) += Eigen::Vector3d(0.7, -0.6, 1.2);
+  // The table's top 14 mm below the lowest sphere of link 1.
+  KinematicsData kin(arms);
+  ArmCollisionData placed(*spheres);
+  compute_positions(arms, a, kin);
+  place_primitives(*spheres, kin, placed);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int p = spheres->link_begin(0); p < spheres->link_end(0); ++p)
+    lowest = std::min(lowest, placed.a(2, p) - spheres->primitive(p).radius);
+  const double top = lowest - 0.014;
+  const Shapes shapes(std::vector<Shape>{Shape::box(Eigen::Vector3d(0, 0, top - 0.05), Eigen::Vector3d(1.6, 1.6, 0.1))});
+  const World world(model, shapes, spheres);
+  const World exact_world(model, shapes);
+  PathCheckOptions check;
+  MotionChecker fast(arms, world, check);
+  ASSERT_TRUE(fast.fast());
+  ASSERT_TRUE(std::isnan(fast.screened_clearance(a)));  // clear for the fine spheres
+  ASSERT_TRUE(std::isnan(fast.screened_clearance(b)));
+  fast.reset_counters();
+  EXPECT_TRUE(fast.motion_valid(a, b));
+  EXPECT_TRUE(fast.motion_valid(b, std::numeric_limits<double>::quiet_NaN(), a));
+  EXPECT_EQ(fast.counters().fast_motions, 2);
+  EXPECT_EQ(fast.counters().coarse_motions, 2);
+  EXPECT_EQ(fast.counters().configurations, 0);  // nothing measured exactly
+  EXPECT_TRUE(check_path(arms, exact_world, {a, b}, check).collision_free);
 }
 
 }  // namespace

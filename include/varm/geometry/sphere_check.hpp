@@ -44,12 +44,23 @@ struct SphereCheckOptions {
   /// this (m, finite, in [0, 1e3]).
   double margin = 0.0;
   /// motion_valid samples a motion so that no point moves more than this
-  /// between consecutive samples (m, finite, in [1e-6, 1e3]). With margin >=
-  /// resolution + motion_step, motion_valid(a, b) true (a valid) implies that
-  /// check_piece (path_check.hpp) with that resolution passes a -> b on the
-  /// same sphere model: every configuration in between is within
-  /// motion_step / 2 of a sample for each point, so its clearance is
-  /// > margin - motion_step (a link pair's distance changes by twice a point's motion).
+  /// between consecutive samples (m, finite, in [1e-6, 1e3]), and checks each
+  /// link at a margin of its own. With n samples and B_k link k's bound
+  /// (LinkMotionBounds, arm_collision.hpp) over the motion, link k moves at
+  /// most x_k = B_k / n <= motion_step B_k / B <= motion_step between two
+  /// samples (B: the motion bound that n is computed from, >= every B_k); its
+  /// spheres are checked against the shapes with margin
+  ///   m_k = max(0, margin - motion_step + x_k)   (<= margin),
+  /// a sphere pair of links i and j with (m_i + m_j) / 2 (each sphere takes
+  /// half). Every configuration in between is within half a sample interval
+  /// of a sample, where link k has moved at most x_k / 2: its clearance to a
+  /// shape is > m_k - x_k / 2 and a pair's > (m_i + m_j - x_i - x_j) / 2, both
+  /// >= margin - motion_step (a link pair's distance changes by the sum of
+  /// the two links' motions). So with margin >= resolution + motion_step,
+  /// motion_valid(a, b) true (a valid, or checked with check_start) implies
+  /// that check_piece (path_check.hpp) with that resolution passes a -> b on
+  /// the same sphere model. A link that hardly moves (the base links in a
+  /// motion of the wrist) is checked at about margin - motion_step.
   double motion_step = 0.005;
   /// The portable kernel even when the CPU has AVX2 (tests, benchmarks).
   bool force_scalar = false;
@@ -91,13 +102,22 @@ class SphereChecker {
   /// Columns of qs (dof x n, n <= 64) at once, lanes() at a time: bit i of
   /// the result set when column i is valid (as valid()). Allocates nothing.
   std::uint64_t valid_batch(const Eigen::Ref<const Eigen::MatrixXd>& qs) const;
-  /// The straight joint motion a -> b (a assumed checked): valid at
-  /// motion_samples(a, b) configurations a + (i / n)(b - a), i = 1..n (b
-  /// itself last), checked lanes() at a time in VAMP's rake order (the first
-  /// call spreads its lanes over the whole motion), stopping at the first
-  /// that is not valid. False when a or b is not finite or n would exceed 1e9.
+  /// The straight joint motion a -> b: valid at motion_samples(a, b)
+  /// configurations a + (i / n)(b - a), i = 1..n (b itself last), or i = 0..n
+  /// with check_start (a assumed checked otherwise: valid() implies it), each
+  /// at the motion's margins per link (motion_margins; SphereCheckOptions::
+  /// motion_step), lanes() at a time in VAMP's rake order (the first call
+  /// spreads its lanes over the whole motion), stopping at the first that is
+  /// not valid. False when a or b is not finite or n would exceed 1e9.
   /// Allocates nothing.
-  bool motion_valid(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b) const;
+  bool motion_valid(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
+                    bool check_start = false) const;
+  /// The margins m_k of motion_valid(a, b) against the shapes, link by link,
+  /// into out (dof entries; SphereCheckOptions::motion_step). False (out
+  /// unchanged) when motion_valid would refuse a -> b as not finite or too long.
+  /// Allocates nothing.
+  bool motion_margins(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
+                      Eigen::Ref<Eigen::VectorXd> out) const;
   /// n = max(1, ceil(bound / motion_step)), bound = motion_bound of path_check.hpp
   /// (sum_k |dq_k| R_k) on this model; -1 when it is not finite or above 1e9.
   std::int64_t motion_samples(const Eigen::Ref<const Eigen::VectorXd>& a,
@@ -105,7 +125,9 @@ class SphereChecker {
 
  private:
   struct Impl;  // the float model (sphere_check.cpp)
-  std::uint32_t run(const float* soa, std::uint32_t live, bool stop_any, bool wide) const;
+  // m_k of motion_valid into margin (dof entries), for n samples.
+  void link_margins(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
+                    std::int64_t n, double* margin) const;
 
   SphereCheckOptions options_;
   int dof_ = 0;

@@ -19,9 +19,13 @@
 // first exact sample they accept, when they accept the end (PieceHandoff);
 // a motion between two configurations clear for the
 // spheres is decided by them (the coarse samples of kCoarseMotionStep
-// first, then the fine ones where those refuse), so it may be refused where check_piece would
-// pass it (within about 2 cm of an obstacle). The final path check is exact
-// whatever answered here.
+// first, its start among them, then the fine ones where those refuse), so
+// it may be refused where check_piece would pass it (within about 2 cm of
+// an obstacle). Both sample a motion with a margin per link
+// (SphereCheckOptions::motion_step): a link that moves little in the motion
+// is checked at little more than the resolution (a base link above a
+// table), one that moves most at the full margin. The final path check is
+// exact whatever answered here.
 // Not thread-safe: one checker per thread.
 
 #include <memory>
@@ -40,8 +44,10 @@ namespace varm {
 /// m: the point motion between two samples of the fast motion check.
 constexpr double kFastMotionStep = 0.004;
 /// m: the same for the coarse check that a motion between configurations
-/// clear for the spheres meets first, with margin resolution + this: where it
-/// accepts, the fine samples are not needed (a quarter of them far from obstacles).
+/// clear for the spheres meets first, with margin resolution + this (per
+/// link: resolution + this times the link's share of the motion, its start
+/// checked at those margins too): where it accepts, the fine samples are not
+/// needed (a quarter of them far from obstacles).
 constexpr double kCoarseMotionStep = 0.016;
 
 class MotionChecker {
