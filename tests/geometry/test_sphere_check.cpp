@@ -510,7 +510,7 @@ TEST(SphereCheck, MotionValidWithMarginsPerLinkImpliesTheExactChecks) {
         SphereCheckOptions at_resolution = o;
         at_resolution.margin = po.resolution;
         const SphereChecker start_check(s.chain, s.model, s.shapes, at_resolution);
-        for (int i = 0; i < 40; ++i) {
+        for (int i = 0; i < 150; ++i) {
           const Eigen::VectorXd a = test::random_within_limits(rng, s.chain);
           if (!start_check.valid(a)) continue;
           Eigen::VectorXd dq = test::random_vector(rng, 7, -0.9, 0.9);
