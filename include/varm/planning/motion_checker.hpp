@@ -45,9 +45,9 @@ namespace varm {
 constexpr double kFastMotionStep = 0.004;
 /// m: the same for the coarse check that a motion between configurations
 /// clear for the spheres meets first, with margin resolution + this (per
-/// link: resolution + this times the link's share of the motion, its start
-/// checked at those margins too): where it accepts, the fine samples are not
-/// needed (a quarter of them far from obstacles).
+/// link k: resolution + B_k / n, at most this times the link's share B_k / B
+/// of the motion bound; its start checked at those margins too): where it
+/// accepts, the fine samples are not needed (a quarter of them far from obstacles).
 constexpr double kCoarseMotionStep = 0.016;
 
 class MotionChecker {
