@@ -224,6 +224,7 @@ void ArmCollisionModel::build(const Chain& chain, const std::vector<LinkPair>& i
     // The farthest point of a capsule from the origin is within the radius of an end-point.
     link_reach_[k] = std::max(link_reach_[k], std::max(prim.a.norm(), prim.b.norm()) + prim.radius);
   }
+  motion_bounds_ = LinkMotionBounds(chain, *this);
   std::vector<char> ignored(static_cast<size_t>(m) * static_cast<size_t>(m), 0);
   for (size_t i = 0; i < ignore.size(); ++i) {
     const LinkPair& p = ignore[i];
@@ -256,7 +257,9 @@ ArmCollisionData::ArmCollisionData(const ArmCollisionModel& model)
       hi(3, model.num_primitives()),
       link_lo(3, model.num_links()),
       link_hi(3, model.num_links()),
-      nearest(static_cast<size_t>(model.num_links())) {
+      nearest(static_cast<size_t>(model.num_links())),
+      link_clearance(model.num_links()),
+      link_bound(model.num_links()) {
   int most = 0;
   for (int k = 0; k < model.num_links(); ++k) most = std::max(most, model.link_end(k) - model.link_begin(k));
   near_first.resize(static_cast<size_t>(most));

@@ -146,6 +146,11 @@ struct PlanarCheckScene {
     return to_3d(arm_clearance(arms, obstacles, data, collision));
   }
   double bound(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const { return motion_bound(arms, a, b); }
+  // Arm-wide: max(res, (c - res) / 2) of motion of the arm's points.
+  double step(double res, double c, double bound) const { return advance(res, c, bound); }
+  static double advance(double res, double c, double bound) {
+    return bound > 0 ? std::max(res, 0.5 * (c - res)) / bound : std::numeric_limits<double>::infinity();
+  }
 };
 
 struct SpatialCheckScene {
@@ -154,10 +159,39 @@ struct SpatialCheckScene {
   const Shapes& shapes;
   KinematicsData& data;
   ArmCollisionData& work;
+  // The nearest pair as configuration_nearest finds it (the same distance:
+  // the least of the links'), leaving every link's clearance c_k in
+  // work.link_clearance for step().
   ArmClearance nearest(const Eigen::VectorXd& q) const {
-    return configuration_nearest(arms, model, shapes, q, data, work);
+    compute_positions(arms, q, data);
+    link_clearances_3d(model, shapes, data, work, work.link_clearance);
+    int k_min = -1;
+    double c_min = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < model.num_links(); ++k)
+      if (work.link_clearance[k] < c_min) {
+        c_min = work.link_clearance[k];
+        k_min = k;
+      }
+    return k_min < 0 ? ArmClearance() : work.nearest[static_cast<size_t>(k_min)];
   }
-  double bound(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const { return motion_bound(arms, model, a, b); }
+  // The arm-wide bound (for the first step, from the scalar clearance of a),
+  // and each link's B_k into work.link_bound.
+  double bound(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+    model.motion_bounds().compute(a, b, work.link_bound);
+    return motion_bound(arms, model, a, b);
+  }
+  // Per-link conservative advancement: min over links of
+  // max(res, (c_k - res) / 2) / B_k (a link that does not move does not
+  // limit it). A link pair i, j is apart by c_ij >= max(c_i, c_j), and each
+  // of its links moves at most its own share; a link and a shape, by the
+  // link's motion alone.
+  double step(double res, double, double) const {
+    double ds = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < model.num_links(); ++k)
+      if (work.link_bound[k] > 0)
+        ds = std::min(ds, std::max(res, 0.5 * (work.link_clearance[k] - res)) / work.link_bound[k]);
+    return ds;
+  }
 };
 
 template <typename Scene>
@@ -169,19 +203,23 @@ PieceCheckResult check_piece_in(const Scene& scene, const Eigen::VectorXd& a, co
   r.collision_free = true;
   // Conservative advancement: from a configuration of clearance c, the next
   // check is max(resolution, (c - resolution) / 2) of point motion further;
-  // both links of a pair may move, hence the half.
+  // both links of a pair may move, hence the half. Planar: c and the motion
+  // of the whole arm; spatial: after the first step (from clearance_a, with
+  // the arm-wide bound), each link's clearance and its own motion bound
+  // (Scene::step).
   // A resolution below what the arm's size allows is raised to it (stricter, never looser).
   const double res = std::max(options.resolution, min_check_resolution(scene.arms));
   const double bound = scene.bound(a, b);
   double s = 0.0, c = clearance_a;
+  double ds = PlanarCheckScene::advance(res, c, bound);
   while (s < 1.0) {
-    const double motion = std::max(res, 0.5 * (c - res));
-    double next = bound > 0 ? std::min(1.0, s + motion / bound) : 1.0;
+    double next = std::min(1.0, s + ds);
     if (!(next > s)) next = std::nextafter(s, 2.0);  // the step fell below the rounding of s
     s = next;
     if (s < 1.0) q = a + (b - a) * s;
     const ArmClearance near = scene.nearest(s < 1.0 ? q : b);
     c = near.distance;
+    ds = scene.step(res, c, bound);
     ++r.checks;
     if (c < r.min_clearance) {
       r.min_clearance = c;

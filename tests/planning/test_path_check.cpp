@@ -542,6 +542,106 @@ TEST(PathCheck3d, AHandoffTakesTheRestOfThePieceAtTheFirstSampleItAccepts) {
   EXPECT_GT(handed, 0);
 }
 
+// Per-link conservative advancement is sound: on random chains (prismatic
+// joints too) and Panda models among random shapes, every piece that
+// check_piece accepts is free at 2000 configurations spread along it (a
+// rule that steps by the slowest link's bound, or by the largest step of
+// any link, accepts pieces through obstacles here).
+TEST(PathCheck3d, PiecesAcceptedPerLinkAreFreeAtEveryDenselySampledConfiguration) {
+  std::mt19937 rng(2929);
+  const Chain panda = test::panda_like_chain();
+  std::vector<std::pair<Chain, ArmCollisionModel>> arms_and_models;
+  arms_and_models.emplace_back(panda, test::panda_with_hand(panda));
+  arms_and_models.emplace_back(panda, ArmCollisionModel(panda, {0.03}, {{2, 4}}));
+  for (int c = 0; c < 4; ++c) {
+    const Chain chain = test::random_chain(rng, 5, false);
+    std::vector<std::vector<LinkPrimitive>> prims(5);
+    std::uniform_real_distribution<double> u(-0.2, 0.2);
+    for (auto& link : prims) {
+      link.push_back(LinkPrimitive::capsule({u(rng), u(rng), u(rng)}, {u(rng), u(rng), u(rng)}, 0.04 + u(rng) / 10));
+      link.push_back(LinkPrimitive::sphere({u(rng), u(rng), u(rng)}, 0.03));
+    }
+    arms_and_models.emplace_back(chain, ArmCollisionModel::with_primitives(chain, prims));
+  }
+  const PathCheckOptions o;
+  int accepted = 0, near_misses = 0, rejected = 0;
+  for (const auto& [chain, model] : arms_and_models) {
+    const VirtualArms arms(chain, {}, Task::spatial_xyz());
+    KinematicsData kin(arms);
+    ArmCollisionData work(model);
+    Eigen::VectorXd q(chain.dof());
+    for (int trial = 0; trial < test::sized(60, 15); ++trial) {
+      const Shapes shapes = test::random_shapes(rng, 10);
+      const Eigen::VectorXd a = test::random_q(rng, chain.dof(), 1.5);
+      const Eigen::VectorXd b = a + test::random_q(rng, chain.dof(), trial % 3 ? 0.5 : 0.1);
+      const double ca = configuration_nearest(arms, model, shapes, a, kin, work).distance;
+      if (!(ca > o.resolution)) continue;
+      const PieceCheckResult p = check_piece(arms, model, shapes, a, b, ca, o, true, kin, work, q);
+      if (!p.collision_free) {
+        ++rejected;
+        continue;
+      }
+      ++accepted;
+      double brute = INFINITY;
+      for (int i = 1; i <= 2000; ++i)
+        brute = std::min(brute, configuration_nearest(arms, model, shapes, a + (b - a) * (i / 2000.0), kin, work).distance);
+      EXPECT_GT(brute, 0.0) << "trial " << trial << ": accepted with " << p.checks << " samples";
+      near_misses += brute < 0.02;
+    }
+  }
+  EXPECT_GT(accepted, 40);
+  EXPECT_GT(rejected, 10);
+  EXPECT_GT(near_misses, 5);  // pieces that pass close to something
+}
+
+// Where a slow link is near an obstacle and the fast ones are far from
+// everything, the per-link rule needs far fewer samples than the arm-wide one
+// (max(res, (c - res) / 2) / motion_bound from the arm's clearance c): the
+// Panda's first two links 5 mm above a table, its wrist turning (capsules
+// without self pairs: the table alone).
+TEST(PathCheck3d, ASlowLinkNearAnObstacleDoesNotSlowTheFastOnes) {
+  const Chain chain = test::panda_like_chain();
+  const VirtualArms arms(chain, {}, Task::spatial_xyz());
+  const ArmCollisionModel model(chain, {0.06, 0.06, 0.05, 0.04, 0.035, 0.045, 0.035}, {}, false);
+  KinematicsData kin(arms);
+  ArmCollisionData work(model);
+  Eigen::VectorXd q(7), links(7);
+  Eigen::VectorXd a(7);
+  a << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785;  // the ready pose
+  Eigen::VectorXd b = a;
+  b[4] += 1.0;
+  b[5] -= 0.5;
+  b[6] += 1.5;
+  // The table's top 5 mm below link 1's sphere (joint 1 at z = 0.333).
+  compute_positions(arms, a, kin);
+  const double top = kin.frames[0].translation().z() - model.link_radius(0) - 0.005;
+  const Shapes table({Shape::plane(Eigen::Vector3d::UnitZ(), top)});
+  for (const Eigen::VectorXd& end : {a, b}) {
+    compute_positions(arms, end, kin);
+    link_clearances_3d(model, table, kin, work, links);
+    ASSERT_NEAR(links[0], 0.005, 1e-9);
+    ASSERT_GT(links.tail(3).minCoeff(), 0.1) << links.transpose();  // the wrist's links far from it
+  }
+  const PathCheckOptions o;
+  const double ca = configuration_nearest(arms, model, table, a, kin, work).distance;
+  const PieceCheckResult p = check_piece(arms, model, table, a, b, ca, o, false, kin, work, q);
+  EXPECT_TRUE(p.collision_free);
+  EXPECT_NEAR(p.min_clearance, 0.005, 1e-9);
+  // The arm-wide rule's samples on the same piece.
+  const double bound = motion_bound(arms, model, a, b);
+  int arm_wide = 0;
+  for (double s = 0.0, c = ca; s < 1.0; ++arm_wide) {
+    s = std::min(1.0, s + std::max(o.resolution, 0.5 * (c - o.resolution)) / bound);
+    c = configuration_nearest(arms, model, table, a + (b - a) * s, kin, work).distance;
+  }
+  EXPECT_GT(arm_wide, 100);
+  EXPECT_LT(p.checks * 10, arm_wide) << p.checks << " samples per link, " << arm_wide << " arm-wide";
+  // check_path takes the same samples.
+  const PathCheckResult r = check_path(arms, model, table, {a, b}, o);
+  EXPECT_TRUE(r.collision_free);
+  EXPECT_EQ(r.checks, 1 + p.checks);
+}
+
 TEST(PathCheck3d, ACheckedPieceAllocatesNothing) {
   if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable here";
   std::mt19937 rng(24);

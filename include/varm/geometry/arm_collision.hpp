@@ -38,6 +38,32 @@ struct LinkPrimitive {
   }
 };
 
+class ArmCollisionModel;
+
+/// A bound per link on how far the points of its primitives move along a
+/// straight joint motion qa -> qb (per-link conservative advancement; the
+/// arm-wide motion_bound of path_check.hpp is at least the largest of them):
+///   B_k = sum_{j <= k} |dq_j| (sum_{i=j}^{k-1} L_i + link_reach(k))   (revolute j)
+///       + sum_{j <= k} |dq_j|                                          (prismatic j),
+/// L_i = segment_length(i) + the slide of joint i+1 when it is prismatic
+/// (max(|qa|, |qb|) there), by the triangle inequality along the chain. A
+/// value type (a checker may hold it): the numbers of the chain and model
+/// that the bound needs.
+class LinkMotionBounds {
+ public:
+  LinkMotionBounds() = default;
+  /// `model` built on `chain` (ArmCollisionModel::motion_bounds() is this one).
+  LinkMotionBounds(const Chain& chain, const ArmCollisionModel& model);
+  int dof() const { return static_cast<int>(reach_.size()); }
+  /// out[k] = B_k (out has dof() entries), O(dof()). Allocates nothing.
+  void compute(const Eigen::Ref<const Eigen::VectorXd>& qa, const Eigen::Ref<const Eigen::VectorXd>& qb,
+               Eigen::Ref<Eigen::VectorXd> out) const;
+
+ private:
+  std::vector<double> reach_, segment_;
+  std::vector<char> revolute_;
+};
+
 /// A link pair (0-based, first < second).
 using LinkPair = std::array<int, 2>;
 
@@ -97,6 +123,8 @@ class ArmCollisionModel {
   /// |Chain::segment_end(k)|: the distance from joint k's origin to joint k+1's
   /// (before joint k+1's own motion) or to the tip.
   double segment_length(int k) const { return segment_length_[static_cast<size_t>(k)]; }
+  /// The per-link motion bounds of this model on its chain (built once).
+  const LinkMotionBounds& motion_bounds() const { return motion_bounds_; }
 
  private:
   ArmCollisionModel() = default;
@@ -109,30 +137,7 @@ class ArmCollisionModel {
   std::vector<double> link_reach_;
   std::vector<double> segment_length_;
   std::vector<LinkPair> self_pairs_;
-};
-
-/// A bound per link on how far the points of its primitives move along a
-/// straight joint motion qa -> qb (per-link conservative advancement; the
-/// arm-wide motion_bound of path_check.hpp is at least the largest of them):
-///   B_k = sum_{j <= k} |dq_j| (sum_{i=j}^{k-1} L_i + link_reach(k))   (revolute j)
-///       + sum_{j <= k} |dq_j|                                          (prismatic j),
-/// L_i = segment_length(i) + the slide of joint i+1 when it is prismatic
-/// (max(|qa|, |qb|) there), by the triangle inequality along the chain. A
-/// value type (a checker may hold it): the numbers of the chain and model
-/// that the bound needs.
-class LinkMotionBounds {
- public:
-  LinkMotionBounds() = default;
-  /// `model` built on `chain`.
-  LinkMotionBounds(const Chain& chain, const ArmCollisionModel& model);
-  int dof() const { return static_cast<int>(reach_.size()); }
-  /// out[k] = B_k (out has dof() entries), O(dof()). Allocates nothing.
-  void compute(const Eigen::Ref<const Eigen::VectorXd>& qa, const Eigen::Ref<const Eigen::VectorXd>& qb,
-               Eigen::Ref<Eigen::VectorXd> out) const;
-
- private:
-  std::vector<double> reach_, segment_;
-  std::vector<char> revolute_;
+  LinkMotionBounds motion_bounds_;
 };
 
 /// The nearest pair found by arm_clearance_3d.
@@ -167,6 +172,9 @@ struct ArmCollisionData {
   /// needs no second query at the same frames. Unspecified after other queries.
   std::vector<ArmClearance> nearest;
   std::vector<int> near_first, near_second;  ///< link pair culling: the primitives of each link left
+  /// m each: the path check's per-link conservative advancement (path_check.hpp):
+  /// the links' clearances at its last sample and their motion bounds on its piece.
+  Eigen::VectorXd link_clearance, link_bound;
 };
 
 /// Places the primitives at the frames of `kin` (compute_positions) into

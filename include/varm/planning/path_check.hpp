@@ -29,6 +29,13 @@ struct PathCheckOptions {
   /// `resolution`: any configuration in between is then within half the
   /// spacing of a checked one, and its link-obstacle and link-link clearances
   /// stay positive (a link pair's distance changes by at most twice the motion).
+  /// Spatial checks advance per link after a piece's first step: link k, of
+  /// clearance c_k (link_clearances_3d) and motion bound B_k on the piece
+  /// (LinkMotionBounds, B_k <= the arm-wide bound), allows
+  /// max(resolution, (c_k - resolution) / 2) / B_k of the piece and the step is
+  /// the least of these (links with B_k = 0 allow any): a pair's distance c_ij
+  /// is >= c_i, c_j and changes by at most both links' motions, a link-shape
+  /// distance by the link's own.
   double resolution = 0.002;
   /// Planar checks only: a spatial check takes the link radii and the link
   /// pairs from its ArmCollisionModel.
@@ -125,8 +132,9 @@ struct PieceCheckResult {
 };
 
 // The samples of a piece (check_piece of world.hpp, and the spatial one
-// below) from a (whose clearance is `clearance_a`) to b, by conservative
-// advancement; the last sample is b itself, so a piece's verdict depends on
+// below) from a (whose clearance is `clearance_a`: the first step is
+// arm-wide, from it) to b, by conservative advancement (per link in space,
+// see PathCheckOptions::resolution); the last sample is b itself, so a piece's verdict depends on
 // a and b alone and a path passes check_path exactly when its first waypoint
 // and every piece pass. With `stop_at_failure` it stops at the first sample
 // that fails (what a motion validator needs); check_path measures the whole
