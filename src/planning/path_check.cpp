@@ -141,10 +141,11 @@ struct PlanarCheckScene {
   const Obstacles& obstacles;
   const CollisionOptions& collision;
   KinematicsData& data;
-  ArmClearance nearest(const Eigen::VectorXd& q) const {
+  ArmClearance nearest(const Eigen::VectorXd& q, double = std::numeric_limits<double>::infinity()) const {
     compute_positions(arms, q, data);
     return to_3d(arm_clearance(arms, obstacles, data, collision));
   }
+  double cutoff(double, double, double) const { return std::numeric_limits<double>::infinity(); }
   double bound(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const { return motion_bound(arms, a, b); }
   // Arm-wide: max(res, (c - res) / 2) of motion of the arm's points.
   double step(double res, double c, double bound) const { return advance(res, c, bound); }
@@ -162,17 +163,31 @@ struct SpatialCheckScene {
   // The nearest pair as configuration_nearest finds it (the same distance:
   // the least of the links'), leaving every link's clearance c_k in
   // work.link_clearance for step().
-  ArmClearance nearest(const Eigen::VectorXd& q) const {
+  // Below `cutoff` a link's clearance is exact; at or above it, cutoff
+  // itself stands for it (a lower bound: a shorter step, never a longer one).
+  ArmClearance nearest(const Eigen::VectorXd& q, double cutoff = std::numeric_limits<double>::infinity()) const {
     compute_positions(arms, q, data);
-    link_clearances_3d(model, shapes, data, work, work.link_clearance);
+    link_clearances_3d(model, shapes, data, work, work.link_clearance, cutoff);
     int k_min = -1;
-    double c_min = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < model.num_links(); ++k)
+    double c_min = cutoff;
+    for (int k = 0; k < model.num_links(); ++k) {
+      if (!(work.link_clearance[k] < cutoff)) work.link_clearance[k] = cutoff;
       if (work.link_clearance[k] < c_min) {
         c_min = work.link_clearance[k];
         k_min = k;
       }
-    return k_min < 0 ? ArmClearance() : work.nearest[static_cast<size_t>(k_min)];
+    }
+    if (k_min >= 0) return work.nearest[static_cast<size_t>(k_min)];
+    ArmClearance none;
+    none.distance = cutoff;
+    return none;
+  }
+  // The cutoff of a sample after a step of ds: a link of clearance c_k >=
+  // res + 4 max_j B_j ds allows at least twice that step, so it needs no exact
+  // value; nor one above the piece's least clearance so far (which stays exact).
+  double cutoff(double res, double ds, double least) const {
+    const double most = work.link_bound.size() > 0 ? work.link_bound.maxCoeff() : 0.0;
+    return std::max(least, res + 4.0 * most * ds);
   }
   // The arm-wide bound (for the first step, from the scalar clearance of a),
   // and each link's B_k into work.link_bound.
@@ -215,9 +230,11 @@ PieceCheckResult check_piece_in(const Scene& scene, const Eigen::VectorXd& a, co
   while (s < 1.0) {
     double next = std::min(1.0, s + ds);
     if (!(next > s)) next = std::nextafter(s, 2.0);  // the step fell below the rounding of s
+    const double taken = next - s;
     s = next;
     if (s < 1.0) q = a + (b - a) * s;
-    const ArmClearance near = scene.nearest(s < 1.0 ? q : b);
+    // b exact (its clearance starts the next piece), the others exact below the cutoff.
+    const ArmClearance near = s < 1.0 ? scene.nearest(q, scene.cutoff(res, taken, r.min_clearance)) : scene.nearest(b);
     c = near.distance;
     ds = scene.step(res, c, bound);
     ++r.checks;
