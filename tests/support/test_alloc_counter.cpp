@@ -17,6 +17,7 @@ TEST(AllocationCounter, CountsInEveryBuildWithoutSanitizers) {
   ASSERT_TRUE(test::allocation_counting_available());
   test::AllocationCounter c;
   std::vector<double> v(1000, 1.0);
+  asm volatile("" : : "g"(v.data()) : "memory");  // v escapes: its allocation may not be elided
   EXPECT_GE(c.count(), 1u);
   const std::size_t after = c.count();
   v[0] = 2.0;
