@@ -564,13 +564,14 @@ TEST(PathCheck3d, PiecesAcceptedPerLinkAreFreeAtEveryDenselySampledConfiguration
     arms_and_models.emplace_back(chain, ArmCollisionModel::with_primitives(chain, prims));
   }
   const PathCheckOptions o;
+  const int trials = test::sized(60, 15);  // per model
   int accepted = 0, near_misses = 0, rejected = 0;
   for (const auto& [chain, model] : arms_and_models) {
     const VirtualArms arms(chain, {}, Task::spatial_xyz());
     KinematicsData kin(arms);
     ArmCollisionData work(model);
     Eigen::VectorXd q(chain.dof());
-    for (int trial = 0; trial < test::sized(60, 15); ++trial) {
+    for (int trial = 0; trial < trials; ++trial) {
       const Shapes shapes = test::random_shapes(rng, 10);
       const Eigen::VectorXd a = test::random_q(rng, chain.dof(), 1.5);
       const Eigen::VectorXd b = a + test::random_q(rng, chain.dof(), trial % 3 ? 0.5 : 0.1);
@@ -589,9 +590,11 @@ TEST(PathCheck3d, PiecesAcceptedPerLinkAreFreeAtEveryDenselySampledConfiguration
       near_misses += brute < 0.02;
     }
   }
-  EXPECT_GT(accepted, 40);
-  EXPECT_GT(rejected, 10);
-  EXPECT_GT(near_misses, 5);  // pieces that pass close to something
+  // The set tests something: of 6 x 60 trials (fewer in sanitizer builds)
+  // more than 40 accepted, 10 rejected and 5 near misses, in proportion.
+  EXPECT_GT(accepted, 40 * trials / 60);
+  EXPECT_GT(rejected, 10 * trials / 60);
+  EXPECT_GT(near_misses, 5 * trials / 60);  // pieces that pass close to something
 }
 
 // Where a slow link is near an obstacle and the fast ones are far from
