@@ -310,12 +310,8 @@ SimulationResult simulate(const Simulation& simulation, const Eigen::Ref<const E
   result.warnings = stability_warnings(simulation, start);
   Trajectory& tr = result.trajectory;
   const int capacity = simulation.max_periods() + 1;
-  tr.t.resize(capacity);
-  tr.q.resize(m, capacity);
-  tr.qd.resize(m, capacity);
-  tr.tau.resize(m, capacity);
   const int d = simulation.controller().point_dim();  // 2 (planar) or 3 coordinates per point
-  tr.points.resize(d * n, capacity);
+  tr.resize(m, d * n, capacity);
   auto sample = [&](bool finite) {
     const int s = tr.samples++;
     tr.t[s] = data.t;

@@ -200,11 +200,7 @@ FollowResult follow(const TrajectoryFollowing& following, const Eigen::Ref<const
   const int capacity = following.periods() + 2;
   const int d = simulation.controller().point_dim();
   Trajectory& tr = result.trajectory;
-  tr.t.resize(capacity);
-  tr.q.resize(m, capacity);
-  tr.qd.resize(m, capacity);
-  tr.tau.resize(m, capacity);
-  tr.points.resize(d * n, capacity);
+  tr.resize(m, d * n, capacity);
   report.q_ref.resize(m, capacity);
   report.tool_error.resize(capacity);
 

@@ -203,6 +203,14 @@ struct Trajectory {
   Eigen::MatrixXd tau;     ///< m x samples, the torque applied from that sample on
   Eigen::MatrixXd points;  ///< d n x samples: x, y (and z, d = 3 on spatial arms) of every point, the end-point last
   int samples = 0;
+  /// Room for `capacity` samples of m joints and `point_rows` (d n) point coordinates.
+  void resize(int m, int point_rows, int capacity) {
+    t.resize(capacity);
+    q.resize(m, capacity);
+    qd.resize(m, capacity);
+    tau.resize(m, capacity);
+    points.resize(point_rows, capacity);
+  }
 };
 
 struct SimulationResult {

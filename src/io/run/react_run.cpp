@@ -134,11 +134,7 @@ ReactRun run_react(const Scenario& scenario, const ReactRunOptions& options) {
   const int capacity = sim.max_periods() + 2;
   const int d = sim.controller().point_dim();
   Trajectory& tr = result.trajectory;
-  tr.t.resize(capacity);
-  tr.q.resize(m, capacity);
-  tr.qd.resize(m, capacity);
-  tr.tau.resize(m, capacity);
-  tr.points.resize(d * n, capacity);
+  tr.resize(m, d * n, capacity);
   std::vector<double> step_times;
   step_times.reserve(static_cast<size_t>(capacity));
 
