@@ -33,29 +33,35 @@ def rss_mb(process=None):
 
 
 def throughput(quick):
-    """bench3d: the CLI (--jobs 1 / 2) and varm.batch.plan (serial / jobs=2), problems per second."""
+    """bench3d: the CLI (--jobs 1 / 2) and varm.batch.plan (serial / jobs=2), problems per second; once
+    with one run per scene (50 problems, about a second: the start of the workers and the longest
+    problem weigh) and once with `runs` seeds per scene (a batch long enough to measure throughput)."""
     scenes = sorted(str(p) for p in (ROOT / "scenarios" / "bench3d").glob("*.yaml"))
     if quick:
         scenes = scenes[:6]
-    print(f"bench3d: {len(scenes)} scenes, hybrid, time limit 5 s ({load()})")
-    rates = {}
-    with tempfile.TemporaryDirectory() as tmp:
-        for jobs in (1, 2):
+    for runs in (1, 2 if quick else 8):
+        n = len(scenes) * runs
+        print(f"bench3d: {len(scenes)} scenes x {runs} seeds = {n} problems, hybrid, time limit 5 s ({load()})")
+        rates = {}
+        with tempfile.TemporaryDirectory() as tmp:
+            for jobs in (1, 2):
+                start = time.perf_counter()
+                subprocess.run([VARM, "bench-plan", *scenes, "--planners", "hybrid", "--time-limit", "5", "--runs",
+                                str(runs), "--jobs", str(jobs), "--jsonl", f"{tmp}/cli{jobs}.jsonl"], check=True,
+                               capture_output=True)
+                wall = time.perf_counter() - start
+                rates[f"cli {jobs}"] = n / wall
+                print(f"  varm bench-plan --jobs {jobs}: {wall:.2f} s, {n / wall:.2f} problems/s; largest process so "
+                      f"far {resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024:.0f} MB ({load()})")
+        for jobs in (None, 2):
             start = time.perf_counter()
-            subprocess.run([VARM, "bench-plan", *scenes, "--planners", "hybrid", "--time-limit", "5", "--jobs",
-                            str(jobs), "--jsonl", f"{tmp}/cli{jobs}.jsonl"], check=True, capture_output=True)
+            done = sum(1 for _ in varm.batch.plan(scenes * runs, jobs=jobs, planner="hybrid", time_limit=5.0))
             wall = time.perf_counter() - start
-            rates[f"cli {jobs}"] = len(scenes) / wall
-            print(f"  varm bench-plan --jobs {jobs}: {wall:.2f} s, {len(scenes) / wall:.2f} problems/s; largest "
-                  f"process so far {resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024:.0f} MB ({load()})")
-    for jobs in (None, 2):
-        start = time.perf_counter()
-        n = sum(1 for _ in varm.batch.plan(scenes, jobs=jobs, planner="hybrid", time_limit=5.0))
-        wall = time.perf_counter() - start
-        rates[f"python {jobs or 1}"] = n / wall
-        print(f"  varm.batch.plan jobs={jobs}: {wall:.2f} s, {n / wall:.2f} problems/s ({load()})")
-    print(f"  speed-up, 2 processes against 1: CLI {rates['cli 2'] / rates['cli 1']:.2f}x, "
-          f"Python {rates['python 2'] / rates['python 1']:.2f}x")
+            assert done == n
+            rates[f"python {jobs or 1}"] = n / wall
+            print(f"  varm.batch.plan jobs={jobs}: {wall:.2f} s, {n / wall:.2f} problems/s ({load()})")
+        print(f"  speed-up, 2 processes against 1: CLI {rates['cli 2'] / rates['cli 1']:.2f}x, "
+              f"Python {rates['python 2'] / rates['python 1']:.2f}x")
 
 
 def tiny_requests(n):
