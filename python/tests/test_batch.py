@@ -144,6 +144,26 @@ def test_simulate_and_ik_batches():
     assert [a["status"] for a in answers] == ["solved", "solved"] and [a["seed"] for a in answers] == [3, 4]
 
 
+def test_react_batches_are_the_single_runs_in_processes_and_on_a_cluster(cluster):
+    scene = ROOT / "scenarios/panda_moving_sphere.yaml"
+
+    def untimed(r):  # step_time_us measures the machine; the rest is the run's
+        return {k: v for k, v in without_times(r).items() if k != "step_time_us"}
+
+    alone = {k: v for k, v in varm.react(scene).items() if k != "step_time_us"}
+    serial = [untimed(r) for r in by_index(varm.batch.react([scene, scene]))]
+    parallel = [untimed(r) for r in by_index(varm.batch.react([scene, scene], jobs=2))]
+    dask = [untimed(r) for r in by_index(varm.batch.react([scene, scene], client=cluster[1]))]
+    for runs in (parallel, dask):
+        assert_identical(runs, serial, "react in processes and on a cluster against serially")
+    assert serial[0]["seed"] is None and serial[0]["status"] == "goal reached"
+    assert_identical(dict(serial[1], index=0), serial[0], "a duplicate runs alike")
+    assert_identical({k: v for k, v in serial[0].items() if k not in ("index", "problem", "seed")},
+                     without_times(alone), "a batch's record is varm.react's result")
+    undamped = by_index(varm.batch.react([scene], damper=False))
+    assert undamped[0]["status"] == varm.react(scene, damper=False)["status"] != "goal reached"
+
+
 def _kill_one_after_first(results, pids):
     """The results of a batch, one of `pids()` killed (SIGKILL) once the first result came."""
     out = []

@@ -1,4 +1,4 @@
-"""Many problems: varm.plan, varm.simulate and varm.ik over a list of problems, serially, in
+"""Many problems: varm.plan, varm.simulate, varm.ik and varm.react over a list of problems, serially, in
 local processes or on a Dask cluster (docs/BATCH.md).
 
     for r in varm.batch.plan(problems, client=None, jobs=None, out=None, seed=1, **plan_options):
@@ -22,7 +22,7 @@ import signal
 
 import varm
 
-__all__ = ["plan", "simulate", "ik", "BATCH_FORMAT"]
+__all__ = ["plan", "simulate", "ik", "react", "BATCH_FORMAT"]
 
 BATCH_FORMAT = 1  # the header's "varm_batch": the version of this file layout
 MAX_ATTEMPTS = 3  # a problem whose worker process dies this many times is reported as an error
@@ -60,6 +60,8 @@ def _run(kind, problem, index, seed, options):
             body = varm.plan(problem, seed=seed, **options)
         elif kind == "simulate":
             body = varm.simulate(problem)
+        elif kind == "react":
+            body = varm.react(problem, **options)
         elif kind == "ik":
             if isinstance(problem, dict) and seed is not None:
                 problem = dict(problem, random_seed=seed)
@@ -75,8 +77,8 @@ def _run(kind, problem, index, seed, options):
 
 def _task_seed(kind, problem, seed, index):
     """The seed of problem `index`: seed + index (mod 2^32); None where the run has none to take
-    (simulate; ik from a file, which keeps its own random_seed; ik of a dict with random_seed)."""
-    if kind == "simulate" or (kind == "ik" and (not isinstance(problem, dict) or "random_seed" in problem)):
+    (simulate and react; ik from a file, which keeps its own random_seed; ik of a dict with random_seed)."""
+    if kind in ("simulate", "react") or (kind == "ik" and (not isinstance(problem, dict) or "random_seed" in problem)):
         return None
     return (int(seed) + index) % _SEED_MODULUS
 
@@ -111,7 +113,7 @@ def _header(kind, problems, seed, options):
         h.update(_problem_digest(p))
         count += 1
     return {"varm_batch": BATCH_FORMAT, "kind": kind, "problems": count, "problems_sha256": h.hexdigest(),
-            "seed": None if kind == "simulate" else int(seed), "options": _jsonable(options)}
+            "seed": None if kind in ("simulate", "react") else int(seed), "options": _jsonable(options)}
 
 
 def _mismatch(theirs, ours):
@@ -373,6 +375,13 @@ def simulate(problems, client=None, jobs=None, out=None, chunk=1):
     """varm.simulate over `problems` (scenario dicts or paths); as plan (no seed: a simulation
     draws no random numbers)."""
     return _batch("simulate", problems, client, jobs, out, 0, {}, chunk)
+
+
+def react(problems, client=None, jobs=None, out=None, damper=None, chunk=1):
+    """varm.react over `problems` (scenario dicts or paths with moving obstacles); as simulate (no
+    seed: the closed loop draws no random numbers). damper=False: every run without the velocity
+    damper, as varm.react(..., damper=False)."""
+    return _batch("react", problems, client, jobs, out, 0, {"damper": damper}, chunk)
 
 
 def ik(problems, client=None, jobs=None, out=None, seed=1, chunk=1):
