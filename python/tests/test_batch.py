@@ -17,7 +17,11 @@ from support import ROOT, EXECUTABLE, assert_identical, run_cli
 
 distributed = pytest.importorskip("distributed", reason="Dask's distributed (Debian python3-distributed)")
 
-BENCH = sorted(str(p) for p in (ROOT / "scenarios" / "bench").glob("*-00.yaml"))[:2]  # 2 planar scenes
+# 2 planar scenes whose hybrid runs end far inside their 5 s limit (about 1 ms locally, and 40 ms
+# through the global phase), so that their results cannot depend on the machine's load: the
+# first two *-00 scenes took 5 s (channel-00, to its limit) and 0.4-2.2 s (passage-00, whose path
+# changed when a loaded machine left the shortening less time).
+BENCH = [str(ROOT / "scenarios" / "bench" / name) for name in ("random-00.yaml", "random-01.yaml")]
 PLANAR = {  # the paper's five-link arm and one circle (docs/PYTHON.md's example)
     "arm": {"planar": {"links": {"count": 5, "length": 0.4}}},
     "points": [{"link": k, "at": 0.5} for k in range(1, 6)],

@@ -8,7 +8,7 @@ it ends. On the workers, each thread keeps one `EXE ARGS` process (`varm bench-p
 """
 import json
 
-from varm.batch import connect
+from varm.batch import _as_finished, connect
 
 _bench_workers = {}
 
@@ -50,36 +50,18 @@ def _bench_main(argv):
     except (ValueError, ImportError) as e:
         print(f"varm: error: --scheduler: {e}", file=sys.stderr)
         return 2
-    from distributed import as_completed
     # By reference (run as __main__, the function would be pickled by value, with a fresh cache).
     from varm._dask_bench import _bench_task as task_function
     with client:
-        iterator = iter(tasks)
-        running = as_completed(with_results=True, raise_errors=False)
-        in_flight = max(16, 4 * (sum(client.nthreads().values()) or 1))
-        pending = {}
-
-        def submit():
-            task = next(iterator, None)
-            if task is not None:
-                future = client.submit(task_function, a.varm, args, task, pure=False)
-                pending[future] = task
-                running.add(future)
-
-        for _ in range(in_flight):
-            submit()
-        for future, result in running:
-            task = pending.pop(future)
-            if future.status == "finished":
+        calls = ((task, task_function, (a.varm, args, task)) for task in tasks)
+        for task, finished, result in _as_finished(client, calls):
+            if finished:
                 line = result
             else:  # the task's error line (KilledWorker after the scheduler's retries, ...); the batch goes on
-                error = result[1] if isinstance(result, tuple) else result
                 line = json.dumps({"task": task, "status": "error", "success": False, "check_passed": False,
-                                   "error": f"{type(error).__name__}: {error}"}) + "\n"
-            future.release()
+                                   "error": f"{type(result).__name__}: {result}"}) + "\n"
             sys.stdout.write(line)
             sys.stdout.flush()
-            submit()
     return 0
 
 

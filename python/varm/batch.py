@@ -280,37 +280,48 @@ def _run_many(kind, tasks, options):
     return [_run(kind, problem, index, seed, options) for index, problem, seed in tasks]
 
 
-def _dask(kind, tasks, options, client, chunk):
-    """Tasks of `chunk` problems on a dask.distributed Client, a bounded number in flight (the
-    driver holds no more than that): the scheduler gives the tasks of a lost worker to another."""
+def _as_finished(client, calls):
+    """(key, finished, value) for each (key, function, args) of the iterator `calls`, submitted to a
+    dask.distributed Client a bounded number at a time (the driver holds no more than that) and
+    yielded as they finish; finished False: value is the error (KilledWorker after the
+    scheduler's own retries, or a cancel). The scheduler gives the tasks of a lost worker to another."""
     from distributed import as_completed
-    threads = sum(client.nthreads().values()) or 1
-    in_flight = max(16, 4 * threads)
+    in_flight = max(16, 4 * (sum(client.nthreads().values()) or 1))
     running = as_completed(with_results=True, raise_errors=False)
     pending = {}
 
     def submit():
-        group = list(itertools.islice(tasks, chunk))
-        if group:
-            future = client.submit(_run_many, kind, group, options, pure=False)
-            pending[future] = group
+        call = next(calls, None)
+        if call is not None:
+            key, function, args = call
+            future = client.submit(function, *args, pure=False)
+            pending[future] = key
             running.add(future)
 
     for _ in range(in_flight):
         submit()
     for future, result in running:
-        group = pending.pop(future)
-        if future.status == "finished":
-            lines = result
-        else:  # KilledWorker after the scheduler's own retries, or cancelled
-            error = result[1] if isinstance(result, tuple) else result
-            lines = [json.dumps({"index": index, "problem": _identity(problem, index), "seed": seed,
-                                 "status": "error", "error_type": type(error).__name__,
-                                 "error": str(error) or type(error).__name__}) + "\n"
-                     for index, problem, seed in group]
+        key = pending.pop(future)
+        finished = future.status == "finished"
+        if not finished:
+            result = result[1] if isinstance(result, tuple) else result
         future.release()
-        yield from lines
+        yield key, finished, result
         submit()
+
+
+def _dask(kind, tasks, options, client, chunk):
+    """Tasks of `chunk` problems on a dask.distributed Client (_as_finished)."""
+    groups = iter(lambda: list(itertools.islice(tasks, chunk)), [])
+    calls = ((group, _run_many, (kind, group, options)) for group in groups)
+    for group, finished, result in _as_finished(client, calls):
+        if finished:
+            yield from result
+        else:
+            yield from (json.dumps({"index": index, "problem": _identity(problem, index), "seed": seed,
+                                    "status": "error", "error_type": type(result).__name__,
+                                    "error": str(result) or type(result).__name__}) + "\n"
+                        for index, problem, seed in group)
 
 
 # ---------------------------------------------------------------------------------------------
