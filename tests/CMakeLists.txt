@@ -3,6 +3,19 @@ find_package(orocos_kdl REQUIRED)
 find_package(fcl REQUIRED)  # the reference of the 3D clearance tests (tests/support/fcl_arm.hpp)
 include(GoogleTest)
 
+# VARM_TEST_SANITIZE (ASan build): the sanitizers of the test files alone, in place of
+# VARM_SANITIZE's address,undefined. scripts/go asan gives `address`: a batch of test files
+# compiled in 12 CPU-s with it against 16 with UBSan too (-O0, whose UBSan checks are all
+# inline). The core, io, CLI and fuzz targets keep both; the templates both sides instantiate
+# are the core's (its archives are linked first, see VARM_TEST_OPTIMIZE).
+set(VARM_TEST_SANITIZE "" CACHE STRING "Sanitizers of the test files alone, e.g. address (VARM_SANITIZE builds)")
+if(VARM_SANITIZE AND VARM_TEST_SANITIZE)
+  get_directory_property(test_options COMPILE_OPTIONS)
+  list(REMOVE_ITEM test_options -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  list(APPEND test_options -fsanitize=${VARM_TEST_SANITIZE})
+  set_directory_properties(PROPERTIES COMPILE_OPTIONS "${test_options}")
+endif()
+
 add_library(varm_test_support STATIC
   support/sample_arms.cpp
   support/alloc_counter.cpp
