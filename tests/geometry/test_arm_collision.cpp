@@ -15,6 +15,7 @@
 #include "support/alloc_counter.hpp"
 #include "support/fcl_arm.hpp"
 #include "support/sample_arms.hpp"
+#include "support/sanitize.hpp"
 #include "support/spatial_scenes.hpp"
 #include "varm/error.hpp"
 
@@ -204,7 +205,7 @@ TEST(ArmClearance3d, PrunedQueriesEqualBruteForceAndAgreeWithEachOther) {
   for (const ArmCollisionModel& model : capsule_and_sphere_models(chain)) {
     ArmCollisionData work(model);
     Eigen::VectorXd links(model.num_links());
-    for (int trial = 0; trial < 300; ++trial) {
+    for (int trial = 0; trial < test::sized(300, 75); ++trial) {
       // Twenty primitives, the ground 5 cm below the base (an unbounded box) and a triangle surface.
       std::vector<Shape> all = test::random_shapes(rng, 20).all();
       all.push_back(Shape::plane(Eigen::Vector3d::UnitZ(), -0.05));

@@ -10,6 +10,8 @@
 
 #include "varm/error.hpp"
 
+#include "support/sanitize.hpp"
+
 namespace varm {
 namespace {
 
@@ -96,7 +98,7 @@ TEST(Obstacles, SegmentDistanceMatchesSamplingAlongTheSegment) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-0.8, 1.5);
   for (const Obstacle& o : sample_obstacles()) {
-    for (int trial = 0; trial < 150; ++trial) {
+    for (int trial = 0; trial < test::sized(150, 40); ++trial) {
       const Vector2d a(u(rng), u(rng)), b(u(rng), u(rng));
       const int n = 2000;
       double brute = INFINITY;

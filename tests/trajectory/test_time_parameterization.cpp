@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "support/random.hpp"
+#include "support/sanitize.hpp"
 #include "trajectory/timing_checks.hpp"
 #include "varm/error.hpp"
 
@@ -42,7 +43,7 @@ TEST(TimeParameterization, NoSampleExceedsALimitOnRandomPaths) {
 
 TEST(TimeParameterization, StartsAndEndsAtRestThroughTheWaypointsWithinTheDeviation) {
   std::mt19937 rng(31);
-  for (int trial = 0; trial < 40; ++trial) {
+  for (int trial = 0; trial < test::sized(40, 12); ++trial) {
     const int n = 2 + trial % 6;
     const auto path = test::random_timing_path(rng, n, 3 + trial % 6);
     const TimingLimits limits = test::random_timing_limits(rng, n);
