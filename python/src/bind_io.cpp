@@ -265,6 +265,23 @@ void bind_io(py::module_& m) {
             d["goal_distance"] = cmd.goal_distance;
             d["damped"] = cmd.damped;
             d["step_time_us"] = cmd.step_time_us;
+            d["planner"] = to_string(cmd.planner);
+            // Per point (n each) and per link (m each) the dampers, as ControlCommand has them.
+            d["distance"] = cmd.distance;
+            d["approach"] = cmd.approach;
+            d["bound"] = cmd.bound;
+            d["active"] = cmd.active;
+            d["link_distance"] = cmd.link_distance;
+            d["link_approach"] = cmd.link_approach;
+            d["link_bound"] = cmd.link_bound;
+            d["link_active"] = cmd.link_active;
+            d["damper_met"] = cmd.damper_met;
+            // The step's work, counted.
+            d["reweights"] = cmd.reweights;
+            d["halvings"] = cmd.halvings;
+            d["frozen"] = cmd.frozen;
+            d["damper_solves"] = cmd.damper_solves;
+            d["link_pairs"] = cmd.link_pairs;
             return d;
           },
           py::arg("q"), py::arg("qd"), py::arg("t"))

@@ -54,3 +54,36 @@ def test_bad_input_names_the_field():
         c.set_obstacle_pose(99, [0, 0, 0])
     with pytest.raises(TypeError):
         c.set_goal()
+
+
+def test_a_controller_step_returns_the_dampers_per_point_and_per_link():
+    c = varm.Controller(CROSSING)
+    q = np.array(c.start, dtype=float)
+    qd = np.zeros_like(q)
+    m = len(q)
+    damped_links = 0
+    for k in range(400):
+        c.place_obstacles(k / c.rate)
+        cmd = c.step(q, qd, k / c.rate)
+        n = len(cmd["distance"])
+        assert n >= 1 and len(cmd["approach"]) == n and len(cmd["bound"]) == n
+        for key in ("link_distance", "link_approach", "link_bound"):
+            assert len(cmd[key]) == m
+        assert 0 <= cmd["active"] <= n and cmd["link_active"] >= 0
+        assert isinstance(cmd["damper_met"], bool) and isinstance(cmd["planner"], str)
+        assert cmd["damper_solves"] >= 1 and cmd["link_pairs"] >= 0
+        assert cmd["reweights"] >= 0 and cmd["halvings"] >= 0 and cmd["frozen"] >= 0
+        # A link with no obstacle near has infinite distance and bound, and no approach.
+        far = np.isinf(cmd["link_distance"])
+        assert np.all(np.isinf(cmd["link_bound"][far])) and np.all(cmd["link_approach"][far] == 0)
+        # Where the damper is met, every finite bound holds (up to rounding).
+        if cmd["damper_met"]:
+            near = ~far
+            assert np.all(cmd["link_approach"][near] <= cmd["link_bound"][near] + 1e-6)
+            finite = np.isfinite(cmd["bound"])
+            assert np.all(cmd["approach"][finite] <= cmd["bound"][finite] + 1e-6)
+        damped_links += cmd["link_active"]
+        assert cmd["damped"] == (cmd["active"] + cmd["link_active"] > 0)
+        q = q + cmd["dq"]
+        qd = cmd["qd"]
+    assert np.any(np.isfinite(cmd["link_distance"])) or damped_links > 0

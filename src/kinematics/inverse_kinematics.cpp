@@ -46,6 +46,7 @@ VirtualArmSolver::VirtualArmSolver(Eigen::Index rows, Eigen::Index cols,
     case RankDecomposition::ColumnPivotingQR:
       qr_ = Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(rows, cols);
       qr_j_ = Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(rows, cols);
+      qr_j_of_.resize(rows, cols);
       break;
     case RankDecomposition::FullPivotingLU:
       lu_ = Eigen::FullPivLU<Eigen::MatrixXd>(rows, cols);
@@ -147,7 +148,13 @@ Eigen::Block<const Eigen::MatrixXd> VirtualArmSolver::jb() const {
 // R := I for eq. 11) and Jb = [I  R11^-1 R12] P^T.
 void VirtualArmSolver::decide_rank_on_j(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                         Eigen::Index p_weighted) {
-  qr_j_.compute(J);
+  // The QR of J depends on J alone: recomputed only when J differs from the
+  // last one's (exactly; a NaN never compares equal).
+  if (!qr_j_valid_ || !(J.array() == qr_j_of_.array()).all()) {
+    qr_j_.compute(J);
+    qr_j_of_ = J;
+    qr_j_valid_ = true;
+  }
   const Eigen::Index p = leading_above(qr_j_.matrixQR().diagonal(), qr_j_.maxPivot(), options_);
   if (p == p_weighted && p == std::min(rows_, cols_)) return;
   const auto& qr = qr_j_.matrixQR();

@@ -317,11 +317,15 @@ PriorityResult PrioritySolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd
   auto finish = [&](PriorityResult r) { return summarize(bound_norm(r)); };
 
   // One level of points and u below it: the paper's step as VirtualArmSolver takes it.
+  // e.solver then holds the decomposition of J with these weights, which the
+  // hierarchy's first solve of level 1 (the same J, unsaturated) reuses.
+  bool single_decomposed = false;
   if (s.single) {
     Impl::Entry& e = s.entries.front();
     const IkResult ik = has_u ? e.solver.solve(J, weights, dx_desired, u, dq, dx)
                               : e.solver.solve(J, weights, dx_desired, dq, dx);
     levels_[0] = {e.level, rows_j, ik.ik_case, ik.rank, 1.0, false};
+    single_decomposed = true;
     if (has_u) levels_[1] = {s.entries.back().level, m, classify(m - ik.rank, m, m), m - ik.rank, 1.0, true};
     s.cand = dq;
     if (!bounded) return finish(out);
@@ -452,7 +456,10 @@ PriorityResult PrioritySolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd
         }
         e.rhs = e.dxk;
         if (k > 0 || any_sat) e.rhs.noalias() -= e.jk * s.base;  // base = 0 otherwise
-        ik = e.solver.solve(e.a, e.w, e.rhs, s.d1, e.tdx);
+        // One level (single): A = J with the weights just decomposed above
+        // (its rows in order), so the same step without a second decomposition.
+        const bool same = single_decomposed && k == 0 && !any_sat && s.p_identity;
+        ik = same ? e.solver.resolve(e.a, e.w, e.rhs, s.d1, e.tdx) : e.solver.solve(e.a, e.w, e.rhs, s.d1, e.tdx);
         unsaturated_decomposition = !any_sat;
       }
       if (iter == 0) {

@@ -69,10 +69,18 @@ struct ReactiveController::Impl {
   PlannerOptions planner;
   PlannerWorkspace ws;
   Eigen::VectorXd q_next, u, vmax;
-  // The damper level: one row per point, n . J_i (zero while inactive).
+  // The damper level: one row per active point (n . J_i) or pair (n^T J_p),
+  // in damper_j's top rows in the order they became active. It is solved on
+  // those rows alone, by compact[r - 1] for r rows (a zero row for none);
+  // beyond compact's sizes (or with options.reference_solve) by damper_solver
+  // on all n + m K rows, point i's in row i and the pairs' after the n points',
+  // the others zero: the same least-squares step (zero rows with zero dX*
+  // change neither eq. 11 nor the rank), up to rounding, from a larger QR.
   PrioritySolver damper_solver;
-  Eigen::MatrixXd damper_j;
-  Eigen::VectorXd damper_w, damper_dx, damper_out;
+  std::vector<PrioritySolver> compact;
+  Eigen::MatrixXd damper_j, full_j;
+  Eigen::VectorXd damper_w, damper_dx, damper_out, full_dx;
+  std::vector<int> slot;        // per active row: its row in damper_solver's layout
   StepBounds bounds;
   Eigen::Matrix3Xd away;        // per point: unit vector from its nearest obstacle
   Eigen::Matrix3Xd point_obstacle_velocity;
@@ -144,9 +152,17 @@ ReactiveController::ReactiveController(const VirtualArms& arms, const World& wor
   s.u.resize(m);
   const int capacity = Impl::link_rows(arms, world);
   s.damper_j.setZero(n + capacity, m);
+  s.full_j.setZero(n + capacity, m);
   s.damper_w.setOnes(n + capacity);
   s.damper_dx.setZero(n + capacity);
+  s.full_dx.setZero(n + capacity);
   s.damper_out.resize(n + capacity);
+  s.slot.assign(static_cast<size_t>(n + capacity), 0);
+  // Compact solvers for up to 4 m active rows (more is rare: m rows already
+  // fix the step), each with the buffers of its first solves sized below.
+  const int compact_rows = std::min(n + capacity, 4 * m);
+  s.compact.reserve(static_cast<size_t>(compact_rows));
+  for (int r = 1; r <= compact_rows; ++r) s.compact.emplace_back(m, std::vector<int>(static_cast<size_t>(r), 1));
   if (world.spatial()) s.link_data.emplace(world.model());
   s.pair_link.assign(static_cast<size_t>(capacity), -1);
   s.pair_distance.setZero(capacity);
@@ -176,11 +192,26 @@ ReactiveController::ReactiveController(const VirtualArms& arms, const World& wor
   }
   for (int r = 0; r < n + capacity; ++r)
     for (int j = 0; j < m; ++j) s.damper_j(r, j) = std::cos(1.0 + r + 0.7 * j * (r + 1));
+  for (int r = 0; r < n + capacity; ++r) s.damper_dx[r] = 1e-3 * std::sin(2.0 + r);
   s.u.setConstant(1e-3);
-  step_bounds(arms.chain(), q0, kReactInf, s.bounds);
-  s.damper_solver.solve(s.damper_j, s.damper_w, s.damper_dx, s.u, &s.bounds, c.dq, s.damper_out);
+  // Free, and bounds that saturate (the hierarchy's buffers), on rows and on zero rows.
+  const StepBounds tight{Eigen::VectorXd::Constant(m, -1e-6), Eigen::VectorXd::Constant(m, 1e-6)};
+  auto warm = [&](PrioritySolver& solver, int rows) {
+    for (const bool zero : {false, true}) {
+      if (zero) s.damper_j.setZero();
+      step_bounds(arms.chain(), q0, kReactInf, s.bounds);
+      for (const StepBounds* b : {static_cast<const StepBounds*>(&s.bounds), &tight})
+        solver.solve(s.damper_j.topRows(rows), s.damper_w.head(rows), s.damper_dx.head(rows), s.u, b, c.dq,
+                     s.damper_out.head(rows));
+      for (int r = 0; r < n + capacity; ++r)
+        for (int j = 0; j < m; ++j) s.damper_j(r, j) = std::cos(1.0 + r + 0.7 * j * (r + 1));
+    }
+  };
+  warm(s.damper_solver, n + capacity);
+  for (int r = 1; r <= compact_rows; ++r) warm(s.compact[static_cast<size_t>(r - 1)], r);
   s.damper_j.setZero();
-  s.damper_solver.solve(s.damper_j, s.damper_w, s.damper_dx, s.u, &s.bounds, c.dq, s.damper_out);
+  s.damper_dx.setZero();
+  step_bounds(arms.chain(), q0, kReactInf, s.bounds);
   s.q_next = q0;
   planner_step(arms, *s.world, s.target, s.planner, s.ws, s.q_next);
   c.dq.setZero();
@@ -254,6 +285,9 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
   s.q_next = q;
   const StepResult r = planner_step(arms, world, s.target, s.planner, ws, s.q_next);
   c.planner = r.status;
+  c.reweights = r.reweights;
+  c.halvings = r.halvings;
+  c.frozen = r.frozen;
   c.goal_distance = r.goal_distance;
   c.clearance = ws.link_clearance_now.minCoeff();  // at the measured q (ws.now)
   if (r.status == StepStatus::Moved)
@@ -370,25 +404,46 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
 
   // Level 1: the damper rows of the points and the link pairs whose bound
   // the step would break, each held at its bound (an active set, a row added
-  // per violation; a pair's row in the next row after the n points');
-  // below it u, the planner's step; the joint bounds over both.
-  s.damper_j.setZero();
-  s.damper_dx.setZero();
+  // per violation); below it u, the planner's step; the joint bounds over both.
   c.active = 0;
   c.link_active = 0;
   std::fill(s.active.begin(), s.active.end(), 0);
   std::fill(s.pair_active.begin(), s.pair_active.end(), 0);
+  c.damper_solves = 0;
+  int rows = 0;  // active rows, damper_j's top rows
+  s.damper_j.row(0).setZero();  // the zero row of a solve with none
+  s.damper_dx[0] = 0.0;
+  const int compact_rows = static_cast<int>(s.compact.size());
+  auto solve_level = [&] {
+    ++c.damper_solves;
+    const int r = std::max(rows, 1);
+    if (!o.reference_solve && r <= compact_rows) {
+      s.compact[static_cast<size_t>(r - 1)].solve(s.damper_j.topRows(r), s.damper_w.head(r), s.damper_dx.head(r),
+                                                  s.u, &s.bounds, c.dq, s.damper_out.head(r));
+      return;
+    }
+    s.full_j.setZero();
+    s.full_dx.setZero();
+    for (int a = 0; a < rows; ++a) {
+      s.full_j.row(s.slot[static_cast<size_t>(a)]) = s.damper_j.row(a);
+      s.full_dx[s.slot[static_cast<size_t>(a)]] = s.damper_dx[a];
+    }
+    s.damper_solver.solve(s.full_j, s.damper_w, s.full_dx, s.u, &s.bounds, c.dq, s.damper_out);
+  };
   for (int pass = 0; pass <= n + s.pairs; ++pass) {
-    s.damper_solver.solve(s.damper_j, s.damper_w, s.damper_dx, s.u, &s.bounds, c.dq, s.damper_out);
+    solve_level();
     if (!c.dq.allFinite() || !o.damper) break;
     bool added = false;
     for (int i = 0; i < n; ++i) {
       if (!(c.bound[i] < kReactInf) || s.active[static_cast<size_t>(i)]) continue;
       if (approach(i, c.dq) > c.bound[i] + kApproachSlack) {
         s.active[static_cast<size_t>(i)] = 1;
-        for (int r = 0; r < dim; ++r) s.damper_j.row(i) += s.away(r, i) * ws.now.jacobian.row(dim * i + r);
+        const int row = rows++;
+        s.slot[static_cast<size_t>(row)] = i;
+        s.damper_j.row(row).setZero();
+        for (int r = 0; r < dim; ++r) s.damper_j.row(row) += s.away(r, i) * ws.now.jacobian.row(dim * i + r);
         // n . J_i dq = dt (n . v_o - bound): the approach at its bound.
-        s.damper_dx[i] = dt * (s.away.col(i).dot(s.point_obstacle_velocity.col(i)) - c.bound[i]);
+        s.damper_dx[row] = dt * (s.away.col(i).dot(s.point_obstacle_velocity.col(i)) - c.bound[i]);
         ++c.active;
         added = true;
       }
@@ -397,7 +452,8 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
       if (!(s.pair_bound[e] < kReactInf) || s.pair_active[static_cast<size_t>(e)]) continue;
       if (pair_approach(e, c.dq) > s.pair_bound[e] + kApproachSlack) {
         s.pair_active[static_cast<size_t>(e)] = 1;
-        const int row = n + c.link_active++;
+        const int row = rows++;
+        s.slot[static_cast<size_t>(row)] = n + c.link_active++;
         s.damper_j.row(row) = s.pair_row.row(e);
         // n^T J_p dq = dt (n . v_o - bound): the approach at its bound.
         s.damper_dx[row] = dt * (s.pair_closing[e] - s.pair_bound[e]);
@@ -411,6 +467,7 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
     c.dq.setZero();
   }
   c.qd = c.dq * o.rate;
+  c.link_pairs = s.pairs;
   c.damped = c.active + c.link_active > 0;
   c.closing_speed = 0.0;
   c.damper_met = true;

@@ -223,6 +223,59 @@ TEST(InverseKinematics, RankOfJAtExtremeWeightRatios) {
   }
 }
 
+// Step 5 re-weights with J unchanged: the solver keeps the QR of J it
+// decides the rank on (at extreme weight ratios) for the next solve with the
+// same J. That solve, and one with another J after it, are those of a fresh
+// solver, bit for bit, ranks below full included.
+TEST(InverseKinematics, AReweightedSolveOnTheSameJIsAFreshSolversStep) {
+  std::mt19937 rng(31);
+  for (int rank : {7, 5}) {
+    const Eigen::MatrixXd j1 = random_matrix(rng, 45, 7, rank);
+    Eigen::MatrixXd j2 = j1;
+    j2(44, 6) += 1e-3;
+    const Eigen::VectorXd dx = test::random_vector(rng, 45) * 0.01, u = test::random_vector(rng, 7) * 0.01;
+    Eigen::VectorXd w = random_positive(rng, 45);
+    w.tail(3) *= 1e8;  // the end-point's heavy rows: the rank is decided on J
+    VirtualArmSolver kept(45, 7);
+    Eigen::VectorXd dq(7), out(45), dq_fresh(7), out_fresh(45);
+    kept.solve(j1, w, dx, u, dq, out);
+    for (int reweight = 0; reweight < 6; ++reweight) {
+      const Eigen::MatrixXd& J = reweight == 5 ? j2 : j1;
+      w.segment(3 * reweight, 6) *= 100.0;  // Step 5's k_i on two points
+      const IkResult r = kept.solve(J, w, dx, u, dq, out);
+      VirtualArmSolver fresh(45, 7);
+      const IkResult f = fresh.solve(J, w, dx, u, dq_fresh, out_fresh);
+      EXPECT_EQ(r.rank, f.rank) << "rank " << rank << ", re-weighting " << reweight;
+      EXPECT_EQ(dq, dq_fresh) << "rank " << rank << ", re-weighting " << reweight;
+      EXPECT_EQ(out, out_fresh) << "rank " << rank << ", re-weighting " << reweight;
+      EXPECT_EQ(Eigen::MatrixXd(kept.jb()), Eigen::MatrixXd(fresh.jb()));
+    }
+  }
+}
+
+// PrioritySolver's bounded single level solves J again, for another dX*,
+// after VirtualArmSolver's step with u: it resolves instead. That is a fresh
+// solver's minimum-norm step for that dX*, bit for bit.
+TEST(InverseKinematics, AResolveAfterASolveWithUIsAFreshSolve) {
+  std::mt19937 rng(32);
+  for (int rank : {7, 4}) {
+    const Eigen::MatrixXd J = random_matrix(rng, 45, 7, rank);
+    Eigen::VectorXd w = random_positive(rng, 45);
+    w.tail(3) *= 1e10;
+    const Eigen::VectorXd dx1 = test::random_vector(rng, 45), dx2 = test::random_vector(rng, 45);
+    const Eigen::VectorXd u = test::random_vector(rng, 7);
+    VirtualArmSolver solver(45, 7), fresh(45, 7);
+    Eigen::VectorXd dq(7), out(45), dq_fresh(7), out_fresh(45);
+    solver.solve(J, w, dx1, u, dq, out);
+    const IkResult r = solver.resolve(J, w, dx2, dq, out);
+    const IkResult f = fresh.solve(J, w, dx2, dq_fresh, out_fresh);
+    EXPECT_EQ(r.rank, f.rank);
+    EXPECT_EQ(r.ik_case, f.ik_case);
+    EXPECT_EQ(dq, dq_fresh) << "rank " << rank;
+    EXPECT_EQ(out, out_fresh) << "rank " << rank;
+  }
+}
+
 // Weights cannot lift a direction of J below the rank tolerance into the
 // rank, nor push one above it out: the rank is decided on J.
 TEST(InverseKinematics, WeightsDoNotChangeTheRank) {

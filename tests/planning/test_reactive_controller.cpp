@@ -353,6 +353,87 @@ TEST(ReactiveController, AStepAndAnObstacleUpdateAllocateNothing) {
   }
 }
 
+// The damper level is solved on its active rows alone; the reference solve
+// (ReactiveOptions::reference_solve) on all n + m K rows, the inactive ones
+// zero, as before. From random states with spheres closing in on the arm,
+// both give the same command up to rounding, with the same rows active.
+TEST(ReactiveController, TheCompactDamperSolveGivesTheReferenceSolvesCommand) {
+  ReactPanda s({});
+  s.shapes = Shapes({Shape::plane({0, 0, 1}, 0.0), Shape::sphere({1, 1, 1}, 0.05), Shape::sphere({1, -1, 1}, 0.04),
+                     Shape::sphere({-1, 1, 1}, 0.06), Shape::box({0.5, -0.3, 0.1}, {0.2, 0.2, 0.2})});
+  ReactiveOptions fast_options, reference_options;
+  reference_options.reference_solve = true;
+  const Goal goal = Goal::point(Eigen::Vector3d(0.45, 0.2, 0.45));
+  ReactiveController fast(s.arms, s.world, goal, react_panda_velocity(), fast_options);
+  ReactiveController reference(s.arms, s.world, goal, react_panda_velocity(), reference_options);
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  KinematicsData kin(s.arms);
+  int damped = 0, several = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Eigen::VectorXd q = react_ready();
+    for (int j = 0; j < 7; ++j) q[j] += 0.4 * u(rng);
+    const Eigen::VectorXd qd = Eigen::VectorXd::Zero(7);
+    compute_positions(s.arms, q, kin);
+    for (int ob = 1; ob <= 3; ++ob) {
+      // Near a random point of the arm, coming at it at up to 1 m/s.
+      const int i = static_cast<int>((u(rng) + 1) / 2 * (s.arms.num_points() - 1));
+      const Eigen::Vector3d dir = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+      const Eigen::Vector3d at = kin.points.col(i) + (0.12 + 0.15 * (u(rng) + 1) / 2) * dir;
+      const Eigen::Vector3d v = -(0.2 + 0.4 * (u(rng) + 1)) * dir;
+      fast.set_obstacle_pose(ob, at, v);
+      reference.set_obstacle_pose(ob, at, v);
+    }
+    const ControlCommand& a = fast.step(q, qd, 0.0);
+    const ControlCommand& b = reference.step(q, qd, 0.0);
+    const std::string where = "trial " + std::to_string(trial);
+    ASSERT_EQ(a.status, b.status) << where;
+    EXPECT_EQ(a.active, b.active) << where;
+    EXPECT_EQ(a.link_active, b.link_active) << where;
+    EXPECT_EQ(a.damper_met, b.damper_met) << where;
+    EXPECT_EQ(a.damper_solves, b.damper_solves) << where;
+    EXPECT_LE((a.dq - b.dq).cwiseAbs().maxCoeff(), 1e-12 + 1e-9 * b.dq.cwiseAbs().maxCoeff()) << where;
+    for (int k = 0; k < 7; ++k)
+      if (std::isfinite(b.link_bound[k])) {
+        EXPECT_NEAR(a.link_approach[k], b.link_approach[k], 1e-9) << where;
+      }
+    damped += b.damped;
+    several += b.active + b.link_active >= 3;
+  }
+  // The states exercise the damper, with several rows held at once.
+  EXPECT_GT(damped, 50);
+  EXPECT_GT(several, 10);
+}
+
+// The damper level's solve sizes the priority solver's hierarchy buffers on
+// its first solve that saturates a joint bound, unless the constructor did:
+// with velocity_scaling 0.01 every command saturates the velocity limits,
+// from the first step on, and still nothing is allocated.
+TEST(ReactiveController, StepsThatSaturateTheVelocityLimitsAllocateNothing) {
+  ReactPanda s({Shape::plane({0, 0, 1}, 0.0), Shape::sphere({0.3, 0.3, 0.9}, 0.05)});
+  ReactiveOptions o;
+  o.velocity_scaling = 0.01;
+  ReactiveController c(s.arms, s.world, Goal::point(Eigen::Vector3d(0.5, -0.3, 0.3)), react_panda_velocity(), o);
+  const Eigen::VectorXd vmax = o.velocity_scaling * react_panda_velocity();
+  Eigen::VectorXd q = react_ready(), qd = Eigen::VectorXd::Zero(7);
+  std::size_t allocations = 0;
+  int saturated = 0;
+  for (int k = 0; k < 50; ++k) {
+    {
+      test::AllocationCounter count;
+      c.step(q, qd, k / o.rate);
+      allocations += count.count();
+    }
+    const ControlCommand& cmd = c.command();
+    for (int j = 0; j < 7; ++j) saturated += std::abs(std::abs(cmd.qd[j]) - vmax[j]) < 1e-12;
+    q += cmd.dq;
+  }
+  EXPECT_GT(saturated, 50);
+  if (test::allocation_counting_available()) {
+    EXPECT_EQ(allocations, 0u);
+  }
+}
+
 template <class F>
 std::string react_error_field(F&& f) {
   try {

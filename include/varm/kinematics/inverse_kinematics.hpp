@@ -185,6 +185,10 @@ class VirtualArmSolver {
   SolverOptions options_;
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_;
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr_j_;  // QR of J when W^1/2 J leaves the rank in doubt
+  // The J that qr_j_ holds the QR of: a solve with the same J (Step 5's
+  // re-weightings change W only) reuses it, bit for bit the same QR.
+  Eigen::MatrixXd qr_j_of_;
+  bool qr_j_valid_ = false;
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> ls_;    // QR of [W^1/2 Q, 0] for eq. (11)
   bool general_ls_ = false;  // eq. (11) through Q, R and ls_ (LU, SVD, QR with the rank from J)
   Eigen::FullPivLU<Eigen::MatrixXd> lu_;

@@ -36,6 +36,10 @@ struct ReactiveOptions {
   /// m/s, > 0: the actual end-point's desired speed: f(n) of eq. (19) is
   /// speed / rate per period (planner.step is not used).
   double speed = 0.25;
+  /// Not a scenario key (tests): the damper level solved on all its n + m K
+  /// rows, the inactive ones zero, instead of on its active rows alone (the
+  /// same step up to rounding, at the cost of the larger decomposition).
+  bool reference_solve = false;
   template <class Visitor>
   void visit_fields(Visitor& v) {
     v("rate", rate);
@@ -86,6 +90,13 @@ struct ControlCommand {
   /// The damper level was met within the joint bounds (false: no command
   /// within the limits keeps every bound; the limits win).
   bool damper_met = true;
+  /// The work of this step, counted (what its time depends on): Step 5's
+  /// re-weightings, halvings and joints held still in the planner's step
+  /// (StepResult), the damper level's solves (active-set passes) and the
+  /// link-obstacle pairs within `influence` (spatial).
+  int reweights = 0, halvings = 0, frozen = 0;
+  int damper_solves = 0;
+  int link_pairs = 0;
 };
 
 /// Holds its own copies of the world's obstacles (placed by set_obstacle_pose
