@@ -393,9 +393,12 @@ TEST(ReactiveController, TheCompactDamperSolveGivesTheReferenceSolvesCommand) {
     EXPECT_EQ(a.damper_met, b.damper_met) << where;
     EXPECT_EQ(a.damper_solves, b.damper_solves) << where;
     EXPECT_LE((a.dq - b.dq).cwiseAbs().maxCoeff(), 1e-12 + 1e-9 * b.dq.cwiseAbs().maxCoeff()) << where;
+    for (int i = 0; i < s.arms.num_points(); ++i) EXPECT_NEAR(a.approach[i], b.approach[i], 1e-9) << where;
+    // Per link, the least slack (bound - approach) of its pairs: which pair
+    // has it may differ where two are held at their bounds (a tie up to rounding).
     for (int k = 0; k < 7; ++k)
       if (std::isfinite(b.link_bound[k])) {
-        EXPECT_NEAR(a.link_approach[k], b.link_approach[k], 1e-9) << where;
+        EXPECT_NEAR(a.link_bound[k] - a.link_approach[k], b.link_bound[k] - b.link_approach[k], 1e-9) << where;
       }
     damped += b.damped;
     several += b.active + b.link_active >= 3;
@@ -428,7 +431,7 @@ TEST(ReactiveController, StepsThatSaturateTheVelocityLimitsAllocateNothing) {
     for (int j = 0; j < 7; ++j) saturated += std::abs(std::abs(cmd.qd[j]) - vmax[j]) < 1e-12;
     q += cmd.dq;
   }
-  EXPECT_GT(saturated, 50);
+  EXPECT_GE(saturated, 50);  // a joint at its velocity limit in every step
   if (test::allocation_counting_available()) {
     EXPECT_EQ(allocations, 0u);
   }
