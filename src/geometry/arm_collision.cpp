@@ -259,7 +259,9 @@ ArmCollisionData::ArmCollisionData(const ArmCollisionModel& model)
       link_hi(3, model.num_links()),
       nearest(static_cast<size_t>(model.num_links())),
       link_clearance(model.num_links()),
-      link_bound(model.num_links()) {
+      link_bound(model.num_links()),
+      shape_clearance(model.num_links()),
+      pair_clearance(static_cast<Eigen::Index>(model.self_pairs().size())) {
   int most = 0;
   for (int k = 0; k < model.num_links(); ++k) most = std::max(most, model.link_end(k) - model.link_begin(k));
   near_first.resize(static_cast<size_t>(most));
@@ -480,15 +482,19 @@ void link_clearances_3d(const ArmCollisionModel& model, const Shapes& shapes, co
     c = ArmClearance();
     c.distance = cutoff;
     arm3d_link_shapes(model, shapes, data, k, false, c);
-    out[k] = c.distance;
+    out[k] = data.shape_clearance[k] = c.distance;
   }
   // A pair's distance is the same from either link: measured once, and
   // skipped when it cannot lower either link's clearance. The first pair
   // that lowers a link's is its nearest, as link_nearest_3d finds it.
+  // The pair's value (exact, or the starting bound it did not beat: the
+  // clearances only fall, so it stays >= both links' final ones).
+  Eigen::Index e = 0;
   for (const LinkPair& pair : model.self_pairs()) {
     ArmClearance c;
     c.distance = std::max(out[pair[0]], out[pair[1]]);
     arm3d_link_pair(model, data, pair[0], pair[1], false, c);
+    data.pair_clearance[e++] = c.distance;
     for (const int k : pair)
       if (c.distance < out[k]) {
         out[k] = c.distance;

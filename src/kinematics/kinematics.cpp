@@ -4,11 +4,6 @@
 #include <cmath>
 
 namespace varm {
-namespace {
-
-double yaw(const Eigen::Isometry3d& t) { return std::atan2(t.linear()(1, 0), t.linear()(0, 0)); }
-
-}  // namespace
 
 KinematicsData::KinematicsData(const VirtualArms& arms)
     : frames(static_cast<size_t>(arms.dof())),
@@ -74,7 +69,7 @@ void compute_positions(const VirtualArms& arms, const Eigen::Ref<const Eigen::Ve
   const int m = chain.dof();
   assert(q.size() == m);
   Eigen::Isometry3d end = chain.base();  // E_{k-1}
-  double angle = yaw(chain.base());
+  double angle = chain.base_yaw();  // yaw(chain.base()), computed once by the chain
   for (int k = 0; k < m; ++k) {
     const LinkSpec& link = chain.link(k);
     Eigen::Isometry3d& f = data.frames[static_cast<size_t>(k)];
@@ -86,7 +81,7 @@ void compute_positions(const VirtualArms& arms, const Eigen::Ref<const Eigen::Ve
     data.joint_positions.col(k) = f.translation();
     data.joint_axes.col(k) = f.linear() * link.axis;
     data.link_ends.col(k) = f * chain.segment_end(k);
-    angle += yaw(link.origin) + (link.joint == JointType::Revolute ? link.axis.z() * q[k] : 0.0);
+    angle += chain.origin_yaw(k) + (link.joint == JointType::Revolute ? link.axis.z() * q[k] : 0.0);
     data.link_angles[k] = angle;
     end = f;
     end.translation() += f.linear().col(0) * link.length;

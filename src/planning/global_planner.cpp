@@ -353,6 +353,7 @@ GlobalPlanResult plan_global(const VirtualArms& arms, const World& world, const 
     const Eigen::VectorXd& given = goals[static_cast<size_t>(r.goal_index)];
     for (int k = 0; k < m; ++k)
       r.path.back()[k] = given[k] - target[k] == offset[k] ? given[k] : target[k] + offset[k];
+    if (!o.certify) return finish(GlobalStatus::Solved);  // the caller checks what it makes of it
     r.check = check_path(arms, world, r.path, check, deadline);
     if (r.check.timed_out) {
       r.time_limited = true;

@@ -299,6 +299,9 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
   // (on the planar bench scenes the hybrid's median time fell from about 1.4
   // to about 1.0 times RRTConnect's without it, for the same end-point lengths).
   if (shorten_after) gl.simplify = false;
+  // The path is checked once, at the end (describe below: the shortened path,
+  // else this one), not also here: with the shortening's share of the time.
+  gl.certify = !shorten_after;
   // The finish, the shortening and the final check keep their share.
   if (global_time > 4 * kReserve && std::isfinite(global_time)) global_time -= kReserve;
   if (!(global_time > 0)) {

@@ -149,6 +149,7 @@ struct PlanarCheckScene {
   double bound(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const { return motion_bound(arms, a, b); }
   // Arm-wide: max(res, (c - res) / 2) of motion of the arm's points.
   double step(double res, double c, double bound) const { return advance(res, c, bound); }
+  double first_step(double res, double c, double bound) const { return advance(res, c, bound); }
   static double advance(double res, double c, double bound) {
     return bound > 0 ? std::max(res, 0.5 * (c - res)) / bound : std::numeric_limits<double>::infinity();
   }
@@ -182,9 +183,10 @@ struct SpatialCheckScene {
     none.distance = cutoff;
     return none;
   }
-  // The cutoff of a sample after a step of ds: a link of clearance c_k >=
-  // res + 4 max_j B_j ds allows at least twice that step, so it needs no exact
-  // value; nor one above the piece's least clearance so far (which stays exact).
+  // The cutoff of a sample after a step of ds: a link (or pair) whose
+  // clearances are >= res + 4 max_j B_j ds allows more than twice that step
+  // (step(): (c + res) / L with L <= 2 max_j B_j), so it needs no exact value;
+  // nor one above the piece's least clearance so far (which stays exact).
   double cutoff(double res, double ds, double least) const {
     const double most = work.link_bound.size() > 0 ? work.link_bound.maxCoeff() : 0.0;
     return std::max(least, res + 4.0 * most * ds);
@@ -195,16 +197,39 @@ struct SpatialCheckScene {
     model.motion_bounds().compute(a, b, work.link_bound);
     return motion_bound(arms, model, a, b);
   }
-  // Per-link conservative advancement: min over links of
-  // max(res, (c_k - res) / 2) / B_k (a link that does not move does not
-  // limit it). A link pair i, j is apart by c_ij >= max(c_i, c_j), and each
-  // of its links moves at most its own share; a link and a shape, by the
-  // link's motion alone.
+  // The first step, from a's clearance c alone: every distance changes by at
+  // most L = 2 bound per unit of s (a link pair: both links move), so
+  // (c + res) / L (first_step_rule in check_piece_in).
+  double first_step(double res, double c, double bound) const {
+    return bound > 0 ? std::max(res, c + res) / (2.0 * bound) : std::numeric_limits<double>::infinity();
+  }
+  // Per-pair conservative advancement, after the first sample. Each distance
+  // d(s) the check measures is Lipschitz in s with constant L on the piece:
+  //   link k to the shapes: d moves with link k's points only, L = B_k;
+  //   self pair i < j:      both links' points move, L = B_i + B_j.
+  // Two consecutive samples s0 < s1 = s0 + ds, each checked above res
+  // (d(s0) >= c0, d(s1) > res), bound d on [s0, s1] from both ends:
+  //   d(s) >= max(c0 - L (s - s0), d(s1) - L (s1 - s)) >= (c0 + d(s1) - L ds) / 2,
+  // the two lines meeting between them; that is > 0 when L ds <= c0 + res.
+  // So each distance allows ds = (c0 + res) / L, the step is the least over
+  // the link-shape and the pair distances (c0 the lower bounds
+  // link_clearances_3d leaves: exact, or its cutoff), and a distance with
+  // L = 0 allows any. max(res, .) only keeps the steps of a failing piece
+  // (c0 <= res: rejected whatever follows) positive. This replaces
+  // max(res, (c_k - res) / 2) / B_k per link (up to 2x longer steps away
+  // from contact and 3x at c_k = 2 res; never a shorter one: c_ij >=
+  // max(c_i, c_j) and B_i + B_j <= 2 max(B_i, B_j)).
   double step(double res, double, double) const {
     double ds = std::numeric_limits<double>::infinity();
     for (int k = 0; k < model.num_links(); ++k)
       if (work.link_bound[k] > 0)
-        ds = std::min(ds, std::max(res, 0.5 * (work.link_clearance[k] - res)) / work.link_bound[k]);
+        ds = std::min(ds, std::max(res, work.shape_clearance[k] + res) / work.link_bound[k]);
+    Eigen::Index e = 0;
+    for (const LinkPair& pair : model.self_pairs()) {
+      const double l = work.link_bound[pair[0]] + work.link_bound[pair[1]];
+      if (l > 0) ds = std::min(ds, std::max(res, work.pair_clearance[e] + res) / l);
+      ++e;
+    }
     return ds;
   }
 };
@@ -216,17 +241,17 @@ PieceCheckResult check_piece_in(const Scene& scene, const Eigen::VectorXd& a, co
   PieceCheckResult r;
   r.min_clearance = std::numeric_limits<double>::infinity();
   r.collision_free = true;
-  // Conservative advancement: from a configuration of clearance c, the next
-  // check is max(resolution, (c - resolution) / 2) of point motion further;
-  // both links of a pair may move, hence the half. Planar: c and the motion
-  // of the whole arm; spatial: after the first step (from clearance_a, with
-  // the arm-wide bound), each link's clearance and its own motion bound
-  // (Scene::step).
+  // Conservative advancement. Planar: from a configuration of clearance c,
+  // the next check is max(resolution, (c - resolution) / 2) of the arm's
+  // point motion further (both links of a pair may move, hence the half).
+  // Spatial: the first step from clearance_a with the arm-wide bound
+  // (Scene::first_step), then each link-shape and link-pair distance with
+  // its own motion bound (Scene::step, which gives the argument).
   // A resolution below what the arm's size allows is raised to it (stricter, never looser).
   const double res = std::max(options.resolution, min_check_resolution(scene.arms));
   const double bound = scene.bound(a, b);
   double s = 0.0, c = clearance_a;
-  double ds = PlanarCheckScene::advance(res, c, bound);
+  double ds = scene.first_step(res, c, bound);
   while (s < 1.0) {
     double next = std::min(1.0, s + ds);
     if (!(next > s)) next = std::nextafter(s, 2.0);  // the step fell below the rounding of s

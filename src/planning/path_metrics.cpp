@@ -25,6 +25,10 @@ Eigen::VectorXd joint_path_lengths(const std::vector<Eigen::VectorXd>& path) {
 TraceWorkspace::TraceWorkspace(const VirtualArms& arms)
     : data(arms), q(arms.dof()), link(2, arms.dof()), turn(2, arms.dof()) {
   const Chain& c = arms.chain();
+  if (!c.is_planar()) {
+    joint_rot.assign(static_cast<size_t>(c.dof()), Eigen::Matrix3d::Identity());
+    joint_turn.assign(static_cast<size_t>(c.dof()), Eigen::Matrix3d::Identity());
+  }
   rotating = c.is_planar();
   for (int k = 0; k < c.dof(); ++k) rotating = rotating && c.link(k).joint == JointType::Revolute;
 }
@@ -34,6 +38,48 @@ double end_point_piece_length(const VirtualArms& arms, const Eigen::VectorXd& a,
   assert(spacing > 0);
   const int samples = std::max(1, static_cast<int>(std::ceil(motion_bound(arms, a, b) / spacing)));
   double length = 0.0;
+  if (!arms.chain().is_planar()) {
+    // compute_positions' frames up to the end-point's link: F_k = E_{k-1}
+    // O_k Rot(axis_k, q_k) (revolute) or translated by q_k axis_k
+    // (prismatic), E_k = F_k moved by length_k along its x axis. Along the
+    // piece q_k moves by a constant dq_k per sample, so Rot(axis_k, q_k)
+    // turns by Rot(axis_k, dq_k) (rounding aside: about 1e-16 per sample).
+    const Chain& c = arms.chain();
+    const PointAttachment& tip = arms.point(arms.num_points() - 1);
+    const double n = static_cast<double>(samples);
+    for (int k = 0; k <= tip.link0; ++k) {
+      const LinkSpec& l = c.link(k);
+      if (l.joint != JointType::Revolute) continue;
+      const size_t ku = static_cast<size_t>(k);
+      ws.joint_rot[ku] = Eigen::AngleAxisd(a[k], l.axis).toRotationMatrix();
+      ws.joint_turn[ku] = Eigen::AngleAxisd((b[k] - a[k]) / n, l.axis).toRotationMatrix();
+    }
+    const auto end_point = [&](double t) {
+      Eigen::Isometry3d e = c.base();
+      for (int k = 0;; ++k) {
+        const LinkSpec& l = c.link(k);
+        Eigen::Isometry3d f = e * l.origin;
+        if (l.joint == JointType::Revolute)
+          f.linear() = f.linear() * ws.joint_rot[static_cast<size_t>(k)];
+        else
+          f.translation() += f.linear() * ((a[k] + (b[k] - a[k]) * t) * l.axis);
+        if (k == tip.link0) return Eigen::Vector3d(f * tip.offset);
+        e = f;
+        e.translation() += f.linear().col(0) * l.length;
+      }
+    };
+    Eigen::Vector3d last = end_point(0.0);
+    for (int s = 1; s <= samples; ++s) {
+      for (int k = 0; k <= tip.link0; ++k)
+        if (c.link(k).joint == JointType::Revolute)
+          ws.joint_rot[static_cast<size_t>(k)] = ws.joint_rot[static_cast<size_t>(k)] * ws.joint_turn[static_cast<size_t>(k)];
+      const Eigen::Vector3d p = end_point(static_cast<double>(s) / samples);
+      length += (p - last).norm();
+      last = p;
+      if (length > limit) break;
+    }
+    return length;
+  }
   if (!ws.rotating) {
     const int tip = arms.num_points() - 1;
     compute_positions(arms, a, ws.data);

@@ -149,9 +149,18 @@ struct RrtSearch {
     const double* node = t.q.data();
     int best = 0;
     double best_d2 = std::numeric_limits<double>::infinity();
+    // The sum over the first half of the joints first: a node already as
+    // far as the best one is passed over (the terms are >= 0, in the same
+    // order, so the same node wins as with the whole sum).
+    const int half = (m + 1) / 2;
     for (int i = 0; i < t.size; ++i, node += m) {
       double d = 0.0;
-      for (int k = 0; k < m; ++k) {
+      for (int k = 0; k < half; ++k) {
+        const double e = node[k] - x[k];
+        d += e * e;
+      }
+      if (!(d < best_d2)) continue;
+      for (int k = half; k < m; ++k) {
         const double e = node[k] - x[k];
         d += e * e;
       }

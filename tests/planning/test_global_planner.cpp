@@ -88,6 +88,27 @@ TEST(GlobalPlanner, UnshortenedPathsPassTheCheckToo) {
   }
 }
 
+// Without `certify` (the hybrid, which checks what it makes of the path)
+// the same path comes back unchecked: no final check ran, and the path
+// passes it all the same.
+TEST(GlobalPlanner, WithoutCertifyTheSamePathComesBackUnchecked) {
+  const test::PlanningScene s = test::deadlock_scene();
+  const auto goals = goal_configurations(s.arms, s.obstacles, s.start, s.goal).configurations;
+  for (GlobalAlgorithm a : {GlobalAlgorithm::RRTConnect, GlobalAlgorithm::VarmRRTConnect}) {
+    SCOPED_TRACE(to_string(a));
+    GlobalPlannerOptions o = counted();
+    o.algorithm = a;
+    const GlobalPlanResult checked = plan_global(s.arms, s.obstacles, s.start, goals, o);
+    expect_sound(s, goals, checked);
+    EXPECT_GT(checked.check.checks, 0);
+    o.certify = false;
+    const GlobalPlanResult r = plan_global(s.arms, s.obstacles, s.start, goals, o);
+    expect_sound(s, goals, r);
+    EXPECT_EQ(r.check.checks, 0);
+    EXPECT_EQ(r.path, checked.path);
+  }
+}
+
 TEST(GlobalPlanner, FailuresAreStatuses) {
   const test::PlanningScene s = test::easy_scene();
   const auto goals = goal_configurations(s.arms, s.obstacles, s.start, s.goal).configurations;

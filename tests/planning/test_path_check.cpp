@@ -645,6 +645,127 @@ TEST(PathCheck3d, ASlowLinkNearAnObstacleDoesNotSlowTheFastOnes) {
   EXPECT_EQ(r.checks, 1 + p.checks);
 }
 
+// The pair rule (path_check.cpp, SpatialCheckScene::step) is sound for self
+// pairs, where both links move: with no shapes at all, on the Panda with its
+// hand (links 4 and 5 pass within 13 mm of link 7) and on random chains of
+// overlapping capsules, every piece that check_piece accepts is free at 2000
+// configurations along it (a rule that leaves the pairs out accepts pieces
+// through self-collisions here; pair steps 3 times too long did not show:
+// random pieces seldom graze, ALinkMovingAlong... covers the step's length).
+TEST(PathCheck3d, PiecesAcceptedPerPairAreFreeOfSelfCollision) {
+  std::mt19937 rng(2930);
+  const Chain panda = test::panda_like_chain();
+  std::vector<std::pair<Chain, ArmCollisionModel>> arms_and_models;
+  arms_and_models.emplace_back(panda, test::panda_with_hand(panda));
+  for (int c = 0; c < 3; ++c) {
+    const Chain chain = test::random_chain(rng, 6, false);
+    std::vector<std::vector<LinkPrimitive>> prims(6);
+    std::uniform_real_distribution<double> u(-0.25, 0.25);
+    for (auto& link : prims)
+      link.push_back(LinkPrimitive::capsule({u(rng), u(rng), u(rng)}, {u(rng), u(rng), u(rng)}, 0.03));
+    arms_and_models.emplace_back(chain, ArmCollisionModel::with_primitives(chain, prims));
+  }
+  const Shapes none;
+  const PathCheckOptions o;
+  const int trials = test::sized(80, 20);  // per model
+  int accepted = 0, near_misses = 0, rejected = 0;
+  for (const auto& [chain, model] : arms_and_models) {
+    ASSERT_FALSE(model.self_pairs().empty());
+    const VirtualArms arms(chain, {}, Task::spatial_xyz());
+    KinematicsData kin(arms);
+    ArmCollisionData work(model);
+    Eigen::VectorXd q(chain.dof());
+    for (int trial = 0; trial < trials; ++trial) {
+      const Eigen::VectorXd a = test::random_q(rng, chain.dof(), 2.5);
+      const Eigen::VectorXd b = a + test::random_q(rng, chain.dof(), trial % 2 ? 1.0 : 0.3);
+      const double ca = configuration_nearest(arms, model, none, a, kin, work).distance;
+      if (!(ca > o.resolution)) continue;
+      const PieceCheckResult p = check_piece(arms, model, none, a, b, ca, o, true, kin, work, q);
+      if (!p.collision_free) {
+        ++rejected;
+        continue;
+      }
+      ++accepted;
+      double brute = INFINITY;
+      for (int i = 1; i <= 2000; ++i)
+        brute = std::min(brute, configuration_nearest(arms, model, none, a + (b - a) * (i / 2000.0), kin, work).distance);
+      EXPECT_GT(brute, 0.0) << "trial " << trial << ": accepted with " << p.checks << " samples";
+      near_misses += brute < 0.01;
+    }
+  }
+  // The set tests something: of 4 x 80 trials (fewer in sanitizer builds)
+  // more than 40 accepted, 20 rejected and 5 near misses, in proportion.
+  EXPECT_GT(accepted, 40 * trials / 80);
+  EXPECT_GT(rejected, 20 * trials / 80);
+  EXPECT_GT(near_misses, 3 * trials / 80);
+}
+
+// The samples of the per-link rule that the pair rule replaced:
+// max(res, (c - res) / 2) / motion_bound from a's clearance c first, then
+// min over links of max(res, (c_k - res) / 2) / B_k, every clearance exact.
+int old_per_link_samples(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
+                         const Eigen::VectorXd& a, const Eigen::VectorXd& b, double res) {
+  KinematicsData kin(arms);
+  ArmCollisionData work(model);
+  Eigen::VectorXd links(model.num_links()), bounds(model.num_links());
+  model.motion_bounds().compute(a, b, bounds);
+  const double ca = configuration_nearest(arms, model, shapes, a, kin, work).distance;
+  double ds = std::max(res, 0.5 * (ca - res)) / motion_bound(arms, model, a, b);
+  int samples = 0;
+  for (double s = 0.0; s < 1.0; ++samples) {
+    s = std::min(1.0, s + ds);
+    compute_positions(arms, a + (b - a) * s, kin);
+    link_clearances_3d(model, shapes, kin, work, links);
+    ds = INFINITY;
+    for (int k = 0; k < model.num_links(); ++k)
+      if (bounds[k] > 0) ds = std::min(ds, std::max(res, 0.5 * (links[k] - res)) / bounds[k]);
+  }
+  return samples;
+}
+
+// Where the arm moves along an obstacle at a few cm, the pair rule takes
+// far fewer samples than the per-link rule with its halves: the Panda's
+// capsules (no self pairs) turning about joint 1 with the lowest 3 cm above
+// a table (its distance to the table constant), and the Panda with its hand
+// (self pairs checked) turning its wrist beside a box.
+TEST(PathCheck3d, ALinkMovingAlongAnObstacleNeedsFewerSamplesThanWithHalfSteps) {
+  const Chain chain = test::panda_like_chain();
+  const VirtualArms arms(chain, {}, Task::spatial_xyz());
+  const ArmCollisionModel capsules(chain, {0.06, 0.06, 0.05, 0.04, 0.035, 0.045, 0.035}, {}, false);
+  KinematicsData kin(arms);
+  ArmCollisionData work(capsules);
+  Eigen::VectorXd q(7);
+  const Eigen::VectorXd a = panda_pose(-0.6), b = panda_pose(0.6);
+  const ArmCollisionModel& model = capsules;
+  compute_positions(arms, a, kin);
+  const Shapes far({Shape::plane(Eigen::Vector3d::UnitZ(), -10.0)});
+  const double lowest = -10.0 + configuration_nearest(arms, model, far, a, kin, work).distance;
+  const Shapes table({Shape::plane(Eigen::Vector3d::UnitZ(), lowest - 0.03)});
+  const PathCheckOptions o;
+  const double ca = configuration_nearest(arms, model, table, a, kin, work).distance;
+  ASSERT_NEAR(ca, 0.03, 1e-9);
+  const PieceCheckResult p = check_piece(arms, model, table, a, b, ca, o, false, kin, work, q);
+  EXPECT_TRUE(p.collision_free);
+  EXPECT_NEAR(p.min_clearance, 0.03, 1e-6);
+  const int before = old_per_link_samples(arms, model, table, a, b, o.resolution);
+  EXPECT_GT(before, 20);
+  EXPECT_LT(p.checks * 3, before * 2) << p.checks << " samples, " << before << " with the half steps";
+  // The wrist turning 1 rad beside a box 2 cm from the hand's far end.
+  const ArmCollisionModel hand_model = test::panda_with_hand(chain);
+  ArmCollisionData hand_work(hand_model);
+  Eigen::VectorXd c = panda_pose(0.0), d = c;
+  d[6] += 1.0;
+  compute_positions(arms, c, kin);
+  const Eigen::Vector3d hand = kin.frames[6] * hand_model.primitive(7).b;
+  const Shapes box({Shape::box(hand + Eigen::Vector3d(0, 0, 0.03 + 0.02 + 0.05), Eigen::Vector3d(0.1, 0.1, 0.1))});
+  const double cc = configuration_nearest(arms, hand_model, box, c, kin, hand_work).distance;
+  ASSERT_GT(cc, 0.005);
+  const PieceCheckResult w = check_piece(arms, hand_model, box, c, d, cc, o, false, kin, hand_work, q);
+  const int wrist_before = old_per_link_samples(arms, hand_model, box, c, d, o.resolution);
+  EXPECT_GT(wrist_before, 10);
+  EXPECT_LT(w.checks * 3, wrist_before * 2) << w.checks << " samples, " << wrist_before << " with the half steps";
+}
+
 TEST(PathCheck3d, ACheckedPieceAllocatesNothing) {
   if (!test::allocation_counting_available()) GTEST_SKIP() << "allocation counting unavailable here";
   std::mt19937 rng(24);

@@ -98,5 +98,45 @@ TEST(PathMetrics, TurningVectorsGiveTheForwardKinematicsTrace) {
   }
 }
 
+// The same in space, every coordinate of the end-point.
+double reference_trace_3d(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                          double spacing) {
+  KinematicsData d(arms);
+  const int tip = arms.num_points() - 1;
+  const int samples = std::max(1, static_cast<int>(std::ceil(motion_bound(arms, a, b) / spacing)));
+  compute_positions(arms, a, d);
+  Eigen::Vector3d last = d.points.col(tip);
+  double length = 0.0;
+  for (int s = 1; s <= samples; ++s) {
+    compute_positions(arms, a + (b - a) * (static_cast<double>(s) / samples), d);
+    length += (d.points.col(tip) - last).norm();
+    last = d.points.col(tip);
+  }
+  return length;
+}
+
+TEST(PathMetrics, TurnedJointRotationsGiveTheForwardKinematicsTraceInSpace) {
+  // Random spatial chains (revolute and prismatic joints, moved bases) and
+  // the Panda-like arm, pieces of up to several radians: the trace from
+  // rotations turned per sample equals the one from the forward kinematics.
+  std::mt19937 rng(12);
+  for (int trial = 0; trial < 30; ++trial) {
+    const Chain chain = trial % 5 == 0 ? test::panda_like_chain() : test::random_chain(rng, 2 + trial % 7, false);
+    ASSERT_FALSE(chain.is_planar());
+    const VirtualArms arms(chain, {}, Task::spatial_xyz());
+    const int m = chain.dof();
+    const Eigen::VectorXd a = test::random_q(rng, m), b = a + (trial % 2 ? 2.0 : 0.3) * test::random_q(rng, m);
+    TraceWorkspace ws(arms);
+    for (const double spacing : {0.002, 0.03}) {
+      const double ref = reference_trace_3d(arms, a, b, spacing);
+      EXPECT_GT(ref, 0.0);
+      EXPECT_NEAR(end_point_piece_length(arms, a, b, spacing, ws), ref, 1e-9 * (1 + ref)) << "trial " << trial;
+      const double partial = end_point_piece_length(arms, a, b, spacing, ws, 0.5 * ref);
+      EXPECT_GT(partial, 0.5 * ref);
+      EXPECT_LE(partial, ref + 1e-9);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace varm

@@ -175,6 +175,12 @@ struct ArmCollisionData {
   /// m each: the path check's per-link conservative advancement (path_check.hpp):
   /// the links' clearances at its last sample and their motion bounds on its piece.
   Eigen::VectorXd link_clearance, link_bound;
+  /// After link_clearances_3d: each link's clearance to the shapes alone (m
+  /// entries) and a lower bound of each self pair's distance (one per
+  /// model.self_pairs(), same order), both exact below the cutoff and at
+  /// least min(the exact value, cutoff) otherwise; a pair's bound is also at
+  /// least the larger of its links' clearances (out).
+  Eigen::VectorXd shape_clearance, pair_clearance;
 };
 
 /// Places the primitives at the frames of `kin` (compute_positions) into

@@ -62,13 +62,17 @@ struct GlobalPlannerOptions {
   double goal_threshold = 0.05;
   /// Validity: clearance above check.resolution, motions as check_path.
   PathCheckOptions check;
+  /// The final check_path of the path found. false (the hybrid planner, which
+  /// shortens the path and checks the result itself): a path found is
+  /// Solved unchecked, GlobalPlanResult::check left empty.
+  bool certify = true;
 };
 
 /// Throws InputError naming "global.<name>" for a value out of range.
 void validate(const GlobalPlannerOptions& options);
 
 enum class GlobalStatus {
-  Solved,            ///< a path to a goal configuration that passes the final check
+  Solved,            ///< a path to a goal configuration that passes the final check (or found, without `certify`)
   Timeout,           ///< no path before the deadline (or its final check did not end before it)
   NoGoal,            ///< no valid goal configuration was given
   StartInCollision,  ///< the start is not valid

@@ -29,13 +29,14 @@ struct PathCheckOptions {
   /// `resolution`: any configuration in between is then within half the
   /// spacing of a checked one, and its link-obstacle and link-link clearances
   /// stay positive (a link pair's distance changes by at most twice the motion).
-  /// Spatial checks advance per link after a piece's first step: link k, of
-  /// clearance c_k (link_clearances_3d) and motion bound B_k on the piece
-  /// (LinkMotionBounds, B_k <= the arm-wide bound), allows
-  /// max(resolution, (c_k - resolution) / 2) / B_k of the piece and the step is
-  /// the least of these (links with B_k = 0 allow any): a pair's distance c_ij
-  /// is >= c_i, c_j and changes by at most both links' motions, a link-shape
-  /// distance by the link's own.
+  /// Spatial checks advance per distance: the first step (c + resolution) /
+  /// (2 B) of the piece (c: the clearance of its start, B: the arm-wide
+  /// bound), then each link-shape distance c_k of link k allows
+  /// (c_k + resolution) / B_k and each link pair's c_ij
+  /// (c_ij + resolution) / (B_i + B_j) (B_k: LinkMotionBounds on the piece,
+  /// <= the arm-wide bound; a distance whose links do not move allows any),
+  /// the step the least: between two samples a distance of rate L is at
+  /// least (c0 + c1 - L ds) / 2 > 0 when c1 > resolution (path_check.cpp).
   double resolution = 0.002;
   /// Planar checks only: a spatial check takes the link radii and the link
   /// pairs from its ArmCollisionModel.

@@ -32,6 +32,9 @@ struct TraceWorkspace {
   Eigen::VectorXd q;
   Eigen::Matrix2Xd link, turn;  ///< planar revolute chains: per link, its rotating vector and its turn per sample
   bool rotating = false;        ///< the chain is planar with revolute joints only
+  /// Spatial chains, per joint: its rotation at the current sample and its
+  /// turn per sample (revolute joints; identity for prismatic ones).
+  std::vector<Eigen::Matrix3d> joint_rot, joint_turn;
 };
 
 /// The end-point's trace along one straight piece a -> b, sampled as
@@ -40,7 +43,9 @@ struct TraceWorkspace {
 /// On a planar chain of revolute joints every link angle is linear in the
 /// piece's parameter, so the end-point is a sum of vectors turning at
 /// constant rates: each sample turns them (no trigonometry) instead of
-/// running the forward kinematics.
+/// running the forward kinematics. On a spatial chain each revolute joint's
+/// rotation is turned by a constant rotation per sample in the same way, and
+/// only the frames up to the end-point's link are composed.
 double end_point_piece_length(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                               double spacing, TraceWorkspace& ws,
                               double limit = std::numeric_limits<double>::infinity());
