@@ -82,6 +82,7 @@ struct ReactiveController::Impl {
   // takes the next of the level's rows after the n points'.
   std::optional<ArmCollisionData> link_data;
   int pairs = 0;
+  int obstacle_pairs = 0;  // pairs [0, obstacle_pairs) are link-obstacle ones, the rest the arm's own
   std::vector<int> pair_link;
   Eigen::VectorXd pair_distance, pair_bound, pair_closing;  // pair_closing: n . v_o
   Eigen::MatrixXd pair_row;    // n^T J_p(q) at the link's nearest point (capacity x m)
@@ -103,9 +104,58 @@ struct ReactiveController::Impl {
     else
       world.emplace(obstacles, w.collision());
   }
-  // Rows for the link-obstacle pairs: m per obstacle (spatial), none planar.
+  // Rows for the link-obstacle pairs, m per obstacle, and the arm's own
+  // checked link pairs (spatial); none planar.
   static int link_rows(const VirtualArms& a, const World& w) {
-    return w.spatial() ? a.dof() * w.num_obstacles() : 0;
+    return w.spatial() ? a.dof() * w.num_obstacles() + static_cast<int>(w.model().self_pairs().size()) : 0;
+  }
+
+  // The arm's own checked link pairs (a, b), a < b, as damper rows after the
+  // link-obstacle pairs: the nearest points p_a, p_b of their primitives (on
+  // the axes; d the distance less the radii) within `cutoff`, n = (p_b - p_a)
+  // / |p_b - p_a|, and the pair's distance rate n^T (J_pb - J_pa) dq / dt:
+  // the joints up to a move both links rigidly (their columns cancel), so
+  // the row holds only the joints between the two. Its approach is minus that
+  // rate (nothing moves on its own: n . v_o = 0), bounded as an obstacle's.
+  // Reported on link b. Needs link_data placed at ws.now. Allocates nothing.
+  void self_pair_rows(const ReactiveOptions& o, double cutoff, double span) {
+    const ArmCollisionModel& model = world->model();
+    const ArmCollisionData& data = *link_data;
+    const Chain& chain = arms.chain();
+    const int m = arms.dof();
+    for (const LinkPair& pair : model.self_pairs()) {
+      const int a = pair[0], b = pair[1];
+      double best = kReactInf;
+      Eigen::Vector3d pa = Eigen::Vector3d::Zero(), pb = Eigen::Vector3d::Zero();
+      for (int i = model.link_begin(a); i < model.link_end(a); ++i)
+        for (int j = model.link_begin(b); j < model.link_end(b); ++j) {
+          const SegmentPair3d sp = segment_segment_3d(data.a.col(i), data.b.col(i), data.a.col(j), data.b.col(j));
+          const double d = sp.distance - model.primitive(i).radius - model.primitive(j).radius;
+          if (d < best) {
+            best = d;
+            pa = sp.on_first;
+            pb = sp.on_second;
+          }
+        }
+      if (!(best < cutoff)) continue;
+      Eigen::Vector3d n = pb - pa;
+      const double norm = n.norm();
+      if (!(norm > 1e-12)) continue;  // the axes meet: no direction
+      n /= norm;
+      const int e = pairs++;
+      pair_link[static_cast<size_t>(e)] = b;
+      pair_distance[e] = best;
+      pair_bound[e] = o.damper ? o.damper_gain * (best - o.stop) / span : kReactInf;
+      pair_closing[e] = 0.0;
+      for (int j = 0; j < m; ++j) {
+        const Eigen::Vector3d axis = ws.now.joint_axes.col(j);
+        const bool prismatic = chain.link(j).joint == JointType::Prismatic;
+        double v = 0.0;
+        if (j <= b) v += prismatic ? n.dot(axis) : n.dot(axis.cross(pb - ws.now.joint_positions.col(j)));
+        if (j <= a) v -= prismatic ? n.dot(axis) : n.dot(axis.cross(pa - ws.now.joint_positions.col(j)));
+        pair_row(e, j) = v;
+      }
+    }
   }
 };
 
@@ -155,6 +205,12 @@ ReactiveController::ReactiveController(const VirtualArms& arms, const World& wor
   s.pair_row.setZero(capacity, m);
   s.pair_active.assign(static_cast<size_t>(capacity), 0);
   s.bounds = {Eigen::VectorXd::Constant(m, -kReactInf), Eigen::VectorXd::Constant(m, kReactInf)};
+  // The arm's own links: no push in Step 1 (a push in the world's frame that
+  // the joints before both links, which cannot change their distance, would
+  // partly serve; near a folded goal it cancels the goal's pull), but a
+  // damper row on the pair's relative motion (below) and Step 5's margin.
+  std::fill(s.ws.self_begin.begin(), s.ws.self_begin.end(), 0);
+  s.ws.self_links.clear();
   s.away.setZero(3, n);
   s.point_obstacle_velocity.setZero(3, n);
   s.active.assign(static_cast<size_t>(n), 0);
@@ -357,6 +413,8 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
       }
     }
   }
+  s.obstacle_pairs = s.pairs;
+  if (world.spatial()) s.self_pair_rows(o, cutoff, span);
   auto pair_approach = [&](int e, const Eigen::VectorXd& dq) {
     return s.pair_closing[e] - s.pair_row.row(e).dot(dq) / dt;
   };
@@ -376,6 +434,7 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
   s.damper_dx.setZero();
   c.active = 0;
   c.link_active = 0;
+  c.self_active = 0;
   std::fill(s.active.begin(), s.active.end(), 0);
   std::fill(s.pair_active.begin(), s.pair_active.end(), 0);
   for (int pass = 0; pass <= n + s.pairs; ++pass) {
@@ -397,7 +456,8 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
       if (!(s.pair_bound[e] < kReactInf) || s.pair_active[static_cast<size_t>(e)]) continue;
       if (pair_approach(e, c.dq) > s.pair_bound[e] + kApproachSlack) {
         s.pair_active[static_cast<size_t>(e)] = 1;
-        const int row = n + c.link_active++;
+        const int row = n + c.link_active + c.self_active;
+        ++(e < s.obstacle_pairs ? c.link_active : c.self_active);
         s.damper_j.row(row) = s.pair_row.row(e);
         // n^T J_p dq = dt (n . v_o - bound): the approach at its bound.
         s.damper_dx[row] = dt * (s.pair_closing[e] - s.pair_bound[e]);
@@ -411,7 +471,7 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
     c.dq.setZero();
   }
   c.qd = c.dq * o.rate;
-  c.damped = c.active + c.link_active > 0;
+  c.damped = c.active + c.link_active + c.self_active > 0;
   c.closing_speed = 0.0;
   c.damper_met = true;
   // Met up to the solver's rounding of a row held at equality.
@@ -427,11 +487,16 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
   c.link_distance.setConstant(kReactInf);
   c.link_approach.setZero();
   c.link_bound.setConstant(kReactInf);
+  c.self_distance = kReactInf;
   for (int e = 0; e < s.pairs; ++e) {
     const int k = s.pair_link[static_cast<size_t>(e)];
     const double a = pair_approach(e, c.dq);
-    c.closing_speed = std::max(c.closing_speed, a);
     if (!met(a, s.pair_bound[e])) c.damper_met = false;
+    if (e >= s.obstacle_pairs) {  // the arm's own pair: not an obstacle's
+      c.self_distance = std::min(c.self_distance, s.pair_distance[e]);
+      continue;
+    }
+    c.closing_speed = std::max(c.closing_speed, a);
     const bool first = !(c.link_distance[k] < kReactInf);
     if (first || s.pair_bound[e] - a < c.link_bound[k] - c.link_approach[k] ||
         (!(s.pair_bound[e] < kReactInf) && s.pair_distance[e] < c.link_distance[k])) {

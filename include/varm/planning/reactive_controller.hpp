@@ -8,6 +8,7 @@
 // and closing speed, so that a moving obstacle is avoided before it is
 // near). docs/REACTIVE.md states the law.
 
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -83,6 +84,12 @@ struct ControlCommand {
   /// point above (+infinity, 0, +infinity when no obstacle is near, and on a planar arm).
   Eigen::VectorXd link_distance, link_approach, link_bound;
   int link_active = 0;  ///< link-obstacle pairs whose bound the step holds at equality
+  /// The arm's own checked link pairs (spatial arms; ArmCollisionModel::
+  /// self_pairs) within `influence`, each a damper row on the rate of its
+  /// distance (docs/REACTIVE.md): the least distance (+infinity when none is
+  /// near) and the rows held at equality.
+  double self_distance = std::numeric_limits<double>::infinity();
+  int self_active = 0;
   /// The damper level was met within the joint bounds (false: no command
   /// within the limits keeps every bound; the limits win).
   bool damper_met = true;
