@@ -116,9 +116,12 @@ struct ReactiveController::Impl {
   // / |p_b - p_a|, and the pair's distance rate n^T (J_pb - J_pa) dq / dt:
   // the joints up to a move both links rigidly (their columns cancel), so
   // the row holds only the joints between the two. Its approach is minus that
-  // rate (nothing moves on its own: n . v_o = 0), bounded as an obstacle's.
+  // rate (nothing moves on its own: n . v_o = 0), bounded as an obstacle's
+  // but with planner.margin as its stop (at most `stop`): the distance Step 5
+  // keeps the pair at; an obstacle's `stop` is for motion only measured.
   // Reported on link b. Needs link_data placed at ws.now. Allocates nothing.
-  void self_pair_rows(const ReactiveOptions& o, double cutoff, double span) {
+  void self_pair_rows(const ReactiveOptions& o, double cutoff) {
+    const double stop = std::min(planner.margin, o.stop), span = o.influence - stop;
     const ArmCollisionModel& model = world->model();
     const ArmCollisionData& data = *link_data;
     const Chain& chain = arms.chain();
@@ -145,7 +148,7 @@ struct ReactiveController::Impl {
       const int e = pairs++;
       pair_link[static_cast<size_t>(e)] = b;
       pair_distance[e] = best;
-      pair_bound[e] = o.damper ? o.damper_gain * (best - o.stop) / span : kReactInf;
+      pair_bound[e] = o.damper ? o.damper_gain * (best - stop) / span : kReactInf;
       pair_closing[e] = 0.0;
       for (int j = 0; j < m; ++j) {
         const Eigen::Vector3d axis = ws.now.joint_axes.col(j);
@@ -414,7 +417,7 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
     }
   }
   s.obstacle_pairs = s.pairs;
-  if (world.spatial()) s.self_pair_rows(o, cutoff, span);
+  if (world.spatial()) s.self_pair_rows(o, cutoff);
   auto pair_approach = [&](int e, const Eigen::VectorXd& dq) {
     return s.pair_closing[e] - s.pair_row.row(e).dot(dq) / dt;
   };

@@ -218,6 +218,67 @@ TEST(ReactiveController, ALinkRowIsTheRateOfItsNearestPointsDistance) {
   EXPECT_GT(checked, 0);
 }
 
+// The distance of links a and b (0-based) of `model` at q: their nearest
+// primitives' axes less the radii.
+double react_pair_distance(const VirtualArms& arms, const ArmCollisionModel& model, const Eigen::VectorXd& q, int a,
+                           int b) {
+  KinematicsData kin(arms);
+  ArmCollisionData data(model);
+  compute_positions(arms, q, kin);
+  place_primitives(model, kin, data);
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = model.link_begin(a); i < model.link_end(a); ++i)
+    for (int j = model.link_begin(b); j < model.link_end(b); ++j)
+      best = std::min(best, segment_segment_3d(data.a.col(i), data.b.col(i), data.a.col(j), data.b.col(j)).distance -
+                                model.primitive(i).radius - model.primitive(j).radius);
+  return best;
+}
+
+TEST(ReactiveController, TheArmsOwnPairsCloseNoFasterThanTheDamperAllows) {
+  // A goal behind the arm (x < 0) beside its own upper links: the tip's way
+  // there brings its wrist toward them. Each checked pair within `influence` is
+  // a damper row on its distance rate: the distance's own change over a
+  // small part of the step keeps within the bound (to first order), and
+  // self_distance is the least of those distances.
+  ReactPanda s({Shape::plane({0, 0, 1}, 0.0)});
+  ReactiveOptions o;
+  o.rate = 500;
+  ReactiveController c(s.arms, s.world, Goal::point(Eigen::Vector3d(-0.2, 0.1, 0.5)), react_panda_velocity(), o);
+  Eigen::VectorXd q = react_ready(), qd = Eigen::VectorXd::Zero(7);
+  // The pairs' stop: planner.margin (at most controller.stop).
+  const double stop = std::min(c.planner_options().margin, o.stop), span = o.influence - stop, h = 1e-3;
+  int near = 0, held = 0;
+  double least = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 2000; ++k) {
+    const ControlCommand& cmd = c.step(q, qd, k / o.rate);
+    ASSERT_NE(cmd.status, ControlStatus::Numerical);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const LinkPair& pair : s.model.self_pairs()) {
+      const double d0 = react_pair_distance(s.arms, s.model, q, pair[0], pair[1]);
+      least = std::min(least, d0);
+      if (!(d0 < o.influence)) continue;
+      nearest = std::min(nearest, d0);
+      ++near;
+      if (!cmd.damper_met) continue;
+      const Eigen::VectorXd q1 = q + h * cmd.dq;
+      const double rate = -(react_pair_distance(s.arms, s.model, q1, pair[0], pair[1]) - d0) / (h / o.rate);
+      EXPECT_LE(rate, o.damper_gain * (d0 - stop) / span + 1e-3)
+          << "links " << pair[0] + 1 << " and " << pair[1] + 1 << ", step " << k;
+    }
+    if (std::isfinite(nearest))
+      EXPECT_NEAR(cmd.self_distance, nearest, 1e-12) << "step " << k;
+    else
+      EXPECT_FALSE(std::isfinite(cmd.self_distance)) << "step " << k;
+    held += cmd.self_active > 0;
+    if (cmd.status == ControlStatus::AtGoal) break;
+    q += cmd.dq;
+    qd = cmd.qd;
+  }
+  EXPECT_GT(near, 0);
+  EXPECT_GT(held, 0);
+  EXPECT_GT(least, 0.0);
+}
+
 TEST(ReactiveController, TheDamperBoundHoldsAtEveryStepForSlowerAndFasterObstacles) {
   for (const double speed : {0.2, 0.5}) {
     ReactiveOptions o;

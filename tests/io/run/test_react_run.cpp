@@ -40,10 +40,8 @@ void expect_stable_along(const Scenario& s, const ReactRun& run) {
 }
 
 TEST(ReactRun, AUr5WithDefaultGainsRunsItsWholeDurationWithTheAccuracyChecksPassing) {
-  // It used to end `inaccurate` within 4 ms. (It does not reach this goal:
-  // the controller's step settles into a two-period oscillation about 2 cm
-  // short of it, kinematically too; `varm plan --planner local` deadlocks
-  // on the same scene. That is the local step's, not the dynamics'.)
+  // It used to end `inaccurate` within 4 ms. (It reaches this goal only
+  // after 3 s: AUr5ReachesAGoalBesideItsOwnForearm.)
   const Scenario s = react_run_free_scene("ur5-moving-00", "simulation: {duration: 3}");
   const ReactRun run = run_react(s);
   EXPECT_NE(run.result.status, SimulationStatus::Inaccurate) << run.summary;
@@ -65,6 +63,30 @@ TEST(ReactRun, APandaWithDefaultGainsReachesItsGoalStableAlongTheRun) {
   EXPECT_EQ(run.result.status, SimulationStatus::GoalReached) << run.summary;
   EXPECT_EQ(run.gains_rule, "inertia");
   expect_stable_along(s, run);
+}
+
+TEST(ReactRun, AUr5ReachesAGoalBesideItsOwnForearm) {
+  // The goal lies within the searched area of the arm's own forearm (link
+  // 3). When Step 1 pushed the tip away from link 3 in the world's frame,
+  // the push cancelled the goal's pull and the step oscillated 2-9 cm short
+  // of it to the end (`varm plan --planner local` still deadlocks there).
+  // With the pair as a damper row on its own distance rate, it is reached.
+  const Scenario s = react_run_free_scene("ur5-moving-00", "simulation: {duration: 10}");
+  const ReactRun run = run_react(s);
+  EXPECT_EQ(run.result.status, SimulationStatus::GoalReached) << run.summary;
+  EXPECT_FALSE(run.contact()) << run.summary;
+}
+
+TEST(ReactRun, TheArmsOwnLinksDoNotTouchWhileItDodgesMovingObstacles) {
+  // ur5-moving-02 as committed: links 2 and 5 used to touch (by 1.7 mm, at
+  // 2.76 s): the arm's own pairs were kept apart only by Step 5 of the
+  // planner's step, which checks that step, not the command the dampers
+  // make of it. The pairs' own damper rows keep them apart.
+  const std::string path = std::string(VARM_SOURCE_DIR) + "/scenarios/moving/ur5-moving-02.yaml";
+  const Scenario s = read_scenario(parse_document(test::read_text(path), path), path);
+  const ReactRun run = run_react(s);
+  EXPECT_FALSE(run.contact()) << run.summary;
+  EXPECT_GT(run.check.min_clearance, 0.0) << run.summary;
 }
 
 TEST(ReactRun, WrittenGainsAreKept) {
