@@ -107,7 +107,8 @@ ReactRun run_react(const Scenario& scenario, const ReactRunOptions& options) {
     run.gains_rule = section.k_written || section.b_written ? "partly inertia" : "inertia";
     run.bandwidth = derived.bandwidth;
   }
-  run.gains = gains;
+  run.gains = gains;  // at the start
+  const bool rederive = !section.k_written || !section.b_written;
   run.simulation.emplace(PdController(arms, pd.rules(), pd.goal_point(), gains, pd.solver_options()), so);
   const Simulation& sim = *run.simulation;
   run.damping_margin = stability_margins(sim, scenario.start).damping;
@@ -188,6 +189,14 @@ ReactRun run_react(const Scenario& scenario, const ReactRunOptions& options) {
       q_mid = data.q + (0.5 * period) * data.qd;
       gravity_torques(chain, inverse, q_mid, so.gravity, g);
       tau_ff += g;
+    }
+    // The derived gains follow the arm's inertia: re-derived at the measured
+    // q every period (derived once at the start, the margin reached 2, the
+    // held law's limit, where the Panda's joints 1 and 3 line up).
+    if (rederive) {
+      const InertiaGains now = inertia_gains(chain, data.q, period);
+      if (!section.k_written) gains.k = now.gains.k;
+      if (!section.b_written) gains.b = now.gains.b;
     }
     data.tau = tau_ff + gains.k.cwiseProduct(q_r - data.q) - gains.b.cwiseProduct(data.qd - qd_r);
     const bool finite = data.tau.allFinite() && cmd.status != ControlStatus::Numerical;

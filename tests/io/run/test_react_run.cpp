@@ -89,6 +89,20 @@ TEST(ReactRun, TheArmsOwnLinksDoNotTouchWhileItDodgesMovingObstacles) {
   EXPECT_GT(run.check.min_clearance, 0.0) << run.summary;
 }
 
+TEST(ReactRun, DerivedGainsFollowTheInertiaSoAPandaPassingJoint2AtZeroStaysAccurate) {
+  // scenarios/bench3d/panda-cage-04 (static): the arm passes q2 near 0, where
+  // joints 1 and 3 line up. With the gains derived once at the start, the
+  // held law's damping margin there passed 2 and the run diverged
+  // (`inaccurate` at 3.4 s, 158 rad/s); re-derived every period it stays
+  // at InertiaGainOptions::damping_margin and the goal is reached.
+  const std::string path = std::string(VARM_SOURCE_DIR) + "/scenarios/bench3d/panda-cage-04.yaml";
+  const Scenario s = read_scenario(parse_document(test::read_text(path), path), path);
+  const ReactRun run = run_react(s);
+  EXPECT_NE(run.result.status, SimulationStatus::Inaccurate) << run.summary;
+  EXPECT_EQ(run.result.status, SimulationStatus::GoalReached) << run.summary;
+  EXPECT_LE(run.result.max_joint_motion, s.simulation.options.max_joint_motion);
+}
+
 TEST(ReactRun, WrittenGainsAreKept) {
   const Scenario s = react_run_free_scene("panda-moving-00", "simulation: {duration: 0.01, gains: {k: 40, b: 4}}");
   const ReactRun run = run_react(s);
