@@ -395,8 +395,11 @@ bool posture_vector(const Chain& chain, double gain, double cap, const Eigen::Ve
 
 // Steps 1 and 2-1 for point i at p: its neighbours into ws (their count is
 // returned), d*_oi into ws.nearest[i] (infinity when none) and, in `avoid`,
-// the unit sum of the directions away from them weighted by 1/d_oi(k) (zero
-// when none).
+// the sum of the directions away from them weighted by 1/d_oi(k), over the
+// sum of those weights (zero when none). Its direction is the paper's; its
+// length, 1 when the pushes agree, falls as they cancel (beyond the paper:
+// the unit sum of two nearly opposite pushes flips with the nearer one, and
+// the step chattered between two walls).
 int point_avoidance(const VirtualArms& arms, const World& world, const PlannerOptions& o, PlannerWorkspace& ws,
                     int i, const Eigen::Vector3d& p, Eigen::Vector3d& avoid) {
   Neighbour* list = &ws.neighbours[static_cast<size_t>(i * ws.capacity())];
@@ -404,13 +407,13 @@ int point_avoidance(const VirtualArms& arms, const World& world, const PlannerOp
                                     : planar_neighbours(arms, world, o, ws, i, p.head<2>(), list);
   ws.neighbour_count[static_cast<size_t>(i)] = count;
   avoid.setZero();
-  double nearest = kInf;
+  double nearest = kInf, total = 0.0;
   for (int k = 0; k < count; ++k) {
     avoid += list[k].away / list[k].distance;
+    total += 1.0 / list[k].distance;
     nearest = std::min(nearest, list[k].distance);
   }
-  const double an = avoid.norm();
-  if (an > 0) avoid /= an;
+  if (total > 0) avoid /= total;
   ws.nearest[i] = nearest;
   return count;
 }
