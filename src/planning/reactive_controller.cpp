@@ -148,7 +148,10 @@ struct ReactiveController::Impl {
       const int e = pairs++;
       pair_link[static_cast<size_t>(e)] = b;
       pair_distance[e] = best;
-      pair_bound[e] = o.damper ? o.damper_gain * (best - stop) / span : kReactInf;
+      // Below the stop the pair may not close (Step 5's rule below the
+      // margin), not "must part": some pairs are nearer than the margin at
+      // rest (the Panda's links 4 and 7 with 4 cm capsules: 7-8 mm).
+      pair_bound[e] = o.damper ? o.damper_gain * std::max(best - stop, 0.0) / span : kReactInf;
       pair_closing[e] = 0.0;
       for (int j = 0; j < m; ++j) {
         const Eigen::Vector3d axis = ws.now.joint_axes.col(j);

@@ -262,7 +262,7 @@ TEST(ReactiveController, TheArmsOwnPairsCloseNoFasterThanTheDamperAllows) {
       if (!cmd.damper_met) continue;
       const Eigen::VectorXd q1 = q + h * cmd.dq;
       const double rate = -(react_pair_distance(s.arms, s.model, q1, pair[0], pair[1]) - d0) / (h / o.rate);
-      EXPECT_LE(rate, o.damper_gain * (d0 - stop) / span + 1e-3)
+      EXPECT_LE(rate, o.damper_gain * std::max(d0 - stop, 0.0) / span + 1e-3)
           << "links " << pair[0] + 1 << " and " << pair[1] + 1 << ", step " << k;
     }
     if (std::isfinite(nearest))

@@ -89,6 +89,19 @@ TEST(ReactRun, TheArmsOwnLinksDoNotTouchWhileItDodgesMovingObstacles) {
   EXPECT_GT(run.check.min_clearance, 0.0) << run.summary;
 }
 
+TEST(ReactRun, APairNearerThanTheMarginAtRestDoesNotHoldTheArmOffItsGoal) {
+  // scenarios/panda_moving_sphere.yaml: 4 cm capsules on every link, so
+  // links 4 and 7 (or 5 and 7) come within 7 mm, below planner.margin. A
+  // self-pair row bound to make such a pair part (d below its stop) stayed
+  // active at the goal: `damped` every period, the run never at rest there
+  // (time limit, 4.8 mm from the goal). Below the stop the pair may only
+  // not close, as Step 5 holds it.
+  const std::string path = std::string(VARM_SOURCE_DIR) + "/scenarios/panda_moving_sphere.yaml";
+  const Scenario s = read_scenario(parse_document(test::read_text(path), path), path);
+  const ReactRun run = run_react(s);
+  EXPECT_EQ(run.result.status, SimulationStatus::GoalReached) << run.summary;
+}
+
 TEST(ReactRun, DerivedGainsFollowTheInertiaSoAPandaPassingJoint2AtZeroStaysAccurate) {
   // scenarios/bench3d/panda-cage-04 (static): the arm passes q2 near 0, where
   // joints 1 and 3 line up. With the gains derived once at the start, the
