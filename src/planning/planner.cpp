@@ -36,6 +36,7 @@ PlannerOptions hybrid_local_defaults() {
   o.stall_motion = 0.05;
   o.step_growth = 2.0;
   o.posture_gain = 0.1;
+  o.mean_avoidance = true;
   return o;
 }
 
@@ -395,11 +396,10 @@ bool posture_vector(const Chain& chain, double gain, double cap, const Eigen::Ve
 
 // Steps 1 and 2-1 for point i at p: its neighbours into ws (their count is
 // returned), d*_oi into ws.nearest[i] (infinity when none) and, in `avoid`,
-// the sum of the directions away from them weighted by 1/d_oi(k), over the
-// sum of those weights (zero when none). Its direction is the paper's; its
-// length, 1 when the pushes agree, falls as they cancel (beyond the paper:
-// the unit sum of two nearly opposite pushes flips with the nearer one, and
-// the step chattered between two walls).
+// the sum of the directions away from them weighted by 1/d_oi(k) (zero when
+// none), made a unit vector (the paper's) or, with o.mean_avoidance, divided
+// by the sum of the weights: the same direction, 1 long when the pushes
+// agree and shorter as they cancel.
 int point_avoidance(const VirtualArms& arms, const World& world, const PlannerOptions& o, PlannerWorkspace& ws,
                     int i, const Eigen::Vector3d& p, Eigen::Vector3d& avoid) {
   Neighbour* list = &ws.neighbours[static_cast<size_t>(i * ws.capacity())];
@@ -413,7 +413,12 @@ int point_avoidance(const VirtualArms& arms, const World& world, const PlannerOp
     total += 1.0 / list[k].distance;
     nearest = std::min(nearest, list[k].distance);
   }
-  if (total > 0) avoid /= total;
+  if (o.mean_avoidance) {
+    if (total > 0) avoid /= total;
+  } else {
+    const double an = avoid.norm();
+    if (an > 0) avoid /= an;
+  }
   ws.nearest[i] = nearest;
   return count;
 }

@@ -122,7 +122,8 @@ TEST(PlanCommandPlanners, HybridShortensTheLocalResultWhereItReaches) {
   const PlannerOptions h_local = hybrid_local_defaults();
   const std::string with_hybrid_options =
       test::temp_file(test::read_text(scenario("fig6a")) + "  stall_steps: " + std::to_string(h_local.stall_steps) +
-                      "\n  step_growth: " + format_number(h_local.step_growth) + "\n");
+                      "\n  step_growth: " + format_number(h_local.step_growth) +
+                      "\n  mean_avoidance: " + (h_local.mean_avoidance ? "true" : "false") + "\n");
   const nlohmann::json local =
       nlohmann::json::parse(test::run_varm({"plan", with_hybrid_options, "--planner", "local"}).out);
   const test::CliRun r = test::run_varm({"plan", scenario("fig6a")});

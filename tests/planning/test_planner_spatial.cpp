@@ -74,33 +74,38 @@ double end_error(const PandaScene& s, const Eigen::VectorXd& q, const Eigen::Vec
 
 TEST(SpatialPlanner, BetweenTwoWallsTheEndPointHeadsForTheGoal) {
   // Two plates above and below the tip of the ready pose, the lower 0.2 mm
-  // nearer, the goal beside it (along y). Their pushes nearly cancel: the
-  // end-point heads for the goal, and its direction stays when the other
-  // plate becomes the nearer. (With the unit sum of the pushes, alpha was
-  // 45 degrees up or down, flipping with the nearer plate: the reactive
-  // step chattered between two cage bars of scenarios/bench3d/panda-cage-01.)
+  // nearer, the goal beside it (along y). With mean_avoidance their pushes
+  // nearly cancel: the end-point heads for the goal, and its direction stays
+  // when the other plate becomes the nearer. With the paper's unit sum of the
+  // pushes alpha is 45 degrees up or down, flipping with the nearer plate (the
+  // reactive step chattered between two cage bars of
+  // scenarios/bench3d/panda-cage-01).
   const Eigen::VectorXd q = ready();
   PandaScene probe({});
   KinematicsData kin(probe.arms);
   compute_positions(probe.arms, q, kin);
   const Eigen::Vector3d tip = kin.points.col(probe.arms.num_points() - 1);
   const Eigen::Vector3d goal = tip + Eigen::Vector3d(0.0, 0.3, 0.0);
-  Eigen::Vector3d alpha[2];
+  Eigen::Vector3d alpha[2], paper[2];
   for (int side = 0; side < 2; ++side) {
     const double below = side == 0 ? 0.0998 : 0.1, above = side == 0 ? 0.1 : 0.0998;
     PandaScene s({Shape::box(tip - Eigen::Vector3d(0, 0, below + 0.03 + 0.005), {0.05, 0.05, 0.01}),
                   Shape::box(tip + Eigen::Vector3d(0, 0, above + 0.03 + 0.005), {0.05, 0.05, 0.01})});
-    PlannerOptions o;
-    PlannerWorkspace ws(s.arms, s.world, o);
-    compute_kinematics(s.arms, q, ws.now);
-    place_primitives(s.model, ws.now, *ws.world.arm);
     const int n = s.arms.num_points();
-    plan_point_motion(s.arms, s.world, goal, o, ws, n - 1);
-    ASSERT_EQ(ws.neighbour_count[static_cast<size_t>(n - 1)], 2);
-    alpha[side] = ws.alpha.col(n - 1);
+    for (const bool mean : {true, false}) {
+      PlannerOptions o;
+      o.mean_avoidance = mean;
+      PlannerWorkspace ws(s.arms, s.world, o);
+      compute_kinematics(s.arms, q, ws.now);
+      place_primitives(s.model, ws.now, *ws.world.arm);
+      plan_point_motion(s.arms, s.world, goal, o, ws, n - 1);
+      ASSERT_EQ(ws.neighbour_count[static_cast<size_t>(n - 1)], 2);
+      (mean ? alpha : paper)[side] = ws.alpha.col(n - 1);
+    }
     EXPECT_GT(alpha[side].dot((goal - tip).normalized()), 0.99) << "side " << side << ": " << alpha[side].transpose();
   }
   EXPECT_GT(alpha[0].dot(alpha[1]), 0.99);
+  EXPECT_LT(paper[0].dot(paper[1]), 0.5) << "the paper's unit sum flips with the nearer plate";
 }
 
 TEST(SpatialPlanner, StepOneFindsTheShapesAndLinksWithinTheBall) {
@@ -134,11 +139,9 @@ TEST(SpatialPlanner, StepOneFindsTheShapesAndLinksWithinTheBall) {
         EXPECT_EQ(listed, d < o.search_radius ? 1 : 0);
       }
       Eigen::Vector3d avoid = Eigen::Vector3d::Zero();
-      double total = 0.0;
       for (int j = 0; j < ws.neighbour_count[static_cast<size_t>(i)]; ++j) {
         const Neighbour& nb = ws.neighbour(i, j);
         avoid += nb.away / nb.distance;
-        total += 1.0 / nb.distance;
         if (nb.link >= 0) {
           ++self;
           // Only links checked against one of the point's own.
@@ -154,17 +157,12 @@ TEST(SpatialPlanner, StepOneFindsTheShapesAndLinksWithinTheBall) {
         }
       }
       neighbours += ws.neighbour_count[static_cast<size_t>(i)];
-      // Step 2-1 and eq. (18): dX_i* = delta_i alpha_i; a virtual point's
-      // alpha_i is the 1/d-weighted mean of the directions away (the unit
-      // sum's direction, length 1 when they agree, less as they cancel),
-      // the end-point's a unit vector (or 0).
+      // Step 2-1 and eq. (18): dX_i* = delta_i alpha_i, alpha_i a unit vector (or 0).
       const Eigen::Vector3d alpha = ws.alpha.col(i);
       if (i < s.arms.num_points() - 1 && avoid.norm() > 0) {
-        EXPECT_LT((alpha - avoid / total).norm(), 1e-12);
-        EXPECT_LE(alpha.norm(), 1.0 + 1e-12);
-      } else {
-        EXPECT_TRUE(alpha.norm() < 1e-12 || std::abs(alpha.norm() - 1.0) < 1e-12);
+        EXPECT_LT((alpha - avoid.normalized()).norm(), 1e-12);
       }
+      EXPECT_TRUE(alpha.norm() < 1e-12 || std::abs(alpha.norm() - 1.0) < 1e-12);
       EXPECT_LE(ws.dx_star.segment<3>(3 * i).norm(), o.step + 1e-15);
     }
   }

@@ -61,6 +61,13 @@ struct PlannerOptions {
   /// 1, step_growth), c the arm's clearance before the step, and never more
   /// than max(step, max_point_step). f(i) of eq. (19) grows alike.
   double step_growth = 1.0;
+  /// Step 2-1's avoidance vector alpha_i: false (the paper's), the unit vector
+  /// of the sum of the directions away from the neighbours weighted by
+  /// 1/d_oi(k); true, that sum over the sum of the weights: the same direction,
+  /// 1 long when the pushes agree, shorter as they cancel (the unit sum of two
+  /// nearly opposite pushes is a full push that flips as a point crosses the
+  /// middle between two walls).
+  bool mean_avoidance = false;
   /// Planar worlds: the arm's own links are obstacles (Step 1, Step 5, check),
   /// and links are capsules of `link_radius` (m). A spatial world takes both
   /// from its ArmCollisionModel.
@@ -105,6 +112,7 @@ struct PlannerOptions {
     v("stall_approach", stall_approach);
     v("stall_motion", stall_motion);
     v("step_growth", step_growth);
+    v("mean_avoidance", mean_avoidance);
     v("self_collision", self_collision);
     v("link_radius", link_radius);
     v("check_resolution", check_resolution);
