@@ -377,7 +377,7 @@ class PlannerOptions:
     stall_approach: float
     stall_motion: float
     step_growth: float      # 1: off (the paper's planner); the hybrid's local phase: 2
-    mean_avoidance: bool    # False: the paper's unit sum; the hybrid's local phase and react: True
+    mean_avoidance: bool    # False: the paper's unit sum (local, hybrid); react's controller: True
     self_collision: bool
     link_radius: float
     check_resolution: float

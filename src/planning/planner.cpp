@@ -36,7 +36,6 @@ PlannerOptions hybrid_local_defaults() {
   o.stall_motion = 0.05;
   o.step_growth = 2.0;
   o.posture_gain = 0.1;
-  o.mean_avoidance = true;
   return o;
 }
 

@@ -173,6 +173,12 @@ struct ReactiveController::Impl {
   }
 };
 
+PlannerOptions reactive_planner_defaults() {
+  PlannerOptions o = hybrid_local_defaults();
+  o.mean_avoidance = true;
+  return o;
+}
+
 ReactiveController::ReactiveController(const VirtualArms& arms, const World& world, const Goal& goal,
                                        const Eigen::VectorXd& velocity_limits, const ReactiveOptions& options,
                                        const PlannerOptions& planner)

@@ -109,13 +109,19 @@ struct ControlCommand {
 /// Holds its own copies of the world's obstacles (placed by set_obstacle_pose
 /// or place_obstacles) and every buffer; `arms` and the world's model must
 /// outlive it.
+/// The planner options of the controller's step unless a scenario gives them:
+/// hybrid_local_defaults() with Step 2-1's mean avoidance (mean_avoidance: the
+/// unit sum of two nearly opposite pushes flips every period between two
+/// walls, and the step chatters).
+PlannerOptions reactive_planner_defaults();
+
 class ReactiveController {
  public:
   /// Throws InputError naming the field ("controller.<name>", "planner.<name>",
   /// "goal", "velocity_limits" (not m finite values > 0)).
   ReactiveController(const VirtualArms& arms, const World& world, const Goal& goal,
                      const Eigen::VectorXd& velocity_limits, const ReactiveOptions& options = {},
-                     const PlannerOptions& planner = hybrid_local_defaults());
+                     const PlannerOptions& planner = reactive_planner_defaults());
 
   /// The command from the measured state at time t (s). InputError naming
   /// "q" / "qd" for a size other than m or a non-finite value. Allocates nothing.

@@ -19,6 +19,15 @@
 namespace varm::io {
 namespace {
 
+// The controller's planner options: the scenario's `planner:` over
+// hybrid_local_defaults(), with reactive_planner_defaults()' mean avoidance
+// unless the block gives mean_avoidance.
+PlannerOptions react_planner_options(const Scenario& s) {
+  PlannerOptions o = s.planner.hybrid;
+  if (!s.planner.sets("mean_avoidance")) o.mean_avoidance = reactive_planner_defaults().mean_avoidance;
+  return o;
+}
+
 
 // The q-th quantile (0..1) of `v` (sorted in place), nearest rank.
 double quantile(std::vector<double>& v, double q) {
@@ -113,7 +122,7 @@ ReactRun run_react(const Scenario& scenario, const ReactRunOptions& options) {
   const Simulation& sim = *run.simulation;
   run.damping_margin = stability_margins(sim, scenario.start).damping;
   const int m = chain.dof(), n = arms.num_points();
-  const PlannerOptions& po = scenario.planner.hybrid;
+  const PlannerOptions po = react_planner_options(scenario);
   std::optional<World> world;
   if (scenario.spatial()) {
     run.scene = read_spatial_scene(scenario);
@@ -279,7 +288,7 @@ ScenarioController::ScenarioController(Scenario scenario, const ReactRunOptions&
   ReactiveOptions ro = scenario_.controller;
   if (options.damper) ro.damper = *options.damper;
   validate(ro);
-  const PlannerOptions& po = scenario_.planner.hybrid;
+  const PlannerOptions po = react_planner_options(scenario_);
   if (scenario_.spatial()) {
     scene_ = read_spatial_scene(scenario_);
     warnings_ = scene_->warnings;

@@ -39,6 +39,22 @@ void expect_stable_along(const Scenario& s, const ReactRun& run) {
     ASSERT_LT(damping_margin(s.arms.chain(), tr.q.col(k), run.gains.b, tc), 2.0) << "sample " << k;
 }
 
+TEST(ReactRun, TheControllerTakesTheMeanAvoidanceUnlessThePlannerBlockSaysOtherwise) {
+  // The hybrid's local phases and --planner local keep the paper's Step 2-1;
+  // the controller's step takes the mean (reactive_planner_defaults).
+  const Scenario plain = react_run_free_scene("panda-moving-00", "simulation: {duration: 1}");
+  EXPECT_FALSE(plain.planner.hybrid.mean_avoidance);
+  EXPECT_FALSE(plain.planner.local.mean_avoidance);
+  EXPECT_TRUE(reactive_planner_defaults().mean_avoidance);
+  EXPECT_TRUE(ScenarioController(plain).controller().planner_options().mean_avoidance);
+  for (const bool written : {false, true}) {
+    Scenario s = react_run_free_scene("panda-moving-00", std::string("simulation: {duration: 1}\nplanner: {mean_avoidance: ") +
+                                                             (written ? "true" : "false") + "}");
+    ASSERT_TRUE(s.planner.sets("mean_avoidance"));
+    EXPECT_EQ(ScenarioController(s).controller().planner_options().mean_avoidance, written);
+  }
+}
+
 TEST(ReactRun, AUr5WithDefaultGainsRunsItsWholeDurationWithTheAccuracyChecksPassing) {
   // It used to end `inaccurate` within 4 ms. (It reaches this goal only
   // after 3 s: AUr5ReachesAGoalBesideItsOwnForearm.)
