@@ -275,6 +275,8 @@ void bind_io(py::module_& m) {
             d["link_approach"] = cmd.link_approach;
             d["link_bound"] = cmd.link_bound;
             d["link_active"] = cmd.link_active;
+            d["self_distance"] = cmd.self_distance;
+            d["self_active"] = cmd.self_active;
             d["damper_met"] = cmd.damper_met;
             // The step's work, counted.
             d["reweights"] = cmd.reweights;

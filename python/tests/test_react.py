@@ -69,7 +69,8 @@ def test_a_controller_step_returns_the_dampers_per_point_and_per_link():
         assert n >= 1 and len(cmd["approach"]) == n and len(cmd["bound"]) == n
         for key in ("link_distance", "link_approach", "link_bound"):
             assert len(cmd[key]) == m
-        assert 0 <= cmd["active"] <= n and cmd["link_active"] >= 0
+        assert 0 <= cmd["active"] <= n and cmd["link_active"] >= 0 and cmd["self_active"] >= 0
+        assert cmd["self_active"] == 0 or np.isfinite(cmd["self_distance"])
         assert isinstance(cmd["damper_met"], bool) and isinstance(cmd["planner"], str)
         assert cmd["damper_solves"] >= 1 and cmd["link_pairs"] >= 0
         assert cmd["reweights"] >= 0 and cmd["halvings"] >= 0 and cmd["frozen"] >= 0
@@ -83,7 +84,7 @@ def test_a_controller_step_returns_the_dampers_per_point_and_per_link():
             finite = np.isfinite(cmd["bound"])
             assert np.all(cmd["approach"][finite] <= cmd["bound"][finite] + 1e-6)
         damped_links += cmd["link_active"]
-        assert cmd["damped"] == (cmd["active"] + cmd["link_active"] > 0)
+        assert cmd["damped"] == (cmd["active"] + cmd["link_active"] + cmd["self_active"] > 0)
         q = q + cmd["dq"]
         qd = cmd["qd"]
     assert np.any(np.isfinite(cmd["link_distance"])) or damped_links > 0

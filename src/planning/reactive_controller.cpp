@@ -539,7 +539,7 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
     c.dq.setZero();
   }
   c.qd = c.dq * o.rate;
-  c.link_pairs = s.pairs;
+  c.link_pairs = s.obstacle_pairs;
   c.damped = c.active + c.link_active + c.self_active > 0;
   c.closing_speed = 0.0;
   c.damper_met = true;

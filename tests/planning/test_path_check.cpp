@@ -542,6 +542,17 @@ TEST(PathCheck3d, AHandoffTakesTheRestOfThePieceAtTheFirstSampleItAccepts) {
   EXPECT_GT(handed, 0);
 }
 
+
+// The least clearance over 2000 evenly spaced configurations of the motion
+// a -> b (its end included): the reference an accepted piece must keep above 0.
+static double densely_sampled_clearance(const VirtualArms& arms, const ArmCollisionModel& model, const Shapes& shapes,
+                                 const Eigen::VectorXd& a, const Eigen::VectorXd& b, KinematicsData& kin,
+                                 ArmCollisionData& work) {
+  double least = INFINITY;
+  for (int i = 1; i <= 2000; ++i)
+    least = std::min(least, configuration_nearest(arms, model, shapes, a + (b - a) * (i / 2000.0), kin, work).distance);
+  return least;
+}
 // Per-link conservative advancement is sound: on random chains (prismatic
 // joints too) and Panda models among random shapes, every piece that
 // check_piece accepts is free at 2000 configurations spread along it (a
@@ -583,9 +594,7 @@ TEST(PathCheck3d, PiecesAcceptedPerLinkAreFreeAtEveryDenselySampledConfiguration
         continue;
       }
       ++accepted;
-      double brute = INFINITY;
-      for (int i = 1; i <= 2000; ++i)
-        brute = std::min(brute, configuration_nearest(arms, model, shapes, a + (b - a) * (i / 2000.0), kin, work).distance);
+      const double brute = densely_sampled_clearance(arms, model, shapes, a, b, kin, work);
       EXPECT_GT(brute, 0.0) << "trial " << trial << ": accepted with " << p.checks << " samples";
       near_misses += brute < 0.02;
     }
@@ -686,9 +695,7 @@ TEST(PathCheck3d, PiecesAcceptedPerPairAreFreeOfSelfCollision) {
         continue;
       }
       ++accepted;
-      double brute = INFINITY;
-      for (int i = 1; i <= 2000; ++i)
-        brute = std::min(brute, configuration_nearest(arms, model, none, a + (b - a) * (i / 2000.0), kin, work).distance);
+      const double brute = densely_sampled_clearance(arms, model, none, a, b, kin, work);
       EXPECT_GT(brute, 0.0) << "trial " << trial << ": accepted with " << p.checks << " samples";
       near_misses += brute < 0.01;
     }
