@@ -660,7 +660,7 @@ TEST(PathCheck3d, ASlowLinkNearAnObstacleDoesNotSlowTheFastOnes) {
 // overlapping capsules, every piece that check_piece accepts is free at 2000
 // configurations along it (a rule that leaves the pairs out accepts pieces
 // through self-collisions here; pair steps 3 times too long did not show:
-// random pieces seldom graze, ALinkMovingAlong... covers the step's length).
+// random pieces seldom graze; PiecesThatGrazeBetweenSamplesAreRejected does).
 TEST(PathCheck3d, PiecesAcceptedPerPairAreFreeOfSelfCollision) {
   std::mt19937 rng(2930);
   const Chain panda = test::panda_like_chain();
@@ -771,6 +771,82 @@ TEST(PathCheck3d, ALinkMovingAlongAnObstacleNeedsFewerSamplesThanWithHalfSteps) 
   const int wrist_before = old_per_link_samples(arms, hand_model, box, c, d, o.resolution);
   EXPECT_GT(wrist_before, 10);
   EXPECT_LT(w.checks * 3, wrist_before * 2) << w.checks << " samples, " << wrist_before << " with the half steps";
+}
+
+// A sphere of radius r carried by joint 2 at R from its axis (link 3) passes a
+// sphere of radius r held still, either link 1's (a self pair, link 1 at rest:
+// L = B_1 + B_3 = B_3) or an obstacle (L = B_3), `gap` below its circle: the
+// distance is sqrt(gap^2 + (2 R sin(phi / 2))^2) - 2 r, a V as sharp as a
+// distance of rate L can be (its slope R |dphi| against B_3 = (R + r) |dphi|),
+// least, gap - 2 r, at phi = 0 inside the piece.
+struct GrazingSpheres {
+  static constexpr double R = 0.4, r = 0.01;
+  Chain chain;
+  ArmCollisionModel pair, lone;
+  GrazingSpheres(double gap)
+      : chain(links()),
+        pair(ArmCollisionModel::with_self_pairs(chain, primitives(gap, true), {{0, 2}})),
+        lone(ArmCollisionModel::with_self_pairs(chain, primitives(gap, false), {})) {}
+  static std::vector<LinkSpec> links() {
+    std::vector<LinkSpec> l(3);
+    l[0].length = 0.0;
+    l[1].origin = Eigen::Translation3d(0, 0, 0.5) * Eigen::Isometry3d::Identity();
+    l[1].length = 0.0;
+    l[2].length = 0.0;
+    return l;
+  }
+  static std::vector<std::vector<LinkPrimitive>> primitives(double gap, bool self) {
+    std::vector<std::vector<LinkPrimitive>> p(3);
+    if (self) p[0].push_back(LinkPrimitive::sphere({R, 0, 0.5 - gap}, r));
+    p[2].push_back(LinkPrimitive::sphere({R, 0, 0}, r));  // F_3's origin is on joint 2's axis
+    return p;
+  }
+  static Shapes obstacle(double gap) { return Shapes({Shape::sphere({R, 0, 0.5 - gap}, r)}); }
+};
+
+// Conservative advancement with the per-distance steps of path_check.cpp
+// ((c + res) / L after the first sample) never steps over such a dip: every
+// piece through phi = 0 whose least distance is below 0 is rejected, for the
+// self pair and for the obstacle, from starts and ends spread over 0.1-1.5
+// rad on either side (the samples fall anywhere on the V). Steps 1.5 times
+// longer, in the pair rule or in the link rule, accept most of those pieces
+// (tried by hand: 141 and 136 of the 160 each): from 50 mm, 3 x (c + res)
+// = 108 mm of motion lands 58 mm past the dip, clear.
+TEST(PathCheck3d, PiecesThatGrazeBetweenSamplesAreRejected) {
+  const PathCheckOptions o;
+  std::mt19937 rng(2931);
+  std::uniform_real_distribution<double> side(0.1, 1.5);
+  int rejected = 0, accepted = 0;
+  for (const double depth : {-0.003, -0.001, -0.0003, -0.00005, 0.0005, 0.003, 0.01}) {
+    const double gap = 2 * GrazingSpheres::r + depth;
+    const GrazingSpheres g(gap);
+    const VirtualArms arms(g.chain, {}, Task::spatial_xyz());
+    KinematicsData kin(arms);
+    const Shapes none, obstacle = GrazingSpheres::obstacle(gap);
+    for (const bool self : {true, false}) {
+      const ArmCollisionModel& model = self ? g.pair : g.lone;
+      const Shapes& shapes = self ? none : obstacle;
+      ArmCollisionData work(model);
+      Eigen::VectorXd q(3);
+      // At phi = 0 the distance is the dip's least.
+      ASSERT_NEAR(configuration_nearest(arms, model, shapes, Eigen::Vector3d::Zero(), kin, work).distance, depth,
+                  1e-12);
+      for (int trial = 0; trial < 40; ++trial) {
+        const Eigen::Vector3d a(0.0, -side(rng), 0.0), b(0.0, side(rng), 0.0);
+        const double ca = configuration_nearest(arms, model, shapes, a, kin, work).distance;
+        ASSERT_GT(ca, o.resolution);
+        const PieceCheckResult p = check_piece(arms, model, shapes, a, b, ca, o, true, kin, work, q);
+        if (depth <= 0) {
+          EXPECT_FALSE(p.collision_free) << (self ? "self pair" : "obstacle") << ", least distance " << depth
+                                         << " m, accepted with " << p.checks << " samples";
+        }
+        p.collision_free ? ++accepted : ++rejected;
+      }
+    }
+  }
+  // Clear dips of 3 and 10 mm pass (the check is not so strict that it refuses all).
+  EXPECT_GT(accepted, 100);
+  EXPECT_GT(rejected, 4 * 2 * 40 - 1);
 }
 
 TEST(PathCheck3d, ACheckedPieceAllocatesNothing) {
