@@ -810,8 +810,7 @@ struct GrazingSpheres {
 // self pair and for the obstacle, from starts and ends spread over 0.1-1.5
 // rad on either side (the samples fall anywhere on the V). Steps 1.5 times
 // longer, in the pair rule or in the link rule, accept most of those pieces
-// (tried by hand: 141 and 136 of the 160 each): from 50 mm, 3 x (c + res)
-// = 108 mm of motion lands 58 mm past the dip, clear.
+// (tried by hand: 141 and 136 of the 160 each).
 TEST(PathCheck3d, PiecesThatGrazeBetweenSamplesAreRejected) {
   const PathCheckOptions o;
   std::mt19937 rng(2931);
