@@ -281,7 +281,7 @@ void bind_planning(py::module_& m) {
       .value("Reached", PlanStatus::Reached)
       .value("Deadlock", PlanStatus::Deadlock)
       .value("Stalled", PlanStatus::Stalled)
-      .value("Collision", PlanStatus::Collision)
+      .value("StepBlocked", PlanStatus::StepBlocked)
       .value("MarginBlocked", PlanStatus::MarginBlocked)
       .value("StepLimit", PlanStatus::StepLimit)
       .value("StartInCollision", PlanStatus::StartInCollision)

@@ -15,7 +15,7 @@ def load(path):
 
 
 PLAN_STATUS = {varm.PlanStatus.Reached: "reached", varm.PlanStatus.Deadlock: "deadlock",
-               varm.PlanStatus.Stalled: "stalled", varm.PlanStatus.Collision: "collision",
+               varm.PlanStatus.Stalled: "stalled", varm.PlanStatus.StepBlocked: "step_blocked",
                varm.PlanStatus.MarginBlocked: "margin_blocked"}
 
 

@@ -311,7 +311,7 @@ PlanResult ns_plan(const VirtualArms& arms, const World& world, const Eigen::Vec
       }
       if (!moved) {
         // The last (smallest) step tried: a collision, or only the margin.
-        result.status = c_trial.distance > 0 ? PlanStatus::MarginBlocked : PlanStatus::Collision;
+        result.status = c_trial.distance > 0 ? PlanStatus::MarginBlocked : PlanStatus::StepBlocked;
         result.blocking = c_trial;
         if (c_trial.link >= 0 && c_trial.other_link >= 0 && c_trial.other_link < c_trial.link)
           std::swap(result.blocking.link, result.blocking.other_link);

@@ -86,7 +86,7 @@ std::string to_string(PlanStatus s) {
     case PlanStatus::Reached: return "reached";
     case PlanStatus::Deadlock: return "deadlock";
     case PlanStatus::Stalled: return "stalled";
-    case PlanStatus::Collision: return "collision";
+    case PlanStatus::StepBlocked: return "step_blocked";
     case PlanStatus::MarginBlocked: return "margin_blocked";
     case PlanStatus::StepLimit: return "step_limit";
     case PlanStatus::StartInCollision: return "start_in_collision";
@@ -98,14 +98,14 @@ std::string to_string(PlanStatus s) {
 }
 
 std::string margin_hint(PlanStatus status, const ArmClearance& b, double margin, bool spatial) {
-  if (b.link < 0 || (status != PlanStatus::Collision && status != PlanStatus::MarginBlocked)) return "";
+  if (b.link < 0 || (status != PlanStatus::StepBlocked && status != PlanStatus::MarginBlocked)) return "";
   const bool pair = b.obstacle < 0 && b.other_link >= 0;
   const std::string what = pair ? "links " + std::to_string(b.link + 1) + " and " + std::to_string(b.other_link + 1)
                                 : "link " + std::to_string(b.link + 1) + " and obstacles[" +
                                       std::to_string(b.obstacle + 1) + "]";
   const std::string apart =
       std::isfinite(b.distance) ? " (" + format_length(b.distance) + " apart)" : std::string();
-  if (status == PlanStatus::Collision)
+  if (status == PlanStatus::StepBlocked)
     return what + apart + ": every step Step 5 tried would make them meet; the hybrid planner's global search " +
            "may find a way around";
   std::string fix = "lower planner.margin";
@@ -874,7 +874,7 @@ PlanResult plan_toward(const VirtualArms& arms, const World& world, const Eigen:
         break;
       }
       if (s.status == StepStatus::Blocked || s.status == StepStatus::MarginBlocked) {
-        result.status = s.status == StepStatus::Blocked ? PlanStatus::Collision : PlanStatus::MarginBlocked;
+        result.status = s.status == StepStatus::Blocked ? PlanStatus::StepBlocked : PlanStatus::MarginBlocked;
         result.blocking = s.blocking;
         result.hint = margin_hint(result.status, s.blocking, options.margin, spatial);
         break;

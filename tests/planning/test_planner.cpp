@@ -105,7 +105,7 @@ TEST(Planner, GoalInsideAnObstacleIsNeverReachedAndNeverHit) {
   const Obstacles obs({Obstacle::circle(l.scenario.goal, 0.1)});
   const PlanResult r = plan(l.scenario.arms, obs, l.scenario.start, l.scenario.goal, l.options);
   EXPECT_FALSE(r.reached());
-  EXPECT_TRUE(r.status == PlanStatus::Deadlock || r.status == PlanStatus::Collision ||
+  EXPECT_TRUE(r.status == PlanStatus::Deadlock || r.status == PlanStatus::StepBlocked ||
               r.status == PlanStatus::MarginBlocked)
       << to_string(r.status);
   EXPECT_TRUE(r.check.collision_free);

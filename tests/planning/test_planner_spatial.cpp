@@ -520,7 +520,7 @@ TEST(SpatialPlanner, APairBelowTheMarginAtTheStartDoesNotStopTheRestOfTheArm) {
   ASSERT_LT(start_gap, o.margin);
   const Eigen::Vector3d goal(0.5, 0.2, 0.4);
   const PlanResult r = plan(s.arms, world, ready(), goal, o);
-  EXPECT_NE(r.status, PlanStatus::Collision) << to_string(r.status);
+  EXPECT_NE(r.status, PlanStatus::StepBlocked) << to_string(r.status);
   EXPECT_GT(r.steps, 10) << to_string(r.status);
   KinematicsData d(s.arms);
   compute_positions(s.arms, ready(), d);

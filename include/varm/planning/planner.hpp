@@ -299,7 +299,7 @@ enum class PlanStatus {
   Reached,          ///< the goal is reached and the final path check passed
   Deadlock,         ///< no progress toward the goal over deadlock_steps steps
   Stalled,          ///< approach and motion below their fractions of the commanded motion over stall_steps steps
-  Collision,        ///< Step 5 could not resolve a collision (every step it tried would collide)
+  StepBlocked,      ///< Step 5 found no step: every step it tried would collide ("step_blocked"; the path so far is clear)
   /// Step 5 found only steps that bring a pair below `margin` closer, or
   /// one below it, at positive clearance; or the plan ended in a deadlock or
   /// stall while Step 5 held joints for such a pair (PlanResult::blocking, hint)

@@ -117,7 +117,7 @@ PlanRun run_plan(const Scenario& s, const PlanRunOptions& options) {
                            : plan_summary(run.result) + ", " + format_quantity(run.result.time_ms, "ms");
   // Stopped by Step 5 (the local planner's status stays the plan's): what frees it.
   const PlanStatus st = run.result.status;
-  if (plan_run_is_local(run) && (st == PlanStatus::Collision || st == PlanStatus::MarginBlocked) &&
+  if (plan_run_is_local(run) && (st == PlanStatus::StepBlocked || st == PlanStatus::MarginBlocked) &&
       !run.result.hint.empty())
     run.summary += "; " + run.result.hint;
   if (options.trajectory && run.reached()) run.timing = plan_run_timing(s, run, world);

@@ -237,7 +237,7 @@ nlohmann::json plan_json_fields(const Scenario& s, const PlannerOptions& o, cons
   if (!s.plan_goal.is_single_point()) add_goal_fields(j, s, o, r);
   // What stopped the planner (1-based), its clearance there and what frees it.
   const ArmClearance& b = r.blocking;
-  if ((r.status == PlanStatus::Collision || r.status == PlanStatus::MarginBlocked) && b.link >= 0) {
+  if ((r.status == PlanStatus::StepBlocked || r.status == PlanStatus::MarginBlocked) && b.link >= 0) {
     json by = b.obstacle >= 0 ? json{{"link", b.link + 1}, {"obstacle", b.obstacle + 1}}
                               : json{{"links", {b.link + 1, b.other_link + 1}}};
     by["clearance"] = detail::finite_or_null(b.distance);
