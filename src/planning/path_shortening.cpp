@@ -6,6 +6,7 @@
 #include <random>
 
 #include "elapsed.hpp"
+#include "unit_random.hpp"
 #include "varm/error.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/geometry/collision.hpp"
@@ -66,10 +67,10 @@ Eigen::Vector3d closest_on_segment(const Eigen::Vector3d& p, const Eigen::Vector
 // dx, the minimum-norm step of eq. (13) for the end-point alone (W = I),
 // damped by `damping`^2, plus `toward` (joint values) projected into the end-point's
 // null space (I - J+ J), weighted by `beta`. Result in ws.dq.
+// ws.data holds the positions of q (compute_positions) when called.
 void pull(const VirtualArms& arms, const Eigen::VectorXd& q, const Eigen::Vector3d& dx3,
           const Eigen::VectorXd& toward, double beta, Workspace& ws) {
   constexpr double damping = 1e-3;
-  compute_positions(arms, q, ws.data);
   const int m = arms.dof();
   if (!arms.chain().is_planar()) {
     const Eigen::Vector3d e = ws.data.points.col(arms.num_points() - 1);
@@ -190,8 +191,14 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
   if (near_bound()) return finish(ShorteningStatus::NearBound);
 
   std::mt19937 rng(o.seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto unit = [](std::mt19937& g) { return detail::unit_random(g); };
   std::vector<Eigen::VectorXd>& p = r.path;
+  // The end-point of every waypoint, parallel to p (forward kinematics once per waypoint).
+  std::vector<Eigen::Vector3d> tips;
+  tips.reserve(p.size());
+  for (const Eigen::VectorXd& q : p) tips.push_back(tip(arms, q, ws));
+  std::vector<Eigen::Vector3d> fresh_tips;
+  fresh_tips.reserve(2);
   std::vector<Eigen::VectorXd> fresh;  // the new waypoints of a span, between its ends
   std::vector<double> fresh_cost, fresh_end;
   fresh.reserve(2);
@@ -216,9 +223,11 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
     if (joint_now - old_joint + new_joint > r.joint_length_before) return false;
     // A lower bound first: the end-point's chords and the joint lengths.
     double bound = 0.0;
-    Eigen::Vector3d from_tip = tip(arms, at(i), ws);
+    fresh_tips.resize(fresh.size());
+    for (size_t k = 0; k < fresh.size(); ++k) fresh_tips[k] = tip(arms, fresh[k], ws);
+    Eigen::Vector3d from_tip = tips[static_cast<size_t>(i)];
     for (size_t k = 0; k <= fresh.size(); ++k) {
-      const Eigen::Vector3d to_tip = tip(arms, piece_end(k), ws);
+      const Eigen::Vector3d to_tip = k < fresh.size() ? fresh_tips[k] : tips[static_cast<size_t>(j)];
       bound += (to_tip - from_tip).norm() + o.joint_weight * (piece_end(k) - piece_start(k)).norm();
       from_tip = to_tip;
     }
@@ -240,6 +249,8 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
     const auto first = static_cast<std::ptrdiff_t>(i) + 1, last = static_cast<std::ptrdiff_t>(j);
     p.erase(p.begin() + first, p.begin() + last);
     p.insert(p.begin() + first, fresh.begin(), fresh.end());
+    tips.erase(tips.begin() + first, tips.begin() + last);
+    tips.insert(tips.begin() + first, fresh_tips.begin(), fresh_tips.end());
     cost.erase(cost.begin() + i, cost.begin() + j);
     cost.insert(cost.begin() + i, fresh_cost.begin(), fresh_cost.end());
     end.erase(end.begin() + i, end.begin() + j);
@@ -302,7 +313,8 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
         const bool split = n < 3 || w + 1 > n - 2 || unit(rng) < 0.5;
         const int i = w, j = split ? w + 1 : w + 2;
         const Eigen::VectorXd q0 = split ? Eigen::VectorXd(at(w) + f * (at(w + 1) - at(w))) : at(w + 1);
-        const Eigen::Vector3d pa = tip(arms, at(i), ws), pb = tip(arms, at(j), ws), pq = tip(arms, q0, ws);
+        const Eigen::Vector3d pa = tips[static_cast<size_t>(i)], pb = tips[static_cast<size_t>(j)];
+        const Eigen::Vector3d pq = tip(arms, q0, ws);  // ws.data: q0's positions, for the pull
         const double alpha = 0.2 + 0.8 * unit(rng), beta = unit(rng) < 0.5 ? 0.0 : unit(rng);
         pull(arms, q0, alpha * (closest_on_segment(pq, pa, pb, planar) - pq), 0.5 * (at(i) + at(j)), beta, ws);
         Eigen::VectorXd q1 = q0 + ws.dq;

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../../src/planning/unit_random.hpp"
 #include "support/alloc_counter.hpp"
 #include "support/planning_scenes.hpp"
 #include "varm/error.hpp"
@@ -19,6 +20,19 @@
 
 namespace varm {
 namespace {
+
+// The planners' uniform numbers are the standard library's, drawn for
+// drawn (the same seed gives the same shortening as before), in [0, 1).
+TEST(PathShortening, UnitRandomIsTheStandardUniformDistribution) {
+  std::mt19937 a(7), b(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 10000; ++i) {
+    const double u = detail::unit_random(a);
+    EXPECT_EQ(u, unit(b)) << i;
+    EXPECT_GE(u, 0.0);
+    EXPECT_LT(u, 1.0);
+  }
+}
 
 // Attempts, not time, end the runs of these tests (so they are repeatable).
 ShorteningOptions by_attempts(int attempts, unsigned seed = 1) {
