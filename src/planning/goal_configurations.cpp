@@ -3,10 +3,15 @@
 #include <algorithm>
 #include <limits>
 #include <cmath>
+#include <memory>
 #include <random>
 
+#include <Eigen/Cholesky>
+
 #include "elapsed.hpp"
+#include "unit_random.hpp"
 #include "varm/error.hpp"
+#include "varm/geometry/sphere_check.hpp"
 #include "varm/kinematics/inverse_kinematics.hpp"
 #include "varm/kinematics/priority_solver.hpp"
 #include "varm/kinematics/kinematics.hpp"
@@ -67,14 +72,13 @@ class SeedSequence {
     for (int k = 0; k < chain_.dof(); ++k) {
       const auto& lim = chain_.link(k).limits;
       const double lo = lim ? lim->lower : -EIGEN_PI, hi = lim ? lim->upper : EIGEN_PI;
-      s[k] = near_start ? start_w_[k] + normal_(rng_) : lo + (hi - lo) * unit_(rng_);
+      s[k] = near_start ? start_w_[k] + normal_(rng_) : lo + (hi - lo) * detail::unit_random(rng_);
     }
   }
   const Chain& chain_;
   const Eigen::VectorXd& start_w_;
   const std::vector<Eigen::VectorXd>& extra_;
   std::mt19937 rng_;
-  std::uniform_real_distribution<double> unit_{0.0, 1.0};
   std::normal_distribution<double> normal_{0.0, 0.6};
 };
 
@@ -90,6 +94,41 @@ void sort_by_distance(const Chain& chain, const Eigen::VectorXd& start_w,
   std::vector<Eigen::VectorXd> sorted;
   for (const size_t i : order) sorted.push_back(std::move(configurations[i]));
   configurations = std::move(sorted);
+}
+
+// The end-point step of eq. (11)-(13) in space (W = I, 3 rows), with the
+// null-space term of eq. (12) when u is given: dtheta = u + J^T (J J^T)^-1
+// (dX* - J u), the minimum-norm step, which PrioritySolver gives too where J
+// has full rank and no bound is reached (its QR's full-rank case, up to
+// rounding). Taken only when J J^T is well conditioned (pivots above 1e-6 of
+// its trace: far inside the solver's rank tolerances), the step within its
+// bounds (unless the limits are off) and within max_step_norm; false
+// otherwise, and the caller asks the solver. Allocates nothing.
+bool fast_end_point_step(const Eigen::MatrixXd& J, const Eigen::VectorXd& dx_star, const Eigen::VectorXd* u,
+                         const StepBounds& bounds, const SolverOptions& solver, Eigen::VectorXd& dq) {
+  if (J.rows() != 3 || solver.decomposition != RankDecomposition::ColumnPivotingQR) return false;
+  const Eigen::Index m = J.cols();
+  Eigen::Matrix3d jj = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d r = dx_star.head<3>();
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const Eigen::Vector3d c = J.col(k);
+    jj.noalias() += c * c.transpose();
+    if (u) r -= c * (*u)[k];
+  }
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(jj);
+  const double floor = std::max(1e-6 * jj.trace(), 1e-12);
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > floor)) return false;
+  const Eigen::Vector3d y = ldlt.solve(r);
+  for (Eigen::Index k = 0; k < m; ++k) dq[k] = (u ? (*u)[k] : 0.0) + J.col(k).dot(y);
+  if (!dq.allFinite()) return false;
+  if (solver.limits != LimitMode::Off) {
+    for (Eigen::Index k = 0; k < m; ++k) {
+      const double lo = bounds.lower[k], hi = bounds.upper[k];
+      if (dq[k] < lo - 1e-12 * std::max(1.0, std::abs(lo)) || dq[k] > hi + 1e-12 * std::max(1.0, std::abs(hi)))
+        return false;
+    }
+  }
+  return !(dq.norm() > solver.max_step_norm);
 }
 
 bool distinct_from(const std::vector<Eigen::VectorXd>& configurations, const Eigen::VectorXd& q, double separation) {
@@ -178,6 +217,7 @@ void validate(const GoalConfigurationOptions& o) {
   require_positive(o.min_clearance, "goals", "min_clearance");
   require_non_negative(o.min_separation, "goals", "min_separation");
   require_in_range(o.posture_iterations, 0, 100000, "goals", "posture_iterations");
+  require_in_range(o.stall_iterations, 0, 100000, "goals", "stall_iterations");
   require_non_negative(o.joint_min_clearance, "goals", "joint_min_clearance");
 }
 
@@ -208,9 +248,33 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
   Eigen::VectorXd dx_star(dim), dx(dim), dq(m), q(m), u(m), pulled(m), nearer(m);
   SeedSequence seeds(arms.chain(), start_w, o.extra_seeds, o.seed);
 
+  // The float spheres first where they cover the model (World::sphere_model):
+  // what they accept at margin min_clearance has an exact clearance above it
+  // (sphere_check.hpp), so the answer is the exact test's; the exact
+  // clearance decides what they refuse, exact up to twice min_clearance
+  // (above the cutoff the value only says it is above).
+  std::unique_ptr<const SphereChecker> spheres;
+  if (world.spatial() && world.sphere_model() != nullptr && o.screen) {
+    SphereCheckOptions so;
+    so.margin = o.min_clearance;
+    try {
+      auto c = std::make_unique<const SphereChecker>(arms.chain(), *world.sphere_model(), world.shapes(), so);
+      if (c->supported()) spheres = std::move(c);  // a mesh only as its box: the exact checks alone
+    } catch (const InputError&) {
+      // More spheres than the kernel takes, a margin out of its range: the exact checks alone.
+    }
+  }
   const auto clear = [&](const Eigen::VectorXd& c) {
+    if (spheres && spheres->valid(c)) return true;
     compute_positions(arms, c, arm_data);
-    return clearance(arms, world, arm_data, world_data) > o.min_clearance;
+    return clearance(arms, world, arm_data, world_data, 2 * o.min_clearance) > o.min_clearance;
+  };
+  // The step of eq. (11)-(13): the fast one in space where it applies, else the solver's.
+  const bool fast = dim == 3 && o.fast_step;
+  const Eigen::VectorXd no_pull;
+  const auto step = [&](const Eigen::VectorXd* pull) {
+    if (fast && fast_end_point_step(tip_data.jacobian, dx_star, pull, bounds, o.solver, dq)) return;
+    solver.solve(tip_data.jacobian, weights, dx_star, pull ? *pull : no_pull, &bounds, dq, dx);
   };
   // A pulled configuration back within tolerance (the pull is first order:
   // 0.25 rad in the null space moves the end-point by millimetres): a few
@@ -221,7 +285,7 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
       dx_star = goal - tip_data.points.col(0).head(dim);
       if (dx_star.norm() <= o.tolerance) return true;
       step_bounds(arms.chain(), c, std::numeric_limits<double>::infinity(), bounds);
-      solver.solve(tip_data.jacobian, weights, dx_star, Eigen::VectorXd(), &bounds, dq, dx);
+      step(nullptr);
       if (!dq.allFinite()) return false;
       c += dq;
       normalise(arms.chain(), c);
@@ -255,7 +319,7 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
         compute_kinematics(tip, p, tip_data);
         dx_star = goal - tip_data.points.col(0).head(dim);
         step_bounds(arms.chain(), p, std::numeric_limits<double>::infinity(), bounds);
-        solver.solve(tip_data.jacobian, weights, dx_star, u, &bounds, dq, dx);  // eq. (11), (12)
+        step(&u);  // eq. (11), (12)
         if (!dq.allFinite()) break;
         p += dq;
         normalise(arms.chain(), p);
@@ -281,6 +345,9 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
     normalise(arms.chain(), q);
     ++out.seeds_tried;
     bool converged = false;
+    // The seed's least error so far and the iteration that set it (stall_iterations).
+    double best_e = std::numeric_limits<double>::infinity();
+    int best_it = 0;
     for (int it = 0; it < o.max_iterations; ++it) {
       if (deadline.expired()) {
         out.time_limited = true;
@@ -293,9 +360,14 @@ GoalConfigurations goal_configurations(const VirtualArms& arms, const World& wor
         converged = true;
         break;
       }
+      // A seed whose error has not fallen by 1 % in stall_iterations
+      // iterations is stuck (a joint limit, a singularity, out of reach from
+      // its branch): given up.
+      if (e < 0.99 * best_e) best_e = e, best_it = it;
+      else if (o.stall_iterations > 0 && it - best_it >= o.stall_iterations) break;
       if (e > o.max_step) dx_star *= o.max_step / e;
       step_bounds(arms.chain(), q, std::numeric_limits<double>::infinity(), bounds);
-      solver.solve(tip_data.jacobian, weights, dx_star, Eigen::VectorXd(), &bounds, dq, dx);  // eq. (11), (13)
+      step(nullptr);  // eq. (11), (13)
       if (!dq.allFinite()) break;
       q += dq;
       normalise(arms.chain(), q);

@@ -7,13 +7,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
+#include <random>
 
 #include <gtest/gtest.h>
 
 #include "support/panda_table.hpp"
 #include "support/planning_scenes.hpp"
 #include "support/sample_arms.hpp"
+#include "support/spatial_scenes.hpp"
 #include "varm/geometry/arm_collision.hpp"
+#include "varm/geometry/sphere_model.hpp"
 #include "varm/error.hpp"
 #include "varm/kinematics/kinematics.hpp"
 #include "varm/planning/goal.hpp"
@@ -39,6 +43,76 @@ void expect_valid(const test::PlanningScene& s, const GoalConfigurations& g, con
     for (size_t j = 0; j < i; ++j)
       EXPECT_GT((g.configurations[j] - q).cwiseAbs().maxCoeff(), o.min_separation);
   }
+}
+
+// The Panda-like arm's capsules with the hand, the pairs the bench3d scenes
+// leave out ignored (the spheres' margin would block every configuration).
+ArmCollisionModel panda_for_goal_spheres(const Chain& chain) {
+  const ArmCollisionModel hand = test::panda_with_hand(chain);
+  std::vector<std::vector<LinkPrimitive>> prims(static_cast<size_t>(hand.num_links()));
+  for (int k = 0; k < hand.num_links(); ++k)
+    for (int p = hand.link_begin(k); p < hand.link_end(k); ++p) prims[static_cast<size_t>(k)].push_back(hand.primitive(p));
+  return ArmCollisionModel::with_primitives(chain, prims, {{2, 4}, {4, 7}, {5, 7}});
+}
+
+// In space: the fast end-point step, the spheres' screen and the stall rule
+// give configurations at the goal, within the limits and clear by the exact
+// model (the world without spheres measures); the screen alone changes no
+// answer, so the configurations are the same as without it.
+TEST(GoalConfigurations, InSpaceTheFastPathsGiveConfigurationsAtTheGoalClearByTheExactModel) {
+  const VirtualArms arms(test::panda_chain(), test::panda_points(), Task::spatial_xyz());
+  const ArmCollisionModel model = panda_for_goal_spheres(arms.chain());
+  const std::shared_ptr<const ArmCollisionModel> spheres = covering_spheres(arms.chain(), model);
+  ASSERT_NE(spheres, nullptr);
+  const VirtualArms tip(arms.chain(), {}, Task::spatial_xyz());
+  KinematicsData tip_data(tip), data(arms);
+  std::mt19937 rng(5);
+  int found_fast = 0, found_solver = 0;
+  for (int scene = 0; scene < 6; ++scene) {
+    const Shapes shapes = test::random_shapes(rng, 8);
+    const World exact_world(model, shapes);
+    const World world(model, shapes, spheres);
+    WorldData world_data(exact_world);
+    // A start and a goal (the tip of another configuration) both clear.
+    Eigen::VectorXd start, at_goal;
+    const auto clear_configuration = [&](Eigen::VectorXd& q) {
+      for (int attempt = 0; attempt < 500; ++attempt) {
+        q = test::random_within_limits(rng, arms.chain());
+        compute_positions(arms, q, data);
+        if (clearance(arms, exact_world, data, world_data) > 0.02) return true;
+      }
+      return false;
+    };
+    if (!clear_configuration(start) || !clear_configuration(at_goal)) continue;
+    compute_positions(tip, at_goal, tip_data);
+    const Eigen::Vector3d goal = tip_data.points.col(0);
+    GoalConfigurationOptions fast_o, solver_o, screen_o;
+    fast_o.max_seeds = solver_o.max_seeds = screen_o.max_seeds = 60;
+    solver_o.fast_step = screen_o.fast_step = false;
+    solver_o.screen = false;
+    solver_o.stall_iterations = screen_o.stall_iterations = 0;
+    const GoalConfigurations fast = goal_configurations(arms, world, start, goal, fast_o);
+    const GoalConfigurations solver = goal_configurations(arms, world, start, goal, solver_o);
+    const GoalConfigurations screened = goal_configurations(arms, world, start, goal, screen_o);
+    EXPECT_EQ(screened.configurations, solver.configurations) << scene;
+    EXPECT_EQ(screened.converged, solver.converged) << scene;
+    for (const GoalConfigurations* g : {&fast, &solver}) {
+      for (const Eigen::VectorXd& q : g->configurations) {
+        compute_positions(tip, q, tip_data);
+        EXPECT_LE((tip_data.points.col(0) - goal).norm(), fast_o.tolerance) << scene;
+        compute_positions(arms, q, data);
+        EXPECT_GT(clearance(arms, exact_world, data, world_data), fast_o.min_clearance) << scene;
+        for (int k = 0; k < arms.dof(); ++k) {
+          EXPECT_GE(q[k], arms.chain().link(k).limits->lower);
+          EXPECT_LE(q[k], arms.chain().link(k).limits->upper);
+        }
+      }
+    }
+    found_fast += static_cast<int>(fast.configurations.size());
+    found_solver += static_cast<int>(solver.configurations.size());
+  }
+  EXPECT_GT(found_fast, 0);
+  EXPECT_GT(found_solver, 0);
 }
 
 TEST(GoalConfigurations, ReachTheGoalCollisionFreeAndDistinct) {
@@ -212,6 +286,14 @@ TEST(GoalConfigurations, BadOptionsNameTheField) {
     FAIL() << "no exception";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "goals.posture_iterations");
+  }
+  o = {};
+  o.stall_iterations = -1;
+  try {
+    goal_configurations(s.arms, s.obstacles, s.start, s.goal, o);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "goals.stall_iterations");
   }
 }
 

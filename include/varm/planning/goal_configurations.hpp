@@ -60,6 +60,18 @@ struct GoalConfigurationOptions {
   /// the pull stops at the first that collides (near the start often means
   /// in the fixture the goal lies in).
   int posture_iterations = 30;
+  /// >= 0 (0: off): a seed whose end-point error has not fallen by 1 % in
+  /// this many iterations is given up (stuck at a joint limit, a singularity,
+  /// or out of reach from its branch), before max_iterations.
+  int stall_iterations = 8;
+  /// In space, the IK's step as J^T (J J^T)^-1 (dX* - J u) + u where J J^T is
+  /// well conditioned and the step within its bounds (the solver's step
+  /// there, eq. 11-13, up to rounding); the solver otherwise.
+  bool fast_step = true;
+  /// In space, with the world's sphere model: the clearance tests ask the
+  /// float spheres first (what they accept the exact test accepts too), the
+  /// exact clearance decides the rest. The same answers, in less time.
+  bool screen = true;
   /// Extra seeds tried first (e.g. where a local planner stopped), each m values.
   std::vector<Eigen::VectorXd> extra_seeds;
   CollisionOptions collision;
