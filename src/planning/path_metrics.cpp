@@ -25,10 +25,6 @@ Eigen::VectorXd joint_path_lengths(const std::vector<Eigen::VectorXd>& path) {
 TraceWorkspace::TraceWorkspace(const VirtualArms& arms)
     : data(arms), q(arms.dof()), link(2, arms.dof()), turn(2, arms.dof()) {
   const Chain& c = arms.chain();
-  if (!c.is_planar()) {
-    joint_rot.assign(static_cast<size_t>(c.dof()), Eigen::Matrix3d::Identity());
-    joint_turn.assign(static_cast<size_t>(c.dof()), Eigen::Matrix3d::Identity());
-  }
   rotating = c.is_planar();
   for (int k = 0; k < c.dof(); ++k) rotating = rotating && c.link(k).joint == JointType::Revolute;
 }
@@ -41,38 +37,46 @@ double end_point_piece_length(const VirtualArms& arms, const Eigen::VectorXd& a,
   if (!arms.chain().is_planar()) {
     // compute_positions' frames up to the end-point's link: F_k = E_{k-1}
     // O_k Rot(axis_k, q_k) (revolute) or translated by q_k axis_k
-    // (prismatic), E_k = F_k moved by length_k along its x axis. Along the
-    // piece q_k moves by a constant dq_k per sample, so Rot(axis_k, q_k)
-    // turns by Rot(axis_k, dq_k) (rounding aside: about 1e-16 per sample).
+    // (prismatic), E_k = F_k moved by length_k along its x axis, so the
+    // end-point is base O_0 Rot_0 T_0 O_1 Rot_1 ... O_t Rot_t offset (T_k the
+    // move by length_k along x): evaluated from the offset back to the base,
+    // a rotation (Rodrigues) and a rigid map per joint, no frame products.
+    // Along the piece q_k moves by a constant dq_k per sample, so each
+    // rotation's (cos, sin) turns by those of dq_k (rounding aside: about
+    // 1e-16 per sample). ws.link / ws.turn hold them per joint.
     const Chain& c = arms.chain();
     const PointAttachment& tip = arms.point(arms.num_points() - 1);
     const double n = static_cast<double>(samples);
     for (int k = 0; k <= tip.link0; ++k) {
-      const LinkSpec& l = c.link(k);
-      if (l.joint != JointType::Revolute) continue;
-      const size_t ku = static_cast<size_t>(k);
-      ws.joint_rot[ku] = Eigen::AngleAxisd(a[k], l.axis).toRotationMatrix();
-      ws.joint_turn[ku] = Eigen::AngleAxisd((b[k] - a[k]) / n, l.axis).toRotationMatrix();
+      if (c.link(k).joint != JointType::Revolute) continue;
+      const double d = (b[k] - a[k]) / n;
+      ws.link.col(k) << std::cos(a[k]), std::sin(a[k]);
+      ws.turn.col(k) << std::cos(d), std::sin(d);
     }
     const auto end_point = [&](double t) {
-      Eigen::Isometry3d e = c.base();
-      for (int k = 0;; ++k) {
+      Eigen::Vector3d v = tip.offset;
+      for (int k = tip.link0; k >= 0; --k) {
         const LinkSpec& l = c.link(k);
-        Eigen::Isometry3d f = e * l.origin;
-        if (l.joint == JointType::Revolute)
-          f.linear() = f.linear() * ws.joint_rot[static_cast<size_t>(k)];
-        else
-          f.translation() += f.linear() * ((a[k] + (b[k] - a[k]) * t) * l.axis);
-        if (k == tip.link0) return Eigen::Vector3d(f * tip.offset);
-        e = f;
-        e.translation() += f.linear().col(0) * l.length;
+        if (l.joint == JointType::Revolute) {
+          const double co = ws.link(0, k), si = ws.link(1, k);
+          const Eigen::Vector3d& ax = l.axis;
+          v = co * v + si * ax.cross(v) + ((1 - co) * ax.dot(v)) * ax;
+        } else {
+          v += (a[k] + (b[k] - a[k]) * t) * l.axis;
+        }
+        v = l.origin * v;
+        if (k > 0) v.x() += c.link(k - 1).length;
       }
+      return Eigen::Vector3d(c.base() * v);
     };
     Eigen::Vector3d last = end_point(0.0);
     for (int s = 1; s <= samples; ++s) {
-      for (int k = 0; k <= tip.link0; ++k)
-        if (c.link(k).joint == JointType::Revolute)
-          ws.joint_rot[static_cast<size_t>(k)] = ws.joint_rot[static_cast<size_t>(k)] * ws.joint_turn[static_cast<size_t>(k)];
+      for (int k = 0; k <= tip.link0; ++k) {
+        if (c.link(k).joint != JointType::Revolute) continue;
+        const double co = ws.link(0, k), si = ws.link(1, k), tc = ws.turn(0, k), ts = ws.turn(1, k);
+        ws.link(0, k) = co * tc - si * ts;
+        ws.link(1, k) = si * tc + co * ts;
+      }
       const Eigen::Vector3d p = end_point(static_cast<double>(s) / samples);
       length += (p - last).norm();
       last = p;

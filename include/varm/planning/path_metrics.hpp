@@ -30,11 +30,11 @@ struct TraceWorkspace {
   explicit TraceWorkspace(const VirtualArms& arms);
   KinematicsData data;
   Eigen::VectorXd q;
-  Eigen::Matrix2Xd link, turn;  ///< planar revolute chains: per link, its rotating vector and its turn per sample
+  /// Per link: planar revolute chains, its rotating vector and its turn per
+  /// sample; spatial chains, per revolute joint the (cos, sin) of its angle
+  /// at the current sample and of its turn per sample.
+  Eigen::Matrix2Xd link, turn;
   bool rotating = false;        ///< the chain is planar with revolute joints only
-  /// Spatial chains, per joint: its rotation at the current sample and its
-  /// turn per sample (revolute joints; identity for prismatic ones).
-  std::vector<Eigen::Matrix3d> joint_rot, joint_turn;
 };
 
 /// The end-point's trace along one straight piece a -> b, sampled as
