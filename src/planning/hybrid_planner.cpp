@@ -51,6 +51,7 @@ void validate(const HybridOptions& o) {
   validate(o.local);
   validate(o.goals);
   require_in_range(o.spatial_goal_seeds, 1, 100000, "goals", "spatial_goal_seeds");
+  require_in_range(o.spatial_goal_count, 0, 1000, "goals", "spatial_goal_count");
   require_in_range(o.spatial_shortening_attempts, 0, 1000000, "shortening", "spatial_attempts");
   require(o.spatial_joint_weight >= 0 && std::isfinite(o.spatial_joint_weight), "shortening", "spatial_joint_weight",
           "a finite number >= 0", o.spatial_joint_weight);
@@ -279,6 +280,7 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
   // In space most IK solutions of a point goal meet the fixture around it
   // (the end-point's 3 coordinates leave 4 of 7 joints free): more seeds.
   if (world.spatial()) go.max_seeds = std::max(go.max_seeds, options.spatial_goal_seeds);
+  if (world.spatial() && options.spatial_goal_count > 0) go.count = std::min(go.count, options.spatial_goal_count);
   go.extra_seeds.insert(go.extra_seeds.end(), extra_seeds.begin(), extra_seeds.end());
   const GoalConfigurations goals = point ? goal_configurations(arms, world, start_w, goal, go, deadline)
                                          : goal_configurations(arms, world, start_w, goal_set, go, deadline);

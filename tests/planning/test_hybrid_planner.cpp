@@ -65,6 +65,14 @@ TEST(HybridPlanner, RefusesNestedOptionsItWouldOverwrite) {
       EXPECT_EQ(e.field(), field);
     }
   }
+  HybridOptions count;
+  count.spatial_goal_count = -1;
+  try {
+    validate(count);
+    ADD_FAILURE() << "a negative spatial_goal_count is accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "goals.spatial_goal_count");
+  }
   HybridOptions same;  // set to what the hybrid gives them
   same.seed = 7;
   same.goals.seed = 7;

@@ -51,6 +51,11 @@ struct HybridOptions {
   GoalConfigurationOptions goals;
   /// >= 1: goals.max_seeds at least this in a spatial world.
   int spatial_goal_seeds = 300;
+  /// >= 0: in a spatial world goals.count at most this (0: goals.count as
+  /// it is). 3 against 6: the goal configurations in about half the time,
+  /// and on bench3d and fresh-seed scenes the same success with paths as
+  /// short or shorter in the median (docs/PERFORMANCE.md).
+  int spatial_goal_count = 3;
   /// >= 0: in a spatial world the shortening makes at most this many
   /// attempts (its stall window a third of them). In any world OMPL's
   /// simplifier is left out when the shortening follows (it does the same
