@@ -282,6 +282,7 @@ void bind_io(py::module_& m) {
             d["reweights"] = cmd.reweights;
             d["halvings"] = cmd.halvings;
             d["frozen"] = cmd.frozen;
+            d["remembered"] = cmd.remembered;
             d["damper_solves"] = cmd.damper_solves;
             d["link_pairs"] = cmd.link_pairs;
             return d;

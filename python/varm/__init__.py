@@ -155,7 +155,7 @@ class Controller:
     step(q, qd, t) returns the command as a dict (status, qd, dq, clearance, closing_speed,
     goal_distance, damped, step_time_us, planner; the dampers per point: distance, approach, bound,
     active, and per link: link_distance, link_approach, link_bound, link_active; self_distance, self_active; damper_met; the step's
-    work: reweights, halvings, frozen, damper_solves, link_pairs). Obstacles are where the scenario builds them until
+    work: reweights, halvings, frozen, remembered, damper_solves, link_pairs). Obstacles are where the scenario builds them until
     place_obstacles(t) (their motions at time t) or set_obstacle_pose(i, position, velocity) moves them;
     set_goal(position) or set_goal(joints=q) changes the goal."""
 

@@ -140,6 +140,10 @@ PlannerWorkspace::PlannerWorkspace(const VirtualArms& arms, const World& world, 
       frozen(static_cast<size_t>(arms.dof()), 0),
       jacobian(arms.rows(), arms.dof()),
       dx_star_0(arms.rows()),
+      step5{false, false, std::vector<char>(static_cast<size_t>(arms.dof()), 0),
+            std::vector<int>(static_cast<size_t>(arms.num_points()), 0), 0, 0},
+      point_reweights(static_cast<size_t>(arms.num_points()), 0),
+      weights_0(arms.rows()),
       rounding(1e-3 * min_check_resolution(arms)),
       capacity_(world.num_obstacles() + arms.dof()) {
   world.require_arm(arms);
@@ -217,6 +221,7 @@ void PlannerWorkspace::set_goal(const VirtualArms& arms, const GoalTarget& t) {
   weights.resize(rows);
   dx.resize(rows);
   dx_star_0.resize(rows);
+  weights_0.resize(rows);
   jacobian.resize(rows, m);
   approach_solver.reset();
   if (rotation_rows > 0) {
@@ -582,6 +587,11 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
   const int rot = t ? ws.rotation_rows : 0;  // the tip's rotation rows (pose)
   const Eigen::Index point_rows = arms.rows();
   StepResult r;
+  // Step 5's memory (off by default): the last step's, valid again only
+  // after this one moves with joints held still.
+  PlannerWorkspace::Step5Memory& memory = ws.step5;
+  const bool recall = memory.remember && memory.valid;
+  memory.valid = false;
   compute_kinematics(arms, q, ws.now);
   StepError e_now;
   if (t) {
@@ -673,6 +683,35 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
                               t->joints, ws, q)
              : posture_vector(arms.chain(), o.posture_gain, o.posture_step, ws.posture_target, ws, q);
   PrioritySolver& solver = approach ? *ws.approach_solver : ws.solver;
+  // The memory: Unused, Trying (this attempt is the remembered step), Failed.
+  enum class Recall { Unused, Trying, Failed } recalled = Recall::Unused;
+  int halved = 0, halved_at_solve = 0;  // dX* halvings since the first hold, and at the last solve
+  if (memory.remember) {
+    std::fill(ws.point_reweights.begin(), ws.point_reweights.end(), 0);
+    ws.weights_0 = ws.weights;
+  }
+  // Whether link k fails Step 5 at the trial (clearance 0, or below the
+  // margin and below what it was, beyond the rounding of a pair held rigid).
+  auto failing = [&](int k) {
+    const double c = ws.link_clearance_trial[k];
+    return !(c > 0.0) || (c < o.margin && c < ws.link_clearance_now[k] - ws.rounding);
+  };
+  // The joints [lo, hi] that move failing link k's pair against each other
+  // (a link against an obstacle: every joint up to it); false with no pair.
+  auto held_joints = [&](int k, int& lo, int& hi) {
+    const ArmClearance pair = trial_link_nearest(arms, world, ws, k, cutoff);
+    if (pair.link < 0) return false;
+    lo = pair.obstacle >= 0 ? 0 : pair.link + 1;
+    hi = std::min(pair.obstacle >= 0 ? pair.link : pair.other_link, m - 1);
+    return true;
+  };
+  // J with the held joints' columns zero.
+  auto hold_columns = [&] {
+    ws.jacobian.topRows(point_rows) = ws.now.jacobian;
+    if (rot > 0) tip_rotation_jacobian(arms, ws.now, ws.jacobian.bottomRows(rot));
+    for (int k = 0; k < m; ++k)
+      if (ws.frozen[static_cast<size_t>(k)]) ws.jacobian.col(k).setZero();
+  };
   for (int attempt = 0;; ++attempt) {
     // Step 4: eq. (11), (13), (14). After a halving of dX* alone W and J are
     // unchanged, and the step, linear in dX*, is halved without a new solve.
@@ -692,6 +731,13 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
         r.status = StepStatus::Numerical;
         return r;
       }
+      halved_at_solve = halved;
+      if (recalled == Recall::Trying)  // the remembered step's halvings after its solve
+        for (int h = 0; h < memory.halvings_after_solve; ++h) {
+          ws.dx_star *= 0.5;
+          ws.dq *= 0.5;
+          ws.dx *= 0.5;
+        }
     }
     // The step is first order: keep the largest predicted point motion bounded,
     // and the joint step itself (near a singularity a small J dq can need a huge dq).
@@ -715,7 +761,7 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
     int worst = -1;
     for (int k = 0; k < m; ++k) {
       const double c = ws.link_clearance_trial[k];
-      if (!(c > 0.0) || (c < o.margin && c < ws.link_clearance_now[k] - ws.rounding)) {
+      if (failing(k)) {
         colliding = true;
         collides = collides || !(c > 0.0);
         if (worst < 0 || c < ws.link_clearance_trial[worst]) worst = k;
@@ -737,11 +783,62 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
         r.goal_distance = (goal - point_at(ws.trial, n - 1, spatial)).norm();
       r.clearance = ws.link_clearance_trial.minCoeff();
       r.frozen = frozen;
+      r.remembered = recalled == Recall::Trying;
+      if (memory.remember && frozen > 0) {
+        if (!r.remembered) {  // what this step's Step 5 ended with
+          memory.frozen = ws.frozen;
+          memory.reweights = ws.point_reweights;
+          memory.halvings_before_solve = halved_at_solve;
+          memory.halvings_after_solve = halved - halved_at_solve;
+        }
+        memory.valid = true;
+      }
       return r;
+    }
+    if (recall && recalled == Recall::Unused && attempt == 0) {
+      // The memory applies when its held joints hold every failing link's pair.
+      bool held = true;
+      for (int k = 0; k < m && held; ++k) {
+        int lo = 0, hi = -1;
+        if (!failing(k)) continue;
+        if (!held_joints(k, lo, hi)) held = false;
+        for (int j = lo; j <= hi && held; ++j) held = memory.frozen[static_cast<size_t>(j)] != 0;
+      }
+      if (held) {
+        // The remembered step: its re-weightings, its held joints, dX* halved as it was.
+        recalled = Recall::Trying;
+        r.blocking = trial_link_nearest(arms, world, ws, worst, cutoff);
+        if (ws.link_clearance_now[worst] < cutoff_now) r.blocking.distance = ws.link_clearance_now[worst];
+        r.blocking.on_link = r.blocking.on_other = Eigen::Vector3d::Zero();
+        for (int i = 0; i < n; ++i)
+          for (int c = 0; c < memory.reweights[static_cast<size_t>(i)]; ++c) ws.weights.segment(dim * i, dim) *= o.k_i;
+        frozen = 0;
+        for (int k = 0; k < m; ++k) frozen += (ws.frozen[static_cast<size_t>(k)] = memory.frozen[static_cast<size_t>(k)]);
+        ws.dx_star = ws.dx_star_0;
+        for (int h = 0; h < memory.halvings_before_solve; ++h) ws.dx_star *= 0.5;
+        hold_columns();
+        solve = true;
+        continue;
+      }
+    }
+    if (recalled == Recall::Trying) {
+      // The remembered step fails: Step 5 from its first attempt, as without the memory.
+      recalled = Recall::Failed;
+      ws.weights = ws.weights_0;
+      ws.dx_star = ws.dx_star_0;
+      std::fill(ws.frozen.begin(), ws.frozen.end(), 0);
+      frozen = 0;
+      r.blocking = {};
+      hold_columns();
+      solve = true;
+      continue;
     }
     if (reweights_left > 0) {
       for (int i = 0; i < n; ++i)
-        if (ws.point_colliding[static_cast<size_t>(i)]) ws.weights.segment(dim * i, dim) *= o.k_i;
+        if (ws.point_colliding[static_cast<size_t>(i)]) {
+          ws.weights.segment(dim * i, dim) *= o.k_i;
+          if (memory.remember) ++ws.point_reweights[static_cast<size_t>(i)];
+        }
       --reweights_left;
       ++r.reweights;
       solve = true;
@@ -753,6 +850,7 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
       ws.dx *= 0.5;
       --halvings_left;
       ++r.halvings;
+      if (freezing) ++halved;
       solve = false;
       continue;
     }
@@ -762,12 +860,8 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
     // the whole dX* again; at most one such solve per joint.
     bool more = false;
     for (int k = 0; k < m; ++k) {
-      const double c = ws.link_clearance_trial[k];
-      if (c > 0.0 && !(c < o.margin && c < ws.link_clearance_now[k] - ws.rounding)) continue;
-      const ArmClearance pair = trial_link_nearest(arms, world, ws, k, cutoff);
-      if (pair.link < 0) continue;
-      const int lo = pair.obstacle >= 0 ? 0 : pair.link + 1;
-      const int hi = std::min(pair.obstacle >= 0 ? pair.link : pair.other_link, m - 1);
+      int lo = 0, hi = -1;
+      if (!failing(k) || !held_joints(k, lo, hi)) continue;
       for (int j = lo; j <= hi; ++j)
         if (!ws.frozen[static_cast<size_t>(j)]) {
           ws.frozen[static_cast<size_t>(j)] = 1;
@@ -791,10 +885,7 @@ StepResult step_toward(const VirtualArms& arms, const World& world, const Eigen:
       ws.dx_star = ws.dx_star_0;
       halvings_left = o.max_halvings;
     }
-    ws.jacobian.topRows(point_rows) = ws.now.jacobian;
-    if (rot > 0) tip_rotation_jacobian(arms, ws.now, ws.jacobian.bottomRows(rot));
-    for (int k = 0; k < m; ++k)
-      if (ws.frozen[static_cast<size_t>(k)]) ws.jacobian.col(k).setZero();
+    hold_columns();
     solve = true;
   }
 }

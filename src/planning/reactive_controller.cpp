@@ -277,12 +277,36 @@ ReactiveController::ReactiveController(const VirtualArms& arms, const World& wor
   };
   warm(s.damper_solver, n + capacity);
   for (int r = 1; r <= compact_rows; ++r) warm(s.compact[static_cast<size_t>(r - 1)], r);
+  // The planner's own one-level solver likewise: its hierarchy's buffers
+  // (the posture's u level) are sized on its first solve that saturates a
+  // joint bound, which the planner step below does not make (a period near
+  // a joint limit allocated). With and without u, all joints and some held
+  // (Step 5's zero columns).
+  {
+    PlannerWorkspace& ws = s.ws;
+    const Eigen::Index rows = ws.dx_star.size();
+    Eigen::MatrixXd jw(rows, m);
+    for (Eigen::Index r = 0; r < rows; ++r)
+      for (int j = 0; j < m; ++j) jw(r, j) = std::cos(1.0 + r + 0.7 * j * (r + 1));
+    const Eigen::VectorXd w = Eigen::VectorXd::Ones(rows), u = Eigen::VectorXd::Constant(m, 1e-3);
+    Eigen::VectorXd dx(rows);
+    for (Eigen::Index r = 0; r < rows; ++r) dx[r] = 1e-3 * std::sin(2.0 + r);
+    step_bounds(arms.chain(), q0, kReactInf, s.bounds);
+    for (const bool held : {false, true}) {
+      if (held) jw.rightCols(std::min(3, m - 1)).setZero();
+      for (const Eigen::VectorXd* v : {&u, static_cast<const Eigen::VectorXd*>(&ws.no_posture)})
+        for (const StepBounds* b : {static_cast<const StepBounds*>(&s.bounds), &tight})
+          ws.solver.solve(jw, w, dx, *v, b, ws.dq, ws.dx);
+    }
+  }
   s.damper_j.setZero();
   s.damper_dx.setZero();
   step_bounds(arms.chain(), q0, kReactInf, s.bounds);
   s.q_next = q0;
   planner_step(arms, *s.world, s.target, s.planner, s.ws, s.q_next);
   c.dq.setZero();
+  s.ws.step5.remember = options_.remember_step5;
+  s.ws.step5.valid = false;
 }
 
 ReactiveController::~ReactiveController() = default;
@@ -356,6 +380,7 @@ const ControlCommand& ReactiveController::step(const Eigen::Ref<const Eigen::Vec
   c.reweights = r.reweights;
   c.halvings = r.halvings;
   c.frozen = r.frozen;
+  c.remembered = r.remembered;
   c.goal_distance = r.goal_distance;
   c.clearance = ws.link_clearance_now.minCoeff();  // at the measured q (ws.now)
   if (r.status == StepStatus::Moved)

@@ -2,18 +2,23 @@
 // at the configuration they are derived at, the held law's damping margin
 // Tc lambda_max(M^-1 B) is the asked one and Tc K/B is at most a quarter of
 // it (that it stays below 2 along a run: tests/io/run/test_react_run.cpp);
-// the default constant gains of `simulate`
-// are not (the UR5's light wrist); bad input names its field.
+// from a mass matrix already computed the same, allocating nothing; the
+// default constant gains of `simulate` are not (the UR5's light wrist); bad
+// input names its field.
 
 #include "varm/dynamics/inertia_gains.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <random>
 #include <string>
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include "support/alloc_counter.hpp"
 #include "support/sample_arms.hpp"
+#include "varm/dynamics/dynamics.hpp"
 #include "varm/error.hpp"
 #include "varm/io/read/urdf.hpp"
 
@@ -83,6 +88,49 @@ std::string inertia_gains_error(F&& f) {
     return e.field();
   }
   return "(no error)";
+}
+
+// The overload from a mass matrix already computed (the closed loop of `varm
+// react` re-derives the gains every period from the integrator's M(q)):
+// lambda_max(M^-1 D) is the generalised eigenvalue problem's (solved here
+// apart), the margin the asked one, and with its buffers made once it
+// allocates nothing.
+TEST(InertiaGains, FromAComputedMassMatrixTheyAreTheRulesAndAllocateNothing) {
+  std::mt19937 rng(7);
+  for (const Chain& chain : {inertia_gains_panda(), inertia_gains_ur5()}) {
+    const int m = chain.dof();
+    DynamicsData dyn(chain);
+    InertiaGainData data(m);
+    InertiaGains g;
+    g.gains.k.setZero(m);
+    g.gains.b.setZero(m);
+    std::size_t allocations = 0;
+    for (int trial = 0; trial < 50; ++trial) {
+      const Eigen::VectorXd q = inertia_gains_random_q(chain, rng);
+      {
+        test::AllocationCounter count;
+        mass_matrix(chain, dyn, q);
+        inertia_gains(dyn.mass_matrix, 0.001, data, g);
+        allocations += count.count();
+      }
+      const Eigen::MatrixXd d = dyn.mass_matrix.diagonal().asDiagonal();
+      Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(d, dyn.mass_matrix, Eigen::EigenvaluesOnly);
+      ASSERT_EQ(eig.info(), Eigen::Success);
+      EXPECT_NEAR(g.coupling, eig.eigenvalues().maxCoeff(), 1e-9 * g.coupling);
+      EXPECT_NEAR(damping_margin(chain, q, g.gains.b, 0.001), 0.25, 1e-9);
+      const InertiaGains at_q = inertia_gains(chain, q, 0.001);
+      EXPECT_LE((g.gains.k - at_q.gains.k).cwiseAbs().maxCoeff(), 1e-12 * at_q.gains.k.cwiseAbs().maxCoeff());
+      EXPECT_LE((g.gains.b - at_q.gains.b).cwiseAbs().maxCoeff(), 1e-12 * at_q.gains.b.cwiseAbs().maxCoeff());
+    }
+    if (test::allocation_counting_available()) {
+      EXPECT_EQ(allocations, 0u) << m << " joints";
+    }
+    EXPECT_EQ(inertia_gains_error(
+                  [&] { inertia_gains(Eigen::MatrixXd::Identity(m + 1, m + 1), 0.001, data, g); }),
+              "mass");
+    EXPECT_EQ(inertia_gains_error([&] { inertia_gains(dyn.mass_matrix, 0.0, data, g); }), "control_period");
+    EXPECT_EQ(inertia_gains_error([&] { inertia_gains(Eigen::MatrixXd::Zero(m, m), 0.001, data, g); }), "arm");
+  }
 }
 
 TEST(InertiaGains, BadInputNamesTheField) {

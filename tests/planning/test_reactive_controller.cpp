@@ -414,6 +414,99 @@ TEST(ReactiveController, AStepAndAnObstacleUpdateAllocateNothing) {
   }
 }
 
+// Step 5's memory (ReactiveOptions::remember_step5): the step benchmark's
+// scene (bench/bench_reactive_step.cpp: a table, 8 boxes, 10 spheres, two
+// of them crossing), where the Panda's links 4 and 7 come to be held at
+// planner.margin. A planner workspace of its own, stepped from the same
+// measured q as the controller's, gives the controller's planner step
+// (the same remembered steps); every step it takes, remembered or not,
+// keeps Step 5's rule, checked by an exact clearance per link apart: no
+// link at 0, none below the margin that came closer; a held joint stays
+// exactly. The steps allocate nothing (a step near a joint limit once
+// sized the planner solver's buffers); without the memory none is remembered.
+struct StepBenchScene {
+  ReactPanda s{std::vector<Shape>{}};
+  StepBenchScene() {
+    std::vector<Shape> v = {Shape::plane({0, 0, 1}, 0.0), Shape::box({0.6, 0.0, 0.1}, {0.4, 0.8, 0.2})};
+    for (int i = 0; i < 8; ++i)
+      v.push_back(Shape::box({0.8 + 0.1 * (i % 2), -0.35 + 0.1 * i, 0.25}, {0.05, 0.05, 0.1}));
+    for (int i = 0; i < 10; ++i) v.push_back(Shape::sphere({-0.5 + 0.1 * i, 0.6, 0.9}, 0.04));
+    s.shapes = Shapes(v);
+  }
+  // The crossing spheres (obstacles 12 and 13) at step k.
+  void place(ReactiveController& c, long k) const {
+    const Eigen::Vector3d a(0.45, -0.6, 0.5), b(0.3, 0.6, 0.6), v(0.0, 0.5, 0.0);
+    const double t = static_cast<double>(k % 4000) / c.options().rate;
+    c.set_obstacle_pose(12, a + v * t, v);
+    c.set_obstacle_pose(13, b - v * t, -v);
+  }
+};
+
+TEST(ReactiveController, StepsFromTheRememberedStep5OutcomeKeepStep5sRuleAndAllocateNothing) {
+  StepBenchScene scene;
+  ReactPanda& s = scene.s;
+  const std::vector<Eigen::Vector3d> goals = {{0.5, 0.2, 0.45}, {0.45, -0.25, 0.5}};
+  for (const bool remember : {true, false}) {
+    ReactiveOptions o;
+    o.remember_step5 = remember;
+    ReactiveController c(s.arms, s.world, Goal::point(goals[0]), react_panda_velocity(), o);
+    const PlannerOptions& po = c.planner_options();
+    PlannerWorkspace ws(s.arms, c.world(), po);
+    std::fill(ws.self_begin.begin(), ws.self_begin.end(), 0);  // as the controller's: no self push in Step 1
+    ws.self_links.clear();
+    ws.step5.remember = remember;
+    KinematicsData kin_now(s.arms), kin_next(s.arms);
+    WorldData wd(c.world());
+    Eigen::VectorXd now(7), next(7);
+    Eigen::VectorXd q = react_ready(), qd = Eigen::VectorXd::Zero(7), q_step(7);
+    int goal = 0, remembered = 0, held = 0, broken = 0;
+    std::size_t allocations = 0;
+    for (long k = 0; k < 24000; ++k) {  // the pair comes to be held after some 19000
+      scene.place(c, k);
+      {
+        test::AllocationCounter count;
+        c.step(q, qd, static_cast<double>(k % 4000) / o.rate);
+        allocations += count.count();
+      }
+      const ControlCommand& cmd = c.command();
+      q_step = q;
+      const StepResult r = planner_step(s.arms, c.world(), c.goal()[0], po, ws, q_step);
+      ASSERT_EQ(r.status, cmd.planner) << "step " << k;
+      ASSERT_EQ(r.remembered, cmd.remembered) << "step " << k;
+      ASSERT_EQ(r.frozen, cmd.frozen) << "step " << k;
+      if (r.status == StepStatus::Moved) {
+        compute_positions(s.arms, q, kin_now);
+        compute_positions(s.arms, q_step, kin_next);
+        link_clearances(s.arms, c.world(), kin_now, wd, now);
+        link_clearances(s.arms, c.world(), kin_next, wd, next);
+        for (int j = 0; j < 7; ++j)
+          broken += !(next[j] > 0) || (next[j] < po.margin && next[j] < now[j] - ws.rounding - 1e-12);
+        if (r.remembered) {
+          ++remembered;
+          EXPECT_EQ(r.reweights, 0);
+          EXPECT_EQ(r.halvings, 0);
+          EXPECT_GT(r.frozen, 0);
+          for (int j = 0; j < 7; ++j)
+            if (ws.frozen[static_cast<size_t>(j)]) EXPECT_EQ(q_step[j], q[j]) << "a held joint moved, step " << k;
+        }
+      }
+      held += r.frozen > 0;
+      q += cmd.dq;
+      qd = cmd.qd;
+      if (cmd.status == ControlStatus::AtGoal) c.set_goal(Goal::point(goals[static_cast<size_t>(goal = 1 - goal)]));
+    }
+    EXPECT_EQ(broken, 0) << "remember " << remember;
+    EXPECT_GT(held, 0) << "remember " << remember;  // the scene reaches the held pair
+    if (remember)
+      EXPECT_GT(remembered, 0);
+    else
+      EXPECT_EQ(remembered, 0);
+    if (test::allocation_counting_available()) {
+      EXPECT_EQ(allocations, 0u) << "remember " << remember;
+    }
+  }
+}
+
 // The damper level is solved on its active rows alone; the reference solve
 // (ReactiveOptions::reference_solve) on all n + m K rows, the inactive ones
 // zero, as before. From random states with spheres closing in on the arm,

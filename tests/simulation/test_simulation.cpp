@@ -132,6 +132,19 @@ TEST(Simulation, TorqueIsHeldOverTheControlPeriod) {
   EXPECT_EQ((data.qd - qd).cwiseAbs().maxCoeff(), 0.0);
 }
 
+TEST(Simulation, AfterAResetAndAfterEachPeriodTheDynamicsHoldTheMassMatrixAtQ) {
+  // What `varm react` re-derives its gains from every period (react_run.cpp).
+  const Simulation sim = paper_simulation();
+  SimulationData data(sim);
+  DynamicsData fresh(sim.chain());
+  reset(sim, data, paper_start());
+  for (int period = 0; period < 20; ++period) {
+    mass_matrix(sim.chain(), fresh, data.q);
+    EXPECT_EQ((data.dynamics.mass_matrix - fresh.mass_matrix).cwiseAbs().maxCoeff(), 0.0) << "period " << period;
+    ASSERT_EQ(control_period(sim, data), PeriodOutcome::Ok) << "period " << period;
+  }
+}
+
 TEST(Simulation, HalvingTheIntegrationStepBarelyChangesTheRun) {
   // Same control period, held torques: only the RK4 error differs, O(h^4).
   SimulationOptions fine, coarse;

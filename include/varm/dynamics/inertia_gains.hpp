@@ -17,7 +17,9 @@
 // (lambda_max(M^-1 D) >= 1, D being M's diagonal). mu well below 2 leaves
 // room for M changing along the motion.
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
 #include "varm/dynamics/pd_control.hpp"
 #include "varm/model/chain.hpp"
@@ -44,6 +46,25 @@ struct InertiaGains {
 /// mass matrix that is not positive definite at q).
 InertiaGains inertia_gains(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q, double control_period,
                            const InertiaGainOptions& options = {});
+
+/// The buffers of the overload below for an arm of m joints, made once.
+struct InertiaGainData {
+  explicit InertiaGainData(int dof);
+  Eigen::VectorXd d;                                         ///< diag(M)
+  Eigen::LLT<Eigen::MatrixXd> llt;                           ///< of M
+  Eigen::MatrixXd reduced;                                   ///< L^-1 D L^-T, M = L L^T
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen;      ///< its eigenvalues: those of M^-1 D
+};
+
+/// The gains above from M(q) already computed (`mass`, m x m: e.g.
+/// DynamicsData::mass_matrix after mass_matrix(), or SimulationData's after
+/// a period), into `out`: the same values as inertia_gains(chain, q, ...)
+/// up to rounding. Allocates nothing once out's gains hold m entries.
+/// Throws InputError naming "control_period", "damping_ratio" /
+/// "damping_margin" or "arm" as the overload above; "mass" when it is not
+/// data's size.
+void inertia_gains(const Eigen::Ref<const Eigen::MatrixXd>& mass, double control_period, InertiaGainData& data,
+                   InertiaGains& out, const InertiaGainOptions& options = {});
 
 /// Tc lambda_max(M(q)^-1 B) for diagonal gains b (m entries) at q: the
 /// damping margin of the held PD law at q (docs/SIMULATION.md; < 2 needed).

@@ -175,6 +175,24 @@ class PlannerWorkspace {
   std::vector<char> frozen;
   Eigen::MatrixXd jacobian;   ///< J with the frozen joints' columns zero
   Eigen::VectorXd dx_star_0;  ///< dX* before Step 5's halvings
+  /// Step 5's memory across steps (docs/REACTIVE.md, "Step time"): off
+  /// unless `remember` is set, as the reactive controller does
+  /// (ReactiveOptions::remember_step5); the planners never set it, and
+  /// their steps are the paper's. After a step that moved only with joints
+  /// held still, what its Step 5 ended with; the next step, when its first
+  /// attempt fails on links whose pairs those joints hold, tries that at
+  /// once (the same check decides), and, if it fails too, goes on from its
+  /// first attempt as without the memory.
+  struct Step5Memory {
+    bool remember = false;
+    bool valid = false;              ///< the last step moved with joints held still
+    std::vector<char> frozen;        ///< m: the joints it held
+    std::vector<int> reweights;      ///< n: the times it re-weighted each point by k_i
+    int halvings_before_solve = 0;   ///< dX* halvings after the first hold, before its last solve
+    int halvings_after_solve = 0;    ///< and of that solve's step
+  } step5;
+  std::vector<int> point_reweights;  ///< n: this step's re-weightings per point (with step5.remember)
+  Eigen::VectorXd weights_0;         ///< W before Step 5 (with step5.remember)
   double rounding = 0.0;      ///< m: what a rigid pair's distance may change by rounding
   std::vector<int> first_link, last_link;  ///< the links each point lies on (0-based)
   std::vector<double> point_radius;        ///< spatial: the largest primitive radius of those links
@@ -241,6 +259,9 @@ struct StepResult {
   double commanded = 0;      ///< |dX_n*| of Step 2: the end-point's desired displacement, m
   Eigen::Index rank = 0;     ///< p of the last solve
   int frozen = 0;            ///< joints Step 5 held still
+  /// Moved by the previous step's Step 5 outcome (PlannerWorkspace::step5),
+  /// its re-weightings and halvings not redone (reweights, halvings 0).
+  bool remembered = false;
   /// Goal steps (pose, joints): the target is met at the new q (point
   /// targets: false, the plan's ending decides), and the tip's orientation
   /// error and the joint error there (NaN where the kind has none).

@@ -37,6 +37,13 @@ struct ReactiveOptions {
   /// m/s, > 0: the actual end-point's desired speed: f(n) of eq. (19) is
   /// speed / rate per period (planner.step is not used).
   double speed = 0.25;
+  /// Step 5's memory across periods (PlannerWorkspace::step5; docs/REACTIVE.md,
+  /// "Step time"): after a period whose Step 5 moved only with joints held
+  /// still, the next period whose first attempt fails on pairs those joints
+  /// hold tries that outcome at once instead of re-doing its re-weightings
+  /// and halvings; Step 5's check decides as before. false: every period's
+  /// Step 5 runs the paper's sequence from scratch.
+  bool remember_step5 = true;
   /// Not a scenario key (tests): the damper level solved on all its n + m K
   /// rows, the inactive ones zero, instead of on its active rows alone (the
   /// same step up to rounding, at the cost of the larger decomposition).
@@ -50,6 +57,7 @@ struct ReactiveOptions {
     v("stop", stop);
     v("damper_gain", damper_gain);
     v("velocity_scaling", velocity_scaling);
+    v("remember_step5", remember_step5);
   }
 };
 /// Throws InputError naming "controller.<name>" for a value out of range.
@@ -102,6 +110,9 @@ struct ControlCommand {
   /// (StepResult), the damper level's solves (active-set passes) and the
   /// link-obstacle pairs within `influence` (spatial).
   int reweights = 0, halvings = 0, frozen = 0;
+  /// The planner's step moved by the previous period's Step 5 outcome
+  /// (StepResult::remembered; ReactiveOptions::remember_step5).
+  bool remembered = false;
   int damper_solves = 0;
   int link_pairs = 0;
 };

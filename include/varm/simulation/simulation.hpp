@@ -143,6 +143,8 @@ struct SimulationChecks {
 struct SimulationData {
   explicit SimulationData(const Simulation& simulation);
 
+  /// After reset() and after integrate_period() returns Ok: its mass_matrix
+  /// is M(q) at the state's q (the energy check's), for a caller's use.
   DynamicsData dynamics;
   PdControlData control;
   Rk4Data rk4;

@@ -155,6 +155,9 @@ ReactRun run_react(const Scenario& scenario, const ReactRunOptions& options) {
   Eigen::VectorXd q_r = scenario.start, qd_r = Eigen::VectorXd::Zero(m), qdd_r(m), q_mid(m), tau_ff(m), g(m);
   Eigen::VectorXd qd_prev = Eigen::VectorXd::Zero(m);
   const bool gravity = so.gravity.squaredNorm() > 0;
+  InertiaGainData gain_data(m);
+  InertiaGains period_gains;
+  period_gains.gains = gains;  // sized m: the period's re-derivation allocates nothing
   KinematicsData& kin = data.control.kinematics;
   const double tol = so.tolerance;
 
@@ -201,11 +204,12 @@ ReactRun run_react(const Scenario& scenario, const ReactRunOptions& options) {
     }
     // The derived gains follow the arm's inertia: re-derived at the measured
     // q every period (derived once at the start, the margin reached 2, the
-    // held law's limit, where the Panda's joints 1 and 3 line up).
+    // held law's limit, where the Panda's joints 1 and 3 line up), from the
+    // M(q) the integrator's energy check computed there, in buffers made once.
     if (rederive) {
-      const InertiaGains now = inertia_gains(chain, data.q, period);
-      if (!section.k_written) gains.k = now.gains.k;
-      if (!section.b_written) gains.b = now.gains.b;
+      inertia_gains(data.dynamics.mass_matrix, period, gain_data, period_gains);
+      if (!section.k_written) gains.k = period_gains.gains.k;
+      if (!section.b_written) gains.b = period_gains.gains.b;
     }
     data.tau = tau_ff + gains.k.cwiseProduct(q_r - data.q) - gains.b.cwiseProduct(data.qd - qd_r);
     const bool finite = data.tau.allFinite() && cmd.status != ControlStatus::Numerical;
