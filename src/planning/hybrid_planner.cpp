@@ -51,6 +51,9 @@ void validate(const HybridOptions& o) {
   validate(o.local);
   validate(o.goals);
   require_in_range(o.spatial_goal_seeds, 1, 100000, "goals", "spatial_goal_seeds");
+  require_in_range(o.probe_steps, 0, 1000000, "hybrid", "probe_steps");
+  require(o.probe_iterations >= 1, "hybrid", "probe_iterations", "an integer >= 1",
+          static_cast<double>(o.probe_iterations));
   require_in_range(o.spatial_shortening_attempts, 0, 1000000, "shortening", "spatial_attempts");
   require(o.spatial_joint_weight >= 0 && std::isfinite(o.spatial_joint_weight), "shortening", "spatial_joint_weight",
           "a finite number >= 0", o.spatial_joint_weight);
@@ -242,12 +245,115 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
     return s.path;
   };
 
-  // 1. The virtual-arm planner.
+  // The goal configurations (2.) and the global search (3.), as the probe
+  // and after the local phase use them; `extra` seeds the goal
+  // configurations besides the start (where the local phase is).
+  GoalConfigurations goals;
+  bool have_goals = false;
+  const auto find_goals = [&](const std::vector<Eigen::VectorXd>& extra) {
+    GoalConfigurationOptions go = options.goals;
+    go.min_clearance = std::max(go.min_clearance, 2 * check.resolution);
+    go.tolerance = std::min(go.tolerance, 0.5 * lo.goal_tolerance);
+    go.seed = options.seed;
+    go.solver.limits = lo.solver.limits;  // the planner's solver section decides for both
+    go.joint_min_clearance = check.resolution;  // a joint target below it could not pass the final check
+    // In space most IK solutions of a point goal meet the fixture around it
+    // (the end-point's 3 coordinates leave 4 of 7 joints free): more seeds.
+    if (world.spatial()) go.max_seeds = std::max(go.max_seeds, options.spatial_goal_seeds);
+    go.extra_seeds.insert(go.extra_seeds.end(), extra.begin(), extra.end());
+    goals = point ? goal_configurations(arms, world, start_w, goal, go, deadline)
+                  : goal_configurations(arms, world, start_w, goal_set, go, deadline);
+    have_goals = true;
+    r.goal_configurations = static_cast<int>(goals.configurations.size());
+    r.time_limited = r.time_limited || goals.time_limited;
+    r.phases.push_back({"goal_configurations",
+                        std::to_string(r.goal_configurations) + " found" + (goals.time_limited ? ", time_limit" : ""),
+                        goals.time_ms, 0});
+  };
+  GlobalPlannerOptions gl = options.global;
+  gl.check = check;
+  const bool shorten_after = options.local_first && options.shorten;
+  // The shortening that follows does the simplifier's work, and more per ms
+  // (on the planar bench scenes the hybrid's median time fell from about 1.4
+  // to about 1.0 times RRTConnect's without it, for the same end-point lengths).
+  if (shorten_after) gl.simplify = false;
+  // The path is checked once, at the end (describe below: the shortened path,
+  // else this one), not also here: with the shortening's share of the time.
+  gl.certify = !shorten_after;
+  // The global search from the start, at most `iterations` (0: its own
+  // bound), under `name`; false when there was no time for it.
+  GlobalPlanResult g;
+  const auto run_global = [&](long long iterations, const char* name) {
+    double global_time = left();
+    // The finish, the shortening and the final check keep their share.
+    if (global_time > 4 * kReserve && std::isfinite(global_time)) global_time -= kReserve;
+    if (!(global_time > 0)) {
+      r.phases.push_back({name, to_string(GlobalStatus::Timeout), 0.0, 0});
+      return false;
+    }
+    GlobalPlannerOptions o = gl;
+    if (iterations > 0) o.max_iterations = o.max_iterations > 0 ? std::min(o.max_iterations, iterations) : iterations;
+    g = plan_global(arms, world, start_w, goals.configurations, o, options.seed, deadline.sooner(global_time));
+    // A probe that found nothing leaves the path to the local phase.
+    r.used_global = r.used_global || std::string(name) == "global" || g.solved();
+    r.time_limited = r.time_limited || g.time_limited;
+    r.phases.push_back({name, to_string(g.status) + (g.solved() && g.time_limited ? ", time_limit" : ""),
+                        g.time_ms, static_cast<int>(g.path.size())});
+    return true;
+  };
+
+  // 1. The virtual-arm planner, with the probe (HybridOptions::probe_steps)
+  //    in a planar world toward a point.
   std::vector<Eigen::VectorXd> extra_seeds;
+  bool probe_solved = false;
   if (options.local_first) {
     const auto t = Clock::now();
-    r.plan = point ? plan(arms, world, start_w, goal, lo, deadline) : plan(arms, world, start_w, goal_set, lo, deadline);
-    r.phases.push_back({"local", to_string(r.plan.status), ms_since(t), static_cast<int>(r.plan.path.size())});
+    const size_t first_phase = r.phases.size();
+    double probe_ms = 0.0;
+    int next_probe = options.probe_steps;
+    long long probe_iterations = options.probe_iterations;
+    // The end-point's distance to the goal at the last check (the start's at
+    // first): the pace over the window since then predicts the steps left.
+    KinematicsData kin(arms);
+    compute_positions(arms, start_w, kin);
+    const auto goal_distance = [&] { return (goal.head(dim) - kin.points.col(arms.num_points() - 1).head(dim)).norm(); };
+    double last_distance = goal_distance();
+    int last_check = 0;
+    const detail::StepProbe probe = [&](int steps, const Eigen::VectorXd& q) {
+      if (steps != next_probe || left() <= 0) return false;
+      const auto t_probe = Clock::now();
+      next_probe = steps <= std::numeric_limits<int>::max() / 2 ? 2 * steps : -1;
+      compute_positions(arms, q, kin);
+      const double d = goal_distance();
+      const double pace = (last_distance - d) / (steps - last_check);  // m per step
+      last_distance = d;
+      last_check = steps;
+      // At this pace the goal is reached within the step limit: no probe.
+      if (pace > 0 && steps + (d - lo.goal_tolerance) / pace <= lo.max_steps) {
+        probe_ms += ms_since(t_probe);
+        return false;
+      }
+      if (!have_goals) find_goals({q});
+      if (goals.configurations.empty()) {
+        // None from here: found again where the local phase stops.
+        have_goals = false;
+        next_probe = -1;
+      } else if (run_global(probe_iterations, "probe")) {
+        probe_solved = g.solved();
+        if (g.status == GlobalStatus::StartInCollision) next_probe = -1;
+      }
+      probe_iterations = probe_iterations <= std::numeric_limits<long long>::max() / 2 ? 2 * probe_iterations
+                                                                                         : probe_iterations;
+      probe_ms += ms_since(t_probe);
+      return probe_solved;
+    };
+    const bool probing = point && dim == 2 && options.probe_steps > 0;
+    r.plan = point ? detail::plan_probed(arms, world, start_w, goal, lo, deadline,
+                                         probing ? probe : detail::StepProbe{})
+                   : plan(arms, world, start_w, goal_set, lo, deadline);
+    r.phases.insert(r.phases.begin() + static_cast<std::ptrdiff_t>(first_phase),  // before the probes'
+                    PhaseInfo{"local", probe_solved ? "probe_solved" : to_string(r.plan.status),
+                              ms_since(t) - probe_ms, static_cast<int>(r.plan.path.size())});
     if (r.plan.reached()) {
       std::vector<Eigen::VectorXd> shorter = shorten(r.plan.path);
       if (shorter != r.plan.path) {
@@ -269,51 +375,16 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
   }
   const PlanStatus local_status = r.plan.status;
 
-  // 2. Goal configurations from the virtual-arm inverse kinematics.
-  GoalConfigurationOptions go = options.goals;
-  go.min_clearance = std::max(go.min_clearance, 2 * check.resolution);
-  go.tolerance = std::min(go.tolerance, 0.5 * lo.goal_tolerance);
-  go.seed = options.seed;
-  go.solver.limits = lo.solver.limits;  // the planner's solver section decides for both
-  go.joint_min_clearance = check.resolution;  // a joint target below it could not pass the final check
-  // In space most IK solutions of a point goal meet the fixture around it
-  // (the end-point's 3 coordinates leave 4 of 7 joints free): more seeds.
-  if (world.spatial()) go.max_seeds = std::max(go.max_seeds, options.spatial_goal_seeds);
-  go.extra_seeds.insert(go.extra_seeds.end(), extra_seeds.begin(), extra_seeds.end());
-  const GoalConfigurations goals = point ? goal_configurations(arms, world, start_w, goal, go, deadline)
-                                         : goal_configurations(arms, world, start_w, goal_set, go, deadline);
-  r.goal_configurations = static_cast<int>(goals.configurations.size());
-  r.time_limited = r.time_limited || goals.time_limited;
-  r.phases.push_back({"goal_configurations",
-                      std::to_string(r.goal_configurations) + " found" + (goals.time_limited ? ", time_limit" : ""),
-                      goals.time_ms, 0});
-  if (goals.configurations.empty())
-    return done(goals.time_limited ? HybridStatus::TimeLimit : HybridStatus::NoGoalConfiguration);
+  // 2. Goal configurations from the virtual-arm inverse kinematics (those
+  //    of a probe, when one found them).
+  if (!probe_solved) {
+    if (!have_goals) find_goals(extra_seeds);
+    if (goals.configurations.empty())
+      return done(goals.time_limited ? HybridStatus::TimeLimit : HybridStatus::NoGoalConfiguration);
 
-  // 3. The global planner, from the start, in the time that is left.
-  GlobalPlannerOptions gl = options.global;
-  gl.check = check;
-  double global_time = left();
-  const bool shorten_after = options.local_first && options.shorten;
-  // The shortening that follows does the simplifier's work, and more per ms
-  // (on the planar bench scenes the hybrid's median time fell from about 1.4
-  // to about 1.0 times RRTConnect's without it, for the same end-point lengths).
-  if (shorten_after) gl.simplify = false;
-  // The path is checked once, at the end (describe below: the shortened path,
-  // else this one), not also here: with the shortening's share of the time.
-  gl.certify = !shorten_after;
-  // The finish, the shortening and the final check keep their share.
-  if (global_time > 4 * kReserve && std::isfinite(global_time)) global_time -= kReserve;
-  if (!(global_time > 0)) {
-    r.phases.push_back({"global", to_string(GlobalStatus::Timeout), 0.0, 0});
-    return done(HybridStatus::TimeLimit);
+    // 3. The global planner, from the start, in the time that is left.
+    if (!run_global(0, "global")) return done(HybridStatus::TimeLimit);
   }
-  const GlobalPlanResult g =
-      plan_global(arms, world, start_w, goals.configurations, gl, options.seed, deadline.sooner(global_time));
-  r.used_global = true;
-  r.time_limited = r.time_limited || g.time_limited;
-  r.phases.push_back({"global", to_string(g.status) + (g.solved() && g.time_limited ? ", time_limit" : ""),
-                      g.time_ms, static_cast<int>(g.path.size())});
   if (g.status == GlobalStatus::StartInCollision) return done(HybridStatus::StartInCollision);
   if (!g.solved()) return done(HybridStatus::GlobalFailed);
   std::vector<Eigen::VectorXd> path = g.path;

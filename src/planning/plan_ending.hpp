@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -95,6 +96,18 @@ class PlanEnding {
   StallRule stall_;
   std::vector<Mark> ring_;
 };
+
+/// Called by plan_probed after every accepted step that did not end the plan,
+/// with the steps taken and the joint values there: true ends the plan at that
+/// step (status StepLimit, the path so far, its final check as any plan's).
+using StepProbe = std::function<bool(int steps, const Eigen::VectorXd& q)>;
+
+/// plan() to the point `goal` (Steps 1-5, the same steps and ending rules),
+/// with `probe` asked after each step whether to stop there (an empty probe:
+/// plan() itself).
+PlanResult plan_probed(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                       const Eigen::Vector3d& goal, const PlannerOptions& options, const Deadline& deadline,
+                       const StepProbe& probe);
 
 /// The planners' start check: the options' check resolution is one the arm's
 /// size allows (min_check_resolution), else InputError naming

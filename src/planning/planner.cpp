@@ -827,7 +827,7 @@ namespace {
 // goal) or toward the pose or joint target *t, then the final path check.
 PlanResult plan_toward(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                        const Eigen::Vector3d& goal_in, const GoalTarget* t, const PlannerOptions& options,
-                       const Deadline& deadline) {
+                       const Deadline& deadline, const detail::StepProbe* probe = nullptr) {
   const auto t0 = detail::Clock::now();
   if (start.size() != arms.dof())
     throw InputError("start", std::to_string(arms.dof()) + " joint values",
@@ -903,6 +903,12 @@ PlanResult plan_toward(const VirtualArms& arms, const World& world, const Eigen:
         }
         break;
       }
+      // The caller's probe (the hybrid's early global attempt) ends the plan
+      // here when it says so; it never changes q or the ending rules.
+      if (probe && (*probe)(result.steps, q)) {
+        result.status = PlanStatus::StepLimit;
+        break;
+      }
     }
   }
   detail::check_plan(arms, world, options.check_resolution, deadline, goal, t, options.goal_tolerance, result);
@@ -924,5 +930,15 @@ PlanResult plan(const VirtualArms& arms, const World& world, const Eigen::Vector
                 const Eigen::Vector3d& goal_in, const PlannerOptions& options, const Deadline& deadline) {
   return plan_toward(arms, world, start, goal_in, nullptr, options, deadline);
 }
+
+namespace detail {
+
+PlanResult plan_probed(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
+                       const Eigen::Vector3d& goal, const PlannerOptions& options, const Deadline& deadline,
+                       const StepProbe& probe) {
+  return plan_toward(arms, world, start, goal, nullptr, options, deadline, probe ? &probe : nullptr);
+}
+
+}  // namespace detail
 
 }  // namespace varm

@@ -20,6 +20,7 @@
 #include "support/sanitize.hpp"
 #include "varm/error.hpp"
 #include "varm/kinematics/kinematics.hpp"
+#include "varm/planning/bench_scenes.hpp"
 
 namespace varm {
 namespace {
@@ -538,6 +539,112 @@ TEST(HybridPlanner, TheHybridReachesJointAndPoseGoalsOnThePanda) {
       EXPECT_LE(r.plan.orientation_error, 0.01);
     }
     expect_clear_for_the_robot(p, r);
+  }
+}
+
+
+// The probe (HybridOptions::probe_steps): bench scenes drawn with a seed other
+// than the committed ones' (varm bench-scenes --seed 777).
+test::PlanningScene bench_scene(SceneFamily family, int index, unsigned seed) {
+  const BenchScene b = generate_bench_scene(family, index, seed);
+  return {b.arms(), Obstacles(b.obstacles), b.start, b.goal};
+}
+
+// Whether `steps` is one of the probe's steps: probe_steps * 2^k.
+bool probe_step(int steps, int first) {
+  for (int s = first; s > 0 && s <= steps; s *= 2)
+    if (s == steps) return true;
+  return false;
+}
+
+TEST(HybridPlanner, TheProbeEndsALocalPhaseThatCreepsAndTheHybridStillReaches) {
+  // random-01: the arm folds through itself toward a goal behind its base;
+  // the local phase approaches at a fraction of its commanded motion.
+  const test::PlanningScene s = bench_scene(SceneFamily::Random, 1, 777);
+  HybridOptions o;
+  o.global.max_iterations = kSearchIterations;
+  ASSERT_GT(o.probe_steps, 0);
+  HybridOptions off = o;
+  off.probe_steps = 0;
+  const HybridResult without = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, off);
+  ASSERT_FALSE(without.phases.empty());
+  ASSERT_NE(without.phases[0].status, "reached");
+  ASSERT_GT(without.phases[0].waypoints - 1, o.probe_steps);  // the scene is one the probe is for
+  const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+  EXPECT_EQ(r.status, HybridStatus::ReachedGlobal);
+  ASSERT_GE(r.phases.size(), 3u);
+  EXPECT_EQ(r.phases[0].name, "local");
+  EXPECT_EQ(r.phases[0].status, "probe_solved");
+  // It ended at a probe's step, before the local phase's own end without it.
+  EXPECT_TRUE(probe_step(r.phases[0].waypoints - 1, o.probe_steps)) << r.phases[0].waypoints;
+  EXPECT_LT(r.phases[0].waypoints, without.phases[0].waypoints);
+  const auto solved = std::find_if(r.phases.begin(), r.phases.end(), [](const PhaseInfo& p) {
+    return p.name == "probe" && p.status == "solved";
+  });
+  EXPECT_NE(solved, r.phases.end());
+  EXPECT_EQ(std::count_if(r.phases.begin(), r.phases.end(), [](const PhaseInfo& p) { return p.name == "global"; }), 0);
+  expect_reached(s, r, o);
+  // Deterministic per seed: the same path again, and under load.
+  HybridResult again;
+  {
+    BusyThreads load;
+    again = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+  }
+  ASSERT_FALSE(r.time_limited);
+  ASSERT_FALSE(again.time_limited);
+  EXPECT_EQ(again.plan.path, r.plan.path);
+}
+
+TEST(HybridPlanner, AProbeThatFindsNothingLeavesTheLocalPhaseAsItWas) {
+  // channel-01: the local planner reaches after several probes' steps; the
+  // global search finds nothing in the probes' few iterations.
+  const test::PlanningScene s = bench_scene(SceneFamily::Channel, 1, 777);
+  HybridOptions o;
+  o.global.max_iterations = kSearchIterations;
+  HybridOptions off = o;
+  off.probe_steps = 0;
+  const HybridResult without = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, off);
+  const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+  ASSERT_EQ(without.status, HybridStatus::ReachedLocal);
+  EXPECT_EQ(r.status, HybridStatus::ReachedLocal);
+  ASSERT_FALSE(r.phases.empty());
+  EXPECT_EQ(r.phases[0].waypoints, without.phases[0].waypoints);
+  EXPECT_EQ(r.plan.path, without.plan.path);  // the same local path, shortened alike
+  EXPECT_FALSE(r.used_global);
+}
+
+TEST(HybridPlanner, WhereTheLocalPhaseEndsBeforeTheFirstProbeNothingChanges) {
+  // The deadlock scene: the local phase stalls before probe_steps.
+  const test::PlanningScene s = test::deadlock_scene();
+  HybridOptions o;
+  o.global.max_iterations = kSearchIterations;
+  HybridOptions off = o;
+  off.probe_steps = 0;
+  const HybridResult a = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o);
+  const HybridResult b = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, off);
+  ASSERT_FALSE(a.phases.empty());
+  ASSERT_LT(a.phases[0].waypoints - 1, o.probe_steps);
+  EXPECT_EQ(a.plan.path, b.plan.path);
+  ASSERT_EQ(a.phases.size(), b.phases.size());
+  for (size_t i = 0; i < a.phases.size(); ++i) EXPECT_EQ(a.phases[i].name, b.phases[i].name);
+}
+
+TEST(HybridPlanner, RefusesAProbeOutOfRange) {
+  HybridOptions o;
+  o.probe_steps = -1;
+  try {
+    validate(o);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("hybrid.probe_steps"), std::string::npos) << e.what();
+  }
+  o = HybridOptions{};
+  o.probe_iterations = 0;
+  try {
+    validate(o);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("hybrid.probe_iterations"), std::string::npos) << e.what();
   }
 }
 

@@ -1,5 +1,7 @@
 #pragma once
-// The hybrid planner: the virtual-arm planner (Steps 1-5) first; when it
+// The hybrid planner: the virtual-arm planner (Steps 1-5) first (in a planar
+// world with the probe: an early short global search when its pace would not
+// reach the goal, HybridOptions::probe_steps); when it
 // stops without reaching the goal (deadlock, stall, collision, step limit), goal
 // configurations from the virtual-arm inverse kinematics and a global
 // planner in joint space (varm's RRTConnect by default, or one of OMPL's)
@@ -82,6 +84,21 @@ struct HybridOptions {
   /// end-point to the goal (end_point_bound.hpp; computed once per run), unless
   /// shortening.end_length_bound is set already.
   bool shorten_to_bound = true;
+  /// Planar worlds, one point goal (0: off; the paper's planner, `plan()`,
+  /// has none): the early global attempt (the probe). After probe_steps local
+  /// steps, and again after twice as many, four times as many ..., while the
+  /// local phase goes on, its pace is measured: the end-point's approach to the
+  /// goal since the last such check, per step. When that pace would not reach
+  /// the goal within the local phase's max_steps (or there is no approach),
+  /// the local phase pauses for the goal configurations (found once, at the
+  /// first probe, seeded also from where the local phase is) and a global
+  /// search from the start of at most probe_iterations iterations (twice as
+  /// many at each later probe). A path found ends the local phase there and
+  /// the run goes on as after a stall (the finish, the shortening); otherwise
+  /// the local phase goes on exactly as without the probe (the same steps and
+  /// path). Deterministic per seed (counts, not time; docs/PLANNING.md).
+  int probe_steps = 100;
+  long long probe_iterations = 25;  ///< >= 1: the first probe's global iterations at most
   unsigned seed = 1;                ///< of the goal configurations and OMPL
 };
 
@@ -110,7 +127,9 @@ std::string to_string(HybridStatus s);
 
 /// Wall time and outcome of one phase.
 struct PhaseInfo {
-  std::string name;    ///< "local", "goal_configurations", "global", "finish", "shorten"
+  /// "local", "goal_configurations", "probe" (a probe's global search,
+  /// HybridOptions::probe_steps), "global", "finish", "shorten"
+  std::string name;
   /// The phase's own status; "time_limit" (or ", time_limit" after it) when
   /// the deadline ended it before its own counts did.
   std::string status;
@@ -133,7 +152,9 @@ struct HybridResult {
   /// the deadline).
   PlanResult plan;
   std::vector<PhaseInfo> phases;
-  int goal_configurations = 0;  ///< found (0 when not needed)
+  int goal_configurations = 0;  ///< found (0 when none were sought: no probe, no global phase)
+  /// The global phase ran, or a probe's path was used (a probe that found
+  /// nothing leaves it false).
   bool used_global = false;
   /// The deadline ended some phase before its own counts did: another run
   /// with the seed may give another path.
