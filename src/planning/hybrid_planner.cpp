@@ -156,7 +156,15 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
     r.plan.joint_error = match.error.joint_error;
     return match.met();
   };
+  // The local phase's path when it did not reach: its check is left until
+  // the result is that path (a global path replaces it, through describe).
+  bool local_unchecked = false;
   auto done = [&](HybridStatus s) {
+    if (local_unchecked && !r.plan.path.empty() && (!shifted || s == HybridStatus::TimeLimit)) {
+      r.plan.check = check_path(arms, world, r.plan.path, check, deadline);
+      r.plan.min_clearance =
+          r.plan.check.timed_out ? std::numeric_limits<double>::quiet_NaN() : r.plan.check.min_clearance;
+    }
     if (shifted && !r.plan.path.empty()) {
       for (Eigen::VectorXd& q : r.plan.path) q += offset;
       r.plan.path.front() = start;
@@ -193,6 +201,7 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
   // The fields of r.plan for `path`, from a check of it (a single waypoint
   // is checked whatever the time: one clearance).
   auto describe = [&](std::vector<Eigen::VectorXd> path, const PathCheckResult* checked) {
+    local_unchecked = false;
     r.plan.path = std::move(path);
     r.plan.steps = static_cast<int>(r.plan.path.size()) - 1;
     if (checked) {
@@ -351,8 +360,9 @@ HybridResult hybrid(const VirtualArms& arms, const World& world, const Eigen::Ve
     };
     const bool probing = point && dim == 2 && options.probe_steps > 0;
     r.plan = point ? detail::plan_probed(arms, world, start_w, goal, lo, deadline,
-                                         probing ? probe : detail::StepProbe{})
+                                         probing ? probe : detail::StepProbe{}, false)
                    : plan(arms, world, start_w, goal_set, lo, deadline);
+    local_unchecked = point && !r.plan.reached();
     r.phases.insert(r.phases.begin() + static_cast<std::ptrdiff_t>(first_phase),  // before the probes'
                     PhaseInfo{"local", probe_solved ? "probe_solved" : to_string(r.plan.status),
                               ms_since(t) - probe_ms, static_cast<int>(r.plan.path.size())});

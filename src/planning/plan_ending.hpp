@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -104,10 +105,14 @@ using StepProbe = std::function<bool(int steps, const Eigen::VectorXd& q)>;
 
 /// plan() to the point `goal` (Steps 1-5, the same steps and ending rules),
 /// with `probe` asked after each step whether to stop there (an empty probe:
-/// plan() itself).
+/// plan() itself). `check_unreached` false: a plan that does not reach its
+/// goal skips the final path check (its `check` stays default-constructed,
+/// checks 0, min_clearance NaN; the errors at its end are measured): for a
+/// caller that discards such a path and checks it itself when it keeps it
+/// (the hybrid).
 PlanResult plan_probed(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                        const Eigen::Vector3d& goal, const PlannerOptions& options, const Deadline& deadline,
-                       const StepProbe& probe);
+                       const StepProbe& probe, bool check_unreached = true);
 
 /// The planners' start check: the options' check resolution is one the arm's
 /// size allows (min_check_resolution), else InputError naming
@@ -144,12 +149,19 @@ inline double path_end_error(const VirtualArms& arms, const World& world, const 
 /// orientation_error, joint_error). A "reached" that does not meet its goal
 /// becomes StepLimit, one whose path the check rejects PathInCollision, or
 /// TimeLimit when the deadline ended the check before it found a collision.
+/// `check_unreached` false: no check of a plan that has not reached (as plan_probed says).
 inline void check_plan(const VirtualArms& arms, const World& world, double resolution, const Deadline& deadline,
-                       const Eigen::Vector3d& goal, const GoalTarget* target, double tolerance, PlanResult& result) {
-  PathCheckOptions check;
-  check.resolution = resolution;
-  result.check = check_path(arms, world, result.path, check, deadline);
-  result.min_clearance = result.check.min_clearance;
+                       const Eigen::Vector3d& goal, const GoalTarget* target, double tolerance, PlanResult& result,
+                       bool check_unreached = true) {
+  if (check_unreached || result.status == PlanStatus::Reached) {
+    PathCheckOptions check;
+    check.resolution = resolution;
+    result.check = check_path(arms, world, result.path, check, deadline);
+    result.min_clearance = result.check.min_clearance;
+  } else {
+    result.check = PathCheckResult{};
+    result.min_clearance = std::numeric_limits<double>::quiet_NaN();
+  }
   bool met = false;
   if (target) {
     const GoalMatch match = match_goal(arms, Goal({*target}), result.path.back(), tolerance);

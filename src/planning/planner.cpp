@@ -918,7 +918,8 @@ namespace {
 // goal) or toward the pose or joint target *t, then the final path check.
 PlanResult plan_toward(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                        const Eigen::Vector3d& goal_in, const GoalTarget* t, const PlannerOptions& options,
-                       const Deadline& deadline, const detail::StepProbe* probe = nullptr) {
+                       const Deadline& deadline, const detail::StepProbe* probe = nullptr,
+                       bool check_unreached = true) {
   const auto t0 = detail::Clock::now();
   if (start.size() != arms.dof())
     throw InputError("start", std::to_string(arms.dof()) + " joint values",
@@ -1002,7 +1003,8 @@ PlanResult plan_toward(const VirtualArms& arms, const World& world, const Eigen:
       }
     }
   }
-  detail::check_plan(arms, world, options.check_resolution, deadline, goal, t, options.goal_tolerance, result);
+  detail::check_plan(arms, world, options.check_resolution, deadline, goal, t, options.goal_tolerance, result,
+                     check_unreached);
   result.time_ms = detail::ms_since(t0);
   return result;
 }
@@ -1026,8 +1028,8 @@ namespace detail {
 
 PlanResult plan_probed(const VirtualArms& arms, const World& world, const Eigen::VectorXd& start,
                        const Eigen::Vector3d& goal, const PlannerOptions& options, const Deadline& deadline,
-                       const StepProbe& probe) {
-  return plan_toward(arms, world, start, goal, nullptr, options, deadline, probe ? &probe : nullptr);
+                       const StepProbe& probe, bool check_unreached) {
+  return plan_toward(arms, world, start, goal, nullptr, options, deadline, probe ? &probe : nullptr, check_unreached);
 }
 
 }  // namespace detail

@@ -327,6 +327,39 @@ TEST(HybridPlanner, AFailedRunHasHonestFields) {
   EXPECT_EQ(r.plan.steps + 1, static_cast<int>(r.plan.path.size()));
 }
 
+// The local phase's path is checked only when it is the result: a run whose
+// global search fails (one iteration, from the deadlock) returns the local
+// path with the check of it (the same as an independent check_path), a run
+// whose global phase succeeds returns the global path with its own.
+TEST(HybridPlanner, ALocalPathThatIsTheResultCarriesItsCheck) {
+  const test::PlanningScene s = test::deadlock_scene();
+  PathCheckOptions c;
+  for (const long long iterations : {1LL, 0LL}) {
+    SCOPED_TRACE(iterations);
+    HybridOptions o;
+    o.probe_steps = 0;
+    o.global.max_iterations = iterations;
+    c.resolution = o.local.check_resolution;
+    const HybridResult r = plan_hybrid(s.arms, s.obstacles, s.start, s.goal, o, Deadline::in(30.0));
+    ASSERT_FALSE(r.phases.empty());
+    EXPECT_EQ(r.phases.front().name, "local");
+    ASSERT_GT(r.plan.path.size(), 1u);
+    const PathCheckResult check = check_path(s.arms, s.obstacles, r.plan.path, c);
+    EXPECT_GT(r.plan.check.checks, 0);
+    EXPECT_EQ(r.plan.check.checks, check.checks);
+    EXPECT_EQ(r.plan.check.collision_free, check.collision_free);
+    EXPECT_DOUBLE_EQ(r.plan.min_clearance, check.min_clearance);
+    if (iterations == 1) {
+      EXPECT_EQ(r.status, HybridStatus::GlobalFailed) << to_string(r.status);
+      EXPECT_FALSE(r.plan.reached());
+      EXPECT_TRUE(check.collision_free);
+    } else {
+      EXPECT_TRUE(r.plan.reached()) << to_string(r.status);
+      EXPECT_TRUE(r.used_global);
+    }
+  }
+}
+
 // issue 12 item 1 / issue 18 item 5: every phase honours the time limit. A
 // three-link arm 1e-8 rad from stretched (the local planner's steps are huge
 // there) ran past 60 s with a 5 s limit.
