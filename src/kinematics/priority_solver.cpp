@@ -58,6 +58,8 @@ struct PrioritySolver::Impl {
         : level(lvl), is_u(u), rows(std::move(r)),
           solver(std::max<Eigen::Index>(1, static_cast<Eigen::Index>(rows.size())), m, o) {
       const auto n = static_cast<Eigen::Index>(rows.size());
+      jk.resize(n, m);
+      a.resize(n, m);
       w.resize(n);
       dxk.resize(n);
       rhs.resize(n);
@@ -66,8 +68,9 @@ struct PrioritySolver::Impl {
   };
   std::vector<Entry> entries;
   bool single = false;  // one level of points and u below it: VirtualArmSolver's step first
-  // The projectors' buffers (m x m), sized when a hierarchy first needs them:
-  // at construction for several levels, on the first saturating solve otherwise.
+  // The projectors' buffers (m x m) and the hold's, sized at construction
+  // (a first saturating solve or hold would size them otherwise: a control
+  // or planner step must not allocate).
   std::optional<VirtualArmSolver> sat;  // on M = the saturated rows of P
   SolverOptions inner;
   Eigen::MatrixXd p, pbar, mrows, proj, y;
@@ -120,12 +123,6 @@ struct PrioritySolver::Impl {
   }
 };
 
-namespace {
-void size_matrix(Eigen::MatrixXd& a, Eigen::Index r, Eigen::Index c) {
-  if (a.rows() != r || a.cols() != c) a.resize(r, c);
-}
-}  // namespace
-
 void PrioritySolver::Impl::ensure_projectors(Eigen::Index m) {
   if (sat) return;
   sat.emplace(m, m, inner);
@@ -162,7 +159,8 @@ PrioritySolver::PrioritySolver(Eigen::Index cols, std::vector<int> row_levels, c
   }
   if (!u_placed) place_u();
   impl_->single = distinct.size() == 1 && impl_->entries.back().is_u;
-  if (!impl_->single) impl_->ensure_projectors(cols);
+  impl_->ensure_projectors(cols);
+  impl_->ensure_hold(rows(), cols);
   // Two levels of points (u, if any, below both) on a short chain: level 2 may be solved on J_2 Z.
   Impl& s = *impl_;
   const size_t count = s.entries.size();
@@ -233,7 +231,6 @@ PriorityResult PrioritySolver::hold(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                     Eigen::Ref<Eigen::VectorXd> dq, Eigen::Ref<Eigen::VectorXd> dx) {
   const Eigen::Index m = cols_;
   Impl& s = *impl_;
-  s.ensure_hold(rows(), m);
   const bool has_u = u.size() == m;
   s.dq_held.setZero();
   s.held_set.setZero();
@@ -385,8 +382,6 @@ PriorityResult PrioritySolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd
     const bool last = k + 1 == count || (k + 2 == count && s.entries[k + 1].is_u && !has_u);
     const auto nk = static_cast<Eigen::Index>(e.rows.size());
     if (!e.is_u) {
-      size_matrix(e.jk, nk, m);
-      size_matrix(e.a, nk, m);
       for (Eigen::Index r = 0; r < nk; ++r) {
         const Eigen::Index row = e.rows[static_cast<size_t>(r)];
         e.jk.row(r) = J.row(row);
@@ -543,7 +538,6 @@ PriorityResult PrioritySolver::solve_impl(const Eigen::Ref<const Eigen::MatrixXd
     s.dq_prev = s.cand;
     if (last) break;
     // P_k = P_{k-1} - (J_k P_{k-1})^+ (J_k P_{k-1}); u's level leaves nothing.
-    s.ensure_projectors(m);
     if (e.is_u) {
       s.p.setZero();
     } else {

@@ -252,52 +252,12 @@ ReactiveController::ReactiveController(const VirtualArms& arms, const World& wor
   c.link_approach.setZero(m);
   c.link_bound.setConstant(m, kReactInf);
   set_goal(goal);
-  // A first solve of each kind sizes the solvers' buffers (step allocates nothing).
+  // The solvers size their buffers when built (PrioritySolver); a first
+  // planner step from mid-range sizes what its workspace sizes on use.
   Eigen::VectorXd q0(m);
   for (int j = 0; j < m; ++j) {
     const auto& lim = arms.chain().link(j).limits;
     q0[j] = lim ? 0.5 * (lim->lower + lim->upper) : 0.0;
-  }
-  for (int r = 0; r < n + capacity; ++r)
-    for (int j = 0; j < m; ++j) s.damper_j(r, j) = std::cos(1.0 + r + 0.7 * j * (r + 1));
-  for (int r = 0; r < n + capacity; ++r) s.damper_dx[r] = 1e-3 * std::sin(2.0 + r);
-  s.u.setConstant(1e-3);
-  // Free, and bounds that saturate (the hierarchy's buffers), on rows and on zero rows.
-  const StepBounds tight{Eigen::VectorXd::Constant(m, -1e-6), Eigen::VectorXd::Constant(m, 1e-6)};
-  auto warm = [&](PrioritySolver& solver, int rows) {
-    for (const bool zero : {false, true}) {
-      if (zero) s.damper_j.setZero();
-      step_bounds(arms.chain(), q0, kReactInf, s.bounds);
-      for (const StepBounds* b : {static_cast<const StepBounds*>(&s.bounds), &tight})
-        solver.solve(s.damper_j.topRows(rows), s.damper_w.head(rows), s.damper_dx.head(rows), s.u, b, c.dq,
-                     s.damper_out.head(rows));
-      for (int r = 0; r < n + capacity; ++r)
-        for (int j = 0; j < m; ++j) s.damper_j(r, j) = std::cos(1.0 + r + 0.7 * j * (r + 1));
-    }
-  };
-  warm(s.damper_solver, n + capacity);
-  for (int r = 1; r <= compact_rows; ++r) warm(s.compact[static_cast<size_t>(r - 1)], r);
-  // The planner's own one-level solver likewise: its hierarchy's buffers
-  // (the posture's u level) are sized on its first solve that saturates a
-  // joint bound, which the planner step below does not make (a period near
-  // a joint limit allocated). With and without u, all joints and some held
-  // (Step 5's zero columns).
-  {
-    PlannerWorkspace& ws = s.ws;
-    const Eigen::Index rows = ws.dx_star.size();
-    Eigen::MatrixXd jw(rows, m);
-    for (Eigen::Index r = 0; r < rows; ++r)
-      for (int j = 0; j < m; ++j) jw(r, j) = std::cos(1.0 + r + 0.7 * j * (r + 1));
-    const Eigen::VectorXd w = Eigen::VectorXd::Ones(rows), u = Eigen::VectorXd::Constant(m, 1e-3);
-    Eigen::VectorXd dx(rows);
-    for (Eigen::Index r = 0; r < rows; ++r) dx[r] = 1e-3 * std::sin(2.0 + r);
-    step_bounds(arms.chain(), q0, kReactInf, s.bounds);
-    for (const bool held : {false, true}) {
-      if (held) jw.rightCols(std::min(3, m - 1)).setZero();
-      for (const Eigen::VectorXd* v : {&u, static_cast<const Eigen::VectorXd*>(&ws.no_posture)})
-        for (const StepBounds* b : {static_cast<const StepBounds*>(&s.bounds), &tight})
-          ws.solver.solve(jw, w, dx, *v, b, ws.dq, ws.dx);
-    }
   }
   s.damper_j.setZero();
   s.damper_dx.setZero();
