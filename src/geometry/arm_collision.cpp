@@ -522,6 +522,15 @@ ArmClearance link_shape_nearest_3d(const ArmCollisionModel& model, const Shapes&
   return best;
 }
 
+ArmClearance link_pair_nearest_3d(const ArmCollisionModel& model, ArmCollisionData& data, int i, int j,
+                                  double cutoff) {
+  ArmClearance best;
+  best.distance = cutoff;
+  if (model.link_begin(i) != model.link_end(i) && model.link_begin(j) != model.link_end(j))
+    arm3d_link_pair(model, data, i, j, false, best);
+  return best;
+}
+
 bool in_collision_3d(const ArmCollisionModel& model, const Shapes& shapes, const KinematicsData& kin,
                      ArmCollisionData& data) {
   // Only pairs that may touch are measured: a positive cutoff below every

@@ -131,24 +131,14 @@ struct ReactiveController::Impl {
   void self_pair_rows(const ReactiveOptions& o, double cutoff) {
     const double stop = std::min(planner.margin, o.stop), span = o.influence - stop;
     const ArmCollisionModel& model = world->model();
-    const ArmCollisionData& data = *link_data;
     const Chain& chain = arms.chain();
     const int m = arms.dof();
     for (const LinkPair& pair : model.self_pairs()) {
       const int a = pair[0], b = pair[1];
-      double best = kReactInf;
-      Eigen::Vector3d pa = Eigen::Vector3d::Zero(), pb = Eigen::Vector3d::Zero();
-      for (int i = model.link_begin(a); i < model.link_end(a); ++i)
-        for (int j = model.link_begin(b); j < model.link_end(b); ++j) {
-          const SegmentPair3d sp = segment_segment_3d(data.a.col(i), data.b.col(i), data.a.col(j), data.b.col(j));
-          const double d = sp.distance - model.primitive(i).radius - model.primitive(j).radius;
-          if (d < best) {
-            best = d;
-            pa = sp.on_first;
-            pb = sp.on_second;
-          }
-        }
-      if (!(best < cutoff)) continue;
+      const ArmClearance near = link_pair_nearest_3d(model, *link_data, a, b, cutoff);
+      if (near.link < 0) continue;
+      const double best = near.distance;
+      const Eigen::Vector3d &pa = near.on_link, &pb = near.on_other;
       Eigen::Vector3d n = pb - pa;
       const double norm = n.norm();
       if (!(norm > 1e-12)) continue;  // the axes meet: no direction

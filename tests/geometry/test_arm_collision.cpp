@@ -343,6 +343,47 @@ TEST(ArmClearance3d, NearestPointsRealiseTheDistance) {
   EXPECT_GT(link_pairs, 0);
 }
 
+// link_pair_nearest_3d is the least distance over the two links' primitive
+// pairs (brute force, less the radii), realised by its points, and says
+// "nothing below the cutoff" (link -1) exactly when that least is not below it.
+TEST(ArmClearance3d, LinkPairNearestIsTheLeastOverThePrimitivePairs) {
+  std::mt19937 rng(13);
+  const Chain chain = test::panda_like_chain();
+  const VirtualArms arms(chain, {}, Task::spatial_xyz());
+  const ArmCollisionModel model = test::panda_with_hand(chain);
+  KinematicsData kin(arms);
+  ArmCollisionData work(model);
+  int below = 0, beyond = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    compute_positions(arms, test::random_within_limits(rng, chain), kin);
+    place_primitives(model, kin, work);
+    for (const LinkPair& pair : model.self_pairs()) {
+      const int i = pair[0], j = pair[1];
+      double brute = INFINITY;
+      for (int p = model.link_begin(i); p < model.link_end(i); ++p)
+        for (int q = model.link_begin(j); q < model.link_end(j); ++q)
+          brute = std::min(brute, segment_segment_3d(work.a.col(p), work.b.col(p), work.a.col(q), work.b.col(q)).distance -
+                                      model.primitive(p).radius - model.primitive(q).radius);
+      const double cutoff = 0.1;
+      const ArmClearance c = link_pair_nearest_3d(model, work, i, j, cutoff);
+      if (!(brute < cutoff)) {
+        ++beyond;
+        EXPECT_LT(c.link, 0);
+        continue;
+      }
+      ++below;
+      ASSERT_EQ(c.link, i);
+      ASSERT_EQ(c.other_link, j);
+      EXPECT_NEAR(c.distance, brute, 1e-12);
+      EXPECT_NEAR((c.on_other - c.on_link).norm() - model.primitive(c.primitive).radius -
+                      model.primitive(c.other_primitive).radius,
+                  c.distance, 1e-9);
+    }
+  }
+  EXPECT_GT(below, 50);
+  EXPECT_GT(beyond, 50);
+}
+
 TEST(ArmClearance3d, AgreesWithFclBroadphaseDistance) {
   std::mt19937 rng(13);
   const Chain chain = test::panda_like_chain();

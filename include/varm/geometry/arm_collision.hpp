@@ -232,6 +232,14 @@ ArmClearance link_nearest_3d(const ArmCollisionModel& model, const Shapes& shape
 ArmClearance link_shape_nearest_3d(const ArmCollisionModel& model, const Shapes& shapes, const ArmCollisionData& data,
                                    int k, int o, double cutoff = std::numeric_limits<double>::infinity());
 
+/// The nearest pair of links i < j alone (their primitives, whether or not
+/// the model checks the pair) at the primitives already placed in `data`
+/// (place_primitives): exact when below `cutoff`, otherwise some value >=
+/// cutoff with link -1; link i, other_link j, on_link and on_other on the
+/// primitives' axes. `data`'s buffers only are written. Allocates nothing.
+ArmClearance link_pair_nearest_3d(const ArmCollisionModel& model, ArmCollisionData& data, int i, int j,
+                                  double cutoff = std::numeric_limits<double>::infinity());
+
 /// True when a primitive touches or penetrates a shape or a primitive of a
 /// checked link pair (clearance <= 0); stops at the first such pair.
 /// Allocates nothing.
