@@ -100,7 +100,8 @@ class PlanEnding {
 
 /// Called by plan_probed after every accepted step that did not end the plan,
 /// with the steps taken and the joint values there: true ends the plan at that
-/// step (status StepLimit, the path so far, its final check as any plan's).
+/// step (status StepLimit, the path so far, its final check as any unreached
+/// plan's: none when plan_probed's check_unreached is false).
 using StepProbe = std::function<bool(int steps, const Eigen::VectorXd& q)>;
 
 /// plan() to the point `goal` (Steps 1-5, the same steps and ending rules),

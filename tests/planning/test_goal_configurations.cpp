@@ -5,6 +5,8 @@
 #include "varm/planning/goal_configurations.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <string>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -270,31 +272,20 @@ TEST(GoalConfigurations, TheJointsTheEndPointLeavesFreeStayAtTheStart) {
 
 TEST(GoalConfigurations, BadOptionsNameTheField) {
   const test::PlanningScene s = test::easy_scene();
-  GoalConfigurationOptions o;
-  o.tolerance = -1;
-  try {
-    goal_configurations(s.arms, s.obstacles, s.start, s.goal, o);
-    FAIL() << "no exception";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "goals.tolerance");
-  }
+  const auto expect_refused = [&](const std::string& field, const std::function<void(GoalConfigurationOptions&)>& set) {
+    GoalConfigurationOptions o;
+    set(o);
+    try {
+      goal_configurations(s.arms, s.obstacles, s.start, s.goal, o);
+      ADD_FAILURE() << "no exception for " << field;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), field);
+    }
+  };
+  expect_refused("goals.tolerance", [](GoalConfigurationOptions& o) { o.tolerance = -1; });
   EXPECT_THROW(goal_configurations(s.arms, s.obstacles, Eigen::VectorXd::Zero(3), s.goal), InputError);
-  o = {};
-  o.posture_iterations = -1;
-  try {
-    goal_configurations(s.arms, s.obstacles, s.start, s.goal, o);
-    FAIL() << "no exception";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "goals.posture_iterations");
-  }
-  o = {};
-  o.stall_iterations = -1;
-  try {
-    goal_configurations(s.arms, s.obstacles, s.start, s.goal, o);
-    FAIL() << "no exception";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "goals.stall_iterations");
-  }
+  expect_refused("goals.posture_iterations", [](GoalConfigurationOptions& o) { o.posture_iterations = -1; });
+  expect_refused("goals.stall_iterations", [](GoalConfigurationOptions& o) { o.stall_iterations = -1; });
 }
 
 // Issue 27: goals of every kind. The gripper pointing down (the tool's z

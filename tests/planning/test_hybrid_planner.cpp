@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <functional>
+#include <string>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -43,6 +44,18 @@ void expect_reached(const test::PlanningScene& s, const HybridResult& r, const H
   EXPECT_LE(r.plan.end_error, o.local.goal_tolerance);
 }
 
+// validate refuses the options as `change` sets them, naming `field`.
+void expect_refused(const std::string& field, const std::function<void(HybridOptions&)>& change) {
+  HybridOptions o;
+  change(o);
+  try {
+    validate(o);
+    ADD_FAILURE() << field << " set is accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), field);
+  }
+}
+
 // The nested options plan_hybrid derives from `local` and `seed` are refused
 // when set otherwise, not overwritten; their defaults and the values they get pass.
 TEST(HybridPlanner, RefusesNestedOptionsItWouldOverwrite) {
@@ -56,24 +69,8 @@ TEST(HybridPlanner, RefusesNestedOptionsItWouldOverwrite) {
       {"shortening.check", [](HybridOptions& o) { o.shortening.check.collision.self_collision = false; }},
       {"shortening.seed", [](HybridOptions& o) { o.shortening.seed = 7; }},
   };
-  for (const auto& [field, change] : set) {
-    HybridOptions o;
-    change(o);
-    try {
-      validate(o);
-      ADD_FAILURE() << field << " set is accepted";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.field(), field);
-    }
-  }
-  HybridOptions count;
-  count.spatial_goal_count = -1;
-  try {
-    validate(count);
-    ADD_FAILURE() << "a negative spatial_goal_count is accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "goals.spatial_goal_count");
-  }
+  for (const auto& [field, change] : set) expect_refused(field, change);
+  expect_refused("goals.spatial_goal_count", [](HybridOptions& o) { o.spatial_goal_count = -1; });
   HybridOptions same;  // set to what the hybrid gives them
   same.seed = 7;
   same.goals.seed = 7;
@@ -671,22 +668,8 @@ TEST(HybridPlanner, WhereTheLocalPhaseEndsBeforeTheFirstProbeNothingChanges) {
 }
 
 TEST(HybridPlanner, RefusesAProbeOutOfRange) {
-  HybridOptions o;
-  o.probe_steps = -1;
-  try {
-    validate(o);
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("hybrid.probe_steps"), std::string::npos) << e.what();
-  }
-  o = HybridOptions{};
-  o.probe_iterations = 0;
-  try {
-    validate(o);
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("hybrid.probe_iterations"), std::string::npos) << e.what();
-  }
+  expect_refused("hybrid.probe_steps", [](HybridOptions& o) { o.probe_steps = -1; });
+  expect_refused("hybrid.probe_iterations", [](HybridOptions& o) { o.probe_iterations = 0; });
 }
 
 }  // namespace
