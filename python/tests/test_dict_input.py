@@ -83,3 +83,16 @@ def test_numpy_values_in_a_dict_are_taken_as_numbers():
     content["arm"]["planar"]["links"]["count"] = np.int64(5)        # a numpy integer
     content["planner"]["max_steps"] = np.int32(1000)
     assert_identical(without_time(varm.plan(content, planner="local")), without_time(varm.plan(path, planner="local")))
+
+
+def test_the_hybrid_section_reaches_the_hybrid():
+    scenario = as_dict(ROOT / "scenarios" / "bench3d" / "panda-window-00.yaml")
+    shortened = varm.plan(scenario)
+    assert "shorten" in [p["name"] for p in shortened["phases"]]
+    scenario["hybrid"] = {"shorten": False}
+    plain = varm.plan(scenario)
+    assert plain["status"] == "reached"
+    assert "shorten" not in [p["name"] for p in plain["phases"]]
+    scenario["hybrid"] = {"goal_count": 0}
+    with pytest.raises(varm.InputError, match=r"hybrid\.goal_count"):
+        varm.plan(scenario)

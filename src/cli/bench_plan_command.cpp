@@ -47,6 +47,7 @@ io::BenchRecord run_one(const std::string& planner, const io::Scenario& s, const
   settings.local = entry.hybrid_defaults ? hybrid_local : options;  // every run ends within --time-limit
   settings.time_limit = time_limit;
   settings.seed = seed;
+  settings.hybrid = s.hybrid;
   const PlannerOutcome outcome = entry.run({s.arms, world, s.start, s.plan_goal}, settings);
   const PlanResult& r = outcome.plan;
   rec.status = outcome.status;

@@ -31,6 +31,7 @@ PlannerOutcome run_null_space(const PlanProblem& p, const PlanSettings& s) {
 PlannerOutcome hybrid_outcome(const PlanProblem& p, const PlanSettings& s, bool local_first, GlobalAlgorithm a,
                               bool simplify = true) {
   HybridOptions h;
+  apply(s.hybrid, h);
   h.local = s.local;
   h.seed = s.seed;
   h.local_first = local_first;
@@ -56,6 +57,27 @@ PlannerOutcome run_rrt_connect_raw(const PlanProblem& p, const PlanSettings& s) 
 }
 
 }  // namespace
+
+void validate(const HybridSettings& s) {
+  require_in_range(s.shortening_attempts, 0, 1000000, "hybrid", "shortening_attempts");
+  require_in_range(s.spatial_shortening_attempts, 0, 1000000, "hybrid", "spatial_shortening_attempts");
+  require_in_range(s.goal_count, 1, 1000, "hybrid", "goal_count");
+  require_in_range(s.spatial_goal_count, 0, 1000, "hybrid", "spatial_goal_count");
+  require_in_range(s.spatial_goal_seeds, 1, 100000, "hybrid", "spatial_goal_seeds");
+  require_in_range(s.probe_steps, 0, 1000000, "hybrid", "probe_steps");
+  require_in_range(s.probe_iterations, 1, 100000000, "hybrid", "probe_iterations");
+}
+
+void apply(const HybridSettings& s, HybridOptions& o) {
+  o.shorten = s.shorten;
+  o.shortening.max_attempts = s.shortening_attempts;
+  o.spatial_shortening_attempts = s.spatial_shortening_attempts;
+  o.goals.count = s.goal_count;
+  o.spatial_goal_count = s.spatial_goal_count;
+  o.spatial_goal_seeds = s.spatial_goal_seeds;
+  o.probe_steps = s.probe_steps;
+  o.probe_iterations = s.probe_iterations;
+}
 
 const std::vector<PlannerEntry>& planner_registry() {
   static const std::vector<PlannerEntry> entries = {

@@ -289,6 +289,7 @@ TEST(FormatDoc, EveryOptionFieldHasARowInItsTable) {
       {"## `solver:`", field_names<SolverOptions>()},
       {"## `simulation:`", field_names<SimulationOptions>()},
       {"## `controller:`", field_names<ReactiveOptions>()},
+      {"## `hybrid:`", field_names<HybridSettings>()},
   };
   const std::string& d = format_doc();
   for (const auto& [heading, keys] : tables) {

@@ -90,5 +90,69 @@ TEST(PlannerRegistry, ThePlanResultsBoolFollowsItsStatus) {
   EXPECT_FALSE(static_cast<bool>(g));
 }
 
+// HybridSettings{} is HybridOptions{}: applying it changes nothing.
+TEST(PlannerRegistry, DefaultHybridSettingsAreTheLibrarysOptions) {
+  HybridOptions o;
+  apply(HybridSettings{}, o);
+  const HybridOptions d;
+  EXPECT_EQ(o.shorten, d.shorten);
+  EXPECT_EQ(o.shortening.max_attempts, d.shortening.max_attempts);
+  EXPECT_EQ(o.spatial_shortening_attempts, d.spatial_shortening_attempts);
+  EXPECT_EQ(o.goals.count, d.goals.count);
+  EXPECT_EQ(o.spatial_goal_count, d.spatial_goal_count);
+  EXPECT_EQ(o.spatial_goal_seeds, d.spatial_goal_seeds);
+  EXPECT_EQ(o.probe_steps, d.probe_steps);
+  EXPECT_EQ(o.probe_iterations, d.probe_iterations);
+  EXPECT_NO_THROW(validate(HybridSettings{}));
+}
+
+// The settings reach the run: no shortening phase without `shorten`, and the
+// goal configurations at most `goal_count`.
+TEST(PlannerRegistry, HybridSettingsReachTheHybrid) {
+  const test::PlanningScene s = test::deadlock_scene();
+  const World world = planar_world(s.obstacles, PlannerOptions{});
+  const Goal goal = Goal::point(planar_goal(s.goal));
+  PlanSettings settings;
+  settings.local = hybrid_local_defaults();
+  settings.time_limit = 1e12;  // the counts end every phase
+  const auto has_phase = [](const PlannerOutcome& o, const std::string& name) {
+    for (const PhaseInfo& p : o.hybrid->phases)
+      if (p.name == name) return true;
+    return false;
+  };
+  const PlannerOutcome with = find_planner("hybrid", "x").run({s.arms, world, s.start, goal}, settings);
+  ASSERT_TRUE(with.hybrid);
+  ASSERT_TRUE(with) << with.status;
+  ASSERT_TRUE(has_phase(with, "shorten"));
+  settings.hybrid.shorten = false;
+  settings.hybrid.goal_count = 1;
+  const PlannerOutcome without = find_planner("hybrid", "x").run({s.arms, world, s.start, goal}, settings);
+  ASSERT_TRUE(without.hybrid);
+  EXPECT_TRUE(without) << without.status;
+  EXPECT_FALSE(has_phase(without, "shorten"));
+  EXPECT_LE(without.hybrid->goal_configurations, 1);
+  EXPECT_TRUE(check_path(s.arms, world, without.plan.path).collision_free);
+}
+
+TEST(PlannerRegistry, HybridSettingsOutOfRangeAreRefusedByName) {
+  const auto refused = [](void (*set)(HybridSettings&), const std::string& field) {
+    HybridSettings h;
+    set(h);
+    try {
+      validate(h);
+      ADD_FAILURE() << field << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), field) << e.what();
+    }
+  };
+  refused([](HybridSettings& h) { h.goal_count = 0; }, "hybrid.goal_count");
+  refused([](HybridSettings& h) { h.shortening_attempts = -1; }, "hybrid.shortening_attempts");
+  refused([](HybridSettings& h) { h.spatial_shortening_attempts = -1; }, "hybrid.spatial_shortening_attempts");
+  refused([](HybridSettings& h) { h.spatial_goal_count = -1; }, "hybrid.spatial_goal_count");
+  refused([](HybridSettings& h) { h.spatial_goal_seeds = 0; }, "hybrid.spatial_goal_seeds");
+  refused([](HybridSettings& h) { h.probe_steps = -1; }, "hybrid.probe_steps");
+  refused([](HybridSettings& h) { h.probe_iterations = 0; }, "hybrid.probe_iterations");
+}
+
 }  // namespace
 }  // namespace varm

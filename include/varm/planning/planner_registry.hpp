@@ -26,6 +26,39 @@ struct PlanProblem {
   const Goal& goal;
 };
 
+/// The hybrid's own knobs that a scenario's `hybrid:` section sets: the
+/// HybridOptions of the same names (defaults: HybridOptions{}'s). The rest
+/// of HybridOptions stays at its defaults or is derived (validate).
+struct HybridSettings {
+  bool shorten = HybridOptions{}.shorten;
+  int shortening_attempts = HybridOptions{}.shortening.max_attempts;  ///< planar worlds
+  int spatial_shortening_attempts = HybridOptions{}.spatial_shortening_attempts;
+  int goal_count = HybridOptions{}.goals.count;  ///< planar worlds (spatial: at most spatial_goal_count)
+  int spatial_goal_count = HybridOptions{}.spatial_goal_count;
+  int spatial_goal_seeds = HybridOptions{}.spatial_goal_seeds;
+  int probe_steps = HybridOptions{}.probe_steps;
+  int probe_iterations = static_cast<int>(HybridOptions{}.probe_iterations);
+
+  template <class Visitor>
+  void visit_fields(Visitor& v) {
+    v("shorten", shorten);
+    v("shortening_attempts", shortening_attempts);
+    v("spatial_shortening_attempts", spatial_shortening_attempts);
+    v("goal_count", goal_count);
+    v("spatial_goal_count", spatial_goal_count);
+    v("spatial_goal_seeds", spatial_goal_seeds);
+    v("probe_steps", probe_steps);
+    v("probe_iterations", probe_iterations);
+  }
+};
+
+/// Throws InputError naming "hybrid.<name>" for a value out of range (the
+/// ranges of validate(HybridOptions)).
+void validate(const HybridSettings& settings);
+
+/// `options` with the settings' values in their places.
+void apply(const HybridSettings& settings, HybridOptions& options);
+
 /// How: the local planner's options (for an entry with hybrid_defaults,
 /// read over hybrid_local_defaults()), the time limit of the whole run (s,
 /// > 0; beyond 1e9: none; the run's Deadline starts with it) and the seed of
@@ -37,6 +70,10 @@ struct PlanSettings {
   /// The global search of "hybrid" and "global" (the entries named after an
   /// algorithm use their own).
   GlobalAlgorithm global = GlobalAlgorithm::VarmRRTConnect;
+  /// The hybrid's and the global entries' knobs (`hybrid:`; the goal
+  /// configurations' count also serves "global" and the entries named after
+  /// an algorithm).
+  HybridSettings hybrid;
 };
 
 /// Every planner's outcome. True when the goal was reached and the final

@@ -249,7 +249,7 @@ YAML::Node moveit_scenario(const Field& root, const std::string& source) {
 
 Scenario load_moveit_problem(const std::string& arm_yaml, const std::string& scene, const std::string& request) {
   const Field root = load_document(arm_yaml);
-  root.allow_only({"arm", "points", "task", "planner", "simulation", "description"});
+  root.allow_only({"arm", "points", "task", "planner", "hybrid", "simulation", "description"});
   const Field arm = root.required("arm", "the arm {urdf: ..., srdf: ..., group: ...}");
   const size_t slash = request.find_last_of('/');
   std::string stem = slash == std::string::npos ? request : request.substr(slash + 1);

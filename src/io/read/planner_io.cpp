@@ -23,4 +23,12 @@ PlannerSection read_planner_section(const Field& p) {
   return section;
 }
 
+HybridSettings read_hybrid_settings(const Field& h) {
+  HybridSettings o;
+  if (!h.node.IsDefined() || h.node.IsNull()) return o;
+  read_fields(h, o);
+  check_as_written(h, "hybrid", [&] { validate(o); });
+  return o;
+}
+
 }  // namespace varm::io

@@ -66,12 +66,12 @@ Scenario read_scenario(const Field& root, const std::string& source) {
   // A MoveIt problem: translated into the scenario document it stands for (io/read/moveit.hpp).
   if (root.is_map() && root.has("moveit")) return read_scenario(Field{moveit_scenario(root, source), ""}, source);
   root.allow_only({"name", "description", "angles", "arm", "points", "task", "start", "goal", "goals", "obstacles",
-                   "planner", "simulation", "limits", "trajectory", "controller"});
+                   "planner", "hybrid", "simulation", "limits", "trajectory", "controller"});
   const double angle_scale = read_angle_unit(root);
   ArmInfo info;
   VirtualArms arms = read_virtual_arms(root, angle_scale, source, &info);
   const int m = arms.dof();
-  Scenario s{source, "", std::move(arms), {}, Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero(), {}, {}, {}, {}, {}, {},
+  Scenario s{source, "", std::move(arms), {}, Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero(), {}, {}, {}, {}, {}, {}, {},
              angle_scale, info.warnings, std::move(info), {}, {}, {}, {}, {}};
   if (root.has("name")) s.name = root.optional("name").as_string();
   if (root.has("description")) root.optional("description").as_string();
@@ -126,6 +126,7 @@ Scenario read_scenario(const Field& root, const std::string& source) {
   // a bad one fails at load (the planners' and the simulation's own checks
   // of start and goal against them are theirs).
   s.planner = read_planner_section(root.optional("planner"));
+  s.hybrid = read_hybrid_settings(root.optional("hybrid"));
   if (s.spatial())
     s.shapes = read_shapes_and_motions(root.optional("obstacles"), source_directory(source), s.motions);
   else

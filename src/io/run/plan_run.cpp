@@ -110,6 +110,7 @@ PlanRun run_plan(const Scenario& s, const PlanRunOptions& options) {
   settings.time_limit = options.time_limit;
   settings.seed = options.seed;
   settings.global = parse_global_algorithm(options.global_planner, "--global-planner");
+  settings.hybrid = s.hybrid;
   PlannerOutcome outcome = entry.run({s.arms, world, s.start, s.plan_goal}, settings);
   run.result = std::move(outcome.plan);
   run.hybrid = std::move(outcome.hybrid);

@@ -22,7 +22,7 @@ SrdfRun generate_srdf(const Field& root, const std::string& source, const SelfPa
   const int m = chain.dof();
   info.ignore_self_pairs.clear();  // sampled from scratch, as MSA does
   Scenario scenario{source, "", VirtualArms(std::move(chain), {}, Task::spatial_xyz()), Eigen::VectorXd::Zero(m),
-                    Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero(), {}, {}, {}, {}, {}, {},
+                    Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero(), {}, {}, {}, {}, {}, {}, {},
                     angle_scale, {}, info, {}, {}, {}, {}, {}};
   const SpatialScene scene = read_spatial_scene(scenario);
   const std::vector<LinkPrimitive> base =

@@ -184,5 +184,48 @@ TEST(PlannerIo, AcceptsTheFieldList) {
             (std::vector<std::string>{"decomposition", "rank_tolerance", "absolute_tolerance", "max_step_norm", "limits"}));
 }
 
+HybridSettings read_hybrid(const std::string& text) {
+  return test::read_section(text, "hybrid", [](const io::Field& f) { return io::read_hybrid_settings(f); });
+}
+
+TEST(HybridIo, AnAbsentBlockIsTheDefaultsAndEveryKeyIsRead) {
+  const HybridSettings d = io::read_hybrid_settings(io::Field{});
+  const HybridSettings e = read_hybrid("hybrid: {}\n");
+  EXPECT_EQ(d.shorten, HybridSettings{}.shorten);
+  EXPECT_EQ(e.goal_count, HybridSettings{}.goal_count);
+  const HybridSettings o = read_hybrid(R"(
+hybrid:
+  shorten: false
+  shortening_attempts: 11
+  spatial_shortening_attempts: 12
+  goal_count: 2
+  spatial_goal_count: 1
+  spatial_goal_seeds: 13
+  probe_steps: 0
+  probe_iterations: 14
+)");
+  EXPECT_FALSE(o.shorten);
+  EXPECT_EQ(o.shortening_attempts, 11);
+  EXPECT_EQ(o.spatial_shortening_attempts, 12);
+  EXPECT_EQ(o.goal_count, 2);
+  EXPECT_EQ(o.spatial_goal_count, 1);
+  EXPECT_EQ(o.spatial_goal_seeds, 13);
+  EXPECT_EQ(o.probe_steps, 0);
+  EXPECT_EQ(o.probe_iterations, 14);
+}
+
+TEST(HybridIo, ErrorsNameTheKeyAndLine) {
+  const auto error_of = [](const std::string& text) { return test::input_error_of([&] { read_hybrid(text); }); };
+  const std::string range = error_of("hybrid:\n  shorten: true\n  goal_count: 0\n");
+  EXPECT_NE(range.find("hybrid.goal_count (line 3)"), std::string::npos) << range;
+  const std::string unknown = error_of("hybrid:\n  goal_counts: 2\n");
+  EXPECT_NE(unknown.find("hybrid.goal_counts (line 2)"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("did you mean"), std::string::npos) << unknown;
+  const std::string kind = error_of("hybrid:\n  shorten: maybe\n");
+  EXPECT_NE(kind.find("hybrid.shorten (line 2)"), std::string::npos) << kind;
+  const std::string frac = error_of("hybrid:\n  probe_iterations: 2.5\n");
+  EXPECT_NE(frac.find("an integer"), std::string::npos) << frac;
+}
+
 }  // namespace
 }  // namespace varm

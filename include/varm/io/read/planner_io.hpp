@@ -1,11 +1,13 @@
 #pragma once
-// The scenario's `planner:` block: PlannerOptions by their names.
+// The scenario's `planner:` block (PlannerOptions by their names) and its
+// `hybrid:` block (HybridSettings).
 
 #include <map>
 #include <string>
 
 #include "varm/io/read/yaml_fields.hpp"
 #include "varm/planning/planner.hpp"
+#include "varm/planning/planner_registry.hpp"
 
 namespace varm::io {
 
@@ -27,5 +29,10 @@ struct PlannerSection {
 
 /// read_planner_options over both defaults; the same InputErrors.
 PlannerSection read_planner_section(const Field& planner);
+
+/// `hybrid:` (undefined or null: HybridSettings{}): the hybrid's own knobs.
+/// Unknown keys and out-of-range values are InputErrors naming
+/// "hybrid.<key> (line N)".
+HybridSettings read_hybrid_settings(const Field& hybrid);
 
 }  // namespace varm::io

@@ -37,6 +37,7 @@ struct Scenario {
   Obstacles obstacles;      ///< `obstacles:` of a planar arm (io/read/obstacles_io.hpp; empty on spatial ones)
   Shapes shapes;            ///< `obstacles:` of a spatial arm (io/read/shapes_io.hpp; empty on planar ones)
   PlannerSection planner;   ///< `planner:` (io/read/planner_io.hpp)
+  HybridSettings hybrid;    ///< `hybrid:` (io/read/planner_io.hpp): the hybrid's and the global planners' knobs
   SimulationSection simulation;  ///< `simulation:` (io/read/simulation_io.hpp)
   /// `angles:` rad (1, the default) or deg (pi/180): the factor that turned
   /// the file's joint angles into radians. `start`, `arm.limits` are already
