@@ -73,7 +73,8 @@ struct SphereChecker::Impl {
   std::vector<detail::SkShape> shapes;
   std::vector<detail::SkLinkPair> link_pairs;
   std::vector<int> link_begin, pairs_of_link, sphere_pairs;
-  std::vector<float> local, r_obs, r_self, bound;  // at the full margin
+  std::vector<float> local, r_obs, r_self, bound;  // r_obs, bound[5k + 3] at the full margin
+  std::vector<float> pair_full;                    // per link pair: the full margin
   std::vector<char> revolute;
   std::vector<double> link_reach, segment_length;
   std::vector<double> radius;        // per sphere
@@ -81,31 +82,48 @@ struct SphereChecker::Impl {
   LinkMotionBounds motion_bounds;    // B_k of motion_valid's margins
   detail::SkModel km;
 
-  // The kernel's radii with link k's spheres at margin[k] (m entries):
-  // r_obs = radius + margin + eps, r_self = radius + margin / 2 + eps, and
-  // each link's bound 2 eps larger than its spheres (centres copied from
-  // `bound`). r_obs, r_self: a float per sphere; out_bound: 5 per link.
-  void radii(const double* margin, double eps, float* out_obs, float* out_self, float* out_bound) const {
+  // The kernel's radii against the shapes with link k's spheres at
+  // margin[k] (m entries): r_obs = radius + margin + eps, and each link's
+  // bound 2 eps larger than its spheres (centres and the pairs' radius
+  // bound[5k + 4] copied from `bound`). out_obs: a float per sphere;
+  // out_bound: 5 per link.
+  void radii(const double* margin, double eps, float* out_obs, float* out_bound) const {
     const int m = static_cast<int>(joints.size());
     for (int k = 0; k < m; ++k) {
       const double mk = margin[k];
-      for (int i = link_begin[static_cast<size_t>(k)]; i < link_begin[static_cast<size_t>(k) + 1]; ++i) {
+      for (int i = link_begin[static_cast<size_t>(k)]; i < link_begin[static_cast<size_t>(k) + 1]; ++i)
         out_obs[i] = round_up(radius[static_cast<size_t>(i)] + mk + eps);
-        out_self[i] = round_up(radius[static_cast<size_t>(i)] + 0.5 * mk + eps);
-      }
       float* b = out_bound + 5 * k;
       const float* from = bound.data() + 5 * k;
       b[0] = from[0];
       b[1] = from[1];
       b[2] = from[2];
+      b[4] = from[4];
       if (link_begin[static_cast<size_t>(k)] == link_begin[static_cast<size_t>(k) + 1]) {
-        b[3] = b[4] = 0.0f;
+        b[3] = 0.0f;
         continue;
       }
-      const double extent = bound_extent[static_cast<size_t>(k)];
-      b[3] = round_up(extent + mk + eps + 2 * eps);
-      b[4] = round_up(extent + 0.5 * mk + eps + 2 * eps);
+      b[3] = round_up(bound_extent[static_cast<size_t>(k)] + mk + eps + 2 * eps);
     }
+  }
+
+  // P_ij: how far link j's points move relative to link i's frame in the
+  // motion a -> b (i < j; i = -1: in the world, LinkMotionBounds' B_j), as
+  // LinkMotionBounds::compute with the sums over the joints i+1 .. j only
+  // (joints 0 .. i move both links together: their distance stays). `dq`:
+  // |b - a| per joint; `lever_len`: L_t (segment_length(t), plus the slide
+  // of joint t+1 when it is prismatic).
+  double relative_bound(const double* dq, const double* lever_len, int i, int j) const {
+    double turn = 0.0, lever = 0.0, slide = 0.0;
+    for (int k = i + 1; k <= j; ++k) {
+      const size_t ku = static_cast<size_t>(k);
+      if (k > i + 1) lever += turn * lever_len[ku - 1];
+      if (revolute[ku])
+        turn += dq[ku];
+      else
+        slide += dq[ku];
+    }
+    return lever + turn * link_reach[static_cast<size_t>(j)] + slide;
   }
 };
 
@@ -234,9 +252,13 @@ SphereChecker::SphereChecker(const Chain& chain, const ArmCollisionModel& model,
   }
   d.r_obs.resize(static_cast<size_t>(num_spheres_));
   d.r_self.resize(static_cast<size_t>(num_spheres_));
+  for (int p = 0; p < num_spheres_; ++p) d.r_self[static_cast<size_t>(p)] = round_up(d.radius[static_cast<size_t>(p)] + eps_);
+  for (int k = 0; k < m; ++k)
+    if (model.link_begin(k) != model.link_end(k))
+      d.bound[5 * static_cast<size_t>(k) + 4] = round_up(d.bound_extent[static_cast<size_t>(k)] + eps_ + 2 * eps_);
   {
     const std::vector<double> full(static_cast<size_t>(m), options.margin);
-    d.radii(full.data(), eps_, d.r_obs.data(), d.r_self.data(), d.bound.data());
+    d.radii(full.data(), eps_, d.r_obs.data(), d.bound.data());
   }
   d.motion_bounds = LinkMotionBounds(chain, model);
 
@@ -328,6 +350,7 @@ SphereChecker::SphereChecker(const Chain& chain, const ArmCollisionModel& model,
     ++d.pairs_of_link[static_cast<size_t>(lp[1]) + 1];
   }
   for (int k = 0; k < m; ++k) d.pairs_of_link[static_cast<size_t>(k) + 1] += d.pairs_of_link[static_cast<size_t>(k)];
+  d.pair_full.assign(d.link_pairs.size(), round_up(options.margin));
 
   detail::SkModel& km = d.km;
   km.dof = m;
@@ -342,6 +365,7 @@ SphereChecker::SphereChecker(const Chain& chain, const ArmCollisionModel& model,
   km.link_pairs = d.link_pairs.data();
   km.pairs_of_link = d.pairs_of_link.data();
   km.sphere_pairs = d.sphere_pairs.data();
+  km.pair_margin = d.pair_full.data();
   impl_ = std::move(impl);
 
   lanes_ = !options.force_scalar && cpu_has_avx2() ? 8 : 1;
@@ -396,52 +420,47 @@ std::uint64_t SphereChecker::valid_batch(const Eigen::Ref<const Eigen::MatrixXd>
   return ok;
 }
 
-std::int64_t SphereChecker::motion_samples(const Eigen::Ref<const Eigen::VectorXd>& a,
-                                           const Eigen::Ref<const Eigen::VectorXd>& b) const {
-  assert(a.size() == dof_ && b.size() == dof_);
-  // motion_bound of path_check.cpp: R_k = max(link_reach(k), |segment_end(k)| + slide_{k+1} + R_{k+1}).
-  const Impl& d = *impl_;
-  double reach = 0.0, bound = 0.0;
-  for (int k = dof_ - 1; k >= 0; --k) {
-    const size_t ku = static_cast<size_t>(k);
-    if (k + 1 < dof_) {
-      double beyond = d.segment_length[ku] + reach;
-      if (!d.revolute[ku + 1]) beyond += std::max(std::abs(a[k + 1]), std::abs(b[k + 1]));
-      reach = std::max(d.link_reach[ku], beyond);
-    } else {
-      reach = d.link_reach[ku];
-    }
-    const double dq = std::abs(b[k] - a[k]);
-    bound += d.revolute[ku] ? reach * dq : dq;
+std::int64_t SphereChecker::motion_plan(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                        const Eigen::Ref<const Eigen::VectorXd>& b, double* bounds) const {
+  // n = max(1, ceil(max_k B_k / (2 step))): between two samples link k moves
+  // at most x_k = B_k / n <= 2 step, and every configuration is within half
+  // of that of a sample (SphereCheckOptions::motion_step).
+  Eigen::Map<Eigen::VectorXd> B(bounds, dof_);
+  impl_->motion_bounds.compute(a, b, B);
+  double top = 0.0;
+  for (int k = 0; k < dof_; ++k) {
+    if (!std::isfinite(bounds[k])) return -1;
+    top = std::max(top, bounds[k]);
   }
-  const double n = std::ceil(bound / options_.motion_step);
-  if (!(n <= static_cast<double>(kMaxMotionSamples))) return -1;  // also NaN
+  const double n = std::ceil(top / (2.0 * options_.motion_step));
+  if (!(n <= static_cast<double>(kMaxMotionSamples))) return -1;
   return std::max<std::int64_t>(1, static_cast<std::int64_t>(n));
 }
 
-void SphereChecker::link_margins(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
-                                 std::int64_t n, double* margin) const {
-  // m_k = max(0, margin - step + x_k), x_k = B_k / n (SphereCheckOptions::motion_step);
-  // x_k <= step up to rounding, kept there so that m_k <= margin.
-  Eigen::Map<Eigen::VectorXd> bounds(margin, dof_);
-  impl_->motion_bounds.compute(a, b, bounds);
-  const double step = options_.motion_step, full = options_.margin;
-  const double samples = static_cast<double>(n);
-  for (int k = 0; k < dof_; ++k) {
-    const double x = std::min(margin[k] / samples, step);
-    margin[k] = std::min(full, std::max(0.0, full - step + x));
-  }
+std::int64_t SphereChecker::motion_samples(const Eigen::Ref<const Eigen::VectorXd>& a,
+                                           const Eigen::Ref<const Eigen::VectorXd>& b) const {
+  assert(a.size() == dof_ && b.size() == dof_);
+  double bounds[detail::kSkMaxItems];
+  return motion_plan(a, b, bounds);
 }
+
+namespace {
+// max(0, margin - step + min(x / 2, step)) (<= margin): a link's or a link
+// pair's margin in a motion in which it moves (relatively) x between two samples.
+inline double motion_margin(double margin, double step, double x) {
+  return std::min(margin, std::max(0.0, margin - step + std::min(0.5 * x, step)));
+}
+}  // namespace
 
 bool SphereChecker::motion_margins(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
                                    Eigen::Ref<Eigen::VectorXd> out) const {
   assert(a.size() == dof_ && b.size() == dof_ && out.size() == dof_);
   if (!a.allFinite() || !b.allFinite()) return false;
-  const std::int64_t n = motion_samples(a, b);
+  double bounds[detail::kSkMaxItems];
+  const std::int64_t n = motion_plan(a, b, bounds);
   if (n < 0) return false;
-  double margin[detail::kSkMaxItems];
-  link_margins(a, b, n, margin);
-  for (int k = 0; k < dof_; ++k) out[k] = margin[k];
+  const double samples = static_cast<double>(n);
+  for (int k = 0; k < dof_; ++k) out[k] = motion_margin(options_.margin, options_.motion_step, bounds[k] / samples);
   return true;
 }
 
@@ -449,17 +468,35 @@ bool SphereChecker::motion_valid(const Eigen::Ref<const Eigen::VectorXd>& a,
                                  const Eigen::Ref<const Eigen::VectorXd>& b, bool check_start) const {
   assert(a.size() == dof_ && b.size() == dof_);
   if (!a.allFinite() || !b.allFinite()) return false;
-  const std::int64_t n = motion_samples(a, b);
+  const Impl& d = *impl_;
+  double margin[detail::kSkMaxItems];  // B_k, then m_k
+  const std::int64_t n = motion_plan(a, b, margin);
   if (n < 0) return false;
-  // The kernel's model with this motion's radii (margins per link).
-  double margin[detail::kSkMaxItems];
-  link_margins(a, b, n, margin);
-  float r_obs[detail::kSkMaxItems], r_self[detail::kSkMaxItems], bound[5 * detail::kSkMaxItems];
-  impl_->radii(margin, eps_, r_obs, r_self, bound);
-  detail::SkModel km = impl_->km;
+  const double samples = static_cast<double>(n);
+  const double full = options_.margin, step = options_.motion_step;
+  for (int k = 0; k < dof_; ++k) margin[k] = motion_margin(full, step, margin[k] / samples);
+  // The kernel's model with this motion's radii (margins per link) and
+  // margins per link pair (their relative motion P_ij; with more pairs than
+  // the buffer holds, the full margin, which is >= each).
+  float r_obs[detail::kSkMaxItems], bound[5 * detail::kSkMaxItems], pair_margin[detail::kSkMaxItems];
+  d.radii(margin, eps_, r_obs, bound);
+  detail::SkModel km = d.km;
   km.r_obs = r_obs;
-  km.r_self = r_self;
   km.bound = bound;
+  if (d.link_pairs.size() <= static_cast<size_t>(detail::kSkMaxItems)) {
+    double dq[detail::kSkMaxItems], lever_len[detail::kSkMaxItems];
+    for (int k = 0; k < dof_; ++k) {
+      const size_t ku = static_cast<size_t>(k);
+      dq[ku] = std::abs(b[k] - a[k]);
+      lever_len[ku] = d.segment_length[ku];
+      if (k + 1 < dof_ && !d.revolute[ku + 1]) lever_len[ku] += std::max(std::abs(a[k + 1]), std::abs(b[k + 1]));
+    }
+    for (size_t lp = 0; lp < d.link_pairs.size(); ++lp) {
+      const double P = d.relative_bound(dq, lever_len, d.link_pairs[lp].a, d.link_pairs[lp].b);
+      pair_margin[lp] = round_up(motion_margin(full, step, P / samples));
+    }
+    km.pair_margin = pair_margin;
+  }
   const int w = lanes_;
   // VAMP's rake: round j checks sample first + l r + j in lane l (r rounds
   // of 8; first = 1, or 0 with check_start), so that the first round already
@@ -469,7 +506,7 @@ bool SphereChecker::motion_valid(const Eigen::Ref<const Eigen::VectorXd>& a,
   const std::int64_t first = check_start ? 0 : 1;
   const std::int64_t rounds = (n - first + 1 + kRake - 1) / kRake;
   float soa[detail::kSkMaxItems * 8];
-  const double inv_n = 1.0 / static_cast<double>(n);
+  const double inv_n = 1.0 / samples;
   for (std::int64_t j = 0; j < rounds; ++j) {
     for (int lane = 0; lane < kRake; ++lane) {
       const std::int64_t i = std::min<std::int64_t>(n, first + lane * rounds + j);
@@ -477,7 +514,7 @@ bool SphereChecker::motion_valid(const Eigen::Ref<const Eigen::VectorXd>& a,
       const int l = w > 1 ? lane : 0;
       for (int k = 0; k < dof_; ++k) {
         const double v = i == n ? b[k] : a[k] + s * (b[k] - a[k]);
-        soa[k * w + l] = kernel_value(v, impl_->revolute[static_cast<size_t>(k)]);
+        soa[k * w + l] = kernel_value(v, d.revolute[static_cast<size_t>(k)]);
       }
       if (w == 1 && run(km, soa, 1u, true, false) != 0) return false;
     }

@@ -55,8 +55,11 @@ struct SkModel {
   /// Radii per call (SphereChecker::Impl::radii): the full margin for a
   /// configuration, link k's margin m_k in a motion (sphere_check.hpp).
   const float* r_obs = nullptr;     ///< per sphere: radius + margin + eps (against shapes)
-  const float* r_self = nullptr;    ///< per sphere: radius + margin / 2 + eps (pairs)
+  const float* r_self = nullptr;    ///< per sphere: radius + eps (pairs; the margin is the pair's)
   const float* bound = nullptr;     ///< 5 per link: centre in F_k, radius over r_obs, over r_self
+  /// Per link pair (link_pairs' order), per call: the margin of its sphere
+  /// pairs (a pair meets when its distance is <= r_self + r_self + this).
+  const float* pair_margin = nullptr;
   int n_shapes = 0;
   const SkShape* shapes = nullptr;
   const SkLinkPair* link_pairs = nullptr;  ///< sorted by b: link k's pairs with earlier links

@@ -206,7 +206,8 @@ std::uint32_t sk_run(const varm::detail::SkModel& km, const float* q, std::uint3
       const SkLinkPair& pair = km.link_pairs[lp];
       const float* ow = bound_work + 3 * W * pair.a;
       const P dx = bx - loadp(ow), dy = by - loadp(ow + W), dz = bz - loadp(ow + 2 * W);
-      const P rr = bcast(b[4]) + bcast(km.bound[5 * pair.a + 4]);
+      const float pm = km.pair_margin[lp];
+      const P rr = bcast(b[4] + km.bound[5 * pair.a + 4] + pm);
       const M cull = dx * dx + dy * dy + dz * dz <= rr * rr;
       if (!any(cull)) continue;
       for (int sp = pair.begin; sp < pair.end; ++sp) {
@@ -214,7 +215,7 @@ std::uint32_t sk_run(const varm::detail::SkModel& km, const float* q, std::uint3
         const float* wi = work + 3 * W * i;
         const float* wj = work + 3 * W * j;
         const P ex = loadp(wi) - loadp(wj), ey = loadp(wi + W) - loadp(wj + W), ez = loadp(wi + 2 * W) - loadp(wj + 2 * W);
-        const P rs = bcast(km.r_self[i]) + bcast(km.r_self[j]);
+        const P rs = bcast(km.r_self[i] + km.r_self[j] + pm);
         hit = mor(hit, mand(cull, ex * ex + ey * ey + ez * ez <= rs * rs));
       }
       hits = bits(hit);

@@ -20,6 +20,9 @@ MotionChecker::MotionChecker(const VirtualArms& arms, const World& world, const 
       o.margin = check_.resolution + kCoarseMotionStep;
       o.motion_step = kCoarseMotionStep;
       coarse_ = std::make_unique<const SphereChecker>(arms.chain(), *world.sphere_model(), world.shapes(), o);
+      o.margin = check_.resolution + kNearMotionStep;
+      o.motion_step = kNearMotionStep;
+      near_ = std::make_unique<const SphereChecker>(arms.chain(), *world.sphere_model(), world.shapes(), o);
     }
   } catch (const InputError&) {
     // More spheres than the kernel takes: the exact checks alone.
@@ -84,7 +87,21 @@ bool MotionChecker::motion_valid(const Eigen::VectorXd& a, double clearance_a, c
     ca = clearance(a);
     if (!(ca > check_.resolution)) return false;
   }
+  if (!b_fast) {
+    const int near = near_motion(a, b);
+    if (near >= 0) return near == 1;
+  }
   return piece(a, ca, b, b_fast);
+}
+
+int MotionChecker::near_motion(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  // Its margin is resolution + its step: what it accepts check_piece accepts
+  // (sphere_check.hpp), as the fine check's; it refuses more near contact.
+  if (!near_ || !near_->valid(b) || !near_->valid(a)) return -1;
+  ++counters_.near_motions;
+  if (!near_->motion_valid(a, b)) return 0;
+  ++counters_.motions_valid;
+  return 1;
 }
 
 bool MotionChecker::fast_motion(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
@@ -112,6 +129,10 @@ bool MotionChecker::piece_valid(const Eigen::VectorXd& a, double clearance_a, co
   if (std::isnan(clearance_a)) {
     clearance_a = clearance(a);
     if (!(clearance_a > check_.resolution)) return false;
+  }
+  if (!b_fast) {
+    const int near = near_motion(a, b);
+    if (near >= 0) return near == 1;
   }
   return piece(a, clearance_a, b, b_fast);
 }

@@ -53,7 +53,109 @@ void rrt_require_size(const Eigen::VectorXd& q, int m, const char* field, int in
   throw InputError(name, std::to_string(m) + " finite joint values", std::to_string(q.size()) + " values");
 }
 
+// The plain double scan of detail::nearest_node.
+int nearest_exact(const double* nodes, int n, int m, const double* x, double& d2) {
+  const double* node = nodes;
+  int best = -1;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  // The sum over the first half of the joints first: a node already as
+  // far as the best one is passed over (the terms are >= 0, in the same
+  // order, so the same node wins as with the whole sum).
+  const int half = (m + 1) / 2;
+  for (int i = 0; i < n; ++i, node += m) {
+    double d = 0.0;
+    for (int k = 0; k < half; ++k) {
+      const double e = node[k] - x[k];
+      d += e * e;
+    }
+    if (!(d < best_d2)) continue;
+    for (int k = half; k < m; ++k) {
+      const double e = node[k] - x[k];
+      d += e * e;
+    }
+    if (d < best_d2) best_d2 = d, best = i;
+  }
+  d2 = best_d2;
+  return best;
+}
+
+// Room for `cap` nodes in a tree's per-node arrays (RrtWorkspace::Tree),
+// `blocked` floats in its float copy, nothing filled.
+template <class Tree>
+void reserve_nodes(Tree& t, size_t cap, size_t blocked) {
+  t.parent.reserve(cap);
+  t.root.reserve(cap);
+  t.clearance.reserve(cap);
+  t.d2f.reserve(cap);
+  t.qf.reserve(blocked);
+}
+
+// Below this many nodes the double scan alone (as fast).
+constexpr int kFloatScanMin = 48;
+// |values| up to this in the float scan (its squares stay far from float's range).
+constexpr double kFloatScanMaxAbs = 1e6;
+
 }  // namespace
+
+namespace detail {
+
+int nearest_node(const double* nodes, const float* blocked, int n, int m, double max_abs, const double* x,
+                 float* scratch, double& d2) {
+  if (n <= 0) {
+    d2 = std::numeric_limits<double>::infinity();
+    return -1;
+  }
+  double a = max_abs;
+  for (int k = 0; k < m; ++k) a = std::max(a, std::abs(x[k]));
+  if (blocked == nullptr || n < kFloatScanMin || !(a <= kFloatScanMaxAbs) || m > 64) return nearest_exact(nodes, n, m, x, d2);
+  constexpr int B = kNearestBlock;
+  float xf[64];
+  for (int k = 0; k < m; ++k) xf[k] = static_cast<float>(x[k]);
+  // Pass 1: every node's float distance, B nodes at a time (the inner loop vectorizes).
+  float least = std::numeric_limits<float>::infinity();
+  const int blocks = (n + B - 1) / B;
+  for (int blk = 0; blk < blocks; ++blk) {
+    const float* base = blocked + static_cast<size_t>(blk) * static_cast<size_t>(m) * B;
+    float acc[B] = {};
+    for (int k = 0; k < m; ++k) {
+      const float xk = xf[k];
+      const float* col = base + k * B;
+      for (int l = 0; l < B; ++l) {
+        const float e = col[l] - xk;
+        acc[l] += e * e;
+      }
+    }
+    float* out = scratch + blk * B;
+    const int live = std::min(B, n - blk * B);
+    for (int l = 0; l < live; ++l) {
+      out[l] = acc[l];
+      least = std::min(least, acc[l]);
+    }
+  }
+  // Each float distance is within rho of the exact one (rounding each value
+  // to float, the difference, the square and the sum: about (4 m^2 + 16 m)
+  // 2^-24 A^2, taken larger): every exact minimum is within 2 rho of the
+  // least float distance. Pass 2: the exact distances of those, in order.
+  const double md = static_cast<double>(m);
+  const double rho = 1.01 * (4 * md * md + 24 * md + 8) * std::ldexp(1.0, -24) * a * a + 1e-30;
+  const double limit = static_cast<double>(least) + 2 * rho;
+  int best = -1;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    if (!(static_cast<double>(scratch[i]) <= limit)) continue;
+    const double* node = nodes + static_cast<size_t>(i) * static_cast<size_t>(m);
+    double d = 0.0;
+    for (int k = 0; k < m; ++k) {
+      const double e = node[k] - x[k];
+      d += e * e;
+    }
+    if (d < best_d2) best_d2 = d, best = i;
+  }
+  d2 = best_d2;
+  return best;
+}
+
+}  // namespace detail
 
 // (The messages are built only when a check fails: a warm search allocates nothing.)
 void validate(const RrtConnectOptions& o) {
@@ -82,20 +184,25 @@ RrtWorkspace::RrtWorkspace(int dof, int capacity)
     : dof_(dof), path_(dof, 2 * std::max(capacity, 2)), sample_(dof), next_(dof), p1_(dof), p2_(dof) {
   if (dof < 1) throw InputError("dof", "at least 1 joint", std::to_string(dof));
   const int cap = std::max(capacity, 2);
+  // The per-node arrays are reserved, not filled: a node's entries are set
+  // (add) within the capacity, so that a search touches only the memory of
+  // the nodes it makes (a fresh page costs a fault; most plans make a few
+  // hundred nodes of the 4096).
   for (Tree& t : tree_) {
-    t.q.resize(dof, cap);
-    t.parent.resize(static_cast<size_t>(cap));
-    t.root.resize(static_cast<size_t>(cap));
-    t.clearance.resize(static_cast<size_t>(cap));
+    t.q.resize(dof, cap);  // not initialized: not touched
+    reserve_nodes(t, static_cast<size_t>(cap), blocked_size(cap));
   }
+}
+
+size_t RrtWorkspace::blocked_size(Eigen::Index capacity) const {
+  constexpr Eigen::Index B = detail::kNearestBlock;
+  return static_cast<size_t>((capacity + B - 1) / B * B * dof_);
 }
 
 void RrtWorkspace::grow(Tree& t) {
   const Eigen::Index cap = 2 * t.q.cols();
   t.q.conservativeResize(Eigen::NoChange, cap);
-  t.parent.resize(static_cast<size_t>(cap));
-  t.root.resize(static_cast<size_t>(cap));
-  t.clearance.resize(static_cast<size_t>(cap));
+  reserve_nodes(t, static_cast<size_t>(cap), blocked_size(cap));  // whole blocks: the nodes keep their places
 }
 
 void RrtWorkspace::reserve_path(int n) {
@@ -134,40 +241,34 @@ struct RrtSearch {
   void add(RrtWorkspace::Tree& t, const Eigen::VectorXd& q, int parent, int root, double clearance) {
     if (t.size == t.q.cols()) ws.grow(t);  // only past the capacity
     const auto i = static_cast<size_t>(t.size);
+    constexpr int B = detail::kNearestBlock;
+    const int m = ws.dof_;
+    // Within the reserved capacity: these allocate nothing.
+    if (t.parent.size() <= i) {
+      t.parent.resize(i + 1);
+      t.root.resize(i + 1);
+      t.clearance.resize(i + 1);
+      t.d2f.resize(i + 1);
+    }
+    const size_t blocked = (i / B + 1) * static_cast<size_t>(m) * B;
+    if (t.qf.size() < blocked) t.qf.resize(blocked);
     t.q.col(t.size) = q;
     t.parent[i] = parent;
     t.root[i] = root;
     t.clearance[i] = clearance;
+    float* block = t.qf.data() + static_cast<size_t>(t.size / B) * static_cast<size_t>(m) * B + t.size % B;
+    for (int k = 0; k < m; ++k) {
+      block[k * B] = static_cast<float>(q[k]);
+      t.max_abs = std::max(t.max_abs, std::abs(q[k]));
+    }
     ++t.size;
   }
 
-  // The node of t nearest q (squared Euclidean distance, a linear scan of
-  // the contiguous columns), and that distance squared.
-  int nearest(const RrtWorkspace::Tree& t, const Eigen::VectorXd& q, double& d2) const {
-    const int m = ws.dof_;
-    const double* x = q.data();
-    const double* node = t.q.data();
-    int best = 0;
-    double best_d2 = std::numeric_limits<double>::infinity();
-    // The sum over the first half of the joints first: a node already as
-    // far as the best one is passed over (the terms are >= 0, in the same
-    // order, so the same node wins as with the whole sum).
-    const int half = (m + 1) / 2;
-    for (int i = 0; i < t.size; ++i, node += m) {
-      double d = 0.0;
-      for (int k = 0; k < half; ++k) {
-        const double e = node[k] - x[k];
-        d += e * e;
-      }
-      if (!(d < best_d2)) continue;
-      for (int k = half; k < m; ++k) {
-        const double e = node[k] - x[k];
-        d += e * e;
-      }
-      if (d < best_d2) best_d2 = d, best = i;
-    }
-    d2 = best_d2;
-    return best;
+  // The node of t nearest q (squared Euclidean distance: the float scan of
+  // detail::nearest_node, decided in double), and that distance squared.
+  int nearest(RrtWorkspace::Tree& t, const Eigen::VectorXd& q, double& d2) const {
+    const int i = detail::nearest_node(t.q.data(), t.qf.data(), t.size, ws.dof_, t.max_abs, q.data(), t.d2f.data(), d2);
+    return std::max(i, 0);
   }
 
   // EXTEND: a step of at most `range` from the node nearest `target` toward
@@ -254,8 +355,11 @@ RrtResult rrt_connect(MotionChecker& checker, const Eigen::VectorXd& lower, cons
   RrtWorkspace::Tree& s = ws.tree_[0];
   RrtWorkspace::Tree& g = ws.tree_[1];
   s.size = g.size = 0;
+  s.max_abs = g.max_abs = 0.0;
   RrtSearch search{checker, ws, o.range};
-  const double cs = checker.clearance(start);
+  // The roots' clearances screened as the other nodes' (NaN when the
+  // spheres accept the configuration: a motion from it then skips that test).
+  const double cs = checker.screened_clearance(start);
   if (!checker.valid_clearance(cs)) {
     r.status = RrtStatus::StartInvalid;
     return r;
@@ -264,7 +368,7 @@ RrtResult rrt_connect(MotionChecker& checker, const Eigen::VectorXd& lower, cons
   int nearest_goal = -1;
   double nearest_d2 = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < goals.size(); ++i) {
-    const double c = checker.clearance(goals[i]);
+    const double c = checker.screened_clearance(goals[i]);
     if (!checker.valid_clearance(c)) continue;
     search.add(g, goals[i], -1, static_cast<int>(i), c);
     const double d2 = (goals[i] - start).squaredNorm();

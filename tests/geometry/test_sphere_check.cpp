@@ -251,20 +251,24 @@ TEST(SphereCheck, MotionValidImpliesTheExactPieceCheck) {
   EXPECT_GT(refused, 5);
 }
 
-// The samples of a motion are spaced by at most the motion step (motion_bound of path_check.hpp).
-TEST(SphereCheck, MotionSamplesFollowTheMotionBound) {
+// Between two samples of a motion no link moves more than twice the motion
+// step (LinkMotionBounds): every configuration is within one step of a sample.
+TEST(SphereCheck, MotionSamplesFollowTheLinksMotionBounds) {
   std::mt19937 rng(295);
   Scene s;
   SphereCheckOptions o;
   o.motion_step = 0.01;
   const SphereChecker check(s.chain, s.model, s.shapes, o);
+  const LinkMotionBounds bounds(s.chain, s.model);
+  Eigen::VectorXd B(7);
   for (int i = 0; i < 20; ++i) {
     const Eigen::VectorXd a = test::random_within_limits(rng, s.chain);
     const Eigen::VectorXd b = a + test::random_vector(rng, 7, -1.0, 1.0);
-    const double bound = motion_bound(s.arms, s.model, a, b);
+    bounds.compute(a, b, B);
     const std::int64_t n = check.motion_samples(a, b);
-    EXPECT_EQ(n, std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(bound / o.motion_step))));
-    EXPECT_LE(bound / static_cast<double>(n), o.motion_step);
+    EXPECT_EQ(n, std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(B.maxCoeff() / (2 * o.motion_step)))));
+    EXPECT_LE(B.maxCoeff() / static_cast<double>(n), 2 * o.motion_step);
+    EXPECT_LE(B.maxCoeff(), motion_bound(s.arms, s.model, a, b) * (1 + 1e-12));  // never more samples than that bound asks
   }
   EXPECT_EQ(check.motion_samples(Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7)), 1);
   Eigen::VectorXd far = Eigen::VectorXd::Zero(7);
@@ -410,7 +414,7 @@ Shape table_below_link_1(const Scene& s, double gap) {
   return Shape::box(Eigen::Vector3d(0.0, 0.0, top - 0.05), Eigen::Vector3d(1.6, 1.6, 0.1));
 }
 
-// Each link's margin in a motion: max(0, margin - step + B_k / n), B_k its
+// Each link's margin in a motion: max(0, margin - step + B_k / (2 n)), B_k its
 // LinkMotionBounds bound, at most the full margin; a link that does not move
 // gets margin - step.
 TEST(SphereCheck, MotionMarginsFollowEachLinksOwnMotion) {
@@ -430,9 +434,10 @@ TEST(SphereCheck, MotionMarginsFollowEachLinksOwnMotion) {
     bounds.compute(a, b, B);
     const double n = static_cast<double>(check.motion_samples(a, b));
     for (int k = 0; k < 7; ++k) {
-      EXPECT_LE(B[k] / n, o.motion_step * (1 + 1e-12)) << "motion " << i << " link " << k;
+      EXPECT_LE(B[k] / n, 2 * o.motion_step * (1 + 1e-12)) << "motion " << i << " link " << k;
       EXPECT_LE(margins[k], o.margin);
-      EXPECT_NEAR(margins[k], std::max(0.0, o.margin - o.motion_step + B[k] / n), 1e-15) << "motion " << i << " link " << k;
+      EXPECT_NEAR(margins[k], std::max(0.0, o.margin - o.motion_step + B[k] / (2 * n)), 1e-15)
+          << "motion " << i << " link " << k;
     }
     if (i % 3 == 0) {
       EXPECT_EQ(margins[0], o.margin - o.motion_step);
@@ -537,6 +542,64 @@ TEST(SphereCheck, MotionValidWithMarginsPerLinkImpliesTheExactChecks) {
   EXPECT_GT(passed, 40);
   EXPECT_GT(refused, 20);
   EXPECT_GT(started, 5);
+}
+
+// The samples are only as dense as the links' own bounds need (every
+// configuration within one motion step of a sample) and the self pairs are
+// checked at their relative motion (the joints between the two links): what
+// motion_valid accepts still has, at every configuration of a sampling ten
+// times denser than its own, an exact clearance above the resolution,
+// against the shapes and between the links. Motions of the distal joints
+// folding the hand back toward the upper arm (self pairs near each other),
+// near a table and random obstacles; scalar and AVX2 kernels.
+TEST(SphereCheck, SparserSamplesNeverMissWhatDenseSamplingFinds) {
+  std::mt19937 rng(302);
+  PathCheckOptions po;
+  po.resolution = 0.002;
+  int passed = 0, refused = 0, self_near = 0;
+  for (int scene = 0; scene < 3; ++scene) {
+    Scene s;
+    std::vector<Shape> all = test::random_shapes(rng, 6).all();
+    all.push_back(table_below_link_1(s, 0.006 + 0.01 * scene));
+    s.shapes = Shapes(all);
+    Scene alone;  // no shapes: the self pairs alone
+    for (const Scene* sc : {&s, &alone}) {
+      for (double step : {0.004, 0.016}) {
+        SphereCheckOptions o;
+        o.motion_step = step;
+        o.margin = po.resolution + step;
+        for (bool force_scalar : {false, true}) {
+          o.force_scalar = force_scalar;
+          const SphereChecker check(sc->chain, sc->model, sc->shapes, o);
+          for (int i = 0; i < 60; ++i) {
+            Eigen::VectorXd a = test::random_within_limits(rng, sc->chain);
+            if (!check.valid(a)) continue;
+            Eigen::VectorXd dq = test::random_vector(rng, 7, -0.4, 0.4);
+            dq.tail(4) += test::random_vector(rng, 4, -1.6, 1.6);  // the elbow and the wrist fold
+            const Eigen::VectorXd b = a + dq;
+            if (!check.motion_valid(a, b)) {
+              ++refused;
+              continue;
+            }
+            ++passed;
+            const std::int64_t n = check.motion_samples(a, b);
+            const int dense = static_cast<int>(10 * n);
+            double lowest = exact_clearance(*sc, a), lowest_self = std::numeric_limits<double>::infinity();
+            for (int t = 1; t <= dense; ++t) {
+              const Eigen::VectorXd q = a + (static_cast<double>(t) / dense) * dq;
+              lowest = std::min(lowest, exact_clearance(*sc, q));
+              lowest_self = std::min(lowest_self, exact_clearance(sc->arms, sc->model, Shapes(), q));
+            }
+            EXPECT_GT(lowest, po.resolution) << "scene " << scene << " step " << step << " motion " << i;
+            self_near += lowest_self < o.margin + 2 * step;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(passed, 40);
+  EXPECT_GT(refused, 20);
+  EXPECT_GT(self_near, 0);  // some accepted motions bring two links within a few steps of each other
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "support/planning_scenes.hpp"
 #include "support/sample_arms.hpp"
 #include "support/spatial_scenes.hpp"
+#include "support/sphere_check_scenes.hpp"
 
 namespace varm {
 namespace {
@@ -234,6 +235,46 @@ TEST(MotionChecker, AMotionFromARefusedStartHandsOverToTheSpheres) {
   EXPECT_EQ(fast.counters().handoffs, mid.handoffs);
 }
 
+
+// A motion that ends at a configuration the fine spheres refuse (4.5 mm from
+// a ball: inside their margin of resolution + 4 mm) but the near spheres
+// accept (margin resolution + 1 mm) is decided by the near spheres, not by
+// check_piece, and the exact final check passes it; with the ball 2.5 mm
+// away the near spheres refuse the end too and check_piece decides.
+TEST(MotionChecker, AMotionToAnEndNearAnObstacleIsDecidedByTheNearSpheres) {
+  const Chain chain = test::panda_urdf_chain();
+  const VirtualArms arms(chain, {}, Task::spatial_xyz());
+  const auto model = std::make_shared<const ArmCollisionModel>(test::panda_sphere_model(chain));
+  Eigen::VectorXd a(7), b(7);
+  a << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;  // the Panda's ready pose
+  b = a;
+  b[0] += 1.0;  // the hand swings about the vertical axis, away from above its end
+  KinematicsData kin(arms);
+  compute_positions(arms, a, kin);
+  const Eigen::Vector3d centre = kin.tip.translation() + Eigen::Vector3d(0, 0, 0.3);
+  PathCheckOptions check;  // resolution 2 mm
+  const double free_clearance = [&] {
+    const Shapes probe(std::vector<Shape>{Shape::sphere(centre, 0.05)});
+    const World w(*model, probe);
+    return MotionChecker(arms, w, check).clearance(a) + 0.05;
+  }();
+  for (const double gap : {0.0045, 0.0025}) {
+    const Shapes shapes(std::vector<Shape>{Shape::sphere(centre, free_clearance - gap)});
+    const World world(*model, shapes, model);  // the model is its own sphere model
+    MotionChecker fast(arms, world, check);
+    ASSERT_TRUE(fast.fast());
+    const double ca = fast.screened_clearance(a);
+    ASSERT_NEAR(ca, gap, 1e-9);  // refused by the fine spheres, measured exactly
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    ASSERT_TRUE(std::isnan(fast.screened_clearance(b)));
+    const auto before = fast.counters();
+    EXPECT_TRUE(fast.motion_valid(b, nan, a));
+    EXPECT_TRUE(fast.piece_valid(b, nan, a));
+    const long long near = fast.counters().near_motions - before.near_motions;
+    EXPECT_EQ(near, gap > 0.003 ? 2 : 0) << "gap " << gap;
+    EXPECT_TRUE(check_path(arms, world, {b, a}, check).collision_free);
+  }
+}
 
 // The MotionBenchMaker layout: the base links 14 mm above a table, inside the
 // coarse check's full margin (resolution + 16 mm) at every configuration. A

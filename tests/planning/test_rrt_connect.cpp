@@ -5,6 +5,9 @@
 
 #include "varm/planning/rrt_connect.hpp"
 
+#include <random>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "support/alloc_counter.hpp"
@@ -226,6 +229,72 @@ TEST(RrtConnect, SolvesInSpaceWithACheckedPath) {
     EXPECT_LE(ws.path_length(), length);
     EXPECT_TRUE(check_path(arms, model, shapes, ws.path(), PathCheckOptions{}).collision_free);
   }
+}
+
+// The float scan of the nearest neighbour (detail::nearest_node) picks the
+// same node, at the same double distance, as the plain double scan: random
+// trees of up to a few thousand nodes (the float scan from 48), with nodes
+// repeated (ties: the first wins), nodes a rounding apart (float cannot tell
+// them), queries on a node and far outside the joint range.
+TEST(RrtConnect, TheFloatNearestScanGivesTheDoubleScansNode) {
+  std::mt19937 rng(2931);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  constexpr int B = detail::kNearestBlock;
+  int checked = 0, near_ties = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int m = 2 + trial % 7;
+    const int n = trial < 10 ? 1 + trial * 7 : 40 + (trial * 97) % 3000;
+    const double scale = trial % 3 == 0 ? 12.0 : 3.2;
+    Eigen::MatrixXd nodes(m, n);
+    for (int i = 0; i < n; ++i) {
+      if (i > 0 && i % 11 == 0) {
+        nodes.col(i) = nodes.col(i / 2);  // a repeated node
+      } else if (i > 0 && i % 13 == 0) {
+        nodes.col(i) = nodes.col(i - 1);
+        nodes(i % m, i) = std::nextafter(nodes(i % m, i), 100.0);  // one ulp apart
+      } else {
+        for (int k = 0; k < m; ++k) nodes(k, i) = scale * u(rng);
+      }
+    }
+    std::vector<float> blocked(static_cast<size_t>((n + B - 1) / B * B * m), 0.0f);
+    double max_abs = 0.0;
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < m; ++k) {
+        blocked[static_cast<size_t>((i / B) * m * B + k * B + i % B)] = static_cast<float>(nodes(k, i));
+        max_abs = std::max(max_abs, std::abs(nodes(k, i)));
+      }
+    std::vector<float> scratch(static_cast<size_t>(n));
+    for (int query = 0; query < 40; ++query) {
+      Eigen::VectorXd x(m);
+      if (query % 5 == 0) {
+        x = nodes.col((query * 31) % n);  // on a node (maybe a repeated one)
+      } else if (query % 5 == 1) {
+        x = nodes.col((query * 17) % n);
+        x[0] = std::nextafter(x[0], -100.0);
+      } else {
+        for (int k = 0; k < m; ++k) x[k] = (query % 5 == 2 ? 30.0 : scale) * u(rng);
+      }
+      double d_exact = 0.0, d_float = 0.0;
+      const int a = detail::nearest_node(nodes.data(), nullptr, n, m, max_abs, x.data(), scratch.data(), d_exact);
+      const int b = detail::nearest_node(nodes.data(), blocked.data(), n, m, max_abs, x.data(), scratch.data(), d_float);
+      ASSERT_EQ(a, b) << "trial " << trial << " query " << query;
+      ASSERT_EQ(d_exact, d_float);
+      // The first of the nodes at that distance (summed in the joints' order).
+      int ties = 0;
+      for (int i = 0; i < n; ++i) {
+        double d = 0.0;
+        for (int k = 0; k < m; ++k) d += (nodes(k, i) - x[k]) * (nodes(k, i) - x[k]);
+        if (i < a) EXPECT_GT(d, d_exact) << "an earlier node as near";
+        if (d == d_exact) ++ties;
+      }
+      near_ties += ties > 1;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 60 * 40);
+  EXPECT_GT(near_ties, 10);
+  double d2 = 0.0;
+  EXPECT_EQ(detail::nearest_node(nullptr, nullptr, 0, 3, 0.0, nullptr, nullptr, d2), -1);
 }
 
 }  // namespace

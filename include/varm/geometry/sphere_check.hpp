@@ -43,24 +43,28 @@ struct SphereCheckOptions {
   /// A configuration is valid when every checked pair's clearance is above
   /// this (m, finite, in [0, 1e3]).
   double margin = 0.0;
-  /// motion_valid samples a motion so that no point moves more than this
-  /// between consecutive samples (m, finite, in [1e-6, 1e3]), and checks each
-  /// link at a margin of its own. With n samples and B_k link k's bound
-  /// (LinkMotionBounds, arm_collision.hpp) over the motion, link k moves at
-  /// most x_k = B_k / n <= motion_step B_k / B <= motion_step between two
-  /// samples (B: the motion bound that n is computed from, >= every B_k); its
-  /// spheres are checked against the shapes with margin
-  ///   m_k = max(0, margin - motion_step + x_k)   (<= margin),
-  /// a sphere pair of links i and j with (m_i + m_j) / 2 (each sphere takes
-  /// half). Every configuration in between is within half a sample interval
-  /// of a sample, where link k has moved at most x_k / 2: its clearance to a
-  /// shape is > m_k - x_k / 2 and a pair's > (m_i + m_j - x_i - x_j) / 2, both
-  /// >= margin - motion_step (a link pair's distance changes by the sum of
-  /// the two links' motions). So with margin >= resolution + motion_step,
-  /// motion_valid(a, b) true (a valid, or checked with check_start) implies
-  /// that check_piece (path_check.hpp) with that resolution passes a -> b on
-  /// the same sphere model. A link that hardly moves (the base links in a
-  /// motion of the wrist) is checked at about margin - motion_step.
+  /// motion_valid samples a motion so that every configuration of it is
+  /// within this much point motion of a sample (m, finite, in [1e-6, 1e3]),
+  /// and checks each link and each link pair at a margin of its own. With
+  /// B_k link k's bound over the motion (LinkMotionBounds, arm_collision.hpp)
+  /// it takes n = max(1, ceil(max_k B_k / (2 motion_step))) samples: link k
+  /// moves at most x_k = B_k / n <= 2 motion_step between two, and every
+  /// configuration in between is within half a sample interval of a sample,
+  /// where link k has moved at most x_k / 2. Its spheres are checked against
+  /// the shapes with margin
+  ///   m_k = max(0, margin - motion_step + x_k / 2)   (<= margin),
+  /// so that its clearance to a shape in between is > m_k - x_k / 2 >=
+  /// margin - motion_step. A link pair i < j is checked at its relative
+  /// motion: their distance moves only with the joints i+1 .. j (the joints
+  /// before move both links together), whose bound P_ij on link j (as
+  /// LinkMotionBounds, the sums over those joints alone; <= B_j) gives the
+  /// pair's margin max(0, margin - motion_step + P_ij / (2 n)) (<= margin), and
+  /// in between its distance is > margin - motion_step likewise. So with
+  /// margin >= resolution + motion_step, motion_valid(a, b) true (a valid, or
+  /// checked with check_start) implies that check_piece (path_check.hpp)
+  /// with that resolution passes a -> b on the same sphere model. A link
+  /// that hardly moves (the base links in a motion of the wrist) is checked
+  /// at about margin - motion_step.
   double motion_step = 0.005;
   /// The portable kernel even when the CPU has AVX2 (tests, benchmarks).
   bool force_scalar = false;
@@ -118,16 +122,17 @@ class SphereChecker {
   /// Allocates nothing.
   bool motion_margins(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
                       Eigen::Ref<Eigen::VectorXd> out) const;
-  /// n = max(1, ceil(bound / motion_step)), bound = motion_bound of path_check.hpp
-  /// (sum_k |dq_k| R_k) on this model; -1 when it is not finite or above 1e9.
+  /// n = max(1, ceil(max_k B_k / (2 motion_step))), B_k the LinkMotionBounds
+  /// of a -> b on this model (SphereCheckOptions::motion_step); -1 when it is
+  /// not finite or above 1e9.
   std::int64_t motion_samples(const Eigen::Ref<const Eigen::VectorXd>& a,
                               const Eigen::Ref<const Eigen::VectorXd>& b) const;
 
  private:
   struct Impl;  // the float model (sphere_check.cpp)
-  // m_k of motion_valid into margin (dof entries), for n samples.
-  void link_margins(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
-                    std::int64_t n, double* margin) const;
+  // motion_samples(a, b), and B_k into bounds (dof entries).
+  std::int64_t motion_plan(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b,
+                           double* bounds) const;
 
   SphereCheckOptions options_;
   int dof_ = 0;

@@ -9,14 +9,18 @@
 // allocates. In a spatial world with a sphere model (World::sphere_model) the
 // float SphereChecker (sphere_check.hpp) answers first, on spheres that cover
 // the exact model, with margin resolution + kFastMotionStep and its motions
-// sampled every kFastMotionStep of point motion: what it accepts the exact
-// check accepts too (the spheres hold the model, the float bound is inside
-// the margin, and between two samples no point moves more than half a step:
-// a pair's distance changes by at most a step). A configuration it refuses
+// sampled so that every configuration is within kFastMotionStep of point
+// motion of a sample (SphereCheckOptions::motion_step): what it accepts the
+// exact check accepts too (the spheres hold the model, the float bound is
+// inside the margin, and in between no link's distance to a shape and no
+// link pair's distance moves more than the step). A configuration it refuses
 // is measured exactly. A motion goes to the exact check only when one of its
 // ends is refused by the spheres (a start or goal near an obstacle, kept by
 // the exact check); from a refused start it hands over to the spheres at the
 // first exact sample they accept, when they accept the end (PieceHandoff);
+// a motion to an end they refuse is decided by spheres of a smaller margin
+// (resolution + kNearMotionStep, samples as dense) when those accept both
+// ends, so that only ends within about 3 mm of an obstacle go to check_piece;
 // a motion between two configurations clear for the
 // spheres is decided by them (the coarse samples of kCoarseMotionStep
 // first, its start among them, then the fine ones where those refuse), so
@@ -41,14 +45,21 @@
 
 namespace varm {
 
-/// m: the point motion between two samples of the fast motion check.
+/// m: the fast motion check's step (SphereCheckOptions::motion_step: every
+/// configuration of a motion within this much point motion of a sample).
 constexpr double kFastMotionStep = 0.004;
 /// m: the same for the coarse check that a motion between configurations
 /// clear for the spheres meets first, with margin resolution + this (per
-/// link k: resolution + B_k / n, at most this times the link's share B_k / B
-/// of the motion bound; its start checked at those margins too): where it
+/// link k: resolution + B_k / (2 n), at most this times the link's share
+/// B_k / max_j B_j; its start checked at those margins too): where it
 /// accepts, the fine samples are not needed (a quarter of them far from obstacles).
 constexpr double kCoarseMotionStep = 0.016;
+/// m: the same for the near check of a motion that ends at a configuration
+/// the fine spheres refuse (within resolution + kFastMotionStep of an
+/// obstacle) where both ends are clear for spheres at margin resolution +
+/// this: it decides such a motion instead of check_piece (whose steps are
+/// as short there, each an exact clearance).
+constexpr double kNearMotionStep = 0.001;
 
 class MotionChecker {
  public:
@@ -117,6 +128,9 @@ class MotionChecker {
     /// exact motion checks from an end refused by the spheres, finished by
     /// them from the first sample they accept (PieceHandoff, path_check.hpp)
     long long handoffs = 0;
+    /// motions to an end refused by the spheres decided by the near spheres
+    /// (kNearMotionStep) instead of check_piece
+    long long near_motions = 0;
   };
   const Counters& counters() const { return counters_; }
   void reset_counters() { counters_ = {}; }
@@ -138,6 +152,10 @@ class MotionChecker {
   Counters counters_;
   std::unique_ptr<const SphereChecker> fast_;
   std::unique_ptr<const SphereChecker> coarse_;
+  std::unique_ptr<const SphereChecker> near_;
+  // a -> b (b refused by fast_) by near_ when it accepts both ends: 1 valid,
+  // 0 invalid, -1 not decided (check_piece decides).
+  int near_motion(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
   // The spheres' check of a -> b (a and b clear for fast_): coarse_ first.
   bool fast_motion(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
 };

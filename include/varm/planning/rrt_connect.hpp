@@ -12,7 +12,9 @@
 // Seeded (its own generator: the same seed gives the same path in any
 // process), bounded by a count of iterations and by a Deadline. The nodes
 // live in one contiguous dof x N array per tree of an RrtWorkspace, sized
-// once for a capacity; the nearest node is found by a linear scan. After
+// once for a capacity; the nearest node is found by a linear scan (in
+// float, vectorized, with the candidates decided in double:
+// detail::nearest_node). After
 // the workspace is warm (its capacity not exceeded), a search allocates
 // nothing.
 
@@ -71,6 +73,24 @@ struct ShortcutResult {
   bool time_limited = false;                       ///< the deadline ended the attempts
 };
 
+namespace detail {
+/// The nearest-neighbour scan of a tree: the column of `nodes` (dof x n,
+/// column-major, finite) nearest x in squared Euclidean distance, the first
+/// one on a tie, and that distance squared (double, summed over the joints
+/// in order) into d2. With `blocked` (the same nodes in float, blocks of
+/// kNearestBlock nodes, joint-major in a block: node i's joint k at
+/// blocked[(i / B) * dof * B + k * B + i % B]) and `scratch` (n floats), the
+/// float distances of every node first (vectorized), then the exact double
+/// distances of the nodes whose float distance is within twice its rounding
+/// bound (with max_abs >= every |value| of the nodes) of the least: the same
+/// node and distance as the plain double scan (blocked null), which each
+/// node's float error (< (4 m^2 + 24 m + 8) 2^-24 A^2, A the largest |value|
+/// of the nodes and x) proves. -1 when n is 0. Allocates nothing.
+constexpr int kNearestBlock = 8;
+int nearest_node(const double* nodes, const float* blocked, int n, int dof, double max_abs, const double* x,
+                 float* scratch, double& d2);
+}  // namespace detail
+
 class RrtWorkspace;
 RrtResult rrt_connect(MotionChecker& checker, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                       const Eigen::VectorXd& start, const std::vector<Eigen::VectorXd>& goals,
@@ -111,10 +131,14 @@ class RrtWorkspace {
     std::vector<int> parent;         ///< -1 for a root
     std::vector<int> root;           ///< the goal index of the node's root (start tree: 0)
     std::vector<double> clearance;   ///< of each node
+    std::vector<float> qf;           ///< the nodes in float, in blocks (detail::NearestScan)
+    std::vector<float> d2f;          ///< capacity: the float scan's squared distances
+    double max_abs = 0.0;            ///< the largest |value| of the nodes
     int size = 0;
   };
   void grow(Tree& t);
   void reserve_path(int n);
+  size_t blocked_size(Eigen::Index capacity) const;  // Tree::qf's floats for a capacity
 
   int dof_;
   Tree tree_[2];
