@@ -131,8 +131,10 @@ class RrtWorkspace {
     std::vector<int> parent;         ///< -1 for a root
     std::vector<int> root;           ///< the goal index of the node's root (start tree: 0)
     std::vector<double> clearance;   ///< of each node
-    std::vector<float> qf;           ///< the nodes in float, in blocks (detail::NearestScan)
-    std::vector<float> d2f;          ///< capacity: the float scan's squared distances
+    // The per-node arrays hold the nodes made so far (reserved for the
+    // capacity, filled as nodes are added: RrtWorkspace's constructor).
+    std::vector<float> qf;           ///< the nodes in float, in blocks (detail::nearest_node)
+    std::vector<float> d2f;          ///< one per node: the float scan's squared distances
     double max_abs = 0.0;            ///< the largest |value| of the nodes
     int size = 0;
   };
