@@ -1,7 +1,9 @@
 // varm's RRTConnect with its shortcutting against OMPL's RRTConnect with its
 // simplifier (issue 29's target: a median at least 30x faster at the same or
-// higher success), both through plan_global with the same geometry (the
-// World's exact checks: clearance above the resolution, check_piece), the
+// higher success), both through plan_global with the same World as `varm
+// plan` builds (spatial scenes with their sphere model: varm's RRTConnect
+// screens with it, OMPL's validity checker and motion validator are the
+// exact checks: clearance above the resolution, check_piece), the
 // same bounds and goal configurations (the hybrid's: from the virtual-arm
 // inverse kinematics, computed once, not timed), the same final check. Each
 // iteration plans with the next of 16 seeds; the counters give the median
@@ -44,7 +46,7 @@ const GlobalScene& global_scene(const std::string& name) {
   const PlannerOptions& local = g->s.planner.local;
   if (g->s.spatial()) {
     g->spatial = std::make_unique<io::SpatialScene>(io::read_spatial_scene(g->s));
-    g->world = std::make_unique<World>(g->spatial->model, g->spatial->shapes);
+    g->world = std::make_unique<World>(g->spatial->model, g->spatial->shapes, g->spatial->spheres);
   } else {
     g->world = std::make_unique<World>(planar_world(g->s.obstacles, local));
   }
