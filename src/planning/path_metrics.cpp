@@ -23,7 +23,8 @@ Eigen::VectorXd joint_path_lengths(const std::vector<Eigen::VectorXd>& path) {
 }
 
 TraceWorkspace::TraceWorkspace(const VirtualArms& arms)
-    : data(arms), q(arms.dof()), link(2, arms.dof()), turn(2, arms.dof()) {
+    : data(arms), q(arms.dof()), link(2, arms.dof()), turn(2, arms.dof()),
+      pending_rot(2, arms.dof() * static_cast<int>(pending.size())), half_turn(2, arms.dof() * (kMaxDepth + 1)) {
   const Chain& c = arms.chain();
   rotating = c.is_planar();
   for (int k = 0; k < c.dof(); ++k) rotating = rotating && c.link(k).joint == JointType::Revolute;
@@ -135,6 +136,142 @@ double end_point_piece_length(const VirtualArms& arms, const Eigen::VectorXd& a,
     if (length > limit) break;
   }
   return length;
+}
+
+namespace {
+
+// The end-point at a + t (b - a) on a spatial chain, composed as
+// end_point_piece_length composes it (from the tip's offset back to the
+// base, one rotation and rigid map per joint), with each revolute joint's
+// (cos, sin) at t given in rot (column k).
+Eigen::Vector3d spatial_end_point(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b, double t,
+                                  const double* rot) {
+  const Chain& c = arms.chain();
+  const PointAttachment& tip = arms.point(arms.num_points() - 1);
+  Eigen::Vector3d v = tip.offset;
+  for (int k = tip.link0; k >= 0; --k) {
+    const LinkSpec& l = c.link(k);
+    if (l.joint == JointType::Revolute) {
+      const double co = rot[2 * k], si = rot[2 * k + 1];
+      const Eigen::Vector3d& ax = l.axis;
+      v = co * v + si * ax.cross(v) + ((1 - co) * ax.dot(v)) * ax;
+    } else {
+      v += (a[k] + (b[k] - a[k]) * t) * l.axis;
+    }
+    v = l.origin * v;
+    if (k > 0) v.x() += c.link(k - 1).length;
+  }
+  return c.base() * v;
+}
+
+}  // namespace
+
+double end_point_piece_length_adaptive(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                       double spacing, double tolerance, TraceWorkspace& ws, double limit) {
+  assert(spacing > 0 && tolerance > 0);
+  constexpr double kCoarse = 8.0;  // the first segments: at most this many spacings of motion bound
+  const Chain& c = arms.chain();
+  const int m = c.dof();
+  const bool planar = c.is_planar();
+  const int last = planar ? -1 : arms.point(arms.num_points() - 1).link0;  // the joints that move the end-point
+  const double bound = motion_bound(arms, a, b);
+  // The end-point at the start of segment slot s plus `offset` (0 or one
+  // half-turn of its depth: its midpoint, rotations written to slot `out`).
+  const auto point = [&](int s, double t, int out, bool mid) -> Eigen::Vector3d {
+    if (planar) {
+      ws.q = a + (b - a) * t;
+      compute_positions(arms, ws.q, ws.data);
+      return ws.data.points.col(arms.num_points() - 1);
+    }
+    double* dst = ws.pending_rot.data() + 2 * m * out;
+    if (mid) {
+      const double* src = ws.pending_rot.data() + 2 * m * s;
+      const double* h = ws.half_turn.data() + 2 * m * ws.pending[s].depth;
+      for (int k = 0; k <= last; ++k) {
+        const double co = src[2 * k], si = src[2 * k + 1], hc = h[2 * k], hs = h[2 * k + 1];
+        dst[2 * k] = co * hc - si * hs;
+        dst[2 * k + 1] = si * hc + co * hs;
+      }
+    }
+    return spatial_end_point(arms, a, b, t, dst);
+  };
+  int levels = 0;  // depths of half_turn filled for this piece
+  const auto fill_level = [&](int d) {
+    double* h = ws.half_turn.data() + 2 * m * d;
+    const double scale = std::ldexp(1.0, -(d + 1));
+    for (int k = 0; k <= last; ++k) {
+      const double angle = (b[k] - a[k]) * scale;
+      if (d == 0 || std::abs(angle) > 1.0) {
+        h[2 * k] = std::cos(angle);
+        h[2 * k + 1] = std::sin(angle);
+      } else {  // half the angle of depth d - 1 (|angle| <= 1: its cosine is positive)
+        const double* up = h - 2 * m;
+        const double co = std::sqrt(0.5 * (1.0 + up[2 * k]));
+        h[2 * k] = co;
+        h[2 * k + 1] = up[2 * k + 1] / (2.0 * co);
+      }
+    }
+  };
+  // Segments of motion bound beta = bound 2^-depth: split whatever their
+  // chords while beta > kCoarse spacing, never once beta <= spacing.
+  double taken = 0.0, pending = 0.0;  // the taken segments' lengths, the pending ones' chords
+  auto& stack = ws.pending;
+  int top = 0;
+  {
+    TraceWorkspace::Segment& s = stack[0];
+    s.t0 = 0.0;
+    s.depth = 0;
+    if (!planar) {
+      // Slot 1 holds the end's rotations for a moment (overwritten by the first split).
+      double* r0 = ws.pending_rot.data();
+      double* r1 = r0 + 2 * m;
+      for (int k = 0; k <= last; ++k) {
+        r0[2 * k] = std::cos(a[k]);
+        r0[2 * k + 1] = std::sin(a[k]);
+        r1[2 * k] = std::cos(b[k]);
+        r1[2 * k + 1] = std::sin(b[k]);
+      }
+    }
+    s.p0 = point(0, 0.0, 0, false);
+    s.p1 = point(1, 1.0, 1, false);
+    s.chord = (s.p1 - s.p0).norm();
+    pending = s.chord;
+    top = 1;
+  }
+  while (top > 0) {
+    if (taken + pending > limit) break;
+    const int i = top - 1;
+    TraceWorkspace::Segment& s = stack[i];
+    pending -= s.chord;
+    const double beta = std::ldexp(bound, -s.depth);
+    if (beta <= spacing || s.depth >= TraceWorkspace::kMaxDepth) {
+      taken += s.chord;
+      --top;
+      continue;
+    }
+    if (s.depth >= levels) fill_level(levels++);
+    const double tm = s.t0 + std::ldexp(1.0, -(s.depth + 1));
+    const Eigen::Vector3d pm = point(i, tm, i + 1, true);  // its rotations into slot i + 1
+    const double c0 = (pm - s.p0).norm(), c1 = (s.p1 - pm).norm(), h = c0 + c1;
+    if (beta <= kCoarse * spacing && h - s.chord <= tolerance * h) {
+      taken += h;
+      --top;
+      continue;
+    }
+    // Slot i keeps the left half (its rotations at t0), slot i + 1 the right one.
+    TraceWorkspace::Segment& r = stack[i + 1];
+    r.t0 = tm;
+    r.depth = s.depth + 1;
+    r.p0 = pm;
+    r.p1 = s.p1;
+    r.chord = c1;
+    s.depth += 1;
+    s.p1 = pm;
+    s.chord = c0;
+    pending += h;
+    top = i + 2;
+  }
+  return top == 0 ? taken : taken + pending;
 }
 
 double end_point_path_length(const VirtualArms& arms, const std::vector<Eigen::VectorXd>& path, double spacing) {

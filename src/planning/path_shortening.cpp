@@ -41,7 +41,9 @@ double piece_objective(const VirtualArms& arms, const Eigen::VectorXd& a, const 
                        const ShorteningOptions& o, Workspace& ws, double* end_length = nullptr,
                        double limit = std::numeric_limits<double>::infinity()) {
   const double joint = o.joint_weight * (b - a).norm();
-  const double e = end_point_piece_length(arms, a, b, o.spacing, ws.trace, limit - joint);
+  const double e = o.trace_tolerance > 0 && !arms.chain().is_planar()
+                       ? end_point_piece_length_adaptive(arms, a, b, o.spacing, o.trace_tolerance, ws.trace, limit - joint)
+                       : end_point_piece_length(arms, a, b, o.spacing, ws.trace, limit - joint);
   if (end_length) *end_length = e;
   return e + joint;
 }
@@ -123,6 +125,8 @@ void validate(const ShorteningOptions& o) {
   require_non_negative(o.stall_gain, "shortening", "stall_gain");
   require_non_negative(o.joint_weight, "shortening", "joint_weight");
   require_positive(o.spacing, "shortening", "spacing");
+  require_non_negative(o.trace_tolerance, "shortening", "trace_tolerance");
+  require(o.min_gain >= 0 && o.min_gain < 1, "shortening", "min_gain", "a number in [0, 1)", o.min_gain);
   require_positive(o.check.resolution, "shortening", "check.resolution");
   require_non_negative(o.end_length_bound, "shortening", "end_length_bound");
   require(o.bound_factor >= 1 && std::isfinite(o.bound_factor), "shortening", "bound_factor", "a number >= 1",
@@ -207,14 +211,17 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
   // Replaces the span from waypoint i to waypoint j (i < j) by the pieces
   // p[i] -> fresh... -> p[j] when that lowers J and every new piece passes.
   double gain = 0.0;  // of the last span taken
+  double objective = r.objective_before;
+  // A shortcut's first (last) new piece is part of an old one: checked last.
+  bool inner_first = false, inner_last = false;
   const auto try_span = [&](int i, int j) {
     const auto piece_end = [&](size_t k) -> const Eigen::VectorXd& { return k < fresh.size() ? fresh[k] : at(j); };
     const auto piece_start = [&](size_t k) -> const Eigen::VectorXd& { return k == 0 ? at(i) : fresh[k - 1]; };
     double old_cost = 0.0, old_end = 0.0;
     for (int w = i; w < j; ++w) old_cost += cost[static_cast<size_t>(w)], old_end += end[static_cast<size_t>(w)];
-    // Only a gain of 1 um or more counts: rounding must not let J creep up,
-    // and crumbs of gain are not worth a waypoint.
-    const double target = old_cost - 1e-6;
+    // Only a gain of 1 um and min_gain J or more counts: rounding must not
+    // let J creep up, and crumbs of gain are not worth a motion check.
+    const double target = old_cost - std::max(1e-6, o.min_gain * objective);
     // The joint length stays within the input's (a pull may lengthen a piece
     // in joint space to straighten the end-point's trace, not the whole).
     double old_joint = 0.0, new_joint = 0.0;
@@ -243,8 +250,12 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
       new_cost += fresh_cost.back();
     }
     if (!(new_cost < target)) return false;
-    for (size_t k = 0; k <= fresh.size(); ++k)
+    // The new motions first: a part of an old piece (which passed) rarely fails.
+    const size_t pieces = fresh.size() + 1, new_from = inner_first ? 1 : 0, new_to = pieces - (inner_last ? 1 : 0);
+    for (size_t k = new_from; k < new_to; ++k)
       if (!piece_passes(piece_start(k), piece_end(k), ws)) return false;
+    if (inner_first && !piece_passes(piece_start(0), piece_end(0), ws)) return false;
+    if (inner_last && !piece_passes(piece_start(pieces - 1), piece_end(pieces - 1), ws)) return false;
     // Take it: waypoints i+1 .. j-1 give way to `fresh`.
     const auto first = static_cast<std::ptrdiff_t>(i) + 1, last = static_cast<std::ptrdiff_t>(j);
     p.erase(p.begin() + first, p.begin() + last);
@@ -262,7 +273,7 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
     return true;
   };
 
-  double objective = r.objective_before, window_start = objective;
+  double window_start = objective;
   bool cut = false;
   while (r.attempts < o.max_attempts) {
     if (deadline.expired()) {
@@ -302,7 +313,10 @@ ShorteningResult shorten_path(const VirtualArms& arms, const World& world, const
         const double fa = unit(rng), fb = unit(rng);
         if (inner_a && fa > 0.0) fresh.push_back(at(i) + fa * (at(i + 1) - at(i)));
         if (inner_b && fb > 0.0) fresh.push_back(at(j - 1) + fb * (at(j) - at(j - 1)));
+        inner_first = inner_a && fa > 0.0;
+        inner_last = inner_b && fb > 0.0;
         taken = try_span(i, j);
+        inner_first = inner_last = false;
       } else {
         // A pull: a waypoint (or a point inside a piece, which is then split)
         // moves so that its end-point goes toward the chord of its neighbours'

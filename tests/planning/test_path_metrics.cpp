@@ -138,5 +138,41 @@ TEST(PathMetrics, TurnedJointRotationsGiveTheForwardKinematicsTraceInSpace) {
   }
 }
 
+// The adaptive trace: an inscribed polygon (at least the chord, at most a
+// dense sampling's length up to rounding: the trace is at least as long as
+// both), within its tolerance of the dense sampling on pieces of up to
+// several radians; with a limit it stops past it, and a limit it never
+// reaches changes nothing.
+TEST(PathMetrics, TheAdaptiveTraceIsWithinItsToleranceOfADenseSampling) {
+  std::mt19937 rng(29);
+  for (int trial = 0; trial < 40; ++trial) {
+    const Chain chain = trial % 4 == 0 ? test::panda_like_chain() : test::random_chain(rng, 2 + trial % 7, false);
+    const VirtualArms arms(chain, {}, Task::spatial_xyz());
+    const int m = chain.dof();
+    const Eigen::VectorXd a = test::random_q(rng, m), b = a + (trial % 2 ? 2.0 : 0.3) * test::random_q(rng, m);
+    TraceWorkspace ws(arms);
+    const double dense = end_point_piece_length(arms, a, b, 1e-4, ws);
+    ASSERT_GT(dense, 0.0);
+    for (const double tolerance : {0.002, 0.02}) {
+      SCOPED_TRACE(testing::Message() << "trial " << trial << " tolerance " << tolerance);
+      const double spacing = 0.03;
+      const double adaptive = end_point_piece_length_adaptive(arms, a, b, spacing, tolerance, ws);
+      KinematicsData d(arms);
+      compute_positions(arms, a, d);
+      const Eigen::Vector3d pa = d.points.col(arms.num_points() - 1);
+      compute_positions(arms, b, d);
+      const double chord = (d.points.col(arms.num_points() - 1) - pa).norm();
+      EXPECT_GE(adaptive, chord * (1 - 1e-12));
+      EXPECT_LE(adaptive, dense * (1 + 1e-9) + 1e-12);
+      EXPECT_GE(adaptive, dense * (1 - tolerance));
+      // The same piece with a limit: past it, no more than the whole.
+      const double partial = end_point_piece_length_adaptive(arms, a, b, spacing, tolerance, ws, 0.5 * adaptive);
+      EXPECT_GT(partial, 0.5 * adaptive);
+      EXPECT_LE(partial, adaptive * (1 + 1e-12));
+      EXPECT_EQ(end_point_piece_length_adaptive(arms, a, b, spacing, tolerance, ws, 2 * adaptive), adaptive);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace varm

@@ -13,8 +13,11 @@
 #include "../../src/planning/unit_random.hpp"
 #include "support/alloc_counter.hpp"
 #include "support/planning_scenes.hpp"
+#include "support/sample_arms.hpp"
 #include "varm/error.hpp"
+#include "varm/planning/goal_configurations.hpp"
 #include "varm/planning/path_metrics.hpp"
+#include "varm/planning/rrt_connect.hpp"
 #include "varm/planning/planner.hpp"
 #include "varm/planning/planar.hpp"
 
@@ -302,7 +305,71 @@ TEST(PathShortening, BadInputNamesTheField) {
   o = {};
   o.end_length_bound = -1.0;
   EXPECT_EQ(field(o, path), "shortening.end_length_bound");
+  o = {};
+  o.trace_tolerance = -0.001;
+  EXPECT_EQ(field(o, path), "shortening.trace_tolerance");
+  for (const double bad : {-0.1, 1.0, double(NAN)}) {
+    o = {};
+    o.min_gain = bad;
+    EXPECT_EQ(field(o, path), "shortening.min_gain") << bad;
+  }
   EXPECT_EQ(field({}, {s.start, Eigen::VectorXd::Zero(3)}), "path[2]");
+}
+
+// In space (the Panda behind a wall, varm's RRTConnect's path): the result
+// passes the check and is never worse; a seed gives one path; every move
+// taken gained at least min_gain of J at the time, so J fell at least
+// geometrically in the moves taken; min_gain 0 takes more moves.
+TEST(PathShortening, InSpaceEveryMoveTakenGainsItsShareAndASeedGivesOnePath) {
+  const VirtualArms arms(test::panda_chain(), test::panda_points(), Task::spatial_xyz());
+  const ArmCollisionModel model(arms.chain(), {0.04, 0.04, 0.04, 0.04, 0.04, 0.04, 0.03}, {{2, 4}});
+  const Shapes shapes({Shape::plane({0, 0, 1}, 0.0), Shape::box({0.4, 0.0, 0.15}, {0.04, 0.6, 0.3})});
+  const World world(model, shapes);
+  const Eigen::VectorXd ready = (Eigen::VectorXd(7) << 0, -0.785, 0, -2.356, 0, 1.571, 0.785).finished();
+  const GoalConfigurations g = goal_configurations(arms, world, ready, Eigen::Vector3d(0.6, 0.0, 0.1));
+  ASSERT_FALSE(g.configurations.empty());
+  Eigen::VectorXd lo(7), hi(7);
+  for (int k = 0; k < 7; ++k) lo[k] = arms.chain().link(k).limits->lower, hi[k] = arms.chain().link(k).limits->upper;
+  MotionChecker c(arms, world, PathCheckOptions{});
+  RrtWorkspace ws(7);
+  RrtConnectOptions ro;
+  ro.max_iterations = 20000;  // a bound by count
+  ASSERT_TRUE(rrt_connect(c, lo, hi, ready, g.configurations, ro, 2, ws).solved());
+  // Its pieces cut in 4, the new waypoints shaken (a wriggling path to shorten).
+  std::vector<Eigen::VectorXd> in = {ws.path().front()};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> shake(-0.1, 0.1);
+  for (size_t w = 0; w + 1 < ws.path().size(); ++w) {
+    for (int k = 1; k < 4; ++k) {
+      Eigen::VectorXd q = ws.path()[w] + (ws.path()[w + 1] - ws.path()[w]) * (k / 4.0);
+      for (int i = 0; i < 7; ++i) q[i] += shake(rng);
+      in.push_back(q);
+    }
+    in.push_back(ws.path()[w + 1]);
+  }
+  ASSERT_TRUE(check_path(arms, world, in, PathCheckOptions{}).collision_free);
+  ShorteningOptions o = by_attempts(300, 3);
+  o.joint_weight = 0.1;
+  o.spacing = 0.03;
+  ASSERT_GT(o.trace_tolerance, 0.0);  // the adaptive trace
+  const ShorteningResult r = shorten_path(arms, world, in, o);
+  ASSERT_EQ(r.status, ShorteningStatus::Shortened);
+  EXPECT_EQ(r.path.front(), in.front());
+  EXPECT_EQ(r.path.back(), in.back());
+  EXPECT_TRUE(check_path(arms, world, r.path, o.check).collision_free);
+  EXPECT_LE(r.objective_after, r.objective_before);
+  EXPECT_NEAR(r.objective_after, shortening_objective(arms, r.path, o), 1e-9 * (1 + r.objective_after));
+  EXPECT_LE(r.joint_length_after, r.joint_length_before * (1 + 1e-12));
+  EXPECT_LE(r.objective_after, r.objective_before * std::pow(1 - o.min_gain, r.accepted) * (1 + 1e-12));
+  const ShorteningResult again = shorten_path(arms, world, in, o);
+  EXPECT_EQ(again.path, r.path);
+  EXPECT_EQ(again.attempts, r.attempts);
+  EXPECT_EQ(again.accepted, r.accepted);
+  ShorteningOptions every = o;
+  every.min_gain = 0.0;
+  const ShorteningResult all = shorten_path(arms, world, in, every);
+  EXPECT_TRUE(check_path(arms, world, all.path, o.check).collision_free);
+  EXPECT_GE(all.accepted, r.accepted);
 }
 
 TEST(PathShortening, PieceChecksAndTracesAllocateNothing) {
@@ -320,6 +387,16 @@ TEST(PathShortening, PieceChecksAndTracesAllocateNothing) {
     const double ca = configuration_clearance(s.arms, s.obstacles, local.path[w], c, d);
     sum += check_piece(s.arms, s.obstacles, local.path[w], local.path[w + 1], ca, c, true, d, q).checks;
     sum += end_point_piece_length(s.arms, local.path[w], local.path[w + 1], 0.002, trace);
+    allocations += count.count();
+  }
+  // The adaptive trace of a spatial arm too.
+  const VirtualArms arms(test::panda_chain(), test::panda_points(), Task::spatial_xyz());
+  TraceWorkspace trace3(arms);
+  const Eigen::VectorXd a = Eigen::VectorXd::Zero(7), b = Eigen::VectorXd::Constant(7, 1.5);
+  {
+    test::AllocationCounter count;
+    sum += end_point_piece_length_adaptive(arms, a, b, 0.03, 0.002, trace3);
+    sum += end_point_piece_length_adaptive(arms, a, b, 0.001, 0.0001, trace3, 0.1);
     allocations += count.count();
   }
   EXPECT_GT(sum, 0.0);

@@ -3,6 +3,7 @@
 // of the end-point's trace in the task space (the straight joint-space
 // pieces sampled finely, since the end-point moves on a curve between them).
 
+#include <array>
 #include <limits>
 #include <vector>
 
@@ -35,6 +36,19 @@ struct TraceWorkspace {
   /// at the current sample and of its turn per sample.
   Eigen::Matrix2Xd link, turn;
   bool rotating = false;        ///< the chain is planar with revolute joints only
+  /// end_point_piece_length_adaptive's segments still to refine (depth first):
+  /// [t0, t0 + 2^-depth] of the piece, its end-points and its chord; in
+  /// `pending_rot`, per segment s the (cos, sin) of every joint at t0
+  /// (columns s dof ..), and in `half_turn`, per depth d the (cos, sin) of
+  /// every joint's motion over 2^-(d+1) (columns d dof ..).
+  struct Segment {
+    double t0 = 0.0, chord = 0.0;
+    int depth = 0;
+    Eigen::Vector3d p0, p1;
+  };
+  static constexpr int kMaxDepth = 48;
+  std::array<Segment, kMaxDepth + 2> pending;
+  Eigen::Matrix2Xd pending_rot, half_turn;
 };
 
 /// The end-point's trace along one straight piece a -> b, sampled as
@@ -49,5 +63,23 @@ struct TraceWorkspace {
 double end_point_piece_length(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                               double spacing, TraceWorkspace& ws,
                               double limit = std::numeric_limits<double>::infinity());
+
+/// The end-point's trace along a -> b sampled adaptively: the piece is cut
+/// into segments of at most 8 `spacing` of motion bound (motion_bound of
+/// path_check.hpp), and a segment of more than `spacing` is halved again
+/// while its two halves' chords h exceed its own chord c by more than
+/// `tolerance` (> 0) times h. A smooth trace's length is then within about
+/// tolerance / 3 of the polygon's (the error of a chord falls with the square
+/// of its length, so L ~ h + (h - c) / 3); where the end-point moves on a
+/// straight line or an arc of small turn, a few samples do what
+/// end_point_piece_length's fixed ones do. The result is the length of a
+/// polygon inscribed in the trace (at least the chord |x(b) - x(a)|, at most
+/// the trace's length) whose vertices include those of every coarser one:
+/// the running sum of the taken segments and the pending chords only grows,
+/// and the sampling stops once it exceeds `limit` (returning it, > limit).
+/// Allocates nothing.
+double end_point_piece_length_adaptive(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                       double spacing, double tolerance, TraceWorkspace& ws,
+                                       double limit = std::numeric_limits<double>::infinity());
 
 }  // namespace varm

@@ -10,6 +10,8 @@
 //    end-point's zig-zags and bulges that a straight joint motion cannot.
 // A move is taken when it lowers the objective
 //   J = sum over pieces of (end-point trace length + joint_weight * |dq|)
+// (by at least min_gain J: crumbs are not worth their motion check; its new
+// pieces' J is known before any check, bounded first by the end-point chords)
 // and every new piece passes check_piece (the piece check of check_path) and
 // the path's joint-space length stays within the input's, so a path that
 // passes check_path still does, neither J nor the joint length ever rises,
@@ -48,6 +50,18 @@ struct ShorteningOptions {
   /// chords of a trace whose points move at most 1 cm between samples are
   /// within a fraction of a percent of its length.
   double spacing = 0.01;
+  /// >= 0. Spatial arms, when > 0: the end-point trace is sampled adaptively
+  /// (end_point_piece_length_adaptive, path_metrics.hpp) with this tolerance,
+  /// no segment split below `spacing` of motion bound; 0 (and planar arms):
+  /// every `spacing`, as end_point_piece_length. In 3D the adaptive trace
+  /// takes a fraction of the samples for lengths within about tolerance / 3
+  /// (docs/PERFORMANCE.md, "Shortening in 3D, faster").
+  double trace_tolerance = 0.002;
+  /// In [0, 1): a move is checked (and taken) only when it lowers J by at
+  /// least this times the current J (and by 1 um). Most accepted moves gain
+  /// crumbs (on bench3d the smaller half of them 0.2% of the whole gain)
+  /// and each costs a motion check; 0: every gain of 1 um counts.
+  double min_gain = 0.001;
   /// m, >= 0 (0: none): a lower bound of the end-point length of any
   /// collision-free path between the path's ends (end_point_bound.hpp). With
   /// it, the shortening stops (status NearBound) once the end-point length is
