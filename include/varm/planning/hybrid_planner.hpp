@@ -69,11 +69,12 @@ struct HybridOptions {
   /// the random search's wander does not stay in joint space (the planar
   /// default 0.01 left it there: docs/PERFORMANCE.md).
   double spatial_joint_weight = 0.1;
-  /// m, > 0: in a spatial world the shortening samples the end-point trace
-  /// at least this coarsely (ShorteningOptions::spacing, of the motion bound,
-  /// which for a 7-joint arm is several times the end-point's own motion):
-  /// its length is the objective only, never a check, and at 1 cm the
-  /// samples were most of the shortening's time (docs/PERFORMANCE.md).
+  /// m, > 0: in a spatial world the shortening's ShorteningOptions::spacing
+  /// is at least this (of the motion bound, which for a 7-joint arm is
+  /// several times the end-point's own motion): the finest segment of its
+  /// adaptive end-point trace (trace_tolerance), or the fixed sampling when
+  /// that is 0. The trace is the objective only, never a check; at a fixed
+  /// 1 cm its samples were most of the shortening's time (docs/PERFORMANCE.md).
   double spatial_spacing = 0.03;
   /// varm's RRTConnect by default (rrt_connect.hpp); its check is derived
   /// from `local` (validate); its deadline: the run's, less a reserve.
