@@ -127,6 +127,13 @@ int nearest_node(const double* nodes, const float* blocked, int n, int m, double
     }
     float* out = scratch + blk * B;
     const int live = std::min(B, n - blk * B);
+    if (live == B) {  // a whole block: a fixed-size store, not a memcpy call of `live` floats
+      for (int l = 0; l < B; ++l) {
+        out[l] = acc[l];
+        least = std::min(least, acc[l]);
+      }
+      continue;
+    }
     for (int l = 0; l < live; ++l) {
       out[l] = acc[l];
       least = std::min(least, acc[l]);
