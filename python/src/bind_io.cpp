@@ -121,6 +121,9 @@ void bind_io(py::module_& m) {
           },
           py::arg("hybrid") = false, "planner: over the paper's defaults, or (hybrid) over the hybrid's local phase's")
       .def(
+          "hybrid_settings", [](const io::Scenario& s) { return s.hybrid; },
+          "hybrid: (its keys over HybridSettings' defaults)")
+      .def(
           "world",
           [](const io::Scenario& s) {
             if (s.spatial())

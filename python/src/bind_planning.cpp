@@ -13,6 +13,7 @@
 #include "varm/planning/hybrid_planner.hpp"
 #include "varm/planning/null_space_planner.hpp"
 #include "varm/planning/planner.hpp"
+#include "varm/planning/planner_registry.hpp"
 #include "varm/planning/planar.hpp"
 
 namespace varm::python {
@@ -59,6 +60,12 @@ const std::vector<std::string>& planner_keys() {
   return keys;
 }
 
+// The keyword arguments of HybridSettings(...): its fields.
+const std::vector<std::string>& hybrid_keys() {
+  static const std::vector<std::string> keys = field_names<HybridSettings>();
+  return keys;
+}
+
 // The pair that stopped Step 5, as the JSON's blocked_by (1-based), or None.
 py::object blocking_out(const ArmClearance& b) {
   if (b.link < 0) return py::none();
@@ -80,8 +87,10 @@ GlobalAlgorithm algorithm_in(const py::object& a) {
 
 HybridResult run_hybrid(const VirtualArms& arms, const PyWorld& world, const InArray& start, const InArray& goal,
                         const PlannerOptions& options, const py::object& algorithm, double time_limit, unsigned seed,
-                        bool local_first) {
+                        const HybridSettings& settings, bool local_first) {
+  validate(settings);
   HybridOptions h;
+  apply(settings, h);
   h.local = options;
   h.global.algorithm = algorithm_in(algorithm);
   h.seed = seed;
@@ -243,6 +252,23 @@ void bind_planning(py::module_& m) {
       .def("validate", [](const PlannerOptions& o) { validate(o); });
   def_fields(planner_options);
 
+  py::class_<HybridSettings> hybrid_settings(m, "HybridSettings",
+                                             "The scenario's hybrid: keys, same names and defaults");
+  hybrid_settings
+      .def(py::init([](const py::kwargs& kw) {
+        py::object o = py::cast(HybridSettings{});
+        for (const auto& item : kw) {
+          const std::string key = py::str(item.first);
+          const std::vector<std::string>& keys = hybrid_keys();
+          if (std::find(keys.begin(), keys.end(), key) == keys.end())
+            throw InputError("hybrid." + key, "a hybrid option", "'" + key + "'" + did_you_mean(key, keys));
+          o.attr(item.first) = item.second;
+        }
+        return o.cast<HybridSettings>();
+      }))
+      .def("validate", [](const HybridSettings& o) { validate(o); });
+  def_fields(hybrid_settings);
+
   py::enum_<StepStatus>(m, "StepStatus")
       .value("Moved", StepStatus::Moved)
       .value("AtGoal", StepStatus::AtGoal)
@@ -363,21 +389,25 @@ void bind_planning(py::module_& m) {
   m.def(
       "plan_hybrid",
       [](const VirtualArms& arms, const PyWorld& world, const InArray& start, const InArray& goal,
-         const PlannerOptions& options, const py::object& algorithm, double time_limit, unsigned seed) {
-        return run_hybrid(arms, world, start, goal, options, algorithm, time_limit, seed, true);
+         const PlannerOptions& options, const py::object& algorithm, double time_limit, unsigned seed,
+         const HybridSettings& hybrid) {
+        return run_hybrid(arms, world, start, goal, options, algorithm, time_limit, seed, hybrid, true);
       },
       py::arg("arms"), py::arg("world"), py::arg("start"), py::arg("goal"), py::arg("options") = hybrid_local_defaults(),
       py::arg("algorithm") = "varm_rrt_connect", py::arg("time_limit") = 5.0, py::arg("seed") = 1u,
+      py::arg("hybrid") = HybridSettings{},
       "Local first, then goal configurations and a global search (varm's RRTConnect by default) on a deadlock, "
       "the finish and the shortening");
   m.def(
       "plan_global",
       [](const VirtualArms& arms, const PyWorld& world, const InArray& start, const InArray& goal,
-         const PlannerOptions& options, const py::object& algorithm, double time_limit, unsigned seed) {
-        return run_hybrid(arms, world, start, goal, options, algorithm, time_limit, seed, false);
+         const PlannerOptions& options, const py::object& algorithm, double time_limit, unsigned seed,
+         const HybridSettings& hybrid) {
+        return run_hybrid(arms, world, start, goal, options, algorithm, time_limit, seed, hybrid, false);
       },
       py::arg("arms"), py::arg("world"), py::arg("start"), py::arg("goal"), py::arg("options") = PlannerOptions{},
       py::arg("algorithm") = "rrt_connect", py::arg("time_limit") = 5.0, py::arg("seed") = 1u,
+      py::arg("hybrid") = HybridSettings{},
       "OMPL alone toward the same goal configurations");
 }
 

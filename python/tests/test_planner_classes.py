@@ -167,3 +167,32 @@ def test_a_start_that_rounding_moves_past_the_goal_tolerance_is_refused(tmp_path
     for run in (varm.plan_local, varm.plan_null_space, varm.plan_hybrid, varm.plan_global):
         with pytest.raises(varm.InputError, match="start.*1 rad apart"):
             run(scenario.arms, world, scenario.start, goal)
+
+
+def test_hybrid_settings_reach_plan_hybrid_as_the_scenarios_hybrid_section_reaches_varm_plan(tmp_path):
+    path = ROOT / "scenarios" / "deadlock_escape.yaml"
+    text = path.read_text() + "hybrid:\n  shorten: false\n  goal_count: 2\n"
+    tuned = tmp_path / "deadlock_escape.yaml"
+    tuned.write_text(text)
+    scenario, world, goal = load(tuned)
+    settings = scenario.hybrid_settings()
+    assert settings.shorten is False and settings.goal_count == 2 and settings.probe_steps == varm.HybridSettings().probe_steps
+    result = varm.plan_hybrid(scenario.arms, world, scenario.start, goal, scenario.planner_options(hybrid=True),
+                              hybrid=settings)
+    expected = varm.plan(tuned, planner="hybrid")
+    assert "shorten" not in [p.name for p in result.phases]
+    assert [p.name for p in result.phases] == [p["name"] for p in expected["phases"]]
+    assert np.array_equal(result.plan.path, expected["path"])
+
+
+def test_hybrid_settings_keep_their_keys_and_reject_bad_values():
+    settings = varm.HybridSettings(shorten=False, spatial_goal_count=1)
+    assert settings.shorten is False and settings.spatial_goal_count == 1
+    settings.validate()
+    with pytest.raises(varm.InputError) as unknown:
+        varm.HybridSettings(goal_counts=2)
+    assert unknown.value.field == "hybrid.goal_counts"
+    settings.goal_count = 0
+    with pytest.raises(varm.InputError) as raised:
+        settings.validate()
+    assert raised.value.field == "hybrid.goal_count"

@@ -388,6 +388,19 @@ class PlannerOptions:
     def __init__(self, **kwargs: object) -> None: ...
     def validate(self) -> None: ...  # InputError naming planner.<key>
 
+class HybridSettings:
+    """The scenario's `hybrid:` keys, same names and defaults (docs/FORMAT.md)."""
+    shorten: bool
+    shortening_attempts: int
+    spatial_shortening_attempts: int
+    goal_count: int
+    spatial_goal_count: int
+    spatial_goal_seeds: int
+    probe_steps: int
+    probe_iterations: int
+    def __init__(self, **kwargs: object) -> None: ...
+    def validate(self) -> None: ...  # InputError naming hybrid.<key>
+
 class StepStatus(Enum):
     Moved = ...
     AtGoal = ...
@@ -514,11 +527,11 @@ def plan_null_space(arms: VirtualArms, world: World, start: ArrayLike, goal: Arr
     """The Maciejewski-Klein baseline with the same limits and tolerances as `options`."""
 def plan_hybrid(arms: VirtualArms, world: World, start: ArrayLike, goal: ArrayLike,
                 options: PlannerOptions = ..., algorithm: Union[GlobalAlgorithm, str] = "varm_rrt_connect",
-                time_limit: float = 5.0, seed: int = 1) -> HybridResult:
+                time_limit: float = 5.0, seed: int = 1, hybrid: HybridSettings = ...) -> HybridResult:
     """Local first, then goal configurations and a global search (varm's RRTConnect by default) on a deadlock, then the finish and the shortening."""
 def plan_global(arms: VirtualArms, world: World, start: ArrayLike, goal: ArrayLike,
                 options: PlannerOptions = ..., algorithm: Union[GlobalAlgorithm, str] = "rrt_connect",
-                time_limit: float = 5.0, seed: int = 1) -> HybridResult:
+                time_limit: float = 5.0, seed: int = 1, hybrid: HybridSettings = ...) -> HybridResult:
     """OMPL alone toward the same goal configurations (the hybrid with local_first off)."""
 
 # --- simulation (eq. 17, Fig. 4) -----------------------------------------------
@@ -602,6 +615,7 @@ class Scenario:
     def motions(self) -> list[dict[str, Any]]: ...  # per obstacle: {"kind": "still"|"velocity"|"path", "velocity" | "times", "positions"}
     def world(self) -> World: ...          # the planar world of `planner:`, or the spatial scene
     def planner_options(self, hybrid: bool = False) -> PlannerOptions: ...
+    def hybrid_settings(self) -> HybridSettings: ...  # the `hybrid:` block
     def simulation(self) -> Simulation: ...    # the `simulation:` block (InputError naming simulation.<key>)
 
 class SolveRequest:
