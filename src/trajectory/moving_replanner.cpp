@@ -49,6 +49,7 @@ void validate(const ReplanOptions& o, int dof) {
   if (!(std::isfinite(o.fixed_plan_time) && o.fixed_plan_time >= 0))
     throw InputError("fixed_plan_time", "a finite time >= 0 s", format_number(o.fixed_plan_time));
   find_planner(o.planner, "planner");
+  validate(o.hybrid);
   // The limits and the timing options, as the timing itself checks them.
   time_parameterize({Eigen::VectorXd::Zero(dof)}, o.limits, o.timing);
 }
@@ -102,6 +103,7 @@ ReplanResult run_replanning(const VirtualArms& arms, const ArmCollisionModel& mo
       settings.local = options.local;
       settings.time_limit = options.plan_time_limit;
       settings.seed = options.seed + static_cast<unsigned>(calls++);
+      settings.hybrid = options.hybrid;
       const auto clock0 = std::chrono::steady_clock::now();
       const PlannerOutcome outcome = entry.run({arms, world, q, goal}, settings);
       std::optional<TimingResult> timed;

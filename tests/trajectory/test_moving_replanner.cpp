@@ -148,6 +148,9 @@ TEST(MovingReplanner, BadOptionsNameTheField) {
   o.limits.acceleration.resize(0);
   EXPECT_NE(message(o).find("limits.acceleration"), std::string::npos) << message(o);
   o = panda_options();
+  o.hybrid.goal_count = 0;
+  EXPECT_NE(message(o).find("hybrid.goal_count"), std::string::npos) << message(o);
+  o = panda_options();
   EXPECT_THROW(run_replanning(a.arms, a.model, ground, nullptr, ObstacleMotions(), Eigen::VectorXd::Zero(3), p.goal, o),
                InputError);
 }

@@ -30,6 +30,7 @@
 #include "varm/model/virtual_arms.hpp"
 #include "varm/planning/goal.hpp"
 #include "varm/planning/planner.hpp"
+#include "varm/planning/planner_registry.hpp"
 #include "varm/trajectory/time_parameterization.hpp"
 
 namespace varm {
@@ -41,6 +42,7 @@ struct ReplanOptions {
   std::string planner = "hybrid";  ///< a name of planner_registry()
   unsigned seed = 1;             ///< the i-th call gets seed + i
   PlannerOptions local = hybrid_local_defaults();  ///< the planner's local options (goal tolerance, resolution)
+  HybridSettings hybrid;         ///< the hybrid's knobs (a scenario's `hybrid:`)
   TimingLimits limits;           ///< velocity and acceleration, one per joint
   TimingOptions timing;          ///< rate: the samples executed per second
   /// Test hook: when > 0, this many seconds pass per planner call instead of
@@ -48,7 +50,8 @@ struct ReplanOptions {
   double fixed_plan_time = 0.0;
 };
 /// InputError naming "period", "duration", "plan_time_limit", "planner",
-/// "fixed_plan_time", or as time_parameterize for the limits and timing.
+/// "fixed_plan_time", "hybrid.<key>", or as time_parameterize for the limits
+/// and timing.
 void validate(const ReplanOptions& options, int dof);
 
 enum class ReplanStatus {

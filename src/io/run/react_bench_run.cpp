@@ -55,6 +55,7 @@ ReactBenchRecord replan_record(const Scenario& s, const ReactBenchOptions& optio
   o.plan_time_limit = options.plan_time_limit;
   o.seed = options.seed;
   o.local = s.planner.hybrid;
+  o.hybrid = s.hybrid;
   o.limits = timing_limits(s);
   o.timing = timing_options(s);
   const ReplanResult r =
