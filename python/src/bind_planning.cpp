@@ -54,16 +54,20 @@ struct PyPlanner {
   PlannerWorkspace ws;
 };
 
-// The keyword arguments of PlannerOptions(...): its fields.
-const std::vector<std::string>& planner_keys() {
-  static const std::vector<std::string> keys = field_names<PlannerOptions>();
-  return keys;
-}
-
-// The keyword arguments of HybridSettings(...): its fields.
-const std::vector<std::string>& hybrid_keys() {
-  static const std::vector<std::string> keys = field_names<HybridSettings>();
-  return keys;
+// O(**kwargs) of an options struct: its defaults with the keyword arguments
+// set by their field names; an unknown one is an InputError naming
+// "<section>.<key>" (as the scenario's block would).
+template <class O>
+O options_from_kwargs(const py::kwargs& kw, const char* section, const char* what) {
+  static const std::vector<std::string> keys = field_names<O>();
+  py::object o = py::cast(O{});
+  for (const auto& item : kw) {
+    const std::string key = py::str(item.first);
+    if (std::find(keys.begin(), keys.end(), key) == keys.end())
+      throw InputError(std::string(section) + "." + key, what, "'" + key + "'" + did_you_mean(key, keys));
+    o.attr(item.first) = item.second;
+  }
+  return o.cast<O>();
 }
 
 // The pair that stopped Step 5, as the JSON's blocked_by (1-based), or None.
@@ -239,15 +243,7 @@ void bind_planning(py::module_& m) {
   py::class_<PlannerOptions> planner_options(m, "PlannerOptions", "The scenario's planner: keys, same names and defaults");
   planner_options
       .def(py::init([](const py::kwargs& kw) {
-        py::object o = py::cast(PlannerOptions{});
-        for (const auto& item : kw) {
-          const std::string key = py::str(item.first);
-          const std::vector<std::string>& keys = planner_keys();
-          if (std::find(keys.begin(), keys.end(), key) == keys.end())
-            throw InputError("planner." + key, "a planner option", "'" + key + "'" + did_you_mean(key, keys));
-          o.attr(item.first) = item.second;
-        }
-        return o.cast<PlannerOptions>();
+        return options_from_kwargs<PlannerOptions>(kw, "planner", "a planner option");
       }))
       .def("validate", [](const PlannerOptions& o) { validate(o); });
   def_fields(planner_options);
@@ -256,15 +252,7 @@ void bind_planning(py::module_& m) {
                                              "The scenario's hybrid: keys, same names and defaults");
   hybrid_settings
       .def(py::init([](const py::kwargs& kw) {
-        py::object o = py::cast(HybridSettings{});
-        for (const auto& item : kw) {
-          const std::string key = py::str(item.first);
-          const std::vector<std::string>& keys = hybrid_keys();
-          if (std::find(keys.begin(), keys.end(), key) == keys.end())
-            throw InputError("hybrid." + key, "a hybrid option", "'" + key + "'" + did_you_mean(key, keys));
-          o.attr(item.first) = item.second;
-        }
-        return o.cast<HybridSettings>();
+        return options_from_kwargs<HybridSettings>(kw, "hybrid", "a hybrid option");
       }))
       .def("validate", [](const HybridSettings& o) { validate(o); });
   def_fields(hybrid_settings);

@@ -30,6 +30,33 @@ TraceWorkspace::TraceWorkspace(const VirtualArms& arms)
   for (int k = 0; k < c.dof(); ++k) rotating = rotating && c.link(k).joint == JointType::Revolute;
 }
 
+namespace {
+
+// The end-point at a + t (b - a) on a spatial chain, from the tip's offset
+// back to the base (one rotation, Rodrigues, and rigid map per joint), with
+// each revolute joint's (cos, sin) at t given in rot (2 values per joint).
+Eigen::Vector3d spatial_end_point(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b, double t,
+                                  const double* rot) {
+  const Chain& c = arms.chain();
+  const PointAttachment& tip = arms.point(arms.num_points() - 1);
+  Eigen::Vector3d v = tip.offset;
+  for (int k = tip.link0; k >= 0; --k) {
+    const LinkSpec& l = c.link(k);
+    if (l.joint == JointType::Revolute) {
+      const double co = rot[2 * k], si = rot[2 * k + 1];
+      const Eigen::Vector3d& ax = l.axis;
+      v = co * v + si * ax.cross(v) + ((1 - co) * ax.dot(v)) * ax;
+    } else {
+      v += (a[k] + (b[k] - a[k]) * t) * l.axis;
+    }
+    v = l.origin * v;
+    if (k > 0) v.x() += c.link(k - 1).length;
+  }
+  return c.base() * v;
+}
+
+}  // namespace
+
 double end_point_piece_length(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                               double spacing, TraceWorkspace& ws, double limit) {
   assert(spacing > 0);
@@ -54,22 +81,7 @@ double end_point_piece_length(const VirtualArms& arms, const Eigen::VectorXd& a,
       ws.link.col(k) << std::cos(a[k]), std::sin(a[k]);
       ws.turn.col(k) << std::cos(d), std::sin(d);
     }
-    const auto end_point = [&](double t) {
-      Eigen::Vector3d v = tip.offset;
-      for (int k = tip.link0; k >= 0; --k) {
-        const LinkSpec& l = c.link(k);
-        if (l.joint == JointType::Revolute) {
-          const double co = ws.link(0, k), si = ws.link(1, k);
-          const Eigen::Vector3d& ax = l.axis;
-          v = co * v + si * ax.cross(v) + ((1 - co) * ax.dot(v)) * ax;
-        } else {
-          v += (a[k] + (b[k] - a[k]) * t) * l.axis;
-        }
-        v = l.origin * v;
-        if (k > 0) v.x() += c.link(k - 1).length;
-      }
-      return Eigen::Vector3d(c.base() * v);
-    };
+    const auto end_point = [&](double t) { return spatial_end_point(arms, a, b, t, ws.link.data()); };
     Eigen::Vector3d last = end_point(0.0);
     for (int s = 1; s <= samples; ++s) {
       for (int k = 0; k <= tip.link0; ++k) {
@@ -138,33 +150,6 @@ double end_point_piece_length(const VirtualArms& arms, const Eigen::VectorXd& a,
   return length;
 }
 
-namespace {
-
-// The end-point at a + t (b - a) on a spatial chain, composed as
-// end_point_piece_length composes it (from the tip's offset back to the
-// base, one rotation and rigid map per joint), with each revolute joint's
-// (cos, sin) at t given in rot (column k).
-Eigen::Vector3d spatial_end_point(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b, double t,
-                                  const double* rot) {
-  const Chain& c = arms.chain();
-  const PointAttachment& tip = arms.point(arms.num_points() - 1);
-  Eigen::Vector3d v = tip.offset;
-  for (int k = tip.link0; k >= 0; --k) {
-    const LinkSpec& l = c.link(k);
-    if (l.joint == JointType::Revolute) {
-      const double co = rot[2 * k], si = rot[2 * k + 1];
-      const Eigen::Vector3d& ax = l.axis;
-      v = co * v + si * ax.cross(v) + ((1 - co) * ax.dot(v)) * ax;
-    } else {
-      v += (a[k] + (b[k] - a[k]) * t) * l.axis;
-    }
-    v = l.origin * v;
-    if (k > 0) v.x() += c.link(k - 1).length;
-  }
-  return c.base() * v;
-}
-
-}  // namespace
 
 double end_point_piece_length_adaptive(const VirtualArms& arms, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                                        double spacing, double tolerance, TraceWorkspace& ws, double limit) {
